@@ -1,0 +1,37 @@
+import js from '@eslint/js';
+import tseslint from 'typescript-eslint';
+import globals from 'globals';
+
+export default tseslint.config(
+  { ignores: ['dist/**', 'node_modules/**', 'coverage/**', 'docs/validation/**'] },
+  js.configs.recommended,
+  ...tseslint.configs.recommended,
+  {
+    languageOptions: { globals: { ...globals.browser, ...globals.node } },
+    rules: {
+      '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
+    },
+  },
+  {
+    // The physics core is pure and deterministic: it imports nothing from the layers above it,
+    // nothing that renders, and uses no clock or global randomness.
+    files: ['src/physics/**/*.ts'],
+    languageOptions: { globals: {} },
+    rules: {
+      'no-restricted-imports': ['error', {
+        patterns: [
+          { group: ['three', 'three/*', 'lil-gui', 'uplot', 'node:*', 'fs', 'path', 'worker_threads'], message: 'src/physics is pure: no rendering, DOM or Node APIs.' },
+          { group: ['**/view/**', '**/worker/**', '**/cli/**', '**/app/**'], message: 'Dependencies point inward: physics imports nothing above it.' },
+        ],
+      }],
+      'no-restricted-globals': ['error', 'window', 'document', 'self', 'performance', 'setTimeout', 'setInterval', 'requestAnimationFrame', 'postMessage', 'process', 'Date', 'console'],
+      'no-restricted-properties': ['error', { object: 'Math', property: 'random', message: 'Use the seeded PRNG in src/physics/random.ts.' }],
+    },
+  },
+  {
+    files: ['src/worker/**/*.ts'],
+    rules: {
+      'no-restricted-imports': ['error', { patterns: [{ group: ['three', 'three/*', 'lil-gui', 'uplot', '**/view/**', '**/cli/**'], message: 'The worker adapts physics only.' }] }],
+    },
+  },
+);

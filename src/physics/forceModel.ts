@@ -1,0 +1,54 @@
+/**
+ * The one interface through which external loads (waves, mooring, steady wind/current) enter the
+ * equations of motion. The core never knows which models exist; a scenario builds a list of them.
+ *
+ * State layout everywhere in the core: x = [nu; eta] (12 numbers, MSS order)
+ *   x[0..5]  = nu  = [u, v, w, p, q, r]       body-frame velocities (m/s, rad/s)
+ *   x[6..11] = eta = [x, y, z, phi, theta, psi] NED position (m) and zyx Euler angles (rad)
+ * Loads tau = [X, Y, Z, K, M, N] are in the body frame, moments about the body origin CO
+ * (midships, centreline, calm waterline), z down (Fossen 2011, Sec. 3.3).
+ */
+
+/** Index of nu (velocities) inside the state vector. */
+export const NU = 0;
+/** Index of eta (pose) inside the state vector. */
+export const ETA = 6;
+/** Number of states. */
+export const STATE_SIZE = 12;
+
+/** A message that the model is used outside its validity range, carried with the result. */
+export interface ModelWarning {
+  /** Stable machine-readable code, e.g. 'wave.steepness'. */
+  readonly code: string;
+  /** One sentence for a person: what, the value, and the range where the model holds. */
+  readonly message: string;
+}
+
+/** A discrete event in a run (a mooring line parting, for example). */
+export interface SimulationEvent {
+  readonly t: number;
+  readonly code: string;
+  readonly message: string;
+}
+
+export interface ForceModel {
+  /** Short name used as a prefix of its output channels. */
+  readonly id: string;
+  /**
+   * Adds (+=) this model's generalized load to tau (length 6) at time t for state x.
+   * Called inside every right-hand-side evaluation: must not allocate, must not change state.
+   */
+  addLoads(tau: Float64Array, t: number, x: Float64Array): void;
+  /** Names of the extra output channels (CSV columns) with units in the name, e.g. 'wave_elev_m'. */
+  readonly channels: readonly string[];
+  /** Writes this model's channel values at (t, x) into out[offset .. offset + channels.length). */
+  sampleChannels(out: Float64Array, offset: number, t: number, x: Float64Array): void;
+  /**
+   * Called once after each accepted integration step. A model that changes discontinuously
+   * (a line parts) does it here, pushes an event and returns true, so the integrator restarts
+   * cleanly at t. Must return false when nothing changed.
+   */
+  afterStep?(t: number, x: Float64Array, events: SimulationEvent[]): boolean;
+  /** Validity warnings known at set-up (more may be appended during a run). */
+  readonly warnings: ModelWarning[];
+}

@@ -1,0 +1,279 @@
+/**
+ * Adaptive Dormand-Prince 5(4) with FSAL, per-component tolerances, a PI step-size controller
+ * and 4th-order dense output. Hand-written; every work array is allocated in the constructor,
+ * so a step allocates nothing.
+ *
+ * Failure is data: step() returns a typed outcome, and the state before the failure is kept.
+ */
+import * as K from './tableau.ts';
+
+export type Derivative = (t: number, y: Float64Array, dydt: Float64Array) => void;
+
+export interface IntegratorOptions {
+  /** Relative tolerance, one per component or one for all. */
+  readonly rtol: number | ArrayLike<number>;
+  /** Absolute tolerance, one per component or one for all. */
+  readonly atol: number | ArrayLike<number>;
+  /** Largest step (s). */
+  readonly maxStep?: number;
+  /** First step (s); estimated (Hairer's hinit) when left out. */
+  readonly initialStep?: number;
+  /** A step below this fraction of |t| (plus a tiny absolute floor) is an underflow. */
+  readonly minStepFraction?: number;
+  /** Accepted plus rejected steps before giving up. */
+  readonly maxSteps?: number;
+}
+
+export type IntegrationFailureReason = 'step-size-underflow' | 'non-finite-derivative' | 'too-many-steps';
+
+export interface IntegrationFailure {
+  readonly reason: IntegrationFailureReason;
+  /** Time of the last accepted state, where the run stopped. */
+  readonly t: number;
+  readonly message: string;
+}
+
+export type StepOutcome = { readonly ok: true } | { readonly ok: false; readonly failure: IntegrationFailure };
+
+export interface IntegratorStats {
+  accepted: number;
+  rejected: number;
+  rhsEvaluations: number;
+}
+
+// PI controller constants (Hairer's dopri5.f defaults: beta = 0.04, safety 0.9, factor limits 0.2..10).
+const BETA = 0.04;
+const EXPO1 = 0.2 - BETA * 0.75;
+const SAFETY = 0.9;
+const FAC_MIN = 0.2;
+const FAC_MAX = 10;
+const OK: StepOutcome = { ok: true };
+
+export class DormandPrince54 {
+  readonly n: number;
+  /** Time and state at the end of the last accepted step. */
+  t = 0;
+  readonly y: Float64Array;
+  /** Start of the last accepted step (dense output is valid on [tPrev, t]). */
+  tPrev = 0;
+  /** Step size proposed for the next step. */
+  h = 0;
+  readonly stats: IntegratorStats = { accepted: 0, rejected: 0, rhsEvaluations: 0 };
+
+  private readonly f: Derivative;
+  private readonly rtol: Float64Array;
+  private readonly atol: Float64Array;
+  private readonly maxStep: number;
+  private readonly initialStep: number | undefined;
+  private readonly minStepFraction: number;
+  private readonly maxSteps: number;
+  private readonly k1: Float64Array; private readonly k2: Float64Array; private readonly k3: Float64Array;
+  private readonly k4: Float64Array; private readonly k5: Float64Array; private readonly k6: Float64Array;
+  private readonly k7: Float64Array;
+  private readonly yStage: Float64Array;
+  private readonly yNew: Float64Array;
+  // Dense-output coefficients of the last accepted step (Hairer's rcont1..5).
+  private readonly r1: Float64Array; private readonly r2: Float64Array; private readonly r3: Float64Array;
+  private readonly r4: Float64Array; private readonly r5: Float64Array;
+  private errOld = 1e-4;
+  private lastRejected = false;
+
+  constructor(n: number, f: Derivative, options: IntegratorOptions) {
+    this.n = n;
+    this.f = f;
+    this.rtol = perComponent(options.rtol, n, 'rtol');
+    this.atol = perComponent(options.atol, n, 'atol');
+    this.maxStep = options.maxStep ?? Infinity;
+    this.initialStep = options.initialStep;
+    this.minStepFraction = options.minStepFraction ?? 1e-14;
+    this.maxSteps = options.maxSteps ?? 10_000_000;
+    const mk = () => new Float64Array(n);
+    this.y = mk();
+    this.k1 = mk(); this.k2 = mk(); this.k3 = mk(); this.k4 = mk(); this.k5 = mk(); this.k6 = mk(); this.k7 = mk();
+    this.yStage = mk(); this.yNew = mk();
+    this.r1 = mk(); this.r2 = mk(); this.r3 = mk(); this.r4 = mk(); this.r5 = mk();
+  }
+
+  /** Starts (or restarts after a discontinuity) at (t0, y0): evaluates f once for FSAL and picks h. */
+  reset(t0: number, y0: ArrayLike<number>): StepOutcome {
+    this.t = t0;
+    this.tPrev = t0;
+    for (let i = 0; i < this.n; i++) this.y[i] = y0[i];
+    this.f(t0, this.y, this.k1);
+    this.stats.rhsEvaluations++;
+    if (!allFinite(this.k1)) return this.fail('non-finite-derivative', 'the right-hand side is not finite at the initial state');
+    this.errOld = 1e-4;
+    this.lastRejected = false;
+    this.h = this.initialStep ?? this.estimateInitialStep();
+    // Dense output over a zero-length step is the state itself.
+    for (let i = 0; i < this.n; i++) {
+      this.r1[i] = this.y[i]; this.r2[i] = 0; this.r3[i] = 0; this.r4[i] = 0; this.r5[i] = 0;
+    }
+    return OK;
+  }
+
+  /** Restarts at the current state after a model changed discontinuously at t (e.g. a line parted). */
+  restart(): StepOutcome {
+    const h = this.h;
+    const outcome = this.reset(this.t, this.y);
+    this.h = Math.min(h, this.h);
+    return outcome;
+  }
+
+  /**
+   * Takes one accepted step that ends at or before tLimit (rejected trials are retried inside).
+   * On failure the state stays at the last accepted step.
+   */
+  step(tLimit: number): StepOutcome {
+    const n = this.n, y = this.y, ys = this.yStage, yn = this.yNew;
+    const k1 = this.k1, k2 = this.k2, k3 = this.k3, k4 = this.k4, k5 = this.k5, k6 = this.k6, k7 = this.k7;
+    const f = this.f;
+    for (;;) {
+      if (this.stats.accepted + this.stats.rejected >= this.maxSteps) {
+        return this.fail('too-many-steps', `more than ${this.maxSteps} steps`);
+      }
+      let h = Math.min(this.h, this.maxStep);
+      const remaining = tLimit - this.t;
+      if (remaining <= 0) return OK;
+      // Land exactly on tLimit, and avoid leaving a sliver smaller than a hundredth of a step.
+      if (h >= remaining || remaining - h < 0.01 * h) h = remaining;
+      const hMin = this.minStepFraction * Math.max(Math.abs(this.t), 1) + 1e-300;
+      if (h < hMin) {
+        return this.fail('step-size-underflow', `step size ${h.toExponential(3)} s fell below ${hMin.toExponential(3)} s`);
+      }
+      const t = this.t;
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * K.A21 * k1[i];
+      f(t + K.C2 * h, ys, k2);
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (K.A31 * k1[i] + K.A32 * k2[i]);
+      f(t + K.C3 * h, ys, k3);
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (K.A41 * k1[i] + K.A42 * k2[i] + K.A43 * k3[i]);
+      f(t + K.C4 * h, ys, k4);
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (K.A51 * k1[i] + K.A52 * k2[i] + K.A53 * k3[i] + K.A54 * k4[i]);
+      f(t + K.C5 * h, ys, k5);
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (K.A61 * k1[i] + K.A62 * k2[i] + K.A63 * k3[i] + K.A64 * k4[i] + K.A65 * k5[i]);
+      const tNew = t + h;
+      f(tNew, ys, k6);
+      for (let i = 0; i < n; i++) yn[i] = y[i] + h * (K.A71 * k1[i] + K.A73 * k3[i] + K.A74 * k4[i] + K.A75 * k5[i] + K.A76 * k6[i]);
+      f(tNew, yn, k7);
+      this.stats.rhsEvaluations += 6;
+
+      // Error norm: RMS of the error over sc_i = atol_i + rtol_i max(|y_i|, |y_new_i|) (Hairer II.4).
+      let sum = 0;
+      for (let i = 0; i < n; i++) {
+        const e = h * (K.E1 * k1[i] + K.E3 * k3[i] + K.E4 * k4[i] + K.E5 * k5[i] + K.E6 * k6[i] + K.E7 * k7[i]);
+        const sc = this.atol[i] + this.rtol[i] * Math.max(Math.abs(y[i]), Math.abs(yn[i]));
+        sum += (e / sc) * (e / sc);
+      }
+      const err = Math.sqrt(sum / n);
+
+      if (!Number.isFinite(err)) {
+        // A trial stage ran into a non-finite region: shrink hard and retry; underflow ends it.
+        this.stats.rejected++;
+        this.h = h * 0.1;
+        this.lastRejected = true;
+        if (this.h < hMin) {
+          return this.fail('non-finite-derivative', `the right-hand side became non-finite near t = ${t.toFixed(6)} s`);
+        }
+        continue;
+      }
+
+      const fac11 = Math.pow(err, EXPO1);
+      if (err <= 1) {
+        // Accepted: PI controller (Gustafsson), with no growth right after a rejection.
+        let fac = fac11 / Math.pow(this.errOld, BETA);
+        fac = Math.max(1 / FAC_MAX, Math.min(1 / FAC_MIN, fac / SAFETY));
+        let hNew = h / fac;
+        if (this.lastRejected) hNew = Math.min(hNew, h);
+        this.errOld = Math.max(err, 1e-4);
+        this.lastRejected = false;
+        for (let i = 0; i < n; i++) {
+          const dy = yn[i] - y[i];
+          const bspl = h * k1[i] - dy;
+          this.r1[i] = y[i];
+          this.r2[i] = dy;
+          this.r3[i] = bspl;
+          this.r4[i] = dy - h * k7[i] - bspl;
+          this.r5[i] = h * (K.D1 * k1[i] + K.D3 * k3[i] + K.D4 * k4[i] + K.D5 * k5[i] + K.D6 * k6[i] + K.D7 * k7[i]);
+          y[i] = yn[i];
+          k1[i] = k7[i];
+        }
+        this.tPrev = t;
+        this.t = tNew;
+        this.h = hNew;
+        this.stats.accepted++;
+        return OK;
+      }
+      this.stats.rejected++;
+      this.lastRejected = true;
+      this.h = h / Math.min(1 / FAC_MIN, fac11 / SAFETY);
+    }
+  }
+
+  /** out = y(tq) from the dense output of the last accepted step, tq in [tPrev, t]. */
+  interpolate(out: Float64Array, tq: number): Float64Array {
+    const span = this.t - this.tPrev;
+    if (span === 0) {
+      for (let i = 0; i < this.n; i++) out[i] = this.y[i];
+      return out;
+    }
+    const s = (tq - this.tPrev) / span;
+    const s1 = 1 - s;
+    for (let i = 0; i < this.n; i++) {
+      out[i] = this.r1[i] + s * (this.r2[i] + s1 * (this.r3[i] + s * (this.r4[i] + s1 * this.r5[i])));
+    }
+    return out;
+  }
+
+  /** Derivative at the current accepted state (FSAL stage). */
+  currentDerivative(out: Float64Array): Float64Array {
+    out.set(this.k1);
+    return out;
+  }
+
+  private fail(reason: IntegrationFailureReason, detail: string): StepOutcome {
+    return { ok: false, failure: { reason, t: this.t, message: `integration stopped at t = ${this.t.toFixed(6)} s: ${detail}` } };
+  }
+
+  /** Hairer's hinit: a first step from the sizes of y, f(y) and a second-derivative estimate. */
+  private estimateInitialStep(): number {
+    const n = this.n, y = this.y, f0 = this.k1, y1 = this.yStage, f1 = this.k2;
+    let dnf = 0, dny = 0;
+    for (let i = 0; i < n; i++) {
+      const sk = this.atol[i] + this.rtol[i] * Math.abs(y[i]);
+      dnf += (f0[i] / sk) ** 2;
+      dny += (y[i] / sk) ** 2;
+    }
+    dnf = Math.sqrt(dnf / n);
+    dny = Math.sqrt(dny / n);
+    let h = dnf <= 1e-5 || dny <= 1e-5 ? 1e-6 : 0.01 * dny / dnf;
+    h = Math.min(h, this.maxStep);
+    for (let i = 0; i < n; i++) y1[i] = y[i] + h * f0[i];
+    this.f(this.t + h, y1, f1);
+    this.stats.rhsEvaluations++;
+    let der2 = 0;
+    for (let i = 0; i < n; i++) {
+      const sk = this.atol[i] + this.rtol[i] * Math.abs(y[i]);
+      der2 += ((f1[i] - f0[i]) / sk) ** 2;
+    }
+    der2 = Math.sqrt(der2 / n) / h;
+    const der12 = Math.max(Math.abs(der2), dnf);
+    const h1 = der12 <= 1e-15 ? Math.max(1e-6, Math.abs(h) * 1e-3) : Math.pow(0.01 / der12, 1 / 5);
+    const result = Math.min(100 * h, h1, this.maxStep);
+    return Number.isFinite(result) && result > 0 ? result : 1e-6;
+  }
+}
+
+function perComponent(v: number | ArrayLike<number>, n: number, name: string): Float64Array {
+  const out = new Float64Array(n);
+  for (let i = 0; i < n; i++) {
+    const x = typeof v === 'number' ? v : v[i];
+    if (!(x >= 0) || !Number.isFinite(x)) throw new RangeError(`integrator option '${name}' must be finite and >= 0 (component ${i}: ${x})`);
+    out[i] = x;
+  }
+  return out;
+}
+
+function allFinite(a: Float64Array): boolean {
+  for (let i = 0; i < a.length; i++) if (!Number.isFinite(a[i])) return false;
+  return true;
+}

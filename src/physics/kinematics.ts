@@ -1,0 +1,61 @@
+/**
+ * Kinematics of the zyx (yaw-pitch-roll) Euler angles, Fossen (2011) Sec. 2.2.1.
+ * eta_dot = J(eta) nu with J = blockdiag(R(Theta), T(Theta)).
+ */
+
+/** |cos(theta)| below this is treated as the Euler singularity at theta = +-90 deg. */
+export const EULER_SINGULARITY_COS = 1e-9;
+
+/**
+ * R(Theta) = Rz(psi) Ry(theta) Rx(phi): body to NED rotation (Fossen 2011, Eq. 2.18).
+ * Writes 9 numbers row-major.
+ */
+export function rotationZyx(out: Float64Array, phi: number, theta: number, psi: number): Float64Array {
+  const cphi = Math.cos(phi), sphi = Math.sin(phi);
+  const cth = Math.cos(theta), sth = Math.sin(theta);
+  const cpsi = Math.cos(psi), spsi = Math.sin(psi);
+  out[0] = cpsi * cth;
+  out[1] = -spsi * cphi + cpsi * sth * sphi;
+  out[2] = spsi * sphi + cpsi * cphi * sth;
+  out[3] = spsi * cth;
+  out[4] = cpsi * cphi + sphi * sth * spsi;
+  out[5] = -cpsi * sphi + sth * spsi * cphi;
+  out[6] = -sth;
+  out[7] = cth * sphi;
+  out[8] = cth * cphi;
+  return out;
+}
+
+/**
+ * T(Theta): Euler-angle rates from body rates, Theta_dot = T nu2 (Fossen 2011, Eq. 2.28).
+ * Returns false (and leaves `out` unspecified) at the singularity theta = +-90 deg, where T
+ * does not exist; floating-point cos(pi/2) is 6e-17, not 0, so the guard is explicit.
+ */
+export function eulerRateMatrix(out: Float64Array, phi: number, theta: number): boolean {
+  const cth = Math.cos(theta);
+  if (Math.abs(cth) < EULER_SINGULARITY_COS) return false;
+  const cphi = Math.cos(phi), sphi = Math.sin(phi);
+  const tth = Math.sin(theta) / cth;
+  out[0] = 1; out[1] = sphi * tth; out[2] = cphi * tth;
+  out[3] = 0; out[4] = cphi; out[5] = -sphi;
+  out[6] = 0; out[7] = sphi / cth; out[8] = cphi / cth;
+  return true;
+}
+
+/** J(eta) = blockdiag(R, T) as a 6x6 row-major matrix; false at the Euler singularity. */
+export function kinematicMatrix(out: Float64Array, eta: ArrayLike<number>, etaOffset = 0): boolean {
+  const R = scratchR, T = scratchT;
+  rotationZyx(R, eta[etaOffset + 3], eta[etaOffset + 4], eta[etaOffset + 5]);
+  const ok = eulerRateMatrix(T, eta[etaOffset + 3], eta[etaOffset + 4]);
+  out.fill(0);
+  for (let i = 0; i < 3; i++) {
+    for (let j = 0; j < 3; j++) {
+      out[i * 6 + j] = R[i * 3 + j];
+      out[(i + 3) * 6 + j + 3] = ok ? T[i * 3 + j] : NaN;
+    }
+  }
+  return ok;
+}
+
+const scratchR = new Float64Array(9);
+const scratchT = new Float64Array(9);

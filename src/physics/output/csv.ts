@@ -1,0 +1,65 @@
+/**
+ * The CSV format shared by the CLI and the browser export: '#' comment lines (version, command,
+ * scenario JSON, derived values, warnings, events, failure), a header with units in the names,
+ * then one row per output time. Numbers use JavaScript's shortest round-trip form, which is
+ * exactly specified by ECMAScript, so the same run gives the same bytes in Node and browsers.
+ */
+import type { ModelWarning, SimulationEvent } from '../forceModel.ts';
+
+export const SEAKEEP_VERSION = '0.1.0';
+
+export interface CsvHeaderInfo {
+  readonly command: string;
+  readonly scenario: unknown;
+  readonly derived?: Readonly<Record<string, number>>;
+}
+
+export function csvPreamble(info: CsvHeaderInfo, channels: readonly string[]): string {
+  const lines = [
+    `# seakeep ${SEAKEEP_VERSION}`,
+    `# command: ${oneLine(info.command)}`,
+    `# scenario: ${JSON.stringify(info.scenario)}`,
+  ];
+  if (info.derived) {
+    lines.push(`# derived: ${Object.entries(info.derived).map(([k, v]) => `${k}=${formatNumber(v)}`).join(' ')}`);
+  }
+  lines.push(channels.join(','));
+  return lines.join('\n') + '\n';
+}
+
+export function csvRow(row: ArrayLike<number>): string {
+  let s = '';
+  for (let i = 0; i < row.length; i++) s += (i ? ',' : '') + formatNumber(row[i]);
+  return s + '\n';
+}
+
+/** Trailing comment lines: warnings, events and an integration failure, if any. */
+export function csvTrailer(warnings: readonly ModelWarning[], events: readonly SimulationEvent[], failure: string | null): string {
+  const lines: string[] = [];
+  for (const w of warnings) lines.push(`# warning ${w.code}: ${oneLine(w.message)}`);
+  for (const e of events) lines.push(`# event t=${formatNumber(e.t)} ${e.code}: ${oneLine(e.message)}`);
+  if (failure) lines.push(`# failure: ${oneLine(failure)}`);
+  return lines.length ? lines.join('\n') + '\n' : '';
+}
+
+export function formatNumber(v: number): string {
+  return Object.is(v, -0) ? '0' : String(v);
+}
+
+function oneLine(s: string): string {
+  return s.replace(/[\r\n]+/g, ' ');
+}
+
+/** Parses a Seakeep CSV back into comments, header and numeric rows (tests, upload, analysis). */
+export function parseCsv(text: string): { comments: string[]; header: string[]; rows: number[][] } {
+  const comments: string[] = [];
+  let header: string[] = [];
+  const rows: number[][] = [];
+  for (const line of text.split('\n')) {
+    if (line === '') continue;
+    if (line.startsWith('#')) { comments.push(line); continue; }
+    if (header.length === 0) { header = line.split(','); continue; }
+    rows.push(line.split(',').map(Number));
+  }
+  return { comments, header, rows };
+}

@@ -1,0 +1,95 @@
+/**
+ * Hydrostatic restoring g(eta) of a wall-sided box (Fossen 2011, Sec. 4.1), three choices:
+ *  - 'linear':            g = G eta, Fossen's small-angle body-frame form (Gmtrx, Eq. 4.29 ff.).
+ *  - 'linear-consistent': g = J(eta)^T G eta, the gradient of V = 1/2 eta^T G eta mapped to the body
+ *                         frame. Identical to first order; with it the undamped model conserves
+ *                         E = 1/2 nu^T M nu + V exactly (a departure from Fossen, documented).
+ *  - 'wall-sided':        g = J(eta)^T grad V with the wall-sided large-angle potential
+ *                         V = 1/2 G33 z^2 + W [GM (1 - cos a) + 1/2 BM (1/cos a + cos a - 2)] for a = phi
+ *                         (transverse) and a = theta (longitudinal), whose derivative is the classic
+ *                         GZ = sin a (GM + 1/2 BM tan^2 a). Valid until the deck edge immerses or
+ *                         the bilge emerges (see deckEdgeAngle). Default.
+ * z, phi, theta are measured from the calm-water equilibrium, so g(0) = 0 (W = B at rest).
+ */
+import type { BargeParticulars, Environment } from './vessel.ts';
+
+export type RestoringKind = 'linear' | 'linear-consistent' | 'wall-sided';
+export const RESTORING_KINDS: readonly RestoringKind[] = ['wall-sided', 'linear-consistent', 'linear'];
+
+export class Restoring {
+  /** Diagonal of G about CO (x_F = 0 for a box): G33 = rho g Awp, G44 = rho g nabla GM_T, G55 = rho g nabla GM_L. */
+  readonly G33: number;
+  readonly G44: number;
+  readonly G55: number;
+  private readonly weight: number;
+  private readonly GM_T: number;
+  private readonly GM_L: number;
+  private readonly BM_T: number;
+  private readonly BM_L: number;
+
+  constructor(readonly kind: RestoringKind, p: BargeParticulars, env: Environment) {
+    this.weight = env.rho * env.g * p.volume;
+    this.G33 = env.rho * env.g * p.waterplaneArea;
+    this.G44 = this.weight * p.GM_T;
+    this.G55 = this.weight * p.GM_L;
+    this.GM_T = p.GM_T; this.GM_L = p.GM_L; this.BM_T = p.BM_T; this.BM_L = p.BM_L;
+  }
+
+  /**
+   * out = g(eta) (6), eta read from x[e..e+5]. R (3x3) and T (3x3) are the current kinematic
+   * matrices, already computed by the caller for eta_dot.
+   */
+  evaluate(out: Float64Array, x: ArrayLike<number>, e: number, R: Float64Array, T: Float64Array): void {
+    const z = x[e + 2], phi = x[e + 3], theta = x[e + 4];
+    let fz: number, kphi: number, ktheta: number;
+    if (this.kind === 'wall-sided') {
+      fz = this.G33 * z;
+      kphi = this.wallSidedMoment(phi, this.GM_T, this.BM_T);
+      ktheta = this.wallSidedMoment(theta, this.GM_L, this.BM_L);
+    } else {
+      fz = this.G33 * z;
+      kphi = this.G44 * phi;
+      ktheta = this.G55 * theta;
+    }
+    if (this.kind === 'linear') {
+      out[0] = 0; out[1] = 0; out[2] = fz; out[3] = kphi; out[4] = ktheta; out[5] = 0;
+      return;
+    }
+    // J^T grad V: R^T [0, 0, fz] and T^T [kphi, ktheta, 0].
+    out[0] = R[6] * fz;
+    out[1] = R[7] * fz;
+    out[2] = R[8] * fz;
+    out[3] = T[0] * kphi + T[3] * ktheta;
+    out[4] = T[1] * kphi + T[4] * ktheta;
+    out[5] = T[2] * kphi + T[5] * ktheta;
+  }
+
+  /** Potential energy V(eta) (J) whose gradient the consistent forms use. */
+  potentialEnergy(x: ArrayLike<number>, e: number): number {
+    const z = x[e + 2], phi = x[e + 3], theta = x[e + 4];
+    if (this.kind === 'wall-sided') {
+      return 0.5 * this.G33 * z * z
+        + this.wallSidedPotential(phi, this.GM_T, this.BM_T)
+        + this.wallSidedPotential(theta, this.GM_L, this.BM_L);
+    }
+    return 0.5 * (this.G33 * z * z + this.G44 * phi * phi + this.G55 * theta * theta);
+  }
+
+  private wallSidedMoment(a: number, GM: number, BM: number): number {
+    const t = Math.tan(a);
+    return this.weight * Math.sin(a) * (GM + 0.5 * BM * t * t);
+  }
+
+  private wallSidedPotential(a: number, GM: number, BM: number): number {
+    const c = Math.cos(a);
+    return this.weight * (GM * (1 - c) + 0.5 * BM * (1 / c + c - 2));
+  }
+}
+
+/**
+ * Heel angle (rad) at which a wall-sided box leaves the wall-sided formula: the deck edge
+ * immerses (freeboard) or the bilge emerges (draft), whichever comes first.
+ */
+export function deckEdgeAngle(breadthOrLength: number, draft: number, depth: number): number {
+  return Math.atan(Math.min(depth - draft, draft) / (breadthOrLength / 2));
+}

@@ -1,0 +1,151 @@
+/**
+ * A run: the vessel model, its integrator and the fixed output grid. Rows are sampled from the
+ * dense output at t0 + k * interval (computed by multiplication, so the grid does not drift),
+ * independent of the step sizes. The same class runs in the CLI and in the browser's worker.
+ */
+import { ETA, NU, STATE_SIZE, type ModelWarning, type SimulationEvent } from './forceModel.ts';
+import { DormandPrince54, type IntegrationFailure, type IntegratorStats } from './integrator/dopri5.ts';
+import { deckEdgeAngle } from './restoring.ts';
+import type { VesselModel } from './vesselModel.ts';
+
+const RAD_TO_DEG = 180 / Math.PI;
+
+/** The motion columns of every row (units in the names; angles in degrees at this boundary). */
+export const MOTION_CHANNELS: readonly string[] = [
+  't_s', 'x_m', 'y_m', 'z_m', 'roll_deg', 'pitch_deg', 'yaw_deg',
+  'u_m_s', 'v_m_s', 'w_m_s', 'p_deg_s', 'q_deg_s', 'r_deg_s',
+];
+
+export interface SimulationOptions {
+  readonly t0: number;
+  readonly x0: ArrayLike<number>;
+  readonly outputInterval: number;
+  readonly rtol: ArrayLike<number>;
+  readonly atol: ArrayLike<number>;
+  readonly maxStep: number;
+  readonly maxSteps: number;
+}
+
+export class Simulation {
+  readonly model: VesselModel;
+  readonly integrator: DormandPrince54;
+  /** Column names: the motion columns, then each force model's channels. */
+  readonly channels: readonly string[];
+  readonly outputInterval: number;
+  readonly t0: number;
+  readonly events: SimulationEvent[] = [];
+  readonly warnings: ModelWarning[];
+  /** Set when the integration failed; the run stops there and keeps its rows. */
+  failure: IntegrationFailure | null = null;
+  private nextSample = 0;
+  private readonly row: Float64Array;
+  private readonly xs = new Float64Array(STATE_SIZE);
+  private readonly rollLimit: number;
+  private readonly pitchLimit: number;
+  private warnedLargeAngle = false;
+
+  constructor(model: VesselModel, options: SimulationOptions) {
+    this.model = model;
+    this.t0 = options.t0;
+    this.outputInterval = options.outputInterval;
+    this.channels = [...MOTION_CHANNELS, ...model.forceModels.flatMap((m) => m.channels)];
+    this.row = new Float64Array(this.channels.length);
+    this.integrator = new DormandPrince54(STATE_SIZE, (t, y, dy) => model.derivative(t, y, dy), {
+      rtol: options.rtol, atol: options.atol, maxStep: options.maxStep, maxSteps: options.maxSteps,
+    });
+    this.warnings = model.forceModels.flatMap((m) => m.warnings);
+    const p = model.particulars;
+    this.rollLimit = deckEdgeAngle(p.breadth, p.draft, p.depth);
+    this.pitchLimit = deckEdgeAngle(p.length, p.draft, p.depth);
+    const start = this.integrator.reset(options.t0, options.x0);
+    if (!start.ok) this.failure = start.failure;
+  }
+
+  /** Simulated time reached. */
+  get time(): number { return this.integrator.t; }
+
+  /** Time of the next row on the output grid. */
+  get nextSampleTime(): number { return this.gridTime(this.nextSample); }
+
+  /** Grid time k, rounded to 1e-9 s so that 398 * 0.05 prints as 19.9 and not 19.900000000000002. */
+  private gridTime(k: number): number {
+    return Math.round((this.t0 + k * this.outputInterval) * 1e9) / 1e9;
+  }
+
+  /**
+   * Integrates up to tEnd and calls onRow (with a reused buffer: copy it) for every grid time up
+   * to and including tEnd. Returns false if the integration failed (see `failure`).
+   */
+  advance(tEnd: number, onRow: (row: Float64Array) => void): boolean {
+    if (this.failure) return false;
+    const integ = this.integrator;
+    // Rows that fall at the current time (the first row, or after a restart).
+    this.emitUpTo(integ.t, onRow);
+    while (integ.t < tEnd - 1e-12 * Math.max(1, Math.abs(tEnd))) {
+      const outcome = integ.step(tEnd);
+      if (!outcome.ok) {
+        this.failure = outcome.failure;
+        return false;
+      }
+      this.emitUpTo(integ.t, onRow);
+      this.checkValidity(integ.y);
+      let changed = false;
+      for (const m of this.model.forceModels) {
+        if (m.afterStep && m.afterStep(integ.t, integ.y, this.events)) changed = true;
+      }
+      if (changed) {
+        const restart = integ.restart();
+        if (!restart.ok) { this.failure = restart.failure; return false; }
+      }
+    }
+    return true;
+  }
+
+  /** Writes the row for time t and state x into out (length channels.length). */
+  sampleRow(out: Float64Array, t: number, x: Float64Array): Float64Array {
+    out[0] = t;
+    out[1] = x[ETA]; out[2] = x[ETA + 1]; out[3] = x[ETA + 2];
+    out[4] = x[ETA + 3] * RAD_TO_DEG; out[5] = x[ETA + 4] * RAD_TO_DEG; out[6] = x[ETA + 5] * RAD_TO_DEG;
+    out[7] = x[NU]; out[8] = x[NU + 1]; out[9] = x[NU + 2];
+    out[10] = x[NU + 3] * RAD_TO_DEG; out[11] = x[NU + 4] * RAD_TO_DEG; out[12] = x[NU + 5] * RAD_TO_DEG;
+    let offset = MOTION_CHANNELS.length;
+    for (const m of this.model.forceModels) {
+      m.sampleChannels(out, offset, t, x);
+      offset += m.channels.length;
+    }
+    return out;
+  }
+
+  /** State at any time inside the last accepted step (dense output), e.g. for a display frame. */
+  stateAt(out: Float64Array, t: number): Float64Array {
+    return this.integrator.interpolate(out, t);
+  }
+
+  get stats(): Readonly<IntegratorStats> { return this.integrator.stats; }
+
+  private emitUpTo(t: number, onRow: (row: Float64Array) => void): void {
+    const eps = 1e-9 * this.outputInterval;
+    for (;;) {
+      const ts = this.gridTime(this.nextSample);
+      if (ts > t + eps) return;
+      const tq = Math.min(ts, t);
+      this.integrator.interpolate(this.xs, Math.max(tq, this.integrator.tPrev));
+      onRow(this.sampleRow(this.row, ts, this.xs));
+      this.nextSample++;
+    }
+  }
+
+  private checkValidity(x: Float64Array): void {
+    if (this.warnedLargeAngle) return;
+    const roll = Math.abs(x[ETA + 3]), pitch = Math.abs(x[ETA + 4]);
+    if (roll > this.rollLimit || pitch > this.pitchLimit) {
+      this.warnedLargeAngle = true;
+      const which = roll > this.rollLimit
+        ? `roll ${(roll * RAD_TO_DEG).toFixed(1)} deg passed the deck-edge/bilge angle ${(this.rollLimit * RAD_TO_DEG).toFixed(1)} deg`
+        : `pitch ${(pitch * RAD_TO_DEG).toFixed(1)} deg passed the deck-edge/bilge angle ${(this.pitchLimit * RAD_TO_DEG).toFixed(1)} deg`;
+      const message = `at t = ${this.integrator.t.toFixed(2)} s ${which}: the wall-sided hydrostatics no longer hold`;
+      this.warnings.push({ code: 'restoring.large_angle', message });
+      this.events.push({ t: this.integrator.t, code: 'restoring.large_angle', message });
+    }
+  }
+}

@@ -1,0 +1,27 @@
+/** A steady environmental load (wind or current) given in NED, applied at the body origin. */
+import { ETA, type ForceModel, type ModelWarning } from './forceModel.ts';
+
+export class SteadyLoad implements ForceModel {
+  readonly id = 'steady';
+  readonly channels: readonly string[] = [];
+  readonly warnings: ModelWarning[] = [];
+
+  /** forceNorth, forceEast (N) and yawMoment (N m, about the NED down axis). */
+  constructor(public forceNorth: number, public forceEast: number, public yawMoment: number) {}
+
+  addLoads(tau: Float64Array, _t: number, x: Float64Array): void {
+    const phi = x[ETA + 3], theta = x[ETA + 4], psi = x[ETA + 5];
+    const cphi = Math.cos(phi), sphi = Math.sin(phi), cth = Math.cos(theta), sth = Math.sin(theta);
+    const cpsi = Math.cos(psi), spsi = Math.sin(psi);
+    const fx = this.forceNorth, fy = this.forceEast, n = this.yawMoment;
+    // f_body = R^T f_ned; the NED moment [0, 0, N] maps to R^T [0, 0, N] (third row of R is R^T's third column).
+    tau[0] += cpsi * cth * fx + spsi * cth * fy;
+    tau[1] += (-spsi * cphi + cpsi * sth * sphi) * fx + (cpsi * cphi + sphi * sth * spsi) * fy;
+    tau[2] += (spsi * sphi + cpsi * cphi * sth) * fx + (-cpsi * sphi + sth * spsi * cphi) * fy;
+    tau[3] += -sth * n;
+    tau[4] += cth * sphi * n;
+    tau[5] += cth * cphi * n;
+  }
+
+  sampleChannels(): void { /* no channels */ }
+}

@@ -1,0 +1,103 @@
+/**
+ * The hand-written Dormand-Prince 5(4): convergence order, an analytic solution, the Arenstorf
+ * orbit, dense output, and failure as data.
+ */
+import { describe, expect, it } from 'vitest';
+import { DormandPrince54 } from '../../src/physics/integrator/dopri5.ts';
+
+/** Integrates to tEnd with fixed step h (maxStep = h, loose tolerances so nothing is rejected). */
+function fixedStepError(h: number): number {
+  // y' = y cos t, y(0) = 1: y = exp(sin t).
+  const integ = new DormandPrince54(1, (t, y, dy) => { dy[0] = y[0] * Math.cos(t); }, { rtol: 1, atol: 1, maxStep: h, initialStep: h });
+  integ.reset(0, [1]);
+  while (integ.t < 2 - 1e-12) {
+    const r = integ.step(2);
+    expect(r.ok).toBe(true);
+  }
+  return Math.abs(integ.y[0] - Math.exp(Math.sin(2)));
+}
+
+describe('Dormand-Prince 5(4)', () => {
+  it('converges with order close to 5', () => {
+    const e1 = fixedStepError(0.2), e2 = fixedStepError(0.1), e3 = fixedStepError(0.05);
+    const order1 = Math.log2(e1 / e2), order2 = Math.log2(e2 / e3);
+    expect(order1).toBeGreaterThan(4.6);
+    expect(order2).toBeGreaterThan(4.6);
+    expect(order2).toBeLessThan(5.6);
+  });
+
+  it('follows the analytic damped oscillator at the requested tolerance, with dense output on a grid', () => {
+    const w0 = 2, zeta = 0.05, wd = w0 * Math.sqrt(1 - zeta * zeta);
+    const exact = (t: number) => Math.exp(-zeta * w0 * t) * (Math.cos(wd * t) + (zeta * w0 / wd) * Math.sin(wd * t));
+    const integ = new DormandPrince54(2, (_t, y, dy) => { dy[0] = y[1]; dy[1] = -2 * zeta * w0 * y[1] - w0 * w0 * y[0]; }, { rtol: 1e-9, atol: 1e-12 });
+    integ.reset(0, [1, 0]);
+    const out = new Float64Array(2);
+    let maxErr = 0, k = 1;
+    while (integ.t < 30) {
+      expect(integ.step(30).ok).toBe(true);
+      for (; k * 0.01 <= integ.t + 1e-12 && k <= 3000; k++) {
+        integ.interpolate(out, k * 0.01);
+        maxErr = Math.max(maxErr, Math.abs(out[0] - exact(k * 0.01)));
+      }
+    }
+    expect(k).toBe(3001);
+    expect(maxErr).toBeLessThan(1e-7);
+    expect(Math.abs(integ.y[0] - exact(30))).toBeLessThan(1e-8);
+  });
+
+  it('closes the Arenstorf orbit after its period (Hairer, Norsett & Wanner, I, Sec. II.0)', () => {
+    const mu = 0.012277471, mup = 1 - mu;
+    const period = 17.06521656015796;
+    const f = (_t: number, y: Float64Array, dy: Float64Array) => {
+      const d1 = ((y[0] + mu) ** 2 + y[1] ** 2) ** 1.5;
+      const d2 = ((y[0] - mup) ** 2 + y[1] ** 2) ** 1.5;
+      dy[0] = y[2]; dy[1] = y[3];
+      dy[2] = y[0] + 2 * y[3] - mup * (y[0] + mu) / d1 - mu * (y[0] - mup) / d2;
+      dy[3] = y[1] - 2 * y[2] - mup * y[1] / d1 - mu * y[1] / d2;
+    };
+    const y0 = [0.994, 0, 0, -2.001585106379082];
+    const integ = new DormandPrince54(4, f, { rtol: 1e-10, atol: 1e-10 });
+    integ.reset(0, y0);
+    while (integ.t < period) expect(integ.step(period).ok).toBe(true);
+    expect(integ.t).toBe(period);
+    expect(Math.hypot(integ.y[0] - y0[0], integ.y[1] - y0[1])).toBeLessThan(1e-5);
+    // A dozen hundred steps at most: the controller adapts through the close approaches.
+    expect(integ.stats.accepted).toBeLessThan(1500);
+    expect(integ.stats.accepted).toBeGreaterThan(100);
+  });
+
+  it('stops with a typed non-finite-derivative failure and keeps the last good state', () => {
+    // y' = y^2 blows up at t = 1 for y(0) = 1.
+    const integ = new DormandPrince54(1, (_t, y, dy) => { dy[0] = y[0] * y[0]; }, { rtol: 1e-8, atol: 1e-8 });
+    integ.reset(0, [1]);
+    let outcome = integ.step(2);
+    while (outcome.ok && integ.t < 2) outcome = integ.step(2);
+    expect(outcome.ok).toBe(false);
+    if (!outcome.ok) {
+      expect(['step-size-underflow', 'non-finite-derivative']).toContain(outcome.failure.reason);
+      expect(outcome.failure.t).toBeLessThan(1.01);
+      expect(outcome.failure.t).toBeGreaterThan(0.99);
+      expect(outcome.failure.message).toMatch(/^integration stopped at t = (0\.99|1\.00)/);
+    }
+    expect(Number.isFinite(integ.y[0])).toBe(true);
+  });
+
+  it('reports too many steps', () => {
+    const integ = new DormandPrince54(1, (_t, y, dy) => { dy[0] = Math.cos(100 * _t); }, { rtol: 1e-10, atol: 1e-12, maxSteps: 50 });
+    integ.reset(0, [0]);
+    let outcome = integ.step(100);
+    while (outcome.ok && integ.t < 100) outcome = integ.step(100);
+    expect(outcome.ok).toBe(false);
+    if (!outcome.ok) expect(outcome.failure.reason).toBe('too-many-steps');
+  });
+
+  it('refuses a non-finite initial derivative', () => {
+    const integ = new DormandPrince54(1, (_t, _y, dy) => { dy[0] = NaN; }, { rtol: 1e-6, atol: 1e-6 });
+    const r = integ.reset(0, [1]);
+    expect(r.ok).toBe(false);
+  });
+
+  it('rejects invalid tolerances naming the option', () => {
+    expect(() => new DormandPrince54(2, () => undefined, { rtol: -1, atol: 1e-6 })).toThrow(/rtol/);
+  });
+});
