@@ -40,6 +40,7 @@ export class Simulation {
   private nextSample = 0;
   private readonly row: Float64Array;
   private readonly xs = new Float64Array(STATE_SIZE);
+  private readonly sampleTime = new Float64Array(1);
   private readonly rollLimit: number;
   private readonly pitchLimit: number;
   private warnedLargeAngle = false;
@@ -50,7 +51,7 @@ export class Simulation {
     this.outputInterval = options.outputInterval;
     this.channels = [...MOTION_CHANNELS, ...model.forceModels.flatMap((m) => m.channels)];
     this.row = new Float64Array(this.channels.length);
-    this.integrator = new DormandPrince54(STATE_SIZE, (t, y, dy) => model.derivative(t, y, dy), {
+    this.integrator = new DormandPrince54(STATE_SIZE, (time, y, dy) => model.derivativeAt(time, y, dy), {
       rtol: options.rtol, atol: options.atol, maxStep: options.maxStep, maxSteps: options.maxSteps,
     });
     this.warnings = model.forceModels.flatMap((m) => m.warnings);
@@ -71,6 +72,7 @@ export class Simulation {
   private gridTime(k: number): number {
     return Math.round((this.t0 + k * this.outputInterval) * 1e9) / 1e9;
   }
+  // (emitUpTo repeats this expression inline: a call returning a double would box it.)
 
   /**
    * Integrates up to tEnd and calls onRow (with a reused buffer: copy it) for every grid time up
@@ -80,14 +82,14 @@ export class Simulation {
     if (this.failure) return false;
     const integ = this.integrator;
     // Rows that fall at the current time (the first row, or after a restart).
-    this.emitUpTo(integ.t, onRow);
+    this.emitUpTo(onRow);
     while (integ.t < tEnd - 1e-12 * Math.max(1, Math.abs(tEnd))) {
       const outcome = integ.step(tEnd);
       if (!outcome.ok) {
         this.failure = outcome.failure;
         return false;
       }
-      this.emitUpTo(integ.t, onRow);
+      this.emitUpTo(onRow);
       this.checkValidity(integ.y);
       let changed = false;
       for (const m of this.model.forceModels) {
@@ -103,6 +105,12 @@ export class Simulation {
 
   /** Writes the row for time t and state x into out (length channels.length). */
   sampleRow(out: Float64Array, t: number, x: Float64Array): Float64Array {
+    this.sampleTime[0] = t;
+    return this.writeRow(out, this.sampleTime, x);
+  }
+
+  private writeRow(out: Float64Array, time: Float64Array, x: Float64Array): Float64Array {
+    const t = time[0];
     out[0] = t;
     out[1] = x[ETA]; out[2] = x[ETA + 1]; out[3] = x[ETA + 2];
     out[4] = x[ETA + 3] * RAD_TO_DEG; out[5] = x[ETA + 4] * RAD_TO_DEG; out[6] = x[ETA + 5] * RAD_TO_DEG;
@@ -123,14 +131,19 @@ export class Simulation {
 
   get stats(): Readonly<IntegratorStats> { return this.integrator.stats; }
 
-  private emitUpTo(t: number, onRow: (row: Float64Array) => void): void {
+  /** Emits every grid row up to the integrator's current time (allocation-free: times live in arrays). */
+  private emitUpTo(onRow: (row: Float64Array) => void): void {
+    const integ = this.integrator;
     const eps = 1e-9 * this.outputInterval;
+    const clock = this.sampleTime;
     for (;;) {
-      const ts = this.gridTime(this.nextSample);
-      if (ts > t + eps) return;
-      const tq = Math.min(ts, t);
-      this.integrator.interpolate(this.xs, Math.max(tq, this.integrator.tPrev));
-      onRow(this.sampleRow(this.row, ts, this.xs));
+      const ts = Math.round((this.t0 + this.nextSample * this.outputInterval) * 1e9) / 1e9;
+      if (ts > integ.t + eps) return;
+      clock[0] = Math.max(Math.min(ts, integ.t), integ.tPrev);
+      integ.interpolateAt(this.xs, clock);
+      clock[0] = ts;
+      this.writeRow(this.row, clock, this.xs);
+      onRow(this.row);
       this.nextSample++;
     }
   }

@@ -46,6 +46,7 @@ export class VesselModel {
   private readonly momentum = new Float64Array(6);
   private readonly R = new Float64Array(9);
   private readonly T = new Float64Array(9);
+  private readonly time = new Float64Array(1);
 
   constructor(cfg: VesselModelConfig) {
     const p = cfg.particulars;
@@ -74,6 +75,13 @@ export class VesselModel {
    * reports as a non-finite derivative at that time. Allocates nothing.
    */
   derivative(t: number, x: Float64Array, dx: Float64Array): void {
+    this.time[0] = t;
+    this.derivativeAt(this.time, x, dx);
+  }
+
+  /** The hot-path form used by the integrator: t = time[0] (see integrator/dopri5.ts, Derivative). */
+  derivativeAt(time: Float64Array, x: Float64Array, dx: Float64Array): void {
+    const t = time[0];
     const R = this.R, T = this.T;
     const phi = x[ETA + 3], theta = x[ETA + 4], psi = x[ETA + 5];
     const cphi = Math.cos(phi), sphi = Math.sin(phi);

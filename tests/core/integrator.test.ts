@@ -8,7 +8,7 @@ import { DormandPrince54 } from '../../src/physics/integrator/dopri5.ts';
 /** Integrates to tEnd with fixed step h (maxStep = h, loose tolerances so nothing is rejected). */
 function fixedStepError(h: number): number {
   // y' = y cos t, y(0) = 1: y = exp(sin t).
-  const integ = new DormandPrince54(1, (t, y, dy) => { dy[0] = y[0] * Math.cos(t); }, { rtol: 1, atol: 1, maxStep: h, initialStep: h });
+  const integ = new DormandPrince54(1, (time, y, dy) => { dy[0] = y[0] * Math.cos(time[0]); }, { rtol: 1, atol: 1, maxStep: h, initialStep: h });
   integ.reset(0, [1]);
   while (integ.t < 2 - 1e-12) {
     const r = integ.step(2);
@@ -48,7 +48,7 @@ describe('Dormand-Prince 5(4)', () => {
   it('closes the Arenstorf orbit after its period (Hairer, Norsett & Wanner, I, Sec. II.0)', () => {
     const mu = 0.012277471, mup = 1 - mu;
     const period = 17.06521656015796;
-    const f = (_t: number, y: Float64Array, dy: Float64Array) => {
+    const f = (_time: Float64Array, y: Float64Array, dy: Float64Array) => {
       const d1 = ((y[0] + mu) ** 2 + y[1] ** 2) ** 1.5;
       const d2 = ((y[0] - mup) ** 2 + y[1] ** 2) ** 1.5;
       dy[0] = y[2]; dy[1] = y[3];
@@ -83,7 +83,7 @@ describe('Dormand-Prince 5(4)', () => {
   });
 
   it('reports too many steps', () => {
-    const integ = new DormandPrince54(1, (_t, y, dy) => { dy[0] = Math.cos(100 * _t); }, { rtol: 1e-10, atol: 1e-12, maxSteps: 50 });
+    const integ = new DormandPrince54(1, (time, _y, dy) => { dy[0] = Math.cos(100 * time[0]); }, { rtol: 1e-10, atol: 1e-12, maxSteps: 50 });
     integ.reset(0, [0]);
     let outcome = integ.step(100);
     while (outcome.ok && integ.t < 100) outcome = integ.step(100);

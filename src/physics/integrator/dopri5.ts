@@ -7,7 +7,12 @@
  */
 import * as K from './tableau.ts';
 
-export type Derivative = (t: number, y: Float64Array, dydt: Float64Array) => void;
+/**
+ * dydt = f(t, y) with t = time[0]. The time travels in a one-element Float64Array rather than as
+ * a number argument because V8 boxes a double argument of a call it does not inline (16 bytes per
+ * call): with the array, a step allocates nothing at all.
+ */
+export type Derivative = (time: Float64Array, y: Float64Array, dydt: Float64Array) => void;
 
 export interface IntegratorOptions {
   /** Relative tolerance, one per component or one for all. */
@@ -71,6 +76,8 @@ export class DormandPrince54 {
   private readonly k4: Float64Array; private readonly k5: Float64Array; private readonly k6: Float64Array;
   private readonly k7: Float64Array;
   private readonly yStage: Float64Array;
+  private readonly stageTime = new Float64Array(1);
+  private readonly queryTime = new Float64Array(1);
   private readonly yNew: Float64Array;
   // Dense-output coefficients of the last accepted step (Hairer's rcont1..5).
   private readonly r1: Float64Array; private readonly r2: Float64Array; private readonly r3: Float64Array;
@@ -99,7 +106,8 @@ export class DormandPrince54 {
     this.t = t0;
     this.tPrev = t0;
     for (let i = 0; i < this.n; i++) this.y[i] = y0[i];
-    this.f(t0, this.y, this.k1);
+    this.stageTime[0] = t0;
+    this.f(this.stageTime, this.y, this.k1);
     this.stats.rhsEvaluations++;
     if (!allFinite(this.k1)) return this.fail('non-finite-derivative', 'the right-hand side is not finite at the initial state');
     this.errOld = 1e-4;
@@ -128,6 +136,7 @@ export class DormandPrince54 {
     const n = this.n, y = this.y, ys = this.yStage, yn = this.yNew;
     const k1 = this.k1, k2 = this.k2, k3 = this.k3, k4 = this.k4, k5 = this.k5, k6 = this.k6, k7 = this.k7;
     const f = this.f;
+    const ts = this.stageTime;
     for (;;) {
       if (this.stats.accepted + this.stats.rejected >= this.maxSteps) {
         return this.fail('too-many-steps', `more than ${this.maxSteps} steps`);
@@ -143,18 +152,23 @@ export class DormandPrince54 {
       }
       const t = this.t;
       for (let i = 0; i < n; i++) ys[i] = y[i] + h * K.A21 * k1[i];
-      f(t + K.C2 * h, ys, k2);
+      ts[0] = t + K.C2 * h;
+      f(ts, ys, k2);
       for (let i = 0; i < n; i++) ys[i] = y[i] + h * (K.A31 * k1[i] + K.A32 * k2[i]);
-      f(t + K.C3 * h, ys, k3);
+      ts[0] = t + K.C3 * h;
+      f(ts, ys, k3);
       for (let i = 0; i < n; i++) ys[i] = y[i] + h * (K.A41 * k1[i] + K.A42 * k2[i] + K.A43 * k3[i]);
-      f(t + K.C4 * h, ys, k4);
+      ts[0] = t + K.C4 * h;
+      f(ts, ys, k4);
       for (let i = 0; i < n; i++) ys[i] = y[i] + h * (K.A51 * k1[i] + K.A52 * k2[i] + K.A53 * k3[i] + K.A54 * k4[i]);
-      f(t + K.C5 * h, ys, k5);
+      ts[0] = t + K.C5 * h;
+      f(ts, ys, k5);
       for (let i = 0; i < n; i++) ys[i] = y[i] + h * (K.A61 * k1[i] + K.A62 * k2[i] + K.A63 * k3[i] + K.A64 * k4[i] + K.A65 * k5[i]);
       const tNew = t + h;
-      f(tNew, ys, k6);
+      ts[0] = tNew;
+      f(ts, ys, k6);
       for (let i = 0; i < n; i++) yn[i] = y[i] + h * (K.A71 * k1[i] + K.A73 * k3[i] + K.A74 * k4[i] + K.A75 * k5[i] + K.A76 * k6[i]);
-      f(tNew, yn, k7);
+      f(ts, yn, k7);
       this.stats.rhsEvaluations += 6;
 
       // Error norm: RMS of the error over sc_i = atol_i + rtol_i max(|y_i|, |y_new_i|) (Hairer II.4).
@@ -211,6 +225,13 @@ export class DormandPrince54 {
 
   /** out = y(tq) from the dense output of the last accepted step, tq in [tPrev, t]. */
   interpolate(out: Float64Array, tq: number): Float64Array {
+    this.queryTime[0] = tq;
+    return this.interpolateAt(out, this.queryTime);
+  }
+
+  /** interpolate() with the time in time[0], allocation-free (see Derivative). */
+  interpolateAt(out: Float64Array, time: Float64Array): Float64Array {
+    const tq = time[0];
     const span = this.t - this.tPrev;
     if (span === 0) {
       for (let i = 0; i < this.n; i++) out[i] = this.y[i];
@@ -248,7 +269,8 @@ export class DormandPrince54 {
     let h = dnf <= 1e-5 || dny <= 1e-5 ? 1e-6 : 0.01 * dny / dnf;
     h = Math.min(h, this.maxStep);
     for (let i = 0; i < n; i++) y1[i] = y[i] + h * f0[i];
-    this.f(this.t + h, y1, f1);
+    this.stageTime[0] = this.t + h;
+    this.f(this.stageTime, y1, f1);
     this.stats.rhsEvaluations++;
     let der2 = 0;
     for (let i = 0; i < n; i++) {
