@@ -1,0 +1,289 @@
+/**
+ * Scenario parameters of the mooring (path prefix 'mooring.'), the validator for an explicit
+ * 'mooring.lines' array, and the builder from a scenario's 'mooring' object to a MooringSystem.
+ * The water depth is shared with the rest of the scenario (environment.water_depth_m) and comes
+ * in as a function argument.
+ */
+
+import type { ParamSpec, ValidationIssue } from '../scenario/paramSpec.ts';
+import { validateCatenaryInputs, createCatenaryResult, solveCatenary } from './catenary.ts';
+import {
+  DEFAULT_WARNING_FRACTION, MooringSystem, chainEaFromMass, defaultSpreadLines,
+  submergedWeightFromMass, type HullBox, type MooringLineDef,
+} from './system.ts';
+
+const GROUP = 'Mooring';
+
+export const mooringParamSpecs: readonly ParamSpec[] = [
+  {
+    kind: 'boolean', path: 'mooring.enabled', label: 'Mooring', group: GROUP, applies: 'reset', default: true,
+    description: 'Moor the barge with quasi-static elastic catenary lines (a four-corner spread, or mooring.lines when given).',
+  },
+  {
+    kind: 'number', path: 'mooring.spread_angle_deg', label: 'Spread angle', unit: 'deg', group: GROUP, applies: 'reset',
+    default: 45, min: 0, max: 90, step: 1,
+    description: 'Horizontal angle of each corner line from the ship\'s x axis, splayed outward (0: along the hull, 90: abeam).',
+  },
+  {
+    kind: 'number', path: 'mooring.line_mass_kg_m', label: 'Line mass', unit: 'kg/m', group: GROUP, applies: 'reset',
+    default: 200, min: 5, max: 1000, step: 1,
+    description: 'Mass per metre in air of the steel line; the submerged weight is m g (1 - rho_w/7850). 200 kg/m is 100 mm R4 studless chain.',
+  },
+  {
+    kind: 'number', path: 'mooring.breaking_load_kN', label: 'Breaking load (MBL)', unit: 'kN', group: GROUP, applies: 'reset',
+    default: 500, min: 0, minExclusive: true, max: 50000, step: 10,
+    description: 'Minimum breaking load. A line whose fairlead tension reaches it parts (see allow_parting). The demo default 500 kN is far below the ~9.9 MN of real 100 mm chain.',
+  },
+  {
+    kind: 'number', path: 'mooring.radial_distance_m', label: 'Radial distance', unit: 'm', group: GROUP, applies: 'reset',
+    default: 200, min: 10, max: 2000, step: 1,
+    description: 'Horizontal distance from each fairlead to its anchor at the mean position.',
+  },
+  {
+    kind: 'number', path: 'mooring.line_length_m', label: 'Line length', unit: 'm', group: GROUP, applies: 'reset',
+    default: 222, min: 0, minExclusive: true, max: 5000, step: 1,
+    description: 'Unstretched length of each line. It must reach from fairlead to anchor without exceeding the MBL: at least sqrt(R^2 + h^2)/(1 + MBL/EA).',
+  },
+  {
+    kind: 'number', path: 'mooring.ea_N', label: 'Axial stiffness EA', unit: 'N', group: GROUP, applies: 'reset',
+    default: chainEaFromMass(200), min: 0, minExclusive: true, max: 1e12, optional: true,
+    description: 'Axial stiffness of the line. Leave empty for R4 studless chain of the given mass: EA = 85.6e9 d^2 - 3.93e7 d^3 with d = sqrt(m/20e3) (MoorPy default library).',
+  },
+  {
+    kind: 'number', path: 'mooring.friction_coefficient', label: 'Seabed friction', unit: '-', group: GROUP, applies: 'reset',
+    default: 0, min: 0, max: 2, step: 0.05,
+    description: 'Coulomb friction coefficient of the line on the seabed (fully mobilised toward the fairlead). Changes the anchor tension, hardly the fairlead tension. Chain on clay is about 0.7-1.0.',
+  },
+  {
+    kind: 'number', path: 'mooring.warning_fraction', label: 'Warning at', unit: '-', group: GROUP, applies: 'live',
+    default: DEFAULT_WARNING_FRACTION, min: 0, minExclusive: true, max: 1, step: 0.05,
+    description: 'Fraction of the MBL above which a line is flagged as a warning (0.6 = 1/1.67, the API RP 2SK intact safety factor for dynamic analysis).',
+  },
+  {
+    kind: 'boolean', path: 'mooring.allow_parting', label: 'Lines can part', group: GROUP, applies: 'reset', default: true,
+    description: 'When on, a line that reaches its MBL parts and stops pulling (an event is logged); when off it is only flagged.',
+  },
+];
+
+
+function isRecord(v: unknown): v is Record<string, unknown> {
+  return typeof v === 'object' && v !== null && !Array.isArray(v);
+}
+
+function isFiniteNumber(v: unknown): v is number {
+  return typeof v === 'number' && Number.isFinite(v);
+}
+
+function describe(v: unknown): string {
+  if (v === undefined) return 'nothing';
+  try { return JSON.stringify(v) ?? String(v); } catch { return String(v); }
+}
+
+function isVec3(v: unknown): v is [number, number, number] {
+  return Array.isArray(v) && v.length === 3 && v.every(isFiniteNumber);
+}
+
+/** The scalar mooring settings after defaults are applied, in scenario units. */
+export interface MooringSettings {
+  enabled: boolean;
+  spread_angle_deg: number;
+  line_mass_kg_m: number;
+  breaking_load_kN: number;
+  radial_distance_m: number;
+  line_length_m: number;
+  ea_N: number | null;
+  friction_coefficient: number;
+  warning_fraction: number;
+  allow_parting: boolean;
+}
+
+/**
+ * Reads the scalar settings of a scenario's 'mooring' object (any JSON value), applying
+ * defaults and checking types and ranges against mooringParamSpecs.
+ */
+export function readMooringSettings(mooring: unknown): { settings: MooringSettings; issues: ValidationIssue[] } {
+  const issues: ValidationIssue[] = [];
+  const obj = isRecord(mooring) ? mooring : {};
+  if (mooring !== undefined && mooring !== null && !isRecord(mooring)) {
+    issues.push({ path: 'mooring', message: `must be an object (got ${describe(mooring)})` });
+  }
+  const settings: Record<string, unknown> = {};
+  for (const p of mooringParamSpecs) {
+    const key = p.path.slice('mooring.'.length);
+    const v = obj[key];
+    if (p.kind === 'boolean') {
+      if (v === undefined) settings[key] = p.default;
+      else if (typeof v === 'boolean') settings[key] = v;
+      else { issues.push({ path: p.path, message: `must be true or false (got ${describe(v)})` }); settings[key] = p.default; }
+    } else if (p.kind === 'number') {
+      if (v === undefined || (v === null && p.optional)) { settings[key] = p.optional ? null : p.default; continue; }
+      const bad = !isFiniteNumber(v)
+        || (p.minExclusive ? v <= p.min : v < p.min) || (p.maxExclusive ? v >= p.max : v > p.max);
+      if (bad) {
+        const lo = p.minExclusive ? `> ${p.min}` : `>= ${p.min}`, hi = p.maxExclusive ? `< ${p.max}` : `<= ${p.max}`;
+        issues.push({ path: p.path, message: `must be a number ${lo} and ${hi} ${p.unit} (got ${describe(v)})` });
+        settings[key] = p.optional ? null : p.default;
+      } else settings[key] = v;
+    }
+  }
+  return { settings: settings as unknown as MooringSettings, issues };
+}
+
+function fmt(v: number): string { return v.toFixed(2); }
+
+/**
+ * Checks that each spread line reaches its anchor without breaking at the mean position:
+ * chord <= L (1 + MBL/EA), and the rest tension below the MBL.
+ */
+export function validateSpread(settings: MooringSettings, hull: HullBox, waterDepth: number, rhoWater: number, g: number): ValidationIssue[] {
+  const issues: ValidationIssue[] = [];
+  if (!(isFiniteNumber(waterDepth) && waterDepth > 0)) {
+    return [{ path: 'environment.water_depth_m', message: `a moored barge needs a finite water depth > 0 m (got ${describe(waterDepth)})` }];
+  }
+  const h = waterDepth + (hull.depth - hull.draft); // deck fairlead above seabed
+  const ea = settings.ea_N ?? chainEaFromMass(settings.line_mass_kg_m);
+  const mbl = settings.breaking_load_kN * 1000;
+  const chord = Math.hypot(settings.radial_distance_m, h);
+  const minLength = chord / (1 + mbl / ea);
+  if (settings.line_length_m < minLength) {
+    issues.push({
+      path: 'mooring.line_length_m',
+      message: `each line must be at least ${fmt(minLength)} m long to reach its anchor (${fmt(chord)} m from the deck fairlead) without exceeding the MBL; got ${fmt(settings.line_length_m)} m`,
+    });
+    return issues;
+  }
+  const w = submergedWeightFromMass(settings.line_mass_kg_m, rhoWater, g);
+  const r = solveCatenary(createCatenaryResult(), settings.radial_distance_m, h, settings.line_length_m, w, ea, settings.friction_coefficient, false);
+  if (r.converged && r.tension >= mbl) {
+    issues.push({
+      path: 'mooring.line_length_m',
+      message: `at the mean position each line would carry ${fmt(r.tension / 1000)} kN, at or above the MBL ${fmt(mbl / 1000)} kN: lengthen the lines, shorten the radial distance or raise the MBL`,
+    });
+  }
+  return issues;
+}
+
+/** An explicit line of 'mooring.lines' after validation, SI. */
+export interface ParsedLines { lines: MooringLineDef[]; issues: ValidationIssue[] }
+
+/**
+ * Validates an explicit 'mooring.lines' array (any JSON value; never throws). Each entry:
+ * { anchor_ned_m: [x,y,z], fairlead_body_m: [x,y,z], length_m, mass_kg_m | submerged_weight_N_m,
+ *   ea_N (optional with mass_kg_m: R4 studless chain), breaking_load_kN, friction_coefficient? }.
+ * With waterDepth, anchors must lie on the seabed (z = depth) and each line must reach its anchor
+ * from the fairlead at the mean pose (barge at the origin, level) without exceeding its MBL.
+ */
+export function parseMooringLines(value: unknown, waterDepth?: number, rhoWater = 1025, g = 9.81): ParsedLines {
+  const issues: ValidationIssue[] = [];
+  const lines: MooringLineDef[] = [];
+  if (!Array.isArray(value)) {
+    issues.push({ path: 'mooring.lines', message: `must be an array of line objects (got ${describe(value)})` });
+    return { lines, issues };
+  }
+  if (value.length === 0) issues.push({ path: 'mooring.lines', message: 'must hold at least one line (or leave it out for the four-corner spread)' });
+  value.forEach((entry: unknown, i: number) => {
+    const at = `mooring.lines[${i}]`;
+    if (!isRecord(entry)) { issues.push({ path: at, message: `must be an object (got ${describe(entry)})` }); return; }
+    const before = issues.length;
+    const num = (key: string, what: string, positive: boolean, required: boolean): number | null => {
+      const v = entry[key];
+      if (v === undefined || v === null) {
+        if (required) issues.push({ path: `${at}.${key}`, message: `${what} is required` });
+        return null;
+      }
+      if (!isFiniteNumber(v) || (positive ? v <= 0 : v < 0)) {
+        issues.push({ path: `${at}.${key}`, message: `${what} must be a number ${positive ? '> 0' : '>= 0'} (got ${describe(v)})` });
+        return null;
+      }
+      return v;
+    };
+    const anchor = entry.anchor_ned_m, fair = entry.fairlead_body_m;
+    if (!isVec3(anchor)) issues.push({ path: `${at}.anchor_ned_m`, message: `must be [x, y, z] in m, NED (got ${describe(anchor)})` });
+    if (!isVec3(fair)) issues.push({ path: `${at}.fairlead_body_m`, message: `must be [x, y, z] in m, body frame (got ${describe(fair)})` });
+    const length = num('length_m', 'unstretched length (m)', true, true);
+    const hasMass = entry.mass_kg_m !== undefined, hasW = entry.submerged_weight_N_m !== undefined;
+    if (hasMass && hasW) issues.push({ path: `${at}.mass_kg_m`, message: 'give either mass_kg_m or submerged_weight_N_m, not both' });
+    if (!hasMass && !hasW) issues.push({ path: `${at}.mass_kg_m`, message: 'mass_kg_m (in air) or submerged_weight_N_m is required' });
+    const mass = hasMass ? num('mass_kg_m', 'mass per metre in air (kg/m)', true, true) : null;
+    const wGiven = hasW ? num('submerged_weight_N_m', 'submerged weight (N/m)', true, true) : null;
+    const eaGiven = num('ea_N', 'EA (N)', true, !hasMass);
+    const mblKn = num('breaking_load_kN', 'breaking load (kN)', true, true);
+    const cb = num('friction_coefficient', 'friction coefficient', false, false) ?? 0;
+    if (issues.length > before || !isVec3(anchor) || !isVec3(fair) || length === null || mblKn === null) return;
+    const w = mass !== null ? submergedWeightFromMass(mass, rhoWater, g) : wGiven;
+    const ea = eaGiven ?? (mass !== null ? chainEaFromMass(mass) : null);
+    if (w === null || ea === null) return;
+    if (waterDepth !== undefined && isFiniteNumber(waterDepth) && Math.abs(anchor[2] - waterDepth) > 0.01) {
+      issues.push({ path: `${at}.anchor_ned_m`, message: `the anchor must lie on the seabed: z = water depth ${fmt(waterDepth)} m (got ${anchor[2]})` });
+      return;
+    }
+    const xf = Math.hypot(fair[0] - anchor[0], fair[1] - anchor[1]);
+    const zf = anchor[2] - fair[2];
+    if (!(zf > 0)) {
+      issues.push({ path: `${at}.anchor_ned_m`, message: `the anchor must be below the fairlead (anchor z ${anchor[2]} m, fairlead z ${fair[2]} m)` });
+      return;
+    }
+    const mbl = mblKn * 1000;
+    const geo = validateCatenaryInputs(xf, zf, length, w, ea, cb, mbl, `${at}.`);
+    for (const gi of geo) {
+      // Map the solver's field names to the scenario's.
+      const path = gi.path.endsWith('.length') ? `${at}.length_m` : gi.path;
+      issues.push({ path, message: `line ${i + 1}: ${gi.message}` });
+    }
+    if (geo.length > 0) return;
+    lines.push({
+      name: typeof entry.name === 'string' ? entry.name : `line ${i + 1}`,
+      anchorNed: [anchor[0], anchor[1], anchor[2]], fairleadBody: [fair[0], fair[1], fair[2]],
+      length, submergedWeight: w, ea, mbl, friction: cb,
+    });
+  });
+  return { lines, issues };
+}
+
+/** Validator for 'mooring.lines' alone: the issues of parseMooringLines. */
+export function validateMooringLines(value: unknown, waterDepth?: number, rhoWater = 1025, g = 9.81): ValidationIssue[] {
+  return parseMooringLines(value, waterDepth, rhoWater, g).issues;
+}
+
+/**
+ * Builds the mooring of a scenario: null when disabled, else the spread (or explicit lines).
+ * Never throws on junk input: problems come back as issues, and then system is null.
+ */
+export function mooringFromScenario(
+  mooring: unknown, hull: HullBox, waterDepth: number, rhoWater: number, g: number,
+): { system: MooringSystem | null; issues: ValidationIssue[] } {
+  const { settings, issues } = readMooringSettings(mooring);
+  if (!settings.enabled) return { system: null, issues };
+  const explicit = isRecord(mooring) ? mooring.lines : undefined;
+  let lines: MooringLineDef[];
+  if (explicit !== undefined) {
+    const parsed = parseMooringLines(explicit, waterDepth, rhoWater, g);
+    issues.push(...parsed.issues);
+    lines = parsed.lines;
+  } else {
+    if (issues.length === 0) issues.push(...validateSpread(settings, hull, waterDepth, rhoWater, g));
+    lines = issues.length === 0
+      ? defaultSpreadLines({
+        spreadAngle: (settings.spread_angle_deg * Math.PI) / 180,
+        radialDistance: settings.radial_distance_m,
+        lineLength: settings.line_length_m,
+        massPerMetre: settings.line_mass_kg_m,
+        mbl: settings.breaking_load_kN * 1000,
+        ea: settings.ea_N ?? undefined,
+        friction: settings.friction_coefficient,
+      }, hull, waterDepth, rhoWater, g)
+      : [];
+  }
+  if (issues.length > 0) return { system: null, issues };
+  return {
+    system: new MooringSystem({ lines, warningFraction: settings.warning_fraction, allowParting: settings.allow_parting }),
+    issues,
+  };
+}
+
+/** Default of a mooring spec entry (for the lead's generic tooling). */
+export function mooringDefault(path: string): number | boolean | string | null | undefined {
+  const s = mooringParamSpecs.find((p) => p.path === path);
+  if (!s) return undefined;
+  return s.kind === 'number' && s.optional ? null : s.default;
+}

@@ -1,0 +1,379 @@
+/**
+ * A spread of quasi-static catenary mooring lines acting on the barge (ForceModel).
+ *
+ * Each line runs from an anchor fixed on the seabed (NED) to a fairlead fixed on the hull (body
+ * frame). At every evaluation the fairlead moves with the full 6-DOF pose,
+ *   r_fair_ned = p + R(Theta) r_fair_body,
+ * the line is solved in its vertical plane for the HORIZONTAL span XF = |(r_fair - r_anchor)_xy|
+ * and the vertical span ZF = z_anchor - z_fair (NED z down), and its pull at the fairlead,
+ *   F_ned = (-HF u_x, -HF u_y, +VF),  u = horizontal unit vector anchor -> fairlead,
+ * is applied as body-frame force f = R^T F_ned and moment r_fair_body x f about CO.
+ *
+ * Line parting is discrete and happens only in afterStep (never inside addLoads, which adaptive
+ * integrators call for rejected trial stages too).
+ */
+
+import type { ForceModel, ModelWarning, SimulationEvent } from '../forceModel.ts';
+import { ETA } from '../forceModel.ts';
+import { rotationZyx } from '../kinematics.ts';
+import {
+  createCatenaryResult, fillCatenaryProfile, solveCatenary, type CatenaryResult,
+} from './catenary.ts';
+
+/** Density of steel used to convert a chain's mass in air to submerged weight (kg/m^3). */
+export const STEEL_DENSITY = 7850;
+/** Default fraction of MBL above which a line is flagged 'warning' (API RP 2SK intact, dynamic analysis: SF 1.67). */
+export const DEFAULT_WARNING_FRACTION = 0.6;
+
+/** Line status as written to the `line{i}_status` channel. */
+export const LINE_OK = 0;
+export const LINE_WARNING = 1;
+export const LINE_BROKEN = 2;
+export type LineStatus = typeof LINE_OK | typeof LINE_WARNING | typeof LINE_BROKEN;
+
+/** Submerged weight per metre W = m g (1 - rho_w / rho_steel) (N/m) of a steel line of mass m (kg/m in air). */
+export function submergedWeightFromMass(massPerMetre: number, rhoWater: number, g: number, steelDensity = STEEL_DENSITY): number {
+  return massPerMetre * g * (1 - rhoWater / steelDensity);
+}
+
+/**
+ * Nominal diameter (m) of R4 studless chain of mass m kg/m: m = 20.0e3 d^2 (MoorPy
+ * MoorProps_default.yaml, after DNV-OS-E301).
+ */
+export function chainDiameterFromMass(massPerMetre: number): number {
+  return Math.sqrt(massPerMetre / 20.0e3);
+}
+
+/** Axial stiffness of R4 studless chain: EA = 85.6e9 d^2 - 3.93e7 d^3 N (MoorPy default library). */
+export function chainEaFromMass(massPerMetre: number): number {
+  const d = chainDiameterFromMass(massPerMetre);
+  return 85.6e9 * d * d - 3.93e7 * d * d * d;
+}
+
+/** One line as the system needs it, SI units. */
+export interface MooringLineDef {
+  /** Anchor position in NED (m); z = water depth for an anchor on the seabed. */
+  readonly anchorNed: readonly [number, number, number];
+  /** Fairlead position in the body frame about CO (m). */
+  readonly fairleadBody: readonly [number, number, number];
+  /** Unstretched length (m). */
+  readonly length: number;
+  /** Submerged weight per metre (N/m). */
+  readonly submergedWeight: number;
+  /** Axial stiffness (N). */
+  readonly ea: number;
+  /** Minimum breaking load (N). */
+  readonly mbl: number;
+  /** Seabed friction coefficient (-), default 0. */
+  readonly friction?: number;
+  /** Display name ('bow starboard'); defaults to 'line i'. */
+  readonly name?: string;
+}
+
+export interface MooringSystemOptions {
+  readonly lines: readonly MooringLineDef[];
+  /** Fraction of MBL above which status is 'warning' (default DEFAULT_WARNING_FRACTION). */
+  readonly warningFraction?: number;
+  /** When false, a line at or above MBL is only flagged (status 2) and keeps pulling. Default true. */
+  readonly allowParting?: boolean;
+  /** Id (channel prefix); default 'mooring'. */
+  readonly id?: string;
+}
+
+interface LineState {
+  readonly def: MooringLineDef;
+  readonly name: string;
+  readonly cb: number;
+  /** Warm start and latest answer (changed by every solve). */
+  readonly result: CatenaryResult;
+  /** Horizontal unit vector anchor -> fairlead of the latest solve. */
+  ux: number;
+  uy: number;
+  parted: boolean;
+  partedAt: number;
+  warnedOverload: boolean;
+  warnedUplift: boolean;
+  warnedSolver: boolean;
+}
+
+export class MooringSystem implements ForceModel {
+  readonly id: string;
+  readonly channels: readonly string[];
+  readonly warnings: ModelWarning[] = [];
+  readonly warningFraction: number;
+  readonly allowParting: boolean;
+  private readonly lines: LineState[];
+  private readonly rot = new Float64Array(9);
+  private readonly fairNed = new Float64Array(3);
+  private readonly tau6 = new Float64Array(6);
+  private readonly etaScratch = new Float64Array(6);
+  private readonly tauPlus = new Float64Array(6);
+  private readonly tauMinus = new Float64Array(6);
+  private readonly profile2d: Float64Array;
+
+  constructor(options: MooringSystemOptions) {
+    this.id = options.id ?? 'mooring';
+    this.warningFraction = options.warningFraction ?? DEFAULT_WARNING_FRACTION;
+    this.allowParting = options.allowParting ?? true;
+    this.lines = options.lines.map((def, i) => ({
+      def, name: def.name ?? `line ${i + 1}`, cb: def.friction ?? 0, result: createCatenaryResult(),
+      ux: 0, uy: 0, parted: false, partedAt: Number.NaN,
+      warnedOverload: false, warnedUplift: false, warnedSolver: false,
+    }));
+    const channels: string[] = [];
+    for (let i = 1; i <= this.lines.length; i++) {
+      channels.push(`line${i}_tension_kN`, `line${i}_fairlead_H_kN`, `line${i}_fairlead_V_kN`, `line${i}_status`);
+    }
+    this.channels = channels;
+    this.profile2d = new Float64Array(2 * 256);
+  }
+
+  get lineCount(): number { return this.lines.length; }
+
+  /** Restores all lines (un-parts them) and clears warm starts, for a simulation reset. */
+  reset(): void {
+    for (const line of this.lines) {
+      line.parted = false; line.partedAt = Number.NaN;
+      line.warnedOverload = false; line.warnedUplift = false; line.warnedSolver = false;
+      const r = line.result;
+      r.hasSolution = false; r.converged = false; r.hf = 0; r.vf = 0;
+    }
+  }
+
+  /** Solves line k at pose eta (6 numbers at etaOffset) into its result; returns the result. */
+  private solveLine(k: number, eta: ArrayLike<number>, etaOffset: number): CatenaryResult {
+    const line = this.lines[k];
+    const R = this.rot;
+    const b = line.def.fairleadBody, a = line.def.anchorNed;
+    const f = this.fairNed;
+    for (let i = 0; i < 3; i++) {
+      f[i] = eta[etaOffset + i] + R[3 * i] * b[0] + R[3 * i + 1] * b[1] + R[3 * i + 2] * b[2];
+    }
+    const dx = f[0] - a[0], dy = f[1] - a[1];
+    const xf = Math.hypot(dx, dy);
+    // Horizontal direction anchor -> fairlead; arbitrary (and irrelevant, HF = 0) when vertical.
+    line.ux = xf > 0 ? dx / xf : 0;
+    line.uy = xf > 0 ? dy / xf : 0;
+    const zf = a[2] - f[2];
+    return solveCatenary(line.result, xf, zf, line.def.length, line.def.submergedWeight, line.def.ea, line.cb);
+  }
+
+  private setRotation(eta: ArrayLike<number>, etaOffset: number): void {
+    rotationZyx(this.rot, eta[etaOffset + 3], eta[etaOffset + 4], eta[etaOffset + 5]);
+  }
+
+  /** Adds the lines' body-frame load about CO at pose eta (6 numbers at etaOffset) to tau. */
+  private accumulate(tau: Float64Array, eta: ArrayLike<number>, etaOffset: number): void {
+    this.setRotation(eta, etaOffset);
+    const R = this.rot;
+    for (let k = 0; k < this.lines.length; k++) {
+      const line = this.lines[k];
+      if (line.parted) continue;
+      const r = this.solveLine(k, eta, etaOffset);
+      if (!r.hasSolution) continue;
+      const fx = -r.hf * line.ux, fy = -r.hf * line.uy, fz = r.vf;
+      // f_body = R^T F_ned.
+      const bx = R[0] * fx + R[3] * fy + R[6] * fz;
+      const by = R[1] * fx + R[4] * fy + R[7] * fz;
+      const bz = R[2] * fx + R[5] * fy + R[8] * fz;
+      const p = line.def.fairleadBody;
+      tau[0] += bx; tau[1] += by; tau[2] += bz;
+      tau[3] += p[1] * bz - p[2] * by;
+      tau[4] += p[2] * bx - p[0] * bz;
+      tau[5] += p[0] * by - p[1] * bx;
+    }
+  }
+
+  addLoads(tau: Float64Array, _t: number, x: Float64Array): void {
+    this.accumulate(tau, x, ETA);
+  }
+
+  /** Body-frame mooring load [X, Y, Z, K, M, N] about CO at pose eta = [x, y, z, phi, theta, psi]. */
+  loadsAtPose(eta: ArrayLike<number>, out: Float64Array): Float64Array {
+    out.fill(0, 0, 6);
+    this.accumulate(out, eta, 0);
+    return out;
+  }
+
+  /**
+   * Tangent restoring stiffness K_ij = -d tau_i / d eta_j (6x6 row-major into out, N/m, N, N m/rad),
+   * tau in body axes about CO, eta the NED pose with zyx Euler angles; central differences with
+   * steps 1e-3 m / 1e-5 rad. Exact to FD error because each line solve converges to ~1e-11.
+   */
+  restoringStiffness(eta: ArrayLike<number>, out: Float64Array): Float64Array {
+    const e = this.etaScratch;
+    for (let j = 0; j < 6; j++) {
+      const h = j < 3 ? 1e-3 : 1e-5;
+      for (let i = 0; i < 6; i++) e[i] = eta[i];
+      e[j] = eta[j] + h;
+      this.loadsAtPose(e, this.tauPlus);
+      e[j] = eta[j] - h;
+      this.loadsAtPose(e, this.tauMinus);
+      for (let i = 0; i < 6; i++) out[6 * i + j] = -(this.tauPlus[i] - this.tauMinus[i]) / (2 * h);
+    }
+    // Leave warm starts at the pose itself.
+    this.loadsAtPose(eta, this.tau6);
+    return out;
+  }
+
+  /** Status of line k from its latest solve. */
+  lineStatus(k: number): LineStatus {
+    const line = this.lines[k];
+    if (line.parted) return LINE_BROKEN;
+    const t = line.result.tension;
+    if (t >= line.def.mbl) return LINE_BROKEN;
+    if (t >= this.warningFraction * line.def.mbl) return LINE_WARNING;
+    return LINE_OK;
+  }
+
+  isParted(k: number): boolean { return this.lines[k].parted; }
+
+  lineName(k: number): string { return this.lines[k].name; }
+
+  lineDef(k: number): MooringLineDef { return this.lines[k].def; }
+
+  /** Latest solved state of line k (read-only view; changes with every evaluation). */
+  lineResult(k: number): Readonly<CatenaryResult> { return this.lines[k].result; }
+
+  /** Solves every intact line at state x (for outputs and drawing). */
+  update(x: Float64Array): void {
+    this.setRotation(x, ETA);
+    for (let k = 0; k < this.lines.length; k++) if (!this.lines[k].parted) this.solveLine(k, x, ETA);
+  }
+
+  /**
+   * Profile of line k in NED from its latest solve: nPoints (x, y, z) triples from anchor to
+   * fairlead into out. A parted line is drawn lying on the seabed from its anchor toward the
+   * fairlead's last position. Returns the number of points written.
+   */
+  lineProfileNed(k: number, out: Float64Array, nPoints: number): number {
+    const line = this.lines[k];
+    const a = line.def.anchorNed;
+    const n = Math.min(Math.floor(nPoints), Math.floor(out.length / 3), this.profile2d.length / 2);
+    if (line.parted || !line.result.hasSolution) {
+      if (n < 2) return 0;
+      for (let i = 0; i < n; i++) {
+        const s = (line.def.length * i) / (n - 1);
+        out[3 * i] = a[0] + line.ux * s; out[3 * i + 1] = a[1] + line.uy * s; out[3 * i + 2] = a[2];
+      }
+      return n;
+    }
+    const m = fillCatenaryProfile(line.result, this.profile2d, n);
+    for (let i = 0; i < m; i++) {
+      const xh = this.profile2d[2 * i], zUp = this.profile2d[2 * i + 1];
+      out[3 * i] = a[0] + line.ux * xh;
+      out[3 * i + 1] = a[1] + line.uy * xh;
+      out[3 * i + 2] = a[2] - zUp;
+    }
+    return m;
+  }
+
+  sampleChannels(out: Float64Array, offset: number, _t: number, x: Float64Array): void {
+    this.update(x);
+    for (let k = 0; k < this.lines.length; k++) {
+      const line = this.lines[k], r = line.result, o = offset + 4 * k;
+      const pulls = !line.parted && r.hasSolution;
+      out[o] = pulls ? r.tension / 1000 : 0;
+      out[o + 1] = pulls ? r.hf / 1000 : 0;
+      out[o + 2] = pulls ? r.vf / 1000 : 0;
+      out[o + 3] = this.lineStatus(k);
+    }
+  }
+
+  afterStep(t: number, x: Float64Array, events: SimulationEvent[]): boolean {
+    this.update(x);
+    let changed = false;
+    for (let k = 0; k < this.lines.length; k++) {
+      const line = this.lines[k], r = line.result, def = line.def;
+      if (line.parted) continue;
+      if (!r.converged && !line.warnedSolver) {
+        line.warnedSolver = true;
+        this.warnings.push({ code: 'mooring.solver', message: `${line.name} (line ${k + 1}): catenary solve failed at t = ${t.toFixed(3)} s (${r.reason}); using its last good answer.` });
+      }
+      if (r.anchorUplift && !line.warnedUplift) {
+        line.warnedUplift = true;
+        this.warnings.push({ code: 'mooring.anchor_uplift', message: `${line.name} (line ${k + 1}) lifts its anchor at t = ${t.toFixed(3)} s (VA = ${(r.va / 1000).toFixed(1)} kN); drag anchors need VA = 0.` });
+      }
+      if (r.tension < def.mbl) continue;
+      const what = `${line.name} (line ${k + 1}) tension ${(r.tension / 1000).toFixed(1)} kN >= MBL ${(def.mbl / 1000).toFixed(1)} kN`;
+      if (this.allowParting) {
+        line.parted = true;
+        line.partedAt = t;
+        events.push({ t, code: 'mooring.line_parted', message: `${what}: the line parted at t = ${t.toFixed(3)} s.` });
+        changed = true;
+      } else if (!line.warnedOverload) {
+        line.warnedOverload = true;
+        this.warnings.push({ code: 'mooring.line_overload', message: `${what} at t = ${t.toFixed(3)} s; parting is disabled, so the line keeps pulling.` });
+      }
+    }
+    return changed;
+  }
+}
+
+// ------------------------------------------------------------------------------------------------
+// Default four-point spread
+
+/** Parameters of the symmetric four-corner spread (the original demo's 'Mooring Configuration'). */
+export interface SpreadParams {
+  /** Angle of each line from the ship's x axis in the horizontal plane (rad). */
+  readonly spreadAngle: number;
+  /** Horizontal fairlead-to-anchor distance (m). */
+  readonly radialDistance: number;
+  /** Unstretched line length (m). */
+  readonly lineLength: number;
+  /** Line mass per metre in air (kg/m). */
+  readonly massPerMetre: number;
+  /** Minimum breaking load (N). */
+  readonly mbl: number;
+  /** Axial stiffness (N); default: R4 studless chain of that mass (chainEaFromMass). */
+  readonly ea?: number;
+  /** Seabed friction coefficient, default 0. */
+  readonly friction?: number;
+}
+
+export interface HullBox {
+  readonly length: number;
+  readonly breadth: number;
+  readonly depth: number;
+  readonly draft: number;
+}
+
+export const DEFAULT_SPREAD: SpreadParams = {
+  spreadAngle: (45 * Math.PI) / 180,
+  radialDistance: 200,
+  lineLength: 222,
+  massPerMetre: 200,
+  mbl: 500e3,
+};
+
+/**
+ * Four lines from the deck corners (x = +-L/2, y = +-B/2, z = -(D - T): deck edge, above the
+ * waterline, as the original demo attached them), each splayed spreadAngle from the ship's x
+ * axis outward, anchor radialDistance (horizontal) from its own fairlead, on the seabed
+ * (z = waterDepth NED), for the barge at the NED origin with zero heading. Fairleads and anchors
+ * are mirrored exactly. Order: 1 bow-starboard, 2 bow-port, 3 stern-port, 4 stern-starboard.
+ */
+export function defaultSpreadLines(
+  spread: SpreadParams, hull: HullBox, waterDepth: number, rhoWater: number, g: number,
+): MooringLineDef[] {
+  const zDeck = -(hull.depth - hull.draft);
+  const w = submergedWeightFromMass(spread.massPerMetre, rhoWater, g);
+  const ea = spread.ea ?? chainEaFromMass(spread.massPerMetre);
+  const c = Math.cos(spread.spreadAngle), s = Math.sin(spread.spreadAngle);
+  const corners: [number, number, string][] = [
+    [1, 1, 'bow starboard'], [1, -1, 'bow port'], [-1, -1, 'stern port'], [-1, 1, 'stern starboard'],
+  ];
+  return corners.map(([sx, sy, name]) => {
+    const fx = (sx * hull.length) / 2, fy = (sy * hull.breadth) / 2;
+    return {
+      name,
+      fairleadBody: [fx, fy, zDeck] as const,
+      anchorNed: [fx + sx * spread.radialDistance * c, fy + sy * spread.radialDistance * s, waterDepth] as const,
+      length: spread.lineLength,
+      submergedWeight: w,
+      ea,
+      mbl: spread.mbl,
+      friction: spread.friction ?? 0,
+    };
+  });
+}

@@ -1,0 +1,307 @@
+/**
+ * Parameter spec of the sea part of a scenario (prefix 'sea.') and buildSea(), which validates a
+ * scenario's sea object and builds the Sea, returning issues instead of throwing.
+ *
+ * Scenario layout:
+ *   sea: { type, direction_deg, ramp_s,
+ *          regular:   { amplitude_m, period_s | wavelength_m, phase_deg },
+ *          irregular: { hs_m, tp_s, gamma, components, seed, spreading_n },
+ *          loads:     { c3d, include_fk_horizontal, radiation_frequency } }
+ * Depth comes from environment.water_depth_m (owned by the scenario core) and is passed in.
+ * Optional numbers (period_s, wavelength_m) are "given" when they are a number, "not given" when
+ * null or absent; their spec default is only the panel's initial value.
+ */
+
+import type { ModelWarning } from '../forceModel';
+import type { NumberParam, ParamSpec, ValidationIssue } from '../scenario/paramSpec';
+import { calmSea, irregularSea, regularSea, type Sea } from './sea';
+import { G_DEFAULT } from './dispersion';
+import type { RadiationFrequencyMode } from './waveLoads';
+
+const R = 'reset' as const;
+
+export const SEA_SPEC: readonly ParamSpec[] = [
+  {
+    path: 'sea.type', kind: 'enum', options: ['none', 'regular', 'jonswap', 'pm'], default: 'regular',
+    label: 'Sea', group: 'Sea', applies: R,
+    description: 'Calm water, one regular Airy wave, or a long-crested irregular sea from a JONSWAP or Pierson-Moskowitz spectrum.',
+  },
+  {
+    path: 'sea.direction_deg', kind: 'number', unit: 'deg', default: 180, min: -360, max: 360, step: 5,
+    label: 'Direction (towards)', group: 'Sea', applies: R,
+    description: 'Direction the waves travel TOWARDS, clockwise from north (0 = towards north, 90 = towards east). The nautical "from" direction is this + 180. With the vessel heading north, 180 is head seas.',
+  },
+  {
+    path: 'sea.ramp_s', kind: 'number', unit: 's', default: 20, min: 0, max: 600, step: 1,
+    label: 'Start-up ramp', group: 'Sea', applies: R,
+    description: 'Duration of the smooth 0.5(1 - cos) start-up ramp that multiplies the elevation and the wave loads; 0 = waves at full height from t = 0.',
+  },
+  {
+    path: 'sea.regular.amplitude_m', kind: 'number', unit: 'm', default: 0.5, min: 0, max: 10, step: 0.05,
+    label: 'Amplitude', group: 'Sea: regular', applies: R,
+    description: 'Amplitude a of the regular wave (half the wave height).',
+  },
+  {
+    path: 'sea.regular.period_s', kind: 'number', unit: 's', default: 6, min: 0.5, max: 30, step: 0.1, optional: true,
+    label: 'Period', group: 'Sea: regular', applies: R,
+    description: 'Wave period. Give exactly one of period and wavelength; the other is derived with the finite-depth dispersion relation.',
+  },
+  {
+    path: 'sea.regular.wavelength_m', kind: 'number', unit: 'm', default: 56, min: 0.5, max: 2000, step: 1, optional: true,
+    label: 'Wavelength', group: 'Sea: regular', applies: R,
+    description: 'Wavelength. Give exactly one of period and wavelength; the other is derived with the finite-depth dispersion relation.',
+  },
+  {
+    path: 'sea.regular.phase_deg', kind: 'number', unit: 'deg', default: 0, min: -360, max: 360, step: 5,
+    label: 'Phase', group: 'Sea: regular', applies: R,
+    description: 'Phase phi of the elevation at the earth origin: zeta(0, 0, t) = a cos(omega t + phi) (before the ramp).',
+  },
+  {
+    path: 'sea.irregular.hs_m', kind: 'number', unit: 'm', default: 1.5, min: 0, max: 20, minExclusive: true, step: 0.1,
+    label: 'Hs', group: 'Sea: irregular', applies: R,
+    description: 'Significant wave height Hs = 4 sqrt(m0).',
+  },
+  {
+    path: 'sea.irregular.tp_s', kind: 'number', unit: 's', default: 7, min: 1, max: 30, step: 0.1,
+    label: 'Tp', group: 'Sea: irregular', applies: R,
+    description: 'Spectral peak period.',
+  },
+  {
+    path: 'sea.irregular.gamma', kind: 'number', unit: '-', default: 3.3, min: 1, max: 10, step: 0.1,
+    label: 'JONSWAP gamma', group: 'Sea: irregular', applies: R,
+    description: 'JONSWAP peak enhancement factor (DNV form); 1 gives Pierson-Moskowitz; ignored for type pm.',
+  },
+  {
+    path: 'sea.irregular.components', kind: 'number', unit: '-', default: 200, min: 1, max: 2000, integer: true, step: 1,
+    label: 'Components', group: 'Sea: irregular', applies: R,
+    description: 'Number of wave components (equal-energy frequency bins, frequency jittered inside each bin).',
+  },
+  {
+    path: 'sea.irregular.seed', kind: 'number', unit: '-', default: 1, min: 0, max: 4294967295, integer: true, step: 1,
+    label: 'Seed', group: 'Sea: irregular', applies: R,
+    description: 'Seed of the PRNG that draws the component frequencies, phases and directions; the same seed gives the same sea bit for bit.',
+  },
+  {
+    path: 'sea.irregular.spreading_n', kind: 'number', unit: '-', default: 0, min: 0, max: 50, step: 1,
+    label: 'Spreading n', group: 'Sea: irregular', applies: R,
+    description: 'Directional spreading D ~ cos^n(psi - psi_mean), |psi - psi_mean| <= 90 deg (n = 2-4 wind sea, >= 6 swell); 0 = long-crested.',
+  },
+  {
+    path: 'sea.loads.c3d', kind: 'number', unit: '-', default: 0.5, min: 0, max: 2, step: 0.05,
+    label: 'c3D damping factor', group: 'Sea: loads', applies: R,
+    description: 'Factor on the closed-form heave/pitch radiation damping (B33, B55 and the RAO denominator); 0.5 reproduces the BEM RAOs of this barge.',
+  },
+  {
+    path: 'sea.loads.include_fk_horizontal', kind: 'boolean', default: true,
+    label: 'FK surge/sway/yaw', group: 'Sea: loads', applies: R,
+    description: 'Include the Froude-Krylov surge and sway forces and yaw moment integrated over the box (no diffraction part).',
+  },
+  {
+    path: 'sea.loads.radiation_frequency', kind: 'enum', options: ['wave', 'natural'], default: 'wave',
+    label: 'Radiation coeff. at', group: 'Sea: loads', applies: R,
+    description: 'Frequency of the constant added mass/damping: the wave (regular) or peak (irregular) frequency, or the heave natural frequency sqrt(g/2T).',
+  },
+];
+
+const SPEC_BY_PATH: ReadonlyMap<string, ParamSpec> = new Map(SEA_SPEC.map((p) => [p.path, p]));
+
+/** Default sea scenario object (period given, wavelength not given). */
+export function defaultSeaScenario(): Record<string, unknown> {
+  return {
+    type: 'regular',
+    direction_deg: 180,
+    ramp_s: 20,
+    regular: { amplitude_m: 0.5, period_s: 6, wavelength_m: null, phase_deg: 0 },
+    irregular: { hs_m: 1.5, tp_s: 7, gamma: 3.3, components: 200, seed: 1, spreading_n: 0 },
+    loads: { c3d: 0.5, include_fk_horizontal: true, radiation_frequency: 'wave' },
+  };
+}
+
+export interface SeaLoadSettings {
+  readonly c3d: number;
+  readonly includeFkHorizontal: boolean;
+  readonly radiationFrequency: RadiationFrequencyMode;
+}
+
+export interface BuildSeaResult {
+  /** null when there are issues. */
+  readonly sea: Sea | null;
+  readonly issues: ValidationIssue[];
+  readonly warnings: ModelWarning[];
+  readonly loads: SeaLoadSettings;
+}
+
+function isRecord(v: unknown): v is Record<string, unknown> {
+  return typeof v === 'object' && v !== null && !Array.isArray(v);
+}
+
+function sub(obj: Record<string, unknown>, key: string): Record<string, unknown> {
+  const v = obj[key];
+  return isRecord(v) ? v : {};
+}
+
+/** Checks a number against its spec entry; returns the value (default if absent) or null when invalid/not given. */
+function num(
+  obj: Record<string, unknown>,
+  key: string,
+  path: string,
+  issues: ValidationIssue[],
+): number | null {
+  const p = SPEC_BY_PATH.get(path) as NumberParam;
+  const v = obj[key];
+  if (v === undefined || v === null) return p.optional ? null : p.default;
+  if (typeof v !== 'number' || !Number.isFinite(v)) {
+    issues.push({ path, message: `${path} must be a finite number (got ${JSON.stringify(v)}).` });
+    return null;
+  }
+  const lowBad = p.minExclusive ? v <= p.min : v < p.min;
+  const highBad = p.maxExclusive ? v >= p.max : v > p.max;
+  if (lowBad || highBad) {
+    issues.push({
+      path,
+      message: `${path} = ${v} ${p.unit} is outside ${p.minExclusive ? '(' : '['}${p.min}, ${p.max}${p.maxExclusive ? ')' : ']'} ${p.unit}.`,
+    });
+    return null;
+  }
+  if (p.integer && !Number.isInteger(v)) {
+    issues.push({ path, message: `${path} must be an integer (got ${v}).` });
+    return null;
+  }
+  return v;
+}
+
+function enumVal(obj: Record<string, unknown>, key: string, path: string, issues: ValidationIssue[]): string | null {
+  const p = SPEC_BY_PATH.get(path);
+  if (p === undefined || p.kind !== 'enum') return null;
+  const v = obj[key];
+  if (v === undefined || v === null) return p.default;
+  if (typeof v !== 'string' || !p.options.includes(v)) {
+    issues.push({ path, message: `${path} must be one of ${p.options.join(', ')} (got ${JSON.stringify(v)}).` });
+    return null;
+  }
+  return v;
+}
+
+/**
+ * Exactly one of sea.regular.period_s and sea.regular.wavelength_m must be given (a number);
+ * reports an issue when both or neither are.
+ */
+export function validatePeriodOrWavelength(regular: unknown): ValidationIssue[] {
+  const r = isRecord(regular) ? regular : {};
+  const hasT = r.period_s !== undefined && r.period_s !== null;
+  const hasL = r.wavelength_m !== undefined && r.wavelength_m !== null;
+  if (hasT && hasL) {
+    return [{ path: 'sea.regular.period_s', message: 'Give either sea.regular.period_s or sea.regular.wavelength_m, not both (the other is derived).' }];
+  }
+  if (!hasT && !hasL) {
+    return [{ path: 'sea.regular.period_s', message: 'Give one of sea.regular.period_s and sea.regular.wavelength_m (the other is derived).' }];
+  }
+  return [];
+}
+
+/**
+ * Validates the scenario's sea object and builds the Sea. Never throws.
+ * @param seaObj the scenario's `sea` value (undefined/null = calm sea)
+ * @param depth_m water depth (m; Infinity = deep), from environment.water_depth_m
+ * @param duration_s run duration (s), used for the record-length check
+ */
+export function buildSea(seaObj: unknown, depth_m: number, duration_s: number, g: number = G_DEFAULT): BuildSeaResult {
+  const issues: ValidationIssue[] = [];
+  const warnings: ModelWarning[] = [];
+  const o = isRecord(seaObj) ? seaObj : {};
+  if (seaObj !== undefined && seaObj !== null && !isRecord(seaObj)) issues.push({ path: 'sea', message: 'sea must be an object.' });
+  const type = seaObj === undefined || seaObj === null ? 'none' : enumVal(o, 'type', 'sea.type', issues);
+  const dir = num(o, 'direction_deg', 'sea.direction_deg', issues);
+  const ramp = num(o, 'ramp_s', 'sea.ramp_s', issues);
+  const lo = sub(o, 'loads');
+  const c3d = num(lo, 'c3d', 'sea.loads.c3d', issues);
+  let fkh = true;
+  if (lo.include_fk_horizontal !== undefined && lo.include_fk_horizontal !== null) {
+    if (typeof lo.include_fk_horizontal !== 'boolean') {
+      issues.push({ path: 'sea.loads.include_fk_horizontal', message: 'sea.loads.include_fk_horizontal must be true or false.' });
+    } else fkh = lo.include_fk_horizontal;
+  }
+  const rf = enumVal(lo, 'radiation_frequency', 'sea.loads.radiation_frequency', issues);
+  const loads: SeaLoadSettings = {
+    c3d: c3d ?? 0.5,
+    includeFkHorizontal: fkh,
+    radiationFrequency: (rf ?? 'wave') as RadiationFrequencyMode,
+  };
+  if (!(depth_m > 0)) {
+    issues.push({ path: 'environment.water_depth_m', message: `Water depth must be > 0 m or Infinity (got ${depth_m}).` });
+  }
+  let sea: Sea | null = null;
+  if (type === 'none') {
+    if (issues.length === 0) sea = calmSea(depth_m, g);
+    return { sea, issues, warnings, loads };
+  }
+  if (type === 'regular') {
+    const r = sub(o, 'regular');
+    const a = num(r, 'amplitude_m', 'sea.regular.amplitude_m', issues);
+    const T = num(r, 'period_s', 'sea.regular.period_s', issues);
+    const lam = num(r, 'wavelength_m', 'sea.regular.wavelength_m', issues);
+    const ph = num(r, 'phase_deg', 'sea.regular.phase_deg', issues);
+    issues.push(...validatePeriodOrWavelength(r));
+    if (issues.length > 0 || a === null || dir === null || ph === null || ramp === null) return { sea: null, issues, warnings, loads };
+    const s = regularSea({ amplitude_m: a, period_s: T, wavelength_m: lam, direction_deg: dir, phase_deg: ph, ramp_s: ramp, depth_m, g });
+    const c = s.characteristics;
+    // Breaking: Miche limit H/lambda = 0.142 tanh(kh) (-> 1/7 in deep water); depth-limited H/h = 0.78.
+    const miche = 0.142 * (depth_m === Infinity ? 1 : Math.tanh(c.k * depth_m));
+    if (c.steepness > miche) {
+      issues.push({
+        path: 'sea.regular.amplitude_m',
+        message: `Wave height ${c.height_m.toFixed(2)} m over wavelength ${c.wavelength_m.toFixed(1)} m gives H/lambda = ${c.steepness.toFixed(3)} above the breaking limit ${miche.toFixed(3)} (Miche; 1/7 in deep water).`,
+      });
+    } else if (depth_m !== Infinity && c.height_m > 0.78 * depth_m) {
+      issues.push({ path: 'sea.regular.amplitude_m', message: `Wave height ${c.height_m.toFixed(2)} m exceeds 0.78 x depth (${(0.78 * depth_m).toFixed(2)} m): depth-limited breaking.` });
+    }
+    if (issues.length > 0) return { sea: null, issues, warnings, loads };
+    sea = s;
+    if (c.steepness > 1 / 10) {
+      warnings.push({ code: 'wave.steepness', message: `Wave steepness H/lambda = ${c.steepness.toFixed(3)} is above 1/10 (breaking at 1/7): linear theory is increasingly inaccurate.` });
+    }
+    return { sea, issues, warnings, loads };
+  }
+  // irregular
+  const ir = sub(o, 'irregular');
+  const hs = num(ir, 'hs_m', 'sea.irregular.hs_m', issues);
+  const tp = num(ir, 'tp_s', 'sea.irregular.tp_s', issues);
+  const gamma = num(ir, 'gamma', 'sea.irregular.gamma', issues);
+  const ncomp = num(ir, 'components', 'sea.irregular.components', issues);
+  const seed = num(ir, 'seed', 'sea.irregular.seed', issues);
+  const spread = num(ir, 'spreading_n', 'sea.irregular.spreading_n', issues);
+  if (issues.length > 0 || hs === null || tp === null || gamma === null || ncomp === null || seed === null || spread === null || dir === null || ramp === null) {
+    return { sea: null, issues, warnings, loads };
+  }
+  if (depth_m !== Infinity && hs > 0.78 * depth_m) {
+    issues.push({ path: 'sea.irregular.hs_m', message: `Hs = ${hs} m exceeds 0.78 x depth (${(0.78 * depth_m).toFixed(2)} m): depth-limited breaking.` });
+    return { sea: null, issues, warnings, loads };
+  }
+  sea = irregularSea({
+    spectrum: type === 'pm' ? 'pm' : 'jonswap',
+    hs_m: hs,
+    tp_s: tp,
+    gamma,
+    components: ncomp,
+    seed,
+    direction_deg: dir,
+    spreading_n: spread,
+    ramp_s: ramp,
+    depth_m,
+    g,
+  });
+  const c = sea.characteristics;
+  if (c.steepness > 1 / 15) {
+    warnings.push({ code: 'wave.steepness', message: `Sea-state steepness 2 pi Hs/(g Tp^2) = ${c.steepness.toFixed(3)} exceeds the DNV-RP-C205 limit 1/15.` });
+  }
+  const wlo = sea.derived.omega_lo_rad_s;
+  const whi = sea.derived.omega_hi_rad_s;
+  const tRep = (2 * Math.PI * ncomp) / (whi - wlo);
+  if (duration_s > tRep) {
+    warnings.push({
+      code: 'sea.record_length',
+      message: `${ncomp} components over ${wlo.toFixed(2)}-${whi.toFixed(2)} rad/s have a mean spacing whose equal-spacing repeat period is ${tRep.toFixed(0)} s < run duration ${duration_s} s. The frequencies are jittered so the record does not repeat exactly, but its statistics resolve less than the run; consider more components.`,
+    });
+  }
+  return { sea, issues, warnings, loads };
+}

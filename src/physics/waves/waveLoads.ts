@@ -1,0 +1,289 @@
+/**
+ * First-order wave excitation on the box barge as a ForceModel.
+ *
+ * For every sea component i, at the vessel's CURRENT horizontal position (eta x, y) and yaw psi:
+ *   beta_i  = psi_i - psi                          (relative heading, 180 deg = head seas)
+ *   theta_i = omega_i t - k_i (x cos psi_i + y sin psi_i) + phi_i    (wave phase at CO)
+ *   tau_j  += ramp(t) a_i Re{ X_j(omega_i, beta_i) e^{i theta_i} }
+ * with X_j from boxBargeClosedForm.ts (project frame, about CO). Evaluating theta_i at the moving
+ * position gives the Doppler shift automatically; omega_e enters only the coefficients.
+ * Roll, pitch and heave displacement do not enter (linear theory: loads refer to the mean position).
+ * Radiation (added mass, damping) is NOT here: it belongs in the vessel's M_A and D (see
+ * radiationCoefficientsFor).
+ *
+ * Cost: everything that depends only on omega_i (Smith factor, f~, Haskind roll amplitude, FK depth
+ * integral) is precomputed at set-up when U = 0; the heading-dependent part is evaluated exactly on
+ * every call with ~6 trig calls per component (cos/sin of beta come from angle-sum identities, no
+ * trig). No heading bins, no interpolation, no allocation per call.
+ */
+
+import type { ForceModel, ModelWarning } from '../forceModel';
+import { BoxBargeClosedForm, type RadiationCoefficients } from './boxBargeClosedForm';
+import type { Sea } from './sea';
+
+export interface VesselBox {
+  /** Length (m), breadth (m), draft (m) of the box. */
+  readonly L: number;
+  readonly B: number;
+  readonly T: number;
+}
+
+export interface WaveLoadOptions {
+  /** Radiation-damping factor c3d used in the heave/pitch RAO denominators and B33/B55 (default 0.5). */
+  readonly c3d?: number;
+  /** Include Froude-Krylov surge, sway and yaw (default true). */
+  readonly includeFkHorizontal?: boolean;
+  /** Constant forward speed U (m/s) along body x for the encounter frequency (default 0). */
+  readonly speed_mps?: number;
+  /** Water density (kg/m^3), default 1025. Gravity is the sea's g. */
+  readonly rho?: number;
+}
+
+/** Output channels, in order. wave_elev_m is the elevation at the EARTH origin x = y = 0 (m, up). */
+export const WAVE_CHANNELS = ['wave_elev_m', 'wave_X_N', 'wave_Y_N', 'wave_Z_N', 'wave_K_Nm', 'wave_M_Nm', 'wave_N_Nm'] as const;
+
+/** 3 (sin x - x cos x)/x^3 from precomputed sin x, cos x. */
+function kernelSC(x: number, sx: number, cx: number): number {
+  if (Math.abs(x) < 2e-2) {
+    const x2 = x * x;
+    return 1 - x2 / 10 + (x2 * x2) / 280;
+  }
+  return (3 * (sx - x * cx)) / (x * x * x);
+}
+
+function sincS(x: number, sx: number): number {
+  return Math.abs(x) < 1e-4 ? 1 - (x * x) / 6 : sx / x;
+}
+
+/**
+ * Validity warnings for the closed-form loads with this sea and vessel (never silent).
+ */
+export function waveValidityWarnings(sea: Sea, vessel: VesselBox, opts: WaveLoadOptions = {}): ModelWarning[] {
+  const w: ModelWarning[] = [];
+  const { B, T } = vessel;
+  const bt = B / T;
+  if (!(bt >= 1 && bt <= 6)) {
+    w.push({
+      code: 'wave.roll_fit_range',
+      message: `B/T = ${bt.toFixed(2)} is outside the roll-damping fit range 1 <= B/T <= 6 of Jensen et al. (2004); roll damping and roll excitation are extrapolated.`,
+    });
+  }
+  const h = sea.depth;
+  if (h <= T) {
+    w.push({ code: 'wave.grounded', message: `Water depth ${h} m is not greater than the draft ${T} m: the box is aground and the wave loads are meaningless.` });
+  } else if (h - T < T) {
+    w.push({
+      code: 'wave.keel_clearance',
+      message: `Keel clearance ${(h - T).toFixed(2)} m is less than the draft: heave/pitch added mass and damping grow strongly; the deep-water radiation coefficients are not valid.`,
+    });
+  }
+  if (sea.kind === 'none') return w;
+  const c = sea.characteristics;
+  const lam = c.wavelength_m;
+  const what = sea.kind === 'regular' ? 'wave' : 'peak';
+  if (B > lam / 4) {
+    w.push({
+      code: 'wave.small_body',
+      message: `Breadth ${B} m exceeds a quarter of the ${what} wavelength (${lam.toFixed(1)} m): the small-body/strip assumptions of the closed forms (B < lambda/4) are violated.`,
+    });
+  }
+  if (sea.kind === 'regular') {
+    if (c.steepness > 1 / 7) {
+      w.push({ code: 'wave.breaking', message: `Wave steepness H/lambda = ${c.steepness.toFixed(3)} exceeds the breaking limit 1/7: linear wave theory does not apply.` });
+    } else if (c.steepness > 1 / 10) {
+      w.push({ code: 'wave.steepness', message: `Wave steepness H/lambda = ${c.steepness.toFixed(3)} is above 1/10 (breaking at 1/7): linear theory and linear loads are increasingly inaccurate.` });
+    }
+  } else if (c.steepness > 1 / 15) {
+    w.push({ code: 'wave.steepness', message: `Sea-state steepness 2 pi Hs/(g Tp^2) = ${c.steepness.toFixed(3)} exceeds the DNV-RP-C205 limit 1/15 for physically realistic seas.` });
+  }
+  const kh = c.k * h;
+  if (kh < Math.PI / 10) {
+    w.push({ code: 'wave.shallow', message: `Shallow water: k h = ${kh.toFixed(3)} < pi/10 for the ${what} wave. The closed forms assume deep water; only the Froude-Krylov parts use the finite depth.` });
+  } else if (kh < Math.PI) {
+    w.push({ code: 'wave.finite_depth', message: `Finite depth: k h = ${kh.toFixed(2)} < pi (depth < lambda/2) for the ${what} wave. Wave numbers and Smith/FK depth factors use the depth; the radiation terms are deep-water forms.` });
+  }
+  if (c.omega < 0.7 && bt >= 1 && bt <= 6) {
+    w.push({
+      code: 'wave.roll_low_frequency',
+      message: `The ${what} frequency ${c.omega.toFixed(2)} rad/s is below ~0.7 rad/s, where the roll-damping fit (and so the Haskind roll moment) vanishes while the true roll moment tends to the wave slope; roll is under-predicted.`,
+    });
+  }
+  if ((opts.speed_mps ?? 0) !== 0) {
+    w.push({ code: 'wave.forward_speed', message: 'Forward speed enters only through the encounter frequency; strip-theory speed coupling terms are not modelled.' });
+  }
+  return w;
+}
+
+export class WaveLoadModel implements ForceModel {
+  readonly id = 'wave';
+  readonly channels: readonly string[] = WAVE_CHANNELS;
+  readonly warnings: ModelWarning[];
+  readonly sea: Sea;
+  readonly closedForm: BoxBargeClosedForm;
+  readonly includeFkHorizontal: boolean;
+  readonly speed: number;
+  private readonly L: number;
+  private readonly B: number;
+  /** Per-component omega-only factors (U = 0): f~ re/im (N/m per m), Haskind roll amplitude * L, 2 rho g Zint. */
+  private readonly fr: Float64Array;
+  private readonly fi: Float64Array;
+  private readonly hasL: Float64Array;
+  private readonly zint: Float64Array;
+  private readonly ftmp = new Float64Array(2);
+  private readonly scratch = new Float64Array(6);
+
+  constructor(sea: Sea, vessel: VesselBox, opts: WaveLoadOptions = {}) {
+    this.sea = sea;
+    this.L = vessel.L;
+    this.B = vessel.B;
+    this.closedForm = new BoxBargeClosedForm(
+      { L: vessel.L, B: vessel.B, T: vessel.T, rho: opts.rho ?? 1025, g: sea.g, depth: sea.depth },
+      { c3d: opts.c3d ?? 0.5 },
+    );
+    this.includeFkHorizontal = opts.includeFkHorizontal ?? true;
+    this.speed = opts.speed_mps ?? 0;
+    this.warnings = waveValidityWarnings(sea, vessel, opts);
+    const n = sea.n;
+    this.fr = new Float64Array(n);
+    this.fi = new Float64Array(n);
+    this.hasL = new Float64Array(n);
+    this.zint = new Float64Array(n);
+    const cf = this.closedForm;
+    for (let i = 0; i < n; i++) {
+      const zi = 2 * cf.rho * cf.g * cf.depthIntegral(sea.k[i]);
+      this.zint[i] = zi;
+      this.omegaFactors(i, sea.omega[i]);
+    }
+  }
+
+  /** Fills fr, fi, hasL of component i for encounter frequency omegaE. */
+  private omegaFactors(i: number, omegaE: number): void {
+    const cf = this.closedForm;
+    const w = this.sea.omega[i];
+    cf.sectionalHeaveExcitation(w, this.sea.k[i], omegaE, this.ftmp);
+    this.fr[i] = this.ftmp[0];
+    this.fi[i] = this.ftmp[1];
+    const we = Math.abs(omegaE);
+    this.hasL[i] = we > 1e-3 ? Math.sqrt((cf.rho * cf.g * cf.g * cf.b44(we)) / we) * this.L : 0;
+  }
+
+  /** Writes (not adds) the six first-order loads at (t, x) into out[0..5]. Allocation-free. */
+  computeLoads(out: Float64Array, t: number, x: Float64Array): void {
+    out[0] = out[1] = out[2] = out[3] = out[4] = out[5] = 0;
+    const sea = this.sea;
+    const r = sea.ramp(t);
+    if (r === 0 || sea.n === 0) return;
+    const px = x[6];
+    const py = x[7];
+    const psi = x[11];
+    const cv = Math.cos(psi);
+    const sv = Math.sin(psi);
+    const L = this.L;
+    const B = this.B;
+    const L3 = (L * L * L) / 12;
+    const B3 = (B * B * B) / 12;
+    const fk = this.includeFkHorizontal;
+    const U = this.speed;
+    const amp = sea.amplitude;
+    const om = sea.omega;
+    const kk = sea.k;
+    const cd = sea.cosDir;
+    const sd = sea.sinDir;
+    const ph = sea.phase;
+    let X = 0;
+    let Y = 0;
+    let Z = 0;
+    let K = 0;
+    let M = 0;
+    let N = 0;
+    for (let i = 0; i < sea.n; i++) {
+      const k = kk[i];
+      const cb = cd[i] * cv + sd[i] * sv; // cos(psi_i - psi)
+      const sb = sd[i] * cv - cd[i] * sv; // sin(psi_i - psi)
+      if (U !== 0) this.omegaFactors(i, om[i] - k * U * cb);
+      const th = om[i] * t - k * (px * cd[i] + py * sd[i]) + ph[i];
+      const ct = Math.cos(th);
+      const st = Math.sin(th);
+      const a = amp[i];
+      const q = k * cb;
+      const x0 = 0.5 * q * L;
+      const sx = Math.sin(x0);
+      const cx = Math.cos(x0);
+      const snc = sincS(x0, sx);
+      const P = q * L3 * kernelSC(x0, sx, cx);
+      const fr = this.fr[i];
+      const fi = this.fi[i];
+      Z -= a * L * snc * (fr * ct - fi * st);
+      M += a * P * (fi * ct + fr * st);
+      K -= a * sb * this.hasL[i] * snc * st;
+      if (fk) {
+        const s = k * sb;
+        const y0 = 0.5 * s * B;
+        const sy = Math.sin(y0);
+        const cy = Math.cos(y0);
+        const zi = this.zint[i];
+        X -= a * zi * B * sincS(y0, sy) * sx * st;
+        Y -= a * zi * L * snc * sy * st;
+        N += a * zi * (sy * P - sx * s * B3 * kernelSC(y0, sy, cy)) * ct;
+      }
+    }
+    out[0] = r * X;
+    out[1] = r * Y;
+    out[2] = r * Z;
+    out[3] = r * K;
+    out[4] = r * M;
+    out[5] = r * N;
+  }
+
+  addLoads(tau: Float64Array, t: number, x: Float64Array): void {
+    const s = this.scratch;
+    this.computeLoads(s, t, x);
+    for (let j = 0; j < 6; j++) tau[j] += s[j];
+  }
+
+  sampleChannels(out: Float64Array, offset: number, t: number, x: Float64Array): void {
+    out[offset] = this.sea.elevation(0, 0, t);
+    const s = this.scratch;
+    this.computeLoads(s, t, x);
+    for (let j = 0; j < 6; j++) out[offset + 1 + j] = s[j];
+  }
+}
+
+export type RadiationFrequencyMode = 'wave' | 'natural';
+
+/**
+ * Frequency (rad/s) at which the constant radiation coefficients are taken (the report's
+ * constant-coefficient approach): 'wave' (default) = the regular wave frequency, or the peak
+ * frequency 2 pi/Tp of an irregular sea, converted to encounter frequency for the mean heading if a
+ * speed is given; 'natural' (or a calm sea) = the heave/pitch natural frequency sqrt(g/2T) of
+ * Jensen's model (notes §9).
+ */
+export function radiationFrequency(
+  sea: Sea,
+  vessel: VesselBox,
+  mode: RadiationFrequencyMode = 'wave',
+  speed_mps: number = 0,
+  vesselHeading_rad: number = 0,
+): number {
+  if (mode === 'natural' || sea.kind === 'none') return Math.sqrt(sea.g / (2 * vessel.T));
+  const c = sea.characteristics;
+  const we = c.omega - c.k * speed_mps * Math.cos(c.direction_rad - vesselHeading_rad);
+  return Math.abs(we);
+}
+
+/**
+ * The constant radiation coefficients {A33, A55, B33, B55, B44pot} (about CO; diagonal, same in NED)
+ * for the vessel's M_A and D, taken at radiationFrequency(...). B33/B55 include c3d (default 0.5);
+ * B44pot is potential damping only: add the viscous part mu * B44crit separately.
+ */
+export function radiationCoefficientsFor(
+  sea: Sea,
+  vessel: VesselBox,
+  opts: { c3d?: number; rho?: number; mode?: RadiationFrequencyMode; speed_mps?: number; vesselHeading_rad?: number } = {},
+): RadiationCoefficients {
+  const cf = new BoxBargeClosedForm(
+    { L: vessel.L, B: vessel.B, T: vessel.T, rho: opts.rho ?? 1025, g: sea.g, depth: sea.depth },
+    { c3d: opts.c3d ?? 0.5 },
+  );
+  return cf.radiation(radiationFrequency(sea, vessel, opts.mode ?? 'wave', opts.speed_mps ?? 0, opts.vesselHeading_rad ?? 0));
+}
