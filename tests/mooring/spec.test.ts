@@ -86,13 +86,15 @@ describe('mooring spec', () => {
   });
 
   it('builds systems from scenarios and never throws on junk', () => {
-    const built = mooringFromScenario(undefined, HULL, 40, 1025, 9.81);
+    // Mooring is off by default (the free barge); enabled, it is the four-corner spread.
+    expect(mooringFromScenario(undefined, HULL, 40, 1025, 9.81).system).toBeNull();
+    const built = mooringFromScenario({ enabled: true }, HULL, 40, 1025, 9.81);
     expect(built.issues).toEqual([]);
     expect(built.system?.lineCount).toBe(4);
     expect(mooringFromScenario({ enabled: false }, HULL, 40, 1025, 9.81).system).toBeNull();
-    const explicit = mooringFromScenario({ lines: [goodLine] }, HULL, 40, 1025, 9.81);
+    const explicit = mooringFromScenario({ enabled: true, lines: [goodLine] }, HULL, 40, 1025, 9.81);
     expect(explicit.system?.lineCount).toBe(1);
-    const short = mooringFromScenario({ line_length_m: 100 }, HULL, 40, 1025, 9.81);
+    const short = mooringFromScenario({ enabled: true, line_length_m: 100 }, HULL, 40, 1025, 9.81);
     expect(short.system).toBeNull();
     expect(short.issues[0].path).toBe('mooring.line_length_m');
     const rand = prng(7);

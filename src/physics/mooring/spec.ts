@@ -16,7 +16,7 @@ const GROUP = 'Mooring';
 
 export const mooringParamSpecs: readonly ParamSpec[] = [
   {
-    kind: 'boolean', path: 'mooring.enabled', label: 'Mooring', group: GROUP, applies: 'reset', default: true,
+    kind: 'boolean', path: 'mooring.enabled', label: 'Mooring', group: GROUP, applies: 'reset', default: false,
     description: 'Moor the barge with quasi-static elastic catenary lines (a four-corner spread, or mooring.lines when given).',
   },
   {

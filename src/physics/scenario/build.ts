@@ -9,6 +9,7 @@ import { SteadyLoad } from '../steadyLoad.ts';
 import type { RestoringKind } from '../restoring.ts';
 import { addedMassDiagonal, deriveBargeParticulars, type BargeParticulars, type Environment } from '../vessel.ts';
 import { VesselModel } from '../vesselModel.ts';
+import { solveStaticEquilibrium } from '../analysis/statics.ts';
 import type { ValidationIssue } from './paramSpec.ts';
 import type { ScenarioValues, ValidScenario } from './validate.ts';
 
@@ -32,6 +33,8 @@ export interface BuiltSimulation {
   readonly particulars: BargeParticulars;
   readonly environment: Environment;
   readonly duration: number;
+  /** The static equilibrium pose the run started from, when asked for (m, rad). */
+  readonly equilibrium: Float64Array | null;
   /** Human-readable summary of derived quantities (for CSV comments and the panel). */
   readonly derived: Readonly<Record<string, number>>;
 }
@@ -129,6 +132,14 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   x0[6] = num(v, 'initial.x_m'); x0[7] = num(v, 'initial.y_m'); x0[8] = num(v, 'initial.z_m');
   x0[9] = num(v, 'initial.roll_deg') * DEG; x0[10] = num(v, 'initial.pitch_deg') * DEG; x0[11] = num(v, 'initial.yaw_deg') * DEG;
 
+  let equilibrium: Float64Array | null = null;
+  if (bool(v, 'simulation.start_from_equilibrium')) {
+    const eq = solveStaticEquilibrium(model);
+    if (!eq.ok) return { ok: false, issues: [{ path: 'simulation.start_from_equilibrium', message: eq.message }] };
+    equilibrium = eq.eta;
+    for (let i = 0; i < 6; i++) x0[6 + i] += eq.eta[i];
+  }
+
   const rtol = num(v, 'solver.rtol');
   const atolM = num(v, 'solver.atol_m'), atolR = num(v, 'solver.atol_rad');
   const atol = [atolM, atolM, atolM, atolR, atolR, atolR, atolM, atolM, atolM, atolR, atolR, atolR];
@@ -141,7 +152,7 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   return {
     ok: true,
     value: {
-      simulation, particulars: p, environment: env, duration: num(v, 'simulation.duration_s'),
+      simulation, particulars: p, environment: env, duration: num(v, 'simulation.duration_s'), equilibrium,
       derived: {
         mass_kg: p.mass, draft_m: p.draft, KG_m: p.KG, GM_T_m: p.GM_T, GM_L_m: p.GM_L,
         free_surface_correction_m: p.freeSurfaceCorrection,

@@ -3,15 +3,80 @@
  * and, optionally, force models at build time. Adding a physics model means adding a section here.
  */
 import { CORE_SPEC } from './coreSpec.ts';
-import type { ParamSpec } from './paramSpec.ts';
-import type { SectionBuilder } from './build.ts';
-import { validateScenario, type ScenarioSection, type ValidationResult } from './validate.ts';
+import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
+import { num, type SectionBuilder } from './build.ts';
+import { scenarioToJson, validateScenario, type ScenarioSection, type ScenarioValues, type ValidationResult } from './validate.ts';
+import { SEA_SPEC, buildSea } from '../waves/spec.ts';
+import { WaveLoadModel, radiationCoefficientsFor } from '../waves/waveLoads.ts';
+import { mooringFromScenario, mooringParamSpecs, validateMooringLines } from '../mooring/spec.ts';
+
+/** The nested `sea` object of a validated scenario, with the regular-wave period defaulted when neither period nor wavelength is given. */
+function seaObject(values: ScenarioValues, freeform: Readonly<Record<string, unknown>>): Record<string, unknown> {
+  const json = scenarioToJson({ values, freeform });
+  const sea = (json.sea ?? {}) as Record<string, unknown>;
+  const regular = (sea.regular ?? {}) as Record<string, unknown>;
+  if (regular.period_s === null && regular.wavelength_m === null) {
+    const p = SEA_SPEC.find((q) => q.path === 'sea.regular.period_s');
+    regular.period_s = p && p.kind === 'number' ? p.default : null;
+  }
+  return sea;
+}
+
+const seaSection: ScenarioSection = {
+  spec: SEA_SPEC,
+  crossCheck(values, freeform) {
+    if (values['sea.type'] === 'none') return [];
+    const r = buildSea(seaObject(values, freeform), num(values, 'environment.water_depth_m'), num(values, 'simulation.duration_s'), num(values, 'environment.gravity_m_s2'));
+    return r.issues;
+  },
+};
+
+const buildSeaSection: SectionBuilder = (scenario, p, env) => {
+  const v = scenario.values;
+  if (v['sea.type'] === 'none') return { ok: true, value: { forceModels: [] } };
+  const r = buildSea(seaObject(v, scenario.freeform), env.waterDepth, num(v, 'simulation.duration_s'), env.g);
+  if (!r.sea) return { ok: false, issues: r.issues };
+  const vessel = { L: p.length, B: p.breadth, T: p.draft };
+  const model = new WaveLoadModel(r.sea, vessel, { c3d: r.loads.c3d, includeFkHorizontal: r.loads.includeFkHorizontal, rho: env.rho });
+  // The report's constant-coefficient approach: radiation damping at one frequency (the wave's,
+  // the spectral peak's, or the heave natural frequency), added to the user's viscous damping.
+  // The closed-form added mass A33 = rho B T L does not depend on frequency (vessel.heave_added_mass_factor = 1).
+  const rad = radiationCoefficientsFor(r.sea, vessel, { c3d: r.loads.c3d, rho: env.rho, mode: r.loads.radiationFrequency, vesselHeading_rad: num(v, 'initial.yaw_deg') * Math.PI / 180 });
+  return {
+    ok: true,
+    value: {
+      forceModels: [model],
+      extraDampingDiagonal: { 2: rad.B33, 3: rad.B44pot, 4: rad.B55 },
+      warnings: [...r.warnings],
+    },
+  };
+};
+
+const mooringSection: ScenarioSection = {
+  spec: mooringParamSpecs,
+  freeform: ['mooring.lines'],
+  crossCheck(values, freeform) {
+    const lines = freeform['mooring.lines'];
+    if (lines === undefined) return [];
+    const issues: ValidationIssue[] = validateMooringLines(lines, num(values, 'environment.water_depth_m'), num(values, 'environment.water_density_kg_m3'), num(values, 'environment.gravity_m_s2'));
+    return issues;
+  },
+};
+
+const buildMooringSection: SectionBuilder = (scenario, p, env) => {
+  const json = scenarioToJson(scenario);
+  const r = mooringFromScenario(json.mooring, { length: p.length, breadth: p.breadth, depth: p.depth, draft: p.draft }, env.waterDepth, env.rho, env.g);
+  if (r.issues.length > 0) return { ok: false, issues: r.issues };
+  return { ok: true, value: { forceModels: r.system ? [r.system] : [] } };
+};
 
 export const SECTIONS: readonly ScenarioSection[] = [
   { spec: CORE_SPEC },
+  seaSection,
+  mooringSection,
 ];
 
-export const SECTION_BUILDERS: readonly SectionBuilder[] = [];
+export const SECTION_BUILDERS: readonly SectionBuilder[] = [buildSeaSection, buildMooringSection];
 
 /** Every parameter, in panel order. */
 export const ALL_PARAMS: readonly ParamSpec[] = SECTIONS.flatMap((s) => s.spec);

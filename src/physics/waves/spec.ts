@@ -22,7 +22,7 @@ const R = 'reset' as const;
 
 export const SEA_SPEC: readonly ParamSpec[] = [
   {
-    path: 'sea.type', kind: 'enum', options: ['none', 'regular', 'jonswap', 'pm'], default: 'regular',
+    path: 'sea.type', kind: 'enum', options: ['none', 'regular', 'jonswap', 'pm'], default: 'none',
     label: 'Sea', group: 'Sea', applies: R,
     description: 'Calm water, one regular Airy wave, or a long-crested irregular sea from a JONSWAP or Pierson-Moskowitz spectrum.',
   },
