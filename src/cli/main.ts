@@ -9,7 +9,7 @@ import { prepareScenario, runToCsv } from '../physics/run.ts';
 import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
 import { findParam } from '../physics/scenario/sections.ts';
 import { isPlainObject, parseTextValue, setPath } from '../physics/scenario/validate.ts';
-import { runSubcommand, SUBCOMMANDS } from './subcommands.ts';
+import { installStatics, runSubcommand, SUBCOMMANDS } from './subcommands.ts';
 
 export const EXIT_OK = 0;
 export const EXIT_INVALID = 2;
@@ -23,7 +23,9 @@ export interface CliIo {
 }
 
 const USAGE = `usage: npm run simulate -- [FILE.json | --preset NAME] [--set path=value ...] [--duration S] [--out FILE.csv]
-       npm run simulate -- ${Object.keys(SUBCOMMANDS).join(' | ')} ... (see --help)
+       npm run simulate -- line --xf X --zf Z --length L --w W --ea EA [--cb CB]   (one catenary line, JSON)
+       npm run simulate -- static [FILE.json | --preset NAME] [--set path=value ...]   (static equilibrium, JSON)
+       subcommands: ${Object.keys(SUBCOMMANDS).join(', ')}
 presets: ${PRESETS.map((p) => p.name).join(', ')}`;
 
 /** Loads a scenario from a file or preset and applies --set overrides; throws UsageError on bad input. */
@@ -55,9 +57,11 @@ export function loadScenario(file: string | null, preset: string | null, sets: r
   return scenario;
 }
 
+installStatics(loadScenario);
+
 export function main(argv: readonly string[], io: CliIo): number {
   try {
-    if (argv.length > 0 && argv[0] in SUBCOMMANDS) return runSubcommand(argv[0], argv.slice(1), io);
+    if (argv.length > 0 && Object.hasOwn(SUBCOMMANDS, argv[0])) return runSubcommand(argv[0], argv.slice(1), io);
     let file: string | null = null, preset: string | null = null, out: string | null = null;
     let duration: number | undefined;
     const sets: string[] = [];
