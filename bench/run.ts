@@ -7,6 +7,7 @@ import numeric from 'numeric';
 import { prepareScenario, type Prepared } from '../src/physics/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
 import { fmt, gc, table, wall } from './harness.ts';
+import { createCatenaryResult, solveCatenary } from '../src/physics/mooring/catenary.ts';
 
 function prepare(preset: string, overrides: Record<string, unknown> = {}): Prepared {
   const s = presetScenario(preset);
@@ -148,4 +149,65 @@ function benchFreeBarge(): void {
   console.log(`rows written in the 3600 s run: ${rows}; real-time factor target >= 20000: ${fmt(duration / (run.ms / 1000))}`);
 }
 
+/** Cost per RHS and real-time factor of a preset (rtol 1e-6), with its loads models in place. */
+function benchPreset(preset: string, overrides: Record<string, unknown> = {}, duration = 600): (string | number)[] {
+  const p = prepare(preset, { ...overrides });
+  const sim = p.built.simulation;
+  const model = sim.model;
+  const x = Float64Array.of(0.01, 0.02, 0.01, 0.02, 0.001, 0.001, 1, 2, 0.1, 0.08, 0.01, 0.1);
+  const dx = new Float64Array(12);
+  for (let i = 0; i < 20_000; i++) model.derivative(100 + i * 1e-3, x, dx);
+  const n = 100_000;
+  const rhs = wall(() => { for (let i = 0; i < n; i++) model.derivative(100 + i * 1e-3, x, dx); });
+  const run = wall(() => sim.advance(duration, () => undefined));
+  if (sim.failure) throw new Error(sim.failure.message);
+  return [preset, (rhs.ms * 1000) / n, duration / (run.ms / 1000), sim.stats.accepted, sim.stats.rhsEvaluations];
+}
+
+function benchSeaAndMooring(): void {
+  console.log('\n== presets with waves and moorings, rtol 1e-6 (600 s simulated) ==');
+  console.log(table([
+    ['preset', 'us per RHS', 'sim s per wall s', 'steps', 'RHS evals'],
+    benchPreset('head-sea'),
+    benchPreset('jonswap', { sea: { type: 'jonswap', direction_deg: 180, ramp_s: 30, irregular: { hs_m: 2, tp_s: 8, gamma: 3.3, components: 200, seed: 1 } } }),
+    benchPreset('wave-mooring'),
+    benchPreset('mooring-offset'),
+  ]));
+
+  // Single-line solves: cold (no warm start) and warm (a small span change from the last answer).
+  const r = createCatenaryResult();
+  const n = 200_000;
+  const cold = wall(() => {
+    for (let i = 0; i < n; i++) solveCatenary(r, 180 + (i % 100) * 0.2, 41, 222, 1706, 8.56e8, 0, false);
+  });
+  solveCatenary(r, 190, 41, 222, 1706, 8.56e8, 0, false);
+  const warm = wall(() => {
+    for (let i = 0; i < n; i++) solveCatenary(r, 190 + 0.01 * Math.sin(i * 0.01), 41, 222, 1706, 8.56e8, 0, true);
+  });
+  console.log('\nCatenary line solves per second:');
+  console.log(table([
+    ['mode', 'solves per second'],
+    ['cold (no warm start, spans 180-200 m)', n / (cold.ms / 1000)],
+    ['warm (1 cm span changes)', n / (warm.ms / 1000)],
+  ]));
+
+  // The original's pattern on the wave-mooring problem: a fresh numeric.dopri per 1/60 s frame.
+  const p = prepare('wave-mooring', { solver: { rtol: 1e-6 } });
+  const model = p.built.simulation.model;
+  const dx = new Float64Array(12);
+  const f = (t: number, y: number[]) => { model.derivative(t, Float64Array.from(y), dx); return Array.from(dx); };
+  const x0 = new Float64Array(12);
+  p.built.simulation.integrator.interpolate(x0, 0);
+  const horizon = 30, frame = 1 / 60;
+  const original = wall(() => {
+    let y = Array.from(x0);
+    for (let k = 0; k < horizon * 60; k++) y = numeric.dopri(k * frame, (k + 1) * frame, y, f, 1e-8, 10000).at((k + 1) * frame);
+    return y;
+  });
+  const p2 = prepare('wave-mooring', { solver: { rtol: 1e-6 } });
+  const ours = wall(() => p2.built.simulation.advance(horizon, () => undefined));
+  console.log(`\nwave-mooring, ${horizon} s: numeric.dopri per 60 Hz frame (the original's pattern) ${fmt(original.ms)} ms = ${fmt(horizon / (original.ms / 1000))}x real time; Seakeep ${fmt(ours.ms)} ms = ${fmt(horizon / (ours.ms / 1000))}x real time`);
+}
+
 benchFreeBarge();
+benchSeaAndMooring();

@@ -82,7 +82,9 @@ export function deriveBargeParticulars(load: BargeLoading, env: Environment): Pa
   const { length: L, breadth: B, depth: D } = load;
   const issues: { path: string; message: string }[] = [];
   if (load.tankLength > L || load.tankBreadth > B || load.tankBottom + load.tankHeight > D) {
-    issues.push({ path: 'vessel.tank', message: `the cargo tank (${load.tankLength} x ${load.tankBreadth} x ${load.tankHeight} m from ${load.tankBottom} m above keel) does not fit inside the ${L} x ${B} x ${D} m hull` });
+    // Name the first field that does not fit (a real field, so the panel can mark it).
+    const path = load.tankLength > L ? 'vessel.tank_length_m' : load.tankBreadth > B ? 'vessel.tank_breadth_m' : 'vessel.tank_height_m';
+    issues.push({ path, message: `the cargo tank (${load.tankLength} x ${load.tankBreadth} x ${load.tankHeight} m from ${load.tankBottom} m above keel) does not fit inside the ${L} x ${B} x ${D} m hull: check ${path}` });
   }
   const tankVolume = load.tankLength * load.tankBreadth * load.tankHeight;
   const cargoMass = load.cargoDensity * tankVolume * load.fullness;

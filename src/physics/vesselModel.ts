@@ -6,7 +6,11 @@
  * Munk moments included (documented choice, docs/conventions.md). tau collects every ForceModel.
  */
 import { inv } from 'mathjs';
-import { ETA, NU, STATE_SIZE, type ForceModel } from './forceModel.ts';
+import { STATE_SIZE, type ForceModel } from './forceModel.ts';
+
+// Offsets of nu and eta in x (forceModel.ts); local so the hot loop reads plain constants.
+const NU = 0;
+const ETA = 6;
 import { EULER_SINGULARITY_COS } from './kinematics.ts';
 import { coriolisTimesNu, rigidBodyMassMatrix } from './rigidBody.ts';
 import { fromRows, toRows } from './linalg.ts';

@@ -1,8 +1,12 @@
 /**
  * Free-decay analysis of a sampled record: the natural period from zero up-crossings (linear
  * interpolation between samples) and the damping ratio from the logarithmic decrement of
- * successive peaks, zeta = delta / sqrt(4 pi^2 + delta^2).
+ * successive peaks, zeta = delta / sqrt(4 pi^2 + delta^2); and runDecayAnalysis, which runs a
+ * scenario and puts the linear theory of the same model beside the measured values.
  */
+import { prepareScenario } from '../run.ts';
+import type { ValidationIssue } from '../scenario/paramSpec.ts';
+import { dampedModes, linearSystem, modeOf, DOF_NAMES, type DampedMode, type DofName } from './linearModes.ts';
 
 export interface DecayResult {
   /** Mean up-crossing interval (s); null with fewer than two up-crossings. */
@@ -42,4 +46,101 @@ export function analyseDecay(t: ArrayLike<number>, y: ArrayLike<number>, mean = 
     dampingRatio = delta / Math.sqrt(4 * Math.PI * Math.PI + delta * delta);
   }
   return { period, upCrossings: crossings.length, dampingRatio, peaks };
+}
+
+// ------------------------------------------------------------------------------------------------
+// A free-decay run of a scenario, analysed beside the linear theory of the same model.
+
+
+/** CSV column and unit of each DOF in a run's rows. */
+export const DOF_COLUMNS: Readonly<Record<DofName, string>> = {
+  surge: 'x_m', sway: 'y_m', heave: 'z_m', roll: 'roll_deg', pitch: 'pitch_deg', yaw: 'yaw_deg',
+};
+
+export interface DecayAnalysisOptions {
+  /** DOF to analyse; default: the one with the largest initial offset (heave in m vs angles in deg / 10). */
+  readonly dof?: DofName;
+  /** Simulated time (s); default the scenario's duration. */
+  readonly duration?: number;
+  /** Called with the fraction done (0..1) every ~2 % of the run. */
+  readonly onProgress?: (fraction: number) => void;
+}
+
+export interface DecayAnalysis {
+  readonly dof: DofName;
+  /** The run's column and its unit ('m' or 'deg'). */
+  readonly column: string;
+  readonly unit: string;
+  /** The record (t in s, y in the column's unit) and the equilibrium it decays to. */
+  readonly t: Float64Array;
+  readonly y: Float64Array;
+  readonly mean: number;
+  /** Zero up-crossing period and log-decrement damping of the record. */
+  readonly measured: DecayResult;
+  /** Linear theory of the same model (12x12 state matrix), or null if the DOF has no oscillatory mode. */
+  readonly theory: DampedMode | null;
+  /** Every oscillatory mode of the linear model. */
+  readonly modes: readonly DampedMode[];
+  /** Relative differences simulated vs theory (null where either is missing). */
+  readonly periodError: number | null;
+  readonly dampingError: number | null;
+  /** The integration failure message, if the run stopped early. */
+  readonly failure: string | null;
+  readonly warnings: readonly string[];
+}
+
+export type DecayAnalysisResult = { ok: true; value: DecayAnalysis } | { ok: false; issues: ValidationIssue[] };
+
+function defaultDof(scenario: unknown): DofName {
+  const init = ((scenario as { initial?: Record<string, unknown> } | null)?.initial ?? {}) as Record<string, unknown>;
+  const n = (k: string) => Math.abs(typeof init[k] === 'number' ? (init[k] as number) : 0);
+  const candidates: [DofName, number][] = [
+    ['heave', n('z_m') * 10 + n('w_m_s') * 10], ['roll', n('roll_deg') + n('p_deg_s')], ['pitch', n('pitch_deg') + n('q_deg_s')],
+    ['surge', n('x_m') * 10 + n('u_m_s') * 10], ['sway', n('y_m') * 10 + n('v_m_s') * 10], ['yaw', n('yaw_deg') + n('r_deg_s')],
+  ];
+  let best = candidates[0];
+  for (const c of candidates) if (c[1] > best[1]) best = c;
+  return best[0];
+}
+
+/**
+ * Runs the scenario (a free decay: an initial offset, no waves) and analyses one DOF: natural
+ * period from zero up-crossings about the equilibrium, damping ratio from the logarithmic decrement
+ * over up to five cycles, beside the damped mode of the linear model about that equilibrium.
+ * Pure and synchronous (call it in a worker for a responsive UI).
+ */
+export function runDecayAnalysis(scenario: unknown, opts: DecayAnalysisOptions = {}): DecayAnalysisResult {
+  const prepared = prepareScenario(scenario);
+  if (!prepared.ok) return { ok: false, issues: prepared.issues };
+  const built = prepared.value.built;
+  const sim = built.simulation;
+  const dof = opts.dof ?? defaultDof(scenario);
+  const column = DOF_COLUMNS[dof];
+  const col = sim.channels.indexOf(column);
+  const duration = opts.duration ?? built.duration;
+  const eq = built.equilibrium ?? new Float64Array(6);
+  const index = DOF_NAMES.indexOf(dof);
+  const mean = index >= 3 ? eq[index] * 180 / Math.PI : eq[index];
+  const n = Math.floor(duration / sim.outputInterval + 1e-9) + 1;
+  const t = new Float64Array(n), y = new Float64Array(n);
+  let k = 0;
+  const chunks = 50;
+  for (let c = 1; c <= chunks && !sim.failure; c++) {
+    sim.advance(duration * c / chunks, (row) => { if (k < n) { t[k] = row[0]; y[k] = row[col]; k++; } });
+    opts.onProgress?.(c / chunks);
+  }
+  const measured = analyseDecay(t.subarray(0, k), y.subarray(0, k), mean);
+  const modes = dampedModes(linearSystem(sim.model, eq));
+  const theory = modeOf(modes, dof);
+  const rel = (a: number | null | undefined, b: number | null | undefined) => (a != null && b != null && b !== 0 ? (a - b) / b : null);
+  return {
+    ok: true,
+    value: {
+      dof, column, unit: index >= 3 ? 'deg' : 'm', t: t.slice(0, k), y: y.slice(0, k), mean, measured, theory, modes,
+      periodError: rel(measured.period, theory?.dampedPeriod),
+      dampingError: rel(measured.dampingRatio, theory?.zeta),
+      failure: sim.failure ? sim.failure.message : null,
+      warnings: sim.warnings.map((w) => `${w.code}: ${w.message}`),
+    },
+  };
 }

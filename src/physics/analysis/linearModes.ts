@@ -3,7 +3,8 @@
  * generalized eigenproblem G x = omega^2 M x in the CO, all six DOFs free (surge-pitch and
  * sway-roll couple through m z_g). Set-up work, so mathjs is fine here.
  */
-import { eigs } from 'mathjs';
+import { complex, eigs, inv, lusolve, type Complex } from 'mathjs';
+import { toRows } from '../linalg.ts';
 import type { VesselModel } from '../vesselModel.ts';
 
 export interface NaturalPeriods {
@@ -34,4 +35,151 @@ export function naturalPeriods(model: VesselModel): NaturalPeriods {
     if (dominant in result) result[dominant] = 2 * Math.PI / Math.sqrt(w2);
   }
   return { heave: result[2], roll: result[3], pitch: result[4] };
+}
+
+// ------------------------------------------------------------------------------------------------
+// The linearised model as matrices, its damped modes, and its frequency response.
+
+/** A 6-DOF body whose stiffness the linearisation adds (the mooring: MooringSystem.restoringStiffness). */
+interface StiffForceModel {
+  restoringStiffness(eta: ArrayLike<number>, out: Float64Array): Float64Array;
+}
+
+function hasStiffness(m: unknown): m is StiffForceModel {
+  return typeof (m as { restoringStiffness?: unknown }).restoringStiffness === 'function';
+}
+
+/**
+ * The time-domain model linearised about the pose eta0 (default: calm-water rest), nu = eta_dot at
+ * first order (psi0 = 0, small angles):  M eta_ddot + D eta_dot + C eta = tau.
+ * M = M_RB + M_A (about CO), D = the linear damping D_L (viscous + the sea section's radiation
+ * damping at its frequency; quadratic drag and C(nu) nu drop out at first order),
+ * C = diag(0, 0, G33, G44, G55, 0) + every force model's restoringStiffness (the mooring).
+ * Row-major 6x6 Float64Arrays.
+ */
+export interface LinearSystem {
+  readonly M: Float64Array;
+  readonly D: Float64Array;
+  readonly C: Float64Array;
+}
+
+export function linearSystem(model: VesselModel, eta0: ArrayLike<number> = [0, 0, 0, 0, 0, 0]): LinearSystem {
+  const C = new Float64Array(36);
+  C[14] = model.restoring.G33; C[21] = model.restoring.G44; C[28] = model.restoring.G55;
+  const K = new Float64Array(36);
+  for (const f of model.forceModels) {
+    if (!hasStiffness(f)) continue;
+    f.restoringStiffness(eta0, K);
+    for (let i = 0; i < 36; i++) C[i] += K[i];
+  }
+  return { M: Float64Array.from(model.M), D: Float64Array.from(model.D_L), C };
+}
+
+export const DOF_NAMES = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'] as const;
+export type DofName = typeof DOF_NAMES[number];
+
+/** One oscillatory mode of the linear system (a complex pair of eigenvalues of the 12x12 state matrix). */
+export interface DampedMode {
+  /** DOF with the largest share of the mode shape (displacements weighted by sqrt(M_ii)). */
+  readonly dof: DofName;
+  /** Eigenvalue lambda = -zeta omega_n + i omega_d (rad/s). */
+  readonly re: number;
+  readonly im: number;
+  /** Undamped natural frequency |lambda| (rad/s), damped frequency Im lambda, damping ratio -Re/|lambda|. */
+  readonly omegaN: number;
+  readonly omegaD: number;
+  readonly zeta: number;
+  /** Damped period 2 pi/omega_d (what zero up-crossings of a free decay measure) (s). */
+  readonly dampedPeriod: number;
+  /** 2 pi/omega_n (s). */
+  readonly undampedPeriod: number;
+  /** Decoupled estimate D_ii/(2 sqrt(C_ii M_ii)) of the dominant DOF. */
+  readonly zetaDecoupled: number;
+}
+
+function toNumberArray(v: unknown): unknown[] {
+  return Array.isArray(v) ? v : (v as { toArray(): unknown[] }).toArray();
+}
+
+function reIm(v: unknown): [number, number] {
+  if (typeof v === 'number') return [v, 0];
+  const c = v as { re?: number; im?: number };
+  return [Number(c.re ?? 0), Number(c.im ?? 0)];
+}
+
+/**
+ * Damped modes of the linear system: eigenvalues of A = [[-M^-1 D, -M^-1 C], [I, 0]] (state
+ * [eta_dot; eta]) by mathjs eigs, one entry per complex pair (Im > 0), sorted by frequency.
+ * Real eigenvalues (surge, sway, yaw of a free body: velocity decay without restoring) are left out.
+ */
+export function dampedModes(sys: LinearSystem): DampedMode[] {
+  const Minv = inv(toRows(sys.M, 6)) as number[][];
+  const A: number[][] = Array.from({ length: 12 }, () => new Array<number>(12).fill(0));
+  for (let i = 0; i < 6; i++) {
+    for (let j = 0; j < 6; j++) {
+      let d = 0, c = 0;
+      for (let k = 0; k < 6; k++) { d += Minv[i][k] * sys.D[k * 6 + j]; c += Minv[i][k] * sys.C[k * 6 + j]; }
+      A[i][j] = -d; A[i][6 + j] = -c;
+    }
+    A[6 + i][i] = 1;
+  }
+  const { eigenvectors } = eigs(A);
+  const modes: DampedMode[] = [];
+  for (const { value, vector } of eigenvectors) {
+    const [re, im] = reIm(value);
+    const wn = Math.hypot(re, im);
+    if (!(im > 1e-9 * Math.max(1, wn))) continue;
+    const vec = toNumberArray(vector).map(reIm);
+    let dominant = 0, best = -1;
+    for (let i = 0; i < 6; i++) {
+      const w = Math.hypot(vec[6 + i][0], vec[6 + i][1]) * Math.sqrt(Math.abs(sys.M[i * 7]));
+      if (w > best) { best = w; dominant = i; }
+    }
+    const Cii = sys.C[dominant * 7], Mii = sys.M[dominant * 7], Dii = sys.D[dominant * 7];
+    modes.push({
+      dof: DOF_NAMES[dominant], re, im, omegaN: wn, omegaD: im, zeta: -re / wn,
+      dampedPeriod: 2 * Math.PI / im, undampedPeriod: 2 * Math.PI / wn,
+      zetaDecoupled: Cii > 0 ? Dii / (2 * Math.sqrt(Cii * Mii)) : NaN,
+    });
+  }
+  modes.sort((a, b) => a.omegaN - b.omegaN);
+  return modes;
+}
+
+/** The mode dominated by a DOF (the lowest in frequency if several), or null. */
+export function modeOf(modes: readonly DampedMode[], dof: DofName): DampedMode | null {
+  return modes.find((m) => m.dof === dof) ?? null;
+}
+
+/** Complex amplitudes of the six DOFs (m or rad per unit input), e^{+i omega t}. */
+export interface ComplexVector {
+  readonly re: Float64Array;
+  readonly im: Float64Array;
+}
+
+/**
+ * Steady response of the linear system to tau = Re{F e^{i omega t}}: solves
+ * [-omega^2 M + i omega D + C] x = F with mathjs's complex LU. F in N and N m (body axes, about CO).
+ */
+export function frequencyResponse(sys: LinearSystem, omega: number, F: ComplexVector, extraDamping?: Float64Array, extraMass?: Float64Array): ComplexVector {
+  const w2 = omega * omega;
+  const Z: Complex[][] = [];
+  for (let i = 0; i < 6; i++) {
+    const row: Complex[] = [];
+    for (let j = 0; j < 6; j++) {
+      const k = i * 6 + j;
+      const m = sys.M[k] + (extraMass ? extraMass[k] : 0);
+      const d = sys.D[k] + (extraDamping ? extraDamping[k] : 0);
+      row.push(complex(-w2 * m + sys.C[k], omega * d));
+    }
+    Z.push(row);
+  }
+  const rhs = Array.from({ length: 6 }, (_, i) => [complex(F.re[i], F.im[i])]);
+  const x = lusolve(Z as unknown as number[][], rhs as unknown as number[][]) as unknown as unknown[][];
+  const out = { re: new Float64Array(6), im: new Float64Array(6) };
+  for (let i = 0; i < 6; i++) {
+    const [r, m] = reIm(toNumberArray(x[i])[0]);
+    out.re[i] = r; out.im[i] = m;
+  }
+  return out;
 }

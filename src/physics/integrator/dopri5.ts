@@ -5,7 +5,12 @@
  *
  * Failure is data: step() returns a typed outcome, and the state before the failure is kept.
  */
-import * as K from './tableau.ts';
+import * as tableau from './tableau.ts';
+
+// Local copies: some module loaders (tsx in Node) turn namespace members into getters, which
+// would cost a call per coefficient inside the stage loops.
+const K = { ...tableau } as const;
+const { A21, A31, A32, A41, A42, A43, A51, A52, A53, A54, A61, A62, A63, A64, A65, A71, A73, A74, A75, A76, C2, C3, C4, C5, D1, D3, D4, D5, D6, D7, E1, E3, E4, E5, E6, E7 } = K;
 
 /**
  * dydt = f(t, y) with t = time[0]. The time travels in a one-element Float64Array rather than as
@@ -151,30 +156,30 @@ export class DormandPrince54 {
         return this.fail('step-size-underflow', `step size ${h.toExponential(3)} s fell below ${hMin.toExponential(3)} s`);
       }
       const t = this.t;
-      for (let i = 0; i < n; i++) ys[i] = y[i] + h * K.A21 * k1[i];
-      ts[0] = t + K.C2 * h;
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * A21 * k1[i];
+      ts[0] = t + C2 * h;
       f(ts, ys, k2);
-      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (K.A31 * k1[i] + K.A32 * k2[i]);
-      ts[0] = t + K.C3 * h;
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+      ts[0] = t + C3 * h;
       f(ts, ys, k3);
-      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (K.A41 * k1[i] + K.A42 * k2[i] + K.A43 * k3[i]);
-      ts[0] = t + K.C4 * h;
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+      ts[0] = t + C4 * h;
       f(ts, ys, k4);
-      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (K.A51 * k1[i] + K.A52 * k2[i] + K.A53 * k3[i] + K.A54 * k4[i]);
-      ts[0] = t + K.C5 * h;
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+      ts[0] = t + C5 * h;
       f(ts, ys, k5);
-      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (K.A61 * k1[i] + K.A62 * k2[i] + K.A63 * k3[i] + K.A64 * k4[i] + K.A65 * k5[i]);
+      for (let i = 0; i < n; i++) ys[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
       const tNew = t + h;
       ts[0] = tNew;
       f(ts, ys, k6);
-      for (let i = 0; i < n; i++) yn[i] = y[i] + h * (K.A71 * k1[i] + K.A73 * k3[i] + K.A74 * k4[i] + K.A75 * k5[i] + K.A76 * k6[i]);
+      for (let i = 0; i < n; i++) yn[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
       f(ts, yn, k7);
       this.stats.rhsEvaluations += 6;
 
       // Error norm: RMS of the error over sc_i = atol_i + rtol_i max(|y_i|, |y_new_i|) (Hairer II.4).
       let sum = 0;
       for (let i = 0; i < n; i++) {
-        const e = h * (K.E1 * k1[i] + K.E3 * k3[i] + K.E4 * k4[i] + K.E5 * k5[i] + K.E6 * k6[i] + K.E7 * k7[i]);
+        const e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
         const sc = this.atol[i] + this.rtol[i] * Math.max(Math.abs(y[i]), Math.abs(yn[i]));
         sum += (e / sc) * (e / sc);
       }
@@ -207,7 +212,7 @@ export class DormandPrince54 {
           this.r2[i] = dy;
           this.r3[i] = bspl;
           this.r4[i] = dy - h * k7[i] - bspl;
-          this.r5[i] = h * (K.D1 * k1[i] + K.D3 * k3[i] + K.D4 * k4[i] + K.D5 * k5[i] + K.D6 * k6[i] + K.D7 * k7[i]);
+          this.r5[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
           y[i] = yn[i];
           k1[i] = k7[i];
         }

@@ -74,10 +74,16 @@ function isFiniteNumber(v: unknown): v is number {
   return typeof v === 'number' && Number.isFinite(v);
 }
 
+/** A short description of any value for a message: never the whole of a huge input, never throws (deep nesting). */
 function describe(v: unknown): string {
   if (v === undefined) return 'nothing';
-  try { return JSON.stringify(v) ?? String(v); } catch { return String(v); }
+  let s: string;
+  try { s = JSON.stringify(v) ?? typeof v; } catch { s = Array.isArray(v) ? 'a deeply nested array' : 'a deeply nested value'; }
+  return s.length > 60 ? `${s.slice(0, 60)}...` : s;
 }
+
+/** The fields a 'mooring.lines' entry may have; anything else is refused (a typo never passes silently). */
+const LINE_KEYS = new Set(['name', 'anchor_ned_m', 'fairlead_body_m', 'length_m', 'mass_kg_m', 'submerged_weight_N_m', 'ea_N', 'breaking_load_kN', 'friction_coefficient']);
 
 function isVec3(v: unknown): v is [number, number, number] {
   return Array.isArray(v) && v.length === 3 && v.every(isFiniteNumber);
@@ -185,6 +191,12 @@ export function parseMooringLines(value: unknown, waterDepth?: number, rhoWater 
     const at = `mooring.lines[${i}]`;
     if (!isRecord(entry)) { issues.push({ path: at, message: `must be an object (got ${describe(entry)})` }); return; }
     const before = issues.length;
+    for (const key of Object.keys(entry)) {
+      if (!LINE_KEYS.has(key)) issues.push({ path: `${at}.${key}`, message: `unknown field '${key.length > 80 ? `${key.slice(0, 80)}...` : key}' of ${at} (known: ${[...LINE_KEYS].join(', ')})` });
+    }
+    if (entry.name !== undefined && (typeof entry.name !== 'string' || entry.name.length > 200)) {
+      issues.push({ path: `${at}.name`, message: `must be a text of at most 200 characters (got ${describe(entry.name)})` });
+    }
     const num = (key: string, what: string, positive: boolean, required: boolean): number | null => {
       const v = entry[key];
       if (v === undefined || v === null) {

@@ -43,6 +43,9 @@ export interface WaveLoadOptions {
 export const WAVE_CHANNELS = ['wave_elev_m', 'wave_X_N', 'wave_Y_N', 'wave_Z_N', 'wave_K_Nm', 'wave_M_Nm', 'wave_N_Nm'] as const;
 
 /** 3 (sin x - x cos x)/x^3 from precomputed sin x, cos x. */
+/** Heading change (rad) below which the heading-dependent coefficients are reused. */
+const HEADING_TOLERANCE = 1e-9;
+
 function kernelSC(x: number, sx: number, cx: number): number {
   if (Math.abs(x) < 2e-2) {
     const x2 = x * x;
@@ -130,6 +133,10 @@ export class WaveLoadModel implements ForceModel {
   private readonly hasL: Float64Array;
   private readonly zint: Float64Array;
   private readonly ftmp = new Float64Array(2);
+  /** Heading-dependent coefficients, 6 per component (X, Y, Z, K, M, N) for cos and sin of the phase. */
+  private readonly coefCos: Float64Array;
+  private readonly coefSin: Float64Array;
+  private cachedHeading = NaN;
   private readonly scratch = new Float64Array(6);
 
   constructor(sea: Sea, vessel: VesselBox, opts: WaveLoadOptions = {}) {
@@ -148,6 +155,8 @@ export class WaveLoadModel implements ForceModel {
     this.fi = new Float64Array(n);
     this.hasL = new Float64Array(n);
     this.zint = new Float64Array(n);
+    this.coefCos = new Float64Array(6 * n);
+    this.coefSin = new Float64Array(6 * n);
     const cf = this.closedForm;
     for (let i = 0; i < n; i++) {
       const zi = 2 * cf.rho * cf.g * cf.depthIntegral(sea.k[i]);
@@ -167,15 +176,13 @@ export class WaveLoadModel implements ForceModel {
     this.hasL[i] = we > 1e-3 ? Math.sqrt((cf.rho * cf.g * cf.g * cf.b44(we)) / we) * this.L : 0;
   }
 
-  /** Writes (not adds) the six first-order loads at (t, x) into out[0..5]. Allocation-free. */
-  computeLoads(out: Float64Array, t: number, x: Float64Array): void {
-    out[0] = out[1] = out[2] = out[3] = out[4] = out[5] = 0;
+  /**
+   * Recomputes the heading-dependent coefficients of every component for vessel heading psi:
+   * load_j = sum_i (c_j,i cos(theta_i) + s_j,i sin(theta_i)). They change only with the heading
+   * (and, with forward speed, the encounter frequency, which also depends on the heading only).
+   */
+  private updateHeading(psi: number): void {
     const sea = this.sea;
-    const r = sea.ramp(t);
-    if (r === 0 || sea.n === 0) return;
-    const px = x[6];
-    const py = x[7];
-    const psi = x[11];
     const cv = Math.cos(psi);
     const sv = Math.sin(psi);
     const L = this.L;
@@ -184,26 +191,13 @@ export class WaveLoadModel implements ForceModel {
     const B3 = (B * B * B) / 12;
     const fk = this.includeFkHorizontal;
     const U = this.speed;
-    const amp = sea.amplitude;
-    const om = sea.omega;
-    const kk = sea.k;
-    const cd = sea.cosDir;
-    const sd = sea.sinDir;
-    const ph = sea.phase;
-    let X = 0;
-    let Y = 0;
-    let Z = 0;
-    let K = 0;
-    let M = 0;
-    let N = 0;
+    const amp = sea.amplitude, om = sea.omega, kk = sea.k, cd = sea.cosDir, sd = sea.sinDir;
+    const c = this.coefCos, sn = this.coefSin;
     for (let i = 0; i < sea.n; i++) {
       const k = kk[i];
       const cb = cd[i] * cv + sd[i] * sv; // cos(psi_i - psi)
       const sb = sd[i] * cv - cd[i] * sv; // sin(psi_i - psi)
       if (U !== 0) this.omegaFactors(i, om[i] - k * U * cb);
-      const th = om[i] * t - k * (px * cd[i] + py * sd[i]) + ph[i];
-      const ct = Math.cos(th);
-      const st = Math.sin(th);
       const a = amp[i];
       const q = k * cb;
       const x0 = 0.5 * q * L;
@@ -213,19 +207,52 @@ export class WaveLoadModel implements ForceModel {
       const P = q * L3 * kernelSC(x0, sx, cx);
       const fr = this.fr[i];
       const fi = this.fi[i];
-      Z -= a * L * snc * (fr * ct - fi * st);
-      M += a * P * (fi * ct + fr * st);
-      K -= a * sb * this.hasL[i] * snc * st;
+      const o = 6 * i;
+      // Z = -a L snc (fr cos - fi sin); M = a P (fi cos + fr sin); K = -a sb hasL snc sin.
+      c[o + 2] = -a * L * snc * fr; sn[o + 2] = a * L * snc * fi;
+      c[o + 4] = a * P * fi; sn[o + 4] = a * P * fr;
+      c[o + 3] = 0; sn[o + 3] = -a * sb * this.hasL[i] * snc;
+      c[o] = 0; sn[o] = 0; c[o + 1] = 0; sn[o + 1] = 0; c[o + 5] = 0; sn[o + 5] = 0;
       if (fk) {
-        const s = k * sb;
-        const y0 = 0.5 * s * B;
+        const sk = k * sb;
+        const y0 = 0.5 * sk * B;
         const sy = Math.sin(y0);
         const cy = Math.cos(y0);
         const zi = this.zint[i];
-        X -= a * zi * B * sincS(y0, sy) * sx * st;
-        Y -= a * zi * L * snc * sy * st;
-        N += a * zi * (sy * P - sx * s * B3 * kernelSC(y0, sy, cy)) * ct;
+        sn[o] = -a * zi * B * sincS(y0, sy) * sx;
+        sn[o + 1] = -a * zi * L * snc * sy;
+        c[o + 5] = a * zi * (sy * P - sx * sk * B3 * kernelSC(y0, sy, cy));
       }
+    }
+    this.cachedHeading = psi;
+  }
+
+  /** Writes (not adds) the six first-order loads at (t, x) into out[0..5]. Allocation-free. */
+  computeLoads(out: Float64Array, t: number, x: Float64Array): void {
+    out[0] = out[1] = out[2] = out[3] = out[4] = out[5] = 0;
+    const sea = this.sea;
+    const r = sea.ramp(t);
+    if (r === 0 || sea.n === 0) return;
+    const px = x[6];
+    const py = x[7];
+    const psi = x[11];
+    // Heading changes below HEADING_TOLERANCE (rad) reuse the coefficients: their effect on the
+    // loads is of relative order 1e-9, far below the integrator's tolerance.
+    if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
+    const om = sea.omega, kk = sea.k, cd = sea.cosDir, sd = sea.sinDir, ph = sea.phase;
+    const c = this.coefCos, sn = this.coefSin;
+    let X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
+    for (let i = 0; i < sea.n; i++) {
+      const th = om[i] * t - kk[i] * (px * cd[i] + py * sd[i]) + ph[i];
+      const ct = Math.cos(th);
+      const st = Math.sin(th);
+      const o = 6 * i;
+      X += sn[o] * st;
+      Y += sn[o + 1] * st;
+      Z += c[o + 2] * ct + sn[o + 2] * st;
+      K += sn[o + 3] * st;
+      M += c[o + 4] * ct + sn[o + 4] * st;
+      N += c[o + 5] * ct;
     }
     out[0] = r * X;
     out[1] = r * Y;
