@@ -6,6 +6,7 @@
  */
 
 import type { ParamSpec, ValidationIssue } from '../scenario/paramSpec.ts';
+import { checkValue } from '../scenario/validate.ts';
 import { validateCatenaryInputs, createCatenaryResult, solveCatenary } from './catenary.ts';
 import {
   DEFAULT_WARNING_FRACTION, MooringSystem, chainEaFromMass, defaultSpreadLines,
@@ -117,20 +118,11 @@ export function readMooringSettings(mooring: unknown): { settings: MooringSettin
   for (const p of mooringParamSpecs) {
     const key = p.path.slice('mooring.'.length);
     const v = obj[key];
-    if (p.kind === 'boolean') {
-      if (v === undefined) settings[key] = p.default;
-      else if (typeof v === 'boolean') settings[key] = v;
-      else { issues.push({ path: p.path, message: `must be true or false (got ${describe(v)})` }); settings[key] = p.default; }
-    } else if (p.kind === 'number') {
-      if (v === undefined || (v === null && p.optional)) { settings[key] = p.optional ? null : p.default; continue; }
-      const bad = !isFiniteNumber(v)
-        || (p.minExclusive ? v <= p.min : v < p.min) || (p.maxExclusive ? v >= p.max : v > p.max);
-      if (bad) {
-        const lo = p.minExclusive ? `> ${p.min}` : `>= ${p.min}`, hi = p.maxExclusive ? `< ${p.max}` : `<= ${p.max}`;
-        issues.push({ path: p.path, message: `must be a number ${lo} and ${hi} ${p.unit} (got ${describe(v)})` });
-        settings[key] = p.optional ? null : p.default;
-      } else settings[key] = v;
-    }
+    const checked = checkValue(p, v, v !== undefined);
+    if ('issue' in checked) {
+      issues.push(checked.issue);
+      settings[key] = p.kind === 'number' && p.optional ? null : p.default;
+    } else settings[key] = checked.value;
   }
   return { settings: settings as unknown as MooringSettings, issues };
 }

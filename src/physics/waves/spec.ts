@@ -14,6 +14,7 @@
 
 import type { ModelWarning } from '../forceModel';
 import type { NumberParam, ParamSpec, ValidationIssue } from '../scenario/paramSpec';
+import { checkValue } from '../scenario/validate';
 import { calmSea, irregularSea, regularSea, type Sea } from './sea';
 import { G_DEFAULT } from './dispersion';
 import type { RadiationFrequencyMode } from './waveLoads';
@@ -140,7 +141,7 @@ function sub(obj: Record<string, unknown>, key: string): Record<string, unknown>
   return isRecord(v) ? v : {};
 }
 
-/** Checks a number against its spec entry; returns the value (default if absent) or null when invalid/not given. */
+/** Checks a number against its spec entry (the core's checkValue); the value, its default if absent, or null when invalid/not given. */
 function num(
   obj: Record<string, unknown>,
   key: string,
@@ -149,25 +150,9 @@ function num(
 ): number | null {
   const p = SPEC_BY_PATH.get(path) as NumberParam;
   const v = obj[key];
-  if (v === undefined || v === null) return p.optional ? null : p.default;
-  if (typeof v !== 'number' || !Number.isFinite(v)) {
-    issues.push({ path, message: `${path} must be a finite number (got ${JSON.stringify(v)}).` });
-    return null;
-  }
-  const lowBad = p.minExclusive ? v <= p.min : v < p.min;
-  const highBad = p.maxExclusive ? v >= p.max : v > p.max;
-  if (lowBad || highBad) {
-    issues.push({
-      path,
-      message: `${path} = ${v} ${p.unit} is outside ${p.minExclusive ? '(' : '['}${p.min}, ${p.max}${p.maxExclusive ? ')' : ']'} ${p.unit}.`,
-    });
-    return null;
-  }
-  if (p.integer && !Number.isInteger(v)) {
-    issues.push({ path, message: `${path} must be an integer (got ${v}).` });
-    return null;
-  }
-  return v;
+  const checked = checkValue(p, v, v !== undefined && v !== null);
+  if ('issue' in checked) { issues.push(checked.issue); return null; }
+  return checked.value as number | null;
 }
 
 function enumVal(obj: Record<string, unknown>, key: string, path: string, issues: ValidationIssue[]): string | null {
