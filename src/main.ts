@@ -1,6 +1,8 @@
-// Placeholder page until the browser app lands: shows the CLI's particulars for the default scenario.
-import { prepareScenario } from './physics/run.ts';
+// The browser app: physics in a Web Worker, three.js scene, lil-gui panel, uPlot time series.
+// lil-gui's package exports only its JS; its stylesheet is imported by path so that no inline <style> is needed (CSP).
+import '../node_modules/lil-gui/dist/lil-gui.min.css';
+import 'uplot/dist/uPlot.min.css';
+import './view/style.css';
+import { App } from './view/app.ts';
 
-const app = document.getElementById('app');
-const r = prepareScenario({});
-if (app) app.textContent = r.ok ? `Seakeep: default barge, draft ${r.value.built.particulars.draft.toFixed(2)} m` : 'invalid default scenario';
+new App();

@@ -1,0 +1,53 @@
+/**
+ * The large fuzz run: `npm run fuzz` (10,000 cases by default), or `npm run fuzz -- 50000 SEED`.
+ * The same generators and properties as tests/robustness/fuzz.test.ts, counted instead of
+ * asserted: every case that fails is counted and the first few are printed with their input.
+ * Exit code 1 if any case failed.
+ */
+import fc from 'fast-check';
+import { argvArb, hashArb, scenarioArb, scenarioTextArb, subcommandArgvArb, safeStringify } from '../tests/robustness/arbitraries.ts';
+import { checkCli, checkHash, checkScenario, checkText, cleanTmp, newStats, type FuzzStats } from '../tests/robustness/properties.ts';
+
+const total = Number(process.argv[2] ?? 10_000);
+const seed = Number(process.argv[3] ?? 20260501);
+if (!(total > 0) || !Number.isFinite(seed)) {
+  console.error('usage: npm run fuzz -- [CASES] [SEED]');
+  process.exit(2);
+}
+
+interface Target { name: string; share: number; arb: fc.Arbitrary<unknown>; check: (v: never, s: FuzzStats) => string | null }
+const targets: Target[] = [
+  { name: 'scenario objects', share: 0.4, arb: scenarioArb, check: (v: unknown, s) => checkScenario(v, s) },
+  { name: 'uploaded files (text)', share: 0.2, arb: scenarioTextArb, check: (v: string, s) => checkText(v, s) },
+  { name: 'files through the CLI', share: 0.05, arb: scenarioTextArb, check: (v: string, s) => checkText(v, s, true) },
+  { name: 'CLI --set arguments', share: 0.2, arb: argvArb, check: (v: string[], s) => checkCli(v, s) },
+  { name: 'CLI subcommands', share: 0.05, arb: subcommandArgvArb, check: (v: string[], s) => checkCli(v, s) },
+  { name: 'URL hashes', share: 0.1, arb: hashArb, check: (v: string, s) => checkHash(v, s) },
+];
+
+const t0 = performance.now();
+let tried = 0, failed = 0;
+console.log(`seakeep fuzz: ${total} cases, seed ${seed}`);
+for (const [k, target] of targets.entries()) {
+  const n = Math.round(total * target.share);
+  const stats = newStats();
+  const t = performance.now();
+  let fails = 0;
+  const samples = fc.sample(target.arb, { numRuns: n, seed: seed + k });
+  for (const v of samples) {
+    let problem: string | null;
+    try { problem = target.check(v as never, stats); } catch (e) { problem = `the harness itself threw ${String(e)}`; }
+    if (problem) {
+      fails++;
+      if (fails <= 5) console.log(`  FAIL ${target.name}: ${problem}\n    input: ${safeStringify(v).slice(0, 400)}`);
+    }
+  }
+  tried += n;
+  failed += fails;
+  const s = (performance.now() - t) / 1000;
+  console.log(`${target.name.padEnd(24)} ${String(n).padStart(6)} tried ${String(fails).padStart(4)} failed | ${stats.rejected} rejected, ${stats.ran} ran (${stats.integrationFailures} stopped with an integration error, ${stats.slow} over the wall budget), ${stats.messagesWithoutPath} messages rely on the printed path, worst ${stats.worstWallPerSimSecond.toFixed(2)} s wall per simulated s | ${s.toFixed(1)} s`);
+  if (process.env.FUZZ_VERBOSE) for (const [k, c] of [...stats.unnamed].sort((a, b) => b[1] - a[1]).slice(0, 30)) console.log(`    ${c} x ${k}`);
+}
+cleanTmp();
+console.log(`total: ${tried} tried, ${failed} failed, ${((performance.now() - t0) / 1000).toFixed(1)} s`);
+process.exitCode = failed === 0 ? 0 : 1;

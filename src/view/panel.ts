@@ -1,0 +1,190 @@
+/**
+ * The lil-gui panel, generated from the parameter spec (ALL_PARAMS, grouped by `group`): a new
+ * physics section shows up here without code changes. Every control is tagged 'live' (applies to
+ * the running simulation at once) or 'reset' (applies on Reset, shown as pending until then).
+ * Edits are checked by the core's validate() (through the app's `edit` callback); a refused value
+ * is reverted and the reason is shown next to the control. Nothing is ever inserted as HTML.
+ */
+import GUI, { type Controller } from 'lil-gui';
+import type { ParamSpec } from '../physics/scenario/paramSpec.ts';
+
+export interface PanelActions {
+  /** Validate and take a new value; returns an error message to refuse it. */
+  edit(path: string, value: unknown): string | null;
+  play(): void;
+  pause(): void;
+  stop(): void;
+  reset(): void;
+  setSpeed(speed: number): void;
+  setFollow(on: boolean): void;
+  preset(name: string): void;
+  defaults(): void;
+  exportCsv(): void;
+  exportRecorded(): void;
+  downloadScenario(): void;
+  uploadScenario(): void;
+  copyLink(): void;
+}
+
+export const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000];
+
+interface Entry {
+  readonly spec: ParamSpec;
+  readonly controller: Controller;
+  readonly error: HTMLElement;
+  readonly holder: Record<string, unknown>;
+}
+
+export class Panel {
+  readonly gui: GUI;
+  private readonly entries = new Map<string, Entry>();
+  private readonly pendingNote: HTMLElement;
+  private readonly ui = { speed: 1, follow: true, preset: '(custom)' };
+  private speedController!: Controller;
+  private presetController!: Controller;
+
+  constructor(params: readonly ParamSpec[], presets: readonly { name: string; description: string }[], private readonly actions: PanelActions) {
+    this.gui = new GUI({ title: 'Seakeep', injectStyles: false, width: 330 });
+    this.gui.domElement.id = 'panel';
+
+    const play = this.gui.addFolder('Playback');
+    const a = actions;
+    const buttons = { Play: () => a.play(), Pause: () => a.pause(), Stop: () => a.stop(), Reset: () => a.reset() };
+    for (const name of Object.keys(buttons) as (keyof typeof buttons)[]) {
+      const c = play.add(buttons, name);
+      c.domElement.dataset.action = name.toLowerCase();
+      c.domElement.title = {
+        Play: 'Run the simulation in real time (times the speed factor).',
+        Pause: 'Hold the simulation; Play continues from here.',
+        Stop: 'Back to the initial state of the scenario that runs now (pending reset changes stay pending).',
+        Reset: 'Apply every pending change and go back to the initial state.',
+      }[name];
+    }
+    this.speedController = play.add(this.ui, 'speed', SPEEDS).name('speed (x real time)').onChange((v: number) => a.setSpeed(Number(v)));
+    this.speedController.domElement.dataset.path = 'ui.speed';
+    play.add(this.ui, 'follow').name('camera follows barge').onChange((v: boolean) => a.setFollow(v));
+    this.pendingNote = document.createElement('div');
+    this.pendingNote.className = 'sk-pending-note';
+    play.$children.appendChild(this.pendingNote);
+
+    const file = this.gui.addFolder('Scenario');
+    this.presetController = file.add(this.ui, 'preset', ['(custom)', ...presets.map((p) => p.name)]).name('preset').onChange((v: string) => {
+      if (v !== '(custom)') a.preset(v);
+    });
+    this.presetController.domElement.dataset.path = 'ui.preset';
+    this.presetController.domElement.title = presets.map((p) => `${p.name}: ${p.description}`).join('\n');
+    const fileActions = {
+      'Export CSV (as CLI)': () => a.exportCsv(),
+      'Export recorded CSV': () => a.exportRecorded(),
+      'Download scenario JSON': () => a.downloadScenario(),
+      'Upload scenario JSON': () => a.uploadScenario(),
+      'Copy share link': () => a.copyLink(),
+      'All defaults': () => a.defaults(),
+    };
+    const ids = ['export-csv', 'export-recorded', 'download-scenario', 'upload-scenario', 'copy-link', 'defaults'];
+    (Object.keys(fileActions) as (keyof typeof fileActions)[]).forEach((k, i) => { file.add(fileActions, k).domElement.dataset.action = ids[i]; });
+
+    const folders = new Map<string, GUI>();
+    for (const p of params) {
+      let folder = folders.get(p.group);
+      if (!folder) {
+        folder = this.gui.addFolder(p.group);
+        folders.set(p.group, folder);
+        if (!/^(Initial state|Sea|Mooring|Damping)$/.test(p.group)) folder.close();
+      }
+      this.addParam(folder, p);
+    }
+  }
+
+  private addParam(folder: GUI, p: ParamSpec): void {
+    const holder: Record<string, unknown> = {};
+    const key = 'v';
+    let controller: Controller;
+    switch (p.kind) {
+      case 'number':
+        if (p.optional) {
+          holder[key] = '';
+          controller = folder.add(holder, key);
+        } else {
+          holder[key] = p.default;
+          controller = folder.add(holder, key);
+          if (p.step !== undefined) (controller as unknown as { step(s: number, explicit: boolean): void }).step(p.step, false);
+        }
+        break;
+      case 'enum':
+        holder[key] = p.default;
+        controller = folder.add(holder, key, [...p.options]);
+        break;
+      case 'boolean':
+        holder[key] = p.default;
+        controller = folder.add(holder, key);
+        break;
+    }
+    controller.name(p.label);
+    const badge = document.createElement('span');
+    badge.className = `sk-badge sk-${p.applies}`;
+    badge.textContent = p.applies;
+    badge.title = p.applies === 'live' ? 'Applies to the running simulation at once.' : 'Applies on Reset (or Stop then Reset).';
+    controller.$name.appendChild(badge);
+    const el = controller.domElement;
+    el.dataset.path = p.path;
+    el.title = `${p.path}: ${p.description}${p.kind === 'number' && p.optional ? ' Leave empty to derive it.' : ''} (applies: ${p.applies})`;
+    const error = document.createElement('div');
+    error.className = 'sk-error';
+    error.setAttribute('role', 'alert');
+    el.after(error);
+    const entry: Entry = { spec: p, controller, error, holder };
+    this.entries.set(p.path, entry);
+    let last = holder[key];
+    controller.onFinishChange((v: unknown) => {
+      // lil-gui may report the same commit twice (change, then blur): only a new value counts.
+      if (v === last) return;
+      let value: unknown = v;
+      if (p.kind === 'number' && p.optional) {
+        const s = String(v).trim();
+        value = s === '' ? null : /^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(s) ? Number(s) : s;
+      }
+      const message = this.actions.edit(p.path, value);
+      if (message) {
+        error.textContent = message;
+        holder[key] = last;
+        controller.updateDisplay();
+      } else {
+        error.textContent = '';
+        last = holder[key];
+      }
+    });
+  }
+
+  /** Shows the values of a complete scenario (after a preset, upload or reset). */
+  setValues(get: (path: string) => unknown): void {
+    for (const [path, e] of this.entries) {
+      const v = get(path);
+      if (e.spec.kind === 'number' && e.spec.optional) e.holder.v = v === null || v === undefined ? '' : String(v);
+      else if (v !== undefined) e.holder.v = v;
+      e.error.textContent = '';
+      e.controller.updateDisplay();
+    }
+  }
+
+  /** Marks the controls whose new value waits for a reset. */
+  setPending(paths: ReadonlySet<string>): void {
+    for (const [path, e] of this.entries) e.controller.domElement.classList.toggle('sk-is-pending', paths.has(path));
+    this.pendingNote.textContent = paths.size ? `${paths.size} change${paths.size > 1 ? 's' : ''} pending: press Reset to apply.` : '';
+  }
+
+  setPresetLabel(name: string): void {
+    this.ui.preset = name;
+    this.presetController.updateDisplay();
+  }
+
+  setSpeedLabel(speed: number): void {
+    this.ui.speed = speed;
+    this.speedController.updateDisplay();
+  }
+
+  showError(path: string, message: string): void {
+    const e = this.entries.get(path);
+    if (e) e.error.textContent = message;
+  }
+}

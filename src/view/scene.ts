@@ -1,0 +1,439 @@
+/**
+ * The three.js scene: the barge at its true dimensions and draft (red bottom up to the design
+ * waterline, topsides, deck, a white waterline and a yellow bow arrow), the sea surface evaluated
+ * on the GPU from the physics' own Sea components, the seabed at the scenario depth, anchors and
+ * the mooring lines drawn from the mooring solver's profiles at the drawn pose, coloured by
+ * tension / MBL. All NED -> three.js conversion goes through frames.ts.
+ */
+import {
+  BoxGeometry, BufferAttribute, BufferGeometry, Color, ConeGeometry, DataTexture, DirectionalLight, DoubleSide,
+  EdgesGeometry, Float32BufferAttribute, FloatType, Fog, GridHelper, Group, HemisphereLight, Line, LineBasicMaterial,
+  LineLoop, LineSegments, Mesh, MeshBasicMaterial, MeshLambertMaterial, type Object3D, PerspectiveCamera, Quaternion,
+  Raycaster, RGBAFormat, Scene, ShaderMaterial, Vector2, Vector3, WebGLRenderer, type Material,
+} from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { MooringSystem } from '../physics/mooring/system.ts';
+import { Sea } from '../physics/waves/sea.ts';
+import type { MooringData, ParticularsInfo, SeaData } from '../worker/protocol.ts';
+import { localToBody, nedToThree, poseToThree } from './frames.ts';
+
+const DEG = Math.PI / 180;
+const LINE_POINTS = 96;
+const SKY = new Color(0xbfd4e6);
+
+const SEA_VERTEX = /* glsl */ `
+uniform sampler2D uComp;
+uniform int uCount;
+uniform float uRamp;
+attribute float aCell;
+varying vec3 vNormalW;
+varying vec3 vWorld;
+varying float vH;
+void main() {
+  vec4 wp = modelMatrix * vec4(position, 1.0);
+  // Earth coordinates (NED) of this vertex: north = -three.z, east = three.x.
+  float xn = -wp.z;
+  float ye = wp.x;
+  float kmax = 3.14159265 / max(aCell, 0.01);
+  float h = 0.0, gx = 0.0, gy = 0.0;
+  for (int i = 0; i < uCount; i++) {
+    vec4 c = texelFetch(uComp, ivec2(i, 0), 0);   // amplitude, k, cos(dir), sin(dir)
+    if (c.y > kmax) continue;                        // shorter than two grid cells here: skip (drawing only)
+    float th = texelFetch(uComp, ivec2(i, 1), 0).x - c.y * (xn * c.z + ye * c.w);
+    h += c.x * cos(th);
+    float s = c.x * c.y * sin(th);
+    gx += s * c.z;
+    gy += s * c.w;
+  }
+  h *= uRamp; gx *= uRamp; gy *= uRamp;
+  vNormalW = normalize(vec3(-gy, 1.0, gx));
+  wp.y += h;
+  vH = h;
+  vWorld = wp.xyz;
+  gl_Position = projectionMatrix * viewMatrix * wp;
+}`;
+
+const SEA_FRAGMENT = /* glsl */ `
+uniform vec3 uSun;
+uniform vec3 uDeep;
+uniform vec3 uSky;
+uniform float uOpacity;
+uniform vec3 uFogColor;
+uniform float uFogNear;
+uniform float uFogFar;
+varying vec3 vNormalW;
+varying vec3 vWorld;
+varying float vH;
+void main() {
+  vec3 n = normalize(vNormalW);
+  vec3 v = normalize(cameraPosition - vWorld);
+  if (dot(n, v) < 0.0) n = -n;
+  float fres = pow(1.0 - max(dot(n, v), 0.0), 3.0);
+  float diff = max(dot(n, uSun), 0.0);
+  vec3 col = mix(uDeep * (0.35 + 0.65 * diff), uSky, 0.08 + 0.7 * fres);
+  col *= 1.0 + 0.12 * clamp(vH, -2.0, 2.0);
+  vec3 hv = normalize(uSun + v);
+  col += vec3(0.6) * pow(max(dot(n, hv), 0.0), 60.0);
+  float f = smoothstep(uFogNear, uFogFar, length(cameraPosition - vWorld));
+  gl_FragColor = vec4(mix(col, uFogColor, f), mix(uOpacity, 1.0, f));
+}`;
+
+export type Pick =
+  | { readonly kind: 'hull'; readonly body: readonly [number, number, number] }
+  | { readonly kind: 'line'; readonly index: number };
+
+/** The pose and line state the scene draws at one instant. */
+export interface DrawState {
+  readonly t: number;
+  /** eta: NED position (m) and zyx Euler angles (rad). */
+  readonly eta: Float64Array;
+  /** Per line: tension/MBL (NaN when unknown) and whether it parted. */
+  readonly utilisation: Float64Array;
+  readonly parted: Uint8Array;
+}
+
+export class SeakeepScene {
+  readonly renderer: WebGLRenderer;
+  readonly camera: PerspectiveCamera;
+  readonly controls: OrbitControls;
+  readonly scene = new Scene();
+  follow = true;
+  /** Set after a call to draw(): how many frames were rendered. */
+  frames = 0;
+  /** Main-thread time of the last renderer.render call (ms). */
+  lastRenderMs = 0;
+
+  private readonly hull = new Group();
+  private readonly hullPickables: Object3D[] = [];
+  private readonly lineGroup = new Group();
+  private lines: { line: Line; positions: Float32Array; material: LineBasicMaterial }[] = [];
+  private readonly anchors = new Group();
+  private readonly seabed = new Group();
+  private readonly seaMesh: Mesh;
+  private readonly seaMaterial: ShaderMaterial;
+  private seaTexture: DataTexture;
+  private seaData: Float32Array;
+  private sea: Sea | null = null;
+  private mooring: MooringSystem | null = null;
+  private mooringData: MooringData | null = null;
+  private readonly state12 = new Float64Array(12);
+  private readonly profile = new Float64Array(3 * LINE_POINTS);
+  private readonly tmpV = new Vector3();
+  private readonly tmpQ = new Quaternion();
+  private readonly lastTarget = new Vector3();
+  private readonly raycaster = new Raycaster();
+  private waterDepth = 40;
+
+  constructor(private readonly container: HTMLElement) {
+    this.renderer = new WebGLRenderer({ antialias: true, powerPreference: 'high-performance' });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.renderer.setClearColor(SKY);
+    container.appendChild(this.renderer.domElement);
+    this.camera = new PerspectiveCamera(45, 1, 0.3, 8000);
+    this.camera.position.set(55, 28, 62);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.target.set(0, 0, 0);
+    this.controls.maxPolarAngle = Math.PI * 0.98;
+    this.controls.update();
+    this.scene.background = SKY;
+    this.scene.fog = new Fog(SKY, 400, 2500);
+    this.scene.add(new HemisphereLight(0xdfefff, 0x3a3020, 1.4));
+    const sun = new DirectionalLight(0xffffff, 1.8);
+    sun.position.set(-200, 300, 120);
+    this.scene.add(sun);
+    this.scene.add(this.hull, this.lineGroup, this.anchors, this.seabed);
+    this.raycaster.params.Line = { threshold: 1.5 };
+
+    this.seaData = new Float32Array(8);
+    this.seaTexture = this.makeSeaTexture(1);
+    this.seaMaterial = new ShaderMaterial({
+      vertexShader: SEA_VERTEX, fragmentShader: SEA_FRAGMENT, transparent: true, side: DoubleSide, depthWrite: false,
+      uniforms: {
+        uComp: { value: this.seaTexture }, uCount: { value: 0 }, uRamp: { value: 0 },
+        uSun: { value: sun.position.clone().normalize() }, uDeep: { value: new Color(0x1f6f9a) },
+        uSky: { value: new Color(0xcfe3f2) }, uOpacity: { value: 0.82 }, uFogColor: { value: SKY },
+        uFogNear: { value: 400 }, uFogFar: { value: 2500 },
+      },
+    });
+    this.seaMesh = new Mesh(seaGrid(200, 2400, 0.08), this.seaMaterial);
+    this.seaMesh.frustumCulled = false;
+    this.seaMesh.renderOrder = 1;
+    this.scene.add(this.seaMesh);
+    this.resize();
+  }
+
+  resize(): void {
+    const w = this.container.clientWidth || 800, h = this.container.clientHeight || 600;
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+  }
+
+  /** Rebuilds the hull, sea, seabed and lines for a new run. */
+  setRun(p: ParticularsInfo, waterDepth: number, sea: SeaData | null, mooring: MooringData | null): void {
+    this.waterDepth = waterDepth;
+    this.buildHull(p, mooring);
+    this.buildSea(sea);
+    this.buildMooring(mooring);
+    this.buildSeabed(mooring);
+  }
+
+  private buildHull(p: ParticularsInfo, mooring: MooringData | null): void {
+    disposeChildren(this.hull);
+    this.hullPickables.length = 0;
+    const L = p.length, B = p.breadth, T = Math.min(p.draft, p.depth), free = Math.max(p.depth - T, 0.02);
+    const bottomMat = new MeshLambertMaterial({ color: 0x9b2a22 });
+    const sideMat = new MeshLambertMaterial({ color: 0x33475b });
+    const deckMat = new MeshLambertMaterial({ color: 0xc9c2a8 });
+    // Local axes (frames.ts): x starboard, y up, z aft; the waterline is y = 0.
+    const bottom = new Mesh(new BoxGeometry(B, T, L), bottomMat);
+    bottom.position.y = -T / 2;
+    const top = new Mesh(new BoxGeometry(B, free, L), [sideMat, sideMat, deckMat, bottomMat, sideMat, sideMat]);
+    top.position.y = free / 2;
+    const edges = new LineSegments(new EdgesGeometry(new BoxGeometry(B, p.depth, L)), new LineBasicMaterial({ color: 0x111820 }));
+    edges.position.y = (free - T) / 2;
+    const e = 0.03;
+    const wl = new LineLoop(new BufferGeometry().setAttribute('position', new Float32BufferAttribute([
+      -B / 2 - e, 0, -L / 2 - e, B / 2 + e, 0, -L / 2 - e, B / 2 + e, 0, L / 2 + e, -B / 2 - e, 0, L / 2 + e], 3)),
+    new LineBasicMaterial({ color: 0xffffff }));
+    const y = free + 0.03, a = Math.min(B * 0.35, L * 0.2);
+    const bow = new Mesh(new BufferGeometry().setAttribute('position', new Float32BufferAttribute([
+      0, y, -L / 2 + a * 0.2, a * 0.6, y, -L / 2 + a * 1.4, -a * 0.6, y, -L / 2 + a * 1.4], 3)),
+    new MeshBasicMaterial({ color: 0xf2c200, side: DoubleSide }));
+    this.hull.add(bottom, top, edges, wl, bow);
+    this.hullPickables.push(bottom, top);
+    if (mooring) {
+      const g = new BoxGeometry(0.5, 0.5, 0.5), m = new MeshBasicMaterial({ color: 0x222222 });
+      for (const line of mooring.lines) {
+        const f = new Mesh(g, m);
+        nedToThree(line.fairleadBody[0], line.fairleadBody[1], line.fairleadBody[2], f.position);
+        this.hull.add(f);
+      }
+    }
+  }
+
+  private makeSeaTexture(n: number): DataTexture {
+    this.seaData = new Float32Array(4 * n * 2);
+    const tex = new DataTexture(this.seaData, n, 2, RGBAFormat, FloatType);
+    tex.needsUpdate = true;
+    return tex;
+  }
+
+  private buildSea(data: SeaData | null): void {
+    this.sea = data && data.amplitude.length > 0 ? new Sea({
+      kind: data.kind, amplitude: data.amplitude, omega: data.omega, direction: data.direction, phase: data.phase,
+      depth: data.depth, g: data.g, rampDuration: data.rampDuration, characteristics: data.characteristics, derived: { ...data.derived },
+    }) : null;
+    const n = this.sea ? this.sea.n : 0;
+    this.seaTexture.dispose();
+    this.seaTexture = this.makeSeaTexture(Math.max(n, 1));
+    const s = this.sea;
+    if (s) {
+      for (let i = 0; i < n; i++) {
+        this.seaData[4 * i] = s.amplitude[i]; this.seaData[4 * i + 1] = s.k[i];
+        this.seaData[4 * i + 2] = s.cosDir[i]; this.seaData[4 * i + 3] = s.sinDir[i];
+      }
+    }
+    this.seaMaterial.uniforms.uComp.value = this.seaTexture;
+    this.seaMaterial.uniforms.uCount.value = n;
+  }
+
+  private buildMooring(data: MooringData | null): void {
+    disposeChildren(this.lineGroup);
+    disposeChildren(this.anchors);
+    this.lines = [];
+    this.mooringData = data;
+    this.mooring = data && data.lines.length ? new MooringSystem({
+      id: data.id, warningFraction: data.warningFraction, allowParting: data.allowParting,
+      lines: data.lines.map((l) => ({ ...l })),
+    }) : null;
+    if (!data) return;
+    const coneGeo = new ConeGeometry(1.2, 2.5, 10);
+    const coneMat = new MeshLambertMaterial({ color: 0x444444 });
+    for (const l of data.lines) {
+      const positions = new Float32Array(3 * LINE_POINTS);
+      const geo = new BufferGeometry();
+      geo.setAttribute('position', new BufferAttribute(positions, 3));
+      const material = new LineBasicMaterial({ color: 0x22cc44 });
+      const line = new Line(geo, material);
+      line.frustumCulled = false;
+      this.lines.push({ line, positions, material });
+      this.lineGroup.add(line);
+      const anchor = new Mesh(coneGeo, coneMat);
+      nedToThree(l.anchorNed[0], l.anchorNed[1], l.anchorNed[2], anchor.position);
+      anchor.position.y += 1.25;
+      this.anchors.add(anchor);
+    }
+  }
+
+  private buildSeabed(mooring: MooringData | null): void {
+    disposeChildren(this.seabed);
+    let extent = 2000;
+    for (const l of mooring?.lines ?? []) extent = Math.max(extent, 2 * Math.hypot(l.anchorNed[0], l.anchorNed[1]) + 100);
+    const d = this.waterDepth;
+    if (d > 3000) return;
+    const floor = new Mesh(new BoxGeometry(extent, 0.2, extent), new MeshLambertMaterial({ color: 0x8a7d5c }));
+    floor.position.y = -d - 0.1;
+    const grid = new GridHelper(extent, Math.round(extent / 20), 0x6d5f40, 0x84744f);
+    grid.position.y = -d + 0.02;
+    this.seabed.add(floor, grid);
+  }
+
+  /** Mooring system of the drawing (a copy of the physics' lines), solved at the drawn pose. */
+  get mooringSystem(): MooringSystem | null { return this.mooring; }
+  get mooringInfo(): MooringData | null { return this.mooringData; }
+  get seaModel(): Sea | null { return this.sea; }
+
+  /** Poses everything for time t and renders. */
+  draw(s: DrawState): void {
+    const eta = s.eta;
+    poseToThree(eta[0], eta[1], eta[2], eta[3], eta[4], eta[5], this.hull.position, this.tmpQ);
+    this.hull.quaternion.set(this.tmpQ.x, this.tmpQ.y, this.tmpQ.z, this.tmpQ.w);
+    this.updateSea(s.t);
+    this.updateLines(s);
+    if (this.follow) {
+      const p = this.hull.position;
+      this.tmpV.set(p.x - this.lastTarget.x, 0, p.z - this.lastTarget.z);
+      this.camera.position.add(this.tmpV);
+      this.controls.target.add(this.tmpV);
+      this.lastTarget.set(p.x, 0, p.z);
+    }
+    this.controls.update();
+    // Keep the sea grid around the view (snapped, so the vertices do not swim).
+    const snap = 40;
+    this.seaMesh.position.set(Math.round(this.controls.target.x / snap) * snap, 0, Math.round(this.controls.target.z / snap) * snap);
+    const r0 = performance.now();
+    this.renderer.render(this.scene, this.camera);
+    this.lastRenderMs = performance.now() - r0;
+    this.frames++;
+  }
+
+  private updateSea(t: number): void {
+    const sea = this.sea;
+    const u = this.seaMaterial.uniforms;
+    if (!sea) { u.uRamp.value = 0; return; }
+    const n = sea.n, d = this.seaData, TWO_PI = 2 * Math.PI;
+    for (let i = 0; i < n; i++) {
+      // The time phase in double precision, reduced before it goes to float32.
+      let ph = (sea.omega[i] * t + sea.phase[i]) % TWO_PI;
+      if (ph < 0) ph += TWO_PI;
+      d[4 * (n + i)] = ph;
+    }
+    this.seaTexture.needsUpdate = true;
+    u.uRamp.value = sea.ramp(t);
+  }
+
+  private updateLines(s: DrawState): void {
+    const m = this.mooring, info = this.mooringData;
+    if (!m || !info) return;
+    const x = this.state12;
+    for (let i = 0; i < 6; i++) x[6 + i] = s.eta[i];
+    m.update(x);
+    const prof = this.profile;
+    for (let k = 0; k < this.lines.length; k++) {
+      const L = this.lines[k];
+      let n: number;
+      if (s.parted[k]) {
+        n = partedProfile(info.lines[k], s.eta, prof, LINE_POINTS);
+        L.material.color.setRGB(0.45, 0.45, 0.45);
+      } else {
+        n = m.lineProfileNed(k, prof, LINE_POINTS);
+        const u = s.utilisation[k];
+        if (Number.isFinite(u)) L.material.color.setHSL(0.33 * (1 - Math.min(Math.max(u, 0), 1)), 0.95, 0.5);
+      }
+      const pos = L.positions, v = this.tmpV;
+      for (let i = 0; i < n; i++) {
+        nedToThree(prof[3 * i], prof[3 * i + 1], prof[3 * i + 2], v);
+        pos[3 * i] = v.x; pos[3 * i + 1] = v.y; pos[3 * i + 2] = v.z;
+      }
+      const geo = L.line.geometry;
+      geo.setDrawRange(0, n);
+      (geo.attributes.position as BufferAttribute).needsUpdate = true;
+      geo.computeBoundingSphere();
+    }
+  }
+
+  /** What is under the pointer (canvas pixel coordinates), or null. */
+  pick(px: number, py: number): Pick | null {
+    const el = this.renderer.domElement, r = el.getBoundingClientRect();
+    const ndc = new Vector2(((px - r.left) / r.width) * 2 - 1, -((py - r.top) / r.height) * 2 + 1);
+    this.raycaster.setFromCamera(ndc, this.camera);
+    const hits = this.raycaster.intersectObjects([...this.hullPickables, ...this.lines.map((l) => l.line)], false);
+    const hit = hits[0];
+    if (!hit) return null;
+    const li = this.lines.findIndex((l) => l.line === hit.object);
+    if (li >= 0) return { kind: 'line', index: li };
+    const local = this.hull.worldToLocal(hit.point.clone());
+    const body = [0, 0, 0];
+    localToBody(local.x, local.y, local.z, body);
+    return { kind: 'hull', body: [body[0], body[1], body[2]] };
+  }
+
+  /** Compass bearing (rad, clockwise from north) of the camera's view direction. */
+  viewBearing(): number {
+    const d = this.camera.getWorldDirection(this.tmpV);
+    // north = -three.z, east = three.x
+    return Math.atan2(d.x, -d.z);
+  }
+}
+
+/** A parted line lies on the seabed from its anchor toward the fairlead's current position. */
+function partedProfile(l: MooringData['lines'][number], eta: Float64Array, out: Float64Array, n: number): number {
+  const phi = eta[3], th = eta[4], psi = eta[5];
+  const cps = Math.cos(psi), sps = Math.sin(psi), cth = Math.cos(th), sth = Math.sin(th), cph = Math.cos(phi), sph = Math.sin(phi);
+  const b = l.fairleadBody;
+  const fx = eta[0] + cps * cth * b[0] + (-sps * cph + cps * sth * sph) * b[1] + (sps * sph + cps * cph * sth) * b[2];
+  const fy = eta[1] + sps * cth * b[0] + (cps * cph + sph * sth * sps) * b[1] + (-cps * sph + sth * sps * cph) * b[2];
+  const a = l.anchorNed;
+  const dx = fx - a[0], dy = fy - a[1], dist = Math.hypot(dx, dy) || 1;
+  const len = Math.min(l.length, dist);
+  for (let i = 0; i < n; i++) {
+    const s = (len * i) / (n - 1);
+    out[3 * i] = a[0] + (dx / dist) * s; out[3 * i + 1] = a[1] + (dy / dist) * s; out[3 * i + 2] = a[2];
+  }
+  return n;
+}
+
+/**
+ * The sea grid: (n+1)^2 vertices on y = 0 spanning `size` metres, dense in the middle (about
+ * alpha * size / n per cell) and coarse at the edges. aCell is the local cell size, so the shader
+ * can skip components too short to draw there.
+ */
+function seaGrid(n: number, size: number, alpha: number): BufferGeometry {
+  const half = size / 2;
+  const coord = (u: number) => half * (alpha * u + (1 - alpha) * u * u * u);
+  const cell = (u: number) => half * (alpha + 3 * (1 - alpha) * u * u) * (2 / n);
+  const pos = new Float32Array((n + 1) * (n + 1) * 3), cells = new Float32Array((n + 1) * (n + 1));
+  for (let j = 0; j <= n; j++) {
+    const v = -1 + (2 * j) / n;
+    for (let i = 0; i <= n; i++) {
+      const u = -1 + (2 * i) / n, k = j * (n + 1) + i;
+      pos[3 * k] = coord(u); pos[3 * k + 1] = 0; pos[3 * k + 2] = coord(v);
+      cells[k] = Math.max(cell(u), cell(v));
+    }
+  }
+  const index: number[] = [];
+  for (let j = 0; j < n; j++) {
+    for (let i = 0; i < n; i++) {
+      const a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      index.push(a, c, b, b, c, d);
+    }
+  }
+  const g = new BufferGeometry();
+  g.setAttribute('position', new BufferAttribute(pos, 3));
+  g.setAttribute('aCell', new BufferAttribute(cells, 1));
+  g.setIndex(index);
+  return g;
+}
+
+function disposeChildren(group: Group): void {
+  for (const c of [...group.children]) {
+    group.remove(c);
+    const o = c as Partial<Mesh>;
+    o.geometry?.dispose();
+    const m = o.material as Material | Material[] | undefined;
+    if (Array.isArray(m)) m.forEach((x) => x.dispose()); else m?.dispose();
+  }
+}
+
+export { DEG };

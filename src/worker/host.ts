@@ -1,0 +1,364 @@
+/**
+ * The worker's logic as a plain class, with the clock, the timer and postMessage injected, so
+ * Node tests drive it exactly as the Web Worker does (src/worker/worker.ts is the few lines that
+ * touch `self`).
+ *
+ * Pacing: while playing, the simulated playhead is anchor + (now - wallAnchor) * speed; each tick
+ * integrates to a little ahead of it (`lead`) within a time budget and posts the new output rows.
+ * Rows come from Simulation.advance, i.e. from the dense output on the fixed output grid, so what
+ * is drawn and plotted does not depend on the frame rate or the tick rate. If the integration
+ * cannot keep up, the playhead is re-anchored (the run slows down instead of piling up debt).
+ */
+import type { ForceModel, ModelWarning } from '../physics/forceModel.ts';
+import { MooringSystem } from '../physics/mooring/system.ts';
+import { prepareScenario, runToCsv, type Prepared } from '../physics/run.ts';
+import { findParam } from '../physics/scenario/sections.ts';
+import { SteadyLoad } from '../physics/steadyLoad.ts';
+import { Sea } from '../physics/waves/sea.ts';
+import {
+  assertNever, type FromWorker, type MooringData, type RunInfo, type SeaData, type ToWorker,
+} from './protocol.ts';
+
+export interface HostEnv {
+  post(msg: FromWorker, transfer?: Transferable[]): void;
+  /** Milliseconds, monotonic. */
+  now(): number;
+  setTimer(cb: () => void, ms: number): unknown;
+  clearTimer(handle: unknown): void;
+}
+
+/** Milliseconds between ticks while playing. */
+export const TICK_MS = 15;
+/** Integration time budget per tick (ms), so 'pause' and 'speed' are handled promptly. */
+export const TICK_BUDGET_MS = 10;
+/** How far ahead of the playhead the worker integrates, in wall-clock seconds of playback. */
+export const LEAD_WALL_S = 0.12;
+
+interface Run {
+  readonly epoch: number;
+  readonly prepared: Prepared;
+  /** Scenario JSON of the run, live changes included. */
+  scenario: Record<string, unknown>;
+  playing: boolean;
+  speed: number;
+  anchorSim: number;
+  anchorWall: number;
+  failed: boolean;
+  eventsSent: number;
+  warningsSent: number;
+}
+
+export class SimHost {
+  private run: Run | null = null;
+  private timer: unknown = null;
+  private batch = new Float64Array(0);
+  private batchCount = 0;
+
+  constructor(private readonly env: HostEnv) {}
+
+  /** Entry point for every message from the page. Never throws. */
+  handle(msg: ToWorker): void {
+    try {
+      this.dispatch(msg);
+    } catch (e) {
+      this.stopTimer();
+      if (this.run) this.run.playing = false;
+      this.env.post({ type: 'error', epoch: this.run?.epoch ?? -1, message: e instanceof Error ? `${e.name}: ${e.message}` : String(e) });
+    }
+  }
+
+  private dispatch(msg: ToWorker): void {
+    switch (msg.type) {
+      case 'load': this.load(msg.epoch, msg.scenario); return;
+      case 'play': {
+        const r = this.current(msg.epoch);
+        if (!r || r.failed) return;
+        r.speed = clampSpeed(msg.speed);
+        r.anchorSim = Math.max(msg.from, r.prepared.built.simulation.t0);
+        r.anchorWall = this.env.now();
+        r.playing = true;
+        this.schedule(0);
+        return;
+      }
+      case 'pause': {
+        const r = this.current(msg.epoch);
+        if (r) r.playing = false;
+        this.stopTimer();
+        return;
+      }
+      case 'speed': {
+        const r = this.current(msg.epoch);
+        if (!r) return;
+        r.speed = clampSpeed(msg.speed);
+        r.anchorSim = msg.from;
+        r.anchorWall = this.env.now();
+        return;
+      }
+      case 'live': this.live(msg.epoch, msg.scenario); return;
+      case 'export': {
+        const prepared = prepareScenario(msg.scenario);
+        if (!prepared.ok) {
+          this.env.post({ type: 'csv', id: msg.id, text: '', failure: prepared.issues.map((i) => `${i.path}: ${i.message}`).join('; ') });
+          return;
+        }
+        let text = '';
+        const failure = runToCsv(prepared.value, msg.command, (c) => { text += c; }, msg.duration);
+        this.env.post({ type: 'csv', id: msg.id, text, failure });
+        return;
+      }
+      default: assertNever(msg);
+    }
+  }
+
+  private current(epoch: number): Run | null {
+    return this.run && this.run.epoch === epoch ? this.run : null;
+  }
+
+  private load(epoch: number, scenario: unknown): void {
+    this.stopTimer();
+    this.run = null;
+    const prepared = prepareScenario(scenario);
+    if (!prepared.ok) {
+      this.env.post({ type: 'invalid', epoch, issues: prepared.issues });
+      return;
+    }
+    const { built } = prepared.value;
+    const sim = built.simulation;
+    const run: Run = {
+      epoch, prepared: prepared.value, scenario: prepared.value.scenarioJson,
+      playing: false, speed: 1, anchorSim: sim.t0, anchorWall: this.env.now(), failed: false,
+      eventsSent: 0, warningsSent: 0,
+    };
+    this.run = run;
+    const p = built.particulars;
+    const info: RunInfo = {
+      channels: [...sim.channels], outputInterval: sim.outputInterval, t0: sim.t0,
+      particulars: { length: p.length, breadth: p.breadth, depth: p.depth, draft: p.draft, mass: p.mass, KG: p.KG, GM_T: p.GM_T, GM_L: p.GM_L },
+      derived: { ...built.derived }, warnings: [...sim.warnings], scenario: prepared.value.scenarioJson,
+      sea: seaDataOf(sim.model.forceModels), mooring: mooringDataOf(sim.model.forceModels),
+    };
+    run.warningsSent = sim.warnings.length;
+    this.env.post({ type: 'loaded', epoch, info });
+    // The initial row (t0), so the page can draw the initial state at once.
+    this.advance(run, sim.t0, Infinity);
+  }
+
+  /** Applies the 'live' fields of a complete scenario to the running simulation. */
+  private live(epoch: number, scenario: unknown): void {
+    const r = this.current(epoch);
+    if (!r) return;
+    const fresh = prepareScenario(scenario);
+    if (!fresh.ok) { this.env.post({ type: 'live-rejected', epoch, issues: fresh.issues }); return; }
+    const before = flatten(r.scenario), after = flatten(fresh.value.scenarioJson);
+    const applied: string[] = [], needsReset: string[] = [];
+    const running = r.prepared.built.simulation, next = fresh.value.built.simulation;
+    let changed = false;
+    for (const path of new Set([...Object.keys(before), ...Object.keys(after)])) {
+      if (JSON.stringify(before[path]) === JSON.stringify(after[path])) continue;
+      const spec = findParam(path);
+      if (!spec || spec.applies !== 'live') { needsReset.push(path); continue; }
+      const applier = LIVE_APPLIERS.find((a) => path.startsWith(a.prefix));
+      if (!applier || !applier.apply(running.model, next.model)) { needsReset.push(path); continue; }
+      applied.push(path);
+      changed = true;
+    }
+    if (changed) {
+      // Keep the applied live values in the run's scenario (a stop reloads it).
+      for (const path of applied) setFlat(r.scenario, path, after[path]);
+      if (!r.failed) {
+        const restart = running.integrator.restart();
+        if (!restart.ok) this.fail(r, restart.failure.t, restart.failure.message);
+      }
+    }
+    this.env.post({ type: 'live-applied', epoch, applied, needsReset });
+  }
+
+  private schedule(ms: number): void {
+    if (this.timer !== null) return;
+    this.timer = this.env.setTimer(() => { this.timer = null; this.tick(); }, ms);
+  }
+
+  private stopTimer(): void {
+    if (this.timer !== null) { this.env.clearTimer(this.timer); this.timer = null; }
+  }
+
+  /** One playback tick (also callable directly by tests). */
+  tick(): void {
+    const r = this.run;
+    if (!r || !r.playing || r.failed) return;
+    try {
+      const start = this.env.now();
+      const sim = r.prepared.built.simulation;
+      const playhead = r.anchorSim + ((start - r.anchorWall) / 1000) * r.speed;
+      const lead = Math.max(3 * sim.outputInterval, LEAD_WALL_S * r.speed);
+      const target = playhead + lead;
+      const reached = this.advance(r, target, start + TICK_BUDGET_MS);
+      let lagging = false;
+      if (reached < playhead) {
+        // Behind: re-anchor so that the debt does not grow (the run slows down).
+        lagging = true;
+        r.anchorSim = reached;
+        r.anchorWall = this.env.now();
+      }
+      if (lagging) this.env.post({ type: 'rows', epoch: r.epoch, data: new Float64Array(0), columns: sim.channels.length, count: 0, simTime: sim.time, lagging });
+    } catch (e) {
+      r.playing = false;
+      this.env.post({ type: 'error', epoch: r.epoch, message: e instanceof Error ? `${e.name}: ${e.message}` : String(e) });
+      return;
+    }
+    if (r.playing && !r.failed) this.schedule(TICK_MS);
+  }
+
+  /** Integrates toward tEnd until the wall-clock deadline; posts the rows; returns the time reached. */
+  private advance(r: Run, tEnd: number, deadline: number): number {
+    const sim = r.prepared.built.simulation;
+    const cols = sim.channels.length;
+    this.batchCount = 0;
+    const onRow = (row: Float64Array) => {
+      if ((this.batchCount + 1) * cols > this.batch.length) {
+        const grown = new Float64Array(Math.max(64 * cols, this.batch.length * 2));
+        grown.set(this.batch.subarray(0, this.batchCount * cols));
+        this.batch = grown;
+      }
+      this.batch.set(row, this.batchCount * cols);
+      this.batchCount++;
+    };
+    // Advance in slices of a few output intervals so that the deadline is checked often.
+    const slice = Math.max(sim.outputInterval * 4, 0.05);
+    let ok = true;
+    if (tEnd <= sim.time) ok = sim.advance(sim.time, onRow);
+    while (ok && sim.time < tEnd - 1e-12) {
+      ok = sim.advance(Math.min(tEnd, sim.time + slice), onRow);
+      if (this.env.now() >= deadline) break;
+    }
+    this.flush(r, false);
+    this.reportEvents(r);
+    if (!ok && sim.failure) this.fail(r, sim.failure.t, sim.failure.message);
+    return sim.time;
+  }
+
+  private flush(r: Run, lagging: boolean): void {
+    if (this.batchCount === 0) return;
+    const sim = r.prepared.built.simulation;
+    const cols = sim.channels.length;
+    const data = this.batch.slice(0, this.batchCount * cols);
+    this.env.post({ type: 'rows', epoch: r.epoch, data, columns: cols, count: this.batchCount, simTime: sim.time, lagging }, [data.buffer]);
+    this.batchCount = 0;
+  }
+
+  private reportEvents(r: Run): void {
+    const sim = r.prepared.built.simulation;
+    if (sim.events.length === r.eventsSent && sim.warnings.length === r.warningsSent) return;
+    const events = sim.events.slice(r.eventsSent), warnings: ModelWarning[] = sim.warnings.slice(r.warningsSent);
+    r.eventsSent = sim.events.length;
+    r.warningsSent = sim.warnings.length;
+    this.env.post({ type: 'events', epoch: r.epoch, events, warnings });
+  }
+
+  private fail(r: Run, t: number, message: string): void {
+    if (r.failed) return;
+    r.failed = true;
+    r.playing = false;
+    this.stopTimer();
+    this.env.post({ type: 'failed', epoch: r.epoch, t, message });
+  }
+}
+
+function clampSpeed(s: number): number {
+  return Number.isFinite(s) ? Math.min(Math.max(s, 0.01), 10000) : 1;
+}
+
+function seaDataOf(models: readonly ForceModel[]): SeaData | null {
+  for (const m of models) {
+    const sea = (m as { sea?: unknown }).sea;
+    if (m.id === 'wave' && sea instanceof Sea) {
+      return {
+        kind: sea.kind, amplitude: Float64Array.from(sea.amplitude), omega: Float64Array.from(sea.omega),
+        direction: Float64Array.from(sea.direction), phase: Float64Array.from(sea.phase), depth: sea.depth, g: sea.g,
+        rampDuration: sea.rampDuration, characteristics: { ...sea.characteristics }, derived: { ...sea.derived },
+      };
+    }
+  }
+  return null;
+}
+
+function mooringDataOf(models: readonly ForceModel[]): MooringData | null {
+  for (const m of models) {
+    if (!(m instanceof MooringSystem)) continue;
+    const lines = [];
+    for (let k = 0; k < m.lineCount; k++) {
+      const d = m.lineDef(k);
+      lines.push({
+        name: m.lineName(k), anchorNed: [d.anchorNed[0], d.anchorNed[1], d.anchorNed[2]] as const,
+        fairleadBody: [d.fairleadBody[0], d.fairleadBody[1], d.fairleadBody[2]] as const,
+        length: d.length, submergedWeight: d.submergedWeight, ea: d.ea, mbl: d.mbl, friction: d.friction ?? 0,
+      });
+    }
+    return { id: m.id, lines, warningFraction: m.warningFraction, allowParting: m.allowParting };
+  }
+  return null;
+}
+
+type VesselModelLike = Prepared['built']['simulation']['model'];
+
+/**
+ * How each 'live' field reaches a running simulation. A live field without an applier is
+ * reported back as needing a reset (so the page can say so) instead of being ignored.
+ */
+const LIVE_APPLIERS: readonly { prefix: string; apply(running: VesselModelLike, next: VesselModelLike): boolean }[] = [
+  {
+    prefix: 'damping.',
+    apply(running, next) {
+      running.D_L.set(next.D_L);
+      running.D_Q.set(next.D_Q);
+      return true;
+    },
+  },
+  {
+    prefix: 'environment.steady_',
+    apply(running, next) {
+      const from = next.forceModels.find((m): m is SteadyLoad => m instanceof SteadyLoad);
+      let to = running.forceModels.find((m): m is SteadyLoad => m instanceof SteadyLoad);
+      if (!to) {
+        if (!from) return true;
+        // The steady load has no channels, so adding it keeps the row layout.
+        to = new SteadyLoad(0, 0, 0);
+        (running.forceModels as ForceModel[]).push(to);
+      }
+      to.forceNorth = from?.forceNorth ?? 0;
+      to.forceEast = from?.forceEast ?? 0;
+      to.yawMoment = from?.yawMoment ?? 0;
+      return true;
+    },
+  },
+  {
+    prefix: 'mooring.warning_fraction',
+    apply(running, next) {
+      const to = running.forceModels.find((m) => m instanceof MooringSystem);
+      const from = next.forceModels.find((m) => m instanceof MooringSystem);
+      if (!to || !from) return false;
+      (to as { warningFraction: number }).warningFraction = from.warningFraction;
+      return true;
+    },
+  },
+];
+
+/** Flat dotted-path view of a nested scenario object (leaves only; arrays are leaves). */
+export function flatten(obj: Record<string, unknown>, prefix = '', out: Record<string, unknown> = {}): Record<string, unknown> {
+  for (const [k, v] of Object.entries(obj)) {
+    const path = prefix ? `${prefix}.${k}` : k;
+    if (typeof v === 'object' && v !== null && !Array.isArray(v)) flatten(v as Record<string, unknown>, path, out);
+    else out[path] = v;
+  }
+  return out;
+}
+
+function setFlat(obj: Record<string, unknown>, path: string, value: unknown): void {
+  const parts = path.split('.');
+  let node = obj;
+  for (let i = 0; i < parts.length - 1; i++) {
+    if (typeof node[parts[i]] !== 'object' || node[parts[i]] === null) node[parts[i]] = {};
+    node = node[parts[i]] as Record<string, unknown>;
+  }
+  node[parts[parts.length - 1]] = value;
+}

@@ -1,0 +1,199 @@
+/** The worker's host, driven from Node with a fake clock and timer (no Web Worker needed). */
+import { describe, expect, it } from 'vitest';
+import { prepareScenario, runToCsv } from '../../src/physics/run.ts';
+import { findParam } from '../../src/physics/scenario/sections.ts';
+import { SimHost, TICK_MS } from '../../src/worker/host.ts';
+import type { FromWorker, ToWorker } from '../../src/worker/protocol.ts';
+
+/** A scenario without sea and mooring (when those sections exist), so runs are quick. */
+function calm(extra: Record<string, unknown> = {}): Record<string, unknown> {
+  return {
+    ...(findParam('sea.type') ? { sea: { type: 'none' } } : {}),
+    ...(findParam('mooring.enabled') ? { mooring: { enabled: false } } : {}),
+    ...extra,
+  };
+}
+
+function harness() {
+  let now = 0;
+  const timers: { at: number; cb: () => void; id: number }[] = [];
+  let nextId = 1;
+  const out: FromWorker[] = [];
+  const host = new SimHost({
+    post: (m) => out.push(m),
+    now: () => now,
+    setTimer: (cb, ms) => { const id = nextId++; timers.push({ at: now + ms, cb, id }); return id; },
+    clearTimer: (h) => { const i = timers.findIndex((t) => t.id === h); if (i >= 0) timers.splice(i, 1); },
+  });
+  /** Advances the fake clock, firing due timers in order. */
+  const run = (ms: number, step = TICK_MS) => {
+    const end = now + ms;
+    while (now < end) {
+      now = Math.min(end, now + step);
+      for (;;) {
+        timers.sort((a, b) => a.at - b.at);
+        const due = timers[0];
+        if (!due || due.at > now) break;
+        timers.shift();
+        due.cb();
+      }
+    }
+  };
+  const send = (m: ToWorker) => host.handle(m);
+  const rows = (epoch: number) => {
+    const all: number[][] = [];
+    for (const m of out) {
+      if (m.type !== 'rows' || m.epoch !== epoch) continue;
+      for (let i = 0; i < m.count; i++) all.push(Array.from(m.data.subarray(i * m.columns, (i + 1) * m.columns)));
+    }
+    return all;
+  };
+  return { host, out, run, send, rows, get now() { return now; } };
+}
+
+describe('SimHost', () => {
+  it('loads a scenario: run info, then the initial row at t = 0, paused', () => {
+    const h = harness();
+    h.send({ type: 'load', epoch: 1, scenario: calm({ initial: { roll_deg: 10 } }) });
+    expect(h.out[0].type).toBe('loaded');
+    const info = (h.out[0] as Extract<FromWorker, { type: 'loaded' }>).info;
+    expect(info.channels.slice(0, 5)).toEqual(['t_s', 'x_m', 'y_m', 'z_m', 'roll_deg']);
+    expect(info.particulars.draft).toBeCloseTo(3, 6);
+    const r = h.rows(1);
+    expect(r.length).toBe(1);
+    expect(r[0][0]).toBe(0);
+    expect(r[0][4]).toBe(10);
+    h.run(1000);
+    expect(h.rows(1).length).toBe(1); // paused: nothing more
+  });
+
+  it('plays in real time times the speed, on the fixed output grid, and pause stops it', () => {
+    const h = harness();
+    h.send({ type: 'load', epoch: 1, scenario: calm({ initial: { roll_deg: 10 } }) });
+    h.send({ type: 'play', epoch: 1, from: 0, speed: 4 });
+    h.run(1000);
+    const r = h.rows(1);
+    const tLast = r[r.length - 1][0];
+    expect(tLast).toBeGreaterThanOrEqual(4);
+    expect(tLast).toBeLessThan(4 + 0.12 * 4 + 0.2); // at most the lead ahead
+    r.forEach((row, i) => expect(row[0]).toBeCloseTo(i * 0.05, 9));
+    h.send({ type: 'pause', epoch: 1 });
+    const n = h.rows(1).length;
+    h.run(1000);
+    expect(h.rows(1).length).toBe(n);
+    // Play again from the page's playhead.
+    h.send({ type: 'play', epoch: 1, from: tLast, speed: 1 });
+    h.run(500);
+    expect(h.rows(1).length).toBeGreaterThan(n);
+  });
+
+  it('gives the same rows as one uninterrupted run (to integrator tolerance), whatever the ticks', () => {
+    const scenario = calm({ initial: { roll_deg: 10 } });
+    const h = harness();
+    h.send({ type: 'load', epoch: 3, scenario });
+    h.send({ type: 'play', epoch: 3, from: 0, speed: 20 });
+    h.run(1000, 7);
+    const got = h.rows(3);
+    const p = prepareScenario(scenario);
+    if (!p.ok) throw new Error('invalid');
+    const ref: number[][] = [];
+    p.value.built.simulation.advance(got[got.length - 1][0], (row) => ref.push(Array.from(row)));
+    expect(got.length).toBe(ref.length);
+    for (let i = 0; i < ref.length; i++) {
+      expect(got[i][0]).toBe(ref[i][0]);
+      expect(Math.abs(got[i][4] - ref[i][4])).toBeLessThan(1e-4);
+    }
+  });
+
+  it('a new load (stop, reset) starts a new epoch from the initial state, every time', () => {
+    const h = harness();
+    for (let epoch = 1; epoch <= 3; epoch++) {
+      h.send({ type: 'load', epoch, scenario: calm({ initial: { roll_deg: 5 } }) });
+      h.send({ type: 'play', epoch, from: 0, speed: 10 });
+      h.run(300);
+      const r = h.rows(epoch);
+      expect(r[0][0]).toBe(0);
+      expect(r[0][4]).toBe(5);
+      expect(r[r.length - 1][0]).toBeGreaterThan(2.5);
+    }
+    // Messages for an old epoch are ignored.
+    const before = h.out.length;
+    h.send({ type: 'play', epoch: 1, from: 0, speed: 1 });
+    h.send({ type: 'pause', epoch: 3 });
+    h.run(200);
+    expect(h.out.length).toBe(before);
+  });
+
+  it('refuses an invalid scenario with the issues', () => {
+    const h = harness();
+    h.send({ type: 'load', epoch: 1, scenario: { vessel: { fullness: 2 } } });
+    const m = h.out[0];
+    expect(m.type).toBe('invalid');
+    if (m.type === 'invalid') expect(m.issues[0].path).toBe('vessel.fullness');
+  });
+
+  it('applies live fields to the running simulation and reports reset fields', () => {
+    const h = harness();
+    const s = calm({ initial: { roll_deg: 10 } });
+    h.send({ type: 'load', epoch: 1, scenario: s });
+    const info = (h.out[0] as Extract<FromWorker, { type: 'loaded' }>).info;
+    const next = JSON.parse(JSON.stringify(info.scenario));
+    next.damping.b44_N_m_s = 5e7;
+    next.environment.steady_force_y_N = 1e5;
+    next.vessel.fullness = 0.6;
+    h.send({ type: 'live', epoch: 1, scenario: next });
+    const reply = h.out.find((m) => m.type === 'live-applied');
+    expect(reply).toBeDefined();
+    if (reply?.type === 'live-applied') {
+      expect([...reply.applied].sort()).toEqual(['damping.b44_N_m_s', 'environment.steady_force_y_N']);
+      expect(reply.needsReset).toEqual(['vessel.fullness']);
+    }
+    // The heavier roll damping shows: roll decays much faster than without it.
+    h.send({ type: 'play', epoch: 1, from: 0, speed: 20 });
+    h.run(1000);
+    const r = h.rows(1);
+    const late = r.filter((row) => row[0] > 15).map((row) => Math.abs(row[4]));
+    expect(Math.max(...late)).toBeLessThan(2);
+    const sway = r[r.length - 1][2];
+    expect(sway).toBeGreaterThan(0); // pushed east by the steady force
+  });
+
+  it('reports an integration failure once, keeps the rows, and stops', () => {
+    const h = harness();
+    h.send({ type: 'load', epoch: 1, scenario: calm({ initial: { roll_deg: 10 }, solver: { max_steps: 100 } }) });
+    h.send({ type: 'play', epoch: 1, from: 0, speed: 50 });
+    h.run(2000);
+    const failed = h.out.filter((m) => m.type === 'failed');
+    expect(failed.length).toBe(1);
+    expect(h.rows(1).length).toBeGreaterThan(1);
+    const n = h.out.length;
+    h.run(1000);
+    expect(h.out.length).toBe(n);
+  });
+
+  it('exports exactly the CLI run (runToCsv) for a scenario and duration', () => {
+    const h = harness();
+    const s = calm({ initial: { roll_deg: 10 } });
+    h.send({ type: 'export', id: 7, scenario: s, duration: 3.5, command: 'simulate seakeep-scenario.json --duration 3.5' });
+    const m = h.out[0];
+    expect(m.type).toBe('csv');
+    const p = prepareScenario(s);
+    if (!p.ok || m.type !== 'csv') throw new Error('bad');
+    let ref = '';
+    runToCsv(p.value, 'simulate seakeep-scenario.json --duration 3.5', (c) => { ref += c; }, 3.5);
+    expect(m.text).toBe(ref);
+    expect(m.failure).toBeNull();
+  });
+
+  it('sends the Sea components and mooring lines when the scenario has them', () => {
+    if (!findParam('sea.type') || !findParam('mooring.enabled')) return;
+    const h = harness();
+    h.send({ type: 'load', epoch: 1, scenario: { sea: { type: 'regular' }, mooring: { enabled: true } } });
+    const m = h.out[0];
+    expect(m.type).toBe('loaded');
+    if (m.type !== 'loaded') return;
+    expect(m.info.sea?.amplitude.length).toBe(1);
+    expect(m.info.mooring?.lines.length).toBe(4);
+    expect(m.info.channels).toContain('line1_tension_kN');
+  });
+});
