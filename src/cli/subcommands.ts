@@ -7,6 +7,7 @@ import { MooringSystem } from '../physics/mooring/system.ts';
 import { solveStaticEquilibrium } from '../physics/analysis/statics.ts';
 import { prepareScenario } from '../physics/run.ts';
 import type { CliIo } from './main.ts';
+import { ANALYSIS_SUBCOMMANDS } from './analysisCommands.ts';
 
 export type Subcommand = (args: readonly string[], io: CliIo) => number;
 
@@ -106,6 +107,7 @@ export function installStatics(loader: (file: string | null, preset: string | nu
 export const SUBCOMMANDS: Record<string, Subcommand> = {
   line,
   static: statics,
+  ...ANALYSIS_SUBCOMMANDS,
 };
 
 export function runSubcommand(name: string, args: readonly string[], io: CliIo): number {

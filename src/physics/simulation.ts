@@ -75,21 +75,26 @@ export class Simulation {
   // (emitUpTo repeats this expression inline: a call returning a double would box it.)
 
   /**
-   * Integrates up to tEnd and calls onRow (with a reused buffer: copy it) for every grid time up
-   * to and including tEnd. Returns false if the integration failed (see `failure`).
+   * Emits (through onRow, with a reused buffer: copy it) every grid row with time <= tEnd,
+   * integrating as far as needed. The integrator's steps never depend on tEnd: it steps past
+   * tEnd when a row needs it and keeps that state, so advancing in many slices (the browser)
+   * gives bit-identical rows to one call (the CLI). Returns false if the integration failed
+   * (see `failure`); the rows before the failure have been emitted.
    */
   advance(tEnd: number, onRow: (row: Float64Array) => void): boolean {
     if (this.failure) return false;
     const integ = this.integrator;
-    // Rows that fall at the current time (the first row, or after a restart).
-    this.emitUpTo(onRow);
-    while (integ.t < tEnd - 1e-12 * Math.max(1, Math.abs(tEnd))) {
-      const outcome = integ.step(tEnd);
+    const eps = 1e-9 * this.outputInterval;
+    for (;;) {
+      this.emitUpTo(onRow, tEnd);
+      if (this.nextSampleTime > tEnd + eps) return true;
+      const outcome = integ.step(Infinity);
       if (!outcome.ok) {
         this.failure = outcome.failure;
         return false;
       }
-      this.emitUpTo(onRow);
+      // Rows inside this step are sampled before any model changes at its end (a line parting).
+      this.emitUpTo(onRow, tEnd);
       this.checkValidity(integ.y);
       let changed = false;
       for (const m of this.model.forceModels) {
@@ -100,7 +105,11 @@ export class Simulation {
         if (!restart.ok) { this.failure = restart.failure; return false; }
       }
     }
-    return true;
+  }
+
+  /** Time of the last row emitted (-Infinity before the first). */
+  get lastRowTime(): number {
+    return this.nextSample === 0 ? -Infinity : this.gridTime(this.nextSample - 1);
   }
 
   /** Writes the row for time t and state x into out (length channels.length). */
@@ -131,14 +140,14 @@ export class Simulation {
 
   get stats(): Readonly<IntegratorStats> { return this.integrator.stats; }
 
-  /** Emits every grid row up to the integrator's current time (allocation-free: times live in arrays). */
-  private emitUpTo(onRow: (row: Float64Array) => void): void {
+  /** Emits every grid row up to min(integrator time, tEnd) (allocation-free: times live in arrays). */
+  private emitUpTo(onRow: (row: Float64Array) => void, tEnd: number): void {
     const integ = this.integrator;
     const eps = 1e-9 * this.outputInterval;
     const clock = this.sampleTime;
     for (;;) {
       const ts = Math.round((this.t0 + this.nextSample * this.outputInterval) * 1e9) / 1e9;
-      if (ts > integ.t + eps) return;
+      if (ts > integ.t + eps || ts > tEnd + eps) return;
       clock[0] = Math.max(Math.min(ts, integ.t), integ.tPrev);
       integ.interpolateAt(this.xs, clock);
       clock[0] = ts;

@@ -200,7 +200,7 @@ export class SimHost {
         r.anchorSim = reached;
         r.anchorWall = this.env.now();
       }
-      if (lagging) this.env.post({ type: 'rows', epoch: r.epoch, data: new Float64Array(0), columns: sim.channels.length, count: 0, simTime: sim.time, lagging });
+      if (lagging) this.env.post({ type: 'rows', epoch: r.epoch, data: new Float64Array(0), columns: sim.channels.length, count: 0, simTime: Math.max(sim.lastRowTime, sim.t0), lagging });
     } catch (e) {
       r.playing = false;
       this.env.post({ type: 'error', epoch: r.epoch, message: e instanceof Error ? `${e.name}: ${e.message}` : String(e) });
@@ -225,16 +225,19 @@ export class SimHost {
     };
     // Advance in slices of a few output intervals so that the deadline is checked often.
     const slice = Math.max(sim.outputInterval * 4, 0.05);
-    let ok = true;
-    if (tEnd <= sim.time) ok = sim.advance(sim.time, onRow);
-    while (ok && sim.time < tEnd - 1e-12) {
-      ok = sim.advance(Math.min(tEnd, sim.time + slice), onRow);
+    // Rows, not the integrator's time, say how far the run has got (the integrator may be a
+    // step ahead: its steps never depend on the slices, so the rows match the CLI's).
+    const reachedTime = () => Math.max(sim.lastRowTime, sim.t0);
+    let ok = sim.advance(reachedTime(), onRow);
+    // Each slice ends at least one row further, so the loop always progresses.
+    while (ok && sim.nextSampleTime <= tEnd) {
+      ok = sim.advance(Math.min(tEnd, sim.nextSampleTime + slice), onRow);
       if (this.env.now() >= deadline) break;
     }
     this.flush(r, false);
     this.reportEvents(r);
     if (!ok && sim.failure) this.fail(r, sim.failure.t, sim.failure.message);
-    return sim.time;
+    return reachedTime();
   }
 
   private flush(r: Run, lagging: boolean): void {
@@ -242,7 +245,7 @@ export class SimHost {
     const sim = r.prepared.built.simulation;
     const cols = sim.channels.length;
     const data = this.batch.slice(0, this.batchCount * cols);
-    this.env.post({ type: 'rows', epoch: r.epoch, data, columns: cols, count: this.batchCount, simTime: sim.time, lagging }, [data.buffer]);
+    this.env.post({ type: 'rows', epoch: r.epoch, data, columns: cols, count: this.batchCount, simTime: Math.max(sim.lastRowTime, sim.t0), lagging }, [data.buffer]);
     this.batchCount = 0;
   }
 

@@ -56,12 +56,9 @@ describe('determinism', () => {
     expect(child.stdout === inProcess).toBe(true);
   }, 120_000);
 
-  // KNOWN GAP (see docs/robustness.md): Simulation.advance(tEnd) makes the integrator land its last
-  // step exactly on tEnd, so advancing in slices (as the browser worker does, slice ends following
-  // the wall clock and the speed factor) changes the step sequence and every value at the tolerance
-  // level. `it.fails` keeps the suite green and turns red once advance() is made slice-independent:
-  // then make this a plain `it`.
-  it.fails('advancing in slices gives the same rows as one advance (needed for browser = CLI, bit for bit)', () => {
+  // The browser worker advances in slices that follow the wall clock and the speed factor; the
+  // integrator's steps must not depend on where the slices end.
+  it('advancing in slices gives the same rows as one advance (needed for browser = CLI, bit for bit)', () => {
     const rowsOf = (slice: number | null) => {
       const p = prepareScenario(presetScenario('free-roll'));
       if (!p.ok) throw new Error('invalid');
@@ -72,6 +69,10 @@ describe('determinism', () => {
       else for (let t = 0; t < 20;) { t = Math.min(20, t + slice); sim.advance(t, onRow); }
       return rows;
     };
-    expect(rowsOf(0.2)).toEqual(rowsOf(null));
+    const whole = rowsOf(null);
+    expect(whole.length).toBe(401);
+    expect(rowsOf(0.2)).toEqual(whole);
+    expect(rowsOf(0.0137)).toEqual(whole);
+    expect(rowsOf(3.3)).toEqual(whole);
   });
 });

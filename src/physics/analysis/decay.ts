@@ -129,7 +129,13 @@ export function runDecayAnalysis(scenario: unknown, opts: DecayAnalysisOptions =
     sim.advance(duration * c / chunks, (row) => { if (k < n) { t[k] = row[0]; y[k] = row[col]; k++; } });
     opts.onProgress?.(c / chunks);
   }
-  const measured = analyseDecay(t.subarray(0, k), y.subarray(0, k), mean);
+  // Use the record only while the motion is well above the integrator's noise: up to the last
+  // sample whose offset exceeds 1e-3 of the largest (later crossings are rounding, not dynamics).
+  let peak = 0;
+  for (let i = 0; i < k; i++) peak = Math.max(peak, Math.abs(y[i] - mean));
+  let used = k;
+  while (used > 1 && Math.abs(y[used - 1] - mean) < 1e-3 * peak) used--;
+  const measured = analyseDecay(t.subarray(0, used), y.subarray(0, used), mean);
   const modes = dampedModes(linearSystem(sim.model, eq));
   const theory = modeOf(modes, dof);
   const rel = (a: number | null | undefined, b: number | null | undefined) => (a != null && b != null && b !== 0 ? (a - b) / b : null);

@@ -5,6 +5,7 @@
  */
 import { complex, eigs, inv, lusolve, type Complex } from 'mathjs';
 import { toRows } from '../linalg.ts';
+import { staticResidual } from './statics.ts';
 import type { VesselModel } from '../vesselModel.ts';
 
 export interface NaturalPeriods {
@@ -40,23 +41,6 @@ export function naturalPeriods(model: VesselModel): NaturalPeriods {
 // ------------------------------------------------------------------------------------------------
 // The linearised model as matrices, its damped modes, and its frequency response.
 
-/** A 6-DOF body whose stiffness the linearisation adds (the mooring: MooringSystem.restoringStiffness). */
-interface StiffForceModel {
-  restoringStiffness(eta: ArrayLike<number>, out: Float64Array): Float64Array;
-}
-
-function hasStiffness(m: unknown): m is StiffForceModel {
-  return typeof (m as { restoringStiffness?: unknown }).restoringStiffness === 'function';
-}
-
-/**
- * The time-domain model linearised about the pose eta0 (default: calm-water rest), nu = eta_dot at
- * first order (psi0 = 0, small angles):  M eta_ddot + D eta_dot + C eta = tau.
- * M = M_RB + M_A (about CO), D = the linear damping D_L (viscous + the sea section's radiation
- * damping at its frequency; quadratic drag and C(nu) nu drop out at first order),
- * C = diag(0, 0, G33, G44, G55, 0) + every force model's restoringStiffness (the mooring).
- * Row-major 6x6 Float64Arrays.
- */
 export interface LinearSystem {
   readonly M: Float64Array;
   readonly D: Float64Array;
@@ -64,14 +48,26 @@ export interface LinearSystem {
 }
 
 export function linearSystem(model: VesselModel, eta0: ArrayLike<number> = [0, 0, 0, 0, 0, 0]): LinearSystem {
+  // Tangent stiffness of every non-wave load about eta0 by central differences of the static
+  // residual tau(eta) - g(eta): at rest in calm water this is G; about a moored equilibrium it also
+  // holds the mooring's stiffness and the rotation of the extra buoyancy and line pull with the body.
   const C = new Float64Array(36);
-  C[14] = model.restoring.G33; C[21] = model.restoring.G44; C[28] = model.restoring.G55;
-  const K = new Float64Array(36);
-  for (const f of model.forceModels) {
-    if (!hasStiffness(f)) continue;
-    f.restoringStiffness(eta0, K);
-    for (let i = 0; i < 36; i++) C[i] += K[i];
+  const steps = [1e-4, 1e-4, 1e-4, 1e-6, 1e-6, 1e-6];
+  const e = new Float64Array(6), fp = new Float64Array(6), fm = new Float64Array(6);
+  for (let j = 0; j < 6; j++) {
+    for (let i = 0; i < 6; i++) e[i] = eta0[i];
+    e[j] = eta0[j] + steps[j];
+    staticResidual(model, e, fp);
+    e[j] = eta0[j] - steps[j];
+    staticResidual(model, e, fm);
+    for (let i = 0; i < 6; i++) C[i * 6 + j] = -(fp[i] - fm[i]) / (2 * steps[j]);
   }
+  // Entries at the level of the differencing noise are zeros (they only slow the eigen-solver).
+  let cmax = 0;
+  for (let i = 0; i < 36; i++) cmax = Math.max(cmax, Math.abs(C[i] * (i % 6 < 3 ? 1 : 1e-3) * (Math.floor(i / 6) < 3 ? 1e3 : 1)));
+  for (let i = 0; i < 36; i++) if (Math.abs(C[i] * (i % 6 < 3 ? 1 : 1e-3) * (Math.floor(i / 6) < 3 ? 1e3 : 1)) < 1e-9 * cmax) C[i] = 0;
+  // Restore any warm starts (mooring line solves) at the pose itself.
+  staticResidual(model, eta0, fp);
   return { M: Float64Array.from(model.M), D: Float64Array.from(model.D_L), C };
 }
 
@@ -123,7 +119,7 @@ export function dampedModes(sys: LinearSystem): DampedMode[] {
     }
     A[6 + i][i] = 1;
   }
-  const { eigenvectors } = eigs(A);
+  const { eigenvectors } = eigs(A, { precision: 1e-10 });
   const modes: DampedMode[] = [];
   for (const { value, vector } of eigenvectors) {
     const [re, im] = reIm(value);

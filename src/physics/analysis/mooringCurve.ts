@@ -1,0 +1,62 @@
+/**
+ * Static restoring curve of a mooring: the horizontal restoring force and every line's fairlead
+ * tension against a surge or sway offset of the barge (other DOFs held at the mean pose: heave,
+ * heel and trim from the lines' vertical pull are not solved for), with the tangent stiffness at
+ * the mean pose from MooringSystem.restoringStiffness beside it.
+ */
+import { prepareScenario } from '../run.ts';
+import type { ValidationIssue } from '../scenario/paramSpec.ts';
+import { MooringSystem } from '../mooring/system.ts';
+
+export type OffsetDof = 'surge' | 'sway';
+
+export interface MooringCurve {
+  readonly dof: OffsetDof;
+  /** Offsets from the mean pose (m, NED x for surge, y for sway). */
+  readonly offsets: Float64Array;
+  /** Restoring force -tau_dof (N): positive pulls back towards the mean pose for a positive offset. */
+  readonly force: Float64Array;
+  /** Fairlead tension of each line (N), tensions[line][offset]. */
+  readonly tensions: Float64Array[];
+  readonly lineNames: readonly string[];
+  /** Tangent stiffness K_dof,dof at the mean pose (N/m) from restoringStiffness. */
+  readonly stiffnessAtMean: number;
+  /** The mean pose the offsets are taken from (the static equilibrium if the scenario asks for it). */
+  readonly meanPose: Float64Array;
+}
+
+export type MooringCurveResult = { ok: true; value: MooringCurve } | { ok: false; issues: ValidationIssue[] };
+
+/** The curve of a MooringSystem about a pose (default the origin). */
+export function mooringStaticCurve(system: MooringSystem, dof: OffsetDof, offsets: readonly number[], meanPose: ArrayLike<number> = [0, 0, 0, 0, 0, 0]): MooringCurve {
+  const j = dof === 'surge' ? 0 : 1;
+  const eta = new Float64Array(6);
+  const tau = new Float64Array(6);
+  const n = system.lineCount;
+  const force = new Float64Array(offsets.length);
+  const tensions = Array.from({ length: n }, () => new Float64Array(offsets.length));
+  offsets.forEach((d, i) => {
+    for (let k = 0; k < 6; k++) eta[k] = meanPose[k];
+    eta[j] += d;
+    system.loadsAtPose(eta, tau);
+    // Body-frame load at the mean heading; for psi = 0 body x, y are NED x, y.
+    force[i] = -tau[j];
+    for (let k = 0; k < n; k++) tensions[k][i] = system.isParted(k) ? 0 : system.lineResult(k).tension;
+  });
+  const K = system.restoringStiffness(meanPose, new Float64Array(36));
+  return {
+    dof, offsets: Float64Array.from(offsets), force, tensions,
+    lineNames: Array.from({ length: n }, (_, k) => system.lineName(k)),
+    stiffnessAtMean: K[j * 7], meanPose: Float64Array.from(Array.from({ length: 6 }, (_, k) => meanPose[k])),
+  };
+}
+
+/** Builds the scenario and returns its mooring's static curve; an issue if the scenario is not moored. */
+export function mooringCurveForScenario(scenario: unknown, dof: OffsetDof, offsets: readonly number[]): MooringCurveResult {
+  const prepared = prepareScenario(scenario);
+  if (!prepared.ok) return { ok: false, issues: prepared.issues };
+  const built = prepared.value.built;
+  const system = built.simulation.model.forceModels.find((f): f is MooringSystem => f instanceof MooringSystem);
+  if (!system) return { ok: false, issues: [{ path: 'mooring.enabled', message: 'the scenario has no mooring: set mooring.enabled = true (or give mooring.lines)' }] };
+  return { ok: true, value: mooringStaticCurve(system, dof, offsets, built.equilibrium ?? new Float64Array(6)) };
+}

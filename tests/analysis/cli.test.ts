@@ -1,0 +1,67 @@
+/** The analysis subcommands: decay, rao and mooring-curve; exit code 2 naming the bad option. */
+import { describe, expect, it } from 'vitest';
+import { main, EXIT_INVALID, EXIT_OK } from '../../src/cli/main.ts';
+import { raoCsvHeader } from '../../src/physics/analysis/rao.ts';
+
+function run(args: string[]) {
+  let out = '', err = '';
+  const code = main(args, { stdout: (s) => { out += s; }, stderr: (s) => { err += s; } });
+  return { code, out, err };
+}
+const dataLines = (s: string) => s.split('\n').filter((l) => l && !l.startsWith('#'));
+
+describe('npm run simulate -- decay | rao | mooring-curve', () => {
+  it('decay --preset free-heave writes a one-row CSV with simulated and linear periods', () => {
+    const r = run(['decay', '--preset', 'free-heave']);
+    expect(r.code).toBe(EXIT_OK);
+    const [header, row] = dataLines(r.out);
+    const h = header.split(','), v = row.split(',');
+    expect(v[h.indexOf('dof')]).toBe('heave');
+    const sim = Number(v[h.indexOf('period_sim_s')]), th = Number(v[h.indexOf('period_theory_damped_s')]);
+    expect(Math.abs(sim / th - 1)).toBeLessThan(0.005);
+    expect(r.err).toMatch(/heave: period .* simulated vs .* linear/);
+  });
+
+  it('rao writes CSV with the documented header, one row per frequency, progress on stderr', () => {
+    const r = run(['rao', '--heading', '180', '--omega', '1.0,1.4', '--jobs', '1']);
+    expect(r.code).toBe(EXIT_OK);
+    const lines = dataLines(r.out);
+    expect(lines[0]).toBe(raoCsvHeader().join(','));
+    expect(lines).toHaveLength(3);
+    expect(r.err).toMatch(/rao: 2\/2/);
+    expect(r.out).toMatch(/# phase: e\^\{\+i omega t\}/);
+  });
+
+  it('mooring-curve on the moored preset', () => {
+    const r = run(['mooring-curve', '--preset', 'wave-mooring', '--dof', 'sway', '--offsets', '-1:1:1']);
+    expect(r.code).toBe(EXIT_OK);
+    const lines = dataLines(r.out);
+    expect(lines[0]).toBe('offset_m,restoring_force_kN,line1_tension_kN,line2_tension_kN,line3_tension_kN,line4_tension_kN');
+    expect(lines).toHaveLength(4);
+    expect(r.out).toMatch(/tangent stiffness at the mean pose/);
+  });
+
+  it('bad arguments exit 2 and name the option', () => {
+    const cases: [string[], RegExp][] = [
+      [['rao', '--heading', '180'], /--omega is required/],
+      [['rao', '--omega', '1'], /--heading is required/],
+      [['rao', '--heading', 'north', '--omega', '1'], /--heading must be a number/],
+      [['rao', '--heading', '180', '--omega', '0.3:2:0'], /--omega must be/],
+      [['rao', '--heading', '180', '--omega', '50'], /--omega must be/],
+      [['rao', '--heading', '180', '--omega', '1', '--jobs', '0'], /--jobs must be/],
+      [['decay', '--dof', 'heel'], /--dof must be one of/],
+      [['decay', '--preset', 'nope'], /unknown preset 'nope'/],
+      [['decay', '--wobble', '1'], /unknown option --wobble/],
+      [['mooring-curve', '--offsets', 'x'], /--offsets must be/],
+      [['mooring-curve', '--dof', 'heave'], /--dof must be surge or sway/],
+      [['mooring-curve'], /mooring\.enabled/],
+      [['decay', '--set', 'initial.roll_deg=95'], /initial\.roll_deg = 95 deg is outside/],
+    ];
+    for (const [args, re] of cases) {
+      const r = run(args);
+      expect(r.code, args.join(' ')).toBe(EXIT_INVALID);
+      expect(r.err, args.join(' ')).toMatch(re);
+      expect(r.out).toBe('');
+    }
+  });
+});

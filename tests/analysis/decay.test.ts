@@ -1,0 +1,74 @@
+/**
+ * Free decay of the presets against the linear theory of the same model: damped periods and
+ * damping ratios from the eigenvalues of the 12x12 state matrix (dampedModes).
+ */
+import { describe, expect, it } from 'vitest';
+import { runDecayAnalysis } from '../../src/physics/analysis/decay.ts';
+import { dampedModes, linearSystem, modeOf, naturalPeriods } from '../../src/physics/analysis/linearModes.ts';
+import { prepareScenario } from '../../src/physics/run.ts';
+import { presetScenario } from '../../src/physics/scenario/presets.ts';
+import { expectRel } from '../helpers/tolerance.ts';
+
+describe('free decay against linear theory', () => {
+  for (const [preset, dof] of [['free-heave', 'heave'], ['free-roll', 'roll'], ['free-pitch', 'pitch']] as const) {
+    it(`${preset}: period within 0.5 % and damping ratio within 5 % of the damped linear mode`, () => {
+      const r = runDecayAnalysis(presetScenario(preset));
+      expect(r.ok).toBe(true);
+      if (!r.ok) return;
+      const d = r.value;
+      expect(d.dof).toBe(dof);
+      expect(d.failure).toBeNull();
+      expect(d.measured.upCrossings).toBeGreaterThanOrEqual(5);
+      expectRel(d.measured.period!, d.theory!.dampedPeriod, 0.005, 0, `${dof} period`);
+      expectRel(d.measured.dampingRatio!, d.theory!.zeta, 0.05, 0, `${dof} zeta`);
+      expect(d.theory!.zeta).toBeGreaterThan(0.005);
+    });
+  }
+
+  it('reports progress and honours an explicit DOF and duration', () => {
+    const fractions: number[] = [];
+    const r = runDecayAnalysis(presetScenario('free-roll'), { dof: 'roll', duration: 20, onProgress: (x) => fractions.push(x) });
+    expect(r.ok).toBe(true);
+    if (r.ok) expect(r.value.t.at(-1)).toBe(20);
+    expect(fractions.at(-1)).toBe(1);
+    expect(fractions.every((x, i) => i === 0 || x > fractions[i - 1])).toBe(true);
+  });
+
+  it('an invalid scenario comes back as issues, not an exception', () => {
+    const r = runDecayAnalysis({ initial: { roll_deg: 99 } });
+    expect(r.ok).toBe(false);
+    if (!r.ok) expect(r.issues[0].path).toBe('initial.roll_deg');
+  });
+});
+
+describe('dampedModes', () => {
+  const built = (s: Record<string, unknown>) => {
+    const r = prepareScenario(s);
+    if (!r.ok) throw new Error(r.issues[0].message);
+    return r.value.built;
+  };
+  it('undamped: natural periods equal the generalized eigenproblem (naturalPeriods)', () => {
+    const model = built({ damping: { cd_linear_m_s: 0, b44_N_m_s: 0, b55_N_m_s: 0, b66_N_m_s: 0 } }).simulation.model;
+    const modes = dampedModes(linearSystem(model));
+    const T = naturalPeriods(model);
+    expectRel(modeOf(modes, 'heave')!.undampedPeriod, T.heave!, 1e-9);
+    expectRel(modeOf(modes, 'roll')!.undampedPeriod, T.roll!, 1e-9);
+    expectRel(modeOf(modes, 'pitch')!.undampedPeriod, T.pitch!, 1e-9);
+    for (const m of modes) expect(Math.abs(m.zeta)).toBeLessThan(1e-9);
+  });
+  it('heave (decoupled) has exactly zeta = D33 / (2 sqrt(C33 M33))', () => {
+    const model = built({ damping: { cd_linear_m_s: 1 } }).simulation.model;
+    const h = modeOf(dampedModes(linearSystem(model)), 'heave')!;
+    expectRel(h.zeta, h.zetaDecoupled, 1e-9);
+    expectRel(h.omegaD, h.omegaN * Math.sqrt(1 - h.zeta ** 2), 1e-9);
+  });
+  it('a moored barge has surge, sway and yaw modes from the mooring stiffness', () => {
+    const b = built({ mooring: { enabled: true }, simulation: { start_from_equilibrium: true } });
+    const modes = dampedModes(linearSystem(b.simulation.model, b.equilibrium!));
+    const surge = modeOf(modes, 'surge');
+    expect(surge).not.toBeNull();
+    expect(surge!.undampedPeriod).toBeGreaterThan(20);
+    expect(modeOf(modes, 'sway')).not.toBeNull();
+    expect(modeOf(modes, 'yaw')).not.toBeNull();
+  });
+});
