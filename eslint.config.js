@@ -25,8 +25,24 @@ export default tseslint.config(
         ],
       }],
       'no-restricted-globals': ['error', 'window', 'document', 'self', 'performance', 'setTimeout', 'setInterval', 'requestAnimationFrame', 'postMessage', 'process', 'Date', 'console'],
-      'no-restricted-properties': ['error', { object: 'Math', property: 'random', message: 'Use the seeded PRNG in src/physics/random.ts.' }],
+      'no-restricted-properties': ['error',
+        { object: 'Math', property: 'random', message: 'Use the seeded PRNG in src/physics/random.ts.' },
+        // Engines differ in the last bits of these (Node vs Chromium): use src/physics/detmath.ts.
+        ...['sin', 'cos', 'tan', 'exp', 'log', 'pow', 'atan', 'atan2', 'tanh', 'sinh', 'cosh', 'asinh', 'acosh', 'atanh',
+          'log1p', 'expm1', 'hypot', 'cbrt', 'log10', 'log2', 'asin', 'acos'].map((property) => ({
+          object: 'Math', property, message: 'Not bit-identical across engines: import it from src/physics/detmath.ts.',
+        })),
+      ],
+      'no-restricted-syntax': ['error',
+        { selector: "BinaryExpression[operator='**']", message: 'x ** y is not bit-identical across engines: multiply, or use pow from detmath.ts.' },
+        { selector: "AssignmentExpression[operator='**=']", message: 'x **= y is not bit-identical across engines: use pow from detmath.ts.' },
+      ],
     },
+  },
+  {
+    // detmath implements the functions the rule above forbids (and may reference Math for checks).
+    files: ['src/physics/detmath.ts'],
+    rules: { 'no-restricted-properties': 'off', 'no-restricted-syntax': 'off' },
   },
   {
     files: ['src/worker/**/*.ts'],

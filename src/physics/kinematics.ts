@@ -2,6 +2,7 @@
  * Kinematics of the zyx (yaw-pitch-roll) Euler angles, Fossen (2011) Sec. 2.2.1.
  * eta_dot = J(eta) nu with J = blockdiag(R(Theta), T(Theta)).
  */
+import { cos, sin } from './detmath';
 
 /** |cos(theta)| below this is treated as the Euler singularity at theta = +-90 deg. */
 export const EULER_SINGULARITY_COS = 1e-9;
@@ -11,9 +12,9 @@ export const EULER_SINGULARITY_COS = 1e-9;
  * Writes 9 numbers row-major.
  */
 export function rotationZyx(out: Float64Array, phi: number, theta: number, psi: number): Float64Array {
-  const cphi = Math.cos(phi), sphi = Math.sin(phi);
-  const cth = Math.cos(theta), sth = Math.sin(theta);
-  const cpsi = Math.cos(psi), spsi = Math.sin(psi);
+  const cphi = cos(phi), sphi = sin(phi);
+  const cth = cos(theta), sth = sin(theta);
+  const cpsi = cos(psi), spsi = sin(psi);
   out[0] = cpsi * cth;
   out[1] = -spsi * cphi + cpsi * sth * sphi;
   out[2] = spsi * sphi + cpsi * cphi * sth;
@@ -32,10 +33,10 @@ export function rotationZyx(out: Float64Array, phi: number, theta: number, psi: 
  * does not exist; floating-point cos(pi/2) is 6e-17, not 0, so the guard is explicit.
  */
 export function eulerRateMatrix(out: Float64Array, phi: number, theta: number): boolean {
-  const cth = Math.cos(theta);
+  const cth = cos(theta);
   if (Math.abs(cth) < EULER_SINGULARITY_COS) return false;
-  const cphi = Math.cos(phi), sphi = Math.sin(phi);
-  const tth = Math.sin(theta) / cth;
+  const cphi = cos(phi), sphi = sin(phi);
+  const tth = sin(theta) / cth;
   out[0] = 1; out[1] = sphi * tth; out[2] = cphi * tth;
   out[3] = 0; out[4] = cphi; out[5] = -sphi;
   out[6] = 0; out[7] = sphi / cth; out[8] = cphi / cth;

@@ -12,6 +12,7 @@
  * z, phi, theta are measured from the calm-water equilibrium, so g(0) = 0 (W = B at rest).
  */
 import type { BargeParticulars, Environment } from './vessel.ts';
+import { atan, cos, sin, tan } from './detmath.ts';
 
 export type RestoringKind = 'linear' | 'linear-consistent' | 'wall-sided';
 export const RESTORING_KINDS: readonly RestoringKind[] = ['wall-sided', 'linear-consistent', 'linear'];
@@ -76,12 +77,12 @@ export class Restoring {
   }
 
   private wallSidedMoment(a: number, GM: number, BM: number): number {
-    const t = Math.tan(a);
-    return this.weight * Math.sin(a) * (GM + 0.5 * BM * t * t);
+    const t = tan(a);
+    return this.weight * sin(a) * (GM + 0.5 * BM * t * t);
   }
 
   private wallSidedPotential(a: number, GM: number, BM: number): number {
-    const c = Math.cos(a);
+    const c = cos(a);
     return this.weight * (GM * (1 - c) + 0.5 * BM * (1 / c + c - 2));
   }
 }
@@ -91,5 +92,5 @@ export class Restoring {
  * immerses (freeboard) or the bilge emerges (draft), whichever comes first.
  */
 export function deckEdgeAngle(breadthOrLength: number, draft: number, depth: number): number {
-  return Math.atan(Math.min(depth - draft, draft) / (breadthOrLength / 2));
+  return atan(Math.min(depth - draft, draft) / (breadthOrLength / 2));
 }

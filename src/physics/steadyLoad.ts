@@ -1,5 +1,6 @@
 /** A steady environmental load (wind or current) given in NED, applied at the body origin. */
 import { ETA, type ForceModel, type ModelWarning } from './forceModel.ts';
+import { cos, sin } from './detmath.ts';
 
 export class SteadyLoad implements ForceModel {
   readonly id = 'steady';
@@ -11,8 +12,8 @@ export class SteadyLoad implements ForceModel {
 
   addLoads(tau: Float64Array, _t: number, x: Float64Array): void {
     const phi = x[ETA + 3], theta = x[ETA + 4], psi = x[ETA + 5];
-    const cphi = Math.cos(phi), sphi = Math.sin(phi), cth = Math.cos(theta), sth = Math.sin(theta);
-    const cpsi = Math.cos(psi), spsi = Math.sin(psi);
+    const cphi = cos(phi), sphi = sin(phi), cth = cos(theta), sth = sin(theta);
+    const cpsi = cos(psi), spsi = sin(psi);
     const fx = this.forceNorth, fy = this.forceEast, n = this.yawMoment;
     // f_body = R^T f_ned; the NED moment [0, 0, N] maps to R^T [0, 0, N] (third row of R is R^T's third column).
     tau[0] += cpsi * cth * fx + spsi * cth * fy;

@@ -5,6 +5,8 @@
  * Nothing here is hard-coded to the 42 m barge: change L, B, D or the loading and all follows.
  */
 
+import { pow } from './detmath.ts';
+
 export interface Environment {
   /** Water density (kg/m^3). */
   readonly rho: number;
@@ -107,9 +109,9 @@ export function deriveBargeParticulars(load: BargeLoading, env: Environment): Pa
   // A slack tank's free surface lowers the effective CG by rho_c i / (rho nabla); a full or empty tank has none.
   const slack = load.fullness > 0 && load.fullness < 1;
   const n = load.tankDivisions;
-  const iT = load.tankLength * load.tankBreadth ** 3 / (12 * n * n);
+  const iT = load.tankLength * load.tankBreadth * load.tankBreadth * load.tankBreadth / (12 * n * n);
   const nL = load.tankLengthwiseDivisions;
-  const iL = load.tankBreadth * load.tankLength ** 3 / (12 * nL * nL);
+  const iL = load.tankBreadth * load.tankLength * load.tankLength * load.tankLength / (12 * nL * nL);
   const fsT = load.freeSurface && slack ? load.cargoDensity * iT / (env.rho * volume) : 0;
   const fsL = load.freeSurface && slack ? load.cargoDensity * iL / (env.rho * volume) : 0;
   const GM_T = KB + BM_T - KG - fsT;
@@ -122,12 +124,12 @@ export function deriveBargeParticulars(load: BargeLoading, env: Environment): Pa
   // Inertia about the total CG: lightship with standard radii, cargo as a solid block (liquid inertia
   // is usually taken frozen for rigid-body motion; its free surface is in GM above).
   const zgKeel = KG; // vertical CG above keel used for parallel-axis shifts
-  const lsIx = load.lightshipMass * ((LIGHTSHIP_R44_OVER_B * B) ** 2 + (load.lightshipKG - zgKeel) ** 2);
-  const lsIy = load.lightshipMass * ((LIGHTSHIP_R55_OVER_L * L) ** 2 + (load.lightshipKG - zgKeel) ** 2);
-  const lsIz = load.lightshipMass * ((LIGHTSHIP_R55_OVER_L * L) ** 2);
+  const lsIx = load.lightshipMass * (sq(LIGHTSHIP_R44_OVER_B * B) + sq(load.lightshipKG - zgKeel));
+  const lsIy = load.lightshipMass * (sq(LIGHTSHIP_R55_OVER_L * L) + sq(load.lightshipKG - zgKeel));
+  const lsIz = load.lightshipMass * sq(LIGHTSHIP_R55_OVER_L * L);
   const cw = load.tankBreadth, cl = load.tankLength, ch = cargoHeight;
-  const cIx = cargoMass * ((cw * cw + ch * ch) / 12 + (cargoKG - zgKeel) ** 2);
-  const cIy = cargoMass * ((cl * cl + ch * ch) / 12 + (cargoKG - zgKeel) ** 2);
+  const cIx = cargoMass * ((cw * cw + ch * ch) / 12 + sq(cargoKG - zgKeel));
+  const cIy = cargoMass * ((cl * cl + ch * ch) / 12 + sq(cargoKG - zgKeel));
   const cIz = cargoMass * (cl * cl + cw * cw) / 12;
   const r44 = load.r44Override ?? Math.sqrt((lsIx + cIx) / mass);
   const r55 = load.r55Override ?? Math.sqrt((lsIy + cIy) / mass);
@@ -153,13 +155,13 @@ export function bargeParticularsFromMassProperties(p: {
   const mass = p.rho * volume;
   const KB = p.draft / 2;
   const KG = p.draft - p.zg;
-  const BM_T = p.breadth ** 2 / (12 * p.draft);
-  const BM_L = p.length ** 2 / (12 * p.draft);
+  const BM_T = sq(p.breadth) / (12 * p.draft);
+  const BM_L = sq(p.length) / (12 * p.draft);
   return {
     length: p.length, breadth: p.breadth, depth: p.depth, draft: p.draft, mass, volume,
     waterplaneArea: p.length * p.breadth, KB, KG, BM_T, BM_L, freeSurfaceCorrection: 0,
     GM_T: KB + BM_T - KG, GM_L: KB + BM_L - KG, rg: [0, 0, p.zg],
-    Ig: diag3(mass * p.r44 ** 2, mass * p.r55 ** 2, mass * p.r66 ** 2),
+    Ig: diag3(mass * sq(p.r44), mass * sq(p.r55), mass * sq(p.r66)),
     radiiOfGyration: [p.r44, p.r55, p.r66],
   };
 }
@@ -187,14 +189,19 @@ export function addedMassDiagonal(p: BargeParticulars, env: Environment, opt: Ad
   const { length: L, breadth: B, draft: T, volume } = p;
   const rho = env.rho;
   const Cb = p.volume / (L * B * T);
-  const A11 = 2.7 * rho * volume ** (5 / 3) / (L * L);
-  const A22 = (rho * L ** 3 / 2) * Math.PI * (T / L) ** 2 * (1 + 0.16 * Cb * B / T - 5.1 * (B / L) ** 2);
-  const A66 = (rho * L ** 5 / 2) * Math.PI * (T / L) ** 2 * (1 / 12 + 0.017 * Cb * B / T - 0.33 * B / L);
+  const A11 = 2.7 * rho * pow(volume, 5 / 3) / (L * L);
+  const A22 = (rho * L * L * L / 2) * Math.PI * sq(T / L) * (1 + 0.16 * Cb * B / T - 5.1 * sq(B / L));
+  const A66 = (rho * L * L * L * L * L / 2) * Math.PI * sq(T / L) * (1 / 12 + 0.017 * Cb * B / T - 0.33 * B / L);
   const A33 = opt.heaveFactor * rho * B * T * L;
   const I44co = p.Ig[0] + p.mass * p.rg[2] * p.rg[2];
   const A44 = opt.rollFraction * I44co;
   const A55 = A33 * L * L / 12;
   return Float64Array.of(A11, A22, A33, A44, A55, A66);
+}
+
+/** x squared (x ** 2 is avoided in the core: see detmath.ts). */
+function sq(x: number): number {
+  return x * x;
 }
 
 function diag3(a: number, b: number, c: number): Float64Array {

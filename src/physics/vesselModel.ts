@@ -16,6 +16,7 @@ import { coriolisTimesNu, rigidBodyMassMatrix } from './rigidBody.ts';
 import { fromRows, toRows } from './linalg.ts';
 import { Restoring, type RestoringKind } from './restoring.ts';
 import type { BargeParticulars, Environment } from './vessel.ts';
+import { cos, sin } from './detmath.ts';
 
 export interface VesselModelConfig {
   readonly particulars: BargeParticulars;
@@ -88,9 +89,9 @@ export class VesselModel {
     const t = time[0];
     const R = this.R, T = this.T;
     const phi = x[ETA + 3], theta = x[ETA + 4], psi = x[ETA + 5];
-    const cphi = Math.cos(phi), sphi = Math.sin(phi);
-    const cth = Math.cos(theta), sth = Math.sin(theta);
-    const cpsi = Math.cos(psi), spsi = Math.sin(psi);
+    const cphi = cos(phi), sphi = sin(phi);
+    const cth = cos(theta), sth = sin(theta);
+    const cpsi = cos(psi), spsi = sin(psi);
     if (Math.abs(cth) < EULER_SINGULARITY_COS) {
       dx.fill(NaN);
       return;

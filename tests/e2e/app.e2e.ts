@@ -151,12 +151,11 @@ describe('Seakeep in the browser', () => {
     expect(Math.abs(browserPeriod / cliPeriod - 1)).toBeLessThan(0.02);
   });
 
-  // Byte-for-byte identity also needs the same elementary functions: Node 20's V8 and Chromium's
-  // differ in the last bit of Math.sin/cos/exp/pow/... for some arguments, so the rows may differ
-  // in the last digits (the test then requires every number within 1e-9 relative and all the
-  // text identical). See docs/app.md, "Determinism".
-  it('exports the CLI\'s CSV: same comments, header, grid and numbers (byte for byte where the engines\' Math agrees)', async () => {
-    const scenario = { initial: { roll_deg: 5, z_m: 0.1 } }; // the default sea and mooring, when present
+  // Byte-for-byte identity: the core uses its own elementary functions (src/physics/detmath.ts),
+  // because Node's V8 and Chromium's differ in the last bit of Math.sin/cos/exp/pow, and its steps
+  // do not depend on how playback slices the run (Simulation.advance).
+  it('exports the CLI\'s CSV byte for byte, and the rows recorded while playing equal the CLI\'s rows', async () => {
+    const scenario = { initial: { roll_deg: 5, z_m: 0.1 } };
     const { page } = await open(scenario);
     await setSpeed(page, 2);
     await act(page, 'play');
@@ -165,6 +164,8 @@ describe('Seakeep in the browser', () => {
     const dir = mkdtempSync(join(tmpdir(), 'seakeep-e2e-'));
     const [csvDownload] = await Promise.all([page.waitForEvent('download', { timeout: 30000 }), act(page, 'export-csv')]);
     await csvDownload.saveAs(join(dir, 'browser.csv'));
+    const [recDownload] = await Promise.all([page.waitForEvent('download', { timeout: 30000 }), act(page, 'export-recorded')]);
+    await recDownload.saveAs(join(dir, 'recorded.csv'));
     const [jsonDownload] = await Promise.all([page.waitForEvent('download'), act(page, 'download-scenario')]);
     expect(jsonDownload.suggestedFilename()).toBe('seakeep-scenario.json');
     await jsonDownload.saveAs(join(dir, 'seakeep-scenario.json'));
@@ -184,21 +185,16 @@ describe('Seakeep in the browser', () => {
       process.chdir(cwd);
     }
     writeFileSync(join(dir, 'cli.csv'), cli);
-    const header = (s: string) => s.split('\n').find((l) => !l.startsWith('#'));
-    expect(header(browserCsv)).toBe(header(cli));
-    const a = browserCsv.split('\n'), b = cli.split('\n');
-    expect(a.length).toBe(b.length);
-    let differing = 0;
-    for (let i = 0; i < a.length; i++) {
-      if (a[i] === b[i]) continue;
-      expect(a[i].startsWith('#')).toBe(false);
-      const x = a[i].split(',').map(Number), y = b[i].split(',').map(Number);
-      expect(x.length).toBe(y.length);
-      expect(x[0]).toBe(y[0]);
-      for (let k = 0; k < x.length; k++) expect(Math.abs(x[k] - y[k])).toBeLessThanOrEqual(1e-9 * Math.max(Math.abs(x[k]), Math.abs(y[k])) + 1e-12);
-      differing++;
-    }
-    console.log(`browser vs CLI CSV: ${a.length} lines, ${differing} rows differ in the last digits${differing ? ' (engine Math differences)' : ' (byte for byte identical)'}`);
+    expect(browserCsv.length).toBeGreaterThan(1000);
+    expect(browserCsv).toBe(cli);
+    // The live recording: played in slices at 2x on the wall clock, yet the same rows as the CLI.
+    const dataLines = (text: string) => text.split('\n').filter((l) => l !== '' && !l.startsWith('#'));
+    const recorded = dataLines(readFileSync(join(dir, 'recorded.csv'), 'utf8'));
+    const cliLines = dataLines(cli);
+    expect(recorded[0]).toBe(cliLines[0]);
+    expect(recorded.length).toBeGreaterThan(20);
+    const n = Math.min(recorded.length, cliLines.length);
+    expect(recorded.slice(0, n)).toEqual(cliLines.slice(0, n));
   });
 
   it('refuses an out-of-range value with a message next to the control and keeps running', async () => {
@@ -243,7 +239,8 @@ describe('Seakeep in the browser', () => {
   });
 
   it('an integration failure pauses, shows the message, keeps the rows and offers a restart', async () => {
-    const { page } = await open(calm({ initial: { roll_deg: 10 }, solver: { max_steps: 100 } }));
+    // 100 steps of at most 10 ms: the run fails about 1 s in.
+    const { page } = await open(calm({ initial: { roll_deg: 10 }, solver: { max_steps: 100, max_step_s: 0.01 } }));
     await act(page, 'play');
     await page.waitForFunction(() => (window as any).__seakeep.state().state === 'failed', null, { timeout: 20000 });
     const s = await state(page);

@@ -10,6 +10,7 @@
  * port-starboard symmetry X(360 - b) = P X(b), P = diag(1, -1, 1, -1, 1, -1).
  */
 import { frequencyResponse, type ComplexVector } from './linearModes.ts';
+import { cos, sin } from '../detmath.ts';
 
 export const BEM_FRAME_SIGN = [1, -1, -1, 1, -1, -1] as const;
 const MIRROR_SIGN = [1, -1, 1, -1, 1, -1] as const;
@@ -52,8 +53,8 @@ export function bemExcitationNed(data: BemData, headingDeg: number, i: number): 
   DOFS.forEach((d, j) => {
     const s = BEM_FRAME_SIGN[j] * (mirror ? MIRROR_SIGN[j] : 1);
     const ph = table[d].phase_deg[i] * Math.PI / 180;
-    re[j] = s * table[d].amp[i] * Math.cos(ph);
-    im[j] = s * table[d].amp[i] * Math.sin(ph);
+    re[j] = s * table[d].amp[i] * cos(ph);
+    im[j] = s * table[d].amp[i] * sin(ph);
   });
   return { re, im };
 }

@@ -7,6 +7,7 @@
 import { prepareScenario } from '../run.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { dampedModes, linearSystem, modeOf, DOF_NAMES, type DampedMode, type DofName } from './linearModes.ts';
+import { log } from '../detmath.ts';
 
 export interface DecayResult {
   /** Mean up-crossing interval (s); null with fewer than two up-crossings. */
@@ -42,7 +43,7 @@ export function analyseDecay(t: ArrayLike<number>, y: ArrayLike<number>, mean = 
   const usable = peaks.filter((p) => p > 0);
   if (usable.length >= 2) {
     const n = Math.min(usable.length - 1, 5);
-    const delta = Math.log(usable[0] / usable[n]) / n;
+    const delta = log(usable[0] / usable[n]) / n;
     dampingRatio = delta / Math.sqrt(4 * Math.PI * Math.PI + delta * delta);
   }
   return { period, upCrossings: crossings.length, dampingRatio, peaks };

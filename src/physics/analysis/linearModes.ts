@@ -7,6 +7,7 @@ import { complex, eigs, inv, lusolve, type Complex } from 'mathjs';
 import { toRows } from '../linalg.ts';
 import { staticResidual } from './statics.ts';
 import type { VesselModel } from '../vesselModel.ts';
+import { hypot } from '../detmath.ts';
 
 export interface NaturalPeriods {
   /** Seconds; null where the mode has no restoring or is unstable. */
@@ -123,12 +124,12 @@ export function dampedModes(sys: LinearSystem): DampedMode[] {
   const modes: DampedMode[] = [];
   for (const { value, vector } of eigenvectors) {
     const [re, im] = reIm(value);
-    const wn = Math.hypot(re, im);
+    const wn = hypot(re, im);
     if (!(im > 1e-9 * Math.max(1, wn))) continue;
     const vec = toNumberArray(vector).map(reIm);
     let dominant = 0, best = -1;
     for (let i = 0; i < 6; i++) {
-      const w = Math.hypot(vec[6 + i][0], vec[6 + i][1]) * Math.sqrt(Math.abs(sys.M[i * 7]));
+      const w = hypot(vec[6 + i][0], vec[6 + i][1]) * Math.sqrt(Math.abs(sys.M[i * 7]));
       if (w > best) { best = w; dominant = i; }
     }
     const Cii = sys.C[dominant * 7], Mii = sys.M[dominant * 7], Dii = sys.D[dominant * 7];

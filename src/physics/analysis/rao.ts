@@ -18,6 +18,7 @@ import { WaveLoadModel } from '../waves/waveLoads.ts';
 import type { VesselModel } from '../vesselModel.ts';
 import { DOF_COLUMNS } from './decay.ts';
 import { dampedModes, frequencyResponse, linearSystem, DOF_NAMES, type ComplexVector } from './linearModes.ts';
+import { atan2, cos, exp, hypot, log, sin } from '../detmath.ts';
 
 const DEG = 180 / Math.PI;
 
@@ -53,7 +54,7 @@ export function fitSinusoid(t: ArrayLike<number>, y: ArrayLike<number>, omega: n
   const phi = new Float64Array(p);
   const basis = (i: number) => {
     const s = (t[i] - mid) / half;
-    phi[0] = Math.cos(omega * t[i]); phi[1] = Math.sin(omega * t[i]); phi[2] = 1;
+    phi[0] = cos(omega * t[i]); phi[1] = sin(omega * t[i]); phi[2] = 1;
     if (p > 3) phi[3] = s;
     if (p > 4) phi[4] = s * s;
   };
@@ -88,11 +89,11 @@ export function fitSinusoid(t: ArrayLike<number>, y: ArrayLike<number>, omega: n
     let trend = 0;
     for (let r = 2; r < p; r++) trend += coef[r] * phi[r];
     meanTrend += trend;
-    ss += (y[i] - f) ** 2;
+    ss += (y[i] - f) * (y[i] - f);
   }
   const re = coef[0], im = -coef[1];
   return {
-    re, im, amplitude: Math.hypot(re, im), phase: Math.atan2(im, re),
+    re, im, amplitude: hypot(re, im), phase: atan2(im, re),
     mean: n > 0 ? meanTrend / n : 0, rmsResidual: n > 0 ? Math.sqrt(ss / n) : 0, samples: n,
   };
 }
@@ -113,8 +114,8 @@ export function frequencyDomainRao(model: VesselModel, eta0: ArrayLike<number> =
   const re = new Float64Array(6), im = new Float64Array(6);
   wave.closedForm.excitation(omega, k, dir - eta0[5], wave.speed, re, im, wave.includeFkHorizontal);
   // Elevation phase at the mean position relative to the earth origin: e^{-i k (x cos psi_w + y sin psi_w)}.
-  const shift = -k * (eta0[0] * Math.cos(dir) + eta0[1] * Math.sin(dir));
-  const cs = Math.cos(shift), sn = Math.sin(shift);
+  const shift = -k * (eta0[0] * cos(dir) + eta0[1] * sin(dir));
+  const cs = cos(shift), sn = sin(shift);
   for (let i = 0; i < 6; i++) {
     const r = re[i] * cs - im[i] * sn, m = re[i] * sn + im[i] * cs;
     re[i] = r; im[i] = m;
@@ -236,9 +237,9 @@ export function runRaoCase(base: Readonly<Record<string, unknown>>, headingDeg: 
   const eps = opts.settleTolerance ?? 1e-3;
   const maxSettle = opts.maxSettle ?? 1500;
   const warnings: string[] = sim.warnings.map((w) => `${w.code}: ${w.message}`);
-  let settleTime = sigma > 0 ? Math.log(1 / eps) / sigma : maxSettle;
+  let settleTime = sigma > 0 ? log(1 / eps) / sigma : maxSettle;
   if (settleTime > maxSettle) {
-    warnings.push(`rao.settle: the slowest mode decays at ${sigma.toExponential(2)} 1/s; the wait was capped at ${maxSettle} s (transient about ${(Math.exp(-sigma * maxSettle) * 100).toPrecision(2)} % left)`);
+    warnings.push(`rao.settle: the slowest mode decays at ${sigma.toExponential(2)} 1/s; the wait was capped at ${maxSettle} s (transient about ${(exp(-sigma * maxSettle) * 100).toPrecision(2)} % left)`);
     settleTime = maxSettle;
   }
   let cycles = Math.max(2, Math.round(opts.windowCycles ?? 10));
@@ -281,8 +282,8 @@ export function runRaoCase(base: Readonly<Record<string, unknown>>, headingDeg: 
   let convergence = 0;
   for (let j = 0; j < 6; j++) {
     const floor = j >= 3 ? 1e-3 * k : 1e-3;
-    const d = Math.hypot(h1.rao.re[j] - h2.rao.re[j], h1.rao.im[j] - h2.rao.im[j]);
-    convergence = Math.max(convergence, d / (Math.hypot(full.rao.re[j], full.rao.im[j]) + floor));
+    const d = hypot(h1.rao.re[j] - h2.rao.re[j], h1.rao.im[j] - h2.rao.im[j]);
+    convergence = Math.max(convergence, d / (hypot(full.rao.re[j], full.rao.im[j]) + floor));
   }
   return {
     ok: true,
@@ -325,8 +326,8 @@ export function raoSweep(
 
 /** Amplitude (m/m or deg/m) and phase (deg, in (-180, 180]) of DOF j of a complex RAO vector. */
 export function amplitudePhase(v: ComplexVector, j: number): { amplitude: number; phaseDeg: number } {
-  const a = Math.hypot(v.re[j], v.im[j]);
-  return { amplitude: j >= 3 ? a * DEG : a, phaseDeg: Math.atan2(v.im[j], v.re[j]) * DEG };
+  const a = hypot(v.re[j], v.im[j]);
+  return { amplitude: j >= 3 ? a * DEG : a, phaseDeg: atan2(v.im[j], v.re[j]) * DEG };
 }
 
 /** Smallest signed difference a - b of two angles in degrees, in (-180, 180]. */
@@ -363,12 +364,12 @@ export function raoCsvRow(r: RaoCaseResult): number[] {
  * rotations: then phase is meaningless).
  */
 export function raoAgreement(r: RaoCaseResult, j: number, floor: number): { amplitudeError: number; phaseErrorDeg: number } | null {
-  const a = Math.hypot(r.timeDomain.re[j], r.timeDomain.im[j]);
-  const b = Math.hypot(r.frequencyDomain.re[j], r.frequencyDomain.im[j]);
+  const a = hypot(r.timeDomain.re[j], r.timeDomain.im[j]);
+  const b = hypot(r.frequencyDomain.re[j], r.frequencyDomain.im[j]);
   if (b < floor) return null;
   return {
     amplitudeError: (a - b) / b,
-    phaseErrorDeg: phaseDifferenceDeg(Math.atan2(r.timeDomain.im[j], r.timeDomain.re[j]) * DEG, Math.atan2(r.frequencyDomain.im[j], r.frequencyDomain.re[j]) * DEG),
+    phaseErrorDeg: phaseDifferenceDeg(atan2(r.timeDomain.im[j], r.timeDomain.re[j]) * DEG, atan2(r.frequencyDomain.im[j], r.frequencyDomain.re[j]) * DEG),
   };
 }
 

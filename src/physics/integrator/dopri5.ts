@@ -6,6 +6,7 @@
  * Failure is data: step() returns a typed outcome, and the state before the failure is kept.
  */
 import * as tableau from './tableau.ts';
+import { pow } from '../detmath.ts';
 
 // Local copies: some module loaders (tsx in Node) turn namespace members into getters, which
 // would cost a call per coefficient inside the stage loops.
@@ -196,10 +197,10 @@ export class DormandPrince54 {
         continue;
       }
 
-      const fac11 = Math.pow(err, EXPO1);
+      const fac11 = pow(err, EXPO1);
       if (err <= 1) {
         // Accepted: PI controller (Gustafsson), with no growth right after a rejection.
-        let fac = fac11 / Math.pow(this.errOld, BETA);
+        let fac = fac11 / pow(this.errOld, BETA);
         fac = Math.max(1 / FAC_MAX, Math.min(1 / FAC_MIN, fac / SAFETY));
         let hNew = h / fac;
         if (this.lastRejected) hNew = Math.min(hNew, h);
@@ -266,8 +267,8 @@ export class DormandPrince54 {
     let dnf = 0, dny = 0;
     for (let i = 0; i < n; i++) {
       const sk = this.atol[i] + this.rtol[i] * Math.abs(y[i]);
-      dnf += (f0[i] / sk) ** 2;
-      dny += (y[i] / sk) ** 2;
+      dnf += (f0[i] / sk) * (f0[i] / sk);
+      dny += (y[i] / sk) * (y[i] / sk);
     }
     dnf = Math.sqrt(dnf / n);
     dny = Math.sqrt(dny / n);
@@ -280,11 +281,11 @@ export class DormandPrince54 {
     let der2 = 0;
     for (let i = 0; i < n; i++) {
       const sk = this.atol[i] + this.rtol[i] * Math.abs(y[i]);
-      der2 += ((f1[i] - f0[i]) / sk) ** 2;
+      der2 += ((f1[i] - f0[i]) / sk) * ((f1[i] - f0[i]) / sk);
     }
     der2 = Math.sqrt(der2 / n) / h;
     const der12 = Math.max(Math.abs(der2), dnf);
-    const h1 = der12 <= 1e-15 ? Math.max(1e-6, Math.abs(h) * 1e-3) : Math.pow(0.01 / der12, 1 / 5);
+    const h1 = der12 <= 1e-15 ? Math.max(1e-6, Math.abs(h) * 1e-3) : pow(0.01 / der12, 1 / 5);
     const result = Math.min(100 * h, h1, this.maxStep);
     return Number.isFinite(result) && result > 0 ? result : 1e-6;
   }

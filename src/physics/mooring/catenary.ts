@@ -20,6 +20,7 @@
  */
 
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
+import { asinh, atanh, exp, hypot, log, log1p, sinh, tanh } from '../detmath.ts';
 
 export type CatenaryRegime =
   | 'invalid'
@@ -122,7 +123,7 @@ const BAR_SEED_EA_FRACTION = 0.05;
  * no cancellation when the line is taut (hf >> w L) and no division by hf.
  */
 function asinhDifference(vf: number, va: number, dv: number, tF: number, tA: number): number {
-  return Math.asinh((dv * (vf + va)) / (vf * tA + va * tF));
+  return asinh((dv * (vf + va)) / (vf * tA + va * tF));
 }
 
 // Scratch written by evalClosure: [XF_model - XF, ZF_model - ZF, dXF/dHF, dXF/dVF, dZF/dHF, dZF/dVF].
@@ -135,11 +136,11 @@ const ev = new Float64Array(6);
  */
 function evalClosure(hf: number, vf: number, xf: number, zf: number, L: number, w: number, ea: number, cb: number): void {
   const wl = w * L;
-  const tF = Math.hypot(hf, vf);
+  const tF = hypot(hf, vf);
   if (vf >= wl) {
     // Fully suspended (also taut): Jonkman 2-38 with VA = VF - WL >= 0.
     const va = vf - wl;
-    const tA = Math.hypot(hf, va);
+    const tA = hypot(hf, va);
     const dAsinh = asinhDifference(vf, va, wl, tF, tA);
     ev[0] = (hf / w) * dAsinh + (hf * L) / ea - xf;
     ev[1] = (L * (vf + va)) / (tF + tA) + (vf * L - 0.5 * w * L * L) / ea - zf;
@@ -151,7 +152,7 @@ function evalClosure(hf: number, vf: number, xf: number, zf: number, L: number, 
   } else {
     // Seabed contact: LB = L - VF/W on the seabed; friction CB*W per metre toward the anchor.
     const lb = L - vf / w;
-    const asinhF = Math.asinh(vf / hf);
+    const asinhF = asinh(vf / hf);
     let xSpan = lb + (hf / w) * asinhF + (hf * L) / ea;
     let dxdh = asinhF / w - vf / (tF * w) + L / ea;
     let dxdv = (hf / tF - 1) / w;
@@ -184,7 +185,7 @@ function evalClosure(hf: number, vf: number, xf: number, zf: number, L: number, 
 
 /** acosh(1 + x) for x >= 0 without cancellation. */
 function acosh1p(x: number): number {
-  return Math.log1p(x + Math.sqrt(x * (x + 2)));
+  return log1p(x + Math.sqrt(x * (x + 2)));
 }
 
 // Seed output: [HF, VF].
@@ -213,19 +214,19 @@ function solveInextensibleContact(d: number, h: number, L: number, aMax: number)
 
 /** ln(sinh y) - ln y - target, overflow-free. */
 function logSinhOverY(y: number, target: number): number {
-  return y + Math.log1p(-Math.exp(-2 * y)) - Math.LN2 - Math.log(y) - target;
+  return y + log1p(-exp(-2 * y)) - Math.LN2 - log(y) - target;
 }
 
 /** Solves sinh(y)/y = r (r > 1) for y > 0: ln(sinh y) - ln y = ln r, increasing in y. */
 function solveSinhOverY(r: number): number {
-  const target = Math.log(r);
+  const target = log(r);
   let lo = 0, hi = 1;
   while (logSinhOverY(hi, target) < 0 && hi < 1e6) { lo = hi; hi *= 2; }
   let y = 0.5 * (lo + hi);
   for (let i = 0; i < 100; i++) {
     const gy = logSinhOverY(y, target);
     if (gy > 0) hi = y; else lo = y;
-    const dg = 1 / Math.tanh(y) - 1 / y;
+    const dg = 1 / tanh(y) - 1 / y;
     let next = y - gy / dg;
     if (!(next > lo && next < hi) || !Number.isFinite(next)) next = 0.5 * (lo + hi);
     if (Math.abs(next - y) <= 1e-13 * y) return next;
@@ -236,7 +237,7 @@ function solveSinhOverY(r: number): number {
 
 /** Straight elastic bar (taut) seed: T0 = max(EA (chord/L - 1), W L). */
 function barSeed(xf: number, zf: number, L: number, w: number, ea: number): void {
-  const chord = Math.hypot(xf, zf);
+  const chord = hypot(xf, zf);
   const t0 = Math.max(ea * (chord / L - 1), w * L);
   seed[0] = (t0 * xf) / chord;
   seed[1] = (t0 * zf) / chord + 0.5 * w * L;
@@ -244,9 +245,9 @@ function barSeed(xf: number, zf: number, L: number, w: number, ea: number): void
 
 /** Peyrot & Goulois (1979) seed, the FAST/MoorPy/MoorDyn first guess (kept as a last retry). */
 function peyrotSeed(xf: number, zf: number, L: number, w: number): void {
-  const lambda = L <= Math.hypot(xf, zf) ? 0.2 : Math.sqrt(3 * ((L * L - zf * zf) / (xf * xf) - 1));
+  const lambda = L <= hypot(xf, zf) ? 0.2 : Math.sqrt(3 * ((L * L - zf * zf) / (xf * xf) - 1));
   seed[0] = Math.abs((w * xf) / (2 * lambda));
-  seed[1] = 0.5 * w * (zf / Math.tanh(lambda) + L);
+  seed[1] = 0.5 * w * (zf / tanh(lambda) + L);
 }
 
 /**
@@ -255,10 +256,10 @@ function peyrotSeed(xf: number, zf: number, L: number, w: number): void {
  * otherwise (taut, or ZF >= L) the straight bar.
  */
 function inextensibleSeed(xf: number, zf: number, L: number, w: number, ea: number, lHang: number): void {
-  const chord = Math.hypot(xf, zf);
+  const chord = hypot(xf, zf);
   if (L > zf && chord < L) {
     const aMax = (L * L - zf * zf) / (2 * zf);
-    const dTouch = aMax * Math.asinh(L / aMax);
+    const dTouch = aMax * asinh(L / aMax);
     if (xf <= dTouch) {
       if (xf <= L - zf) {
         // Inextensibly slack, elastically just past the L-shape: tiny HF, VF = weight hanging.
@@ -273,7 +274,7 @@ function inextensibleSeed(xf: number, zf: number, L: number, w: number, ea: numb
       const y = solveSinhOverY(Math.sqrt(L * L - zf * zf) / xf);
       const a = xf / (2 * y);
       seed[0] = w * a;
-      seed[1] = seed[0] * Math.sinh(y + Math.atanh(zf / L));
+      seed[1] = seed[0] * sinh(y + atanh(zf / L));
     }
     if (seed[0] > BAR_SEED_EA_FRACTION * ea || !Number.isFinite(seed[0]) || !Number.isFinite(seed[1])) {
       barSeed(xf, zf, L, w, ea);
@@ -332,7 +333,7 @@ function newton(hf0: number, vf0: number, xf: number, zf: number, L: number, w: 
       if (norm <= RESIDUAL_ACCEPT_RTOL * scale) converged = true;
       break;
     }
-    const relStep = (lambda * Math.max(Math.abs(dh), Math.abs(dv))) / Math.hypot(hfT, vfT);
+    const relStep = (lambda * Math.max(Math.abs(dh), Math.abs(dv))) / hypot(hfT, vfT);
     hf = hfT; vf = vfT; norm = normT;
     ex = ev[0]; ez = ev[1]; j11 = ev[2]; j12 = ev[3]; j21 = ev[4]; j22 = ev[5];
     if (lambda === 1 && relStep <= STEP_RTOL) { converged = true; it++; break; }
@@ -369,12 +370,12 @@ function vfOnZfClosure(hf: number, xf: number, zf: number, L: number, w: number,
  */
 function nestedBisectionSeed(xf: number, zf: number, L: number, w: number, ea: number, cb: number): boolean {
   const wl = w * L;
-  let logLo = Math.log(HF_FLOOR_FRACTION * wl);
+  let logLo = log(HF_FLOOR_FRACTION * wl);
   barSeed(xf, zf, L, w, ea);
-  let logHi = Math.log(Math.max(seed[0], wl));
+  let logHi = log(Math.max(seed[0], wl));
   let found = false;
   for (let k = 0; k < 60; k++) {
-    const hf = Math.exp(logHi);
+    const hf = exp(logHi);
     evalClosure(hf, vfOnZfClosure(hf, xf, zf, L, w, ea, cb), xf, zf, L, w, ea, cb);
     if (ev[0] > 0) { found = true; break; }
     logLo = logHi; logHi += Math.LN2 * 4;
@@ -382,11 +383,11 @@ function nestedBisectionSeed(xf: number, zf: number, L: number, w: number, ea: n
   if (!found) return false;
   for (let k = 0; k < 200 && logHi - logLo > 1e-15 * Math.max(1, Math.abs(logHi)); k++) {
     const mid = 0.5 * (logLo + logHi);
-    const hf = Math.exp(mid);
+    const hf = exp(mid);
     evalClosure(hf, vfOnZfClosure(hf, xf, zf, L, w, ea, cb), xf, zf, L, w, ea, cb);
     if (ev[0] > 0) logHi = mid; else logLo = mid;
   }
-  seed[0] = Math.exp(0.5 * (logLo + logHi));
+  seed[0] = exp(0.5 * (logLo + logHi));
   seed[1] = vfOnZfClosure(seed[0], xf, zf, L, w, ea, cb);
   return Number.isFinite(seed[0]) && Number.isFinite(seed[1]);
 }
@@ -416,12 +417,12 @@ function fail(out: CatenaryResult, reason: string): CatenaryResult {
 /** Finishes a converged solve: anchor forces, seabed length, regime, tension. */
 function finish(out: CatenaryResult, hf: number, vf: number, iterations: number): CatenaryResult {
   const { length: L, w, cb } = out;
-  out.hf = hf; out.vf = vf; out.tension = Math.hypot(hf, vf);
+  out.hf = hf; out.vf = vf; out.tension = hypot(hf, vf);
   out.iterations = iterations;
   const wl = w * L;
   if (vf >= wl) {
     out.ha = hf; out.va = vf - wl; out.seabedLength = 0;
-    out.regime = Math.hypot(out.xf, out.zf) >= L ? 'taut' : 'suspended';
+    out.regime = hypot(out.xf, out.zf) >= L ? 'taut' : 'suspended';
   } else {
     const lb = L - vf / w;
     out.seabedLength = lb;
@@ -430,7 +431,7 @@ function finish(out: CatenaryResult, hf: number, vf: number, iterations: number)
     out.ha = ha > 0 ? ha : 0;
     out.regime = cb > 0 && ha <= 0 ? 'seabed_contact_anchor_slack' : 'seabed_contact';
   }
-  out.anchorTension = Math.hypot(out.ha, out.va);
+  out.anchorTension = hypot(out.ha, out.va);
   out.anchorUplift = out.va > 0;
   out.converged = true; out.reason = ''; out.hasSolution = true;
   return out;
@@ -479,7 +480,7 @@ export function solveCatenary(
     const vf = (ea * (zf - L)) / L + 0.5 * w * L;
     const va = vf - w * L;
     // Limit XF -> 0 of dHF/dXF = HF/XF from XF = HF [ln(VF/VA)/W + L/EA].
-    k[0] = va > 0 ? 1 / (Math.log(vf / va) / w + L / ea) : 0;
+    k[0] = va > 0 ? 1 / (log(vf / va) / w + L / ea) : 0;
     k[1] = 0; k[2] = 0; k[3] = ea / L;
     out.xf = 0;
     out.hf = 0; out.vf = vf; out.tension = vf; out.ha = 0; out.va = va > 0 ? va : 0;
@@ -544,7 +545,7 @@ export function catenaryPointAt(res: CatenaryResult, s: number, out: Float64Arra
   const vaStar = vf - w * L; // signed vertical tension at the anchor end of the catenary equations
   if (vaStar >= 0) {
     const vs = vaStar + w * s;
-    const tS = Math.hypot(hf, vs), tA = Math.hypot(hf, vaStar);
+    const tS = hypot(hf, vs), tA = hypot(hf, vaStar);
     out[0] = hf > 0 && s > 0 ? (hf / w) * asinhDifference(vs, vaStar, w * s, tS, tA) + (s * hf) / ea : 0;
     out[1] = (s > 0 ? (s * (vs + vaStar)) / (tS + tA) : 0) + (s / ea) * (vaStar + 0.5 * w * s);
     out[2] = tS;
@@ -561,9 +562,9 @@ export function catenaryPointAt(res: CatenaryResult, s: number, out: Float64Arra
   }
   const vs = w * (s - lb);
   const sus = s - lb;
-  out[0] = lb + seabedStretch(lb, hf, lb, xb, fw, ea) + (hf / w) * Math.asinh(vs / hf) + (sus * hf) / ea;
-  out[1] = (Math.hypot(hf, vs) - hf) / w + (sus * (0.5 * w * sus)) / ea;
-  out[2] = Math.hypot(hf, vs);
+  out[0] = lb + seabedStretch(lb, hf, lb, xb, fw, ea) + (hf / w) * asinh(vs / hf) + (sus * hf) / ea;
+  out[1] = (hypot(hf, vs) - hf) / w + (sus * (0.5 * w * sus)) / ea;
+  out[2] = hypot(hf, vs);
   return out;
 }
 
@@ -615,7 +616,7 @@ export function validateCatenaryInputs(
   if (bad(ea) || ea <= 0) issues.push({ path: `${prefix}ea`, message: `EA must be > 0 N (got ${ea})` });
   if (bad(cb) || cb < 0) issues.push({ path: `${prefix}cb`, message: `friction coefficient must be >= 0 (got ${cb})` });
   if (issues.length === 0 && maxTension !== undefined && Number.isFinite(maxTension) && maxTension > 0) {
-    const chord = Math.hypot(xf, zf);
+    const chord = hypot(xf, zf);
     const reach = length * (1 + maxTension / ea);
     if (chord > reach) {
       const minLength = chord / (1 + maxTension / ea);

@@ -12,6 +12,7 @@ import {
   DEFAULT_WARNING_FRACTION, MooringSystem, chainEaFromMass, defaultSpreadLines,
   submergedWeightFromMass, type HullBox, type MooringLineDef,
 } from './system.ts';
+import { hypot } from '../detmath.ts';
 
 const GROUP = 'Mooring';
 
@@ -141,7 +142,7 @@ export function validateSpread(settings: MooringSettings, hull: HullBox, waterDe
   const h = waterDepth + (hull.depth - hull.draft); // deck fairlead above seabed
   const ea = settings.ea_N ?? chainEaFromMass(settings.line_mass_kg_m);
   const mbl = settings.breaking_load_kN * 1000;
-  const chord = Math.hypot(settings.radial_distance_m, h);
+  const chord = hypot(settings.radial_distance_m, h);
   const minLength = chord / (1 + mbl / ea);
   if (settings.line_length_m < minLength) {
     issues.push({
@@ -221,7 +222,7 @@ export function parseMooringLines(value: unknown, waterDepth?: number, rhoWater 
       issues.push({ path: `${at}.anchor_ned_m`, message: `the anchor must lie on the seabed: z = water depth ${fmt(waterDepth)} m (got ${anchor[2]})` });
       return;
     }
-    const xf = Math.hypot(fair[0] - anchor[0], fair[1] - anchor[1]);
+    const xf = hypot(fair[0] - anchor[0], fair[1] - anchor[1]);
     const zf = anchor[2] - fair[2];
     if (!(zf > 0)) {
       issues.push({ path: `${at}.anchor_ned_m`, message: `the anchor must be below the fairlead (anchor z ${anchor[2]} m, fairlead z ${fair[2]} m)` });

@@ -19,6 +19,7 @@ import { rotationZyx } from '../kinematics.ts';
 import {
   createCatenaryResult, fillCatenaryProfile, solveCatenary, type CatenaryResult,
 } from './catenary.ts';
+import { cos, hypot, sin } from '../detmath.ts';
 
 /** Density of steel used to convert a chain's mass in air to submerged weight (kg/m^3). */
 export const STEEL_DENSITY = 7850;
@@ -150,7 +151,7 @@ export class MooringSystem implements ForceModel {
       f[i] = eta[etaOffset + i] + R[3 * i] * b[0] + R[3 * i + 1] * b[1] + R[3 * i + 2] * b[2];
     }
     const dx = f[0] - a[0], dy = f[1] - a[1];
-    const xf = Math.hypot(dx, dy);
+    const xf = hypot(dx, dy);
     // Horizontal direction anchor -> fairlead; arbitrary (and irrelevant, HF = 0) when vertical.
     line.ux = xf > 0 ? dx / xf : 0;
     line.uy = xf > 0 ? dy / xf : 0;
@@ -359,7 +360,7 @@ export function defaultSpreadLines(
   const zDeck = -(hull.depth - hull.draft);
   const w = submergedWeightFromMass(spread.massPerMetre, rhoWater, g);
   const ea = spread.ea ?? chainEaFromMass(spread.massPerMetre);
-  const c = Math.cos(spread.spreadAngle), s = Math.sin(spread.spreadAngle);
+  const c = cos(spread.spreadAngle), s = sin(spread.spreadAngle);
   const corners: [number, number, string][] = [
     [1, 1, 'bow starboard'], [1, -1, 'bow port'], [-1, -1, 'stern port'], [-1, 1, 'stern starboard'],
   ];

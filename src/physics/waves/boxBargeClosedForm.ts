@@ -21,6 +21,7 @@
  */
 
 import { G_DEFAULT } from './dispersion';
+import { cos, exp, expm1, pow, sin } from '../detmath';
 
 export interface BoxBargeGeometry {
   /** Length (m). */
@@ -79,7 +80,7 @@ export function rollFitCoefficients(BoverT: number): RollFit {
 export function sinc(x: number): number {
   const ax = Math.abs(x);
   if (ax < 1e-4) return 1 - (x * x) / 6;
-  return Math.sin(x) / x;
+  return sin(x) / x;
 }
 
 /** p(x) = 3 (sin x - x cos x)/x^3, -> 1 as x -> 0 (pitch kernel shape). */
@@ -89,7 +90,7 @@ export function pitchKernel(x: number): number {
     const x2 = x * x;
     return 1 - x2 / 10 + (x2 * x2) / 280;
   }
-  return (3 * (Math.sin(x) - x * Math.cos(x))) / (x * x * x);
+  return (3 * (sin(x) - x * cos(x))) / (x * x * x);
 }
 
 /**
@@ -140,10 +141,10 @@ export class BoxBargeClosedForm {
   smith(k: number): number {
     const T = this.T;
     const h = this.depth;
-    const e = Math.exp(-k * T);
+    const e = exp(-k * T);
     if (h === Infinity) return e;
-    const e2h = Math.exp(-2 * k * h);
-    const e2hT = Math.exp(-2 * k * (h - T));
+    const e2h = exp(-2 * k * h);
+    const e2hT = exp(-2 * k * (h - T));
     return (e * (1 + e2hT)) / (1 + e2h);
   }
 
@@ -152,17 +153,17 @@ export class BoxBargeClosedForm {
     const T = this.T;
     const h = this.depth;
     if (k * T < 1e-8) return T;
-    if (h === Infinity) return -Math.expm1(-k * T) / k;
-    const e2h = Math.exp(-2 * k * h);
+    if (h === Infinity) return -expm1(-k * T) / k;
+    const e2h = exp(-2 * k * h);
     const th = (1 - e2h) / (1 + e2h);
-    const s = (Math.exp(-k * T) * (1 - Math.exp(-2 * k * (h - T)))) / (1 + e2h);
+    const s = (exp(-k * T) * (1 - exp(-2 * k * (h - T)))) / (1 + e2h);
     return (th - s) / k;
   }
 
   /** Radiated-wave amplitude ratio A = 2 sin(w_e^2 B/2g) e^{-w_e^2 T/g} (deep-water form). */
   amplitudeRatio(omegaE: number): number {
     const ke = (omegaE * omegaE) / this.g;
-    return 2 * Math.sin(0.5 * ke * this.B) * Math.exp(-ke * this.T);
+    return 2 * sin(0.5 * ke * this.B) * exp(-ke * this.T);
   }
 
   /** Sectional heave damping b33 = rho g^2 A^2/w_e^3 (N s/m per m), without c3d. */
@@ -180,7 +181,7 @@ export class BoxBargeClosedForm {
     const { a, b, d } = this.rollFit;
     const B = this.B;
     return (
-      this.rho * B * this.T * B * B * Math.sqrt((2 * this.g) / B) * a * Math.exp(b * Math.pow(w, -1.3)) * Math.pow(w, d)
+      this.rho * B * this.T * B * B * Math.sqrt((2 * this.g) / B) * a * exp(b * pow(w, -1.3)) * pow(w, d)
     );
   }
 
@@ -199,7 +200,7 @@ export class BoxBargeClosedForm {
 
   /** Encounter frequency w_e = w - k U cos(beta) (U along +x body). */
   static encounter(omega: number, k: number, beta: number, U: number): number {
-    return U === 0 ? omega : omega - k * U * Math.cos(beta);
+    return U === 0 ? omega : omega - k * U * cos(beta);
   }
 
   /**
@@ -239,8 +240,8 @@ export class BoxBargeClosedForm {
   ): void {
     const L = this.L;
     const B = this.B;
-    const cb = Math.cos(beta);
-    const sb = Math.sin(beta);
+    const cb = cos(beta);
+    const sb = sin(beta);
     const omegaE = BoxBargeClosedForm.encounter(omega, k, beta, U);
     const ft = this.ft;
     this.sectionalHeaveExcitation(omega, k, omegaE, ft);
@@ -263,8 +264,8 @@ export class BoxBargeClosedForm {
     if (includeFkHorizontal) {
       const zi = 2 * this.rho * this.g * this.depthIntegral(k);
       const y0 = 0.5 * s * B;
-      const sx = Math.sin(x0);
-      const sy = Math.sin(y0);
+      const sx = sin(x0);
+      const sy = sin(y0);
       // X = 2i rho g B Zint sinc(sB/2) sin(qL/2);  Y = 2i rho g L Zint sinc(qL/2) sin(sB/2)
       re[0] = 0;
       im[0] = zi * B * sinc(y0) * sx;
@@ -283,7 +284,7 @@ export class BoxBargeClosedForm {
     const omegaE = BoxBargeClosedForm.encounter(omega, k, beta, U);
     const ft = this.ft;
     this.sectionalHeaveExcitation(omega, k, omegaE, ft);
-    const f = -sinc(0.5 * k * Math.cos(beta) * this.L) / (this.rho * this.g * this.B);
+    const f = -sinc(0.5 * k * cos(beta) * this.L) / (this.rho * this.g * this.B);
     const nr = f * ft[0];
     const ni = f * ft[1];
     this.denominator(omegaE, out);
@@ -299,7 +300,7 @@ export class BoxBargeClosedForm {
     const omegaE = BoxBargeClosedForm.encounter(omega, k, beta, U);
     const ft = this.ft;
     this.sectionalHeaveExcitation(omega, k, omegaE, ft);
-    const c = (12 * firstMomentKernel(k * Math.cos(beta), this.L)) / (this.rho * this.g * this.B * this.L ** 3);
+    const c = (12 * firstMomentKernel(k * cos(beta), this.L)) / (this.rho * this.g * this.B * this.L * this.L * this.L);
     // numerator -i f~ c
     const nr = ft[1] * c;
     const ni = -ft[0] * c;
@@ -318,7 +319,7 @@ export class BoxBargeClosedForm {
   rollRAO(omega: number, k: number, beta: number, U: number, p: RollRaoParams, out: Float64Array): void {
     const omegaE = Math.abs(BoxBargeClosedForm.encounter(omega, k, beta, U));
     const haskind = omegaE > 1e-3 ? Math.sqrt((this.rho * this.g * this.g * this.b44(omegaE)) / omegaE) : 0;
-    const ki = Math.sin(beta) * haskind * this.L * sinc(0.5 * k * Math.cos(beta) * this.L);
+    const ki = sin(beta) * haskind * this.L * sinc(0.5 * k * cos(beta) * this.L);
     const r = (omegaE * p.TN) / (2 * Math.PI);
     const dr = p.C44 * (1 - r * r);
     const di = omegaE * (this.L * this.b44(omegaE) + (p.mu * p.C44 * p.TN) / Math.PI);

@@ -2,6 +2,7 @@
  * Linear (Airy) dispersion relation omega^2 = g k tanh(k h), for any depth h (h = Infinity is
  * deep water, where k = omega^2/g exactly).
  */
+import { pow, sinh, tanh } from '../detmath';
 
 export const G_DEFAULT = 9.81;
 
@@ -18,9 +19,9 @@ export function waveNumber(omega: number, h: number, g: number = G_DEFAULT): num
   if (!(h > 0)) return NaN;
   const y = k0 * h;
   // Fenton & McKee (1990): k h ~ y * coth(y^(3/4))^(2/3)
-  let x = y * Math.pow(1 / Math.tanh(Math.pow(y, 0.75)), 2 / 3);
+  let x = y * pow(1 / tanh(pow(y, 0.75)), 2 / 3);
   for (let it = 0; it < 50; it++) {
-    const th = Math.tanh(x);
+    const th = tanh(x);
     const f = x * th - y;
     const fp = th + x * (1 - th * th);
     const dx = f / fp;
@@ -33,7 +34,7 @@ export function waveNumber(omega: number, h: number, g: number = G_DEFAULT): num
 /** Angular frequency (rad/s) of a wave with wave number k (rad/m) in depth h (m). */
 export function omegaFromK(k: number, h: number, g: number = G_DEFAULT): number {
   if (!(k > 0)) return 0;
-  const th = h === Infinity ? 1 : Math.tanh(k * h);
+  const th = h === Infinity ? 1 : tanh(k * h);
   return Math.sqrt(g * k * th);
 }
 
@@ -58,5 +59,5 @@ export function groupSpeed(omega: number, h: number, g: number = G_DEFAULT): num
   const c = omega / k;
   const kh2 = 2 * k * h;
   if (h === Infinity || kh2 > 700) return c / 2;
-  return (c / 2) * (1 + kh2 / Math.sinh(kh2));
+  return (c / 2) * (1 + kh2 / sinh(kh2));
 }

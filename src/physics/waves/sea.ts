@@ -15,6 +15,7 @@
 import { Random } from '../random';
 import { G_DEFAULT, omegaFromK, waveNumber } from './dispersion';
 import { jonswapSpectrum } from './spectra';
+import { cos, pow, sin, tanh } from '../detmath';
 
 export type SeaKind = 'none' | 'regular' | 'irregular';
 
@@ -131,8 +132,8 @@ export class Sea {
     this.sinDir = new Float64Array(n);
     for (let i = 0; i < n; i++) {
       this.k[i] = waveNumber(this.omega[i], this.depth, this.g);
-      this.cosDir[i] = Math.cos(this.direction[i]);
-      this.sinDir[i] = Math.sin(this.direction[i]);
+      this.cosDir[i] = cos(this.direction[i]);
+      this.sinDir[i] = sin(this.direction[i]);
     }
     this.rampDuration = args.rampDuration;
     this.characteristics = args.characteristics;
@@ -144,7 +145,7 @@ export class Sea {
     const Tr = this.rampDuration;
     if (t <= 0) return Tr > 0 ? 0 : t < 0 ? 0 : 1;
     if (t >= Tr) return 1;
-    return 0.5 * (1 - Math.cos((Math.PI * t) / Tr));
+    return 0.5 * (1 - cos((Math.PI * t) / Tr));
   }
 
   /** Phase theta_i at earth point (x, y) and time t. */
@@ -163,7 +164,7 @@ export class Sea {
     const c = this.cosDir;
     const s = this.sinDir;
     const p = this.phase;
-    for (let i = 0; i < this.n; i++) z += a[i] * Math.cos(w[i] * t - k[i] * (x * c[i] + y * s[i]) + p[i]);
+    for (let i = 0; i < this.n; i++) z += a[i] * cos(w[i] * t - k[i] * (x * c[i] + y * s[i]) + p[i]);
     return r * z;
   }
 
@@ -209,15 +210,15 @@ export class Sea {
           const c = this.cosDir[m];
           const s = this.sinDir[m];
           const th = this.omega[m] * t - k * (x * c + y * s) + this.phase[m];
-          const ct = Math.cos(th);
+          const ct = cos(th);
           z += a * ct;
           if (normals !== null || displacement !== null) {
-            const st = Math.sin(th);
+            const st = sin(th);
             // d/dx of a cos(theta) = a k c sin(theta)
             zx += a * k * c * st;
             zy += a * k * s * st;
             if (displacement !== null) {
-              const coth = h === Infinity || k * h > 20 ? 1 : 1 / Math.tanh(k * h);
+              const coth = h === Infinity || k * h > 20 ? 1 : 1 / tanh(k * h);
               ddx += a * coth * c * st;
               ddy += a * coth * s * st;
             }
@@ -408,7 +409,7 @@ export function irregularSea(inp: IrregularSeaInput): Sea {
     for (let j = 1; j <= K; j++) {
       const t0 = -Math.PI / 2 + (j - 1) * dth;
       const t1 = t0 + dth;
-      c[j] = c[j - 1] + 0.5 * (Math.pow(Math.max(Math.cos(t0), 0), n) + Math.pow(Math.max(Math.cos(t1), 0), n)) * dth;
+      c[j] = c[j - 1] + 0.5 * (pow(Math.max(cos(t0), 0), n) + pow(Math.max(cos(t1), 0), n)) * dth;
     }
     for (let i = 0; i < N; i++) {
       const target = rng.nextFloat() * c[K];

@@ -18,6 +18,7 @@ import { checkValue } from '../scenario/validate';
 import { calmSea, irregularSea, regularSea, type Sea } from './sea';
 import { G_DEFAULT } from './dispersion';
 import type { RadiationFrequencyMode } from './waveLoads';
+import { tanh } from '../detmath';
 
 const R = 'reset' as const;
 
@@ -231,7 +232,7 @@ export function buildSea(seaObj: unknown, depth_m: number, duration_s: number, g
     const s = regularSea({ amplitude_m: a, period_s: T, wavelength_m: lam, direction_deg: dir, phase_deg: ph, ramp_s: ramp, depth_m, g });
     const c = s.characteristics;
     // Breaking: Miche limit H/lambda = 0.142 tanh(kh) (-> 1/7 in deep water); depth-limited H/h = 0.78.
-    const miche = 0.142 * (depth_m === Infinity ? 1 : Math.tanh(c.k * depth_m));
+    const miche = 0.142 * (depth_m === Infinity ? 1 : tanh(c.k * depth_m));
     if (c.steepness > miche) {
       issues.push({
         path: 'sea.regular.amplitude_m',

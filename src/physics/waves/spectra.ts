@@ -2,6 +2,7 @@
  * Wave spectra in the DNV-RP-C205 forms (omega in rad/s, one-sided, S in m^2 s/rad),
  * omega_p = 2 pi / Tp, Hs = 4 sqrt(m0).
  */
+import { exp, log, pow } from '../detmath';
 
 /** Pierson-Moskowitz: S = 5/16 Hs^2 wp^4 w^-5 exp(-5/4 (w/wp)^-4). */
 export function pmSpectrum(omega: number, hs: number, tp: number): number {
@@ -9,7 +10,7 @@ export function pmSpectrum(omega: number, hs: number, tp: number): number {
   const wp = (2 * Math.PI) / tp;
   const r = wp / omega;
   const r4 = r * r * r * r;
-  return (5 / 16) * hs * hs * wp * wp * wp * wp * Math.pow(omega, -5) * Math.exp(-1.25 * r4);
+  return (5 / 16) * hs * hs * wp * wp * wp * wp * pow(omega, -5) * exp(-1.25 * r4);
 }
 
 /**
@@ -22,7 +23,7 @@ export function jonswapSpectrum(omega: number, hs: number, tp: number, gamma: nu
   const wp = (2 * Math.PI) / tp;
   const sigma = omega <= wp ? 0.07 : 0.09;
   const d = (omega - wp) / (sigma * wp);
-  return (1 - 0.287 * Math.log(gamma)) * spm * Math.pow(gamma, Math.exp(-0.5 * d * d));
+  return (1 - 0.287 * log(gamma)) * spm * pow(gamma, exp(-0.5 * d * d));
 }
 
 /** DNV-RP-C205 recommended peak enhancement factor from Tp/sqrt(Hs). */
@@ -30,7 +31,7 @@ export function dnvGamma(hs: number, tp: number): number {
   const r = tp / Math.sqrt(hs);
   if (r <= 3.6) return 5;
   if (r >= 5) return 1;
-  return Math.exp(5.75 - 1.15 * r);
+  return exp(5.75 - 1.15 * r);
 }
 
 /**
@@ -48,7 +49,7 @@ export function spectralMoment(
   let sum = 0;
   for (let i = 0; i <= m; i++) {
     const w = omegaLo + i * h;
-    const f = w > 0 ? Math.pow(w, n) * S(w) : 0;
+    const f = w > 0 ? pow(w, n) * S(w) : 0;
     sum += f * (i === 0 || i === m ? 1 : i % 2 === 1 ? 4 : 2);
   }
   return (sum * h) / 3;
@@ -58,5 +59,5 @@ export function spectralMoment(
 export function pmCumulativeFraction(omega: number, tp: number): number {
   if (!(omega > 0)) return 0;
   const r = (2 * Math.PI) / tp / omega;
-  return Math.exp(-1.25 * r * r * r * r);
+  return exp(-1.25 * r * r * r * r);
 }

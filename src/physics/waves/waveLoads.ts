@@ -20,6 +20,7 @@
 import type { ForceModel, ModelWarning } from '../forceModel';
 import { BoxBargeClosedForm, type RadiationCoefficients } from './boxBargeClosedForm';
 import type { Sea } from './sea';
+import { cos, sin } from '../detmath';
 
 export interface VesselBox {
   /** Length (m), breadth (m), draft (m) of the box. */
@@ -183,8 +184,8 @@ export class WaveLoadModel implements ForceModel {
    */
   private updateHeading(psi: number): void {
     const sea = this.sea;
-    const cv = Math.cos(psi);
-    const sv = Math.sin(psi);
+    const cv = cos(psi);
+    const sv = sin(psi);
     const L = this.L;
     const B = this.B;
     const L3 = (L * L * L) / 12;
@@ -201,8 +202,8 @@ export class WaveLoadModel implements ForceModel {
       const a = amp[i];
       const q = k * cb;
       const x0 = 0.5 * q * L;
-      const sx = Math.sin(x0);
-      const cx = Math.cos(x0);
+      const sx = sin(x0);
+      const cx = cos(x0);
       const snc = sincS(x0, sx);
       const P = q * L3 * kernelSC(x0, sx, cx);
       const fr = this.fr[i];
@@ -216,8 +217,8 @@ export class WaveLoadModel implements ForceModel {
       if (fk) {
         const sk = k * sb;
         const y0 = 0.5 * sk * B;
-        const sy = Math.sin(y0);
-        const cy = Math.cos(y0);
+        const sy = sin(y0);
+        const cy = cos(y0);
         const zi = this.zint[i];
         sn[o] = -a * zi * B * sincS(y0, sy) * sx;
         sn[o + 1] = -a * zi * L * snc * sy;
@@ -244,8 +245,8 @@ export class WaveLoadModel implements ForceModel {
     let X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
     for (let i = 0; i < sea.n; i++) {
       const th = om[i] * t - kk[i] * (px * cd[i] + py * sd[i]) + ph[i];
-      const ct = Math.cos(th);
-      const st = Math.sin(th);
+      const ct = cos(th);
+      const st = sin(th);
       const o = 6 * i;
       X += sn[o] * st;
       Y += sn[o + 1] * st;
@@ -294,7 +295,7 @@ export function radiationFrequency(
 ): number {
   if (mode === 'natural' || sea.kind === 'none') return Math.sqrt(sea.g / (2 * vessel.T));
   const c = sea.characteristics;
-  const we = c.omega - c.k * speed_mps * Math.cos(c.direction_rad - vesselHeading_rad);
+  const we = c.omega - c.k * speed_mps * cos(c.direction_rad - vesselHeading_rad);
   return Math.abs(we);
 }
 
