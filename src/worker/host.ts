@@ -321,13 +321,8 @@ const LIVE_APPLIERS: readonly { prefix: string; apply(running: VesselModelLike, 
     prefix: 'environment.steady_',
     apply(running, next) {
       const from = next.forceModels.find((m): m is SteadyLoad => m instanceof SteadyLoad);
-      let to = running.forceModels.find((m): m is SteadyLoad => m instanceof SteadyLoad);
-      if (!to) {
-        if (!from) return true;
-        // The steady load has no channels, so adding it keeps the row layout.
-        to = new SteadyLoad(0, 0, 0);
-        (running.forceModels as ForceModel[]).push(to);
-      }
+      const to = running.forceModels.find((m): m is SteadyLoad => m instanceof SteadyLoad);
+      if (!to) return false;
       to.forceNorth = from?.forceNorth ?? 0;
       to.forceEast = from?.forceEast ?? 0;
       to.yawMoment = from?.yawMoment ?? 0;
@@ -337,10 +332,10 @@ const LIVE_APPLIERS: readonly { prefix: string; apply(running: VesselModelLike, 
   {
     prefix: 'mooring.warning_fraction',
     apply(running, next) {
-      const to = running.forceModels.find((m) => m instanceof MooringSystem);
-      const from = next.forceModels.find((m) => m instanceof MooringSystem);
+      const to = running.forceModels.find((m): m is MooringSystem => m instanceof MooringSystem);
+      const from = next.forceModels.find((m): m is MooringSystem => m instanceof MooringSystem);
       if (!to || !from) return false;
-      (to as { warningFraction: number }).warningFraction = from.warningFraction;
+      to.warningFraction = from.warningFraction;
       return true;
     },
   },

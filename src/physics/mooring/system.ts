@@ -101,7 +101,8 @@ export class MooringSystem implements ForceModel {
   readonly id: string;
   readonly channels: readonly string[];
   readonly warnings: ModelWarning[] = [];
-  readonly warningFraction: number;
+  /** Fraction of the MBL above which a line is flagged (a live setting: it only changes the status). */
+  warningFraction: number;
   readonly allowParting: boolean;
   private readonly lines: LineState[];
   private readonly rot = new Float64Array(9);

@@ -98,7 +98,8 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
 
   const fx = num(v, 'environment.steady_force_x_N'), fy = num(v, 'environment.steady_force_y_N');
   const mz = num(v, 'environment.steady_yaw_moment_N_m');
-  if (fx !== 0 || fy !== 0 || mz !== 0) forceModels.push(new SteadyLoad(fx, fy, mz));
+  // Always present (zero by default) so that the browser can change it live.
+  forceModels.push(new SteadyLoad(fx, fy, mz));
 
   const M_A = new Float64Array(36);
   for (let i = 0; i < 6; i++) M_A[i * 7] = A[i];
