@@ -35,10 +35,12 @@ export interface ForceModel {
   /** Short name used as a prefix of its output channels. */
   readonly id: string;
   /**
-   * Adds (+=) this model's generalized load to tau (length 6) at time t for state x.
+   * Adds (+=) this model's generalized load to tau (length 6) at time t = time[0] for state x.
    * Called inside every right-hand-side evaluation: must not allocate, must not change state.
+   * (The time comes in a one-element array because V8 boxes a number argument of a call it does
+   * not inline: see integrator/dopri5.ts, Derivative.)
    */
-  addLoads(tau: Float64Array, t: number, x: Float64Array): void;
+  addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void;
   /** Names of the extra output channels (CSV columns) with units in the name, e.g. 'wave_elev_m'. */
   readonly channels: readonly string[];
   /** Writes this model's channel values at (t, x) into out[offset .. offset + channels.length). */

@@ -12,7 +12,7 @@
  * z, phi, theta are measured from the calm-water equilibrium, so g(0) = 0 (W = B at rest).
  */
 import type { BargeParticulars, Environment } from './vessel.ts';
-import { atan, cos, sin, tan } from './detmath.ts';
+import { atan, cos, sincos } from './detmath.ts';
 
 export type RestoringKind = 'linear' | 'linear-consistent' | 'wall-sided';
 export const RESTORING_KINDS: readonly RestoringKind[] = ['wall-sided', 'linear-consistent', 'linear'];
@@ -27,6 +27,7 @@ export class Restoring {
   private readonly GM_L: number;
   private readonly BM_T: number;
   private readonly BM_L: number;
+  private readonly trig = new Float64Array(4);
 
   constructor(readonly kind: RestoringKind, p: BargeParticulars, env: Environment) {
     this.weight = env.rho * env.g * p.volume;
@@ -45,8 +46,13 @@ export class Restoring {
     let fz: number, kphi: number, ktheta: number;
     if (this.kind === 'wall-sided') {
       fz = this.G33 * z;
-      kphi = this.wallSidedMoment(phi, this.GM_T, this.BM_T);
-      ktheta = this.wallSidedMoment(theta, this.GM_L, this.BM_L);
+      // W sin a (GM + BM tan^2 a / 2), inline with sincos (no boxed doubles in the hot path).
+      const sc = this.trig;
+      sincos(phi, sc, 0);
+      sincos(theta, sc, 2);
+      const tphi = sc[0] / sc[1], tth = sc[2] / sc[3];
+      kphi = this.weight * sc[0] * (this.GM_T + 0.5 * this.BM_T * tphi * tphi);
+      ktheta = this.weight * sc[2] * (this.GM_L + 0.5 * this.BM_L * tth * tth);
     } else {
       fz = this.G33 * z;
       kphi = this.G44 * phi;
@@ -74,11 +80,6 @@ export class Restoring {
         + this.wallSidedPotential(theta, this.GM_L, this.BM_L);
     }
     return 0.5 * (this.G33 * z * z + this.G44 * phi * phi + this.G55 * theta * theta);
-  }
-
-  private wallSidedMoment(a: number, GM: number, BM: number): number {
-    const t = tan(a);
-    return this.weight * sin(a) * (GM + 0.5 * BM * t * t);
   }
 
   private wallSidedPotential(a: number, GM: number, BM: number): number {

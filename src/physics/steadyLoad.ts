@@ -1,19 +1,21 @@
 /** A steady environmental load (wind or current) given in NED, applied at the body origin. */
 import { ETA, type ForceModel, type ModelWarning } from './forceModel.ts';
-import { cos, sin } from './detmath.ts';
+import { sincos } from './detmath.ts';
 
 export class SteadyLoad implements ForceModel {
   readonly id = 'steady';
   readonly channels: readonly string[] = [];
   readonly warnings: ModelWarning[] = [];
+  private readonly trig = new Float64Array(6);
 
   /** forceNorth, forceEast (N) and yawMoment (N m, about the NED down axis). */
   constructor(public forceNorth: number, public forceEast: number, public yawMoment: number) {}
 
-  addLoads(tau: Float64Array, _t: number, x: Float64Array): void {
+  addLoads(tau: Float64Array, _time: Float64Array, x: Float64Array): void {
     const phi = x[ETA + 3], theta = x[ETA + 4], psi = x[ETA + 5];
-    const cphi = cos(phi), sphi = sin(phi), cth = cos(theta), sth = sin(theta);
-    const cpsi = cos(psi), spsi = sin(psi);
+    const sc = this.trig;
+    sincos(phi, sc, 0); sincos(theta, sc, 2); sincos(psi, sc, 4);
+    const sphi = sc[0], cphi = sc[1], sth = sc[2], cth = sc[3], spsi = sc[4], cpsi = sc[5];
     const fx = this.forceNorth, fy = this.forceEast, n = this.yawMoment;
     // f_body = R^T f_ned; the NED moment [0, 0, N] maps to R^T [0, 0, N] (third row of R is R^T's third column).
     tau[0] += cpsi * cth * fx + spsi * cth * fy;

@@ -16,7 +16,7 @@ import { coriolisTimesNu, rigidBodyMassMatrix } from './rigidBody.ts';
 import { fromRows, toRows } from './linalg.ts';
 import { Restoring, type RestoringKind } from './restoring.ts';
 import type { BargeParticulars, Environment } from './vessel.ts';
-import { cos, sin } from './detmath.ts';
+import { sincos } from './detmath.ts';
 
 export interface VesselModelConfig {
   readonly particulars: BargeParticulars;
@@ -52,6 +52,8 @@ export class VesselModel {
   private readonly R = new Float64Array(9);
   private readonly T = new Float64Array(9);
   private readonly time = new Float64Array(1);
+  private readonly loadTime = new Float64Array(1);
+  private readonly trig = new Float64Array(6);
 
   constructor(cfg: VesselModelConfig) {
     const p = cfg.particulars;
@@ -70,8 +72,13 @@ export class VesselModel {
 
   /** Generalized external load tau(t, x) from all force models, into out (6). */
   externalLoads(out: Float64Array, t: number, x: Float64Array): Float64Array {
+    this.loadTime[0] = t;
+    return this.externalLoadsAt(out, this.loadTime, x);
+  }
+
+  private externalLoadsAt(out: Float64Array, time: Float64Array, x: Float64Array): Float64Array {
     out.fill(0);
-    for (let i = 0; i < this.forceModels.length; i++) this.forceModels[i].addLoads(out, t, x);
+    for (let i = 0; i < this.forceModels.length; i++) this.forceModels[i].addLoads(out, time, x);
     return out;
   }
 
@@ -86,12 +93,12 @@ export class VesselModel {
 
   /** The hot-path form used by the integrator: t = time[0] (see integrator/dopri5.ts, Derivative). */
   derivativeAt(time: Float64Array, x: Float64Array, dx: Float64Array): void {
-    const t = time[0];
     const R = this.R, T = this.T;
     const phi = x[ETA + 3], theta = x[ETA + 4], psi = x[ETA + 5];
-    const cphi = cos(phi), sphi = sin(phi);
-    const cth = cos(theta), sth = sin(theta);
-    const cpsi = cos(psi), spsi = sin(psi);
+    // sincos writes into an array: a double returned from a call V8 does not inline is boxed.
+    const sc = this.trig;
+    sincos(phi, sc, 0); sincos(theta, sc, 2); sincos(psi, sc, 4);
+    const sphi = sc[0], cphi = sc[1], sth = sc[2], cth = sc[3], spsi = sc[4], cpsi = sc[5];
     if (Math.abs(cth) < EULER_SINGULARITY_COS) {
       dx.fill(NaN);
       return;
@@ -105,7 +112,7 @@ export class VesselModel {
     T[3] = 0; T[4] = cphi; T[5] = -sphi;
     T[6] = 0; T[7] = sphi / cth; T[8] = cphi / cth;
 
-    const tau = this.externalLoads(this.tau, t, x);
+    const tau = this.externalLoadsAt(this.tau, time, x);
     const c = coriolisTimesNu(this.coriolis, this.M, x, NU, this.momentum);
     const g = this.restoringLoad;
     this.restoring.evaluate(g, x, ETA, R, T);

@@ -23,7 +23,7 @@ function stateAt(eta: number[]): Float64Array {
 
 function loads(sys: MooringSystem, eta: number[]): Float64Array {
   const tau = new Float64Array(6);
-  sys.addLoads(tau, 0, stateAt(eta));
+  sys.addLoads(tau, Float64Array.of(0), stateAt(eta));
   return tau;
 }
 
@@ -156,7 +156,7 @@ describe('mooring system: channels, status and parting', () => {
     const sys = defaultSystem();
     const x = stateAt([21, 0, 0, 0, 0, 0]); // 21 m forward: the stern lines pass 500 kN
     const before = new Float64Array(6);
-    sys.addLoads(before, 0, x);
+    sys.addLoads(before, Float64Array.of(0), x);
     const overloaded = [0, 1, 2, 3].filter((k) => sys.lineResult(k).tension >= 500e3);
     expect(overloaded.length).toBeGreaterThan(0);
     expect(sys.isParted(overloaded[0])).toBe(false); // addLoads never parts a line
@@ -166,7 +166,7 @@ describe('mooring system: channels, status and parting', () => {
     expect(events[0].t).toBe(12.5);
     expect(events[0].message).toMatch(/line \d\).*parted/);
     const after = new Float64Array(6);
-    sys.addLoads(after, 12.5, x);
+    sys.addLoads(after, Float64Array.of(12.5), x);
     expect(Math.abs(after[0])).toBeLessThan(Math.abs(before[0]));
     const out = new Float64Array(16);
     sys.sampleChannels(out, 0, 12.5, x);
@@ -182,13 +182,13 @@ describe('mooring system: channels, status and parting', () => {
     const sys = defaultSystem({}, false);
     const x = stateAt([21, 0, 0, 0, 0, 0]);
     const before = new Float64Array(6);
-    sys.addLoads(before, 0, x);
+    sys.addLoads(before, Float64Array.of(0), x);
     const events: SimulationEvent[] = [];
     expect(sys.afterStep(1, x, events)).toBe(false);
     expect(events).toHaveLength(0);
     expect(sys.warnings.some((w) => w.code === 'mooring.line_overload')).toBe(true);
     const after = new Float64Array(6);
-    sys.addLoads(after, 1, x);
+    sys.addLoads(after, Float64Array.of(1), x);
     expectRel(after[0], before[0], 1e-10);
     const out = new Float64Array(16);
     sys.sampleChannels(out, 0, 1, x);

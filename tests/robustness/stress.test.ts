@@ -148,7 +148,7 @@ describe('stress: integration failures keep the data', () => {
     const load = sim.model.forceModels.find((f) => f.id !== undefined)!;
     const add = load.addLoads.bind(load);
     // Inject a fault: the load becomes NaN once the barge is past t = 7 s.
-    (load as { addLoads: typeof load.addLoads }).addLoads = (tau, t, x) => { add(tau, t, x); if (t > 7) tau[0] = Number.NaN; };
+    (load as { addLoads: typeof load.addLoads }).addLoads = (tau, time, x) => { add(tau, time, x); if (time[0] > 7) tau[0] = Number.NaN; };
     let out = '';
     const failure = runToCsv(prepared, 'fault', (c) => { out += c; });
     expect(failure).toMatch(/integration stopped at t = 7\.\d+ s: the right-hand side became non-finite near t = /);

@@ -92,7 +92,7 @@ describe('WaveLoadModel', () => {
     const lf = loads(free, t, x);
     for (let j = 0; j < 6; j++) expectRel(lr[j], sea.ramp(t) * lf[j], 1e-12, 1e-9);
     const tau = Float64Array.of(1, 2, 3, 4, 5, 6);
-    m.addLoads(tau, t, x);
+    m.addLoads(tau, Float64Array.of(t), x);
     for (let j = 0; j < 6; j++) expectRel(tau[j], j + 1 + lr[j], 1e-12, 1e-9);
     expect(m.channels).toEqual([...WAVE_CHANNELS]);
     const out = new Float64Array(10);

@@ -32,7 +32,8 @@ export function staticResidual(model: VesselModel, eta: ArrayLike<number>, out: 
   const g = new Float64Array(6);
   model.restoring.evaluate(g, x, ETA, R, T);
   out.fill(0);
-  for (const m of model.forceModels) if (!STATIC_EXCLUDED.has(m.id)) m.addLoads(out, 0, x);
+  const time = new Float64Array(1);
+  for (const m of model.forceModels) if (!STATIC_EXCLUDED.has(m.id)) m.addLoads(out, time, x);
   for (let i = 0; i < 6; i++) out[i] -= g[i];
   return out;
 }

@@ -186,7 +186,7 @@ export class MooringSystem implements ForceModel {
     }
   }
 
-  addLoads(tau: Float64Array, _t: number, x: Float64Array): void {
+  addLoads(tau: Float64Array, _time: Float64Array, x: Float64Array): void {
     this.accumulate(tau, x, ETA);
   }
 

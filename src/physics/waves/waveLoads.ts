@@ -20,7 +20,7 @@
 import type { ForceModel, ModelWarning } from '../forceModel';
 import { BoxBargeClosedForm, type RadiationCoefficients } from './boxBargeClosedForm';
 import type { Sea } from './sea';
-import { cos, sin } from '../detmath';
+import { cos, sin, sincos } from '../detmath';
 
 export interface VesselBox {
   /** Length (m), breadth (m), draft (m) of the box. */
@@ -138,6 +138,8 @@ export class WaveLoadModel implements ForceModel {
   private readonly coefCos: Float64Array;
   private readonly coefSin: Float64Array;
   private cachedHeading = NaN;
+  private readonly clock = new Float64Array(1);
+  private readonly trig = new Float64Array(2);
   private readonly scratch = new Float64Array(6);
 
   constructor(sea: Sea, vessel: VesselBox, opts: WaveLoadOptions = {}) {
@@ -230,6 +232,13 @@ export class WaveLoadModel implements ForceModel {
 
   /** Writes (not adds) the six first-order loads at (t, x) into out[0..5]. Allocation-free. */
   computeLoads(out: Float64Array, t: number, x: Float64Array): void {
+    this.clock[0] = t;
+    this.computeLoadsAt(out, this.clock, x);
+  }
+
+  /** computeLoads with t = time[0] (allocation-free on the hot path). */
+  private computeLoadsAt(out: Float64Array, time: Float64Array, x: Float64Array): void {
+    const t = time[0];
     out[0] = out[1] = out[2] = out[3] = out[4] = out[5] = 0;
     const sea = this.sea;
     const r = sea.ramp(t);
@@ -242,11 +251,12 @@ export class WaveLoadModel implements ForceModel {
     if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
     const om = sea.omega, kk = sea.k, cd = sea.cosDir, sd = sea.sinDir, ph = sea.phase;
     const c = this.coefCos, sn = this.coefSin;
+    const sc = this.trig;
     let X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
     for (let i = 0; i < sea.n; i++) {
       const th = om[i] * t - kk[i] * (px * cd[i] + py * sd[i]) + ph[i];
-      const ct = cos(th);
-      const st = sin(th);
+      sincos(th, sc, 0);
+      const st = sc[0], ct = sc[1];
       const o = 6 * i;
       X += sn[o] * st;
       Y += sn[o + 1] * st;
@@ -263,9 +273,9 @@ export class WaveLoadModel implements ForceModel {
     out[5] = r * N;
   }
 
-  addLoads(tau: Float64Array, t: number, x: Float64Array): void {
+  addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
     const s = this.scratch;
-    this.computeLoads(s, t, x);
+    this.computeLoadsAt(s, time, x);
     for (let j = 0; j < 6; j++) tau[j] += s[j];
   }
 
