@@ -9,6 +9,7 @@ import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
 import { ALL_PARAMS, findParam, validate } from '../physics/scenario/sections.ts';
 import { scenarioToJson, setPath } from '../physics/scenario/validate.ts';
 import { assertNever, type FromWorker, type RunInfo, type ToWorker } from '../worker/protocol.ts';
+import { AnalysisView } from './analysis.ts';
 import { Panel } from './panel.ts';
 import { Plots } from './plots.ts';
 import { SeakeepScene, type Pick } from './scene.ts';
@@ -72,6 +73,7 @@ export class App {
   private readonly scene: SeakeepScene;
   private readonly plots: Plots;
   private readonly panel: Panel;
+  private readonly analysis: AnalysisView;
   private sampleRow = new Float64Array(0);
   private readonly eta = new Float64Array(6);
   private utilisation = new Float64Array(0);
@@ -99,6 +101,8 @@ export class App {
     });
     this.panelScenario = this.initialScenario();
     this.runningScenario = deepClone(this.panelScenario);
+    // Analyses run on the panel's scenario (every edit included), in a worker of their own.
+    this.analysis = new AnalysisView(this.panel.gui, () => deepClone(this.panelScenario));
     this.panel.setValues((p) => getPath(this.panelScenario, p));
     el('banner-restart').addEventListener('click', () => this.restart());
     el('banner-close').addEventListener('click', () => { el('banner').hidden = true; });
@@ -283,6 +287,8 @@ export class App {
         for (const i of msg.issues) this.panel.showError(i.path, i.message);
         return;
       case 'csv': return; // answered by export workers only
+      case 'analysis-progress': case 'analysis-result': case 'analysis-error':
+        return; // answered by the analysis worker only (AnalysisView)
       case 'error':
         this.crash(`Physics error: ${msg.message}`);
         return;
@@ -615,6 +621,7 @@ export class App {
       plotted: (channel: string) => this.plots.plotted(channel),
       scenario: () => deepClone(this.panelScenario),
       running: () => deepClone(this.runningScenario),
+      analysis: () => this.analysis.debugState(),
     };
   }
 }

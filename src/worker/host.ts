@@ -15,6 +15,7 @@ import { prepareScenario, runToCsv, type Prepared } from '../physics/run.ts';
 import { findParam } from '../physics/scenario/sections.ts';
 import { SteadyLoad } from '../physics/steadyLoad.ts';
 import { Sea } from '../physics/waves/sea.ts';
+import { AnalysisRunner } from './analysis.ts';
 import {
   assertNever, type FromWorker, type MooringData, type RunInfo, type SeaData, type ToWorker,
 } from './protocol.ts';
@@ -53,8 +54,12 @@ export class SimHost {
   private timer: unknown = null;
   private batch = new Float64Array(0);
   private batchCount = 0;
+  /** Analyses (the page sends them to a worker instance of their own). */
+  private readonly analysis: AnalysisRunner;
 
-  constructor(private readonly env: HostEnv) {}
+  constructor(private readonly env: HostEnv) {
+    this.analysis = new AnalysisRunner(env);
+  }
 
   /** Entry point for every message from the page. Never throws. */
   handle(msg: ToWorker): void {
@@ -106,6 +111,11 @@ export class SimHost {
         this.env.post({ type: 'csv', id: msg.id, text, failure });
         return;
       }
+      case 'analyse-decay':
+      case 'analyse-rao':
+      case 'cancel-analysis':
+        this.analysis.handle(msg);
+        return;
       default: assertNever(msg);
     }
   }

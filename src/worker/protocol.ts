@@ -12,6 +12,7 @@
  */
 import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
 import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
+import type { DofName } from '../physics/analysis/linearModes.ts';
 
 export const PROTOCOL_VERSION = 1;
 
@@ -80,6 +81,71 @@ export interface RunInfo {
   readonly mooring: MooringData | null;
 }
 
+// ------------------------------------------------------------------------------------------------
+// Analyses (free decay, RAO sweep). The page runs them in a worker instance of their own, so the
+// playback worker is never blocked. One analysis at a time per worker: a new request replaces the
+// old one. Messages carry the page's request `id`; replies to an older id are dropped by the page.
+
+/** DOFs a decay analysis can be asked for from the page. */
+export type DecayDof = 'heave' | 'roll' | 'pitch';
+/** DOFs the RAO view plots (yaw is in the CSV). */
+export const RAO_PLOT_DOFS = ['surge', 'sway', 'heave', 'roll', 'pitch'] as const;
+/** The order of the RAO vectors (same as the core's DOF_NAMES). */
+export const RAO_DOF_ORDER: readonly DofName[] = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'];
+
+/** Linear theory of the decaying DOF (the damped mode of the 12x12 state matrix). */
+export interface DecayTheory {
+  readonly dampedPeriod: number;
+  readonly undampedPeriod: number;
+  readonly zeta: number;
+  readonly zetaDecoupled: number;
+  /** Undamped natural frequency (rad/s). */
+  readonly omegaN: number;
+}
+
+export interface DecayAnalysisData {
+  readonly dof: DofName;
+  readonly column: string;
+  /** 'm' or 'deg'. */
+  readonly unit: string;
+  /** The record (s; unit) and the equilibrium it decays to. */
+  readonly t: Float64Array;
+  readonly y: Float64Array;
+  readonly mean: number;
+  readonly measured: { readonly period: number | null; readonly dampingRatio: number | null; readonly upCrossings: number; readonly peaks: readonly number[] };
+  readonly theory: DecayTheory | null;
+  readonly periodError: number | null;
+  readonly dampingError: number | null;
+  readonly failure: string | null;
+  readonly warnings: readonly string[];
+}
+
+/** One frequency of an RAO sweep: amplitude (m/m or deg/m) and phase (deg) per DOF in RAO_DOF_ORDER. */
+export interface RaoPoint {
+  readonly omega: number;
+  readonly period: number;
+  readonly wavelength: number;
+  readonly tdAmplitude: readonly number[];
+  readonly tdPhaseDeg: readonly number[];
+  readonly fdAmplitude: readonly number[];
+  readonly fdPhaseDeg: readonly number[];
+  readonly convergence: number;
+  readonly failure: string | null;
+  readonly warnings: readonly string[];
+  /** The CSV row of this case (raoCsvRow), in the columns of RaoAnalysisData.csvHeader. */
+  readonly csvRow: readonly number[];
+}
+
+export interface RaoAnalysisData {
+  readonly headingDeg: number;
+  readonly points: readonly RaoPoint[];
+  readonly csvHeader: readonly string[];
+}
+
+export type AnalysisResult =
+  | { readonly kind: 'decay'; readonly decay: DecayAnalysisData }
+  | { readonly kind: 'rao'; readonly rao: RaoAnalysisData };
+
 /** Page -> worker. */
 export type ToWorker =
   /** Validate and build the scenario, go to its initial state, paused. Replies 'loaded' or 'invalid'. */
@@ -95,7 +161,13 @@ export type ToWorker =
    * Run the scenario from its start to `duration` exactly as the CLI does (runToCsv) and send the
    * CSV text. Does not touch the interactive run.
    */
-  | { readonly type: 'export'; readonly id: number; readonly scenario: unknown; readonly duration: number; readonly command: string };
+  | { readonly type: 'export'; readonly id: number; readonly scenario: unknown; readonly duration: number; readonly command: string }
+  /** Free-decay analysis of the scenario (runDecayAnalysis). Replies 'analysis-progress' (fractions), then 'analysis-result' or 'analysis-error'. */
+  | { readonly type: 'analyse-decay'; readonly id: number; readonly scenario: unknown; readonly dof?: DecayDof; readonly duration?: number }
+  /** RAO sweep, one runRaoCase per frequency; 'analysis-progress' (with the case) after each. */
+  | { readonly type: 'analyse-rao'; readonly id: number; readonly scenario: unknown; readonly headingDeg: number; readonly omegas: readonly number[]; readonly amplitude?: number }
+  /** Stops the analysis `id` before its next case (a decay is one piece: the page terminates its worker). */
+  | { readonly type: 'cancel-analysis'; readonly id: number };
 
 /** Worker -> page. */
 export type FromWorker =
@@ -117,6 +189,11 @@ export type FromWorker =
   | { readonly type: 'live-applied'; readonly epoch: number; readonly applied: readonly string[]; readonly needsReset: readonly string[] }
   | { readonly type: 'live-rejected'; readonly epoch: number; readonly issues: readonly ValidationIssue[] }
   | { readonly type: 'csv'; readonly id: number; readonly text: string; readonly failure: string | null }
+  /** Fraction done (0..1); for an RAO sweep also the case just finished. */
+  | { readonly type: 'analysis-progress'; readonly id: number; readonly fraction: number; readonly done: number; readonly total: number; readonly rao?: RaoPoint }
+  | { readonly type: 'analysis-result'; readonly id: number; readonly result: AnalysisResult }
+  /** The analysis did not finish: invalid scenario (issues), cancelled, or an exception. */
+  | { readonly type: 'analysis-error'; readonly id: number; readonly message: string; readonly cancelled: boolean; readonly issues: readonly ValidationIssue[] }
   /** An unexpected exception inside the worker (a bug): the page pauses and offers a restart. */
   | { readonly type: 'error'; readonly epoch: number; readonly message: string };
 

@@ -1,0 +1,491 @@
+/**
+ * The analysis view: a lil-gui folder "Analysis" (free decay of heave, roll or pitch; an RAO sweep
+ * over a heading and an omega range) and an overlay with a progress bar, a table of numbers and a
+ * uPlot chart. The analyses run in a Web Worker instance of their own (the playback worker is
+ * never blocked); the page only validates the inputs, shows progress and draws. Nothing is
+ * inserted as HTML (textContent only), and the analysis code (mathjs) stays in the worker bundle:
+ * this file imports no physics module.
+ */
+import type GUI from 'lil-gui';
+import type { Controller } from 'lil-gui';
+import uPlot from 'uplot';
+import {
+  assertNever, RAO_DOF_ORDER, RAO_PLOT_DOFS, type AnalysisResult, type DecayAnalysisData, type DecayDof, type FromWorker,
+  type RaoAnalysisData, type RaoPoint, type ToWorker,
+} from '../worker/protocol.ts';
+import { download } from './share.ts';
+
+/** Wave frequencies the sweep accepts (rad/s): periods 0.5 to 30 s, as the CLI. */
+export const OMEGA_MIN = 2 * Math.PI / 30;
+export const OMEGA_MAX = 4 * Math.PI;
+export const MAX_CASES = 200;
+export const RAO_CSV_FILE = 'seakeep-rao.csv';
+/** How long a cancelled sweep may take to confirm before its worker is terminated (ms). */
+export const CANCEL_GRACE_MS = 3000;
+
+type PlotDof = (typeof RAO_PLOT_DOFS)[number];
+
+/**
+ * Parses 'min:max:step' (inclusive) or 'w1,w2,...' (rad/s). Returns the list or the reason it is
+ * refused.
+ */
+export function parseOmegaRange(text: string): { ok: true; omegas: number[] } | { ok: false; message: string } {
+  const num = (s: string) => (/^\s*(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?\s*$/.test(s) ? Number(s) : NaN);
+  const s = text.trim();
+  let list: number[];
+  if (s.includes(':')) {
+    const parts = s.split(':').map(num);
+    if (parts.length !== 3 || parts.some((p) => !Number.isFinite(p))) return { ok: false, message: 'use min:max:step (rad/s), e.g. 0.3:1.5:0.1' };
+    const [a, b, step] = parts;
+    if (!(step > 0)) return { ok: false, message: 'step must be positive' };
+    if (b < a) return { ok: false, message: 'max must not be below min' };
+    const n = Math.floor((b - a) / step + 1e-9) + 1;
+    if (n > MAX_CASES) return { ok: false, message: `${n} frequencies: at most ${MAX_CASES} (use a larger step)` };
+    list = Array.from({ length: n }, (_, i) => Math.round((a + i * step) * 1e9) / 1e9);
+  } else {
+    list = s.split(',').map(num);
+    if (list.some((w) => !Number.isFinite(w))) return { ok: false, message: 'use min:max:step or a comma list of numbers (rad/s)' };
+    if (list.length > MAX_CASES) return { ok: false, message: `at most ${MAX_CASES} frequencies` };
+  }
+  if (list.some((w) => w < OMEGA_MIN - 1e-12 || w > OMEGA_MAX + 1e-12)) {
+    return { ok: false, message: `omega must be within ${OMEGA_MIN.toFixed(3)} to ${OMEGA_MAX.toFixed(3)} rad/s (wave periods 0.5 to 30 s)` };
+  }
+  return { ok: true, omegas: list };
+}
+
+/** The DOF (heave, roll or pitch) with the largest initial offset (heave in m x 10 vs degrees). */
+export function defaultDecayDof(scenario: Record<string, unknown>): DecayDof {
+  const init = (scenario.initial ?? {}) as Record<string, unknown>;
+  const n = (k: string) => Math.abs(typeof init[k] === 'number' ? (init[k] as number) : 0);
+  const c: [DecayDof, number][] = [['heave', 10 * (n('z_m') + n('w_m_s'))], ['roll', n('roll_deg') + n('p_deg_s')], ['pitch', n('pitch_deg') + n('q_deg_s')]];
+  let best = c[0];
+  for (const x of c) if (x[1] > best[1]) best = x;
+  return best[0];
+}
+
+const fmt = (v: number | null | undefined, d: number) => (v === null || v === undefined || !Number.isFinite(v) ? 'n/a' : v.toFixed(d));
+const pct = (v: number | null | undefined) => (v === null || v === undefined || !Number.isFinite(v) ? 'n/a' : `${(100 * v).toFixed(2)} %`);
+
+function div(className: string, parent?: HTMLElement, tag = 'div'): HTMLElement {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  parent?.appendChild(e);
+  return e;
+}
+
+export interface AnalysisDebugState {
+  readonly running: boolean;
+  readonly kind: 'decay' | 'rao' | null;
+  readonly fraction: number;
+  readonly progressText: string;
+  readonly error: string | null;
+  readonly cancelled: boolean;
+  readonly decay: { dof: string; period: number | null; dampingRatio: number | null; theoryPeriod: number | null; theoryZeta: number | null; samples: number } | null;
+  readonly rao: { heading: number; omegas: number[]; plotDof: string; td: number[]; fd: number[] } | null;
+  readonly chartPoints: number;
+  readonly cancelConfirmed: number;
+}
+
+export class AnalysisView {
+  private worker: Worker | null = null;
+  private id = 0;
+  private running: { id: number; kind: 'decay' | 'rao'; omegas?: number[] } | null = null;
+  private fraction = 0;
+  private error: string | null = null;
+  private cancelled = false;
+  /** Cancellations the worker confirmed itself (between cases). */
+  private cancelConfirmed = 0;
+  private lastKind: 'decay' | 'rao' | null = null;
+  private result: AnalysisResult | null = null;
+  /** RAO cases received so far (plotted while the sweep runs). */
+  private raoPoints: RaoPoint[] = [];
+  private raoHeading = 180;
+  private chart: uPlot | null = null;
+  private readonly ui = { dof: 'largest offset', duration: '', heading: '180', omega: '0.3:1.5:0.1', plotDof: 'heave' as PlotDof };
+  private readonly errors: Record<'duration' | 'heading' | 'omega', HTMLElement>;
+  private readonly runButtons: Controller[] = [];
+  private readonly cancelButton: Controller;
+  private readonly csvButton: Controller;
+  private readonly box: HTMLElement;
+  private readonly title: HTMLElement;
+  private readonly progress: HTMLProgressElement;
+  private readonly progressText: HTMLElement;
+  private readonly status: HTMLElement;
+  private readonly table: HTMLTableElement;
+  private readonly chartBox: HTMLElement;
+
+  constructor(gui: GUI, private readonly scenario: () => Record<string, unknown>) {
+    const f = gui.addFolder('Analysis');
+    f.domElement.dataset.folder = 'analysis';
+    const tag = (c: Controller, path: string, title: string) => { c.domElement.dataset.path = path; c.domElement.title = title; return c; };
+    const errorAfter = (c: Controller) => {
+      const e = document.createElement('div');
+      e.className = 'sk-error';
+      e.setAttribute('role', 'alert');
+      c.domElement.after(e);
+      return e;
+    };
+    tag(f.add(this.ui, 'dof', ['largest offset', 'heave', 'roll', 'pitch']).name('decay DOF'), 'analysis.dof',
+      'DOF of the free decay; "largest offset" picks the one with the largest initial offset of the scenario.');
+    const dur = tag(f.add(this.ui, 'duration').name('decay duration (s)'), 'analysis.duration', 'Simulated seconds of the decay run; empty: the scenario duration.');
+    const actions = {
+      decay: () => this.runDecay(),
+      rao: () => this.runRao(),
+      cancel: () => this.cancel(),
+      csv: () => this.downloadCsv(),
+    };
+    const decayBtn = f.add(actions, 'decay').name('Run decay analysis');
+    decayBtn.domElement.dataset.action = 'analyse-decay';
+    decayBtn.domElement.title = 'Free decay of the current scenario in a worker: period and damping beside the linear theory.';
+    const head = tag(f.add(this.ui, 'heading').name('RAO heading (deg)'), 'analysis.heading', 'Relative wave heading: 180 head seas, 90 beam seas, 0 following.');
+    const om = tag(f.add(this.ui, 'omega').name('RAO omega min:max:step'), 'analysis.omega',
+      `Wave frequencies (rad/s) as min:max:step or w1,w2,...; ${OMEGA_MIN.toFixed(3)} to ${OMEGA_MAX.toFixed(3)}, at most ${MAX_CASES}.`);
+    this.errors = { duration: errorAfter(dur), heading: errorAfter(head), omega: errorAfter(om) };
+    tag(f.add(this.ui, 'plotDof', [...RAO_PLOT_DOFS]).name('RAO plot DOF'), 'analysis.plotDof', 'DOF whose RAO amplitude is plotted.')
+      .onChange(() => { if (this.raoPoints.length) this.renderRao(); });
+    const raoBtn = f.add(actions, 'rao').name('Run RAO sweep');
+    raoBtn.domElement.dataset.action = 'analyse-rao';
+    raoBtn.domElement.title = 'One regular-wave run per frequency in a worker (time domain) beside the frequency-domain solution of the same linear model.';
+    this.cancelButton = f.add(actions, 'cancel').name('Cancel analysis');
+    this.cancelButton.domElement.dataset.action = 'cancel-analysis';
+    this.csvButton = f.add(actions, 'csv').name('Download RAO CSV');
+    this.csvButton.domElement.dataset.action = 'download-rao';
+    this.runButtons.push(decayBtn, raoBtn);
+    this.cancelButton.disable();
+    this.csvButton.disable();
+    dur.onFinishChange(() => this.checkDuration());
+    head.onFinishChange(() => this.checkHeading());
+    om.onFinishChange(() => this.checkOmega());
+    f.close();
+
+    // The overlay.
+    this.box = div('', document.body);
+    this.box.id = 'analysis';
+    this.box.hidden = true;
+    const bar = div('sk-an-head', this.box);
+    this.title = div('sk-an-title', bar, 'span');
+    const close = div('', bar, 'button') as HTMLButtonElement;
+    close.type = 'button';
+    close.textContent = 'Close';
+    close.dataset.action = 'analysis-close';
+    close.addEventListener('click', () => { this.box.hidden = true; });
+    const prog = div('sk-an-progress', this.box);
+    this.progress = div('', prog, 'progress') as HTMLProgressElement;
+    this.progress.id = 'analysis-progress';
+    this.progress.max = 1;
+    this.progress.value = 0;
+    this.progressText = div('', prog, 'span');
+    this.progressText.id = 'analysis-progress-text';
+    this.status = div('sk-an-status', this.box);
+    this.status.id = 'analysis-status';
+    this.table = div('sk-an-table', this.box, 'table') as HTMLTableElement;
+    this.table.id = 'analysis-table';
+    this.chartBox = div('sk-an-chart', this.box);
+    this.chartBox.id = 'analysis-chart';
+  }
+
+  // ---------------------------------------------------------------------------------------------
+  // Inputs
+
+  private checkDuration(): number | undefined | null {
+    const s = this.ui.duration.trim();
+    const e = this.errors.duration;
+    if (s === '') { e.textContent = ''; return undefined; }
+    const v = /^(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(s) ? Number(s) : NaN;
+    if (!(v >= 1 && v <= 3600)) { e.textContent = 'duration must be 1 to 3600 s (empty: the scenario duration)'; return null; }
+    e.textContent = '';
+    return v;
+  }
+
+  private checkHeading(): number | null {
+    const s = this.ui.heading.trim();
+    const v = /^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(s) ? Number(s) : NaN;
+    if (!(v >= -180 && v <= 360)) { this.errors.heading.textContent = 'heading must be a number of degrees from -180 to 360 (180 head, 90 beam)'; return null; }
+    this.errors.heading.textContent = '';
+    return v;
+  }
+
+  private checkOmega(): number[] | null {
+    const r = parseOmegaRange(this.ui.omega);
+    this.errors.omega.textContent = r.ok ? '' : r.message;
+    return r.ok ? r.omegas : null;
+  }
+
+  // ---------------------------------------------------------------------------------------------
+  // Runs
+
+  private ensureWorker(): Worker {
+    if (this.worker) return this.worker;
+    const w = new Worker(new URL('../worker/worker.ts', import.meta.url), { type: 'module' });
+    w.onmessage = (e: MessageEvent<FromWorker>) => this.onMessage(e.data);
+    w.onerror = (e) => {
+      e.preventDefault();
+      this.dropWorker();
+      this.finish(`the analysis worker stopped: ${e.message || 'unknown error'}`, false);
+    };
+    this.worker = w;
+    return w;
+  }
+
+  private dropWorker(): void {
+    this.worker?.terminate();
+    this.worker = null;
+  }
+
+  private start(kind: 'decay' | 'rao', msg: (id: number) => ToWorker, omegas?: number[]): void {
+    const id = ++this.id;
+    this.running = { id, kind, omegas };
+    this.lastKind = kind;
+    this.fraction = 0;
+    this.error = null;
+    this.cancelled = false;
+    this.result = null;
+    this.raoPoints = [];
+    this.box.hidden = false;
+    this.box.dataset.kind = kind;
+    this.box.dataset.state = 'running';
+    this.table.replaceChildren();
+    this.destroyChart();
+    this.setProgress(0);
+    for (const b of this.runButtons) b.disable();
+    this.cancelButton.enable();
+    this.csvButton.disable();
+    this.ensureWorker().postMessage(msg(id));
+  }
+
+  private runDecay(): void {
+    const duration = this.checkDuration();
+    if (duration === null || this.running) return;
+    const scenario = this.scenario();
+    const dof: DecayDof = this.ui.dof === 'largest offset' ? defaultDecayDof(scenario) : (this.ui.dof as DecayDof);
+    this.title.textContent = `Free decay: ${dof}`;
+    this.status.textContent = `Running the scenario${duration !== undefined ? ` for ${duration} s` : ''} in a worker...`;
+    this.start('decay', (id) => ({ type: 'analyse-decay', id, scenario, dof, ...(duration !== undefined ? { duration } : {}) }));
+  }
+
+  private runRao(): void {
+    const heading = this.checkHeading();
+    const omegas = this.checkOmega();
+    if (heading === null || omegas === null || this.running) return;
+    const scenario = this.scenario();
+    this.raoHeading = heading;
+    this.title.textContent = `RAO sweep: heading ${heading} deg, ${omegas.length} frequenc${omegas.length === 1 ? 'y' : 'ies'}`;
+    this.status.textContent = `Case 1 of ${omegas.length} (omega ${omegas[0]} rad/s)...`;
+    this.start('rao', (id) => ({ type: 'analyse-rao', id, scenario, headingDeg: heading, omegas }), omegas);
+  }
+
+  private cancel(): void {
+    const r = this.running;
+    if (!r) return;
+    if (r.kind === 'decay') {
+      // A decay is one synchronous piece inside the worker: stop the worker itself.
+      this.dropWorker();
+      this.finish('cancelled', true);
+    } else {
+      // The worker stops before its next case; if it does not confirm soon (a long case), stop it.
+      this.worker?.postMessage({ type: 'cancel-analysis', id: r.id } satisfies ToWorker);
+      this.status.textContent = 'Cancelling after the current case...';
+      window.setTimeout(() => {
+        if (this.running?.id !== r.id) return;
+        this.dropWorker();
+        this.finish('cancelled', true);
+      }, CANCEL_GRACE_MS);
+    }
+  }
+
+  private finish(error: string | null, cancelled: boolean): void {
+    this.running = null;
+    this.error = cancelled ? null : error;
+    this.cancelled = cancelled;
+    for (const b of this.runButtons) b.enable();
+    this.cancelButton.disable();
+    this.box.dataset.state = cancelled ? 'cancelled' : error ? 'error' : 'done';
+    if (cancelled) this.status.textContent = `Cancelled${this.raoPoints.length ? ` after ${this.raoPoints.length} case${this.raoPoints.length > 1 ? 's' : ''}` : ''}.`;
+    else if (error) this.status.textContent = `Analysis failed: ${error}`;
+    if (this.raoPoints.length) this.csvButton.enable();
+  }
+
+  private setProgress(fraction: number): void {
+    this.fraction = Math.min(1, Math.max(0, fraction));
+    this.progress.value = this.fraction;
+    this.progress.dataset.fraction = String(this.fraction);
+    this.progressText.textContent = `${Math.round(100 * this.fraction)} %`;
+  }
+
+  private onMessage(msg: FromWorker): void {
+    switch (msg.type) {
+      case 'analysis-progress': {
+        if (!this.running || msg.id !== this.running.id) return;
+        this.setProgress(msg.fraction);
+        if (msg.rao) {
+          this.raoPoints.push(msg.rao);
+          const om = this.running.omegas ?? [];
+          this.status.textContent = msg.done < msg.total ? `Case ${msg.done + 1} of ${msg.total} (omega ${om[msg.done]} rad/s)...` : 'Finishing...';
+          this.renderRao();
+          this.csvButton.enable();
+        }
+        return;
+      }
+      case 'analysis-result': {
+        if (!this.running || msg.id !== this.running.id) return;
+        this.setProgress(1);
+        this.result = msg.result;
+        this.finish(null, false);
+        if (msg.result.kind === 'decay') this.renderDecay(msg.result.decay);
+        else { this.raoPoints = [...msg.result.rao.points]; this.renderRao(msg.result.rao); }
+        return;
+      }
+      case 'analysis-error':
+        if (!this.running || msg.id !== this.running.id) return;
+        if (msg.cancelled) this.cancelConfirmed++;
+        this.finish(msg.message, msg.cancelled);
+        return;
+      case 'loaded': case 'invalid': case 'rows': case 'events': case 'failed': case 'live-applied': case 'live-rejected': case 'csv':
+        return; // playback messages: not sent to the analysis worker's page side
+      case 'error':
+        if (this.running) this.finish(msg.message, false);
+        return;
+      default: assertNever(msg);
+    }
+  }
+
+  // ---------------------------------------------------------------------------------------------
+  // Output
+
+  private rowsOf(rows: readonly (readonly string[])[], head: readonly string[]): void {
+    this.table.replaceChildren();
+    const thead = div('', this.table, 'thead');
+    const tr = div('', thead, 'tr');
+    for (const h of head) div('', tr, 'th').textContent = h;
+    const tbody = div('', this.table, 'tbody');
+    for (const r of rows) {
+      const row = div('', tbody, 'tr');
+      for (const c of r) div('', row, 'td').textContent = c;
+    }
+  }
+
+  private destroyChart(): void {
+    this.chart?.destroy();
+    this.chart = null;
+    this.chartBox.replaceChildren();
+  }
+
+  private chartWidth(): number {
+    return Math.max(300, (this.box.clientWidth || 560) - 16);
+  }
+
+  private renderDecay(d: DecayAnalysisData): void {
+    const m = d.measured, th = d.theory;
+    const warn = [...(d.failure ? [`integration stopped: ${d.failure}`] : []), ...d.warnings];
+    this.status.textContent = `${d.dof} (${d.column}) about its equilibrium ${d.mean.toFixed(4)} ${d.unit}; ${m.upCrossings} zero up-crossings, ${m.peaks.length} peaks.${warn.length ? ` ${warn.join('; ')}` : ''}`;
+    this.rowsOf([
+      ['damped period', `${fmt(m.period, 3)} s`, `${fmt(th?.dampedPeriod, 3)} s`, pct(d.periodError)],
+      ['undamped period', '', `${fmt(th?.undampedPeriod, 3)} s`, ''],
+      ['damping ratio', fmt(m.dampingRatio, 4), fmt(th?.zeta, 4), pct(d.dampingError)],
+      ['damping ratio (decoupled)', '', fmt(th?.zetaDecoupled, 4), ''],
+    ], ['', 'simulated', 'linear theory', 'difference']);
+    this.destroyChart();
+    const n = d.t.length;
+    const mean = new Float64Array(n).fill(d.mean);
+    const series: uPlot.Series[] = [
+      { label: 't (s)' },
+      { label: `${d.dof} (${d.unit})`, stroke: '#4363d8', width: 1.5, points: { show: false } },
+      { label: 'equilibrium', stroke: '#888', width: 1, dash: [4, 4], points: { show: false } },
+    ];
+    const data: Float64Array[] = [d.t, d.y, mean];
+    if (th && n > 0) {
+      // Linear-theory envelope of the free decay: mean +- a0 exp(-zeta omega_n t).
+      let a0 = 0;
+      const t0 = d.t[0];
+      for (let i = 0; i < n && d.t[i] - t0 <= th.dampedPeriod; i++) a0 = Math.max(a0, Math.abs(d.y[i] - d.mean));
+      const up = new Float64Array(n), lo = new Float64Array(n);
+      for (let i = 0; i < n; i++) {
+        const e = a0 * Math.exp(-th.zeta * th.omegaN * (d.t[i] - t0));
+        up[i] = d.mean + e; lo[i] = d.mean - e;
+      }
+      series.push({ label: 'theory envelope', stroke: '#e6194b', width: 1, dash: [6, 4], points: { show: false } },
+        { label: '', stroke: '#e6194b', width: 1, dash: [6, 4], points: { show: false } });
+      data.push(up, lo);
+    }
+    this.chart = new uPlot({
+      title: `Free decay of ${d.dof}`, width: this.chartWidth(), height: 220,
+      scales: { x: { time: false } },
+      axes: [{ label: 't (s)', size: 30, labelSize: 14 }, { label: d.unit, size: 50, labelSize: 14 }],
+      legend: { show: true, live: false }, cursor: { show: false }, series,
+    }, data as unknown as uPlot.AlignedData, this.chartBox);
+  }
+
+  private renderRao(full?: RaoAnalysisData): void {
+    const dof = this.ui.plotDof;
+    const j = RAO_DOF_ORDER.indexOf(dof);
+    const unit = j >= 3 ? 'deg/m' : 'm/m';
+    const pts = [...this.raoPoints].sort((a, b) => a.omega - b.omega);
+    if (full) {
+      const fails = full.points.filter((p) => p.failure).map((p) => `omega ${p.omega}: ${p.failure}`);
+      const warns = [...new Set(full.points.flatMap((p) => p.warnings.filter((w) => w.startsWith('rao.'))))];
+      const worst = Math.max(...full.points.map((p) => p.convergence));
+      this.status.textContent = `${full.points.length} cases done; worst convergence (change between window halves) ${(100 * worst).toFixed(3)} %.${[...fails, ...warns].length ? ` ${[...fails, ...warns].join('; ')}` : ''}`;
+    }
+    this.rowsOf(pts.map((p) => {
+      const td = p.tdAmplitude[j], fd = p.fdAmplitude[j];
+      return [p.omega.toFixed(3), p.period.toFixed(2), td.toPrecision(4), fd.toPrecision(4), fd > 0 ? `${((td / fd - 1) * 100).toFixed(2)} %` : 'n/a',
+        `${p.tdPhaseDeg[j].toFixed(1)} / ${p.fdPhaseDeg[j].toFixed(1)}`];
+    }), ['omega (rad/s)', 'T (s)', `time domain (${unit})`, `freq. domain (${unit})`, 'difference', 'phase td / fd (deg)']);
+    const xs = pts.map((p) => p.omega);
+    const data = [xs, pts.map((p) => p.tdAmplitude[j]), pts.map((p) => p.fdAmplitude[j])] as uPlot.AlignedData;
+    if (this.chart && this.chart.series.length === 3 && this.box.dataset.chartKind === `rao-${dof}`) {
+      this.chart.setData(data);
+      return;
+    }
+    this.destroyChart();
+    this.box.dataset.chartKind = `rao-${dof}`;
+    const lo = OMEGA_MIN, hi = OMEGA_MAX;
+    this.chart = new uPlot({
+      title: `RAO ${dof}, heading ${this.raoHeading} deg`, width: this.chartWidth(), height: 220,
+      scales: {
+        x: { time: false, range: (_u, min, max) => (min === max ? [Math.max(lo, min - 0.1), Math.min(hi, max + 0.1)] : [min - 0.03 * (max - min), max + 0.03 * (max - min)]) },
+        y: { range: (_u, _min, max) => [0, max > 0 ? max * 1.1 : 1] },
+      },
+      axes: [{ label: 'omega (rad/s)', size: 30, labelSize: 14 }, { label: unit, size: 56, labelSize: 14 }],
+      legend: { show: true, live: false }, cursor: { show: false },
+      series: [
+        { label: 'omega (rad/s)' },
+        { label: 'time domain (simulation)', stroke: '#e6194b', width: 0, paths: () => null, points: { show: true, size: 9, stroke: '#e6194b', fill: '#e6194b' } },
+        { label: 'frequency domain (linear)', stroke: '#4363d8', width: 2, points: { show: false } },
+      ],
+    }, data, this.chartBox);
+  }
+
+  private downloadCsv(): void {
+    if (!this.raoPoints.length) return;
+    const header = this.result?.kind === 'rao' ? this.result.rao.csvHeader : null;
+    const cols = header ?? null;
+    const pts = [...this.raoPoints].sort((a, b) => a.omega - b.omega);
+    let text = `# seakeep rao (browser): heading ${this.raoHeading} deg, omegas ${pts.map((p) => p.omega).join(',')}${this.result ? '' : ' (incomplete sweep)'}\n`;
+    text += '# phase: e^{+i omega t}, relative to the wave elevation at the earth origin; NED signs (heave + down, roll + starboard down, pitch + bow up); td = time domain (least-squares fit), fd = frequency domain of the same linear model\n';
+    if (cols) text += `${cols.join(',')}\n`;
+    else text += `${['omega_rad_s', 'period_s', 'wavelength_m', 'heading_deg', ...RAO_DOF_ORDER.flatMap((d, j) => {
+      const u = j >= 3 ? 'deg_per_m' : 'm_per_m';
+      return [`${d}_td_amp_${u}`, `${d}_td_phase_deg`, `${d}_fd_amp_${u}`, `${d}_fd_phase_deg`];
+    }), 'window_start_s', 'window_end_s', 'convergence'].join(',')}\n`;
+    for (const p of pts) text += `${p.csvRow.map(String).join(',')}\n`;
+    download(RAO_CSV_FILE, text, 'text/csv');
+  }
+
+  /** For tests and debugging. */
+  debugState(): AnalysisDebugState {
+    const r = this.result;
+    const j = RAO_DOF_ORDER.indexOf(this.ui.plotDof);
+    const pts = [...this.raoPoints].sort((a, b) => a.omega - b.omega);
+    return {
+      running: this.running !== null, kind: this.running?.kind ?? this.lastKind, fraction: this.fraction,
+      progressText: this.progressText.textContent ?? '', error: this.error, cancelled: this.cancelled,
+      decay: r?.kind === 'decay' ? {
+        dof: r.decay.dof, period: r.decay.measured.period, dampingRatio: r.decay.measured.dampingRatio,
+        theoryPeriod: r.decay.theory?.dampedPeriod ?? null, theoryZeta: r.decay.theory?.zeta ?? null, samples: r.decay.t.length,
+      } : null,
+      rao: pts.length ? { heading: this.raoHeading, omegas: pts.map((p) => p.omega), plotDof: this.ui.plotDof, td: pts.map((p) => p.tdAmplitude[j]), fd: pts.map((p) => p.fdAmplitude[j]) } : null,
+      chartPoints: this.chart ? (this.chart.data[0]?.length ?? 0) : 0, cancelConfirmed: this.cancelConfirmed,
+    };
+  }
+}
