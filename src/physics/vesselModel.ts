@@ -6,7 +6,7 @@
  * Munk moments included (documented choice, docs/conventions.md). tau collects every ForceModel.
  */
 import { inv } from 'mathjs';
-import { STATE_SIZE, type ForceModel } from './forceModel.ts';
+import type { ForceModel } from './forceModel.ts';
 
 // Offsets of nu and eta in x (forceModel.ts); local so the hot loop reads plain constants.
 const NU = 0;
@@ -145,5 +145,4 @@ export class VesselModel {
     return 0.5 * kinetic + this.restoring.potentialEnergy(x, ETA);
   }
 
-  get stateSize(): number { return STATE_SIZE; }
 }

@@ -251,12 +251,6 @@ export class DormandPrince54 {
     return out;
   }
 
-  /** Derivative at the current accepted state (FSAL stage). */
-  currentDerivative(out: Float64Array): Float64Array {
-    out.set(this.k1);
-    return out;
-  }
-
   private fail(reason: IntegrationFailureReason, detail: string): StepOutcome {
     return { ok: false, failure: { reason, t: this.t, message: `integration stopped at t = ${this.t.toFixed(6)} s: ${detail}` } };
   }

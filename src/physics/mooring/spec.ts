@@ -285,10 +285,3 @@ export function mooringFromScenario(
     issues,
   };
 }
-
-/** Default of a mooring spec entry (for the lead's generic tooling). */
-export function mooringDefault(path: string): number | boolean | string | null | undefined {
-  const s = mooringParamSpecs.find((p) => p.path === path);
-  if (!s) return undefined;
-  return s.kind === 'number' && s.optional ? null : s.default;
-}

@@ -18,8 +18,7 @@ const DEG = Math.PI / 180;
 /** Extra force models and hydrodynamic adjustments contributed by optional sections (sea, mooring). */
 export interface SectionBuild {
   readonly forceModels: ForceModel[];
-  /** Replaces the diagonal added mass / adds to the diagonal damping (e.g. from the wave frequency). */
-  readonly addedMassOverride?: Partial<Record<0 | 1 | 2 | 3 | 4 | 5, number>>;
+  /** Adds to the diagonal damping (e.g. radiation damping at the wave frequency). */
   readonly extraDampingDiagonal?: Partial<Record<0 | 1 | 2 | 3 | 4 | 5, number>>;
   readonly warnings?: ModelWarning[];
 }
@@ -90,7 +89,6 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
     const r = build(scenario, p, env);
     if (!r.ok) { issues.push(...r.issues); continue; }
     forceModels.push(...r.value.forceModels);
-    for (const [i, a] of Object.entries(r.value.addedMassOverride ?? {})) A[Number(i)] = a as number;
     for (const [i, b] of Object.entries(r.value.extraDampingDiagonal ?? {})) extraDamping[Number(i)] += b as number;
     warnings.push(...(r.value.warnings ?? []));
   }
