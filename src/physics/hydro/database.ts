@@ -1,0 +1,72 @@
+/**
+ * A hydrodynamic database (BEM coefficients of one rigid body), already converted into Seakeep's
+ * conventions. Readers (hydro/readers/) produce it from Capytaine or WAMIT files; the radiation
+ * and excitation models (hydro/) consume it. Nothing here knows which file it came from.
+ *
+ * Conventions (see docs/hydrodynamics.md), the same as the rest of the core:
+ * - Body frame {b}: x forward, y starboard, z down; DOF order [surge, sway, heave, roll, pitch, yaw].
+ * - Every 6x6 matrix and every moment refers to the reference point (normally CO: midships,
+ *   centreline, calm waterline); `referencePoint_m` says where it is in {b} relative to CO.
+ * - Matrices are 6x6 row-major Float64Arrays: entry (i, j) = load in DOF i per unit motion of j.
+ * - Time convention e^{+i omega t}: a wave whose elevation at the reference point (at rest) is
+ *   Re{a e^{i omega t}} gives the load Re{a X e^{i omega t}}. Capytaine (e^{-i omega t}) data are
+ *   conjugated by the reader.
+ * - Headings are RELATIVE wave headings beta (rad): the direction the waves travel TOWARDS,
+ *   measured from body +x towards body +y (starboard). beta = pi is a head sea, pi/2 waves
+ *   travelling towards starboard (coming from port). This is Seakeep's sea convention with the
+ *   vessel's yaw subtracted (beta = psi_wave - psi).
+ */
+import type { ModelWarning } from '../forceModel.ts';
+
+export const HYDRO_DOFS = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'] as const;
+
+export interface HydroDatabase {
+  /** Short human-readable name (file name or 'built-in barge, T = 3.0 m'). */
+  readonly name: string;
+  /** Where the numbers come from (solver, version, file). */
+  readonly source: string;
+  readonly rho: number;
+  readonly g: number;
+  /** Water depth (m); Infinity for deep water. */
+  readonly waterDepth_m: number;
+  /** Reference point of all matrices and moments, in {b} relative to CO (m). */
+  readonly referencePoint_m: readonly [number, number, number];
+
+  /** Finite radiation frequencies (rad/s), strictly ascending, all > 0. */
+  readonly omega: Float64Array;
+  /** A(omega_k), one 36-entry row-major matrix per frequency (kg, kg m, kg m^2). */
+  readonly addedMass: readonly Float64Array[];
+  /** B(omega_k), one 36-entry row-major matrix per frequency (N s/m, N s, N m s). */
+  readonly radiationDamping: readonly Float64Array[];
+  /** A(infinity), 36 entries. */
+  readonly addedMassInfinite: Float64Array;
+  /** 'file' when the file had omega = infinity; 'extrapolated' when estimated (and a warning says so). */
+  readonly addedMassInfiniteSource: 'file' | 'extrapolated';
+
+  /** Excitation frequencies (rad/s), strictly ascending (often the same as omega). */
+  readonly excitationOmega: Float64Array;
+  /** Relative headings beta (rad), strictly ascending, within [-pi, 2 pi). */
+  readonly headings: Float64Array;
+  /**
+   * Excitation (diffraction + Froude-Krylov) per unit wave amplitude, e^{+i omega t}:
+   * index ((iw * headings.length) + ih) * 6 + dof, N/m and N m/m.
+   */
+  readonly excitationRe: Float64Array;
+  readonly excitationIm: Float64Array;
+  /** True when `headings` cover only half the circle and the body is stated port-starboard symmetric. */
+  readonly mirroredHeadings: boolean;
+
+  /** Hydrostatic stiffness C (36 entries) about the reference point, when the file has it. */
+  readonly hydrostaticStiffness: Float64Array | null;
+  /** Rigid-body mass matrix M_RB about the reference point (36 entries), when the file has it. */
+  readonly inertiaMatrix: Float64Array | null;
+  /** Centre of gravity in {b} relative to CO (m), when the file has it. */
+  readonly centreOfGravity_m: readonly [number, number, number] | null;
+  /** Displaced volume (m^3), when known. */
+  readonly displacedVolume_m3: number | null;
+  /** Draft (m) at which the body was computed, when known. */
+  readonly draft_m: number | null;
+
+  /** What the reader noticed (extrapolated A_inf, B not decaying at the last frequency, ...). */
+  readonly warnings: readonly ModelWarning[];
+}
