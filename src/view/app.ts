@@ -1,37 +1,30 @@
 /**
- * The page: owns the worker, the playback clock, the record of rows, the scene, the plots and the
- * panel. The main thread never integrates: it draws rows computed by the worker (interpolating
- * linearly between grid rows for display) and solves the mooring lines' shapes at the drawn pose.
+ * The page: ties the worker link and playback clock, the record of rows, the scene, the plots,
+ * the HUD, the probe and the panel together. The main thread never integrates: it draws rows
+ * computed by the worker (interpolating linearly between grid rows for display) and solves the
+ * mooring lines' shapes at the drawn pose.
  */
-import { csvPreamble, csvRow, csvTrailer } from '../physics/output/csv.ts';
 import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
 import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
 import { ALL_PARAMS, findParam, validate } from '../physics/scenario/sections.ts';
 import { scenarioToJson, setPath } from '../physics/scenario/validate.ts';
 import { assertNever, type FromWorker, type RunInfo, type ToWorker } from '../worker/protocol.ts';
 import { AnalysisView } from './analysis.ts';
+import { exportCliCsv, exportRecordedCsv, SCENARIO_FILE } from './exports.ts';
+import { el, Hud } from './hud.ts';
 import { Panel } from './panel.ts';
+import { PlaybackClock, SimLink } from './playback.ts';
 import { Plots } from './plots.ts';
-import { SeakeepScene, type Pick } from './scene.ts';
+import { Probe } from './probe.ts';
+import { SeakeepScene } from './scene.ts';
 import { download, hashOf, loadStored, pickFile, scenarioFromHash, store as storeScenario } from './share.ts';
 import { RowStore } from './store.ts';
 
-const DEG = Math.PI / 180;
-export const SCENARIO_FILE = 'seakeep-scenario.json';
-export const CSV_FILE = 'seakeep.csv';
+export { cliCommand, CSV_FILE, SCENARIO_FILE } from './exports.ts';
 
-/** The CLI command line that reproduces a browser export byte for byte. */
-export function cliCommand(duration: number): string {
-  return `simulate ${SCENARIO_FILE} --duration ${duration}`;
-}
+const DEG = Math.PI / 180;
 
 type RunState = 'loading' | 'paused' | 'playing' | 'failed' | 'crashed' | 'invalid';
-
-function el<T extends HTMLElement = HTMLElement>(id: string): T {
-  const e = document.getElementById(id);
-  if (!e) throw new Error(`missing #${id}`);
-  return e as T;
-}
 
 function deepClone<T>(v: T): T { return JSON.parse(JSON.stringify(v)) as T; }
 
@@ -45,7 +38,8 @@ function getPath(obj: Record<string, unknown>, path: string): unknown {
 }
 
 export class App {
-  private worker: Worker | null = null;
+  private readonly link: SimLink;
+  private readonly clock = new PlaybackClock();
   private epoch = 0;
   private state: RunState = 'loading';
   private info: RunInfo | null = null;
@@ -54,16 +48,11 @@ export class App {
   private runningScenario: Record<string, unknown>;
   private readonly pending = new Set<string>();
   private wantPlay = false;
-  private speed = 1;
-  private anchorSim = 0;
-  private anchorWall = 0;
   private displayT = 0;
   private lagging = false;
   private failure: string | null = null;
-  private selection: Pick | null = null;
   private events: SimulationEvent[] = [];
   private warnings: ModelWarning[] = [];
-  private exportId = 0;
   private frameCount = 0;
   private firstFrameMs: number | null = null;
   private readonly perf: boolean;
@@ -74,6 +63,8 @@ export class App {
   private readonly plots: Plots;
   private readonly panel: Panel;
   private readonly analysis: AnalysisView;
+  private readonly hud = new Hud();
+  private readonly probe: Probe;
   private sampleRow = new Float64Array(0);
   private readonly eta = new Float64Array(6);
   private utilisation = new Float64Array(0);
@@ -89,12 +80,15 @@ export class App {
     this.minFrameMs = fps > 0 ? 1000 / fps : 0;
     this.scene = new SeakeepScene(el('viewport'));
     this.plots = new Plots(el('plots'));
+    this.link = new SimLink((m) => this.onMessage(m), (m) => this.crash(m), this.perf);
+    this.probe = new Probe(this.scene, () => ({ rows: this.rows, info: this.info, cols: this.cols, parted: this.parted, displayT: this.displayT }));
     this.panel = new Panel(ALL_PARAMS, PRESETS, {
       edit: (path, value) => this.edit(path, value),
       play: () => this.play(), pause: () => this.pause(), stop: () => this.stop(), reset: () => this.reset(),
       setSpeed: (s) => this.setSpeed(s), setFollow: (on) => { this.scene.follow = on; },
       preset: (name) => this.applyPreset(name), defaults: () => this.adopt({}, 'defaults'),
-      exportCsv: () => this.exportCsv(), exportRecorded: () => this.exportRecorded(),
+      exportCsv: () => exportCliCsv(this.runningScenario, this.rows, this.displayT, this.hud),
+      exportRecorded: () => { if (this.rows && this.info) exportRecordedCsv({ rows: this.rows, info: this.info, scenario: this.runningScenario, warnings: this.warnings, events: this.events, failure: this.failure }); },
       downloadScenario: () => download(SCENARIO_FILE, JSON.stringify(this.panelScenario, null, 2) + '\n', 'application/json'),
       uploadScenario: () => { void this.upload(); },
       copyLink: () => { void this.copyLink(); },
@@ -105,14 +99,13 @@ export class App {
     this.analysis = new AnalysisView(this.panel.gui, () => deepClone(this.panelScenario));
     this.panel.setValues((p) => getPath(this.panelScenario, p));
     el('banner-restart').addEventListener('click', () => this.restart());
-    el('banner-close').addEventListener('click', () => { el('banner').hidden = true; });
+    el('banner-close').addEventListener('click', () => this.hud.hideBanner());
     window.addEventListener('resize', () => { this.scene.resize(); this.plots.resize(); });
-    this.installPicking();
     window.addEventListener('keydown', (e) => {
       if (e.key === ' ' && (e.target as HTMLElement).tagName !== 'INPUT') { e.preventDefault(); if (this.state === 'playing') this.pause(); else this.play(); }
     });
     this.exposeDebug();
-    this.startWorker();
+    this.link.start();
     this.load(this.panelScenario);
     requestAnimationFrame(this.frame);
   }
@@ -127,11 +120,11 @@ export class App {
     ];
     for (const [what, get] of sources) {
       let raw: unknown;
-      try { raw = get(); } catch (e) { this.banner(`Could not read ${what}: ${(e as Error).message}. Using the defaults.`, false); continue; }
+      try { raw = get(); } catch (e) { this.hud.banner(`Could not read ${what}: ${(e as Error).message}. Using the defaults.`, false); continue; }
       if (raw === null || raw === undefined) continue;
       const v = validate(raw);
       if (v.ok) return scenarioToJson(v.scenario);
-      this.banner(`The scenario in ${what} is invalid and was not loaded: ${v.issues.map((i) => i.message).join('; ')}`, false);
+      this.hud.banner(`The scenario in ${what} is invalid and was not loaded: ${v.issues.map((i) => i.message).join('; ')}`, false);
     }
     const v = validate({});
     if (!v.ok) throw new Error('default scenario invalid');
@@ -142,7 +135,7 @@ export class App {
   private adopt(raw: unknown, label: string): boolean {
     const v = validate(raw);
     if (!v.ok) {
-      this.banner(`Scenario refused: ${v.issues.map((i) => i.message).join('; ')}`, false);
+      this.hud.banner(`Scenario refused: ${v.issues.map((i) => i.message).join('; ')}`, false);
       return false;
     }
     this.panelScenario = scenarioToJson(v.scenario);
@@ -162,7 +155,7 @@ export class App {
     const f = await pickFile('.json,application/json');
     if (!f) return;
     let parsed: unknown;
-    try { parsed = JSON.parse(f.text); } catch (e) { this.banner(`${f.name} is not valid JSON: ${(e as Error).message}`, false); return; }
+    try { parsed = JSON.parse(f.text); } catch (e) { this.hud.banner(`${f.name} is not valid JSON: ${(e as Error).message}`, false); return; }
     this.adopt(parsed, 'upload');
   }
 
@@ -175,9 +168,9 @@ export class App {
     this.persist();
     try {
       await navigator.clipboard.writeText(location.href);
-      this.toast('Link copied: it encodes the whole scenario.');
+      this.hud.toast('Link copied: it encodes the whole scenario.');
     } catch {
-      this.toast('The address bar now holds the share link.');
+      this.hud.toast('The address bar now holds the share link.');
     }
   }
 
@@ -213,25 +206,8 @@ export class App {
   // ---------------------------------------------------------------------------------------------
   // Worker and playback
 
-  private startWorker(): void {
-    this.worker?.terminate();
-    const w = new Worker(new URL('../worker/worker.ts', import.meta.url), { type: 'module' });
-    w.onmessage = (e: MessageEvent<FromWorker>) => {
-      if (!this.perf) { this.onMessage(e.data); return; }
-      const t0 = performance.now();
-      this.onMessage(e.data);
-      performance.measure('sk-message', { start: t0, end: performance.now() });
-    };
-    w.onerror = (e) => {
-      e.preventDefault();
-      this.crash(`The physics worker stopped: ${e.message || 'unknown error'}`);
-    };
-    w.onmessageerror = () => this.crash('A message from the physics worker could not be read.');
-    this.worker = w;
-  }
-
   private post(msg: ToWorker): void {
-    this.worker?.postMessage(msg);
+    this.link.post(msg);
   }
 
   private load(scenario: Record<string, unknown>): void {
@@ -255,7 +231,7 @@ export class App {
       case 'invalid':
         if (msg.epoch !== this.epoch) return;
         this.state = 'invalid';
-        this.banner(`The scenario cannot run: ${msg.issues.map((i) => i.message).join('; ')}`, false);
+        this.hud.banner(`The scenario cannot run: ${msg.issues.map((i) => i.message).join('; ')}`, false);
         for (const i of msg.issues) this.panel.showError(i.path, i.message);
         return;
       case 'rows':
@@ -274,7 +250,7 @@ export class App {
         this.displayT = this.currentTime(performance.now());
         this.state = 'failed';
         this.failure = msg.message;
-        this.banner(`Integration stopped at t = ${msg.t.toFixed(3)} s: ${msg.message}. The rows up to it are kept (plots, Export recorded CSV).`, true);
+        this.hud.banner(`Integration stopped at t = ${msg.t.toFixed(3)} s: ${msg.message}. The rows up to it are kept (plots, Export recorded CSV).`, true);
         return;
       case 'live-applied':
         if (msg.epoch !== this.epoch) return;
@@ -307,8 +283,7 @@ export class App {
     this.parted = new Uint8Array(nLines);
     this.events = [];
     this.warnings = [...info.warnings];
-    this.selection = null;
-    el('probe').hidden = true;
+    this.probe.clear();
     const depth = Number(getPath(info.scenario, 'environment.water_depth_m') ?? 40);
     this.scene.setRun(info.particulars, depth, info.sea, info.mooring);
     this.plots.setup(info.channels, info.mooring?.lines.map((l) => l.name) ?? [], info.mooring?.lines.map((l) => l.mbl / 1000) ?? [], info.mooring?.warningFraction ?? 0.6);
@@ -319,10 +294,7 @@ export class App {
       if (JSON.stringify(getPath(this.panelScenario, p.path)) !== JSON.stringify(getPath(this.runningScenario, p.path))) this.pending.add(p.path);
     }
     this.panel.setPending(this.pending);
-    const p = info.particulars;
-    el('particulars').textContent = `L ${p.length} m  B ${p.breadth} m  D ${p.depth} m  draft ${p.draft.toFixed(3)} m  mass ${(p.mass / 1000).toFixed(1)} t  GM_T ${p.GM_T.toFixed(3)} m  GM_L ${p.GM_L.toFixed(1)} m` +
-      (info.sea ? `  sea: ${info.sea.kind}${info.sea.kind !== 'none' ? `, ${info.sea.characteristics.period_s.toFixed(2)} s, ${info.sea.characteristics.height_m.toFixed(2)} m` : ''}` : '  sea: flat (no wave model)') +
-      `  lines: ${nLines}`;
+    this.hud.particulars(info);
     this.renderLog();
   }
 
@@ -331,9 +303,8 @@ export class App {
     this.wantPlay = true;
     if (this.state !== 'paused' && this.state !== 'playing') return; // plays once loaded
     this.state = 'playing';
-    this.anchorSim = this.displayT;
-    this.anchorWall = performance.now();
-    this.post({ type: 'play', epoch: this.epoch, from: this.displayT, speed: this.speed });
+    this.clock.anchor(this.displayT, performance.now());
+    this.post({ type: 'play', epoch: this.epoch, from: this.displayT, speed: this.clock.speed });
   }
 
   private pause(): void {
@@ -357,8 +328,8 @@ export class App {
   }
 
   private restart(): void {
-    el('banner').hidden = true;
-    if (this.state === 'crashed') this.startWorker();
+    this.hud.hideBanner();
+    if (this.state === 'crashed') this.link.start();
     this.wantPlay = true;
     this.load(this.runningScenario);
   }
@@ -367,19 +338,17 @@ export class App {
     this.displayT = this.currentTime(performance.now());
     this.state = 'crashed';
     this.failure = message;
-    this.worker?.terminate();
-    this.worker = null;
-    this.banner(`${message}. The recorded rows are kept. Restart starts a fresh worker.`, true);
+    this.link.terminate();
+    this.hud.banner(`${message}. The recorded rows are kept. Restart starts a fresh worker.`, true);
   }
 
   private setSpeed(s: number): void {
     const now = performance.now();
     const t = this.currentTime(now);
-    this.speed = s;
+    this.clock.speed = s;
     this.panel.setSpeedLabel(s);
     if (this.state === 'playing') {
-      this.anchorSim = t;
-      this.anchorWall = now;
+      this.clock.anchor(t, now);
       this.post({ type: 'speed', epoch: this.epoch, from: t, speed: s });
     }
   }
@@ -387,14 +356,7 @@ export class App {
   /** The displayed simulated time: the playback clock, held back to the newest row received. */
   private currentTime(now: number): number {
     if (this.state !== 'playing' || !this.rows || this.rows.length === 0) return this.displayT;
-    let t = this.anchorSim + ((now - this.anchorWall) / 1000) * this.speed;
-    const last = this.rows.lastTime();
-    if (t > last) {
-      t = last;
-      this.anchorSim = t;
-      this.anchorWall = now;
-    }
-    return t;
+    return this.clock.time(now, this.rows.lastTime());
   }
 
   // ---------------------------------------------------------------------------------------------
@@ -446,169 +408,17 @@ export class App {
     }
     if (now - this.hudClock > 100 || this.state !== 'playing') {
       this.hudClock = now;
-      this.renderHud(t);
-      this.renderProbe(t);
+      this.hud.status(t, this.state, this.lagging, this.clock.speed, this.scene.viewBearing(), this.eta[5]);
+      this.probe.render(t);
     }
-  }
-
-  private renderHud(t: number): void {
-    const stateText = this.state === 'playing' && this.lagging ? 'playing (limited by CPU)' : this.state;
-    el('sim-time').textContent = t.toFixed(2);
-    el('sim-state').textContent = stateText;
-    el('sim-speed').textContent = `${this.speed}x`;
-    const status = el('status');
-    status.dataset.state = this.state;
-    status.dataset.t = String(t);
-    const bearing = this.scene.viewBearing();
-    el('compass-rose').style.transform = `rotate(${-bearing}rad)`;
-    el('compass-ship').style.transform = `rotate(${this.eta[5] - bearing}rad)`;
-    let hdg = (this.eta[5] / DEG) % 360;
-    if (hdg < 0) hdg += 360;
-    el('heading').textContent = `heading ${hdg.toFixed(1)} deg`;
   }
 
   private renderLog(): void {
-    const log = el('log');
-    log.replaceChildren();
-    const items = [
-      ...this.warnings.map((w) => `warning ${w.code}: ${w.message}`),
-      ...this.events.map((e) => `t = ${e.t.toFixed(2)} s ${e.code}: ${e.message}`),
-    ];
-    for (const text of items.slice(-8)) {
-      const li = document.createElement('li');
-      li.textContent = text;
-      log.appendChild(li);
-    }
+    this.hud.log(this.warnings, this.events);
   }
 
   // ---------------------------------------------------------------------------------------------
-  // Picking
-
-  private installPicking(): void {
-    const canvas = this.scene.renderer.domElement;
-    let down: { x: number; y: number } | null = null;
-    canvas.addEventListener('pointerdown', (e) => { down = { x: e.clientX, y: e.clientY }; });
-    canvas.addEventListener('pointerup', (e) => {
-      if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 4) return;
-      this.selection = this.scene.pick(e.clientX, e.clientY);
-      el('probe').hidden = this.selection === null;
-      this.renderProbe(this.displayT);
-    });
-  }
-
-  private renderProbe(t: number): void {
-    const sel = this.selection, rows = this.rows, info = this.info;
-    const box = el('probe');
-    if (!sel || !rows || !info || rows.length === 0) return;
-    const lines: string[] = [];
-    if (sel.kind === 'hull') {
-      const r = sel.body;
-      const dt = info.outputInterval;
-      const p = this.pointState(rows.sample(t, new Float64Array(rows.columns)), r);
-      const va = this.pointState(rows.sample(Math.max(t - dt, rows.firstTime()), new Float64Array(rows.columns)), r);
-      const vb = this.pointState(rows.sample(Math.min(t + dt, rows.lastTime()), new Float64Array(rows.columns)), r);
-      const span = Math.min(t + dt, rows.lastTime()) - Math.max(t - dt, rows.firstTime());
-      const acc = span > 0 ? [0, 1, 2].map((i) => (vb.vel[i] - va.vel[i]) / span) : [NaN, NaN, NaN];
-      const f = (v: readonly number[], d: number) => v.map((x) => x.toFixed(d).padStart(9)).join(' ');
-      lines.push(`Hull point (body x fwd, y stbd, z down): ${f(r, 2)} m`);
-      lines.push(`position NED (m)       ${f(p.pos, 3)}`);
-      lines.push(`velocity NED (m/s)     ${f(p.vel, 4)}`);
-      lines.push(`acceleration NED (m/s^2) ${f(acc, 4)}`);
-      lines.push(`(t = ${t.toFixed(2)} s; acceleration by central differences of the output rows)`);
-    } else {
-      const m = this.scene.mooringSystem, def = info.mooring?.lines[sel.index];
-      if (!m || !def) return;
-      const res = m.lineResult(sel.index);
-      const k = sel.index + 1, i = rows.indexAtOrBefore(t);
-      const st = this.cols[`line${k}_status`];
-      const status = this.parted[sel.index] ? 'parted' : st !== undefined && i >= 0 ? ['OK', 'warning', 'at or above MBL'][rows.get(i, st)] ?? '?' : '?';
-      lines.push(`Line ${k}: ${def.name}`);
-      if (this.parted[sel.index]) {
-        lines.push('status: parted (no load)');
-      } else {
-        lines.push(`top tension ${(res.tension / 1000).toFixed(1)} kN  (${((100 * res.tension) / def.mbl).toFixed(1)} % of MBL ${(def.mbl / 1000).toFixed(0)} kN)`);
-        lines.push(`H ${(res.hf / 1000).toFixed(1)} kN   V ${(res.vf / 1000).toFixed(1)} kN`);
-        lines.push(`regime ${res.regime}   on seabed ${res.seabedLength.toFixed(1)} m of ${def.length} m`);
-        lines.push(`status ${status}`);
-      }
-    }
-    box.textContent = lines.join('\n');
-  }
-
-  /** Position and NED velocity of body point r at a row. */
-  private pointState(row: Float64Array, r: readonly number[]): { pos: number[]; vel: number[] } {
-    const c = this.cols;
-    const phi = row[c.roll_deg] * DEG, th = row[c.pitch_deg] * DEG, psi = row[c.yaw_deg] * DEG;
-    const cph = Math.cos(phi), sph = Math.sin(phi), cth = Math.cos(th), sth = Math.sin(th), cps = Math.cos(psi), sps = Math.sin(psi);
-    const R = [cps * cth, -sps * cph + cps * sth * sph, sps * sph + cps * cph * sth,
-      sps * cth, cps * cph + sph * sth * sps, -cps * sph + sth * sps * cph,
-      -sth, cth * sph, cth * cph];
-    const p = row[c.p_deg_s] * DEG, q = row[c.q_deg_s] * DEG, w_ = row[c.r_deg_s] * DEG;
-    const vb = [row[c.u_m_s] + q * r[2] - w_ * r[1], row[c.v_m_s] + w_ * r[0] - p * r[2], row[c.w_m_s] + p * r[1] - q * r[0]];
-    const pos = [0, 1, 2].map((i) => row[c[['x_m', 'y_m', 'z_m'][i]]] + R[3 * i] * r[0] + R[3 * i + 1] * r[1] + R[3 * i + 2] * r[2]);
-    const vel = [0, 1, 2].map((i) => R[3 * i] * vb[0] + R[3 * i + 1] * vb[1] + R[3 * i + 2] * vb[2]);
-    return { pos, vel };
-  }
-
-  // ---------------------------------------------------------------------------------------------
-  // Export
-
-  /** Re-runs the running scenario in a separate worker exactly as the CLI does, to the played time. */
-  private exportCsv(): void {
-    const rows = this.rows;
-    let duration = Number(getPath(this.runningScenario, 'simulation.duration_s'));
-    if (rows && rows.length > 1) {
-      const i = rows.indexAtOrBefore(this.displayT);
-      const t = i >= 0 ? rows.get(i, 0) : 0;
-      if (t > 0) duration = t;
-    }
-    const command = cliCommand(duration);
-    const id = ++this.exportId;
-    const w = new Worker(new URL('../worker/worker.ts', import.meta.url), { type: 'module' });
-    this.toast(`Exporting: running the scenario to ${duration} s as "${command}"...`);
-    w.onmessage = (e: MessageEvent<FromWorker>) => {
-      const msg = e.data;
-      if (msg.type !== 'csv' || msg.id !== id) return;
-      w.terminate();
-      if (!msg.text) { this.banner(`Export failed: ${msg.failure}`, false); return; }
-      download(CSV_FILE, msg.text, 'text/csv');
-      this.toast(`Exported ${CSV_FILE}: identical to "npm run ${command}" with ${SCENARIO_FILE} from Download scenario JSON.`);
-    };
-    w.onerror = (e) => { e.preventDefault(); w.terminate(); this.banner(`Export failed: ${e.message}`, false); };
-    const msg: ToWorker = { type: 'export', id, scenario: this.runningScenario, duration, command };
-    w.postMessage(msg);
-  }
-
-  /** The rows as played (live changes included), in the CLI's CSV format. */
-  private exportRecorded(): void {
-    const rows = this.rows, info = this.info;
-    if (!rows || !info) return;
-    const parts = [csvPreamble({
-      command: `seakeep browser recording (live changes included${rows.dropped ? `; the first ${rows.dropped} rows were dropped` : ''})`,
-      scenario: this.runningScenario, derived: info.derived,
-    }, info.channels)];
-    const buf = new Float64Array(rows.columns);
-    for (let i = 0; i < rows.length; i++) parts.push(csvRow(rows.row(i, buf)));
-    parts.push(csvTrailer(this.warnings, this.events, this.failure));
-    download('seakeep-recorded.csv', parts.join(''), 'text/csv');
-  }
-
-  // ---------------------------------------------------------------------------------------------
-  // Messages
-
-  private banner(text: string, restart: boolean): void {
-    el('banner-text').textContent = text;
-    el('banner-restart').hidden = !restart;
-    el('banner').hidden = false;
-  }
-
-  private toast(text: string): void {
-    const t = el('toast');
-    t.textContent = text;
-    t.hidden = false;
-    clearTimeout((t as unknown as { _h?: number })._h);
-    (t as unknown as { _h?: number })._h = window.setTimeout(() => { t.hidden = true; }, 6000);
-  }
+  // Debug hooks (tests)
 
   private exposeDebug(): void {
     (window as unknown as { __seakeep: unknown }).__seakeep = {

@@ -1,0 +1,69 @@
+/**
+ * The two CSV exports: the running scenario re-run exactly as the CLI does (in a worker of its
+ * own), and the rows as played (live changes included), both in the CLI's CSV format.
+ */
+import { csvPreamble, csvRow, csvTrailer } from '../physics/output/csv.ts';
+import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
+import type { FromWorker, RunInfo, ToWorker } from '../worker/protocol.ts';
+import type { Hud } from './hud.ts';
+import { download } from './share.ts';
+import type { RowStore } from './store.ts';
+
+export const SCENARIO_FILE = 'seakeep-scenario.json';
+export const CSV_FILE = 'seakeep.csv';
+export const RECORDED_CSV_FILE = 'seakeep-recorded.csv';
+
+/** The CLI command line that reproduces a browser export byte for byte. */
+export function cliCommand(duration: number): string {
+  return `simulate ${SCENARIO_FILE} --duration ${duration}`;
+}
+
+let exportId = 0;
+
+/** Re-runs `scenario` in a separate worker exactly as the CLI does, to the played time (or its duration). */
+export function exportCliCsv(scenario: Record<string, unknown>, rows: RowStore | null, displayT: number, hud: Hud): void {
+  const sim = scenario.simulation as Record<string, unknown> | undefined;
+  let duration = Number(sim?.duration_s);
+  if (rows && rows.length > 1) {
+    const i = rows.indexAtOrBefore(displayT);
+    const t = i >= 0 ? rows.get(i, 0) : 0;
+    if (t > 0) duration = t;
+  }
+  const command = cliCommand(duration);
+  const id = ++exportId;
+  const w = new Worker(new URL('../worker/worker.ts', import.meta.url), { type: 'module' });
+  hud.toast(`Exporting: running the scenario to ${duration} s as "${command}"...`);
+  w.onmessage = (e: MessageEvent<FromWorker>) => {
+    const msg = e.data;
+    if (msg.type !== 'csv' || msg.id !== id) return;
+    w.terminate();
+    if (!msg.text) { hud.banner(`Export failed: ${msg.failure}`, false); return; }
+    download(CSV_FILE, msg.text, 'text/csv');
+    hud.toast(`Exported ${CSV_FILE}: identical to "npm run ${command}" with ${SCENARIO_FILE} from Download scenario JSON.`);
+  };
+  w.onerror = (e) => { e.preventDefault(); w.terminate(); hud.banner(`Export failed: ${e.message}`, false); };
+  const msg: ToWorker = { type: 'export', id, scenario, duration, command };
+  w.postMessage(msg);
+}
+
+export interface Recording {
+  readonly rows: RowStore;
+  readonly info: RunInfo;
+  readonly scenario: Record<string, unknown>;
+  readonly warnings: readonly ModelWarning[];
+  readonly events: readonly SimulationEvent[];
+  readonly failure: string | null;
+}
+
+/** The rows as played (live changes included), in the CLI's CSV format. */
+export function exportRecordedCsv(r: Recording): void {
+  const { rows, info } = r;
+  const parts = [csvPreamble({
+    command: `seakeep browser recording (live changes included${rows.dropped ? `; the first ${rows.dropped} rows were dropped` : ''})`,
+    scenario: r.scenario, derived: info.derived,
+  }, info.channels)];
+  const buf = new Float64Array(rows.columns);
+  for (let i = 0; i < rows.length; i++) parts.push(csvRow(rows.row(i, buf)));
+  parts.push(csvTrailer(r.warnings, r.events, r.failure));
+  download(RECORDED_CSV_FILE, parts.join(''), 'text/csv');
+}

@@ -1,0 +1,71 @@
+/**
+ * The heads-up display: status line, particulars, compass, the log of warnings and events, the
+ * red banner and the short-lived toast. Text only (textContent), never HTML.
+ */
+import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
+import type { RunInfo } from '../worker/protocol.ts';
+
+const DEG = Math.PI / 180;
+
+export function el<T extends HTMLElement = HTMLElement>(id: string): T {
+  const e = document.getElementById(id);
+  if (!e) throw new Error(`missing #${id}`);
+  return e as T;
+}
+
+export class Hud {
+  private toastTimer = 0;
+
+  /** Time, state and speed; the compass from the camera bearing and the yaw (rad). */
+  status(t: number, state: string, lagging: boolean, speed: number, bearing: number, yaw: number): void {
+    el('sim-time').textContent = t.toFixed(2);
+    el('sim-state').textContent = state === 'playing' && lagging ? 'playing (limited by CPU)' : state;
+    el('sim-speed').textContent = `${speed}x`;
+    const status = el('status');
+    status.dataset.state = state;
+    status.dataset.t = String(t);
+    el('compass-rose').style.transform = `rotate(${-bearing}rad)`;
+    el('compass-ship').style.transform = `rotate(${yaw - bearing}rad)`;
+    let hdg = (yaw / DEG) % 360;
+    if (hdg < 0) hdg += 360;
+    el('heading').textContent = `heading ${hdg.toFixed(1)} deg`;
+  }
+
+  particulars(info: RunInfo): void {
+    const p = info.particulars;
+    const nLines = info.mooring?.lines.length ?? 0;
+    el('particulars').textContent = `L ${p.length} m  B ${p.breadth} m  D ${p.depth} m  draft ${p.draft.toFixed(3)} m  mass ${(p.mass / 1000).toFixed(1)} t  GM_T ${p.GM_T.toFixed(3)} m  GM_L ${p.GM_L.toFixed(1)} m` +
+      (info.sea ? `  sea: ${info.sea.kind}${info.sea.kind !== 'none' ? `, ${info.sea.characteristics.period_s.toFixed(2)} s, ${info.sea.characteristics.height_m.toFixed(2)} m` : ''}` : '  sea: flat (no wave model)') +
+      `  lines: ${nLines}`;
+  }
+
+  log(warnings: readonly ModelWarning[], events: readonly SimulationEvent[]): void {
+    const log = el('log');
+    log.replaceChildren();
+    const items = [
+      ...warnings.map((w) => `warning ${w.code}: ${w.message}`),
+      ...events.map((e) => `t = ${e.t.toFixed(2)} s ${e.code}: ${e.message}`),
+    ];
+    for (const text of items.slice(-8)) {
+      const li = document.createElement('li');
+      li.textContent = text;
+      log.appendChild(li);
+    }
+  }
+
+  banner(text: string, restart: boolean): void {
+    el('banner-text').textContent = text;
+    el('banner-restart').hidden = !restart;
+    el('banner').hidden = false;
+  }
+
+  hideBanner(): void { el('banner').hidden = true; }
+
+  toast(text: string): void {
+    const t = el('toast');
+    t.textContent = text;
+    t.hidden = false;
+    clearTimeout(this.toastTimer);
+    this.toastTimer = window.setTimeout(() => { t.hidden = true; }, 6000);
+  }
+}
