@@ -4,12 +4,16 @@
  */
 import { buildSimulation, type BuiltSimulation } from './scenario/build.ts';
 import type { ValidationIssue } from './scenario/paramSpec.ts';
-import { SECTION_BUILDERS, validate } from './scenario/sections.ts';
+import { SECTION_BUILDERS, findParam, validate } from './scenario/sections.ts';
+import { eventsOf } from './scenario/events.ts';
+import { LiveSchedule } from './scenario/live.ts';
 import { scenarioToJson } from './scenario/validate.ts';
 import { csvPreamble, csvRow, csvTrailer } from './output/csv.ts';
 
 export interface Prepared {
   readonly built: BuiltSimulation;
+  /** The run's timed changes: the scenario's events, and the live edits the browser adds. */
+  readonly schedule: LiveSchedule;
   /** The complete scenario (defaults filled), as JSON. */
   readonly scenarioJson: Record<string, unknown>;
 }
@@ -22,7 +26,9 @@ export function prepareScenario(input: unknown): PrepareResult {
   if (!valid.ok) return { ok: false, issues: valid.issues };
   const built = buildSimulation(valid.scenario, SECTION_BUILDERS);
   if (!built.ok) return { ok: false, issues: built.issues };
-  return { ok: true, value: { built: built.value, scenarioJson: scenarioToJson(valid.scenario) } };
+  const schedule = new LiveSchedule(valid.scenario, SECTION_BUILDERS, findParam, built.value.equilibrium, eventsOf(valid.scenario.freeform));
+  built.value.simulation.scheduleChanges(schedule);
+  return { ok: true, value: { built: built.value, schedule, scenarioJson: scenarioToJson(valid.scenario) } };
 }
 
 /**

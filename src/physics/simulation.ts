@@ -26,8 +26,26 @@ export interface SimulationOptions {
   readonly maxSteps: number;
 }
 
+/**
+ * Discrete changes at given times (live edits, scenario `events`), applied between integrator
+ * steps by the same code in the CLI and in the browser's worker. A change reached inside a step
+ * is applied at its exact time from the step's dense output, the rest of the step is dropped and
+ * the integrator restarts there (like a line parting), so the rows do not depend on how the run
+ * is sliced, nor on whether the change was known from the start or added while running.
+ */
+export interface ScheduledChanges {
+  /** Time of the next pending change (Infinity when none). */
+  readonly nextTime: number;
+  /**
+   * Applies every change due at t to the simulation: may replace the model (replaceModel, same
+   * channels) and edit the state x (12) in place. Returns an error message if it could not.
+   */
+  applyDue(t: number, x: Float64Array, sim: Simulation): string | null;
+}
+
 export class Simulation {
-  readonly model: VesselModel;
+  /** The current model (a scheduled change may replace it: replaceModel). */
+  model: VesselModel;
   readonly integrator: DormandPrince54;
   /** Column names: the motion columns, then each force model's channels. */
   readonly channels: readonly string[];
@@ -41,9 +59,11 @@ export class Simulation {
   private readonly row: Float64Array;
   private readonly xs = new Float64Array(STATE_SIZE);
   private readonly sampleTime = new Float64Array(1);
-  private readonly rollLimit: number;
-  private readonly pitchLimit: number;
+  private rollLimit: number;
+  private pitchLimit: number;
   private warnedLargeAngle = false;
+  private changes: ScheduledChanges | null = null;
+  private readonly changeState = new Float64Array(STATE_SIZE);
 
   constructor(model: VesselModel, options: SimulationOptions) {
     this.model = model;
@@ -51,15 +71,51 @@ export class Simulation {
     this.outputInterval = options.outputInterval;
     this.channels = [...MOTION_CHANNELS, ...model.forceModels.flatMap((m) => m.channels)];
     this.row = new Float64Array(this.channels.length);
-    this.integrator = new DormandPrince54(STATE_SIZE, (time, y, dy) => model.derivativeAt(time, y, dy), {
+    this.integrator = new DormandPrince54(STATE_SIZE, (time, y, dy) => this.model.derivativeAt(time, y, dy), {
       rtol: options.rtol, atol: options.atol, maxStep: options.maxStep, maxSteps: options.maxSteps,
     });
     this.warnings = model.forceModels.flatMap((m) => m.warnings);
-    const p = model.particulars;
-    this.rollLimit = deckEdgeAngle(p.breadth, p.draft, p.depth);
-    this.pitchLimit = deckEdgeAngle(p.length, p.draft, p.depth);
+    this.rollLimit = 0; this.pitchLimit = 0;
+    this.setLimits();
     const start = this.integrator.reset(options.t0, options.x0);
     if (!start.ok) this.failure = start.failure;
+  }
+
+  private setLimits(): void {
+    const p = this.model.particulars;
+    this.rollLimit = deckEdgeAngle(p.breadth, p.draft, p.depth);
+    this.pitchLimit = deckEdgeAngle(p.length, p.draft, p.depth);
+  }
+
+  /** Installs the schedule of timed changes (see ScheduledChanges). */
+  scheduleChanges(changes: ScheduledChanges | null): void { this.changes = changes; }
+
+  /** The installed schedule, if any. */
+  get scheduledChanges(): ScheduledChanges | null { return this.changes; }
+
+  /**
+   * Earliest time at which a change added now can take effect so that a run that knew it from the
+   * start gives the same rows: the first output-grid time not yet emitted and strictly after the
+   * integrator's time (at it only right after a (re)start, when no step has been taken).
+   */
+  get earliestChangeTime(): number {
+    const integ = this.integrator;
+    let k = this.nextSample;
+    for (;;) {
+      const t = this.gridTime(k);
+      if (t > integ.t || (t === integ.t && integ.tPrev === integ.t)) return t;
+      k++;
+    }
+  }
+
+  /** Swaps in a rebuilt model (a live change); its output channels must be the same. */
+  replaceModel(model: VesselModel): void {
+    const channels = [...MOTION_CHANNELS, ...model.forceModels.flatMap((m) => m.channels)];
+    if (channels.length !== this.channels.length || channels.some((c, i) => c !== this.channels[i])) {
+      throw new Error(`a change cannot alter the output columns (${this.channels.length} -> ${channels.length})`);
+    }
+    this.model = model;
+    this.setLimits();
   }
 
   /** Simulated time reached. */
@@ -86,15 +142,25 @@ export class Simulation {
     const integ = this.integrator;
     const eps = 1e-9 * this.outputInterval;
     for (;;) {
-      this.emitUpTo(onRow, tEnd);
+      const tChange = this.changes ? this.changes.nextTime : Infinity;
+      if (tChange <= integ.t) {
+        // Rows before the change come from the step as taken; the change applies at tChange.
+        this.emitUpTo(onRow, tEnd, tChange);
+        if (tChange > tEnd + eps) return true;
+        if (!this.applyChanges(tChange)) return false;
+        continue;
+      }
+      this.emitUpTo(onRow, tEnd, tChange);
       if (this.nextSampleTime > tEnd + eps) return true;
       const outcome = integ.step(Infinity);
       if (!outcome.ok) {
         this.failure = outcome.failure;
         return false;
       }
+      // A change inside this step: the step after it is dropped (see ScheduledChanges).
+      if (tChange <= integ.t) continue;
       // Rows inside this step are sampled before any model changes at its end (a line parting).
-      this.emitUpTo(onRow, tEnd);
+      this.emitUpTo(onRow, tEnd, tChange);
       this.checkValidity(integ.y);
       let changed = false;
       for (const m of this.model.forceModels) {
@@ -105,6 +171,21 @@ export class Simulation {
         if (!restart.ok) { this.failure = restart.failure; return false; }
       }
     }
+  }
+
+  private applyChanges(t: number): boolean {
+    const integ = this.integrator;
+    const x = this.changeState;
+    this.sampleTime[0] = Math.max(t, integ.tPrev);
+    integ.interpolateAt(x, this.sampleTime);
+    const error = this.changes ? this.changes.applyDue(t, x, this) : null;
+    if (error !== null) {
+      this.failure = { reason: 'change-failed', t, message: error };
+      return false;
+    }
+    const restart = integ.restartAt(t, x);
+    if (!restart.ok) { this.failure = restart.failure; return false; }
+    return true;
   }
 
   /** Time of the last row emitted (-Infinity before the first). */
@@ -141,13 +222,13 @@ export class Simulation {
   get stats(): Readonly<IntegratorStats> { return this.integrator.stats; }
 
   /** Emits every grid row up to min(integrator time, tEnd) (allocation-free: times live in arrays). */
-  private emitUpTo(onRow: (row: Float64Array) => void, tEnd: number): void {
+  private emitUpTo(onRow: (row: Float64Array) => void, tEnd: number, tBefore: number): void {
     const integ = this.integrator;
     const eps = 1e-9 * this.outputInterval;
     const clock = this.sampleTime;
     for (;;) {
       const ts = Math.round((this.t0 + this.nextSample * this.outputInterval) * 1e9) / 1e9;
-      if (ts > integ.t + eps || ts > tEnd + eps) return;
+      if (ts > integ.t + eps || ts > tEnd + eps || ts >= tBefore - eps) return;
       clock[0] = Math.max(Math.min(ts, integ.t), integ.tPrev);
       integ.interpolateAt(this.xs, clock);
       clock[0] = ts;

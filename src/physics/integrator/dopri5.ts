@@ -35,7 +35,7 @@ export interface IntegratorOptions {
   readonly maxSteps?: number;
 }
 
-export type IntegrationFailureReason = 'step-size-underflow' | 'non-finite-derivative' | 'too-many-steps';
+export type IntegrationFailureReason = 'step-size-underflow' | 'non-finite-derivative' | 'too-many-steps' | 'change-failed';
 
 export interface IntegrationFailure {
   readonly reason: IntegrationFailureReason;
@@ -130,6 +130,17 @@ export class DormandPrince54 {
   restart(): StepOutcome {
     const h = this.h;
     const outcome = this.reset(this.t, this.y);
+    this.h = Math.min(h, this.h);
+    return outcome;
+  }
+
+  /**
+   * Restarts at (t, y) after a scheduled change (a live edit): like restart(), but from a time and
+   * state inside the last step (its dense output), so the part of the step after t is dropped.
+   */
+  restartAt(t: number, y: ArrayLike<number>): StepOutcome {
+    const h = this.h;
+    const outcome = this.reset(t, y);
     this.h = Math.min(h, this.h);
     return outcome;
   }

@@ -19,40 +19,40 @@ const GROUP = 'Mooring';
 export const mooringParamSpecs: readonly ParamSpec[] = [
   {
     kind: 'boolean', path: 'mooring.enabled', label: 'Mooring', group: GROUP, applies: 'reset', default: false,
-    description: 'Moor the barge with quasi-static elastic catenary lines (a four-corner spread, or mooring.lines when given).',
+    description: 'Moor the barge with quasi-static elastic catenary lines (a four-corner spread, or mooring.lines when given). Reset only: it adds or removes the line columns of the output.',
   },
   {
-    kind: 'number', path: 'mooring.spread_angle_deg', label: 'Spread angle', unit: 'deg', group: GROUP, applies: 'reset',
+    kind: 'number', path: 'mooring.spread_angle_deg', label: 'Spread angle', unit: 'deg', group: GROUP, applies: 'live',
     default: 45, min: 0, max: 90, step: 1,
     description: 'Horizontal angle of each corner line from the ship\'s x axis, splayed outward (0: along the hull, 90: abeam).',
   },
   {
-    kind: 'number', path: 'mooring.line_mass_kg_m', label: 'Line mass', unit: 'kg/m', group: GROUP, applies: 'reset',
+    kind: 'number', path: 'mooring.line_mass_kg_m', label: 'Line mass', unit: 'kg/m', group: GROUP, applies: 'live',
     default: 200, min: 5, max: 1000, step: 1,
     description: 'Mass per metre in air of the steel line; the submerged weight is m g (1 - rho_w/7850). 200 kg/m is 100 mm R4 studless chain.',
   },
   {
-    kind: 'number', path: 'mooring.breaking_load_kN', label: 'Breaking load (MBL)', unit: 'kN', group: GROUP, applies: 'reset',
+    kind: 'number', path: 'mooring.breaking_load_kN', label: 'Breaking load (MBL)', unit: 'kN', group: GROUP, applies: 'live',
     default: 500, min: 0, minExclusive: true, max: 50000, step: 10,
     description: 'Minimum breaking load. A line whose fairlead tension reaches it parts (see allow_parting). The demo default 500 kN is far below the ~9.9 MN of real 100 mm chain.',
   },
   {
-    kind: 'number', path: 'mooring.radial_distance_m', label: 'Radial distance', unit: 'm', group: GROUP, applies: 'reset',
+    kind: 'number', path: 'mooring.radial_distance_m', label: 'Radial distance', unit: 'm', group: GROUP, applies: 'live',
     default: 200, min: 10, max: 2000, step: 1,
     description: 'Horizontal distance from each fairlead to its anchor at the mean position.',
   },
   {
-    kind: 'number', path: 'mooring.line_length_m', label: 'Line length', unit: 'm', group: GROUP, applies: 'reset',
+    kind: 'number', path: 'mooring.line_length_m', label: 'Line length', unit: 'm', group: GROUP, applies: 'live',
     default: 222, min: 0, minExclusive: true, max: 5000, step: 1,
     description: 'Unstretched length of each line. It must reach from fairlead to anchor without exceeding the MBL: at least sqrt(R^2 + h^2)/(1 + MBL/EA).',
   },
   {
-    kind: 'number', path: 'mooring.ea_N', label: 'Axial stiffness EA', unit: 'N', group: GROUP, applies: 'reset',
+    kind: 'number', path: 'mooring.ea_N', label: 'Axial stiffness EA', unit: 'N', group: GROUP, applies: 'live',
     default: chainEaFromMass(200), min: 0, minExclusive: true, max: 1e12, optional: true,
     description: 'Axial stiffness of the line. Leave empty for R4 studless chain of the given mass: EA = 85.6e9 d^2 - 3.93e7 d^3 with d = sqrt(m/20e3) (MoorPy default library).',
   },
   {
-    kind: 'number', path: 'mooring.friction_coefficient', label: 'Seabed friction', unit: '-', group: GROUP, applies: 'reset',
+    kind: 'number', path: 'mooring.friction_coefficient', label: 'Seabed friction', unit: '-', group: GROUP, applies: 'live',
     default: 0, min: 0, max: 2, step: 0.05,
     description: 'Coulomb friction coefficient of the line on the seabed (fully mobilised toward the fairlead). Changes the anchor tension, hardly the fairlead tension. Chain on clay is about 0.7-1.0.',
   },
@@ -62,7 +62,7 @@ export const mooringParamSpecs: readonly ParamSpec[] = [
     description: 'Fraction of the MBL above which a line is flagged as a warning (0.6 = 1/1.67, the API RP 2SK intact safety factor for dynamic analysis).',
   },
   {
-    kind: 'boolean', path: 'mooring.allow_parting', label: 'Lines can part', group: GROUP, applies: 'reset', default: true,
+    kind: 'boolean', path: 'mooring.allow_parting', label: 'Lines can part', group: GROUP, applies: 'live', default: true,
     description: 'When on, a line that reaches its MBL parts and stops pulling (an event is logged); when off it is only flagged.',
   },
 ];

@@ -17,7 +17,7 @@ import type { ForceModel, ModelWarning, SimulationEvent } from '../forceModel.ts
 import { ETA } from '../forceModel.ts';
 import { rotationZyx } from '../kinematics.ts';
 import {
-  createCatenaryResult, fillCatenaryProfile, solveCatenary, type CatenaryResult,
+  copyCatenaryResult, createCatenaryResult, fillCatenaryProfile, solveCatenary, type CatenaryResult,
 } from './catenary.ts';
 import { cos, hypot, sin } from '../detmath.ts';
 
@@ -140,6 +140,32 @@ export class MooringSystem implements ForceModel {
       const r = line.result;
       r.hasSolution = false; r.converged = false; r.hf = 0; r.vf = 0;
     }
+  }
+
+  /**
+   * Takes over the state of the system it replaces after a live change (same line order): the
+   * warm starts, the parted lines and the warnings given, so the lines re-solve from where they
+   * were and a parted line stays parted.
+   */
+  adoptStateFrom(old: MooringSystem): void {
+    for (let k = 0; k < Math.min(this.lines.length, old.lines.length); k++) {
+      const a = this.lines[k], b = old.lines[k];
+      copyCatenaryResult(a.result, b.result);
+      a.ux = b.ux; a.uy = b.uy;
+      a.parted = b.parted; a.partedAt = b.partedAt;
+      a.warnedOverload = b.warnedOverload; a.warnedUplift = b.warnedUplift; a.warnedSolver = b.warnedSolver;
+    }
+  }
+
+  /** Reconnects every parted line (a live action); returns the names of the lines reconnected. */
+  reconnect(): string[] {
+    const names: string[] = [];
+    for (const line of this.lines) {
+      if (!line.parted) continue;
+      line.parted = false; line.partedAt = Number.NaN; line.warnedOverload = false;
+      names.push(line.name);
+    }
+    return names;
   }
 
   /** Solves line k at pose eta (6 numbers at etaOffset) into its result; returns the result. */

@@ -67,7 +67,14 @@ export function particularsOf(v: ScenarioValues, env: Environment) {
   }, env);
 }
 
-export function buildSimulation(scenario: ValidScenario, sectionBuilders: readonly SectionBuilder[] = []): BuildResult {
+export interface BuildOptions {
+  /** Solve the static equilibrium when the scenario asks for it (default true; a live rebuild does not). */
+  readonly equilibrium?: boolean;
+  /** Edits the force-model list before the vessel model is made (a live rebuild keeps running models). */
+  readonly adaptForceModels?: (models: ForceModel[]) => void;
+}
+
+export function buildSimulation(scenario: ValidScenario, sectionBuilders: readonly SectionBuilder[] = [], options: BuildOptions = {}): BuildResult {
   const v = scenario.values;
   const env = environmentOf(v);
   const derived = particularsOf(v, env);
@@ -98,6 +105,7 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   const mz = num(v, 'environment.steady_yaw_moment_N_m');
   // Always present (zero by default) so that the browser can change it live.
   forceModels.push(new SteadyLoad(fx, fy, mz));
+  options.adaptForceModels?.(forceModels);
 
   const M_A = new Float64Array(36);
   for (let i = 0; i < 6; i++) M_A[i * 7] = A[i];
@@ -132,7 +140,7 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   x0[9] = num(v, 'initial.roll_deg') * DEG; x0[10] = num(v, 'initial.pitch_deg') * DEG; x0[11] = num(v, 'initial.yaw_deg') * DEG;
 
   let equilibrium: Float64Array | null = null;
-  if (bool(v, 'simulation.start_from_equilibrium')) {
+  if (bool(v, 'simulation.start_from_equilibrium') && options.equilibrium !== false) {
     const eq = solveStaticEquilibrium(model);
     if (!eq.ok) return { ok: false, issues: [{ path: 'simulation.start_from_equilibrium', message: eq.message }] };
     equilibrium = eq.eta;

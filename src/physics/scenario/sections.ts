@@ -7,7 +7,9 @@ import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
 import { num, type SectionBuilder } from './build.ts';
 import { scenarioToJson, validateScenario, type ScenarioSection, type ScenarioValues, type ValidationResult } from './validate.ts';
 import { SEA_SPEC, buildSea } from '../waves/spec.ts';
+import { calmSea } from '../waves/sea.ts';
 import { WaveLoadModel, radiationCoefficientsFor } from '../waves/waveLoads.ts';
+import { validateEvents } from './events.ts';
 import { mooringFromScenario, mooringParamSpecs, validateMooringLines } from '../mooring/spec.ts';
 
 /** The nested `sea` object of a validated scenario, with the regular-wave period defaulted when neither period nor wavelength is given. */
@@ -33,15 +35,24 @@ const seaSection: ScenarioSection = {
 
 const buildSeaSection: SectionBuilder = (scenario, p, env) => {
   const v = scenario.values;
-  if (v['sea.type'] === 'none') return { ok: true, value: { forceModels: [] } };
+  const vessel = { L: p.length, B: p.breadth, T: p.draft };
+  if (v['sea.type'] === 'none') {
+    // A calm sea still has its (zero) wave model, so that a live change can bring waves in
+    // without changing the output columns; no radiation damping is added in calm water.
+    const calm = new WaveLoadModel(calmSea(env.waterDepth, env.g), vessel, { rho: env.rho });
+    calm.warnings.length = 0; // no waves, nothing to warn about
+    return { ok: true, value: { forceModels: [calm] } };
+  }
   const r = buildSea(seaObject(v, scenario.freeform), env.waterDepth, num(v, 'simulation.duration_s'), env.g);
   if (!r.sea) return { ok: false, issues: r.issues };
-  const vessel = { L: p.length, B: p.breadth, T: p.draft };
-  const model = new WaveLoadModel(r.sea, vessel, { c3d: r.loads.c3d, includeFkHorizontal: r.loads.includeFkHorizontal, rho: env.rho });
   // The report's constant-coefficient approach: radiation damping at one frequency (the wave's,
   // the spectral peak's, or the heave natural frequency), added to the user's viscous damping.
   // The closed-form added mass A33 = rho B T L does not depend on frequency (vessel.heave_added_mass_factor = 1).
   const rad = radiationCoefficientsFor(r.sea, vessel, { c3d: r.loads.c3d, rho: env.rho, mode: r.loads.radiationFrequency, vesselHeading_rad: num(v, 'initial.yaw_deg') * Math.PI / 180 });
+  const model = new WaveLoadModel(r.sea, vessel, {
+    c3d: r.loads.c3d, includeFkHorizontal: r.loads.includeFkHorizontal, rho: env.rho,
+    radiationDamping: [0, 0, rad.B33, rad.B44pot, rad.B55, 0],
+  });
   return {
     ok: true,
     value: {
@@ -70,19 +81,29 @@ const buildMooringSection: SectionBuilder = (scenario, p, env) => {
   return { ok: true, value: { forceModels: r.system ? [r.system] : [] } };
 };
 
-export const SECTIONS: readonly ScenarioSection[] = [
+const PARAM_SECTIONS: readonly ScenarioSection[] = [
   { spec: CORE_SPEC },
   seaSection,
   mooringSection,
 ];
 
+/** `events`: timed live changes, checked against the spec and the other sections' cross-checks. */
+const eventsSection: ScenarioSection = {
+  spec: [],
+  freeform: ['events'],
+  crossCheck: (values, freeform) => validateEvents(freeform.events, values, freeform, PARAM_SECTIONS, findParam),
+};
+
+export const SECTIONS: readonly ScenarioSection[] = [...PARAM_SECTIONS, eventsSection];
+
 export const SECTION_BUILDERS: readonly SectionBuilder[] = [buildSeaSection, buildMooringSection];
 
 /** Every parameter, in panel order. */
-export const ALL_PARAMS: readonly ParamSpec[] = SECTIONS.flatMap((s) => s.spec);
+export const ALL_PARAMS: readonly ParamSpec[] = PARAM_SECTIONS.flatMap((s) => s.spec);
+const PARAM_BY_PATH: ReadonlyMap<string, ParamSpec> = new Map(ALL_PARAMS.map((p) => [p.path, p]));
 
 export function findParam(path: string): ParamSpec | undefined {
-  return ALL_PARAMS.find((p) => p.path === path);
+  return PARAM_BY_PATH.get(path);
 }
 
 /** Validates any JSON value as a scenario against every section. */

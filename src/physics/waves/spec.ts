@@ -21,86 +21,92 @@ import type { RadiationFrequencyMode } from './waveLoads';
 import { tanh } from '../detmath';
 
 const R = 'reset' as const;
+const L = 'live' as const;
 
 export const SEA_SPEC: readonly ParamSpec[] = [
   {
     path: 'sea.type', kind: 'enum', options: ['none', 'regular', 'jonswap', 'pm'], default: 'none',
-    label: 'Sea', group: 'Sea', applies: R,
+    label: 'Sea', group: 'Sea', applies: L,
     description: 'Calm water, one regular Airy wave, or a long-crested irregular sea from a JONSWAP or Pierson-Moskowitz spectrum.',
   },
   {
     path: 'sea.direction_deg', kind: 'number', unit: 'deg', default: 180, min: -360, max: 360, step: 5,
-    label: 'Direction (towards)', group: 'Sea', applies: R,
+    label: 'Direction (towards)', group: 'Sea', applies: L,
     description: 'Direction the waves travel TOWARDS, clockwise from north (0 = towards north, 90 = towards east). The nautical "from" direction is this + 180. With the vessel heading north, 180 is head seas.',
   },
   {
     path: 'sea.ramp_s', kind: 'number', unit: 's', default: 20, min: 0, max: 600, step: 1,
     label: 'Start-up ramp', group: 'Sea', applies: R,
-    description: 'Duration of the smooth 0.5(1 - cos) start-up ramp that multiplies the elevation and the wave loads; 0 = waves at full height from t = 0.',
+    description: 'Duration of the smooth 0.5(1 - cos) start-up ramp that multiplies the elevation and the wave loads; 0 = waves at full height from t = 0. Reset only: the ramp acts from t = 0 (a live sea change blends in over sea.transition_s instead).',
+  },
+  {
+    path: 'sea.transition_s', kind: 'number', unit: 's', default: 10, min: 0, max: 600, step: 1,
+    label: 'Live transition', group: 'Sea', applies: L,
+    description: 'A sea changed while running (any sea field, the water depth or the loading) blends from the old to the new wave components by a smooth 0.5(1 - cos) cross-fade over this time, so elevation and wave loads stay continuous; 0 = the new sea at once.',
   },
   {
     path: 'sea.regular.amplitude_m', kind: 'number', unit: 'm', default: 0.5, min: 0, max: 10, step: 0.05,
-    label: 'Amplitude', group: 'Sea: regular', applies: R,
+    label: 'Amplitude', group: 'Sea: regular', applies: L,
     description: 'Amplitude a of the regular wave (half the wave height).',
   },
   {
     path: 'sea.regular.period_s', kind: 'number', unit: 's', default: 6, min: 0.5, max: 30, step: 0.1, optional: true,
-    label: 'Period', group: 'Sea: regular', applies: R,
+    label: 'Period', group: 'Sea: regular', applies: L,
     description: 'Wave period. Give exactly one of period and wavelength; the other is derived with the finite-depth dispersion relation.',
   },
   {
     path: 'sea.regular.wavelength_m', kind: 'number', unit: 'm', default: 56, min: 0.5, max: 2000, step: 1, optional: true,
-    label: 'Wavelength', group: 'Sea: regular', applies: R,
+    label: 'Wavelength', group: 'Sea: regular', applies: L,
     description: 'Wavelength. Give exactly one of period and wavelength; the other is derived with the finite-depth dispersion relation.',
   },
   {
     path: 'sea.regular.phase_deg', kind: 'number', unit: 'deg', default: 0, min: -360, max: 360, step: 5,
-    label: 'Phase', group: 'Sea: regular', applies: R,
+    label: 'Phase', group: 'Sea: regular', applies: L,
     description: 'Phase phi of the elevation at the earth origin: zeta(0, 0, t) = a cos(omega t + phi) (before the ramp).',
   },
   {
     path: 'sea.irregular.hs_m', kind: 'number', unit: 'm', default: 1.5, min: 0, max: 20, minExclusive: true, step: 0.1,
-    label: 'Hs', group: 'Sea: irregular', applies: R,
+    label: 'Hs', group: 'Sea: irregular', applies: L,
     description: 'Significant wave height Hs = 4 sqrt(m0).',
   },
   {
     path: 'sea.irregular.tp_s', kind: 'number', unit: 's', default: 7, min: 1, max: 30, step: 0.1,
-    label: 'Tp', group: 'Sea: irregular', applies: R,
+    label: 'Tp', group: 'Sea: irregular', applies: L,
     description: 'Spectral peak period.',
   },
   {
     path: 'sea.irregular.gamma', kind: 'number', unit: '-', default: 3.3, min: 1, max: 10, step: 0.1,
-    label: 'JONSWAP gamma', group: 'Sea: irregular', applies: R,
+    label: 'JONSWAP gamma', group: 'Sea: irregular', applies: L,
     description: 'JONSWAP peak enhancement factor (DNV form); 1 gives Pierson-Moskowitz; ignored for type pm.',
   },
   {
     path: 'sea.irregular.components', kind: 'number', unit: '-', default: 200, min: 1, max: 2000, integer: true, step: 1,
-    label: 'Components', group: 'Sea: irregular', applies: R,
+    label: 'Components', group: 'Sea: irregular', applies: L,
     description: 'Number of wave components (equal-energy frequency bins, frequency jittered inside each bin).',
   },
   {
     path: 'sea.irregular.seed', kind: 'number', unit: '-', default: 1, min: 0, max: 4294967295, integer: true, step: 1,
-    label: 'Seed', group: 'Sea: irregular', applies: R,
+    label: 'Seed', group: 'Sea: irregular', applies: L,
     description: 'Seed of the PRNG that draws the component frequencies, phases and directions; the same seed gives the same sea bit for bit.',
   },
   {
     path: 'sea.irregular.spreading_n', kind: 'number', unit: '-', default: 0, min: 0, max: 50, step: 1,
-    label: 'Spreading n', group: 'Sea: irregular', applies: R,
+    label: 'Spreading n', group: 'Sea: irregular', applies: L,
     description: 'Directional spreading D ~ cos^n(psi - psi_mean), |psi - psi_mean| <= 90 deg (n = 2-4 wind sea, >= 6 swell); 0 = long-crested.',
   },
   {
     path: 'sea.loads.c3d', kind: 'number', unit: '-', default: 0.5, min: 0, max: 2, step: 0.05,
-    label: 'c3D damping factor', group: 'Sea: loads', applies: R,
+    label: 'c3D damping factor', group: 'Sea: loads', applies: L,
     description: 'Factor on the closed-form heave/pitch radiation damping (B33, B55 and the RAO denominator); 0.5 reproduces the BEM RAOs of this barge.',
   },
   {
     path: 'sea.loads.include_fk_horizontal', kind: 'boolean', default: true,
-    label: 'FK surge/sway/yaw', group: 'Sea: loads', applies: R,
+    label: 'FK surge/sway/yaw', group: 'Sea: loads', applies: L,
     description: 'Include the Froude-Krylov surge and sway forces and yaw moment integrated over the box (no diffraction part).',
   },
   {
     path: 'sea.loads.radiation_frequency', kind: 'enum', options: ['wave', 'natural'], default: 'wave',
-    label: 'Radiation coeff. at', group: 'Sea: loads', applies: R,
+    label: 'Radiation coeff. at', group: 'Sea: loads', applies: L,
     description: 'Frequency of the constant added mass/damping: the wave (regular) or peak (irregular) frequency, or the heave natural frequency sqrt(g/2T).',
   },
 ];

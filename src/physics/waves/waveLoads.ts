@@ -20,6 +20,7 @@
 import type { ForceModel, ModelWarning } from '../forceModel';
 import { BoxBargeClosedForm, type RadiationCoefficients } from './boxBargeClosedForm';
 import type { Sea } from './sea';
+import type { SeaLayer, WaveLayerModel } from './blend';
 import { cos, sin, sincos } from '../detmath';
 
 export interface VesselBox {
@@ -38,6 +39,11 @@ export interface WaveLoadOptions {
   readonly speed_mps?: number;
   /** Water density (kg/m^3), default 1025. Gravity is the sea's g. */
   readonly rho?: number;
+  /**
+   * Diagonal radiation damping (6) that the scenario adds to the vessel's D for this sea (it is
+   * not applied here: a live sea change blends it, see blend.ts). Default zeros.
+   */
+  readonly radiationDamping?: ArrayLike<number>;
 }
 
 /** Output channels, in order. wave_elev_m is the elevation at the EARTH origin x = y = 0 (m, up). */
@@ -118,7 +124,7 @@ export function waveValidityWarnings(sea: Sea, vessel: VesselBox, opts: WaveLoad
   return w;
 }
 
-export class WaveLoadModel implements ForceModel {
+export class WaveLoadModel implements ForceModel, WaveLayerModel {
   readonly id = 'wave';
   readonly channels: readonly string[] = WAVE_CHANNELS;
   readonly warnings: ModelWarning[];
@@ -141,9 +147,11 @@ export class WaveLoadModel implements ForceModel {
   private readonly clock = new Float64Array(1);
   private readonly trig = new Float64Array(2);
   private readonly scratch = new Float64Array(6);
+  private readonly radiation = new Float64Array(6);
 
   constructor(sea: Sea, vessel: VesselBox, opts: WaveLoadOptions = {}) {
     this.sea = sea;
+    if (opts.radiationDamping) this.radiation.set(opts.radiationDamping);
     this.L = vessel.L;
     this.B = vessel.B;
     this.closedForm = new BoxBargeClosedForm(
@@ -278,6 +286,10 @@ export class WaveLoadModel implements ForceModel {
     this.computeLoadsAt(s, time, x);
     for (let j = 0; j < 6; j++) tau[j] += s[j];
   }
+
+  radiationDampingAt(_t: number, out: Float64Array): void { out.set(this.radiation); }
+
+  seaLayers(): SeaLayer[] { return [{ sea: this.sea, fades: [] }]; }
 
   sampleChannels(out: Float64Array, offset: number, t: number, x: Float64Array): void {
     out[offset] = this.sea.elevation(0, 0, t);

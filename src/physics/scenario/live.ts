@@ -1,0 +1,161 @@
+/**
+ * Applies a scenario's timed changes (events.ts) to its running Simulation, the same way in the
+ * CLI and in the browser's worker (which adds the user's live edits here as they come).
+ *
+ * At a change time t, with the state x(t) from the dense output:
+ * - initial.* sets that coordinate of the pose (from the equilibrium, when the run started from
+ *   it) or that velocity now; the others are kept. Nothing is rebuilt.
+ * - any other field rebuilds the vessel model from the changed scenario (particulars, matrices,
+ *   sea, mooring) and swaps it in, keeping the vessel where it is: a draft change moves the body
+ *   origin (on the calm waterline) by the draft difference, so the keel stays put and the vessel
+ *   finds its new equilibrium through the physics. The running wave model is cross-faded into the
+ *   new one (waves/blend.ts) when the sea, the environment or the vessel changed; the new mooring
+ *   system takes over the warm starts and parted lines of the old.
+ * - mooring.reconnect_lines: true reconnects the parted lines.
+ */
+import { ETA, NU, type ForceModel } from '../forceModel.ts';
+import { MooringSystem } from '../mooring/system.ts';
+import type { ScheduledChanges, Simulation } from '../simulation.ts';
+import { isWaveLayerModel, settled, WaveBlend } from '../waves/blend.ts';
+import { cos, sin } from '../detmath.ts';
+import { buildSimulation, type SectionBuilder } from './build.ts';
+import { checkEventSet, type ScenarioEvent } from './events.ts';
+import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
+import type { ScenarioValues, ValidScenario } from './validate.ts';
+
+const DEG = Math.PI / 180;
+
+/** initial.* path -> [state index, factor to SI, is a pose coordinate]. */
+const INITIAL: Readonly<Record<string, readonly [number, number, boolean]>> = {
+  'initial.x_m': [ETA, 1, true], 'initial.y_m': [ETA + 1, 1, true], 'initial.z_m': [ETA + 2, 1, true],
+  'initial.roll_deg': [ETA + 3, DEG, true], 'initial.pitch_deg': [ETA + 4, DEG, true], 'initial.yaw_deg': [ETA + 5, DEG, true],
+  'initial.u_m_s': [NU, 1, false], 'initial.v_m_s': [NU + 1, 1, false], 'initial.w_m_s': [NU + 2, 1, false],
+  'initial.p_deg_s': [NU + 3, DEG, false], 'initial.q_deg_s': [NU + 4, DEG, false], 'initial.r_deg_s': [NU + 5, DEG, false],
+};
+
+/** Fields whose change redraws the sea (so the running wave model is faded into the new one). */
+const SEA_AFFECTING = /^(sea|environment|vessel)\./;
+
+export class LiveSchedule implements ScheduledChanges {
+  private readonly pending: ScenarioEvent[] = [];
+  private values: Record<string, number | string | boolean | null>;
+  /** Every change applied so far, in order (what a replay needs, besides the scenario). */
+  readonly applied: ScenarioEvent[] = [];
+  /** Called after each applied change (the worker tells the page what changed). */
+  onApplied: ((event: ScenarioEvent, rebuilt: boolean) => void) | null = null;
+
+  constructor(
+    private readonly scenario: ValidScenario,
+    private readonly builders: readonly SectionBuilder[],
+    private readonly lookup: (path: string) => ParamSpec | undefined,
+    /** Static equilibrium pose the run started from (initial.* are offsets from it), or null. */
+    private readonly equilibrium: Float64Array | null,
+    events: readonly ScenarioEvent[] = [],
+  ) {
+    this.values = { ...scenario.values };
+    for (const e of events) this.pending.push({ t_s: e.t_s, set: { ...e.set } });
+  }
+
+  get nextTime(): number { return this.pending.length > 0 ? this.pending[0].t_s : Infinity; }
+
+  /** The scenario values after every change applied so far. */
+  get currentValues(): ScenarioValues { return this.values; }
+
+  /** Changes not yet applied. */
+  get queued(): readonly ScenarioEvent[] { return this.pending; }
+
+  /**
+   * Adds a change at time t (the caller takes it from Simulation.earliestChangeTime, so that a
+   * replay from the start gives the same rows). Refused, with the reasons, when a path is not
+   * live or a value is invalid.
+   */
+  add(t: number, set: Readonly<Record<string, unknown>>): ValidationIssue[] {
+    const r = checkEventSet(this.applied.length + this.pending.length, t, set, this.lookup);
+    if (r.issues.length > 0) return r.issues;
+    let i = this.pending.length;
+    while (i > 0 && this.pending[i - 1].t_s > t) i--;
+    this.pending.splice(i, 0, { t_s: t, set: { ...set } });
+    return [];
+  }
+
+  applyDue(t: number, x: Float64Array, sim: Simulation): string | null {
+    const merged: Record<string, unknown> = {};
+    while (this.pending.length > 0 && this.pending[0].t_s <= t) {
+      const e = this.pending.shift() as ScenarioEvent;
+      Object.assign(merged, e.set);
+      this.applied.push(e);
+    }
+    const next: Record<string, number | string | boolean | null> = { ...this.values };
+    let rebuild = false, seaChanged = false, reconnect = false;
+    for (const [path, value] of Object.entries(merged)) {
+      if (path === 'mooring.reconnect_lines') { reconnect = true; continue; }
+      next[path] = value as number | string | boolean | null;
+      if (Object.hasOwn(INITIAL, path)) continue;
+      rebuild = true;
+      if (SEA_AFFECTING.test(path)) seaChanged = true;
+    }
+    if (rebuild) {
+      const error = this.rebuild(t, x, sim, next, seaChanged);
+      if (error !== null) return `the change at t = ${t} s could not be applied: ${error}`;
+    }
+    for (const [path, value] of Object.entries(merged)) {
+      const target = INITIAL[path];
+      if (!target) continue;
+      const [index, factor, isPose] = target;
+      x[index] = (value as number) * factor + (isPose && this.equilibrium ? this.equilibrium[index - ETA] : 0);
+    }
+    if (reconnect) {
+      for (const m of sim.model.forceModels) if (m instanceof MooringSystem) m.reconnect();
+    }
+    this.values = next;
+    const text = Object.entries(merged).map(([p, v]) => `${p} = ${JSON.stringify(v)}`).join(', ');
+    sim.events.push({ t, code: 'live.change', message: `set ${text}` });
+    this.onApplied?.({ t_s: t, set: merged }, rebuild);
+    return null;
+  }
+
+  private rebuild(t: number, x: Float64Array, sim: Simulation, next: ScenarioValues, seaChanged: boolean): string | null {
+    const old = sim.model;
+    const transition = next['sea.transition_s'] as number;
+    const adapt = (models: ForceModel[]) => {
+      for (let i = 0; i < models.length; i++) {
+        const fresh = models[i];
+        const running = old.forceModels.find((m) => m.id === fresh.id);
+        if (!running) continue;
+        if (isWaveLayerModel(fresh) && isWaveLayerModel(running)) {
+          // Unchanged sea and vessel: keep the running model (and any blend in progress).
+          models[i] = seaChanged ? new WaveBlend(settled(running, t), fresh, t, transition) : running;
+        } else if (fresh instanceof MooringSystem && running instanceof MooringSystem) {
+          fresh.adoptStateFrom(running);
+        }
+      }
+    };
+    const built = buildSimulation({ values: next, freeform: this.scenario.freeform }, this.builders, { equilibrium: false, adaptForceModels: adapt });
+    if (!built.ok) return built.issues.map((i) => i.message).join('; ');
+    const model = built.value.simulation.model;
+    // The body origin sits on the calm waterline at the draft: keep the keel where it is.
+    const d = old.particulars.draft - model.particulars.draft;
+    if (d !== 0) {
+      const phi = x[ETA + 3], theta = x[ETA + 4];
+      const sphi = sin(phi), cphi = cos(phi), sth = sin(theta), cth = cos(theta), spsi = sin(x[ETA + 5]), cpsi = cos(x[ETA + 5]);
+      // Third column of R = Rz Ry Rx times d (the body z axis in NED).
+      x[ETA] += (spsi * sphi + cpsi * cphi * sth) * d;
+      x[ETA + 1] += (-cpsi * sphi + sth * spsi * cphi) * d;
+      x[ETA + 2] += cth * cphi * d;
+      // Velocity of the new origin: v + omega x (0, 0, d).
+      x[NU] += x[NU + 4] * d;
+      x[NU + 1] -= x[NU + 3] * d;
+    }
+    try {
+      sim.replaceModel(model);
+    } catch (e) {
+      return (e as Error).message;
+    }
+    for (const w of built.value.simulation.warnings) {
+      if (!sim.warnings.some((v) => v.code === w.code && v.message.endsWith(w.message))) {
+        sim.warnings.push({ code: w.code, message: `from t = ${t} s: ${w.message}` });
+      }
+    }
+    return null;
+  }
+}

@@ -1,0 +1,155 @@
+/**
+ * A live sea change without a step in force: the wave-load model of the old sea and that of the
+ * new sea are cross-faded over `sea.transition_s`,
+ *   load(t) = (1 - w(t)) load_old(t) + w(t) load_new(t),   w = 0.5 (1 - cos(pi (t - t0) / Tb)),
+ * so elevation, each load component and its first derivative in w are continuous at the change
+ * (Tb = 0: the new sea at once, the one step allowed). The radiation damping taken at the wave
+ * frequency is blended the same way. It wraps any wave-load ForceModel that implements
+ * WaveLayerModel (the closed form today, a BEM database later), and nests: a change during a blend
+ * fades the blend itself out. The drawn sea uses the same layers and weights (seaLayers).
+ */
+import type { ForceModel, ModelWarning } from '../forceModel.ts';
+import { cos } from '../detmath.ts';
+import type { Sea } from './sea.ts';
+
+/** One factor of a layer's weight: a fade in (or out) starting at `start` over `duration` s. */
+export interface Fade {
+  readonly start: number;
+  readonly duration: number;
+  readonly out: boolean;
+}
+
+/** A sea component set and the fades that weight it (weight = product of the fades). */
+export interface SeaLayer {
+  readonly sea: Sea;
+  readonly fades: readonly Fade[];
+}
+
+/** A wave-load model the blend can fade: its sea layers and its constant radiation damping. */
+export interface WaveLayerModel extends ForceModel {
+  /** Diagonal radiation damping (6) this sea adds to the vessel's D at time t (N s/m, N m s). */
+  radiationDampingAt(t: number, out: Float64Array): void;
+  /** The seas drawn for this model, with their weights. */
+  seaLayers(): SeaLayer[];
+}
+
+/** Smooth step in [0, 1]: 0 before start, 0.5 (1 - cos(pi s)) on the transition, 1 after. */
+export function crossFadeWeight(t: number, start: number, duration: number): number {
+  if (t < start) return 0;
+  if (!(duration > 0) || t >= start + duration) return 1;
+  return 0.5 * (1 - cos((Math.PI * (t - start)) / duration));
+}
+
+/** The weight of a layer at time t. */
+export function layerWeight(layer: SeaLayer, t: number): number {
+  let w = 1;
+  for (const f of layer.fades) {
+    const c = crossFadeWeight(t, f.start, f.duration);
+    w *= f.out ? 1 - c : c;
+  }
+  return w;
+}
+
+export function isWaveLayerModel(m: ForceModel): m is WaveLayerModel {
+  return typeof (m as Partial<WaveLayerModel>).seaLayers === 'function'
+    && typeof (m as Partial<WaveLayerModel>).radiationDampingAt === 'function';
+}
+
+export class WaveBlend implements ForceModel {
+  readonly id: string;
+  readonly channels: readonly string[];
+  readonly warnings: ModelWarning[];
+  private readonly sPrev = new Float64Array(6);
+  private readonly sNext = new Float64Array(6);
+  private readonly rPrev = new Float64Array(6);
+  private readonly rNext = new Float64Array(6);
+  private readonly rBlend = new Float64Array(6);
+  private readonly cPrev: Float64Array;
+  private readonly cNext: Float64Array;
+
+  /**
+   * @param previous the model running until now (possibly a blend itself)
+   * @param next the model of the new sea (or the same sea on a re-derived vessel)
+   * @param start time of the change (s); duration the transition (s), 0 = at once
+   */
+  constructor(readonly previous: WaveLayerModel, readonly next: WaveLayerModel, readonly start: number, readonly duration: number) {
+    if (previous.channels.length !== next.channels.length) throw new Error('a wave blend needs models with the same channels');
+    this.id = next.id;
+    this.channels = next.channels;
+    this.warnings = next.warnings;
+    this.cPrev = new Float64Array(this.channels.length);
+    this.cNext = new Float64Array(this.channels.length);
+  }
+
+  /** Fade weight of the new model at t. */
+  weight(t: number): number { return crossFadeWeight(t, this.start, this.duration); }
+
+  /** True when the old model no longer contributes from time t on. */
+  doneAt(t: number): boolean { return t >= this.start + this.duration; }
+
+  addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
+    const w = this.weight(time[0]);
+    if (w >= 1) { this.next.addLoads(tau, time, x); return; }
+    this.addExcitation(tau, time, x, w);
+    // The vessel's D holds the new model's radiation damping: add the difference to the blend's.
+    this.radiationDampingAt(time[0], this.rPrev);
+    this.next.radiationDampingAt(time[0], this.rNext);
+    for (let j = 0; j < 6; j++) tau[j] -= (this.rPrev[j] - this.rNext[j]) * x[j];
+  }
+
+  /** Adds the blended excitation only (nested blends add theirs without a damping term). */
+  private addExcitation(tau: Float64Array, time: Float64Array, x: Float64Array, w: number): void {
+    const a = this.sPrev, b = this.sNext;
+    a.fill(0); b.fill(0);
+    const p = this.previous;
+    if (p instanceof WaveBlend) p.addExcitation(a, time, x, p.weight(time[0]));
+    else p.addLoads(a, time, x);
+    this.next.addLoads(b, time, x);
+    const v = 1 - w;
+    for (let j = 0; j < 6; j++) tau[j] += v * a[j] + w * b[j];
+  }
+
+  sampleChannels(out: Float64Array, offset: number, t: number, x: Float64Array): void {
+    const w = this.weight(t);
+    if (w >= 1) { this.next.sampleChannels(out, offset, t, x); return; }
+    this.previous.sampleChannels(this.cPrev, 0, t, x);
+    this.next.sampleChannels(this.cNext, 0, t, x);
+    const v = 1 - w;
+    for (let j = 0; j < this.channels.length; j++) out[offset + j] = v * this.cPrev[j] + w * this.cNext[j];
+  }
+
+  radiationDampingAt(t: number, out: Float64Array): void {
+    const w = this.weight(t);
+    this.next.radiationDampingAt(t, out);
+    if (w >= 1) return;
+    const r = this.rBlend;
+    this.previous.radiationDampingAt(t, r);
+    for (let j = 0; j < 6; j++) out[j] = (1 - w) * r[j] + w * out[j];
+  }
+
+  seaLayers(): SeaLayer[] {
+    const fadeOut: Fade = { start: this.start, duration: this.duration, out: true };
+    const fadeIn: Fade = { start: this.start, duration: this.duration, out: false };
+    return [
+      ...this.previous.seaLayers().map((l) => ({ sea: l.sea, fades: [...l.fades, fadeOut] })),
+      ...this.next.seaLayers().map((l) => ({ sea: l.sea, fades: [...l.fades, fadeIn] })),
+    ];
+  }
+}
+
+/** The model to fade from at time t: a finished blend is replaced by its new model (no chains). */
+export function settled(model: WaveLayerModel, t: number): WaveLayerModel {
+  let m = model;
+  while (m instanceof WaveBlend && m.doneAt(t)) m = m.next;
+  return m;
+}
+
+/** Elevation of blended sea layers at (x, y, t) (m, up): the drawn sea and the physics agree. */
+export function layeredElevation(layers: readonly SeaLayer[], x: number, y: number, t: number): number {
+  let z = 0;
+  for (const l of layers) {
+    const w = layerWeight(l, t);
+    if (w !== 0) z += w * l.sea.elevation(x, y, t);
+  }
+  return z;
+}
