@@ -1,6 +1,6 @@
 /**
  * The headless twin: the same physics core as the browser, from the command line.
- *   npm run simulate -- [FILE.json | --preset NAME] [--set path=value ...] [--duration S] [--out FILE.csv]
+ *   npm run simulate -- [FILE.json | --preset NAME] [--set path=value ...] [--at T:path=value ...] [--duration S] [--out FILE.csv]
  * Exit codes: 0 success, 2 invalid input (message on stderr), 3 integration failure (rows up to
  * the failure are written).
  */
@@ -10,6 +10,7 @@ import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
 import { findParam } from '../physics/scenario/sections.ts';
 import { isPlainObject, parseTextValue, setPath } from '../physics/scenario/validate.ts';
 import { installStatics, runSubcommand, SUBCOMMANDS } from './subcommands.ts';
+import { addAtEvents, parseAt } from './at.ts';
 
 export const EXIT_OK = 0;
 export const EXIT_INVALID = 2;
@@ -22,7 +23,7 @@ export interface CliIo {
   stderr(s: string): void;
 }
 
-const USAGE = `usage: npm run simulate -- [FILE.json | --preset NAME] [--set path=value ...] [--duration S] [--out FILE.csv]
+const USAGE = `usage: npm run simulate -- [FILE.json | --preset NAME] [--set path=value ...] [--at T:path=value ...] [--duration S] [--out FILE.csv]
        npm run simulate -- line --xf X --zf Z --length L --w W --ea EA [--cb CB]   (one catenary line, JSON)
        npm run simulate -- static [FILE.json | --preset NAME] [--set path=value ...]   (static equilibrium, JSON)
        subcommands: ${Object.keys(SUBCOMMANDS).join(', ')}
@@ -65,6 +66,7 @@ export function main(argv: readonly string[], io: CliIo): number {
     let file: string | null = null, preset: string | null = null, out: string | null = null;
     let duration: number | undefined;
     const sets: string[] = [];
+    const ats: { t_s: number; set: Record<string, unknown> }[] = [];
     for (let i = 0; i < argv.length; i++) {
       const a = argv[i];
       const next = () => {
@@ -74,6 +76,11 @@ export function main(argv: readonly string[], io: CliIo): number {
       if (a === '--help' || a === '-h') { io.stdout(USAGE + '\n'); return EXIT_OK; }
       else if (a === '--preset') preset = next();
       else if (a === '--set') sets.push(next());
+      else if (a === '--at') {
+        const r = parseAt(next());
+        if (!r.ok) throw new UsageError(r.message);
+        ats.push(r.event);
+      }
       else if (a === '--out') out = next();
       else if (a === '--duration') {
         const d = next();
@@ -84,6 +91,7 @@ export function main(argv: readonly string[], io: CliIo): number {
       else throw new UsageError(`unexpected argument '${a}'`);
     }
     const scenario = loadScenario(file, preset, sets);
+    addAtEvents(scenario, ats);
     const prepared = prepareScenario(scenario);
     if (!prepared.ok) {
       io.stderr(`invalid scenario:\n${prepared.issues.map((i) => `  ${i.path}: ${i.message}`).join('\n')}\n`);

@@ -340,7 +340,7 @@ export class AnalysisView {
         if (msg.cancelled) this.cancelConfirmed++;
         this.finish(msg.message, msg.cancelled);
         return;
-      case 'loaded': case 'invalid': case 'rows': case 'events': case 'failed': case 'live-applied': case 'live-rejected': case 'csv':
+      case 'loaded': case 'invalid': case 'rows': case 'events': case 'failed': case 'live-applied': case 'live-rejected': case 'changed': case 'csv':
         return; // playback messages: not sent to the analysis worker's page side
       case 'error':
         if (this.running) this.finish(msg.message, false);

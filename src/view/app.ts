@@ -8,7 +8,7 @@ import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
 import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
 import { ALL_PARAMS, findParam, validate } from '../physics/scenario/sections.ts';
 import { scenarioToJson, setPath } from '../physics/scenario/validate.ts';
-import { assertNever, type FromWorker, type RunInfo, type ToWorker } from '../worker/protocol.ts';
+import { assertNever, type FromWorker, type LiveEvent, type RunInfo, type ToWorker } from '../worker/protocol.ts';
 import { AnalysisView } from './analysis.ts';
 import { exportCliCsv, exportRecordedCsv, SCENARIO_FILE } from './exports.ts';
 import { el, Hud } from './hud.ts';
@@ -52,6 +52,8 @@ export class App {
   private lagging = false;
   private failure: string | null = null;
   private events: SimulationEvent[] = [];
+  /** The live changes of this run, as applied (time on the output grid): the scenario's events for a replay. */
+  private liveEvents: LiveEvent[] = [];
   private warnings: ModelWarning[] = [];
   private frameCount = 0;
   private firstFrameMs: number | null = null;
@@ -87,9 +89,9 @@ export class App {
       play: () => this.play(), pause: () => this.pause(), stop: () => this.stop(), reset: () => this.reset(),
       setSpeed: (s) => this.setSpeed(s), setFollow: (on) => { this.scene.follow = on; },
       preset: (name) => this.applyPreset(name), defaults: () => this.adopt({}, 'defaults'),
-      exportCsv: () => exportCliCsv(this.runningScenario, this.rows, this.displayT, this.hud),
-      exportRecorded: () => { if (this.rows && this.info) exportRecordedCsv({ rows: this.rows, info: this.info, scenario: this.runningScenario, warnings: this.warnings, events: this.events, failure: this.failure }); },
-      downloadScenario: () => download(SCENARIO_FILE, JSON.stringify(this.panelScenario, null, 2) + '\n', 'application/json'),
+      exportCsv: () => exportCliCsv(this.replayScenario(), this.rows, this.displayT, this.hud),
+      exportRecorded: () => { if (this.rows && this.info) exportRecordedCsv({ rows: this.rows, info: this.info, scenario: this.replayScenario(), warnings: this.warnings, events: this.events, failure: this.failure }); },
+      downloadScenario: () => download(SCENARIO_FILE, JSON.stringify(this.shareScenario(), null, 2) + '\n', 'application/json'),
       uploadScenario: () => { void this.upload(); },
       copyLink: () => { void this.copyLink(); },
     });
@@ -161,7 +163,25 @@ export class App {
 
   private persist(): void {
     storeScenario(this.panelScenario);
-    history.replaceState(null, '', `${location.pathname}${location.search}${hashOf(this.panelScenario)}`);
+    history.replaceState(null, '', `${location.pathname}${location.search}${hashOf(this.shareScenario())}`);
+  }
+
+  /** The scenario the current run started from, with every live change as a timed event: the CLI replays it. */
+  private replayScenario(): Record<string, unknown> {
+    const base = deepClone(this.info?.scenario ?? this.runningScenario);
+    if (this.liveEvents.length === 0) return base;
+    const events = Array.isArray(base.events) ? [...(base.events as LiveEvent[])] : [];
+    for (const e of this.liveEvents) {
+      let i = events.length;
+      while (i > 0 && events[i - 1].t_s > e.t_s) i--;
+      events.splice(i, 0, e);
+    }
+    return { ...base, events };
+  }
+
+  /** What Download and the share link carry: the run with its live changes once there are any, else the panel's scenario. */
+  private shareScenario(): Record<string, unknown> {
+    return this.liveEvents.length > 0 ? this.replayScenario() : this.panelScenario;
   }
 
   private async copyLink(): Promise<void> {
@@ -193,6 +213,13 @@ export class App {
     if (spec?.applies === 'live' && this.info && this.state !== 'failed' && this.state !== 'crashed') {
       const next = deepClone(this.runningScenario);
       setPath(next, path, now);
+      if (this.panel.zeroVelocities && /^initial\.(x_m|y_m|z_m|roll_deg|pitch_deg|yaw_deg)$/.test(path)) {
+        for (const v of ['u_m_s', 'v_m_s', 'w_m_s', 'p_deg_s', 'q_deg_s', 'r_deg_s']) {
+          setPath(next, `initial.${v}`, 0);
+          setPath(this.panelScenario, `initial.${v}`, 0);
+        }
+        this.panel.setValues((p) => getPath(this.panelScenario, p));
+      }
       this.runningScenario = next;
       this.post({ type: 'live', epoch: this.epoch, scenario: next });
     } else {
@@ -257,6 +284,16 @@ export class App {
         for (const p of msg.applied) this.pending.delete(p);
         for (const p of msg.needsReset) this.pending.add(p);
         this.panel.setPending(this.pending);
+        if (msg.event) {
+          this.liveEvents.push(msg.event);
+          this.persist();
+          // Paused: the worker advances to the change, and the view shows it now.
+          if (this.state === 'paused') this.displayT = Math.max(this.displayT, msg.event.t_s);
+        }
+        return;
+      case 'changed':
+        if (msg.epoch !== this.epoch) return;
+        this.scene.updateView(msg.view);
         return;
       case 'live-rejected':
         if (msg.epoch !== this.epoch) return;
@@ -282,6 +319,7 @@ export class App {
     this.utilisation = new Float64Array(nLines).fill(NaN);
     this.parted = new Uint8Array(nLines);
     this.events = [];
+    this.liveEvents = [];
     this.warnings = [...info.warnings];
     this.probe.clear();
     const depth = Number(getPath(info.scenario, 'environment.water_depth_m') ?? 40);
@@ -425,7 +463,7 @@ export class App {
       state: () => ({
         state: this.state, t: this.displayT, epoch: this.epoch, frames: this.frameCount, firstFrameMs: this.firstFrameMs,
         rows: this.rows?.length ?? 0, lastRowTime: this.rows?.lastTime() ?? NaN, failure: this.failure,
-        pending: [...this.pending], channels: this.info?.channels ?? [], sea: this.info?.sea?.kind ?? null,
+        pending: [...this.pending], liveEvents: deepClone(this.liveEvents), channels: this.info?.channels ?? [], sea: this.info?.sea?.kind ?? null,
         lines: this.info?.mooring?.lines.length ?? 0,
       }),
       plotted: (channel: string) => this.plots.plotted(channel),

@@ -55,15 +55,26 @@ export interface Recording {
   readonly failure: string | null;
 }
 
-/** The rows as played (live changes included), in the CLI's CSV format. */
-export function exportRecordedCsv(r: Recording): void {
+/**
+ * The rows as played, in the CLI's CSV format. `scenario` is the run's scenario with its live
+ * changes as events, so the file is byte for byte what `npm run <command line in it>` writes
+ * with that scenario saved as SCENARIO_FILE (unless the oldest rows were dropped: then it says so).
+ */
+export function recordedCsvText(r: Recording): string {
   const { rows, info } = r;
-  const parts = [csvPreamble({
-    command: `seakeep browser recording (live changes included${rows.dropped ? `; the first ${rows.dropped} rows were dropped` : ''})`,
-    scenario: r.scenario, derived: info.derived,
-  }, info.channels)];
+  const last = rows.length > 0 ? rows.lastTime() : 0;
+  const command = rows.dropped
+    ? `seakeep browser recording (live changes included; the first ${rows.dropped} rows were dropped)`
+    : cliCommand(last);
+  const parts = [csvPreamble({ command, scenario: r.scenario, derived: info.derived }, info.channels)];
   const buf = new Float64Array(rows.columns);
   for (let i = 0; i < rows.length; i++) parts.push(csvRow(rows.row(i, buf)));
-  parts.push(csvTrailer(r.warnings, r.events, r.failure));
-  download(RECORDED_CSV_FILE, parts.join(''), 'text/csv');
+  // The worker may have integrated a little past the last row played: its later events are not in it.
+  const events = r.events.filter((e) => e.t <= last + 1e-9);
+  parts.push(csvTrailer(r.warnings, events, r.failure));
+  return parts.join('');
+}
+
+export function exportRecordedCsv(r: Recording): void {
+  download(RECORDED_CSV_FILE, recordedCsvText(r), 'text/csv');
 }

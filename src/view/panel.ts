@@ -1,12 +1,14 @@
 /**
  * The lil-gui panel, generated from the parameter spec (ALL_PARAMS, grouped by `group`): a new
  * physics section shows up here without code changes. Every control is tagged 'live' (applies to
- * the running simulation at once) or 'reset' (applies on Reset, shown as pending until then).
+ * the running simulation at once, badge LIVE) or 'reset' (applies on Reset, shown as pending under
+ * the control until then, with the reason it cannot change while running).
  * Edits are checked by the core's validate() (through the app's `edit` callback); a refused value
  * is reverted and the reason is shown next to the control. Nothing is ever inserted as HTML.
  */
 import GUI, { type Controller } from 'lil-gui';
 import type { ParamSpec } from '../physics/scenario/paramSpec.ts';
+import { resetReason } from '../physics/scenario/events.ts';
 
 export interface PanelActions {
   /** Validate and take a new value; returns an error message to refuse it. */
@@ -32,6 +34,8 @@ interface Entry {
   readonly spec: ParamSpec;
   readonly controller: Controller;
   readonly error: HTMLElement;
+  /** Under the control: 'waits for Reset' while a reset-only change is pending. */
+  readonly note: HTMLElement;
   readonly holder: Record<string, unknown>;
 }
 
@@ -39,7 +43,7 @@ export class Panel {
   readonly gui: GUI;
   private readonly entries = new Map<string, Entry>();
   private readonly pendingNote: HTMLElement;
-  private readonly ui = { speed: 1, follow: true, preset: '(custom)' };
+  private readonly ui = { speed: 1, follow: true, preset: '(custom)', zeroVelocities: false };
   private speedController!: Controller;
   private presetController!: Controller;
 
@@ -94,7 +98,16 @@ export class Panel {
       }
       this.addParam(folder, p);
     }
+    const initial = folders.get('Initial state');
+    if (initial) {
+      const c = initial.add(this.ui, 'zeroVelocities').name('pose edit zeroes velocities');
+      c.domElement.dataset.path = 'ui.zero_velocities';
+      c.domElement.title = 'When on, editing a pose coordinate while running also sets every velocity to 0 (the original kept them).';
+    }
   }
+
+  /** Whether a live pose edit also zeroes the velocities (the panel option). */
+  get zeroVelocities(): boolean { return this.ui.zeroVelocities; }
 
   private addParam(folder: GUI, p: ParamSpec): void {
     const holder: Record<string, unknown> = {};
@@ -123,8 +136,10 @@ export class Panel {
     controller.name(p.label);
     const badge = document.createElement('span');
     badge.className = `sk-badge sk-${p.applies}`;
-    badge.textContent = p.applies;
-    badge.title = p.applies === 'live' ? 'Applies to the running simulation at once.' : 'Applies on Reset (or Stop then Reset).';
+    badge.textContent = p.applies === 'live' ? 'LIVE' : 'RESET';
+    badge.title = p.applies === 'live'
+      ? 'Acts on the running simulation at once (recorded as a timed event that the CLI replays).'
+      : `Applies on Reset: ${resetReason(p)}.`;
     controller.$name.appendChild(badge);
     const el = controller.domElement;
     el.dataset.path = p.path;
@@ -133,7 +148,10 @@ export class Panel {
     error.className = 'sk-error';
     error.setAttribute('role', 'alert');
     el.after(error);
-    const entry: Entry = { spec: p, controller, error, holder };
+    const note = document.createElement('div');
+    note.className = 'sk-pending-here';
+    error.after(note);
+    const entry: Entry = { spec: p, controller, error, note, holder };
     this.entries.set(p.path, entry);
     let last = holder[key];
     controller.onFinishChange((v: unknown) => {
@@ -169,7 +187,12 @@ export class Panel {
 
   /** Marks the controls whose new value waits for a reset. */
   setPending(paths: ReadonlySet<string>): void {
-    for (const [path, e] of this.entries) e.controller.domElement.classList.toggle('sk-is-pending', paths.has(path));
+    for (const [path, e] of this.entries) {
+      const pending = paths.has(path);
+      e.controller.domElement.classList.toggle('sk-is-pending', pending);
+      // Said under the control itself, where the user is looking.
+      e.note.textContent = pending ? `Pending: press Reset to apply (${resetReason(e.spec)}).` : '';
+    }
     this.pendingNote.textContent = paths.size ? `${paths.size} change${paths.size > 1 ? 's' : ''} pending: press Reset to apply.` : '';
   }
 

@@ -14,7 +14,8 @@ import {
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { MooringSystem } from '../physics/mooring/system.ts';
 import { Sea } from '../physics/waves/sea.ts';
-import type { MooringData, ParticularsInfo, SeaData } from '../worker/protocol.ts';
+import { layerWeight, layeredElevation, type SeaLayer } from '../physics/waves/blend.ts';
+import type { MooringData, ParticularsInfo, SeaData, SeaLayerData, ViewData } from '../worker/protocol.ts';
 import { localToBody, nedToThree, poseToThree } from './frames.ts';
 
 const DEG = Math.PI / 180;
@@ -113,7 +114,8 @@ export class SeakeepScene {
   private readonly seaMaterial: ShaderMaterial;
   private seaTexture: DataTexture;
   private seaData: Float32Array;
-  private sea: Sea | null = null;
+  /** The seas drawn, each with its cross-fade weight (one layer outside a live blend). */
+  private layers: SeaLayer[] = [];
   private mooring: MooringSystem | null = null;
   private mooringData: MooringData | null = null;
   private readonly state12 = new Float64Array(12);
@@ -173,9 +175,18 @@ export class SeakeepScene {
   setRun(p: ParticularsInfo, waterDepth: number, sea: SeaData | null, mooring: MooringData | null): void {
     this.waterDepth = waterDepth;
     this.buildHull(p, mooring);
-    this.buildSea(sea);
+    this.buildSea(sea ? [{ sea, fades: [] }] : []);
     this.buildMooring(mooring);
     this.buildSeabed(mooring);
+  }
+
+  /** Redraws what a live change rebuilt (draft, sea layers, lines), keeping the camera. */
+  updateView(v: ViewData): void {
+    this.waterDepth = v.waterDepth;
+    this.buildHull(v.particulars, v.mooring);
+    this.buildSea(v.seaLayers);
+    this.buildMooring(v.mooring);
+    this.buildSeabed(v.mooring);
   }
 
   private buildHull(p: ParticularsInfo, mooring: MooringData | null): void {
@@ -219,19 +230,17 @@ export class SeakeepScene {
     return tex;
   }
 
-  private buildSea(data: SeaData | null): void {
-    this.sea = data && data.amplitude.length > 0 ? new Sea({
-      kind: data.kind, amplitude: data.amplitude, omega: data.omega, direction: data.direction, phase: data.phase,
-      depth: data.depth, g: data.g, rampDuration: data.rampDuration, characteristics: data.characteristics, derived: { ...data.derived },
-    }) : null;
-    const n = this.sea ? this.sea.n : 0;
+  private buildSea(layers: readonly SeaLayerData[]): void {
+    this.layers = layers.filter((l) => l.sea.amplitude.length > 0).map((l) => ({ sea: seaOf(l.sea), fades: l.fades }));
+    let n = 0;
+    for (const l of this.layers) n += l.sea.n;
     this.seaTexture.dispose();
     this.seaTexture = this.makeSeaTexture(Math.max(n, 1));
-    const s = this.sea;
-    if (s) {
-      for (let i = 0; i < n; i++) {
-        this.seaData[4 * i] = s.amplitude[i]; this.seaData[4 * i + 1] = s.k[i];
-        this.seaData[4 * i + 2] = s.cosDir[i]; this.seaData[4 * i + 3] = s.sinDir[i];
+    let o = 0;
+    for (const { sea: s } of this.layers) {
+      for (let i = 0; i < s.n; i++, o++) {
+        this.seaData[4 * o] = s.amplitude[i]; this.seaData[4 * o + 1] = s.k[i];
+        this.seaData[4 * o + 2] = s.cosDir[i]; this.seaData[4 * o + 3] = s.sinDir[i];
       }
     }
     this.seaMaterial.uniforms.uComp.value = this.seaTexture;
@@ -282,7 +291,9 @@ export class SeakeepScene {
   /** Mooring system of the drawing (a copy of the physics' lines), solved at the drawn pose. */
   get mooringSystem(): MooringSystem | null { return this.mooring; }
   get mooringInfo(): MooringData | null { return this.mooringData; }
-  get seaModel(): Sea | null { return this.sea; }
+  /** Elevation of the drawn sea (m, up) at earth (x north, y east) and time t: the physics' sea, blends included. */
+  elevation(x: number, y: number, t: number): number { return layeredElevation(this.layers, x, y, t); }
+  get hasSea(): boolean { return this.layers.length > 0; }
 
   /** Poses everything for time t and renders. */
   draw(s: DrawState): void {
@@ -309,18 +320,26 @@ export class SeakeepScene {
   }
 
   private updateSea(t: number): void {
-    const sea = this.sea;
     const u = this.seaMaterial.uniforms;
-    if (!sea) { u.uRamp.value = 0; return; }
-    const n = sea.n, d = this.seaData, TWO_PI = 2 * Math.PI;
-    for (let i = 0; i < n; i++) {
-      // The time phase in double precision, reduced before it goes to float32.
-      let ph = (sea.omega[i] * t + sea.phase[i]) % TWO_PI;
-      if (ph < 0) ph += TWO_PI;
-      d[4 * (n + i)] = ph;
+    if (this.layers.length === 0) { u.uRamp.value = 0; return; }
+    const d = this.seaData, TWO_PI = 2 * Math.PI;
+    let n = 0;
+    for (const l of this.layers) n += l.sea.n;
+    let o = 0;
+    for (const layer of this.layers) {
+      const sea = layer.sea;
+      // Start-up ramp and live cross-fade weight, per layer, on the amplitudes.
+      const w = layerWeight(layer, t) * sea.ramp(t);
+      for (let i = 0; i < sea.n; i++, o++) {
+        d[4 * o] = sea.amplitude[i] * w;
+        // The time phase in double precision, reduced before it goes to float32.
+        let ph = (sea.omega[i] * t + sea.phase[i]) % TWO_PI;
+        if (ph < 0) ph += TWO_PI;
+        d[4 * (n + o)] = ph;
+      }
     }
     this.seaTexture.needsUpdate = true;
-    u.uRamp.value = sea.ramp(t);
+    u.uRamp.value = 1;
   }
 
   private updateLines(s: DrawState): void {
@@ -437,3 +456,10 @@ function disposeChildren(group: Group): void {
 }
 
 export { DEG };
+
+function seaOf(data: SeaData): Sea {
+  return new Sea({
+    kind: data.kind, amplitude: data.amplitude, omega: data.omega, direction: data.direction, phase: data.phase,
+    depth: data.depth, g: data.g, rampDuration: data.rampDuration, characteristics: data.characteristics, derived: { ...data.derived },
+  });
+}

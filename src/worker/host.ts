@@ -12,12 +12,14 @@
 import type { ForceModel, ModelWarning } from '../physics/forceModel.ts';
 import { MooringSystem } from '../physics/mooring/system.ts';
 import { prepareScenario, runToCsv, type Prepared } from '../physics/run.ts';
-import { findParam } from '../physics/scenario/sections.ts';
-import { SteadyLoad } from '../physics/steadyLoad.ts';
-import { Sea } from '../physics/waves/sea.ts';
+import { findParam, validate } from '../physics/scenario/sections.ts';
+import { scenarioToJson } from '../physics/scenario/validate.ts';
+import type { Simulation } from '../physics/simulation.ts';
+import { isWaveLayerModel, type SeaLayer } from '../physics/waves/blend.ts';
+import type { Sea } from '../physics/waves/sea.ts';
 import { AnalysisRunner } from './analysis.ts';
 import {
-  assertNever, type FromWorker, type MooringData, type RunInfo, type SeaData, type ToWorker,
+  assertNever, type FromWorker, type MooringData, type RunInfo, type SeaData, type SeaLayerData, type ToWorker, type ViewData,
 } from './protocol.ts';
 
 export interface HostEnv {
@@ -38,8 +40,8 @@ export const LEAD_WALL_S = 0.12;
 interface Run {
   readonly epoch: number;
   readonly prepared: Prepared;
-  /** Scenario JSON of the run, live changes included. */
-  scenario: Record<string, unknown>;
+  /** Flat values of the run after every live change added so far (what the next edit is compared with). */
+  live: Record<string, unknown>;
   playing: boolean;
   speed: number;
   anchorSim: number;
@@ -135,7 +137,7 @@ export class SimHost {
     const { built } = prepared.value;
     const sim = built.simulation;
     const run: Run = {
-      epoch, prepared: prepared.value, scenario: prepared.value.scenarioJson,
+      epoch, prepared: prepared.value, live: flatten(prepared.value.scenarioJson),
       playing: false, speed: 1, anchorSim: sim.t0, anchorWall: this.env.now(), failed: false,
       eventsSent: 0, warningsSent: 0,
     };
@@ -148,39 +150,48 @@ export class SimHost {
       sea: seaDataOf(sim.model.forceModels), mooring: mooringDataOf(sim.model.forceModels),
     };
     run.warningsSent = sim.warnings.length;
+    prepared.value.schedule.onApplied = (event, rebuilt) => {
+      // The page redraws what a rebuild changed (hull draft, sea layers, anchors).
+      if (rebuilt) this.env.post({ type: 'changed', epoch, t: event.t_s, view: viewDataOf(sim) });
+    };
     this.env.post({ type: 'loaded', epoch, info });
     // The initial row (t0), so the page can draw the initial state at once.
     this.advance(run, sim.t0, Infinity);
   }
 
-  /** Applies the 'live' fields of a complete scenario to the running simulation. */
+  /**
+   * A live edit: the 'live' fields of this complete scenario that differ from the run become one
+   * timed change at the earliest output-grid time the run can still take it exactly
+   * (Simulation.earliestChangeTime), so the CLI replay of the run's scenario plus its recorded
+   * changes gives the same rows. While paused the run advances to it, so the change shows now.
+   */
   private live(epoch: number, scenario: unknown): void {
     const r = this.current(epoch);
     if (!r) return;
-    const fresh = prepareScenario(scenario);
+    const fresh = validate(scenario);
     if (!fresh.ok) { this.env.post({ type: 'live-rejected', epoch, issues: fresh.issues }); return; }
-    const before = flatten(r.scenario), after = flatten(fresh.value.scenarioJson);
-    const applied: string[] = [], needsReset: string[] = [];
-    const running = r.prepared.built.simulation, next = fresh.value.built.simulation;
-    let changed = false;
-    for (const path of new Set([...Object.keys(before), ...Object.keys(after)])) {
-      if (JSON.stringify(before[path]) === JSON.stringify(after[path])) continue;
+    const after = flatten(scenarioToJson(fresh.scenario));
+    const set: Record<string, unknown> = {};
+    const needsReset: string[] = [];
+    for (const path of new Set([...Object.keys(r.live), ...Object.keys(after)])) {
+      if (path === 'events' || path.startsWith('events.')) continue;
+      if (JSON.stringify(r.live[path]) === JSON.stringify(after[path])) continue;
       const spec = findParam(path);
       if (!spec || spec.applies !== 'live') { needsReset.push(path); continue; }
-      const applier = LIVE_APPLIERS.find((a) => path.startsWith(a.prefix));
-      if (!applier || !applier.apply(running.model, next.model)) { needsReset.push(path); continue; }
-      applied.push(path);
-      changed = true;
+      set[path] = after[path];
     }
-    if (changed) {
-      // Keep the applied live values in the run's scenario (a stop reloads it).
-      for (const path of applied) setFlat(r.scenario, path, after[path]);
-      if (!r.failed) {
-        const restart = running.integrator.restart();
-        if (!restart.ok) this.fail(r, restart.failure.t, restart.failure.message);
-      }
+    const applied = Object.keys(set);
+    if (applied.length > 0 && !r.failed) {
+      const sim = r.prepared.built.simulation;
+      const t = sim.earliestChangeTime;
+      const issues = r.prepared.schedule.add(t, set);
+      if (issues.length > 0) { this.env.post({ type: 'live-rejected', epoch, issues }); return; }
+      for (const path of applied) r.live[path] = set[path];
+      this.env.post({ type: 'live-applied', epoch, applied, needsReset, event: { t_s: t, set } });
+      if (!r.playing) this.advance(r, t, Infinity);
+      return;
     }
-    this.env.post({ type: 'live-applied', epoch, applied, needsReset });
+    this.env.post({ type: 'live-applied', epoch, applied: [], needsReset, event: null });
   }
 
   private schedule(ms: number): void {
@@ -281,18 +292,38 @@ function clampSpeed(s: number): number {
   return Number.isFinite(s) ? Math.min(Math.max(s, 0.01), 10000) : 1;
 }
 
+function seaDataFrom(sea: Sea): SeaData {
+  return {
+    kind: sea.kind, amplitude: Float64Array.from(sea.amplitude), omega: Float64Array.from(sea.omega),
+    direction: Float64Array.from(sea.direction), phase: Float64Array.from(sea.phase), depth: sea.depth, g: sea.g,
+    rampDuration: sea.rampDuration, characteristics: { ...sea.characteristics }, derived: { ...sea.derived },
+  };
+}
+
+/** The sea of the run's wave model (the newest layer during a blend); null without one or in calm water. */
 function seaDataOf(models: readonly ForceModel[]): SeaData | null {
-  for (const m of models) {
-    const sea = (m as { sea?: unknown }).sea;
-    if (m.id === 'wave' && sea instanceof Sea) {
-      return {
-        kind: sea.kind, amplitude: Float64Array.from(sea.amplitude), omega: Float64Array.from(sea.omega),
-        direction: Float64Array.from(sea.direction), phase: Float64Array.from(sea.phase), depth: sea.depth, g: sea.g,
-        rampDuration: sea.rampDuration, characteristics: { ...sea.characteristics }, derived: { ...sea.derived },
-      };
-    }
-  }
-  return null;
+  const layers = seaLayersOf(models);
+  const last = layers[layers.length - 1];
+  return last && last.sea.n > 0 ? seaDataFrom(last.sea) : null;
+}
+
+function seaLayersOf(models: readonly ForceModel[]): SeaLayer[] {
+  for (const m of models) if (m.id === 'wave' && isWaveLayerModel(m)) return m.seaLayers();
+  return [];
+}
+
+/** What the page redraws after a live rebuild. */
+function viewDataOf(sim: Simulation): ViewData {
+  const p = sim.model.particulars;
+  const layers: SeaLayerData[] = seaLayersOf(sim.model.forceModels)
+    .filter((l) => l.sea.n > 0)
+    .map((l) => ({ sea: seaDataFrom(l.sea), fades: l.fades.map((f) => ({ ...f })) }));
+  return {
+    particulars: { length: p.length, breadth: p.breadth, depth: p.depth, draft: p.draft, mass: p.mass, KG: p.KG, GM_T: p.GM_T, GM_L: p.GM_L },
+    waterDepth: sim.model.environment.waterDepth,
+    seaLayers: layers,
+    mooring: mooringDataOf(sim.model.forceModels),
+  };
 }
 
 function mooringDataOf(models: readonly ForceModel[]): MooringData | null {
@@ -312,45 +343,6 @@ function mooringDataOf(models: readonly ForceModel[]): MooringData | null {
   return null;
 }
 
-type VesselModelLike = Prepared['built']['simulation']['model'];
-
-/**
- * How each 'live' field reaches a running simulation. A live field without an applier is
- * reported back as needing a reset (so the page can say so) instead of being ignored.
- */
-const LIVE_APPLIERS: readonly { prefix: string; apply(running: VesselModelLike, next: VesselModelLike): boolean }[] = [
-  {
-    prefix: 'damping.',
-    apply(running, next) {
-      running.D_L.set(next.D_L);
-      running.D_Q.set(next.D_Q);
-      return true;
-    },
-  },
-  {
-    prefix: 'environment.steady_',
-    apply(running, next) {
-      const from = next.forceModels.find((m): m is SteadyLoad => m instanceof SteadyLoad);
-      const to = running.forceModels.find((m): m is SteadyLoad => m instanceof SteadyLoad);
-      if (!to) return false;
-      to.forceNorth = from?.forceNorth ?? 0;
-      to.forceEast = from?.forceEast ?? 0;
-      to.yawMoment = from?.yawMoment ?? 0;
-      return true;
-    },
-  },
-  {
-    prefix: 'mooring.warning_fraction',
-    apply(running, next) {
-      const to = running.forceModels.find((m): m is MooringSystem => m instanceof MooringSystem);
-      const from = next.forceModels.find((m): m is MooringSystem => m instanceof MooringSystem);
-      if (!to || !from) return false;
-      to.warningFraction = from.warningFraction;
-      return true;
-    },
-  },
-];
-
 /** Flat dotted-path view of a nested scenario object (leaves only; arrays are leaves). */
 export function flatten(obj: Record<string, unknown>, prefix = '', out: Record<string, unknown> = {}): Record<string, unknown> {
   for (const [k, v] of Object.entries(obj)) {
@@ -359,14 +351,4 @@ export function flatten(obj: Record<string, unknown>, prefix = '', out: Record<s
     else out[path] = v;
   }
   return out;
-}
-
-function setFlat(obj: Record<string, unknown>, path: string, value: unknown): void {
-  const parts = path.split('.');
-  let node = obj;
-  for (let i = 0; i < parts.length - 1; i++) {
-    if (typeof node[parts[i]] !== 'object' || node[parts[i]] === null) node[parts[i]] = {};
-    node = node[parts[i]] as Record<string, unknown>;
-  }
-  node[parts[parts.length - 1]] = value;
 }

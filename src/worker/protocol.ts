@@ -45,6 +45,27 @@ export interface SeaData {
   readonly derived: Readonly<Record<string, number>>;
 }
 
+/** A sea component set drawn with a weight: the product of its fades (physics/waves/blend.ts). */
+export interface SeaLayerData {
+  readonly sea: SeaData;
+  readonly fades: readonly { readonly start: number; readonly duration: number; readonly out: boolean }[];
+}
+
+/** What a live rebuild changes in the drawing. */
+export interface ViewData {
+  readonly particulars: ParticularsInfo;
+  readonly waterDepth: number;
+  /** Every sea drawn, with its cross-fade weights (empty: calm water). */
+  readonly seaLayers: readonly SeaLayerData[];
+  readonly mooring: MooringData | null;
+}
+
+/** A timed live change as recorded: flat dotted paths set at t_s (the scenario's `events` entries). */
+export interface LiveEvent {
+  readonly t_s: number;
+  readonly set: Readonly<Record<string, unknown>>;
+}
+
 /** One mooring line definition (SI), as given to MooringSystem. */
 export interface LineData {
   readonly name: string;
@@ -155,7 +176,10 @@ export type ToWorker =
   | { readonly type: 'pause'; readonly epoch: number }
   /** Playback speed factor (simulated seconds per wall-clock second). */
   | { readonly type: 'speed'; readonly epoch: number; readonly from: number; readonly speed: number }
-  /** Apply the 'live' fields of this (complete) scenario to the running simulation. */
+  /**
+   * Apply the 'live' fields of this (complete) scenario to the running simulation: they become one
+   * timed change at the next output-grid time the run reaches (replayable by the CLI).
+   */
   | { readonly type: 'live'; readonly epoch: number; readonly scenario: unknown }
   /**
    * Run the scenario from its start to `duration` exactly as the CLI does (runToCsv) and send the
@@ -185,8 +209,10 @@ export type FromWorker =
   | { readonly type: 'events'; readonly epoch: number; readonly events: readonly SimulationEvent[]; readonly warnings: readonly ModelWarning[] }
   /** The integration failed: the run is paused at `t` for good; the rows before it were sent. */
   | { readonly type: 'failed'; readonly epoch: number; readonly t: number; readonly message: string }
-  /** Result of a 'live' request: the paths applied now and those that need a reset. */
-  | { readonly type: 'live-applied'; readonly epoch: number; readonly applied: readonly string[]; readonly needsReset: readonly string[] }
+  /** Result of a 'live' request: the paths scheduled (as `event`, null when none) and those that need a reset. */
+  | { readonly type: 'live-applied'; readonly epoch: number; readonly applied: readonly string[]; readonly needsReset: readonly string[]; readonly event: LiveEvent | null }
+  /** A live change rebuilt the model at t: the drawing's hull, sea and lines. */
+  | { readonly type: 'changed'; readonly epoch: number; readonly t: number; readonly view: ViewData }
   | { readonly type: 'live-rejected'; readonly epoch: number; readonly issues: readonly ValidationIssue[] }
   | { readonly type: 'csv'; readonly id: number; readonly text: string; readonly failure: string | null }
   /** Fraction done (0..1); for an RAO sweep also the case just finished. */

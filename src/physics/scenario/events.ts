@@ -24,7 +24,7 @@ export const EVENT_ACTIONS: Readonly<Record<string, string>> = {
 /** Why a field cannot change in a run: the 'Reset only: ...' sentence of its description. */
 export function resetReason(p: ParamSpec): string {
   const i = p.description.indexOf('Reset only:');
-  return i >= 0 ? p.description.slice(i + 'Reset only:'.length).trim() : 'it takes effect on the next reset';
+  return i >= 0 ? p.description.slice(i + 'Reset only:'.length).trim().replace(/\.$/, '') : 'it takes effect on the next reset';
 }
 
 /**
