@@ -55,7 +55,12 @@ export class Simulation {
   readonly warnings: ModelWarning[];
   /** Set when the integration failed; the run stops there and keeps its rows. */
   failure: IntegrationFailure | null = null;
+  /** Rows computed so far (grid index of the next row to compute). */
   private nextSample = 0;
+  /** Rows handed to onRow so far; computed rows wait in `queue` until tEnd reaches them. */
+  private delivered = 0;
+  private queue = new Float64Array(0);
+  private queued = 0;
   private readonly row: Float64Array;
   private readonly xs = new Float64Array(STATE_SIZE);
   private readonly sampleTime = new Float64Array(1);
@@ -122,45 +127,48 @@ export class Simulation {
   get time(): number { return this.integrator.t; }
 
   /** Time of the next row on the output grid. */
-  get nextSampleTime(): number { return this.gridTime(this.nextSample); }
+  get nextSampleTime(): number { return this.gridTime(this.delivered); }
 
   /** Grid time k, rounded to 1e-9 s so that 398 * 0.05 prints as 19.9 and not 19.900000000000002. */
   private gridTime(k: number): number {
     return Math.round((this.t0 + k * this.outputInterval) * 1e9) / 1e9;
   }
-  // (emitUpTo repeats this expression inline: a call returning a double would box it.)
+  // (computeRows repeats this expression inline: a call returning a double would box it.)
 
   /**
    * Emits (through onRow, with a reused buffer: copy it) every grid row with time <= tEnd,
    * integrating as far as needed. The integrator's steps never depend on tEnd: it steps past
-   * tEnd when a row needs it and keeps that state, so advancing in many slices (the browser)
-   * gives bit-identical rows to one call (the CLI). Returns false if the integration failed
+   * tEnd when a row needs it and keeps that state (and the rows of that step, computed at once),
+   * so advancing in many slices (the browser) gives bit-identical rows to one call (the CLI). Returns false if the integration failed
    * (see `failure`); the rows before the failure have been emitted.
    */
   advance(tEnd: number, onRow: (row: Float64Array) => void): boolean {
-    if (this.failure) return false;
+    if (this.failure) { this.deliver(onRow, tEnd); return false; }
     const integ = this.integrator;
     const eps = 1e-9 * this.outputInterval;
     for (;;) {
       const tChange = this.changes ? this.changes.nextTime : Infinity;
       if (tChange <= integ.t) {
         // Rows before the change come from the step as taken; the change applies at tChange.
-        this.emitUpTo(onRow, tEnd, tChange);
-        if (tChange > tEnd + eps) return true;
-        if (!this.applyChanges(tChange)) return false;
+        this.computeRows(tChange);
+        if (!this.applyChanges(tChange)) { this.deliver(onRow, tEnd); return false; }
         continue;
       }
-      this.emitUpTo(onRow, tEnd, tChange);
+      this.computeRows(tChange);
+      this.deliver(onRow, tEnd);
       if (this.nextSampleTime > tEnd + eps) return true;
       const outcome = integ.step(Infinity);
       if (!outcome.ok) {
         this.failure = outcome.failure;
+        this.deliver(onRow, tEnd);
         return false;
       }
       // A change inside this step: the step after it is dropped (see ScheduledChanges).
       if (tChange <= integ.t) continue;
-      // Rows inside this step are sampled before any model changes at its end (a line parting).
-      this.emitUpTo(onRow, tEnd, tChange);
+      // Rows inside this step are computed now, whatever tEnd (so that slicing cannot change
+      // the order of model calls, e.g. the mooring's warm starts), and before any model
+      // changes at its end (a line parting).
+      this.computeRows(tChange);
       this.checkValidity(integ.y);
       let changed = false;
       for (const m of this.model.forceModels) {
@@ -168,9 +176,26 @@ export class Simulation {
       }
       if (changed) {
         const restart = integ.restart();
-        if (!restart.ok) { this.failure = restart.failure; return false; }
+        if (!restart.ok) { this.failure = restart.failure; this.deliver(onRow, tEnd); return false; }
       }
     }
+  }
+
+  /** Hands the computed rows with time <= tEnd to onRow (a reused buffer: copy it). */
+  private deliver(onRow: (row: Float64Array) => void, tEnd: number): void {
+    const eps = 1e-9 * this.outputInterval;
+    const cols = this.channels.length;
+    let i = 0;
+    while (i < this.queued && this.queue[i * cols] <= tEnd + eps) {
+      const row = this.row, q = this.queue, o = i * cols;
+      for (let j = 0; j < cols; j++) row[j] = q[o + j];
+      onRow(row);
+      i++;
+    }
+    if (i === 0) return;
+    this.queue.copyWithin(0, i * cols, this.queued * cols);
+    this.queued -= i;
+    this.delivered += i;
   }
 
   private applyChanges(t: number): boolean {
@@ -190,7 +215,7 @@ export class Simulation {
 
   /** Time of the last row emitted (-Infinity before the first). */
   get lastRowTime(): number {
-    return this.nextSample === 0 ? -Infinity : this.gridTime(this.nextSample - 1);
+    return this.delivered === 0 ? -Infinity : this.gridTime(this.delivered - 1);
   }
 
   /** Writes the row for time t and state x into out (length channels.length). */
@@ -221,19 +246,26 @@ export class Simulation {
 
   get stats(): Readonly<IntegratorStats> { return this.integrator.stats; }
 
-  /** Emits every grid row up to min(integrator time, tEnd) (allocation-free: times live in arrays). */
-  private emitUpTo(onRow: (row: Float64Array) => void, tEnd: number, tBefore: number): void {
+  /** Computes every grid row up to the integrator's time and before tBefore into the queue (allocation-free once grown). */
+  private computeRows(tBefore: number): void {
     const integ = this.integrator;
     const eps = 1e-9 * this.outputInterval;
     const clock = this.sampleTime;
+    const cols = this.channels.length;
     for (;;) {
       const ts = Math.round((this.t0 + this.nextSample * this.outputInterval) * 1e9) / 1e9;
-      if (ts > integ.t + eps || ts > tEnd + eps || ts >= tBefore - eps) return;
+      if (ts > integ.t + eps || ts >= tBefore - eps) return;
       clock[0] = Math.max(Math.min(ts, integ.t), integ.tPrev);
       integ.interpolateAt(this.xs, clock);
       clock[0] = ts;
+      if ((this.queued + 1) * cols > this.queue.length) {
+        const grown = new Float64Array(Math.max(16 * cols, 2 * this.queue.length));
+        grown.set(this.queue.subarray(0, this.queued * cols));
+        this.queue = grown;
+      }
       this.writeRow(this.row, clock, this.xs);
-      onRow(this.row);
+      this.queue.set(this.row, this.queued * cols);
+      this.queued++;
       this.nextSample++;
     }
   }

@@ -1,3 +1,4 @@
+/* eslint-disable @typescript-eslint/no-explicit-any -- scenario JSON edited in place */
 /** The worker's host, driven from Node with a fake clock and timer (no Web Worker needed). */
 import { describe, expect, it } from 'vitest';
 import { prepareScenario, runToCsv } from '../../src/physics/run.ts';
@@ -140,13 +141,15 @@ describe('SimHost', () => {
     const next = JSON.parse(JSON.stringify(info.scenario));
     next.damping.b44_N_m_s = 5e7;
     next.environment.steady_force_y_N = 1e5;
-    next.vessel.fullness = 0.6;
+    next.simulation.output_interval_s = 0.1;
     h.send({ type: 'live', epoch: 1, scenario: next });
     const reply = h.out.find((m) => m.type === 'live-applied');
     expect(reply).toBeDefined();
     if (reply?.type === 'live-applied') {
       expect([...reply.applied].sort()).toEqual(['damping.b44_N_m_s', 'environment.steady_force_y_N']);
-      expect(reply.needsReset).toEqual(['vessel.fullness']);
+      expect(reply.needsReset).toEqual(['simulation.output_interval_s']);
+      // Paused after the initial row: the change takes effect at the next grid time.
+      expect(reply.event).toEqual({ t_s: info.outputInterval, set: { 'damping.b44_N_m_s': 5e7, 'environment.steady_force_y_N': 1e5 } });
     }
     // The heavier roll damping shows: roll decays much faster than without it.
     h.send({ type: 'play', epoch: 1, from: 0, speed: 20 });
@@ -156,6 +159,47 @@ describe('SimHost', () => {
     expect(Math.max(...late)).toBeLessThan(2);
     const sway = r[r.length - 1][2];
     expect(sway).toBeGreaterThan(0); // pushed east by the steady force
+  });
+
+  it('live edits while playing are recorded as events whose replay gives the same rows bit for bit', () => {
+    const h = harness();
+    h.send({ type: 'load', epoch: 1, scenario: { sea: { type: 'regular', regular: { amplitude_m: 0.5, period_s: 6 }, transition_s: 4 }, mooring: { enabled: true } } });
+    const info = (h.out[0] as Extract<FromWorker, { type: 'loaded' }>).info;
+    const edits: [number, (s: any) => void][] = [
+      [900, (s) => { s.sea.regular.amplitude_m = 1; }],
+      [1700, (s) => { s.initial.roll_deg = 8; }],
+      [2600, (s) => { s.vessel.fullness = 0.6; s.mooring.radial_distance_m = 205; }],
+    ];
+    const current = JSON.parse(JSON.stringify(info.scenario));
+    h.send({ type: 'play', epoch: 1, from: 0, speed: 4 });
+    let elapsed = 0;
+    for (const [at, edit] of edits) {
+      h.run(at - elapsed);
+      elapsed = at;
+      edit(current);
+      h.send({ type: 'live', epoch: 1, scenario: JSON.parse(JSON.stringify(current)) });
+    }
+    h.run(1500);
+    h.send({ type: 'pause', epoch: 1 });
+    const events = h.out.flatMap((m) => (m.type === 'live-applied' && m.event ? [m.event] : []));
+    expect(events.length).toBe(3);
+    const rows = h.rows(1);
+    const last = rows[rows.length - 1][0];
+    expect(last).toBeGreaterThan(events[2].t_s + 1);
+    // Every change lies on the output grid, and the rows show it from there on.
+    const dt = info.outputInterval;
+    for (const e of events) expect(Math.abs(e.t_s / dt - Math.round(e.t_s / dt))).toBeLessThan(1e-6);
+    const rollAt = rows.find((r) => r[0] === events[1].t_s);
+    expect(rollAt?.[4]).toBe(8);
+    // The CLI's replay of the run's scenario plus the recorded events: the same rows, bit for bit.
+    const prepared = prepareScenario({ ...info.scenario, events });
+    expect(prepared.ok).toBe(true);
+    if (!prepared.ok) return;
+    const replay: number[][] = [];
+    prepared.value.built.simulation.advance(last, (r) => { replay.push(Array.from(r)); });
+    expect(replay.length).toBe(rows.length);
+    const firstDiff = replay.findIndex((r, i) => r.some((v, j) => !Object.is(v, rows[i][j])));
+    expect(firstDiff === -1 ? null : { t: rows[firstDiff][0], events, cols: rows[firstDiff].flatMap((v, j) => (Object.is(v, replay[firstDiff][j]) ? [] : [[j, v, replay[firstDiff][j]]])) }).toBeNull();
   });
 
   it('reports an integration failure once, keeps the rows, and stops', () => {
