@@ -12,6 +12,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { main } from '../../src/cli/main.ts';
 import { prepareScenario } from '../../src/physics/run.ts';
 import { findParam } from '../../src/physics/scenario/sections.ts';
+import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { decodePng, launch, pixelStats, scenarioHash, serveDist, type Launched, type StaticServer } from './harness.ts';
 
 let server: StaticServer;
@@ -209,9 +210,10 @@ describe('Seakeep in the browser', () => {
     const s = await state(page);
     expect(s.state).toBe('playing');
     expect(s.pending).toEqual([]);
-    // A valid reset-type change is accepted and marked pending.
-    await type(page, 'vessel.fullness', '0.6');
-    await expect.poll(async () => (await state(page)).pending).toEqual(['vessel.fullness']);
+    // A valid reset-only change is accepted and marked pending, under the control itself.
+    await type(page, 'simulation.output_interval_s', '0.1');
+    await expect.poll(async () => (await state(page)).pending).toEqual(['simulation.output_interval_s']);
+    expect(await page.locator('[data-path="simulation.output_interval_s"] ~ .sk-pending-here').first().textContent()).toMatch(/Pending: press Reset/);
     expect(await error.textContent()).toBe('');
     await page.close();
   });
@@ -252,5 +254,125 @@ describe('Seakeep in the browser', () => {
     await page.evaluate(() => (document.getElementById('banner-restart') as HTMLButtonElement).click());
     await expect.poll(async () => (await state(page)).epoch).toBe(epoch + 1);
     await page.close();
+  });
+
+  // ---------------------------------------------------------------------------------------------
+  // Live instrument (issue 10): edits act on the running simulation as timed events.
+
+  const liveEvents = (page: Page) => page.evaluate(() => (window as any).__seakeep.state().liveEvents) as Promise<{ t_s: number; set: Record<string, unknown> }[]>;
+  const waitEvents = (page: Page, n: number) => page.waitForFunction((k) => (window as any).__seakeep.state().liveEvents.length >= k, n, { timeout: 20000, polling: 50 });
+  const amp = (p: { t: number[]; y: number[] }, t0: number, t1: number) => {
+    const v = p.y.filter((_, i) => p.t[i] >= t0 && p.t[i] <= t1);
+    return (Math.max(...v) - Math.min(...v)) / 2;
+  };
+  const plottedOf = (page: Page, c: string) => page.evaluate((ch) => (window as any).__seakeep.plotted(ch), c) as Promise<{ t: number[]; y: number[] }>;
+
+  it('(a) wave-mooring playing, amplitude 0.5 -> 1.0 m: the plotted heave amplitude doubles within two transition times', async () => {
+    const { page } = await open(presetScenario('wave-mooring'));
+    expect(await page.locator('[data-path="sea.regular.amplitude_m"] .sk-badge').first().textContent()).toBe('LIVE');
+    await setSpeed(page, 20);
+    await act(page, 'play');
+    await waitT(page, 40);
+    const epoch = (await state(page)).epoch;
+    await type(page, 'sea.regular.amplitude_m', '1');
+    await waitEvents(page, 1);
+    const te = (await liveEvents(page))[0].t_s;
+    await waitT(page, te + 32);
+    await act(page, 'pause');
+    const z = await plottedOf(page, 'z_m');
+    const s = await state(page);
+    await page.close();
+    expect(s.epoch).toBe(epoch);
+    expect(s.pending).toEqual([]);
+    const before = amp(z, te - 11, te), after = amp(z, te + 20, te + 31);
+    console.log(`e2e (a): heave amplitude ${before.toFixed(4)} m before, ${after.toFixed(4)} m from ${te + 20} to ${te + 31} s: ratio ${(after / before).toFixed(4)}`);
+    expect(Math.abs(after / before / 2 - 1)).toBeLessThan(0.05);
+  });
+
+  it('(b) the direction changed so that the waves come from the beam: roll appears without a reset', async () => {
+    const { page } = await open(presetScenario('wave-mooring'));
+    await setSpeed(page, 20);
+    await act(page, 'play');
+    await waitT(page, 30);
+    const epoch = (await state(page)).epoch;
+    await type(page, 'sea.direction_deg', '90');
+    await waitEvents(page, 1);
+    const te = (await liveEvents(page))[0].t_s;
+    await waitT(page, te + 31);
+    await act(page, 'pause');
+    const roll = await plottedOf(page, 'roll_deg');
+    const s = await state(page);
+    await page.close();
+    expect(s.epoch).toBe(epoch);
+    const before = amp(roll, te - 11, te), after = amp(roll, te + 20, te + 31);
+    console.log(`e2e (b): roll amplitude ${before.toExponential(2)} deg before, ${after.toFixed(3)} deg after (t ${te} -> ${te + 31} s, no reset)`);
+    expect(before).toBeLessThan(1e-6);
+    expect(after).toBeGreaterThan(0.5);
+  });
+
+  it('(c) roll set to 10 deg while playing: the next frame at the change shows 10 deg, then it decays', async () => {
+    const { page } = await open(calm({ damping: { roll_damping_ratio: 0.05 } }), 'autoplay=0');
+    await act(page, 'play');
+    await waitT(page, 1);
+    const typed = await page.evaluate(() => performance.now());
+    await type(page, 'initial.roll_deg', '10');
+    await waitEvents(page, 1);
+    const te = (await liveEvents(page))[0].t_s;
+    // The first frame drawn at or after the change time.
+    const frame = await page.waitForFunction((t) => {
+      const d = (window as any).__seakeep.drawn();
+      return d.t >= t ? { ...d, at: performance.now() } : null;
+    }, te, { timeout: 20000, polling: 'raf' }).then((h) => h.jsonValue()) as { t: number; roll_deg: number; at: number };
+    await setSpeed(page, 20);
+    await waitT(page, te + 25);
+    await act(page, 'pause');
+    const roll = await plottedOf(page, 'roll_deg');
+    await page.close();
+    console.log(`e2e (c): change at t = ${te} s; first frame at t = ${frame.t.toFixed(3)} s shows roll ${frame.roll_deg.toFixed(3)} deg, ${(frame.at - typed).toFixed(0)} ms after the edit`);
+    expect(Math.abs(frame.roll_deg - 10)).toBeLessThan(0.2);
+    expect(roll.y[roll.t.indexOf(te)]).toBe(10);
+    expect(amp(roll, te + 20, te + 25)).toBeLessThan(5);
+  });
+
+  it('(d) a run with three live edits, exported as recorded CSV, equals the CLI replay of its exported scenario byte for byte', async () => {
+    const { page } = await open(presetScenario('wave-mooring'));
+    await setSpeed(page, 5);
+    await act(page, 'play');
+    await waitT(page, 3);
+    await type(page, 'sea.regular.amplitude_m', '0.8');
+    await waitEvents(page, 1);
+    await waitT(page, 6);
+    await type(page, 'initial.roll_deg', '5');
+    await waitEvents(page, 2);
+    await waitT(page, 9);
+    await type(page, 'vessel.fullness', '0.55');
+    await waitEvents(page, 3);
+    const events = await liveEvents(page);
+    await waitT(page, events[2].t_s + 3);
+    await act(page, 'pause');
+    await page.waitForTimeout(300);
+    const dir = mkdtempSync(join(tmpdir(), 'seakeep-e2e-live-'));
+    const [recDownload] = await Promise.all([page.waitForEvent('download', { timeout: 30000 }), act(page, 'export-recorded')]);
+    await recDownload.saveAs(join(dir, 'recorded.csv'));
+    const [jsonDownload] = await Promise.all([page.waitForEvent('download'), act(page, 'download-scenario')]);
+    await jsonDownload.saveAs(join(dir, 'seakeep-scenario.json'));
+    await page.close();
+    const saved = JSON.parse(readFileSync(join(dir, 'seakeep-scenario.json'), 'utf8'));
+    expect(saved.events).toEqual(events);
+    const recorded = readFileSync(join(dir, 'recorded.csv'), 'utf8');
+    const m = /^# command: simulate seakeep-scenario\.json --duration (\S+)$/m.exec(recorded);
+    expect(m).not.toBeNull();
+    let cli = '';
+    const cwd = process.cwd();
+    process.chdir(dir);
+    try {
+      expect(main(['seakeep-scenario.json', '--duration', m![1]], { stdout: (x) => { cli += x; }, stderr: () => {} })).toBe(0);
+    } finally {
+      process.chdir(cwd);
+    }
+    const rows = recorded.split('\n').filter((l) => l !== '' && !l.startsWith('#')).length;
+    console.log(`e2e (d): events at ${events.map((e) => e.t_s).join(', ')} s; ${rows} lines, ${recorded.length} bytes; identical: ${recorded === cli}`);
+    expect(recorded.length).toBeGreaterThan(1000);
+    expect(recorded).toBe(cli);
   });
 });
