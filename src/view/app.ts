@@ -73,7 +73,7 @@ export class App {
   private parted = new Uint8Array(0);
   private cols: Record<string, number> = {};
   private hudClock = 0;
-  private lastDrawnT = NaN;
+  private readonly drawnLog: { t: number; roll_deg: number }[] = [];
 
   constructor() {
     const params = new URLSearchParams(location.search);
@@ -429,7 +429,9 @@ export class App {
     }
     const d0 = performance.now();
     this.scene.draw({ t, eta, utilisation: this.utilisation, parted: this.parted });
-    this.lastDrawnT = t;
+    // The last frames drawn (time, roll), for tests of what the user saw.
+    this.drawnLog.push({ t, roll_deg: r[c.roll_deg] });
+    if (this.drawnLog.length > 240) this.drawnLog.shift();
     if (this.perf) {
       const d1 = performance.now();
       performance.measure('sk-render', { start: d1 - this.scene.lastRenderMs, end: d1 });
@@ -469,7 +471,7 @@ export class App {
         lines: this.info?.mooring?.lines.length ?? 0,
       }),
       plotted: (channel: string) => this.plots.plotted(channel),
-      drawn: () => ({ t: this.lastDrawnT, roll_deg: this.eta[3] / DEG, z_m: this.eta[2] }),
+      drawn: () => this.drawnLog.slice(),
       scenario: () => deepClone(this.panelScenario),
       running: () => deepClone(this.runningScenario),
       analysis: () => this.analysis.debugState(),

@@ -45,7 +45,7 @@ async function open(scenario: unknown, query = 'autoplay=0&fps=8'): Promise<Open
   return { page, errors };
 }
 
-type State = { state: string; t: number; rows: number; lastRowTime: number; failure: string | null; pending: string[]; epoch: number };
+type State = { state: string; t: number; rows: number; lastRowTime: number; failure: string | null; pending: string[]; epoch: number; liveEvents: { t_s: number; set: Record<string, unknown> }[] };
 const state = (page: Page) => page.evaluate(() => (window as any).__seakeep.state()) as Promise<State>;
 /** Clicks a panel button without Playwright's animation-frame stability checks (SwiftShader frames are slow). */
 const act = (page: Page, name: string) => page.evaluate((n) => (document.querySelector(`[data-action="${n}"] button`) as HTMLButtonElement).click(), name);
@@ -210,11 +210,15 @@ describe('Seakeep in the browser', () => {
     const s = await state(page);
     expect(s.state).toBe('playing');
     expect(s.pending).toEqual([]);
+    // A valid live change is taken at once (nothing pending) and clears the message.
+    await type(page, 'vessel.fullness', '0.6');
+    await expect.poll(() => error.textContent()).toBe('');
+    await expect.poll(async () => (await state(page)).liveEvents.length).toBe(1);
+    expect((await state(page)).pending).toEqual([]);
     // A valid reset-only change is accepted and marked pending, under the control itself.
     await type(page, 'simulation.output_interval_s', '0.1');
     await expect.poll(async () => (await state(page)).pending).toEqual(['simulation.output_interval_s']);
     expect(await page.locator('[data-path="simulation.output_interval_s"] ~ .sk-pending-here').first().textContent()).toMatch(/Pending: press Reset/);
-    expect(await error.textContent()).toBe('');
     await page.close();
   });
 
@@ -273,6 +277,8 @@ describe('Seakeep in the browser', () => {
     await setSpeed(page, 20);
     await act(page, 'play');
     await waitT(page, 40);
+    // Slower, so that the pause lands within the plots' 60 s window after the change.
+    await setSpeed(page, 5);
     const epoch = (await state(page)).epoch;
     await type(page, 'sea.regular.amplitude_m', '1');
     await waitEvents(page, 1);
@@ -284,6 +290,8 @@ describe('Seakeep in the browser', () => {
     await page.close();
     expect(s.epoch).toBe(epoch);
     expect(s.pending).toEqual([]);
+    // The plots hold the last 60 s: both windows must be in them.
+    expect(z.t[0]).toBeLessThanOrEqual(te - 11);
     const before = amp(z, te - 11, te), after = amp(z, te + 20, te + 31);
     console.log(`e2e (a): heave amplitude ${before.toFixed(4)} m before, ${after.toFixed(4)} m from ${te + 20} to ${te + 31} s: ratio ${(after / before).toFixed(4)}`);
     expect(Math.abs(after / before / 2 - 1)).toBeLessThan(0.05);
@@ -294,6 +302,7 @@ describe('Seakeep in the browser', () => {
     await setSpeed(page, 20);
     await act(page, 'play');
     await waitT(page, 30);
+    await setSpeed(page, 5);
     const epoch = (await state(page)).epoch;
     await type(page, 'sea.direction_deg', '90');
     await waitEvents(page, 1);
@@ -304,6 +313,7 @@ describe('Seakeep in the browser', () => {
     const s = await state(page);
     await page.close();
     expect(s.epoch).toBe(epoch);
+    expect(roll.t[0]).toBeLessThanOrEqual(te - 11);
     const before = amp(roll, te - 11, te), after = amp(roll, te + 20, te + 31);
     console.log(`e2e (b): roll amplitude ${before.toExponential(2)} deg before, ${after.toFixed(3)} deg after (t ${te} -> ${te + 31} s, no reset)`);
     expect(before).toBeLessThan(1e-6);
@@ -318,17 +328,19 @@ describe('Seakeep in the browser', () => {
     await type(page, 'initial.roll_deg', '10');
     await waitEvents(page, 1);
     const te = (await liveEvents(page))[0].t_s;
-    // The first frame drawn at or after the change time.
+    // The first frame drawn at or after the change time (from the page's log of drawn frames).
     const frame = await page.waitForFunction((t) => {
-      const d = (window as any).__seakeep.drawn();
-      return d.t >= t ? { ...d, at: performance.now() } : null;
-    }, te, { timeout: 20000, polling: 'raf' }).then((h) => h.jsonValue()) as { t: number; roll_deg: number; at: number };
+      const log = (window as any).__seakeep.drawn() as { t: number; roll_deg: number }[];
+      const i = log.findIndex((d) => d.t >= t);
+      return i >= 0 ? { ...log[i], previous: i > 0 ? log[i - 1].t : NaN, at: performance.now() } : null;
+    }, te, { timeout: 20000, polling: 100 }).then((h) => h.jsonValue()) as { t: number; roll_deg: number; previous: number; at: number };
     await setSpeed(page, 20);
     await waitT(page, te + 25);
     await act(page, 'pause');
     const roll = await plottedOf(page, 'roll_deg');
     await page.close();
-    console.log(`e2e (c): change at t = ${te} s; first frame at t = ${frame.t.toFixed(3)} s shows roll ${frame.roll_deg.toFixed(3)} deg, ${(frame.at - typed).toFixed(0)} ms after the edit`);
+    console.log(`e2e (c): change at t = ${te} s; first frame drawn at or after it: t = ${frame.t.toFixed(3)} s (the one before at ${frame.previous.toFixed(3)} s) shows roll ${frame.roll_deg.toFixed(3)} deg; seen ${(frame.at - typed).toFixed(0)} ms after the edit`);
+    expect(frame.t - te).toBeLessThan(0.25);
     expect(Math.abs(frame.roll_deg - 10)).toBeLessThan(0.2);
     expect(roll.y[roll.t.indexOf(te)]).toBe(10);
     expect(amp(roll, te + 20, te + 25)).toBeLessThan(5);
