@@ -73,7 +73,7 @@ export class App {
   private parted = new Uint8Array(0);
   private cols: Record<string, number> = {};
   private hudClock = 0;
-  private readonly drawnLog: { t: number; roll_deg: number }[] = [];
+  private readonly drawnLog: { t: number; roll_deg: number; at: number }[] = [];
 
   constructor() {
     const params = new URLSearchParams(location.search);
@@ -211,7 +211,11 @@ export class App {
     this.persist();
     const spec = findParam(path);
     const now = getPath(this.panelScenario, path);
-    if (spec?.applies === 'live' && this.info && this.state !== 'failed' && this.state !== 'crashed') {
+    if (spec?.applies === 'live' && this.state === 'paused' && this.rows !== null && this.rows.length <= 1
+      && this.liveEvents.length === 0 && this.pending.size === 0) {
+      // Not started yet: the edit is the new initial scenario (no event at the first grid time).
+      this.load(this.panelScenario);
+    } else if (spec?.applies === 'live' && this.info && this.state !== 'failed' && this.state !== 'crashed') {
       const next = deepClone(this.runningScenario);
       setPath(next, path, now);
       if (this.panel.zeroVelocities && /^initial\.(x_m|y_m|z_m|roll_deg|pitch_deg|yaw_deg)$/.test(path)) {
@@ -292,10 +296,13 @@ export class App {
           if (this.state === 'paused') this.displayT = Math.max(this.displayT, msg.event.t_s);
         }
         return;
-      case 'changed':
+      case 'changed': {
         if (msg.epoch !== this.epoch) return;
+        const t0 = performance.now();
         this.scene.updateView(msg.view);
+        if (this.perf) performance.measure('sk-live-change', { start: t0, end: performance.now() });
         return;
+      }
       case 'live-rejected':
         if (msg.epoch !== this.epoch) return;
         for (const i of msg.issues) this.panel.showError(i.path, i.message);
@@ -430,7 +437,7 @@ export class App {
     const d0 = performance.now();
     this.scene.draw({ t, eta, utilisation: this.utilisation, parted: this.parted });
     // The last frames drawn (time, roll), for tests of what the user saw.
-    this.drawnLog.push({ t, roll_deg: r[c.roll_deg] });
+    this.drawnLog.push({ t, roll_deg: r[c.roll_deg], at: now });
     if (this.drawnLog.length > 240) this.drawnLog.shift();
     if (this.perf) {
       const d1 = performance.now();

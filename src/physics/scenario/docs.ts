@@ -2,6 +2,7 @@
 import { PRESETS } from './presets.ts';
 import type { ParamSpec } from './paramSpec.ts';
 import { rangeText } from './validate.ts';
+import { EVENT_ACTIONS, MAX_EVENTS } from './events.ts';
 
 export function scenarioMarkdown(params: readonly ParamSpec[]): string {
   const lines: string[] = [
@@ -14,8 +15,8 @@ export function scenarioMarkdown(params: readonly ParamSpec[]): string {
     'degrees in files and on the panel and radians inside the core. The CLI\'s `--set path=value` takes',
     'the dotted paths below (`--set vessel.fullness=0.6`); an optional number accepts `null`.',
     '',
-    '"Applies": *live* changes take effect in a running simulation (the browser), *reset* ones on the',
-    'next reset.',
+    '"Applies": *live* changes take effect in a running simulation (the browser) at once, as a timed',
+    'event (see Events below); *reset* ones on the next reset (their description says why).',
     '',
   ];
   const groups = new Map<string, ParamSpec[]>();
@@ -30,6 +31,26 @@ export function scenarioMarkdown(params: readonly ParamSpec[]): string {
     }
     lines.push('');
   }
+  lines.push(
+    '## Events',
+    '',
+    '`events`: timed changes of live fields, applied between integrator steps at exactly `t_s` (the',
+    'browser records each live edit as one, at the output-grid time it took effect, and its exported',
+    'scenario and share link carry them; the CLI replays them bit for bit, and `--at T:path=value` adds one):',
+    '',
+    '    "events": [ { "t_s": 30, "set": { "sea.regular.amplitude_m": 1, "sea.direction_deg": 90 } },',
+    '                { "t_s": 45, "set": { "initial.roll_deg": 10 } } ]',
+    '',
+    `- \`t_s\` in [0, simulation.duration_s], not decreasing; at most ${MAX_EVENTS} events; \`set\` holds dotted paths of`,
+    '  *live* fields with valid values, and the scenario after each event passes every cross-check.',
+    '- `initial.*` sets that coordinate of the pose (or that velocity) now; the rest of the state is kept.',
+    '- Any other field rebuilds the vessel model from the changed scenario without moving the hull (a',
+    '  draft change keeps the keel where it is). A sea, environment or loading change cross-fades the',
+    '  old wave components into the new ones over `sea.transition_s` (0 = at once): elevation and',
+    '  wave loads stay continuous. Mooring lines re-solve from their warm starts; parted lines stay parted.',
+    ...Object.entries(EVENT_ACTIONS).map(([path, what]) => `- \`${path}\`: ${what} (an action, not a field).`),
+    '',
+  );
   lines.push('## Presets', '', '`npm run simulate -- --preset NAME`; in the browser, the Presets menu.', '', '| name | what |', '|---|---|');
   for (const p of PRESETS) lines.push(`| \`${p.name}\` | ${p.description} |`);
   lines.push('');
