@@ -14,6 +14,7 @@ import {
   type RaoAnalysisData, type RaoPoint, type ToWorker,
 } from '../worker/protocol.ts';
 import { download } from './share.ts';
+import { spawnSimWorker } from './spawnWorker.ts';
 
 /** Wave frequencies the sweep accepts (rad/s): periods 0.5 to 30 s, as the CLI. */
 export const OMEGA_MIN = 2 * Math.PI / 30;
@@ -216,7 +217,7 @@ export class AnalysisView {
 
   private ensureWorker(): Worker {
     if (this.worker) return this.worker;
-    const w = new Worker(new URL('../worker/worker.ts', import.meta.url), { type: 'module' });
+    const w = spawnSimWorker();
     w.onmessage = (e: MessageEvent<FromWorker>) => this.onMessage(e.data);
     w.onerror = (e) => {
       e.preventDefault();

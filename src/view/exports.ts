@@ -8,6 +8,7 @@ import type { FromWorker, RunInfo, ToWorker } from '../worker/protocol.ts';
 import type { Hud } from './hud.ts';
 import { download } from './share.ts';
 import type { RowStore } from './store.ts';
+import { spawnSimWorker } from './spawnWorker.ts';
 
 export const SCENARIO_FILE = 'seakeep-scenario.json';
 export const CSV_FILE = 'seakeep.csv';
@@ -31,7 +32,7 @@ export function exportCliCsv(scenario: Record<string, unknown>, rows: RowStore |
   }
   const command = cliCommand(duration);
   const id = ++exportId;
-  const w = new Worker(new URL('../worker/worker.ts', import.meta.url), { type: 'module' });
+  const w = spawnSimWorker();
   hud.toast(`Exporting: running the scenario to ${duration} s as "${command}"...`);
   w.onmessage = (e: MessageEvent<FromWorker>) => {
     const msg = e.data;

@@ -35,7 +35,7 @@ export class Hud {
     const p = info.particulars;
     const nLines = info.mooring?.lines.length ?? 0;
     el('particulars').textContent = `L ${p.length} m  B ${p.breadth} m  D ${p.depth} m  draft ${p.draft.toFixed(3)} m  mass ${(p.mass / 1000).toFixed(1)} t  GM_T ${p.GM_T.toFixed(3)} m  GM_L ${p.GM_L.toFixed(1)} m` +
-      (info.sea ? `  sea: ${info.sea.kind}${info.sea.kind !== 'none' ? `, ${info.sea.characteristics.period_s.toFixed(2)} s, ${info.sea.characteristics.height_m.toFixed(2)} m` : ''}` : '  sea: flat (no wave model)') +
+      (info.sea ? `  sea: ${info.sea.kind}${info.sea.kind !== 'none' ? `, period ${info.sea.characteristics.period_s.toFixed(2)} s, height ${info.sea.characteristics.height_m.toFixed(2)} m` : ''}` : '  sea: flat (no wave model)') +
       `  lines: ${nLines}`;
   }
 

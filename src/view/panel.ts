@@ -6,7 +6,7 @@
  * is reverted and the reason is shown next to the control. Nothing is ever inserted as HTML.
  */
 import GUI, { type Controller } from 'lil-gui';
-import type { ParamSpec } from '../physics/scenario/paramSpec.ts';
+import { labelWithUnit, type ParamSpec } from '../physics/scenario/paramSpec.ts';
 
 export interface PanelActions {
   /** Validate and take a new value; returns an error message to refuse it. */
@@ -120,7 +120,7 @@ export class Panel {
         controller = folder.add(holder, key);
         break;
     }
-    controller.name(p.label);
+    controller.name(labelWithUnit(p));
     const badge = document.createElement('span');
     badge.className = `sk-badge sk-${p.applies}`;
     badge.textContent = p.applies;

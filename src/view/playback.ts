@@ -4,6 +4,7 @@
  * (anchor + elapsed x speed), held back to the newest row received.
  */
 import type { FromWorker, ToWorker } from '../worker/protocol.ts';
+import { spawnSimWorker } from './spawnWorker.ts';
 
 export class SimLink {
   private worker: Worker | null = null;
@@ -17,7 +18,7 @@ export class SimLink {
   /** Starts a fresh worker (terminating any previous one). */
   start(): void {
     this.worker?.terminate();
-    const w = new Worker(new URL('../worker/worker.ts', import.meta.url), { type: 'module' });
+    const w = spawnSimWorker();
     w.onmessage = (e: MessageEvent<FromWorker>) => {
       if (!this.perf) { this.onMessage(e.data); return; }
       const t0 = performance.now();

@@ -2,16 +2,23 @@
  * uPlot time series over a rolling window of simulated time: translations, rotations, the wave
  * elevation at the origin and each line's top tension with its breaking load. The arrays are
  * preallocated and filled from the row store (decimated to at most MAX_POINTS), so a redraw
- * allocates little and keeps up at any playback speed.
+ * allocates little and keeps up at any playback speed. Wide screens show the charts side by side;
+ * narrow ones (a phone) one at a time behind tabs, at full width.
  */
 import uPlot from 'uplot';
+import { drawnTicks, xAxis, yAxis, yScale } from './axes.ts';
 import type { RowStore } from './store.ts';
 
 const MAX_POINTS = 1500;
 const COLORS = ['#e6194b', '#3cb44b', '#4363d8', '#f58231', '#911eb4', '#42d4f4', '#f032e6', '#9a6324', '#808000', '#000075'];
+/** Below this container width the charts become tabs (one at a time, full width). */
+export const TABS_BELOW_PX = 700;
 
 interface SeriesDef { readonly channel: string; readonly label: string; readonly color: string }
-interface ChartDef { readonly id: string; readonly title: string; readonly unit: string; readonly series: SeriesDef[]; readonly constants: { label: string; value: number; color: string }[] }
+interface ChartDef {
+  readonly id: string; readonly title: string; readonly tab: string; readonly yLabel: string; readonly unit: string;
+  readonly series: SeriesDef[]; readonly constants: { label: string; value: number; color: string }[];
+}
 
 interface Chart {
   readonly def: ChartDef;
@@ -26,45 +33,64 @@ export class Plots {
   private charts: Chart[] = [];
   private tMin = 0;
   private tMax = 60;
+  private active = 'translations';
+  private readonly tabs: HTMLElement;
+  private readonly area: HTMLElement;
 
-  constructor(private readonly container: HTMLElement) {}
+  constructor(private readonly container: HTMLElement) {
+    this.tabs = document.createElement('div');
+    this.tabs.className = 'sk-tabs';
+    this.tabs.setAttribute('role', 'tablist');
+    this.area = document.createElement('div');
+    this.area.className = 'sk-chart-area';
+    container.append(this.tabs, this.area);
+  }
 
   /** Builds the charts for a run's channels; mbl per line (kN). */
   setup(channels: readonly string[], lineNames: readonly string[], mblKn: readonly number[], warningFraction: number): void {
     for (const c of this.charts) { c.plot.destroy(); c.box.remove(); }
     this.charts = [];
+    this.tabs.replaceChildren();
     const has = (c: string) => channels.includes(c);
     const defs: ChartDef[] = [
-      { id: 'translations', title: 'Surge x, sway y, heave z (down +)', unit: 'm', constants: [], series: [
-        { channel: 'x_m', label: 'surge x (m)', color: COLORS[0] }, { channel: 'y_m', label: 'sway y (m)', color: COLORS[1] },
-        { channel: 'z_m', label: 'heave z (m)', color: COLORS[2] }] },
-      { id: 'rotations', title: 'Roll, pitch, yaw', unit: 'deg', constants: [], series: [
-        { channel: 'roll_deg', label: 'roll (deg)', color: COLORS[0] }, { channel: 'pitch_deg', label: 'pitch (deg)', color: COLORS[1] },
-        { channel: 'yaw_deg', label: 'yaw (deg)', color: COLORS[2] }] },
+      { id: 'translations', title: 'Surge x, sway y, heave z (down +)', tab: 'Translations', yLabel: 'position (m)', unit: 'm', constants: [], series: [
+        { channel: 'x_m', label: 'surge x', color: COLORS[0] }, { channel: 'y_m', label: 'sway y', color: COLORS[1] },
+        { channel: 'z_m', label: 'heave z', color: COLORS[2] }] },
+      { id: 'rotations', title: 'Roll, pitch, yaw', tab: 'Rotations', yLabel: 'angle (deg)', unit: 'deg', constants: [], series: [
+        { channel: 'roll_deg', label: 'roll', color: COLORS[0] }, { channel: 'pitch_deg', label: 'pitch', color: COLORS[1] },
+        { channel: 'yaw_deg', label: 'yaw', color: COLORS[2] }] },
     ];
     if (has('wave_elev_m')) {
-      defs.push({ id: 'wave', title: 'Wave elevation at the origin (up +)', unit: 'm', constants: [], series: [{ channel: 'wave_elev_m', label: 'elevation (m)', color: COLORS[3] }] });
+      defs.push({ id: 'wave', title: 'Wave elevation at the origin (up +)', tab: 'Wave', yLabel: 'elevation (m)', unit: 'm', constants: [], series: [{ channel: 'wave_elev_m', label: 'elevation', color: COLORS[3] }] });
     }
     const lines: SeriesDef[] = [];
-    for (let i = 1; has(`line${i}_tension_kN`); i++) lines.push({ channel: `line${i}_tension_kN`, label: `${lineNames[i - 1] ?? `line ${i}`} (kN)`, color: COLORS[(i + 3) % COLORS.length] });
+    for (let i = 1; has(`line${i}_tension_kN`); i++) lines.push({ channel: `line${i}_tension_kN`, label: lineNames[i - 1] ?? `line ${i}`, color: COLORS[(i + 3) % COLORS.length] });
     if (lines.length) {
       const mbl = Math.min(...mblKn);
-      defs.push({ id: 'tension', title: 'Line top tension', unit: 'kN', series: lines, constants: [
-        { label: `MBL ${mbl.toFixed(0)} kN`, value: mbl, color: '#d00000' },
-        { label: `warning ${(warningFraction * mbl).toFixed(0)} kN`, value: warningFraction * mbl, color: '#e0a000' }] });
+      defs.push({ id: 'tension', title: 'Line top tension', tab: 'Tension', yLabel: 'tension (kN)', unit: 'kN', series: lines, constants: [
+        { label: `MBL ${mbl.toFixed(0)}`, value: mbl, color: '#d00000' },
+        { label: `warning ${(warningFraction * mbl).toFixed(0)}`, value: warningFraction * mbl, color: '#e0a000' }] });
     }
-    const width = this.chartWidth(defs.length);
+    if (!defs.some((d) => d.id === this.active)) this.active = defs[0].id;
     for (const def of defs) {
+      const tab = document.createElement('button');
+      tab.type = 'button';
+      tab.className = 'sk-tab';
+      tab.dataset.tab = def.id;
+      tab.setAttribute('role', 'tab');
+      tab.textContent = def.tab;
+      tab.addEventListener('click', () => this.show(def.id));
+      this.tabs.appendChild(tab);
       const box = document.createElement('div');
       box.className = 'sk-chart';
       box.dataset.chart = def.id;
-      this.container.appendChild(box);
+      this.area.appendChild(box);
       const n = def.series.length + def.constants.length;
       const arrays = Array.from({ length: n + 1 }, () => new Float64Array(MAX_POINTS));
       const opts: uPlot.Options = {
-        title: def.title, width, height: 128,
-        scales: { x: { time: false, auto: false, range: () => [this.tMin, this.tMax] } },
-        axes: [{ label: 't (s)', size: 30, labelSize: 14 }, { label: def.unit, size: 46, labelSize: 14 }],
+        title: def.title, width: 300, height: 120,
+        scales: { x: { time: false, auto: false, range: () => [this.tMin, this.tMax] }, y: yScale(def.unit) },
+        axes: [xAxis('t (s)'), yAxis(def.id, def.yLabel)],
         legend: { show: true, live: false },
         cursor: { show: false },
         series: [
@@ -76,16 +102,33 @@ export class Plots {
       const plot = new uPlot(opts, arrays.map((a) => a.subarray(0, 0)) as uPlot.AlignedData, box);
       this.charts.push({ def, plot, cols: def.series.map((s) => channels.indexOf(s.channel)), arrays, box });
     }
+    this.show(this.active);
   }
 
-  private chartWidth(n: number): number {
-    const w = this.container.clientWidth || 1000;
-    return Math.max(220, Math.floor(w / Math.max(n, 1)) - 12);
+  /** Narrow screens: shows one chart (tab); wide ones show all. */
+  show(id: string): void {
+    this.active = id;
+    for (const c of this.charts) c.box.classList.toggle('sk-active', c.def.id === id);
+    for (const t of this.tabs.children) (t as HTMLElement).setAttribute('aria-selected', String((t as HTMLElement).dataset.tab === id));
+    this.resize();
   }
+
+  get tabbed(): boolean { return (this.container.clientWidth || 1000) < TABS_BELOW_PX; }
 
   resize(): void {
-    const w = this.chartWidth(this.charts.length);
-    for (const c of this.charts) c.plot.setSize({ width: w, height: 128 });
+    const tabbed = this.tabbed;
+    this.container.classList.toggle('sk-tabbed', tabbed);
+    const n = Math.max(this.charts.length, 1);
+    const width = tabbed ? this.area.clientWidth - 4 : Math.floor((this.area.clientWidth - 4 * (n - 1)) / n);
+    for (const c of this.charts) {
+      if (tabbed && c.def.id !== this.active) continue;
+      // The canvas gets what the box leaves after the title and the legend (which wraps to fit).
+      const title = c.plot.root.querySelector('.u-title') as HTMLElement | null;
+      const legend = c.plot.root.querySelector('.u-legend') as HTMLElement | null;
+      c.plot.setSize({ width: Math.max(width, 160), height: 100 });
+      const h = c.box.clientHeight - (title?.offsetHeight ?? 0) - (legend?.offsetHeight ?? 0) - 2;
+      c.plot.setSize({ width: Math.max(width, 160), height: Math.max(h, 90) });
+    }
   }
 
   /** Redraws the window ending at time t. */
@@ -99,7 +142,9 @@ export class Plots {
     const i1 = store.indexAtOrBefore(t);
     if (i1 < i0) return;
     const stride = Math.max(1, Math.ceil((i1 - i0 + 1) / MAX_POINTS));
+    const tabbed = this.tabbed;
     for (const c of this.charts) {
+      if (tabbed && c.def.id !== this.active) continue; // hidden tab: drawn when shown
       let m = 0;
       const xs = c.arrays[0];
       for (let i = i0; i <= i1 && m < MAX_POINTS; i += stride, m++) {
@@ -120,5 +165,10 @@ export class Plots {
       return { t: Array.from(data[0] as ArrayLike<number>), y: Array.from(data[s + 1] as ArrayLike<number>) };
     }
     return null;
+  }
+
+  /** Chart ids and the y tick labels each last drew (tests). */
+  ticks(): Record<string, string[]> {
+    return Object.fromEntries(this.charts.map((c) => [c.def.id, drawnTicks.get(c.def.id) ?? []]));
   }
 }

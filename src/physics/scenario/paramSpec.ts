@@ -54,6 +54,15 @@ export interface BooleanParam extends ParamBase {
 
 export type ParamSpec = NumberParam | EnumParam | BooleanParam;
 
+/**
+ * The label with its unit, as the panel shows it: the spec's `unit` is the one source; a label that
+ * already names it is left as it is, a dimensionless ('-') one gets nothing.
+ */
+export function labelWithUnit(p: ParamSpec): string {
+  if (p.kind !== 'number' || p.unit === '-' || p.unit === '') return p.label;
+  return p.label.includes(`(${p.unit}`) ? p.label : `${p.label} (${p.unit})`;
+}
+
 /** One problem with an input: the field, the value given and what is valid. */
 export interface ValidationIssue {
   readonly path: string;
