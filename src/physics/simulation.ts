@@ -38,6 +38,8 @@ export class Simulation {
   /** Set when the integration failed; the run stops there and keeps its rows. */
   failure: IntegrationFailure | null = null;
   private nextSample = 0;
+  /** The last accepted step still has rows to emit, so its afterStep work has not run yet. */
+  private stepPending = false;
   private readonly row: Float64Array;
   private readonly xs = new Float64Array(STATE_SIZE);
   private readonly sampleTime = new Float64Array(1);
@@ -78,7 +80,7 @@ export class Simulation {
    * Emits (through onRow, with a reused buffer: copy it) every grid row with time <= tEnd,
    * integrating as far as needed. The integrator's steps never depend on tEnd: it steps past
    * tEnd when a row needs it and keeps that state, so advancing in many slices (the browser)
-   * gives bit-identical rows to one call (the CLI). Returns false if the integration failed
+   * gives bit-identical rows to one call (the CLI). Sampling a row changes no state. Returns false if the integration failed
    * (see `failure`); the rows before the failure have been emitted.
    */
   advance(tEnd: number, onRow: (row: Float64Array) => void): boolean {
@@ -88,23 +90,36 @@ export class Simulation {
     for (;;) {
       this.emitUpTo(onRow, tEnd);
       if (this.nextSampleTime > tEnd + eps) return true;
+      // Every row of the last step is out: finish that step, then take the next one.
+      if (this.stepPending && !this.finishStep()) return false;
       const outcome = integ.step(Infinity);
       if (!outcome.ok) {
         this.failure = outcome.failure;
         return false;
       }
-      // Rows inside this step are sampled before any model changes at its end (a line parting).
-      this.emitUpTo(onRow, tEnd);
-      this.checkValidity(integ.y);
-      let changed = false;
-      for (const m of this.model.forceModels) {
-        if (m.afterStep && m.afterStep(integ.t, integ.y, this.events)) changed = true;
-      }
-      if (changed) {
-        const restart = integ.restart();
-        if (!restart.ok) { this.failure = restart.failure; return false; }
-      }
+      this.stepPending = true;
     }
+  }
+
+  /**
+   * The end-of-step work (validity checks, afterStep: a line parting and the restart it needs).
+   * It runs only once every row inside the step has been emitted, whichever advance call emits
+   * them, so rows are sampled before any model changes at the step's end and the order of all
+   * state changes is the same however the run is sliced (docs/determinism.md).
+   */
+  private finishStep(): boolean {
+    this.stepPending = false;
+    const integ = this.integrator;
+    this.checkValidity(integ.y);
+    let changed = false;
+    for (const m of this.model.forceModels) {
+      if (m.afterStep && m.afterStep(integ.t, integ.y, this.events)) changed = true;
+    }
+    if (changed) {
+      const restart = integ.restart();
+      if (!restart.ok) { this.failure = restart.failure; return false; }
+    }
+    return true;
   }
 
   /** Time of the last row emitted (-Infinity before the first). */

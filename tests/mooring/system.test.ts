@@ -144,7 +144,12 @@ describe('mooring system: channels, status and parting', () => {
     expect(sys.channels.slice(0, 4)).toEqual(['line1_tension_kN', 'line1_fairlead_H_kN', 'line1_fairlead_V_kN', 'line1_status']);
     expect(sys.channels).toHaveLength(16);
     const out = new Float64Array(2 + 16);
-    sys.sampleChannels(out, 2, 0, stateAt([0, 0, 0, 0, 0, 0]));
+    const x = stateAt([0, 0, 0, 0, 0, 0]);
+    sys.sampleChannels(out, 2, 0, x);
+    // Sampling leaves the line's own answer (the integrator's warm start) alone...
+    expect(sys.lineResult(0).hasSolution).toBe(false);
+    // ...and writes what solving the line at that state gives.
+    sys.update(x);
     const r = sys.lineResult(0);
     expectRel(out[2], r.tension / 1000, 1e-12);
     expectRel(out[3], r.hf / 1000, 1e-12);

@@ -17,7 +17,7 @@ import type { ForceModel, ModelWarning, SimulationEvent } from '../forceModel.ts
 import { ETA } from '../forceModel.ts';
 import { rotationZyx } from '../kinematics.ts';
 import {
-  createCatenaryResult, fillCatenaryProfile, solveCatenary, type CatenaryResult,
+  copyCatenaryResult, createCatenaryResult, fillCatenaryProfile, solveCatenary, type CatenaryResult,
 } from './catenary.ts';
 import { cos, hypot, sin } from '../detmath.ts';
 
@@ -87,6 +87,8 @@ interface LineState {
   readonly cb: number;
   /** Warm start and latest answer (changed by every solve). */
   readonly result: CatenaryResult;
+  /** The answer for an output row: solved from a copy of `result`, so sampling never moves the warm start. */
+  readonly sample: CatenaryResult;
   /** Horizontal unit vector anchor -> fairlead of the latest solve. */
   ux: number;
   uy: number;
@@ -118,7 +120,7 @@ export class MooringSystem implements ForceModel {
     this.warningFraction = options.warningFraction ?? DEFAULT_WARNING_FRACTION;
     this.allowParting = options.allowParting ?? true;
     this.lines = options.lines.map((def, i) => ({
-      def, name: def.name ?? `line ${i + 1}`, cb: def.friction ?? 0, result: createCatenaryResult(),
+      def, name: def.name ?? `line ${i + 1}`, cb: def.friction ?? 0, result: createCatenaryResult(), sample: createCatenaryResult(),
       ux: 0, uy: 0, parted: false, partedAt: Number.NaN,
       warnedOverload: false, warnedUplift: false, warnedSolver: false,
     }));
@@ -145,6 +147,11 @@ export class MooringSystem implements ForceModel {
   /** Solves line k at pose eta (6 numbers at etaOffset) into its result; returns the result. */
   private solveLine(k: number, eta: ArrayLike<number>, etaOffset: number): CatenaryResult {
     const line = this.lines[k];
+    return this.solveLineInto(line.result, line, eta, etaOffset);
+  }
+
+  /** Solves `line` at pose eta (rotation already in this.rot) into `into`, which is also the warm start. */
+  private solveLineInto(into: CatenaryResult, line: LineState, eta: ArrayLike<number>, etaOffset: number): CatenaryResult {
     const R = this.rot;
     const b = line.def.fairleadBody, a = line.def.anchorNed;
     const f = this.fairNed;
@@ -154,10 +161,13 @@ export class MooringSystem implements ForceModel {
     const dx = f[0] - a[0], dy = f[1] - a[1];
     const xf = hypot(dx, dy);
     // Horizontal direction anchor -> fairlead; arbitrary (and irrelevant, HF = 0) when vertical.
-    line.ux = xf > 0 ? dx / xf : 0;
-    line.uy = xf > 0 ? dy / xf : 0;
+    // Kept only for the line's own answer (a sample leaves the line as it was).
+    if (into === line.result) {
+      line.ux = xf > 0 ? dx / xf : 0;
+      line.uy = xf > 0 ? dy / xf : 0;
+    }
     const zf = a[2] - f[2];
-    return solveCatenary(line.result, xf, zf, line.def.length, line.def.submergedWeight, line.def.ea, line.cb);
+    return solveCatenary(into, xf, zf, line.def.length, line.def.submergedWeight, line.def.ea, line.cb);
   }
 
   private setRotation(eta: ArrayLike<number>, etaOffset: number): void {
@@ -222,7 +232,10 @@ export class MooringSystem implements ForceModel {
   lineStatus(k: number): LineStatus {
     const line = this.lines[k];
     if (line.parted) return LINE_BROKEN;
-    const t = line.result.tension;
+    return this.statusOf(line, line.result.tension);
+  }
+
+  private statusOf(line: LineState, t: number): LineStatus {
     if (t >= line.def.mbl) return LINE_BROKEN;
     if (t >= this.warningFraction * line.def.mbl) return LINE_WARNING;
     return LINE_OK;
@@ -270,15 +283,25 @@ export class MooringSystem implements ForceModel {
     return m;
   }
 
+  /**
+   * Each intact line solved at x into its own sample result, warm-started from a copy of the
+   * line's latest answer: the integrator's warm starts (and so the trajectory) never depend on
+   * which rows were sampled.
+   */
   sampleChannels(out: Float64Array, offset: number, _t: number, x: Float64Array): void {
-    this.update(x);
+    this.setRotation(x, ETA);
     for (let k = 0; k < this.lines.length; k++) {
-      const line = this.lines[k], r = line.result, o = offset + 4 * k;
+      const line = this.lines[k], o = offset + 4 * k;
+      let r = line.result;
+      if (!line.parted) {
+        r = copyCatenaryResult(line.sample, line.result);
+        this.solveLineInto(r, line, x, ETA);
+      }
       const pulls = !line.parted && r.hasSolution;
       out[o] = pulls ? r.tension / 1000 : 0;
       out[o + 1] = pulls ? r.hf / 1000 : 0;
       out[o + 2] = pulls ? r.vf / 1000 : 0;
-      out[o + 3] = this.lineStatus(k);
+      out[o + 3] = line.parted ? LINE_BROKEN : this.statusOf(line, r.tension);
     }
   }
 
