@@ -155,9 +155,16 @@ interface WorkerSetup {
 
 type WorkerReply = { index: number; outcome: RaoCaseOutcome } | { fatal: string };
 
-/** The tsx loader has to be registered inside each worker before it can import this .ts file. */
+/**
+ * The tsx loader has to be registered inside each worker before it can import this .ts file; the
+ * precompiled CLI (scripts/build-cli.mjs) is plain JavaScript and is imported as it is.
+ */
 function workerBoot(): string {
   const self = import.meta.url;
+  if (!/\.ts$/.test(self)) {
+    return `const { workerData } = require('node:worker_threads');
+import(${JSON.stringify(self)}).catch((e) => { workerData.port.postMessage({ fatal: String(e && e.stack || e) }); const c = new Int32Array(workerData.counter); Atomics.add(c, 0, 1); Atomics.notify(c, 0); });`;
+  }
   const api = import.meta.resolve('tsx/esm/api');
   return `const { workerData } = require('node:worker_threads');
 const fail = (e) => { workerData.port.postMessage({ fatal: String(e && e.stack || e) }); const c = new Int32Array(workerData.counter); Atomics.add(c, 0, 1); Atomics.notify(c, 0); };

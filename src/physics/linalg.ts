@@ -73,3 +73,117 @@ export function toRows(A: ArrayLike<number>, n: number): number[][] {
   }
   return rows;
 }
+
+// ------------------------------------------------------------------------------------------------
+// Set-up solvers. They repeat mathjs's dense algorithms operation for operation (inv: Gauss-Jordan
+// with partial pivoting; lusolve: lup, then forward and backward substitution), so the results are
+// bit-identical to mathjs (tests/core/linalg.test.ts) while the run path does not load mathjs.
+
+/** mathjs's `larger(a, b)` for numbers: a > b and not nearly equal (relTol 1e-12, absTol 1e-15). */
+function largerThan(a: number, b: number): boolean {
+  if (!(a > b)) return false;
+  if (!Number.isFinite(a) || !Number.isFinite(b)) return true;
+  return !(Math.abs(a - b) <= Math.max(1e-12 * Math.max(Math.abs(a), Math.abs(b)), 1e-15));
+}
+
+/** mathjs's `isZero` for numbers: equal to 0 within absTol 1e-15. */
+function nearZero(x: number): boolean {
+  return Math.abs(x) <= 1e-15;
+}
+
+/**
+ * The inverse of an n x n row-major matrix (n >= 3), or null when it is singular (a zero pivot).
+ * Gauss-Jordan elimination with partial pivoting, in mathjs's order of operations.
+ */
+export function invert(a: ArrayLike<number>, n: number): Float64Array | null {
+  const A: Float64Array[] = [], B: Float64Array[] = [];
+  for (let r = 0; r < n; r++) {
+    A.push(Float64Array.from({ length: n }, (_, j) => a[r * n + j]));
+    const e = new Float64Array(n);
+    e[r] = 1;
+    B.push(e);
+  }
+  for (let c = 0; c < n; c++) {
+    let big = Math.abs(A[c][c]), rBig = c;
+    for (let r = c + 1; r < n; r++) if (Math.abs(A[r][c]) > big) { big = Math.abs(A[r][c]); rBig = r; }
+    if (big === 0) return null;
+    if (rBig !== c) {
+      let t = A[c]; A[c] = A[rBig]; A[rBig] = t;
+      t = B[c]; B[c] = B[rBig]; B[rBig] = t;
+    }
+    const Ac = A[c], Bc = B[c];
+    for (let r = 0; r < n; r++) {
+      const Ar = A[r], Br = B[r];
+      if (r !== c) {
+        if (Ar[c] !== 0) {
+          const f = -Ar[c] / Ac[c];
+          for (let s = c; s < n; s++) Ar[s] = Ar[s] + f * Ac[s];
+          for (let s = 0; s < n; s++) Br[s] = Br[s] + f * Bc[s];
+        }
+      } else {
+        const f = Ac[c];
+        for (let s = c; s < n; s++) Ar[s] = Ar[s] / f;
+        for (let s = 0; s < n; s++) Br[s] = Br[s] / f;
+      }
+    }
+  }
+  const out = new Float64Array(n * n);
+  for (let r = 0; r < n; r++) out.set(B[r], r * n);
+  return out;
+}
+
+/**
+ * x with A x = b for a square A given as rows, or null when A is singular. LU with partial
+ * pivoting (Crout order), then forward and backward substitution, in mathjs's order of operations.
+ */
+export function luSolve(a: readonly (readonly number[])[], b: ArrayLike<number>): number[] | null {
+  const n = a.length;
+  const d = a.map((row) => Float64Array.from(row));
+  const p: number[] = [];
+  for (let i = 0; i < n; i++) p.push(i);
+  for (let j = 0; j < n; j++) {
+    if (j > 0) {
+      for (let i = 0; i < n; i++) {
+        const m = Math.min(i, j);
+        let s = 0;
+        for (let k = 0; k < m; k++) s = s + d[i][k] * d[k][j];
+        d[i][j] = d[i][j] - s;
+      }
+    }
+    let pi = j, pabs = 0, vjj = 0;
+    for (let i = j; i < n; i++) {
+      const v = d[i][j], av = Math.abs(v);
+      if (largerThan(av, pabs)) { pi = i; pabs = av; vjj = v; }
+    }
+    if (j !== pi) {
+      const t = p[j]; p[j] = p[pi]; p[pi] = t;
+      const r = d[j]; d[j] = d[pi]; d[pi] = r;
+    }
+    for (let i = j + 1; i < n; i++) if (!nearZero(d[i][j])) d[i][j] = d[i][j] / vjj;
+  }
+  // Permute b: row k of the factors is row p[k] of A.
+  const y = new Float64Array(n);
+  for (let k = 0; k < n; k++) y[k] = b[p[k]];
+  // L y = b' (unit lower triangle), then U x = y.
+  const z = new Float64Array(n);
+  for (let j = 0; j < n; j++) {
+    const bj = y[j];
+    if (!nearZero(bj)) {
+      const xj = bj / 1;
+      for (let i = j + 1; i < n; i++) y[i] = y[i] - xj * d[i][j];
+      z[j] = xj;
+    } else z[j] = 0;
+  }
+  const x: number[] = new Array<number>(n).fill(0);
+  for (let j = n - 1; j >= 0; j--) {
+    const bj = z[j];
+    if (!nearZero(bj)) {
+      const vjj = d[j][j];
+      if (nearZero(vjj)) return null;
+      const xj = bj / vjj;
+      for (let i = j - 1; i >= 0; i--) z[i] = z[i] - xj * d[i][j];
+      x[j] = xj;
+    } else x[j] = 0;
+  }
+  return x;
+}

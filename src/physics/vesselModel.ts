@@ -2,10 +2,9 @@
  * The 6-DOF equations of motion in body coordinates (Fossen 2011, Eqs. 7.190-7.191):
  *   nu_dot  = M^-1 [ tau - C_RB(nu) nu - C_A(nu) nu - D(nu) nu - g(eta) ]
  *   eta_dot = J(eta) nu
- * with M = M_RB + M_A constant and inverted once at set-up (mathjs). C_A keeps all its terms,
+ * with M = M_RB + M_A constant and inverted once at set-up (linalg.ts invert, mathjs's algorithm). C_A keeps all its terms,
  * Munk moments included (documented choice, docs/conventions.md). tau collects every ForceModel.
  */
-import { inv } from 'mathjs';
 import type { ForceModel } from './forceModel.ts';
 
 // Offsets of nu and eta in x (forceModel.ts); local so the hot loop reads plain constants.
@@ -13,7 +12,7 @@ const NU = 0;
 const ETA = 6;
 import { EULER_SINGULARITY_COS } from './kinematics.ts';
 import { coriolisTimesNu, rigidBodyMassMatrix } from './rigidBody.ts';
-import { fromRows, toRows } from './linalg.ts';
+import { invert } from './linalg.ts';
 import { Restoring, type RestoringKind } from './restoring.ts';
 import type { BargeParticulars, Environment } from './vessel.ts';
 import { sincos } from './detmath.ts';
@@ -63,7 +62,9 @@ export class VesselModel {
     this.M_A = Float64Array.from(cfg.addedMass);
     this.M = new Float64Array(36);
     for (let i = 0; i < 36; i++) this.M[i] = this.M_RB[i] + this.M_A[i];
-    this.Minv = fromRows(inv(toRows(this.M, 6)) as number[][]);
+    const Minv = invert(this.M, 6);
+    if (!Minv) throw new Error('Cannot calculate inverse, determinant is zero');
+    this.Minv = Minv;
     this.D_L = Float64Array.from(cfg.linearDamping);
     this.D_Q = Float64Array.from(cfg.quadraticDamping);
     this.restoring = new Restoring(cfg.restoring, p, cfg.environment);

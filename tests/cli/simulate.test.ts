@@ -72,13 +72,16 @@ describe('npm run simulate', () => {
   });
 
   it('the real command gives exit code 2 on invalid input and bit-identical CSV twice', () => {
-    const cli = ['tsx', 'src/cli/main.ts'];
-    const bad = spawnSync('npx', [...cli, '--set', 'vessel.fullness=7'], { encoding: 'utf8' });
+    // `npm run simulate` = node scripts/simulate.mjs: the precompiled bundle (built if stale).
+    const cli = ['scripts/simulate.mjs'];
+    const bad = spawnSync(process.execPath, [...cli, '--set', 'vessel.fullness=7'], { encoding: 'utf8' });
     expect(bad.status).toBe(2);
     expect(bad.stderr).toMatch(/vessel\.fullness/);
-    const a = execFileSync('npx', [...cli, '--preset', 'free-pitch', '--duration', '5'], { encoding: 'utf8' });
-    const b = execFileSync('npx', [...cli, '--preset', 'free-pitch', '--duration', '5'], { encoding: 'utf8' });
+    const a = execFileSync(process.execPath, [...cli, '--preset', 'free-pitch', '--duration', '5'], { encoding: 'utf8' });
+    const b = execFileSync(process.execPath, [...cli, '--preset', 'free-pitch', '--duration', '5'], { encoding: 'utf8' });
     expect(a.length).toBeGreaterThan(1000);
     expect(a).toBe(b);
+    // The bundle writes the same bytes as the sources run in-process.
+    expect(a).toBe(run(['--preset', 'free-pitch', '--duration', '5']).out);
   });
 });

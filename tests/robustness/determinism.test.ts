@@ -49,7 +49,8 @@ describe('determinism', () => {
 
   it('the CLI in a child process writes the same bytes as in-process', () => {
     const args = ['--preset', 'wave-mooring', '--set', 'sea.regular.phase_deg=30', '--duration', '20'];
-    const child = spawnSync(process.execPath, ['--import', 'tsx', 'src/cli/main.ts', ...args], { encoding: 'utf8', cwd: process.cwd(), maxBuffer: 64 << 20 });
+    // The precompiled CLI, as `npm run simulate` runs it.
+    const child = spawnSync(process.execPath, ['scripts/simulate.mjs', ...args], { encoding: 'utf8', cwd: process.cwd(), maxBuffer: 64 << 20 });
     expect(child.status).toBe(0);
     const inProcess = cli(args);
     expect(inProcess.split('\n').length).toBeGreaterThan(400);

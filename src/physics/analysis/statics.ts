@@ -1,9 +1,9 @@
 /**
  * Static equilibrium of the vessel under restoring, mooring and steady loads (waves left out):
  * find eta with nu = 0 such that tau(eta) - g(eta) = 0. Damped Newton with a central-difference
- * Jacobian and mathjs's LU solve: set-up work, run once before a simulation.
+ * Jacobian and an LU solve (linalg.ts luSolve, mathjs's algorithm): set-up work, run once before a simulation.
  */
-import { lusolve } from 'mathjs';
+import { luSolve } from '../linalg.ts';
 import { ETA, STATE_SIZE } from '../forceModel.ts';
 import { eulerRateMatrix, rotationZyx } from '../kinematics.ts';
 import type { VesselModel } from '../vesselModel.ts';
@@ -67,10 +67,8 @@ export function solveStaticEquilibrium(model: VesselModel, start: ArrayLike<numb
       staticResidual(model, trial, Fm);
       for (let i = 0; i < 6; i++) J[i][j] = (Fp[i] - Fm[i]) / (2 * steps[j]);
     }
-    let dx: number[];
-    try {
-      dx = (lusolve(J, Array.from(F, (f) => -f)) as number[][]).map((r) => r[0]);
-    } catch {
+    const dx = luSolve(J, Array.from(F, (f) => -f));
+    if (!dx) {
       return result(false, it, 'no static equilibrium: the system has no stiffness in some direction (a steady load on a barge without mooring drifts away)');
     }
     if (!dx.every(Number.isFinite)) return result(false, it, 'no static equilibrium: the Jacobian is singular (no stiffness in surge, sway or yaw without mooring)');

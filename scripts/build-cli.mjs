@@ -1,0 +1,89 @@
+/**
+ * Builds the precompiled CLI: src/cli/bin.ts bundled by esbuild into build/cli/seakeep.mjs, with
+ * mathjs in its own bundle (build/cli/mathjs.cjs) that is required only when an analysis calls
+ * it (eigenmodes, complex solves), so a plain run never loads it. A stamp file holds a hash of
+ * every input (src/, this script, package-lock.json); ensureCliBuilt() rebuilds whenever it
+ * differs, so the bundle is never stale. Run directly (npm's prepare) it builds if needed.
+ */
+import { createHash } from 'node:crypto';
+import { existsSync, mkdirSync, readdirSync, readFileSync, renameSync, rmSync, writeFileSync } from 'node:fs';
+import { dirname, join, relative } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const outDir = join(root, 'build', 'cli');
+export const CLI_BUNDLE = join(outDir, 'seakeep.mjs');
+const STAMP = join(outDir, 'stamp');
+
+function sourceFiles(dir) {
+  const out = [];
+  for (const e of readdirSync(dir, { withFileTypes: true })) {
+    const p = join(dir, e.name);
+    if (e.isDirectory()) out.push(...sourceFiles(p));
+    else if (/\.(ts|mts|js|mjs|json)$/.test(e.name)) out.push(p);
+  }
+  return out;
+}
+
+/** Hash of every input of the bundles: paths and contents. */
+function inputsHash() {
+  const h = createHash('sha256');
+  const files = [...sourceFiles(join(root, 'src')), fileURLToPath(import.meta.url), join(root, 'package-lock.json')].sort();
+  for (const f of files) {
+    h.update(relative(root, f)); h.update('\0');
+    h.update(existsSync(f) ? readFileSync(f) : ''); h.update('\0');
+  }
+  return h.digest('hex');
+}
+
+// Inside the CLI bundle, `mathjs` is this shim: the real library loads on first use.
+const MATHJS_SHIM = `import { createRequire } from 'node:module';
+const load = createRequire(import.meta.url);
+let m = null;
+const math = () => (m ??= load('./mathjs.cjs'));
+export const complex = (...a) => math().complex(...a);
+export const eigs = (...a) => math().eigs(...a);
+export const inv = (...a) => math().inv(...a);
+export const lusolve = (...a) => math().lusolve(...a);
+`;
+
+async function build(hash) {
+  const { build: esbuild } = await import('esbuild');
+  // Build into a private folder, then move the files into place: concurrent first uses never
+  // see a half-written bundle.
+  const tmp = join(root, 'build', `cli-tmp-${process.pid}-${Date.now()}`);
+  mkdirSync(tmp, { recursive: true });
+  try {
+    const common = { bundle: true, platform: 'node', target: 'node20', logLevel: 'warning', legalComments: 'none' };
+    await esbuild({
+      ...common, entryPoints: [join(root, 'src', 'cli', 'bin.ts')], format: 'esm', outfile: join(tmp, 'seakeep.mjs'),
+      plugins: [{
+        name: 'lazy-mathjs',
+        setup(b) {
+          b.onResolve({ filter: /^mathjs$/ }, () => ({ path: 'mathjs', namespace: 'lazy-mathjs' }));
+          b.onLoad({ filter: /.*/, namespace: 'lazy-mathjs' }, () => ({ contents: MATHJS_SHIM, loader: 'js', resolveDir: tmp }));
+        },
+      }],
+      external: ['./mathjs.cjs'],
+    });
+    await esbuild({ ...common, stdin: { contents: "module.exports = require('mathjs');", resolveDir: root, loader: 'js' }, format: 'cjs', minify: true, outfile: join(tmp, 'mathjs.cjs') });
+    writeFileSync(join(tmp, 'stamp'), hash);
+    mkdirSync(outDir, { recursive: true });
+    // The stamp goes last: a reader that sees the new stamp sees the new bundles.
+    for (const f of ['mathjs.cjs', 'seakeep.mjs', 'stamp']) renameSync(join(tmp, f), join(outDir, f));
+  } finally {
+    rmSync(tmp, { recursive: true, force: true });
+  }
+}
+
+/** Builds the CLI bundle unless it is current; returns its path. */
+export async function ensureCliBuilt() {
+  const hash = inputsHash();
+  const current = existsSync(STAMP) && existsSync(CLI_BUNDLE) && readFileSync(STAMP, 'utf8') === hash;
+  if (!current) await build(hash);
+  return CLI_BUNDLE;
+}
+
+if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
+  await ensureCliBuilt();
+}
