@@ -239,6 +239,9 @@ describe('events are validated like every field', () => {
     // Cross-checks after the change (period and wavelength both given).
     const both = issuesOf([{ t_s: 2, set: { 'sea.regular.wavelength_m': 80 } }], { sea: { type: 'regular', regular: { period_s: 6 } } });
     expect(both[0].message).toMatch(/events\[0\] at t_s = 2: after this change, .*not both/);
+    // What only a build finds (the draft against the water depth) is refused too.
+    const shallow = issuesOf([{ t_s: 3, set: { 'environment.water_depth_m': 2.5 } }]);
+    expect(shallow[0].message).toMatch(/events\[0\] at t_s = 3: after this change, environment.water_depth_m = 2.5 m must exceed the draft/);
   });
 
   it('has a size limit', () => {

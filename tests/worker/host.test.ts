@@ -202,6 +202,24 @@ describe('SimHost', () => {
     expect(firstDiff === -1 ? null : { t: rows[firstDiff][0], events, cols: rows[firstDiff].flatMap((v, j) => (Object.is(v, replay[firstDiff][j]) ? [] : [[j, v, replay[firstDiff][j]]])) }).toBeNull();
   });
 
+  it('refuses a live edit that the rebuild would fail on, and leaves the run untouched', () => {
+    const h = harness();
+    h.send({ type: 'load', epoch: 1, scenario: calm() });
+    const info = (h.out[0] as Extract<FromWorker, { type: 'loaded' }>).info;
+    const next = JSON.parse(JSON.stringify(info.scenario));
+    next.environment.water_depth_m = 2.5;
+    h.send({ type: 'live', epoch: 1, scenario: next });
+    const reply = h.out[h.out.length - 1];
+    expect(reply.type).toBe('live-rejected');
+    if (reply.type === 'live-rejected') expect(reply.issues[0]).toMatchObject({ path: 'environment.water_depth_m' });
+    // The next edit is compared with the run as it is (the refused value is not taken).
+    next.environment.water_depth_m = 40;
+    next.damping.b44_N_m_s = 4e6;
+    h.send({ type: 'live', epoch: 1, scenario: next });
+    const ok = [...h.out].reverse().find((m) => m.type === 'live-applied');
+    expect(ok?.type === 'live-applied' && ok.applied).toEqual(['damping.b44_N_m_s']);
+  });
+
   it('reports an integration failure once, keeps the rows, and stops', () => {
     const h = harness();
     h.send({ type: 'load', epoch: 1, scenario: calm({ initial: { roll_deg: 10 }, solver: { max_steps: 100 } }) });

@@ -70,6 +70,8 @@ export function checkEventSet(
 export function validateEvents(
   raw: unknown, values: ScenarioValues, freeform: Readonly<Record<string, unknown>>,
   sections: readonly ScenarioSection[], lookup: (path: string) => ParamSpec | undefined,
+  /** Builds the changed scenario (the checks only a build makes: draft vs depth, spread geometry); null when fine. */
+  tryBuild?: (values: ScenarioValues) => ValidationIssue[] | null,
 ): ValidationIssue[] {
   if (raw === undefined) return [];
   if (!Array.isArray(raw)) return [{ path: 'events', message: `events must be an array of { "t_s": number, "set": { "path": value } }, got ${describe(raw)}` }];
@@ -97,12 +99,14 @@ export function validateEvents(
     issues.push(...r.issues);
     if (r.issues.length > 0) continue;
     current = { ...current, ...r.values };
-    // The cross-checks read the sea, the environment and the mooring (a sea build is not free).
-    if (!Object.keys(r.values).some((p) => /^(sea|environment|mooring)\./.test(p))) continue;
-    for (const section of sections) {
-      for (const issue of section.crossCheck?.(current, freeform) ?? []) {
-        issues.push({ path: `events[${i}].set`, message: `events[${i}] at t_s = ${t}: after this change, ${issue.message}` });
-      }
+    // The cross-checks and the build read the sea, the environment, the mooring and the loading
+    // (not free): skipped for the initial state and damping.
+    if (!Object.keys(r.values).some((p) => /^(sea|environment|mooring|vessel)\./.test(p))) continue;
+    const found: ValidationIssue[] = [];
+    for (const section of sections) found.push(...(section.crossCheck?.(current, freeform) ?? []));
+    if (found.length === 0 && tryBuild) found.push(...(tryBuild(current) ?? []));
+    for (const issue of found) {
+      issues.push({ path: `events[${i}].set`, message: `events[${i}] at t_s = ${t}: after this change, ${issue.message}` });
     }
   }
   return issues;

@@ -72,6 +72,14 @@ export class LiveSchedule implements ScheduledChanges {
   add(t: number, set: Readonly<Record<string, unknown>>): ValidationIssue[] {
     const r = checkEventSet(this.applied.length + this.pending.length, t, set, this.lookup);
     if (r.issues.length > 0) return r.issues;
+    if (Object.keys(r.values).some((p) => !Object.hasOwn(INITIAL, p))) {
+      // Refuse now (the run untouched) what the rebuild at t would fail on.
+      let after: Record<string, number | string | boolean | null> = { ...this.values };
+      for (const e of this.pending) after = { ...after, ...(e.set as Record<string, number | string | boolean | null>) };
+      after = { ...after, ...r.values };
+      const built = buildSimulation({ values: after, freeform: this.scenario.freeform }, this.builders, { equilibrium: false });
+      if (!built.ok) return built.issues;
+    }
     let i = this.pending.length;
     while (i > 0 && this.pending[i - 1].t_s > t) i--;
     this.pending.splice(i, 0, { t_s: t, set: { ...set } });

@@ -4,7 +4,7 @@
  */
 import { CORE_SPEC } from './coreSpec.ts';
 import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
-import { num, type SectionBuilder } from './build.ts';
+import { buildSimulation, num, type SectionBuilder } from './build.ts';
 import { scenarioToJson, validateScenario, type ScenarioSection, type ScenarioValues, type ValidationResult } from './validate.ts';
 import { SEA_SPEC, buildSea } from '../waves/spec.ts';
 import { calmSea } from '../waves/sea.ts';
@@ -91,7 +91,10 @@ const PARAM_SECTIONS: readonly ScenarioSection[] = [
 const eventsSection: ScenarioSection = {
   spec: [],
   freeform: ['events'],
-  crossCheck: (values, freeform) => validateEvents(freeform.events, values, freeform, PARAM_SECTIONS, findParam),
+  crossCheck: (values, freeform) => validateEvents(freeform.events, values, freeform, PARAM_SECTIONS, findParam, (v) => {
+    const built = buildSimulation({ values: v, freeform }, SECTION_BUILDERS, { equilibrium: false });
+    return built.ok ? null : built.issues;
+  }),
 };
 
 export const SECTIONS: readonly ScenarioSection[] = [...PARAM_SECTIONS, eventsSection];
