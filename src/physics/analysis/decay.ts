@@ -115,6 +115,8 @@ export function runDecayAnalysis(scenario: unknown, opts: DecayAnalysisOptions =
   if (!prepared.ok) return { ok: false, issues: prepared.issues };
   const built = prepared.value.built;
   const sim = built.simulation;
+  // An analysis runs the scenario as it starts: its timed changes (events) are not applied.
+  sim.scheduleChanges(null);
   const dof = opts.dof ?? defaultDof(scenario);
   const column = DOF_COLUMNS[dof];
   const col = sim.channels.indexOf(column);

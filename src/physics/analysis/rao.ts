@@ -226,6 +226,8 @@ export function runRaoCase(base: Readonly<Record<string, unknown>>, headingDeg: 
   if (!prepared.ok) return { ok: false, issues: prepared.issues };
   const built = prepared.value.built;
   const sim = built.simulation;
+  // An analysis runs the scenario as it starts: its timed changes (events) are not applied.
+  sim.scheduleChanges(null);
   const model = sim.model;
   const eq = built.equilibrium ?? new Float64Array(6);
   const T = 2 * Math.PI / omega;
