@@ -178,9 +178,8 @@ const Q3 = 0.0016274953380330931;
 // ---------------------------------------------------------------------------------------------
 // Trigonometric functions.
 
-/** Reduced argument r = redH + redL (|r| <= pi/4 + tiny) set by reduce(). */
-let redH = 0;
-let redL = 0;
+/** Reduced argument r = RED[0] + RED[1] (|r| <= pi/4 + tiny) set by reduce() (an array: see LOG_DD). */
+const RED = new Float64Array(2);
 const PH_D = new Float64Array(8);
 
 /**
@@ -198,8 +197,8 @@ function reduce(x: number): number {
     const e = (t - (y - bv)) + (-w - bv); // two-sum error
     const tail = e - k * 2.0222662487959506e-21;
     const rh = y + tail;
-    redL = (y - rh) + tail;
-    redH = rh;
+    RED[1] = (y - rh) + tail;
+    RED[0] = rh;
     return k & 3;
   }
   if (ax < 843000000) {
@@ -215,8 +214,8 @@ function reduce(x: number): number {
     const e3 = (y2 - (y3 - bv)) + (-w3 - bv);
     const tail = (e2 + e3) - k * 1.0562999066987428e-23;
     const rh = y3 + tail;
-    redL = (y3 - rh) + tail;
-    redH = rh;
+    RED[1] = (y3 - rh) + tail;
+    RED[0] = rh;
     return k & 3;
   }
   return reducePayneHanek(x);
@@ -281,12 +280,12 @@ function reducePayneHanek(x: number): number {
   rest = (ph - rh) + tl;
   let quadrant = n & 3;
   if (x < 0) {
-    redH = -rh;
-    redL = -rest;
+    RED[0] = -rh;
+    RED[1] = -rest;
     quadrant = (4 - quadrant) & 3;
   } else {
-    redH = rh;
-    redL = rest;
+    RED[0] = rh;
+    RED[1] = rest;
   }
   return quadrant;
 }
@@ -324,8 +323,8 @@ export function sin(x: number): number {
     n = k & 3;
   } else {
     n = reduce(x);
-    rh = redH;
-    rl = redL;
+    rh = RED[0];
+    rl = RED[1];
   }
   switch (n) {
     case 0: return sinKernel(rh, rl);
@@ -354,8 +353,8 @@ export function cos(x: number): number {
     n = k & 3;
   } else {
     n = reduce(x);
-    rh = redH;
-    rl = redL;
+    rh = RED[0];
+    rl = RED[1];
   }
   switch (n) {
     case 0: return cosKernel(rh, rl);
@@ -365,8 +364,20 @@ export function cos(x: number): number {
   }
 }
 
+const SINCOS_IN = new Float64Array(1);
+
 /** Writes sin(x) to out[offset] and cos(x) to out[offset + 1], sharing one reduction. */
 export function sincos(x: number, out: Float64Array, offset = 0): void {
+  SINCOS_IN[0] = x;
+  sincosAt(SINCOS_IN, 0, out, offset);
+}
+
+/**
+ * sincos of src[i] into out[offset], out[offset + 1]: the hot-path form. A double passed to a
+ * call that V8 does not inline is boxed (an allocation per call); an array element is not.
+ */
+export function sincosAt(src: Float64Array, i: number, out: Float64Array, offset: number): void {
+  const x = src[i];
   let rh = x;
   let rl = 0;
   let n = 0;
@@ -388,12 +399,17 @@ export function sincos(x: number, out: Float64Array, offset = 0): void {
       n = k & 3;
     } else {
       n = reduce(x);
-      rh = redH;
-      rl = redL;
+      rh = RED[0];
+      rl = RED[1];
     }
   }
-  const s = Math.abs(rh) < 7.450580596923828e-9 && n === 0 ? rh : sinKernel(rh, rl); // keeps -0
-  const c = cosKernel(rh, rl);
+  // sinKernel and cosKernel written out: a double returned by a call that V8 does not inline is
+  // boxed (an allocation per call), and sincos is on the hot path.
+  const z = rh * rh;
+  const sp = -0.16666666666666666 + z * (0.00833333333333093 + z * (-0.00019841269836730775 + z * (2.7557316088142892e-6 + z * (-2.5051128844138243e-8 + z * 1.591791326060528e-10))));
+  const s = Math.abs(rh) < 7.450580596923828e-9 && n === 0 ? rh : rh + (z * (rh * sp - 0.5 * rl) + rl); // keeps -0
+  const cp = 0.041666666666666664 + z * (-0.0013888888888887387 + z * (2.4801587298748298e-5 + z * (-2.755731726271544e-7 + z * (2.087614439109986e-9 + z * -1.1382497276277866e-11))));
+  const c = 1 - (0.5 * z - (z * z * cp - rh * rl));
   switch (n) {
     case 0: out[offset] = s; out[offset + 1] = c; break;
     case 1: out[offset] = c; out[offset + 1] = -s; break;
@@ -411,8 +427,8 @@ export function tan(x: number): number {
   if (!(ax <= PIO4_H)) {
     if (!(ax < Infinity)) return x - x;
     n = reduce(x);
-    rh = redH;
-    rl = redL;
+    rh = RED[0];
+    rl = RED[1];
   }
   // numerator sin r = nh + nl, denominator cos r = dh + dl, each to ~2^-100 relative
   const z = rh * rh;
@@ -464,6 +480,36 @@ function expCore(xh: number, xl: number, adj: number): number {
   const p = E0 + rh * (E1 + rh * (E2 + rh * (E3 + rh * (E4 + rh * (E5 + rh * (E6 + rh * (E7 + rh * (E8 + rh * (E9 + rh * E10)))))))));
   const er = 1 + (rh + (rh * rh * p + rl * (1 + rh)));
   return scale2(er, k + adj);
+}
+
+const EXP_IN = new Float64Array(3);
+
+/** expCore(EXP_IN[0], EXP_IN[1], EXP_IN[2]) into out[o], with no boxed double (pow's form). */
+function expCoreInto(out: Float64Array, o: number): void {
+  const xh = EXP_IN[0], xl = EXP_IN[1], adj = EXP_IN[2];
+  const k = Math.round(xh * INV_LN2);
+  const hi = xh - k * LN2_HI; // exact
+  const c = xl - k * LN2_LO;
+  const rh = hi + c;
+  const bv = rh - hi;
+  const rl = (hi - (rh - bv)) + (c - bv);
+  const p = E0 + rh * (E1 + rh * (E2 + rh * (E3 + rh * (E4 + rh * (E5 + rh * (E6 + rh * (E7 + rh * (E8 + rh * (E9 + rh * E10)))))))));
+  const er = 1 + (rh + (rh * rh * p + rl * (1 + rh)));
+  // scale2(er, k + adj) written out, 2^m built in the exponent bits as pow2 does.
+  const n = k + adj;
+  if (n > 1023) {
+    if (n > 2046) { out[o] = er * 8.98846567431158e307 * 8.98846567431158e307; return; }
+    U32[LO] = 0; U32[HI] = (n - 1023 + 1023) << 20;
+    out[o] = er * 8.98846567431158e307 * F64[0];
+    return;
+  }
+  if (n < -1022) {
+    U32[LO] = 0; U32[HI] = (n + 600 + 1023) << 20;
+    out[o] = (er * F64[0]) * 2.409919865102884e-181;
+    return;
+  }
+  U32[LO] = 0; U32[HI] = (n + 1023) << 20;
+  out[o] = er * F64[0];
 }
 
 export function exp(x: number): number {
@@ -614,10 +660,12 @@ export function log1p(x: number): number {
   return logCore(u, c / u);
 }
 
-/** Double-double log: sets logH + logL = log(x) to about 2^-65 relative. x finite > 0. */
-let logH = 0;
-let logL = 0;
-function logDD(x: number): void {
+/** Double-double log: sets LOG_DD[0] + LOG_DD[1] = log(x) to about 2^-65 relative. x finite > 0. */
+// (An array, not two module-level lets: storing a double in a module binding allocates.)
+const LOG_DD = new Float64Array(2);
+/** Double-double log of LOG_DD[0], in place (input through the array: no boxed double argument). */
+function logDDInPlace(): void {
+  const x = LOG_DD[0];
   F64[0] = x;
   let hi = U32[HI];
   let e = (hi >>> 20) - 1023;
@@ -676,64 +724,90 @@ function logDD(x: number): void {
   bv = s2 - eh;
   lo += ((eh - (s2 - bv)) + (sum - bv)) + e * LN2_LO;
   sum = s2 + lo;
-  logL = lo - (sum - s2);
-  logH = sum;
+  LOG_DD[1] = lo - (sum - s2);
+  LOG_DD[0] = sum;
 }
 
 function isOddInteger(y: number): boolean {
   return Math.abs(y) < 9007199254740992 && Math.floor(y) === y && Math.floor(y * 0.5) * 2 !== y;
 }
 
+const POW = new Float64Array(1);
+
 /** x ** y with the special cases of Math.pow (ECMAScript Number::exponentiate). */
 export function pow(x: number, y: number): number {
-  if (y === 0) return 1;
-  if (y !== y || x !== x) return NaN;
+  powInto(POW, 0, x, y);
+  return POW[0];
+}
+
+/**
+ * out[o] = pow(x, y), with no allocation (a double returned from a call is boxed): the step-size
+ * controller's form. The same operations as pow, so the same bits.
+ */
+export function powInto(out: Float64Array, o: number, x: number, y: number): void {
+  POW_IN[0] = x;
+  POW_IN[1] = y;
+  powAt(out, o, POW_IN);
+}
+
+const POW_IN = new Float64Array(2);
+
+/** out[o] = pow(args[0], args[1]): the hot-path form (no boxed double argument, see sincosAt). */
+export function powAt(out: Float64Array, o: number, args: Float64Array): void {
+  const x = args[0], y = args[1];
+  if (y === 0) { out[o] = 1; return; }
+  if (y !== y || x !== x) { out[o] = NaN; return; }
   const ax = Math.abs(x);
   const ay = Math.abs(y);
   if (ay === Infinity) {
-    if (ax === 1) return NaN;
-    return (ax > 1) === (y > 0) ? Infinity : 0;
+    out[o] = ax === 1 ? NaN : (ax > 1) === (y > 0) ? Infinity : 0;
+    return;
   }
   if (ax === Infinity || x === 0) {
     // x = +-Infinity or +-0
     const big = (ax === Infinity) === (y > 0);
-    if (x > 0 || (x === 0 && 1 / x > 0)) return big ? Infinity : 0;
+    if (x > 0 || (x === 0 && 1 / x > 0)) { out[o] = big ? Infinity : 0; return; }
     const odd = isOddInteger(y);
-    if (big) return odd ? -Infinity : Infinity;
-    return odd ? -0 : 0;
+    if (big) out[o] = odd ? -Infinity : Infinity;
+    else out[o] = odd ? -0 : 0;
+    return;
   }
   let neg = false;
   if (x < 0) {
-    if (Math.floor(y) !== y) return NaN;
+    if (Math.floor(y) !== y) { out[o] = NaN; return; }
     neg = isOddInteger(y);
   }
-  if (y === 1) return x;
-  if (y === 2) return x * x;
-  if (y === -1) return 1 / x;
-  if (y === 0.5 && x > 0) return Math.sqrt(x);
-  if (ax === 1) return neg ? -1 : 1;
-  let r: number;
+  if (y === 1) { out[o] = x; return; }
+  if (y === 2) { out[o] = x * x; return; }
+  if (y === -1) { out[o] = 1 / x; return; }
+  if (y === 0.5 && x > 0) { out[o] = Math.sqrt(x); return; }
+  if (ax === 1) { out[o] = neg ? -1 : 1; return; }
   if (ay >= 9223372036854775808) {
     // |y log x| >= 2^63 * 2^-53 > 1000: certain overflow or underflow
-    r = (ax > 1) === (y > 0) ? Infinity : 0;
-  } else {
-    logDD(ax);
-    const lh = logH;
-    const ll = logL;
-    let c = SPLIT * y;
-    const yh = c - (c - y);
-    const yl = y - yh;
-    c = SPLIT * lh;
-    const lhh = c - (c - lh);
-    const lhl = lh - lhh;
-    const zh = y * lh;
-    const zl = (((yh * lhh - zh) + yh * lhl + yl * lhh) + yl * lhl) + y * ll;
-    const z = zh + zl;
-    if (z > 709.8) r = Infinity;
-    else if (z < -745.2) r = 0;
-    else r = expCore(z, zl - (z - zh), 0);
+    const r = (ax > 1) === (y > 0) ? Infinity : 0;
+    out[o] = neg ? -r : r;
+    return;
   }
-  return neg ? -r : r;
+  LOG_DD[0] = ax;
+  logDDInPlace();
+  const lh = LOG_DD[0];
+  const ll = LOG_DD[1];
+  let c = SPLIT * y;
+  const yh = c - (c - y);
+  const yl = y - yh;
+  c = SPLIT * lh;
+  const lhh = c - (c - lh);
+  const lhl = lh - lhh;
+  const zh = y * lh;
+  const zl = (((yh * lhh - zh) + yh * lhl + yl * lhh) + yl * lhl) + y * ll;
+  const z = zh + zl;
+  if (z > 709.8) out[o] = Infinity;
+  else if (z < -745.2) out[o] = 0;
+  else {
+    EXP_IN[0] = z; EXP_IN[1] = zl - (z - zh); EXP_IN[2] = 0;
+    expCoreInto(out, o);
+  }
+  if (neg) out[o] = -out[o];
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -46,6 +46,11 @@ export interface ForceModel {
   /** Writes this model's channel values at (t, x) into out[offset .. offset + channels.length). */
   sampleChannels(out: Float64Array, offset: number, t: number, x: Float64Array): void;
   /**
+   * The same with t = time[0], used for output rows when present: allocation-free (a number
+   * argument is boxed, see addLoads). Must not change any state the loads depend on.
+   */
+  sampleChannelsAt?(out: Float64Array, offset: number, time: Float64Array, x: Float64Array): void;
+  /**
    * Called once after each accepted integration step. A model that changes discontinuously
    * (a line parts) does it here, pushes an event and returns true, so the integrator restarts
    * cleanly at t. Must return false when nothing changed.

@@ -12,7 +12,7 @@
  * z, phi, theta are measured from the calm-water equilibrium, so g(0) = 0 (W = B at rest).
  */
 import type { BargeParticulars, Environment } from './vessel.ts';
-import { atan, cos, sincos } from './detmath.ts';
+import { atan, cos, sincosAt } from './detmath.ts';
 
 export type RestoringKind = 'linear' | 'linear-consistent' | 'wall-sided';
 export const RESTORING_KINDS: readonly RestoringKind[] = ['wall-sided', 'linear-consistent', 'linear'];
@@ -27,6 +27,8 @@ export class Restoring {
   private readonly GM_L: number;
   private readonly BM_T: number;
   private readonly BM_L: number;
+  /** [phi, theta] for sincosAt (angles through an array: no boxed double argument). */
+  private readonly angles = new Float64Array(2);
   private readonly trig = new Float64Array(4);
 
   constructor(readonly kind: RestoringKind, p: BargeParticulars, env: Environment) {
@@ -48,8 +50,10 @@ export class Restoring {
       fz = this.G33 * z;
       // W sin a (GM + BM tan^2 a / 2), inline with sincos (no boxed doubles in the hot path).
       const sc = this.trig;
-      sincos(phi, sc, 0);
-      sincos(theta, sc, 2);
+      const ang = this.angles;
+      ang[0] = phi; ang[1] = theta;
+      sincosAt(ang, 0, sc, 0);
+      sincosAt(ang, 1, sc, 2);
       const tphi = sc[0] / sc[1], tth = sc[2] / sc[3];
       kphi = this.weight * sc[0] * (this.GM_T + 0.5 * this.BM_T * tphi * tphi);
       ktheta = this.weight * sc[2] * (this.GM_L + 0.5 * this.BM_L * tth * tth);

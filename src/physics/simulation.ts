@@ -112,7 +112,9 @@ export class Simulation {
     const integ = this.integrator;
     this.checkValidity(integ.y);
     let changed = false;
-    for (const m of this.model.forceModels) {
+    const models = this.model.forceModels;
+    for (let i = 0; i < models.length; i++) {
+      const m = models[i];
       if (m.afterStep && m.afterStep(integ.t, integ.y, this.events)) changed = true;
     }
     if (changed) {
@@ -141,8 +143,11 @@ export class Simulation {
     out[7] = x[NU]; out[8] = x[NU + 1]; out[9] = x[NU + 2];
     out[10] = x[NU + 3] * RAD_TO_DEG; out[11] = x[NU + 4] * RAD_TO_DEG; out[12] = x[NU + 5] * RAD_TO_DEG;
     let offset = MOTION_CHANNELS.length;
-    for (const m of this.model.forceModels) {
-      m.sampleChannels(out, offset, t, x);
+    const models = this.model.forceModels;
+    for (let i = 0; i < models.length; i++) {
+      const m = models[i];
+      if (m.sampleChannelsAt) m.sampleChannelsAt(out, offset, time, x);
+      else m.sampleChannels(out, offset, t, x);
       offset += m.channels.length;
     }
     return out;

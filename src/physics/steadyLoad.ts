@@ -1,6 +1,6 @@
 /** A steady environmental load (wind or current) given in NED, applied at the body origin. */
 import { ETA, type ForceModel, type ModelWarning } from './forceModel.ts';
-import { sincos } from './detmath.ts';
+import { sincosAt } from './detmath.ts';
 
 export class SteadyLoad implements ForceModel {
   readonly id = 'steady';
@@ -12,9 +12,8 @@ export class SteadyLoad implements ForceModel {
   constructor(public forceNorth: number, public forceEast: number, public yawMoment: number) {}
 
   addLoads(tau: Float64Array, _time: Float64Array, x: Float64Array): void {
-    const phi = x[ETA + 3], theta = x[ETA + 4], psi = x[ETA + 5];
     const sc = this.trig;
-    sincos(phi, sc, 0); sincos(theta, sc, 2); sincos(psi, sc, 4);
+    sincosAt(x, ETA + 3, sc, 0); sincosAt(x, ETA + 4, sc, 2); sincosAt(x, ETA + 5, sc, 4);
     const sphi = sc[0], cphi = sc[1], sth = sc[2], cth = sc[3], spsi = sc[4], cpsi = sc[5];
     const fx = this.forceNorth, fy = this.forceEast, n = this.yawMoment;
     // f_body = R^T f_ned; the NED moment [0, 0, N] maps to R^T [0, 0, N] (third row of R is R^T's third column).
@@ -27,4 +26,6 @@ export class SteadyLoad implements ForceModel {
   }
 
   sampleChannels(): void { /* no channels */ }
+
+  sampleChannelsAt(): void { /* no channels */ }
 }

@@ -15,7 +15,7 @@ import { coriolisTimesNu, rigidBodyMassMatrix } from './rigidBody.ts';
 import { invert } from './linalg.ts';
 import { Restoring, type RestoringKind } from './restoring.ts';
 import type { BargeParticulars, Environment } from './vessel.ts';
-import { sincos } from './detmath.ts';
+import { sincosAt } from './detmath.ts';
 
 export interface VesselModelConfig {
   readonly particulars: BargeParticulars;
@@ -95,10 +95,9 @@ export class VesselModel {
   /** The hot-path form used by the integrator: t = time[0] (see integrator/dopri5.ts, Derivative). */
   derivativeAt(time: Float64Array, x: Float64Array, dx: Float64Array): void {
     const R = this.R, T = this.T;
-    const phi = x[ETA + 3], theta = x[ETA + 4], psi = x[ETA + 5];
     // sincos writes into an array: a double returned from a call V8 does not inline is boxed.
     const sc = this.trig;
-    sincos(phi, sc, 0); sincos(theta, sc, 2); sincos(psi, sc, 4);
+    sincosAt(x, ETA + 3, sc, 0); sincosAt(x, ETA + 4, sc, 2); sincosAt(x, ETA + 5, sc, 4);
     const sphi = sc[0], cphi = sc[1], sth = sc[2], cth = sc[3], spsi = sc[4], cpsi = sc[5];
     if (Math.abs(cth) < EULER_SINGULARITY_COS) {
       dx.fill(NaN);

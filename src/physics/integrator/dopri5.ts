@@ -6,7 +6,7 @@
  * Failure is data: step() returns a typed outcome, and the state before the failure is kept.
  */
 import * as tableau from './tableau.ts';
-import { pow } from '../detmath.ts';
+import { pow, powInto } from '../detmath.ts';
 
 // Local copies: some module loaders (tsx in Node) turn namespace members into getters, which
 // would cost a call per coefficient inside the stage loops.
@@ -84,6 +84,8 @@ export class DormandPrince54 {
   private readonly yStage: Float64Array;
   private readonly stageTime = new Float64Array(1);
   private readonly queryTime = new Float64Array(1);
+  /** Scratch of the step-size controller: err^EXPO1, errOld^BETA. */
+  private readonly controller = new Float64Array(2);
   private readonly yNew: Float64Array;
   // Dense-output coefficients of the last accepted step (Hairer's rcont1..5).
   private readonly r1: Float64Array; private readonly r2: Float64Array; private readonly r3: Float64Array;
@@ -197,10 +199,14 @@ export class DormandPrince54 {
         continue;
       }
 
-      const fac11 = pow(err, EXPO1);
+      // powInto, not pow: a double returned from a call is boxed (one allocation per step).
+      const ctl = this.controller;
+      powInto(ctl, 0, err, EXPO1);
+      const fac11 = ctl[0];
       if (err <= 1) {
         // Accepted: PI controller (Gustafsson), with no growth right after a rejection.
-        let fac = fac11 / pow(this.errOld, BETA);
+        powInto(ctl, 1, this.errOld, BETA);
+        let fac = fac11 / ctl[1];
         fac = Math.max(1 / FAC_MAX, Math.min(1 / FAC_MIN, fac / SAFETY));
         let hNew = h / fac;
         if (this.lastRejected) hNew = Math.min(hNew, h);

@@ -114,6 +114,7 @@ export class MooringSystem implements ForceModel {
   private readonly tauPlus = new Float64Array(6);
   private readonly tauMinus = new Float64Array(6);
   private readonly profile2d: Float64Array;
+  private readonly noTime = new Float64Array(1);
 
   constructor(options: MooringSystemOptions) {
     this.id = options.id ?? 'mooring';
@@ -289,6 +290,10 @@ export class MooringSystem implements ForceModel {
    * which rows were sampled.
    */
   sampleChannels(out: Float64Array, offset: number, _t: number, x: Float64Array): void {
+    this.sampleChannelsAt(out, offset, this.noTime, x);
+  }
+
+  sampleChannelsAt(out: Float64Array, offset: number, _time: Float64Array, x: Float64Array): void {
     this.setRotation(x, ETA);
     for (let k = 0; k < this.lines.length; k++) {
       const line = this.lines[k], o = offset + 4 * k;

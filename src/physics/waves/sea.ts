@@ -15,7 +15,7 @@
 import { Random } from '../random';
 import { G_DEFAULT, omegaFromK, waveNumber } from './dispersion';
 import { jonswapSpectrum } from './spectra';
-import { cos, pow, sin, tanh } from '../detmath';
+import { cos, pow, sin, sincos, tanh } from '../detmath';
 
 export type SeaKind = 'none' | 'regular' | 'irregular';
 
@@ -138,6 +138,39 @@ export class Sea {
     this.rampDuration = args.rampDuration;
     this.characteristics = args.characteristics;
     this.derived = Object.freeze({ ...(args.derived ?? {}) });
+  }
+
+  /** Scratch of the allocation-free forms (rampInto, elevationInto). */
+  private readonly scratch = new Float64Array(2);
+
+  /**
+   * out[o] = ramp(time[0]) and elevation(x, y, time[0]) into out[o + 1], with no allocation (the
+   * time in an array and the results written, not returned: V8 boxes doubles passed to or
+   * returned from calls it does not inline). The same operations as ramp and elevation.
+   */
+  rampAndElevationInto(out: Float64Array, o: number, x: number, y: number, time: Float64Array): void {
+    this.rampInto(out, o, time);
+    const r = out[o];
+    if (r === 0) { out[o + 1] = 0; return; }
+    const t = time[0];
+    let z = 0;
+    const a = this.amplitude, w = this.omega, k = this.k, c = this.cosDir, s = this.sinDir, p = this.phase;
+    const sc = this.scratch;
+    for (let i = 0; i < this.n; i++) {
+      sincos(w[i] * t - k[i] * (x * c[i] + y * s[i]) + p[i], sc, 0);
+      z += a[i] * sc[1];
+    }
+    out[o + 1] = r * z;
+  }
+
+  /** out[o] = ramp(time[0]), allocation-free (see rampAndElevationInto). */
+  rampInto(out: Float64Array, o: number, time: Float64Array): void {
+    const t = time[0];
+    const Tr = this.rampDuration;
+    if (t <= 0) { out[o] = Tr > 0 ? 0 : t < 0 ? 0 : 1; return; }
+    if (t >= Tr) { out[o] = 1; return; }
+    sincos((Math.PI * t) / Tr, this.scratch, 0);
+    out[o] = 0.5 * (1 - this.scratch[1]);
   }
 
   /** Start-up ramp in [0, 1]: 0 for t <= 0, 0.5 (1 - cos(pi t/Tr)) on [0, Tr], 1 after. */

@@ -141,6 +141,8 @@ export class WaveLoadModel implements ForceModel {
   private readonly clock = new Float64Array(1);
   private readonly trig = new Float64Array(2);
   private readonly scratch = new Float64Array(6);
+  /** [ramp, elevation] written by the sea's allocation-free forms. */
+  private readonly rampValue = new Float64Array(2);
 
   constructor(sea: Sea, vessel: VesselBox, opts: WaveLoadOptions = {}) {
     this.sea = sea;
@@ -241,7 +243,8 @@ export class WaveLoadModel implements ForceModel {
     const t = time[0];
     out[0] = out[1] = out[2] = out[3] = out[4] = out[5] = 0;
     const sea = this.sea;
-    const r = sea.ramp(t);
+    sea.rampInto(this.rampValue, 0, time);
+    const r = this.rampValue[0];
     if (r === 0 || sea.n === 0) return;
     const px = x[6];
     const py = x[7];
@@ -280,9 +283,16 @@ export class WaveLoadModel implements ForceModel {
   }
 
   sampleChannels(out: Float64Array, offset: number, t: number, x: Float64Array): void {
-    out[offset] = this.sea.elevation(0, 0, t);
+    this.clock[0] = t;
+    this.sampleChannelsAt(out, offset, this.clock, x);
+  }
+
+  sampleChannelsAt(out: Float64Array, offset: number, time: Float64Array, x: Float64Array): void {
+    const e = this.rampValue;
+    this.sea.rampAndElevationInto(e, 0, 0, 0, time);
+    out[offset] = e[1];
     const s = this.scratch;
-    this.computeLoads(s, t, x);
+    this.computeLoadsAt(s, time, x);
     for (let j = 0; j < 6; j++) out[offset + 1 + j] = s[j];
   }
 }

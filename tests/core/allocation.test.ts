@@ -1,0 +1,71 @@
+/**
+ * A step allocates nothing while the vessel moves: right-hand side, stepper, output sampling.
+ * Measured as the growth of V8's young generation (new space, where every JavaScript object and
+ * boxed double is born) over a few hundred steps after a warm-up that lets TurboFan optimise the
+ * hot loop, with no garbage collection inside the window (a GC would hide allocations, so a
+ * window with one is measured again). Code and old-space growth (concurrent compilation) are not
+ * counted: they are not per-step allocations. Not a timing test.
+ */
+import { PerformanceObserver } from 'node:perf_hooks';
+import v8 from 'node:v8';
+import { describe, expect, it } from 'vitest';
+import { prepareScenario } from '../../src/physics/run.ts';
+import { presetScenario } from '../../src/physics/scenario/presets.ts';
+
+function newSpaceUsed(): number {
+  for (const s of v8.getHeapSpaceStatistics()) if (s.space_name === 'new_space') return s.space_used_size;
+  throw new Error('no new_space in V8 heap statistics');
+}
+
+let gcCount = 0;
+const observer = new PerformanceObserver((list) => { gcCount += list.getEntries().length; });
+observer.observe({ entryTypes: ['gc'] });
+const settle = () => new Promise((resolve) => setImmediate(resolve));
+
+/** Young-generation bytes per accepted step over `steps` steps, from a GC-free window. */
+async function bytesPerStep(scenario: unknown, steps: number): Promise<{ perStep: number; steps: number }> {
+  const p = prepareScenario(scenario);
+  if (!p.ok) throw new Error(JSON.stringify(p.issues));
+  const sim = p.value.built.simulation;
+  const copy = new Float64Array(sim.channels.length);
+  const onRow = (row: Float64Array) => { copy.set(row); };
+  // Warm-up: TurboFan optimises the loop (and the ramp of the sea is over for part of it).
+  while (sim.stats.accepted < 6000) sim.advance(sim.time + 5, onRow);
+  // The measurement's own overhead (two reads of the heap statistics), from an empty window.
+  const base0 = newSpaceUsed(), base1 = newSpaceUsed();
+  const overhead = Math.max(0, base1 - base0);
+  for (let attempt = 0; attempt < 5; attempt++) {
+    await settle();
+    const gcBefore = gcCount;
+    const s0 = sim.stats.accepted;
+    const h0 = newSpaceUsed();
+    // One advance call for the whole window (a call's own number argument is boxed once).
+    sim.advance(sim.time + steps * (sim.time / sim.stats.accepted), onRow);
+    const h1 = newSpaceUsed();
+    const n = sim.stats.accepted - s0;
+    await settle();
+    if (gcCount !== gcBefore || h1 < h0) continue; // a GC ran inside the window: measure again
+    expect(sim.failure).toBeNull();
+    return { perStep: Math.max(0, h1 - h0 - overhead) / n, steps: n };
+  }
+  throw new Error('no GC-free measurement window in 5 attempts');
+}
+
+// Every preset without moorings, free-vessel perturbed so that it moves. The moored presets
+// still allocate in the catenary solver (see docs/performance.md); they are not listed here yet.
+const CASES: [string, unknown][] = [
+  ['free-vessel (perturbed)', { ...presetScenario('free-vessel'), initial: { roll_deg: 3, pitch_deg: 1, z_m: 0.1 } }],
+  ...['free-heave', 'free-roll', 'free-pitch', 'head-sea', 'beam-sea', 'jonswap'].map((n) => [n, presetScenario(n)] as [string, unknown]),
+];
+
+describe('zero allocation per step while moving', () => {
+  for (const [name, scenario] of CASES) {
+    it(`${name}: stepper, RHS and output rows allocate nothing`, async () => {
+      const r = await bytesPerStep(scenario, 300);
+      expect(r.steps).toBeGreaterThanOrEqual(200);
+      // Any allocation per step is at least one 16-byte object; this allows a constant of a
+      // few kB per window (JIT bookkeeping) and nothing that grows with the steps.
+      expect(r.perStep, `${name}: ${r.perStep.toFixed(2)} bytes per step`).toBeLessThan(8);
+    });
+  }
+});
