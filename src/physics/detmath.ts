@@ -1023,3 +1023,105 @@ export function cbrt(x: number): number {
   const r = y * pow2(q);
   return x < 0 ? -r : r;
 }
+
+// ---------------------------------------------------------------------------------------------
+// Hot-path forms with arguments and results in arrays. A double passed to or returned from a
+// call that V8 does not inline is boxed (an allocation per call); array elements are not. Each
+// repeats the operations of its scalar twin, so the bits are the same.
+
+/** out[o] = hypot(src[i], src[i + 1]). */
+export function hypotInto(out: Float64Array, o: number, src: Float64Array, i: number): void {
+  let a = Math.abs(src[i]);
+  let b = Math.abs(src[i + 1]);
+  if (a === Infinity || b === Infinity) { out[o] = Infinity; return; }
+  if (a !== a || b !== b) { out[o] = NaN; return; }
+  if (a < b) {
+    const t = a;
+    a = b;
+    b = t;
+  }
+  if (b === 0) { out[o] = a; return; }
+  let sc = 1;
+  if (a > 1e150) {
+    a *= 2.409919865102884e-181;
+    b *= 2.409919865102884e-181;
+    sc = 4.149515568880993e180;
+  } else if (a < 1e-150) {
+    a *= 4.149515568880993e180;
+    b *= 4.149515568880993e180;
+    sc = 2.409919865102884e-181;
+  }
+  let c = SPLIT * a;
+  const ah = c - (c - a);
+  const al = a - ah;
+  const a2 = a * a;
+  const a2l = ((ah * ah - a2) + 2 * ah * al) + al * al;
+  c = SPLIT * b;
+  const bh = c - (c - b);
+  const bl = b - bh;
+  const b2 = b * b;
+  const b2l = ((bh * bh - b2) + 2 * bh * bl) + bl * bl;
+  const s = a2 + b2;
+  const sl = ((a2 - s) + b2) + (a2l + b2l);
+  const h = Math.sqrt(s);
+  c = SPLIT * h;
+  const hh = c - (c - h);
+  const hl = h - hh;
+  const h2 = h * h;
+  const h2l = ((hh * hh - h2) + 2 * hh * hl) + hl * hl;
+  const res = ((s - h2) - h2l) + sl;
+  out[o] = (h + res / (2 * h)) * sc;
+}
+
+const LOGC = new Float64Array(2);
+
+/** out[o] = logCore(LOGC[0], LOGC[1]). */
+function logCoreInto(out: Float64Array, o: number): void {
+  const x = LOGC[0], cc = LOGC[1];
+  F64[0] = x;
+  let hi = U32[HI];
+  let e = (hi >>> 20) - 1023;
+  if (e === -1023) {
+    F64[0] = x * TWO54;
+    hi = U32[HI];
+    e = (hi >>> 20) - 1077;
+  }
+  U32[HI] = (hi & 0x000fffff) | 0x3ff00000;
+  let m = F64[0];
+  if (m > SQRT2) {
+    m *= 0.5;
+    e += 1;
+  }
+  const f = m - 1;
+  const s = f / (2 + f);
+  const z = s * s;
+  const r = z * (T0 + z * (T1 + z * (T2 + z * (T3 + z * (T4 + z * (T5 + z * T6))))));
+  const hfsq = 0.5 * f * f;
+  out[o] = e * LN2_HI - ((hfsq - (s * (hfsq + r) + (e * LN2_LO + cc))) - f);
+}
+
+/** out[o] = asinh(src[i]). */
+export function asinhInto(out: Float64Array, o: number, src: Float64Array, i: number): void {
+  const x = src[i];
+  const a = Math.abs(x);
+  if (a < TWO_M28 || !(a < Infinity)) { out[o] = x; return; } // also +-0, NaN, +-Infinity
+  if (a > 268435456) {
+    if (a < 8.98846567431158e307) { LOGC[0] = 2 * a; LOGC[1] = 0; logCoreInto(out, o); }
+    else { LOGC[0] = a; LOGC[1] = 0; logCoreInto(out, o); out[o] = out[o] + LN2; }
+  } else if (a > 2) {
+    LOGC[0] = 2 * a + 1 / (Math.sqrt(a * a + 1) + a); LOGC[1] = 0;
+    logCoreInto(out, o);
+  } else {
+    const a2 = a * a;
+    // log1p(y), y = a + a2 / (1 + sqrt(1 + a2)) > TWO_M28 > 0 here.
+    const y = a + a2 / (1 + Math.sqrt(1 + a2));
+    if (y < TWO_M54) out[o] = y;
+    else {
+      const u = 1 + y;
+      const c = y <= 1 ? y - (u - 1) : 1 - (u - y);
+      LOGC[0] = u; LOGC[1] = c / u;
+      logCoreInto(out, o);
+    }
+  }
+  if (x < 0) out[o] = -out[o];
+}

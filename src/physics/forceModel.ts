@@ -56,6 +56,8 @@ export interface ForceModel {
    * cleanly at t. Must return false when nothing changed.
    */
   afterStep?(t: number, x: Float64Array, events: SimulationEvent[]): boolean;
+  /** The same with t = time[0], called instead when present (allocation-free, see addLoads). */
+  afterStepAt?(time: Float64Array, x: Float64Array, events: SimulationEvent[]): boolean;
   /** Validity warnings known at set-up (more may be appended during a run). */
   readonly warnings: ModelWarning[];
 }

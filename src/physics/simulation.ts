@@ -43,6 +43,7 @@ export class Simulation {
   private readonly row: Float64Array;
   private readonly xs = new Float64Array(STATE_SIZE);
   private readonly sampleTime = new Float64Array(1);
+  private readonly stepTime = new Float64Array(1);
   private readonly rollLimit: number;
   private readonly pitchLimit: number;
   private warnedLargeAngle = false;
@@ -115,7 +116,10 @@ export class Simulation {
     const models = this.model.forceModels;
     for (let i = 0; i < models.length; i++) {
       const m = models[i];
-      if (m.afterStep && m.afterStep(integ.t, integ.y, this.events)) changed = true;
+      if (m.afterStepAt) {
+        this.stepTime[0] = integ.t;
+        if (m.afterStepAt(this.stepTime, integ.y, this.events)) changed = true;
+      } else if (m.afterStep && m.afterStep(integ.t, integ.y, this.events)) changed = true;
     }
     if (changed) {
       const restart = integ.restart();

@@ -1,5 +1,6 @@
 /**
- * A step allocates nothing while the vessel moves: right-hand side, stepper, output sampling.
+ * A step allocates nothing while the vessel moves, in every preset: right-hand side, stepper,
+ * mooring line solves, output sampling.
  * Measured as the growth of V8's young generation (new space, where every JavaScript object and
  * boxed double is born) over a few hundred steps after a warm-up that lets TurboFan optimise the
  * hot loop, with no garbage collection inside the window (a GC would hide allocations, so a
@@ -10,7 +11,7 @@ import { PerformanceObserver } from 'node:perf_hooks';
 import v8 from 'node:v8';
 import { describe, expect, it } from 'vitest';
 import { prepareScenario } from '../../src/physics/run.ts';
-import { presetScenario } from '../../src/physics/scenario/presets.ts';
+import { PRESETS, presetScenario } from '../../src/physics/scenario/presets.ts';
 
 function newSpaceUsed(): number {
   for (const s of v8.getHeapSpaceStatistics()) if (s.space_name === 'new_space') return s.space_used_size;
@@ -51,11 +52,11 @@ async function bytesPerStep(scenario: unknown, steps: number): Promise<{ perStep
   throw new Error('no GC-free measurement window in 5 attempts');
 }
 
-// Every preset without moorings, free-vessel perturbed so that it moves. The moored presets
-// still allocate in the catenary solver (see docs/performance.md); they are not listed here yet.
+// Every preset (free-vessel perturbed so that it moves), the moored ones with their catenary
+// solves in the right-hand side and in every row.
 const CASES: [string, unknown][] = [
   ['free-vessel (perturbed)', { ...presetScenario('free-vessel'), initial: { roll_deg: 3, pitch_deg: 1, z_m: 0.1 } }],
-  ...['free-heave', 'free-roll', 'free-pitch', 'head-sea', 'beam-sea', 'jonswap'].map((n) => [n, presetScenario(n)] as [string, unknown]),
+  ...PRESETS.filter((p) => p.name !== 'free-vessel').map((p) => [p.name, presetScenario(p.name)] as [string, unknown]),
 ];
 
 describe('zero allocation per step while moving', () => {

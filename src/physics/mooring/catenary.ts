@@ -20,7 +20,7 @@
  */
 
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
-import { asinh, atanh, exp, hypot, log, log1p, sinh, tanh } from '../detmath.ts';
+import { asinh, asinhInto, atanh, exp, hypot, hypotInto, log, log1p, sinh, tanh } from '../detmath.ts';
 
 export type CatenaryRegime =
   | 'invalid'
@@ -135,13 +135,37 @@ const ev = new Float64Array(6);
  * (HF/W)(sqrt(1+v^2) - sqrt(1+va^2)) = L (VF + VA)/(|T_F| + |T_A|).
  */
 function evalClosure(hf: number, vf: number, xf: number, zf: number, L: number, w: number, ea: number, cb: number): void {
+  const e = EV_IN;
+  e[0] = hf; e[1] = vf; e[2] = xf; e[3] = zf; e[4] = L; e[5] = w; e[6] = ea; e[7] = cb;
+  evalClosureAt();
+}
+
+// Inputs of evalClosureAt: [HF, VF, XF, ZF, L, W, EA, CB]; scratch of its math calls.
+const EV_IN = new Float64Array(8);
+const EV_TMP = new Float64Array(8);
+
+/**
+ * evalClosure with its inputs in EV_IN: the Newton loop's form. Arguments and results of the
+ * math calls go through arrays (a double passed to or returned from a call V8 does not inline is
+ * boxed: an allocation per call); the operations are evalClosure's, so the bits are the same.
+ */
+function evalClosureAt(): void {
+  const hf = EV_IN[0], vf = EV_IN[1], xf = EV_IN[2], zf = EV_IN[3], L = EV_IN[4], w = EV_IN[5], ea = EV_IN[6], cb = EV_IN[7];
+  const m = EV_TMP;
   const wl = w * L;
-  const tF = hypot(hf, vf);
+  m[0] = hf; m[1] = vf;
+  hypotInto(m, 2, m, 0);
+  const tF = m[2];
   if (vf >= wl) {
     // Fully suspended (also taut): Jonkman 2-38 with VA = VF - WL >= 0.
     const va = vf - wl;
-    const tA = hypot(hf, va);
-    const dAsinh = asinhDifference(vf, va, wl, tF, tA);
+    m[0] = hf; m[1] = va;
+    hypotInto(m, 3, m, 0);
+    const tA = m[3];
+    // asinhDifference(vf, va, wl, tF, tA)
+    m[4] = (wl * (vf + va)) / (vf * tA + va * tF);
+    asinhInto(m, 5, m, 4);
+    const dAsinh = m[5];
     ev[0] = (hf / w) * dAsinh + (hf * L) / ea - xf;
     ev[1] = (L * (vf + va)) / (tF + tA) + (vf * L - 0.5 * w * L * L) / ea - zf;
     const cross = (hf / tF - hf / tA) / w;
@@ -152,7 +176,9 @@ function evalClosure(hf: number, vf: number, xf: number, zf: number, L: number, 
   } else {
     // Seabed contact: LB = L - VF/W on the seabed; friction CB*W per metre toward the anchor.
     const lb = L - vf / w;
-    const asinhF = asinh(vf / hf);
+    m[4] = vf / hf;
+    asinhInto(m, 5, m, 4);
+    const asinhF = m[5];
     let xSpan = lb + (hf / w) * asinhF + (hf * L) / ea;
     let dxdh = asinhF / w - vf / (tF * w) + L / ea;
     let dxdv = (hf / tF - 1) / w;
@@ -290,12 +316,26 @@ function inextensibleSeed(xf: number, zf: number, L: number, w: number, ea: numb
 // Newton outcome: [HF, VF, iterations, K11, K12, K21, K22]; returns true when converged.
 const nw = new Float64Array(7);
 
+// Inputs of newtonAt: [HF0, VF0, XF, ZF, L, W, EA, CB].
+const NW_IN = new Float64Array(8);
+
 function newton(hf0: number, vf0: number, xf: number, zf: number, L: number, w: number, ea: number, cb: number, maxIter: number): boolean {
+  const a = NW_IN;
+  a[0] = hf0; a[1] = vf0; a[2] = xf; a[3] = zf; a[4] = L; a[5] = w; a[6] = ea; a[7] = cb;
+  return newtonAt(maxIter);
+}
+
+/** newton with its inputs in NW_IN (allocation-free form, see evalClosureAt). */
+function newtonAt(maxIter: number): boolean {
+  const hf0 = NW_IN[0], vf0 = NW_IN[1], xf = NW_IN[2], zf = NW_IN[3], L = NW_IN[4], w = NW_IN[5], ea = NW_IN[6], cb = NW_IN[7];
+  const e = EV_IN;
+  e[2] = xf; e[3] = zf; e[4] = L; e[5] = w; e[6] = ea; e[7] = cb;
   const hfFloor = HF_FLOOR_FRACTION * w * L;
   const scale = L + xf + zf;
   let hf = Math.max(hf0, hfFloor);
   let vf = Math.max(vf0, 1e-6 * w * L);
-  evalClosure(hf, vf, xf, zf, L, w, ea, cb);
+  e[0] = hf; e[1] = vf;
+  evalClosureAt();
   let ex = ev[0], ez = ev[1];
   let j11 = ev[2], j12 = ev[3], j21 = ev[4], j22 = ev[5];
   let norm = Math.max(Math.abs(ex), Math.abs(ez));
@@ -323,7 +363,8 @@ function newton(hf0: number, vf0: number, xf: number, zf: number, L: number, w: 
     for (let k = 0; k < MAX_HALVINGS; k++) {
       hfT = hf + lambda * dh;
       vfT = vf + lambda * dv;
-      evalClosure(hfT, vfT, xf, zf, L, w, ea, cb);
+      e[0] = hfT; e[1] = vfT;
+      evalClosureAt();
       normT = Math.max(Math.abs(ev[0]), Math.abs(ev[1]));
       if (Number.isFinite(normT) && normT <= (1 - 1e-4 * lambda) * norm) { accepted = true; break; }
       lambda *= 0.5;
@@ -333,7 +374,10 @@ function newton(hf0: number, vf0: number, xf: number, zf: number, L: number, w: 
       if (norm <= RESIDUAL_ACCEPT_RTOL * scale) converged = true;
       break;
     }
-    const relStep = (lambda * Math.max(Math.abs(dh), Math.abs(dv))) / hypot(hfT, vfT);
+    const m = EV_TMP;
+    m[0] = hfT; m[1] = vfT;
+    hypotInto(m, 2, m, 0);
+    const relStep = (lambda * Math.max(Math.abs(dh), Math.abs(dv))) / m[2];
     hf = hfT; vf = vfT; norm = normT;
     ex = ev[0]; ez = ev[1]; j11 = ev[2]; j12 = ev[3]; j21 = ev[4]; j22 = ev[5];
     if (lambda === 1 && relStep <= STEP_RTOL) { converged = true; it++; break; }
@@ -416,13 +460,28 @@ function fail(out: CatenaryResult, reason: string): CatenaryResult {
 
 /** Finishes a converged solve: anchor forces, seabed length, regime, tension. */
 function finish(out: CatenaryResult, hf: number, vf: number, iterations: number): CatenaryResult {
-  const { length: L, w, cb } = out;
-  out.hf = hf; out.vf = vf; out.tension = hypot(hf, vf);
+  const m = FIN_TMP;
+  m[0] = hf; m[1] = vf;
+  return finishAt(out, iterations);
+}
+
+// [HF, VF] for finishAt, and its scratch.
+const FIN_TMP = new Float64Array(4);
+
+/** finish with HF, VF in FIN_TMP[0..1] (allocation-free form, see evalClosureAt). */
+function finishAt(out: CatenaryResult, iterations: number): CatenaryResult {
+  const m = FIN_TMP;
+  const hf = m[0], vf = m[1];
+  const L = out.length, w = out.w, cb = out.cb;
+  hypotInto(m, 2, m, 0);
+  out.hf = hf; out.vf = vf; out.tension = m[2];
   out.iterations = iterations;
   const wl = w * L;
   if (vf >= wl) {
     out.ha = hf; out.va = vf - wl; out.seabedLength = 0;
-    out.regime = hypot(out.xf, out.zf) >= L ? 'taut' : 'suspended';
+    m[0] = out.xf; m[1] = out.zf;
+    hypotInto(m, 2, m, 0);
+    out.regime = m[2] >= L ? 'taut' : 'suspended';
   } else {
     const lb = L - vf / w;
     out.seabedLength = lb;
@@ -431,7 +490,9 @@ function finish(out: CatenaryResult, hf: number, vf: number, iterations: number)
     out.ha = ha > 0 ? ha : 0;
     out.regime = cb > 0 && ha <= 0 ? 'seabed_contact_anchor_slack' : 'seabed_contact';
   }
-  out.anchorTension = hypot(out.ha, out.va);
+  m[0] = out.ha; m[1] = out.va;
+  hypotInto(m, 2, m, 0);
+  out.anchorTension = m[2];
   out.anchorUplift = out.va > 0;
   out.converged = true; out.reason = ''; out.hasSolution = true;
   return out;
@@ -450,6 +511,20 @@ export function solveCatenary(
   xf: number, zf: number, length: number, w: number, ea: number, cb = 0,
   useWarmStart = true,
 ): CatenaryResult {
+  const a = SOLVE_IN;
+  a[0] = xf; a[1] = zf; a[2] = length; a[3] = w; a[4] = ea; a[5] = cb;
+  return solveCatenaryAt(out, a, useWarmStart);
+}
+
+const SOLVE_IN = new Float64Array(6);
+
+/**
+ * solveCatenary with its inputs in args = [XF, ZF, L, W, EA, CB]: the allocation-free form for
+ * the right-hand side (numbers passed to calls that V8 does not inline are boxed).
+ */
+export function solveCatenaryAt(out: CatenaryResult, args: Float64Array, useWarmStart = true): CatenaryResult {
+  let xf = args[0];
+  const zf = args[1], length = args[2], w = args[3], ea = args[4], cb = args[5];
   const warmOk = useWarmStart && out.hasSolution && out.converged && out.hf > 0 && out.vf > 0;
   const warmH = out.hf, warmV = out.vf;
   out.iterations = 0;
@@ -465,7 +540,7 @@ export function solveCatenary(
   const L = length;
   const k = out.stiffness;
 
-  const lHang = hangingLength(zf, w, ea);
+  const lHang = (2 * zf) / (Math.sqrt(1 + (2 * zf * w) / ea) + 1); // hangingLength(zf, w, ea)
   if (L >= xf + lHang) {
     // Slack L-shape (MoorPy ProfileType 4): closed form, HF = 0, zero horizontal stiffness.
     out.hf = 0; out.vf = w * lHang; out.tension = out.vf;
@@ -497,11 +572,14 @@ export function solveCatenary(
     else if (attempt === 2) barSeed(xf, zf, L, w, ea);
     else if (attempt === 3) peyrotSeed(xf, zf, L, w);
     else if (!nestedBisectionSeed(xf, zf, L, w, ea, cb)) break;
-    const ok = newton(seed[0], seed[1], xf, zf, L, w, ea, cb, attempt === 0 ? MAX_ITER_WARM : MAX_ITER_PER_ATTEMPT);
+    const a = NW_IN;
+    a[0] = seed[0]; a[1] = seed[1]; a[2] = xf; a[3] = zf; a[4] = L; a[5] = w; a[6] = ea; a[7] = cb;
+    const ok = newtonAt(attempt === 0 ? MAX_ITER_WARM : MAX_ITER_PER_ATTEMPT);
     iterations += nw[2];
     if (ok) {
       k[0] = nw[3]; k[1] = nw[4]; k[2] = nw[5]; k[3] = nw[6];
-      return finish(out, nw[0], nw[1], iterations);
+      FIN_TMP[0] = nw[0]; FIN_TMP[1] = nw[1];
+      return finishAt(out, iterations);
     }
   }
   out.iterations = iterations;

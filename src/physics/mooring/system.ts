@@ -15,11 +15,10 @@
 
 import type { ForceModel, ModelWarning, SimulationEvent } from '../forceModel.ts';
 import { ETA } from '../forceModel.ts';
-import { rotationZyx } from '../kinematics.ts';
 import {
-  copyCatenaryResult, createCatenaryResult, fillCatenaryProfile, solveCatenary, type CatenaryResult,
+  copyCatenaryResult, createCatenaryResult, fillCatenaryProfile, solveCatenaryAt, type CatenaryResult,
 } from './catenary.ts';
-import { cos, hypot, sin } from '../detmath.ts';
+import { cos, hypotInto, sin, sincosAt } from '../detmath.ts';
 
 /** Density of steel used to convert a chain's mass in air to submerged weight (kg/m^3). */
 export const STEEL_DENSITY = 7850;
@@ -115,6 +114,10 @@ export class MooringSystem implements ForceModel {
   private readonly tauMinus = new Float64Array(6);
   private readonly profile2d: Float64Array;
   private readonly noTime = new Float64Array(1);
+  private readonly angles = new Float64Array(3);
+  private readonly trig = new Float64Array(6);
+  /** [XF, ZF, L, W, EA, CB] for solveCatenaryAt. */
+  private readonly solveArgs = new Float64Array(6);
 
   constructor(options: MooringSystemOptions) {
     this.id = options.id ?? 'mooring';
@@ -160,19 +163,41 @@ export class MooringSystem implements ForceModel {
       f[i] = eta[etaOffset + i] + R[3 * i] * b[0] + R[3 * i + 1] * b[1] + R[3 * i + 2] * b[2];
     }
     const dx = f[0] - a[0], dy = f[1] - a[1];
-    const xf = hypot(dx, dy);
+    // Through arrays: a number passed to or returned from a call that is not inlined is boxed.
+    const args = this.solveArgs;
+    args[0] = dx; args[1] = dy;
+    hypotInto(args, 0, args, 0);
+    const xf = args[0];
     // Horizontal direction anchor -> fairlead; arbitrary (and irrelevant, HF = 0) when vertical.
     // Kept only for the line's own answer (a sample leaves the line as it was).
     if (into === line.result) {
       line.ux = xf > 0 ? dx / xf : 0;
       line.uy = xf > 0 ? dy / xf : 0;
     }
-    const zf = a[2] - f[2];
-    return solveCatenary(into, xf, zf, line.def.length, line.def.submergedWeight, line.def.ea, line.cb);
+    args[1] = a[2] - f[2];
+    args[2] = line.def.length; args[3] = line.def.submergedWeight; args[4] = line.def.ea; args[5] = line.cb;
+    return solveCatenaryAt(into, args);
   }
 
+  /**
+   * this.rot = R(phi, theta, psi), kinematics.ts rotationZyx written out with sincosAt (angles
+   * and results through arrays, so nothing is boxed on the hot path).
+   */
   private setRotation(eta: ArrayLike<number>, etaOffset: number): void {
-    rotationZyx(this.rot, eta[etaOffset + 3], eta[etaOffset + 4], eta[etaOffset + 5]);
+    const ang = this.angles, sc = this.trig;
+    ang[0] = eta[etaOffset + 3]; ang[1] = eta[etaOffset + 4]; ang[2] = eta[etaOffset + 5];
+    sincosAt(ang, 0, sc, 0); sincosAt(ang, 1, sc, 2); sincosAt(ang, 2, sc, 4);
+    const sphi = sc[0], cphi = sc[1], sth = sc[2], cth = sc[3], spsi = sc[4], cpsi = sc[5];
+    const out = this.rot;
+    out[0] = cpsi * cth;
+    out[1] = -spsi * cphi + cpsi * sth * sphi;
+    out[2] = spsi * sphi + cpsi * cphi * sth;
+    out[3] = spsi * cth;
+    out[4] = cpsi * cphi + sphi * sth * spsi;
+    out[5] = -cpsi * sphi + sth * spsi * cphi;
+    out[6] = -sth;
+    out[7] = cth * sphi;
+    out[8] = cth * cphi;
   }
 
   /** Adds the lines' body-frame load about CO at pose eta (6 numbers at etaOffset) to tau. */
@@ -311,6 +336,11 @@ export class MooringSystem implements ForceModel {
   }
 
   afterStep(t: number, x: Float64Array, events: SimulationEvent[]): boolean {
+    this.noTime[0] = t;
+    return this.afterStepAt(this.noTime, x, events);
+  }
+
+  afterStepAt(time: Float64Array, x: Float64Array, events: SimulationEvent[]): boolean {
     this.update(x);
     let changed = false;
     for (let k = 0; k < this.lines.length; k++) {
@@ -318,22 +348,22 @@ export class MooringSystem implements ForceModel {
       if (line.parted) continue;
       if (!r.converged && !line.warnedSolver) {
         line.warnedSolver = true;
-        this.warnings.push({ code: 'mooring.solver', message: `${line.name} (line ${k + 1}): catenary solve failed at t = ${t.toFixed(3)} s (${r.reason}); using its last good answer.` });
+        this.warnings.push({ code: 'mooring.solver', message: `${line.name} (line ${k + 1}): catenary solve failed at t = ${time[0].toFixed(3)} s (${r.reason}); using its last good answer.` });
       }
       if (r.anchorUplift && !line.warnedUplift) {
         line.warnedUplift = true;
-        this.warnings.push({ code: 'mooring.anchor_uplift', message: `${line.name} (line ${k + 1}) lifts its anchor at t = ${t.toFixed(3)} s (VA = ${(r.va / 1000).toFixed(1)} kN); drag anchors need VA = 0.` });
+        this.warnings.push({ code: 'mooring.anchor_uplift', message: `${line.name} (line ${k + 1}) lifts its anchor at t = ${time[0].toFixed(3)} s (VA = ${(r.va / 1000).toFixed(1)} kN); drag anchors need VA = 0.` });
       }
       if (r.tension < def.mbl) continue;
       const what = `${line.name} (line ${k + 1}) tension ${(r.tension / 1000).toFixed(1)} kN >= MBL ${(def.mbl / 1000).toFixed(1)} kN`;
       if (this.allowParting) {
         line.parted = true;
-        line.partedAt = t;
-        events.push({ t, code: 'mooring.line_parted', message: `${what}: the line parted at t = ${t.toFixed(3)} s.` });
+        line.partedAt = time[0];
+        events.push({ t: time[0], code: 'mooring.line_parted', message: `${what}: the line parted at t = ${time[0].toFixed(3)} s.` });
         changed = true;
       } else if (!line.warnedOverload) {
         line.warnedOverload = true;
-        this.warnings.push({ code: 'mooring.line_overload', message: `${what} at t = ${t.toFixed(3)} s; parting is disabled, so the line keeps pulling.` });
+        this.warnings.push({ code: 'mooring.line_overload', message: `${what} at t = ${time[0].toFixed(3)} s; parting is disabled, so the line keeps pulling.` });
       }
     }
     return changed;
