@@ -319,13 +319,10 @@ const nw = new Float64Array(7);
 // Inputs of newtonAt: [HF0, VF0, XF, ZF, L, W, EA, CB].
 const NW_IN = new Float64Array(8);
 
-function newton(hf0: number, vf0: number, xf: number, zf: number, L: number, w: number, ea: number, cb: number, maxIter: number): boolean {
-  const a = NW_IN;
-  a[0] = hf0; a[1] = vf0; a[2] = xf; a[3] = zf; a[4] = L; a[5] = w; a[6] = ea; a[7] = cb;
-  return newtonAt(maxIter);
-}
-
-/** newton with its inputs in NW_IN (allocation-free form, see evalClosureAt). */
+/**
+ * Damped Newton on the closure from (HF0, VF0) in NW_IN (inputs through an array: allocation-free,
+ * see evalClosureAt); the outcome in nw.
+ */
 function newtonAt(maxIter: number): boolean {
   const hf0 = NW_IN[0], vf0 = NW_IN[1], xf = NW_IN[2], zf = NW_IN[3], L = NW_IN[4], w = NW_IN[5], ea = NW_IN[6], cb = NW_IN[7];
   const e = EV_IN;
@@ -458,17 +455,10 @@ function fail(out: CatenaryResult, reason: string): CatenaryResult {
   return out;
 }
 
-/** Finishes a converged solve: anchor forces, seabed length, regime, tension. */
-function finish(out: CatenaryResult, hf: number, vf: number, iterations: number): CatenaryResult {
-  const m = FIN_TMP;
-  m[0] = hf; m[1] = vf;
-  return finishAt(out, iterations);
-}
-
 // [HF, VF] for finishAt, and its scratch.
 const FIN_TMP = new Float64Array(4);
 
-/** finish with HF, VF in FIN_TMP[0..1] (allocation-free form, see evalClosureAt). */
+/** Finishes a converged solve with HF, VF in FIN_TMP[0..1]: anchor forces, seabed length, regime, tension. */
 function finishAt(out: CatenaryResult, iterations: number): CatenaryResult {
   const m = FIN_TMP;
   const hf = m[0], vf = m[1];
