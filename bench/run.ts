@@ -1,213 +1,393 @@
 /**
- * npm run bench: speed and allocation of the physics core, and a comparison with numeric.js's
- * dopri (the original demos' engine) on the same right-hand side. Prints figures; asserts nothing.
- * Run with --expose-gc (the npm script does) for the heap figures.
+ * npm run bench: a fair side-by-side bench of the physics core, written to docs/performance.md.
+ * Prints figures and asserts nothing. Rules (issue 12): timed runs are warmed up and repeated in
+ * interleaved rounds (A B A B ...), medians with min-max; both integrators produce the same output
+ * grid through their own dense output; numeric.js gets an adapter that allocates only the array
+ * its API requires; accuracy is measured on every state against a tight reference, and numeric's
+ * tolerance is bisected to Seakeep's accuracy. `-- --quick` for fewer rounds and shorter runs.
  */
+import { spawnSync } from 'node:child_process';
+import { writeFileSync } from 'node:fs';
+import { cpus } from 'node:os';
+import v8 from 'node:v8';
 import numeric from 'numeric';
-import { prepareScenario, type Prepared } from '../src/physics/run.ts';
+import { prepareScenario, runToCsv, type Prepared } from '../src/physics/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
-import { fmt, gc, table, wall } from './harness.ts';
-import { createCatenaryResult, solveCatenary } from '../src/physics/mooring/catenary.ts';
+import type { Simulation } from '../src/physics/simulation.ts';
+import { SimHost } from '../src/worker/host.ts';
+import { fmt } from './harness.ts';
 
-function prepare(preset: string, overrides: Record<string, unknown> = {}): Prepared {
-  const s = presetScenario(preset);
-  if (!s) throw new Error(`no preset ${preset}`);
-  const r = prepareScenario({ ...s, ...overrides });
-  if (!r.ok) throw new Error(r.issues.map((i) => i.message).join('; '));
+const QUICK = process.argv.includes('--quick');
+const ROUNDS = QUICK ? 3 : 5;
+const LONG = QUICK ? 120 : 600; // s, the real-time-factor runs
+const HORIZON = QUICK ? 30 : 120; // s, the accuracy and numeric runs
+const DT = 0.05; // the default output interval
+
+type Scenario = Record<string, unknown>;
+
+const CASES: { name: string; scenario: Scenario }[] = [
+  { name: 'free-roll', scenario: presetScenario('free-roll') as Scenario },
+  { name: 'free-vessel perturbed', scenario: { ...presetScenario('free-vessel'), initial: { roll_deg: 3, pitch_deg: 1, z_m: 0.1, u_m_s: 0.2 } } },
+  { name: 'wave-mooring', scenario: presetScenario('wave-mooring') as Scenario },
+  { name: 'jonswap (200 components)', scenario: presetScenario('jonswap') as Scenario },
+];
+
+function prepare(s: Scenario, over: Record<string, Record<string, unknown>> = {}): Prepared {
+  const merged: Scenario = { ...s };
+  for (const [k, v] of Object.entries(over)) merged[k] = { ...(s[k] as object ?? {}), ...v };
+  const r = prepareScenario(merged);
+  if (!r.ok) throw new Error(r.issues.map((i) => `${i.path}: ${i.message}`).join('; '));
   return r.value;
 }
 
+function nowMs(): number { return Number(process.hrtime.bigint()) / 1e6; }
+function cpuMs(): number { const u = process.cpuUsage(); return (u.user + u.system) / 1000; }
+
+interface Stat { median: number; min: number; max: number }
+function stat(xs: number[]): Stat {
+  const s = [...xs].sort((a, b) => a - b);
+  return { median: s[Math.floor(s.length / 2)], min: s[0], max: s[s.length - 1] };
+}
+const showStat = (s: Stat, digits = 3) => `${fmt(s.median, digits)} (${fmt(s.min, 2)}-${fmt(s.max, 2)})`;
+
 /**
- * States of a run sampled every `dt` up to tEnd, from the dense output, into one preallocated
- * buffer (sample k is buffer.subarray(12 k, 12 k + 12)), as a consumer of the API would.
+ * Interleaved rounds: each round runs every job once, in order; returns each job's CPU times (ms:
+ * user + system of this process, which a loaded machine distorts far less than wall time). A job
+ * is `setup => run`: the setup (prepareScenario and the like) is not timed, the returned run is.
  */
-function sampled(p: Prepared, tEnd: number, dt: number): Float64Array[] {
-  const integ = p.built.simulation.integrator;
-  const n = Math.floor(tEnd / dt + 1e-9) + 1;
-  const buffer = new Float64Array(12 * n);
-  const views: Float64Array[] = new Array(n);
-  for (let k = 0; k < n; k++) views[k] = buffer.subarray(12 * k, 12 * k + 12);
-  const run = wall(() => {
-    for (let k = 0; k < n; k++) {
-      const tk = k * dt;
-      while (integ.t < tk - 1e-12) if (!integ.step(tEnd).ok) throw new Error('integration failed');
-      integ.interpolate(views[k], tk);
-    }
-  });
-  lastSampledMs = run.ms;
-  return views;
-}
-let lastSampledMs = 0;
-
-/** Largest error in roll (rad) against a reference over matching samples. */
-function maxRollError(a: ArrayLike<number>[], ref: ArrayLike<number>[]): number {
-  let e = 0;
-  for (let i = 0; i < Math.min(a.length, ref.length); i++) e = Math.max(e, Math.abs(a[i][9] - ref[i][9]));
-  return e;
+function interleaved(jobs: (() => () => void)[], rounds = ROUNDS, clock: () => number = cpuMs): number[][] {
+  const times = jobs.map(() => [] as number[]);
+  for (const job of jobs) job()(); // warm-up round
+  for (let r = 0; r < rounds; r++) {
+    jobs.forEach((job, j) => { const run = job(); const t0 = clock(); run(); times[j].push(clock() - t0); });
+  }
+  return times;
 }
 
-function benchFreeBarge(): void {
-  const preset = 'free-roll';
-  const tol = { solver: { rtol: 1e-6 } };
-  console.log(`\n== ${preset} at rtol 1e-6 ==`);
+// ------------------------------------------------------------------------------------------------
+// Seakeep runs
 
-  // RHS evaluations per second.
-  const p0 = prepare(preset, tol);
-  const model = p0.built.simulation.model;
-  const x = Float64Array.of(0.01, 0.02, 0.01, 0.02, 0.001, 0.001, 1, 2, 0.1, 0.08, 0.01, 0.1);
-  const dx = new Float64Array(12);
-  for (let i = 0; i < 200_000; i++) model.derivative(i * 1e-3, x, dx);
-  const nRhs = 2_000_000;
-  const rhs = wall(() => { for (let i = 0; i < nRhs; i++) model.derivative(i * 1e-3, x, dx); });
-  const rhsPerSecond = nRhs / (rhs.ms / 1000);
-
-  // Whole run, simulated seconds per wall second.
-  const duration = 3600;
-  const p1 = prepare(preset, tol);
-  const sim = p1.built.simulation;
-  let rows = 0;
-  const run = wall(() => sim.advance(duration, () => { rows++; }));
-  const stats = sim.stats;
-
-  // Heap growth over a long run (6 simulated hours) and bytes per step.
-  const p2 = prepare(preset, tol);
-  const sim2 = p2.built.simulation;
-  sim2.advance(600, () => undefined);
-  gc();
-  const heap0 = process.memoryUsage().heapUsed;
-  const steps0 = sim2.stats.accepted;
-  sim2.advance(600 + 6 * 3600, () => undefined);
-  const heap1 = process.memoryUsage().heapUsed;
-  gc();
-  const heapRetained = process.memoryUsage().heapUsed - heap0;
-  const steps = sim2.stats.accepted - steps0;
-  // The stepper and right-hand side alone (no output rows), without GC in between.
-  const integ = sim2.integrator;
-  for (let i = 0; i < 20_000; i++) integ.step(1e9);
-  gc();
-  const h2 = process.memoryUsage().heapUsed;
-  const nSteps = 200_000;
-  for (let i = 0; i < nSteps; i++) integ.step(1e9);
-  const stepBytes = (process.memoryUsage().heapUsed - h2) / nSteps;
-
-  // Accuracy against a tight reference (rtol 1e-12) over 600 s, sampled at 60 Hz.
-  const horizon = 600, frame = 1 / 60;
-  const ref = sampled(prepare(preset, { solver: { rtol: 1e-12, atol_m: 1e-14, atol_rad: 1e-14 } }), horizon, frame);
-  const pOurs = prepare(preset, tol);
-  const oursValue = sampled(pOurs, horizon, frame);
-  const ours = { value: oursValue, ms: lastSampledMs };
-  const oursErr = maxRollError(ours.value, ref);
-
-  // numeric.js dopri with the same RHS (arrays in and out, as numeric needs).
-  const f = (t: number, y: number[]) => { model.derivative(t, Float64Array.from(y), dx); return Array.from(dx); };
-  const y0 = Array.from(ref[0]);
-  // Work-precision: numeric's tolerance is absolute on the whole mixed-unit state; find the loosest
-  // that is at least as accurate as ours, for an equal-accuracy comparison.
-  const numericRuns = [1e-5, 1e-6, 1e-7, 1e-8, 1e-9].map((numericTol) => {
-    const whole = wall(() => {
-      const sol = numeric.dopri(0, horizon, y0, f, numericTol, 1e7);
-      return ref.map((_, k) => sol.at(k * frame));
-    });
-    return { numericTol, ms: whole.ms, err: maxRollError(whole.value, ref) };
-  });
-  const equal = numericRuns.find((r) => r.err <= oursErr) ?? numericRuns[numericRuns.length - 1];
-  // The original's pattern: a fresh dopri(t, t + 1/60) per 60 Hz frame, tol 1e-8, maxit 10000.
-  const perFrameHorizon = 60;
-  const perFrame = wall(() => {
-    let y = y0;
-    const states: number[][] = [y];
-    for (let k = 0; k < perFrameHorizon * 60; k++) {
-      y = numeric.dopri(k * frame, (k + 1) * frame, y, f, 1e-8, 10000).at((k + 1) * frame);
-      states.push(y);
-    }
-    return states;
-  });
-  const perFrameErr = maxRollError(perFrame.value, ref);
-  const pShort = prepare(preset, tol);
-  const oursShortValue = sampled(pShort, perFrameHorizon, frame);
-  const oursShort = { value: oursShortValue, ms: lastSampledMs };
-
-  console.log(table([
-    ['figure', 'value'],
-    ['RHS evaluations per second', rhsPerSecond],
-    ['simulated s per wall s (3600 s run)', duration / (run.ms / 1000)],
-    ['steps taken (3600 s)', stats.accepted],
-    ['rejected steps (3600 s)', stats.rejected],
-    ['RHS evaluations (3600 s)', stats.rhsEvaluations],
-    ['heap retained after GC over 6 h simulated (bytes)', heapRetained],
-    ['bytes allocated per step, whole run loop incl. 20 rows/step (no GC)', (heap1 - heap0) / steps],
-    ['bytes allocated per step, stepper + RHS (no GC)', stepBytes],
-  ]));
-  console.log('\nAgainst numeric.js dopri on the same RHS (roll error vs an rtol 1e-12 reference, 60 Hz samples):');
-  console.log(table([
-    ['engine', 'horizon s', 'wall ms', 'max roll error rad', 'speed-up of Seakeep'],
-    ['seakeep dopri5 rtol 1e-6', horizon, ours.ms, oursErr, 1],
-    ...numericRuns.map((r) => [`numeric.dopri whole run tol ${r.numericTol}${r === equal ? ' (equal accuracy)' : ''}`, horizon, r.ms, r.err, r.ms / ours.ms]),
-    ['seakeep dopri5 rtol 1e-6', perFrameHorizon, oursShort.ms, maxRollError(oursShort.value, ref), 1],
-    ['numeric.dopri per 1/60 s frame (original)', perFrameHorizon, perFrame.ms, perFrameErr, perFrame.ms / oursShort.ms],
-  ]));
-  console.log(`rows written in the 3600 s run: ${rows}; real-time factor target >= 20000: ${fmt(duration / (run.ms / 1000))}`);
-}
-
-/** Cost per RHS and real-time factor of a preset (rtol 1e-6), with its loads models in place. */
-function benchPreset(preset: string, overrides: Record<string, unknown> = {}, duration = 600): (string | number)[] {
-  const p = prepare(preset, { ...overrides });
+/** Grid states (12 per row) of a run to tEnd, from Seakeep's rows (motion columns back in SI). */
+function seakeepGrid(p: Prepared, tEnd: number, out: Float64Array): number {
   const sim = p.built.simulation;
-  const model = sim.model;
-  const x = Float64Array.of(0.01, 0.02, 0.01, 0.02, 0.001, 0.001, 1, 2, 0.1, 0.08, 0.01, 0.1);
-  const dx = new Float64Array(12);
-  for (let i = 0; i < 20_000; i++) model.derivative(100 + i * 1e-3, x, dx);
-  const n = 100_000;
-  const rhs = wall(() => { for (let i = 0; i < n; i++) model.derivative(100 + i * 1e-3, x, dx); });
-  const run = wall(() => sim.advance(duration, () => undefined));
+  let k = 0;
+  const D2R = Math.PI / 180;
+  sim.advance(tEnd, (row) => {
+    const o = 12 * k++;
+    // Row: t, x, y, z, roll, pitch, yaw (deg), u, v, w, p, q, r (deg/s); state: nu then eta.
+    out[o] = row[7]; out[o + 1] = row[8]; out[o + 2] = row[9];
+    out[o + 3] = row[10] * D2R; out[o + 4] = row[11] * D2R; out[o + 5] = row[12] * D2R;
+    out[o + 6] = row[1]; out[o + 7] = row[2]; out[o + 8] = row[3];
+    out[o + 9] = row[4] * D2R; out[o + 10] = row[5] * D2R; out[o + 11] = row[6] * D2R;
+  });
   if (sim.failure) throw new Error(sim.failure.message);
-  return [preset, (rhs.ms * 1000) / n, duration / (run.ms / 1000), sim.stats.accepted, sim.stats.rhsEvaluations];
+  return k;
 }
 
-function benchSeaAndMooring(): void {
-  console.log('\n== presets with waves and moorings, rtol 1e-6 (600 s simulated) ==');
-  console.log(table([
-    ['preset', 'us per RHS', 'sim s per wall s', 'steps', 'RHS evals'],
-    benchPreset('head-sea'),
-    benchPreset('jonswap', { sea: { type: 'jonswap', direction_deg: 180, ramp_s: 30, irregular: { hs_m: 2, tp_s: 8, gamma: 3.3, components: 200, seed: 1 } } }),
-    benchPreset('wave-mooring'),
-    benchPreset('mooring-offset'),
-  ]));
+/** Normalised error on every state: max over states of max|y - ref| / max(range, floor). */
+function stateErrors(a: Float64Array, ref: Float64Array, n: number): { maxOverRun: number; atEnd: number; worst: number } {
+  const floors = [1e-6, 1e-6, 1e-6, 1e-8, 1e-8, 1e-8, 1e-6, 1e-6, 1e-6, 1e-8, 1e-8, 1e-8];
+  let maxOverRun = 0, atEnd = 0, worst = 0;
+  for (let i = 0; i < 12; i++) {
+    let lo = Infinity, hi = -Infinity, e = 0;
+    for (let k = 0; k < n; k++) {
+      const r = ref[12 * k + i];
+      lo = Math.min(lo, r); hi = Math.max(hi, r);
+      e = Math.max(e, Math.abs(a[12 * k + i] - r));
+    }
+    const scale = Math.max(hi - lo, Math.max(Math.abs(hi), Math.abs(lo)) * 1e-3, floors[i]);
+    const end = Math.abs(a[12 * (n - 1) + i] - ref[12 * (n - 1) + i]) / scale;
+    if (e / scale > maxOverRun) { maxOverRun = e / scale; worst = i; }
+    atEnd = Math.max(atEnd, end);
+  }
+  return { maxOverRun, atEnd, worst };
+}
+const STATE_NAMES = ['u', 'v', 'w', 'p', 'q', 'r', 'x', 'y', 'z', 'phi', 'theta', 'psi'];
 
-  // Single-line solves: cold (no warm start) and warm (a small span change from the last answer).
-  const r = createCatenaryResult();
-  const n = 200_000;
-  const cold = wall(() => {
-    for (let i = 0; i < n; i++) solveCatenary(r, 180 + (i % 100) * 0.2, 41, 222, 1706, 8.56e8, 0, false);
-  });
-  solveCatenary(r, 190, 41, 222, 1706, 8.56e8, 0, false);
-  const warm = wall(() => {
-    for (let i = 0; i < n; i++) solveCatenary(r, 190 + 0.01 * Math.sin(i * 0.01), 41, 222, 1706, 8.56e8, 0, true);
-  });
-  console.log('\nCatenary line solves per second:');
-  console.log(table([
-    ['mode', 'solves per second'],
-    ['cold (no warm start, spans 180-200 m)', n / (cold.ms / 1000)],
-    ['warm (1 cm span changes)', n / (warm.ms / 1000)],
-  ]));
+// ------------------------------------------------------------------------------------------------
+// numeric.js
 
-  // The original's pattern on the wave-mooring problem: a fresh numeric.dopri per 1/60 s frame.
-  const p = prepare('wave-mooring', { solver: { rtol: 1e-6 } });
+/**
+ * numeric.dopri on the same model. The adapter copies y into one reused Float64Array and returns
+ * a fresh plain array (numeric keeps every returned array, so one per call is its API's minimum).
+ */
+function numericRun(p: Prepared, x0: Float64Array, tEnd: number, tol: number, out: Float64Array | null): { steps: number; rows: number } {
   const model = p.built.simulation.model;
-  const dx = new Float64Array(12);
-  const f = (t: number, y: number[]) => { model.derivative(t, Float64Array.from(y), dx); return Array.from(dx); };
+  const xs = new Float64Array(12), dx = new Float64Array(12);
+  const f = (t: number, y: number[]) => {
+    for (let i = 0; i < 12; i++) xs[i] = y[i];
+    model.derivative(t, xs, dx);
+    const r = new Array<number>(12);
+    for (let i = 0; i < 12; i++) r[i] = dx[i];
+    return r;
+  };
+  const sol = numeric.dopri(0, tEnd, Array.from(x0), f, tol, 1e8);
+  const n = Math.round(tEnd / DT) + 1;
+  for (let k = 0; k < n; k++) {
+    const y = sol.at(Math.min(k * DT, tEnd));
+    if (out) for (let i = 0; i < 12; i++) out[12 * k + i] = y[i];
+  }
+  return { steps: sol.x.length - 1, rows: n };
+}
+
+function initialState(p: Prepared): Float64Array {
   const x0 = new Float64Array(12);
   p.built.simulation.integrator.interpolate(x0, 0);
-  const horizon = 30, frame = 1 / 60;
-  const original = wall(() => {
-    let y = Array.from(x0);
-    for (let k = 0; k < horizon * 60; k++) y = numeric.dopri(k * frame, (k + 1) * frame, y, f, 1e-8, 10000).at((k + 1) * frame);
-    return y;
-  });
-  const p2 = prepare('wave-mooring', { solver: { rtol: 1e-6 } });
-  const ours = wall(() => p2.built.simulation.advance(horizon, () => undefined));
-  console.log(`\nwave-mooring, ${horizon} s: numeric.dopri per 60 Hz frame (the original's pattern) ${fmt(original.ms)} ms = ${fmt(horizon / (original.ms / 1000))}x real time; Seakeep ${fmt(ours.ms)} ms = ${fmt(horizon / (ours.ms / 1000))}x real time`);
+  return x0;
 }
 
-benchFreeBarge();
-benchSeaAndMooring();
+// ------------------------------------------------------------------------------------------------
+// Allocation while moving (young generation, as tests/core/allocation.test.ts)
+
+function newSpaceUsed(): number {
+  for (const s of v8.getHeapSpaceStatistics()) if (s.space_name === 'new_space') return s.space_used_size;
+  return NaN;
+}
+
+function bytesPerStep(s: Scenario): number {
+  const sim = prepare(s).built.simulation;
+  const copy = new Float64Array(sim.channels.length);
+  const onRow = (row: Float64Array) => { copy.set(row); };
+  while (sim.stats.accepted < 6000) sim.advance(sim.time + 5, onRow);
+  let best = Infinity;
+  for (let a = 0; a < 5; a++) {
+    const s0 = sim.stats.accepted, h0 = newSpaceUsed();
+    sim.advance(sim.time + 300 * (sim.time / sim.stats.accepted), onRow);
+    const h1 = newSpaceUsed();
+    if (h1 >= h0) best = Math.min(best, (h1 - h0) / (sim.stats.accepted - s0));
+  }
+  return best;
+}
+
+// ------------------------------------------------------------------------------------------------
+// The worker's per-frame pattern (SimHost with a fake 60 Hz clock) vs one advance
+
+function workerPattern(s: Scenario, duration: number): number {
+  let now = 0;
+  let timer: (() => void) | null = null;
+  let rows = 0;
+  const host = new SimHost({
+    post: (m) => { if (m.type === 'rows') rows += m.count; },
+    now: () => now,
+    setTimer: (cb) => { timer = cb; return 1; },
+    clearTimer: () => { timer = null; },
+  });
+  host.handle({ type: 'load', epoch: 1, scenario: s });
+  host.handle({ type: 'play', epoch: 1, from: 0, speed: 1 });
+  const frames = Math.round(duration * 60);
+  for (let k = 0; k < frames; k++) {
+    now += 1000 / 60;
+    const cb = timer as (() => void) | null;
+    timer = null;
+    if (cb) cb(); else host.tick();
+  }
+  return rows;
+}
+
+// ------------------------------------------------------------------------------------------------
+
+const md: string[] = [];
+const say = (s = '') => { console.log(s); md.push(s); };
+const tableMd = (rows: (string | number)[][]) => {
+  const cells = rows.map((r) => r.map((c) => (typeof c === 'number' ? fmt(c) : c)));
+  say(`| ${cells[0].join(' | ')} |`);
+  say(`|${cells[0].map(() => '---').join('|')}|`);
+  for (const r of cells.slice(1)) say(`| ${r.join(' | ')} |`);
+};
+
+const started = nowMs();
+say('# Performance');
+say();
+say(`Written by \`npm run bench\`${QUICK ? ' (--quick)' : ''} on ${new Date().toISOString().slice(0, 10)}: Node ${process.version}, ${cpus().length} x ${cpus()[0]?.model ?? 'CPU'}.`);
+say('The machine that wrote it may be shared and loaded: figures are lower bounds on speed, and');
+say(`every timed figure is the CPU time (user + system) of the median of ${ROUNDS} interleaved rounds after a warm-up round,\nwith the min-max range; set-up (prepareScenario) is outside the timed part. The CLI rows are wall times.`);
+say();
+
+// 1. Per preset: RHS cost, steps, overhead, rows, real-time factors, allocation.
+say(`## Per preset (rtol 1e-6, ${LONG} s simulated, output every ${DT} s)`);
+say();
+say('- **us/RHS**: one right-hand side at states of the run itself (moving).');
+say('- **overhead/step**: a step without rows minus its RHS calls (stepper, controller, dense output).');
+say('- **us/row**: the extra cost of sampling a row (dense output, wave elevation and loads, mooring solves), without CSV text; **us/CSV row** adds the number formatting.');
+say('- **x real time**: simulated s per CPU s, steps only / with rows / with CSV text (what `npm run simulate` does, the goal figure).');
+say('- **worker/whole**: the worker\'s pattern (SimHost ticks with a 60 Hz clock at 1x, rows batched and posted) over one advance with the same rows.');
+say('- **B/step**: young-generation bytes per step while moving (0 = allocation-free).');
+say();
+const perPreset: (string | number)[][] = [['preset', 'us/RHS', 'steps', 'RHS/step', 'overhead/step us', 'us/row', 'us/CSV row', 'x real time steps', 'x rows', 'x CSV', 'worker/whole', 'B/step']];
+const goals: Record<string, number> = {};
+for (const c of CASES) {
+  // RHS at moving states: 64 states sampled from a short run.
+  const p0 = prepare(c.scenario);
+  const states: Float64Array[] = [];
+  p0.built.simulation.advance(64, (r) => { void r; states.push(Float64Array.from(p0.built.simulation.integrator.y)); });
+  const model = p0.built.simulation.model;
+  const dx = new Float64Array(12);
+  const nRhs = QUICK ? 20_000 : 100_000;
+  const rhsJob = () => () => { for (let i = 0; i < nRhs; i++) model.derivative(10 + (i % 64) * 0.25, states[i % states.length], dx); };
+
+  let stepsSim: Simulation | null = null;
+  const stepsOnly = () => {
+    const sim = prepare(c.scenario).built.simulation;
+    stepsSim = sim;
+    return () => {
+      const integ = sim.integrator;
+      while (integ.t < LONG) if (!integ.step(Infinity).ok) throw new Error('failed');
+    };
+  };
+  const withRows = () => {
+    const sim = prepare(c.scenario).built.simulation;
+    const copy = new Float64Array(sim.channels.length);
+    return () => { sim.advance(LONG, (row) => { copy.set(row); }); };
+  };
+  const withCsv = () => {
+    const p = prepare(c.scenario);
+    return () => {
+      let n = 0;
+      runToCsv(p, 'bench', (chunk) => { n += chunk.length; }, LONG);
+      if (n === 0) throw new Error('no CSV');
+    };
+  };
+  const [tRhs, tSteps, tRows, tCsv] = interleaved([rhsJob, stepsOnly, withRows, withCsv]);
+  const cpuCsv = tCsv;
+  const usRhs = stat(tRhs.map((t) => (t * 1000) / nRhs));
+  const sSteps = stepsSim as unknown as Simulation;
+  const steps = sSteps.stats.accepted + sSteps.stats.rejected;
+  const rhsPerStep = sSteps.stats.rhsEvaluations / steps;
+  const rows = Math.round(LONG / DT) + 1;
+  const mSteps = stat(tSteps).median, mRows = stat(tRows).median, mCsv = stat(tCsv).median;
+  const overhead = ((mSteps * 1000) / steps) - rhsPerStep * usRhs.median;
+  // The worker pattern, interleaved with one advance producing the same rows.
+  const wDuration = QUICK ? 20 : 60;
+  const [tWorker, tWhole] = interleaved([
+    () => () => { workerPattern(c.scenario, wDuration); },
+    () => () => { const sim = prepare(c.scenario).built.simulation; const copy = new Float64Array(sim.channels.length); sim.advance(wDuration, (row) => { copy.set(row); }); },
+  ]);
+  const workerRatio = stat(tWorker).median / stat(tWhole).median;
+  const bps = bytesPerStep(c.scenario);
+  const rtfCsv = stat(cpuCsv.map((ms) => LONG / (ms / 1000)));
+  goals[c.name] = rtfCsv.median;
+  perPreset.push([
+    c.name, showStat(usRhs), `${sSteps.stats.accepted} (+${sSteps.stats.rejected} rejected)`, rhsPerStep, overhead,
+    ((mRows - mSteps) * 1000) / rows, ((mCsv - mSteps) * 1000) / rows,
+    showStat(stat(tSteps.map((t) => LONG / (t / 1000)))), showStat(stat(tRows.map((t) => LONG / (t / 1000)))),
+    showStat(rtfCsv),
+    `${fmt(workerRatio)} (${fmt(stat(tWorker).median)} vs ${fmt(stat(tWhole).median)} ms, ${wDuration} s)`, bps,
+  ]);
+  console.error(`  ${c.name} done (${fmt((nowMs() - started) / 1000)} s)`);
+}
+tableMd(perPreset);
+say();
+
+// 2. Against numeric.dopri at equal accuracy.
+say(`## Against numeric.js \`dopri\` at equal accuracy (${HORIZON} s, the same ${DT} s output grid from each one's dense output)`);
+say();
+say('Reference: Seakeep at rtol 1e-11 (atol 1e-13), checked against rtol 1e-12. Error: the maximum over the 12 states of');
+say('max |y - y_ref| over the run, divided by the state\'s range (and at the end time). numeric\'s tolerance is bisected');
+say('(in log10, 12 halvings) to the loosest value whose error is at most Seakeep\'s at its default rtol 1e-6.');
+say('Each timed run includes the output grid, for both; set-up is outside.');
+say();
+const cmp: (string | number)[][] = [['preset', 'ref self-check', 'Seakeep error (run / end, worst state)', 'Seakeep ms', 'numeric tol', 'numeric error (run / end)', 'numeric ms', 'numeric / Seakeep', 'steps S / n']];
+for (const c of CASES) {
+  const n = Math.round(HORIZON / DT) + 1;
+  const ref = new Float64Array(12 * n), ref2 = new Float64Array(12 * n), ours = new Float64Array(12 * n), theirs = new Float64Array(12 * n);
+  const tight = (rtol: number) => prepare(c.scenario, { solver: { rtol, atol_m: 1e-13, atol_rad: 1e-13 } });
+  seakeepGrid(tight(1e-11), HORIZON, ref);
+  seakeepGrid(tight(1e-12), HORIZON, ref2);
+  const refCheck = stateErrors(ref, ref2, n).maxOverRun;
+  const pOurs = prepare(c.scenario);
+  seakeepGrid(pOurs, HORIZON, ours);
+  const eOurs = stateErrors(ours, ref, n);
+  const x0 = initialState(prepare(c.scenario));
+  const pNum = prepare(c.scenario);
+  // Bisection on log10(tol): error grows with tol (checked: the bracket ends are verified).
+  const errAt = (tol: number) => { numericRun(pNum, x0, HORIZON, tol, theirs); return stateErrors(theirs, ref, n).maxOverRun; };
+  let lo = -12, hi = -3; // lo accurate enough, hi not
+  if (errAt(10 ** hi) <= eOurs.maxOverRun) lo = hi;
+  for (let k = 0; k < 12 && hi - lo > 1e-3; k++) {
+    const mid = 0.5 * (lo + hi);
+    if (errAt(10 ** mid) <= eOurs.maxOverRun) lo = mid; else hi = mid;
+  }
+  const tol = 10 ** lo;
+  let numSteps = 0;
+  numericRun(pNum, x0, HORIZON, tol, theirs);
+  const eTheirs = stateErrors(theirs, ref, n);
+  const buf = new Float64Array(12 * n);
+  let ourSteps = 0;
+  const [tOurs, tTheirs] = interleaved([
+    () => { const p = prepare(c.scenario); return () => { seakeepGrid(p, HORIZON, buf); ourSteps = p.built.simulation.stats.accepted; }; },
+    () => { const p = prepare(c.scenario); return () => { numSteps = numericRun(p, x0, HORIZON, tol, buf).steps; }; },
+  ]);
+  const ratio = stat(tTheirs.map((t, i) => t / tOurs[i]));
+  cmp.push([
+    c.name, fmt(refCheck), `${fmt(eOurs.maxOverRun)} / ${fmt(eOurs.atEnd)} (${STATE_NAMES[eOurs.worst]})`, showStat(stat(tOurs)),
+    tol.toExponential(2), `${fmt(eTheirs.maxOverRun)} / ${fmt(eTheirs.atEnd)}`, showStat(stat(tTheirs)), showStat(ratio), `${ourSteps} / ${numSteps}`,
+  ]);
+  console.error(`  numeric ${c.name} done (${fmt((nowMs() - started) / 1000)} s)`);
+}
+tableMd(cmp);
+say();
+
+// 3. The original's restart-every-frame pattern on the same RHS.
+say('## The original demos\' pattern: a fresh `numeric.dopri(t, t + 1/60, y, f, 1e-8, 10000)` per 60 Hz frame');
+say();
+const frameCases = [CASES[0], CASES[2]];
+const frameRows: (string | number)[][] = [['preset', 'horizon s', 'original pattern ms', 'Seakeep, rows at 60 Hz, ms', 'original / Seakeep', 'original x real time']];
+for (const c of frameCases) {
+  const horizon = QUICK ? 10 : 30;
+  const x0 = initialState(prepare(c.scenario));
+  const frames = horizon * 60;
+  const [tOrig, tOurs] = interleaved([
+    () => {
+      const model = prepare(c.scenario).built.simulation.model;
+      const xs = new Float64Array(12), dx = new Float64Array(12);
+      const f = (t: number, y: number[]) => { for (let i = 0; i < 12; i++) xs[i] = y[i]; model.derivative(t, xs, dx); return Array.from(dx); };
+      return () => {
+        let y = Array.from(x0);
+        for (let k = 0; k < frames; k++) y = numeric.dopri(k / 60, (k + 1) / 60, y, f, 1e-8, 10000).at((k + 1) / 60);
+      };
+    },
+    () => {
+      const sim = prepare(c.scenario, { simulation: { output_interval_s: 1 / 60 } }).built.simulation;
+      const copy = new Float64Array(sim.channels.length);
+      return () => { sim.advance(horizon, (row) => { copy.set(row); }); };
+    },
+  ], QUICK ? 3 : 5);
+  const o = stat(tOrig), s = stat(tOurs);
+  frameRows.push([c.name, horizon, showStat(o), showStat(s), o.median / s.median, horizon / (o.median / 1000)]);
+}
+tableMd(frameRows);
+say();
+
+// 4. The CLI: start-up and a short run, vs an empty node.
+say('## The CLI (`node scripts/simulate.mjs`, what `npm run simulate` runs; without npm\'s own start-up)');
+say();
+const spawnMs = (args: string[]) => { const t0 = nowMs(); const r = spawnSync(process.execPath, args, { encoding: 'utf8', maxBuffer: 1 << 28 }); if (r.status !== 0) throw new Error(r.stderr); return nowMs() - t0; };
+spawnMs(['scripts/build-cli.mjs']);
+// Wall time (the child's CPU is not this process's): medians of 7 interleaved rounds.
+const cliTimes = interleaved([
+  () => () => { spawnMs(['scripts/simulate.mjs', '--preset', 'free-roll', '--duration', '1']); },
+  () => () => { spawnMs(['-e', '0']); },
+  () => () => { spawnMs(['scripts/simulate.mjs', '--preset', 'wave-mooring', '--duration', '600']); },
+], 7, nowMs);
+const cliRows: (string | number)[][] = [['command', 'wall ms'],
+  ['`--preset free-roll --duration 1`', showStat(stat(cliTimes[0]))],
+  ['`node -e 0`', showStat(stat(cliTimes[1]))],
+  ['`--preset wave-mooring --duration 600` (CSV to a pipe)', showStat(stat(cliTimes[2]))],
+];
+tableMd(cliRows);
+say();
+say(`free-roll --duration 1 / empty node: ${fmt(stat(cliTimes[0]).median / stat(cliTimes[1]).median)}x.`);
+say();
+
+say('## Goal figures (issue 12)');
+say();
+tableMd([
+  ['figure', 'measured (median)'],
+  ['wave-mooring, 600 s, default rows, CSV, sim s per CPU s', goals['wave-mooring']],
+  ['jonswap 200 components, 600 s, default rows, CSV, sim s per CPU s', goals['jonswap (200 components)']],
+  ['free-roll, default rows, CSV, sim s per CPU s', goals['free-roll']],
+  ['CLI `--duration 1` wall ms / empty node', `${fmt(stat(cliTimes[0]).median)} / ${fmt(stat(cliTimes[1]).median)}`],
+]);
+say();
+say(`Bench wall time: ${fmt((nowMs() - started) / 1000)} s.`);
+if (!QUICK) writeFileSync(new URL('../docs/performance.md', import.meta.url), md.join('\n') + '\n');
