@@ -67,21 +67,21 @@ function interleaved(jobs: (() => () => void)[], rounds = ROUNDS, clock: () => n
 // ------------------------------------------------------------------------------------------------
 // Seakeep runs
 
-/** Grid states (12 per row) of a run to tEnd, from Seakeep's rows (motion columns back in SI). */
+/**
+ * Grid states (12 per row, every DT) of a run to tEnd from Seakeep's dense output: the same
+ * output work as numeric's sol.at() (states only; no wave or mooring channels).
+ */
 function seakeepGrid(p: Prepared, tEnd: number, out: Float64Array): number {
-  const sim = p.built.simulation;
-  let k = 0;
-  const D2R = Math.PI / 180;
-  sim.advance(tEnd, (row) => {
-    const o = 12 * k++;
-    // Row: t, x, y, z, roll, pitch, yaw (deg), u, v, w, p, q, r (deg/s); state: nu then eta.
-    out[o] = row[7]; out[o + 1] = row[8]; out[o + 2] = row[9];
-    out[o + 3] = row[10] * D2R; out[o + 4] = row[11] * D2R; out[o + 5] = row[12] * D2R;
-    out[o + 6] = row[1]; out[o + 7] = row[2]; out[o + 8] = row[3];
-    out[o + 9] = row[4] * D2R; out[o + 10] = row[5] * D2R; out[o + 11] = row[6] * D2R;
-  });
-  if (sim.failure) throw new Error(sim.failure.message);
-  return k;
+  const integ = p.built.simulation.integrator;
+  const n = Math.round(tEnd / DT) + 1;
+  const x = new Float64Array(12);
+  for (let k = 0; k < n; k++) {
+    const tk = Math.min(k * DT, tEnd);
+    while (integ.t < tk) if (!integ.step(Infinity).ok) throw new Error('integration failed');
+    integ.interpolate(x, tk);
+    out.set(x, 12 * k);
+  }
+  return n;
 }
 
 /** Normalised error on every state: max over states of max|y - ref| / max(range, floor). */
@@ -149,12 +149,14 @@ function bytesPerStep(s: Scenario): number {
   const copy = new Float64Array(sim.channels.length);
   const onRow = (row: Float64Array) => { copy.set(row); };
   while (sim.stats.accepted < 6000) sim.advance(sim.time + 5, onRow);
+  const b0 = newSpaceUsed(), b1 = newSpaceUsed();
+  const overhead = Math.max(0, b1 - b0); // the statistics call itself
   let best = Infinity;
   for (let a = 0; a < 5; a++) {
     const s0 = sim.stats.accepted, h0 = newSpaceUsed();
     sim.advance(sim.time + 300 * (sim.time / sim.stats.accepted), onRow);
     const h1 = newSpaceUsed();
-    if (h1 >= h0) best = Math.min(best, (h1 - h0) / (sim.stats.accepted - s0));
+    if (h1 >= h0) best = Math.min(best, Math.max(0, h1 - h0 - overhead) / (sim.stats.accepted - s0));
   }
   return best;
 }
