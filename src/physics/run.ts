@@ -7,6 +7,7 @@ import type { ValidationIssue } from './scenario/paramSpec.ts';
 import { SECTION_BUILDERS, validate } from './scenario/sections.ts';
 import { scenarioToJson } from './scenario/validate.ts';
 import { csvPreamble, csvRow, csvTrailer } from './output/csv.ts';
+import { STEPS_PER_CLOCK_CHECK } from './scenario/limits.ts';
 
 export interface Prepared {
   readonly built: BuiltSimulation;
@@ -25,23 +26,83 @@ export function prepareScenario(input: unknown): PrepareResult {
   return { ok: true, value: { built: built.value, scenarioJson: scenarioToJson(valid.scenario) } };
 }
 
+/** How a CSV run may end early, and its caps. */
+export interface CsvRunOptions {
+  /** Simulated end time (the scenario's when omitted). */
+  readonly duration?: number;
+  /** Looked at every STEPS_PER_CLOCK_CHECK steps: a reason ('interrupted') stops the run there. */
+  readonly shouldStop?: () => string | null;
+  /** Stop (reason 'output cap of N bytes reached') before writing more than this. */
+  readonly maxBytes?: number;
+  /** Called every few hundred rows with the simulated time reached (progress lines). */
+  readonly onProgress?: (t: number, end: number) => void;
+}
+
+export interface CsvRunResult {
+  /** The integration failure, if any (rows before it are written). */
+  readonly failure: string | null;
+  /** Why the run stopped early (a limit, a signal), if it did; the trailer says so. */
+  readonly stopped: string | null;
+  readonly rows: number;
+  /** Characters written (the CSV is ASCII but for scenario strings). */
+  readonly bytes: number;
+  /** Time of the last row written (-Infinity when none). */
+  readonly lastRowTime: number;
+}
+
+/**
+ * A CSV run as a generator: it yields (the simulated time) every STEPS_PER_CLOCK_CHECK steps so
+ * that a driver can give an event loop a turn (signals) or look at a clock; its steps and rows
+ * are exactly those of one advance call. A run stopped early ends with a trailer saying so:
+ * `# interrupted at t = 12.35 s: 248 rows written; the run to 60 s is not complete`.
+ */
+export function* csvRunSteps(prepared: Prepared, command: string, write: (chunk: string) => void, options: CsvRunOptions = {}): Generator<number, CsvRunResult> {
+  const { built, scenarioJson } = prepared;
+  const sim = built.simulation;
+  const end = options.duration ?? built.duration;
+  const maxBytes = options.maxBytes ?? Infinity;
+  let bytes = 0, rows = 0, lastRowTime = -Infinity, stopped: string | null = null;
+  const put = (text: string) => { if (text) { bytes += text.length; write(text); } };
+  put(csvPreamble({ command, scenario: scenarioJson, derived: built.derived }, sim.channels));
+  let buffer = '';
+  const flushEvery = 256;
+  let pending = 0;
+  const flush = () => { put(buffer); rows += pending; pending = 0; buffer = ''; };
+  while (!sim.reached(end) && stopped === null) {
+    const ok = sim.advance(end, (row) => {
+      if (stopped !== null) return;
+      const line = csvRow(row);
+      if (bytes + buffer.length + line.length > maxBytes) { stopped = `output cap of ${maxBytes} bytes reached`; return; }
+      buffer += line;
+      lastRowTime = row[0];
+      if (++pending % flushEvery === 0) { flush(); options.onProgress?.(lastRowTime, end); }
+    }, STEPS_PER_CLOCK_CHECK);
+    if (!ok) break;
+    stopped ??= options.shouldStop?.() ?? null;
+    yield sim.time;
+  }
+  flush();
+  const failure = sim.failure ? sim.failure.message : null;
+  put(csvTrailer(sim.warnings, sim.events, failure));
+  if (stopped !== null) {
+    put(`# ${stopped} at t = ${Number.isFinite(lastRowTime) ? lastRowTime : built.simulation.t0} s: ${rows} rows written; the run to ${end} s is not complete\n`);
+  }
+  return { failure, stopped, rows, bytes, lastRowTime };
+}
+
+/** Drives csvRunSteps to its end in one go (the worker's export, tests, scripts). */
+export function runCsv(prepared: Prepared, command: string, write: (chunk: string) => void, options: CsvRunOptions = {}): CsvRunResult {
+  const run = csvRunSteps(prepared, command, write, options);
+  for (;;) {
+    const r = run.next();
+    if (r.done) return r.value;
+  }
+}
+
 /**
  * Runs to `duration` (the scenario's when omitted), streaming CSV text through `write`.
  * Returns the failure message if the integration stopped early (rows before it are written).
  */
 export function runToCsv(prepared: Prepared, command: string, write: (chunk: string) => void, duration?: number): string | null {
-  const { built, scenarioJson } = prepared;
-  const sim = built.simulation;
-  write(csvPreamble({ command, scenario: scenarioJson, derived: built.derived }, sim.channels));
-  let buffer = '';
-  const flushEvery = 256;
-  let n = 0;
-  sim.advance(duration ?? built.duration, (row) => {
-    buffer += csvRow(row);
-    if (++n % flushEvery === 0) { write(buffer); buffer = ''; }
-  });
-  write(buffer);
-  const failure = sim.failure ? sim.failure.message : null;
-  write(csvTrailer(sim.warnings, sim.events, failure));
-  return failure;
+  return runCsv(prepared, command, write, { duration }).failure;
 }

@@ -80,14 +80,18 @@ export class Simulation {
    * tEnd when a row needs it and keeps that state, so advancing in many slices (the browser)
    * gives bit-identical rows to one call (the CLI). Returns false if the integration failed
    * (see `failure`); the rows before the failure have been emitted.
+   * With `maxSteps` it also returns (true) after that many steps, so that a caller can look at
+   * its clock; calling again with the same tEnd continues exactly as one call would
+   * (`reached(tEnd)` says whether it got there).
    */
-  advance(tEnd: number, onRow: (row: Float64Array) => void): boolean {
+  advance(tEnd: number, onRow: (row: Float64Array) => void, maxSteps = Infinity): boolean {
     if (this.failure) return false;
     const integ = this.integrator;
     const eps = 1e-9 * this.outputInterval;
-    for (;;) {
+    for (let steps = 0; ; steps++) {
       this.emitUpTo(onRow, tEnd);
       if (this.nextSampleTime > tEnd + eps) return true;
+      if (steps >= maxSteps) return true;
       const outcome = integ.step(Infinity);
       if (!outcome.ok) {
         this.failure = outcome.failure;
@@ -105,6 +109,11 @@ export class Simulation {
         if (!restart.ok) { this.failure = restart.failure; return false; }
       }
     }
+  }
+
+  /** Whether every row up to tEnd has been emitted. */
+  reached(tEnd: number): boolean {
+    return this.nextSampleTime > tEnd + 1e-9 * this.outputInterval;
   }
 
   /** Time of the last row emitted (-Infinity before the first). */

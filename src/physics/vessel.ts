@@ -80,6 +80,9 @@ export type ParticularsResult =
 const LIGHTSHIP_R44_OVER_B = 0.4;
 const LIGHTSHIP_R55_OVER_L = 0.25;
 
+/** Smallest draft accepted, as a fraction of the depth. */
+export const MIN_DRAFT_FRACTION = 0.01;
+
 export function deriveBargeParticulars(load: BargeLoading, env: Environment): ParticularsResult {
   const { length: L, breadth: B, depth: D } = load;
   const issues: { path: string; message: string }[] = [];
@@ -96,6 +99,10 @@ export function deriveBargeParticulars(load: BargeLoading, env: Environment): Pa
   const draft = volume / waterplaneArea;
   if (!(draft < D)) {
     issues.push({ path: 'vessel.fullness', message: `this loading sinks the barge: displacement ${(mass / 1000).toFixed(1)} t needs a draft of ${draft.toFixed(3)} m, more than the depth ${D} m (reduce vessel.fullness below ${maxFullness(load, env).toFixed(3)} or the lightship mass)` });
+  }
+  if (draft < MIN_DRAFT_FRACTION * D) {
+    // A barge floating on a film of water: the closed-form coefficients (B/T, BM = B^2/12T) are meaningless there.
+    issues.push({ path: 'vessel.lightship_mass_kg', message: `this loading floats the barge at a draft of ${draft.toPrecision(3)} m, less than ${MIN_DRAFT_FRACTION * 100} % of the depth ${D} m (${(MIN_DRAFT_FRACTION * D).toPrecision(3)} m): raise vessel.lightship_mass_kg (${load.lightshipMass} kg) or vessel.fullness (${load.fullness})` });
   }
   if (issues.length > 0) return { ok: false, issues };
 

@@ -13,6 +13,10 @@ import {
   submergedWeightFromMass, type HullBox, type MooringLineDef,
 } from './system.ts';
 import { hypot } from '../detmath.ts';
+import { MAX_MOORING_LINES } from '../scenario/limits.ts';
+
+/** Characters of a mooring line's name. */
+export const MAX_LINE_NAME_CHARS = 200;
 
 const GROUP = 'Mooring';
 
@@ -180,6 +184,10 @@ export function parseMooringLines(value: unknown, waterDepth?: number, rhoWater 
     return { lines, issues };
   }
   if (value.length === 0) issues.push({ path: 'mooring.lines', message: 'must hold at least one line (or leave it out for the four-corner spread)' });
+  if (value.length > MAX_MOORING_LINES) {
+    issues.push({ path: 'mooring.lines', message: `holds ${value.length} lines, beyond the limit of ${MAX_MOORING_LINES}` });
+    return { lines, issues };
+  }
   value.forEach((entry: unknown, i: number) => {
     const at = `mooring.lines[${i}]`;
     if (!isRecord(entry)) { issues.push({ path: at, message: `must be an object (got ${describe(entry)})` }); return; }
@@ -187,8 +195,8 @@ export function parseMooringLines(value: unknown, waterDepth?: number, rhoWater 
     for (const key of Object.keys(entry)) {
       if (!LINE_KEYS.has(key)) issues.push({ path: `${at}.${key}`, message: `unknown field '${key.length > 80 ? `${key.slice(0, 80)}...` : key}' of ${at} (known: ${[...LINE_KEYS].join(', ')})` });
     }
-    if (entry.name !== undefined && (typeof entry.name !== 'string' || entry.name.length > 200)) {
-      issues.push({ path: `${at}.name`, message: `must be a text of at most 200 characters (got ${describe(entry.name)})` });
+    if (entry.name !== undefined && (typeof entry.name !== 'string' || entry.name.length > MAX_LINE_NAME_CHARS)) {
+      issues.push({ path: `${at}.name`, message: `must be a text of at most ${MAX_LINE_NAME_CHARS} characters (got ${describe(entry.name)})` });
     }
     const num = (key: string, what: string, positive: boolean, required: boolean): number | null => {
       const v = entry[key];

@@ -1,30 +1,78 @@
 /**
- * Input limits shared by every way a scenario arrives as text: an uploaded file, a URL payload
- * (the '#scenario=' hash), localStorage, the CLI. Pure (ES library only), so the browser and the
- * CLI refuse the same inputs with the same messages. Nothing here throws on any input.
+ * Every input and work limit of Seakeep, in one place. Every entrance (CLI file and stdin, --set,
+ * page upload, share link, localStorage, worker messages) refuses with these limits and these
+ * messages; docs/robustness.md's table is checked against LIMITS by a test. Pure (ES library
+ * only). Nothing here throws on any input.
  *
- * A complete scenario is about 3 kB of JSON; one with a hundred explicit mooring lines is under
- * 50 kB. The limits below leave a wide margin while keeping a page from freezing on a huge paste.
+ * A complete scenario is about 3 kB of JSON; one with 64 explicit mooring lines about 15 kB.
  */
 import type { ValidationIssue } from './paramSpec.ts';
 import { isPlainObject } from './validate.ts';
 
-/** Largest scenario text accepted from a file, localStorage or a text box (characters; bytes for a File's size). */
+/** Largest scenario text accepted from a file, stdin, localStorage or a text box (characters; bytes for a File or a stream). */
 export const MAX_SCENARIO_TEXT_CHARS = 1_000_000;
 /** Largest '#scenario=' payload (base64url characters), well below what browsers keep in a URL. */
 export const MAX_URL_PAYLOAD_CHARS = 100_000;
 /** Deepest nesting of arrays and objects accepted in scenario JSON (a real scenario needs 4). */
 export const MAX_JSON_DEPTH = 32;
-/** Proposed ceiling on explicit mooring lines (see docs/robustness.md); not enforced by validation yet. */
-export const PROPOSED_MAX_MOORING_LINES = 64;
+/** Explicit mooring lines (mooring.lines). */
+export const MAX_MOORING_LINES = 64;
+/** Scenario events (a scheduled list of changes); reserved for the `events` list. */
+export const MAX_EVENTS = 1000;
+/** Elements of any one JSON array in a scenario (the largest legitimate ones are the lists above). */
+export const MAX_ARRAY_ITEMS = 1000;
+/** Characters of any one JSON string or object key in a scenario. */
+export const MAX_STRING_CHARS = 2000;
+/** Characters of one CLI argument (a --set path=value, a file name). */
+export const MAX_ARGUMENT_CHARS = 4096;
+/** Shown part of a path, a name or a value echoed in a message. */
+export const MAX_ECHO_CHARS = 80;
+/** Estimated wall time per simulated second beyond which a scenario is refused at validation (s). */
+export const MAX_WALL_PER_SIM_SECOND_S = 10;
+/** Estimated wall time of a whole CLI run beyond which it needs --allow-long (s). */
+export const CLI_WORK_BUDGET_S = 600;
+/** CLI output caps, raised with --max-rows and --max-bytes. */
+export const CLI_MAX_ROWS = 10_000_000;
+export const CLI_MAX_BYTES = 2_000_000_000;
+/** The page's CSV export (built in memory) refuses beyond this estimated size (bytes). */
+export const EXPORT_MAX_BYTES = 200_000_000;
+/** The page's record of rows is held below this many bytes (the oldest rows are dropped beyond). */
+export const RECORD_MAX_BYTES = 100_000_000;
+/** The page's record also keeps at most this many rows. */
+export const RECORD_MAX_ROWS = 200_000;
+/** Integrator steps between two looks at the clock in the worker and in the CLI. */
+export const STEPS_PER_CLOCK_CHECK = 8;
 
-export type InputSource = 'file' | 'url' | 'storage' | 'text';
+/** The table of docs/robustness.md (a test checks that the page lists exactly these). */
+export const LIMITS: readonly { readonly name: string; readonly value: number; readonly unit: string; readonly what: string }[] = [
+  { name: 'MAX_SCENARIO_TEXT_CHARS', value: MAX_SCENARIO_TEXT_CHARS, unit: 'characters (bytes for a file or stream)', what: 'scenario text: CLI file and stdin, upload, localStorage, decoded link; at most limit + 1 bytes are read' },
+  { name: 'MAX_URL_PAYLOAD_CHARS', value: MAX_URL_PAYLOAD_CHARS, unit: 'base64url characters', what: '`#scenario=` payload, checked before decoding' },
+  { name: 'MAX_JSON_DEPTH', value: MAX_JSON_DEPTH, unit: 'levels', what: 'nesting of arrays and objects, checked before parsing (text) or before validation (worker messages)' },
+  { name: 'MAX_MOORING_LINES', value: MAX_MOORING_LINES, unit: 'lines', what: '`mooring.lines`' },
+  { name: 'MAX_EVENTS', value: MAX_EVENTS, unit: 'entries', what: 'a scenario `events` list' },
+  { name: 'MAX_ARRAY_ITEMS', value: MAX_ARRAY_ITEMS, unit: 'elements', what: 'any one JSON array of a scenario' },
+  { name: 'MAX_STRING_CHARS', value: MAX_STRING_CHARS, unit: 'characters', what: 'any one JSON string or key of a scenario' },
+  { name: 'MAX_ARGUMENT_CHARS', value: MAX_ARGUMENT_CHARS, unit: 'characters', what: 'one CLI argument (`--set path=value`, a file name)' },
+  { name: 'MAX_ECHO_CHARS', value: MAX_ECHO_CHARS, unit: 'characters', what: 'a path, name or value echoed in a message (longer ones are cut, control characters escaped)' },
+  { name: 'MAX_WALL_PER_SIM_SECOND_S', value: MAX_WALL_PER_SIM_SECOND_S, unit: 's', what: 'estimated wall time per simulated second (`estimateWork`); beyond it validation refuses the scenario' },
+  { name: 'CLI_WORK_BUDGET_S', value: CLI_WORK_BUDGET_S, unit: 's', what: 'estimated wall time of a CLI run; beyond it the CLI needs `--allow-long`' },
+  { name: 'CLI_MAX_ROWS', value: CLI_MAX_ROWS, unit: 'rows', what: 'CLI output rows, computed before the run (`--max-rows` raises it)' },
+  { name: 'CLI_MAX_BYTES', value: CLI_MAX_BYTES, unit: 'bytes', what: 'CLI output size, estimated before the run and counted while writing (`--max-bytes` raises it)' },
+  { name: 'EXPORT_MAX_BYTES', value: EXPORT_MAX_BYTES, unit: 'bytes', what: 'the page\'s *Export CSV (as CLI)*, estimated before the run' },
+  { name: 'RECORD_MAX_BYTES', value: RECORD_MAX_BYTES, unit: 'bytes', what: 'the page\'s row record (oldest rows dropped beyond, with a notice)' },
+  { name: 'RECORD_MAX_ROWS', value: RECORD_MAX_ROWS, unit: 'rows', what: 'the page\'s row record' },
+  { name: 'STEPS_PER_CLOCK_CHECK', value: STEPS_PER_CLOCK_CHECK, unit: 'steps', what: 'integrator steps between looks at the clock (worker pause/stop, CLI `--max-wall`, signals)' },
+];
+
+export type InputSource = 'file' | 'url' | 'storage' | 'text' | 'stdin' | 'message';
 
 const SOURCE_WORDS: Record<InputSource, string> = {
   file: 'a scenario file',
   url: 'a scenario link',
   storage: 'a stored scenario',
   text: 'scenario text',
+  stdin: 'the scenario on stdin',
+  message: 'a scenario message',
 };
 
 /** The size limit for a source (characters of text; the base64url payload for 'url'). */
@@ -33,16 +81,17 @@ export function sizeLimitFor(source: InputSource): number {
 }
 
 /**
- * Checks a length (characters, or a File's size in bytes) against the limit of its source.
+ * Checks a length (characters, or a size in bytes) against the limit of its source.
  * Returns null when it fits, else one issue with a message naming the limit.
  */
 export function checkInputSize(length: number, source: InputSource = 'file', name?: string): ValidationIssue | null {
   const limit = sizeLimitFor(source);
   if (Number.isFinite(length) && length >= 0 && length <= limit) return null;
-  const what = name ? `${truncate(name, 80)} (${SOURCE_WORDS[source]})` : SOURCE_WORDS[source];
+  const what = name ? `${safeText(name)} (${SOURCE_WORDS[source]})` : SOURCE_WORDS[source];
+  const over = length === limit + 1 ? `more than ${sizeText(limit)}` : sizeText(length);
   return {
     path: '(scenario)',
-    message: `${what} is ${sizeText(length)}, more than the ${sizeText(limit)} limit; a complete scenario is about 3 kB`,
+    message: `${what} is ${over}, beyond the ${sizeText(limit)} limit; a complete scenario is about 3 kB`,
   };
 }
 
@@ -59,14 +108,15 @@ export interface ParseTextOptions {
 
 /**
  * Safely turns scenario text into a JSON object, ready for validate()/prepareScenario():
- * refuses non-text, text over the size limit, nesting deeper than MAX_JSON_DEPTH, invalid JSON
- * (with the parser's position) and JSON that is not an object. A leading byte-order mark is
- * ignored. Never throws. It does not validate the scenario's fields: pass `value` on for that.
+ * refuses non-text, text over the size limit, nesting deeper than MAX_JSON_DEPTH, arrays,
+ * strings or keys over their limits, duplicate keys (naming the path), invalid JSON (with the
+ * parser's position) and JSON that is not an object. One BOM rule for every entrance: a leading
+ * byte-order mark is ignored. Never throws. It does not validate the scenario's fields.
  */
 export function parseScenarioText(text: unknown, options: ParseTextOptions = {}): ParseTextResult {
   const source = options.source ?? 'file';
-  const what = options.name ? truncate(options.name, 80) : SOURCE_WORDS[source];
-  const fail = (message: string): ParseTextResult => ({ ok: false, issues: [{ path: '(scenario)', message }] });
+  const what = options.name ? safeText(options.name) : SOURCE_WORDS[source];
+  const fail = (message: string, path = '(scenario)'): ParseTextResult => ({ ok: false, issues: [{ path, message }] });
   if (typeof text !== 'string') return fail(`${what} must be text, got ${text === null ? 'null' : typeof text}`);
   // For a URL the limit applies to the encoded payload, checked by the caller with checkInputSize;
   // the decoded text is held to the general limit.
@@ -74,14 +124,14 @@ export function parseScenarioText(text: unknown, options: ParseTextOptions = {})
   if (size) return { ok: false, issues: [size] };
   const body = text.charCodeAt(0) === 0xfeff ? text.slice(1) : text;
   if (body.trim() === '') return fail(`${what} is empty: expected a JSON object such as {"vessel": {"fullness": 0.6}}`);
-  const depth = jsonDepth(body);
-  if (depth > MAX_JSON_DEPTH) return fail(`${what} nests arrays and objects ${depth} deep, more than the limit of ${MAX_JSON_DEPTH}`);
+  const structure = scanJsonText(body);
+  if (structure) return fail(`${what}: ${structure.message}`, structure.path);
   let parsed: unknown;
   try {
     parsed = JSON.parse(body);
   } catch (e) {
     const detail = e instanceof Error ? e.message : String(e);
-    return fail(`${what} is not valid JSON: ${truncate(detail.replace(/[\r\n]+/g, ' '), 200)}`);
+    return fail(`${what} is not valid JSON: ${safeText(detail, 200)}`);
   }
   if (!isPlainObject(parsed)) {
     const got = parsed === null ? 'null' : Array.isArray(parsed) ? 'an array' : typeof parsed;
@@ -90,16 +140,13 @@ export function parseScenarioText(text: unknown, options: ParseTextOptions = {})
   return { ok: true, value: parsed };
 }
 
-/**
- * The deepest nesting of '[' and '{' outside strings (an upper bound for malformed text).
- * Linear, no recursion, so it is safe on any input.
- */
+/** The deepest nesting of '[' and '{' outside strings (an upper bound for malformed text). Linear. */
 export function jsonDepth(text: string): number {
   let depth = 0, max = 0, inString = false;
   for (let i = 0; i < text.length; i++) {
     const c = text.charCodeAt(i);
     if (inString) {
-      if (c === 0x5c) i++; // backslash: skip the escaped character
+      if (c === 0x5c) i++;
       else if (c === 0x22) inString = false;
     } else if (c === 0x22) inString = true;
     else if (c === 0x5b || c === 0x7b) { if (++depth > max) max = depth; }
@@ -108,13 +155,201 @@ export function jsonDepth(text: string): number {
   return max;
 }
 
-function sizeText(n: number): string {
+interface Frame { readonly isObject: boolean; readonly path: string; keys: Set<string> | null; count: number; pendingKey: string | null }
+
+/**
+ * One linear pass over JSON text (no recursion, never throws): the first structural problem,
+ * with the path where it is (`mooring.lines[3].name`), or null. Checks depth, array lengths,
+ * string and key lengths and duplicate keys; the grammar itself is left to JSON.parse.
+ */
+export function scanJsonText(text: string): ValidationIssue | null {
+  const stack: Frame[] = [];
+  let expectKey = false;
+  const here = (): string => {
+    const top = stack[stack.length - 1];
+    if (!top) return '(scenario)';
+    if (top.isObject) return top.pendingKey !== null ? join(top.path, top.pendingKey) : top.path || '(scenario)';
+    return `${top.path}[${top.count}]`;
+  };
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (c === 0x22) {
+      const start = i;
+      for (i++; i < text.length; i++) {
+        const d = text.charCodeAt(i);
+        if (d === 0x5c) i++;
+        else if (d === 0x22) break;
+      }
+      const length = i - start - 1;
+      const top = stack[stack.length - 1];
+      if (top && top.isObject && expectKey) {
+        let key: string;
+        try { key = JSON.parse(text.slice(start, i + 1)) as string; } catch { return null; } // left to JSON.parse
+        if (key.length > MAX_STRING_CHARS) return { path: top.path || '(scenario)', message: `a key of ${key.length} characters in ${top.path || 'the scenario'}, beyond the ${MAX_STRING_CHARS}-character limit` };
+        if (top.keys!.has(key)) return { path: join(top.path, key), message: `duplicate key '${safeText(key)}' in ${top.path || 'the scenario'}: each field may be given once` };
+        top.keys!.add(key);
+        top.pendingKey = key;
+        expectKey = false;
+      } else if (length > MAX_STRING_CHARS) {
+        return { path: here(), message: `a text of ${length} characters at ${here()}, beyond the ${MAX_STRING_CHARS}-character limit` };
+      }
+    } else if (c === 0x7b || c === 0x5b) {
+      if (stack.length >= MAX_JSON_DEPTH) {
+        return { path: here(), message: `nests arrays and objects more than ${MAX_JSON_DEPTH} deep (at ${here()}), beyond the limit of ${MAX_JSON_DEPTH}` };
+      }
+      const path = here();
+      stack.push({ isObject: c === 0x7b, path: path === '(scenario)' ? '' : path, keys: c === 0x7b ? new Set() : null, count: 0, pendingKey: null });
+      expectKey = c === 0x7b;
+    } else if (c === 0x7d || c === 0x5d) {
+      stack.pop();
+      expectKey = false;
+    } else if (c === 0x2c) {
+      const top = stack[stack.length - 1];
+      if (top && !top.isObject) {
+        top.count++;
+        const limit = arrayLimitFor(top.path);
+        if (top.count + 1 > limit) return { path: top.path, message: `${top.path} has more than ${limit} entries, beyond the limit of ${limit}` };
+      } else if (top) { top.pendingKey = null; expectKey = true; }
+    }
+  }
+  return null;
+}
+
+/** The length limit of the array at a path. */
+export function arrayLimitFor(path: string): number {
+  if (path === 'mooring.lines') return MAX_MOORING_LINES;
+  if (path === 'events') return MAX_EVENTS;
+  return MAX_ARRAY_ITEMS;
+}
+
+/**
+ * The same structural limits for a value that arrives already parsed (a worker message, a
+ * deep-cloned panel scenario): depth, array lengths, string and key lengths. Iterative; stops at
+ * the first problem. Never throws (a cyclic value is reported as too deep).
+ */
+export function checkScenarioValue(value: unknown): ValidationIssue | null {
+  const stack: { v: unknown; path: string; depth: number }[] = [{ v: value, path: '', depth: 0 }];
+  let visited = 0;
+  while (stack.length > 0) {
+    const { v, path, depth } = stack.pop()!;
+    const at = path || '(scenario)';
+    if (++visited > 200_000) return { path: '(scenario)', message: `the scenario holds more than 200000 values, beyond any scenario the limits allow` };
+    if (typeof v === 'string') {
+      if (v.length > MAX_STRING_CHARS) return { path: at, message: `a text of ${v.length} characters at ${at}, beyond the ${MAX_STRING_CHARS}-character limit` };
+      continue;
+    }
+    if (typeof v !== 'object' || v === null) continue;
+    if (depth >= MAX_JSON_DEPTH) return { path: at, message: `nests arrays and objects more than ${MAX_JSON_DEPTH} deep (at ${at}), beyond the limit of ${MAX_JSON_DEPTH}` };
+    if (Array.isArray(v)) {
+      const limit = arrayLimitFor(path);
+      if (v.length > limit) return { path: at, message: `${at} has ${v.length} entries, beyond the limit of ${limit}` };
+      for (let i = v.length - 1; i >= 0; i--) stack.push({ v: v[i], path: `${path}[${i}]`, depth: depth + 1 });
+    } else {
+      const keys = Object.keys(v);
+      for (let i = keys.length - 1; i >= 0; i--) {
+        const k = keys[i];
+        if (k.length > MAX_STRING_CHARS) return { path: at, message: `a key of ${k.length} characters in ${at}, beyond the ${MAX_STRING_CHARS}-character limit` };
+        stack.push({ v: (v as Record<string, unknown>)[k], path: join(path, k), depth: depth + 1 });
+      }
+    }
+  }
+  return null;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Work
+
+/** What the cost of a run depends on. */
+export interface WorkShape {
+  /** Mooring lines solved at every right-hand side. */
+  readonly lines: number;
+  /** Wave components summed at every right-hand side and row. */
+  readonly components: number;
+  readonly maxStep_s: number;
+  readonly outputInterval_s: number;
+  /** Columns of a row. */
+  readonly channels: number;
+}
+
+/**
+ * Cost coefficients (microseconds, measured on the shared 2-core development machine, rounded
+ * up): one right-hand side, per line and per wave component; one output row likewise.
+ */
+const RHS_US = { base: 2, perLine: 4, perComponent: 0.1 } as const;
+const ROW_US = { base: 5, perLine: 4, perComponent: 0.2, perChannel: 0.3 } as const;
+/** Right-hand sides per Dormand-Prince step (FSAL: 6 new stages). */
+const RHS_PER_STEP = 6;
+/** Steps per simulated second when the step size is not the limit (typical of the presets, rounded up). */
+const TYPICAL_STEPS_PER_S = 20;
+
+export interface WorkEstimate {
+  readonly stepsPerSimSecond: number;
+  readonly rowsPerSimSecond: number;
+  /** Estimated wall seconds per simulated second (a lower bound for stiff problems). */
+  readonly wallPerSimSecond: number;
+  /** Which of the two dominates: the integrator steps or the output rows. */
+  readonly dominant: 'steps' | 'rows';
+}
+
+/** Cost of a scenario per simulated second (lines x steps x components, and rows). */
+export function estimateWork(w: WorkShape): WorkEstimate {
+  const steps = Math.max(1 / w.maxStep_s, TYPICAL_STEPS_PER_S);
+  const rows = 1 / w.outputInterval_s;
+  const stepUs = steps * RHS_PER_STEP * (RHS_US.base + RHS_US.perLine * w.lines + RHS_US.perComponent * w.components);
+  const rowUs = rows * (ROW_US.base + ROW_US.perLine * w.lines + ROW_US.perComponent * w.components + ROW_US.perChannel * w.channels);
+  return { stepsPerSimSecond: steps, rowsPerSimSecond: rows, wallPerSimSecond: (stepUs + rowUs) * 1e-6, dominant: stepUs >= rowUs ? 'steps' : 'rows' };
+}
+
+/** Validation's refusal of a scenario too heavy to run near real time, naming the field that drives it. */
+export function checkWork(w: WorkShape): ValidationIssue | null {
+  const e = estimateWork(w);
+  if (e.wallPerSimSecond <= MAX_WALL_PER_SIM_SECOND_S) return null;
+  const path = e.dominant === 'steps' ? 'solver.max_step_s' : 'simulation.output_interval_s';
+  const value = e.dominant === 'steps' ? w.maxStep_s : w.outputInterval_s;
+  return {
+    path,
+    message: `${path} = ${value} s with ${w.lines} mooring lines and ${w.components} wave components would cost about ${e.wallPerSimSecond.toFixed(0)} s of wall time per simulated second (${Math.round(e.stepsPerSimSecond)} steps and ${Math.round(e.rowsPerSimSecond)} rows per simulated second), beyond the ${MAX_WALL_PER_SIM_SECOND_S} s limit: raise ${path}, or use fewer lines or components`,
+  };
+}
+
+/** Rows and bytes of a CSV run to `duration`, before it starts (an upper estimate of the bytes). */
+export function estimateOutput(duration: number, outputInterval: number, channels: number): { rows: number; bytes: number } {
+  const rows = Math.floor(duration / outputInterval + 1e-9) + 1;
+  // Shortest round-trip numbers: at most 24 characters and a separator; 4 kB of comments.
+  return { rows, bytes: rows * channels * 25 + 4096 };
+}
+
+// ------------------------------------------------------------------------------------------------
+// Text
+
+/**
+ * Text safe to echo in a message, a CSV comment or a terminal: control characters (C0, DEL, C1,
+ * line and paragraph separators) shown as escapes (\n, \x1b, \u2028), cut to `max` characters.
+ */
+export function safeText(s: string, max = MAX_ECHO_CHARS): string {
+  const cut = s.length > max ? `${s.slice(0, max)}... (${s.length} characters)` : s;
+  return escapeControl(cut);
+}
+
+/** Control characters as visible escapes; everything else unchanged. */
+export function escapeControl(s: string): string {
+  return s.replace(/[\u0000-\u001f\u007f-\u009f\u2028\u2029]/g, (ch) => {
+    const c = ch.charCodeAt(0);
+    if (c === 0x0a) return '\\n';
+    if (c === 0x0d) return '\\r';
+    if (c === 0x09) return '\\t';
+    return c < 0x100 ? `\\x${c.toString(16).padStart(2, '0')}` : `\\u${c.toString(16).padStart(4, '0')}`;
+  });
+}
+
+export function sizeText(n: number): string {
   if (!Number.isFinite(n) || n < 0) return `an unknown size (${String(n)})`;
+  if (n >= 1e9) return `${(n / 1e9).toFixed(1)} GB`;
   if (n >= 1e6) return `${(n / 1e6).toFixed(n >= 1e7 ? 0 : 1)} MB`;
   if (n >= 1e3) return `${(n / 1e3).toFixed(n >= 1e4 ? 0 : 1)} kB`;
   return `${n} bytes`;
 }
 
-function truncate(s: string, n: number): string {
-  return s.length > n ? `${s.slice(0, n)}...` : s;
+function join(prefix: string, key: string): string {
+  return prefix ? `${prefix}.${key}` : key;
 }

@@ -4,7 +4,10 @@
  */
 import { CORE_SPEC } from './coreSpec.ts';
 import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
-import { num, type SectionBuilder } from './build.ts';
+import { environmentOf, num, particularsOf, type SectionBuilder } from './build.ts';
+import { checkWork } from './limits.ts';
+import { MOTION_CHANNELS } from '../simulation.ts';
+import { WAVE_CHANNELS } from '../waves/waveLoads.ts';
 import { scenarioToJson, validateScenario, type ScenarioSection, type ScenarioValues, type ValidationResult } from './validate.ts';
 import { SEA_SPEC, buildSea } from '../waves/spec.ts';
 import { WaveLoadModel, radiationCoefficientsFor } from '../waves/waveLoads.ts';
@@ -70,8 +73,33 @@ const buildMooringSection: SectionBuilder = (scenario, p, env) => {
   return { ok: true, value: { forceModels: r.system ? [r.system] : [] } };
 };
 
+/** Lines, wave components and row width of a validated scenario: what its cost depends on. */
+export function workShapeOf(values: ScenarioValues, freeform: Readonly<Record<string, unknown>>) {
+  const explicit = freeform['mooring.lines'];
+  const lines = values['mooring.enabled'] === true ? (Array.isArray(explicit) ? explicit.length : 4) : 0;
+  const sea = values['sea.type'];
+  const components = sea === 'none' ? 0 : sea === 'regular' ? 1 : num(values, 'sea.irregular.components');
+  return {
+    lines, components,
+    maxStep_s: num(values, 'solver.max_step_s'),
+    outputInterval_s: num(values, 'simulation.output_interval_s'),
+    channels: MOTION_CHANNELS.length + (sea === 'none' ? 0 : WAVE_CHANNELS.length) + 4 * lines + 3,
+  };
+}
+
+const coreSection: ScenarioSection = {
+  spec: CORE_SPEC,
+  crossCheck(values, freeform) {
+    // The loading (draft, stability) is checked here, so a panel edit is refused with the field named.
+    const p = particularsOf(values, environmentOf(values));
+    if (!p.ok) return p.issues;
+    const work = checkWork(workShapeOf(values, freeform));
+    return work ? [work] : [];
+  },
+};
+
 export const SECTIONS: readonly ScenarioSection[] = [
-  { spec: CORE_SPEC },
+  coreSection,
   seaSection,
   mooringSection,
 ];
