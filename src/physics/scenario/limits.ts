@@ -333,6 +333,7 @@ export function safeText(s: string, max = MAX_ECHO_CHARS): string {
 
 /** Control characters as visible escapes; everything else unchanged. */
 export function escapeControl(s: string): string {
+  // eslint-disable-next-line no-control-regex -- matching control characters is the point
   return s.replace(/[\u0000-\u001f\u007f-\u009f\u2028\u2029]/g, (ch) => {
     const c = ch.charCodeAt(0);
     if (c === 0x0a) return '\\n';
