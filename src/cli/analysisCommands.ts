@@ -10,92 +10,33 @@
  * stderr), 3 integration failure. This module imports only types from main.ts: it is also the
  * entry of the worker threads, which must not run the CLI.
  */
-import { readFileSync, writeFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { isMainThread, receiveMessageOnPort, MessageChannel, Worker, workerData, type MessagePort } from 'node:worker_threads';
-import type { CliIo } from './main.ts';
+import type { CliIo } from './io.ts';
+import { openSink } from './io.ts';
+import { COMMANDS, parseCommand, OptionError as ArgError, type ParsedCommand } from './options.ts';
+import { scenarioOf } from './scenario.ts';
+import { escapeControl } from '../physics/scenario/limits.ts';
 import { runDecayAnalysis } from '../physics/analysis/decay.ts';
-import { DOF_NAMES, type DofName } from '../physics/analysis/linearModes.ts';
+import type { DofName } from '../physics/analysis/linearModes.ts';
 import { mooringCurveForScenario } from '../physics/analysis/mooringCurve.ts';
 import {
   parseOmegaList, raoCsvHeader, raoCsvRow, runRaoCase, type RaoCaseOutcome, type RaoOptions,
 } from '../physics/analysis/rao.ts';
-import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
-import { findParam } from '../physics/scenario/sections.ts';
-import { isPlainObject, parseTextValue, setPath } from '../physics/scenario/validate.ts';
 
 const EXIT_OK = 0;
 const EXIT_INVALID = 2;
 const EXIT_INTEGRATION = 3;
 
-class ArgError extends Error {}
-
-const COMMON = '[FILE.json | --preset NAME] [--set path=value ...]';
-export const ANALYSIS_USAGE: Readonly<Record<string, string>> = {
-  decay: `usage: npm run simulate -- decay ${COMMON} [--dof heave|roll|pitch|surge|sway|yaw] [--duration S] [--out FILE.csv]`,
-  rao: `usage: npm run simulate -- rao ${COMMON} --heading DEG --omega A:B:STEP|W1,W2,... [--amplitude M] [--jobs N] [--out FILE.csv]`,
-  'mooring-curve': `usage: npm run simulate -- mooring-curve ${COMMON} [--dof surge|sway] [--offsets A:B:STEP] [--out FILE.csv]`,
-};
-
 interface ParsedArgs {
   readonly scenario: Record<string, unknown>;
-  readonly options: Map<string, string>;
+  readonly options: ParsedCommand['values'];
 }
 
-/** Scenario (file or preset, then --set) and the command's own --options (each with one value). */
-function parseArgs(args: readonly string[], allowed: readonly string[]): ParsedArgs {
-  let file: string | null = null, preset: string | null = null;
-  const sets: string[] = [];
-  const options = new Map<string, string>();
-  for (let i = 0; i < args.length; i++) {
-    const a = args[i];
-    const value = () => {
-      if (i + 1 >= args.length) throw new ArgError(`${a} needs a value`);
-      return args[++i];
-    };
-    if (a === '--preset') preset = value();
-    else if (a === '--set') sets.push(value());
-    else if (a.startsWith('--')) {
-      const name = a.slice(2);
-      if (!allowed.includes(name)) throw new ArgError(`unknown option ${a}`);
-      options.set(name, value());
-    } else if (file === null) file = a;
-    else throw new ArgError(`unexpected argument '${a}'`);
-  }
-  if (file && preset) throw new ArgError('give either a scenario file or --preset, not both');
-  let scenario: Record<string, unknown> = {};
-  if (preset) {
-    const s = presetScenario(preset);
-    if (!s) throw new ArgError(`--preset: unknown preset '${preset}'; presets: ${PRESETS.map((p) => p.name).join(', ')}`);
-    scenario = s;
-  } else if (file) {
-    let parsed: unknown;
-    try { parsed = JSON.parse(readFileSync(file, 'utf8')); } catch (e) { throw new ArgError(`cannot read ${file} as JSON: ${(e as Error).message}`); }
-    if (!isPlainObject(parsed)) throw new ArgError(`${file} must hold a JSON object`);
-    scenario = parsed;
-  }
-  for (const s of sets) {
-    const eq = s.indexOf('=');
-    if (eq <= 0) throw new ArgError(`--set needs path=value, got '${s}'`);
-    const path = s.slice(0, eq);
-    const p = findParam(path);
-    if (!p) throw new ArgError(`--set ${path}: unknown field '${path}'`);
-    setPath(scenario, path, parseTextValue(p, s.slice(eq + 1)));
-  }
-  return { scenario, options };
-}
-
-function numberOption(o: Map<string, string>, name: string, lo: number, hi: number, dflt: number | null): number | null {
-  const text = o.get(name);
-  if (text === undefined) return dflt;
-  const v = Number(text);
-  if (!/^[-+]?\d*\.?\d+([eE][-+]?\d+)?$/.test(text.trim()) || !(v >= lo && v <= hi)) throw new ArgError(`--${name} must be a number in [${lo}, ${hi}], got '${text}'`);
-  return v;
-}
-
-function output(io: CliIo, out: string | undefined, text: string): void {
-  if (out) writeFileSync(out, text);
-  else io.stdout(text);
+/** Scenario (file, stdin or preset, then --set) and the command's own options, from its table in options.ts. */
+function parseArgs(name: string, args: readonly string[], io: CliIo): ParsedArgs {
+  const parsed = parseCommand(COMMANDS[name], args);
+  return { scenario: scenarioOf(parsed, io), options: parsed.values };
 }
 
 function invalidScenario(io: CliIo, issues: readonly { path: string; message: string }[]): number {
@@ -103,16 +44,13 @@ function invalidScenario(io: CliIo, issues: readonly { path: string; message: st
   return EXIT_INVALID;
 }
 
-function guarded(name: string, body: (args: readonly string[], io: CliIo) => number): (args: readonly string[], io: CliIo) => number {
-  return (args, io) => {
-    if (args.includes('--help') || args.includes('-h')) { io.stdout(`${ANALYSIS_USAGE[name]}\n`); return EXIT_OK; }
-    try {
-      return body(args, io);
-    } catch (e) {
-      if (e instanceof ArgError) { io.stderr(`${name}: ${e.message}\n${ANALYSIS_USAGE[name]}\n`); return EXIT_INVALID; }
-      throw e;
-    }
-  };
+/** The command line as a CSV comment: control characters escaped, so a name cannot add a row. */
+function commandComment(name: string, args: readonly string[]): string {
+  return `# seakeep ${name}: ${escapeControl([name, ...args].join(' '))}\n`;
+}
+
+function guarded(_name: string, body: (args: readonly string[], io: CliIo) => number): (args: readonly string[], io: CliIo) => number {
+  return body;
 }
 
 const fmt = (v: number | null | undefined) => (v == null || !Number.isFinite(v) ? '' : String(v));
@@ -121,18 +59,19 @@ const fmt = (v: number | null | undefined) => (v == null || !Number.isFinite(v) 
 // decay
 
 export const decayCommand = guarded('decay', (args, io) => {
-  const { scenario, options } = parseArgs(args, ['dof', 'duration', 'out']);
-  const dofText = options.get('dof');
-  if (dofText !== undefined && !(DOF_NAMES as readonly string[]).includes(dofText)) throw new ArgError(`--dof must be one of ${DOF_NAMES.join(', ')}, got '${dofText}'`);
-  const duration = numberOption(options, 'duration', 1e-3, 604800, null) ?? undefined;
-  const r = runDecayAnalysis(scenario, { dof: dofText as DofName | undefined, duration });
-  if (!r.ok) return invalidScenario(io, r.issues);
+  const { scenario, options } = parseArgs('decay', args, io);
+  const dofText = options.get('dof') as DofName | undefined;
+  const duration = options.get('duration') as number | undefined;
+  const sink = openSink(options.get('out') as string | undefined, io);
+  const r = runDecayAnalysis(scenario, { dof: dofText, duration });
+  if (!r.ok) { sink.close(); return invalidScenario(io, r.issues); }
   const d = r.value, m = d.measured, th = d.theory;
   const header = ['dof', 'column', 'equilibrium', 'period_sim_s', 'period_theory_damped_s', 'period_theory_undamped_s', 'period_error',
     'zeta_sim', 'zeta_theory', 'zeta_decoupled', 'zeta_error', 'up_crossings', 'peaks'];
   const row = [d.dof, d.column, fmt(d.mean), fmt(m.period), fmt(th?.dampedPeriod), fmt(th?.undampedPeriod), fmt(d.periodError),
     fmt(m.dampingRatio), fmt(th?.zeta), fmt(th?.zetaDecoupled), fmt(d.dampingError), String(m.upCrossings), String(m.peaks.length)];
-  output(io, options.get('out'), `# seakeep decay: ${['decay', ...args].join(' ')}\n${header.join(',')}\n${row.join(',')}\n`);
+  sink.write(`${commandComment('decay', args)}${header.join(',')}\n${row.join(',')}\n`);
+  sink.close();
   const pct = (v: number | null) => (v == null ? 'n/a' : `${(v * 100).toFixed(2)} %`);
   io.stderr(`${d.dof}: period ${m.period?.toFixed(4) ?? 'n/a'} s simulated vs ${th?.dampedPeriod.toFixed(4) ?? 'n/a'} s linear (${pct(d.periodError)}); `
     + `damping ratio ${m.dampingRatio?.toFixed(4) ?? 'n/a'} vs ${th?.zeta.toFixed(4) ?? 'n/a'} (${pct(d.dampingError)})\n`);
@@ -237,33 +176,37 @@ export function runRaoCasesParallel(
 }
 
 export const raoCommand = guarded('rao', (args, io) => {
-  const { scenario, options } = parseArgs(args, ['heading', 'omega', 'amplitude', 'jobs', 'out']);
-  const heading = numberOption(options, 'heading', -360, 360, null);
-  if (heading === null) throw new ArgError('--heading is required (deg: 180 head seas, 90 beam seas from port)');
-  const omegaText = options.get('omega');
-  if (omegaText === undefined) throw new ArgError('--omega is required (rad/s: A:B:STEP or W1,W2,...)');
+  const { scenario, options } = parseArgs('rao', args, io);
+  const heading = options.get('heading') as number;
+  const omegaText = options.get('omega') as string;
   const omegas = parseOmegaList(omegaText);
   if (!omegas || omegas.some((w) => w < 2 * Math.PI / 30 - 1e-12 || w > 4 * Math.PI + 1e-12)) {
-    throw new ArgError(`--omega must be positive frequencies in [${(2 * Math.PI / 30).toFixed(4)}, ${(4 * Math.PI).toFixed(4)}] rad/s (wave periods 0.5-30 s) as A:B:STEP or a comma list, got '${omegaText}'`);
+    throw new ArgError(`--omega must be positive frequencies in [${(2 * Math.PI / 30).toFixed(4)}, ${(4 * Math.PI).toFixed(4)}] rad/s (wave periods 0.5-30 s) as A:B:STEP or a comma list, got '${escapeControl(omegaText.slice(0, 80))}'`);
   }
-  const amplitude = numberOption(options, 'amplitude', 1e-4, 1, 0.01)!;
-  const jobs = Math.round(numberOption(options, 'jobs', 1, 256, defaultJobs(omegas.length))!);
+  const amplitude = (options.get('amplitude') as number | undefined) ?? 0.01;
+  const jobs = (options.get('jobs') as number | undefined) ?? defaultJobs(omegas.length);
   // Validate the first case before starting workers, so a bad scenario exits 2 at once.
   const first = runRaoCase(scenario, heading, omegas[0], { amplitude, maxSettle: 0, windowCycles: 2 });
   if (!first.ok) return invalidScenario(io, first.issues);
-  const progress = omegas.length > 1;
-  const outcomes = runRaoCasesParallel(scenario, heading, omegas, { amplitude }, jobs, (done, total, index) => {
-    if (progress) io.stderr(`rao: ${done}/${total} (omega ${omegas[index]} rad/s)\n`);
+  const sink = openSink(options.get('out') as string | undefined, io);
+  const progress = io.isTTY === true && options.get('quiet') !== true && omegas.length > 1;
+  sink.write(`${commandComment('rao', args)}# phase: e^{+i omega t}, relative to the wave elevation at the earth origin; NED signs (heave + down, roll + starboard down, pitch + bow up); td = time domain (least-squares fit), fd = frequency domain of the same linear model\n${raoCsvHeader().join(',')}\n`);
+  // Rows and progress in the order of the frequencies, each as soon as it and those before it are done.
+  const ready: (RaoCaseOutcome | undefined)[] = new Array(omegas.length);
+  let next = 0, failed = false, invalid: RaoCaseOutcome | null = null;
+  runRaoCasesParallel(scenario, heading, omegas, { amplitude }, jobs, (_done, total, index, outcome) => {
+    ready[index] = outcome;
+    for (; next < total && ready[next]; next++) {
+      const o = ready[next]!;
+      if (!o.ok) { invalid ??= o; continue; }
+      if (o.value.failure) { failed = true; io.stderr(`omega ${o.value.omega}: ${o.value.failure}\n`); }
+      for (const w of o.value.warnings) if (w.startsWith('rao.')) io.stderr(`warning ${w}\n`);
+      sink.write(`${raoCsvRow(o.value).map(String).join(',')}\n`);
+      if (progress) io.stderr(`rao: ${next + 1}/${total} (omega ${omegas[next]} rad/s)\n`);
+    }
   });
-  let text = `# seakeep rao: ${['rao', ...args].join(' ')}\n# phase: e^{+i omega t}, relative to the wave elevation at the earth origin; NED signs (heave + down, roll + starboard down, pitch + bow up); td = time domain (least-squares fit), fd = frequency domain of the same linear model\n${raoCsvHeader().join(',')}\n`;
-  let failed = false;
-  for (const o of outcomes) {
-    if (!o.ok) return invalidScenario(io, o.issues);
-    if (o.value.failure) { failed = true; io.stderr(`omega ${o.value.omega}: ${o.value.failure}\n`); }
-    for (const w of o.value.warnings) if (w.startsWith('rao.')) io.stderr(`warning ${w}\n`);
-    text += `${raoCsvRow(o.value).map(String).join(',')}\n`;
-  }
-  output(io, options.get('out'), text);
+  sink.close();
+  if (invalid !== null) return invalidScenario(io, (invalid as { ok: false; issues: { path: string; message: string }[] }).issues);
   return failed ? EXIT_INTEGRATION : EXIT_OK;
 });
 
@@ -284,24 +227,25 @@ function parseRange(text: string): number[] | null {
 }
 
 export const mooringCurveCommand = guarded('mooring-curve', (args, io) => {
-  const { scenario, options } = parseArgs(args, ['dof', 'offsets', 'out']);
-  const dof = options.get('dof') ?? 'surge';
-  if (dof !== 'surge' && dof !== 'sway') throw new ArgError(`--dof must be surge or sway, got '${dof}'`);
-  const offsetsText = options.get('offsets') ?? '-20:20:1';
+  const { scenario, options } = parseArgs('mooring-curve', args, io);
+  const dof = (options.get('dof') as 'surge' | 'sway' | undefined) ?? 'surge';
+  const offsetsText = (options.get('offsets') as string | undefined) ?? '-20:20:1';
   const offsets = parseRange(offsetsText);
-  if (!offsets || offsets.some((d) => Math.abs(d) > 150)) throw new ArgError(`--offsets must be A:B:STEP or a comma list of offsets within +-150 m, got '${offsetsText}'`);
+  if (!offsets || offsets.some((d) => Math.abs(d) > 150)) throw new ArgError(`--offsets must be A:B:STEP or a comma list of offsets within +-150 m, got '${escapeControl(offsetsText.slice(0, 80))}'`);
+  const sink = openSink(options.get('out') as string | undefined, io);
   const r = mooringCurveForScenario(scenario, dof, offsets);
-  if (!r.ok) return invalidScenario(io, r.issues);
+  if (!r.ok) { sink.close(); return invalidScenario(io, r.issues); }
   const c = r.value;
   const header = ['offset_m', 'restoring_force_kN', ...c.lineNames.map((_, k) => `line${k + 1}_tension_kN`)];
-  let text = `# seakeep mooring-curve: ${['mooring-curve', ...args].join(' ')}\n`
+  const text = commandComment('mooring-curve', args)
     + `# ${dof} offset from the mean pose [${Array.from(c.meanPose).map((v) => String(v)).join(', ')}] (m, rad), other DOFs held; restoring force = -tau_${dof === 'surge' ? 'X' : 'Y'}\n`
     + `# tangent stiffness at the mean pose (restoringStiffness): ${c.stiffnessAtMean} N/m\n`
-    + `# lines: ${c.lineNames.map((n, k) => `${k + 1} ${n}`).join('; ')}\n${header.join(',')}\n`;
+    + `# lines: ${c.lineNames.map((n, k) => `${k + 1} ${escapeControl(n)}`).join('; ')}\n${header.join(',')}\n`;
+  sink.write(text);
   c.offsets.forEach((d, i) => {
-    text += `${[d, c.force[i] / 1000, ...c.tensions.map((t) => t[i] / 1000)].map(String).join(',')}\n`;
+    sink.write(`${[d, c.force[i] / 1000, ...c.tensions.map((t) => t[i] / 1000)].map(String).join(',')}\n`);
   });
-  output(io, options.get('out'), text);
+  sink.close();
   return EXIT_OK;
 });
 

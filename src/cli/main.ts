@@ -1,125 +1,200 @@
 /**
  * The headless twin: the same physics core as the browser, from the command line.
- *   npm run simulate -- [FILE.json | --preset NAME] [--set path=value ...] [--duration S] [--out FILE.csv]
- * Exit codes: 0 success, 2 invalid input (message on stderr), 3 integration failure (rows up to
- * the failure are written).
+ *   npm run simulate -- [SUBCOMMAND] [FILE.json | - | --preset NAME] [--set path=value ...] [options]
+ * Every option, its unit, default and example: src/cli/options.ts (`npm run simulate -- help CMD`).
+ * Exit codes (EXIT_CODES there): 0 success, 2 invalid input, 3 integration failure, 4 output
+ * error, 5 stopped by a limit, 130/143 interrupted; rows computed before any of these are kept.
  */
-import { readFileSync, openSync, writeSync, closeSync } from 'node:fs';
-import { prepareScenario, runToCsv } from '../physics/run.ts';
-import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
-import { findParam } from '../physics/scenario/sections.ts';
-import { isPlainObject, parseTextValue, setPath } from '../physics/scenario/validate.ts';
-import { installStatics, runSubcommand, SUBCOMMANDS } from './subcommands.ts';
+import { isatty } from 'node:tty';
+import { csvRunSteps, prepareScenario, type CsvRunResult } from '../physics/run.ts';
+import {
+  CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, estimateOutput, estimateWork, sizeText,
+} from '../physics/scenario/limits.ts';
+import { validate, workShapeOf } from '../physics/scenario/sections.ts';
+import { InputError, OutputError, openSink, terminalText, writeAll, type CliIo } from './io.ts';
+import { COMMANDS, OptionError, commandHelp, generalHelp, parseCommand, wantsHelp } from './options.ts';
+import { scenarioOf } from './scenario.ts';
+import { runSubcommand, SUBCOMMANDS } from './subcommands.ts';
+
+export type { CliIo } from './io.ts';
 
 export const EXIT_OK = 0;
 export const EXIT_INVALID = 2;
 export const EXIT_INTEGRATION = 3;
+export const EXIT_OUTPUT = 4;
+export const EXIT_LIMIT = 5;
+export const EXIT_SIGINT = 130;
+export const EXIT_SIGTERM = 143;
 
 export class UsageError extends Error {}
 
-export interface CliIo {
-  stdout(s: string): void;
-  stderr(s: string): void;
+/** A run under way: its steps (a generator) and what to do at its end. */
+interface Job {
+  readonly steps: Generator<number, CsvRunResult>;
+  /** Ask the run to stop at its next look at the clock ('interrupted'). */
+  stop(reason: string, exitCode: number): void;
+  finish(result: CsvRunResult): number;
+  abort(): void;
 }
 
-const USAGE = `usage: npm run simulate -- [FILE.json | --preset NAME] [--set path=value ...] [--duration S] [--out FILE.csv]
-       npm run simulate -- line --xf X --zf Z --length L --w W --ea EA [--cb CB]   (one catenary line, JSON)
-       npm run simulate -- static [FILE.json | --preset NAME] [--set path=value ...]   (static equilibrium, JSON)
-       subcommands: ${Object.keys(SUBCOMMANDS).join(', ')}
-presets: ${PRESETS.map((p) => p.name).join(', ')}`;
-
-/** Loads a scenario from a file or preset and applies --set overrides; throws UsageError on bad input. */
-export function loadScenario(file: string | null, preset: string | null, sets: readonly string[]): Record<string, unknown> {
-  let scenario: Record<string, unknown>;
-  if (file && preset) throw new UsageError('give either a scenario file or --preset, not both');
-  if (preset) {
-    const s = presetScenario(preset);
-    if (!s) throw new UsageError(`unknown preset '${preset}'; presets: ${PRESETS.map((p) => p.name).join(', ')}`);
-    scenario = s;
-  } else if (file) {
-    let text: string;
-    try { text = readFileSync(file, 'utf8'); } catch (e) { throw new UsageError(`cannot read ${file}: ${(e as Error).message}`); }
-    let parsed: unknown;
-    try { parsed = JSON.parse(text); } catch (e) { throw new UsageError(`${file} is not valid JSON: ${(e as Error).message}`); }
-    if (!isPlainObject(parsed)) throw new UsageError(`${file} must hold a JSON object`);
-    scenario = parsed;
-  } else {
-    scenario = {};
-  }
-  for (const s of sets) {
-    const eq = s.indexOf('=');
-    if (eq <= 0) throw new UsageError(`--set needs path=value, got '${s}'`);
-    const path = s.slice(0, eq), text = s.slice(eq + 1);
-    const p = findParam(path);
-    if (!p) throw new UsageError(`--set ${path}: unknown field '${path}'`);
-    setPath(scenario, path, parseTextValue(p, text));
-  }
-  return scenario;
+/** The io with every stderr message made safe for a terminal. */
+function safeIo(io: CliIo): CliIo {
+  return { ...io, stderr: (s) => io.stderr(terminalText(s)) };
 }
 
-installStatics(loadScenario);
+function invalidText(issues: readonly { path: string; message: string }[]): string {
+  return `invalid scenario:\n${issues.map((i) => `  ${i.path}: ${i.message}`).join('\n')}\n`;
+}
 
-export function main(argv: readonly string[], io: CliIo): number {
+/** Parses argv and either finishes (an exit code) or returns the run to drive. */
+function start(argv: readonly string[], rawIo: CliIo): number | Job {
+  const io = safeIo(rawIo);
+  if (argv[0] === 'help') { io.stdout(argv[1] && Object.hasOwn(COMMANDS, argv[1]) ? commandHelp(argv[1]) : generalHelp()); return EXIT_OK; }
+  if (argv.length > 0 && Object.hasOwn(SUBCOMMANDS, argv[0])) {
+    if (wantsHelp(argv.slice(1))) { io.stdout(commandHelp(argv[0])); return EXIT_OK; }
+    return runSubcommand(argv[0], argv.slice(1), io);
+  }
+  if (wantsHelp(argv)) { io.stdout(generalHelp() + '\n' + commandHelp('simulate')); return EXIT_OK; }
   try {
-    if (argv.length > 0 && Object.hasOwn(SUBCOMMANDS, argv[0])) return runSubcommand(argv[0], argv.slice(1), io);
-    let file: string | null = null, preset: string | null = null, out: string | null = null;
-    let duration: number | undefined;
-    const sets: string[] = [];
-    for (let i = 0; i < argv.length; i++) {
-      const a = argv[i];
-      const next = () => {
-        if (i + 1 >= argv.length) throw new UsageError(`${a} needs a value`);
-        return argv[++i];
-      };
-      if (a === '--help' || a === '-h') { io.stdout(USAGE + '\n'); return EXIT_OK; }
-      else if (a === '--preset') preset = next();
-      else if (a === '--set') sets.push(next());
-      else if (a === '--out') out = next();
-      else if (a === '--duration') {
-        const d = next();
-        duration = Number(d);
-        if (!/^\d+(\.\d*)?([eE][-+]?\d+)?$/.test(d) || !(duration > 0) || duration > 604800) throw new UsageError(`--duration must be a number of seconds in (0, 604800], got '${d}'`);
-      } else if (a.startsWith('--')) throw new UsageError(`unknown option ${a}`);
-      else if (file === null) file = a;
-      else throw new UsageError(`unexpected argument '${a}'`);
-    }
-    const scenario = loadScenario(file, preset, sets);
-    const prepared = prepareScenario(scenario);
-    if (!prepared.ok) {
-      io.stderr(`invalid scenario:\n${prepared.issues.map((i) => `  ${i.path}: ${i.message}`).join('\n')}\n`);
-      return EXIT_INVALID;
-    }
-    for (const w of prepared.value.built.simulation.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);
-    const command = ['simulate', ...argv].join(' ');
-    let failure: string | null;
-    if (out) {
-      const fd = openSync(out, 'w');
-      try { failure = runToCsv(prepared.value, command, (c) => { if (c) writeSync(fd, c); }, duration); } finally { closeSync(fd); }
-    } else {
-      failure = runToCsv(prepared.value, command, (c) => { if (c) io.stdout(c); }, duration);
-    }
-    const sim = prepared.value.built.simulation;
-    for (const e of sim.events) io.stderr(`event t=${e.t.toFixed(3)} s ${e.code}: ${e.message}\n`);
-    if (failure) { io.stderr(`${failure}\n`); return EXIT_INTEGRATION; }
-    return EXIT_OK;
+    return startRun(argv, io);
   } catch (e) {
-    if (e instanceof UsageError) {
-      io.stderr(`${e.message}\n${USAGE}\n`);
+    if (e instanceof OptionError || e instanceof UsageError) { io.stderr(`${e.message}\n(every option: npm run simulate -- help simulate)\n`); return EXIT_INVALID; }
+    if (e instanceof InputError) { io.stderr(invalidText(e.issues)); return EXIT_INVALID; }
+    if (e instanceof OutputError) { io.stderr(`${e.message}\n`); return EXIT_OUTPUT; }
+    throw e;
+  }
+}
+
+function startRun(argv: readonly string[], io: CliIo): number | Job {
+  const parsed = parseCommand(COMMANDS.simulate, argv);
+  const opt = (name: string) => parsed.values.get(name);
+  const scenario = scenarioOf(parsed, io);
+  const prepared = prepareScenario(scenario);
+  if (!prepared.ok) { io.stderr(invalidText(prepared.issues)); return EXIT_INVALID; }
+  const built = prepared.value.built;
+  const sim = built.simulation;
+  const duration = (opt('duration') as number | undefined) ?? built.duration;
+
+  // Work and output, before anything runs or any file is opened.
+  const valid = validate(scenario);
+  if (valid.ok) {
+    const work = estimateWork(workShapeOf(valid.scenario.values, valid.scenario.freeform));
+    const wall = work.wallPerSimSecond * duration;
+    if (wall > CLI_WORK_BUDGET_S && !opt('allow-long')) {
+      io.stderr(`this run is estimated to take about ${wall.toFixed(0)} s of wall time (${work.wallPerSimSecond.toPrecision(2)} s per simulated second for ${duration} s), beyond the ${CLI_WORK_BUDGET_S} s budget: add --allow-long to run it anyway, or shorten --duration\n`);
       return EXIT_INVALID;
     }
-    throw e;
+  }
+  const size = estimateOutput(duration, sim.outputInterval, sim.channels.length);
+  const maxRows = (opt('max-rows') as number | undefined) ?? CLI_MAX_ROWS;
+  const maxBytes = (opt('max-bytes') as number | undefined) ?? CLI_MAX_BYTES;
+  if (size.rows > maxRows) {
+    io.stderr(`this run would write ${size.rows} rows (duration ${duration} s / simulation.output_interval_s ${sim.outputInterval} s), beyond the limit of ${maxRows}: raise simulation.output_interval_s, shorten --duration, or raise --max-rows\n`);
+    return EXIT_INVALID;
+  }
+  if (size.bytes > maxBytes) {
+    io.stderr(`this run would write about ${sizeText(size.bytes)} (${size.rows} rows of ${sim.channels.length} columns), beyond the limit of ${sizeText(maxBytes)}: raise simulation.output_interval_s, shorten --duration, or raise --max-bytes\n`);
+    return EXIT_INVALID;
+  }
+
+  const sink = openSink(opt('out') as string | undefined, io);
+  for (const w of sim.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);
+  const now = io.now ?? (() => performance.now());
+  const began = now();
+  const maxWall = opt('max-wall') as number | undefined;
+  let stopReason: string | null = null, stopCode = EXIT_LIMIT;
+  const progress = io.isTTY === true && opt('quiet') !== true;
+  let lastProgress = began, shown = false;
+  const steps = csvRunSteps(prepared.value, ['simulate', ...argv].join(' '), (c) => sink.write(c), {
+    duration,
+    maxBytes,
+    shouldStop: () => {
+      if (stopReason === null && maxWall !== undefined && now() - began >= maxWall * 1000) stopReason = `stopped: wall-clock limit --max-wall ${maxWall} s reached`;
+      return stopReason;
+    },
+    onProgress: progress ? (t, end) => {
+      const at = now();
+      if (at - lastProgress < 500) return;
+      lastProgress = at;
+      shown = true;
+      io.stderr(`\rsimulate: t = ${t.toFixed(1)} of ${end} s (${((100 * t) / end).toFixed(0)} %), ${((at - began) / 1000).toFixed(0)} s`);
+    } : undefined,
+  });
+  return {
+    steps,
+    stop(reason, code) { stopReason ??= reason; stopCode = code; },
+    abort() { try { sink.close(); } catch { /* already failing */ } },
+    finish(result) {
+      if (shown) io.stderr('\r\x1b[K');
+      sink.close();
+      for (const e of sim.events) io.stderr(`event t=${e.t.toFixed(3)} s ${e.code}: ${e.message}\n`);
+      if (result.failure) { io.stderr(`${result.failure}\n`); return EXIT_INTEGRATION; }
+      if (result.stopped) {
+        io.stderr(`${result.stopped} at t = ${Number.isFinite(result.lastRowTime) ? result.lastRowTime : 0} s: ${result.rows} rows written to ${sink.target}; the run is not complete\n`);
+        if (result.stopped.startsWith('output cap')) return EXIT_LIMIT;
+        return stopReason === null ? EXIT_LIMIT : stopCode;
+      }
+      return EXIT_OK;
+    },
+  };
+}
+
+function outputFailure(io: CliIo, e: unknown, job: Job): number {
+  job.abort();
+  if (e instanceof OutputError) { io.stderr(`${terminalText(e.message)}\n`); return EXIT_OUTPUT; }
+  throw e;
+}
+
+/** Runs a command to its end, synchronously (tests call this in-process with injected streams). */
+export function main(argv: readonly string[], io: CliIo): number {
+  const job = start(argv, io);
+  if (typeof job === 'number') return job;
+  try {
+    for (;;) {
+      const r = job.steps.next();
+      if (r.done) return job.finish(r.value);
+    }
+  } catch (e) {
+    return outputFailure(io, e, job);
+  }
+}
+
+/**
+ * The same, giving the event loop a turn every 20 ms so that SIGINT and SIGTERM stop the run at
+ * its next look at the clock, with a `# interrupted at t = ...` trailer.
+ */
+export async function mainAsync(argv: readonly string[], io: CliIo, signals: NodeJS.EventEmitter): Promise<number> {
+  const job = start(argv, io);
+  if (typeof job === 'number') return job;
+  const onInt = () => job.stop('interrupted', EXIT_SIGINT);
+  const onTerm = () => job.stop('interrupted', EXIT_SIGTERM);
+  signals.on('SIGINT', onInt);
+  signals.on('SIGTERM', onTerm);
+  try {
+    let turn = performance.now();
+    for (;;) {
+      const r = job.steps.next();
+      if (r.done) return job.finish(r.value);
+      if (performance.now() - turn > 20) {
+        await new Promise((resolve) => setImmediate(resolve));
+        turn = performance.now();
+      }
+    }
+  } catch (e) {
+    return outputFailure(io, e, job);
+  } finally {
+    signals.off('SIGINT', onInt);
+    signals.off('SIGTERM', onTerm);
   }
 }
 
 // Run when executed directly (not when imported by tests).
 const invokedDirectly = typeof process !== 'undefined' && process.argv[1] && /cli[\\/]main\.ts$/.test(process.argv[1]);
 if (invokedDirectly) {
-  // A closed pipe (e.g. '| head') is not an error of the simulation.
-  process.stdout.on('error', (e: NodeJS.ErrnoException) => { if (e.code === 'EPIPE') process.exit(0); throw e; });
-  const code = main(process.argv.slice(2), {
-    stdout: (s) => { process.stdout.write(s); },
-    stderr: (s) => { process.stderr.write(s); },
-  });
-  process.exitCode = code;
+  // Synchronous writes to the descriptors: an error (EPIPE, ENOSPC) is thrown where it happens.
+  void mainAsync(process.argv.slice(2), {
+    stdout: (s) => writeAll(1, s),
+    stderr: (s) => { try { writeAll(2, s); } catch { /* stderr gone: nothing to tell */ } },
+    isTTY: isatty(2),
+  }, process).then((code) => { process.exitCode = code; });
 }
-

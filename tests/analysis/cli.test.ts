@@ -3,9 +3,9 @@ import { describe, expect, it } from 'vitest';
 import { main, EXIT_INVALID, EXIT_OK } from '../../src/cli/main.ts';
 import { raoCsvHeader } from '../../src/physics/analysis/rao.ts';
 
-function run(args: string[]) {
+function run(args: string[], isTTY = false) {
   let out = '', err = '';
-  const code = main(args, { stdout: (s) => { out += s; }, stderr: (s) => { err += s; } });
+  const code = main(args, { stdout: (s) => { out += s; }, stderr: (s) => { err += s; }, isTTY });
   return { code, out, err };
 }
 const dataLines = (s: string) => s.split('\n').filter((l) => l && !l.startsWith('#'));
@@ -22,13 +22,16 @@ describe('npm run simulate -- decay | rao | mooring-curve', () => {
     expect(r.err).toMatch(/heave: period .* simulated vs .* linear/);
   });
 
-  it('rao writes CSV with the documented header, one row per frequency, progress on stderr', () => {
-    const r = run(['rao', '--heading', '180', '--omega', '1.0,1.4', '--jobs', '1']);
+  it('rao writes CSV with the documented header, one row per frequency, progress on a terminal in order', () => {
+    const r = run(['rao', '--heading', '180', '--omega', '1.0,1.4', '--jobs', '1'], true);
     expect(r.code).toBe(EXIT_OK);
     const lines = dataLines(r.out);
     expect(lines[0]).toBe(raoCsvHeader().join(','));
     expect(lines).toHaveLength(3);
-    expect(r.err).toMatch(/rao: 2\/2/);
+    expect(r.err).toMatch(/rao: 1\/2 \(omega 1 rad\/s\)\nrao: 2\/2 \(omega 1.4 rad\/s\)/);
+    // Not a terminal, or --quiet: no progress.
+    expect(run(['rao', '--heading', '180', '--omega', '1.0,1.4', '--jobs', '1']).err).not.toMatch(/rao: /);
+    expect(run(['rao', '--heading', '180', '--omega', '1.0,1.4', '--jobs', '1', '--quiet'], true).err).not.toMatch(/rao: /);
     expect(r.out).toMatch(/# phase: e\^\{\+i omega t\}/);
   });
 

@@ -138,15 +138,25 @@ export function parseTextValue(p: ParamSpec, text: string): unknown {
   switch (p.kind) {
     case 'number': {
       if (p.optional && text === 'null') return null;
-      const t = text.trim();
-      if (!/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(t)) return text;
-      return Number(t);
+      return parseDecimal(text) ?? text;
     }
     case 'boolean':
       return text === 'true' ? true : text === 'false' ? false : text;
     case 'enum':
       return text;
   }
+}
+
+/**
+ * The one number grammar of every text entrance (--set, CLI options): a plain decimal with an
+ * optional exponent ('12', '-0.5', '.5', '8.56e8'); no hex, no commas, no 'Infinity'. Null when
+ * the text is not one or the value is not finite.
+ */
+export function parseDecimal(text: string): number | null {
+  const t = text.trim();
+  if (t.length > 400 || !/^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/.test(t)) return null;
+  const v = Number(t);
+  return Number.isFinite(v) ? v : null;
 }
 
 /** Nested JSON object of a validated scenario (every field, defaults included), for files and URLs. */
