@@ -11,7 +11,8 @@
  */
 import type { ForceModel, ModelWarning } from '../physics/forceModel.ts';
 import { MooringSystem } from '../physics/mooring/system.ts';
-import { prepareScenario, runToCsv, type Prepared } from '../physics/run.ts';
+import { prepareScenario, runCsv, type Prepared, type PrepareResult } from '../physics/run.ts';
+import { EXPORT_MAX_BYTES, STEPS_PER_CLOCK_CHECK, checkScenarioValue, estimateOutput, sizeText } from '../physics/scenario/limits.ts';
 import { findParam } from '../physics/scenario/sections.ts';
 import { SteadyLoad } from '../physics/steadyLoad.ts';
 import { Sea } from '../physics/waves/sea.ts';
@@ -100,23 +101,37 @@ export class SimHost {
         return;
       }
       case 'live': this.live(msg.epoch, msg.scenario); return;
-      case 'export': {
-        const prepared = prepareScenario(msg.scenario);
-        if (!prepared.ok) {
-          this.env.post({ type: 'csv', id: msg.id, text: '', failure: prepared.issues.map((i) => `${i.path}: ${i.message}`).join('; ') });
-          return;
-        }
-        let text = '';
-        const failure = runToCsv(prepared.value, msg.command, (c) => { text += c; }, msg.duration);
-        this.env.post({ type: 'csv', id: msg.id, text, failure });
-        return;
-      }
+      case 'export': this.exportCsv(msg.id, msg.scenario, msg.duration, msg.command); return;
       case 'analyse-decay':
       case 'analyse-rao':
       case 'cancel-analysis':
         this.analysis.handle(msg);
         return;
       default: assertNever(msg);
+    }
+  }
+
+  /**
+   * Runs the scenario as the CLI does and replies with the CSV text, or with the reason it did
+   * not: invalid, an estimated size beyond EXPORT_MAX_BYTES (named before anything runs), or an
+   * exception (the reply always comes, with an empty text).
+   */
+  private exportCsv(id: number, scenario: unknown, duration: number, command: string): void {
+    const reply = (text: string, failure: string | null) => this.env.post({ type: 'csv', id, text, failure });
+    try {
+      const prepared = checkedPrepare(scenario);
+      if (!prepared.ok) { reply('', prepared.issues.map((i) => `${i.path}: ${i.message}`).join('; ')); return; }
+      const sim = prepared.value.built.simulation;
+      const size = estimateOutput(duration, sim.outputInterval, sim.channels.length);
+      if (size.bytes > EXPORT_MAX_BYTES) {
+        reply('', `the CSV to ${duration} s would be about ${sizeText(size.bytes)} (${size.rows} rows of ${sim.channels.length} columns), beyond the page's ${sizeText(EXPORT_MAX_BYTES)} export limit: use the CLI (npm run ${command}), a larger simulation.output_interval_s or a shorter run`);
+        return;
+      }
+      const parts: string[] = [];
+      const r = runCsv(prepared.value, command, (c) => { parts.push(c); }, { duration, maxBytes: EXPORT_MAX_BYTES });
+      reply(parts.join(''), r.failure ?? (r.stopped ? `${r.stopped}: the file is not complete` : null));
+    } catch (e) {
+      reply('', `the export failed: ${e instanceof Error ? `${e.name}: ${e.message}` : String(e)}`);
     }
   }
 
@@ -127,7 +142,7 @@ export class SimHost {
   private load(epoch: number, scenario: unknown): void {
     this.stopTimer();
     this.run = null;
-    const prepared = prepareScenario(scenario);
+    const prepared = checkedPrepare(scenario);
     if (!prepared.ok) {
       this.env.post({ type: 'invalid', epoch, issues: prepared.issues });
       return;
@@ -157,7 +172,7 @@ export class SimHost {
   private live(epoch: number, scenario: unknown): void {
     const r = this.current(epoch);
     if (!r) return;
-    const fresh = prepareScenario(scenario);
+    const fresh = checkedPrepare(scenario);
     if (!fresh.ok) { this.env.post({ type: 'live-rejected', epoch, issues: fresh.issues }); return; }
     const before = flatten(r.scenario), after = flatten(fresh.value.scenarioJson);
     const applied: string[] = [], needsReset: string[] = [];
@@ -233,15 +248,15 @@ export class SimHost {
       this.batch.set(row, this.batchCount * cols);
       this.batchCount++;
     };
-    // Advance in slices of a few output intervals so that the deadline is checked often.
-    const slice = Math.max(sim.outputInterval * 4, 0.05);
     // Rows, not the integrator's time, say how far the run has got (the integrator may be a
-    // step ahead: its steps never depend on the slices, so the rows match the CLI's).
+    // step ahead: its steps never depend on tEnd, so the rows match the CLI's).
     const reachedTime = () => Math.max(sim.lastRowTime, sim.t0);
     let ok = sim.advance(reachedTime(), onRow);
-    // Each slice ends at least one row further, so the loop always progresses.
-    while (ok && sim.nextSampleTime <= tEnd) {
-      ok = sim.advance(Math.min(tEnd, sim.nextSampleTime + slice), onRow);
+    // A few steps at a time, looking at the clock in between: however long an output interval
+    // or however small the steps, a tick ends by its deadline (Pause, Stop and a new scenario
+    // are handled between ticks).
+    while (ok && !sim.reached(tEnd)) {
+      ok = sim.advance(tEnd, onRow, STEPS_PER_CLOCK_CHECK);
       if (this.env.now() >= deadline) break;
     }
     this.flush(r, false);
@@ -275,6 +290,13 @@ export class SimHost {
     this.stopTimer();
     this.env.post({ type: 'failed', epoch: r.epoch, t, message });
   }
+}
+
+/** prepareScenario behind the structural limits (depth, arrays, strings) a message may break. */
+function checkedPrepare(scenario: unknown): PrepareResult {
+  const structure = checkScenarioValue(scenario);
+  if (structure) return { ok: false, issues: [structure] };
+  return prepareScenario(scenario);
 }
 
 function clampSpeed(s: number): number {
