@@ -13,7 +13,9 @@ import { AnalysisView } from './analysis.ts';
 import { Panel } from './panel.ts';
 import { Plots } from './plots.ts';
 import { SeakeepScene, type Pick } from './scene.ts';
-import { download, hashOf, loadStored, pickFile, scenarioFromHash, store as storeScenario } from './share.ts';
+import { download, hashOf, loadStored, pickScenarioFile, scenarioFromHash, store as storeScenario } from './share.ts';
+import { RECORD_MAX_BYTES, RECORD_MAX_ROWS, safeText, sizeText } from '../physics/scenario/limits.ts';
+import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 import { RowStore } from './store.ts';
 
 const DEG = Math.PI / 180;
@@ -64,6 +66,8 @@ export class App {
   private events: SimulationEvent[] = [];
   private warnings: ModelWarning[] = [];
   private exportId = 0;
+  private droppingNoticed = false;
+  private bannerIsRun = false;
   private frameCount = 0;
   private firstFrameMs: number | null = null;
   private readonly perf: boolean;
@@ -121,17 +125,17 @@ export class App {
   // Scenario sources
 
   private initialScenario(): Record<string, unknown> {
-    const sources: [string, () => unknown][] = [
+    const sources: [string, () => ReturnType<typeof loadStored>][] = [
       ['the link', () => scenarioFromHash(location.hash)],
       ['the saved scenario', () => loadStored()],
     ];
     for (const [what, get] of sources) {
-      let raw: unknown;
-      try { raw = get(); } catch (e) { this.banner(`Could not read ${what}: ${(e as Error).message}. Using the defaults.`, false); continue; }
-      if (raw === null || raw === undefined) continue;
-      const v = validate(raw);
+      const read = get();
+      if (read === null) continue;
+      if (!read.ok) { this.banner(`Could not read ${what}: ${issueText(read.issues)}. Using the defaults.`, false); continue; }
+      const v = validate(read.value);
       if (v.ok) return scenarioToJson(v.scenario);
-      this.banner(`The scenario in ${what} is invalid and was not loaded: ${v.issues.map((i) => i.message).join('; ')}`, false);
+      this.banner(`The scenario in ${what} is invalid and was not loaded: ${issueText(v.issues)}`, false);
     }
     const v = validate({});
     if (!v.ok) throw new Error('default scenario invalid');
@@ -142,7 +146,7 @@ export class App {
   private adopt(raw: unknown, label: string): boolean {
     const v = validate(raw);
     if (!v.ok) {
-      this.banner(`Scenario refused: ${v.issues.map((i) => i.message).join('; ')}`, false);
+      this.banner(`Scenario refused: ${issueText(v.issues)}`, false);
       return false;
     }
     this.panelScenario = scenarioToJson(v.scenario);
@@ -159,15 +163,14 @@ export class App {
   }
 
   private async upload(): Promise<void> {
-    const f = await pickFile('.json,application/json');
+    const f = await pickScenarioFile();
     if (!f) return;
-    let parsed: unknown;
-    try { parsed = JSON.parse(f.text); } catch (e) { this.banner(`${f.name} is not valid JSON: ${(e as Error).message}`, false); return; }
-    this.adopt(parsed, 'upload');
+    if (!f.result.ok) { this.banner(`${safeText(f.name)} was not loaded: ${issueText(f.result.issues)}`, false); return; }
+    this.adopt(f.result.value, 'upload');
   }
 
   private persist(): void {
-    storeScenario(this.panelScenario);
+    if (!storeScenario(this.panelScenario)) this.toast('The scenario could not be saved in this browser (storage full, disabled or over its limit); the link still holds it.');
     history.replaceState(null, '', `${location.pathname}${location.search}${hashOf(this.panelScenario)}`);
   }
 
@@ -240,6 +243,8 @@ export class App {
     this.failure = null;
     this.lagging = false;
     this.displayT = 0;
+    // A new scenario clears the banner of the last run's failure (not a refusal of an input).
+    if (this.bannerIsRun) el('banner').hidden = true;
     this.post({ type: 'load', epoch: this.epoch, scenario });
   }
 
@@ -255,12 +260,16 @@ export class App {
       case 'invalid':
         if (msg.epoch !== this.epoch) return;
         this.state = 'invalid';
-        this.banner(`The scenario cannot run: ${msg.issues.map((i) => i.message).join('; ')}`, false);
+        this.banner(`The scenario cannot run: ${issueText(msg.issues)}`, false, true);
         for (const i of msg.issues) this.panel.showError(i.path, i.message);
         return;
       case 'rows':
         if (msg.epoch !== this.epoch || !this.rows) return;
         if (msg.count > 0) this.rows.append(msg.data, msg.count);
+        if (this.rows.dropped > 0 && !this.droppingNoticed) {
+          this.droppingNoticed = true;
+          this.toast(`The record is full (${this.rows.capacity} rows, ${sizeText(this.rows.capacity * this.rows.columns * 8)}): the oldest rows are now dropped; plots and Export recorded CSV keep the latest ${this.rows.capacity}.`);
+        }
         this.lagging = msg.lagging;
         return;
       case 'events':
@@ -274,7 +283,8 @@ export class App {
         this.displayT = this.currentTime(performance.now());
         this.state = 'failed';
         this.failure = msg.message;
-        this.banner(`Integration stopped at t = ${msg.t.toFixed(3)} s: ${msg.message}. The rows up to it are kept (plots, Export recorded CSV).`, true);
+        // The core's message already says where it stopped ('integration stopped at t = ...').
+        this.banner(`${/^integration stopped/i.test(msg.message) ? capitalise(msg.message) : `Integration stopped at t = ${msg.t.toFixed(3)} s: ${msg.message}`}. The rows up to it are kept (plots, Export recorded CSV).`, true, true);
         return;
       case 'live-applied':
         if (msg.epoch !== this.epoch) return;
@@ -299,7 +309,9 @@ export class App {
   private setRun(info: RunInfo): void {
     this.info = info;
     this.runningScenario = deepClone(info.scenario);
-    this.rows = new RowStore(info.channels);
+    // The record is held below RECORD_MAX_BYTES whatever the number of columns (many mooring lines).
+    this.rows = new RowStore(info.channels, Math.max(1000, Math.min(RECORD_MAX_ROWS, Math.floor(RECORD_MAX_BYTES / (8 * info.channels.length)))));
+    this.droppingNoticed = false;
     this.sampleRow = new Float64Array(info.channels.length);
     this.cols = Object.fromEntries(info.channels.map((c, i) => [c, i]));
     const nLines = info.mooring?.lines.length ?? 0;
@@ -369,7 +381,7 @@ export class App {
     this.failure = message;
     this.worker?.terminate();
     this.worker = null;
-    this.banner(`${message}. The recorded rows are kept. Restart starts a fresh worker.`, true);
+    this.banner(`${message}. The recorded rows are kept. Restart starts a fresh worker.`, true, true);
   }
 
   private setSpeed(s: number): void {
@@ -568,13 +580,16 @@ export class App {
     this.toast(`Exporting: running the scenario to ${duration} s as "${command}"...`);
     w.onmessage = (e: MessageEvent<FromWorker>) => {
       const msg = e.data;
+      if (msg.type === 'error') { w.terminate(); this.banner(`Export failed: ${msg.message}`, false); return; }
       if (msg.type !== 'csv' || msg.id !== id) return;
       w.terminate();
       if (!msg.text) { this.banner(`Export failed: ${msg.failure}`, false); return; }
       download(CSV_FILE, msg.text, 'text/csv');
+      if (msg.failure) { this.banner(`Exported ${CSV_FILE}, but the run did not finish: ${msg.failure}`, false); return; }
       this.toast(`Exported ${CSV_FILE}: identical to "npm run ${command}" with ${SCENARIO_FILE} from Download scenario JSON.`);
     };
-    w.onerror = (e) => { e.preventDefault(); w.terminate(); this.banner(`Export failed: ${e.message}`, false); };
+    w.onerror = (e) => { e.preventDefault(); w.terminate(); this.banner(`Export failed: ${e.message || 'the export worker stopped (out of memory?)'}`, false); };
+    w.onmessageerror = () => { w.terminate(); this.banner('Export failed: the CSV could not be passed back to the page', false); };
     const msg: ToWorker = { type: 'export', id, scenario: this.runningScenario, duration, command };
     w.postMessage(msg);
   }
@@ -590,13 +605,15 @@ export class App {
     const buf = new Float64Array(rows.columns);
     for (let i = 0; i < rows.length; i++) parts.push(csvRow(rows.row(i, buf)));
     parts.push(csvTrailer(this.warnings, this.events, this.failure));
-    download('seakeep-recorded.csv', parts.join(''), 'text/csv');
+    download('seakeep-recorded.csv', parts, 'text/csv');
   }
 
   // ---------------------------------------------------------------------------------------------
   // Messages
 
-  private banner(text: string, restart: boolean): void {
+  /** The one banner: `run` marks a failure of the current run, which the next scenario clears. */
+  private banner(text: string, restart: boolean, run = false): void {
+    this.bannerIsRun = run;
     el('banner-text').textContent = text;
     el('banner-restart').hidden = !restart;
     el('banner').hidden = false;
@@ -624,4 +641,13 @@ export class App {
       analysis: () => this.analysis.debugState(),
     };
   }
+}
+
+/** Issues as one line, each with its field: 'mooring.lines[2].length_m: must be ...'. */
+function issueText(issues: readonly ValidationIssue[]): string {
+  return issues.map((i) => (i.path && i.path !== '(scenario)' ? `${i.path}: ${i.message}` : i.message)).join('; ');
+}
+
+function capitalise(s: string): string {
+  return s.charAt(0).toUpperCase() + s.slice(1);
 }

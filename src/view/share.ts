@@ -1,8 +1,10 @@
 /**
  * Scenario persistence and sharing: base64url of the JSON in the URL hash, localStorage, file
- * download and upload. Whatever comes in goes through the core's validate() in the app; these
- * helpers only move text.
+ * download and upload. Every text that comes in passes the core's limits (limits.ts: size before
+ * decoding or reading, depth, arrays, strings, duplicate keys) here, then validate() in the app.
  */
+import { checkInputSize, parseScenarioText, type ParseTextResult } from '../physics/scenario/limits.ts';
+
 export const STORAGE_KEY = 'seakeep.scenario.v1';
 export const HASH_KEY = 'scenario';
 
@@ -21,33 +23,45 @@ export function fromBase64Url(s: string): string {
   return new TextDecoder('utf-8', { fatal: true }).decode(bytes);
 }
 
-/** The scenario text in a location hash ('#scenario=...'), or null. Throws on a malformed one. */
-export function scenarioFromHash(hash: string): unknown | null {
-  const params = new URLSearchParams(hash.replace(/^#/, ''));
-  const v = params.get(HASH_KEY);
+/** The scenario of a location hash ('#scenario=...'): null when there is none; never throws. */
+export function scenarioFromHash(hash: string): ParseTextResult | null {
+  // The payload's size is checked before URLSearchParams or base64 touch it.
+  const at = hash.indexOf(`${HASH_KEY}=`);
+  if (at < 0) return null;
+  const end = hash.indexOf('&', at);
+  const payloadLength = (end < 0 ? hash.length : end) - at - HASH_KEY.length - 1;
+  const size = checkInputSize(payloadLength, 'url');
+  if (size) return { ok: false, issues: [size] };
+  const v = new URLSearchParams(hash.replace(/^#/, '')).get(HASH_KEY);
   if (v === null) return null;
-  return JSON.parse(fromBase64Url(v));
+  let text: string;
+  try { text = fromBase64Url(v); } catch {
+    return { ok: false, issues: [{ path: '(scenario)', message: 'the scenario link is damaged (not base64url-encoded UTF-8): was it cut when copied?' }] };
+  }
+  return parseScenarioText(text, { source: 'url' });
 }
 
 export function hashOf(scenario: unknown): string {
   return `#${HASH_KEY}=${toBase64Url(JSON.stringify(scenario))}`;
 }
 
-export function loadStored(): unknown | null {
-  try {
-    const s = localStorage.getItem(STORAGE_KEY);
-    return s ? JSON.parse(s) : null;
-  } catch {
-    return null;
-  }
+/** The saved scenario: null when none; a refusal (with the reason) when it cannot be read. Never throws. */
+export function loadStored(): ParseTextResult | null {
+  let s: string | null;
+  try { s = localStorage.getItem(STORAGE_KEY); } catch { return null; } // storage disabled: nothing saved
+  return s ? parseScenarioText(s, { source: 'storage' }) : null;
 }
 
-export function store(scenario: unknown): void {
-  try { localStorage.setItem(STORAGE_KEY, JSON.stringify(scenario)); } catch { /* storage full or disabled: not fatal */ }
+/** Saves the scenario; false when it is over the size limit or storage refuses (full, disabled). */
+export function store(scenario: unknown): boolean {
+  const text = JSON.stringify(scenario);
+  if (checkInputSize(text.length, 'storage')) return false;
+  try { localStorage.setItem(STORAGE_KEY, text); return true; } catch { return false; }
 }
 
-export function download(name: string, text: string, type: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
+/** Offers text (or parts of it, so that no single huge string is built) as a download. */
+export function download(name: string, text: string | readonly string[], type: string): void {
+  const url = URL.createObjectURL(new Blob(typeof text === 'string' ? [text] : [...text], { type }));
   const a = document.createElement('a');
   a.href = url;
   a.download = name;
@@ -57,19 +71,24 @@ export function download(name: string, text: string, type: string): void {
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
-/** Asks for a file and resolves with its text (null when cancelled). */
-export function pickFile(accept: string): Promise<{ name: string; text: string } | null> {
+/** Asks for a scenario file and resolves with its JSON object or the refusal (null when cancelled); the size is checked before reading. */
+export function pickScenarioFile(): Promise<{ name: string; result: ParseTextResult } | null> {
   return new Promise((resolve) => {
     const input = document.createElement('input');
     input.type = 'file';
-    input.accept = accept;
+    input.accept = '.json,application/json';
     input.id = 'sk-upload';
     input.hidden = true;
     input.addEventListener('change', () => {
       const f = input.files?.[0];
       input.remove();
       if (!f) { resolve(null); return; }
-      f.text().then((text) => resolve({ name: f.name, text }), () => resolve(null));
+      const size = checkInputSize(f.size, 'file', f.name);
+      if (size) { resolve({ name: f.name, result: { ok: false, issues: [size] } }); return; }
+      f.text().then(
+        (text) => resolve({ name: f.name, result: parseScenarioText(text, { source: 'file', name: f.name }) }),
+        () => resolve({ name: f.name, result: { ok: false, issues: [{ path: '(scenario)', message: `${f.name} could not be read` }] } }),
+      );
     });
     document.body.appendChild(input);
     input.click();

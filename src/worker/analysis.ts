@@ -5,6 +5,7 @@
  * Everything the page needs is sent as plain data (protocol.ts); the analysis code (and mathjs)
  * stays in the worker bundle.
  */
+import { checkScenarioValue } from '../physics/scenario/limits.ts';
 import { amplitudePhase, raoCsvHeader, raoCsvRow, runDecayAnalysis, runRaoCase } from '../physics/analysis/index.ts';
 import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 import type { HostEnv } from './host.ts';
@@ -43,13 +44,13 @@ export class AnalysisRunner {
         if (this.job && this.job.id === msg.id) this.cancel(true);
         return;
       case 'analyse-decay':
+      case 'analyse-rao': {
         this.cancel(false);
-        this.decay(msg);
+        const structure = checkScenarioValue(msg.scenario);
+        if (structure) { this.fail(msg.id, issuesText([structure]), [structure]); return; }
+        if (msg.type === 'analyse-decay') this.decay(msg); else this.rao(msg);
         return;
-      case 'analyse-rao':
-        this.cancel(false);
-        this.rao(msg);
-        return;
+      }
       default: assertNever(msg);
     }
   }
