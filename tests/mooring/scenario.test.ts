@@ -75,7 +75,7 @@ describe('mooring in a run', () => {
     expect(st.pose.x_m).toBeGreaterThan(1);
     expect(st.lines).toHaveLength(4);
     expect(main(['line', '--xf', 'abc', '--zf', '41', '--length', '222', '--w', '1706', '--ea', '8.56e8'], io)).toBe(2);
-    expect(err).toMatch(/--xf must be a finite number/);
+    expect(err).toMatch(/--xf must be a number in \[-1000000000, 1000000000\] m .*got 'abc'/);
     expect(main(['line', '--xf', '100', '--zf', '41', '--length', '-5', '--w', '1706', '--ea', '8.56e8'], io)).toBe(2);
     expect(err).toMatch(/length/);
   });

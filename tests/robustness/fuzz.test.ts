@@ -60,10 +60,10 @@ describe('fuzz: uploaded files and pasted text (parseScenarioText)', () => {
   it('limits: size, depth, BOM, empty and non-object texts each get one clear message', () => {
     const big = parseScenarioText(`{"name":"${'y'.repeat(MAX_SCENARIO_TEXT_CHARS)}"}`, { name: 'huge.json' });
     expect(big.ok).toBe(false);
-    if (!big.ok) expect(big.issues[0].message).toMatch(/huge\.json \(a scenario file\) is 1\.0 MB, more than the 1\.0 MB limit/);
+    if (!big.ok) expect(big.issues[0].message).toMatch(/huge\.json \(a scenario file\) is 1\.0 MB, beyond the 1\.0 MB limit/);
     const deep = parseScenarioText(`{"a":${'['.repeat(MAX_JSON_DEPTH + 5)}${']'.repeat(MAX_JSON_DEPTH + 5)}}`);
     expect(deep.ok).toBe(false);
-    if (!deep.ok) expect(deep.issues[0].message).toMatch(/nests arrays and objects 38 deep, more than the limit of 32/);
+    if (!deep.ok) expect(deep.issues[0].message).toMatch(/nests arrays and objects more than 32 deep \(at a(\[0\]){31}\), beyond the limit of 32/);
     expect(parseScenarioText('\uFEFF{"vessel":{"fullness":0.6}}')).toEqual({ ok: true, value: { vessel: { fullness: 0.6 } } });
     const bad = parseScenarioText('{"vessel": {"fullness": 0.6,}}', { name: 's.json' });
     expect(bad.ok).toBe(false);
@@ -77,7 +77,7 @@ describe('fuzz: uploaded files and pasted text (parseScenarioText)', () => {
     // Brackets inside strings do not count towards the depth.
     expect(jsonDepth(`{"a":"${'['.repeat(100)}"}`)).toBe(1);
     expect(checkInputSize(MAX_URL_PAYLOAD_CHARS, 'url')).toBeNull();
-    expect(checkInputSize(MAX_URL_PAYLOAD_CHARS + 1, 'url')?.message).toMatch(/a scenario link is 100 kB, more than the 100 kB limit/);
+    expect(checkInputSize(MAX_URL_PAYLOAD_CHARS + 1, 'url')?.message).toMatch(/a scenario link is more than 100 kB, beyond the 100 kB limit/);
     expect(checkInputSize(Number.NaN, 'file')?.message).toMatch(/unknown size/);
   });
 

@@ -354,3 +354,9 @@ export function sizeText(n: number): string {
 function join(prefix: string, key: string): string {
   return prefix ? `${prefix}.${key}` : key;
 }
+
+/** The limits table of docs/robustness.md (between its `limits-table` markers; a test checks it). */
+export function limitsMarkdown(): string {
+  const rows = LIMITS.map((l) => `| \`${l.name}\` | ${l.value.toLocaleString('en-US')} ${l.unit} | ${l.what} |`);
+  return ['| limit | value | where |', '|---|---|---|', ...rows].join('\n');
+}
