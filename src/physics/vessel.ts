@@ -102,7 +102,7 @@ export function deriveBargeParticulars(load: BargeLoading, env: Environment): Pa
   }
   if (draft < MIN_DRAFT_FRACTION * D) {
     // A barge floating on a film of water: the closed-form coefficients (B/T, BM = B^2/12T) are meaningless there.
-    issues.push({ path: 'vessel.lightship_mass_kg', message: `this loading floats the barge at a draft of ${draft.toPrecision(3)} m, less than ${MIN_DRAFT_FRACTION * 100} % of the depth ${D} m (${(MIN_DRAFT_FRACTION * D).toPrecision(3)} m): raise vessel.lightship_mass_kg (${load.lightshipMass} kg) or vessel.fullness (${load.fullness})` });
+    issues.push({ path: 'vessel.lightship_mass_kg', message: `this loading floats the barge at a draft of ${draft.toExponential(2)} m, less than ${MIN_DRAFT_FRACTION * 100} % of the depth ${D} m (${(MIN_DRAFT_FRACTION * D).toPrecision(3)} m): raise vessel.lightship_mass_kg (${load.lightshipMass} kg) or vessel.fullness (${load.fullness})` });
   }
   if (issues.length > 0) return { ok: false, issues };
 
