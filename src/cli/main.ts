@@ -56,7 +56,7 @@ function start(argv: readonly string[], rawIo: CliIo): number | Job {
   }
   if (wantsHelp(argv)) { io.stdout(generalHelp() + '\n' + commandHelp('simulate')); return EXIT_OK; }
   try {
-    return startRun(argv, io);
+    return startRun(argv, io, rawIo);
   } catch (e) {
     if (e instanceof OptionError || e instanceof UsageError) { io.stderr(`${e.message}\n(every option: npm run simulate -- help simulate)\n`); return EXIT_INVALID; }
     if (e instanceof InputError) { io.stderr(invalidText(e.issues)); return EXIT_INVALID; }
@@ -65,7 +65,7 @@ function start(argv: readonly string[], rawIo: CliIo): number | Job {
   }
 }
 
-function startRun(argv: readonly string[], io: CliIo): number | Job {
+function startRun(argv: readonly string[], io: CliIo, rawIo: CliIo): number | Job {
   const parsed = parseCommand(COMMANDS.simulate, argv);
   const opt = (name: string) => parsed.values.get(name);
   const scenario = scenarioOf(parsed, io);
@@ -75,16 +75,7 @@ function startRun(argv: readonly string[], io: CliIo): number | Job {
   const sim = built.simulation;
   const duration = (opt('duration') as number | undefined) ?? built.duration;
 
-  // Work and output, before anything runs or any file is opened.
-  const valid = validate(scenario);
-  if (valid.ok) {
-    const work = estimateWork(workShapeOf(valid.scenario.values, valid.scenario.freeform));
-    const wall = work.wallPerSimSecond * duration;
-    if (wall > CLI_WORK_BUDGET_S && !opt('allow-long')) {
-      io.stderr(`this run is estimated to take about ${wall.toFixed(0)} s of wall time (${work.wallPerSimSecond.toPrecision(2)} s per simulated second for ${duration} s), beyond the ${CLI_WORK_BUDGET_S} s budget: add --allow-long to run it anyway, or shorten --duration\n`);
-      return EXIT_INVALID;
-    }
-  }
+  // Output and work, before anything runs or any file is opened.
   const size = estimateOutput(duration, sim.outputInterval, sim.channels.length);
   const maxRows = (opt('max-rows') as number | undefined) ?? CLI_MAX_ROWS;
   const maxBytes = (opt('max-bytes') as number | undefined) ?? CLI_MAX_BYTES;
@@ -97,6 +88,15 @@ function startRun(argv: readonly string[], io: CliIo): number | Job {
     return EXIT_INVALID;
   }
 
+  const valid = validate(scenario);
+  if (valid.ok) {
+    const work = estimateWork(workShapeOf(valid.scenario.values, valid.scenario.freeform));
+    const wall = work.wallPerSimSecond * duration;
+    if (wall > CLI_WORK_BUDGET_S && !opt('allow-long')) {
+      io.stderr(`this run is estimated to take about ${wall.toFixed(0)} s of wall time (${work.wallPerSimSecond.toPrecision(2)} s per simulated second for ${duration} s), beyond the ${CLI_WORK_BUDGET_S} s budget: add --allow-long to run it anyway, or shorten --duration\n`);
+      return EXIT_INVALID;
+    }
+  }
   const sink = openSink(opt('out') as string | undefined, io);
   for (const w of sim.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);
   const now = io.now ?? (() => performance.now());
@@ -117,7 +117,7 @@ function startRun(argv: readonly string[], io: CliIo): number | Job {
       if (at - lastProgress < 500) return;
       lastProgress = at;
       shown = true;
-      io.stderr(`\rsimulate: t = ${t.toFixed(1)} of ${end} s (${((100 * t) / end).toFixed(0)} %), ${((at - began) / 1000).toFixed(0)} s`);
+      rawIo.stderr(`\rsimulate: t = ${t.toFixed(1)} of ${end} s (${((100 * t) / end).toFixed(0)} %), ${((at - began) / 1000).toFixed(0)} s`);
     } : undefined,
   });
   return {
@@ -125,7 +125,7 @@ function startRun(argv: readonly string[], io: CliIo): number | Job {
     stop(reason, code) { stopReason ??= reason; stopCode = code; },
     abort() { try { sink.close(); } catch { /* already failing */ } },
     finish(result) {
-      if (shown) io.stderr('\r\x1b[K');
+      if (shown) rawIo.stderr('\r\x1b[K'); // the progress line is ours: raw control characters
       sink.close();
       for (const e of sim.events) io.stderr(`event t=${e.t.toFixed(3)} s ${e.code}: ${e.message}\n`);
       if (result.failure) { io.stderr(`${result.failure}\n`); return EXIT_INTEGRATION; }

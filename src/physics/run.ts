@@ -34,7 +34,7 @@ export interface CsvRunOptions {
   readonly shouldStop?: () => string | null;
   /** Stop (reason 'output cap of N bytes reached') before writing more than this. */
   readonly maxBytes?: number;
-  /** Called every few hundred rows with the simulated time reached (progress lines). */
+  /** Called every STEPS_PER_CLOCK_CHECK steps with the simulated time reached (progress lines; throttle it). */
   readonly onProgress?: (t: number, end: number) => void;
 }
 
@@ -75,10 +75,11 @@ export function* csvRunSteps(prepared: Prepared, command: string, write: (chunk:
       if (bytes + buffer.length + line.length > maxBytes) { stopped = `output cap of ${maxBytes} bytes reached`; return; }
       buffer += line;
       lastRowTime = row[0];
-      if (++pending % flushEvery === 0) { flush(); options.onProgress?.(lastRowTime, end); }
+      if (++pending % flushEvery === 0) flush();
     }, STEPS_PER_CLOCK_CHECK);
     if (!ok) break;
     stopped ??= options.shouldStop?.() ?? null;
+    options.onProgress?.(Math.min(sim.time, end), end);
     yield sim.time;
   }
   flush();
