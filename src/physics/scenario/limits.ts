@@ -275,7 +275,7 @@ export interface WorkShape {
  * Cost coefficients (microseconds, measured on the shared 2-core development machine, rounded
  * up): one right-hand side, per line and per wave component; one output row likewise.
  */
-const RHS_US = { base: 2, perLine: 4, perComponent: 0.1 } as const;
+const RHS_US = { base: 2, perLine: 4, perComponent: 0.15 } as const;
 const ROW_US = { base: 5, perLine: 4, perComponent: 0.2, perChannel: 0.3 } as const;
 /** Right-hand sides per Dormand-Prince step (FSAL: 6 new stages). */
 const RHS_PER_STEP = 6;
