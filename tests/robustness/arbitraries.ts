@@ -7,6 +7,14 @@ import fc from 'fast-check';
 import type { ParamSpec } from '../../src/physics/scenario/paramSpec.ts';
 import { ALL_PARAMS } from '../../src/physics/scenario/sections.ts';
 import { PRESETS } from '../../src/physics/scenario/presets.ts';
+import { MAX_ARRAY_ITEMS, MAX_JSON_DEPTH, MAX_MOORING_LINES, MAX_SCENARIO_TEXT_CHARS, MAX_STRING_CHARS } from '../../src/physics/scenario/limits.ts';
+
+/** Names with control characters, escapes and terminal sequences (CSV and terminal injection). */
+export const nastyNameArb: fc.Arbitrary<string> = fc.oneof(
+  fc.constantFrom('a\n1,2,3\n', '\x1b[2J\x1b[31mred', 'cr\rlf', 'tab\tname', '\u2028sep', '\x00nul', '\x7fdel\x9bcsi', '"quoted",x', '# comment'),
+  fc.string({ unit: 'binary', maxLength: 30 }),
+  fc.array(fc.integer({ min: 0, max: 0x9f }), { maxLength: 20 }).map((cs) => String.fromCharCode(...cs)),
+);
 
 export const SPEC_PATHS: readonly string[] = ALL_PARAMS.map((p) => p.path);
 export const PRESET_NAMES: readonly string[] = PRESETS.map((p) => p.name);
@@ -114,6 +122,7 @@ export function lineArb(depth = 40): fc.Arbitrary<unknown> {
     mass_kg_m: fc.double({ min: 5, max: 1000, noNaN: true }),
     breaking_load_kN: fc.double({ min: 10, max: 50000, noNaN: true }),
     friction_coefficient: fc.double({ min: 0, max: 1, noNaN: true }),
+    name: nastyNameArb,
   }, { requiredKeys: ['anchor_ned_m', 'fairlead_body_m', 'length_m', 'mass_kg_m', 'breaking_load_kN'] });
   const absurd = fc.record({
     anchor_ned_m: fc.oneof(fc.tuple(finiteCoord, finiteCoord, finiteCoord), junkValue),
@@ -134,6 +143,8 @@ export function lineArb(depth = 40): fc.Arbitrary<unknown> {
 export const linesArb: fc.Arbitrary<unknown> = fc.oneof(
   { weight: 4, arbitrary: fc.array(lineArb(), { minLength: 1, maxLength: 6 }) },
   { weight: 1, arbitrary: lineArb().chain((l) => fc.integer({ min: 2, max: 12 }).map((n) => Array.from({ length: n }, () => l))) },
+  // around the line limit
+  { weight: 1, arbitrary: lineArb().chain((l) => fc.constantFrom(MAX_MOORING_LINES - 1, MAX_MOORING_LINES, MAX_MOORING_LINES + 1).map((n) => Array.from({ length: n }, () => l))) },
   { weight: 1, arbitrary: fc.constantFrom([], {}, 'lines', null) },
   { weight: 1, arbitrary: junkValue },
 );
@@ -197,6 +208,13 @@ export const scenarioTextArb: fc.Arbitrary<string> = fc.oneof(
   { weight: 1, arbitrary: fc.tuple(scenarioArb, fc.string({ maxLength: 10 })).map(([s, j]) => safeStringify(s) + j) },
   { weight: 1, arbitrary: fc.string({ maxLength: 200 }) },
   { weight: 1, arbitrary: fc.string({ unit: 'binary', maxLength: 200 }) },
+  // sizes around every text limit: total size, depth, array length, string length; duplicate keys
+  { weight: 1, arbitrary: fc.constantFrom(-1, 0, 1).map((d) => `{"simulation":{"duration_s":1}}${' '.repeat(MAX_SCENARIO_TEXT_CHARS - 31 + d)}`) },
+  { weight: 1, arbitrary: fc.constantFrom(-1, 0, 1).map((d) => `{"description":${'['.repeat(MAX_JSON_DEPTH - 1 + d)}${']'.repeat(MAX_JSON_DEPTH - 1 + d)}}`) },
+  { weight: 1, arbitrary: fc.constantFrom(-1, 0, 1).map((d) => JSON.stringify({ description: new Array(MAX_ARRAY_ITEMS + d).fill(0) })) },
+  { weight: 1, arbitrary: fc.constantFrom(-1, 0, 1).map((d) => JSON.stringify({ description: 'd'.repeat(MAX_STRING_CHARS + d) })) },
+  { weight: 1, arbitrary: fc.tuple(fc.constantFrom(...SPEC_PATHS), fc.double({ noNaN: true })).map(([p, v]) => { const [a, b] = p.split('.'); return `{"${a}":{"${b}":${v},"${b}":${v}}}`; }) },
+  { weight: 1, arbitrary: nastyNameArb.map((n) => JSON.stringify({ name: n, description: n })) },
   { weight: 1, arbitrary: fc.constantFrom('', ' ', 'null', '[]', '1', '"x"', '{', '{"vessel":', `${'['.repeat(100_000)}${']'.repeat(100_000)}`, `{"a":${'['.repeat(40)}${']'.repeat(40)}}`, '{"__proto__":{"x":1}}', '{"vessel":{"length_m":1e999}}', `{"name":"${'y'.repeat(1_100_000)}"}`) },
 );
 

@@ -10,10 +10,10 @@ import { join } from 'node:path';
 import { main } from '../../src/cli/main.ts';
 import { csvPreamble, csvRow, csvTrailer } from '../../src/physics/output/csv.ts';
 import { prepareScenario } from '../../src/physics/run.ts';
-import { checkInputSize, parseScenarioText } from '../../src/physics/scenario/limits.ts';
+import { parseScenarioText } from '../../src/physics/scenario/limits.ts';
 import type { ValidationIssue } from '../../src/physics/scenario/paramSpec.ts';
 import { ALL_PARAMS } from '../../src/physics/scenario/sections.ts';
-import { fromBase64Url, HASH_KEY } from '../../src/view/share.ts';
+import { scenarioFromHash } from '../../src/view/share.ts';
 
 /** Counters a run accumulates (how many cases ran, were rejected, were slow ...). */
 export interface FuzzStats {
@@ -255,15 +255,15 @@ export function checkText(text: string, stats: FuzzStats = newStats(), viaCli = 
  * what parses goes through checkScenario.
  */
 export function checkHash(hash: string, stats: FuzzStats = newStats()): string | null {
-  let payload: string | null;
-  try { payload = new URLSearchParams(hash.replace(/^#/, '')).get(HASH_KEY); } catch (e) { return `URLSearchParams threw ${String(e)}`; }
-  if (payload === null) { stats.cases++; return null; }
-  const size = checkInputSize(payload.length, 'url');
-  if (size) { stats.cases++; stats.rejected++; return size.message.includes('limit') ? null : 'size issue without the limit'; }
-  let text: string;
-  try { text = fromBase64Url(payload); } catch (e) {
-    stats.cases++; stats.rejected++;
-    return e instanceof Error || (typeof e === 'object' && e !== null && 'message' in e) ? null : `decoding threw a non-error ${String(e)}`;
+  // The page's own reader: size before decoding, decoding, then the text limits; never throws.
+  let read;
+  try { read = scenarioFromHash(hash); } catch (e) { return `scenarioFromHash threw ${String(e).slice(0, 200)}`; }
+  stats.cases++;
+  if (read === null) return null;
+  if (!read.ok) {
+    stats.rejected++;
+    return read.issues.length === 1 && read.issues[0].message && read.issues[0].message.length <= 1000 ? null : 'bad link refusal';
   }
-  return checkText(text, stats);
+  stats.cases--;
+  return checkScenario(read.value, stats) ?? null;
 }

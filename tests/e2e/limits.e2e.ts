@@ -1,0 +1,102 @@
+/* eslint-disable @typescript-eslint/no-explicit-any -- page-side debug hooks are untyped */
+/**
+ * The page's entrances under attack (issue 14): a link over the limit and a damaged stored
+ * scenario are refused with a notice naming why; a run-failure banner is cleared by a new
+ * scenario; the worker answers Stop within one tick during the heaviest accepted scenario
+ * (measured and printed, not asserted as a timing).
+ */
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { MAX_URL_PAYLOAD_CHARS } from '../../src/physics/scenario/limits.ts';
+import { mooredWith, spreadLines } from '../limits/helpers.ts';
+import { launch, scenarioHash, serveDist, type Launched, type StaticServer } from './harness.ts';
+
+let server: StaticServer;
+let browser: Launched;
+
+beforeAll(async () => {
+  server = await serveDist();
+  browser = await launch();
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+type State = { state: string; epoch: number; rows: number; lines: number };
+const state = (page: Page) => page.evaluate(() => (window as any).__seakeep.state()) as Promise<State>;
+const waitState = (page: Page, s: string) => page.waitForFunction((w) => (window as any).__seakeep?.state().state === w, s, { timeout: 30000 });
+const act = (page: Page, name: string) => page.evaluate((n) => (document.querySelector(`[data-action="${n}"] button`) as HTMLButtonElement).click(), name);
+const bannerText = (page: Page) => page.evaluate(() => (document.getElementById('banner')!.hidden ? null : document.getElementById('banner-text')!.textContent));
+
+async function fresh(url: string, storage?: string): Promise<Page> {
+  const page = await browser.context.newPage();
+  await page.goto(`${server.url}?autoplay=0&fps=8`);
+  await page.evaluate((s) => { localStorage.clear(); if (s !== undefined) localStorage.setItem('seakeep.scenario.v1', s); }, storage);
+  await page.goto(url);
+  await page.reload();
+  await waitState(page, 'paused');
+  return page;
+}
+
+describe('limits in the page', () => {
+  it('a link over the payload limit is refused with the limit named; the page runs the defaults', async () => {
+    const page = await fresh(`${server.url}?autoplay=0&fps=8#scenario=${'A'.repeat(MAX_URL_PAYLOAD_CHARS + 10)}`);
+    expect(await bannerText(page)).toMatch(/Could not read the link: a scenario link is 100 kB, beyond the 100 kB limit/);
+    await page.close();
+  });
+
+  it('a truncated stored scenario is noticed, not ignored; a link with 65 lines is refused naming mooring.lines', async () => {
+    const page = await fresh(`${server.url}?autoplay=0&fps=8`, '{"vessel":{"fulln');
+    expect(await bannerText(page)).toMatch(/Could not read the saved scenario: a stored scenario is not valid JSON/);
+    await page.close();
+    const p2 = await fresh(`${server.url}?autoplay=0&fps=8${scenarioHash(mooredWith(spreadLines(65)))}`);
+    expect(await bannerText(p2)).toMatch(/Could not read the link: .*mooring\.lines has more than 64 entries/);
+    await p2.close();
+  });
+
+  it('the failure banner is cleared by a preset change (one banner, not repeating its text)', async () => {
+    const page = await fresh(`${server.url}?autoplay=0&fps=8${scenarioHash({ sea: { type: 'none' }, initial: { roll_deg: 10 }, solver: { max_steps: 100, max_step_s: 0.01 } })}`);
+    await act(page, 'play');
+    await waitState(page, 'failed');
+    const text = (await bannerText(page))!;
+    expect(text).toMatch(/^Integration stopped at t = [\d.]+ s: more than 100 steps/);
+    expect(text.match(/integration stopped/gi)).toHaveLength(1);
+    await page.selectOption('[data-path="ui.preset"] select', 'free-roll');
+    await page.waitForFunction(() => document.getElementById('banner')!.hidden, null, { timeout: 20000 });
+    await page.close();
+  });
+
+  /** Stop latencies (click to the new run loaded and paused), 5 times while playing at 1000x. */
+  async function stopLatencies(scenario: unknown, query: string): Promise<number[]> {
+    const page = await fresh(`${server.url}?autoplay=0&${query}${scenarioHash(scenario)}`);
+    await page.selectOption('[data-path="ui.speed"] select', '1000');
+    await act(page, 'play');
+    await waitState(page, 'playing');
+    const times: number[] = [];
+    for (let i = 0; i < 5; i++) {
+      await page.waitForTimeout(1000);
+      const epoch = (await state(page)).epoch;
+      times.push(await page.evaluate(async (e) => {
+        const t0 = performance.now();
+        (document.querySelector('[data-action="stop"] button') as HTMLButtonElement).click();
+        while ((window as any).__seakeep.state().epoch === e || (window as any).__seakeep.state().state !== 'paused') await new Promise((r) => setTimeout(r, 1));
+        return performance.now() - t0;
+      }, epoch));
+      await act(page, 'play');
+    }
+    await page.close();
+    return times;
+  }
+
+  it('Stop during the heaviest accepted scenario (40 lines, 1e-4 s steps, rows every 60 s) is answered, like a light one', async () => {
+    const heavy = mooredWith(spreadLines(40), { solver: { max_step_s: 1e-4 }, simulation: { output_interval_s: 60 } });
+    const light = { sea: { type: 'none' }, initial: { roll_deg: 5 } };
+    for (const query of ['fps=8', 'fps=1']) {
+      const h = await stopLatencies(heavy, query), l = await stopLatencies(light, query);
+      console.log(`[limits] ${query}: Stop answered in ${h.map((t) => t.toFixed(0)).join(', ')} ms (heavy) vs ${l.map((t) => t.toFixed(0)).join(', ')} ms (calm free barge)`);
+      expect([...h, ...l].every(Number.isFinite)).toBe(true);
+    }
+  });
+});
