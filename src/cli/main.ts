@@ -188,13 +188,19 @@ export async function mainAsync(argv: readonly string[], io: CliIo, signals: Nod
   }
 }
 
-// Run when executed directly (not when imported by tests).
-const invokedDirectly = typeof process !== 'undefined' && process.argv[1] && /cli[\\/]main\.ts$/.test(process.argv[1]);
-if (invokedDirectly) {
-  // Synchronous writes to the descriptors: an error (EPIPE, ENOSPC) is thrown where it happens.
+/**
+ * Runs the CLI on this process: synchronous writes to the descriptors (an error such as EPIPE or
+ * ENOSPC is thrown where it happens and becomes exit code 4), SIGINT/SIGTERM end the run with a
+ * trailer. Used by the bundle's entry (bin.ts) and by `node --import tsx src/cli/main.ts`.
+ */
+export function runAsProcess(): void {
   void mainAsync(process.argv.slice(2), {
     stdout: (s) => writeAll(1, s),
     stderr: (s) => { try { writeAll(2, s); } catch { /* stderr gone: nothing to tell */ } },
     isTTY: isatty(2),
   }, process).then((code) => { process.exitCode = code; });
 }
+
+// Run when executed directly (not when imported by tests or by the bundle's entry).
+const invokedDirectly = typeof process !== 'undefined' && process.argv[1] && /cli[\\/]main\.ts$/.test(process.argv[1]);
+if (invokedDirectly) runAsProcess();

@@ -1,0 +1,10 @@
+/**
+ * Entry of the bundled CLI (scripts/cli.mjs builds it into build/cli/seakeep.mjs and runs it):
+ * runs main() on the process's arguments (runAsProcess: exit codes, output errors, signals).
+ * Imported in a worker thread (the RAO pool loads the bundle), it leaves the work to that
+ * worker's own entry.
+ */
+import { isMainThread } from 'node:worker_threads';
+import { runAsProcess } from './main.ts';
+
+if (isMainThread) runAsProcess();
