@@ -239,7 +239,8 @@ export function checkText(text: string, stats: FuzzStats = newStats(), viaCli = 
     stats.rejected++;
     if (parsed.issues.length === 0 || parsed.issues.some((i) => !i.message || i.message.length > 1000)) return 'bad parse issue list';
     if (text.length <= 1000 && parsed.issues[0].message.includes('limit')) {
-      if (!/nests/.test(parsed.issues[0].message)) return `a small text refused for size: ${parsed.issues[0].message}`;
+      // Only the size limit needs a big text; depth and array limits can be reached by small ones.
+      if (!/nests|entries/.test(parsed.issues[0].message)) return `a small text refused for size: ${parsed.issues[0].message}`;
     }
   } else {
     const problem = checkScenario(parsed.value, stats);
