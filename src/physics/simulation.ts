@@ -83,14 +83,18 @@ export class Simulation {
    * tEnd when a row needs it and keeps that state, so advancing in many slices (the browser)
    * gives bit-identical rows to one call (the CLI). Sampling a row changes no state. Returns false if the integration failed
    * (see `failure`); the rows before the failure have been emitted.
+   * With `maxSteps` it also returns (true) after that many steps, so that a caller can look at
+   * its clock; calling again with the same tEnd continues exactly as one call would
+   * (`reached(tEnd)` says whether it got there).
    */
-  advance(tEnd: number, onRow: (row: Float64Array) => void): boolean {
+  advance(tEnd: number, onRow: (row: Float64Array) => void, maxSteps = Infinity): boolean {
     if (this.failure) return false;
     const integ = this.integrator;
     const eps = 1e-9 * this.outputInterval;
-    for (;;) {
+    for (let steps = 0; ; steps++) {
       this.emitUpTo(onRow, tEnd);
       if (this.nextSampleTime > tEnd + eps) return true;
+      if (steps >= maxSteps) return true;
       // Every row of the last step is out: finish that step, then take the next one.
       if (this.stepPending && !this.finishStep()) return false;
       const outcome = integ.step(Infinity);
@@ -100,6 +104,11 @@ export class Simulation {
       }
       this.stepPending = true;
     }
+  }
+
+  /** Whether every row up to tEnd has been emitted. */
+  reached(tEnd: number): boolean {
+    return this.nextSampleTime > tEnd + 1e-9 * this.outputInterval;
   }
 
   /**
