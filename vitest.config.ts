@@ -1,13 +1,34 @@
 import { defineConfig } from 'vitest/config';
 
+const ALLOCATION = 'tests/core/allocation.test.ts';
+
 export default defineConfig({
   test: {
-    include: ['tests/**/*.test.ts', 'src/**/*.test.ts'],
     testTimeout: 60000,
     hookTimeout: 120000,
     pool: 'forks',
-    // One module graph per worker, not per file: the files import the same core, and loading it
-    // was half of the suite's time. The tests keep no global state between files.
-    isolate: false,
+    projects: [
+      {
+        extends: true,
+        test: {
+          name: 'unit',
+          include: ['tests/**/*.test.ts', 'src/**/*.test.ts'],
+          exclude: [ALLOCATION],
+          // One module graph per worker, not per file: the files import the same core, and
+          // loading it was half of the suite's time. The tests keep no global state between files.
+          isolate: false,
+        },
+      },
+      {
+        extends: true,
+        test: {
+          name: 'allocation',
+          include: [ALLOCATION],
+          // A module graph of its own: type feedback left by other files (shared graph) can
+          // deoptimise the hot loop and make it allocate, which says nothing about the step.
+          isolate: true,
+        },
+      },
+    ],
   },
 });
