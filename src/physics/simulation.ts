@@ -61,6 +61,7 @@ export class Simulation {
   private readonly row: Float64Array;
   private readonly xs = new Float64Array(STATE_SIZE);
   private readonly sampleTime = new Float64Array(1);
+  private readonly stepTime = new Float64Array(1);
   private rollLimit: number;
   private pitchLimit: number;
   private warnedLargeAngle = false;
@@ -138,12 +139,15 @@ export class Simulation {
    * tEnd when a row needs it and keeps that state, so advancing in many slices (the browser)
    * gives bit-identical rows to one call (the CLI). Sampling a row changes no state. Returns false if the integration failed
    * (see `failure`); the rows before the failure have been emitted.
+   * With `maxSteps` it also returns (true) after that many steps, so that a caller can look at
+   * its clock; calling again with the same tEnd continues exactly as one call would
+   * (`reached(tEnd)` says whether it got there).
    */
-  advance(tEnd: number, onRow: (row: Float64Array) => void): boolean {
+  advance(tEnd: number, onRow: (row: Float64Array) => void, maxSteps = Infinity): boolean {
     if (this.failure) return false;
     const integ = this.integrator;
     const eps = 1e-9 * this.outputInterval;
-    for (;;) {
+    for (let steps = 0; ; steps++) {
       const tChange = this.changes ? this.changes.nextTime : Infinity;
       // Rows before a pending change come from the steps as taken.
       this.emitUpTo(onRow, tEnd, tChange);
@@ -156,6 +160,7 @@ export class Simulation {
         if (!this.applyChanges(tChange)) return false;
         continue;
       }
+      if (steps >= maxSteps) return true;
       // Every row of the last step is out: finish that step, then take the next one.
       if (this.stepPending && !this.finishStep()) return false;
       const outcome = integ.step(Infinity);
@@ -182,6 +187,11 @@ export class Simulation {
     return true;
   }
 
+  /** Whether every row up to tEnd has been emitted. */
+  reached(tEnd: number): boolean {
+    return this.nextSampleTime > tEnd + 1e-9 * this.outputInterval;
+  }
+
   /**
    * The end-of-step work (validity checks, afterStep: a line parting and the restart it needs).
    * It runs only once every row inside the step has been emitted, whichever advance call emits
@@ -193,8 +203,13 @@ export class Simulation {
     const integ = this.integrator;
     this.checkValidity(integ.y);
     let changed = false;
-    for (const m of this.model.forceModels) {
-      if (m.afterStep && m.afterStep(integ.t, integ.y, this.events)) changed = true;
+    const models = this.model.forceModels;
+    for (let i = 0; i < models.length; i++) {
+      const m = models[i];
+      if (m.afterStepAt) {
+        this.stepTime[0] = integ.t;
+        if (m.afterStepAt(this.stepTime, integ.y, this.events)) changed = true;
+      } else if (m.afterStep && m.afterStep(integ.t, integ.y, this.events)) changed = true;
     }
     if (changed) {
       const restart = integ.restart();
@@ -222,8 +237,11 @@ export class Simulation {
     out[7] = x[NU]; out[8] = x[NU + 1]; out[9] = x[NU + 2];
     out[10] = x[NU + 3] * RAD_TO_DEG; out[11] = x[NU + 4] * RAD_TO_DEG; out[12] = x[NU + 5] * RAD_TO_DEG;
     let offset = MOTION_CHANNELS.length;
-    for (const m of this.model.forceModels) {
-      m.sampleChannels(out, offset, t, x);
+    const models = this.model.forceModels;
+    for (let i = 0; i < models.length; i++) {
+      const m = models[i];
+      if (m.sampleChannelsAt) m.sampleChannelsAt(out, offset, time, x);
+      else m.sampleChannels(out, offset, t, x);
       offset += m.channels.length;
     }
     return out;

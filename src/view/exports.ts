@@ -36,13 +36,16 @@ export function exportCliCsv(scenario: Record<string, unknown>, rows: RowStore |
   hud.toast(`Exporting: running the scenario to ${duration} s as "${command}"...`);
   w.onmessage = (e: MessageEvent<FromWorker>) => {
     const msg = e.data;
+    if (msg.type === 'error') { w.terminate(); hud.banner(`Export failed: ${msg.message}`, false); return; }
     if (msg.type !== 'csv' || msg.id !== id) return;
     w.terminate();
     if (!msg.text) { hud.banner(`Export failed: ${msg.failure}`, false); return; }
     download(CSV_FILE, msg.text, 'text/csv');
+    if (msg.failure) { hud.banner(`Exported ${CSV_FILE}, but the run did not finish: ${msg.failure}`, false); return; }
     hud.toast(`Exported ${CSV_FILE}: identical to "npm run ${command}" with ${SCENARIO_FILE} from Download scenario JSON.`);
   };
-  w.onerror = (e) => { e.preventDefault(); w.terminate(); hud.banner(`Export failed: ${e.message}`, false); };
+  w.onerror = (e) => { e.preventDefault(); w.terminate(); hud.banner(`Export failed: ${e.message || 'the export worker stopped (out of memory?)'}`, false); };
+  w.onmessageerror = () => { w.terminate(); hud.banner('Export failed: the CSV could not be passed back to the page', false); };
   const msg: ToWorker = { type: 'export', id, scenario, duration, command };
   w.postMessage(msg);
 }
@@ -61,7 +64,7 @@ export interface Recording {
  * changes as events, so the file is byte for byte what `npm run <command line in it>` writes
  * with that scenario saved as SCENARIO_FILE (unless the oldest rows were dropped: then it says so).
  */
-export function recordedCsvText(r: Recording): string {
+export function recordedCsvParts(r: Recording): string[] {
   const { rows, info } = r;
   const last = rows.length > 0 ? rows.lastTime() : 0;
   const command = rows.dropped
@@ -73,9 +76,9 @@ export function recordedCsvText(r: Recording): string {
   // The worker may have integrated a little past the last row played: its later events are not in it.
   const events = r.events.filter((e) => e.t <= last + 1e-9);
   parts.push(csvTrailer(r.warnings, events, r.failure));
-  return parts.join('');
+  return parts;
 }
 
 export function exportRecordedCsv(r: Recording): void {
-  download(RECORDED_CSV_FILE, recordedCsvText(r), 'text/csv');
+  download(RECORDED_CSV_FILE, recordedCsvParts(r), 'text/csv'); // parts: no single huge string
 }
