@@ -6,7 +6,7 @@
  * Wall-clock medians on this machine (a lower bound on a loaded one); the same code runs in the
  * browser's worker.
  */
-import { prepareScenario } from '../src/physics/run.ts';
+import { addChange, prepareScenario } from '../src/physics/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
 
 const median = (a: number[]) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
@@ -20,7 +20,7 @@ function change(name: string, preset: string, set: Record<string, unknown>): voi
     sim.advance(30, () => {});
     const te = sim.earliestChangeTime;
     const c0 = performance.now();
-    const issues = p.value.schedule.add(te, set);
+    const issues = addChange(p.value, te, set);
     if (rep >= 5) checks.push(performance.now() - c0);
     if (issues.length) throw new Error(issues[0].message);
     const t0 = performance.now();
@@ -38,7 +38,7 @@ function blend(name: string, preset: string, set: Record<string, unknown>): void
       if (!p.ok) throw new Error('invalid');
       const sim = p.value.built.simulation;
       sim.advance(30, () => {});
-      if (on) p.value.schedule.add(sim.earliestChangeTime, set);
+      if (on) addChange(p.value, sim.earliestChangeTime, set);
       const t0 = performance.now();
       sim.advance(40, () => {});
       (on ? withBlend : without).push(performance.now() - t0);

@@ -27,8 +27,11 @@ export function prepareScenario(input: unknown): PrepareResult {
   if (!valid.ok) return { ok: false, issues: valid.issues };
   const built = buildSimulation(valid.scenario, SECTION_BUILDERS);
   if (!built.ok) return { ok: false, issues: built.issues };
-  const schedule = new LiveSchedule(valid.scenario, SECTION_BUILDERS, findParam, built.value.equilibrium, eventsOf(valid.scenario.freeform));
-  built.value.simulation.scheduleChanges(schedule);
+  const events = eventsOf(valid.scenario.freeform);
+  const schedule = new LiveSchedule(valid.scenario, SECTION_BUILDERS, findParam, built.value.equilibrium, events);
+  // Installed when there is a change to make (the plain stepping loop stays as it was otherwise);
+  // the worker installs it with the first live edit (attachSchedule).
+  if (events.length > 0) built.value.simulation.scheduleChanges(schedule);
   return { ok: true, value: { built: built.value, schedule, scenarioJson: scenarioToJson(valid.scenario) } };
 }
 
@@ -112,4 +115,11 @@ export function runCsv(prepared: Prepared, command: string, write: (chunk: strin
  */
 export function runToCsv(prepared: Prepared, command: string, write: (chunk: string) => void, duration?: number): string | null {
   return runCsv(prepared, command, write, { duration }).failure;
+}
+
+/** Adds a timed change to a prepared run (installing its schedule first): the worker's live edits. */
+export function addChange(prepared: Prepared, t: number, set: Readonly<Record<string, unknown>>): ValidationIssue[] {
+  const sim = prepared.built.simulation;
+  if (sim.scheduledChanges === null) sim.scheduleChanges(prepared.schedule);
+  return prepared.schedule.add(t, set);
 }

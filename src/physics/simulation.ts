@@ -34,8 +34,11 @@ export interface SimulationOptions {
  * is sliced, nor on whether the change was known from the start or added while running.
  */
 export interface ScheduledChanges {
-  /** Time of the next pending change (Infinity when none). */
-  readonly nextTime: number;
+  /**
+   * Time of the next pending change in element 0 (Infinity when none), kept current by the
+   * schedule. An array, not a number: a double returned by a call is boxed (hot path).
+   */
+  readonly nextTime: Float64Array;
   /**
    * Applies every change due at t to the simulation: may replace the model (replaceModel, same
    * channels) and edit the state x (12) in place. Returns an error message if it could not.
@@ -67,6 +70,7 @@ export class Simulation {
   private warnedLargeAngle = false;
   private changes: ScheduledChanges | null = null;
   private readonly changeState = new Float64Array(STATE_SIZE);
+  private readonly bound = Float64Array.of(Infinity);
 
   constructor(model: VesselModel, options: SimulationOptions) {
     this.model = model;
@@ -145,12 +149,33 @@ export class Simulation {
    */
   advance(tEnd: number, onRow: (row: Float64Array) => void, maxSteps = Infinity): boolean {
     if (this.failure) return false;
+    if (this.changes !== null) return this.advanceWithChanges(tEnd, onRow, maxSteps);
     const integ = this.integrator;
     const eps = 1e-9 * this.outputInterval;
     for (let steps = 0; ; steps++) {
-      const tChange = this.changes ? this.changes.nextTime : Infinity;
+      this.emitUpTo(onRow, tEnd);
+      if (this.nextSampleTime > tEnd + eps) return true;
+      if (steps >= maxSteps) return true;
+      // Every row of the last step is out: finish that step, then take the next one.
+      if (this.stepPending && !this.finishStep()) return false;
+      const outcome = integ.step(Infinity);
+      if (!outcome.ok) {
+        this.failure = outcome.failure;
+        return false;
+      }
+      this.stepPending = true;
+    }
+  }
+
+  /** advance() with scheduled changes (a separate loop: the plain one stays as small as it was). */
+  private advanceWithChanges(tEnd: number, onRow: (row: Float64Array) => void, maxSteps: number): boolean {
+    const integ = this.integrator;
+    const eps = 1e-9 * this.outputInterval;
+    for (let steps = 0; ; steps++) {
+      const tChange = this.changes ? this.changes.nextTime[0] : Infinity;
       // Rows before a pending change come from the steps as taken.
-      this.emitUpTo(onRow, tEnd, tChange);
+      this.bound[0] = tChange;
+      this.emitBefore(onRow, tEnd);
       if (this.nextSampleTime > tEnd + eps) return true;
       if (tChange <= integ.t) {
         // The change lies inside (or at the end of) the last step and every row before it is
@@ -255,8 +280,26 @@ export class Simulation {
   get stats(): Readonly<IntegratorStats> { return this.integrator.stats; }
 
   /** Emits every grid row up to min(integrator time, tEnd) (allocation-free: times live in arrays). */
-  private emitUpTo(onRow: (row: Float64Array) => void, tEnd: number, tBefore: number): void {
+  private emitUpTo(onRow: (row: Float64Array) => void, tEnd: number): void {
     const integ = this.integrator;
+    const eps = 1e-9 * this.outputInterval;
+    const clock = this.sampleTime;
+    for (;;) {
+      const ts = Math.round((this.t0 + this.nextSample * this.outputInterval) * 1e9) / 1e9;
+      if (ts > integ.t + eps || ts > tEnd + eps) return;
+      clock[0] = Math.max(Math.min(ts, integ.t), integ.tPrev);
+      integ.interpolateAt(this.xs, clock);
+      clock[0] = ts;
+      this.writeRow(this.row, clock, this.xs);
+      onRow(this.row);
+      this.nextSample++;
+    }
+  }
+
+  /** Rows before this.bound[0] only (a pending change); in an array, as a number argument is boxed. */
+  private emitBefore(onRow: (row: Float64Array) => void, tEnd: number): void {
+    const integ = this.integrator;
+    const tBefore = this.bound[0];
     const eps = 1e-9 * this.outputInterval;
     const clock = this.sampleTime;
     for (;;) {

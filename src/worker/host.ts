@@ -11,7 +11,7 @@
  */
 import type { ForceModel, ModelWarning } from '../physics/forceModel.ts';
 import { MooringSystem } from '../physics/mooring/system.ts';
-import { prepareScenario, runCsv, type Prepared, type PrepareResult } from '../physics/run.ts';
+import { addChange, prepareScenario, runCsv, type Prepared, type PrepareResult } from '../physics/run.ts';
 import { EXPORT_MAX_BYTES, STEPS_PER_CLOCK_CHECK, checkScenarioValue, estimateOutput, sizeText } from '../physics/scenario/limits.ts';
 import { findParam, validate } from '../physics/scenario/sections.ts';
 import { scenarioToJson } from '../physics/scenario/validate.ts';
@@ -201,7 +201,7 @@ export class SimHost {
     if (applied.length > 0 && !r.failed) {
       const sim = r.prepared.built.simulation;
       const t = sim.earliestChangeTime;
-      const issues = r.prepared.schedule.add(t, set);
+      const issues = addChange(r.prepared, t, set);
       if (issues.length > 0) { this.env.post({ type: 'live-rejected', epoch, issues }); return; }
       for (const path of applied) r.live[path] = set[path];
       this.env.post({ type: 'live-applied', epoch, applied, needsReset, event: { t_s: t, set } });

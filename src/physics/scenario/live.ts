@@ -17,7 +17,7 @@ import { ETA, NU, type ForceModel } from '../forceModel.ts';
 import { MooringSystem } from '../mooring/system.ts';
 import type { ScheduledChanges, Simulation } from '../simulation.ts';
 import { isWaveLayerModel, settled, WaveBlend } from '../waves/blend.ts';
-import { cos, sin } from '../detmath.ts';
+import { sincos } from '../detmath.ts';
 import { buildSimulation, type SectionBuilder } from './build.ts';
 import { checkEventSet, type ScenarioEvent } from './events.ts';
 import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
@@ -54,9 +54,12 @@ export class LiveSchedule implements ScheduledChanges {
   ) {
     this.values = { ...scenario.values };
     for (const e of events) this.pending.push({ t_s: e.t_s, set: { ...e.set } });
+    this.updateNext();
   }
 
-  get nextTime(): number { return this.pending.length > 0 ? this.pending[0].t_s : Infinity; }
+  readonly nextTime = Float64Array.of(Infinity);
+
+  private updateNext(): void { this.nextTime[0] = this.pending.length > 0 ? this.pending[0].t_s : Infinity; }
 
   /** The scenario values after every change applied so far. */
   get currentValues(): ScenarioValues { return this.values; }
@@ -83,6 +86,7 @@ export class LiveSchedule implements ScheduledChanges {
     let i = this.pending.length;
     while (i > 0 && this.pending[i - 1].t_s > t) i--;
     this.pending.splice(i, 0, { t_s: t, set: { ...set } });
+    this.updateNext();
     return [];
   }
 
@@ -93,6 +97,7 @@ export class LiveSchedule implements ScheduledChanges {
       Object.assign(merged, e.set);
       this.applied.push(e);
     }
+    this.updateNext();
     const next: Record<string, number | string | boolean | null> = { ...this.values };
     let rebuild = false, seaChanged = false, reconnect = false;
     for (const [path, value] of Object.entries(merged)) {
@@ -144,8 +149,9 @@ export class LiveSchedule implements ScheduledChanges {
     // The body origin sits on the calm waterline at the draft: keep the keel where it is.
     const d = old.particulars.draft - model.particulars.draft;
     if (d !== 0) {
-      const phi = x[ETA + 3], theta = x[ETA + 4];
-      const sphi = sin(phi), cphi = cos(phi), sth = sin(theta), cth = cos(theta), spsi = sin(x[ETA + 5]), cpsi = cos(x[ETA + 5]);
+      const sc = new Float64Array(6);
+      sincos(x[ETA + 3], sc, 0); sincos(x[ETA + 4], sc, 2); sincos(x[ETA + 5], sc, 4);
+      const sphi = sc[0], cphi = sc[1], sth = sc[2], cth = sc[3], spsi = sc[4], cpsi = sc[5];
       // Third column of R = Rz Ry Rx times d (the body z axis in NED).
       x[ETA] += (spsi * sphi + cpsi * cphi * sth) * d;
       x[ETA + 1] += (-cpsi * sphi + sth * spsi * cphi) * d;
