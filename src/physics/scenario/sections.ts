@@ -11,7 +11,7 @@ import { WAVE_CHANNELS } from '../waves/waveLoads.ts';
 import { scenarioToJson, validateScenario, type ScenarioSection, type ScenarioValues, type ValidationResult } from './validate.ts';
 import { SEA_SPEC, buildSea } from '../waves/spec.ts';
 import { calmSea } from '../waves/sea.ts';
-import { WaveLoadModel, radiationCoefficientsFor } from '../waves/waveLoads.ts';
+import { CalmWaveModel, WaveLoadModel, radiationCoefficientsFor } from '../waves/waveLoads.ts';
 import { validateEvents } from './events.ts';
 import { mooringFromScenario, mooringParamSpecs, validateMooringLines } from '../mooring/spec.ts';
 
@@ -42,9 +42,7 @@ const buildSeaSection: SectionBuilder = (scenario, p, env) => {
   if (v['sea.type'] === 'none') {
     // A calm sea still has its (zero) wave model, so that a live change can bring waves in
     // without changing the output columns; no radiation damping is added in calm water.
-    const calm = new WaveLoadModel(calmSea(env.waterDepth, env.g), vessel, { rho: env.rho });
-    calm.warnings.length = 0; // no waves, nothing to warn about
-    return { ok: true, value: { forceModels: [calm] } };
+    return { ok: true, value: { forceModels: [new CalmWaveModel(calmSea(env.waterDepth, env.g))] } };
   }
   const r = buildSea(seaObject(v, scenario.freeform), env.waterDepth, num(v, 'simulation.duration_s'), env.g);
   if (!r.sea) return { ok: false, issues: r.issues };

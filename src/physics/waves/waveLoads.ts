@@ -347,3 +347,20 @@ export function radiationCoefficientsFor(
   );
   return cf.radiation(radiationFrequency(sea, vessel, opts.mode ?? 'wave', opts.speed_mps ?? 0, opts.vesselHeading_rad ?? 0));
 }
+
+/**
+ * Calm water's wave model: no loads, zero wave columns, so that a live change can bring waves in
+ * without changing the output columns. A class of its own (not a WaveLoadModel of zero
+ * components), so the hot path of the real wave loads never sees an empty sea.
+ */
+export class CalmWaveModel implements ForceModel, WaveLayerModel {
+  readonly id = 'wave';
+  readonly channels: readonly string[] = WAVE_CHANNELS;
+  readonly warnings: ModelWarning[] = [];
+  constructor(readonly sea: Sea) {}
+  addLoads(): void {}
+  sampleChannels(out: Float64Array, offset: number): void { for (let j = 0; j < WAVE_CHANNELS.length; j++) out[offset + j] = 0; }
+  sampleChannelsAt(out: Float64Array, offset: number): void { for (let j = 0; j < WAVE_CHANNELS.length; j++) out[offset + j] = 0; }
+  radiationDampingAt(_t: number, out: Float64Array): void { out.fill(0); }
+  seaLayers(): SeaLayer[] { return [{ sea: this.sea, fades: [] }]; }
+}
