@@ -200,8 +200,11 @@ export class SimHost {
 
   private schedule(ms: number): void {
     if (this.timer !== null) return;
-    this.timer = this.env.setTimer(() => { this.timer = null; this.tick(); }, ms);
+    this.timer = this.env.setTimer(this.onTimer, ms);
   }
+
+  /** The timer callback, bound once (not a closure per tick). */
+  private readonly onTimer = (): void => { this.timer = null; this.tick(); };
 
   private stopTimer(): void {
     if (this.timer !== null) { this.env.clearTimer(this.timer); this.timer = null; }
@@ -234,41 +237,48 @@ export class SimHost {
     if (r.playing && !r.failed) this.schedule(TICK_MS);
   }
 
-  /** Integrates toward tEnd until the wall-clock deadline; posts the rows; returns the time reached. */
+  /**
+   * Integrates toward tEnd until the wall-clock deadline; posts the rows; returns the time reached.
+   * Its fixed cost is what a frame pays when no row is due (most frames at 1x), so it allocates
+   * nothing then: the row sink is bound once and rows go straight into the batch buffer.
+   */
   private advance(r: Run, tEnd: number, deadline: number): number {
     const sim = r.prepared.built.simulation;
-    const cols = sim.channels.length;
     this.batchCount = 0;
-    const onRow = (row: Float64Array) => {
-      if ((this.batchCount + 1) * cols > this.batch.length) {
-        const grown = new Float64Array(Math.max(64 * cols, this.batch.length * 2));
-        grown.set(this.batch.subarray(0, this.batchCount * cols));
-        this.batch = grown;
-      }
-      this.batch.set(row, this.batchCount * cols);
-      this.batchCount++;
-    };
     // Rows, not the integrator's time, say how far the run has got (the integrator may be a
     // step ahead: its steps never depend on tEnd, so the rows match the CLI's).
-    const reachedTime = () => Math.max(sim.lastRowTime, sim.t0);
-    let ok = sim.advance(reachedTime(), onRow);
+    let ok = sim.failure === null;
     // A few steps at a time, looking at the clock in between: however long an output interval
     // or however small the steps, a tick ends by its deadline (Pause, Stop and a new scenario
     // are handled between ticks).
     while (ok && !sim.reached(tEnd)) {
-      ok = sim.advance(tEnd, onRow, STEPS_PER_CLOCK_CHECK);
+      ok = sim.advance(tEnd, this.onRow, STEPS_PER_CLOCK_CHECK);
       if (this.env.now() >= deadline) break;
     }
-    this.flush(r, false);
+    if (this.batchCount > 0) this.flush(r, false);
     this.reportEvents(r);
     if (!ok && sim.failure) this.fail(r, sim.failure.t, sim.failure.message);
-    return reachedTime();
+    return Math.max(sim.lastRowTime, sim.t0);
   }
+
+  /** The row sink given to Simulation.advance (bound once): appends a copy of the row to the batch. */
+  private readonly onRow = (row: Float64Array): void => {
+    const cols = row.length, at = this.batchCount * cols;
+    if (at + cols > this.batch.length) {
+      const grown = new Float64Array(Math.max(64 * cols, this.batch.length * 2));
+      grown.set(this.batch.subarray(0, at));
+      this.batch = grown;
+    }
+    const batch = this.batch;
+    for (let i = 0; i < cols; i++) batch[at + i] = row[i];
+    this.batchCount++;
+  };
 
   private flush(r: Run, lagging: boolean): void {
     if (this.batchCount === 0) return;
     const sim = r.prepared.built.simulation;
     const cols = sim.channels.length;
+    // A copy of the used part, transferred (the batch buffer itself is reused).
     const data = this.batch.slice(0, this.batchCount * cols);
     this.env.post({ type: 'rows', epoch: r.epoch, data, columns: cols, count: this.batchCount, simTime: Math.max(sim.lastRowTime, sim.t0), lagging }, [data.buffer]);
     this.batchCount = 0;
