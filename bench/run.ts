@@ -164,7 +164,7 @@ function bytesPerStep(s: Scenario): number {
 // ------------------------------------------------------------------------------------------------
 // The worker's per-frame pattern (SimHost with a fake 60 Hz clock) vs one advance
 
-function workerPattern(s: Scenario, duration: number): number {
+function workerPattern(s: Scenario, duration: number): () => number {
   let now = 0;
   let timer: (() => void) | null = null;
   let rows = 0;
@@ -174,16 +174,19 @@ function workerPattern(s: Scenario, duration: number): number {
     setTimer: (cb) => { timer = cb; return 1; },
     clearTimer: () => { timer = null; },
   });
+  // Set-up (load: prepareScenario, the run info, the t0 row) is outside the timed part.
   host.handle({ type: 'load', epoch: 1, scenario: s });
   host.handle({ type: 'play', epoch: 1, from: 0, speed: 1 });
   const frames = Math.round(duration * 60);
-  for (let k = 0; k < frames; k++) {
-    now += 1000 / 60;
-    const cb = timer as (() => void) | null;
-    timer = null;
-    if (cb) cb(); else host.tick();
-  }
-  return rows;
+  return () => {
+    for (let k = 0; k < frames; k++) {
+      now += 1000 / 60;
+      const cb = timer as (() => void) | null;
+      timer = null;
+      if (cb) cb(); else host.tick();
+    }
+    return rows;
+  };
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -212,7 +215,7 @@ say('- **us/RHS**: one right-hand side at states of the run itself (moving).');
 say('- **overhead/step**: a step without rows minus its RHS calls (stepper, controller, dense output).');
 say('- **us/row**: the extra cost of sampling a row (dense output, wave elevation and loads, mooring solves), without CSV text; **us/CSV row** adds the number formatting.');
 say('- **x real time**: simulated s per CPU s, steps only / with rows / with CSV text (what `npm run simulate` does, the goal figure).');
-say('- **worker/whole**: the worker\'s pattern (SimHost ticks with a 60 Hz clock at 1x, rows batched and posted) over one advance with the same rows.');
+say('- **worker/whole**: the worker\'s pattern (SimHost ticks with a 60 Hz clock at 1x, rows batched and posted: about one row per three frames, so one post per row) over one advance with the same rows; set-up (load, prepareScenario) outside both; 9 rounds.');
 say('- **B/step**: young-generation bytes per step while moving (0 = allocation-free).');
 say();
 const perPreset: (string | number)[][] = [['preset', 'us/RHS', 'steps', 'RHS/step', 'overhead/step us', 'us/row', 'us/CSV row', 'x real time steps', 'x rows', 'x CSV', 'worker/whole', 'B/step']];
@@ -261,9 +264,9 @@ for (const c of CASES) {
   // The worker pattern, interleaved with one advance producing the same rows.
   const wDuration = QUICK ? 20 : 60;
   const [tWorker, tWhole] = interleaved([
-    () => () => { workerPattern(c.scenario, wDuration); },
-    () => () => { const sim = prepare(c.scenario).built.simulation; const copy = new Float64Array(sim.channels.length); sim.advance(wDuration, (row) => { copy.set(row); }); },
-  ]);
+    () => { const frames = workerPattern(c.scenario, wDuration); return () => { frames(); }; },
+    () => { const sim = prepare(c.scenario).built.simulation; const copy = new Float64Array(sim.channels.length); return () => { sim.advance(wDuration, (row) => { copy.set(row); }); }; },
+  ], 9);
   const workerRatio = stat(tWorker).median / stat(tWhole).median;
   const bps = bytesPerStep(c.scenario);
   const rtfCsv = stat(cpuCsv.map((ms) => LONG / (ms / 1000)));

@@ -1,6 +1,7 @@
 /** The worker's host, driven from Node with a fake clock and timer (no Web Worker needed). */
 import { describe, expect, it } from 'vitest';
 import { prepareScenario, runToCsv } from '../../src/physics/run.ts';
+import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { findParam } from '../../src/physics/scenario/sections.ts';
 import { SimHost, TICK_MS } from '../../src/worker/host.ts';
 import type { FromWorker, ToWorker } from '../../src/worker/protocol.ts';
@@ -87,21 +88,24 @@ describe('SimHost', () => {
     expect(h.rows(1).length).toBeGreaterThan(n);
   });
 
-  it('gives the same rows as one uninterrupted run (to integrator tolerance), whatever the ticks', () => {
-    const scenario = calm({ initial: { roll_deg: 10 } });
-    const h = harness();
-    h.send({ type: 'load', epoch: 3, scenario });
-    h.send({ type: 'play', epoch: 3, from: 0, speed: 20 });
-    h.run(1000, 7);
-    const got = h.rows(3);
-    const p = prepareScenario(scenario);
-    if (!p.ok) throw new Error('invalid');
-    const ref: number[][] = [];
-    p.value.built.simulation.advance(got[got.length - 1][0], (row) => ref.push(Array.from(row)));
-    expect(got.length).toBe(ref.length);
-    for (let i = 0; i < ref.length; i++) {
-      expect(got[i][0]).toBe(ref[i][0]);
-      expect(Math.abs(got[i][4] - ref[i][4])).toBeLessThan(1e-4);
+  it('gives bit-identical rows to one uninterrupted run, whatever the ticks (free and moored)', () => {
+    const cases = [
+      { scenario: calm({ initial: { roll_deg: 10 } }), speed: 20, tick: 7 },
+      { scenario: presetScenario('wave-mooring'), speed: 7, tick: 11 },
+    ];
+    for (const [k, c] of cases.entries()) {
+      const h = harness();
+      h.send({ type: 'load', epoch: 3 + k, scenario: c.scenario });
+      h.send({ type: 'play', epoch: 3 + k, from: 0, speed: c.speed });
+      h.run(1000, c.tick);
+      const got = h.rows(3 + k);
+      const p = prepareScenario(c.scenario);
+      if (!p.ok) throw new Error('invalid');
+      const ref: number[][] = [];
+      p.value.built.simulation.advance(got[got.length - 1][0], (row) => ref.push(Array.from(row)));
+      expect(got.length).toBeGreaterThan(100);
+      expect(got.length).toBe(ref.length);
+      for (let i = 0; i < ref.length; i++) expect(got[i].every((v, j) => Object.is(v, ref[i][j])), `row ${i}`).toBe(true);
     }
   });
 
