@@ -27,10 +27,20 @@ export function csvPreamble(info: CsvHeaderInfo, channels: readonly string[]): s
   return lines.join('\n') + '\n';
 }
 
+/** Reused cell strings of csvRow (one join per row instead of a concatenation per cell). */
+const cells: string[] = [];
+
+/**
+ * One CSV line. String(v) is formatNumber(v) for every number (ECMAScript's Number::toString
+ * prints -0 as "0"), so this is the same text; joining once per row is ~12 % cheaper than
+ * concatenating per cell (docs/performance.md). The digits themselves are V8's shortest
+ * round-trip conversion, most of the cost.
+ */
 export function csvRow(row: ArrayLike<number>): string {
-  let s = '';
-  for (let i = 0; i < row.length; i++) s += (i ? ',' : '') + formatNumber(row[i]);
-  return s + '\n';
+  const n = row.length;
+  cells.length = n;
+  for (let i = 0; i < n; i++) cells[i] = String(row[i]);
+  return cells.join(',') + '\n';
 }
 
 /** Trailing comment lines: warnings, events and an integration failure, if any. */
