@@ -1,12 +1,14 @@
 /**
  * The large fuzz run: `npm run fuzz` (10,000 cases by default), or `npm run fuzz -- 50000 SEED`.
- * The same generators and properties as tests/robustness/fuzz.test.ts, counted instead of
+ * The same generators and properties as tests/robustness/fuzz.test.ts (and random slicings of the
+ * presets, as tests/robustness/slicing.test.ts), counted instead of
  * asserted: every case that fails is counted and the first few are printed with their input.
  * Exit code 1 if any case failed.
  */
 import fc from 'fast-check';
 import { argvArb, hashArb, scenarioArb, scenarioTextArb, subcommandArgvArb, safeStringify } from '../tests/robustness/arbitraries.ts';
 import { checkCli, checkHash, checkScenario, checkText, cleanTmp, newStats, type FuzzStats } from '../tests/robustness/properties.ts';
+import { checkSlicing, slicingCaseArb, type SlicingCase } from '../tests/robustness/slicings.ts';
 
 const total = Number(process.argv[2] ?? 10_000);
 const seed = Number(process.argv[3] ?? 20260501);
@@ -23,6 +25,8 @@ const targets: Target[] = [
   { name: 'CLI --set arguments', share: 0.2, arb: argvArb, check: (v: string[], s) => checkCli(v, s) },
   { name: 'CLI subcommands', share: 0.05, arb: subcommandArgvArb, check: (v: string[], s) => checkCli(v, s) },
   { name: 'URL hashes', share: 0.1, arb: hashArb, check: (v: string, s) => checkHash(v, s) },
+  // Bit-identical rows whatever the slices (Simulation.advance) and the worker's ticks and speed.
+  { name: 'random slicings', share: 0.02, arb: slicingCaseArb, check: (v: SlicingCase, s) => { s.ran++; return checkSlicing(v); } },
 ];
 
 const t0 = performance.now();
