@@ -13,6 +13,7 @@ import {
   assertNever, RAO_DOF_ORDER, RAO_PLOT_DOFS, type AnalysisResult, type DecayAnalysisData, type DecayDof, type FromWorker,
   type RaoAnalysisData, type RaoPoint, type ToWorker,
 } from '../worker/protocol.ts';
+import { xAxis, yAxis, yScale } from './axes.ts';
 import { download } from './share.ts';
 import { spawnSimWorker } from './spawnWorker.ts';
 
@@ -62,6 +63,13 @@ export function defaultDecayDof(scenario: Record<string, unknown>): DecayDof {
   let best = c[0];
   for (const x of c) if (x[1] > best[1]) best = x;
   return best[0];
+}
+
+/** Rounds up to 1, 2, 2.5 or 5 x 10^k (so the top tick of a 0-based axis is labelled). */
+function niceCeil(v: number): number {
+  const p = Math.pow(10, Math.floor(Math.log10(v)));
+  for (const m of [1, 2, 2.5, 5, 10]) if (m * p >= v * 0.999) return m * p;
+  return 10 * p;
 }
 
 const fmt = (v: number | null | undefined, d: number) => (v === null || v === undefined || !Number.isFinite(v) ? 'n/a' : v.toFixed(d));
@@ -404,14 +412,14 @@ export class AnalysisView {
         const e = a0 * Math.exp(-th.zeta * th.omegaN * (d.t[i] - t0));
         up[i] = d.mean + e; lo[i] = d.mean - e;
       }
-      series.push({ label: 'theory envelope', stroke: '#e6194b', width: 1, dash: [6, 4], points: { show: false } },
-        { label: '', stroke: '#e6194b', width: 1, dash: [6, 4], points: { show: false } });
+      series.push({ label: 'theory envelope (upper)', stroke: '#e6194b', width: 1, dash: [6, 4], points: { show: false } },
+        { label: 'theory envelope (lower)', stroke: '#e6194b', width: 1, dash: [6, 4], points: { show: false } });
       data.push(up, lo);
     }
     this.chart = new uPlot({
-      title: `Free decay of ${d.dof}`, width: this.chartWidth(), height: 220,
-      scales: { x: { time: false } },
-      axes: [{ label: 't (s)', size: 30, labelSize: 14 }, { label: d.unit, size: 50, labelSize: 14 }],
+      title: `Free decay of ${d.dof}`, width: this.chartWidth(), height: 200,
+      scales: { x: { time: false }, y: yScale(d.unit) },
+      axes: [xAxis('t (s)'), yAxis('analysis', `${d.dof} (${d.unit})`)],
       legend: { show: true, live: false }, cursor: { show: false }, series,
     }, data as unknown as uPlot.AlignedData, this.chartBox);
   }
@@ -442,12 +450,12 @@ export class AnalysisView {
     this.box.dataset.chartKind = `rao-${dof}`;
     const lo = OMEGA_MIN, hi = OMEGA_MAX;
     this.chart = new uPlot({
-      title: `RAO ${dof}, heading ${this.raoHeading} deg`, width: this.chartWidth(), height: 220,
+      title: `RAO ${dof}, heading ${this.raoHeading} deg`, width: this.chartWidth(), height: 200,
       scales: {
         x: { time: false, range: (_u, min, max) => (min === max ? [Math.max(lo, min - 0.1), Math.min(hi, max + 0.1)] : [min - 0.03 * (max - min), max + 0.03 * (max - min)]) },
-        y: { range: (_u, _min, max) => [0, max > 0 ? max * 1.1 : 1] },
+        y: { range: (_u, _min, max) => [0, niceCeil(max > 0 ? max * 1.1 : 1)] },
       },
-      axes: [{ label: 'omega (rad/s)', size: 30, labelSize: 14 }, { label: unit, size: 56, labelSize: 14 }],
+      axes: [xAxis('omega (rad/s)'), yAxis('analysis', `${dof} RAO (${unit})`)],
       legend: { show: true, live: false }, cursor: { show: false },
       series: [
         { label: 'omega (rad/s)' },

@@ -12,10 +12,12 @@ import { assertNever, type FromWorker, type RunInfo, type ToWorker } from '../wo
 import { AnalysisView } from './analysis.ts';
 import { exportCliCsv, exportRecordedCsv, SCENARIO_FILE } from './exports.ts';
 import { el, Hud } from './hud.ts';
-import { Panel } from './panel.ts';
+import { installLayout } from './layout.ts';
+import { DEFAULT_RECORD_CAP, Panel } from './panel.ts';
 import { PlaybackClock, SimLink } from './playback.ts';
 import { Plots } from './plots.ts';
 import { Probe } from './probe.ts';
+import { QUALITY_LEVELS, QualityController, type QualityMode } from './quality.ts';
 import { SeakeepScene } from './scene.ts';
 import { download, hashOf, loadStored, pickFile, scenarioFromHash, store as storeScenario } from './share.ts';
 import { RowStore } from './store.ts';
@@ -71,6 +73,13 @@ export class App {
   private parted = new Uint8Array(0);
   private cols: Record<string, number> = {};
   private hudClock = 0;
+  private readonly quality = new QualityController();
+  /** Start of the last drawn frame, until the next frame callback measures it. */
+  private drawnAt: number | null = null;
+  private fps = NaN;
+  private fpsFrames = 0;
+  private fpsClock = 0;
+  private recordCap = DEFAULT_RECORD_CAP;
 
   constructor() {
     const params = new URLSearchParams(location.search);
@@ -92,6 +101,8 @@ export class App {
       downloadScenario: () => download(SCENARIO_FILE, JSON.stringify(this.panelScenario, null, 2) + '\n', 'application/json'),
       uploadScenario: () => { void this.upload(); },
       copyLink: () => { void this.copyLink(); },
+      setQuality: (m) => this.setQuality(m),
+      setRecordCap: (n) => this.setRecordCap(n),
     });
     this.panelScenario = this.initialScenario();
     this.runningScenario = deepClone(this.panelScenario);
@@ -100,7 +111,9 @@ export class App {
     this.panel.setValues((p) => getPath(this.panelScenario, p));
     el('banner-restart').addEventListener('click', () => this.restart());
     el('banner-close').addEventListener('click', () => this.hud.hideBanner());
-    window.addEventListener('resize', () => { this.scene.resize(); this.plots.resize(); });
+    const refit = () => { this.scene.resize(); this.plots.resize(); };
+    window.addEventListener('resize', refit);
+    installLayout(this.panel.gui.domElement, refit);
     window.addEventListener('keydown', (e) => {
       if (e.key === ' ' && (e.target as HTMLElement).tagName !== 'INPUT') { e.preventDefault(); if (this.state === 'playing') this.pause(); else this.play(); }
     });
@@ -275,7 +288,8 @@ export class App {
   private setRun(info: RunInfo): void {
     this.info = info;
     this.runningScenario = deepClone(info.scenario);
-    this.rows = new RowStore(info.channels);
+    this.rows = new RowStore(info.channels, this.recordCap);
+    el('rows-notice').hidden = true;
     this.sampleRow = new Float64Array(info.channels.length);
     this.cols = Object.fromEntries(info.channels.map((c, i) => [c, i]));
     const nLines = info.mooring?.lines.length ?? 0;
@@ -365,8 +379,16 @@ export class App {
   private readonly frame = (): void => {
     requestAnimationFrame(this.frame);
     const start = performance.now();
+    // A drawn frame's time runs from its start to the next frame callback (render and compositing included).
+    if (this.drawnAt !== null) {
+      const level = this.quality.frame(start - this.drawnAt);
+      if (level !== null) this.applyQuality();
+      this.drawnAt = null;
+    }
     if (start - this.lastDraw < this.minFrameMs - 2) return;
     this.lastDraw = start;
+    this.drawnAt = start;
+    this.countFps(start);
     this.drawFrame(start);
     if (this.perf) performance.measure('sk-frame', { start, end: performance.now() });
   };
@@ -409,8 +431,45 @@ export class App {
     if (now - this.hudClock > 100 || this.state !== 'playing') {
       this.hudClock = now;
       this.hud.status(t, this.state, this.lagging, this.clock.speed, this.scene.viewBearing(), this.eta[5]);
+      this.hud.fps(this.fps, this.quality.currentMode, this.quality.levelInfo.name);
+      this.hud.rowsNotice(rows.dropped, rows.capacity, rows.firstTime());
       this.probe.render(t);
     }
+  }
+
+  private countFps(now: number): void {
+    this.fpsFrames++;
+    if (now - this.fpsClock >= 1000) {
+      this.fps = (1000 * this.fpsFrames) / (now - this.fpsClock);
+      this.fpsFrames = 0;
+      this.fpsClock = now;
+    }
+  }
+
+  // ---------------------------------------------------------------------------------------------
+  // Render quality and the record cap (drawing and memory only: the physics is untouched)
+
+  private setQuality(mode: QualityMode): void {
+    this.quality.setMode(mode);
+    this.applyQuality();
+  }
+
+  private applyQuality(): void {
+    const q = this.quality.levelInfo;
+    this.scene.setQuality(q.pixelScale, q.seaSegments);
+  }
+
+  /** A new cap takes effect at once: the newest rows are kept. */
+  private setRecordCap(rows: number): void {
+    this.recordCap = rows;
+    const old = this.rows;
+    if (!old || !this.info) return;
+    const next = new RowStore(this.info.channels, rows);
+    const buf = new Float64Array(old.columns);
+    const from = Math.max(0, old.length - rows);
+    for (let i = from; i < old.length; i++) next.append(old.row(i, buf), 1);
+    next.dropped = old.dropped + from;
+    this.rows = next;
   }
 
   private renderLog(): void {
@@ -427,8 +486,14 @@ export class App {
         rows: this.rows?.length ?? 0, lastRowTime: this.rows?.lastTime() ?? NaN, failure: this.failure,
         pending: [...this.pending], channels: this.info?.channels ?? [], sea: this.info?.sea?.kind ?? null,
         lines: this.info?.mooring?.lines.length ?? 0,
+        fps: this.fps, quality: { mode: this.quality.currentMode, level: this.quality.levelInfo.name, ...this.scene.qualityState() },
+        dropped: this.rows?.dropped ?? 0, capacity: this.rows?.capacity ?? 0,
       }),
+      log: () => [...document.querySelectorAll('#log li')].map((li) => li.textContent),
+      qualityLevels: () => QUALITY_LEVELS.map((l) => l.name),
       plotted: (channel: string) => this.plots.plotted(channel),
+      ticks: () => this.plots.ticks(),
+      showPlot: (id: string) => this.plots.show(id),
       scenario: () => deepClone(this.panelScenario),
       running: () => deepClone(this.runningScenario),
       analysis: () => this.analysis.debugState(),

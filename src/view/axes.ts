@@ -52,7 +52,7 @@ export function tickLabels(splits: readonly number[]): string[] {
 /** Width (CSS px) a y axis needs for its tick labels, ticks and gap (the axis label is extra). */
 export function yAxisSize(values: readonly string[] | null, charPx = 6.6): number {
   const longest = values ? Math.max(1, ...values.map((v) => (v ?? '').length)) : 4;
-  return Math.ceil(longest * charPx) + 14;
+  return Math.ceil(longest * charPx) + 12; // tick 4 + gap 4 + margin
 }
 
 /** The last tick labels each y axis drew, by chart id (read by tests through the debug hook). */
@@ -63,13 +63,14 @@ const LABEL_FONT = '600 11px system-ui, sans-serif';
 
 /** The x axis: time or frequency, with its unit in the label. */
 export function xAxis(label: string): uPlot.Axis {
-  return { label, font: FONT, labelFont: LABEL_FONT, size: 22, labelSize: 16, labelGap: 0, space: 48, values: (_u, splits) => tickLabels(splits) };
+  // size = tick (4) + gap (5) + an 11 px line of values, so the axis label below never overlaps them.
+  return { label, font: FONT, labelFont: LABEL_FONT, size: 24, gap: 5, ticks: { size: 4 }, labelSize: 16, labelGap: 0, space: 48, values: (_u, splits) => tickLabels(splits) };
 }
 
 /** A y axis with its unit in the label and at least three labelled ticks in a ~90 px plot. */
 export function yAxis(id: string, label: string): uPlot.Axis {
   return {
-    label, font: FONT, labelFont: LABEL_FONT, labelSize: 16, labelGap: 0, space: 18, gap: 4,
+    label, font: FONT, labelFont: LABEL_FONT, labelSize: 16, labelGap: 0, space: 18, gap: 4, ticks: { size: 4 },
     size: (_u, values) => yAxisSize(values),
     values: (_u, splits) => {
       const v = tickLabels(splits);

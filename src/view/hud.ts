@@ -13,6 +13,28 @@ export function el<T extends HTMLElement = HTMLElement>(id: string): T {
   return e as T;
 }
 
+/** The log's entries: each warning once (timed if it also came as an event), then the other events. */
+export function logEntries(warnings: readonly ModelWarning[], events: readonly SimulationEvent[]): { text: string; warning: boolean }[] {
+  const seen = new Set<string>();
+  const key = (code: string, message: string) => `${code}\u0000${message}`;
+  const timed = new Map(events.map((e) => [key(e.code, e.message), e]));
+  const out: { text: string; warning: boolean }[] = [];
+  for (const w of warnings) {
+    const k = key(w.code, w.message);
+    if (seen.has(k)) continue;
+    seen.add(k);
+    const e = timed.get(k);
+    out.push({ text: e ? `t = ${e.t.toFixed(2)} s warning ${w.code}: ${w.message}` : `warning ${w.code}: ${w.message}`, warning: true });
+  }
+  for (const e of events) {
+    const k = key(e.code, e.message);
+    if (seen.has(k)) continue;
+    seen.add(k);
+    out.push({ text: `t = ${e.t.toFixed(2)} s ${e.code}: ${e.message}`, warning: false });
+  }
+  return out;
+}
+
 export class Hud {
   private toastTimer = 0;
 
@@ -39,16 +61,32 @@ export class Hud {
       `  lines: ${nLines}`;
   }
 
+  /** Frames drawn per second and the render quality in force. */
+  fps(fps: number, mode: string, level: string): void {
+    el('sim-fps').textContent = Number.isFinite(fps) ? `${fps.toFixed(0)} fps` : '- fps';
+    el('sim-fps').title = `render quality ${mode}${mode === 'auto' ? ` (now ${level})` : ''}`;
+  }
+
+  /** The visible notice once the record cap starts dropping the oldest rows. */
+  rowsNotice(dropped: number, capacity: number, firstTime: number): void {
+    const box = el('rows-notice');
+    box.hidden = dropped === 0;
+    if (dropped === 0) return;
+    box.textContent = `Record full: keeping the newest ${capacity.toLocaleString('en-US')} rows (from t = ${firstTime.toFixed(1)} s); ${dropped.toLocaleString('en-US')} older rows dropped. Raise "record cap (rows)" under Playback; Export CSV (as CLI) is not limited.`;
+  }
+
+  /**
+   * One entry per warning: a warning raised during the run is also an event (with its time); it
+   * is listed once, as the event, marked as a warning.
+   */
   log(warnings: readonly ModelWarning[], events: readonly SimulationEvent[]): void {
     const log = el('log');
     log.replaceChildren();
-    const items = [
-      ...warnings.map((w) => `warning ${w.code}: ${w.message}`),
-      ...events.map((e) => `t = ${e.t.toFixed(2)} s ${e.code}: ${e.message}`),
-    ];
-    for (const text of items.slice(-8)) {
+    const items = logEntries(warnings, events);
+    for (const item of items.slice(-8)) {
       const li = document.createElement('li');
-      li.textContent = text;
+      li.textContent = item.text;
+      if (item.warning) li.className = 'sk-warning';
       log.appendChild(li);
     }
   }

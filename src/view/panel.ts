@@ -7,6 +7,7 @@
  */
 import GUI, { type Controller } from 'lil-gui';
 import { labelWithUnit, type ParamSpec } from '../physics/scenario/paramSpec.ts';
+import { QUALITY_MODES, type QualityMode } from './quality.ts';
 
 export interface PanelActions {
   /** Validate and take a new value; returns an error message to refuse it. */
@@ -24,7 +25,14 @@ export interface PanelActions {
   downloadScenario(): void;
   uploadScenario(): void;
   copyLink(): void;
+  /** Render quality: 'auto' adapts to the frame time; the others hold a level. */
+  setQuality(mode: QualityMode): void;
+  /** Most rows the page keeps (the oldest are dropped beyond it). */
+  setRecordCap(rows: number): void;
 }
+
+export const RECORD_CAPS = [10_000, 50_000, 200_000, 1_000_000, 5_000_000];
+export const DEFAULT_RECORD_CAP = 200_000;
 
 export const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000];
 
@@ -39,7 +47,7 @@ export class Panel {
   readonly gui: GUI;
   private readonly entries = new Map<string, Entry>();
   private readonly pendingNote: HTMLElement;
-  private readonly ui = { speed: 1, follow: true, preset: '(custom)' };
+  private readonly ui = { speed: 1, follow: true, preset: '(custom)', quality: 'auto' as QualityMode, recordCap: DEFAULT_RECORD_CAP };
   private speedController!: Controller;
   private presetController!: Controller;
 
@@ -63,6 +71,13 @@ export class Panel {
     this.speedController = play.add(this.ui, 'speed', SPEEDS).name('speed (x real time)').onChange((v: number) => a.setSpeed(Number(v)));
     this.speedController.domElement.dataset.path = 'ui.speed';
     play.add(this.ui, 'follow').name('camera follows barge').onChange((v: boolean) => a.setFollow(v));
+    const quality = play.add(this.ui, 'quality', [...QUALITY_MODES]).name('render quality').onChange((v: QualityMode) => a.setQuality(v));
+    quality.domElement.dataset.path = 'ui.quality';
+    quality.domElement.title = 'auto: lower the pixel ratio and the sea mesh step by step when frames take too long, raise them again with headroom. Drawing only: the physics and the recorded rows do not change.';
+    const caps = Object.fromEntries(RECORD_CAPS.map((n) => [`${n.toLocaleString('en-US')} rows`, n]));
+    const cap = play.add(this.ui, 'recordCap', caps).name('record cap (rows)').onChange((v: number) => a.setRecordCap(Number(v)));
+    cap.domElement.dataset.path = 'ui.recordCap';
+    cap.domElement.title = 'Most rows the page keeps for the plots and Export recorded CSV; beyond it the oldest are dropped (a notice says so). Export CSV (as CLI) re-runs and is not limited.';
     this.pendingNote = document.createElement('div');
     this.pendingNote.className = 'sk-pending-note';
     play.$children.appendChild(this.pendingNote);

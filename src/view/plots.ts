@@ -84,6 +84,8 @@ export class Plots {
       const box = document.createElement('div');
       box.className = 'sk-chart';
       box.dataset.chart = def.id;
+      // A chart with a long legend gets more width, so its legend wraps less and its plot keeps its height.
+      box.style.flexGrow = String(1 + 0.12 * Math.max(0, def.series.length + def.constants.length - 3));
       this.area.appendChild(box);
       const n = def.series.length + def.constants.length;
       const arrays = Array.from({ length: n + 1 }, () => new Float64Array(MAX_POINTS));
@@ -118,10 +120,9 @@ export class Plots {
   resize(): void {
     const tabbed = this.tabbed;
     this.container.classList.toggle('sk-tabbed', tabbed);
-    const n = Math.max(this.charts.length, 1);
-    const width = tabbed ? this.area.clientWidth - 4 : Math.floor((this.area.clientWidth - 4 * (n - 1)) / n);
     for (const c of this.charts) {
       if (tabbed && c.def.id !== this.active) continue;
+      const width = tabbed ? this.area.clientWidth - 4 : c.box.clientWidth;
       // The canvas gets what the box leaves after the title and the legend (which wraps to fit).
       const title = c.plot.root.querySelector('.u-title') as HTMLElement | null;
       const legend = c.plot.root.querySelector('.u-legend') as HTMLElement | null;

@@ -19,6 +19,11 @@ import { localToBody, nedToThree, poseToThree } from './frames.ts';
 
 const DEG = Math.PI / 180;
 const LINE_POINTS = 96;
+/** Sea grid span (m) and the share of it drawn at the fine central spacing. */
+const SEA_SIZE = 2400;
+const SEA_ALPHA = 0.08;
+
+function maxPixelRatio(): number { return Math.min(window.devicePixelRatio || 1, 2); }
 const SKY = new Color(0xbfd4e6);
 
 const SEA_VERTEX = /* glsl */ `
@@ -110,6 +115,7 @@ export class SeakeepScene {
   private readonly anchors = new Group();
   private readonly seabed = new Group();
   private readonly seaMesh: Mesh;
+  private seaSegments = 200;
   private readonly seaMaterial: ShaderMaterial;
   private seaTexture: DataTexture;
   private seaData: Float32Array;
@@ -126,7 +132,7 @@ export class SeakeepScene {
 
   constructor(private readonly container: HTMLElement) {
     this.renderer = new WebGLRenderer({ antialias: true, powerPreference: 'high-performance' });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.renderer.setPixelRatio(maxPixelRatio());
     this.renderer.setClearColor(SKY);
     container.appendChild(this.renderer.domElement);
     this.camera = new PerspectiveCamera(45, 1, 0.3, 8000);
@@ -155,11 +161,31 @@ export class SeakeepScene {
         uFogNear: { value: 400 }, uFogFar: { value: 2500 },
       },
     });
-    this.seaMesh = new Mesh(seaGrid(200, 2400, 0.08), this.seaMaterial);
+    this.seaMesh = new Mesh(seaGrid(this.seaSegments, SEA_SIZE, SEA_ALPHA), this.seaMaterial);
     this.seaMesh.frustumCulled = false;
     this.seaMesh.renderOrder = 1;
     this.scene.add(this.seaMesh);
     this.resize();
+  }
+
+  /**
+   * Render quality (drawing only): the canvas at `pixelScale` x the device pixel ratio, the sea grid
+   * with `seaSegments` cells per side.
+   */
+  setQuality(pixelScale: number, seaSegments: number): void {
+    this.renderer.setPixelRatio(maxPixelRatio() * pixelScale);
+    if (seaSegments !== this.seaSegments) {
+      this.seaSegments = seaSegments;
+      this.seaMesh.geometry.dispose();
+      this.seaMesh.geometry = seaGrid(seaSegments, SEA_SIZE, SEA_ALPHA);
+    }
+    this.resize();
+  }
+
+  /** The drawing buffer's size and the sea grid's cells per side (tests, HUD). */
+  qualityState(): { pixelRatio: number; seaSegments: number; width: number; height: number } {
+    const c = this.renderer.domElement;
+    return { pixelRatio: this.renderer.getPixelRatio(), seaSegments: this.seaSegments, width: c.width, height: c.height };
   }
 
   resize(): void {

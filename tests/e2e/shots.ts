@@ -2,7 +2,8 @@
 /**
  * Screenshots and performance figures (not part of `npm test`; run after `npm run build`):
  *   npx tsx tests/e2e/shots.ts [outDir]
- * Writes rest.png, roll.png (and sea.png, moored.png when the sea/mooring sections exist) and
+ * Writes VIEW-1280x800.png and VIEW-390x844.png for every view (rest, roll, sea, moored, tension,
+ * panel, about, decay; ONLY=rest,roll picks some) and
  * prints main-thread scripting time per frame (median of the performance timeline's sk-frame +
  * sk-message measures), time to the first drawn frame and the gzipped bundle sizes.
  */
@@ -10,39 +11,67 @@ import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { findParam } from '../../src/physics/scenario/sections.ts';
+import type { BrowserContext, Page } from 'playwright-core';
 import { DIST, launch, serveDist, scenarioHash } from './harness.ts';
 
 const out = process.argv[2] ?? '/tmp/sk';
 mkdirSync(out, { recursive: true });
 const server = await serveDist();
-const { context, close } = await launch();
+const SIZES = [{ width: 1280, height: 800 }, { width: 390, height: 844 }];
 const calm = { ...(findParam('sea.type') ? { sea: { type: 'none' } } : {}), ...(findParam('mooring.enabled') ? { mooring: { enabled: false } } : {}) };
+const click = (page: Page, sel: string) => page.evaluate((s) => (document.querySelector(s) as HTMLElement).click(), sel);
+const act = (page: Page, name: string) => click(page, `[data-action="${name}"] button`);
 
-async function shot(name: string, scenario: unknown, playSeconds: number, speed = 1, query = 'autoplay=0') {
+type Extra = (page: Page) => Promise<void>;
+
+async function shot(context: BrowserContext, size: string, name: string, scenario: unknown, playSeconds: number, speed = 1, extra?: Extra) {
   const page = await context.newPage();
   const errors: string[] = [];
-  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') errors.push(m.text()); });
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(`${server.url}?${query}${scenarioHash(scenario)}`);
+  await page.goto(`${server.url}?autoplay=0${scenarioHash(scenario)}`);
   await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused');
-  if (speed !== 1) await page.selectOption('[data-path="ui.speed"] select', String(speed));
+  if (speed !== 1) await page.evaluate((v) => { const e = document.querySelector('[data-path="ui.speed"] select') as HTMLSelectElement; e.value = v; e.dispatchEvent(new Event('change', { bubbles: true })); }, String(speed));
   if (playSeconds > 0) {
-    await page.click('[data-action="play"] button');
-    await page.waitForTimeout(playSeconds * 1000);
-    await page.click('[data-action="pause"] button');
+    await act(page, 'play');
+    await page.waitForFunction((t) => (window as any).__seakeep.state().t >= t, playSeconds * speed, { timeout: 60000, polling: 100 });
+    await act(page, 'pause');
   }
-  await page.waitForTimeout(300);
-  await page.screenshot({ path: join(out, `${name}.png`) });
+  if (extra) await extra(page);
+  await page.waitForTimeout(400);
+  await page.screenshot({ path: join(out, `${name}-${size}.png`) });
   const st = await page.evaluate(() => (window as any).__seakeep.state());
-  console.log(name, JSON.stringify({ t: st.t, state: st.state, sea: st.sea, lines: st.lines, firstFrameMs: st.firstFrameMs }), errors.length ? errors : '');
+  console.log(`${name}-${size}`, JSON.stringify({ t: st.t, state: st.state, sea: st.sea, lines: st.lines, ticks: await page.evaluate(() => (window as any).__seakeep.ticks()) }), errors.length ? errors : '');
   await page.close();
 }
 
+const openDrawer = (page: Page) => page.evaluate(() => { if (document.body.classList.contains('sk-panel-closed')) document.getElementById('panel-toggle')!.click(); });
+const decay: Extra = async (page) => {
+  await openDrawer(page);
+  await click(page, '[data-folder="analysis"] > .lil-title');
+  await page.evaluate(() => { const i = document.querySelector('[data-path="analysis.duration"] input') as HTMLInputElement; i.value = '30'; i.dispatchEvent(new Event('change', { bubbles: true })); });
+  await act(page, 'analyse-decay');
+  await page.waitForFunction(() => { const s = (window as any).__seakeep.analysis(); return !s.running && s.kind !== null; }, null, { timeout: 60000, polling: 200 });
+  // On a phone the drawer would hide the result: close it.
+  await page.evaluate(() => { if (window.innerWidth < 700) document.getElementById('panel-toggle')!.click(); });
+};
+
 const only = process.env.ONLY;
-if (!only) await shot('rest', calm, 0);
-if (!only) await shot('roll', { ...calm, initial: { roll_deg: 15 } }, 1.2);
-if (!only && findParam('sea.type')) await shot('sea', { sea: { type: 'regular', regular: { amplitude_m: 2, period_s: 7 }, direction_deg: 135, ramp_s: 0 }, ...(findParam('mooring.enabled') ? { mooring: { enabled: false } } : {}) }, 3);
-if (!only && findParam('mooring.enabled')) await shot('moored', { mooring: { enabled: true, line_length_m: 210 }, ...(findParam('sea.type') ? { sea: { type: 'regular', regular: { amplitude_m: 1, period_s: 8 } } } : {}) }, 6, 5);
+for (const vp of SIZES) {
+  const size = `${vp.width}x${vp.height}`;
+  const { context, close } = await launch(vp);
+  const want = (n: string) => !only || only.split(',').includes(n);
+  if (want('rest')) await shot(context, size, 'rest', calm, 0);
+  if (want('roll')) await shot(context, size, 'roll', { ...calm, initial: { roll_deg: 15 } }, 1.2);
+  if (want('sea') && findParam('sea.type')) await shot(context, size, 'sea', { sea: { type: 'regular', regular: { amplitude_m: 2, period_s: 7 }, direction_deg: 135, ramp_s: 0 }, ...(findParam('mooring.enabled') ? { mooring: { enabled: false } } : {}) }, 3);
+  if (want('moored') && findParam('mooring.enabled')) await shot(context, size, 'moored', { mooring: { enabled: true, line_length_m: 210 }, ...(findParam('sea.type') ? { sea: { type: 'regular', regular: { amplitude_m: 1, period_s: 8 } } } : {}) }, 6, 5);
+  if (want('tension') && findParam('mooring.enabled')) await shot(context, size, 'tension', { mooring: { enabled: true }, sea: { type: 'regular', regular: { amplitude_m: 1, period_s: 8 } } }, 4, 5, (p) => p.evaluate(() => (window as any).__seakeep.showPlot('tension')));
+  if (want('panel')) await shot(context, size, 'panel', calm, 0, 1, openDrawer);
+  if (want('about')) await shot(context, size, 'about', calm, 0, 1, (p) => click(p, '#about-toggle'));
+  if (want('decay')) await shot(context, size, 'decay', { ...calm, initial: { roll_deg: 10 } }, 0, 1, decay);
+  await close();
+}
+const { context, close } = await launch({ width: 1280, height: 800 });
 
 // Performance: play 6 s with the perf measures on.
 {

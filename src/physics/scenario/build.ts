@@ -147,7 +147,10 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
     rtol: new Array(STATE_SIZE).fill(rtol), atol,
     maxStep: num(v, 'solver.max_step_s'), maxSteps: num(v, 'solver.max_steps'),
   });
-  simulation.warnings.push(...warnings);
+  // A section and its force model may raise the same warning (same code, same wording): list it once.
+  for (const w of warnings) {
+    if (!simulation.warnings.some((x) => x.code === w.code && x.message === w.message)) simulation.warnings.push(w);
+  }
   return {
     ok: true,
     value: {

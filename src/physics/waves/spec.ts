@@ -17,7 +17,7 @@ import type { NumberParam, ParamSpec, ValidationIssue } from '../scenario/paramS
 import { checkValue } from '../scenario/validate';
 import { calmSea, irregularSea, regularSea, type Sea } from './sea';
 import { G_DEFAULT } from './dispersion';
-import type { RadiationFrequencyMode } from './waveLoads';
+import { steepnessWarning, type RadiationFrequencyMode } from './waveLoads';
 import { tanh } from '../detmath';
 
 const R = 'reset' as const;
@@ -244,7 +244,7 @@ export function buildSea(seaObj: unknown, depth_m: number, duration_s: number, g
     if (issues.length > 0) return { sea: null, issues, warnings, loads };
     sea = s;
     if (c.steepness > 1 / 10) {
-      warnings.push({ code: 'wave.steepness', message: `Wave steepness H/lambda = ${c.steepness.toFixed(3)} is above 1/10 (breaking at 1/7): linear theory is increasingly inaccurate.` });
+      warnings.push(steepnessWarning('regular', c.steepness));
     }
     return { sea, issues, warnings, loads };
   }
@@ -278,7 +278,7 @@ export function buildSea(seaObj: unknown, depth_m: number, duration_s: number, g
   });
   const c = sea.characteristics;
   if (c.steepness > 1 / 15) {
-    warnings.push({ code: 'wave.steepness', message: `Sea-state steepness 2 pi Hs/(g Tp^2) = ${c.steepness.toFixed(3)} exceeds the DNV-RP-C205 limit 1/15.` });
+    warnings.push(steepnessWarning('irregular', c.steepness));
   }
   const wlo = sea.derived.omega_lo_rad_s;
   const whi = sea.derived.omega_hi_rad_s;

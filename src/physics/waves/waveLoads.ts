@@ -62,6 +62,16 @@ function sincS(x: number, sx: number): number {
 /**
  * Validity warnings for the closed-form loads with this sea and vessel (never silent).
  */
+/**
+ * The one wording of the steepness warnings (the sea's validation and the load model both raise
+ * them): H/lambda of a regular wave, 2 pi Hs/(g Tp^2) of a sea state.
+ */
+export function steepnessWarning(kind: 'regular' | 'irregular', steepness: number): ModelWarning {
+  return kind === 'regular'
+    ? { code: 'wave.steepness', message: `Wave steepness H/lambda = ${steepness.toFixed(3)} is above 1/10 (breaking at 1/7): linear theory and linear loads are increasingly inaccurate.` }
+    : { code: 'wave.steepness', message: `Sea-state steepness 2 pi Hs/(g Tp^2) = ${steepness.toFixed(3)} exceeds the DNV-RP-C205 limit 1/15 for physically realistic seas.` };
+}
+
 export function waveValidityWarnings(sea: Sea, vessel: VesselBox, opts: WaveLoadOptions = {}): ModelWarning[] {
   const w: ModelWarning[] = [];
   const { B, T } = vessel;
@@ -95,10 +105,10 @@ export function waveValidityWarnings(sea: Sea, vessel: VesselBox, opts: WaveLoad
     if (c.steepness > 1 / 7) {
       w.push({ code: 'wave.breaking', message: `Wave steepness H/lambda = ${c.steepness.toFixed(3)} exceeds the breaking limit 1/7: linear wave theory does not apply.` });
     } else if (c.steepness > 1 / 10) {
-      w.push({ code: 'wave.steepness', message: `Wave steepness H/lambda = ${c.steepness.toFixed(3)} is above 1/10 (breaking at 1/7): linear theory and linear loads are increasingly inaccurate.` });
+      w.push(steepnessWarning('regular', c.steepness));
     }
   } else if (c.steepness > 1 / 15) {
-    w.push({ code: 'wave.steepness', message: `Sea-state steepness 2 pi Hs/(g Tp^2) = ${c.steepness.toFixed(3)} exceeds the DNV-RP-C205 limit 1/15 for physically realistic seas.` });
+    w.push(steepnessWarning('irregular', c.steepness));
   }
   const kh = c.k * h;
   if (kh < Math.PI / 10) {
