@@ -1,5 +1,6 @@
-import { renameSync, rmSync } from 'node:fs';
-import { resolve } from 'node:path';
+import { copyFileSync, mkdirSync, readdirSync, readFileSync, renameSync, rmSync, writeFileSync } from 'node:fs';
+import { basename, resolve } from 'node:path';
+import { marked } from 'marked';
 import { defineConfig, type Plugin } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 
@@ -23,6 +24,34 @@ function singlePage(): Plugin {
   };
 }
 
+const DOC_STYLE = 'body{font:15px/1.5 system-ui,sans-serif;max-width:900px;margin:2em auto;padding:0 1em;color:#0b1d2b}' +
+  'table{border-collapse:collapse}th,td{border:1px solid #cdd;padding:2px 6px}code,pre{background:#f2f5f8}pre{padding:6px;overflow-x:auto}img{max-width:100%}';
+
+/**
+ * The docs as pages next to the site (dist/docs/*.html, with the validation plots), so the page's
+ * About box can link them from a server or from disk. Markdown rendered by marked at build time.
+ */
+function docsPages(): Plugin {
+  return {
+    name: 'seakeep-docs-pages',
+    closeBundle() {
+      const out = resolve('dist/docs');
+      mkdirSync(resolve(out, 'validation'), { recursive: true });
+      const pages = [...readdirSync('docs').filter((f) => f.endsWith('.md')).map((f) => resolve('docs', f)), resolve('README.md')];
+      for (const file of pages) {
+        const name = basename(file, '.md');
+        const md = readFileSync(file, 'utf8').replace(/\]\((?!https?:)([^)#]*?)\.md(#[^)]*)?\)/g, (_m, p: string, h?: string) => `](${basename(p) === 'README' ? 'README' : p.replace(/^docs\//, '')}.html${h ?? ''})`);
+        const title = /^#\s+(.+)$/m.exec(md)?.[1] ?? name;
+        const nav = '<p><a href="index.html">Seakeep documentation</a> · <a href="../index.html">the app</a></p>';
+        writeFileSync(resolve(out, `${name === 'README' ? 'index' : name}.html`),
+          `<!doctype html><html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1"><title>${title}</title><link rel="stylesheet" href="docs.css"></head><body>${nav}${marked.parse(md, { async: false })}</body></html>\n`);
+      }
+      writeFileSync(resolve(out, 'docs.css'), `${DOC_STYLE}\n`);
+      for (const f of readdirSync('docs/validation')) copyFileSync(resolve('docs/validation', f), resolve(out, 'validation', f));
+    },
+  };
+}
+
 // base './' so the built site works from any static host and from a sub-path.
 export default defineConfig(({ mode }) => mode === 'single' ? {
   base: './',
@@ -34,5 +63,6 @@ export default defineConfig(({ mode }) => mode === 'single' ? {
 } : {
   base: './',
   worker: { format: 'es' },
+  plugins: [docsPages()],
   build: { target: 'es2022', sourcemap: false, chunkSizeWarningLimit: 800 },
 });

@@ -73,7 +73,8 @@ export class App {
   private parted = new Uint8Array(0);
   private cols: Record<string, number> = {};
   private hudClock = 0;
-  private readonly quality = new QualityController();
+  private plotClock = 0;
+  private readonly quality: QualityController;
   /** Start of the last drawn frame, until the next frame callback measures it. */
   private drawnAt: number | null = null;
   private fps = NaN;
@@ -88,6 +89,9 @@ export class App {
     const fps = Number(params.get('fps'));
     this.minFrameMs = fps > 0 ? 1000 / fps : 0;
     this.scene = new SeakeepScene(el('viewport'));
+    // Without a GPU start at 'low' (a slow first few seconds otherwise); the controller adapts from there.
+    this.quality = new QualityController(undefined, this.scene.software ? 1 : QUALITY_LEVELS.length - 1);
+    this.applyQuality();
     this.plots = new Plots(el('plots'));
     this.link = new SimLink((m) => this.onMessage(m), (m) => this.crash(m), this.perf);
     this.probe = new Probe(this.scene, () => ({ rows: this.rows, info: this.info, cols: this.cols, parted: this.parted, displayT: this.displayT }));
@@ -423,7 +427,9 @@ export class App {
       performance.mark('sk-first-frame');
       el('viewport').dataset.firstFrame = String(Math.round(this.firstFrameMs));
     }
-    if (this.frameCount % 2 === 0 || this.state !== 'playing') {
+    // Plots at most ~8 times a second: enough to read, and each redraw costs a repaint of their canvases.
+    if (now - this.plotClock >= 120 || this.state !== 'playing') {
+      this.plotClock = now;
       const p0 = performance.now();
       this.plots.update(rows, t);
       if (this.perf) performance.measure('sk-plots', { start: p0, end: performance.now() });

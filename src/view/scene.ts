@@ -23,6 +23,20 @@ const LINE_POINTS = 96;
 const SEA_SIZE = 2400;
 const SEA_ALPHA = 0.08;
 
+/** Whether WebGL would run on a CPU rasteriser (renderer string of a throw-away context). */
+function softwareRenderer(): boolean {
+  try {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    if (!gl) return false;
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    gl.getExtension('WEBGL_lose_context')?.loseContext();
+    return /swiftshader|llvmpipe|softpipe|software|basic render/i.test(name);
+  } catch {
+    return false;
+  }
+}
+
 function maxPixelRatio(): number { return Math.min(window.devicePixelRatio || 1, 2); }
 const SKY = new Color(0xbfd4e6);
 
@@ -103,6 +117,8 @@ export class SeakeepScene {
   readonly controls: OrbitControls;
   readonly scene = new Scene();
   follow = true;
+  /** WebGL runs on a software rasteriser (no GPU): the quality controller starts lower. */
+  readonly software: boolean;
   /** Set after a call to draw(): how many frames were rendered. */
   frames = 0;
   /** Main-thread time of the last renderer.render call (ms). */
@@ -131,7 +147,9 @@ export class SeakeepScene {
   private waterDepth = 40;
 
   constructor(private readonly container: HTMLElement) {
-    this.renderer = new WebGLRenderer({ antialias: true, powerPreference: 'high-performance' });
+    // Multisampling is the largest per-pixel cost of a software rasteriser (SwiftShader, llvmpipe): off there.
+    this.software = softwareRenderer();
+    this.renderer = new WebGLRenderer({ antialias: !this.software, powerPreference: 'high-performance' });
     this.renderer.setPixelRatio(maxPixelRatio());
     this.renderer.setClearColor(SKY);
     container.appendChild(this.renderer.domElement);
