@@ -48,8 +48,8 @@ export class Hud {
     status.dataset.t = String(t);
     el('compass-rose').style.transform = `rotate(${-bearing}rad)`;
     el('compass-ship').style.transform = `rotate(${yaw - bearing}rad)`;
-    let hdg = (yaw / DEG) % 360;
-    if (hdg < 0) hdg += 360;
+    // Rounded first, so 359.96 reads 0.0, not 360.0.
+    const hdg = (((Math.round((10 * yaw) / DEG) / 10) % 360) + 360) % 360;
     el('heading').textContent = `heading ${hdg.toFixed(1)} deg`;
   }
 
