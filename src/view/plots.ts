@@ -11,8 +11,10 @@ import type { RowStore } from './store.ts';
 
 const MAX_POINTS = 1500;
 const COLORS = ['#e6194b', '#3cb44b', '#4363d8', '#f58231', '#911eb4', '#42d4f4', '#f032e6', '#9a6324', '#808000', '#000075'];
-/** Below this container width the charts become tabs (one at a time, full width). */
+/** Below this container width the charts become tabs (one at a time, full width)... */
 export const TABS_BELOW_PX = 700;
+/** ...and also where side by side they would be narrower than this (a tablet with four charts). */
+export const MIN_CHART_PX = 240;
 
 interface SeriesDef { readonly channel: string; readonly label: string; readonly color: string }
 interface ChartDef {
@@ -115,7 +117,9 @@ export class Plots {
     this.resize();
   }
 
-  get tabbed(): boolean { return (this.container.clientWidth || 1000) < TABS_BELOW_PX; }
+  get tabbed(): boolean {
+    return (this.container.clientWidth || 1000) < Math.max(TABS_BELOW_PX, this.charts.length * (MIN_CHART_PX + 4));
+  }
 
   resize(): void {
     const tabbed = this.tabbed;

@@ -3,7 +3,7 @@
  * Screenshots and performance figures (not part of `npm test`; run after `npm run build`):
  *   npx tsx tests/e2e/shots.ts [outDir]
  * Writes VIEW-1280x800.png and VIEW-390x844.png for every view (rest, roll, sea, moored, tension,
- * panel, about, decay; ONLY=rest,roll picks some) and
+ * panel, about, decay; ONLY=rest,roll picks some), moored and panel at tablet size (800x1280), and
  * prints main-thread scripting time per frame (median of the performance timeline's sk-frame +
  * sk-message measures), time to the first drawn frame and the gzipped bundle sizes.
  */
@@ -17,7 +17,9 @@ import { DIST, launch, serveDist, scenarioHash } from './harness.ts';
 const out = process.argv[2] ?? '/tmp/sk';
 mkdirSync(out, { recursive: true });
 const server = await serveDist();
-const SIZES = [{ width: 1280, height: 800 }, { width: 390, height: 844 }];
+const SIZES = [{ width: 1280, height: 800 }, { width: 390, height: 844 }, { width: 800, height: 1280 }];
+/** The tablet size gets a few views only. */
+const TABLET_VIEWS = ['moored', 'panel'];
 const calm = { ...(findParam('sea.type') ? { sea: { type: 'none' } } : {}), ...(findParam('mooring.enabled') ? { mooring: { enabled: false } } : {}) };
 const click = (page: Page, sel: string) => page.evaluate((s) => (document.querySelector(s) as HTMLElement).click(), sel);
 const act = (page: Page, name: string) => click(page, `[data-action="${name}"] button`);
@@ -60,7 +62,7 @@ const only = process.env.ONLY;
 for (const vp of SIZES) {
   const size = `${vp.width}x${vp.height}`;
   const { context, close } = await launch(vp);
-  const want = (n: string) => !only || only.split(',').includes(n);
+  const want = (n: string) => (!only || only.split(',').includes(n)) && (vp.width !== 800 || TABLET_VIEWS.includes(n));
   if (want('rest')) await shot(context, size, 'rest', calm, 0);
   if (want('roll')) await shot(context, size, 'roll', { ...calm, initial: { roll_deg: 15 } }, 1.2);
   if (want('sea') && findParam('sea.type')) await shot(context, size, 'sea', { sea: { type: 'regular', regular: { amplitude_m: 2, period_s: 7 }, direction_deg: 135, ramp_s: 0 }, ...(findParam('mooring.enabled') ? { mooring: { enabled: false } } : {}) }, 3);
