@@ -27,25 +27,45 @@ function singlePage(): Plugin {
 const DOC_STYLE = 'body{font:15px/1.5 system-ui,sans-serif;max-width:900px;margin:2em auto;padding:0 1em;color:#0b1d2b}' +
   'table{border-collapse:collapse}th,td{border:1px solid #cdd;padding:2px 6px}code,pre{background:#f2f5f8}pre{padding:6px;overflow-x:auto}img{max-width:100%}';
 
+/** One doc (docs/NAME.md, or README.md as index) as an HTML page; links to .md become .html. */
+function docPage(file: string): string {
+  const name = basename(file, '.md');
+  const md = readFileSync(file, 'utf8').replace(/\]\((?!https?:)([^)#]*?)\.md(#[^)]*)?\)/g, (_m, p: string, h?: string) => `](${basename(p) === 'README' ? 'index' : p.replace(/^docs\//, '')}.html${h ?? ''})`);
+  const title = /^#\s+(.+)$/m.exec(md)?.[1] ?? name;
+  const nav = '<p><a href="index.html">Seakeep documentation</a> · <a href="../index.html">the app</a></p>';
+  return `<!doctype html><html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1"><title>${title}</title><link rel="stylesheet" href="docs.css"></head><body>${nav}${marked.parse(md, { async: false })}</body></html>\n`;
+}
+
+/** docs/NAME.md for a page name ('index' is the README), or null. */
+function docSource(page: string): string | null {
+  if (page === 'index') return resolve('README.md');
+  return /^[a-z0-9-]+$/i.test(page) && readdirSync('docs').includes(`${page}.md`) ? resolve('docs', `${page}.md`) : null;
+}
+
 /**
  * The docs as pages next to the site (dist/docs/*.html, with the validation plots), so the page's
- * About box can link them from a server or from disk. Markdown rendered by marked at build time.
+ * About box can link them from a server or from disk. Markdown rendered by marked at build time;
+ * the dev server renders them on request.
  */
 function docsPages(): Plugin {
   return {
     name: 'seakeep-docs-pages',
+    configureServer(server) {
+      server.middlewares.use((req, res, next) => {
+        const m = /^\/docs\/([^/?#]+)\.(html|css)(?:[?#].*)?$/.exec(req.url ?? '');
+        if (!m) { next(); return; }
+        if (m[2] === 'css') { res.setHeader('content-type', 'text/css'); res.end(`${DOC_STYLE}\n`); return; }
+        const src = docSource(m[1]);
+        if (!src) { next(); return; }
+        res.setHeader('content-type', 'text/html; charset=utf-8');
+        res.end(docPage(src));
+      });
+    },
     closeBundle() {
       const out = resolve('dist/docs');
       mkdirSync(resolve(out, 'validation'), { recursive: true });
-      const pages = [...readdirSync('docs').filter((f) => f.endsWith('.md')).map((f) => resolve('docs', f)), resolve('README.md')];
-      for (const file of pages) {
-        const name = basename(file, '.md');
-        const md = readFileSync(file, 'utf8').replace(/\]\((?!https?:)([^)#]*?)\.md(#[^)]*)?\)/g, (_m, p: string, h?: string) => `](${basename(p) === 'README' ? 'README' : p.replace(/^docs\//, '')}.html${h ?? ''})`);
-        const title = /^#\s+(.+)$/m.exec(md)?.[1] ?? name;
-        const nav = '<p><a href="index.html">Seakeep documentation</a> · <a href="../index.html">the app</a></p>';
-        writeFileSync(resolve(out, `${name === 'README' ? 'index' : name}.html`),
-          `<!doctype html><html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1"><title>${title}</title><link rel="stylesheet" href="docs.css"></head><body>${nav}${marked.parse(md, { async: false })}</body></html>\n`);
-      }
+      for (const f of readdirSync('docs').filter((x) => x.endsWith('.md'))) writeFileSync(resolve(out, `${basename(f, '.md')}.html`), docPage(resolve('docs', f)));
+      writeFileSync(resolve(out, 'index.html'), docPage(resolve('README.md')));
       writeFileSync(resolve(out, 'docs.css'), `${DOC_STYLE}\n`);
       for (const f of readdirSync('docs/validation')) copyFileSync(resolve('docs/validation', f), resolve(out, 'validation', f));
     },

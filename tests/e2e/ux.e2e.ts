@@ -162,6 +162,8 @@ describe('layout, plots and quality at desktop and phone size', () => {
       try {
         const { page, errors } = await open(b, devUrl, WAVE);
         await checkPage(page, vp, errors);
+        // The About links work on the dev server too (rendered on request).
+        expect(await page.evaluate(async () => (await fetch('docs/validation.html')).status)).toBe(200);
         await page.close();
       } finally { await b.close(); }
     }, 150000);
