@@ -70,8 +70,8 @@ export class Plots {
     if (lines.length) {
       const mbl = Math.min(...mblKn);
       defs.push({ id: 'tension', title: 'Line top tension', tab: 'Tension', yLabel: 'tension (kN)', unit: 'kN', series: lines, constants: [
-        { label: `MBL ${mbl.toFixed(0)}`, value: mbl, color: '#d00000' },
-        { label: `warning ${(warningFraction * mbl).toFixed(0)}`, value: warningFraction * mbl, color: '#e0a000' }] });
+        { label: `MBL ${mbl.toFixed(0)} kN`, value: mbl, color: '#d00000' },
+        { label: `warning ${(warningFraction * mbl).toFixed(0)} kN`, value: warningFraction * mbl, color: '#e0a000' }] });
     }
     if (!defs.some((d) => d.id === this.active)) this.active = defs[0].id;
     for (const def of defs) {
