@@ -149,8 +149,23 @@ async function checkDrawer(page: Page, vp: { width: number; height: number }): P
   expect(about && inside(about, vp.width, vp.height)).toBe(true);
   const links = await page.evaluate(() => [...document.querySelectorAll('#about a')].map((a) => a.getAttribute('href')));
   expect(links).toEqual(expect.arrayContaining(['docs/validation.html', 'docs/app.html']));
+  const plots = await box(page, '#plots');
+  expect(overlap(about!, plots!), 'About clear of the plots').toBe(false);
   await click(page, '#about-close');
   expect(await box(page, '#about')).toBeNull();
+  // Overlays end above the plot strip, however tall their content (the analysis overlay scrolls).
+  await page.evaluate(() => {
+    const a = document.getElementById('analysis')!;
+    a.hidden = false;
+    const tall = document.createElement('div');
+    tall.id = 'tall-probe';
+    tall.style.height = '3000px';
+    a.appendChild(tall);
+  });
+  const analysis = await box(page, '#analysis');
+  expect(analysis && inside(analysis, vp.width, vp.height)).toBe(true);
+  expect(overlap(analysis!, plots!), 'analysis overlay clear of the plots').toBe(false);
+  await page.evaluate(() => { document.getElementById('tall-probe')!.remove(); document.getElementById('analysis')!.hidden = true; });
 }
 
 describe('layout, plots and quality at desktop and phone size', () => {
