@@ -36,13 +36,16 @@ export function exportCliCsv(scenario: Record<string, unknown>, rows: RowStore |
   hud.toast(`Exporting: running the scenario to ${duration} s as "${command}"...`);
   w.onmessage = (e: MessageEvent<FromWorker>) => {
     const msg = e.data;
+    if (msg.type === 'error') { w.terminate(); hud.banner(`Export failed: ${msg.message}`, false); return; }
     if (msg.type !== 'csv' || msg.id !== id) return;
     w.terminate();
     if (!msg.text) { hud.banner(`Export failed: ${msg.failure}`, false); return; }
     download(CSV_FILE, msg.text, 'text/csv');
+    if (msg.failure) { hud.banner(`Exported ${CSV_FILE}, but the run did not finish: ${msg.failure}`, false); return; }
     hud.toast(`Exported ${CSV_FILE}: identical to "npm run ${command}" with ${SCENARIO_FILE} from Download scenario JSON.`);
   };
-  w.onerror = (e) => { e.preventDefault(); w.terminate(); hud.banner(`Export failed: ${e.message}`, false); };
+  w.onerror = (e) => { e.preventDefault(); w.terminate(); hud.banner(`Export failed: ${e.message || 'the export worker stopped (out of memory?)'}`, false); };
+  w.onmessageerror = () => { w.terminate(); hud.banner('Export failed: the CSV could not be passed back to the page', false); };
   const msg: ToWorker = { type: 'export', id, scenario, duration, command };
   w.postMessage(msg);
 }
@@ -66,5 +69,5 @@ export function exportRecordedCsv(r: Recording): void {
   const buf = new Float64Array(rows.columns);
   for (let i = 0; i < rows.length; i++) parts.push(csvRow(rows.row(i, buf)));
   parts.push(csvTrailer(r.warnings, r.events, r.failure));
-  download(RECORDED_CSV_FILE, parts.join(''), 'text/csv');
+  download(RECORDED_CSV_FILE, parts, 'text/csv'); // parts: no single huge string
 }

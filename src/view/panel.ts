@@ -7,6 +7,7 @@
  */
 import GUI, { type Controller } from 'lil-gui';
 import { labelWithUnit, type ParamSpec } from '../physics/scenario/paramSpec.ts';
+import { RECORD_MAX_ROWS } from '../physics/scenario/limits.ts';
 import { QUALITY_MODES, type QualityMode } from './quality.ts';
 
 export interface PanelActions {
@@ -31,8 +32,9 @@ export interface PanelActions {
   setRecordCap(rows: number): void;
 }
 
-export const RECORD_CAPS = [10_000, 50_000, 200_000, 1_000_000, 5_000_000];
-export const DEFAULT_RECORD_CAP = 200_000;
+export const RECORD_CAPS = [10_000, 50_000, 200_000, 500_000, 1_000_000];
+/** The default cap: the limits' row maximum (the byte limit may lower it for many columns). */
+export const DEFAULT_RECORD_CAP = RECORD_MAX_ROWS;
 
 export const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000];
 
@@ -77,7 +79,7 @@ export class Panel {
     const caps = Object.fromEntries(RECORD_CAPS.map((n) => [`${n.toLocaleString('en-US')} rows`, n]));
     const cap = play.add(this.ui, 'recordCap', caps).name('record cap (rows)').onChange((v: number) => a.setRecordCap(Number(v)));
     cap.domElement.dataset.path = 'ui.recordCap';
-    cap.domElement.title = 'Most rows the page keeps for the plots and Export recorded CSV; beyond it the oldest are dropped (a notice says so). Export CSV (as CLI) re-runs and is not limited.';
+    cap.domElement.title = 'Most rows the page keeps for the plots and Export recorded CSV; beyond it (or beyond the record byte limit, with many columns) the oldest are dropped (a notice says so). Export CSV (as CLI) re-runs and is not limited.';
     this.pendingNote = document.createElement('div');
     this.pendingNote.className = 'sk-pending-note';
     play.$children.appendChild(this.pendingNote);
