@@ -11,8 +11,10 @@ import type { RowStore } from './store.ts';
 
 const MAX_POINTS = 1500;
 const COLORS = ['#e6194b', '#3cb44b', '#4363d8', '#f58231', '#911eb4', '#42d4f4', '#f032e6', '#9a6324', '#808000', '#000075'];
-/** Below this container width the charts become tabs (one at a time, full width). */
+/** Below this container width the charts become tabs (one at a time, full width)... */
 export const TABS_BELOW_PX = 700;
+/** ...and also where side by side they would be narrower than this (a tablet with four charts). */
+export const MIN_CHART_PX = 240;
 
 interface SeriesDef { readonly channel: string; readonly label: string; readonly color: string }
 interface ChartDef {
@@ -68,8 +70,8 @@ export class Plots {
     if (lines.length) {
       const mbl = Math.min(...mblKn);
       defs.push({ id: 'tension', title: 'Line top tension', tab: 'Tension', yLabel: 'tension (kN)', unit: 'kN', series: lines, constants: [
-        { label: `MBL ${mbl.toFixed(0)}`, value: mbl, color: '#d00000' },
-        { label: `warning ${(warningFraction * mbl).toFixed(0)}`, value: warningFraction * mbl, color: '#e0a000' }] });
+        { label: `MBL ${mbl.toFixed(0)} kN`, value: mbl, color: '#d00000' },
+        { label: `warning ${(warningFraction * mbl).toFixed(0)} kN`, value: warningFraction * mbl, color: '#e0a000' }] });
     }
     if (!defs.some((d) => d.id === this.active)) this.active = defs[0].id;
     for (const def of defs) {
@@ -84,6 +86,8 @@ export class Plots {
       const box = document.createElement('div');
       box.className = 'sk-chart';
       box.dataset.chart = def.id;
+      // A chart with a long legend gets more width, so its legend wraps less and its plot keeps its height.
+      box.style.flexGrow = String(1 + 0.12 * Math.max(0, def.series.length + def.constants.length - 3));
       this.area.appendChild(box);
       const n = def.series.length + def.constants.length;
       const arrays = Array.from({ length: n + 1 }, () => new Float64Array(MAX_POINTS));
@@ -113,15 +117,16 @@ export class Plots {
     this.resize();
   }
 
-  get tabbed(): boolean { return (this.container.clientWidth || 1000) < TABS_BELOW_PX; }
+  get tabbed(): boolean {
+    return (this.container.clientWidth || 1000) < Math.max(TABS_BELOW_PX, this.charts.length * (MIN_CHART_PX + 4));
+  }
 
   resize(): void {
     const tabbed = this.tabbed;
     this.container.classList.toggle('sk-tabbed', tabbed);
-    const n = Math.max(this.charts.length, 1);
-    const width = tabbed ? this.area.clientWidth - 4 : Math.floor((this.area.clientWidth - 4 * (n - 1)) / n);
     for (const c of this.charts) {
       if (tabbed && c.def.id !== this.active) continue;
+      const width = tabbed ? this.area.clientWidth - 4 : c.box.clientWidth;
       // The canvas gets what the box leaves after the title and the legend (which wraps to fit).
       const title = c.plot.root.querySelector('.u-title') as HTMLElement | null;
       const legend = c.plot.root.querySelector('.u-legend') as HTMLElement | null;

@@ -19,6 +19,25 @@ import { localToBody, nedToThree, poseToThree } from './frames.ts';
 
 const DEG = Math.PI / 180;
 const LINE_POINTS = 96;
+/** Sea grid span (m) and the share of it drawn at the fine central spacing. */
+const SEA_SIZE = 2400;
+const SEA_ALPHA = 0.08;
+
+/** Whether WebGL would run on a CPU rasteriser (renderer string of a throw-away context). */
+function softwareRenderer(): boolean {
+  try {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    if (!gl) return false;
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    gl.getExtension('WEBGL_lose_context')?.loseContext();
+    return /swiftshader|llvmpipe|softpipe|software|basic render/i.test(name);
+  } catch {
+    return false;
+  }
+}
+
+function maxPixelRatio(): number { return Math.min(window.devicePixelRatio || 1, 2); }
 const SKY = new Color(0xbfd4e6);
 
 const SEA_VERTEX = /* glsl */ `
@@ -98,6 +117,8 @@ export class SeakeepScene {
   readonly controls: OrbitControls;
   readonly scene = new Scene();
   follow = true;
+  /** WebGL runs on a software rasteriser (no GPU): the quality controller starts lower. */
+  readonly software: boolean;
   /** Set after a call to draw(): how many frames were rendered. */
   frames = 0;
   /** Main-thread time of the last renderer.render call (ms). */
@@ -110,6 +131,7 @@ export class SeakeepScene {
   private readonly anchors = new Group();
   private readonly seabed = new Group();
   private readonly seaMesh: Mesh;
+  private seaSegments = 200;
   private readonly seaMaterial: ShaderMaterial;
   private seaTexture: DataTexture;
   private seaData: Float32Array;
@@ -125,8 +147,10 @@ export class SeakeepScene {
   private waterDepth = 40;
 
   constructor(private readonly container: HTMLElement) {
-    this.renderer = new WebGLRenderer({ antialias: true, powerPreference: 'high-performance' });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    // Multisampling is the largest per-pixel cost of a software rasteriser (SwiftShader, llvmpipe): off there.
+    this.software = softwareRenderer();
+    this.renderer = new WebGLRenderer({ antialias: !this.software, powerPreference: 'high-performance' });
+    this.renderer.setPixelRatio(maxPixelRatio());
     this.renderer.setClearColor(SKY);
     container.appendChild(this.renderer.domElement);
     this.camera = new PerspectiveCamera(45, 1, 0.3, 8000);
@@ -155,11 +179,31 @@ export class SeakeepScene {
         uFogNear: { value: 400 }, uFogFar: { value: 2500 },
       },
     });
-    this.seaMesh = new Mesh(seaGrid(200, 2400, 0.08), this.seaMaterial);
+    this.seaMesh = new Mesh(seaGrid(this.seaSegments, SEA_SIZE, SEA_ALPHA), this.seaMaterial);
     this.seaMesh.frustumCulled = false;
     this.seaMesh.renderOrder = 1;
     this.scene.add(this.seaMesh);
     this.resize();
+  }
+
+  /**
+   * Render quality (drawing only): the canvas at `pixelScale` x the device pixel ratio, the sea grid
+   * with `seaSegments` cells per side.
+   */
+  setQuality(pixelScale: number, seaSegments: number): void {
+    this.renderer.setPixelRatio(maxPixelRatio() * pixelScale);
+    if (seaSegments !== this.seaSegments) {
+      this.seaSegments = seaSegments;
+      this.seaMesh.geometry.dispose();
+      this.seaMesh.geometry = seaGrid(seaSegments, SEA_SIZE, SEA_ALPHA);
+    }
+    this.resize();
+  }
+
+  /** The drawing buffer's size and the sea grid's cells per side (tests, HUD). */
+  qualityState(): { pixelRatio: number; seaSegments: number; width: number; height: number } {
+    const c = this.renderer.domElement;
+    return { pixelRatio: this.renderer.getPixelRatio(), seaSegments: this.seaSegments, width: c.width, height: c.height };
   }
 
   resize(): void {
