@@ -2,9 +2,11 @@
  * The one interface through which external loads (waves, mooring, steady wind/current) enter the
  * equations of motion. The core never knows which models exist; a scenario builds a list of them.
  *
- * State layout everywhere in the core: x = [nu; eta] (12 numbers, MSS order)
+ * State layout everywhere in the core: x = [nu; eta; x_r] (12 numbers, MSS order, then the
+ * radiation-memory states of a BEM model, VesselModel.stateSize in all)
  *   x[0..5]  = nu  = [u, v, w, p, q, r]       body-frame velocities (m/s, rad/s)
  *   x[6..11] = eta = [x, y, z, phi, theta, psi] NED position (m) and zyx Euler angles (rad)
+ * Force models read only x[0..11].
  * Loads tau = [X, Y, Z, K, M, N] are in the body frame, moments about the body origin CO
  * (midships, centreline, calm waterline), z down (Fossen 2011, Sec. 3.3).
  */
@@ -13,7 +15,7 @@
 export const NU = 0;
 /** Index of eta (pose) inside the state vector. */
 export const ETA = 6;
-/** Number of states. */
+/** Number of states of [nu; eta] (the whole state without radiation memory; see VesselModel.stateSize). */
 export const STATE_SIZE = 12;
 
 /** A message that the model is used outside its validity range, carried with the result. */

@@ -2,7 +2,7 @@
  * One entry point from scenario JSON to CSV, used by the CLI and by the browser's export, so a
  * scenario gives byte-identical CSV in both.
  */
-import { buildSimulation, type BuiltSimulation } from './scenario/build.ts';
+import { buildSimulation, type BuildOptions, type BuiltSimulation } from './scenario/build.ts';
 import type { ValidationIssue } from './scenario/paramSpec.ts';
 import { SECTION_BUILDERS, validate } from './scenario/sections.ts';
 import { scenarioToJson } from './scenario/validate.ts';
@@ -16,11 +16,15 @@ export interface Prepared {
 
 export type PrepareResult = { ok: true; value: Prepared } | { ok: false; issues: ValidationIssue[] };
 
-/** Validates and builds a scenario; every problem is returned, nothing throws. */
-export function prepareScenario(input: unknown): PrepareResult {
+/**
+ * Validates and builds a scenario; every problem is returned, nothing throws. `options.hydro` is
+ * an imported HydroDatabase (the --hydro file, the page's upload): the run uses the BEM model with
+ * it, and the vessel is the file's body where the file gives mass, inertia and stiffness.
+ */
+export function prepareScenario(input: unknown, options: BuildOptions = {}): PrepareResult {
   const valid = validate(input);
   if (!valid.ok) return { ok: false, issues: valid.issues };
-  const built = buildSimulation(valid.scenario, SECTION_BUILDERS);
+  const built = buildSimulation(valid.scenario, SECTION_BUILDERS, options);
   if (!built.ok) return { ok: false, issues: built.issues };
   return { ok: true, value: { built: built.value, scenarioJson: scenarioToJson(valid.scenario) } };
 }

@@ -3,7 +3,7 @@
  * dense output at t0 + k * interval (computed by multiplication, so the grid does not drift),
  * independent of the step sizes. The same class runs in the CLI and in the browser's worker.
  */
-import { ETA, NU, STATE_SIZE, type ModelWarning, type SimulationEvent } from './forceModel.ts';
+import { ETA, NU, type ModelWarning, type SimulationEvent } from './forceModel.ts';
 import { DormandPrince54, type IntegrationFailure, type IntegratorStats } from './integrator/dopri5.ts';
 import { deckEdgeAngle } from './restoring.ts';
 import type { VesselModel } from './vesselModel.ts';
@@ -39,7 +39,7 @@ export class Simulation {
   failure: IntegrationFailure | null = null;
   private nextSample = 0;
   private readonly row: Float64Array;
-  private readonly xs = new Float64Array(STATE_SIZE);
+  private readonly xs: Float64Array;
   private readonly sampleTime = new Float64Array(1);
   private readonly rollLimit: number;
   private readonly pitchLimit: number;
@@ -51,7 +51,8 @@ export class Simulation {
     this.outputInterval = options.outputInterval;
     this.channels = [...MOTION_CHANNELS, ...model.forceModels.flatMap((m) => m.channels)];
     this.row = new Float64Array(this.channels.length);
-    this.integrator = new DormandPrince54(STATE_SIZE, (time, y, dy) => model.derivativeAt(time, y, dy), {
+    this.xs = new Float64Array(model.stateSize);
+    this.integrator = new DormandPrince54(model.stateSize, (time, y, dy) => model.derivativeAt(time, y, dy), {
       rtol: options.rtol, atol: options.atol, maxStep: options.maxStep, maxSteps: options.maxSteps,
     });
     this.warnings = model.forceModels.flatMap((m) => m.warnings);

@@ -1,9 +1,13 @@
 /**
  * The 6-DOF equations of motion in body coordinates (Fossen 2011, Eqs. 7.190-7.191):
- *   nu_dot  = M^-1 [ tau - C_RB(nu) nu - C_A(nu) nu - D(nu) nu - g(eta) ]
+ *   nu_dot  = M^-1 [ tau - mu - C_RB(nu) nu - C_A(nu) nu - D(nu) nu - g(eta) ]
  *   eta_dot = J(eta) nu
  * with M = M_RB + M_A constant and inverted once at set-up (mathjs). C_A keeps all its terms,
  * Munk moments included (documented choice, docs/conventions.md). tau collects every ForceModel.
+ * With a BEM database (Cummins 1962): M_A = A(infinity) and mu is the radiation memory, the output
+ * of the fitted state-space blocks (hydro/radiationFit.ts) whose states follow eta in x:
+ *   x = [nu; eta; x_r],  x_r_dot = A_r x_r + B_r nu,  mu = C_r x_r.
+ * Without one the state is the 12 of [nu; eta] and nothing changes.
  */
 import { inv } from 'mathjs';
 import type { ForceModel } from './forceModel.ts';
@@ -17,6 +21,7 @@ import { fromRows, toRows } from './linalg.ts';
 import { Restoring, type RestoringKind } from './restoring.ts';
 import type { BargeParticulars, Environment } from './vessel.ts';
 import { sincos } from './detmath.ts';
+import type { RadiationMemory } from './hydro/radiationFit.ts';
 
 export interface VesselModelConfig {
   readonly particulars: BargeParticulars;
@@ -29,7 +34,16 @@ export interface VesselModelConfig {
   readonly quadraticDamping: Float64Array;
   readonly restoring: RestoringKind;
   readonly forceModels: readonly ForceModel[];
+  /** Radiation memory states (Cummins); null or absent: constant added mass and damping only. */
+  readonly radiation?: RadiationMemory | null;
+  /** Rigid-body mass matrix about CO (36); default from the particulars (Fossen Eq. 3.44). */
+  readonly rigidBodyMass?: Float64Array | null;
+  /** Linear restoring matrix about CO (36) replacing the box restoring (imported bodies): g = C eta. */
+  readonly stiffness?: Float64Array | null;
 }
+
+/** Offset of the radiation states in x. */
+export const RADIATION = 12;
 
 export class VesselModel {
   /** M_RB (Fossen Eq. 3.44), M_A, M = M_RB + M_A and its inverse, 6x6 row-major. */
@@ -43,6 +57,11 @@ export class VesselModel {
   readonly forceModels: readonly ForceModel[];
   readonly particulars: BargeParticulars;
   readonly environment: Environment;
+  readonly radiation: RadiationMemory | null;
+  /** Number of states: 12 + the radiation states. */
+  readonly stateSize: number;
+  /** Linear restoring matrix replacing the box restoring, or null. */
+  readonly stiffness: Float64Array | null;
 
   // Scratch, allocated once.
   private readonly tau = new Float64Array(6);
@@ -54,12 +73,13 @@ export class VesselModel {
   private readonly time = new Float64Array(1);
   private readonly loadTime = new Float64Array(1);
   private readonly trig = new Float64Array(6);
+  private readonly mu = new Float64Array(6);
 
   constructor(cfg: VesselModelConfig) {
     const p = cfg.particulars;
     this.particulars = p;
     this.environment = cfg.environment;
-    this.M_RB = rigidBodyMassMatrix(p.mass, p.rg, p.Ig);
+    this.M_RB = cfg.rigidBodyMass ? Float64Array.from(cfg.rigidBodyMass) : rigidBodyMassMatrix(p.mass, p.rg, p.Ig);
     this.M_A = Float64Array.from(cfg.addedMass);
     this.M = new Float64Array(36);
     for (let i = 0; i < 36; i++) this.M[i] = this.M_RB[i] + this.M_A[i];
@@ -68,6 +88,20 @@ export class VesselModel {
     this.D_Q = Float64Array.from(cfg.quadraticDamping);
     this.restoring = new Restoring(cfg.restoring, p, cfg.environment);
     this.forceModels = cfg.forceModels;
+    this.radiation = cfg.radiation ?? null;
+    this.stateSize = RADIATION + (this.radiation ? this.radiation.stateCount : 0);
+    this.stiffness = cfg.stiffness ? Float64Array.from(cfg.stiffness) : null;
+  }
+
+  /**
+   * Per-state tolerances: nu and eta as before; a radiation state has the size of its input
+   * velocity times its block's time scale, so its absolute tolerance is scaled likewise.
+   */
+  tolerances(rtol: number, atolM: number, atolRad: number): { rtol: number[]; atol: number[] } {
+    const atol = [atolM, atolM, atolM, atolRad, atolRad, atolRad, atolM, atolM, atolM, atolRad, atolRad, atolRad];
+    const r = this.radiation;
+    if (r) for (let k = 0; k < r.stateCount; k++) atol.push((r.stateInput[k] < 3 ? atolM : atolRad) * Math.min(r.stateTimeScale[k], 10));
+    return { rtol: new Array<number>(this.stateSize).fill(rtol), atol };
   }
 
   /** Generalized external load tau(t, x) from all force models, into out (6). */
@@ -115,7 +149,13 @@ export class VesselModel {
     const tau = this.externalLoadsAt(this.tau, time, x);
     const c = coriolisTimesNu(this.coriolis, this.M, x, NU, this.momentum);
     const g = this.restoringLoad;
-    this.restoring.evaluate(g, x, ETA, R, T);
+    this.evaluateRestoring(g, x, R, T);
+    if (this.radiation) {
+      // mu from the states, the states' derivatives into dx (Cummins memory).
+      const mu = this.mu;
+      this.radiation.evaluate(x, NU, RADIATION, mu, dx);
+      for (let i = 0; i < 6; i++) tau[i] -= mu[i];
+    }
     const DL = this.D_L, DQ = this.D_Q;
     // f = tau - C nu - D nu - g, reusing tau as the accumulator.
     for (let i = 0; i < 6; i++) {
@@ -136,6 +176,20 @@ export class VesselModel {
     dx[ETA + 3] = T[0] * p + T[1] * q + T[2] * r;
     dx[ETA + 4] = T[4] * q + T[5] * r;
     dx[ETA + 5] = T[7] * q + T[8] * r;
+  }
+
+  /** g(eta) into out (6): the box restoring, or C eta with an imported stiffness matrix. */
+  evaluateRestoring(out: Float64Array, x: ArrayLike<number>, R: Float64Array, T: Float64Array): void {
+    const C = this.stiffness;
+    if (C) {
+      for (let i = 0; i < 6; i++) {
+        let s = 0;
+        for (let j = 0; j < 6; j++) s += C[i * 6 + j] * x[ETA + j];
+        out[i] = s;
+      }
+      return;
+    }
+    this.restoring.evaluate(out, x, ETA, R, T);
   }
 
   /** Mechanical energy E = 1/2 nu^T M nu + V(eta) (J); conserved without damping and loads for consistent restoring. */

@@ -20,7 +20,7 @@ export interface EquilibriumResult {
 }
 
 /** Force models that take part in the static solve (everything except the oscillatory waves). */
-const STATIC_EXCLUDED = new Set(['wave']);
+const STATIC_EXCLUDED = new Set(['wave', 'radiation']);
 
 /** Generalized static load tau(eta) - g(eta) at nu = 0 (body frame, N and N m). */
 export function staticResidual(model: VesselModel, eta: ArrayLike<number>, out: Float64Array): Float64Array {
@@ -30,7 +30,7 @@ export function staticResidual(model: VesselModel, eta: ArrayLike<number>, out: 
   const T = new Float64Array(9);
   eulerRateMatrix(T, eta[3], eta[4]);
   const g = new Float64Array(6);
-  model.restoring.evaluate(g, x, ETA, R, T);
+  model.evaluateRestoring(g, x, R, T);
   out.fill(0);
   const time = new Float64Array(1);
   for (const m of model.forceModels) if (!STATIC_EXCLUDED.has(m.id)) m.addLoads(out, time, x);

@@ -3,7 +3,7 @@
  * damping, restoring, the force models, the initial state and the solver settings. SI from here
  * on: degrees are converted here, once.
  */
-import { STATE_SIZE, type ForceModel, type ModelWarning } from '../forceModel.ts';
+import { type ForceModel, type ModelWarning } from '../forceModel.ts';
 import { Simulation } from '../simulation.ts';
 import { SteadyLoad } from '../steadyLoad.ts';
 import type { RestoringKind } from '../restoring.ts';
@@ -12,6 +12,10 @@ import { VesselModel } from '../vesselModel.ts';
 import { solveStaticEquilibrium } from '../analysis/statics.ts';
 import type { ValidationIssue } from './paramSpec.ts';
 import type { ScenarioValues, ValidScenario } from './validate.ts';
+import type { HydroDatabase } from '../hydro/database.ts';
+import type { HydroModelKind, RadiationKind } from '../hydro/spec.ts';
+import { RadiationMemory, fitRadiation } from '../hydro/radiationFit.ts';
+import { ConvolutionRadiation } from '../hydro/convolution.ts';
 
 const DEG = Math.PI / 180;
 
@@ -23,8 +27,20 @@ export interface SectionBuild {
   readonly warnings?: ModelWarning[];
 }
 
+/** What the sections need to know about the hydrodynamic model. */
+export interface BuildContext {
+  readonly hydroModel: HydroModelKind;
+  /** The database in use with model 'bem' (built-in or imported), else null. */
+  readonly database: HydroDatabase | null;
+}
+
+export interface BuildOptions {
+  /** An imported hydrodynamic database: the vessel is the file's body (mass, inertia, stiffness where present). */
+  readonly hydro?: HydroDatabase | null;
+}
+
 export type SectionBuilder = (
-  scenario: ValidScenario, p: BargeParticulars, env: Environment,
+  scenario: ValidScenario, p: BargeParticulars, env: Environment, ctx: BuildContext,
 ) => { ok: true; value: SectionBuild } | { ok: false; issues: ValidationIssue[] };
 
 export interface BuiltSimulation {
@@ -67,7 +83,14 @@ export function particularsOf(v: ScenarioValues, env: Environment) {
   }, env);
 }
 
-export function buildSimulation(scenario: ValidScenario, sectionBuilders: readonly SectionBuilder[] = []): BuildResult {
+/** The database for model 'bem': the imported one, else the built-in barge's at this draft. */
+function resolveDatabase(model: HydroModelKind, options: BuildOptions, _draft: number): { db: HydroDatabase | null; issue?: ValidationIssue } {
+  if (options.hydro) return { db: options.hydro };
+  if (model !== 'bem') return { db: null };
+  return { db: null, issue: { path: 'hydrodynamics.model', message: 'hydrodynamics.model = "bem" needs a hydrodynamic database: none was given and no built-in database is available' } };
+}
+
+export function buildSimulation(scenario: ValidScenario, sectionBuilders: readonly SectionBuilder[] = [], options: BuildOptions = {}): BuildResult {
   const v = scenario.values;
   const env = environmentOf(v);
   const derived = particularsOf(v, env);
@@ -80,13 +103,19 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   const forceModels: ForceModel[] = [];
   const issues: ValidationIssue[] = [];
   const warnings: ModelWarning[] = [];
+  // An imported database implies the BEM model: the file's body has no closed form.
+  const hydroModel: HydroModelKind = options.hydro ? 'bem' : (str(v, 'hydrodynamics.model') as HydroModelKind);
+  const resolved = resolveDatabase(hydroModel, options, p.draft);
+  if (resolved.issue) return { ok: false, issues: [resolved.issue] };
+  const db = resolved.db;
+  const ctx: BuildContext = { hydroModel, database: db };
   const A = addedMassDiagonal(p, env, {
     heaveFactor: num(v, 'vessel.heave_added_mass_factor'),
     rollFraction: num(v, 'vessel.roll_added_inertia_fraction'),
   });
   const extraDamping = new Float64Array(6);
   for (const build of sectionBuilders) {
-    const r = build(scenario, p, env);
+    const r = build(scenario, p, env, ctx);
     if (!r.ok) { issues.push(...r.issues); continue; }
     forceModels.push(...r.value.forceModels);
     for (const [i, b] of Object.entries(r.value.extraDampingDiagonal ?? {})) extraDamping[Number(i)] += b as number;
@@ -99,8 +128,33 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   // Always present (zero by default) so that the browser can change it live.
   forceModels.push(new SteadyLoad(fx, fy, mz));
 
-  const M_A = new Float64Array(36);
+  let M_A = new Float64Array(36);
   for (let i = 0; i < 6; i++) M_A[i * 7] = A[i];
+  // Cummins: M_A = A(infinity) and the radiation memory replace the constant added mass and damping.
+  let radiation: RadiationMemory | null = null;
+  let rigidBodyMass: Float64Array | null = null, stiffness: Float64Array | null = null;
+  if (db) {
+    M_A = Float64Array.from(db.addedMassInfinite);
+    for (let i = 0; i < 6; i++) A[i] = M_A[i * 7];
+    warnings.push(...db.warnings);
+    if ((str(v, 'hydrodynamics.radiation') as RadiationKind) === 'convolution') {
+      forceModels.push(new ConvolutionRadiation(db));
+    } else {
+      const fit = fitRadiation(db);
+      warnings.push(...fit.warnings);
+      radiation = new RadiationMemory(fit);
+    }
+    if (options.hydro) {
+      const atCO = db.referencePoint_m.every((c) => c === 0);
+      if ((db.inertiaMatrix || db.hydrostaticStiffness) && !atCO) {
+        return { ok: false, issues: [{ path: 'hydro', message: `${db.name}: the inertia and stiffness matrices refer to ${JSON.stringify(db.referencePoint_m)} m, not to CO; moving them is not supported` }] };
+      }
+      rigidBodyMass = db.inertiaMatrix;
+      stiffness = db.hydrostaticStiffness;
+      if (!rigidBodyMass) warnings.push({ code: 'hydro.mass_from_scenario', message: `${db.name} has no inertia matrix: mass, inertia and centre of gravity come from the scenario's vessel fields (mass ${p.mass.toFixed(0)} kg).` });
+      if (!stiffness) warnings.push({ code: 'hydro.stiffness_from_scenario', message: `${db.name} has no hydrostatic stiffness: the restoring is the scenario's box (${str(v, 'restoring.model')}).` });
+    }
+  }
 
   // Linear damping: the original's C_D per projected area, the panel's B44, B55, B66, and an
   // optional roll damping as a fraction of critical, 2 zeta sqrt(C44 (I44 + A44)).
@@ -110,6 +164,7 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   const I44co = p.Ig[0] + p.mass * p.rg[2] * p.rg[2];
   const rollCritical = 2 * Math.sqrt(C44 * (I44co + A[3]));
   const D = new Float64Array(36);
+  if (db) for (let i = 0; i < 6; i++) extraDamping[i] = 0; // radiation damping is in the memory
   D[0] = rho * B * T * cd;
   D[7] = rho * L * T * cd;
   D[14] = rho * L * B * cd;
@@ -122,10 +177,10 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
 
   const model = new VesselModel({
     particulars: p, environment: env, addedMass: M_A, linearDamping: D, quadraticDamping: DQ,
-    restoring: str(v, 'restoring.model') as RestoringKind, forceModels,
+    restoring: str(v, 'restoring.model') as RestoringKind, forceModels, radiation, rigidBodyMass, stiffness,
   });
 
-  const x0 = new Float64Array(STATE_SIZE);
+  const x0 = new Float64Array(model.stateSize);
   x0[0] = num(v, 'initial.u_m_s'); x0[1] = num(v, 'initial.v_m_s'); x0[2] = num(v, 'initial.w_m_s');
   x0[3] = num(v, 'initial.p_deg_s') * DEG; x0[4] = num(v, 'initial.q_deg_s') * DEG; x0[5] = num(v, 'initial.r_deg_s') * DEG;
   x0[6] = num(v, 'initial.x_m'); x0[7] = num(v, 'initial.y_m'); x0[8] = num(v, 'initial.z_m');
@@ -141,10 +196,10 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
 
   const rtol = num(v, 'solver.rtol');
   const atolM = num(v, 'solver.atol_m'), atolR = num(v, 'solver.atol_rad');
-  const atol = [atolM, atolM, atolM, atolR, atolR, atolR, atolM, atolM, atolM, atolR, atolR, atolR];
+  const tol = model.tolerances(rtol, atolM, atolR);
   const simulation = new Simulation(model, {
     t0: 0, x0, outputInterval: num(v, 'simulation.output_interval_s'),
-    rtol: new Array(STATE_SIZE).fill(rtol), atol,
+    rtol: tol.rtol, atol: tol.atol,
     maxStep: num(v, 'solver.max_step_s'), maxSteps: num(v, 'solver.max_steps'),
   });
   simulation.warnings.push(...warnings);

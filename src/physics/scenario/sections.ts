@@ -8,6 +8,8 @@ import { num, type SectionBuilder } from './build.ts';
 import { scenarioToJson, validateScenario, type ScenarioSection, type ScenarioValues, type ValidationResult } from './validate.ts';
 import { SEA_SPEC, buildSea } from '../waves/spec.ts';
 import { WaveLoadModel, radiationCoefficientsFor } from '../waves/waveLoads.ts';
+import { BemExcitationModel } from '../hydro/bemExcitation.ts';
+import { HYDRO_SPEC } from '../hydro/spec.ts';
 import { mooringFromScenario, mooringParamSpecs, validateMooringLines } from '../mooring/spec.ts';
 
 /** The nested `sea` object of a validated scenario, with the regular-wave period defaulted when neither period nor wavelength is given. */
@@ -31,11 +33,15 @@ const seaSection: ScenarioSection = {
   },
 };
 
-const buildSeaSection: SectionBuilder = (scenario, p, env) => {
+const buildSeaSection: SectionBuilder = (scenario, p, env, ctx) => {
   const v = scenario.values;
   if (v['sea.type'] === 'none') return { ok: true, value: { forceModels: [] } };
   const r = buildSea(seaObject(v, scenario.freeform), env.waterDepth, num(v, 'simulation.duration_s'), env.g);
   if (!r.sea) return { ok: false, issues: r.issues };
+  if (ctx.database) {
+    // BEM: the database's excitation; radiation is A(infinity) + memory (build.ts), no constant damping.
+    return { ok: true, value: { forceModels: [new BemExcitationModel(r.sea, ctx.database)], warnings: [...r.warnings] } };
+  }
   const vessel = { L: p.length, B: p.breadth, T: p.draft };
   const model = new WaveLoadModel(r.sea, vessel, { c3d: r.loads.c3d, includeFkHorizontal: r.loads.includeFkHorizontal, rho: env.rho });
   // The report's constant-coefficient approach: radiation damping at one frequency (the wave's,
@@ -72,6 +78,7 @@ const buildMooringSection: SectionBuilder = (scenario, p, env) => {
 
 export const SECTIONS: readonly ScenarioSection[] = [
   { spec: CORE_SPEC },
+  { spec: HYDRO_SPEC },
   seaSection,
   mooringSection,
 ];

@@ -43,7 +43,28 @@ export interface WaveLoadOptions {
 /** Output channels, in order. wave_elev_m is the elevation at the EARTH origin x = y = 0 (m, up). */
 export const WAVE_CHANNELS = ['wave_elev_m', 'wave_X_N', 'wave_Y_N', 'wave_Z_N', 'wave_K_Nm', 'wave_M_Nm', 'wave_N_Nm'] as const;
 
-/** 3 (sin x - x cos x)/x^3 from precomputed sin x, cos x. */
+/**
+ * First-order loads are defined in the earth-fixed seakeeping frame (horizontal axes turned by the
+ * yaw psi, z down) and enter the body-frame equations rotated by the attitude: with
+ * R = Rz(psi) Ry(theta) Rx(phi), tau_b = R^T Rz(psi) F_s = Rx(phi)^T Ry(theta)^T F_s, for the force
+ * and the moment alike (issue 11 item 6). Adding F_s to tau directly would tilt the vertical
+ * heave force with roll, <-Z sin phi> != 0: a spurious mean sway force. In place on v[0..5];
+ * trig is scratch (4).
+ */
+export function seakeepingToBody(v: Float64Array, phi: number, theta: number, trig: Float64Array): void {
+  sincos(phi, trig, 0);
+  sincos(theta, trig, 2);
+  const sp = trig[0], cp = trig[1], st = trig[2], ct = trig[3];
+  for (let o = 0; o < 6; o += 3) {
+    // Ry^T
+    const a = ct * v[o] - st * v[o + 2], b = v[o + 1], c = st * v[o] + ct * v[o + 2];
+    // Rx^T
+    v[o] = a;
+    v[o + 1] = cp * b + sp * c;
+    v[o + 2] = -sp * b + cp * c;
+  }
+}
+
 /** Heading change (rad) below which the heading-dependent coefficients are reused. */
 const HEADING_TOLERANCE = 1e-9;
 
@@ -141,6 +162,7 @@ export class WaveLoadModel implements ForceModel {
   private readonly clock = new Float64Array(1);
   private readonly trig = new Float64Array(2);
   private readonly scratch = new Float64Array(6);
+  private readonly rot = new Float64Array(4);
 
   constructor(sea: Sea, vessel: VesselBox, opts: WaveLoadOptions = {}) {
     this.sea = sea;
@@ -230,7 +252,7 @@ export class WaveLoadModel implements ForceModel {
     this.cachedHeading = psi;
   }
 
-  /** Writes (not adds) the six first-order loads at (t, x) into out[0..5]. Allocation-free. */
+  /** Writes (not adds) the six first-order loads at (t, x), seakeeping frame, into out[0..5]. Allocation-free. */
   computeLoads(out: Float64Array, t: number, x: Float64Array): void {
     this.clock[0] = t;
     this.computeLoadsAt(out, this.clock, x);
@@ -273,9 +295,11 @@ export class WaveLoadModel implements ForceModel {
     out[5] = r * N;
   }
 
+  /** Adds the loads rotated from the seakeeping frame into the body frame (seakeepingToBody). */
   addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
     const s = this.scratch;
     this.computeLoadsAt(s, time, x);
+    seakeepingToBody(s, x[9], x[10], this.rot);
     for (let j = 0; j < 6; j++) tau[j] += s[j];
   }
 

@@ -1,0 +1,254 @@
+/**
+ * First-order wave excitation from a HydroDatabase as a ForceModel (docs/hydrodynamics.md §4).
+ *
+ * For every sea component i (regular or irregular, any direction, long- or short-crested):
+ *   beta_i  = psi_i - psi                                   relative heading, following yaw
+ *   theta_i = omega_i t - k_i (x cos psi_i + y sin psi_i) + phi_i   wave phase at CO, actual position
+ *   F_s    += w(t) a_i Re{ X(omega_i, beta_i) e^{i theta_i} }
+ * X interpolated linearly (Re, Im) in omega and periodically in beta over the database's headings;
+ * a half-circle database of a port-starboard symmetric body is mirrored, X(2 pi - beta) =
+ * P X(beta), P = diag(1, -1, 1, -1, 1, -1), only when the database says so. w(t) is the weight the
+ * sea provides (its ramp). F_s is defined in the earth-fixed seakeeping frame (horizontal axes
+ * turned by the yaw) and enters the body-frame equations rotated by the attitude,
+ * tau = Rx(phi)^T Ry(theta)^T F_s (force and moment alike), so a first-order load has no
+ * spurious mean component (issue 11 item 6). Mean drift is not here.
+ *
+ * Set-up: the frequency interpolation for every component is done once (a table over the
+ * headings); a yaw change re-interpolates in beta only (no trig). The hot path allocates nothing.
+ */
+import type { ForceModel, ModelWarning } from '../forceModel.ts';
+import type { Sea } from '../waves/sea.ts';
+import { WAVE_CHANNELS, seakeepingToBody } from '../waves/waveLoads.ts';
+import type { HydroDatabase } from './database.ts';
+import { cos, sin, sincos } from '../detmath.ts';
+
+const MIRROR = [1, -1, 1, -1, 1, -1] as const;
+const TWO_PI = 2 * Math.PI;
+const HEADING_TOLERANCE = 1e-9;
+
+function wrap2pi(a: number): number {
+  let r = a % TWO_PI;
+  if (r < 0) r += TWO_PI;
+  return r;
+}
+
+/** The database's headings on the full circle [0, 2 pi): angles, source index and mirror flag, ascending. */
+export function fullCircleHeadings(db: HydroDatabase): { beta: Float64Array; src: Int32Array; mirror: Uint8Array } {
+  const list: { b: number; src: number; m: boolean }[] = [];
+  const add = (b: number, src: number, m: boolean) => {
+    const w = wrap2pi(b);
+    if (!list.some((e) => Math.abs(e.b - w) < 1e-9 || Math.abs(e.b - w) > TWO_PI - 1e-9)) list.push({ b: w, src, m });
+  };
+  db.headings.forEach((b, h) => add(b, h, false));
+  if (db.mirroredHeadings) db.headings.forEach((b, h) => add(-b, h, true));
+  list.sort((a, b) => a.b - b.b);
+  return { beta: Float64Array.from(list.map((e) => e.b)), src: Int32Array.from(list.map((e) => e.src)), mirror: Uint8Array.from(list.map((e) => (e.m ? 1 : 0))) };
+}
+
+/** Bracket of beta (rad) in a sorted periodic grid: index lo, weight of hi; hi = (lo + 1) mod n. */
+function periodicBracket(grid: Float64Array, beta: number, out: Float64Array): number {
+  const n = grid.length;
+  const b = wrap2pi(beta);
+  if (n === 1) { out[0] = 0; return 0; }
+  let lo = n - 1;
+  for (let h = 0; h < n; h++) { if (grid[h] <= b) lo = h; else break; }
+  if (b < grid[0]) lo = n - 1;
+  const next = lo + 1 < n ? grid[lo + 1] : grid[0] + TWO_PI;
+  const start = b >= grid[lo] ? grid[lo] : grid[lo] - TWO_PI;
+  const span = next - start;
+  out[0] = span > 0 ? (b - start) / span : 0;
+  return lo;
+}
+
+/**
+ * X(omega, beta) per unit amplitude (N/m, N m/m) about CO, phase relative to the elevation at CO,
+ * e^{+i omega t}; k is the wave number (for the reference-point shift). Set-up use (allocates nothing).
+ */
+export class ExcitationTable {
+  readonly db: HydroDatabase;
+  readonly beta: Float64Array;
+  private readonly src: Int32Array;
+  private readonly mirror: Uint8Array;
+  private readonly w = new Float64Array(1);
+
+  constructor(db: HydroDatabase) {
+    this.db = db;
+    const h = fullCircleHeadings(db);
+    this.beta = h.beta; this.src = h.src; this.mirror = h.mirror;
+  }
+
+  /** Frequency bracket: index and weight, clamped to the table (caller warns). */
+  private omegaBracket(omega: number, out: Float64Array): number {
+    const om = this.db.excitationOmega;
+    const n = om.length;
+    if (omega <= om[0]) { out[0] = 0; return 0; }
+    if (omega >= om[n - 1]) { out[0] = 0; return n - 1; }
+    let lo = 0, hi = n - 1;
+    while (hi - lo > 1) { const m = (lo + hi) >> 1; if (om[m] <= omega) lo = m; else hi = m; }
+    out[0] = (omega - om[lo]) / (om[hi] - om[lo]);
+    return lo;
+  }
+
+  /** Writes X at (omega, full-circle heading index hf) into re/im at offset o. */
+  atHeadingIndex(omega: number, k: number, hf: number, re: Float64Array, im: Float64Array, o: number): void {
+    const db = this.db;
+    const nH = db.headings.length;
+    const iw = this.omegaBracket(omega, this.w);
+    const f = this.w[0];
+    const iw2 = Math.min(iw + 1, db.excitationOmega.length - 1);
+    const h = this.src[hf], m = this.mirror[hf] === 1;
+    for (let d = 0; d < 6; d++) {
+      const a = (iw * nH + h) * 6 + d, b = (iw2 * nH + h) * 6 + d;
+      const s = m ? MIRROR[d] : 1;
+      re[o + d] = s * ((1 - f) * db.excitationRe[a] + f * db.excitationRe[b]);
+      im[o + d] = s * ((1 - f) * db.excitationIm[a] + f * db.excitationIm[b]);
+    }
+    // Reference point r (in {b}) to CO: phase of the elevation at r relative to CO, and M_CO = M_r + r x F.
+    const r = db.referencePoint_m;
+    if (r[0] !== 0 || r[1] !== 0 || r[2] !== 0) {
+      const beta = this.beta[hf];
+      const shift = -k * (r[0] * cos(beta) + r[1] * sin(beta));
+      const cs = cos(shift), sn = sin(shift);
+      for (let d = 0; d < 6; d++) {
+        const x = re[o + d] * cs - im[o + d] * sn, y = re[o + d] * sn + im[o + d] * cs;
+        re[o + d] = x; im[o + d] = y;
+      }
+      for (const part of [re, im]) {
+        const Fx = part[o], Fy = part[o + 1], Fz = part[o + 2];
+        part[o + 3] += r[1] * Fz - r[2] * Fy;
+        part[o + 4] += r[2] * Fx - r[0] * Fz;
+        part[o + 5] += r[0] * Fy - r[1] * Fx;
+      }
+    }
+  }
+
+  /** X(omega, beta) with periodic linear interpolation in beta (set-up and analysis use). */
+  at(omega: number, k: number, beta: number, re: Float64Array, im: Float64Array): void {
+    const wb = new Float64Array(1);
+    const lo = periodicBracket(this.beta, beta, wb);
+    const hi = (lo + 1) % this.beta.length;
+    const r1 = new Float64Array(6), i1 = new Float64Array(6), r2 = new Float64Array(6), i2 = new Float64Array(6);
+    this.atHeadingIndex(omega, k, lo, r1, i1, 0);
+    this.atHeadingIndex(omega, k, hi, r2, i2, 0);
+    const f = wb[0];
+    for (let d = 0; d < 6; d++) { re[d] = (1 - f) * r1[d] + f * r2[d]; im[d] = (1 - f) * i1[d] + f * i2[d]; }
+  }
+}
+
+/** Validity warnings of the database excitation with this sea. */
+export function bemExcitationWarnings(sea: Sea, db: HydroDatabase): ModelWarning[] {
+  const w: ModelWarning[] = [];
+  const om = db.excitationOmega;
+  let below = 0, above = 0, total = 0;
+  for (let i = 0; i < sea.n; i++) {
+    const e = sea.amplitude[i] * sea.amplitude[i];
+    total += e;
+    if (sea.omega[i] < om[0]) below += e;
+    if (sea.omega[i] > om[om.length - 1]) above += e;
+  }
+  if (total > 0 && below > 0) w.push({ code: 'hydro.excitation_low_frequency', message: `${(100 * below / total).toFixed(1)} % of the wave energy is below the database's lowest frequency ${om[0].toFixed(3)} rad/s: its excitation is held at that frequency's value.` });
+  if (total > 0 && above > 0) w.push({ code: 'hydro.excitation_high_frequency', message: `${(100 * above / total).toFixed(1)} % of the wave energy is above the database's highest frequency ${om[om.length - 1].toFixed(3)} rad/s: its excitation is held at that frequency's value.` });
+  const dbDeep = !Number.isFinite(db.waterDepth_m), seaDeep = !Number.isFinite(sea.depth);
+  if (dbDeep !== seaDeep || (!dbDeep && Math.abs(db.waterDepth_m - sea.depth) > 1e-6 * sea.depth)) {
+    w.push({ code: 'hydro.depth_mismatch', message: `The database was computed for water depth ${dbDeep ? 'infinite' : db.waterDepth_m + ' m'}, the sea has ${seaDeep ? 'infinite' : sea.depth + ' m'}: the coefficients are used as they are.` });
+  }
+  return w;
+}
+
+export class BemExcitationModel implements ForceModel {
+  readonly id = 'wave';
+  readonly channels: readonly string[] = WAVE_CHANNELS;
+  readonly warnings: ModelWarning[];
+  readonly sea: Sea;
+  readonly db: HydroDatabase;
+  readonly table: ExcitationTable;
+  /** Per component, X on the full-circle heading grid: ((i * nHf) + h) * 6 + d. */
+  private readonly tabRe: Float64Array;
+  private readonly tabIm: Float64Array;
+  private readonly nHf: number;
+  /** Heading-dependent coefficients: load_d = sum_i (cc cos theta_i + ss sin theta_i). */
+  private readonly cc: Float64Array;
+  private readonly ss: Float64Array;
+  private cachedHeading = NaN;
+  private readonly wb = new Float64Array(1);
+  private readonly trig = new Float64Array(4);
+  private readonly scratch = new Float64Array(6);
+  private readonly clock = new Float64Array(1);
+
+  constructor(sea: Sea, db: HydroDatabase) {
+    this.sea = sea;
+    this.db = db;
+    this.table = new ExcitationTable(db);
+    this.warnings = bemExcitationWarnings(sea, db);
+    const n = sea.n, nHf = this.table.beta.length;
+    this.nHf = nHf;
+    this.tabRe = new Float64Array(n * nHf * 6);
+    this.tabIm = new Float64Array(n * nHf * 6);
+    for (let i = 0; i < n; i++) for (let h = 0; h < nHf; h++) {
+      this.table.atHeadingIndex(sea.omega[i], sea.k[i], h, this.tabRe, this.tabIm, (i * nHf + h) * 6);
+    }
+    this.cc = new Float64Array(6 * n);
+    this.ss = new Float64Array(6 * n);
+  }
+
+  private updateHeading(psi: number): void {
+    const sea = this.sea, nHf = this.nHf, grid = this.table.beta;
+    const tr = this.tabRe, ti = this.tabIm, cc = this.cc, ss = this.ss;
+    for (let i = 0; i < sea.n; i++) {
+      const lo = periodicBracket(grid, sea.direction[i] - psi, this.wb);
+      const hi = lo + 1 < nHf ? lo + 1 : 0;
+      const f = this.wb[0], a = sea.amplitude[i];
+      const p = (i * nHf + lo) * 6, q = (i * nHf + hi) * 6, o = 6 * i;
+      for (let d = 0; d < 6; d++) {
+        const xr = (1 - f) * tr[p + d] + f * tr[q + d];
+        const xi = (1 - f) * ti[p + d] + f * ti[q + d];
+        // a Re{(xr + i xi) e^{i theta}} = a xr cos theta - a xi sin theta
+        cc[o + d] = a * xr;
+        ss[o + d] = -a * xi;
+      }
+    }
+    this.cachedHeading = psi;
+  }
+
+  /** The six loads in the seakeeping frame (before the attitude rotation) at (t, x). */
+  private seakeepingLoads(out: Float64Array, time: Float64Array, x: Float64Array): boolean {
+    const t = time[0];
+    out[0] = out[1] = out[2] = out[3] = out[4] = out[5] = 0;
+    const sea = this.sea;
+    const r = sea.ramp(t);
+    if (r === 0 || sea.n === 0) return false;
+    const px = x[6], py = x[7], psi = x[11];
+    if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
+    const om = sea.omega, kk = sea.k, cd = sea.cosDir, sd = sea.sinDir, ph = sea.phase;
+    const cc = this.cc, ss = this.ss, sc = this.trig;
+    let X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
+    for (let i = 0; i < sea.n; i++) {
+      sincos(om[i] * t - kk[i] * (px * cd[i] + py * sd[i]) + ph[i], sc, 0);
+      const st = sc[0], ct = sc[1], o = 6 * i;
+      X += cc[o] * ct + ss[o] * st;
+      Y += cc[o + 1] * ct + ss[o + 1] * st;
+      Z += cc[o + 2] * ct + ss[o + 2] * st;
+      K += cc[o + 3] * ct + ss[o + 3] * st;
+      M += cc[o + 4] * ct + ss[o + 4] * st;
+      N += cc[o + 5] * ct + ss[o + 5] * st;
+    }
+    out[0] = r * X; out[1] = r * Y; out[2] = r * Z; out[3] = r * K; out[4] = r * M; out[5] = r * N;
+    return true;
+  }
+
+  addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
+    const s = this.scratch;
+    if (!this.seakeepingLoads(s, time, x)) return;
+    seakeepingToBody(s, x[9], x[10], this.trig);
+    for (let j = 0; j < 6; j++) tau[j] += s[j];
+  }
+
+  /** Channels: elevation at the earth origin and the loads in the seakeeping frame (N, N m). */
+  sampleChannels(out: Float64Array, offset: number, t: number, x: Float64Array): void {
+    out[offset] = this.sea.elevation(0, 0, t);
+    this.clock[0] = t;
+    const s = this.scratch;
+    this.seakeepingLoads(s, this.clock, x);
+    for (let j = 0; j < 6; j++) out[offset + 1 + j] = s[j];
+  }
+}

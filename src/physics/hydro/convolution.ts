@@ -1,0 +1,117 @@
+/**
+ * The radiation memory by direct convolution (docs/hydrodynamics.md §3.4): the reference for the
+ * state-space fit in tests and a selectable option (`hydrodynamics.radiation = "convolution"`).
+ *   mu_i(t) = sum_j int_{t - T_K}^{t} K_ij(t - tau) nu_j(tau) d tau,
+ * K_ij(t) = (2/pi) int B_ij cos(omega t) d omega (cosineTransformKernel), tabulated every DT_K up
+ * to T_K and interpolated linearly. nu is stored at the end of every accepted step (afterStep)
+ * and the integral is the trapezoid rule over those samples plus the open segment up to the
+ * evaluation time with the current nu. Cost grows with the history length (pairs x samples per
+ * evaluation): this is the slow, simple reference, not the default.
+ */
+import type { ForceModel, ModelWarning, SimulationEvent } from '../forceModel.ts';
+import type { HydroDatabase } from './database.ts';
+import { NEGLIGIBLE_PAIR, cosineTransformKernel } from './radiationFit.ts';
+
+export const DT_K = 0.01;
+
+export interface ConvolutionOptions {
+  /** Kernel length T_K (s), default 40. */
+  readonly kernelLength_s?: number;
+  /** History capacity (samples); the oldest beyond T_K are dropped. Default 200000. */
+  readonly capacity?: number;
+}
+
+export class ConvolutionRadiation implements ForceModel {
+  readonly id = 'radiation';
+  readonly channels: readonly string[] = [];
+  readonly warnings: ModelWarning[] = [];
+  readonly kernelLength: number;
+  /** Significant pairs and their kernels on the grid k DT_K. */
+  readonly pairI: Int32Array;
+  readonly pairJ: Int32Array;
+  private readonly kernel: Float64Array[];
+  private readonly nK: number;
+  private readonly cap: number;
+  private readonly ht: Float64Array;
+  private readonly hv: Float64Array;
+  private head = 0;
+  private count = 0;
+
+  constructor(db: HydroDatabase, opts: ConvolutionOptions = {}) {
+    this.kernelLength = opts.kernelLength_s ?? 40;
+    this.nK = Math.ceil(this.kernelLength / DT_K) + 1;
+    const mag = new Float64Array(36);
+    for (let p = 0; p < 36; p++) {
+      for (let k = 0; k < db.omega.length; k++) {
+        const kr = db.radiationDamping[k][p], ki = db.omega[k] * (db.addedMass[k][p] - db.addedMassInfinite[p]);
+        mag[p] = Math.max(mag[p], Math.sqrt(kr * kr + ki * ki));
+      }
+    }
+    const I: number[] = [], J: number[] = [];
+    this.kernel = [];
+    const B = new Float64Array(db.omega.length);
+    for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) {
+      const ref = Math.sqrt(mag[i * 7] * mag[j * 7]);
+      if (!(ref > 0) || !(mag[i * 6 + j] > NEGLIGIBLE_PAIR * ref)) continue;
+      for (let k = 0; k < db.omega.length; k++) B[k] = db.radiationDamping[k][i * 6 + j];
+      const K = new Float64Array(this.nK);
+      for (let n = 0; n < this.nK; n++) K[n] = cosineTransformKernel(db.omega, B, n * DT_K);
+      I.push(i); J.push(j); this.kernel.push(K);
+    }
+    this.pairI = Int32Array.from(I);
+    this.pairJ = Int32Array.from(J);
+    this.cap = opts.capacity ?? 200000;
+    this.ht = new Float64Array(this.cap);
+    this.hv = new Float64Array(this.cap * 6);
+  }
+
+  private kernelAt(p: number, s: number): number {
+    const u = s / DT_K;
+    const n = Math.floor(u);
+    if (n >= this.nK - 1) return 0;
+    const f = u - n, K = this.kernel[p];
+    return (1 - f) * K[n] + f * K[n + 1];
+  }
+
+  private push(t: number, x: Float64Array): void {
+    if (this.count > 0 && t <= this.ht[(this.head + this.count - 1) % this.cap]) return;
+    // Drop samples older than T_K (keeping one before the window) and beyond the capacity.
+    while (this.count > 2 && t - this.ht[(this.head + 1) % this.cap] > this.kernelLength) { this.head = (this.head + 1) % this.cap; this.count--; }
+    if (this.count === this.cap) { this.head = (this.head + 1) % this.cap; this.count--; }
+    const k = (this.head + this.count) % this.cap;
+    this.ht[k] = t;
+    for (let d = 0; d < 6; d++) this.hv[k * 6 + d] = x[d];
+    this.count++;
+  }
+
+  addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
+    const t = time[0];
+    if (this.count === 0) { this.push(t, x); return; }
+    const cap = this.cap, ht = this.ht, hv = this.hv;
+    for (let p = 0; p < this.pairI.length; p++) {
+      const j = this.pairJ[p];
+      let s = 0;
+      // open segment [t_last, t] with the current nu
+      let k1 = (this.head + this.count - 1) % cap;
+      let tb = t, vb = x[j], kb = this.kernelAt(p, 0);
+      for (let n = this.count - 1; n >= 0; n--) {
+        const ta = ht[k1];
+        const lag = t - ta;
+        const ka = this.kernelAt(p, lag);
+        const va = hv[k1 * 6 + j];
+        s += 0.5 * (tb - ta) * (ka * va + kb * vb);
+        if (lag > this.kernelLength) break;
+        tb = ta; vb = va; kb = ka;
+        k1 = k1 === 0 ? cap - 1 : k1 - 1;
+      }
+      tau[this.pairI[p]] -= s;
+    }
+  }
+
+  sampleChannels(): void { /* no channels */ }
+
+  afterStep(t: number, x: Float64Array, _events: SimulationEvent[]): boolean {
+    this.push(t, x);
+    return false;
+  }
+}

@@ -1,0 +1,566 @@
+/**
+ * Radiation memory of the Cummins equation from a HydroDatabase (docs/hydrodynamics.md §3).
+ *
+ * The retardation function of DOF pair (i, j) has the frequency response
+ *   K_ij(i omega) = B_ij(omega) + i omega (A_ij(omega) - A_inf,ij)            (Ogilvie 1964)
+ * and the impulse response K_ij(t) = (2/pi) int_0^inf B_ij(omega) cos(omega t) d omega.
+ * Each significant pair is fitted by a stable, strictly proper rational function with a zero at
+ * s = 0 (K(0) = int K dt = B(0) = 0), in the spirit of Perez & Fossen's frequency-domain
+ * identification (MSS FDI):
+ *  1. denominator Q(s) of order n by linearised least squares on P(s) - K Q(s) = 0 with
+ *     Sanathanan-Koerner re-weighting 1/|Q_prev(i omega)| (frequency scaled by omega_0);
+ *  2. roots of Q (Durand-Kerner), unstable ones reflected into the left half plane;
+ *  3. residues for those fixed poles by linear least squares, rows weighted so that the residual
+ *     is (B - B^)/std(B) and (A - A^)/std(A), with K(0) = 0 as a heavily weighted row;
+ *  4. the order is raised from 2 until both R^2(A) and R^2(B) >= R2_TARGET, at most MAX_ORDER; the
+ *     best order is kept (accuracy is not monotonic in the order) and a warning names a pair that
+ *     misses the target.
+ * The result is realised in modal form: one state per real pole, two per complex pair, so every
+ * block is stable by construction. Set-up work: allocates freely; RadiationMemory.evaluate (the hot
+ * loop) allocates nothing.
+ */
+import type { ModelWarning } from '../forceModel.ts';
+import type { HydroDatabase } from './database.ts';
+import { cos, exp, sin } from '../detmath.ts';
+
+export const R2_TARGET = 0.99;
+export const MIN_ORDER = 2;
+export const MAX_ORDER = 10;
+/**
+ * A pair is negligible (not fitted, no states) when max_k |K_ij(i omega_k)| is below this fraction
+ * of sqrt(max_k |K_ii| max_k |K_jj|): its memory force is < 0.1 % of the diagonal ones.
+ */
+export const NEGLIGIBLE_PAIR = 1e-3;
+
+/** One fitted pair: poles and residues (complex pairs listed once, Im > 0), in rad/s. */
+export interface PairFit {
+  readonly i: number;
+  readonly j: number;
+  readonly order: number;
+  readonly r2A: number;
+  readonly r2B: number;
+  /** Real poles (all < 0) and their real residues. */
+  readonly realPoles: readonly number[];
+  readonly realResidues: readonly number[];
+  /** Complex poles (Re < 0, Im > 0) and their complex residues; each stands for a conjugate pair. */
+  readonly complexPoles: readonly { re: number; im: number }[];
+  readonly complexResidues: readonly { re: number; im: number }[];
+}
+
+export interface RadiationFit {
+  /** Fitted (significant) pairs, row-major order. */
+  readonly pairs: readonly PairFit[];
+  /** Pairs left out as negligible. */
+  readonly skipped: readonly { i: number; j: number }[];
+  readonly warnings: readonly ModelWarning[];
+  readonly stateCount: number;
+}
+
+/** The summary hydro-info prints: per fitted pair its order and R^2, and the warnings. */
+export function fitSummary(fit: RadiationFit): { pairs: { i: number; j: number; order: number; r2A: number; r2B: number }[]; skipped: { i: number; j: number }[]; stateCount: number; warnings: ModelWarning[] } {
+  return {
+    pairs: fit.pairs.map((p) => ({ i: p.i, j: p.j, order: p.order, r2A: p.r2A, r2B: p.r2B })),
+    skipped: fit.skipped.map((s) => ({ ...s })),
+    stateCount: fit.stateCount,
+    warnings: [...fit.warnings],
+  };
+}
+
+// ------------------------------------------------------------------------------------------------
+// Small numerical helpers (set-up only).
+
+/** Least squares min |W x - y| by Householder QR (m >= n). Returns null when rank deficient. */
+function leastSquares(Wm: Float64Array[], y: Float64Array, n: number): Float64Array | null {
+  const m = y.length;
+  const A = Wm.map((r) => Float64Array.from(r));
+  const b = Float64Array.from(y);
+  for (let k = 0; k < n; k++) {
+    let norm = 0;
+    for (let r = k; r < m; r++) norm += A[r][k] * A[r][k];
+    norm = Math.sqrt(norm);
+    if (norm === 0) return null;
+    const alpha = A[k][k] > 0 ? -norm : norm;
+    const v = new Float64Array(m);
+    for (let r = k; r < m; r++) v[r] = A[r][k];
+    v[k] -= alpha;
+    let vv = 0;
+    for (let r = k; r < m; r++) vv += v[r] * v[r];
+    if (vv === 0) continue;
+    for (let c = k; c < n; c++) {
+      let s = 0;
+      for (let r = k; r < m; r++) s += v[r] * A[r][c];
+      const f = (2 * s) / vv;
+      for (let r = k; r < m; r++) A[r][c] -= f * v[r];
+    }
+    let s = 0;
+    for (let r = k; r < m; r++) s += v[r] * b[r];
+    const f = (2 * s) / vv;
+    for (let r = k; r < m; r++) b[r] -= f * v[r];
+  }
+  const x = new Float64Array(n);
+  let dmax = 0;
+  for (let k = 0; k < n; k++) dmax = Math.max(dmax, Math.abs(A[k][k]));
+  for (let k = n - 1; k >= 0; k--) {
+    if (!(Math.abs(A[k][k]) > 1e-13 * dmax)) return null;
+    let s = b[k];
+    for (let c = k + 1; c < n; c++) s -= A[k][c] * x[c];
+    x[k] = s / A[k][k];
+  }
+  return x.every(Number.isFinite) ? x : null;
+}
+
+/** Roots of the monic polynomial z^n + c[n-1] z^{n-1} + ... + c[0] (Durand-Kerner). */
+function polynomialRoots(c: Float64Array): { re: number; im: number }[] {
+  const n = c.length;
+  const re = new Float64Array(n), im = new Float64Array(n);
+  let radius = 1;
+  for (let k = 0; k < n; k++) radius = Math.max(radius, 1 + Math.abs(c[k]));
+  radius = Math.min(radius, 10);
+  for (let k = 0; k < n; k++) {
+    const a = (2 * Math.PI * k) / n + 0.4;
+    re[k] = 0.5 * radius * cos(a);
+    im[k] = 0.5 * radius * sin(a);
+  }
+  for (let it = 0; it < 2000; it++) {
+    let change = 0;
+    for (let k = 0; k < n; k++) {
+      // Horner for Q(z_k).
+      let pr = 1, pi = 0;
+      for (let m = n - 1; m >= 0; m--) {
+        const r = pr * re[k] - pi * im[k] + c[m];
+        pi = pr * im[k] + pi * re[k];
+        pr = r;
+      }
+      let dr = 1, di = 0;
+      for (let m = 0; m < n; m++) {
+        if (m === k) continue;
+        const xr = re[k] - re[m], xi = im[k] - im[m];
+        const r = dr * xr - di * xi;
+        di = dr * xi + di * xr;
+        dr = r;
+      }
+      const den = dr * dr + di * di;
+      if (den === 0) { re[k] += 1e-6; continue; }
+      const qr = (pr * dr + pi * di) / den, qi = (pi * dr - pr * di) / den;
+      re[k] -= qr; im[k] -= qi;
+      change = Math.max(change, Math.abs(qr) + Math.abs(qi));
+    }
+    if (change < 1e-14 * radius) break;
+  }
+  const out: { re: number; im: number }[] = [];
+  for (let k = 0; k < n; k++) out.push({ re: re[k], im: im[k] });
+  return out;
+}
+
+function variance(y: Float64Array): number {
+  let m = 0;
+  for (let k = 0; k < y.length; k++) m += y[k];
+  m /= y.length;
+  let s = 0;
+  for (let k = 0; k < y.length; k++) s += (y[k] - m) * (y[k] - m);
+  return s / y.length;
+}
+
+function rSquared(y: Float64Array, yhat: Float64Array): number {
+  const v = variance(y) * y.length;
+  let ss = 0;
+  for (let k = 0; k < y.length; k++) ss += (y[k] - yhat[k]) * (y[k] - yhat[k]);
+  if (v === 0) return ss === 0 ? 1 : 0;
+  return 1 - ss / v;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Evaluation of a fitted pair.
+
+/** K^(i omega) of a fit: writes [Re, Im] into out. */
+export function evaluatePair(p: PairFit, omega: number, out: Float64Array): Float64Array {
+  let kr = 0, ki = 0;
+  for (let m = 0; m < p.realPoles.length; m++) {
+    // r / (i w - p) = r (-p - i w) / (p^2 + w^2)
+    const pole = p.realPoles[m], r = p.realResidues[m];
+    const d = pole * pole + omega * omega;
+    kr += (-r * pole) / d;
+    ki += (-r * omega) / d;
+  }
+  for (let m = 0; m < p.complexPoles.length; m++) {
+    const pole = p.complexPoles[m], r = p.complexResidues[m];
+    for (const sgn of [1, -1]) {
+      const pr = pole.re, pim = sgn * pole.im, rr = r.re, ri = sgn * r.im;
+      // r / (i w - p)
+      const xr = -pr, xi = omega - pim;
+      const d = xr * xr + xi * xi;
+      kr += (rr * xr + ri * xi) / d;
+      ki += (ri * xr - rr * xi) / d;
+    }
+  }
+  out[0] = kr; out[1] = ki;
+  return out;
+}
+
+/** Impulse response K^(t) of a fit (the state-space kernel). */
+export function pairImpulseResponse(p: PairFit, t: number): number {
+  let k = 0;
+  for (let m = 0; m < p.realPoles.length; m++) k += p.realResidues[m] * exp(p.realPoles[m] * t);
+  for (let m = 0; m < p.complexPoles.length; m++) {
+    const pole = p.complexPoles[m], r = p.complexResidues[m];
+    const e = exp(pole.re * t);
+    k += 2 * e * (r.re * cos(pole.im * t) - r.im * sin(pole.im * t));
+  }
+  return k;
+}
+
+/** Fitted A_ij(omega) and B_ij(omega) (added mass and damping the fit implies). */
+export function fittedAB(p: PairFit, Ainf: number, omega: number): { A: number; B: number } {
+  const o = evaluatePair(p, omega, new Float64Array(2));
+  return { A: Ainf + o[1] / omega, B: o[0] };
+}
+
+/**
+ * The retardation function by the cosine transform of the database's B_ij, K(t) = (2/pi) int
+ * B cos(omega t) d omega, with B piecewise linear in omega, B(0) = 0, zero beyond the last
+ * frequency; each segment is integrated exactly (no aliasing at large t).
+ */
+export function cosineTransformKernel(omega: ArrayLike<number>, B: ArrayLike<number>, t: number): number {
+  let w0 = 0, b0 = 0, s = 0;
+  for (let k = 0; k <= omega.length - 1; k++) {
+    const w1 = omega[k], b1 = B[k];
+    const h = w1 - w0;
+    if (h > 0) {
+      if (Math.abs(t * h) < 1e-4) {
+        s += 0.5 * (b0 + b1) * h * cos(0.5 * (w0 + w1) * t);
+      } else {
+        const slope = (b1 - b0) / h;
+        // int (b0 + slope (w - w0)) cos(w t) dw over [w0, w1]
+        const s0 = sin(w0 * t), s1 = sin(w1 * t), c0 = cos(w0 * t), c1 = cos(w1 * t);
+        s += b0 * (s1 - s0) / t + slope * ((c1 - c0) / (t * t) + ((w1 - w0) * s1) / t);
+      }
+    }
+    w0 = w1; b0 = b1;
+  }
+  return (2 / Math.PI) * s;
+}
+
+// ------------------------------------------------------------------------------------------------
+// The fit.
+
+interface PairData {
+  readonly omega: Float64Array;
+  readonly A: Float64Array;
+  readonly B: Float64Array;
+  readonly Ainf: number;
+}
+
+function pairData(db: HydroDatabase, i: number, j: number): PairData {
+  const n = db.omega.length;
+  const A = new Float64Array(n), B = new Float64Array(n);
+  for (let k = 0; k < n; k++) { A[k] = db.addedMass[k][i * 6 + j]; B[k] = db.radiationDamping[k][i * 6 + j]; }
+  return { omega: db.omega, A, B, Ainf: db.addedMassInfinite[i * 6 + j] };
+}
+
+function kMagnitude(d: PairData): number {
+  let m = 0;
+  for (let k = 0; k < d.omega.length; k++) {
+    const kr = d.B[k], ki = d.omega[k] * (d.A[k] - d.Ainf);
+    m = Math.max(m, Math.sqrt(kr * kr + ki * ki));
+  }
+  return m;
+}
+
+interface Candidate {
+  fit: PairFit;
+  score: number;
+}
+
+/** Denominator of order n by SK-weighted linearised LS, in s' = s/w0; returns monic coefficients or null. */
+function fitDenominator(d: PairData, n: number, w0: number, scale: number, wB: number, wA: number): Float64Array | null {
+  const N = d.omega.length;
+  const unknowns = (n - 1) + n; // p_1..p_{n-1}, q_0..q_{n-1}
+  let q: Float64Array | null = null;
+  for (let iter = 0; iter < 12; iter++) {
+    const rows: Float64Array[] = [];
+    const rhs: number[] = [];
+    for (let k = 0; k < N; k++) {
+      const w = d.omega[k] / w0;
+      const Kr = d.B[k] / scale, Ki = (d.omega[k] * (d.A[k] - d.Ainf)) / scale;
+      // SK weight 1/|Q_prev(i w)|
+      let weight = 1;
+      if (q) {
+        let qr = 0, qi = 0, pr = 1, pi = 0; // (i w)^m accumulated
+        for (let m = 0; m <= n; m++) {
+          const c = m === n ? 1 : q[m];
+          qr += c * pr; qi += c * pi;
+          const t = -pi * w; pi = pr * w; pr = t;
+        }
+        weight = 1 / Math.max(Math.sqrt(qr * qr + qi * qi), 1e-300);
+      }
+      const rowR = new Float64Array(unknowns), rowI = new Float64Array(unknowns);
+      // powers of i w
+      let pr = 1, pi = 0;
+      const powR = new Float64Array(n + 1), powI = new Float64Array(n + 1);
+      for (let m = 0; m <= n; m++) { powR[m] = pr; powI[m] = pi; const t = -pi * w; pi = pr * w; pr = t; }
+      for (let m = 1; m <= n - 1; m++) { rowR[m - 1] = powR[m]; rowI[m - 1] = powI[m]; }
+      for (let m = 0; m < n; m++) {
+        // - K (i w)^m
+        rowR[n - 1 + m] = -(Kr * powR[m] - Ki * powI[m]);
+        rowI[n - 1 + m] = -(Kr * powI[m] + Ki * powR[m]);
+      }
+      const yR = Kr * powR[n] - Ki * powI[n], yI = Kr * powI[n] + Ki * powR[n];
+      const fR = weight * wB, fI = (weight * wA) / Math.max(w, 1e-6);
+      for (let c = 0; c < unknowns; c++) { rowR[c] *= fR; rowI[c] *= fI; }
+      rows.push(rowR, rowI);
+      rhs.push(yR * fR, yI * fI);
+    }
+    const x = leastSquares(rows, Float64Array.from(rhs), unknowns);
+    if (!x) return q;
+    q = x.slice(n - 1);
+  }
+  return q;
+}
+
+/** Residues for fixed physical poles by weighted LS; null when singular. */
+function fitResidues(d: PairData, real: number[], cplx: { re: number; im: number }[], scale: number, wB: number, wA: number): PairFit | null {
+  const N = d.omega.length;
+  const nr = real.length, nc = cplx.length;
+  const unknowns = nr + 2 * nc;
+  const rows: Float64Array[] = [];
+  const rhs: number[] = [];
+  const basis = (w: number, outR: Float64Array, outI: Float64Array) => {
+    for (let m = 0; m < nr; m++) {
+      const p = real[m], den = p * p + w * w;
+      outR[m] = -p / den; outI[m] = -w / den; // 1/(i w - p)
+    }
+    for (let m = 0; m < nc; m++) {
+      const a1 = -2 * cplx[m].re, a0 = cplx[m].re * cplx[m].re + cplx[m].im * cplx[m].im;
+      // 1/(a0 - w^2 + i a1 w) and (i w)/(...)
+      const dr = a0 - w * w, di = a1 * w, den = dr * dr + di * di;
+      const br = dr / den, bi = -di / den;
+      outR[nr + 2 * m] = br; outI[nr + 2 * m] = bi;
+      outR[nr + 2 * m + 1] = -w * bi; outI[nr + 2 * m + 1] = w * br;
+    }
+  };
+  const bR = new Float64Array(unknowns), bI = new Float64Array(unknowns);
+  for (let k = 0; k < N; k++) {
+    const w = d.omega[k];
+    basis(w, bR, bI);
+    const fR = wB, fI = wA / w;
+    const rowR = new Float64Array(unknowns), rowI = new Float64Array(unknowns);
+    for (let c = 0; c < unknowns; c++) { rowR[c] = bR[c] * fR; rowI[c] = bI[c] * fI; }
+    rows.push(rowR, rowI);
+    rhs.push((d.B[k] / scale) * fR, ((w * (d.A[k] - d.Ainf)) / scale) * fI);
+  }
+  // K(0) = 0, weighted like many frequencies.
+  basis(0, bR, bI);
+  const big = 100 * Math.sqrt(N) * Math.max(wB, wA / d.omega[0]);
+  const row0 = new Float64Array(unknowns);
+  for (let c = 0; c < unknowns; c++) row0[c] = bR[c] * big;
+  rows.push(row0);
+  rhs.push(0);
+  const x = leastSquares(rows, Float64Array.from(rhs), unknowns);
+  if (!x) return null;
+  const realResidues: number[] = [];
+  for (let m = 0; m < nr; m++) realResidues.push(x[m] * scale);
+  const complexResidues: { re: number; im: number }[] = [];
+  for (let m = 0; m < nc; m++) {
+    // (c1 s + c0)/(s^2 + a1 s + a0): residue at p = (c1 p + c0)/(2 i Im p)
+    const c0 = x[nr + 2 * m] * scale, c1 = x[nr + 2 * m + 1] * scale;
+    const p = cplx[m];
+    const nr_ = c1 * p.re + c0, ni = c1 * p.im;
+    complexResidues.push({ re: ni / (2 * p.im), im: -nr_ / (2 * p.im) });
+  }
+  const fit: PairFit = { i: 0, j: 0, order: nr + 2 * nc, r2A: 0, r2B: 0, realPoles: real, realResidues, complexPoles: cplx, complexResidues };
+  const Ahat = new Float64Array(N), Bhat = new Float64Array(N), o = new Float64Array(2);
+  for (let k = 0; k < N; k++) {
+    evaluatePair(fit, d.omega[k], o);
+    Bhat[k] = o[0]; Ahat[k] = d.Ainf + o[1] / d.omega[k];
+  }
+  return { ...fit, r2A: rSquared(d.A, Ahat), r2B: rSquared(d.B, Bhat) };
+}
+
+function fitOrder(d: PairData, n: number): PairFit | null {
+  const scale = kMagnitude(d);
+  if (!(scale > 0)) return null;
+  const sB = Math.sqrt(variance(d.B)) / scale, sA = Math.sqrt(variance(d.A)) / scale;
+  const wB = 1 / Math.max(sB, 1e-12), wA = 1 / Math.max(sA, 1e-12);
+  // Frequency scale: where |K| peaks (conditioning of the polynomial LS).
+  let w0 = d.omega[0], best = -1;
+  for (let k = 0; k < d.omega.length; k++) {
+    const kr = d.B[k], ki = d.omega[k] * (d.A[k] - d.Ainf), m = kr * kr + ki * ki;
+    if (m > best) { best = m; w0 = d.omega[k]; }
+  }
+  // Dimensionless weights on A: the A residual is divided by omega in physical units.
+  const q = fitDenominator(d, n, w0, scale, wB, wA * w0);
+  if (!q) return null;
+  const roots = polynomialRoots(q);
+  const real: number[] = [];
+  const cplx: { re: number; im: number }[] = [];
+  for (const r of roots) {
+    let re = r.re * w0;
+    const im = r.im * w0, mag = Math.sqrt(re * re + im * im);
+    if (!Number.isFinite(mag) || mag === 0) continue;
+    // Stability enforced: reflect unstable poles; keep a minimum decay rate.
+    if (re > -1e-3 * mag) re = re > 1e-3 * mag ? -re : -1e-3 * mag;
+    if (Math.abs(im) <= 1e-7 * mag) real.push(re);
+    else if (im > 0) cplx.push({ re, im });
+  }
+  if (real.length + cplx.length === 0) return null;
+  return fitResidues(d, real, cplx, scale, wB, wA);
+}
+
+function fitPair(d: PairData): Candidate | null {
+  let best: Candidate | null = null;
+  for (let n = MIN_ORDER; n <= MAX_ORDER; n++) {
+    const f = fitOrder(d, n);
+    if (!f || !Number.isFinite(f.r2A) || !Number.isFinite(f.r2B)) continue;
+    const score = Math.min(f.r2A, f.r2B);
+    if (!best || score > best.score + 1e-9) best = { fit: f, score };
+    if (score >= R2_TARGET) break;
+  }
+  return best;
+}
+
+/** Fits every significant DOF pair of the database. */
+export function fitRadiation(db: HydroDatabase): RadiationFit {
+  const warnings: ModelWarning[] = [];
+  const data: PairData[] = [];
+  const mag = new Float64Array(36);
+  for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) {
+    const d = pairData(db, i, j);
+    data.push(d);
+    mag[i * 6 + j] = kMagnitude(d);
+  }
+  const pairs: PairFit[] = [];
+  const skipped: { i: number; j: number }[] = [];
+  const cache = new Map<string, PairFit>();
+  const last = db.omega.length - 1;
+  for (let i = 0; i < 6; i++) {
+    let bmax = 0;
+    for (let k = 0; k <= last; k++) bmax = Math.max(bmax, Math.abs(db.radiationDamping[k][i * 7]));
+    if (bmax > 0 && Math.abs(db.radiationDamping[last][i * 7]) > 0.1 * bmax) {
+      warnings.push({ code: 'hydro.damping_not_decaying', message: `${db.name}: B${i + 1}${i + 1} at the last frequency ${db.omega[last].toFixed(2)} rad/s is still ${(100 * Math.abs(db.radiationDamping[last][i * 7]) / bmax).toFixed(0)} % of its peak: the radiation kernel is truncated.` });
+    }
+  }
+  for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) {
+    const ref = Math.sqrt(mag[i * 7] * mag[j * 7]);
+    if (!(ref > 0) || !(mag[i * 6 + j] > NEGLIGIBLE_PAIR * ref)) { skipped.push({ i, j }); continue; }
+    const d = data[i * 6 + j];
+    // A symmetric partner already fitted to the same data is reused.
+    const partner = cache.get(`${j},${i}`);
+    if (partner && sameData(d, data[j * 6 + i])) { pairs.push({ ...partner, i, j }); continue; }
+    const c = fitPair(d);
+    if (!c) {
+      warnings.push({ code: 'hydro.fit_failed', message: `${db.name}: no stable fit of the radiation kernel of pair (${i + 1}, ${j + 1}); its memory is left out.` });
+      skipped.push({ i, j });
+      continue;
+    }
+    const f: PairFit = { ...c.fit, i, j };
+    if (c.score < R2_TARGET) {
+      warnings.push({ code: 'hydro.fit_r2', message: `${db.name}: radiation fit of pair (${i + 1}, ${j + 1}) reaches only R^2(A) = ${f.r2A.toFixed(4)}, R^2(B) = ${f.r2B.toFixed(4)} at order ${f.order} (target ${R2_TARGET} by order ${MAX_ORDER}).` });
+    }
+    cache.set(`${i},${j}`, f);
+    pairs.push(f);
+  }
+  const stateCount = pairs.reduce((s, p) => s + p.realPoles.length + 2 * p.complexPoles.length, 0);
+  return { pairs, skipped, warnings, stateCount };
+}
+
+function sameData(a: PairData, b: PairData): boolean {
+  let m = 0, d = 0;
+  for (let k = 0; k < a.omega.length; k++) {
+    m = Math.max(m, Math.abs(a.A[k] - a.Ainf), Math.abs(a.B[k]));
+    d = Math.max(d, Math.abs(a.A[k] - a.Ainf - (b.A[k] - b.Ainf)), Math.abs(a.B[k] - b.B[k]));
+  }
+  return d <= 1e-9 * m;
+}
+
+// ------------------------------------------------------------------------------------------------
+// The hot-loop form: mu = sum over pairs of the block outputs, states integrated with the vessel's.
+
+/**
+ * The radiation states in modal form. A real pole p: x' = p x + nu_j, mu_i += r x. A complex pair
+ * (s^2 + a1 s + a0, numerator c1 s + c0), scaled with w_n = sqrt(a0) so both states are of the
+ * size nu_j / w_n:  z1' = w_n z2,  z2' = -w_n z1 - a1 z2 + nu_j,  mu_i += (c0/w_n) z1 + c1 z2.
+ */
+export class RadiationMemory {
+  readonly stateCount: number;
+  readonly fit: RadiationFit;
+  /** Per state: the input DOF j (for its absolute tolerance) and the block's time scale 1/|p| (s). */
+  readonly stateInput: Int32Array;
+  readonly stateTimeScale: Float64Array;
+  private readonly nBlocks: number;
+  private readonly kind: Uint8Array;
+  private readonly inp: Int32Array;
+  private readonly out: Int32Array;
+  private readonly off: Int32Array;
+  private readonly a0: Float64Array;
+  private readonly a1: Float64Array;
+  private readonly c0: Float64Array;
+  private readonly c1: Float64Array;
+
+  constructor(fit: RadiationFit) {
+    this.fit = fit;
+    const blocks: { kind: 1 | 2; i: number; j: number; a0: number; a1: number; c0: number; c1: number }[] = [];
+    for (const p of fit.pairs) {
+      p.realPoles.forEach((pole, m) => blocks.push({ kind: 1, i: p.i, j: p.j, a0: pole, a1: 0, c0: p.realResidues[m], c1: 0 }));
+      p.complexPoles.forEach((pole, m) => {
+        const r = p.complexResidues[m];
+        const wn = Math.sqrt(pole.re * pole.re + pole.im * pole.im);
+        const c1 = 2 * r.re, c0 = -2 * (r.re * pole.re + r.im * pole.im);
+        blocks.push({ kind: 2, i: p.i, j: p.j, a0: wn, a1: -2 * pole.re, c0: c0 / wn, c1 });
+      });
+    }
+    this.nBlocks = blocks.length;
+    this.kind = Uint8Array.from(blocks.map((b) => b.kind));
+    this.inp = Int32Array.from(blocks.map((b) => b.j));
+    this.out = Int32Array.from(blocks.map((b) => b.i));
+    this.a0 = Float64Array.from(blocks.map((b) => b.a0));
+    this.a1 = Float64Array.from(blocks.map((b) => b.a1));
+    this.c0 = Float64Array.from(blocks.map((b) => b.c0));
+    this.c1 = Float64Array.from(blocks.map((b) => b.c1));
+    const off: number[] = [];
+    const si: number[] = [], ts: number[] = [];
+    let o = 0;
+    for (const b of blocks) {
+      off.push(o);
+      const scaleT = b.kind === 1 ? 1 / Math.abs(b.a0) : 1 / b.a0;
+      for (let k = 0; k < b.kind; k++) { si.push(b.j); ts.push(scaleT); }
+      o += b.kind;
+    }
+    this.off = Int32Array.from(off);
+    this.stateCount = o;
+    this.stateInput = Int32Array.from(si);
+    this.stateTimeScale = Float64Array.from(ts);
+  }
+
+  /**
+   * mu (6, written) from the states x[xo ..], and their derivatives into dx[xo ..]; nu is x[nuo .. nuo+5].
+   * Allocation-free.
+   */
+  evaluate(x: Float64Array, nuo: number, xo: number, mu: Float64Array, dx: Float64Array): void {
+    mu[0] = 0; mu[1] = 0; mu[2] = 0; mu[3] = 0; mu[4] = 0; mu[5] = 0;
+    const kind = this.kind, inp = this.inp, out = this.out, off = this.off;
+    const a0 = this.a0, a1 = this.a1, c0 = this.c0, c1 = this.c1;
+    for (let b = 0; b < this.nBlocks; b++) {
+      const o = xo + off[b];
+      const u = x[nuo + inp[b]];
+      if (kind[b] === 1) {
+        const s = x[o];
+        dx[o] = a0[b] * s + u;
+        mu[out[b]] += c0[b] * s;
+      } else {
+        const z1 = x[o], z2 = x[o + 1], wn = a0[b];
+        dx[o] = wn * z2;
+        dx[o + 1] = -wn * z1 - a1[b] * z2 + u;
+        mu[out[b]] += c0[b] * z1 + c1[b] * z2;
+      }
+    }
+  }
+
+  /** mu only (no derivatives), e.g. for output channels. */
+  memoryForce(x: Float64Array, xo: number, mu: Float64Array): void {
+    mu[0] = 0; mu[1] = 0; mu[2] = 0; mu[3] = 0; mu[4] = 0; mu[5] = 0;
+    for (let b = 0; b < this.nBlocks; b++) {
+      const o = xo + this.off[b];
+      mu[this.out[b]] += this.kind[b] === 1 ? this.c0[b] * x[o] : this.c0[b] * x[o] + this.c1[b] * x[o + 1];
+    }
+  }
+}

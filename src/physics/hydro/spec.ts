@@ -1,0 +1,20 @@
+/**
+ * Parameter spec of the hydrodynamic model (prefix 'hydrodynamics.'), docs/hydrodynamics.md.
+ */
+import type { ParamSpec } from '../scenario/paramSpec.ts';
+
+export type HydroModelKind = 'closed-form' | 'bem';
+export type RadiationKind = 'state-space' | 'convolution';
+
+export const HYDRO_SPEC: readonly ParamSpec[] = [
+  {
+    path: 'hydrodynamics.model', kind: 'enum', options: ['closed-form', 'bem'], default: 'closed-form',
+    label: 'hydrodynamic model', group: 'Hydrodynamics', applies: 'reset',
+    description: 'closed-form: the box-barge strip forms with constant added mass and damping at one frequency (the report\'s model, corrected); bem: a BEM database (the built-in barge database, or the imported file): A(infinity) plus radiation memory (Cummins) and the database\'s excitation at every heading.',
+  },
+  {
+    path: 'hydrodynamics.radiation', kind: 'enum', options: ['state-space', 'convolution'], default: 'state-space',
+    label: 'radiation memory', group: 'Hydrodynamics', applies: 'reset',
+    description: 'With model bem: state-space (fitted per DOF pair, integrated with the vessel states; fast) or convolution (direct convolution of the cosine-transform kernel over the velocity history; slow, the reference).',
+  },
+];
