@@ -4,7 +4,9 @@
  *    transient has decayed by a stated factor, then a least-squares fit at the wave frequency of
  *    every DOF, divided by the fit of the wave elevation at the earth origin;
  *  - frequency domain: [-omega^2 (M + A) + i omega B + C] x = F of the linearised model
- *    (linearModes.ts), with F the WaveLoadModel's closed-form transfer functions at the vessel.
+ *    (linearModes.ts), with F the WaveLoadModel's closed-form transfer functions at the vessel, or,
+ *    with a BEM model, [-omega^2 (M_RB + A(omega)) + i omega (B(omega) + D) + C] x = F with A, B
+ *    and F the database's own values at omega (interpolated linearly in omega and heading).
  * Phase convention: e^{+i omega t}, relative to the wave elevation at the earth origin (where the
  * vessel's origin rests); a response x(t) = a |X| cos(omega t + arg X) for zeta(0,0,t) = a cos(omega t).
  * Signs are the project's NED body frame (heave + down, roll + starboard down, pitch + bow up).
@@ -15,9 +17,13 @@
 import { prepareScenario } from '../run.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { WaveLoadModel } from '../waves/waveLoads.ts';
+import { BemExcitationModel } from '../hydro/bemExcitation.ts';
+import { ConvolutionRadiation } from '../hydro/convolution.ts';
+import type { HydroDatabase } from '../hydro/database.ts';
+import type { Sea } from '../waves/sea.ts';
 import type { VesselModel } from '../vesselModel.ts';
 import { DOF_COLUMNS } from './decay.ts';
-import { dampedModes, frequencyResponse, linearSystem, DOF_NAMES, type ComplexVector } from './linearModes.ts';
+import { dampedModes, frequencyResponse, linearSystem, DOF_NAMES, type ComplexVector, type LinearSystem } from './linearModes.ts';
 import { atan2, cos, exp, hypot, log, sin } from '../detmath.ts';
 
 const DEG = 180 / Math.PI;
@@ -106,7 +112,63 @@ export function fitSinusoid(t: ArrayLike<number>, y: ArrayLike<number>, omega: n
  * closed form (BoxBargeClosedForm.excitation) at the mean position eta0, phase-shifted from the
  * vessel's origin to the earth origin, and the linear system about eta0.
  */
+/** The database of a BEM model (its excitation model or radiation), or null for the closed form. */
+export function modelDatabase(model: VesselModel): HydroDatabase | null {
+  for (const f of model.forceModels) {
+    if (f instanceof BemExcitationModel) return f.db;
+  }
+  return null;
+}
+
+/** A(omega) - A_inf and B(omega) of a database, linear in omega, clamped to its range (36 each). */
+export function radiationAt(db: HydroDatabase, omega: number): { dA: Float64Array; B: Float64Array } {
+  const om = db.omega, n = om.length;
+  let lo = 0, f = 0;
+  if (omega >= om[n - 1]) { lo = n - 1; } else if (omega > om[0]) {
+    while (lo < n - 2 && om[lo + 1] <= omega) lo++;
+    f = (omega - om[lo]) / (om[lo + 1] - om[lo]);
+  }
+  const hi = Math.min(lo + 1, n - 1);
+  const dA = new Float64Array(36), B = new Float64Array(36);
+  for (let p = 0; p < 36; p++) {
+    dA[p] = (1 - f) * db.addedMass[lo][p] + f * db.addedMass[hi][p] - db.addedMassInfinite[p];
+    B[p] = (1 - f) * db.radiationDamping[lo][p] + f * db.radiationDamping[hi][p];
+  }
+  return { dA, B };
+}
+
+/** The sea of a model's wave loads (closed form or BEM), or null. */
+export function modelSea(model: VesselModel): Sea | null {
+  for (const f of model.forceModels) {
+    if (f instanceof WaveLoadModel || f instanceof BemExcitationModel) return f.sea;
+  }
+  return null;
+}
+
+/** Whether the model's radiation is frequency dependent (memory), so A(omega), B(omega) apply. */
+function hasMemory(model: VesselModel): boolean {
+  return model.radiation !== null || model.forceModels.some((f) => f instanceof ConvolutionRadiation);
+}
+
 export function frequencyDomainRao(model: VesselModel, eta0: ArrayLike<number> = [0, 0, 0, 0, 0, 0]): ComplexVector {
+  const bem = model.forceModels.find((f): f is BemExcitationModel => f instanceof BemExcitationModel);
+  if (bem) {
+    const sea = bem.sea;
+    if (sea.kind !== 'regular') throw new Error('frequencyDomainRao needs a model with a regular sea');
+    const omega = sea.omega[0], k = sea.k[0], dir = sea.direction[0];
+    const re = new Float64Array(6), im = new Float64Array(6);
+    bem.table.at(omega, k, dir - eta0[5], re, im);
+    const shift = -k * (eta0[0] * cos(dir) + eta0[1] * sin(dir));
+    const cs = cos(shift), sn = sin(shift);
+    for (let i = 0; i < 6; i++) {
+      const r = re[i] * cs - im[i] * sn, m = re[i] * sn + im[i] * cs;
+      re[i] = r; im[i] = m;
+    }
+    const sys = linearSystem(model, eta0);
+    if (!hasMemory(model)) return frequencyResponse(sys, omega, { re, im });
+    const rad = radiationAt(bem.db, omega);
+    return frequencyResponse(sys, omega, { re, im }, rad.B, rad.dA);
+  }
   const wave = model.forceModels.find((f): f is WaveLoadModel => f instanceof WaveLoadModel);
   if (!wave || wave.sea.kind !== 'regular') throw new Error('frequencyDomainRao needs a model with a regular sea');
   const sea = wave.sea;
@@ -142,6 +204,8 @@ export interface RaoOptions {
   readonly restoring?: 'linear-consistent' | 'linear' | 'wall-sided' | 'keep';
   /** Integrator relative tolerance of the runs (default 1e-9; absolute 1e-10 m and rad). */
   readonly rtol?: number;
+  /** An imported hydrodynamic database (prepareScenario's options.hydro). */
+  readonly hydro?: HydroDatabase | null;
 }
 
 export interface RaoCaseResult {
@@ -219,10 +283,34 @@ export function raoScenario(base: Readonly<Record<string, unknown>>, headingDeg:
   return s;
 }
 
+/**
+ * Slowest decay rate of the free transient (1/s). With radiation memory each mode is damped by
+ * B at its own frequency: the modes at the wave frequency's A and B locate them, and each is
+ * re-solved with A and B at its natural frequency.
+ */
+function slowestDecayRate(model: VesselModel, eq: ArrayLike<number>, omega: number): number {
+  const sys = linearSystem(model, eq);
+  const db = modelDatabase(model);
+  const at = (w: number): LinearSystem => {
+    if (!db || !hasMemory(model)) return sys;
+    const r = radiationAt(db, w);
+    const M = Float64Array.from(sys.M), D = Float64Array.from(sys.D);
+    for (let p = 0; p < 36; p++) { M[p] += r.dA[p]; D[p] += r.B[p]; }
+    return { M, D, C: sys.C };
+  };
+  const modes = dampedModes(at(omega));
+  if (modes.length === 0) return Infinity;
+  if (!db || !hasMemory(model)) return Math.min(...modes.map((m) => -m.re));
+  return Math.min(...modes.map((m) => {
+    const own = dampedModes(at(m.omegaN)).find((x) => x.dof === m.dof);
+    return own ? -own.re : -m.re;
+  }));
+}
+
 /** Runs one RAO case (pure and synchronous; a worker thread or Web Worker can call it directly). */
 export function runRaoCase(base: Readonly<Record<string, unknown>>, headingDeg: number, omega: number, opts: RaoOptions = {}): RaoCaseOutcome {
   const scenario = raoScenario(base, headingDeg, omega, opts);
-  const prepared = prepareScenario(scenario);
+  const prepared = prepareScenario(scenario, { hydro: opts.hydro ?? null });
   if (!prepared.ok) return { ok: false, issues: prepared.issues };
   const built = prepared.value.built;
   const sim = built.simulation;
@@ -232,8 +320,7 @@ export function runRaoCase(base: Readonly<Record<string, unknown>>, headingDeg: 
   const sea = (scenario.sea as Record<string, unknown>);
   const rampEnd = sea.ramp_s as number;
 
-  const modes = dampedModes(linearSystem(model, eq));
-  const sigma = modes.length > 0 ? Math.min(...modes.map((m) => -m.re)) : Infinity;
+  const sigma = slowestDecayRate(model, eq, omega);
   const eps = opts.settleTolerance ?? 1e-3;
   const maxSettle = opts.maxSettle ?? 1500;
   const warnings: string[] = sim.warnings.map((w) => `${w.code}: ${w.message}`);
@@ -278,7 +365,7 @@ export function runRaoCase(base: Readonly<Record<string, unknown>>, headingDeg: 
   const full = fitAll(0, nWin);
   const halfN = Math.floor(nWin / 2);
   const h1 = fitAll(0, halfN), h2 = fitAll(halfN, nWin);
-  const k = built.simulation.model.forceModels.find((f): f is WaveLoadModel => f instanceof WaveLoadModel)!.sea.k[0];
+  const k = modelSea(built.simulation.model)!.k[0];
   let convergence = 0;
   for (let j = 0; j < 6; j++) {
     const floor = j >= 3 ? 1e-3 * k : 1e-3;

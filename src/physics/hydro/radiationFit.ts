@@ -12,9 +12,11 @@
  *  2. roots of Q (Durand-Kerner), unstable ones reflected into the left half plane;
  *  3. residues for those fixed poles by linear least squares, rows weighted so that the residual
  *     is (B - B^)/std(B) and (A - A^)/std(A), with K(0) = 0 as a heavily weighted row;
- *  4. the order is raised from 2 until both R^2(A) and R^2(B) >= R2_TARGET, at most MAX_ORDER; the
- *     best order is kept (accuracy is not monotonic in the order) and a warning names a pair that
- *     misses the target.
+ *  4. the order is raised from 2 until both R^2(A) and R^2(B) >= R2_GOAL (0.999), at most
+ *     MAX_ORDER; the best order is kept (accuracy is not monotonic in the order). The acceptance
+ *     criterion is R2_TARGET = 0.99 (issue 11, Perez & Fossen): a pair below it gets a warning.
+ *     The stricter goal costs a few states and keeps the pointwise error of A and B small, which
+ *     the decay comparison against direct convolution (1 %) needs.
  * The result is realised in modal form: one state per real pole, two per complex pair, so every
  * block is stable by construction. Set-up work: allocates freely; RadiationMemory.evaluate (the hot
  * loop) allocates nothing.
@@ -24,6 +26,7 @@ import type { HydroDatabase } from './database.ts';
 import { cos, exp, sin } from '../detmath.ts';
 
 export const R2_TARGET = 0.99;
+export const R2_GOAL = 0.999;
 export const MIN_ORDER = 2;
 export const MAX_ORDER = 10;
 /**
@@ -413,7 +416,7 @@ function fitPair(d: PairData): Candidate | null {
     if (!f || !Number.isFinite(f.r2A) || !Number.isFinite(f.r2B)) continue;
     const score = Math.min(f.r2A, f.r2B);
     if (!best || score > best.score + 1e-9) best = { fit: f, score };
-    if (score >= R2_TARGET) break;
+    if (score >= R2_GOAL) break;
   }
   return best;
 }

@@ -1,0 +1,77 @@
+import { describe, expect, it } from 'vitest';
+import { R2_TARGET, MAX_ORDER, cosineTransformKernel, fitRadiation, fitSummary, fittedAB, pairImpulseResponse } from '../../src/physics/hydro/radiationFit.ts';
+import { analyticKernel, syntheticDatabase, SYNTHETIC_KERNELS } from './synthetic.ts';
+
+const db = syntheticDatabase();
+const fit = fitRadiation(db);
+
+function column(i: number, j: number, which: 'A' | 'B'): Float64Array {
+  return Float64Array.from(db.omega, (_, k) => (which === 'A' ? db.addedMass[k] : db.radiationDamping[k])[i * 6 + j]);
+}
+
+describe('state-space fit of the radiation kernel', () => {
+  it('fits exactly the pairs that carry memory and skips the negligible ones', () => {
+    const fitted = new Set(fit.pairs.map((p) => `${Math.min(p.i, p.j)},${Math.max(p.i, p.j)}`));
+    expect([...fitted].sort()).toEqual(Object.keys(SYNTHETIC_KERNELS).sort());
+    expect(fit.pairs.length + fit.skipped.length).toBe(36);
+    expect(fit.warnings).toEqual([]);
+  });
+
+  it('reproduces A(omega) and B(omega): R^2 >= 0.99 and every point within 3 % of the curve\'s range', () => {
+    for (const p of fit.pairs) {
+      expect(p.order).toBeLessThanOrEqual(MAX_ORDER);
+      expect(p.r2A).toBeGreaterThanOrEqual(R2_TARGET);
+      expect(p.r2B).toBeGreaterThanOrEqual(R2_TARGET);
+      const A = column(p.i, p.j, 'A'), B = column(p.i, p.j, 'B');
+      const Ainf = db.addedMassInfinite[p.i * 6 + p.j];
+      const rangeA = Math.max(...A) - Math.min(...A), rangeB = Math.max(...B) - Math.min(...B);
+      db.omega.forEach((w, k) => {
+        const f = fittedAB(p, Ainf, w);
+        expect(Math.abs(f.A - A[k]), `A${p.i + 1}${p.j + 1} at ${w}`).toBeLessThanOrEqual(0.03 * rangeA);
+        expect(Math.abs(f.B - B[k]), `B${p.i + 1}${p.j + 1} at ${w}`).toBeLessThanOrEqual(0.03 * rangeB);
+      });
+    }
+  });
+
+  it('has only stable poles', () => {
+    for (const p of fit.pairs) {
+      for (const r of p.realPoles) expect(r).toBeLessThan(0);
+      for (const c of p.complexPoles) expect(c.re).toBeLessThan(0);
+    }
+  });
+
+  it('the cosine transform of B reproduces the analytic kernel (t >= 1 s, truncation at 8 rad/s)', () => {
+    for (const key of Object.keys(SYNTHETIC_KERNELS)) {
+      const [i, j] = key.split(',').map(Number);
+      const B = column(i, j, 'B');
+      const peak = Math.max(...Array.from({ length: 300 }, (_, n) => Math.abs(analyticKernel(i, j, n * 0.1))));
+      for (let t = 1; t <= 30; t += 0.5) {
+        expect(Math.abs(cosineTransformKernel(db.omega, B, t) - analyticKernel(i, j, t)), `K${i + 1}${j + 1}(${t})`).toBeLessThanOrEqual(0.02 * peak);
+      }
+    }
+  });
+
+  it('its impulse response matches the cosine-transform kernel within 5 % of the kernel peak over 0.5-30 s', () => {
+    for (const p of fit.pairs) {
+      const B = column(p.i, p.j, 'B');
+      const ref = (t: number) => cosineTransformKernel(db.omega, B, t);
+      let peak = 0;
+      for (let t = 0; t <= 30; t += 0.05) peak = Math.max(peak, Math.abs(ref(t)));
+      for (let t = 0.5; t <= 30; t += 0.25) {
+        expect(Math.abs(pairImpulseResponse(p, t) - ref(t)), `K${p.i + 1}${p.j + 1}(${t})`).toBeLessThanOrEqual(0.05 * peak);
+      }
+    }
+  });
+
+  it('reports per pair its order and R^2 for hydro-info', () => {
+    const s = fitSummary(fit);
+    expect(s.pairs.length).toBe(fit.pairs.length);
+    expect(s.stateCount).toBe(fit.stateCount);
+    for (const p of s.pairs) expect(Object.keys(p).sort()).toEqual(['i', 'j', 'order', 'r2A', 'r2B']);
+  });
+
+  it('warns when B has not decayed at the last frequency', () => {
+    const short = syntheticDatabase({ omega: Float64Array.from({ length: 20 }, (_, k) => 0.1 + 0.05 * k) });
+    expect(fitRadiation(short).warnings.some((w) => w.code === 'hydro.damping_not_decaying')).toBe(true);
+  });
+});
