@@ -40,10 +40,57 @@ export interface VesselModelConfig {
   readonly rigidBodyMass?: Float64Array | null;
   /** Linear restoring matrix about CO (36) replacing the box restoring (imported bodies): g = C eta. */
   readonly stiffness?: Float64Array | null;
+  /**
+   * Added mass fixed in the seakeeping frame (the BEM model): the radiation inertia force is
+   * -Q^T A d/dt(Q nu), so the mass matrix is M_RB + Q^T A Q (solved each call) and C_A is left out.
+   * Default false: M_A in body axes with Fossen's C_A (the closed-form model).
+   */
+  readonly seakeepingAddedMass?: boolean;
+  /**
+   * Linear damping and radiation memory act in the seakeeping frame: load Q^T D Q nu (the
+   * scenarios; see derivativeAt). Default false: D nu in body axes, Fossen's form exactly.
+   */
+  readonly seakeepingDamping?: boolean;
+  /**
+   * Time constant (s) of the low-pass filtered horizontal position at which the wave loads are
+   * phased (two states after the radiation ones); 0 or absent: no filter (the actual position).
+   * The filter keeps the Doppler shift of a moving vessel (a steady lag is a constant phase) but
+   * not the wave-frequency excursion, whose product with the load is a spurious mean force.
+   */
+  readonly phaseFilter_s?: number;
 }
 
 /** Offset of the radiation states in x. */
 export const RADIATION = 12;
+
+/**
+ * Solves the symmetric positive definite 6x6 system M y = b (Cholesky, in place on a copy kept in
+ * M's own storage: M is overwritten) into out[o .. o+5]. b is overwritten too. Allocation-free.
+ */
+function choleskySolve6(M: Float64Array, b: Float64Array, out: Float64Array, o: number): void {
+  for (let j = 0; j < 6; j++) {
+    let d = M[j * 7];
+    for (let k = 0; k < j; k++) d -= M[j * 6 + k] * M[j * 6 + k];
+    const l = Math.sqrt(d);
+    M[j * 7] = l;
+    for (let i = j + 1; i < 6; i++) {
+      let s = M[i * 6 + j];
+      for (let k = 0; k < j; k++) s -= M[i * 6 + k] * M[j * 6 + k];
+      M[i * 6 + j] = s / l;
+    }
+  }
+  for (let i = 0; i < 6; i++) {
+    let s = b[i];
+    for (let k = 0; k < i; k++) s -= M[i * 6 + k] * b[k];
+    b[i] = s / M[i * 7];
+  }
+  for (let i = 5; i >= 0; i--) {
+    let s = b[i];
+    for (let k = i + 1; k < 6; k++) s -= M[k * 6 + i] * b[k];
+    b[i] = s / M[i * 7];
+    out[o + i] = b[i];
+  }
+}
 
 export class VesselModel {
   /** M_RB (Fossen Eq. 3.44), M_A, M = M_RB + M_A and its inverse, 6x6 row-major. */
@@ -58,10 +105,20 @@ export class VesselModel {
   readonly particulars: BargeParticulars;
   readonly environment: Environment;
   readonly radiation: RadiationMemory | null;
-  /** Number of states: 12 + the radiation states. */
+  /** Number of states: 12 + the radiation states (+ 2 for the phase filter). */
   readonly stateSize: number;
+  /** Time constant of the position filter for the wave phase (s), 0 = none. */
+  readonly phaseFilter: number;
+  /** Index in x of the (x, y) at which wave loads are phased: ETA, or the filter's states. */
+  readonly phasePositionIndex: number;
   /** Linear restoring matrix replacing the box restoring, or null. */
   readonly stiffness: Float64Array | null;
+  readonly seakeepingAddedMass: boolean;
+  readonly seakeepingDamping: boolean;
+  private readonly Mq = new Float64Array(36);
+  private readonly AQ = new Float64Array(36);
+  private readonly qdn = new Float64Array(6);
+  private readonly R9q = new Float64Array(9);
 
   // Scratch, allocated once.
   private readonly tau = new Float64Array(6);
@@ -74,6 +131,8 @@ export class VesselModel {
   private readonly loadTime = new Float64Array(1);
   private readonly trig = new Float64Array(6);
   private readonly mu = new Float64Array(6);
+  private readonly nuS = new Float64Array(6);
+  private readonly hydroS = new Float64Array(6);
 
   constructor(cfg: VesselModelConfig) {
     const p = cfg.particulars;
@@ -91,6 +150,27 @@ export class VesselModel {
     this.radiation = cfg.radiation ?? null;
     this.stateSize = RADIATION + (this.radiation ? this.radiation.stateCount : 0);
     this.stiffness = cfg.stiffness ? Float64Array.from(cfg.stiffness) : null;
+    this.seakeepingAddedMass = cfg.seakeepingAddedMass ?? false;
+    this.seakeepingDamping = (cfg.seakeepingDamping ?? false) || this.seakeepingAddedMass;
+    this.phaseFilter = cfg.phaseFilter_s && cfg.phaseFilter_s > 0 ? cfg.phaseFilter_s : 0;
+    this.phasePositionIndex = this.phaseFilter > 0 ? this.stateSize : ETA;
+    if (this.phaseFilter > 0) this.stateSize += 2;
+  }
+
+  /** Mq = M_RB + Q^T M_A Q for Q = Ry(theta) Rx(phi) (row-major 3x3 in q), both blocks. */
+  private massAt(q: Float64Array): Float64Array {
+    const A = this.M_A, W = this.AQ, Mq = this.Mq, MRB = this.M_RB;
+    for (let k = 0; k < 6; k++) for (let j = 0; j < 6; j++) {
+      const J = j < 3 ? 0 : 3, jj = j - J;
+      W[k * 6 + j] = A[k * 6 + J] * q[jj] + A[k * 6 + J + 1] * q[3 + jj] + A[k * 6 + J + 2] * q[6 + jj];
+    }
+    for (let i = 0; i < 6; i++) {
+      const I = i < 3 ? 0 : 3, ii = i - I;
+      for (let j = 0; j < 6; j++) {
+        Mq[i * 6 + j] = MRB[i * 6 + j] + q[ii] * W[I * 6 + j] + q[3 + ii] * W[(I + 1) * 6 + j] + q[6 + ii] * W[(I + 2) * 6 + j];
+      }
+    }
+    return Mq;
   }
 
   /**
@@ -101,6 +181,7 @@ export class VesselModel {
     const atol = [atolM, atolM, atolM, atolRad, atolRad, atolRad, atolM, atolM, atolM, atolRad, atolRad, atolRad];
     const r = this.radiation;
     if (r) for (let k = 0; k < r.stateCount; k++) atol.push((r.stateInput[k] < 3 ? atolM : atolRad) * Math.min(r.stateTimeScale[k], 10));
+    if (this.phaseFilter > 0) atol.push(atolM, atolM);
     return { rtol: new Array<number>(this.stateSize).fill(rtol), atol };
   }
 
@@ -147,27 +228,76 @@ export class VesselModel {
     T[6] = 0; T[7] = sphi / cth; T[8] = cphi / cth;
 
     const tau = this.externalLoadsAt(this.tau, time, x);
-    const c = coriolisTimesNu(this.coriolis, this.M, x, NU, this.momentum);
+    const seakeepingA = this.seakeepingAddedMass;
+    const c = coriolisTimesNu(this.coriolis, seakeepingA ? this.M_RB : this.M, x, NU, this.momentum);
     const g = this.restoringLoad;
     this.evaluateRestoring(g, x, R, T);
-    if (this.radiation) {
-      // mu from the states, the states' derivatives into dx (Cummins memory).
-      const mu = this.mu;
-      this.radiation.evaluate(x, NU, RADIATION, mu, dx);
-      for (let i = 0; i < 6; i++) tau[i] -= mu[i];
+    // Linear damping and radiation memory act in the seakeeping frame (axes turned by the yaw
+    // only): nu_s = Q nu, Q = Ry(theta) Rx(phi) on both 3-vectors, load Q^T (D nu_s + mu_s). Body
+    // axes would tilt the heave damping with roll: a spurious mean sway force (issue 11 item 6).
+    const ns = this.nuS, hs = this.hydroS;
+    // (Q = I when seakeepingDamping is off: Fossen's body-frame D nu.)
+    const sk = this.seakeepingDamping;
+    const q00 = sk ? cth : 1, q01 = sk ? sth * sphi : 0, q02 = sk ? sth * cphi : 0, q11 = sk ? cphi : 1;
+    const q12 = sk ? -sphi : 0, q20 = sk ? -sth : 0, q21 = sk ? cth * sphi : 0, q22 = sk ? cth * cphi : 1;
+    for (let o = 0; o < 6; o += 3) {
+      const a = x[NU + o], b = x[NU + o + 1], cc = x[NU + o + 2];
+      ns[o] = q00 * a + q01 * b + q02 * cc;
+      ns[o + 1] = q11 * b + q12 * cc;
+      ns[o + 2] = q20 * a + q21 * b + q22 * cc;
     }
     const DL = this.D_L, DQ = this.D_Q;
-    // f = tau - C nu - D nu - g, reusing tau as the accumulator.
     for (let i = 0; i < 6; i++) {
-      let d = DQ[i] * Math.abs(x[NU + i]) * x[NU + i];
-      for (let j = 0; j < 6; j++) d += DL[i * 6 + j] * x[NU + j];
-      tau[i] = tau[i] - c[i] - d - g[i];
+      let d = 0;
+      for (let j = 0; j < 6; j++) d += DL[i * 6 + j] * ns[j];
+      hs[i] = d;
     }
-    const Minv = this.Minv;
-    for (let i = 0; i < 6; i++) {
-      let s = 0;
-      for (let j = 0; j < 6; j++) s += Minv[i * 6 + j] * tau[j];
-      dx[NU + i] = s;
+    if (seakeepingA) {
+      // (seakeepingA implies sk, so q.. is Q here.) + A Qdot nu: Qdot v = Ry (theta_dot e_y x Rx v) + Q (phi_dot e_x x v), for v and omega.
+      const phiDot = x[NU + 3] + T[1] * x[NU + 4] + T[2] * x[NU + 5];
+      const thDot = T[4] * x[NU + 4] + T[5] * x[NU + 5];
+      const qd = this.qdn;
+      for (let o = 0; o < 6; o += 3) {
+        const a = x[NU + o], b = x[NU + o + 1], cc = x[NU + o + 2];
+        const w0 = a, w2 = sphi * b + cphi * cc; // Rx v (x and z components)
+        const t0 = thDot * w2, t2 = -thDot * w0; // theta_dot e_y x (Rx v)
+        const s1 = -phiDot * cc, s2 = phiDot * b; // phi_dot e_x x v
+        qd[o] = cth * t0 + sth * t2 + q01 * s1 + q02 * s2;
+        qd[o + 1] = q11 * s1 + q12 * s2;
+        qd[o + 2] = -sth * t0 + cth * t2 + q21 * s1 + q22 * s2;
+      }
+      const MA = this.M_A;
+      for (let i = 0; i < 6; i++) {
+        let d = 0;
+        for (let j = 0; j < 6; j++) d += MA[i * 6 + j] * qd[j];
+        hs[i] += d;
+      }
+    }
+    if (this.radiation) {
+      // mu_s from the states, the states' derivatives into dx (Cummins memory).
+      const mu = this.mu;
+      this.radiation.evaluate(ns, 0, x, RADIATION, mu, dx);
+      for (let i = 0; i < 6; i++) hs[i] += mu[i];
+    }
+    // f = tau - C nu - Q^T h_s - D_Q |nu| nu - g, reusing tau as the accumulator.
+    for (let o = 0; o < 6; o += 3) {
+      const a = hs[o], b = hs[o + 1], cc = hs[o + 2];
+      tau[o] -= q00 * a + q20 * cc + c[o] + g[o];
+      tau[o + 1] -= q01 * a + q11 * b + q21 * cc + c[o + 1] + g[o + 1];
+      tau[o + 2] -= q02 * a + q12 * b + q22 * cc + c[o + 2] + g[o + 2];
+    }
+    for (let i = 0; i < 6; i++) tau[i] -= DQ[i] * Math.abs(x[NU + i]) * x[NU + i];
+    if (seakeepingA) {
+      const qm = this.R9q;
+      qm[0] = q00; qm[1] = q01; qm[2] = q02; qm[3] = 0; qm[4] = q11; qm[5] = q12; qm[6] = q20; qm[7] = q21; qm[8] = q22;
+      choleskySolve6(this.massAt(qm), tau, dx, NU);
+    } else {
+      const Minv = this.Minv;
+      for (let i = 0; i < 6; i++) {
+        let s = 0;
+        for (let j = 0; j < 6; j++) s += Minv[i * 6 + j] * tau[j];
+        dx[NU + i] = s;
+      }
     }
     const u = x[NU], v = x[NU + 1], w = x[NU + 2], p = x[NU + 3], q = x[NU + 4], r = x[NU + 5];
     dx[ETA] = R[0] * u + R[1] * v + R[2] * w;
@@ -176,6 +306,11 @@ export class VesselModel {
     dx[ETA + 3] = T[0] * p + T[1] * q + T[2] * r;
     dx[ETA + 4] = T[4] * q + T[5] * r;
     dx[ETA + 5] = T[7] * q + T[8] * r;
+    if (this.phaseFilter > 0) {
+      const f = this.phasePositionIndex, tf = this.phaseFilter;
+      dx[f] = (x[ETA] - x[f]) / tf;
+      dx[f + 1] = (x[ETA + 1] - x[f + 1]) / tf;
+    }
   }
 
   /** g(eta) into out (6): the box restoring, or C eta with an imported stiffness matrix. */
@@ -194,8 +329,16 @@ export class VesselModel {
 
   /** Mechanical energy E = 1/2 nu^T M nu + V(eta) (J); conserved without damping and loads for consistent restoring. */
   energy(x: Float64Array): number {
+    let M: Float64Array = this.M;
+    if (this.seakeepingAddedMass) {
+      const q = this.R9q, phi = x[ETA + 3], th = x[ETA + 4];
+      const sc = new Float64Array(4);
+      sincos(phi, sc, 0); sincos(th, sc, 2);
+      q[0] = sc[3]; q[1] = sc[2] * sc[0]; q[2] = sc[2] * sc[1]; q[3] = 0; q[4] = sc[1]; q[5] = -sc[0]; q[6] = -sc[2]; q[7] = sc[3] * sc[0]; q[8] = sc[3] * sc[1];
+      M = Float64Array.from(this.massAt(q));
+    }
     let kinetic = 0;
-    for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) kinetic += x[NU + i] * this.M[i * 6 + j] * x[NU + j];
+    for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) kinetic += x[NU + i] * M[i * 6 + j] * x[NU + j];
     return 0.5 * kinetic + this.restoring.potentialEnergy(x, ETA);
   }
 

@@ -174,6 +174,8 @@ export class BemExcitationModel implements ForceModel {
   private readonly trig = new Float64Array(4);
   private readonly scratch = new Float64Array(6);
   private readonly clock = new Float64Array(1);
+  /** Index in x of the horizontal position the wave phase is evaluated at (see VesselModel.phasePositionIndex). */
+  positionIndex = 6;
 
   constructor(sea: Sea, db: HydroDatabase) {
     this.sea = sea;
@@ -217,7 +219,7 @@ export class BemExcitationModel implements ForceModel {
     const sea = this.sea;
     const r = sea.ramp(t);
     if (r === 0 || sea.n === 0) return false;
-    const px = x[6], py = x[7], psi = x[11];
+    const px = x[this.positionIndex], py = x[this.positionIndex + 1], psi = x[11];
     if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
     const om = sea.omega, kk = sea.k, cd = sea.cosDir, sd = sea.sinDir, ph = sea.phase;
     const cc = this.cc, ss = this.ss, sc = this.trig;

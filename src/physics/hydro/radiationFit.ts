@@ -535,16 +535,16 @@ export class RadiationMemory {
   }
 
   /**
-   * mu (6, written) from the states x[xo ..], and their derivatives into dx[xo ..]; nu is x[nuo .. nuo+5].
-   * Allocation-free.
+   * mu (6, written) from the states x[xo ..], and their derivatives into dx[xo ..], driven by the
+   * velocities nu[nuo .. nuo+5] (the seakeeping-frame velocities in the vessel model). Allocation-free.
    */
-  evaluate(x: Float64Array, nuo: number, xo: number, mu: Float64Array, dx: Float64Array): void {
+  evaluate(nu: Float64Array, nuo: number, x: Float64Array, xo: number, mu: Float64Array, dx: Float64Array): void {
     mu[0] = 0; mu[1] = 0; mu[2] = 0; mu[3] = 0; mu[4] = 0; mu[5] = 0;
     const kind = this.kind, inp = this.inp, out = this.out, off = this.off;
     const a0 = this.a0, a1 = this.a1, c0 = this.c0, c1 = this.c1;
     for (let b = 0; b < this.nBlocks; b++) {
       const o = xo + off[b];
-      const u = x[nuo + inp[b]];
+      const u = nu[nuo + inp[b]];
       if (kind[b] === 1) {
         const s = x[o];
         dx[o] = a0[b] * s + u;

@@ -16,6 +16,8 @@ import type { HydroDatabase } from '../hydro/database.ts';
 import type { HydroModelKind, RadiationKind } from '../hydro/spec.ts';
 import { RadiationMemory, fitRadiation } from '../hydro/radiationFit.ts';
 import { ConvolutionRadiation } from '../hydro/convolution.ts';
+import { BemExcitationModel } from '../hydro/bemExcitation.ts';
+import { WaveLoadModel } from '../waves/waveLoads.ts';
 
 const DEG = Math.PI / 180;
 
@@ -178,7 +180,11 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   const model = new VesselModel({
     particulars: p, environment: env, addedMass: M_A, linearDamping: D, quadraticDamping: DQ,
     restoring: str(v, 'restoring.model') as RestoringKind, forceModels, radiation, rigidBodyMass, stiffness,
+    seakeepingAddedMass: db !== null, seakeepingDamping: true, phaseFilter_s: num(v, 'hydrodynamics.phase_filter_s'),
   });
+  for (const f of forceModels) {
+    if (f instanceof WaveLoadModel || f instanceof BemExcitationModel) f.positionIndex = model.phasePositionIndex;
+  }
 
   const x0 = new Float64Array(model.stateSize);
   x0[0] = num(v, 'initial.u_m_s'); x0[1] = num(v, 'initial.v_m_s'); x0[2] = num(v, 'initial.w_m_s');
@@ -187,11 +193,16 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   x0[9] = num(v, 'initial.roll_deg') * DEG; x0[10] = num(v, 'initial.pitch_deg') * DEG; x0[11] = num(v, 'initial.yaw_deg') * DEG;
 
   let equilibrium: Float64Array | null = null;
+  const setFilterStart = () => {
+    if (model.phaseFilter > 0) { x0[model.phasePositionIndex] = x0[6]; x0[model.phasePositionIndex + 1] = x0[7]; }
+  };
+  setFilterStart();
   if (bool(v, 'simulation.start_from_equilibrium')) {
     const eq = solveStaticEquilibrium(model);
     if (!eq.ok) return { ok: false, issues: [{ path: 'simulation.start_from_equilibrium', message: eq.message }] };
     equilibrium = eq.eta;
     for (let i = 0; i < 6; i++) x0[6 + i] += eq.eta[i];
+    setFilterStart();
   }
 
   const rtol = num(v, 'solver.rtol');

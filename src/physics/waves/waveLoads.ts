@@ -163,6 +163,8 @@ export class WaveLoadModel implements ForceModel {
   private readonly trig = new Float64Array(2);
   private readonly scratch = new Float64Array(6);
   private readonly rot = new Float64Array(4);
+  /** Index in x of the horizontal position the wave phase is evaluated at (the vessel model's phase filter, or eta's x, y). */
+  positionIndex = 6;
 
   constructor(sea: Sea, vessel: VesselBox, opts: WaveLoadOptions = {}) {
     this.sea = sea;
@@ -265,8 +267,8 @@ export class WaveLoadModel implements ForceModel {
     const sea = this.sea;
     const r = sea.ramp(t);
     if (r === 0 || sea.n === 0) return;
-    const px = x[6];
-    const py = x[7];
+    const px = x[this.positionIndex];
+    const py = x[this.positionIndex + 1];
     const psi = x[11];
     // Heading changes below HEADING_TOLERANCE (rad) reuse the coefficients: their effect on the
     // loads is of relative order 1e-9, far below the integrator's tolerance.
