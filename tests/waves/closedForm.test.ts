@@ -38,13 +38,15 @@ describe('closed forms reproduce barge_bem.json closed_form (converted to NED) t
     });
   });
 
-  it('roll moment amplitude (beam), signed phase -90 deg x sgn(sin beta_n) in the file frame', () => {
+  it('roll moment amplitude (beam); about CO its file-frame phase is +90 deg x sgn(sin beta_n) (issue 11 item 7)', () => {
     OMEGA.forEach((w, n) => {
       cfAt(cf1, w, 90);
       expectRel(Math.hypot(re[3], im[3]), CF['90'].Roll_moment_amp[n], 1e-3, 0, `roll w=${w}`);
-      // K_ned = K_file; notes §3.4: X4 = -i sin(beta_n) ... => file phase -90 at beta_n = 90
+      // K_ned = K_file. The notes' §3.4 sign (-90) is the phase of the moment about G; about CO a
+      // lateral force acting below the waterline gives the opposite sign, as BEM's moment about
+      // the waterline has (+90 at low omega): file phase +90 at beta_n = 90.
       expect(re[3]).toBe(0);
-      expect(im[3]).toBeLessThanOrEqual(0);
+      expect(im[3]).toBeGreaterThanOrEqual(0);
     });
   });
 
@@ -179,7 +181,7 @@ describe('Froude-Krylov surge/sway: exact for the box (vs BEM froude_krylov, 0.5
     }
   });
 
-  it('long-wave limits have the physical signs in NED (heave -1, pitch +i k, roll = wave slope phase)', () => {
+  it('long-wave limits have the physical signs in NED (heave -1, pitch +i k, roll moment about CO against the slope)', () => {
     const o = new Float64Array(2);
     const w = 0.05;
     const k = (w * w) / G;
@@ -187,8 +189,10 @@ describe('Froude-Krylov surge/sway: exact for the box (vs BEM froude_krylov, 0.5
     expectRel(o[0], -1, 1e-4); // body z down follows a rising surface
     cf.pitchRAO(w, k, Math.PI, 0, o); // head seas zeta = a cos(wt + kx): bow-up angle = d zeta/dx = +i k
     expectRel(o[1], k, 1e-3);
-    cf.excitation(1.0, 1 / G, Math.PI / 2, 0, re, im); // waves towards starboard: starboard-down slope leads by 90
-    expect(im[3]).toBeGreaterThan(0);
+    // Waves towards starboard: the starboard-down slope leads by 90 deg; the moment about CO of the
+    // sway force (acting below CO, pushing to starboard) is port-down: it lags by 90 (issue 11 item 7).
+    cf.excitation(1.0, 1 / G, Math.PI / 2, 0, re, im);
+    expect(im[3]).toBeLessThan(0);
   });
 });
 
@@ -209,8 +213,8 @@ describe('closed forms vs BEM within stated bands', () => {
     { what: 'pitch head', fb: 180, d: 4, src: 'excitation', wMin: 0.3, wMax: 1.3, lo: 1.0, hi: 1.4, dPhase: 20 },
     { what: 'surge head (FK only)', fb: 180, d: 0, src: 'excitation', wMin: 0.3, wMax: 0.9, lo: 0.85, hi: 1.2, dPhase: 12 },
     { what: 'sway beam (FK only)', fb: 90, d: 1, src: 'excitation', wMin: 0.3, wMax: 2.0, lo: 0.45, hi: 1.0, dPhase: 26 },
-    // roll: amplitude vs the moment about the waterline, phase vs the moment about G (notes §3.4)
-    { what: 'roll beam', fb: 90, d: 3, src: 'excitation', wMin: 0.7, wMax: 2.0, lo: 0.95, hi: 1.25, dPhase: 26, phaseSrc: 'excitation_moments_about_G', phaseKey: 'Roll_about_G' },
+    // roll about CO: amplitude and phase vs BEM's moment about the waterline (issue 11 item 7)
+    { what: 'roll beam (about CO)', fb: 90, d: 3, src: 'excitation', wMin: 0.7, wMax: 2.0, lo: 0.95, hi: 1.25, dPhase: 26 },
   ];
   for (const b of bands) {
     it(`${b.what}: |CF/BEM| in [${b.lo}, ${b.hi}], phase within ${b.dPhase} deg for ${b.wMin}-${b.wMax} rad/s`, () => {

@@ -256,11 +256,14 @@ export class BoxBargeClosedForm {
     // Pitch (bow up): M = rho g B f~ int x e^{-iqx} dx = -i f~ P
     re[4] = ft[1] * P;
     im[4] = -ft[0] * P;
-    // Roll (stbd down): K = +i sin(beta) sqrt(rho g^2 b44/w_e) L sinc(qL/2)
+    // Roll (stbd down) about CO: K = -i sin(beta) sqrt(rho g^2 b44/w_e) L sinc(qL/2). The Haskind
+    // amplitude with the sign of the moment about CO of a lateral force acting below the waterline
+    // (opposite to the sway force's, issue 11 item 7); the report's sign was the phase of the
+    // moment about G applied at CO. Checked against BEM's moment about the waterline.
     const we = Math.abs(omegaE);
     const haskind = we > 1e-3 ? Math.sqrt((this.rho * this.g * this.g * this.b44(we)) / we) : 0;
     re[3] = 0;
-    im[3] = sb * haskind * L * sncL;
+    im[3] = -sb * haskind * L * sncL;
     if (includeFkHorizontal) {
       const zi = 2 * this.rho * this.g * this.depthIntegral(k);
       const y0 = 0.5 * s * B;

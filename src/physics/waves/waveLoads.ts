@@ -235,10 +235,10 @@ export class WaveLoadModel implements ForceModel {
       const fr = this.fr[i];
       const fi = this.fi[i];
       const o = 6 * i;
-      // Z = -a L snc (fr cos - fi sin); M = a P (fi cos + fr sin); K = -a sb hasL snc sin.
+      // Z = -a L snc (fr cos - fi sin); M = a P (fi cos + fr sin); K = +a sb hasL snc sin (about CO, boxBargeClosedForm.ts).
       c[o + 2] = -a * L * snc * fr; sn[o + 2] = a * L * snc * fi;
       c[o + 4] = a * P * fi; sn[o + 4] = a * P * fr;
-      c[o + 3] = 0; sn[o + 3] = -a * sb * this.hasL[i] * snc;
+      c[o + 3] = 0; sn[o + 3] = a * sb * this.hasL[i] * snc;
       c[o] = 0; sn[o] = 0; c[o + 1] = 0; sn[o + 1] = 0; c[o + 5] = 0; sn[o + 5] = 0;
       if (fk) {
         const sk = k * sb;
