@@ -180,7 +180,7 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   const model = new VesselModel({
     particulars: p, environment: env, addedMass: M_A, linearDamping: D, quadraticDamping: DQ,
     restoring: str(v, 'restoring.model') as RestoringKind, forceModels, radiation, rigidBodyMass, stiffness,
-    seakeepingAddedMass: db !== null, seakeepingDamping: true, phaseFilter_s: num(v, 'hydrodynamics.phase_filter_s'),
+    seakeepingAddedMass: false, seakeepingDamping: true, phaseFilter_s: num(v, 'hydrodynamics.phase_filter_s'),
   });
   for (const f of forceModels) {
     if (f instanceof WaveLoadModel || f instanceof BemExcitationModel) f.positionIndex = model.phasePositionIndex;
