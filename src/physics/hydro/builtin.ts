@@ -1,0 +1,111 @@
+/**
+ * The built-in BEM database of the default barge (42 x 8 m box), computed by
+ * scripts/bem/barge.py with Capytaine 3.0.0 at drafts 1.5, 2.0, 2.5, 3.0 and 3.5 m (provenance in
+ * builtin/barge.json and docs/hydrodynamics.md).
+ *
+ * Between computed drafts every coefficient (A, B, A_inf, and the real and imaginary parts of the
+ * excitation) is interpolated LINEARLY in draft, entry by entry; at a computed draft the data are
+ * returned unchanged. Outside 1.5-3.5 m it refuses. The file holds headings 0-180 deg (Capytaine's
+ * half circle); the box is port-starboard symmetric, so the other half is its mirror image and the
+ * database returned covers the full circle every 15 deg.
+ *
+ * Mass, inertia, centre of gravity and hydrostatic stiffness are NOT taken from here (null): the
+ * file's use a placeholder KG; Seakeep's loading model gives them.
+ */
+import bargeFile from './builtin/barge.json';
+import type { HydroDatabase } from './database.ts';
+import { toHydroDatabase } from './convention.ts';
+
+interface BargeDraft {
+  readonly draft_m: number;
+  readonly panels_hull: number;
+  readonly panels_lid: number;
+  readonly displaced_volume_m3: number;
+  readonly added_mass: readonly number[];
+  readonly radiation_damping: readonly number[];
+  readonly added_mass_infinite: readonly number[];
+  readonly excitation_re: readonly number[];
+  readonly excitation_im: readonly number[];
+}
+
+interface BargeFile {
+  readonly provenance: { readonly script: string; readonly solver: string; readonly mesh: string; readonly date: string };
+  readonly rho: number;
+  readonly g: number;
+  readonly length_m: number;
+  readonly beam_m: number;
+  readonly omega: readonly number[];
+  readonly headings_deg: readonly number[];
+  readonly drafts: readonly BargeDraft[];
+}
+
+const FILE = bargeFile as unknown as BargeFile;
+
+export const BUILTIN_DRAFT_MIN_M = FILE.drafts[0].draft_m;
+export const BUILTIN_DRAFT_MAX_M = FILE.drafts[FILE.drafts.length - 1].draft_m;
+/** Drafts at which the BEM was solved (m). */
+export const BUILTIN_DRAFTS_M: readonly number[] = FILE.drafts.map((d) => d.draft_m);
+export const BUILTIN_PROVENANCE = FILE.provenance;
+
+function lerp(a: readonly number[], b: readonly number[], t: number): Float64Array {
+  const out = new Float64Array(a.length);
+  if (t === 0) {
+    for (let i = 0; i < a.length; i++) out[i] = a[i];
+  } else {
+    for (let i = 0; i < a.length; i++) out[i] = a[i] + t * (b[i] - a[i]);
+  }
+  return out;
+}
+
+function split36(flat: Float64Array): Float64Array[] {
+  const out: Float64Array[] = [];
+  for (let k = 0; k < flat.length; k += 36) out.push(flat.slice(k, k + 36));
+  return out;
+}
+
+/**
+ * The default barge's BEM database at `draft_m` (m), in Seakeep's conventions. Throws a
+ * RangeError naming the draft and the valid range outside 1.5-3.5 m.
+ */
+export function builtinBargeDatabase(draft_m: number): HydroDatabase {
+  if (!Number.isFinite(draft_m) || draft_m < BUILTIN_DRAFT_MIN_M || draft_m > BUILTIN_DRAFT_MAX_M) {
+    throw new RangeError(
+      `built-in barge BEM database: draft ${draft_m} m is outside the computed range ${BUILTIN_DRAFT_MIN_M}-${BUILTIN_DRAFT_MAX_M} m; ` +
+      'change the loading, or choose hydrodynamics.model = "closed-form" or an imported database.');
+  }
+  const drafts = FILE.drafts;
+  let i = 0;
+  while (i < drafts.length - 2 && draft_m > drafts[i + 1].draft_m) i++;
+  const lo = drafts[i], hi = drafts[i + 1] ?? drafts[i];
+  let t = hi === lo ? 0 : (draft_m - lo.draft_m) / (hi.draft_m - lo.draft_m);
+  // Exactly at the upper draft: return its own data unchanged.
+  let base = lo, other = hi;
+  if (t === 1) { base = hi; other = hi; t = 0; }
+
+  const deg = Math.PI / 180;
+  const omega = Float64Array.from(FILE.omega);
+  const volume = FILE.length_m * FILE.beam_m * draft_m;
+  return toHydroDatabase({
+    name: `built-in barge, T = ${draft_m} m`,
+    source: `${FILE.provenance.solver}; ${FILE.provenance.mesh}; ${FILE.provenance.script}, ${FILE.provenance.date}` +
+      (t === 0 ? '' : `; linear in draft between ${base.draft_m} and ${other.draft_m} m`),
+    rho: FILE.rho,
+    g: FILE.g,
+    waterDepth_m: Infinity,
+    rotationCentre_m: [0, 0, 0],
+    omega,
+    addedMass: split36(lerp(base.added_mass, other.added_mass, t)),
+    radiationDamping: split36(lerp(base.radiation_damping, other.radiation_damping, t)),
+    addedMassInfinite: lerp(base.added_mass_infinite, other.added_mass_infinite, t),
+    excitationOmega: omega,
+    headings: Float64Array.from(FILE.headings_deg, (h) => h * deg),
+    excitationRe: lerp(base.excitation_re, other.excitation_re, t),
+    excitationIm: lerp(base.excitation_im, other.excitation_im, t),
+    hydrostaticStiffness: null,
+    inertiaMatrix: null,
+    centreOfGravity_m: null,
+    displacedVolume_m3: volume,
+    draft_m,
+    warnings: [],
+  }, { mirrorPortStarboard: true });
+}

@@ -1,0 +1,208 @@
+/**
+ * Capytaine's data set (from NetCDF4/HDF5 or NetCDF3, see ncModel.ts) into the Capytaine-convention
+ * record that convention.ts turns into a HydroDatabase. Every array's axes are found BY DIMENSION
+ * NAME (Capytaine 2.3.x stores added_mass(omega, radiating_dof, influenced_dof), 3.0 the other way
+ * round); any other dimension must have size 1. DOFs are found by name (Surge ... Yaw) too.
+ */
+import type { ModelWarning } from '../../forceModel.ts';
+import type { CapytaineConventionData } from '../convention.ts';
+import { HydroReadError, MIN_FREQUENCIES } from './errors.ts';
+import type { NcDataset, NcVariable } from './ncModel.ts';
+
+const DOF_NAMES = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'] as const;
+
+type Selector = Readonly<Record<string, number>>;
+
+/** Reads one variable by named axes: `at({ omega: 3, influenced_dof: 1, ... })`. */
+class NamedArray {
+  private readonly strides: Map<string, number>;
+  constructor(private readonly file: string, readonly v: NcVariable, wanted: readonly string[]) {
+    if (typeof (v.data as ArrayLike<unknown>)[0] === 'string') throw new HydroReadError(file, v.name, 'holds text where numbers were expected');
+    for (const d of wanted) {
+      if (!v.dims.includes(d)) throw new HydroReadError(file, v.name, `has no dimension '${d}' (its dimensions: ${v.dims.join(', ') || 'none'})`);
+    }
+    this.strides = new Map();
+    let stride = 1;
+    for (let i = v.dims.length - 1; i >= 0; i--) {
+      const d = v.dims[i];
+      if (!wanted.includes(d) && v.shape[i] !== 1) {
+        throw new HydroReadError(file, v.name, `has dimension '${d}' of size ${v.shape[i]}; only one value is supported (select it before exporting)`);
+      }
+      this.strides.set(d, stride);
+      stride *= v.shape[i];
+    }
+    if (v.data.length !== stride) throw new HydroReadError(file, v.name, `holds ${v.data.length} values where its dimensions (${v.shape.join(' x ')}) need ${stride} (truncated or corrupt)`);
+  }
+  at(sel: Selector): number {
+    let k = 0;
+    for (const [d, i] of Object.entries(sel)) k += (this.strides.get(d) ?? 0) * i;
+    return (this.v.data as ArrayLike<number>)[k];
+  }
+}
+
+function need(nc: NcDataset, name: string, why: string): NcVariable {
+  const v = nc.variables.get(name);
+  if (!v) throw new HydroReadError(nc.file, name, `missing (${why}); variables present: ${[...nc.variables.keys()].join(', ') || 'none'}`);
+  return v;
+}
+
+function numbers(nc: NcDataset, v: NcVariable): number[] {
+  if (typeof (v.data as ArrayLike<unknown>)[0] === 'string') throw new HydroReadError(nc.file, v.name, 'holds text where numbers were expected');
+  return Array.from(v.data as ArrayLike<number>);
+}
+
+function strings(nc: NcDataset, v: NcVariable): string[] {
+  const first = (v.data as ArrayLike<unknown>)[0];
+  if (v.data.length > 0 && typeof first !== 'string') throw new HydroReadError(nc.file, v.name, 'holds numbers where DOF names were expected');
+  return Array.from(v.data as readonly string[], (s) => s.replace(/\0+$/, '').trim());
+}
+
+function scalar(nc: NcDataset, name: string): number | null {
+  const v = nc.variables.get(name);
+  if (!v) return null;
+  const x = numbers(nc, v);
+  if (x.length !== 1) throw new HydroReadError(nc.file, name, `has ${x.length} values; one was expected`);
+  return x[0];
+}
+
+/** Index of each rigid-body DOF in a DOF coordinate, by name. */
+function dofIndices(nc: NcDataset, dim: string): number[] {
+  const v = need(nc, dim, 'the DOF names');
+  const names = strings(nc, v).map((s) => s.toLowerCase());
+  if (names.length !== nc.dimensions.get(dim)) {
+    throw new HydroReadError(nc.file, dim, `has ${names.length} names but the dimension has size ${nc.dimensions.get(dim)}`);
+  }
+  return DOF_NAMES.map((d) => {
+    const i = names.indexOf(d);
+    if (i < 0) throw new HydroReadError(nc.file, dim, `has no rigid-body DOF '${d}' (names: ${names.join(', ')})`);
+    return i;
+  });
+}
+
+function finiteOrThrow(nc: NcDataset, name: string, value: number, where: string): number {
+  if (!Number.isFinite(value)) throw new HydroReadError(nc.file, name, `non-finite value ${value} at ${where}`);
+  return value;
+}
+
+function matrix(nc: NcDataset, arr: NamedArray, name: string, inf: number[], rad: number[], extra: Selector, where: string): Float64Array {
+  const m = new Float64Array(36);
+  for (let i = 0; i < 6; i++) {
+    for (let j = 0; j < 6; j++) {
+      m[i * 6 + j] = finiteOrThrow(nc, name, arr.at({ ...extra, influenced_dof: inf[i], radiating_dof: rad[j] }), `${where}, influenced ${DOF_NAMES[i]}, radiating ${DOF_NAMES[j]}`);
+    }
+  }
+  return m;
+}
+
+function point(nc: NcDataset, name: string): [number, number, number] | null {
+  const v = nc.variables.get(name);
+  if (!v) return null;
+  const x = numbers(nc, v);
+  if (x.length !== 3 || !x.every(Number.isFinite)) throw new HydroReadError(nc.file, name, `must be 3 finite coordinates, got [${x.join(', ')}]`);
+  return [x[0], x[1], x[2]];
+}
+
+/** The Capytaine data set of one rigid body, checked, in Capytaine's own conventions. */
+export function capytaineFromNc(nc: NcDataset): CapytaineConventionData {
+  const warnings: ModelWarning[] = [];
+  const omegaAll = numbers(nc, need(nc, 'omega', 'the radiation frequencies'));
+  const inf = dofIndices(nc, 'influenced_dof');
+  const rad = dofIndices(nc, 'radiating_dof');
+  const nInfluenced = nc.dimensions.get('influenced_dof') ?? 0;
+  if (nInfluenced > 6) warnings.push({ code: 'hydro.dofs.extra', message: `${nc.file}: ${nInfluenced - 6} DOFs besides the six rigid-body ones are ignored.` });
+
+  const am = new NamedArray(nc.file, need(nc, 'added_mass', 'the added mass'), ['omega', 'influenced_dof', 'radiating_dof']);
+  const bd = new NamedArray(nc.file, need(nc, 'radiation_damping', 'the radiation damping'), ['omega', 'influenced_dof', 'radiating_dof']);
+  if (omegaAll.length !== am.v.shape[am.v.dims.indexOf('omega')]) throw new HydroReadError(nc.file, 'omega', `has ${omegaAll.length} values but added_mass has ${am.v.shape[am.v.dims.indexOf('omega')]} along omega`);
+
+  // Finite frequencies in ascending order; omega = infinity gives A_inf; omega = 0 is not used.
+  const finite = omegaAll.map((w, k) => ({ w, k })).filter(({ w }) => Number.isFinite(w) && w > 0).sort((a, b) => a.w - b.w);
+  for (const w of omegaAll) if (Number.isNaN(w) || w < 0) throw new HydroReadError(nc.file, 'omega', `invalid frequency ${w} rad/s`);
+  for (let i = 1; i < finite.length; i++) if (finite[i].w === finite[i - 1].w) throw new HydroReadError(nc.file, 'omega', `frequency ${finite[i].w} rad/s appears twice`);
+  if (omegaAll.some((w) => w === 0)) warnings.push({ code: 'hydro.omega.zero', message: `${nc.file}: the omega = 0 entries are not used.` });
+  if (finite.length < MIN_FREQUENCIES) throw new HydroReadError(nc.file, 'omega', `only ${finite.length} finite frequencies; at least ${MIN_FREQUENCIES} are needed to fit the radiation memory`);
+  const kInf = omegaAll.findIndex((w) => w === Infinity);
+
+  const addedMass = finite.map(({ w, k }) => matrix(nc, am, 'added_mass', inf, rad, { omega: k }, `omega ${w}`));
+  const radiationDamping = finite.map(({ w, k }) => matrix(nc, bd, 'radiation_damping', inf, rad, { omega: k }, `omega ${w}`));
+  const addedMassInfinite = kInf >= 0 ? matrix(nc, am, 'added_mass', inf, rad, { omega: kInf }, 'omega inf') : null;
+
+  // Excitation: excitation_force, else diffraction + Froude-Krylov.
+  const complexIndex = (() => {
+    const c = nc.variables.get('complex');
+    if (!c) return { re: 0, im: 1 };
+    const names = strings(nc, c).map((s) => s.toLowerCase());
+    const re = names.indexOf('re'), im = names.indexOf('im');
+    if (re < 0 || im < 0) throw new HydroReadError(nc.file, 'complex', `must name 're' and 'im', got [${names.join(', ')}]`);
+    return { re, im };
+  })();
+  const excitationDims = ['omega', 'wave_direction', 'influenced_dof', 'complex'];
+  let parts: NamedArray[];
+  if (nc.variables.has('excitation_force')) parts = [new NamedArray(nc.file, need(nc, 'excitation_force', ''), excitationDims)];
+  else if (nc.variables.has('diffraction_force') && nc.variables.has('Froude_Krylov_force')) {
+    parts = [new NamedArray(nc.file, need(nc, 'diffraction_force', ''), excitationDims), new NamedArray(nc.file, need(nc, 'Froude_Krylov_force', ''), excitationDims)];
+  } else {
+    throw new HydroReadError(nc.file, 'excitation_force', 'missing (and not both diffraction_force and Froude_Krylov_force)');
+  }
+  const exName = parts.length === 1 ? 'excitation_force' : 'diffraction_force + Froude_Krylov_force';
+  const headings = numbers(nc, need(nc, 'wave_direction', 'the wave headings of the excitation'));
+  for (const b of headings) if (!Number.isFinite(b)) throw new HydroReadError(nc.file, 'wave_direction', `non-finite heading ${b}`);
+  const nh = headings.length;
+  const nw = finite.length;
+  const excitationRe = new Float64Array(nw * nh * 6);
+  const excitationIm = new Float64Array(nw * nh * 6);
+  finite.forEach(({ w, k }, iw) => {
+    for (let ih = 0; ih < nh; ih++) {
+      for (let d = 0; d < 6; d++) {
+        let re = 0, im = 0;
+        for (const p of parts) {
+          re += p.at({ omega: k, wave_direction: ih, influenced_dof: inf[d], complex: complexIndex.re });
+          im += p.at({ omega: k, wave_direction: ih, influenced_dof: inf[d], complex: complexIndex.im });
+        }
+        const where = `omega ${w}, wave_direction ${headings[ih]}, ${DOF_NAMES[d]}`;
+        excitationRe[(iw * nh + ih) * 6 + d] = finiteOrThrow(nc, exName, re, where);
+        excitationIm[(iw * nh + ih) * 6 + d] = finiteOrThrow(nc, exName, im, where);
+      }
+    }
+  });
+
+  const optionalMatrix = (name: string): Float64Array | null => {
+    const v = nc.variables.get(name);
+    if (!v) return null;
+    return matrix(nc, new NamedArray(nc.file, v, ['influenced_dof', 'radiating_dof']), name, inf, rad, {}, 'the matrix');
+  };
+  const rho = scalar(nc, 'rho');
+  const g = scalar(nc, 'g');
+  const depth = scalar(nc, 'water_depth');
+  if (rho === null || g === null) warnings.push({ code: 'hydro.constants.default', message: `${nc.file}: no rho or g in the file; 1025 kg/m^3 and 9.81 m/s^2 assumed.` });
+  const rhoValue = rho ?? 1025, gValue = g ?? 9.81;
+  if (!(rhoValue > 0 && Number.isFinite(rhoValue))) throw new HydroReadError(nc.file, 'rho', `must be a positive density, got ${rhoValue}`);
+  if (!(gValue > 0 && Number.isFinite(gValue))) throw new HydroReadError(nc.file, 'g', `must be positive, got ${gValue}`);
+  const depthValue = depth === null ? Infinity : depth;
+  if (!(depthValue > 0)) throw new HydroReadError(nc.file, 'water_depth', `must be positive or infinite, got ${depthValue}`);
+  const dispMass = scalar(nc, 'disp_mass');
+  const volume = dispMass === null ? null : dispMass / rhoValue;
+  const draft = scalar(nc, 'draught');
+  return {
+    name: nc.file,
+    source: `Capytaine data set (${nc.format}) ${nc.file}`,
+    rho: rhoValue,
+    g: gValue,
+    waterDepth_m: depthValue,
+    rotationCentre_m: point(nc, 'rotation_center') ?? [0, 0, 0],
+    omega: Float64Array.from(finite, (f) => f.w),
+    addedMass,
+    radiationDamping,
+    addedMassInfinite,
+    excitationOmega: Float64Array.from(finite, (f) => f.w),
+    headings: Float64Array.from(headings),
+    excitationRe,
+    excitationIm,
+    hydrostaticStiffness: optionalMatrix('hydrostatic_stiffness'),
+    inertiaMatrix: optionalMatrix('inertia_matrix'),
+    centreOfGravity_m: point(nc, 'center_of_mass'),
+    displacedVolume_m3: volume !== null && Number.isFinite(volume) ? volume : null,
+    draft_m: draft !== null && Number.isFinite(draft) ? draft : null,
+    warnings,
+  };
+}

@@ -1,0 +1,50 @@
+/**
+ * NetCDF3 files (classic CDF\x01 and 64-bit offset CDF\x02, as older Capytaine versions wrote and
+ * many public repositories hold) through netcdfjs. Strings are char arrays whose LAST dimension is
+ * the string length: they become one string per element of the other dimensions.
+ */
+import { NetCDFReader } from 'netcdfjs';
+import { HydroReadError } from './errors.ts';
+import type { NcDataset, NcVariable } from './ncModel.ts';
+
+export function readNetcdf3(file: string, bytes: Uint8Array): NcDataset {
+  let reader: NetCDFReader;
+  try {
+    reader = new NetCDFReader(bytes);
+  } catch (e) {
+    throw new HydroReadError(file, null, `not a readable NetCDF3 file (truncated or corrupt): ${(e as Error).message}`);
+  }
+  const dimList = reader.dimensions;
+  const dimensions = new Map<string, number>(dimList.map((d) => [d.name, d.size]));
+  const variables = new Map<string, NcVariable>();
+  for (const v of reader.variables) {
+    const dimIds = v.dimensions as number[];
+    const dims = dimIds.map((id) => {
+      const d = dimList[id];
+      if (!d) throw new HydroReadError(file, v.name, `refers to dimension id ${id}, which the header lacks`);
+      return d.name;
+    });
+    const shape = dims.map((d) => dimensions.get(d) ?? 0);
+    let raw: (string | number | number[])[];
+    try {
+      raw = reader.getDataVariable(v.name);
+    } catch (e) {
+      throw new HydroReadError(file, v.name, `data unreadable (truncated or corrupt): ${(e as Error).message}`);
+    }
+    if (v.type === 'char') {
+      const width = shape.length > 0 ? shape[shape.length - 1] : 0;
+      const count = shape.slice(0, -1).reduce((a, b) => a * b, 1);
+      if (raw.length < count * width) throw new HydroReadError(file, v.name, `holds ${raw.length} characters where ${count} x ${width} are needed (truncated)`);
+      const data: string[] = [];
+      for (let k = 0; k < count; k++) data.push(raw.slice(k * width, (k + 1) * width).join('').replace(/\0+$/, ''));
+      variables.set(v.name, { name: v.name, dims: dims.slice(0, -1), shape: shape.slice(0, -1), data });
+    } else {
+      const n = shape.reduce((a, b) => a * b, 1);
+      const data = new Float64Array(n);
+      if (raw.length < n) throw new HydroReadError(file, v.name, `holds ${raw.length} values where its dimensions need ${n} (truncated)`);
+      for (let k = 0; k < n; k++) data[k] = Number(raw[k]);
+      variables.set(v.name, { name: v.name, dims, shape, data });
+    }
+  }
+  return { file, format: reader.version === 'classic format' ? 'NetCDF3 classic' : 'NetCDF3 64-bit offset', variables, dimensions };
+}

@@ -1,0 +1,203 @@
+/**
+ * WAMIT numeric output (.1 radiation, .3 excitation, .hst hydrostatics), nondimensionalised as
+ * WAMIT writes them, with length scale L (ULEN), density rho and gravity g that the files do not
+ * carry (options, stated in a warning):
+ *   .1   PER I J Abar Bbar   A = Abar rho L^k, B = Bbar rho omega L^k   (k = 3, 4 mixed, 5)
+ *        PER = -1: omega = 0 (not used); PER = 0: omega = infinity (Abar only)
+ *   .3   PER BETA I |X| phase Re Im   X = (Re + i Im) rho g L^m  (m = 2 forces, 3 moments)
+ *   .hst I J Cbar   C = Cbar rho g L^k   (k = 2 for 3-3, 3 for 3-4/3-5, 4 for rotations)
+ * WAMIT's axes are Capytaine's (x forward, y port, z up; BETA from +x towards +y) and its time
+ * convention e^{+i omega t}: the excitation is conjugated here into Capytaine's e^{-i omega t}, so
+ * that convention.ts stays the one place where data enter Seakeep's conventions.
+ * Rows with I or J > 6 (generalised modes) are ignored with a warning. I J in .1 are read as
+ * (force mode, motion mode), WAMIT's and BEMIO's meaning; Capytaine 3.0.0's exporter writes
+ * (radiating, influenced), the transpose, which shows only in the (numerically) asymmetric part.
+ */
+import type { ModelWarning } from '../../forceModel.ts';
+import type { CapytaineConventionData } from '../convention.ts';
+import { HydroReadError, MIN_FREQUENCIES } from './errors.ts';
+import { asciiText } from './sniff.ts';
+
+export interface WamitOptions {
+  /** Length scale ULEN used by the run (m); default 1. */
+  readonly lengthScale_m?: number;
+  readonly rho?: number;
+  readonly g?: number;
+  /** Water depth of the run (m); default Infinity. */
+  readonly waterDepth_m?: number;
+}
+
+export interface WamitFiles {
+  readonly radiation: { readonly name: string; readonly bytes: Uint8Array };
+  readonly excitation: { readonly name: string; readonly bytes: Uint8Array } | null;
+  readonly hydrostatics: { readonly name: string; readonly bytes: Uint8Array } | null;
+}
+
+const isTranslation = (i: number) => i < 3;
+
+function intPow(x: number, k: number): number {
+  let out = 1;
+  for (let i = 0; i < k; i++) out *= x;
+  return out;
+}
+
+function radiationExponent(i: number, j: number): number {
+  return (isTranslation(i) ? 0 : 1) + (isTranslation(j) ? 0 : 1) + 3;
+}
+
+function hydrostaticExponent(i: number, j: number): number {
+  return (isTranslation(i) ? 0 : 1) + (isTranslation(j) ? 0 : 1) + 2;
+}
+
+function parseRows(file: string, bytes: Uint8Array, columns: readonly number[]): number[][] {
+  const text = asciiText(bytes);
+  const rows: number[][] = [];
+  text.split(/\r?\n/).forEach((line, n) => {
+    const t = line.trim();
+    if (t.length === 0) return;
+    const fields = t.split(/\s+/);
+    if (!columns.includes(fields.length)) {
+      throw new HydroReadError(file, `line ${n + 1}`, `has ${fields.length} columns, expected ${columns.join(' or ')} (truncated, corrupt or another WAMIT file)`);
+    }
+    const row = fields.map((f) => Number(f.replace(/[dD]/, 'e')));
+    row.forEach((x, c) => {
+      if (!Number.isFinite(x)) throw new HydroReadError(file, `line ${n + 1}`, `column ${c + 1} is not a finite number: '${fields[c]}'`);
+    });
+    rows.push(row);
+  });
+  if (rows.length === 0) throw new HydroReadError(file, null, 'has no data lines');
+  return rows;
+}
+
+function dofIndex(file: string, x: number, line: string): number | null {
+  if (!Number.isInteger(x) || x < 1) throw new HydroReadError(file, line, `mode index ${x} is not a positive integer`);
+  return x <= 6 ? x - 1 : null;
+}
+
+/** Frequencies are keyed by period as written (6 significant digits): omega = 2 pi / PER. */
+function omegaOfPeriod(per: number): number {
+  return (2 * Math.PI) / per;
+}
+
+export function readWamit(files: WamitFiles, options: WamitOptions = {}): CapytaineConventionData {
+  const L = options.lengthScale_m ?? 1;
+  const rho = options.rho ?? 1025;
+  const g = options.g ?? 9.81;
+  const warnings: ModelWarning[] = [];
+  const r = files.radiation.name;
+  warnings.push({
+    code: 'hydro.wamit.scales',
+    message: `WAMIT files carry no density, gravity, length scale or depth: rho = ${rho} kg/m^3, g = ${g} m/s^2, L = ${L} m, depth ${options.waterDepth_m ?? 'infinite'} used to dimensionalise ${[files.radiation, files.excitation, files.hydrostatics].filter((f) => f).map((f) => f!.name).join(', ')}.`,
+  });
+
+  // .1
+  const byPeriod = new Map<number, { a: Float64Array; b: Float64Array; seen: Uint8Array }>();
+  let aInf: Float64Array | null = null;
+  let extraModes = false;
+  parseRows(r, files.radiation.bytes, [4, 5]).forEach((row, n) => {
+    const [per, I, J] = row;
+    const i = dofIndex(r, I, `line ${n + 1}`), j = dofIndex(r, J, `line ${n + 1}`);
+    if (i === null || j === null) { extraModes = true; return; }
+    const scale = rho * intPow(L, radiationExponent(i, j));
+    if (per === -1) return; // omega = 0
+    if (per === 0) {
+      aInf ??= new Float64Array(36);
+      aInf[i * 6 + j] = row[3] * scale;
+      return;
+    }
+    if (!(per > 0)) throw new HydroReadError(r, `line ${n + 1}`, `period ${per} s is neither positive, 0 (infinite frequency) nor -1 (zero frequency)`);
+    if (row.length !== 5) throw new HydroReadError(r, `line ${n + 1}`, `a finite period needs both Abar and Bbar`);
+    let e = byPeriod.get(per);
+    if (!e) { e = { a: new Float64Array(36), b: new Float64Array(36), seen: new Uint8Array(36) }; byPeriod.set(per, e); }
+    e.a[i * 6 + j] = row[3] * scale;
+    e.b[i * 6 + j] = row[4] * scale * omegaOfPeriod(per);
+    e.seen[i * 6 + j] = 1;
+  });
+  if (extraModes) warnings.push({ code: 'hydro.dofs.extra', message: `${r}: modes beyond the six rigid-body ones are ignored.` });
+  const periods = [...byPeriod.keys()].sort((a, b) => b - a); // ascending omega
+  if (periods.length < MIN_FREQUENCIES) throw new HydroReadError(r, 'PER', `only ${periods.length} finite frequencies; at least ${MIN_FREQUENCIES} are needed to fit the radiation memory`);
+  const omega = Float64Array.from(periods, omegaOfPeriod);
+  // Pairs WAMIT left out are zero; a pair present at one frequency must be present at all.
+  const first = byPeriod.get(periods[0])!.seen;
+  for (const per of periods) {
+    const seen = byPeriod.get(per)!.seen;
+    for (let p = 0; p < 36; p++) {
+      if (seen[p] !== first[p]) throw new HydroReadError(r, `PER ${per}`, `mode pair (${Math.floor(p / 6) + 1}, ${(p % 6) + 1}) is present at some periods and missing at others`);
+    }
+  }
+
+  // .3
+  let headings = new Float64Array(0);
+  let excitationOmega = new Float64Array(0);
+  let excitationRe = new Float64Array(0), excitationIm = new Float64Array(0);
+  if (files.excitation) {
+    const x = files.excitation.name;
+    const rows = parseRows(x, files.excitation.bytes, [7]);
+    const pers = new Set<number>(), betas = new Set<number>();
+    for (const row of rows) {
+      if (row[0] <= 0) continue; // zero or infinite frequency: no diffraction
+      pers.add(row[0]);
+      betas.add(row[1]);
+    }
+    const perList = [...pers].sort((a, b) => b - a);
+    const betaList = [...betas].sort((a, b) => a - b);
+    const nw = perList.length, nh = betaList.length;
+    if (nw === 0) throw new HydroReadError(x, 'PER', 'no finite period');
+    excitationOmega = Float64Array.from(perList, omegaOfPeriod);
+    headings = Float64Array.from(betaList, (b) => (b * Math.PI) / 180);
+    excitationRe = new Float64Array(nw * nh * 6);
+    excitationIm = new Float64Array(nw * nh * 6);
+    const seen = new Uint8Array(nw * nh * 6);
+    const wIndex = new Map(perList.map((p, k) => [p, k])), hIndex = new Map(betaList.map((b, k) => [b, k]));
+    rows.forEach((row, n) => {
+      if (row[0] <= 0) return;
+      const d = dofIndex(x, row[2], `line ${n + 1}`);
+      if (d === null) return;
+      const k = (wIndex.get(row[0])! * nh + hIndex.get(row[1])!) * 6 + d;
+      const scale = rho * g * intPow(L, isTranslation(d) ? 2 : 3);
+      excitationRe[k] = row[5] * scale;
+      excitationIm[k] = -row[6] * scale; // e^{+i omega t} -> Capytaine's e^{-i omega t}
+      seen[k] = 1;
+    });
+    for (let k = 0; k < seen.length; k++) {
+      if (!seen[k]) throw new HydroReadError(x, 'PER/BETA', `no line for period ${perList[Math.floor(k / 6 / nh)]} s, heading ${betaList[Math.floor(k / 6) % nh]} deg, mode ${(k % 6) + 1} (the grid must be complete)`);
+    }
+  } else {
+    warnings.push({ code: 'hydro.wamit.noExcitation', message: `${r}: no .3 file given, so the database has no wave excitation.` });
+  }
+
+  // .hst
+  let hydrostaticStiffness: Float64Array | null = null;
+  if (files.hydrostatics) {
+    const h = files.hydrostatics.name;
+    hydrostaticStiffness = new Float64Array(36);
+    for (const [n, row] of parseRows(h, files.hydrostatics.bytes, [3]).entries()) {
+      const i = dofIndex(h, row[0], `line ${n + 1}`), j = dofIndex(h, row[1], `line ${n + 1}`);
+      if (i === null || j === null) continue;
+      hydrostaticStiffness[i * 6 + j] = row[2] * rho * g * intPow(L, hydrostaticExponent(i, j));
+    }
+  }
+
+  return {
+    name: r.replace(/\.1$/, ''),
+    source: `WAMIT files ${[files.radiation, files.excitation, files.hydrostatics].filter((f) => f).map((f) => f!.name).join(', ')}`,
+    rho,
+    g,
+    waterDepth_m: options.waterDepth_m ?? Infinity,
+    rotationCentre_m: [0, 0, 0],
+    omega,
+    addedMass: periods.map((p) => byPeriod.get(p)!.a),
+    radiationDamping: periods.map((p) => byPeriod.get(p)!.b),
+    addedMassInfinite: aInf,
+    excitationOmega,
+    headings,
+    excitationRe,
+    excitationIm,
+    hydrostaticStiffness,
+    inertiaMatrix: null,
+    centreOfGravity_m: null,
+    displacedVolume_m3: null,
+    draft_m: null,
+    warnings,
+  };
+}
