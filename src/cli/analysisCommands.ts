@@ -14,6 +14,9 @@ import { readFileSync, writeFileSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { isMainThread, receiveMessageOnPort, MessageChannel, Worker, workerData, type MessagePort } from 'node:worker_threads';
 import type { CliIo } from './main.ts';
+import { loadHydroOption } from './hydroCommands.ts';
+import { HydroReadError } from '../physics/hydro/readers/errors.ts';
+import type { HydroDatabase } from '../physics/hydro/database.ts';
 import { runDecayAnalysis } from '../physics/analysis/decay.ts';
 import { DOF_NAMES, type DofName } from '../physics/analysis/linearModes.ts';
 import { mooringCurveForScenario } from '../physics/analysis/mooringCurve.ts';
@@ -32,8 +35,8 @@ class ArgError extends Error {}
 
 const COMMON = '[FILE.json | --preset NAME] [--set path=value ...]';
 export const ANALYSIS_USAGE: Readonly<Record<string, string>> = {
-  decay: `usage: npm run simulate -- decay ${COMMON} [--dof heave|roll|pitch|surge|sway|yaw] [--duration S] [--out FILE.csv]`,
-  rao: `usage: npm run simulate -- rao ${COMMON} --heading DEG --omega A:B:STEP|W1,W2,... [--amplitude M] [--jobs N] [--out FILE.csv]`,
+  decay: `usage: npm run simulate -- decay ${COMMON} [--dof heave|roll|pitch|surge|sway|yaw] [--duration S] [--out FILE.csv] [--hydro FILE[,FILE...]]`,
+  rao: `usage: npm run simulate -- rao ${COMMON} --heading DEG --omega A:B:STEP|W1,W2,... [--amplitude M] [--jobs N] [--out FILE.csv] [--hydro FILE[,FILE...]]`,
   'mooring-curve': `usage: npm run simulate -- mooring-curve ${COMMON} [--dof surge|sway] [--offsets A:B:STEP] [--out FILE.csv]`,
 };
 
@@ -93,6 +96,18 @@ function numberOption(o: Map<string, string>, name: string, lo: number, hi: numb
   return v;
 }
 
+/** --hydro FILE[,FILE...]: the database, or null; a bad file is an ArgError naming it. */
+function hydroOption(o: Map<string, string>): HydroDatabase | null {
+  const spec = o.get('hydro');
+  if (spec === undefined) return null;
+  try {
+    return loadHydroOption(spec);
+  } catch (e) {
+    if (e instanceof HydroReadError) throw new ArgError(`--hydro: ${e.message}`);
+    throw e;
+  }
+}
+
 function output(io: CliIo, out: string | undefined, text: string): void {
   if (out) writeFileSync(out, text);
   else io.stdout(text);
@@ -121,11 +136,12 @@ const fmt = (v: number | null | undefined) => (v == null || !Number.isFinite(v) 
 // decay
 
 export const decayCommand = guarded('decay', (args, io) => {
-  const { scenario, options } = parseArgs(args, ['dof', 'duration', 'out']);
+  const { scenario, options } = parseArgs(args, ['dof', 'duration', 'out', 'hydro']);
+  const hydro = hydroOption(options);
   const dofText = options.get('dof');
   if (dofText !== undefined && !(DOF_NAMES as readonly string[]).includes(dofText)) throw new ArgError(`--dof must be one of ${DOF_NAMES.join(', ')}, got '${dofText}'`);
   const duration = numberOption(options, 'duration', 1e-3, 604800, null) ?? undefined;
-  const r = runDecayAnalysis(scenario, { dof: dofText as DofName | undefined, duration });
+  const r = runDecayAnalysis(scenario, { dof: dofText as DofName | undefined, duration, hydro });
   if (!r.ok) return invalidScenario(io, r.issues);
   const d = r.value, m = d.measured, th = d.theory;
   const header = ['dof', 'column', 'equilibrium', 'period_sim_s', 'period_theory_damped_s', 'period_theory_undamped_s', 'period_error',
@@ -244,7 +260,8 @@ export function runRaoCasesParallel(
 }
 
 export const raoCommand = guarded('rao', (args, io) => {
-  const { scenario, options } = parseArgs(args, ['heading', 'omega', 'amplitude', 'jobs', 'out']);
+  const { scenario, options } = parseArgs(args, ['heading', 'omega', 'amplitude', 'jobs', 'out', 'hydro']);
+  const hydro = hydroOption(options);
   const heading = numberOption(options, 'heading', -360, 360, null);
   if (heading === null) throw new ArgError('--heading is required (deg: 180 head seas, 90 beam seas from port)');
   const omegaText = options.get('omega');
@@ -256,10 +273,10 @@ export const raoCommand = guarded('rao', (args, io) => {
   const amplitude = numberOption(options, 'amplitude', 1e-4, 1, 0.01)!;
   const jobs = Math.round(numberOption(options, 'jobs', 1, 256, defaultJobs(omegas.length))!);
   // Validate the first case before starting workers, so a bad scenario exits 2 at once.
-  const first = runRaoCase(scenario, heading, omegas[0], { amplitude, maxSettle: 0, windowCycles: 2 });
+  const first = runRaoCase(scenario, heading, omegas[0], { amplitude, maxSettle: 0, windowCycles: 2, hydro });
   if (!first.ok) return invalidScenario(io, first.issues);
   const progress = omegas.length > 1;
-  const outcomes = runRaoCasesParallel(scenario, heading, omegas, { amplitude }, jobs, (done, total, index) => {
+  const outcomes = runRaoCasesParallel(scenario, heading, omegas, { amplitude, hydro }, jobs, (done, total, index) => {
     if (progress) io.stderr(`rao: ${done}/${total} (omega ${omegas[index]} rad/s)\n`);
   });
   let text = `# seakeep rao: ${['rao', ...args].join(' ')}\n# phase: e^{+i omega t}, relative to the wave elevation at the earth origin; NED signs (heave + down, roll + starboard down, pitch + bow up); td = time domain (least-squares fit), fd = frequency domain of the same linear model\n${raoCsvHeader().join(',')}\n`;

@@ -10,6 +10,9 @@ import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
 import { findParam } from '../physics/scenario/sections.ts';
 import { isPlainObject, parseTextValue, setPath } from '../physics/scenario/validate.ts';
 import { installStatics, runSubcommand, SUBCOMMANDS } from './subcommands.ts';
+import { loadHydroOption } from './hydroCommands.ts';
+import { HydroReadError } from '../physics/hydro/readers/errors.ts';
+import type { HydroDatabase } from '../physics/hydro/database.ts';
 
 export const EXIT_OK = 0;
 export const EXIT_INVALID = 2;
@@ -22,9 +25,10 @@ export interface CliIo {
   stderr(s: string): void;
 }
 
-const USAGE = `usage: npm run simulate -- [FILE.json | --preset NAME] [--set path=value ...] [--duration S] [--out FILE.csv]
+const USAGE = `usage: npm run simulate -- [FILE.json | --preset NAME] [--set path=value ...] [--duration S] [--out FILE.csv] [--hydro FILE[,FILE...]]
        npm run simulate -- line --xf X --zf Z --length L --w W --ea EA [--cb CB]   (one catenary line, JSON)
        npm run simulate -- static [FILE.json | --preset NAME] [--set path=value ...]   (static equilibrium, JSON)
+       npm run simulate -- hydro-info FILE[,FILE...]   (a Capytaine/WAMIT hydrodynamic database, JSON)
        subcommands: ${Object.keys(SUBCOMMANDS).join(', ')}
 presets: ${PRESETS.map((p) => p.name).join(', ')}`;
 
@@ -64,6 +68,7 @@ export function main(argv: readonly string[], io: CliIo): number {
     if (argv.length > 0 && Object.hasOwn(SUBCOMMANDS, argv[0])) return runSubcommand(argv[0], argv.slice(1), io);
     let file: string | null = null, preset: string | null = null, out: string | null = null;
     let duration: number | undefined;
+    let hydroSpec: string | null = null;
     const sets: string[] = [];
     for (let i = 0; i < argv.length; i++) {
       const a = argv[i];
@@ -75,6 +80,7 @@ export function main(argv: readonly string[], io: CliIo): number {
       else if (a === '--preset') preset = next();
       else if (a === '--set') sets.push(next());
       else if (a === '--out') out = next();
+      else if (a === '--hydro') hydroSpec = next();
       else if (a === '--duration') {
         const d = next();
         duration = Number(d);
@@ -84,7 +90,15 @@ export function main(argv: readonly string[], io: CliIo): number {
       else throw new UsageError(`unexpected argument '${a}'`);
     }
     const scenario = loadScenario(file, preset, sets);
-    const prepared = prepareScenario(scenario);
+    let hydro: HydroDatabase | null = null;
+    if (hydroSpec !== null) {
+      try { hydro = loadHydroOption(hydroSpec); } catch (e) {
+        if (e instanceof HydroReadError) { io.stderr(`--hydro: ${e.message}\n`); return EXIT_INVALID; }
+        throw e;
+      }
+      for (const w of hydro.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);
+    }
+    const prepared = prepareScenario(scenario, { hydro });
     if (!prepared.ok) {
       io.stderr(`invalid scenario:\n${prepared.issues.map((i) => `  ${i.path}: ${i.message}`).join('\n')}\n`);
       return EXIT_INVALID;

@@ -8,6 +8,7 @@ import { solveStaticEquilibrium } from '../physics/analysis/statics.ts';
 import { prepareScenario } from '../physics/run.ts';
 import type { CliIo } from './main.ts';
 import { ANALYSIS_SUBCOMMANDS } from './analysisCommands.ts';
+import { hydroInfoCommand } from './hydroCommands.ts';
 
 export type Subcommand = (args: readonly string[], io: CliIo) => number;
 
@@ -108,6 +109,7 @@ export const SUBCOMMANDS: Record<string, Subcommand> = {
   line,
   static: statics,
   ...ANALYSIS_SUBCOMMANDS,
+  'hydro-info': hydroInfoCommand,
 };
 
 export function runSubcommand(name: string, args: readonly string[], io: CliIo): number {

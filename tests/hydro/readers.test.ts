@@ -196,7 +196,7 @@ describe('conversion into Seakeep conventions, checked against physics', () => {
     // (the reader warns of it).
     for (const d of [2, 3, 4]) expectRel(db.addedMassInfinite[d * 7], exact[d * 7], 0.01, 0, `A_inf ${d + 1}${d + 1}`);
     for (const d of [0, 1, 5]) expectRel(db.addedMassInfinite[d * 7], exact[d * 7], 0.06, 0, `A_inf ${d + 1}${d + 1}`);
-    expect(db.warnings.map((w) => w.code)).toContain('hydro.damping.notDecayed');
+    expect(db.warnings.find((w) => w.code === 'hydro.addedMassInfinite.extrapolated')!.message).toMatch(/less accurately for surge, sway, roll, yaw, whose damping has not decayed/);
     // Estimating from zero damping returns the last added mass (no memory to integrate).
     const zero = estimateAddedMassInfinite(raw.omega, raw.addedMass, raw.addedMass.map(() => new Float64Array(36)));
     expect(zero[14]).toBe(raw.addedMass[raw.addedMass.length - 1][14]);

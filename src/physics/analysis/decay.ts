@@ -4,6 +4,7 @@
  * successive peaks, zeta = delta / sqrt(4 pi^2 + delta^2); and runDecayAnalysis, which runs a
  * scenario and puts the linear theory of the same model beside the measured values.
  */
+import type { HydroDatabase } from '../hydro/database.ts';
 import { prepareScenario } from '../run.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { dampedModes, linearSystem, modeOf, DOF_NAMES, type DampedMode, type DofName } from './linearModes.ts';
@@ -65,6 +66,8 @@ export interface DecayAnalysisOptions {
   readonly duration?: number;
   /** Called with the fraction done (0..1) every ~2 % of the run. */
   readonly onProgress?: (fraction: number) => void;
+  /** An imported hydrodynamic database (prepareScenario's `hydro`). */
+  readonly hydro?: HydroDatabase | null;
 }
 
 export interface DecayAnalysis {
@@ -111,7 +114,7 @@ function defaultDof(scenario: unknown): DofName {
  * Pure and synchronous (call it in a worker for a responsive UI).
  */
 export function runDecayAnalysis(scenario: unknown, opts: DecayAnalysisOptions = {}): DecayAnalysisResult {
-  const prepared = prepareScenario(scenario);
+  const prepared = prepareScenario(scenario, { hydro: opts.hydro ?? null });
   if (!prepared.ok) return { ok: false, issues: prepared.issues };
   const built = prepared.value.built;
   const sim = built.simulation;

@@ -104,24 +104,18 @@ export function toHydroDatabase(raw: CapytaineConventionData, options: Conversio
   } else {
     addedMassInfinite = estimateAddedMassInfinite(raw.omega, addedMass, radiationDamping);
     addedMassInfiniteSource = 'extrapolated';
+    // The estimate suffers where B has not decayed by the last frequency (the kernel is truncated).
+    const last = radiationDamping.length - 1;
+    const slow: string[] = [];
+    for (let d = 0; d < 6; d++) {
+      let peak = 0;
+      for (const m of radiationDamping) peak = Math.max(peak, Math.abs(m[d * 7]));
+      if (peak > 0 && Math.abs(radiationDamping[last][d * 7]) > 0.1 * peak) slow.push(DOF_LABELS[d]);
+    }
     warnings.push({
       code: 'hydro.addedMassInfinite.extrapolated',
-      message: `${raw.name}: no omega = infinity in the data; A(infinity) estimated with Ogilvie's relation from ${raw.omega.length} frequencies up to ${raw.omega[raw.omega.length - 1].toPrecision(3)} rad/s.`,
-    });
-  }
-
-  // B must have decayed by the last frequency for the memory kernel (and Ogilvie's A_inf) to hold.
-  const last = radiationDamping.length - 1;
-  const slow: string[] = [];
-  for (let d = 0; d < 6; d++) {
-    let peak = 0;
-    for (const m of radiationDamping) peak = Math.max(peak, Math.abs(m[d * 7]));
-    if (last >= 0 && peak > 0 && Math.abs(radiationDamping[last][d * 7]) > 0.1 * peak) slow.push(`${DOF_LABELS[d]} ${(Math.abs(radiationDamping[last][d * 7]) / peak * 100).toFixed(0)} %`);
-  }
-  if (slow.length > 0) {
-    warnings.push({
-      code: 'hydro.damping.notDecayed',
-      message: `${raw.name}: the radiation damping has not decayed at the last frequency ${raw.omega[last].toPrecision(3)} rad/s (of its peak: ${slow.join(', ')}); the memory kernel is truncated there.`,
+      message: `${raw.name}: no omega = infinity in the data; A(infinity) estimated with Ogilvie's relation from ${raw.omega.length} frequencies up to ${raw.omega[last].toPrecision(3)} rad/s`
+        + (slow.length ? `, less accurately for ${slow.join(', ')}, whose damping has not decayed there.` : '.'),
     });
   }
 

@@ -1,0 +1,87 @@
+/** The CLI's hydrodynamic-database plumbing: hydro-info and --hydro on run and decay. */
+import { mkdtempSync, writeFileSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, it } from 'vitest';
+import { main, EXIT_INVALID, EXIT_OK } from '../../src/cli/main.ts';
+import type { HydroSummary } from '../../src/physics/hydro/summary.ts';
+
+const ref = (name: string) => fileURLToPath(new URL(`../reference/bem/${name}`, import.meta.url));
+
+function run(args: string[]) {
+  let out = '', err = '';
+  const code = main(args, { stdout: (s) => { out += s; }, stderr: (s) => { err += s; } });
+  return { code, out, err };
+}
+
+describe('hydro-info', () => {
+  it('prints the summary of a Capytaine file as JSON: DOFs, ranges, A_inf source, fit order and R^2 per pair', () => {
+    const r = run(['hydro-info', ref('barge_T3.nc')]);
+    expect(r.code).toBe(EXIT_OK);
+    const s = JSON.parse(r.out) as HydroSummary;
+    expect(s.dofs).toEqual(['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw']);
+    expect(s.frequencies).toEqual({ count: 40, min_rad_s: 0.1, max_rad_s: 4 });
+    expect(s.headings.values_deg).toEqual([0, 180, 225, 270, 315]);
+    expect(s.addedMassInfiniteSource).toBe('file');
+    expect(s.fit).not.toBeNull();
+    const heave = s.fit!.pairs.find((p) => p.pair === 'heave-heave')!;
+    expect(heave.order).toBeGreaterThanOrEqual(2);
+    expect(heave.r2A).toBeGreaterThanOrEqual(0.99);
+    expect(heave.r2B).toBeGreaterThanOrEqual(0.99);
+    expect(s.warnings.map((w) => w.code)).toContain('hydro.headings.partial');
+    expect(r.err).not.toMatch(/REFERENCE_LIST/);
+  });
+
+  it('takes a WAMIT set separated by commas, and gives the same ranges', () => {
+    const r = run(['hydro-info', ['barge_T3.1', 'barge_T3.3', 'barge_T3.hst'].map(ref).join(',')]);
+    expect(r.code).toBe(EXIT_OK);
+    const s = JSON.parse(r.out) as HydroSummary;
+    expect(s.frequencies.count).toBe(40);
+    expect(s.hasHydrostaticStiffness).toBe(true);
+    expect(s.warnings.map((w) => w.code)).toContain('hydro.wamit.scales');
+  });
+
+  it('refuses a missing file, a file of another format and no argument, naming the file (exit 2)', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'seakeep-hydro-'));
+    const bad = join(dir, 'scenario.nc');
+    writeFileSync(bad, '{"vessel": {}}');
+    expect(run(['hydro-info', join(dir, 'missing.nc')])).toMatchObject({ code: EXIT_INVALID, err: expect.stringMatching(/missing\.nc: cannot be read/) });
+    expect(run(['hydro-info', bad])).toMatchObject({ code: EXIT_INVALID, err: expect.stringMatching(/scenario\.nc: format not recognised/) });
+    expect(run(['hydro-info'])).toMatchObject({ code: EXIT_INVALID });
+  });
+});
+
+describe('--hydro on the run and decay commands', () => {
+  it('a run with an imported database writes rows and carries the reader\'s warnings in the CSV trailer', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'seakeep-hydro-'));
+    const out = join(dir, 'run.csv');
+    const r = run(['--preset', 'free-heave', '--hydro', ref('barge_T3.nc'), '--duration', '2', '--out', out]);
+    expect(r.code).toBe(EXIT_OK);
+    const csv = readFileSync(out, 'utf8');
+    expect(csv.split('\n').filter((l) => /^\d/.test(l)).length).toBeGreaterThan(10);
+    expect(csv).toMatch(/warning hydro\.headings\.partial/);
+  });
+
+  it('a bad --hydro file stops the run before it starts, naming the file (exit 2)', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'seakeep-hydro-'));
+    const bad = join(dir, 'truncated.nc');
+    writeFileSync(bad, readFileSync(ref('barge_T3.nc')).subarray(0, 5000));
+    const r = run(['--preset', 'free-heave', '--hydro', bad, '--duration', '2']);
+    expect(r.code).toBe(EXIT_INVALID);
+    expect(r.err).toMatch(/--hydro: truncated\.nc/);
+    expect(r.out).toBe('');
+    const d = run(['decay', '--preset', 'free-heave', '--hydro', bad]);
+    expect(d.code).toBe(EXIT_INVALID);
+    expect(d.err).toMatch(/decay: --hydro: truncated\.nc/);
+  });
+
+  it('decay uses the imported database (its heave period differs from the closed-form model\'s)', () => {
+    const withDb = run(['decay', '--preset', 'free-heave', '--hydro', ref('barge_T3.nc'), '--duration', '40']);
+    const closed = run(['decay', '--preset', 'free-heave', '--duration', '40']);
+    expect(withDb.code).toBe(EXIT_OK);
+    expect(closed.code).toBe(EXIT_OK);
+    const period = (csv: string) => Number(csv.trim().split('\n').pop()!.split(',')[3]);
+    expect(Math.abs(period(withDb.out) / period(closed.out) - 1)).toBeGreaterThan(0.01);
+  });
+});
