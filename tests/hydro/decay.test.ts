@@ -6,6 +6,7 @@ import { describe, expect, it } from 'vitest';
 import { prepareScenario } from '../../src/physics/run.ts';
 import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
 import { syntheticDatabase } from './synthetic.ts';
+import { builtinBargeDatabase } from '../../src/physics/hydro/builtin.ts';
 
 export function decayRecord(db: HydroDatabase, radiation: 'state-space' | 'convolution', initial: Record<string, number>, column: string, duration = 60): { t: number[]; y: number[]; steps: number } {
   const prepared = prepareScenario({
@@ -45,6 +46,20 @@ describe('free decay: state-space memory against direct convolution (synthetic d
       // The memory damps (potential roll damping is small, so only "less" is asserted).
       const late = Math.max(...ss.y.slice(-100).map(Math.abs));
       expect(late).toBeLessThan(0.99 * a0);
+    });
+  }
+});
+
+describe('free decay: state-space memory against direct convolution (built-in barge database, T = 3 m)', () => {
+  const builtin = builtinBargeDatabase(3.0);
+  for (const c of CASES) {
+    it(`${c.dof}: the records agree within 1 % of the initial amplitude over 60 s`, () => {
+      const ss = decayRecord(builtin, 'state-space', c.initial, c.column);
+      const cv = decayRecord(builtin, 'convolution', c.initial, c.column);
+      const a0 = Math.abs(ss.y[0]);
+      let worst = 0;
+      for (let k = 0; k < ss.y.length; k++) worst = Math.max(worst, Math.abs(ss.y[k] - cv.y[k]));
+      expect(worst / a0).toBeLessThan(0.01);
     });
   }
 });

@@ -54,4 +54,5 @@ describe('no spurious drift of the free barge', () => {
   checkDrift('closed form', () => null, { hydrodynamics: { model: 'closed-form' } });
   const db = syntheticDatabase();
   checkDrift('BEM (synthetic database)', () => db, {});
+  checkDrift('BEM (built-in barge database)', () => null, { hydrodynamics: { model: 'bem' } });
 });

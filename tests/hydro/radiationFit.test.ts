@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { R2_TARGET, MAX_ORDER, cosineTransformKernel, fitRadiation, fitSummary, fittedAB, pairImpulseResponse } from '../../src/physics/hydro/radiationFit.ts';
 import { analyticKernel, syntheticDatabase, SYNTHETIC_KERNELS } from './synthetic.ts';
+import { builtinBargeDatabase } from '../../src/physics/hydro/builtin.ts';
 
 const db = syntheticDatabase();
 const fit = fitRadiation(db);
@@ -73,5 +74,42 @@ describe('state-space fit of the radiation kernel', () => {
   it('warns when B has not decayed at the last frequency', () => {
     const short = syntheticDatabase({ omega: Float64Array.from({ length: 20 }, (_, k) => 0.1 + 0.05 * k) });
     expect(fitRadiation(short).warnings.some((w) => w.code === 'hydro.damping_not_decaying')).toBe(true);
+  });
+});
+
+describe('state-space fit of the built-in barge database (T = 3 m)', () => {
+  const bdb = builtinBargeDatabase(3.0);
+  const bfit = fitRadiation(bdb);
+  const col = (i: number, j: number, which: 'A' | 'B') => Float64Array.from(bdb.omega, (_, k) => (which === 'A' ? bdb.addedMass[k] : bdb.radiationDamping[k])[i * 6 + j]);
+
+  it('every significant pair reaches R^2 >= 0.99 for A and B with stable poles, order <= 10', () => {
+    expect(bfit.pairs.length).toBeGreaterThanOrEqual(8);
+    for (const p of bfit.pairs) {
+      expect(p.order).toBeLessThanOrEqual(MAX_ORDER);
+      expect(p.r2A, `A${p.i + 1}${p.j + 1}`).toBeGreaterThanOrEqual(R2_TARGET);
+      expect(p.r2B, `B${p.i + 1}${p.j + 1}`).toBeGreaterThanOrEqual(R2_TARGET);
+      for (const r of p.realPoles) expect(r).toBeLessThan(0);
+      for (const c of p.complexPoles) expect(c.re).toBeLessThan(0);
+    }
+    expect(bfit.warnings.some((w) => w.code === 'hydro.fit_r2' || w.code === 'hydro.fit_failed')).toBe(false);
+  });
+
+  // The data stop at 4 rad/s where B44 is still 13 % of its peak: a transform cut there rings
+  // (period 2 pi/4 s, amplitude ~ (2/pi) B(4)/t), so the reference continues above 4 rad/s with
+  // the fitted B^ up to 40 rad/s; below 4 rad/s it is the data.
+  it('the heave, roll and pitch impulse responses match the cosine-transform kernel within 5 % of its peak over 0.5-30 s', () => {
+    for (const p of bfit.pairs.filter((q) => q.i === q.j && [2, 3, 4].includes(q.i))) {
+      const Bd = col(p.i, p.j, 'B');
+      const Ainf = bdb.addedMassInfinite[p.i * 7];
+      const wTail = Array.from({ length: 720 }, (_, k) => 4.05 + 0.05 * k);
+      const om = Float64Array.from([...bdb.omega, ...wTail]);
+      const B = Float64Array.from([...Bd, ...wTail.map((w) => fittedAB(p, Ainf, w).B)]);
+      const ref = (t: number) => cosineTransformKernel(om, B, t);
+      let peak = 0;
+      for (let t = 0; t <= 30; t += 0.05) peak = Math.max(peak, Math.abs(ref(t)));
+      for (let t = 0.5; t <= 30; t += 0.25) {
+        expect(Math.abs(pairImpulseResponse(p, t) - ref(t)), `K${p.i + 1}${p.j + 1}(${t})`).toBeLessThanOrEqual(0.05 * peak);
+      }
+    }
   });
 });

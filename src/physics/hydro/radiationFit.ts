@@ -12,7 +12,7 @@
  *  2. roots of Q (Durand-Kerner), unstable ones reflected into the left half plane;
  *  3. residues for those fixed poles by linear least squares, rows weighted so that the residual
  *     is (B - B^)/std(B) and (A - A^)/std(A), with K(0) = 0 as a heavily weighted row;
- *  4. the order is raised from 2 until both R^2(A) and R^2(B) >= R2_GOAL (0.999), at most
+ *  4. the order is raised from 2 until both R^2(A) and R^2(B) >= R2_GOAL (0.9999), at most
  *     MAX_ORDER; the best order is kept (accuracy is not monotonic in the order). The acceptance
  *     criterion is R2_TARGET = 0.99 (issue 11, Perez & Fossen): a pair below it gets a warning.
  *     The stricter goal costs a few states and keeps the pointwise error of A and B small, which
@@ -26,7 +26,9 @@ import type { HydroDatabase } from './database.ts';
 import { cos, exp, sin } from '../detmath.ts';
 
 export const R2_TARGET = 0.99;
-export const R2_GOAL = 0.999;
+export const R2_GOAL = 0.9999;
+/** Sanathanan-Koerner re-weighting passes of the denominator fit. */
+const SK_ITERATIONS = 6;
 export const MIN_ORDER = 2;
 export const MAX_ORDER = 10;
 /**
@@ -124,7 +126,7 @@ function polynomialRoots(c: Float64Array): { re: number; im: number }[] {
     re[k] = 0.5 * radius * cos(a);
     im[k] = 0.5 * radius * sin(a);
   }
-  for (let it = 0; it < 2000; it++) {
+  for (let it = 0; it < 400; it++) {
     let change = 0;
     for (let k = 0; k < n; k++) {
       // Horner for Q(z_k).
@@ -148,7 +150,7 @@ function polynomialRoots(c: Float64Array): { re: number; im: number }[] {
       re[k] -= qr; im[k] -= qi;
       change = Math.max(change, Math.abs(qr) + Math.abs(qi));
     }
-    if (change < 1e-14 * radius) break;
+    if (change < 1e-12 * radius) break;
   }
   const out: { re: number; im: number }[] = [];
   for (let k = 0; k < n; k++) out.push({ re: re[k], im: im[k] });
@@ -279,7 +281,7 @@ function fitDenominator(d: PairData, n: number, w0: number, scale: number, wB: n
   const N = d.omega.length;
   const unknowns = (n - 1) + n; // p_1..p_{n-1}, q_0..q_{n-1}
   let q: Float64Array | null = null;
-  for (let iter = 0; iter < 12; iter++) {
+  for (let iter = 0; iter < SK_ITERATIONS; iter++) {
     const rows: Float64Array[] = [];
     const rhs: number[] = [];
     for (let k = 0; k < N; k++) {

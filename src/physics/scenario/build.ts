@@ -16,6 +16,7 @@ import type { HydroDatabase } from '../hydro/database.ts';
 import type { HydroModelKind, RadiationKind } from '../hydro/spec.ts';
 import { RadiationMemory, fitRadiation } from '../hydro/radiationFit.ts';
 import { ConvolutionRadiation } from '../hydro/convolution.ts';
+import { BUILTIN_DRAFT_MAX_M, BUILTIN_DRAFT_MIN_M, builtinBargeDatabase } from '../hydro/builtin.ts';
 import { BemExcitationModel } from '../hydro/bemExcitation.ts';
 import { WaveLoadModel } from '../waves/waveLoads.ts';
 
@@ -86,10 +87,13 @@ export function particularsOf(v: ScenarioValues, env: Environment) {
 }
 
 /** The database for model 'bem': the imported one, else the built-in barge's at this draft. */
-function resolveDatabase(model: HydroModelKind, options: BuildOptions, _draft: number): { db: HydroDatabase | null; issue?: ValidationIssue } {
+function resolveDatabase(model: HydroModelKind, options: BuildOptions, draft: number): { db: HydroDatabase | null; issue?: ValidationIssue } {
   if (options.hydro) return { db: options.hydro };
   if (model !== 'bem') return { db: null };
-  return { db: null, issue: { path: 'hydrodynamics.model', message: 'hydrodynamics.model = "bem" needs a hydrodynamic database: none was given and no built-in database is available' } };
+  if (!(draft >= BUILTIN_DRAFT_MIN_M && draft <= BUILTIN_DRAFT_MAX_M)) {
+    return { db: null, issue: { path: 'hydrodynamics.model', message: `hydrodynamics.model = "bem": the loading gives a draft of ${draft.toFixed(3)} m, outside the built-in barge database's ${BUILTIN_DRAFT_MIN_M}-${BUILTIN_DRAFT_MAX_M} m; change the loading, choose "closed-form" or import a database` } };
+  }
+  return { db: builtinBargeDatabase(draft) };
 }
 
 export function buildSimulation(scenario: ValidScenario, sectionBuilders: readonly SectionBuilder[] = [], options: BuildOptions = {}): BuildResult {
