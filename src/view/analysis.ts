@@ -11,7 +11,7 @@ import type { Controller } from 'lil-gui';
 import uPlot from 'uplot';
 import {
   assertNever, RAO_DOF_ORDER, RAO_PLOT_DOFS, type AnalysisResult, type DecayAnalysisData, type DecayDof, type FromWorker,
-  type RaoAnalysisData, type RaoPoint, type ToWorker,
+  type HydroFitCurve, type HydroUploadFile, type RaoAnalysisData, type RaoPoint, type ToWorker,
 } from '../worker/protocol.ts';
 import { download } from './share.ts';
 import { spawnSimWorker } from './spawnWorker.ts';
@@ -102,6 +102,11 @@ export class AnalysisView {
   private raoPoints: RaoPoint[] = [];
   private raoHeading = 180;
   private chart: uPlot | null = null;
+  /** The uploaded hydrodynamic database (sent to the analysis worker too) and its fit curves. */
+  private hydroFiles: readonly HydroUploadFile[] | null = null;
+  private hydroCurves: readonly HydroFitCurve[] = [];
+  private readonly hydroUi = { pair: 'heave-heave' };
+  private hydroPairController: Controller | null = null;
   private readonly ui = { dof: 'largest offset', duration: '', heading: '180', omega: '0.3:1.5:0.1', plotDof: 'heave' as PlotDof };
   private readonly errors: Record<'duration' | 'heading' | 'omega', HTMLElement>;
   private readonly runButtons: Controller[] = [];
@@ -154,6 +159,10 @@ export class AnalysisView {
     this.runButtons.push(decayBtn, raoBtn);
     this.cancelButton.disable();
     this.csvButton.disable();
+    this.hydroPairController = tag(f.add(this.hydroUi, 'pair', ['heave-heave']).name('database pair'), 'analysis.hydroPair', 'Diagonal DOF pair of the uploaded hydrodynamic database to plot.');
+    const hydroBtn = f.add({ plot: () => this.showHydroFit() }, 'plot').name('Plot A, B vs fitted model');
+    hydroBtn.domElement.dataset.action = 'plot-hydro';
+    hydroBtn.domElement.title = 'Added mass and radiation damping of the uploaded database beside its state-space radiation fit.';
     dur.onFinishChange(() => this.checkDuration());
     head.onFinishChange(() => this.checkHeading());
     om.onFinishChange(() => this.checkOmega());
@@ -219,6 +228,7 @@ export class AnalysisView {
     if (this.worker) return this.worker;
     const w = spawnSimWorker();
     w.onmessage = (e: MessageEvent<FromWorker>) => this.onMessage(e.data);
+    if (this.hydroFiles) w.postMessage({ type: 'hydro', id: 0, files: this.hydroFiles } satisfies ToWorker);
     w.onerror = (e) => {
       e.preventDefault();
       this.dropWorker();
@@ -343,11 +353,64 @@ export class AnalysisView {
         return;
       case 'loaded': case 'invalid': case 'rows': case 'events': case 'failed': case 'live-applied': case 'live-rejected': case 'csv':
         return; // playback messages: not sent to the analysis worker's page side
+      case 'hydro-loaded': case 'hydro-error':
+        return; // the page reports the upload from the playback worker's answer
       case 'error':
         if (this.running) this.finish(msg.message, false);
         return;
       default: assertNever(msg);
     }
+  }
+
+  // ---------------------------------------------------------------------------------------------
+  // Hydrodynamic database
+
+  /** The database the page uploaded (null: none): the analyses use it, the plot shows its fit. */
+  setHydro(files: readonly HydroUploadFile[] | null, curves: readonly HydroFitCurve[]): void {
+    this.hydroFiles = files;
+    this.hydroCurves = curves;
+    this.worker?.postMessage({ type: 'hydro', id: 0, files } satisfies ToWorker);
+    const pairs = curves.map((c) => c.pair);
+    if (this.hydroPairController) {
+      this.hydroPairController = this.hydroPairController.options(pairs.length ? pairs : ['heave-heave']);
+      if (pairs.length && !pairs.includes(this.hydroUi.pair)) this.hydroPairController.setValue(pairs.includes('heave-heave') ? 'heave-heave' : pairs[0]);
+    }
+  }
+
+  private showHydroFit(): void {
+    const c = this.hydroCurves.find((x) => x.pair === this.hydroUi.pair);
+    this.box.hidden = false;
+    this.box.dataset.kind = 'hydro';
+    this.table.replaceChildren();
+    this.destroyChart();
+    if (!c) {
+      this.title.textContent = 'Hydrodynamic database';
+      this.status.textContent = 'Upload a hydrodynamic database first (Scenario: Upload hydrodynamic database).';
+      return;
+    }
+    const rot = (n: string) => ['roll', 'pitch', 'yaw'].includes(n);
+    const [a, b] = c.pair.split('-');
+    const units = rot(a) && rot(b) ? ['kg m^2', 'N m s'] : rot(a) || rot(b) ? ['kg m', 'N s'] : ['kg', 'N s/m'];
+    this.title.textContent = `Database ${c.pair}: A and B beside the fitted radiation model`;
+    this.status.textContent = 'Points: the database; lines: the state-space fit (A = A_inf + Re K/(i omega), B = Re K).';
+    const data = [c.omega, c.A, c.Afit, c.B, c.Bfit];
+    this.chart = new uPlot({
+      title: `${c.pair}`, width: this.chartWidth(), height: 240,
+      scales: { x: { time: false }, A: {}, B: {} },
+      axes: [
+        { label: 'omega (rad/s)', size: 30, labelSize: 14 },
+        { scale: 'A', label: `A (${units[0]})`, size: 70, labelSize: 14 },
+        { scale: 'B', label: `B (${units[1]})`, side: 1, size: 70, labelSize: 14, grid: { show: false } },
+      ],
+      legend: { show: true, live: false }, cursor: { show: false },
+      series: [
+        { label: 'omega (rad/s)' },
+        { label: 'A database', scale: 'A', stroke: '#4363d8', width: 0, paths: () => null, points: { show: true, size: 6, stroke: '#4363d8', fill: '#4363d8' } },
+        { label: 'A fit', scale: 'A', stroke: '#4363d8', width: 2, points: { show: false } },
+        { label: 'B database', scale: 'B', stroke: '#e6194b', width: 0, paths: () => null, points: { show: true, size: 6, stroke: '#e6194b', fill: '#e6194b' } },
+        { label: 'B fit', scale: 'B', stroke: '#e6194b', width: 2, points: { show: false } },
+      ],
+    }, data as unknown as uPlot.AlignedData, this.chartBox);
   }
 
   // ---------------------------------------------------------------------------------------------

@@ -8,7 +8,7 @@ import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
 import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
 import { ALL_PARAMS, findParam, validate } from '../physics/scenario/sections.ts';
 import { scenarioToJson, setPath } from '../physics/scenario/validate.ts';
-import { assertNever, type FromWorker, type RunInfo, type ToWorker } from '../worker/protocol.ts';
+import { assertNever, type FromWorker, type HydroFitCurve, type HydroSummary, type HydroUploadFile, type RunInfo, type ToWorker } from '../worker/protocol.ts';
 import { AnalysisView } from './analysis.ts';
 import { exportCliCsv, exportRecordedCsv, SCENARIO_FILE } from './exports.ts';
 import { el, Hud } from './hud.ts';
@@ -17,7 +17,8 @@ import { PlaybackClock, SimLink } from './playback.ts';
 import { Plots } from './plots.ts';
 import { Probe } from './probe.ts';
 import { SeakeepScene } from './scene.ts';
-import { download, hashOf, loadStored, pickFile, scenarioFromHash, store as storeScenario } from './share.ts';
+import { download, hashOf, loadStored, pickFile, pickFiles, scenarioFromHash, store as storeScenario } from './share.ts';
+import { checkHydroFileSize, HydroReadError } from '../physics/hydro/readers/errors.ts';
 import { RowStore } from './store.ts';
 
 export { cliCommand, CSV_FILE, SCENARIO_FILE } from './exports.ts';
@@ -63,6 +64,10 @@ export class App {
   private readonly plots: Plots;
   private readonly panel: Panel;
   private readonly analysis: AnalysisView;
+  /** The accepted hydrodynamic database's files (each worker reads them itself), and an upload in flight. */
+  private hydroFiles: readonly HydroUploadFile[] | null = null;
+  private hydroPending: { id: number; files: readonly HydroUploadFile[] } | null = null;
+  private hydroId = 0;
   private readonly hud = new Hud();
   private readonly probe: Probe;
   private sampleRow = new Float64Array(0);
@@ -87,10 +92,11 @@ export class App {
       play: () => this.play(), pause: () => this.pause(), stop: () => this.stop(), reset: () => this.reset(),
       setSpeed: (s) => this.setSpeed(s), setFollow: (on) => { this.scene.follow = on; },
       preset: (name) => this.applyPreset(name), defaults: () => this.adopt({}, 'defaults'),
-      exportCsv: () => exportCliCsv(this.runningScenario, this.rows, this.displayT, this.hud),
+      exportCsv: () => exportCliCsv(this.runningScenario, this.rows, this.displayT, this.hud, this.hydroFiles),
       exportRecorded: () => { if (this.rows && this.info) exportRecordedCsv({ rows: this.rows, info: this.info, scenario: this.runningScenario, warnings: this.warnings, events: this.events, failure: this.failure }); },
       downloadScenario: () => download(SCENARIO_FILE, JSON.stringify(this.panelScenario, null, 2) + '\n', 'application/json'),
       uploadScenario: () => { void this.upload(); },
+      uploadHydro: () => { void this.uploadHydro(); },
       copyLink: () => { void this.copyLink(); },
     });
     this.panelScenario = this.initialScenario();
@@ -157,6 +163,46 @@ export class App {
     let parsed: unknown;
     try { parsed = JSON.parse(f.text); } catch (e) { this.hud.banner(`${f.name} is not valid JSON: ${(e as Error).message}`, false); return; }
     this.adopt(parsed, 'upload');
+  }
+
+  /**
+   * Upload hydrodynamic database: one Capytaine .nc, or WAMIT .1 (+ .3, .hst) picked together.
+   * Sizes are checked before reading; the worker reads, converts and fits them, and the run is
+   * reloaded with the database only once it is accepted (a refusal leaves the run as it is).
+   */
+  private async uploadHydro(): Promise<void> {
+    const picked = await pickFiles('.nc,.h5,.hdf5,.1,.3,.hst,application/x-netcdf');
+    if (picked.length === 0) return;
+    try {
+      for (const f of picked) checkHydroFileSize(f.name, f.size);
+    } catch (e) {
+      if (e instanceof HydroReadError) { this.hud.banner(`Hydrodynamic database refused: ${e.message}`, false); return; }
+      throw e;
+    }
+    let files: HydroUploadFile[];
+    try {
+      files = await Promise.all(picked.map(async (f) => ({ name: f.name, bytes: await f.arrayBuffer() })));
+    } catch (e) {
+      this.hud.banner(`Could not read ${picked.map((f) => f.name).join(', ')}: ${(e as Error).message}`, false);
+      return;
+    }
+    this.hydroPending = { id: ++this.hydroId, files };
+    this.hud.toast(`Reading ${files.map((f) => f.name).join(', ')}...`);
+    this.post({ type: 'hydro', id: this.hydroId, files });
+  }
+
+  private hydroAccepted(summary: HydroSummary, curves: readonly HydroFitCurve[]): void {
+    const files = this.hydroPending?.files ?? null;
+    this.hydroPending = null;
+    this.hydroFiles = files;
+    this.analysis.setHydro(files, curves);
+    const s = summary;
+    const fit = s.fit ? `; radiation fit ${s.fit.pairs.length} pairs, ${s.fit.stateCount} states, orders ${s.fit.pairs.map((p) => `${p.pair} ${p.order} (R2 A ${p.r2A}, B ${p.r2B})`).join(', ')}` : '';
+    this.panel.showHydroSummary(`${s.name}: ${s.dofs.length} DOFs; omega ${s.frequencies.min_rad_s}-${s.frequencies.max_rad_s} rad/s (${s.frequencies.count}); `
+      + `headings ${s.headings.values_deg.join(', ')} deg; A_inf from ${s.addedMassInfiniteSource === 'file' ? 'the file' : 'extrapolation'}${fit}.`
+      + (s.warnings.length ? ` Warnings: ${s.warnings.map((w) => w.message).join(' ')}` : ''));
+    this.hud.toast(`Hydrodynamic database ${s.name} in use: the run restarts with it.`);
+    this.reset();
   }
 
   private persist(): void {
@@ -261,6 +307,15 @@ export class App {
       case 'live-rejected':
         if (msg.epoch !== this.epoch) return;
         for (const i of msg.issues) this.panel.showError(i.path, i.message);
+        return;
+      case 'hydro-loaded':
+        if (!this.hydroPending || msg.id !== this.hydroPending.id || !msg.summary) return;
+        this.hydroAccepted(msg.summary, msg.curves);
+        return;
+      case 'hydro-error':
+        if (!this.hydroPending || msg.id !== this.hydroPending.id) return;
+        this.hydroPending = null;
+        this.hud.banner(`Hydrodynamic database refused: ${msg.message}`, false);
         return;
       case 'csv': return; // answered by export workers only
       case 'analysis-progress': case 'analysis-result': case 'analysis-error':

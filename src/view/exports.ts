@@ -4,7 +4,7 @@
  */
 import { csvPreamble, csvRow, csvTrailer } from '../physics/output/csv.ts';
 import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
-import type { FromWorker, RunInfo, ToWorker } from '../worker/protocol.ts';
+import type { FromWorker, HydroUploadFile, RunInfo, ToWorker } from '../worker/protocol.ts';
 import type { Hud } from './hud.ts';
 import { download } from './share.ts';
 import type { RowStore } from './store.ts';
@@ -22,7 +22,7 @@ export function cliCommand(duration: number): string {
 let exportId = 0;
 
 /** Re-runs `scenario` in a separate worker exactly as the CLI does, to the played time (or its duration). */
-export function exportCliCsv(scenario: Record<string, unknown>, rows: RowStore | null, displayT: number, hud: Hud): void {
+export function exportCliCsv(scenario: Record<string, unknown>, rows: RowStore | null, displayT: number, hud: Hud, hydro: readonly HydroUploadFile[] | null = null): void {
   const sim = scenario.simulation as Record<string, unknown> | undefined;
   let duration = Number(sim?.duration_s);
   if (rows && rows.length > 1) {
@@ -43,6 +43,7 @@ export function exportCliCsv(scenario: Record<string, unknown>, rows: RowStore |
     hud.toast(`Exported ${CSV_FILE}: identical to "npm run ${command}" with ${SCENARIO_FILE} from Download scenario JSON.`);
   };
   w.onerror = (e) => { e.preventDefault(); w.terminate(); hud.banner(`Export failed: ${e.message}`, false); };
+  if (hydro) w.postMessage({ type: 'hydro', id, files: hydro } satisfies ToWorker);
   const msg: ToWorker = { type: 'export', id, scenario, duration, command };
   w.postMessage(msg);
 }

@@ -23,6 +23,7 @@ export interface PanelActions {
   exportRecorded(): void;
   downloadScenario(): void;
   uploadScenario(): void;
+  uploadHydro(): void;
   copyLink(): void;
 }
 
@@ -78,10 +79,11 @@ export class Panel {
       'Export recorded CSV': () => a.exportRecorded(),
       'Download scenario JSON': () => a.downloadScenario(),
       'Upload scenario JSON': () => a.uploadScenario(),
+      'Upload hydrodynamic database': () => a.uploadHydro(),
       'Copy share link': () => a.copyLink(),
       'All defaults': () => a.defaults(),
     };
-    const ids = ['export-csv', 'export-recorded', 'download-scenario', 'upload-scenario', 'copy-link', 'defaults'];
+    const ids = ['export-csv', 'export-recorded', 'download-scenario', 'upload-scenario', 'upload-hydro', 'copy-link', 'defaults'];
     (Object.keys(fileActions) as (keyof typeof fileActions)[]).forEach((k, i) => { file.add(fileActions, k).domElement.dataset.action = ids[i]; });
 
     const folders = new Map<string, GUI>();
@@ -94,6 +96,19 @@ export class Panel {
       }
       this.addParam(folder, p);
     }
+  }
+
+  /** The summary of the uploaded hydrodynamic database, under the Scenario folder's buttons. */
+  showHydroSummary(text: string): void {
+    let box = this.gui.domElement.querySelector<HTMLElement>('#hydro-summary');
+    if (!box) {
+      box = document.createElement('div');
+      box.id = 'hydro-summary';
+      box.className = 'sk-hydro-summary';
+      const upload = this.gui.domElement.querySelector('[data-action="upload-hydro"]');
+      (upload ?? this.gui.domElement).after(box);
+    }
+    box.textContent = text;
   }
 
   private addParam(folder: GUI, p: ParamSpec): void {

@@ -75,3 +75,22 @@ export function pickFile(accept: string): Promise<{ name: string; text: string }
     input.click();
   });
 }
+
+/** Asks for one or more files (a hydrodynamic database: one .nc, or WAMIT .1/.3/.hst); their File objects, unread. */
+export function pickFiles(accept: string): Promise<File[]> {
+  return new Promise((resolve) => {
+    const input = document.createElement('input');
+    input.type = 'file';
+    input.accept = accept;
+    input.multiple = true;
+    input.id = 'sk-upload-hydro';
+    input.hidden = true;
+    input.addEventListener('change', () => {
+      const files = [...(input.files ?? [])];
+      input.remove();
+      resolve(files);
+    });
+    document.body.appendChild(input);
+    input.click();
+  });
+}

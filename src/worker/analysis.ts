@@ -8,6 +8,7 @@
 import { amplitudePhase, raoCsvHeader, raoCsvRow, runDecayAnalysis, runRaoCase } from '../physics/analysis/index.ts';
 import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 import type { HostEnv } from './host.ts';
+import type { HydroDatabase } from '../physics/hydro/database.ts';
 import { assertNever, type DecayAnalysisData, type RaoPoint, type ToWorker } from './protocol.ts';
 
 export type AnalysisRequest = Extract<ToWorker, { type: 'analyse-decay' | 'analyse-rao' | 'cancel-analysis' }>;
@@ -32,7 +33,7 @@ function issuesText(issues: readonly ValidationIssue[]): string {
 export class AnalysisRunner {
   private job: Job | null = null;
 
-  constructor(private readonly env: HostEnv) {}
+  constructor(private readonly env: HostEnv, private readonly hydro: () => HydroDatabase | null = () => null) {}
 
   /** True while an RAO sweep has cases left. */
   get busy(): boolean { return this.job !== null; }
@@ -77,7 +78,7 @@ export class AnalysisRunner {
     let lastPosted = -1;
     try {
       const r = runDecayAnalysis(msg.scenario, {
-        dof: msg.dof, duration: msg.duration,
+        dof: msg.dof, duration: msg.duration, hydro: this.hydro(),
         onProgress: (fraction) => {
           if (fraction - lastPosted < 0.02 && fraction < 1) return;
           lastPosted = fraction;
@@ -112,7 +113,7 @@ export class AnalysisRunner {
       return;
     }
     const base = (typeof msg.scenario === 'object' && msg.scenario !== null ? msg.scenario : {}) as Record<string, unknown>;
-    const opts = msg.amplitude !== undefined ? { amplitude: msg.amplitude } : {};
+    const opts = { ...(msg.amplitude !== undefined ? { amplitude: msg.amplitude } : {}), hydro: this.hydro() };
     const job: Job = { id, cancelled: false, timer: null };
     this.job = job;
     const points: RaoPoint[] = [];

@@ -12,12 +12,13 @@
 import type { ForceModel, ModelWarning } from '../physics/forceModel.ts';
 import { MooringSystem } from '../physics/mooring/system.ts';
 import { prepareScenario, runToCsv, type Prepared } from '../physics/run.ts';
+import type { HydroDatabase } from '../physics/hydro/database.ts';
 import { findParam } from '../physics/scenario/sections.ts';
 import { SteadyLoad } from '../physics/steadyLoad.ts';
 import { Sea } from '../physics/waves/sea.ts';
 import { AnalysisRunner } from './analysis.ts';
 import {
-  assertNever, type FromWorker, type MooringData, type RunInfo, type SeaData, type ToWorker,
+  assertNever, type FromWorker, type HydroUploadFile, type MooringData, type RunInfo, type SeaData, type ToWorker,
 } from './protocol.ts';
 
 export interface HostEnv {
@@ -57,12 +58,52 @@ export class SimHost {
   /** Analyses (the page sends them to a worker instance of their own). */
   private readonly analysis: AnalysisRunner;
 
+  /** The uploaded hydrodynamic database, used by every load, export and analysis; null: none. */
+  private hydro: HydroDatabase | null = null;
+  private queue: ToWorker[] | null = null;
+
   constructor(private readonly env: HostEnv) {
-    this.analysis = new AnalysisRunner(env);
+    this.analysis = new AnalysisRunner(env, () => this.hydro);
+  }
+
+  /**
+   * Reads and fits the uploaded database (the readers and their parsers are imported only now).
+   * On any refusal the previous database stays, and so does the running simulation.
+   */
+  private loadHydro(id: number, files: readonly HydroUploadFile[] | null): void {
+    if (files === null) {
+      this.hydro = null;
+      this.env.post({ type: 'hydro-loaded', id, summary: null, curves: [] });
+      return;
+    }
+    const work = async () => {
+      const { readHydroDatabase } = await import('../physics/hydro/readers/index.ts');
+      const { fitRadiation, fitSummary } = await import('../physics/hydro/radiationFit.ts');
+      const { summarizeDatabase, hydroFitCurves } = await import('../physics/hydro/summary.ts');
+      const db = await readHydroDatabase(files.map((f) => ({ name: f.name, bytes: new Uint8Array(f.bytes) })));
+      const fit = fitRadiation(db);
+      return { db, summary: summarizeDatabase(db, fitSummary(fit)), curves: hydroFitCurves(db, fit) };
+    };
+    this.queue ??= [];
+    const release = () => {
+      const waiting = this.queue ?? [];
+      this.queue = null;
+      for (const m of waiting) this.handle(m);
+    };
+    work().then(({ db, summary, curves }) => {
+      this.hydro = db;
+      this.env.post({ type: 'hydro-loaded', id, summary, curves });
+      release();
+    }, (e: unknown) => {
+      this.env.post({ type: 'hydro-error', id, message: e instanceof Error ? e.message : String(e) });
+      release();
+    });
   }
 
   /** Entry point for every message from the page. Never throws. */
   handle(msg: ToWorker): void {
+    // While a database is being read, later messages wait for it (a load after an upload must use it).
+    if (this.queue && msg.type !== 'hydro') { this.queue.push(msg); return; }
     try {
       this.dispatch(msg);
     } catch (e) {
@@ -74,6 +115,7 @@ export class SimHost {
 
   private dispatch(msg: ToWorker): void {
     switch (msg.type) {
+      case 'hydro': this.loadHydro(msg.id, msg.files); return;
       case 'load': this.load(msg.epoch, msg.scenario); return;
       case 'play': {
         const r = this.current(msg.epoch);
@@ -101,7 +143,7 @@ export class SimHost {
       }
       case 'live': this.live(msg.epoch, msg.scenario); return;
       case 'export': {
-        const prepared = prepareScenario(msg.scenario);
+        const prepared = prepareScenario(msg.scenario, { hydro: this.hydro });
         if (!prepared.ok) {
           this.env.post({ type: 'csv', id: msg.id, text: '', failure: prepared.issues.map((i) => `${i.path}: ${i.message}`).join('; ') });
           return;
@@ -127,7 +169,7 @@ export class SimHost {
   private load(epoch: number, scenario: unknown): void {
     this.stopTimer();
     this.run = null;
-    const prepared = prepareScenario(scenario);
+    const prepared = prepareScenario(scenario, { hydro: this.hydro });
     if (!prepared.ok) {
       this.env.post({ type: 'invalid', epoch, issues: prepared.issues });
       return;
@@ -157,7 +199,7 @@ export class SimHost {
   private live(epoch: number, scenario: unknown): void {
     const r = this.current(epoch);
     if (!r) return;
-    const fresh = prepareScenario(scenario);
+    const fresh = prepareScenario(scenario, { hydro: this.hydro });
     if (!fresh.ok) { this.env.post({ type: 'live-rejected', epoch, issues: fresh.issues }); return; }
     const before = flatten(r.scenario), after = flatten(fresh.value.scenarioJson);
     const applied: string[] = [], needsReset: string[] = [];

@@ -11,6 +11,9 @@
  * output rows, sampled from the dense output on the fixed grid k * output_interval_s.
  */
 import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
+import type { HydroFitCurve, HydroSummary } from '../physics/hydro/summary.ts';
+
+export type { HydroFitCurve, HydroSummary };
 import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 import type { DofName } from '../physics/analysis/linearModes.ts';
 
@@ -146,8 +149,20 @@ export type AnalysisResult =
   | { readonly kind: 'decay'; readonly decay: DecayAnalysisData }
   | { readonly kind: 'rao'; readonly rao: RaoAnalysisData };
 
+/** One uploaded hydrodynamic file, its bytes as they are (the worker detects the format). */
+export interface HydroUploadFile {
+  readonly name: string;
+  readonly bytes: ArrayBuffer;
+}
+
 /** Page -> worker. */
 export type ToWorker =
+  /**
+   * Read a hydrodynamic database (one Capytaine file, or WAMIT .1/.3/.hst) and use it for every
+   * later load, export and analysis; null goes back to the scenario's own model. Replies
+   * 'hydro-loaded' or 'hydro-error'; the running simulation is not touched either way.
+   */
+  | { readonly type: 'hydro'; readonly id: number; readonly files: readonly HydroUploadFile[] | null }
   /** Validate and build the scenario, go to its initial state, paused. Replies 'loaded' or 'invalid'. */
   | { readonly type: 'load'; readonly epoch: number; readonly scenario: unknown }
   /** Start (or continue) playing; `from` is the page's playhead (s), the worker stays a little ahead of it. */
@@ -171,6 +186,9 @@ export type ToWorker =
 
 /** Worker -> page. */
 export type FromWorker =
+  /** The database is in use (summary null: cleared); curves: diagonal A, B beside the fitted model. */
+  | { readonly type: 'hydro-loaded'; readonly id: number; readonly summary: HydroSummary | null; readonly curves: readonly HydroFitCurve[] }
+  | { readonly type: 'hydro-error'; readonly id: number; readonly message: string }
   | { readonly type: 'loaded'; readonly epoch: number; readonly info: RunInfo }
   | { readonly type: 'invalid'; readonly epoch: number; readonly issues: readonly ValidationIssue[] }
   | {

@@ -4,6 +4,7 @@
  */
 import type { ModelWarning } from '../forceModel.ts';
 import { HYDRO_DOFS, type HydroDatabase } from './database.ts';
+import { fittedAB, type RadiationFit } from './radiationFit.ts';
 
 export interface HydroFitPairSummary {
   readonly pair: string;
@@ -75,4 +76,34 @@ export function summarizeDatabase(db: HydroDatabase, fit: FitLike | null = null)
       : null,
     warnings: [...db.warnings, ...(fit ? fit.warnings : [])],
   };
+}
+
+/** A(omega), B(omega) of one diagonal pair beside the fitted radiation model, for plotting. */
+export interface HydroFitCurve {
+  readonly pair: string;
+  readonly omega: readonly number[];
+  readonly A: readonly number[];
+  readonly B: readonly number[];
+  readonly Afit: readonly number[];
+  readonly Bfit: readonly number[];
+}
+
+/** The diagonal pairs that were fitted, data and model at the database's frequencies. */
+export function hydroFitCurves(db: HydroDatabase, fit: RadiationFit): HydroFitCurve[] {
+  const out: HydroFitCurve[] = [];
+  for (const p of fit.pairs) {
+    if (p.i !== p.j) continue;
+    const k = p.i * 7;
+    const omega = Array.from(db.omega);
+    const model = omega.map((w) => fittedAB(p, db.addedMassInfinite[k], w));
+    out.push({
+      pair: pairName(p.i, p.j),
+      omega,
+      A: db.addedMass.map((m) => m[k]),
+      B: db.radiationDamping.map((m) => m[k]),
+      Afit: model.map((m) => m.A),
+      Bfit: model.map((m) => m.B),
+    });
+  }
+  return out;
 }

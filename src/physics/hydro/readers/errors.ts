@@ -16,3 +16,11 @@ export const MAX_HYDRO_FILE_BYTES = 64 * 1024 * 1024;
 
 /** Fewest finite frequencies a database may have (a radiation fit and Ogilvie's A_inf need a spread). */
 export const MIN_FREQUENCIES = 8;
+
+/** Refuses a file by its size alone (call before reading it whole, e.g. from fs.stat or File.size). */
+export function checkHydroFileSize(name: string, size: number): void {
+  if (size > MAX_HYDRO_FILE_BYTES) {
+    throw new HydroReadError(name, null, `${size} bytes is above the ${MAX_HYDRO_FILE_BYTES} byte (${MAX_HYDRO_FILE_BYTES / 1048576} MiB) limit for a hydrodynamic database`);
+  }
+  if (size === 0) throw new HydroReadError(name, null, 'is empty');
+}

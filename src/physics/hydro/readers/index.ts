@@ -7,12 +7,12 @@
 import type { HydroDatabase } from '../database.ts';
 import { toHydroDatabase, type ConversionOptions } from '../convention.ts';
 import { capytaineFromNc } from './capytaine.ts';
-import { HydroReadError, MAX_HYDRO_FILE_BYTES } from './errors.ts';
+import { checkHydroFileSize, HydroReadError } from './errors.ts';
 import { sniffFormat, type HydroFormat } from './sniff.ts';
 import { readWamit, type WamitOptions } from './wamit.ts';
 import type { NcDataset } from './ncModel.ts';
 
-export { HydroReadError, MAX_HYDRO_FILE_BYTES } from './errors.ts';
+export { checkHydroFileSize, HydroReadError, MAX_HYDRO_FILE_BYTES } from './errors.ts';
 export { sniffFormat, type HydroFormat } from './sniff.ts';
 
 export interface HydroFileInput {
@@ -28,14 +28,6 @@ function toBytes(input: Uint8Array | string): Uint8Array {
   const out = new Uint8Array(input.length);
   for (let i = 0; i < input.length; i++) out[i] = input.charCodeAt(i) & 0xff;
   return out;
-}
-
-/** Refuses a file by its size alone (call before reading it whole, e.g. from fs.stat or File.size). */
-export function checkHydroFileSize(name: string, size: number): void {
-  if (size > MAX_HYDRO_FILE_BYTES) {
-    throw new HydroReadError(name, null, `${size} bytes is above the ${MAX_HYDRO_FILE_BYTES} byte (${MAX_HYDRO_FILE_BYTES / 1048576} MiB) limit for a hydrodynamic database`);
-  }
-  if (size === 0) throw new HydroReadError(name, null, 'is empty');
 }
 
 /** The NetCDF parsers (jsfive, netcdfjs wrappers): heavy, so loaded on demand. */
