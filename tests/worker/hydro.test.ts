@@ -1,0 +1,62 @@
+/** The worker's 'hydro' message, driven through SimHost from Node (no Web Worker). */
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, it } from 'vitest';
+import { presetScenario } from '../../src/physics/scenario/presets.ts';
+import { SimHost } from '../../src/worker/host.ts';
+import type { FromWorker, ToWorker } from '../../src/worker/protocol.ts';
+
+const bytesOf = (name: string) => {
+  const b = readFileSync(fileURLToPath(new URL(`../reference/bem/${name}`, import.meta.url)));
+  return b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer;
+};
+
+function harness() {
+  const out: FromWorker[] = [];
+  const host = new SimHost({ post: (m) => out.push(m), now: () => 0, setTimer: () => 0, clearTimer: () => {} });
+  const send = (m: ToWorker) => host.handle(m);
+  const next = async (type: FromWorker['type']) => {
+    for (let i = 0; i < 400 && !out.some((m) => m.type === type); i++) await new Promise((r) => setTimeout(r, 25));
+    return out.find((m) => m.type === type);
+  };
+  return { out, send, next };
+}
+
+describe('hydro in the worker host', () => {
+  it('reads and fits an uploaded file, and a load sent meanwhile waits for it and runs with it', async () => {
+    const h = harness();
+    h.send({ type: 'hydro', id: 3, files: [{ name: 'barge_T3.nc', bytes: bytesOf('barge_T3.nc') }] });
+    h.send({ type: 'load', epoch: 1, scenario: presetScenario('free-heave') });
+    expect(h.out.some((m) => m.type === 'loaded')).toBe(false); // queued behind the read
+    const loaded = await h.next('hydro-loaded');
+    expect(loaded && loaded.type === 'hydro-loaded' && loaded.id).toBe(3);
+    if (loaded?.type !== 'hydro-loaded') throw new Error('no hydro-loaded');
+    expect(loaded.summary?.frequencies.count).toBe(40);
+    const heave = loaded.curves.find((c) => c.pair === 'heave-heave')!;
+    expect(heave.omega.length).toBe(40);
+    // The fitted model reproduces the data it was fitted to (R^2 >= 0.99 is the fit's own criterion).
+    const r2 = (y: readonly number[], f: readonly number[]) => {
+      const mean = y.reduce((a, b) => a + b, 0) / y.length;
+      return 1 - y.reduce((s, v, i) => s + (v - f[i]) * (v - f[i]), 0) / y.reduce((s, v) => s + (v - mean) * (v - mean), 0);
+    };
+    expect(r2(heave.A, heave.Afit)).toBeGreaterThan(0.99);
+    expect(r2(heave.B, heave.Bfit)).toBeGreaterThan(0.99);
+    const order = h.out.map((m) => m.type);
+    expect(order.indexOf('hydro-loaded')).toBeLessThan(order.indexOf('loaded'));
+    expect(order).toContain('loaded');
+  });
+
+  it('a refused file answers hydro-error naming the file, and the previous database and run stay', async () => {
+    const h = harness();
+    h.send({ type: 'load', epoch: 1, scenario: presetScenario('free-heave') });
+    expect(h.out.some((m) => m.type === 'loaded')).toBe(true);
+    const before = h.out.length;
+    h.send({ type: 'hydro', id: 4, files: [{ name: 'half.nc', bytes: bytesOf('barge_T3.nc').slice(0, 3000) }] });
+    const err = await h.next('hydro-error');
+    expect(err?.type === 'hydro-error' && err.message).toMatch(/^half\.nc/);
+    expect(h.out.slice(before).map((m) => m.type)).toEqual(['hydro-error']);
+    h.send({ type: 'hydro', id: 5, files: null });
+    const cleared = h.out[h.out.length - 1];
+    expect(cleared).toEqual({ type: 'hydro-loaded', id: 5, summary: null, curves: [] });
+  });
+});
