@@ -80,7 +80,15 @@ export class SimHost {
       const { readHydroDatabase } = await import('../physics/hydro/readers/index.ts');
       const { fitRadiation, fitSummary } = await import('../physics/hydro/radiationFit.ts');
       const { summarizeDatabase, hydroFitCurves } = await import('../physics/hydro/summary.ts');
-      const db = await readHydroDatabase(files.map((f) => ({ name: f.name, bytes: new Uint8Array(f.bytes) })));
+      // jsfive reports attributes it does not decode (NetCDF4's REFERENCE_LIST, unused) on console.warn.
+      const warn = console.warn;
+      console.warn = (...a: unknown[]) => { if (!/^Attribute .* type not implemented/.test(String(a[0]))) warn(...a); };
+      let db;
+      try {
+        db = await readHydroDatabase(files.map((f) => ({ name: f.name, bytes: new Uint8Array(f.bytes) })));
+      } finally {
+        console.warn = warn;
+      }
       const fit = fitRadiation(db);
       return { db, summary: summarizeDatabase(db, fitSummary(fit)), curves: hydroFitCurves(db, fit) };
     };
