@@ -78,7 +78,7 @@ describe('--hydro on the run and decay commands', () => {
 
   it('decay uses the imported database (its heave period differs from the closed-form model\'s)', () => {
     const withDb = run(['decay', '--preset', 'free-heave', '--hydro', ref('barge_T3.nc'), '--duration', '40']);
-    const closed = run(['decay', '--preset', 'free-heave', '--duration', '40']);
+    const closed = run(['decay', '--preset', 'free-heave', '--set', 'hydrodynamics.model=closed-form', '--duration', '40']);
     expect(withDb.code).toBe(EXIT_OK);
     expect(closed.code).toBe(EXIT_OK);
     const period = (csv: string) => Number(csv.trim().split('\n').pop()!.split(',')[3]);
