@@ -10,6 +10,7 @@ which also reads this script's JSON output.
 Usage (2 shared cores: be nice):
   OMP_NUM_THREADS=1 nice -n 10 python3 scripts/bem/barge.py time          # one frequency, sizing
   OMP_NUM_THREADS=1 nice -n 10 python3 scripts/bem/barge.py builtin       # the built-in data file
+  python3 scripts/bem/barge.py compact                                     # re-compact it (no solve)
   OMP_NUM_THREADS=1 nice -n 10 python3 scripts/bem/barge.py reference     # test files, tests/reference/bem/
 Needs: pip install capytaine==3.0.0 netCDF4
 """
@@ -106,6 +107,63 @@ def ordered(ds, name, dims):
     return ds[name].transpose(*dims)
 
 
+# Compaction of the data file (it ships in the worker bundle): entries below 1e-6 of their scale
+# are written as 0 (they vanish by the box's symmetry and are solver noise: ~1e-9 relative), and
+# every number with 6 significant digits in its shortest form.
+ZERO_BELOW = 1e-6
+
+
+def compact_draft(t):
+    for key in ("added_mass", "radiation_damping"):
+        m = np.array(t[key], dtype=float).reshape(-1, 6, 6)
+        diag = np.abs(m[:, range(6), range(6)]).max(axis=0)
+        m[np.abs(m) < ZERO_BELOW * np.sqrt(np.outer(diag, diag))[None]] = 0.0
+        t[key] = m.ravel().tolist()
+    m = np.array(t["added_mass_infinite"], dtype=float).reshape(6, 6)
+    d = np.abs(np.diag(m))
+    m[np.abs(m) < ZERO_BELOW * np.sqrt(np.outer(d, d))] = 0.0
+    t["added_mass_infinite"] = m.ravel().tolist()
+    re = np.array(t["excitation_re"], dtype=float).reshape(-1, len(HEADINGS_DEG), 6)
+    im = np.array(t["excitation_im"], dtype=float).reshape(-1, len(HEADINGS_DEG), 6)
+    scale = np.sqrt(re ** 2 + im ** 2).max(axis=(0, 1))
+    re[np.abs(re) < ZERO_BELOW * scale] = 0.0
+    im[np.abs(im) < ZERO_BELOW * scale] = 0.0
+    t["excitation_re"], t["excitation_im"] = re.ravel().tolist(), im.ravel().tolist()
+
+
+def short(v):
+    """The shortest text of v to 6 significant digits."""
+    a = f"{v:.6g}"
+    b = repr(float(a))
+    b = b[:-2] if b.endswith(".0") else b
+    return min(a, b, key=len)
+
+
+def write_json(path, obj):
+    def enc(o):
+        if isinstance(o, float):
+            return "Infinity" if o == np.inf else short(o)
+        if isinstance(o, dict):
+            return "{" + ",".join(json.dumps(k) + ":" + enc(v) for k, v in o.items()) + "}"
+        if isinstance(o, (list, tuple)):
+            return "[" + ",".join(enc(v) for v in o) + "]"
+        return json.dumps(o)
+    with open(path, "w") as f:
+        f.write(enc(obj))
+
+
+def cmd_compact():
+    """Rewrites the data file with the compaction above (idempotent; builtin writes it so too)."""
+    path = os.path.join(ROOT, "src", "physics", "hydro", "builtin", "barge.json")
+    with open(path) as f:
+        out = json.load(f)
+    for t in out["drafts"]:
+        compact_draft(t)
+    out["provenance"]["compaction"] = f"entries below {ZERO_BELOW:g} of their scale written as 0; 6 significant digits"
+    write_json(path, out)
+    print("wrote", path, os.path.getsize(path), "bytes")
+
+
 def cmd_builtin():
     t_start = time.time()
     drafts = []
@@ -169,8 +227,10 @@ def cmd_builtin():
     }
     path = os.path.join(ROOT, "src", "physics", "hydro", "builtin", "barge.json")
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w") as f:
-        json.dump(out, f, separators=(",", ":"))
+    for t in out["drafts"]:
+        compact_draft(t)
+    out["provenance"]["compaction"] = f"entries below {ZERO_BELOW:g} of their scale written as 0; 6 significant digits"
+    write_json(path, out)
     print("wrote", path, os.path.getsize(path), "bytes;", f"total {time.time() - t_start:.0f} s")
 
 
@@ -235,4 +295,4 @@ def cmd_reference():
 
 
 if __name__ == "__main__":
-    {"time": cmd_time, "builtin": cmd_builtin, "reference": cmd_reference}[sys.argv[1]]()
+    {"time": cmd_time, "builtin": cmd_builtin, "reference": cmd_reference, "compact": cmd_compact}[sys.argv[1]]()

@@ -114,6 +114,7 @@ describe('the same solve through every format', () => {
   it('the built-in data (same mesh, JSON with 6 significant digits) agree with the NetCDF4 reader at T = 3 m to 1e-5', async () => {
     const a = await nc4();
     const b = builtinBargeDatabase(3.0);
+    const dofMax = [0, 1, 2, 3, 4, 5].map((d) => Math.max(...Array.from(a.excitationRe).map((re, i) => (i % 6 === d ? Math.hypot(re, a.excitationIm[i]) : 0))));
     a.omega.forEach((w, k) => {
       const j = Array.from(b.omega).findIndex((x) => Math.abs(x - w) < 1e-9);
       expect(j).toBeGreaterThanOrEqual(0);
@@ -123,7 +124,9 @@ describe('the same solve through every format', () => {
       for (const beta of [0, 180, 225, 270, 315]) {
         for (let d = 0; d < 6; d++) {
           const xa = X(a, k, ih(a, beta), d), xb = X(b, j, ih(b, beta), d);
-          const s = Math.max(Math.hypot(xa.re, xa.im), 1e-6 * Math.abs(X(a, k, ih(a, beta), 2).re));
+          // 1e-5 relative, or 1e-6 of the DOF's largest excitation absolute (1e-5 x 0.1): the data
+          // file writes entries below 1e-6 of that as 0.
+          const s = Math.max(Math.hypot(xa.re, xa.im), 0.1 * dofMax[d]);
           expectRel(xb.re, xa.re, 1e-5, s, `ReX w ${w} beta ${beta} dof ${d}`);
           expectRel(xb.im, xa.im, 1e-5, s, `ImX w ${w} beta ${beta} dof ${d}`);
         }

@@ -39,13 +39,18 @@ interface BargeFile {
   readonly drafts: readonly BargeDraft[];
 }
 
-const FILE = bargeFile as unknown as BargeFile;
+// Nothing here reads the file at module load: a bundle that imports this module only for the
+// constants (the page's main thread, through the scenario sections) can then drop the 0.8 MB data.
+const file = (): BargeFile => bargeFile as unknown as BargeFile;
 
-export const BUILTIN_DRAFT_MIN_M = FILE.drafts[0].draft_m;
-export const BUILTIN_DRAFT_MAX_M = FILE.drafts[FILE.drafts.length - 1].draft_m;
-/** Drafts at which the BEM was solved (m). */
-export const BUILTIN_DRAFTS_M: readonly number[] = FILE.drafts.map((d) => d.draft_m);
-export const BUILTIN_PROVENANCE = FILE.provenance;
+/** Drafts at which the BEM was solved (m); builtinBargeDatabase checks them against the file. */
+export const BUILTIN_DRAFTS_M: readonly number[] = [1.5, 2.0, 2.5, 3.0, 3.5];
+export const BUILTIN_DRAFT_MIN_M = 1.5;
+export const BUILTIN_DRAFT_MAX_M = 3.5;
+
+export function builtinProvenance(): BargeFile['provenance'] {
+  return file().provenance;
+}
 
 function lerp(a: readonly number[], b: readonly number[], t: number): Float64Array {
   const out = new Float64Array(a.length);
@@ -73,7 +78,11 @@ export function builtinBargeDatabase(draft_m: number): HydroDatabase {
       `built-in barge BEM database: draft ${draft_m} m is outside the computed range ${BUILTIN_DRAFT_MIN_M}-${BUILTIN_DRAFT_MAX_M} m; ` +
       'change the loading, or choose hydrodynamics.model = "closed-form" or an imported database.');
   }
+  const FILE = file();
   const drafts = FILE.drafts;
+  if (drafts.length !== BUILTIN_DRAFTS_M.length || drafts.some((d, k) => d.draft_m !== BUILTIN_DRAFTS_M[k])) {
+    throw new Error(`built-in barge BEM database: builtin/barge.json holds drafts ${drafts.map((d) => d.draft_m).join(', ')} m, not the ${BUILTIN_DRAFTS_M.join(', ')} m this module states`);
+  }
   let i = 0;
   while (i < drafts.length - 2 && draft_m > drafts[i + 1].draft_m) i++;
   const lo = drafts[i], hi = drafts[i + 1] ?? drafts[i];
