@@ -17,7 +17,9 @@ import { PlaybackClock, SimLink } from './playback.ts';
 import { Plots } from './plots.ts';
 import { Probe } from './probe.ts';
 import { SeakeepScene } from './scene.ts';
-import { download, hashOf, loadStored, pickFile, pickFiles, scenarioFromHash, store as storeScenario } from './share.ts';
+import { download, hashOf, loadStored, pickFiles, pickScenarioFile, scenarioFromHash, store as storeScenario } from './share.ts';
+import { RECORD_MAX_BYTES, RECORD_MAX_ROWS, safeText, sizeText } from '../physics/scenario/limits.ts';
+import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 import { checkHydroFileSize, HydroReadError } from '../physics/hydro/readers/errors.ts';
 import { RowStore } from './store.ts';
 
@@ -51,6 +53,7 @@ export class App {
   private wantPlay = false;
   private displayT = 0;
   private lagging = false;
+  private droppingNoticed = false;
   private failure: string | null = null;
   private events: SimulationEvent[] = [];
   private warnings: ModelWarning[] = [];
@@ -120,17 +123,17 @@ export class App {
   // Scenario sources
 
   private initialScenario(): Record<string, unknown> {
-    const sources: [string, () => unknown][] = [
+    const sources: [string, () => ReturnType<typeof loadStored>][] = [
       ['the link', () => scenarioFromHash(location.hash)],
       ['the saved scenario', () => loadStored()],
     ];
     for (const [what, get] of sources) {
-      let raw: unknown;
-      try { raw = get(); } catch (e) { this.hud.banner(`Could not read ${what}: ${(e as Error).message}. Using the defaults.`, false); continue; }
-      if (raw === null || raw === undefined) continue;
-      const v = validate(raw);
+      const read = get();
+      if (read === null) continue;
+      if (!read.ok) { this.hud.banner(`Could not read ${what}: ${issueText(read.issues)}. Using the defaults.`, false); continue; }
+      const v = validate(read.value);
       if (v.ok) return scenarioToJson(v.scenario);
-      this.hud.banner(`The scenario in ${what} is invalid and was not loaded: ${v.issues.map((i) => i.message).join('; ')}`, false);
+      this.hud.banner(`The scenario in ${what} is invalid and was not loaded: ${issueText(v.issues)}`, false);
     }
     const v = validate({});
     if (!v.ok) throw new Error('default scenario invalid');
@@ -141,7 +144,7 @@ export class App {
   private adopt(raw: unknown, label: string): boolean {
     const v = validate(raw);
     if (!v.ok) {
-      this.hud.banner(`Scenario refused: ${v.issues.map((i) => i.message).join('; ')}`, false);
+      this.hud.banner(`Scenario refused: ${issueText(v.issues)}`, false);
       return false;
     }
     this.panelScenario = scenarioToJson(v.scenario);
@@ -158,11 +161,10 @@ export class App {
   }
 
   private async upload(): Promise<void> {
-    const f = await pickFile('.json,application/json');
+    const f = await pickScenarioFile();
     if (!f) return;
-    let parsed: unknown;
-    try { parsed = JSON.parse(f.text); } catch (e) { this.hud.banner(`${f.name} is not valid JSON: ${(e as Error).message}`, false); return; }
-    this.adopt(parsed, 'upload');
+    if (!f.result.ok) { this.hud.banner(`${safeText(f.name)} was not loaded: ${issueText(f.result.issues)}`, false); return; }
+    this.adopt(f.result.value, 'upload');
   }
 
   /**
@@ -206,7 +208,7 @@ export class App {
   }
 
   private persist(): void {
-    storeScenario(this.panelScenario);
+    if (!storeScenario(this.panelScenario)) this.hud.toast('The scenario could not be saved in this browser (storage full, disabled or over its limit); the link still holds it.');
     history.replaceState(null, '', `${location.pathname}${location.search}${hashOf(this.panelScenario)}`);
   }
 
@@ -262,6 +264,8 @@ export class App {
     this.failure = null;
     this.lagging = false;
     this.displayT = 0;
+    // A new scenario clears the banner of the last run's failure (not a refusal of an input).
+    this.hud.clearRunBanner();
     this.post({ type: 'load', epoch: this.epoch, scenario });
   }
 
@@ -277,12 +281,16 @@ export class App {
       case 'invalid':
         if (msg.epoch !== this.epoch) return;
         this.state = 'invalid';
-        this.hud.banner(`The scenario cannot run: ${msg.issues.map((i) => i.message).join('; ')}`, false);
+        this.hud.banner(`The scenario cannot run: ${issueText(msg.issues)}`, false, true);
         for (const i of msg.issues) this.panel.showError(i.path, i.message);
         return;
       case 'rows':
         if (msg.epoch !== this.epoch || !this.rows) return;
         if (msg.count > 0) this.rows.append(msg.data, msg.count);
+        if (this.rows.dropped > 0 && !this.droppingNoticed) {
+          this.droppingNoticed = true;
+          this.hud.toast(`The record is full (${this.rows.capacity} rows, ${sizeText(this.rows.capacity * this.rows.columns * 8)}): the oldest rows are now dropped; plots and Export recorded CSV keep the latest ${this.rows.capacity}.`);
+        }
         this.lagging = msg.lagging;
         return;
       case 'events':
@@ -296,7 +304,8 @@ export class App {
         this.displayT = this.currentTime(performance.now());
         this.state = 'failed';
         this.failure = msg.message;
-        this.hud.banner(`Integration stopped at t = ${msg.t.toFixed(3)} s: ${msg.message}. The rows up to it are kept (plots, Export recorded CSV).`, true);
+        // The core's message already says where it stopped ('integration stopped at t = ...').
+        this.hud.banner(`${/^integration stopped/i.test(msg.message) ? capitalise(msg.message) : `Integration stopped at t = ${msg.t.toFixed(3)} s: ${msg.message}`}. The rows up to it are kept (plots, Export recorded CSV).`, true, true);
         return;
       case 'live-applied':
         if (msg.epoch !== this.epoch) return;
@@ -330,7 +339,9 @@ export class App {
   private setRun(info: RunInfo): void {
     this.info = info;
     this.runningScenario = deepClone(info.scenario);
-    this.rows = new RowStore(info.channels);
+    // The record is held below RECORD_MAX_BYTES whatever the number of columns (many mooring lines).
+    this.rows = new RowStore(info.channels, Math.max(1000, Math.min(RECORD_MAX_ROWS, Math.floor(RECORD_MAX_BYTES / (8 * info.channels.length)))));
+    this.droppingNoticed = false;
     this.sampleRow = new Float64Array(info.channels.length);
     this.cols = Object.fromEntries(info.channels.map((c, i) => [c, i]));
     const nLines = info.mooring?.lines.length ?? 0;
@@ -394,7 +405,7 @@ export class App {
     this.state = 'crashed';
     this.failure = message;
     this.link.terminate();
-    this.hud.banner(`${message}. The recorded rows are kept. Restart starts a fresh worker.`, true);
+    this.hud.banner(`${message}. The recorded rows are kept. Restart starts a fresh worker.`, true, true);
   }
 
   private setSpeed(s: number): void {
@@ -489,4 +500,13 @@ export class App {
       analysis: () => this.analysis.debugState(),
     };
   }
+}
+
+/** Issues as one line, each with its field: 'mooring.lines[2].length_m: must be ...'. */
+function issueText(issues: readonly ValidationIssue[]): string {
+  return issues.map((i) => (i.path && i.path !== '(scenario)' ? `${i.path}: ${i.message}` : i.message)).join('; ');
+}
+
+function capitalise(s: string): string {
+  return s.charAt(0).toUpperCase() + s.slice(1);
 }

@@ -53,13 +53,21 @@ export class Hud {
     }
   }
 
-  banner(text: string, restart: boolean): void {
+  /** Whether the banner shows a failure of the current run (which the next scenario clears). */
+  private bannerIsRun = false;
+
+  /** The one banner; `run` marks a failure of the current run, cleared by clearRunBanner. */
+  banner(text: string, restart: boolean, run = false): void {
+    this.bannerIsRun = run;
     el('banner-text').textContent = text;
     el('banner-restart').hidden = !restart;
     el('banner').hidden = false;
   }
 
   hideBanner(): void { el('banner').hidden = true; }
+
+  /** A new scenario: hides the banner if it shows the last run's failure (a refused input stays). */
+  clearRunBanner(): void { if (this.bannerIsRun) this.hideBanner(); }
 
   toast(text: string): void {
     const t = el('toast');
