@@ -15,7 +15,7 @@ import { readNetcdf4 } from '../physics/hydro/readers/hdf5.ts';
 import { readNetcdf3 } from '../physics/hydro/readers/netcdf3.ts';
 import { fitRadiation, fitSummary } from '../physics/hydro/radiationFit.ts';
 import { summarizeDatabase } from '../physics/hydro/summary.ts';
-import type { CliIo } from './main.ts';
+import type { CliIo } from './io.ts';
 
 export const HYDRO_INFO_USAGE = 'usage: npm run simulate -- hydro-info FILE[,FILE...]   (Capytaine .nc, or WAMIT .1[,.3][,.hst]; JSON on stdout)';
 

@@ -8,7 +8,7 @@ import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
 import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
 import { ALL_PARAMS, findParam, validate } from '../physics/scenario/sections.ts';
 import { scenarioToJson, setPath } from '../physics/scenario/validate.ts';
-import { assertNever, type FromWorker, type RunInfo, type ToWorker } from '../worker/protocol.ts';
+import { assertNever, type FromWorker, type HydroFitCurve, type HydroSummary, type HydroUploadFile, type RunInfo, type ToWorker } from '../worker/protocol.ts';
 import { AnalysisView } from './analysis.ts';
 import { exportCliCsv, exportRecordedCsv, SCENARIO_FILE } from './exports.ts';
 import { el, Hud } from './hud.ts';
@@ -17,7 +17,10 @@ import { PlaybackClock, SimLink } from './playback.ts';
 import { Plots } from './plots.ts';
 import { Probe } from './probe.ts';
 import { SeakeepScene } from './scene.ts';
-import { download, hashOf, loadStored, pickFile, scenarioFromHash, store as storeScenario } from './share.ts';
+import { download, hashOf, loadStored, pickFiles, pickScenarioFile, scenarioFromHash, store as storeScenario } from './share.ts';
+import { RECORD_MAX_BYTES, RECORD_MAX_ROWS, safeText, sizeText } from '../physics/scenario/limits.ts';
+import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
+import { checkHydroFileSize, HydroReadError } from '../physics/hydro/readers/errors.ts';
 import { RowStore } from './store.ts';
 
 export { cliCommand, CSV_FILE, SCENARIO_FILE } from './exports.ts';
@@ -50,6 +53,7 @@ export class App {
   private wantPlay = false;
   private displayT = 0;
   private lagging = false;
+  private droppingNoticed = false;
   private failure: string | null = null;
   private events: SimulationEvent[] = [];
   private warnings: ModelWarning[] = [];
@@ -63,6 +67,10 @@ export class App {
   private readonly plots: Plots;
   private readonly panel: Panel;
   private readonly analysis: AnalysisView;
+  /** The accepted hydrodynamic database's files (each worker reads them itself), and an upload in flight. */
+  private hydroFiles: readonly HydroUploadFile[] | null = null;
+  private hydroPending: { id: number; files: readonly HydroUploadFile[] } | null = null;
+  private hydroId = 0;
   private readonly hud = new Hud();
   private readonly probe: Probe;
   private sampleRow = new Float64Array(0);
@@ -87,10 +95,11 @@ export class App {
       play: () => this.play(), pause: () => this.pause(), stop: () => this.stop(), reset: () => this.reset(),
       setSpeed: (s) => this.setSpeed(s), setFollow: (on) => { this.scene.follow = on; },
       preset: (name) => this.applyPreset(name), defaults: () => this.adopt({}, 'defaults'),
-      exportCsv: () => exportCliCsv(this.runningScenario, this.rows, this.displayT, this.hud),
+      exportCsv: () => exportCliCsv(this.runningScenario, this.rows, this.displayT, this.hud, this.hydroFiles),
       exportRecorded: () => { if (this.rows && this.info) exportRecordedCsv({ rows: this.rows, info: this.info, scenario: this.runningScenario, warnings: this.warnings, events: this.events, failure: this.failure }); },
       downloadScenario: () => download(SCENARIO_FILE, JSON.stringify(this.panelScenario, null, 2) + '\n', 'application/json'),
       uploadScenario: () => { void this.upload(); },
+      uploadHydro: () => { void this.uploadHydro(); },
       copyLink: () => { void this.copyLink(); },
     });
     this.panelScenario = this.initialScenario();
@@ -114,17 +123,17 @@ export class App {
   // Scenario sources
 
   private initialScenario(): Record<string, unknown> {
-    const sources: [string, () => unknown][] = [
+    const sources: [string, () => ReturnType<typeof loadStored>][] = [
       ['the link', () => scenarioFromHash(location.hash)],
       ['the saved scenario', () => loadStored()],
     ];
     for (const [what, get] of sources) {
-      let raw: unknown;
-      try { raw = get(); } catch (e) { this.hud.banner(`Could not read ${what}: ${(e as Error).message}. Using the defaults.`, false); continue; }
-      if (raw === null || raw === undefined) continue;
-      const v = validate(raw);
+      const read = get();
+      if (read === null) continue;
+      if (!read.ok) { this.hud.banner(`Could not read ${what}: ${issueText(read.issues)}. Using the defaults.`, false); continue; }
+      const v = validate(read.value);
       if (v.ok) return scenarioToJson(v.scenario);
-      this.hud.banner(`The scenario in ${what} is invalid and was not loaded: ${v.issues.map((i) => i.message).join('; ')}`, false);
+      this.hud.banner(`The scenario in ${what} is invalid and was not loaded: ${issueText(v.issues)}`, false);
     }
     const v = validate({});
     if (!v.ok) throw new Error('default scenario invalid');
@@ -135,7 +144,7 @@ export class App {
   private adopt(raw: unknown, label: string): boolean {
     const v = validate(raw);
     if (!v.ok) {
-      this.hud.banner(`Scenario refused: ${v.issues.map((i) => i.message).join('; ')}`, false);
+      this.hud.banner(`Scenario refused: ${issueText(v.issues)}`, false);
       return false;
     }
     this.panelScenario = scenarioToJson(v.scenario);
@@ -152,15 +161,54 @@ export class App {
   }
 
   private async upload(): Promise<void> {
-    const f = await pickFile('.json,application/json');
+    const f = await pickScenarioFile();
     if (!f) return;
-    let parsed: unknown;
-    try { parsed = JSON.parse(f.text); } catch (e) { this.hud.banner(`${f.name} is not valid JSON: ${(e as Error).message}`, false); return; }
-    this.adopt(parsed, 'upload');
+    if (!f.result.ok) { this.hud.banner(`${safeText(f.name)} was not loaded: ${issueText(f.result.issues)}`, false); return; }
+    this.adopt(f.result.value, 'upload');
+  }
+
+  /**
+   * Upload hydrodynamic database: one Capytaine .nc, or WAMIT .1 (+ .3, .hst) picked together.
+   * Sizes are checked before reading; the worker reads, converts and fits them, and the run is
+   * reloaded with the database only once it is accepted (a refusal leaves the run as it is).
+   */
+  private async uploadHydro(): Promise<void> {
+    const picked = await pickFiles('.nc,.h5,.hdf5,.1,.3,.hst,application/x-netcdf');
+    if (picked.length === 0) return;
+    try {
+      for (const f of picked) checkHydroFileSize(f.name, f.size);
+    } catch (e) {
+      if (e instanceof HydroReadError) { this.hud.banner(`Hydrodynamic database refused: ${e.message}`, false); return; }
+      throw e;
+    }
+    let files: HydroUploadFile[];
+    try {
+      files = await Promise.all(picked.map(async (f) => ({ name: f.name, bytes: await f.arrayBuffer() })));
+    } catch (e) {
+      this.hud.banner(`Could not read ${picked.map((f) => f.name).join(', ')}: ${(e as Error).message}`, false);
+      return;
+    }
+    this.hydroPending = { id: ++this.hydroId, files };
+    this.hud.toast(`Reading ${files.map((f) => f.name).join(', ')}...`);
+    this.post({ type: 'hydro', id: this.hydroId, files });
+  }
+
+  private hydroAccepted(summary: HydroSummary, curves: readonly HydroFitCurve[]): void {
+    const files = this.hydroPending?.files ?? null;
+    this.hydroPending = null;
+    this.hydroFiles = files;
+    this.analysis.setHydro(files, curves);
+    const s = summary;
+    const fit = s.fit ? `; radiation fit ${s.fit.pairs.length} pairs, ${s.fit.stateCount} states, orders ${s.fit.pairs.map((p) => `${p.pair} ${p.order} (R2 A ${p.r2A}, B ${p.r2B})`).join(', ')}` : '';
+    this.panel.showHydroSummary(`${s.name}: ${s.dofs.length} DOFs; omega ${s.frequencies.min_rad_s}-${s.frequencies.max_rad_s} rad/s (${s.frequencies.count}); `
+      + `headings ${s.headings.values_deg.join(', ')} deg; A_inf from ${s.addedMassInfiniteSource === 'file' ? 'the file' : 'extrapolation'}${fit}.`
+      + (s.warnings.length ? ` Warnings: ${s.warnings.map((w) => w.message).join(' ')}` : ''));
+    this.hud.toast(`Hydrodynamic database ${s.name} in use: the run restarts with it.`);
+    this.reset();
   }
 
   private persist(): void {
-    storeScenario(this.panelScenario);
+    if (!storeScenario(this.panelScenario)) this.hud.toast('The scenario could not be saved in this browser (storage full, disabled or over its limit); the link still holds it.');
     history.replaceState(null, '', `${location.pathname}${location.search}${hashOf(this.panelScenario)}`);
   }
 
@@ -216,6 +264,8 @@ export class App {
     this.failure = null;
     this.lagging = false;
     this.displayT = 0;
+    // A new scenario clears the banner of the last run's failure (not a refusal of an input).
+    this.hud.clearRunBanner();
     this.post({ type: 'load', epoch: this.epoch, scenario });
   }
 
@@ -231,12 +281,16 @@ export class App {
       case 'invalid':
         if (msg.epoch !== this.epoch) return;
         this.state = 'invalid';
-        this.hud.banner(`The scenario cannot run: ${msg.issues.map((i) => i.message).join('; ')}`, false);
+        this.hud.banner(`The scenario cannot run: ${issueText(msg.issues)}`, false, true);
         for (const i of msg.issues) this.panel.showError(i.path, i.message);
         return;
       case 'rows':
         if (msg.epoch !== this.epoch || !this.rows) return;
         if (msg.count > 0) this.rows.append(msg.data, msg.count);
+        if (this.rows.dropped > 0 && !this.droppingNoticed) {
+          this.droppingNoticed = true;
+          this.hud.toast(`The record is full (${this.rows.capacity} rows, ${sizeText(this.rows.capacity * this.rows.columns * 8)}): the oldest rows are now dropped; plots and Export recorded CSV keep the latest ${this.rows.capacity}.`);
+        }
         this.lagging = msg.lagging;
         return;
       case 'events':
@@ -250,7 +304,8 @@ export class App {
         this.displayT = this.currentTime(performance.now());
         this.state = 'failed';
         this.failure = msg.message;
-        this.hud.banner(`Integration stopped at t = ${msg.t.toFixed(3)} s: ${msg.message}. The rows up to it are kept (plots, Export recorded CSV).`, true);
+        // The core's message already says where it stopped ('integration stopped at t = ...').
+        this.hud.banner(`${/^integration stopped/i.test(msg.message) ? capitalise(msg.message) : `Integration stopped at t = ${msg.t.toFixed(3)} s: ${msg.message}`}. The rows up to it are kept (plots, Export recorded CSV).`, true, true);
         return;
       case 'live-applied':
         if (msg.epoch !== this.epoch) return;
@@ -261,6 +316,15 @@ export class App {
       case 'live-rejected':
         if (msg.epoch !== this.epoch) return;
         for (const i of msg.issues) this.panel.showError(i.path, i.message);
+        return;
+      case 'hydro-loaded':
+        if (!this.hydroPending || msg.id !== this.hydroPending.id || !msg.summary) return;
+        this.hydroAccepted(msg.summary, msg.curves);
+        return;
+      case 'hydro-error':
+        if (!this.hydroPending || msg.id !== this.hydroPending.id) return;
+        this.hydroPending = null;
+        this.hud.banner(`Hydrodynamic database refused: ${msg.message}`, false);
         return;
       case 'csv': return; // answered by export workers only
       case 'analysis-progress': case 'analysis-result': case 'analysis-error':
@@ -275,7 +339,9 @@ export class App {
   private setRun(info: RunInfo): void {
     this.info = info;
     this.runningScenario = deepClone(info.scenario);
-    this.rows = new RowStore(info.channels);
+    // The record is held below RECORD_MAX_BYTES whatever the number of columns (many mooring lines).
+    this.rows = new RowStore(info.channels, Math.max(1000, Math.min(RECORD_MAX_ROWS, Math.floor(RECORD_MAX_BYTES / (8 * info.channels.length)))));
+    this.droppingNoticed = false;
     this.sampleRow = new Float64Array(info.channels.length);
     this.cols = Object.fromEntries(info.channels.map((c, i) => [c, i]));
     const nLines = info.mooring?.lines.length ?? 0;
@@ -339,7 +405,7 @@ export class App {
     this.state = 'crashed';
     this.failure = message;
     this.link.terminate();
-    this.hud.banner(`${message}. The recorded rows are kept. Restart starts a fresh worker.`, true);
+    this.hud.banner(`${message}. The recorded rows are kept. Restart starts a fresh worker.`, true, true);
   }
 
   private setSpeed(s: number): void {
@@ -434,4 +500,13 @@ export class App {
       analysis: () => this.analysis.debugState(),
     };
   }
+}
+
+/** Issues as one line, each with its field: 'mooring.lines[2].length_m: must be ...'. */
+function issueText(issues: readonly ValidationIssue[]): string {
+  return issues.map((i) => (i.path && i.path !== '(scenario)' ? `${i.path}: ${i.message}` : i.message)).join('; ');
+}
+
+function capitalise(s: string): string {
+  return s.charAt(0).toUpperCase() + s.slice(1);
 }

@@ -5,9 +5,11 @@
  * Everything the page needs is sent as plain data (protocol.ts); the analysis code (and mathjs)
  * stays in the worker bundle.
  */
+import { checkScenarioValue } from '../physics/scenario/limits.ts';
 import { amplitudePhase, raoCsvHeader, raoCsvRow, runDecayAnalysis, runRaoCase } from '../physics/analysis/index.ts';
 import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 import type { HostEnv } from './host.ts';
+import type { HydroDatabase } from '../physics/hydro/database.ts';
 import { assertNever, type DecayAnalysisData, type RaoPoint, type ToWorker } from './protocol.ts';
 
 export type AnalysisRequest = Extract<ToWorker, { type: 'analyse-decay' | 'analyse-rao' | 'cancel-analysis' }>;
@@ -32,7 +34,7 @@ function issuesText(issues: readonly ValidationIssue[]): string {
 export class AnalysisRunner {
   private job: Job | null = null;
 
-  constructor(private readonly env: HostEnv) {}
+  constructor(private readonly env: HostEnv, private readonly hydro: () => HydroDatabase | null = () => null) {}
 
   /** True while an RAO sweep has cases left. */
   get busy(): boolean { return this.job !== null; }
@@ -43,13 +45,13 @@ export class AnalysisRunner {
         if (this.job && this.job.id === msg.id) this.cancel(true);
         return;
       case 'analyse-decay':
+      case 'analyse-rao': {
         this.cancel(false);
-        this.decay(msg);
+        const structure = checkScenarioValue(msg.scenario);
+        if (structure) { this.fail(msg.id, issuesText([structure]), [structure]); return; }
+        if (msg.type === 'analyse-decay') this.decay(msg); else this.rao(msg);
         return;
-      case 'analyse-rao':
-        this.cancel(false);
-        this.rao(msg);
-        return;
+      }
       default: assertNever(msg);
     }
   }
@@ -77,7 +79,7 @@ export class AnalysisRunner {
     let lastPosted = -1;
     try {
       const r = runDecayAnalysis(msg.scenario, {
-        dof: msg.dof, duration: msg.duration,
+        dof: msg.dof, duration: msg.duration, hydro: this.hydro(),
         onProgress: (fraction) => {
           if (fraction - lastPosted < 0.02 && fraction < 1) return;
           lastPosted = fraction;
@@ -112,7 +114,7 @@ export class AnalysisRunner {
       return;
     }
     const base = (typeof msg.scenario === 'object' && msg.scenario !== null ? msg.scenario : {}) as Record<string, unknown>;
-    const opts = msg.amplitude !== undefined ? { amplitude: msg.amplitude } : {};
+    const opts = { ...(msg.amplitude !== undefined ? { amplitude: msg.amplitude } : {}), hydro: this.hydro() };
     const job: Job = { id, cancelled: false, timer: null };
     this.job = job;
     const points: RaoPoint[] = [];

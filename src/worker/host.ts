@@ -11,13 +11,15 @@
  */
 import type { ForceModel, ModelWarning } from '../physics/forceModel.ts';
 import { MooringSystem } from '../physics/mooring/system.ts';
-import { prepareScenario, runToCsv, type Prepared } from '../physics/run.ts';
+import { prepareScenario, runCsv, type Prepared, type PrepareResult } from '../physics/run.ts';
+import type { HydroDatabase } from '../physics/hydro/database.ts';
+import { EXPORT_MAX_BYTES, STEPS_PER_CLOCK_CHECK, checkScenarioValue, estimateOutput, sizeText } from '../physics/scenario/limits.ts';
 import { findParam } from '../physics/scenario/sections.ts';
 import { SteadyLoad } from '../physics/steadyLoad.ts';
 import { Sea } from '../physics/waves/sea.ts';
 import { AnalysisRunner } from './analysis.ts';
 import {
-  assertNever, type FromWorker, type MooringData, type RunInfo, type SeaData, type ToWorker,
+  assertNever, type FromWorker, type HydroUploadFile, type MooringData, type RunInfo, type SeaData, type ToWorker,
 } from './protocol.ts';
 
 export interface HostEnv {
@@ -57,12 +59,60 @@ export class SimHost {
   /** Analyses (the page sends them to a worker instance of their own). */
   private readonly analysis: AnalysisRunner;
 
+  /** The uploaded hydrodynamic database, used by every load, export and analysis; null: none. */
+  private hydro: HydroDatabase | null = null;
+  private queue: ToWorker[] | null = null;
+
   constructor(private readonly env: HostEnv) {
-    this.analysis = new AnalysisRunner(env);
+    this.analysis = new AnalysisRunner(env, () => this.hydro);
+  }
+
+  /**
+   * Reads and fits the uploaded database (the readers and their parsers are imported only now).
+   * On any refusal the previous database stays, and so does the running simulation.
+   */
+  private loadHydro(id: number, files: readonly HydroUploadFile[] | null): void {
+    if (files === null) {
+      this.hydro = null;
+      this.env.post({ type: 'hydro-loaded', id, summary: null, curves: [] });
+      return;
+    }
+    const work = async () => {
+      const { readHydroDatabase } = await import('../physics/hydro/readers/index.ts');
+      const { fitRadiation, fitSummary } = await import('../physics/hydro/radiationFit.ts');
+      const { summarizeDatabase, hydroFitCurves } = await import('../physics/hydro/summary.ts');
+      // jsfive reports attributes it does not decode (NetCDF4's REFERENCE_LIST, unused) on console.warn.
+      const warn = console.warn;
+      console.warn = (...a: unknown[]) => { if (!/^Attribute .* type not implemented/.test(String(a[0]))) warn(...a); };
+      let db;
+      try {
+        db = await readHydroDatabase(files.map((f) => ({ name: f.name, bytes: new Uint8Array(f.bytes) })));
+      } finally {
+        console.warn = warn;
+      }
+      const fit = fitRadiation(db);
+      return { db, summary: summarizeDatabase(db, fitSummary(fit)), curves: hydroFitCurves(db, fit) };
+    };
+    this.queue ??= [];
+    const release = () => {
+      const waiting = this.queue ?? [];
+      this.queue = null;
+      for (const m of waiting) this.handle(m);
+    };
+    work().then(({ db, summary, curves }) => {
+      this.hydro = db;
+      this.env.post({ type: 'hydro-loaded', id, summary, curves });
+      release();
+    }, (e: unknown) => {
+      this.env.post({ type: 'hydro-error', id, message: e instanceof Error ? e.message : String(e) });
+      release();
+    });
   }
 
   /** Entry point for every message from the page. Never throws. */
   handle(msg: ToWorker): void {
+    // While a database is being read, later messages wait for it (a load after an upload must use it).
+    if (this.queue && msg.type !== 'hydro') { this.queue.push(msg); return; }
     try {
       this.dispatch(msg);
     } catch (e) {
@@ -74,6 +124,7 @@ export class SimHost {
 
   private dispatch(msg: ToWorker): void {
     switch (msg.type) {
+      case 'hydro': this.loadHydro(msg.id, msg.files); return;
       case 'load': this.load(msg.epoch, msg.scenario); return;
       case 'play': {
         const r = this.current(msg.epoch);
@@ -100,23 +151,37 @@ export class SimHost {
         return;
       }
       case 'live': this.live(msg.epoch, msg.scenario); return;
-      case 'export': {
-        const prepared = prepareScenario(msg.scenario);
-        if (!prepared.ok) {
-          this.env.post({ type: 'csv', id: msg.id, text: '', failure: prepared.issues.map((i) => `${i.path}: ${i.message}`).join('; ') });
-          return;
-        }
-        let text = '';
-        const failure = runToCsv(prepared.value, msg.command, (c) => { text += c; }, msg.duration);
-        this.env.post({ type: 'csv', id: msg.id, text, failure });
-        return;
-      }
+      case 'export': this.exportCsv(msg.id, msg.scenario, msg.duration, msg.command); return;
       case 'analyse-decay':
       case 'analyse-rao':
       case 'cancel-analysis':
         this.analysis.handle(msg);
         return;
       default: assertNever(msg);
+    }
+  }
+
+  /**
+   * Runs the scenario as the CLI does and replies with the CSV text, or with the reason it did
+   * not: invalid, an estimated size beyond EXPORT_MAX_BYTES (named before anything runs), or an
+   * exception (the reply always comes, with an empty text).
+   */
+  private exportCsv(id: number, scenario: unknown, duration: number, command: string): void {
+    const reply = (text: string, failure: string | null) => this.env.post({ type: 'csv', id, text, failure });
+    try {
+      const prepared = checkedPrepare(scenario, this.hydro);
+      if (!prepared.ok) { reply('', prepared.issues.map((i) => `${i.path}: ${i.message}`).join('; ')); return; }
+      const sim = prepared.value.built.simulation;
+      const size = estimateOutput(duration, sim.outputInterval, sim.channels.length);
+      if (size.bytes > EXPORT_MAX_BYTES) {
+        reply('', `the CSV to ${duration} s would be about ${sizeText(size.bytes)} (${size.rows} rows of ${sim.channels.length} columns), beyond the page's ${sizeText(EXPORT_MAX_BYTES)} export limit: use the CLI (npm run ${command}), a larger simulation.output_interval_s or a shorter run`);
+        return;
+      }
+      const parts: string[] = [];
+      const r = runCsv(prepared.value, command, (c) => { parts.push(c); }, { duration, maxBytes: EXPORT_MAX_BYTES });
+      reply(parts.join(''), r.failure ?? (r.stopped ? `${r.stopped}: the file is not complete` : null));
+    } catch (e) {
+      reply('', `the export failed: ${e instanceof Error ? `${e.name}: ${e.message}` : String(e)}`);
     }
   }
 
@@ -127,7 +192,7 @@ export class SimHost {
   private load(epoch: number, scenario: unknown): void {
     this.stopTimer();
     this.run = null;
-    const prepared = prepareScenario(scenario);
+    const prepared = checkedPrepare(scenario, this.hydro);
     if (!prepared.ok) {
       this.env.post({ type: 'invalid', epoch, issues: prepared.issues });
       return;
@@ -157,7 +222,7 @@ export class SimHost {
   private live(epoch: number, scenario: unknown): void {
     const r = this.current(epoch);
     if (!r) return;
-    const fresh = prepareScenario(scenario);
+    const fresh = checkedPrepare(scenario, this.hydro);
     if (!fresh.ok) { this.env.post({ type: 'live-rejected', epoch, issues: fresh.issues }); return; }
     const before = flatten(r.scenario), after = flatten(fresh.value.scenarioJson);
     const applied: string[] = [], needsReset: string[] = [];
@@ -233,15 +298,15 @@ export class SimHost {
       this.batch.set(row, this.batchCount * cols);
       this.batchCount++;
     };
-    // Advance in slices of a few output intervals so that the deadline is checked often.
-    const slice = Math.max(sim.outputInterval * 4, 0.05);
     // Rows, not the integrator's time, say how far the run has got (the integrator may be a
-    // step ahead: its steps never depend on the slices, so the rows match the CLI's).
+    // step ahead: its steps never depend on tEnd, so the rows match the CLI's).
     const reachedTime = () => Math.max(sim.lastRowTime, sim.t0);
     let ok = sim.advance(reachedTime(), onRow);
-    // Each slice ends at least one row further, so the loop always progresses.
-    while (ok && sim.nextSampleTime <= tEnd) {
-      ok = sim.advance(Math.min(tEnd, sim.nextSampleTime + slice), onRow);
+    // A few steps at a time, looking at the clock in between: however long an output interval
+    // or however small the steps, a tick ends by its deadline (Pause, Stop and a new scenario
+    // are handled between ticks).
+    while (ok && !sim.reached(tEnd)) {
+      ok = sim.advance(tEnd, onRow, STEPS_PER_CLOCK_CHECK);
       if (this.env.now() >= deadline) break;
     }
     this.flush(r, false);
@@ -275,6 +340,13 @@ export class SimHost {
     this.stopTimer();
     this.env.post({ type: 'failed', epoch: r.epoch, t, message });
   }
+}
+
+/** prepareScenario behind the structural limits (depth, arrays, strings) a message may break. */
+function checkedPrepare(scenario: unknown, hydro: HydroDatabase | null): PrepareResult {
+  const structure = checkScenarioValue(scenario);
+  if (structure) return { ok: false, issues: [structure] };
+  return prepareScenario(scenario, { hydro });
 }
 
 function clampSpeed(s: number): number {
