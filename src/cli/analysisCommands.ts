@@ -17,6 +17,21 @@ import { openSink } from './io.ts';
 import { COMMANDS, parseCommand, OptionError as ArgError, type ParsedCommand } from './options.ts';
 import { scenarioOf } from './scenario.ts';
 import { escapeControl } from '../physics/scenario/limits.ts';
+import { loadHydroOption } from './hydroCommands.ts';
+import { HydroReadError } from '../physics/hydro/readers/errors.ts';
+import type { HydroDatabase } from '../physics/hydro/database.ts';
+
+/** --hydro FILE[,FILE...]: the database, or null; a refused file is an option error naming it. */
+function hydroOption(o: ReadonlyMap<string, unknown>): HydroDatabase | null {
+  const spec = o.get('hydro') as string | undefined;
+  if (spec === undefined) return null;
+  try {
+    return loadHydroOption(spec);
+  } catch (e) {
+    if (e instanceof HydroReadError) throw new ArgError(`--hydro: ${e.message}`);
+    throw e;
+  }
+}
 import { runDecayAnalysis } from '../physics/analysis/decay.ts';
 import type { DofName } from '../physics/analysis/linearModes.ts';
 import { mooringCurveForScenario } from '../physics/analysis/mooringCurve.ts';
@@ -63,7 +78,7 @@ export const decayCommand = guarded('decay', (args, io) => {
   const dofText = options.get('dof') as DofName | undefined;
   const duration = options.get('duration') as number | undefined;
   const sink = openSink(options.get('out') as string | undefined, io);
-  const r = runDecayAnalysis(scenario, { dof: dofText, duration });
+  const r = runDecayAnalysis(scenario, { dof: dofText, duration, hydro: hydroOption(options) });
   if (!r.ok) { sink.close(); return invalidScenario(io, r.issues); }
   const d = r.value, m = d.measured, th = d.theory;
   const header = ['dof', 'column', 'equilibrium', 'period_sim_s', 'period_theory_damped_s', 'period_theory_undamped_s', 'period_error',
@@ -193,7 +208,8 @@ export const raoCommand = guarded('rao', (args, io) => {
   const amplitude = (options.get('amplitude') as number | undefined) ?? 0.01;
   const jobs = (options.get('jobs') as number | undefined) ?? defaultJobs(omegas.length);
   // Validate the first case before starting workers, so a bad scenario exits 2 at once.
-  const first = runRaoCase(scenario, heading, omegas[0], { amplitude, maxSettle: 0, windowCycles: 2 });
+  const hydro = hydroOption(options);
+  const first = runRaoCase(scenario, heading, omegas[0], { amplitude, maxSettle: 0, windowCycles: 2, hydro });
   if (!first.ok) return invalidScenario(io, first.issues);
   const sink = openSink(options.get('out') as string | undefined, io);
   const progress = io.isTTY === true && options.get('quiet') !== true && omegas.length > 1;
@@ -201,7 +217,7 @@ export const raoCommand = guarded('rao', (args, io) => {
   // Rows and progress in the order of the frequencies, each as soon as it and those before it are done.
   const ready: (RaoCaseOutcome | undefined)[] = new Array(omegas.length);
   let next = 0, failed = false, invalid: RaoCaseOutcome | null = null;
-  runRaoCasesParallel(scenario, heading, omegas, { amplitude }, jobs, (_done, total, index, outcome) => {
+  runRaoCasesParallel(scenario, heading, omegas, { amplitude, hydro }, jobs, (_done, total, index, outcome) => {
     ready[index] = outcome;
     for (; next < total && ready[next]; next++) {
       const o = ready[next]!;

@@ -15,6 +15,9 @@ import { InputError, OutputError, openSink, terminalText, writeAll, type CliIo }
 import { COMMANDS, OptionError, commandHelp, generalHelp, parseCommand, wantsHelp } from './options.ts';
 import { scenarioOf } from './scenario.ts';
 import { runSubcommand, SUBCOMMANDS } from './subcommands.ts';
+import { loadHydroOption } from './hydroCommands.ts';
+import { HydroReadError } from '../physics/hydro/readers/errors.ts';
+import type { HydroDatabase } from '../physics/hydro/database.ts';
 
 export type { CliIo } from './io.ts';
 
@@ -69,7 +72,16 @@ function startRun(argv: readonly string[], io: CliIo, rawIo: CliIo): number | Jo
   const parsed = parseCommand(COMMANDS.simulate, argv);
   const opt = (name: string) => parsed.values.get(name);
   const scenario = scenarioOf(parsed, io);
-  const prepared = prepareScenario(scenario);
+  const hydroSpec = parsed.values.get('hydro') as string | undefined;
+  let hydro: HydroDatabase | null = null;
+  if (hydroSpec !== undefined) {
+    try { hydro = loadHydroOption(hydroSpec); } catch (e) {
+      if (e instanceof HydroReadError) { io.stderr(`--hydro: ${e.message}\n`); return EXIT_INVALID; }
+      throw e;
+    }
+    for (const w of hydro.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);
+  }
+  const prepared = prepareScenario(scenario, { hydro });
   if (!prepared.ok) { io.stderr(invalidText(prepared.issues)); return EXIT_INVALID; }
   const built = prepared.value.built;
   const sim = built.simulation;

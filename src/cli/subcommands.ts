@@ -9,6 +9,7 @@ import { solveStaticEquilibrium } from '../physics/analysis/statics.ts';
 import { prepareScenario } from '../physics/run.ts';
 import { InputError, OutputError, type CliIo } from './io.ts';
 import { ANALYSIS_SUBCOMMANDS } from './analysisCommands.ts';
+import { hydroInfoCommand } from './hydroCommands.ts';
 import { COMMANDS, OptionError, parseCommand } from './options.ts';
 import { scenarioOf } from './scenario.ts';
 
@@ -65,6 +66,7 @@ export const SUBCOMMANDS: Record<string, Subcommand> = {
   line,
   static: statics,
   ...ANALYSIS_SUBCOMMANDS,
+  'hydro-info': hydroInfoCommand,
 };
 
 export function runSubcommand(name: string, args: readonly string[], io: CliIo): number {
