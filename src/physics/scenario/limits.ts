@@ -42,6 +42,8 @@ export const RECORD_MAX_BYTES = 100_000_000;
 export const RECORD_MAX_ROWS = 200_000;
 /** Integrator steps between two looks at the clock in the worker and in the CLI. */
 export const STEPS_PER_CLOCK_CHECK = 8;
+/** Largest hydrodynamic database file (bytes), checked from its size before it is read or parsed. */
+export const MAX_HYDRO_FILE_BYTES = 64 * 1024 * 1024;
 
 /** The table of docs/robustness.md (a test checks that the page lists exactly these). */
 export const LIMITS: readonly { readonly name: string; readonly value: number; readonly unit: string; readonly what: string }[] = [
@@ -61,6 +63,7 @@ export const LIMITS: readonly { readonly name: string; readonly value: number; r
   { name: 'EXPORT_MAX_BYTES', value: EXPORT_MAX_BYTES, unit: 'bytes', what: 'the page\'s *Export CSV (as CLI)*, estimated before the run' },
   { name: 'RECORD_MAX_BYTES', value: RECORD_MAX_BYTES, unit: 'bytes', what: 'the page\'s row record (oldest rows dropped beyond, with a notice)' },
   { name: 'RECORD_MAX_ROWS', value: RECORD_MAX_ROWS, unit: 'rows', what: 'the page\'s row record' },
+  { name: 'MAX_HYDRO_FILE_BYTES', value: MAX_HYDRO_FILE_BYTES, unit: 'bytes', what: 'one hydrodynamic database file (`--hydro`, `hydro-info`, *Upload hydrodynamic database*), from its size before reading or parsing (docs/hydrodynamics.md)' },
   { name: 'STEPS_PER_CLOCK_CHECK', value: STEPS_PER_CLOCK_CHECK, unit: 'steps', what: 'integrator steps between looks at the clock (worker pause/stop, CLI `--max-wall`, signals)' },
 ];
 

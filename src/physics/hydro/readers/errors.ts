@@ -1,3 +1,5 @@
+import { MAX_HYDRO_FILE_BYTES } from '../../scenario/limits.ts';
+
 /** Refusals of a hydrodynamic file: each names the file, the variable (when there is one) and what is wrong. */
 export class HydroReadError extends Error {
   constructor(
@@ -10,9 +12,9 @@ export class HydroReadError extends Error {
   }
 }
 
-/** Largest file accepted (bytes), checked before any parsing. A Capytaine file of a single body with
- *  200 frequencies and 36 headings is ~2 MB; 64 MiB leaves room for generalised modes and finer grids. */
-export const MAX_HYDRO_FILE_BYTES = 64 * 1024 * 1024;
+// Largest file accepted, in the limits table of docs/robustness.md. A Capytaine file of one body
+// with 200 frequencies and 36 headings is ~2 MB; 64 MiB leaves room for generalised modes.
+export { MAX_HYDRO_FILE_BYTES };
 
 /** Fewest finite frequencies a database may have (a radiation fit and Ogilvie's A_inf need a spread). */
 export const MIN_FREQUENCIES = 8;
