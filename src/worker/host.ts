@@ -12,13 +12,14 @@
 import type { ForceModel, ModelWarning } from '../physics/forceModel.ts';
 import { MooringSystem } from '../physics/mooring/system.ts';
 import { prepareScenario, runCsv, type Prepared, type PrepareResult } from '../physics/run.ts';
+import type { HydroDatabase } from '../physics/hydro/database.ts';
 import { EXPORT_MAX_BYTES, STEPS_PER_CLOCK_CHECK, checkScenarioValue, estimateOutput, sizeText } from '../physics/scenario/limits.ts';
 import { findParam } from '../physics/scenario/sections.ts';
 import { SteadyLoad } from '../physics/steadyLoad.ts';
 import { Sea } from '../physics/waves/sea.ts';
 import { AnalysisRunner } from './analysis.ts';
 import {
-  assertNever, type FromWorker, type MooringData, type RunInfo, type SeaData, type ToWorker,
+  assertNever, type FromWorker, type HydroUploadFile, type MooringData, type RunInfo, type SeaData, type ToWorker,
 } from './protocol.ts';
 
 export interface HostEnv {
@@ -58,12 +59,60 @@ export class SimHost {
   /** Analyses (the page sends them to a worker instance of their own). */
   private readonly analysis: AnalysisRunner;
 
+  /** The uploaded hydrodynamic database, used by every load, export and analysis; null: none. */
+  private hydro: HydroDatabase | null = null;
+  private queue: ToWorker[] | null = null;
+
   constructor(private readonly env: HostEnv) {
-    this.analysis = new AnalysisRunner(env);
+    this.analysis = new AnalysisRunner(env, () => this.hydro);
+  }
+
+  /**
+   * Reads and fits the uploaded database (the readers and their parsers are imported only now).
+   * On any refusal the previous database stays, and so does the running simulation.
+   */
+  private loadHydro(id: number, files: readonly HydroUploadFile[] | null): void {
+    if (files === null) {
+      this.hydro = null;
+      this.env.post({ type: 'hydro-loaded', id, summary: null, curves: [] });
+      return;
+    }
+    const work = async () => {
+      const { readHydroDatabase } = await import('../physics/hydro/readers/index.ts');
+      const { fitRadiation, fitSummary } = await import('../physics/hydro/radiationFit.ts');
+      const { summarizeDatabase, hydroFitCurves } = await import('../physics/hydro/summary.ts');
+      // jsfive reports attributes it does not decode (NetCDF4's REFERENCE_LIST, unused) on console.warn.
+      const warn = console.warn;
+      console.warn = (...a: unknown[]) => { if (!/^Attribute .* type not implemented/.test(String(a[0]))) warn(...a); };
+      let db;
+      try {
+        db = await readHydroDatabase(files.map((f) => ({ name: f.name, bytes: new Uint8Array(f.bytes) })));
+      } finally {
+        console.warn = warn;
+      }
+      const fit = fitRadiation(db);
+      return { db, summary: summarizeDatabase(db, fitSummary(fit)), curves: hydroFitCurves(db, fit) };
+    };
+    this.queue ??= [];
+    const release = () => {
+      const waiting = this.queue ?? [];
+      this.queue = null;
+      for (const m of waiting) this.handle(m);
+    };
+    work().then(({ db, summary, curves }) => {
+      this.hydro = db;
+      this.env.post({ type: 'hydro-loaded', id, summary, curves });
+      release();
+    }, (e: unknown) => {
+      this.env.post({ type: 'hydro-error', id, message: e instanceof Error ? e.message : String(e) });
+      release();
+    });
   }
 
   /** Entry point for every message from the page. Never throws. */
   handle(msg: ToWorker): void {
+    // While a database is being read, later messages wait for it (a load after an upload must use it).
+    if (this.queue && msg.type !== 'hydro') { this.queue.push(msg); return; }
     try {
       this.dispatch(msg);
     } catch (e) {
@@ -75,6 +124,7 @@ export class SimHost {
 
   private dispatch(msg: ToWorker): void {
     switch (msg.type) {
+      case 'hydro': this.loadHydro(msg.id, msg.files); return;
       case 'load': this.load(msg.epoch, msg.scenario); return;
       case 'play': {
         const r = this.current(msg.epoch);
@@ -119,7 +169,7 @@ export class SimHost {
   private exportCsv(id: number, scenario: unknown, duration: number, command: string): void {
     const reply = (text: string, failure: string | null) => this.env.post({ type: 'csv', id, text, failure });
     try {
-      const prepared = checkedPrepare(scenario);
+      const prepared = checkedPrepare(scenario, this.hydro);
       if (!prepared.ok) { reply('', prepared.issues.map((i) => `${i.path}: ${i.message}`).join('; ')); return; }
       const sim = prepared.value.built.simulation;
       const size = estimateOutput(duration, sim.outputInterval, sim.channels.length);
@@ -142,7 +192,7 @@ export class SimHost {
   private load(epoch: number, scenario: unknown): void {
     this.stopTimer();
     this.run = null;
-    const prepared = checkedPrepare(scenario);
+    const prepared = checkedPrepare(scenario, this.hydro);
     if (!prepared.ok) {
       this.env.post({ type: 'invalid', epoch, issues: prepared.issues });
       return;
@@ -172,7 +222,7 @@ export class SimHost {
   private live(epoch: number, scenario: unknown): void {
     const r = this.current(epoch);
     if (!r) return;
-    const fresh = checkedPrepare(scenario);
+    const fresh = checkedPrepare(scenario, this.hydro);
     if (!fresh.ok) { this.env.post({ type: 'live-rejected', epoch, issues: fresh.issues }); return; }
     const before = flatten(r.scenario), after = flatten(fresh.value.scenarioJson);
     const applied: string[] = [], needsReset: string[] = [];
@@ -303,10 +353,10 @@ export class SimHost {
 }
 
 /** prepareScenario behind the structural limits (depth, arrays, strings) a message may break. */
-function checkedPrepare(scenario: unknown): PrepareResult {
+function checkedPrepare(scenario: unknown, hydro: HydroDatabase | null): PrepareResult {
   const structure = checkScenarioValue(scenario);
   if (structure) return { ok: false, issues: [structure] };
-  return prepareScenario(scenario);
+  return prepareScenario(scenario, { hydro });
 }
 
 function clampSpeed(s: number): number {
