@@ -16,6 +16,9 @@ import { COMMANDS, OptionError, commandHelp, generalHelp, parseCommand, wantsHel
 import { scenarioOf } from './scenario.ts';
 import { addAtEvents, parseAt } from './at.ts';
 import { runSubcommand, SUBCOMMANDS } from './subcommands.ts';
+import { loadHydroOption } from './hydroCommands.ts';
+import { HydroReadError } from '../physics/hydro/readers/errors.ts';
+import type { HydroDatabase } from '../physics/hydro/database.ts';
 
 export type { CliIo } from './io.ts';
 
@@ -75,7 +78,16 @@ function startRun(argv: readonly string[], io: CliIo, rawIo: CliIo): number | Jo
     if (!r.ok) throw new OptionError(r.message);
     return r.event;
   }));
-  const prepared = prepareScenario(scenario);
+  const hydroSpec = parsed.values.get('hydro') as string | undefined;
+  let hydro: HydroDatabase | null = null;
+  if (hydroSpec !== undefined) {
+    try { hydro = loadHydroOption(hydroSpec); } catch (e) {
+      if (e instanceof HydroReadError) { io.stderr(`--hydro: ${e.message}\n`); return EXIT_INVALID; }
+      throw e;
+    }
+    for (const w of hydro.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);
+  }
+  const prepared = prepareScenario(scenario, { hydro });
   if (!prepared.ok) { io.stderr(invalidText(prepared.issues)); return EXIT_INVALID; }
   const built = prepared.value.built;
   const sim = built.simulation;

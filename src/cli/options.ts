@@ -61,6 +61,8 @@ const SCENARIO_OPTIONS: readonly OptionSpec[] = [
 
 const SCENARIO_FILE = { name: 'FILE.json', help: 'scenario JSON file, or - for stdin (at most 1 MB; a leading BOM is ignored)' };
 
+const HYDRO: OptionSpec = { name: 'hydro', kind: 'text', value: 'FILE[,FILE...]', default: 'none (the scenario\'s model)', example: 'body.nc', help: 'hydrodynamic database: one Capytaine NetCDF file, or WAMIT .1[,.3][,.hst] (docs/hydrodynamics.md); the vessel is then the file\'s body' };
+
 const OUT: OptionSpec = { name: 'out', kind: 'text', value: 'FILE.csv', default: 'stdout', example: 'roll.csv', help: 'write the CSV to this file' };
 
 export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
@@ -77,6 +79,7 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
       { name: 'max-bytes', kind: 'integer', value: 'N', unit: 'bytes', default: String(CLI_MAX_BYTES), min: 1, max: 1e15, example: '5000000000', help: 'refuse a run estimated to write more, and stop (exit 5) if the output reaches it' },
       { name: 'max-wall', kind: 'number', value: 'S', unit: 's', default: 'none', min: 0, max: 1e7, example: '30', help: 'stop after this much wall-clock time (exit 5), keeping the rows computed, with a trailer saying so' },
       { name: 'allow-long', kind: 'flag', example: '', help: `run a scenario whose estimated wall time exceeds ${CLI_WORK_BUDGET_S} s (otherwise refused before it starts)` },
+      HYDRO,
     ],
     examples: [
       'npm run simulate -- --preset free-roll --duration 60 --out roll.csv',
@@ -114,6 +117,7 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
       { name: 'dof', kind: 'enum', value: 'DOF', choices: ['heave', 'roll', 'pitch', 'surge', 'sway', 'yaw'], default: 'the DOF of the initial offset', example: 'roll', help: 'degree of freedom to analyse' },
       { name: 'duration', kind: 'number', value: 'S', unit: 's', default: 'enough for the decay', min: 1e-3, max: 604800, example: '120', help: 'simulated time of the record' },
       OUT,
+      HYDRO,
     ],
     examples: ['npm run simulate -- decay --preset free-roll'],
   },
@@ -128,8 +132,16 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
       { name: 'amplitude', kind: 'number', value: 'M', unit: 'm', default: '0.01', min: 1e-4, max: 1, example: '0.05', help: 'wave amplitude of each case' },
       { name: 'jobs', kind: 'integer', value: 'N', unit: 'threads', default: 'cores, at most one per 4 cases', min: 1, max: 256, example: '4', help: 'worker threads' },
       OUT,
+      HYDRO,
     ],
     examples: ['npm run simulate -- rao --heading 180 --omega 0.3:2.0:0.1 --out rao.csv'],
+  },
+  'hydro-info': {
+    name: 'hydro-info',
+    summary: 'summary of a hydrodynamic database as JSON: DOFs, frequency and heading ranges, A_inf source, radiation-fit order and R^2 per pair, warnings',
+    positional: { name: 'FILE[,FILE...]', help: 'one Capytaine NetCDF file, or WAMIT .1[,.3][,.hst] separated by commas (at most 64 MiB each)' },
+    options: [],
+    examples: ['npm run simulate -- hydro-info body.nc', 'npm run simulate -- hydro-info body.1,body.3,body.hst'],
   },
   'mooring-curve': {
     name: 'mooring-curve',

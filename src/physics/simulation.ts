@@ -3,7 +3,7 @@
  * dense output at t0 + k * interval (computed by multiplication, so the grid does not drift),
  * independent of the step sizes. The same class runs in the CLI and in the browser's worker.
  */
-import { ETA, NU, STATE_SIZE, type ModelWarning, type SimulationEvent } from './forceModel.ts';
+import { ETA, NU, type ModelWarning, type SimulationEvent } from './forceModel.ts';
 import { DormandPrince54, type IntegrationFailure, type IntegratorStats } from './integrator/dopri5.ts';
 import { deckEdgeAngle } from './restoring.ts';
 import type { VesselModel } from './vesselModel.ts';
@@ -62,14 +62,14 @@ export class Simulation {
   /** The last accepted step still has rows to emit, so its afterStep work has not run yet. */
   private stepPending = false;
   private readonly row: Float64Array;
-  private readonly xs = new Float64Array(STATE_SIZE);
+  private readonly xs: Float64Array;
   private readonly sampleTime = new Float64Array(1);
   private readonly stepTime = new Float64Array(1);
   private rollLimit: number;
   private pitchLimit: number;
   private warnedLargeAngle = false;
   private changes: ScheduledChanges | null = null;
-  private readonly changeState = new Float64Array(STATE_SIZE);
+  private readonly changeState: Float64Array;
   private readonly bound = Float64Array.of(Infinity);
 
   constructor(model: VesselModel, options: SimulationOptions) {
@@ -78,7 +78,9 @@ export class Simulation {
     this.outputInterval = options.outputInterval;
     this.channels = [...MOTION_CHANNELS, ...model.forceModels.flatMap((m) => m.channels)];
     this.row = new Float64Array(this.channels.length);
-    this.integrator = new DormandPrince54(STATE_SIZE, (time, y, dy) => this.model.derivativeAt(time, y, dy), {
+    this.xs = new Float64Array(model.stateSize);
+    this.changeState = new Float64Array(model.stateSize);
+    this.integrator = new DormandPrince54(model.stateSize, (time, y, dy) => this.model.derivativeAt(time, y, dy), {
       rtol: options.rtol, atol: options.atol, maxStep: options.maxStep, maxSteps: options.maxSteps,
     });
     this.warnings = model.forceModels.flatMap((m) => m.warnings);
@@ -117,6 +119,9 @@ export class Simulation {
 
   /** Swaps in a rebuilt model (a live change); its output channels must be the same. */
   replaceModel(model: VesselModel): void {
+    if (model.stateSize !== this.model.stateSize) {
+      throw new Error(`a change cannot alter the number of states (${this.model.stateSize} -> ${model.stateSize}, e.g. the radiation memory of a new database): reset instead`);
+    }
     const channels = [...MOTION_CHANNELS, ...model.forceModels.flatMap((m) => m.channels)];
     if (channels.length !== this.channels.length || channels.some((c, i) => c !== this.channels[i])) {
       throw new Error(`a change cannot alter the output columns (${this.channels.length} -> ${channels.length})`);

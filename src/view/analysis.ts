@@ -11,8 +11,9 @@ import type { Controller } from 'lil-gui';
 import uPlot from 'uplot';
 import {
   assertNever, RAO_DOF_ORDER, RAO_PLOT_DOFS, type AnalysisResult, type DecayAnalysisData, type DecayDof, type FromWorker,
-  type RaoAnalysisData, type RaoPoint, type ToWorker,
+  type HydroFitCurve, type HydroUploadFile, type RaoAnalysisData, type RaoPoint, type ToWorker,
 } from '../worker/protocol.ts';
+import { xAxis, yAxis, yScale } from './axes.ts';
 import { download } from './share.ts';
 import { spawnSimWorker } from './spawnWorker.ts';
 
@@ -64,6 +65,13 @@ export function defaultDecayDof(scenario: Record<string, unknown>): DecayDof {
   return best[0];
 }
 
+/** Rounds up to 1, 2, 2.5 or 5 x 10^k (so the top tick of a 0-based axis is labelled). */
+function niceCeil(v: number): number {
+  const p = Math.pow(10, Math.floor(Math.log10(v)));
+  for (const m of [1, 2, 2.5, 5, 10]) if (m * p >= v * 0.999) return m * p;
+  return 10 * p;
+}
+
 const fmt = (v: number | null | undefined, d: number) => (v === null || v === undefined || !Number.isFinite(v) ? 'n/a' : v.toFixed(d));
 const pct = (v: number | null | undefined) => (v === null || v === undefined || !Number.isFinite(v) ? 'n/a' : `${(100 * v).toFixed(2)} %`);
 
@@ -102,6 +110,11 @@ export class AnalysisView {
   private raoPoints: RaoPoint[] = [];
   private raoHeading = 180;
   private chart: uPlot | null = null;
+  /** The uploaded hydrodynamic database (sent to the analysis worker too) and its fit curves. */
+  private hydroFiles: readonly HydroUploadFile[] | null = null;
+  private hydroCurves: readonly HydroFitCurve[] = [];
+  private readonly hydroUi = { pair: 'heave-heave' };
+  private hydroPairController: Controller | null = null;
   private readonly ui = { dof: 'largest offset', duration: '', heading: '180', omega: '0.3:1.5:0.1', plotDof: 'heave' as PlotDof };
   private readonly errors: Record<'duration' | 'heading' | 'omega', HTMLElement>;
   private readonly runButtons: Controller[] = [];
@@ -154,6 +167,10 @@ export class AnalysisView {
     this.runButtons.push(decayBtn, raoBtn);
     this.cancelButton.disable();
     this.csvButton.disable();
+    this.hydroPairController = tag(f.add(this.hydroUi, 'pair', ['heave-heave']).name('database pair'), 'analysis.hydroPair', 'Diagonal DOF pair of the uploaded hydrodynamic database to plot.');
+    const hydroBtn = f.add({ plot: () => this.showHydroFit() }, 'plot').name('Plot A, B vs fitted model');
+    hydroBtn.domElement.dataset.action = 'plot-hydro';
+    hydroBtn.domElement.title = 'Added mass and radiation damping of the uploaded database beside its state-space radiation fit.';
     dur.onFinishChange(() => this.checkDuration());
     head.onFinishChange(() => this.checkHeading());
     om.onFinishChange(() => this.checkOmega());
@@ -219,6 +236,7 @@ export class AnalysisView {
     if (this.worker) return this.worker;
     const w = spawnSimWorker();
     w.onmessage = (e: MessageEvent<FromWorker>) => this.onMessage(e.data);
+    if (this.hydroFiles) w.postMessage({ type: 'hydro', id: 0, files: this.hydroFiles } satisfies ToWorker);
     w.onerror = (e) => {
       e.preventDefault();
       this.dropWorker();
@@ -343,11 +361,64 @@ export class AnalysisView {
         return;
       case 'loaded': case 'invalid': case 'rows': case 'events': case 'failed': case 'live-applied': case 'live-rejected': case 'changed': case 'csv':
         return; // playback messages: not sent to the analysis worker's page side
+      case 'hydro-loaded': case 'hydro-error':
+        return; // the page reports the upload from the playback worker's answer
       case 'error':
         if (this.running) this.finish(msg.message, false);
         return;
       default: assertNever(msg);
     }
+  }
+
+  // ---------------------------------------------------------------------------------------------
+  // Hydrodynamic database
+
+  /** The database the page uploaded (null: none): the analyses use it, the plot shows its fit. */
+  setHydro(files: readonly HydroUploadFile[] | null, curves: readonly HydroFitCurve[]): void {
+    this.hydroFiles = files;
+    this.hydroCurves = curves;
+    this.worker?.postMessage({ type: 'hydro', id: 0, files } satisfies ToWorker);
+    const pairs = curves.map((c) => c.pair);
+    if (this.hydroPairController) {
+      this.hydroPairController = this.hydroPairController.options(pairs.length ? pairs : ['heave-heave']);
+      if (pairs.length && !pairs.includes(this.hydroUi.pair)) this.hydroPairController.setValue(pairs.includes('heave-heave') ? 'heave-heave' : pairs[0]);
+    }
+  }
+
+  private showHydroFit(): void {
+    const c = this.hydroCurves.find((x) => x.pair === this.hydroUi.pair);
+    this.box.hidden = false;
+    this.box.dataset.kind = 'hydro';
+    this.table.replaceChildren();
+    this.destroyChart();
+    if (!c) {
+      this.title.textContent = 'Hydrodynamic database';
+      this.status.textContent = 'Upload a hydrodynamic database first (Scenario: Upload hydrodynamic database).';
+      return;
+    }
+    const rot = (n: string) => ['roll', 'pitch', 'yaw'].includes(n);
+    const [a, b] = c.pair.split('-');
+    const units = rot(a) && rot(b) ? ['kg m^2', 'N m s'] : rot(a) || rot(b) ? ['kg m', 'N s'] : ['kg', 'N s/m'];
+    this.title.textContent = `Database ${c.pair}: A and B beside the fitted radiation model`;
+    this.status.textContent = 'Points: the database; lines: the state-space fit (A = A_inf + Re K/(i omega), B = Re K).';
+    const data = [c.omega, c.A, c.Afit, c.B, c.Bfit];
+    this.chart = new uPlot({
+      title: `${c.pair}`, width: this.chartWidth(), height: 240,
+      scales: { x: { time: false }, A: {}, B: {} },
+      axes: [
+        { label: 'omega (rad/s)', size: 30, labelSize: 14 },
+        { scale: 'A', label: `A (${units[0]})`, size: 70, labelSize: 14 },
+        { scale: 'B', label: `B (${units[1]})`, side: 1, size: 70, labelSize: 14, grid: { show: false } },
+      ],
+      legend: { show: true, live: false }, cursor: { show: false },
+      series: [
+        { label: 'omega (rad/s)' },
+        { label: 'A database', scale: 'A', stroke: '#4363d8', width: 0, paths: () => null, points: { show: true, size: 6, stroke: '#4363d8', fill: '#4363d8' } },
+        { label: 'A fit', scale: 'A', stroke: '#4363d8', width: 2, points: { show: false } },
+        { label: 'B database', scale: 'B', stroke: '#e6194b', width: 0, paths: () => null, points: { show: true, size: 6, stroke: '#e6194b', fill: '#e6194b' } },
+        { label: 'B fit', scale: 'B', stroke: '#e6194b', width: 2, points: { show: false } },
+      ],
+    }, data as unknown as uPlot.AlignedData, this.chartBox);
   }
 
   // ---------------------------------------------------------------------------------------------
@@ -404,14 +475,14 @@ export class AnalysisView {
         const e = a0 * Math.exp(-th.zeta * th.omegaN * (d.t[i] - t0));
         up[i] = d.mean + e; lo[i] = d.mean - e;
       }
-      series.push({ label: 'theory envelope', stroke: '#e6194b', width: 1, dash: [6, 4], points: { show: false } },
-        { label: '', stroke: '#e6194b', width: 1, dash: [6, 4], points: { show: false } });
+      series.push({ label: 'theory envelope (upper)', stroke: '#e6194b', width: 1, dash: [6, 4], points: { show: false } },
+        { label: 'theory envelope (lower)', stroke: '#e6194b', width: 1, dash: [6, 4], points: { show: false } });
       data.push(up, lo);
     }
     this.chart = new uPlot({
-      title: `Free decay of ${d.dof}`, width: this.chartWidth(), height: 220,
-      scales: { x: { time: false } },
-      axes: [{ label: 't (s)', size: 30, labelSize: 14 }, { label: d.unit, size: 50, labelSize: 14 }],
+      title: `Free decay of ${d.dof}`, width: this.chartWidth(), height: 200,
+      scales: { x: { time: false }, y: yScale(d.unit) },
+      axes: [xAxis('t (s)'), yAxis('analysis', `${d.dof} (${d.unit})`)],
       legend: { show: true, live: false }, cursor: { show: false }, series,
     }, data as unknown as uPlot.AlignedData, this.chartBox);
   }
@@ -442,12 +513,12 @@ export class AnalysisView {
     this.box.dataset.chartKind = `rao-${dof}`;
     const lo = OMEGA_MIN, hi = OMEGA_MAX;
     this.chart = new uPlot({
-      title: `RAO ${dof}, heading ${this.raoHeading} deg`, width: this.chartWidth(), height: 220,
+      title: `RAO ${dof}, heading ${this.raoHeading} deg`, width: this.chartWidth(), height: 200,
       scales: {
         x: { time: false, range: (_u, min, max) => (min === max ? [Math.max(lo, min - 0.1), Math.min(hi, max + 0.1)] : [min - 0.03 * (max - min), max + 0.03 * (max - min)]) },
-        y: { range: (_u, _min, max) => [0, max > 0 ? max * 1.1 : 1] },
+        y: { range: (_u, _min, max) => [0, niceCeil(max > 0 ? max * 1.1 : 1)] },
       },
-      axes: [{ label: 'omega (rad/s)', size: 30, labelSize: 14 }, { label: unit, size: 56, labelSize: 14 }],
+      axes: [xAxis('omega (rad/s)'), yAxis('analysis', `${dof} RAO (${unit})`)],
       legend: { show: true, live: false }, cursor: { show: false },
       series: [
         { label: 'omega (rad/s)' },

@@ -8,18 +8,21 @@ import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
 import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
 import { ALL_PARAMS, findParam, validate } from '../physics/scenario/sections.ts';
 import { scenarioToJson, setPath } from '../physics/scenario/validate.ts';
-import { assertNever, type FromWorker, type LiveEvent, type RunInfo, type ToWorker } from '../worker/protocol.ts';
+import { assertNever, type FromWorker, type HydroFitCurve, type HydroSummary, type HydroUploadFile, type LiveEvent, type RunInfo, type ToWorker } from '../worker/protocol.ts';
 import { AnalysisView } from './analysis.ts';
 import { exportCliCsv, exportRecordedCsv, SCENARIO_FILE } from './exports.ts';
 import { el, Hud } from './hud.ts';
-import { Panel } from './panel.ts';
+import { installLayout } from './layout.ts';
+import { DEFAULT_RECORD_CAP, Panel } from './panel.ts';
 import { PlaybackClock, SimLink } from './playback.ts';
 import { Plots } from './plots.ts';
 import { Probe } from './probe.ts';
+import { QUALITY_LEVELS, QualityController, type QualityMode } from './quality.ts';
 import { SeakeepScene } from './scene.ts';
-import { download, hashOf, loadStored, pickScenarioFile, scenarioFromHash, store as storeScenario } from './share.ts';
-import { RECORD_MAX_BYTES, RECORD_MAX_ROWS, safeText, sizeText } from '../physics/scenario/limits.ts';
+import { download, hashOf, loadStored, pickFiles, pickScenarioFile, scenarioFromHash, store as storeScenario } from './share.ts';
+import { RECORD_MAX_BYTES, safeText, sizeText } from '../physics/scenario/limits.ts';
 import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
+import { checkHydroFileSize, HydroReadError } from '../physics/hydro/readers/errors.ts';
 import { RowStore } from './store.ts';
 
 export { cliCommand, CSV_FILE, SCENARIO_FILE } from './exports.ts';
@@ -68,6 +71,10 @@ export class App {
   private readonly plots: Plots;
   private readonly panel: Panel;
   private readonly analysis: AnalysisView;
+  /** The accepted hydrodynamic database's files (each worker reads them itself), and an upload in flight. */
+  private hydroFiles: readonly HydroUploadFile[] | null = null;
+  private hydroPending: { id: number; files: readonly HydroUploadFile[] } | null = null;
+  private hydroId = 0;
   private readonly hud = new Hud();
   private readonly probe: Probe;
   private sampleRow = new Float64Array(0);
@@ -77,6 +84,14 @@ export class App {
   private cols: Record<string, number> = {};
   private hudClock = 0;
   private readonly drawnLog: { t: number; roll_deg: number; at: number }[] = [];
+  private plotClock = 0;
+  private readonly quality: QualityController;
+  /** Start of the last drawn frame, until the next frame callback measures it. */
+  private drawnAt: number | null = null;
+  private fps = NaN;
+  private fpsFrames = 0;
+  private fpsClock = 0;
+  private recordCap = DEFAULT_RECORD_CAP;
 
   constructor() {
     const params = new URLSearchParams(location.search);
@@ -85,6 +100,9 @@ export class App {
     const fps = Number(params.get('fps'));
     this.minFrameMs = fps > 0 ? 1000 / fps : 0;
     this.scene = new SeakeepScene(el('viewport'));
+    // Without a GPU start at 'low' (a slow first few seconds otherwise); the controller adapts from there.
+    this.quality = new QualityController(undefined, this.scene.software ? 1 : QUALITY_LEVELS.length - 1);
+    this.applyQuality();
     this.plots = new Plots(el('plots'));
     this.link = new SimLink((m) => this.onMessage(m), (m) => this.crash(m), this.perf);
     this.probe = new Probe(this.scene, () => ({ rows: this.rows, info: this.info, cols: this.cols, parted: this.parted, displayT: this.displayT }));
@@ -93,11 +111,14 @@ export class App {
       play: () => this.play(), pause: () => this.pause(), stop: () => this.stop(), reset: () => this.reset(),
       setSpeed: (s) => this.setSpeed(s), setFollow: (on) => { this.scene.follow = on; },
       preset: (name) => this.applyPreset(name), defaults: () => this.adopt({}, 'defaults'),
-      exportCsv: () => exportCliCsv(this.replayScenario(), this.rows, this.displayT, this.hud),
+      exportCsv: () => exportCliCsv(this.replayScenario(), this.rows, this.displayT, this.hud, this.hydroFiles),
       exportRecorded: () => { if (this.rows && this.info) exportRecordedCsv({ rows: this.rows, info: this.info, scenario: this.replayScenario(), warnings: this.warnings, events: this.events, failure: this.failure }); },
       downloadScenario: () => download(SCENARIO_FILE, JSON.stringify(this.shareScenario(), null, 2) + '\n', 'application/json'),
       uploadScenario: () => { void this.upload(); },
+      uploadHydro: () => { void this.uploadHydro(); },
       copyLink: () => { void this.copyLink(); },
+      setQuality: (m) => this.setQuality(m),
+      setRecordCap: (n) => this.setRecordCap(n),
     });
     this.panelScenario = this.initialScenario();
     this.runningScenario = deepClone(this.panelScenario);
@@ -106,7 +127,9 @@ export class App {
     this.panel.setValues((p) => getPath(this.panelScenario, p));
     el('banner-restart').addEventListener('click', () => this.restart());
     el('banner-close').addEventListener('click', () => this.hud.hideBanner());
-    window.addEventListener('resize', () => { this.scene.resize(); this.plots.resize(); });
+    const refit = () => { this.scene.resize(); this.plots.resize(); };
+    window.addEventListener('resize', refit);
+    installLayout(this.panel.gui.domElement, refit);
     window.addEventListener('keydown', (e) => {
       if (e.key === ' ' && (e.target as HTMLElement).tagName !== 'INPUT') { e.preventDefault(); if (this.state === 'playing') this.pause(); else this.play(); }
     });
@@ -162,6 +185,46 @@ export class App {
     if (!f) return;
     if (!f.result.ok) { this.hud.banner(`${safeText(f.name)} was not loaded: ${issueText(f.result.issues)}`, false); return; }
     this.adopt(f.result.value, 'upload');
+  }
+
+  /**
+   * Upload hydrodynamic database: one Capytaine .nc, or WAMIT .1 (+ .3, .hst) picked together.
+   * Sizes are checked before reading; the worker reads, converts and fits them, and the run is
+   * reloaded with the database only once it is accepted (a refusal leaves the run as it is).
+   */
+  private async uploadHydro(): Promise<void> {
+    const picked = await pickFiles('.nc,.h5,.hdf5,.1,.3,.hst,application/x-netcdf');
+    if (picked.length === 0) return;
+    try {
+      for (const f of picked) checkHydroFileSize(f.name, f.size);
+    } catch (e) {
+      if (e instanceof HydroReadError) { this.hud.banner(`Hydrodynamic database refused: ${e.message}`, false); return; }
+      throw e;
+    }
+    let files: HydroUploadFile[];
+    try {
+      files = await Promise.all(picked.map(async (f) => ({ name: f.name, bytes: await f.arrayBuffer() })));
+    } catch (e) {
+      this.hud.banner(`Could not read ${picked.map((f) => f.name).join(', ')}: ${(e as Error).message}`, false);
+      return;
+    }
+    this.hydroPending = { id: ++this.hydroId, files };
+    this.hud.toast(`Reading ${files.map((f) => f.name).join(', ')}...`);
+    this.post({ type: 'hydro', id: this.hydroId, files });
+  }
+
+  private hydroAccepted(summary: HydroSummary, curves: readonly HydroFitCurve[]): void {
+    const files = this.hydroPending?.files ?? null;
+    this.hydroPending = null;
+    this.hydroFiles = files;
+    this.analysis.setHydro(files, curves);
+    const s = summary;
+    const fit = s.fit ? `; radiation fit ${s.fit.pairs.length} pairs, ${s.fit.stateCount} states, orders ${s.fit.pairs.map((p) => `${p.pair} ${p.order} (R2 A ${p.r2A}, B ${p.r2B})`).join(', ')}` : '';
+    this.panel.showHydroSummary(`${s.name}: ${s.dofs.length} DOFs; omega ${s.frequencies.min_rad_s}-${s.frequencies.max_rad_s} rad/s (${s.frequencies.count}); `
+      + `headings ${s.headings.values_deg.join(', ')} deg; A_inf from ${s.addedMassInfiniteSource === 'file' ? 'the file' : 'extrapolation'}${fit}.`
+      + (s.warnings.length ? ` Warnings: ${s.warnings.map((w) => w.message).join(' ')}` : ''));
+    this.hud.toast(`Hydrodynamic database ${s.name} in use: the run restarts with it.`);
+    this.reset();
   }
 
   private persist(): void {
@@ -316,6 +379,15 @@ export class App {
         if (msg.epoch !== this.epoch) return;
         for (const i of msg.issues) this.panel.showError(i.path, i.message);
         return;
+      case 'hydro-loaded':
+        if (!this.hydroPending || msg.id !== this.hydroPending.id || !msg.summary) return;
+        this.hydroAccepted(msg.summary, msg.curves);
+        return;
+      case 'hydro-error':
+        if (!this.hydroPending || msg.id !== this.hydroPending.id) return;
+        this.hydroPending = null;
+        this.hud.banner(`Hydrodynamic database refused: ${msg.message}`, false);
+        return;
       case 'csv': return; // answered by export workers only
       case 'analysis-progress': case 'analysis-result': case 'analysis-error':
         return; // answered by the analysis worker only (AnalysisView)
@@ -329,9 +401,9 @@ export class App {
   private setRun(info: RunInfo): void {
     this.info = info;
     this.runningScenario = deepClone(info.scenario);
-    // The record is held below RECORD_MAX_BYTES whatever the number of columns (many mooring lines).
-    this.rows = new RowStore(info.channels, Math.max(1000, Math.min(RECORD_MAX_ROWS, Math.floor(RECORD_MAX_BYTES / (8 * info.channels.length)))));
+    this.rows = new RowStore(info.channels, this.recordRows(info.channels.length));
     this.droppingNoticed = false;
+    el('rows-notice').hidden = true;
     this.sampleRow = new Float64Array(info.channels.length);
     this.cols = Object.fromEntries(info.channels.map((c, i) => [c, i]));
     const nLines = info.mooring?.lines.length ?? 0;
@@ -422,8 +494,16 @@ export class App {
   private readonly frame = (): void => {
     requestAnimationFrame(this.frame);
     const start = performance.now();
+    // A drawn frame's time runs from its start to the next frame callback (render and compositing included).
+    if (this.drawnAt !== null) {
+      const level = this.quality.frame(start - this.drawnAt);
+      if (level !== null) this.applyQuality();
+      this.drawnAt = null;
+    }
     if (start - this.lastDraw < this.minFrameMs - 2) return;
     this.lastDraw = start;
+    this.drawnAt = start;
+    this.countFps(start);
     this.drawFrame(start);
     if (this.perf) performance.measure('sk-frame', { start, end: performance.now() });
   };
@@ -461,7 +541,9 @@ export class App {
       performance.mark('sk-first-frame');
       el('viewport').dataset.firstFrame = String(Math.round(this.firstFrameMs));
     }
-    if (this.frameCount % 2 === 0 || this.state !== 'playing') {
+    // Plots at most ~8 times a second: enough to read, and each redraw costs a repaint of their canvases.
+    if (now - this.plotClock >= 120 || this.state !== 'playing') {
+      this.plotClock = now;
       const p0 = performance.now();
       this.plots.update(rows, t);
       if (this.perf) performance.measure('sk-plots', { start: p0, end: performance.now() });
@@ -469,8 +551,50 @@ export class App {
     if (now - this.hudClock > 100 || this.state !== 'playing') {
       this.hudClock = now;
       this.hud.status(t, this.state, this.lagging, this.clock.speed, this.scene.viewBearing(), this.eta[5]);
+      this.hud.fps(this.fps, this.quality.currentMode, this.quality.levelInfo.name);
+      this.hud.rowsNotice(rows.dropped, rows.capacity, rows.firstTime());
       this.probe.render(t);
     }
+  }
+
+  private countFps(now: number): void {
+    this.fpsFrames++;
+    if (now - this.fpsClock >= 1000) {
+      this.fps = (1000 * this.fpsFrames) / (now - this.fpsClock);
+      this.fpsFrames = 0;
+      this.fpsClock = now;
+    }
+  }
+
+  // ---------------------------------------------------------------------------------------------
+  // Render quality and the record cap (drawing and memory only: the physics is untouched)
+
+  private setQuality(mode: QualityMode): void {
+    this.quality.setMode(mode);
+    this.applyQuality();
+  }
+
+  private applyQuality(): void {
+    const q = this.quality.levelInfo;
+    this.scene.setQuality(q.pixelScale, q.seaSegments);
+  }
+
+  /** Rows the record keeps: the cap setting, held below RECORD_MAX_BYTES whatever the number of columns (many mooring lines). */
+  private recordRows(columns: number): number {
+    return Math.max(1000, Math.min(this.recordCap, Math.floor(RECORD_MAX_BYTES / (8 * columns))));
+  }
+
+  /** A new cap takes effect at once: the newest rows are kept. */
+  private setRecordCap(rows: number): void {
+    this.recordCap = rows;
+    const old = this.rows;
+    if (!old || !this.info) return;
+    const next = new RowStore(this.info.channels, this.recordRows(this.info.channels.length));
+    const buf = new Float64Array(old.columns);
+    const from = Math.max(0, old.length - next.capacity);
+    for (let i = from; i < old.length; i++) next.append(old.row(i, buf), 1);
+    next.dropped = old.dropped + from;
+    this.rows = next;
   }
 
   private renderLog(): void {
@@ -487,9 +611,15 @@ export class App {
         rows: this.rows?.length ?? 0, lastRowTime: this.rows?.lastTime() ?? NaN, failure: this.failure,
         pending: [...this.pending], liveEvents: deepClone(this.liveEvents), channels: this.info?.channels ?? [], sea: this.info?.sea?.kind ?? null,
         lines: this.info?.mooring?.lines.length ?? 0,
+        fps: this.fps, quality: { mode: this.quality.currentMode, level: this.quality.levelInfo.name, ...this.scene.qualityState() },
+        dropped: this.rows?.dropped ?? 0, capacity: this.rows?.capacity ?? 0,
       }),
+      log: () => [...document.querySelectorAll('#log li')].map((li) => li.textContent),
+      qualityLevels: () => QUALITY_LEVELS.map((l) => l.name),
       plotted: (channel: string) => this.plots.plotted(channel),
       drawn: () => this.drawnLog.slice(),
+      ticks: () => this.plots.ticks(),
+      showPlot: (id: string) => this.plots.show(id),
       scenario: () => deepClone(this.panelScenario),
       running: () => deepClone(this.runningScenario),
       analysis: () => this.analysis.debugState(),

@@ -9,6 +9,8 @@
 import GUI, { type Controller } from 'lil-gui';
 import { labelWithUnit, type ParamSpec } from '../physics/scenario/paramSpec.ts';
 import { resetReason } from '../physics/scenario/events.ts';
+import { RECORD_MAX_ROWS } from '../physics/scenario/limits.ts';
+import { QUALITY_MODES, type QualityMode } from './quality.ts';
 
 export interface PanelActions {
   /** Validate and take a new value; returns an error message to refuse it. */
@@ -25,8 +27,17 @@ export interface PanelActions {
   exportRecorded(): void;
   downloadScenario(): void;
   uploadScenario(): void;
+  uploadHydro(): void;
   copyLink(): void;
+  /** Render quality: 'auto' adapts to the frame time; the others hold a level. */
+  setQuality(mode: QualityMode): void;
+  /** Most rows the page keeps (the oldest are dropped beyond it). */
+  setRecordCap(rows: number): void;
 }
+
+export const RECORD_CAPS = [10_000, 50_000, 200_000, 500_000, 1_000_000];
+/** The default cap: the limits' row maximum (the byte limit may lower it for many columns). */
+export const DEFAULT_RECORD_CAP = RECORD_MAX_ROWS;
 
 export const SPEEDS = [0.1, 0.25, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000];
 
@@ -43,7 +54,7 @@ export class Panel {
   readonly gui: GUI;
   private readonly entries = new Map<string, Entry>();
   private readonly pendingNote: HTMLElement;
-  private readonly ui = { speed: 1, follow: true, preset: '(custom)', zeroVelocities: false };
+  private readonly ui = { speed: 1, follow: true, preset: '(custom)', quality: 'auto' as QualityMode, recordCap: DEFAULT_RECORD_CAP, zeroVelocities: false };
   private speedController!: Controller;
   private presetController!: Controller;
 
@@ -67,6 +78,13 @@ export class Panel {
     this.speedController = play.add(this.ui, 'speed', SPEEDS).name('speed (x real time)').onChange((v: number) => a.setSpeed(Number(v)));
     this.speedController.domElement.dataset.path = 'ui.speed';
     play.add(this.ui, 'follow').name('camera follows barge').onChange((v: boolean) => a.setFollow(v));
+    const quality = play.add(this.ui, 'quality', [...QUALITY_MODES]).name('render quality').onChange((v: QualityMode) => a.setQuality(v));
+    quality.domElement.dataset.path = 'ui.quality';
+    quality.domElement.title = 'auto: lower the pixel ratio and the sea mesh step by step when frames take too long, raise them again with headroom. Drawing only: the physics and the recorded rows do not change.';
+    const caps = Object.fromEntries(RECORD_CAPS.map((n) => [`${n.toLocaleString('en-US')} rows`, n]));
+    const cap = play.add(this.ui, 'recordCap', caps).name('record cap (rows)').onChange((v: number) => a.setRecordCap(Number(v)));
+    cap.domElement.dataset.path = 'ui.recordCap';
+    cap.domElement.title = 'Most rows the page keeps for the plots and Export recorded CSV; beyond it (or beyond the record byte limit, with many columns) the oldest are dropped (a notice says so). Export CSV (as CLI) re-runs and is not limited.';
     this.pendingNote = document.createElement('div');
     this.pendingNote.className = 'sk-pending-note';
     play.$children.appendChild(this.pendingNote);
@@ -82,10 +100,11 @@ export class Panel {
       'Export recorded CSV': () => a.exportRecorded(),
       'Download scenario JSON': () => a.downloadScenario(),
       'Upload scenario JSON': () => a.uploadScenario(),
+      'Upload hydrodynamic database': () => a.uploadHydro(),
       'Copy share link': () => a.copyLink(),
       'All defaults': () => a.defaults(),
     };
-    const ids = ['export-csv', 'export-recorded', 'download-scenario', 'upload-scenario', 'copy-link', 'defaults'];
+    const ids = ['export-csv', 'export-recorded', 'download-scenario', 'upload-scenario', 'upload-hydro', 'copy-link', 'defaults'];
     (Object.keys(fileActions) as (keyof typeof fileActions)[]).forEach((k, i) => { file.add(fileActions, k).domElement.dataset.action = ids[i]; });
 
     const folders = new Map<string, GUI>();
@@ -108,6 +127,19 @@ export class Panel {
 
   /** Whether a live pose edit also zeroes the velocities (the panel option). */
   get zeroVelocities(): boolean { return this.ui.zeroVelocities; }
+
+  /** The summary of the uploaded hydrodynamic database, under the Scenario folder's buttons. */
+  showHydroSummary(text: string): void {
+    let box = this.gui.domElement.querySelector<HTMLElement>('#hydro-summary');
+    if (!box) {
+      box = document.createElement('div');
+      box.id = 'hydro-summary';
+      box.className = 'sk-hydro-summary';
+      const upload = this.gui.domElement.querySelector('[data-action="upload-hydro"]');
+      (upload ?? this.gui.domElement).after(box);
+    }
+    box.textContent = text;
+  }
 
   private addParam(folder: GUI, p: ParamSpec): void {
     const holder: Record<string, unknown> = {};

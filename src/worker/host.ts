@@ -12,6 +12,7 @@
 import type { ForceModel, ModelWarning } from '../physics/forceModel.ts';
 import { MooringSystem } from '../physics/mooring/system.ts';
 import { addChange, prepareScenario, runCsv, type Prepared, type PrepareResult } from '../physics/run.ts';
+import type { HydroDatabase } from '../physics/hydro/database.ts';
 import { EXPORT_MAX_BYTES, STEPS_PER_CLOCK_CHECK, checkScenarioValue, estimateOutput, sizeText } from '../physics/scenario/limits.ts';
 import { findParam, validate } from '../physics/scenario/sections.ts';
 import { scenarioToJson } from '../physics/scenario/validate.ts';
@@ -20,7 +21,7 @@ import { isWaveLayerModel, type SeaLayer } from '../physics/waves/blend.ts';
 import type { Sea } from '../physics/waves/sea.ts';
 import { AnalysisRunner } from './analysis.ts';
 import {
-  assertNever, type FromWorker, type MooringData, type RunInfo, type SeaData, type SeaLayerData, type ToWorker, type ViewData,
+  assertNever, type FromWorker, type HydroUploadFile, type MooringData, type RunInfo, type SeaData, type SeaLayerData, type ToWorker, type ViewData,
 } from './protocol.ts';
 
 export interface HostEnv {
@@ -60,12 +61,60 @@ export class SimHost {
   /** Analyses (the page sends them to a worker instance of their own). */
   private readonly analysis: AnalysisRunner;
 
+  /** The uploaded hydrodynamic database, used by every load, export and analysis; null: none. */
+  private hydro: HydroDatabase | null = null;
+  private queue: ToWorker[] | null = null;
+
   constructor(private readonly env: HostEnv) {
-    this.analysis = new AnalysisRunner(env);
+    this.analysis = new AnalysisRunner(env, () => this.hydro);
+  }
+
+  /**
+   * Reads and fits the uploaded database (the readers and their parsers are imported only now).
+   * On any refusal the previous database stays, and so does the running simulation.
+   */
+  private loadHydro(id: number, files: readonly HydroUploadFile[] | null): void {
+    if (files === null) {
+      this.hydro = null;
+      this.env.post({ type: 'hydro-loaded', id, summary: null, curves: [] });
+      return;
+    }
+    const work = async () => {
+      const { readHydroDatabase } = await import('../physics/hydro/readers/index.ts');
+      const { fitRadiation, fitSummary } = await import('../physics/hydro/radiationFit.ts');
+      const { summarizeDatabase, hydroFitCurves } = await import('../physics/hydro/summary.ts');
+      // jsfive reports attributes it does not decode (NetCDF4's REFERENCE_LIST, unused) on console.warn.
+      const warn = console.warn;
+      console.warn = (...a: unknown[]) => { if (!/^Attribute .* type not implemented/.test(String(a[0]))) warn(...a); };
+      let db;
+      try {
+        db = await readHydroDatabase(files.map((f) => ({ name: f.name, bytes: new Uint8Array(f.bytes) })));
+      } finally {
+        console.warn = warn;
+      }
+      const fit = fitRadiation(db);
+      return { db, summary: summarizeDatabase(db, fitSummary(fit)), curves: hydroFitCurves(db, fit) };
+    };
+    this.queue ??= [];
+    const release = () => {
+      const waiting = this.queue ?? [];
+      this.queue = null;
+      for (const m of waiting) this.handle(m);
+    };
+    work().then(({ db, summary, curves }) => {
+      this.hydro = db;
+      this.env.post({ type: 'hydro-loaded', id, summary, curves });
+      release();
+    }, (e: unknown) => {
+      this.env.post({ type: 'hydro-error', id, message: e instanceof Error ? e.message : String(e) });
+      release();
+    });
   }
 
   /** Entry point for every message from the page. Never throws. */
   handle(msg: ToWorker): void {
+    // While a database is being read, later messages wait for it (a load after an upload must use it).
+    if (this.queue && msg.type !== 'hydro') { this.queue.push(msg); return; }
     try {
       this.dispatch(msg);
     } catch (e) {
@@ -77,6 +126,7 @@ export class SimHost {
 
   private dispatch(msg: ToWorker): void {
     switch (msg.type) {
+      case 'hydro': this.loadHydro(msg.id, msg.files); return;
       case 'load': this.load(msg.epoch, msg.scenario); return;
       case 'play': {
         const r = this.current(msg.epoch);
@@ -121,7 +171,7 @@ export class SimHost {
   private exportCsv(id: number, scenario: unknown, duration: number, command: string): void {
     const reply = (text: string, failure: string | null) => this.env.post({ type: 'csv', id, text, failure });
     try {
-      const prepared = checkedPrepare(scenario);
+      const prepared = checkedPrepare(scenario, this.hydro);
       if (!prepared.ok) { reply('', prepared.issues.map((i) => `${i.path}: ${i.message}`).join('; ')); return; }
       const sim = prepared.value.built.simulation;
       const size = estimateOutput(duration, sim.outputInterval, sim.channels.length);
@@ -144,7 +194,7 @@ export class SimHost {
   private load(epoch: number, scenario: unknown): void {
     this.stopTimer();
     this.run = null;
-    const prepared = checkedPrepare(scenario);
+    const prepared = checkedPrepare(scenario, this.hydro);
     if (!prepared.ok) {
       this.env.post({ type: 'invalid', epoch, issues: prepared.issues });
       return;
@@ -213,8 +263,11 @@ export class SimHost {
 
   private schedule(ms: number): void {
     if (this.timer !== null) return;
-    this.timer = this.env.setTimer(() => { this.timer = null; this.tick(); }, ms);
+    this.timer = this.env.setTimer(this.onTimer, ms);
   }
+
+  /** The timer callback, bound once (not a closure per tick). */
+  private readonly onTimer = (): void => { this.timer = null; this.tick(); };
 
   private stopTimer(): void {
     if (this.timer !== null) { this.env.clearTimer(this.timer); this.timer = null; }
@@ -247,41 +300,48 @@ export class SimHost {
     if (r.playing && !r.failed) this.schedule(TICK_MS);
   }
 
-  /** Integrates toward tEnd until the wall-clock deadline; posts the rows; returns the time reached. */
+  /**
+   * Integrates toward tEnd until the wall-clock deadline; posts the rows; returns the time reached.
+   * Its fixed cost is what a frame pays when no row is due (most frames at 1x), so it allocates
+   * nothing then: the row sink is bound once and rows go straight into the batch buffer.
+   */
   private advance(r: Run, tEnd: number, deadline: number): number {
     const sim = r.prepared.built.simulation;
-    const cols = sim.channels.length;
     this.batchCount = 0;
-    const onRow = (row: Float64Array) => {
-      if ((this.batchCount + 1) * cols > this.batch.length) {
-        const grown = new Float64Array(Math.max(64 * cols, this.batch.length * 2));
-        grown.set(this.batch.subarray(0, this.batchCount * cols));
-        this.batch = grown;
-      }
-      this.batch.set(row, this.batchCount * cols);
-      this.batchCount++;
-    };
     // Rows, not the integrator's time, say how far the run has got (the integrator may be a
     // step ahead: its steps never depend on tEnd, so the rows match the CLI's).
-    const reachedTime = () => Math.max(sim.lastRowTime, sim.t0);
-    let ok = sim.advance(reachedTime(), onRow);
+    let ok = sim.failure === null;
     // A few steps at a time, looking at the clock in between: however long an output interval
     // or however small the steps, a tick ends by its deadline (Pause, Stop and a new scenario
     // are handled between ticks).
     while (ok && !sim.reached(tEnd)) {
-      ok = sim.advance(tEnd, onRow, STEPS_PER_CLOCK_CHECK);
+      ok = sim.advance(tEnd, this.onRow, STEPS_PER_CLOCK_CHECK);
       if (this.env.now() >= deadline) break;
     }
-    this.flush(r, false);
+    if (this.batchCount > 0) this.flush(r, false);
     this.reportEvents(r);
     if (!ok && sim.failure) this.fail(r, sim.failure.t, sim.failure.message);
-    return reachedTime();
+    return Math.max(sim.lastRowTime, sim.t0);
   }
+
+  /** The row sink given to Simulation.advance (bound once): appends a copy of the row to the batch. */
+  private readonly onRow = (row: Float64Array): void => {
+    const cols = row.length, at = this.batchCount * cols;
+    if (at + cols > this.batch.length) {
+      const grown = new Float64Array(Math.max(64 * cols, this.batch.length * 2));
+      grown.set(this.batch.subarray(0, at));
+      this.batch = grown;
+    }
+    const batch = this.batch;
+    for (let i = 0; i < cols; i++) batch[at + i] = row[i];
+    this.batchCount++;
+  };
 
   private flush(r: Run, lagging: boolean): void {
     if (this.batchCount === 0) return;
     const sim = r.prepared.built.simulation;
     const cols = sim.channels.length;
+    // A copy of the used part, transferred (the batch buffer itself is reused).
     const data = this.batch.slice(0, this.batchCount * cols);
     this.env.post({ type: 'rows', epoch: r.epoch, data, columns: cols, count: this.batchCount, simTime: Math.max(sim.lastRowTime, sim.t0), lagging }, [data.buffer]);
     this.batchCount = 0;
@@ -306,10 +366,10 @@ export class SimHost {
 }
 
 /** prepareScenario behind the structural limits (depth, arrays, strings) a message may break. */
-function checkedPrepare(scenario: unknown): PrepareResult {
+function checkedPrepare(scenario: unknown, hydro: HydroDatabase | null): PrepareResult {
   const structure = checkScenarioValue(scenario);
   if (structure) return { ok: false, issues: [structure] };
-  return prepareScenario(scenario);
+  return prepareScenario(scenario, { hydro });
 }
 
 function clampSpeed(s: number): number {

@@ -22,6 +22,7 @@ import { buildSimulation, type SectionBuilder } from './build.ts';
 import { checkEventSet, type ScenarioEvent } from './events.ts';
 import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
 import type { ScenarioValues, ValidScenario } from './validate.ts';
+import type { HydroDatabase } from '../hydro/database.ts';
 
 const DEG = Math.PI / 180;
 
@@ -51,6 +52,8 @@ export class LiveSchedule implements ScheduledChanges {
     /** Static equilibrium pose the run started from (initial.* are offsets from it), or null. */
     private readonly equilibrium: Float64Array | null,
     events: readonly ScenarioEvent[] = [],
+    /** The run's imported hydrodynamic database, kept through rebuilds (null: none). */
+    private readonly hydro: HydroDatabase | null = null,
   ) {
     this.values = { ...scenario.values };
     for (const e of events) this.pending.push({ t_s: e.t_s, set: { ...e.set } });
@@ -80,7 +83,7 @@ export class LiveSchedule implements ScheduledChanges {
       let after: Record<string, number | string | boolean | null> = { ...this.values };
       for (const e of this.pending) after = { ...after, ...(e.set as Record<string, number | string | boolean | null>) };
       after = { ...after, ...r.values };
-      const built = buildSimulation({ values: after, freeform: this.scenario.freeform }, this.builders, { equilibrium: false });
+      const built = buildSimulation({ values: after, freeform: this.scenario.freeform }, this.builders, { equilibrium: false, hydro: this.hydro });
       if (!built.ok) return built.issues;
     }
     let i = this.pending.length;
@@ -143,7 +146,7 @@ export class LiveSchedule implements ScheduledChanges {
         }
       }
     };
-    const built = buildSimulation({ values: next, freeform: this.scenario.freeform }, this.builders, { equilibrium: false, adaptForceModels: adapt });
+    const built = buildSimulation({ values: next, freeform: this.scenario.freeform }, this.builders, { equilibrium: false, adaptForceModels: adapt, hydro: this.hydro });
     if (!built.ok) return built.issues.map((i) => i.message).join('; ');
     const model = built.value.simulation.model;
     // The body origin sits on the calm waterline at the draft: keep the keel where it is.

@@ -13,6 +13,8 @@ import { SEA_SPEC, buildSea } from '../waves/spec.ts';
 import { calmSea } from '../waves/sea.ts';
 import { CalmWaveModel, WaveLoadModel, radiationCoefficientsFor } from '../waves/waveLoads.ts';
 import { validateEvents } from './events.ts';
+import { BemExcitationModel } from '../hydro/bemExcitation.ts';
+import { HYDRO_SPEC } from '../hydro/spec.ts';
 import { mooringFromScenario, mooringParamSpecs, validateMooringLines } from '../mooring/spec.ts';
 
 /** The nested `sea` object of a validated scenario, with the regular-wave period defaulted when neither period nor wavelength is given. */
@@ -36,7 +38,7 @@ const seaSection: ScenarioSection = {
   },
 };
 
-const buildSeaSection: SectionBuilder = (scenario, p, env) => {
+const buildSeaSection: SectionBuilder = (scenario, p, env, ctx) => {
   const v = scenario.values;
   const vessel = { L: p.length, B: p.breadth, T: p.draft };
   if (v['sea.type'] === 'none') {
@@ -46,6 +48,10 @@ const buildSeaSection: SectionBuilder = (scenario, p, env) => {
   }
   const r = buildSea(seaObject(v, scenario.freeform), env.waterDepth, num(v, 'simulation.duration_s'), env.g);
   if (!r.sea) return { ok: false, issues: r.issues };
+  if (ctx.database) {
+    // BEM: the database's excitation; radiation is A(infinity) + memory (build.ts), no constant damping.
+    return { ok: true, value: { forceModels: [new BemExcitationModel(r.sea, ctx.database)], warnings: [...r.warnings] } };
+  }
   // The report's constant-coefficient approach: radiation damping at one frequency (the wave's,
   // the spectral peak's, or the heave natural frequency), added to the user's viscous damping.
   // The closed-form added mass A33 = rho B T L does not depend on frequency (vessel.heave_added_mass_factor = 1).
@@ -110,6 +116,7 @@ const coreSection: ScenarioSection = {
 
 const PARAM_SECTIONS: readonly ScenarioSection[] = [
   coreSection,
+  { spec: HYDRO_SPEC },
   seaSection,
   mooringSection,
 ];

@@ -49,7 +49,28 @@ export interface WaveLoadOptions {
 /** Output channels, in order. wave_elev_m is the elevation at the EARTH origin x = y = 0 (m, up). */
 export const WAVE_CHANNELS = ['wave_elev_m', 'wave_X_N', 'wave_Y_N', 'wave_Z_N', 'wave_K_Nm', 'wave_M_Nm', 'wave_N_Nm'] as const;
 
-/** 3 (sin x - x cos x)/x^3 from precomputed sin x, cos x. */
+/**
+ * First-order loads are defined in the earth-fixed seakeeping frame (horizontal axes turned by the
+ * yaw psi, z down) and enter the body-frame equations rotated by the attitude: with
+ * R = Rz(psi) Ry(theta) Rx(phi), tau_b = R^T Rz(psi) F_s = Rx(phi)^T Ry(theta)^T F_s, for the force
+ * and the moment alike (issue 11 item 6). Adding F_s to tau directly would tilt the vertical
+ * heave force with roll, <-Z sin phi> != 0: a spurious mean sway force. In place on v[0..5];
+ * trig is scratch (4).
+ */
+export function seakeepingToBody(v: Float64Array, phi: number, theta: number, trig: Float64Array): void {
+  sincos(phi, trig, 0);
+  sincos(theta, trig, 2);
+  const sp = trig[0], cp = trig[1], st = trig[2], ct = trig[3];
+  for (let o = 0; o < 6; o += 3) {
+    // Ry^T
+    const a = ct * v[o] - st * v[o + 2], b = v[o + 1], c = st * v[o] + ct * v[o + 2];
+    // Rx^T
+    v[o] = a;
+    v[o + 1] = cp * b + sp * c;
+    v[o + 2] = -sp * b + cp * c;
+  }
+}
+
 /** Heading change (rad) below which the heading-dependent coefficients are reused. */
 const HEADING_TOLERANCE = 1e-9;
 
@@ -68,6 +89,16 @@ function sincS(x: number, sx: number): number {
 /**
  * Validity warnings for the closed-form loads with this sea and vessel (never silent).
  */
+/**
+ * The one wording of the steepness warnings (the sea's validation and the load model both raise
+ * them): H/lambda of a regular wave, 2 pi Hs/(g Tp^2) of a sea state.
+ */
+export function steepnessWarning(kind: 'regular' | 'irregular', steepness: number): ModelWarning {
+  return kind === 'regular'
+    ? { code: 'wave.steepness', message: `Wave steepness H/lambda = ${steepness.toFixed(3)} is above 1/10 (breaking at 1/7): linear theory and linear loads are increasingly inaccurate.` }
+    : { code: 'wave.steepness', message: `Sea-state steepness 2 pi Hs/(g Tp^2) = ${steepness.toFixed(3)} exceeds the DNV-RP-C205 limit 1/15 for physically realistic seas.` };
+}
+
 export function waveValidityWarnings(sea: Sea, vessel: VesselBox, opts: WaveLoadOptions = {}): ModelWarning[] {
   const w: ModelWarning[] = [];
   const { B, T } = vessel;
@@ -101,10 +132,10 @@ export function waveValidityWarnings(sea: Sea, vessel: VesselBox, opts: WaveLoad
     if (c.steepness > 1 / 7) {
       w.push({ code: 'wave.breaking', message: `Wave steepness H/lambda = ${c.steepness.toFixed(3)} exceeds the breaking limit 1/7: linear wave theory does not apply.` });
     } else if (c.steepness > 1 / 10) {
-      w.push({ code: 'wave.steepness', message: `Wave steepness H/lambda = ${c.steepness.toFixed(3)} is above 1/10 (breaking at 1/7): linear theory and linear loads are increasingly inaccurate.` });
+      w.push(steepnessWarning('regular', c.steepness));
     }
   } else if (c.steepness > 1 / 15) {
-    w.push({ code: 'wave.steepness', message: `Sea-state steepness 2 pi Hs/(g Tp^2) = ${c.steepness.toFixed(3)} exceeds the DNV-RP-C205 limit 1/15 for physically realistic seas.` });
+    w.push(steepnessWarning('irregular', c.steepness));
   }
   const kh = c.k * h;
   if (kh < Math.PI / 10) {
@@ -148,6 +179,9 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
   private readonly trig = new Float64Array(2);
   private readonly scratch = new Float64Array(6);
   private readonly radiation = new Float64Array(6);
+  private readonly rot = new Float64Array(4);
+  /** Index in x of the horizontal position the wave phase is evaluated at (the vessel model's phase filter, or eta's x, y). */
+  positionIndex = 6;
   /** [ramp, elevation] written by the sea's allocation-free forms. */
   private readonly rampValue = new Float64Array(2);
 
@@ -221,10 +255,10 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
       const fr = this.fr[i];
       const fi = this.fi[i];
       const o = 6 * i;
-      // Z = -a L snc (fr cos - fi sin); M = a P (fi cos + fr sin); K = -a sb hasL snc sin.
+      // Z = -a L snc (fr cos - fi sin); M = a P (fi cos + fr sin); K = +a sb hasL snc sin (about CO, boxBargeClosedForm.ts).
       c[o + 2] = -a * L * snc * fr; sn[o + 2] = a * L * snc * fi;
       c[o + 4] = a * P * fi; sn[o + 4] = a * P * fr;
-      c[o + 3] = 0; sn[o + 3] = -a * sb * this.hasL[i] * snc;
+      c[o + 3] = 0; sn[o + 3] = a * sb * this.hasL[i] * snc;
       c[o] = 0; sn[o] = 0; c[o + 1] = 0; sn[o + 1] = 0; c[o + 5] = 0; sn[o + 5] = 0;
       if (fk) {
         const sk = k * sb;
@@ -240,7 +274,7 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     this.cachedHeading = psi;
   }
 
-  /** Writes (not adds) the six first-order loads at (t, x) into out[0..5]. Allocation-free. */
+  /** Writes (not adds) the six first-order loads at (t, x), seakeeping frame, into out[0..5]. Allocation-free. */
   computeLoads(out: Float64Array, t: number, x: Float64Array): void {
     this.clock[0] = t;
     this.computeLoadsAt(out, this.clock, x);
@@ -254,8 +288,8 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     sea.rampInto(this.rampValue, 0, time);
     const r = this.rampValue[0];
     if (r === 0 || sea.n === 0) return;
-    const px = x[6];
-    const py = x[7];
+    const px = x[this.positionIndex];
+    const py = x[this.positionIndex + 1];
     const psi = x[11];
     // Heading changes below HEADING_TOLERANCE (rad) reuse the coefficients: their effect on the
     // loads is of relative order 1e-9, far below the integrator's tolerance.
@@ -284,9 +318,11 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     out[5] = r * N;
   }
 
+  /** Adds the loads rotated from the seakeeping frame into the body frame (seakeepingToBody). */
   addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
     const s = this.scratch;
     this.computeLoadsAt(s, time, x);
+    seakeepingToBody(s, x[9], x[10], this.rot);
     for (let j = 0; j < 6; j++) tau[j] += s[j];
   }
 
