@@ -106,7 +106,7 @@ describe('live sea change: continuity of the cross-fade', () => {
     before.derivative(te, y, f0);
     sim.model.derivative(te, y, f1);
     const accScale = Math.max(...Array.from(f0.subarray(0, 6), Math.abs));
-    for (let i = 0; i < 12; i++) expect(Math.abs(f1[i] - f0[i])).toBeLessThanOrEqual(1e-9 * Math.max(accScale, Math.abs(f0[i])));
+    for (let i = 0; i < 12; i++) expect(Math.abs(f1[i] - f0[i]), `state ${i}: ${f0[i]} vs ${f1[i]}`).toBeLessThanOrEqual(1e-9 * Math.max(accScale, Math.abs(f0[i])));
   });
 
   it('the steady state after a blend equals a fresh run of the new sea (RAO amplitude within 1 %)', () => {

@@ -9,7 +9,7 @@
  * fades the blend itself out. The drawn sea uses the same layers and weights (seaLayers).
  */
 import type { ForceModel, ModelWarning } from '../forceModel.ts';
-import { cos } from '../detmath.ts';
+import { cos, sincos } from '../detmath.ts';
 import type { Sea } from './sea.ts';
 
 /** One factor of a layer's weight: a fade in (or out) starting at `start` over `duration` s. */
@@ -64,6 +64,7 @@ export class WaveBlend implements ForceModel {
   private readonly rPrev = new Float64Array(6);
   private readonly rNext = new Float64Array(6);
   private readonly rBlend = new Float64Array(6);
+  private readonly trig = new Float64Array(4);
   private readonly cPrev: Float64Array;
   private readonly cNext: Float64Array;
 
@@ -91,10 +92,24 @@ export class WaveBlend implements ForceModel {
     const w = this.weight(time[0]);
     if (w >= 1) { this.next.addLoads(tau, time, x); return; }
     this.addExcitation(tau, time, x, w);
-    // The vessel's D holds the new model's radiation damping: add the difference to the blend's.
+    // The vessel's D holds the new model's radiation damping: add the difference to the blend's,
+    // in the seakeeping frame the vessel model applies D in (nu_s = Q nu, load Q^T D nu_s,
+    // Q = Ry(theta) Rx(phi), vesselModel.ts).
     this.radiationDampingAt(time[0], this.rPrev);
     this.next.radiationDampingAt(time[0], this.rNext);
-    for (let j = 0; j < 6; j++) tau[j] -= (this.rPrev[j] - this.rNext[j]) * x[j];
+    const sc = this.trig;
+    sincos(x[9], sc, 0); sincos(x[10], sc, 2);
+    const sphi = sc[0], cphi = sc[1], sth = sc[2], cth = sc[3];
+    const q00 = cth, q01 = sth * sphi, q02 = sth * cphi, q11 = cphi, q12 = -sphi, q20 = -sth, q21 = cth * sphi, q22 = cth * cphi;
+    for (let o = 0; o < 6; o += 3) {
+      const a = x[o], b = x[o + 1], c = x[o + 2];
+      const h0 = (this.rPrev[o] - this.rNext[o]) * (q00 * a + q01 * b + q02 * c);
+      const h1 = (this.rPrev[o + 1] - this.rNext[o + 1]) * (q11 * b + q12 * c);
+      const h2 = (this.rPrev[o + 2] - this.rNext[o + 2]) * (q20 * a + q21 * b + q22 * c);
+      tau[o] -= q00 * h0 + q20 * h2;
+      tau[o + 1] -= q01 * h0 + q11 * h1 + q21 * h2;
+      tau[o + 2] -= q02 * h0 + q12 * h1 + q22 * h2;
+    }
   }
 
   /** Adds the blended excitation only (nested blends add theirs without a damping term). */
