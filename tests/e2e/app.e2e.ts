@@ -317,7 +317,16 @@ describe('Seakeep in the browser', () => {
     const before = amp(roll, te - 11, te), after = amp(roll, te + 20, te + 31);
     console.log(`e2e (b): roll amplitude ${before.toExponential(2)} deg before, ${after.toFixed(3)} deg after (t ${te} -> ${te + 31} s, no reset)`);
     expect(before).toBeLessThan(1e-6);
-    expect(after).toBeGreaterThan(0.5);
+    // The roll a fresh beam-sea run of the same scenario settles to (the core, in Node).
+    const beam = presetScenario('wave-mooring') as any;
+    beam.sea.direction_deg = 90;
+    const p = prepareScenario(beam);
+    if (!p.ok) throw new Error('invalid');
+    const fresh: number[] = [];
+    p.value.built.simulation.advance(150, (row) => { if (row[0] >= 120) fresh.push(row[4]); });
+    const freshAmp = (Math.max(...fresh) - Math.min(...fresh)) / 2;
+    console.log(`e2e (b): fresh beam-sea roll amplitude ${freshAmp.toFixed(3)} deg`);
+    expect(after).toBeGreaterThan(0.5 * freshAmp);
   });
 
   it('(c) roll set to 10 deg while playing: the next frame at the change shows 10 deg, then it decays', async () => {
