@@ -169,7 +169,8 @@ function workerPattern(s: Scenario, duration: number): () => number {
   let timer: (() => void) | null = null;
   let rows = 0;
   const host = new SimHost({
-    post: (m) => { if (m.type === 'rows') rows += m.count; },
+    // As the page does: read the rows, hand the buffer back (a transfer both ways in the browser).
+    post: (m) => { if (m.type === 'rows') { rows += m.count; host.handle({ type: 'recycle', data: m.data }); } },
     now: () => now,
     setTimer: (cb) => { timer = cb; return 1; },
     clearTimer: () => { timer = null; },
@@ -215,7 +216,7 @@ say('- **us/RHS**: one right-hand side at states of the run itself (moving).');
 say('- **overhead/step**: a step without rows minus its RHS calls (stepper, controller, dense output).');
 say('- **us/row**: the extra cost of sampling a row (dense output, wave elevation and loads, mooring solves), without CSV text; **us/CSV row** adds the number formatting.');
 say('- **x real time**: simulated s per CPU s, steps only / with rows / with CSV text (what `npm run simulate` does, the goal figure).');
-say('- **worker/whole**: the worker\'s pattern (SimHost ticks with a 60 Hz clock at 1x, rows batched and posted: about one row per three frames, so one post per row) over one advance with the same rows; set-up (load, prepareScenario) outside both; 9 rounds (`npx tsx bench/worker-frames.ts PRESET SPEED` splits the extra time into the ticks and the posts).');
+say('- **worker/whole**: the worker\'s pattern (SimHost ticks with a 60 Hz clock at 1x, rows batched and posted: about one row per three frames, so one post per row; the buffer handed back as the page does) over one advance with the same rows; set-up (load, prepareScenario) outside both; 9 rounds (`npx tsx bench/worker-frames.ts PRESET SPEED` splits the extra time into the ticks and the posts).');
 say('- **B/step**: young-generation bytes per step while moving (0 = allocation-free).');
 say();
 const perPreset: (string | number)[][] = [['preset', 'us/RHS', 'steps', 'RHS/step', 'overhead/step us', 'us/row', 'us/CSV row', 'x real time steps', 'x rows', 'x CSV', 'worker/whole', 'B/step']];

@@ -3,7 +3,7 @@
  * `npx tsx bench/worker-frames.ts [PRESET] [SPEED]` times 60 s of SimHost ticks at a 60 Hz fake
  * clock against one advance with the same rows (set-up outside both, CPU time, medians of 21
  * interleaved rounds), and the same ticks with the post replaced by dropping the batch, which
- * splits the overhead into the frames themselves and the posts (one transferred copy per post).
+ * splits the overhead into the frames themselves and the posts (one copy into a handed-back buffer per post).
  */
 import { prepareScenario } from '../src/physics/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
@@ -31,7 +31,8 @@ function ticks(post: boolean): () => void {
   return () => {
     let now = 0;
     let timer: (() => void) | null = null;
-    const host = new SimHost({ post: () => undefined, now: () => now, setTimer: (cb) => { timer = cb; return 1; }, clearTimer: () => { timer = null; } });
+    // The post hands the buffer back as the page does ('recycle'; a transfer both ways in the browser).
+    const host: SimHost = new SimHost({ post: (m) => { if (m.type === 'rows') host.handle({ type: 'recycle', data: m.data }); }, now: () => now, setTimer: (cb) => { timer = cb; return 1; }, clearTimer: () => { timer = null; } });
     // Without posts: the batch is dropped where flush would copy and post it.
     if (!post) (host as unknown as { flush(): void }).flush = function (this: { batchCount: number }) { this.batchCount = 0; };
     host.handle({ type: 'load', epoch: 1, scenario });

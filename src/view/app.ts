@@ -334,8 +334,10 @@ export class App {
         for (const i of msg.issues) this.panel.showError(i.path, i.message);
         return;
       case 'rows':
-        if (msg.epoch !== this.epoch || !this.rows) return;
+        if (msg.epoch !== this.epoch || !this.rows) { this.link.recycle(msg.data); return; }
         if (msg.count > 0) this.rows.append(msg.data, msg.count);
+        // The record holds a copy: the buffer goes back to the worker for a later batch.
+        this.link.recycle(msg.data);
         if (this.rows.dropped > 0 && !this.droppingNoticed) {
           this.droppingNoticed = true;
           this.hud.toast(`The record is full (${this.rows.capacity} rows, ${sizeText(this.rows.capacity * this.rows.columns * 8)}): the oldest rows are now dropped; plots and Export recorded CSV keep the latest ${this.rows.capacity}.`);

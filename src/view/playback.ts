@@ -40,8 +40,13 @@ export class SimLink {
     this.worker = null;
   }
 
-  post(msg: ToWorker): void {
-    this.worker?.postMessage(msg);
+  post(msg: ToWorker, transfer: Transferable[] = []): void {
+    this.worker?.postMessage(msg, transfer);
+  }
+
+  /** Hands a 'rows' batch back to the worker once read (transferred), for its next post. */
+  recycle(data: Float64Array): void {
+    if (data.byteLength > 0) this.post({ type: 'recycle', data }, [data.buffer]);
   }
 }
 

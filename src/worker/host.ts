@@ -38,6 +38,10 @@ export const TICK_MS = 15;
 export const TICK_BUDGET_MS = 10;
 /** How far ahead of the playhead the worker integrates, in wall-clock seconds of playback. */
 export const LEAD_WALL_S = 0.12;
+/** Row buffers the page handed back that the worker keeps for later posts (more are dropped). */
+export const SPARE_BUFFERS = 4;
+/** Rows a freshly allocated post buffer holds, so that a recycled one fits the usual batches. */
+export const ROWS_PER_BUFFER = 8;
 
 interface Run {
   readonly epoch: number;
@@ -58,6 +62,8 @@ export class SimHost {
   private timer: unknown = null;
   private batch = new Float64Array(0);
   private batchCount = 0;
+  /** Posted row buffers the page gave back ('recycle'), filled again by later posts. */
+  private readonly spare: Float64Array[] = [];
   /** Analyses (the page sends them to a worker instance of their own). */
   private readonly analysis: AnalysisRunner;
 
@@ -153,6 +159,7 @@ export class SimHost {
         return;
       }
       case 'live': this.live(msg.epoch, msg.scenario); return;
+      case 'recycle': this.recycle(msg.data); return;
       case 'export': this.exportCsv(msg.id, msg.scenario, msg.duration, msg.command); return;
       case 'analyse-decay':
       case 'analyse-rao':
@@ -341,10 +348,21 @@ export class SimHost {
     if (this.batchCount === 0) return;
     const sim = r.prepared.built.simulation;
     const cols = sim.channels.length;
-    // A copy of the used part, transferred (the batch buffer itself is reused).
-    const data = this.batch.slice(0, this.batchCount * cols);
+    // A copy of the used part, transferred (the batch buffer itself is reused): into a buffer the
+    // page gave back when one is big enough, else a new one with room for the usual batches.
+    const used = this.batchCount * cols;
+    let data = this.spare.pop();
+    if (!data || data.length < used) data = new Float64Array(Math.max(used, ROWS_PER_BUFFER * cols));
+    data.set(this.batch.subarray(0, used));
     this.env.post({ type: 'rows', epoch: r.epoch, data, columns: cols, count: this.batchCount, simTime: Math.max(sim.lastRowTime, sim.t0), lagging }, [data.buffer]);
     this.batchCount = 0;
+  }
+
+  /** Keeps a handed-back batch for a later post (not one still in use: a detached buffer is empty). */
+  private recycle(data: unknown): void {
+    if (!(data instanceof Float64Array) || data.length === 0 || data.byteOffset !== 0) return;
+    if (data.length !== data.buffer.byteLength / Float64Array.BYTES_PER_ELEMENT) return;
+    if (this.spare.length < SPARE_BUFFERS && !this.spare.includes(data)) this.spare.push(data);
   }
 
   private reportEvents(r: Run): void {

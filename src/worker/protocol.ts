@@ -7,7 +7,9 @@
  * still in flight from an older run are recognised and dropped.
  *
  * Rows are Float64Array batches (transferred, not copied): `count` rows of `columns` numbers,
- * row-major, in the order of RunInfo.channels (the CSV columns). They are the simulation's own
+ * row-major, in the order of RunInfo.channels (the CSV columns), at the start of `data` (which may
+ * be longer: the rest is unused capacity). The page hands each batch back ('recycle', transferred)
+ * once it has copied the rows out, and the worker fills it again, so a post allocates nothing. They are the simulation's own
  * output rows, sampled from the dense output on the fixed grid k * output_interval_s.
  */
 import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
@@ -205,6 +207,11 @@ export type ToWorker =
   | { readonly type: 'analyse-decay'; readonly id: number; readonly scenario: unknown; readonly dof?: DecayDof; readonly duration?: number }
   /** RAO sweep, one runRaoCase per frequency; 'analysis-progress' (with the case) after each. */
   | { readonly type: 'analyse-rao'; readonly id: number; readonly scenario: unknown; readonly headingDeg: number; readonly omegas: readonly number[]; readonly amplitude?: number }
+  /**
+   * A 'rows' batch handed back (transferred) after the page has read it: the worker reuses its
+   * buffer for a later batch. Any run's batch may come back; a detached or foreign one is ignored.
+   */
+  | { readonly type: 'recycle'; readonly data: Float64Array }
   /** Stops the analysis `id` before its next case (a decay is one piece: the page terminates its worker). */
   | { readonly type: 'cancel-analysis'; readonly id: number };
 

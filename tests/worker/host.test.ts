@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { prepareScenario, runToCsv } from '../../src/physics/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { findParam } from '../../src/physics/scenario/sections.ts';
-import { SimHost, TICK_MS } from '../../src/worker/host.ts';
+import { SPARE_BUFFERS, SimHost, TICK_MS } from '../../src/worker/host.ts';
 import type { FromWorker, ToWorker } from '../../src/worker/protocol.ts';
 
 /** A scenario without sea and mooring (when those sections exist), so runs are quick. */
@@ -108,6 +108,51 @@ describe('SimHost', () => {
       expect(got.length).toBe(ref.length);
       for (let i = 0; i < ref.length; i++) expect(got[i].every((v, j) => Object.is(v, ref[i][j])), `row ${i}`).toBe(true);
     }
+  });
+
+  it('reuses the row buffers the page hands back, and the rows stay bit-identical to one run', () => {
+    // As the page does: copy the rows out when they arrive, then hand the buffer back.
+    const scenario = presetScenario('wave-mooring');
+    let now = 0;
+    let timer: (() => void) | null = null;
+    const got: number[][] = [];
+    const buffers = new Set<Float64Array>();
+    let posts = 0, errors = 0;
+    const host: SimHost = new SimHost({
+      post: (m) => {
+        if (m.type === 'error') errors++;
+        if (m.type !== 'rows' || m.count === 0) return;
+        posts++;
+        buffers.add(m.data);
+        for (let i = 0; i < m.count; i++) got.push(Array.from(m.data.subarray(i * m.columns, (i + 1) * m.columns)));
+        host.handle({ type: 'recycle', data: m.data });
+      },
+      now: () => now,
+      setTimer: (cb) => { timer = cb; return 1; },
+      clearTimer: () => { timer = null; },
+    });
+    host.handle({ type: 'load', epoch: 1, scenario });
+    host.handle({ type: 'play', epoch: 1, from: 0, speed: 3 });
+    for (let k = 0; k < 200; k++) {
+      now += 1000 / 60;
+      const cb = timer as (() => void) | null;
+      timer = null;
+      if (cb) cb(); else host.tick();
+    }
+    const p = prepareScenario(scenario);
+    if (!p.ok) throw new Error('invalid');
+    const ref: number[][] = [];
+    p.value.built.simulation.advance(got[got.length - 1][0], (row) => ref.push(Array.from(row)));
+    expect(posts).toBeGreaterThan(50);
+    // Handed back at once, one buffer serves every post after the first few (a batch larger than it gets a new one).
+    expect(buffers.size).toBeLessThanOrEqual(SPARE_BUFFERS);
+    expect(got.length).toBe(ref.length);
+    for (let i = 0; i < ref.length; i++) expect(got[i].every((v, j) => Object.is(v, ref[i][j])), `row ${i}`).toBe(true);
+    // What is not a whole posted buffer is ignored, never an error.
+    const whole = new Float64Array(64);
+    for (const data of [new Float64Array(0), whole.subarray(8), new Uint8Array(8), null, whole, whole] as unknown as Float64Array[]) host.handle({ type: 'recycle', data });
+    host.tick();
+    expect(errors).toBe(0);
   });
 
   it('a new load (stop, reset) starts a new epoch from the initial state, every time', () => {
