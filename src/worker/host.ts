@@ -353,7 +353,8 @@ export class SimHost {
     const used = this.batchCount * cols;
     let data = this.spare.pop();
     if (!data || data.length < used) data = new Float64Array(Math.max(used, ROWS_PER_BUFFER * cols));
-    data.set(this.batch.subarray(0, used));
+    const batch = this.batch;
+    for (let i = 0; i < used; i++) data[i] = batch[i];
     this.env.post({ type: 'rows', epoch: r.epoch, data, columns: cols, count: this.batchCount, simTime: Math.max(sim.lastRowTime, sim.t0), lagging }, [data.buffer]);
     this.batchCount = 0;
   }
