@@ -82,13 +82,13 @@ export const decayCommand = guarded('decay', (args, io) => {
   if (!r.ok) { sink.close(); return invalidScenario(io, r.issues); }
   const d = r.value, m = d.measured, th = d.theory;
   const header = ['dof', 'column', 'equilibrium', 'period_sim_s', 'period_theory_damped_s', 'period_theory_undamped_s', 'period_error',
-    'zeta_sim', 'zeta_theory', 'zeta_decoupled', 'zeta_error', 'up_crossings', 'peaks'];
+    'zeta_sim', 'zeta_theory', 'zeta_decoupled', 'zeta_error', 'up_crossings', 'peaks', 'theory'];
   const row = [d.dof, d.column, fmt(d.mean), fmt(m.period), fmt(th?.dampedPeriod), fmt(th?.undampedPeriod), fmt(d.periodError),
-    fmt(m.dampingRatio), fmt(th?.zeta), fmt(th?.zetaDecoupled), fmt(d.dampingError), String(m.upCrossings), String(m.peaks.length)];
+    fmt(m.dampingRatio), fmt(th?.zeta), fmt(th?.zetaDecoupled), fmt(d.dampingError), String(m.upCrossings), String(m.peaks.length), d.theoryBasis];
   sink.write(`${commandComment('decay', args)}${header.join(',')}\n${row.join(',')}\n`);
   sink.close();
   const pct = (v: number | null) => (v == null ? 'n/a' : `${(v * 100).toFixed(2)} %`);
-  io.stderr(`${d.dof}: period ${m.period?.toFixed(4) ?? 'n/a'} s simulated vs ${th?.dampedPeriod.toFixed(4) ?? 'n/a'} s linear (${pct(d.periodError)}); `
+  io.stderr(`${d.dof}: period ${m.period?.toFixed(4) ?? 'n/a'} s simulated vs ${th?.dampedPeriod.toFixed(4) ?? 'n/a'} s linear, ${d.theoryBasis} (${pct(d.periodError)}); `
     + `damping ratio ${m.dampingRatio?.toFixed(4) ?? 'n/a'} vs ${th?.zeta.toFixed(4) ?? 'n/a'} (${pct(d.dampingError)})\n`);
   for (const w of d.warnings) io.stderr(`warning ${w}\n`);
   if (d.failure) { io.stderr(`${d.failure}\n`); return EXIT_INTEGRATION; }

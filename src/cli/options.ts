@@ -36,7 +36,7 @@ export interface CommandSpec {
   readonly name: string;
   readonly summary: string;
   /** The positional argument (the scenario file), if the command takes one. */
-  readonly positional?: { readonly name: string; readonly help: string };
+  readonly positional?: { readonly name: string; readonly help: string; readonly noPreset?: true };
   readonly options: readonly OptionSpec[];
   readonly examples: readonly string[];
 }
@@ -137,7 +137,7 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
   'hydro-info': {
     name: 'hydro-info',
     summary: 'summary of a hydrodynamic database as JSON: DOFs, frequency and heading ranges, A_inf source, radiation-fit order and R^2 per pair, warnings',
-    positional: { name: 'FILE[,FILE...]', help: 'one Capytaine NetCDF file, or WAMIT .1[,.3][,.hst] separated by commas (at most 64 MiB each)' },
+    positional: { name: 'FILE[,FILE...]', help: 'one Capytaine NetCDF file, or WAMIT .1[,.3][,.hst] separated by commas (at most 64 MiB each)', noPreset: true },
     options: [],
     examples: ['npm run simulate -- hydro-info body.nc', 'npm run simulate -- hydro-info body.1,body.3,body.hst'],
   },
@@ -230,7 +230,7 @@ export function commandHelp(name: string): string {
   if (!spec) return generalHelp();
   const prefix = name === 'simulate' ? 'npm run simulate --' : `npm run simulate -- ${name}`;
   const required = spec.options.filter((o) => o.required).map((o) => `--${o.name} ${o.value}`);
-  const usage = [prefix, spec.positional ? `[${spec.positional.name} | --preset NAME]` : '', ...required, '[options]'].filter(Boolean).join(' ');
+  const usage = [prefix, spec.positional ? (spec.positional.noPreset ? spec.positional.name : `[${spec.positional.name} | --preset NAME]`) : '', ...required, '[options]'].filter(Boolean).join(' ');
   const lines = [`${name}: ${spec.summary}`, '', `usage: ${usage}`, ''];
   if (spec.positional) lines.push(`  ${spec.positional.name.padEnd(22)} ${spec.positional.help}`);
   for (const o of spec.options) {

@@ -455,7 +455,7 @@ export class AnalysisView {
       ['undamped period', '', `${fmt(th?.undampedPeriod, 3)} s`, ''],
       ['damping ratio', fmt(m.dampingRatio, 4), fmt(th?.zeta, 4), pct(d.dampingError)],
       ['damping ratio (decoupled)', '', fmt(th?.zetaDecoupled, 4), ''],
-    ], ['', 'simulated', 'linear theory', 'difference']);
+    ], ['', 'simulated', `linear theory (${d.theoryBasis})`, 'difference']);
     this.destroyChart();
     const n = d.t.length;
     const mean = new Float64Array(n).fill(d.mean);

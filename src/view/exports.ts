@@ -14,9 +14,13 @@ export const SCENARIO_FILE = 'seakeep-scenario.json';
 export const CSV_FILE = 'seakeep.csv';
 export const RECORDED_CSV_FILE = 'seakeep-recorded.csv';
 
-/** The CLI command line that reproduces a browser export byte for byte. */
-export function cliCommand(duration: number): string {
-  return `simulate ${SCENARIO_FILE} --duration ${duration}`;
+/**
+ * The CLI command line that reproduces a browser export byte for byte; with an uploaded database,
+ * `--hydro` names its files (comma-separated, as the CLI takes them) as they were picked.
+ */
+export function cliCommand(duration: number, hydroNames: readonly string[] = []): string {
+  const hydro = hydroNames.length ? ` --hydro ${hydroNames.join(',')}` : '';
+  return `simulate ${SCENARIO_FILE} --duration ${duration}${hydro}`;
 }
 
 let exportId = 0;
@@ -30,7 +34,7 @@ export function exportCliCsv(scenario: Record<string, unknown>, rows: RowStore |
     const t = i >= 0 ? rows.get(i, 0) : 0;
     if (t > 0) duration = t;
   }
-  const command = cliCommand(duration);
+  const command = cliCommand(duration, hydro ? hydro.map((f) => f.name) : []);
   const id = ++exportId;
   const w = spawnSimWorker();
   hud.toast(`Exporting: running the scenario to ${duration} s as "${command}"...`);
@@ -42,7 +46,7 @@ export function exportCliCsv(scenario: Record<string, unknown>, rows: RowStore |
     if (!msg.text) { hud.banner(`Export failed: ${msg.failure}`, false); return; }
     download(CSV_FILE, msg.text, 'text/csv');
     if (msg.failure) { hud.banner(`Exported ${CSV_FILE}, but the run did not finish: ${msg.failure}`, false); return; }
-    hud.toast(`Exported ${CSV_FILE}: identical to "npm run ${command}" with ${SCENARIO_FILE} from Download scenario JSON.`);
+    hud.toast(`Exported ${CSV_FILE}: identical to "npm run ${command}" with ${SCENARIO_FILE} from Download scenario JSON${hydro ? ' and the uploaded database\'s files beside it' : ''}.`);
   };
   w.onerror = (e) => { e.preventDefault(); w.terminate(); hud.banner(`Export failed: ${e.message || 'the export worker stopped (out of memory?)'}`, false); };
   w.onmessageerror = () => { w.terminate(); hud.banner('Export failed: the CSV could not be passed back to the page', false); };

@@ -93,6 +93,7 @@ export class AnalysisRunner {
         dof: v.dof, column: v.column, unit: v.unit, t: v.t, y: v.y, mean: v.mean,
         measured: { period: v.measured.period, dampingRatio: v.measured.dampingRatio, upCrossings: v.measured.upCrossings, peaks: [...v.measured.peaks] },
         theory: th ? { dampedPeriod: th.dampedPeriod, undampedPeriod: th.undampedPeriod, zeta: th.zeta, zetaDecoupled: th.zetaDecoupled, omegaN: th.omegaN } : null,
+        theoryBasis: v.theoryBasis,
         periodError: v.periodError, dampingError: v.dampingError, failure: v.failure, warnings: [...v.warnings],
       };
       this.env.post({ type: 'analysis-result', id, result: { kind: 'decay', decay: data } }, [data.t.buffer as ArrayBuffer, data.y.buffer as ArrayBuffer]);

@@ -117,6 +117,8 @@ export interface DecayAnalysisData {
   readonly mean: number;
   readonly measured: { readonly period: number | null; readonly dampingRatio: number | null; readonly upCrossings: number; readonly peaks: readonly number[] };
   readonly theory: DecayTheory | null;
+  /** Which linear theory: constant A, B or A, B at the mode's own frequency from the database. */
+  readonly theoryBasis: string;
   readonly periodError: number | null;
   readonly dampingError: number | null;
   readonly failure: string | null;

@@ -25,6 +25,25 @@ describe('free decay against linear theory', () => {
     });
   }
 
+  it('model bem: the theory takes A and B of the radiation memory at the mode\'s own frequency, and says so', () => {
+    for (const preset of ['free-heave', 'free-roll', 'free-pitch'] as const) {
+      const r = runDecayAnalysis({ ...presetScenario(preset), hydrodynamics: { model: 'bem' } });
+      expect(r.ok).toBe(true);
+      if (!r.ok) return;
+      const d = r.value;
+      expect(d.theoryBasis).toMatch(/A\(omega_n\), B\(omega_n\)/);
+      const infinite = modeOf(d.modes, d.dof)!; // A_inf and no memory: what the theory was before
+      const sim = d.measured.period!;
+      // Strongly damped heave and pitch: A and B at a real frequency are an approximation of the
+      // memory's complex root, but much closer than A_inf alone (which misses B entirely).
+      expect(Math.abs(sim - d.theory!.dampedPeriod)).toBeLessThan(Math.abs(sim - infinite.dampedPeriod) + 1e-3 * sim);
+      expect(Math.abs(d.measured.dampingRatio! - d.theory!.zeta)).toBeLessThan(Math.abs(d.measured.dampingRatio! - infinite.zeta) + 1e-3);
+      if (d.dof === 'roll') expectRel(sim, d.theory!.dampedPeriod, 0.005, 0, 'bem roll period');
+    }
+    const cf = runDecayAnalysis({ ...presetScenario('free-heave'), hydrodynamics: { model: 'closed-form' } });
+    expect(cf.ok && cf.value.theoryBasis).toBe('constant A, B');
+  });
+
   it('reports progress and honours an explicit DOF and duration', () => {
     const fractions: number[] = [];
     const r = runDecayAnalysis(presetScenario('free-roll'), { dof: 'roll', duration: 20, onProgress: (x) => fractions.push(x) });

@@ -16,6 +16,13 @@ function run(args: string[]) {
 }
 
 describe('hydro-info', () => {
+  it('help hydro-info offers a FILE, not --preset (the command takes no scenario)', () => {
+    const r = run(['help', 'hydro-info']);
+    expect(r.code).toBe(EXIT_OK);
+    expect(r.out).toMatch(/usage: npm run simulate -- hydro-info FILE\[,FILE\.\.\.\]/);
+    expect(r.out).not.toMatch(/--preset/);
+  });
+
   it('prints the summary of a Capytaine file as JSON: DOFs, ranges, A_inf source, fit order and R^2 per pair', () => {
     const r = run(['hydro-info', ref('barge_T3.nc')]);
     expect(r.code).toBe(EXIT_OK);

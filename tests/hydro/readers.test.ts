@@ -15,6 +15,9 @@ import { builtinBargeDatabase } from '../../src/physics/hydro/builtin.ts';
 import { BoxBargeClosedForm } from '../../src/physics/waves/boxBargeClosedForm.ts';
 import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
 import { expectRel } from '../helpers/tolerance.ts';
+import { quietJsfiveWarnings } from '../helpers/quietJsfive.ts';
+
+quietJsfiveWarnings();
 
 const DEG = Math.PI / 180;
 const dir = (name: string) => fileURLToPath(new URL(`../reference/bem/${name}`, import.meta.url));

@@ -9,6 +9,7 @@ import { prepareScenario } from '../run.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { dampedModes, linearSystem, modeOf, DOF_NAMES, type DampedMode, type DofName } from './linearModes.ts';
 import { log } from '../detmath.ts';
+import { modelRadiationAt, ownFrequencyMode } from './memory.ts';
 
 export interface DecayResult {
   /** Mean up-crossing interval (s); null with fewer than two up-crossings. */
@@ -81,8 +82,13 @@ export interface DecayAnalysis {
   readonly mean: number;
   /** Zero up-crossing period and log-decrement damping of the record. */
   readonly measured: DecayResult;
-  /** Linear theory of the same model (12x12 state matrix), or null if the DOF has no oscillatory mode. */
+  /**
+   * Linear theory of the same model (12x12 state matrix), or null if the DOF has no oscillatory
+   * mode. With radiation memory: A and B at the mode's own natural frequency (iterated).
+   */
   readonly theory: DampedMode | null;
+  /** Which linear theory `theory` is: 'constant A, B' or 'A(omega_n), B(omega_n) of the radiation memory, iterated'. */
+  readonly theoryBasis: string;
   /** Every oscillatory mode of the linear model. */
   readonly modes: readonly DampedMode[];
   /** Relative differences simulated vs theory (null where either is missing). */
@@ -140,13 +146,15 @@ export function runDecayAnalysis(scenario: unknown, opts: DecayAnalysisOptions =
   let used = k;
   while (used > 1 && Math.abs(y[used - 1] - mean) < 1e-3 * peak) used--;
   const measured = analyseDecay(t.subarray(0, used), y.subarray(0, used), mean);
-  const modes = dampedModes(linearSystem(sim.model, eq));
-  const theory = modeOf(modes, dof);
+  const sys = linearSystem(sim.model, eq);
+  const modes = dampedModes(sys);
+  const theory = ownFrequencyMode(sim.model, sys, dof, modeOf(modes, dof));
+  const theoryBasis = theory && modelRadiationAt(sim.model, theory.omegaN) ? 'A(omega_n), B(omega_n) of the radiation memory, iterated' : 'constant A, B';
   const rel = (a: number | null | undefined, b: number | null | undefined) => (a != null && b != null && b !== 0 ? (a - b) / b : null);
   return {
     ok: true,
     value: {
-      dof, column, unit: index >= 3 ? 'deg' : 'm', t: t.slice(0, k), y: y.slice(0, k), mean, measured, theory, modes,
+      dof, column, unit: index >= 3 ? 'deg' : 'm', t: t.slice(0, k), y: y.slice(0, k), mean, measured, theory, theoryBasis, modes,
       periodError: rel(measured.period, theory?.dampedPeriod),
       dampingError: rel(measured.dampingRatio, theory?.zeta),
       failure: sim.failure ? sim.failure.message : null,

@@ -18,11 +18,13 @@ import { prepareScenario } from '../run.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { WaveLoadModel } from '../waves/waveLoads.ts';
 import { BemExcitationModel } from '../hydro/bemExcitation.ts';
-import { ConvolutionRadiation } from '../hydro/convolution.ts';
 import type { HydroDatabase } from '../hydro/database.ts';
 import type { Sea } from '../waves/sea.ts';
 import type { VesselModel } from '../vesselModel.ts';
 import { DOF_COLUMNS } from './decay.ts';
+import { hasMemory, modelDatabase, radiationAt, systemAt } from './memory.ts';
+
+export { modelDatabase, radiationAt } from './memory.ts';
 import { dampedModes, frequencyResponse, linearSystem, DOF_NAMES, type ComplexVector, type LinearSystem } from './linearModes.ts';
 import { atan2, cos, exp, hypot, log, sin } from '../detmath.ts';
 
@@ -112,42 +114,12 @@ export function fitSinusoid(t: ArrayLike<number>, y: ArrayLike<number>, omega: n
  * closed form (BoxBargeClosedForm.excitation) at the mean position eta0, phase-shifted from the
  * vessel's origin to the earth origin, and the linear system about eta0.
  */
-/** The database of a BEM model (its excitation model or radiation), or null for the closed form. */
-export function modelDatabase(model: VesselModel): HydroDatabase | null {
-  for (const f of model.forceModels) {
-    if (f instanceof BemExcitationModel) return f.db;
-  }
-  return null;
-}
-
-/** A(omega) - A_inf and B(omega) of a database, linear in omega, clamped to its range (36 each). */
-export function radiationAt(db: HydroDatabase, omega: number): { dA: Float64Array; B: Float64Array } {
-  const om = db.omega, n = om.length;
-  let lo = 0, f = 0;
-  if (omega >= om[n - 1]) { lo = n - 1; } else if (omega > om[0]) {
-    while (lo < n - 2 && om[lo + 1] <= omega) lo++;
-    f = (omega - om[lo]) / (om[lo + 1] - om[lo]);
-  }
-  const hi = Math.min(lo + 1, n - 1);
-  const dA = new Float64Array(36), B = new Float64Array(36);
-  for (let p = 0; p < 36; p++) {
-    dA[p] = (1 - f) * db.addedMass[lo][p] + f * db.addedMass[hi][p] - db.addedMassInfinite[p];
-    B[p] = (1 - f) * db.radiationDamping[lo][p] + f * db.radiationDamping[hi][p];
-  }
-  return { dA, B };
-}
-
 /** The sea of a model's wave loads (closed form or BEM), or null. */
 export function modelSea(model: VesselModel): Sea | null {
   for (const f of model.forceModels) {
     if (f instanceof WaveLoadModel || f instanceof BemExcitationModel) return f.sea;
   }
   return null;
-}
-
-/** Whether the model's radiation is frequency dependent (memory), so A(omega), B(omega) apply. */
-function hasMemory(model: VesselModel): boolean {
-  return model.radiation !== null || model.forceModels.some((f) => f instanceof ConvolutionRadiation);
 }
 
 export function frequencyDomainRao(model: VesselModel, eta0: ArrayLike<number> = [0, 0, 0, 0, 0, 0]): ComplexVector {
@@ -291,13 +263,7 @@ export function raoScenario(base: Readonly<Record<string, unknown>>, headingDeg:
 function slowestDecayRate(model: VesselModel, eq: ArrayLike<number>, omega: number): number {
   const sys = linearSystem(model, eq);
   const db = modelDatabase(model);
-  const at = (w: number): LinearSystem => {
-    if (!db || !hasMemory(model)) return sys;
-    const r = radiationAt(db, w);
-    const M = Float64Array.from(sys.M), D = Float64Array.from(sys.D);
-    for (let p = 0; p < 36; p++) { M[p] += r.dA[p]; D[p] += r.B[p]; }
-    return { M, D, C: sys.C };
-  };
+  const at = (w: number): LinearSystem => systemAt(model, sys, w);
   const modes = dampedModes(at(omega));
   if (modes.length === 0) return Infinity;
   if (!db || !hasMemory(model)) return Math.min(...modes.map((m) => -m.re));
