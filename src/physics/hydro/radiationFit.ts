@@ -437,12 +437,17 @@ export function fitRadiation(db: HydroDatabase): RadiationFit {
   const skipped: { i: number; j: number }[] = [];
   const cache = new Map<string, PairFit>();
   const last = db.omega.length - 1;
+  // One warning for every DOF concerned (one wording per code in a run's output).
+  const notDecaying: string[] = [];
   for (let i = 0; i < 6; i++) {
     let bmax = 0;
     for (let k = 0; k <= last; k++) bmax = Math.max(bmax, Math.abs(db.radiationDamping[k][i * 7]));
     if (bmax > 0 && Math.abs(db.radiationDamping[last][i * 7]) > 0.1 * bmax) {
-      warnings.push({ code: 'hydro.damping_not_decaying', message: `${db.name}: B${i + 1}${i + 1} at the last frequency ${db.omega[last].toFixed(2)} rad/s is still ${(100 * Math.abs(db.radiationDamping[last][i * 7]) / bmax).toFixed(0)} % of its peak: the radiation kernel is truncated.` });
+      notDecaying.push(`B${i + 1}${i + 1} ${(100 * Math.abs(db.radiationDamping[last][i * 7]) / bmax).toFixed(0)} %`);
     }
+  }
+  if (notDecaying.length) {
+    warnings.push({ code: 'hydro.damping_not_decaying', message: `${db.name}: at the last frequency ${db.omega[last].toFixed(2)} rad/s the damping is still a share of its peak (${notDecaying.join(', ')}): the radiation kernel is truncated.` });
   }
   for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) {
     const ref = Math.sqrt(mag[i * 7] * mag[j * 7]);
