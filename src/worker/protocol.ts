@@ -117,7 +117,7 @@ export interface DecayAnalysisData {
   readonly mean: number;
   readonly measured: { readonly period: number | null; readonly dampingRatio: number | null; readonly upCrossings: number; readonly peaks: readonly number[] };
   readonly theory: DecayTheory | null;
-  /** Which linear theory: constant A, B or A, B at the mode's own frequency from the database. */
+  /** Which linear theory: constant A and B or A, B at the mode's own frequency from the database. */
   readonly theoryBasis: string;
   readonly periodError: number | null;
   readonly dampingError: number | null;

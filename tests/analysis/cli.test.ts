@@ -20,6 +20,18 @@ describe('npm run simulate -- decay | rao | mooring-curve', () => {
     const sim = Number(v[h.indexOf('period_sim_s')]), th = Number(v[h.indexOf('period_theory_damped_s')]);
     expect(Math.abs(sim / th - 1)).toBeLessThan(0.005);
     expect(r.err).toMatch(/heave: period .* simulated vs .* linear/);
+    expect(v.length).toBe(h.length);
+    expect(v[h.indexOf('theory')]).toBe('constant A and B');
+  });
+
+  it('decay with model bem: the theory column names A and B at omega_n, and the row keeps its columns', () => {
+    const r = run(['decay', '--preset', 'free-heave', '--set', 'hydrodynamics.model=bem']);
+    expect(r.code).toBe(EXIT_OK);
+    const [header, row] = dataLines(r.out);
+    const h = header.split(','), v = row.split(',');
+    expect(v.length).toBe(h.length);
+    expect(v[h.indexOf('theory')]).toBe('A and B of the radiation memory at omega_n (iterated)');
+    expect(r.err).toMatch(/linear, A and B of the radiation memory at omega_n/);
   });
 
   it('rao writes CSV with the documented header, one row per frequency, progress on a terminal in order', () => {

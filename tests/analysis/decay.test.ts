@@ -31,7 +31,7 @@ describe('free decay against linear theory', () => {
       expect(r.ok).toBe(true);
       if (!r.ok) return;
       const d = r.value;
-      expect(d.theoryBasis).toMatch(/A\(omega_n\), B\(omega_n\)/);
+      expect(d.theoryBasis).toBe('A and B of the radiation memory at omega_n (iterated)');
       const infinite = modeOf(d.modes, d.dof)!; // A_inf and no memory: what the theory was before
       const sim = d.measured.period!;
       // Strongly damped heave and pitch: A and B at a real frequency are an approximation of the
@@ -41,7 +41,7 @@ describe('free decay against linear theory', () => {
       if (d.dof === 'roll') expectRel(sim, d.theory!.dampedPeriod, 0.005, 0, 'bem roll period');
     }
     const cf = runDecayAnalysis({ ...presetScenario('free-heave'), hydrodynamics: { model: 'closed-form' } });
-    expect(cf.ok && cf.value.theoryBasis).toBe('constant A, B');
+    expect(cf.ok && cf.value.theoryBasis).toBe('constant A and B');
   });
 
   it('reports progress and honours an explicit DOF and duration', () => {

@@ -87,7 +87,7 @@ export interface DecayAnalysis {
    * mode. With radiation memory: A and B at the mode's own natural frequency (iterated).
    */
   readonly theory: DampedMode | null;
-  /** Which linear theory `theory` is: 'constant A, B' or 'A(omega_n), B(omega_n) of the radiation memory, iterated'. */
+  /** Which linear theory `theory` is: 'constant A and B' or 'A and B of the radiation memory at omega_n (iterated)'. */
   readonly theoryBasis: string;
   /** Every oscillatory mode of the linear model. */
   readonly modes: readonly DampedMode[];
@@ -149,7 +149,7 @@ export function runDecayAnalysis(scenario: unknown, opts: DecayAnalysisOptions =
   const sys = linearSystem(sim.model, eq);
   const modes = dampedModes(sys);
   const theory = ownFrequencyMode(sim.model, sys, dof, modeOf(modes, dof));
-  const theoryBasis = theory && modelRadiationAt(sim.model, theory.omegaN) ? 'A(omega_n), B(omega_n) of the radiation memory, iterated' : 'constant A, B';
+  const theoryBasis = theory && modelRadiationAt(sim.model, theory.omegaN) ? 'A and B of the radiation memory at omega_n (iterated)' : 'constant A and B';
   const rel = (a: number | null | undefined, b: number | null | undefined) => (a != null && b != null && b !== 0 ? (a - b) / b : null);
   return {
     ok: true,
