@@ -32,7 +32,7 @@ function hydroOption(o: ReadonlyMap<string, unknown>): HydroDatabase | null {
     throw e;
   }
 }
-import { runDecayAnalysis } from '../physics/analysis/decay.ts';
+import { decayAnalysisSteps, type DecayAnalysisResult } from '../physics/analysis/decay.ts';
 import type { DofName } from '../physics/analysis/linearModes.ts';
 import { mooringCurveForScenario } from '../physics/analysis/mooringCurve.ts';
 import {
@@ -64,8 +64,23 @@ function commandComment(name: string, args: readonly string[]): string {
   return `# seakeep ${name}: ${escapeControl([name, ...args].join(' '))}\n`;
 }
 
-function guarded(_name: string, body: (args: readonly string[], io: CliIo) => number): (args: readonly string[], io: CliIo) => number {
-  return body;
+/** Set by the SIGINT/SIGTERM handlers of an async run (130 or 143); null while the command may go on. */
+export interface Interrupt { code: number | null }
+
+/** A command as steps: it yields between cases so that an async driver can give signals a turn. */
+export type SteppedCommand = (args: readonly string[], io: CliIo, interrupt: Interrupt) => Generator<void, number>;
+
+const NEVER: Interrupt = { code: null };
+
+/** The synchronous command (tests, main()): the steps run to their end, never interrupted. */
+function drained(body: SteppedCommand): (args: readonly string[], io: CliIo) => number {
+  return (args, io) => {
+    const steps = body(args, io, NEVER);
+    for (;;) {
+      const r = steps.next();
+      if (r.done) return r.value;
+    }
+  };
 }
 
 const fmt = (v: number | null | undefined) => (v == null || !Number.isFinite(v) ? '' : String(v));
@@ -73,12 +88,25 @@ const fmt = (v: number | null | undefined) => (v == null || !Number.isFinite(v) 
 // ------------------------------------------------------------------------------------------------
 // decay
 
-export const decayCommand = guarded('decay', (args, io) => {
+function* decaySteps(args: readonly string[], io: CliIo, interrupt: Interrupt): Generator<void, number> {
   const { scenario, options } = parseArgs('decay', args, io);
   const dofText = options.get('dof') as DofName | undefined;
   const duration = options.get('duration') as number | undefined;
   const sink = openSink(options.get('out') as string | undefined, io);
-  const r = runDecayAnalysis(scenario, { dof: dofText, duration, hydro: hydroOption(options) });
+  const steps = decayAnalysisSteps(scenario, { dof: dofText, duration, hydro: hydroOption(options) });
+  let r: DecayAnalysisResult;
+  for (;;) {
+    const step = steps.next();
+    if (step.done) { r = step.value; break; }
+    yield;
+    if (interrupt.code !== null) {
+      // The result needs the whole record: the file says there is none rather than ending silently.
+      sink.write(`${commandComment('decay', args)}# interrupted at t = ${step.value} s of the decay run: no result; the analysis is not complete\n`);
+      sink.close();
+      io.stderr(`decay: interrupted at t = ${step.value} s of the run: no result written to ${sink.target}; the analysis is not complete\n`);
+      return interrupt.code;
+    }
+  }
   if (!r.ok) { sink.close(); return invalidScenario(io, r.issues); }
   const d = r.value, m = d.measured, th = d.theory;
   const header = ['dof', 'column', 'equilibrium', 'period_sim_s', 'period_theory_damped_s', 'period_theory_undamped_s', 'period_error',
@@ -93,7 +121,9 @@ export const decayCommand = guarded('decay', (args, io) => {
   for (const w of d.warnings) io.stderr(`warning ${w}\n`);
   if (d.failure) { io.stderr(`${d.failure}\n`); return EXIT_INTEGRATION; }
   return EXIT_OK;
-});
+}
+
+export const decayCommand = drained(decaySteps);
 
 // ------------------------------------------------------------------------------------------------
 // rao, with the worker-thread pool
@@ -156,10 +186,31 @@ export function runRaoCasesParallel(
   base: Record<string, unknown>, headingDeg: number, omegas: readonly number[], opts: RaoOptions, jobs: number,
   onCase?: (done: number, total: number, index: number, outcome: RaoCaseOutcome) => void,
 ): RaoCaseOutcome[] {
+  const steps = raoCasesSteps(base, headingDeg, omegas, opts, jobs, onCase, () => false);
+  for (;;) {
+    const r = steps.next();
+    if (r.done) return r.value;
+  }
+}
+
+/**
+ * runRaoCasesParallel as steps: yields after each case (one thread) or each look at the workers
+ * (at most 20 ms apart), and stops early, terminating the workers, once `stop()` says so (the
+ * outcomes not reached are then missing).
+ */
+export function* raoCasesSteps(
+  base: Record<string, unknown>, headingDeg: number, omegas: readonly number[], opts: RaoOptions, jobs: number,
+  onCase: ((done: number, total: number, index: number, outcome: RaoCaseOutcome) => void) | undefined,
+  stop: () => boolean,
+): Generator<void, RaoCaseOutcome[]> {
   const n = omegas.length;
   const results: RaoCaseOutcome[] = new Array(n);
   if (jobs <= 1 || n <= 1) {
-    omegas.forEach((w, i) => { results[i] = runRaoCase(base, headingDeg, w, opts); onCase?.(i + 1, n, i, results[i]); });
+    for (let i = 0; i < n && !stop(); i++) {
+      results[i] = runRaoCase(base, headingDeg, omegas[i], opts);
+      onCase?.(i + 1, n, i, results[i]);
+      if (i + 1 < n) yield;
+    }
     return results;
   }
   const counter = new Int32Array(new SharedArrayBuffer(4));
@@ -177,8 +228,8 @@ export function runRaoCasesParallel(
       dispatch(port1);
     }
     let seen = 0;
-    while (done < n) {
-      Atomics.wait(counter, 0, seen, 1000);
+    while (done < n && !stop()) {
+      Atomics.wait(counter, 0, seen, 20);
       seen = Atomics.load(counter, 0);
       for (const p of pool) {
         for (let m = receiveMessageOnPort(p.port); m; m = receiveMessageOnPort(p.port)) {
@@ -190,6 +241,7 @@ export function runRaoCasesParallel(
           dispatch(p.port);
         }
       }
+      if (done < n) yield;
     }
   } finally {
     for (const p of pool) { p.port.close(); void p.worker.terminate(); }
@@ -197,7 +249,7 @@ export function runRaoCasesParallel(
   return results;
 }
 
-export const raoCommand = guarded('rao', (args, io) => {
+function* raoSteps(args: readonly string[], io: CliIo, interrupt: Interrupt): Generator<void, number> {
   const { scenario, options } = parseArgs('rao', args, io);
   const heading = options.get('heading') as number;
   const omegaText = options.get('omega') as string;
@@ -217,7 +269,7 @@ export const raoCommand = guarded('rao', (args, io) => {
   // Rows and progress in the order of the frequencies, each as soon as it and those before it are done.
   const ready: (RaoCaseOutcome | undefined)[] = new Array(omegas.length);
   let next = 0, failed = false, invalid: RaoCaseOutcome | null = null;
-  runRaoCasesParallel(scenario, heading, omegas, { amplitude, hydro }, jobs, (_done, total, index, outcome) => {
+  yield* raoCasesSteps(scenario, heading, omegas, { amplitude, hydro }, jobs, (_done, total, index, outcome) => {
     ready[index] = outcome;
     for (; next < total && ready[next]; next++) {
       const o = ready[next]!;
@@ -227,11 +279,19 @@ export const raoCommand = guarded('rao', (args, io) => {
       sink.write(`${raoCsvRow(o.value).map(String).join(',')}\n`);
       if (progress) io.stderr(`rao: ${next + 1}/${total} (omega ${omegas[next]} rad/s)\n`);
     }
-  });
+  }, () => interrupt.code !== null);
+  if (interrupt.code !== null && next < omegas.length) {
+    sink.write(`# interrupted at omega = ${omegas[next]} rad/s: ${next} of ${omegas.length} frequencies written; the sweep is not complete\n`);
+    sink.close();
+    io.stderr(`rao: interrupted at omega = ${omegas[next]} rad/s: ${next} of ${omegas.length} frequencies written to ${sink.target}; the sweep is not complete\n`);
+    return interrupt.code;
+  }
   sink.close();
   if (invalid !== null) return invalidScenario(io, (invalid as { ok: false; issues: { path: string; message: string }[] }).issues);
   return failed ? EXIT_INTEGRATION : EXIT_OK;
-});
+}
+
+export const raoCommand = drained(raoSteps);
 
 // ------------------------------------------------------------------------------------------------
 // mooring-curve
@@ -249,7 +309,7 @@ function parseRange(text: string): number[] | null {
   return list.every(Number.isFinite) ? list : null;
 }
 
-export const mooringCurveCommand = guarded('mooring-curve', (args, io) => {
+export const mooringCurveCommand = (args: readonly string[], io: CliIo): number => {
   const { scenario, options } = parseArgs('mooring-curve', args, io);
   const dof = (options.get('dof') as 'surge' | 'sway' | undefined) ?? 'surge';
   const offsetsText = (options.get('offsets') as string | undefined) ?? '-20:20:1';
@@ -270,7 +330,7 @@ export const mooringCurveCommand = guarded('mooring-curve', (args, io) => {
   });
   sink.close();
   return EXIT_OK;
-});
+};
 
 /** The entries to add to SUBCOMMANDS (src/cli/subcommands.ts). */
 export const ANALYSIS_SUBCOMMANDS = {
@@ -278,3 +338,9 @@ export const ANALYSIS_SUBCOMMANDS = {
   rao: raoCommand,
   'mooring-curve': mooringCurveCommand,
 } as const;
+
+/** The same commands as steps, for the async driver that lets SIGINT/SIGTERM stop them with a trailer. */
+export const STEPPED_SUBCOMMANDS: Readonly<Record<string, SteppedCommand>> = {
+  decay: decaySteps,
+  rao: raoSteps,
+};

@@ -15,7 +15,7 @@ import { InputError, OutputError, openSink, terminalText, writeAll, type CliIo }
 import { COMMANDS, OptionError, commandHelp, generalHelp, parseCommand, wantsHelp } from './options.ts';
 import { scenarioOf } from './scenario.ts';
 import { addAtEvents, parseAt } from './at.ts';
-import { runSubcommand, SUBCOMMANDS } from './subcommands.ts';
+import { isSteppedSubcommand, runSubcommand, runSubcommandAsync, SUBCOMMANDS } from './subcommands.ts';
 import { loadHydroOption } from './hydroCommands.ts';
 import { HydroReadError } from '../physics/hydro/readers/errors.ts';
 import type { HydroDatabase } from '../physics/hydro/database.ts';
@@ -182,6 +182,7 @@ export function main(argv: readonly string[], io: CliIo): number {
  * its next look at the clock, with a `# interrupted at t = ...` trailer.
  */
 export async function mainAsync(argv: readonly string[], io: CliIo, signals: NodeJS.EventEmitter): Promise<number> {
+  if (isSteppedSubcommand(argv[0]) && !wantsHelp(argv.slice(1))) return runSubcommandAsync(argv[0], argv.slice(1), safeIo(io), signals, EXIT_SIGINT, EXIT_SIGTERM);
   const job = start(argv, io);
   if (typeof job === 'number') return job;
   const onInt = () => job.stop('interrupted', EXIT_SIGINT);

@@ -8,7 +8,7 @@ import { MooringSystem } from '../physics/mooring/system.ts';
 import { solveStaticEquilibrium } from '../physics/analysis/statics.ts';
 import { prepareScenario } from '../physics/run.ts';
 import { InputError, OutputError, type CliIo } from './io.ts';
-import { ANALYSIS_SUBCOMMANDS } from './analysisCommands.ts';
+import { ANALYSIS_SUBCOMMANDS, STEPPED_SUBCOMMANDS, type Interrupt } from './analysisCommands.ts';
 import { hydroInfoCommand } from './hydroCommands.ts';
 import { COMMANDS, OptionError, parseCommand } from './options.ts';
 import { scenarioOf } from './scenario.ts';
@@ -73,9 +73,46 @@ export function runSubcommand(name: string, args: readonly string[], io: CliIo):
   try {
     return SUBCOMMANDS[name](args, io);
   } catch (e) {
-    if (e instanceof OptionError) { io.stderr(`${name}: ${e.message}\n(every option: npm run simulate -- help ${name})\n`); return 2; }
-    if (e instanceof InputError) return invalid(io, e.issues);
-    if (e instanceof OutputError) { io.stderr(`${name}: ${e.message}\n`); return 4; }
-    throw e;
+    return subcommandFailure(name, e, io);
+  }
+}
+
+function subcommandFailure(name: string, e: unknown, io: CliIo): number {
+  if (e instanceof OptionError) { io.stderr(`${name}: ${e.message}\n(every option: npm run simulate -- help ${name})\n`); return 2; }
+  if (e instanceof InputError) return invalid(io, e.issues);
+  if (e instanceof OutputError) { io.stderr(`${name}: ${e.message}\n`); return 4; }
+  throw e;
+}
+
+export function isSteppedSubcommand(name: string | undefined): boolean {
+  return name !== undefined && Object.hasOwn(STEPPED_SUBCOMMANDS, name);
+}
+
+/**
+ * A stepped analysis command, giving the event loop a turn every 20 ms so that SIGINT (130) and
+ * SIGTERM (143) stop it at its next step with a `# interrupted ...` trailer.
+ */
+export async function runSubcommandAsync(name: string, args: readonly string[], io: CliIo, signals: NodeJS.EventEmitter, sigint: number, sigterm: number): Promise<number> {
+  const interrupt: Interrupt = { code: null };
+  const onInt = () => { interrupt.code ??= sigint; };
+  const onTerm = () => { interrupt.code ??= sigterm; };
+  signals.on('SIGINT', onInt);
+  signals.on('SIGTERM', onTerm);
+  try {
+    const steps = STEPPED_SUBCOMMANDS[name](args, io, interrupt);
+    let turn = performance.now();
+    for (;;) {
+      const r = steps.next();
+      if (r.done) return r.value;
+      if (performance.now() - turn > 20) {
+        await new Promise((resolve) => setImmediate(resolve));
+        turn = performance.now();
+      }
+    }
+  } catch (e) {
+    return subcommandFailure(name, e, io);
+  } finally {
+    signals.off('SIGINT', onInt);
+    signals.off('SIGTERM', onTerm);
   }
 }

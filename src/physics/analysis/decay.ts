@@ -120,6 +120,18 @@ function defaultDof(scenario: unknown): DofName {
  * Pure and synchronous (call it in a worker for a responsive UI).
  */
 export function runDecayAnalysis(scenario: unknown, opts: DecayAnalysisOptions = {}): DecayAnalysisResult {
+  const steps = decayAnalysisSteps(scenario, opts);
+  for (;;) {
+    const r = steps.next();
+    if (r.done) return r.value;
+  }
+}
+
+/**
+ * runDecayAnalysis as steps: yields the simulated time reached after each of the run's 50 chunks,
+ * so a caller (the CLI) can look at signals between them; returns the same result.
+ */
+export function* decayAnalysisSteps(scenario: unknown, opts: DecayAnalysisOptions = {}): Generator<number, DecayAnalysisResult> {
   const prepared = prepareScenario(scenario, { hydro: opts.hydro ?? null });
   if (!prepared.ok) return { ok: false, issues: prepared.issues };
   const built = prepared.value.built;
@@ -140,6 +152,7 @@ export function runDecayAnalysis(scenario: unknown, opts: DecayAnalysisOptions =
   for (let c = 1; c <= chunks && !sim.failure; c++) {
     sim.advance(duration * c / chunks, (row) => { if (k < n) { t[k] = row[0]; y[k] = row[col]; k++; } });
     opts.onProgress?.(c / chunks);
+    if (c < chunks && !sim.failure) yield k > 0 ? t[k - 1] : 0;
   }
   // Use the record only while the motion is well above the integrator's noise: up to the last
   // sample whose offset exceeds 1e-3 of the largest (later crossings are rounding, not dynamics).
