@@ -34,7 +34,7 @@ function hydroOption(o: ReadonlyMap<string, unknown>): HydroDatabase | null {
 }
 import { decayAnalysisSteps, type DecayAnalysisResult } from '../physics/analysis/decay.ts';
 import type { DofName } from '../physics/analysis/linearModes.ts';
-import { mooringCurveForScenario } from '../physics/analysis/mooringCurve.ts';
+import { mooringCurveForScenarioSteps } from '../physics/analysis/mooringCurve.ts';
 import {
   parseOmegaList, raoCsvHeader, raoCsvRow, runRaoCase, type RaoCaseOutcome, type RaoOptions,
 } from '../physics/analysis/rao.ts';
@@ -309,14 +309,23 @@ function parseRange(text: string): number[] | null {
   return list.every(Number.isFinite) ? list : null;
 }
 
-export const mooringCurveCommand = (args: readonly string[], io: CliIo): number => {
+function* mooringCurveSteps(args: readonly string[], io: CliIo, interrupt: Interrupt): Generator<void, number> {
   const { scenario, options } = parseArgs('mooring-curve', args, io);
   const dof = (options.get('dof') as 'surge' | 'sway' | undefined) ?? 'surge';
   const offsetsText = (options.get('offsets') as string | undefined) ?? '-20:20:1';
   const offsets = parseRange(offsetsText);
   if (!offsets || offsets.some((d) => Math.abs(d) > 150)) throw new ArgError(`--offsets must be A:B:STEP or a comma list of offsets within +-150 m, got '${escapeControl(offsetsText.slice(0, 80))}'`);
   const sink = openSink(options.get('out') as string | undefined, io);
-  const r = mooringCurveForScenario(scenario, dof, offsets);
+  // The header needs the stiffness, taken after the curve (as ever, so the rows keep their bits):
+  // the rows are written at the end, or with a trailer when a signal stops the curve early.
+  const r = yield* (function* () {
+    const steps = mooringCurveForScenarioSteps(scenario, dof, offsets, () => interrupt.code !== null);
+    for (;;) {
+      const step = steps.next();
+      if (step.done) return step.value;
+      yield;
+    }
+  })();
   if (!r.ok) { sink.close(); return invalidScenario(io, r.issues); }
   const c = r.value;
   const header = ['offset_m', 'restoring_force_kN', ...c.lineNames.map((_, k) => `line${k + 1}_tension_kN`)];
@@ -328,9 +337,18 @@ export const mooringCurveCommand = (args: readonly string[], io: CliIo): number 
   c.offsets.forEach((d, i) => {
     sink.write(`${[d, c.force[i] / 1000, ...c.tensions.map((t) => t[i] / 1000)].map(String).join(',')}\n`);
   });
+  if (interrupt.code !== null && c.offsets.length < offsets.length) {
+    const at = offsets[c.offsets.length];
+    sink.write(`# interrupted at offset ${at} m: ${c.offsets.length} of ${offsets.length} offsets written; the curve is not complete\n`);
+    sink.close();
+    io.stderr(`mooring-curve: interrupted at offset ${at} m: ${c.offsets.length} of ${offsets.length} offsets written to ${sink.target}; the curve is not complete\n`);
+    return interrupt.code;
+  }
   sink.close();
   return EXIT_OK;
-};
+}
+
+export const mooringCurveCommand = drained(mooringCurveSteps);
 
 /** The entries to add to SUBCOMMANDS (src/cli/subcommands.ts). */
 export const ANALYSIS_SUBCOMMANDS = {
@@ -343,4 +361,5 @@ export const ANALYSIS_SUBCOMMANDS = {
 export const STEPPED_SUBCOMMANDS: Readonly<Record<string, SteppedCommand>> = {
   decay: decaySteps,
   rao: raoSteps,
+  'mooring-curve': mooringCurveSteps,
 };

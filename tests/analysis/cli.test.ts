@@ -2,6 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { main, EXIT_INVALID, EXIT_OK } from '../../src/cli/main.ts';
 import { raoCsvHeader } from '../../src/physics/analysis/rao.ts';
+import { STEPPED_SUBCOMMANDS, type Interrupt } from '../../src/cli/analysisCommands.ts';
 
 function run(args: string[], isTTY = false) {
   let out = '', err = '';
@@ -78,5 +79,42 @@ describe('npm run simulate -- decay | rao | mooring-curve', () => {
       expect(r.err, args.join(' ')).toMatch(re);
       expect(r.out).toBe('');
     }
+  });
+});
+
+describe('the analysis commands as steps (what SIGINT/SIGTERM stop in a real process)', () => {
+  /** Runs the stepped command, setting the interrupt after `after` steps; the code and output. */
+  function interrupted(args: string[], after: number, code = 130) {
+    let out = '', err = '';
+    const interrupt: Interrupt = { code: null };
+    const steps = STEPPED_SUBCOMMANDS[args[0]](args.slice(1), { stdout: (s) => { out += s; }, stderr: (s) => { err += s; } }, interrupt);
+    for (let k = 0; ; k++) {
+      const r = steps.next();
+      if (r.done) return { code: r.value, out, err };
+      if (k + 1 === after) interrupt.code = code;
+    }
+  }
+
+  it('mooring-curve stopped after 5 of 21 offsets: the first 5 rows as the whole run writes them, then the trailer; exit 130', () => {
+    const args = ['mooring-curve', '--preset', 'wave-mooring', '--offsets', '-10:10:1'];
+    const whole = run(args);
+    expect(whole.code).toBe(EXIT_OK);
+    const r = interrupted(args, 5);
+    expect(r.code).toBe(130);
+    const lines = r.out.trimEnd().split('\n');
+    expect(lines.at(-1)).toBe('# interrupted at offset -5 m: 5 of 21 offsets written; the curve is not complete');
+    const rows = dataLines(r.out), wholeRows = dataLines(whole.out);
+    expect(rows).toEqual(wholeRows.slice(0, 6)); // the header and the first 5 rows, bit for bit
+    expect(r.err).toBe('mooring-curve: interrupted at offset -5 m: 5 of 21 offsets written to stdout; the curve is not complete\n');
+  });
+
+  it('rao stopped after 2 of 4 frequencies (one thread): the first 2 rows as the whole run writes them, then the trailer; exit 143', () => {
+    const args = ['rao', '--preset', 'beam-sea', '--heading', '90', '--omega', '0.5,0.7,0.9,1.1', '--jobs', '1'];
+    const whole = run(args);
+    expect(whole.code).toBe(EXIT_OK);
+    const r = interrupted(args, 2, 143);
+    expect(r.code).toBe(143);
+    expect(r.out.trimEnd().split('\n').at(-1)).toBe('# interrupted at omega = 0.9 rad/s: 2 of 4 frequencies written; the sweep is not complete');
+    expect(dataLines(r.out)).toEqual(dataLines(whole.out).slice(0, 3));
   });
 });
