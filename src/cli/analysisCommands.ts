@@ -7,7 +7,8 @@
  *   npm run simulate -- mooring-curve [FILE.json | --preset NAME] [--set ...] [--dof surge|sway] [--offsets A:B:STEP] [--out FILE.csv]
  *
  * Exit codes as the main command: 0 success, 2 invalid input (the option and value named on
- * stderr), 3 integration failure. This module imports only types from main.ts: it is also the
+ * stderr), 3 integration failure, 4 output error, 130/143 interrupted (run as a process, each
+ * command is a generator of steps that mainAsync drives, so signals stop it with a trailer). This module imports only types from main.ts: it is also the
  * entry of the worker threads, which must not run the CLI.
  */
 import { availableParallelism } from 'node:os';

@@ -179,7 +179,8 @@ export function main(argv: readonly string[], io: CliIo): number {
 
 /**
  * The same, giving the event loop a turn every 20 ms so that SIGINT and SIGTERM stop the run at
- * its next look at the clock, with a `# interrupted at t = ...` trailer.
+ * its next look at the clock, with a `# interrupted at t = ...` trailer; `decay`, `rao` and
+ * `mooring-curve` are driven the same way (runSubcommandAsync) and stop at their next step.
  */
 export async function mainAsync(argv: readonly string[], io: CliIo, signals: NodeJS.EventEmitter): Promise<number> {
   if (isSteppedSubcommand(argv[0]) && !wantsHelp(argv.slice(1))) return runSubcommandAsync(argv[0], argv.slice(1), safeIo(io), signals, EXIT_SIGINT, EXIT_SIGTERM);

@@ -48,7 +48,7 @@ export const EXIT_CODES: readonly { readonly code: string; readonly what: string
   { code: '3', what: 'integration failure: the rows up to the failure are written, with a "# failure:" line' },
   { code: '4', what: 'output error (a folder, a missing folder, a full disk, a closed pipe): one line on stderr; what was written stays' },
   { code: '5', what: 'stopped by a limit (--max-wall, --max-bytes): the rows so far are written, with a "# ... not complete" line' },
-  { code: '130, 143', what: 'interrupted (SIGINT, SIGTERM): the rows so far are written, with a "# interrupted at t = ..." line' },
+  { code: '130, 143', what: 'interrupted (SIGINT, SIGTERM): the rows so far are written, with a "# interrupted at t = ..." line (rao: "# interrupted at omega = ...", mooring-curve: "# interrupted at offset ...", decay: no result, said so)' },
 ];
 
 const presetNames = PRESETS.map((p) => p.name);
