@@ -121,7 +121,8 @@ export function waveValidityWarnings(sea: Sea, vessel: VesselBox, opts: WaveLoad
   if (sea.kind === 'none') return w;
   const c = sea.characteristics;
   const lam = c.wavelength_m;
-  const what = sea.kind === 'regular' ? 'wave' : 'peak';
+  // 'the regular wave' / 'the spectral peak wave' (and '... wavelength', '... frequency').
+  const what = sea.kind === 'regular' ? 'regular' : 'spectral peak';
   if (B > lam / 4) {
     w.push({
       code: 'wave.small_body',
