@@ -74,12 +74,14 @@ function interleaved(jobs: (() => () => void)[], rounds = ROUNDS, clock: () => n
 function seakeepGrid(p: Prepared, tEnd: number, out: Float64Array): number {
   const integ = p.built.simulation.integrator;
   const n = Math.round(tEnd / DT) + 1;
-  const x = new Float64Array(12);
+  // The model may carry more states than the 12 of the vessel (radiation memory, the wave-phase
+  // filter): all are integrated, the 12 vessel states are compared.
+  const x = new Float64Array(p.built.simulation.model.stateSize);
   for (let k = 0; k < n; k++) {
     const tk = Math.min(k * DT, tEnd);
     while (integ.t < tk) if (!integ.step(Infinity).ok) throw new Error('integration failed');
     integ.interpolate(x, tk);
-    out.set(x, 12 * k);
+    out.set(x.subarray(0, 12), 12 * k);
   }
   return n;
 }
@@ -113,12 +115,13 @@ const STATE_NAMES = ['u', 'v', 'w', 'p', 'q', 'r', 'x', 'y', 'z', 'phi', 'theta'
  */
 function numericRun(p: Prepared, x0: Float64Array, tEnd: number, tol: number, out: Float64Array | null): { steps: number; rows: number } {
   const model = p.built.simulation.model;
-  const xs = new Float64Array(12), dx = new Float64Array(12);
+  const S = model.stateSize;
+  const xs = new Float64Array(S), dx = new Float64Array(S);
   const f = (t: number, y: number[]) => {
-    for (let i = 0; i < 12; i++) xs[i] = y[i];
+    for (let i = 0; i < S; i++) xs[i] = y[i];
     model.derivative(t, xs, dx);
-    const r = new Array<number>(12);
-    for (let i = 0; i < 12; i++) r[i] = dx[i];
+    const r = new Array<number>(S);
+    for (let i = 0; i < S; i++) r[i] = dx[i];
     return r;
   };
   const sol = numeric.dopri(0, tEnd, Array.from(x0), f, tol, 1e8);
@@ -131,7 +134,7 @@ function numericRun(p: Prepared, x0: Float64Array, tEnd: number, tol: number, ou
 }
 
 function initialState(p: Prepared): Float64Array {
-  const x0 = new Float64Array(12);
+  const x0 = new Float64Array(p.built.simulation.model.stateSize);
   p.built.simulation.integrator.interpolate(x0, 0);
   return x0;
 }
@@ -227,7 +230,7 @@ for (const c of CASES) {
   const states: Float64Array[] = [];
   p0.built.simulation.advance(64, (r) => { void r; states.push(Float64Array.from(p0.built.simulation.integrator.y)); });
   const model = p0.built.simulation.model;
-  const dx = new Float64Array(12);
+  const dx = new Float64Array(model.stateSize);
   const nRhs = QUICK ? 20_000 : 100_000;
   const rhsJob = () => () => { for (let i = 0; i < nRhs; i++) model.derivative(10 + (i % 64) * 0.25, states[i % states.length], dx); };
 
@@ -306,7 +309,12 @@ for (const c of CASES) {
   const x0 = initialState(prepare(c.scenario));
   const pNum = prepare(c.scenario);
   // Bisection on log10(tol): error grows with tol (checked: the bracket ends are verified).
-  const errAt = (tol: number) => { numericRun(pNum, x0, HORIZON, tol, theirs); return stateErrors(theirs, ref, n).maxOverRun; };
+  const errAt = (tol: number) => {
+    numericRun(pNum, x0, HORIZON, tol, theirs);
+    const e = stateErrors(theirs, ref, n);
+    if (!Number.isFinite(e.maxOverRun) || !Number.isFinite(e.atEnd)) throw new Error(`${c.name}: numeric's error at tol ${tol} is not finite`);
+    return e.maxOverRun;
+  };
   let lo = -12, hi = -3; // lo accurate enough, hi not
   if (errAt(10 ** hi) <= eOurs.maxOverRun) lo = hi;
   for (let k = 0; k < 12 && hi - lo > 1e-3; k++) {
@@ -345,8 +353,9 @@ for (const c of frameCases) {
   const [tOrig, tOurs] = interleaved([
     () => {
       const model = prepare(c.scenario).built.simulation.model;
-      const xs = new Float64Array(12), dx = new Float64Array(12);
-      const f = (t: number, y: number[]) => { for (let i = 0; i < 12; i++) xs[i] = y[i]; model.derivative(t, xs, dx); return Array.from(dx); };
+      const S = model.stateSize;
+      const xs = new Float64Array(S), dx = new Float64Array(S);
+      const f = (t: number, y: number[]) => { for (let i = 0; i < S; i++) xs[i] = y[i]; model.derivative(t, xs, dx); return Array.from(dx); };
       return () => {
         let y = Array.from(x0);
         for (let k = 0; k < frames; k++) y = numeric.dopri(k / 60, (k + 1) / 60, y, f, 1e-8, 10000).at((k + 1) / 60);
