@@ -121,8 +121,9 @@ export function waveValidityWarnings(sea: Sea, vessel: VesselBox, opts: WaveLoad
   if (sea.kind === 'none') return w;
   const c = sea.characteristics;
   const lam = c.wavelength_m;
-  // 'the regular wave' / 'the spectral peak wave' (and '... wavelength', '... frequency').
-  const what = sea.kind === 'regular' ? 'regular' : 'spectral peak';
+  // 'the wave wavelength' would read badly: name the wave, and the quantity's owner, apart.
+  const wave = sea.kind === 'regular' ? 'regular wave' : 'spectral peak wave';
+  const what = sea.kind === 'regular' ? 'wave' : 'spectral peak';
   if (B > lam / 4) {
     w.push({
       code: 'wave.small_body',
@@ -140,9 +141,9 @@ export function waveValidityWarnings(sea: Sea, vessel: VesselBox, opts: WaveLoad
   }
   const kh = c.k * h;
   if (kh < Math.PI / 10) {
-    w.push({ code: 'wave.shallow', message: `Shallow water: k h = ${kh.toFixed(3)} < pi/10 for the ${what} wave. The closed forms assume deep water; only the Froude-Krylov parts use the finite depth.` });
+    w.push({ code: 'wave.shallow', message: `Shallow water: k h = ${kh.toFixed(3)} < pi/10 for the ${wave}. The closed forms assume deep water; only the Froude-Krylov parts use the finite depth.` });
   } else if (kh < Math.PI) {
-    w.push({ code: 'wave.finite_depth', message: `Finite depth: k h = ${kh.toFixed(2)} < pi (depth < lambda/2) for the ${what} wave. Wave numbers and Smith/FK depth factors use the depth; the radiation terms are deep-water forms.` });
+    w.push({ code: 'wave.finite_depth', message: `Finite depth: k h = ${kh.toFixed(2)} < pi (depth < lambda/2) for the ${wave}. Wave numbers and Smith/FK depth factors use the depth; the radiation terms are deep-water forms.` });
   }
   if (c.omega < 0.7 && bt >= 1 && bt <= 6) {
     w.push({
