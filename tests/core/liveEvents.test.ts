@@ -8,8 +8,15 @@ import { prepareScenario, runToCsv } from '../../src/physics/run.ts';
 import { validate } from '../../src/physics/scenario/sections.ts';
 import { MAX_EVENTS } from '../../src/physics/scenario/events.ts';
 import { WAVE_CHANNELS, WaveLoadModel } from '../../src/physics/waves/waveLoads.ts';
-import { WaveBlend } from '../../src/physics/waves/blend.ts';
-import { regularSea } from '../../src/physics/waves/sea.ts';
+import { WaveBlend, isWaveLayerModel, layeredElevation, type WaveLayerModel } from '../../src/physics/waves/blend.ts';
+import { regularSea, type Sea } from '../../src/physics/waves/sea.ts';
+import { BemExcitationModel } from '../../src/physics/hydro/bemExcitation.ts';
+import { builtinBargeDatabase } from '../../src/physics/hydro/builtin.ts';
+
+/** Both hydrodynamics models: the closed form and the BEM database (with its radiation memory). */
+const MODELS = ['closed-form', 'bem'] as const;
+type HydroModel = (typeof MODELS)[number];
+const hydro = (model: HydroModel): Scenario => ({ hydrodynamics: { model } });
 
 type Scenario = Record<string, unknown>;
 
@@ -43,9 +50,11 @@ function amplitude(rows: number[][], j: number, t0: number, t1: number): number 
   return (Math.max(...v) - Math.min(...v)) / 2;
 }
 
-describe('live sea change: continuity of the cross-fade', () => {
+describe.each(MODELS)('live sea change (%s): continuity of the cross-fade', (hydroModel) => {
   it('elevation and every wave-load component are continuous at the change and at the end of the blend; only transition 0 steps', () => {
     const vessel = { L: 42, B: 8, T: 3 };
+    const db = builtinBargeDatabase(3);
+    const waveModel = (sea: Sea): WaveLayerModel => (hydroModel === 'bem' ? new BemExcitationModel(sea, db) : new WaveLoadModel(sea, vessel));
     const oldSea = regularSea({ amplitude_m: 0.5, period_s: 6, direction_deg: 180, ramp_s: 0, depth_m: 40 });
     const newSea = regularSea({ amplitude_m: 1, period_s: 9, direction_deg: 90, ramp_s: 0, depth_m: 40 });
     const x = new Float64Array(12);
@@ -56,10 +65,10 @@ describe('live sea change: continuity of the cross-fade', () => {
       m.sampleChannels(out, 0, t, x);
       return out;
     };
-    const make = (duration: number) => new WaveBlend(new WaveLoadModel(oldSea, vessel), new WaveLoadModel(newSea, vessel), te, duration);
+    const make = (duration: number) => new WaveBlend(waveModel(oldSea), waveModel(newSea), te, duration);
     // Load scale per channel: the larger of the two seas' amplitudes over a period.
     const scale = new Float64Array(WAVE_CHANNELS.length);
-    for (const m of [new WaveLoadModel(oldSea, vessel), new WaveLoadModel(newSea, vessel)]) {
+    for (const m of [waveModel(oldSea), waveModel(newSea)]) {
       for (let t = 0; t < 9; t += 0.05) sample(m, t).forEach((v, j) => { scale[j] = Math.max(scale[j], Math.abs(v)); });
     }
     const jump = (m: WaveBlend, t: number, d: number) => {
@@ -71,15 +80,18 @@ describe('live sea change: continuity of the cross-fade', () => {
       for (const r of jump(blend, t, 1e-12)) expect(r).toBeLessThan(1e-9);
     }
     // At the change the blend is the old sea exactly; after it, the new one exactly.
-    expect(Array.from(sample(blend, te))).toEqual(Array.from(sample(new WaveLoadModel(oldSea, vessel), te)));
-    expect(Array.from(sample(blend, te + tb + 1))).toEqual(Array.from(sample(new WaveLoadModel(newSea, vessel), te + tb + 1)));
+    expect(Array.from(sample(blend, te))).toEqual(Array.from(sample(waveModel(oldSea), te)));
+    expect(Array.from(sample(blend, te + tb + 1))).toEqual(Array.from(sample(waveModel(newSea), te + tb + 1)));
+    // Half-way through, each channel is the 50/50 mix of the two seas (the blend is in use).
+    const mid = te + tb / 2, o = sample(waveModel(oldSea), mid), n = sample(waveModel(newSea), mid);
+    sample(blend, mid).forEach((v, j) => expect(Math.abs(v - 0.5 * (o[j] + n[j]))).toBeLessThanOrEqual(1e-12 * scale[j]));
     // transition_s = 0: the new sea at once, a step (the one discontinuity allowed).
     const step = jump(make(0), te, 1e-12);
     expect(Math.max(...step)).toBeGreaterThan(1e-2);
   });
 
   it('in a run, the row at the change equals the run without it (elevation, loads) and the equations of motion do not step', () => {
-    const base = moored();
+    const base = moored(hydro(hydroModel));
     const channels = channelsOf(base);
     const te = 20;
     const changed = { ...base, events: [{ t_s: te, set: { 'sea.regular.amplitude_m': 1, 'sea.regular.period_s': 8, 'sea.direction_deg': 90 } }] };
@@ -102,16 +114,18 @@ describe('live sea change: continuity of the cross-fade', () => {
     expect(sim.model).not.toBe(before);
     expect(sim.time).toBe(te);
     const y = Float64Array.from(sim.integrator.y);
-    const f0 = new Float64Array(12), f1 = new Float64Array(12);
+    const f0 = new Float64Array(y.length), f1 = new Float64Array(y.length);
     before.derivative(te, y, f0);
     sim.model.derivative(te, y, f1);
     const accScale = Math.max(...Array.from(f0.subarray(0, 6), Math.abs));
-    for (let i = 0; i < 12; i++) expect(Math.abs(f1[i] - f0[i]), `state ${i}: ${f0[i]} vs ${f1[i]}`).toBeLessThanOrEqual(1e-9 * Math.max(accScale, Math.abs(f0[i])));
+    for (let i = 0; i < y.length; i++) expect(Math.abs(f1[i] - f0[i]), `state ${i}: ${f0[i]} vs ${f1[i]}`).toBeLessThanOrEqual(1e-9 * Math.max(accScale, Math.abs(f0[i])));
   });
 
   it('the steady state after a blend equals a fresh run of the new sea (RAO amplitude within 1 %)', () => {
-    // Free barge (its velocities are damped, so nothing slow lingers), head sea -> beam sea.
-    const free = (sea: Scenario, events: unknown[] = []): Scenario => ({ sea, damping: { roll_damping_ratio: 0.1 }, simulation: { duration_s: 200 }, events });
+    // Free barge, head sea -> beam sea. Its velocities are damped so that nothing slow lingers:
+    // C_D linear 2 m/s because with the BEM memory the sway radiation damping vanishes at low
+    // frequency and a sway-roll transient would take minutes (roll within 6 % at 170 s at 0.2 m/s).
+    const free = (sea: Scenario, events: unknown[] = []): Scenario => ({ ...hydro(hydroModel), sea, damping: { roll_damping_ratio: 0.1, cd_linear_m_s: 2 }, simulation: { duration_s: 200 }, events });
     const oldSea = { type: 'regular', ramp_s: 20, direction_deg: 180, regular: { amplitude_m: 0.5, period_s: 6 }, transition_s: 10 };
     const newSea = { ...oldSea, direction_deg: 90, regular: { amplitude_m: 1, period_s: 8 } };
     const blended = free(oldSea, [{ t_s: 30, set: { 'sea.regular.amplitude_m': 1, 'sea.regular.period_s': 8, 'sea.direction_deg': 90 } }]);
@@ -125,8 +139,28 @@ describe('live sea change: continuity of the cross-fade', () => {
     }
   });
 
+  it('the drawn sea (the wave model\'s layers) is the physics sea before, through and after the blend', () => {
+    const te = 20, tb = 10;
+    const s = moored({ ...hydro(hydroModel), events: [{ t_s: te, set: { 'sea.regular.amplitude_m': 1, 'sea.regular.period_s': 8, 'sea.direction_deg': 90 } }] });
+    const p = prepareScenario(s);
+    if (!p.ok) throw new Error('invalid');
+    const sim = p.value.built.simulation;
+    const je = sim.channels.indexOf('wave_elev_m');
+    const checks: [number, number][] = [];
+    const onRow = (r: Float64Array) => {
+      const wave = sim.model.forceModels.find((m) => m.id === 'wave');
+      if (!wave || !isWaveLayerModel(wave)) throw new Error('no wave layers');
+      checks.push([r[je], layeredElevation(wave.seaLayers(), 0, 0, r[0])]);
+    };
+    sim.advance(te + tb / 2, onRow);
+    expect(sim.model.forceModels.find((m) => m.id === 'wave')).toBeInstanceOf(WaveBlend);
+    sim.advance(te + 2 * tb, onRow);
+    expect(checks.length).toBeGreaterThan(100);
+    for (const [channel, drawn] of checks) expect(Math.abs(drawn - channel)).toBeLessThanOrEqual(1e-12);
+  });
+
   it('a calm run has the wave columns (zero), so the sea can be switched on live', () => {
-    const calm = { sea: { type: 'none' }, simulation: { duration_s: 60 } };
+    const calm = { ...hydro(hydroModel), sea: { type: 'none' }, simulation: { duration_s: 60 } };
     const on = { ...calm, events: [{ t_s: 5, set: { 'sea.type': 'regular', 'sea.regular.amplitude_m': 0.5, 'sea.regular.period_s': 6, 'sea.direction_deg': 90 } }] };
     const channels = channelsOf(calm);
     const je = channels.indexOf('wave_elev_m'), jr = channels.indexOf('roll_deg');
@@ -187,13 +221,16 @@ describe('live initial state, loading and mooring', () => {
   });
 });
 
-describe('event replay is bit for bit', () => {
+describe.each(MODELS)('event replay is bit for bit (%s)', (hydroModel) => {
   const scenario = moored({
+    ...hydro(hydroModel),
     simulation: { duration_s: 40 },
     events: [
       { t_s: 4, set: { 'sea.regular.amplitude_m': 1 } },
       { t_s: 7.5, set: { 'initial.roll_deg': 6, 'damping.b44_N_m_s': 5e6 } },
-      { t_s: 11, set: { 'vessel.fullness': 0.6, 'sea.direction_deg': 120 } },
+      // With the built-in database a new draft is a new database of another memory size (refused
+      // live): there the loading change is left out.
+      { t_s: 11, set: { ...(hydroModel === 'bem' ? {} : { 'vessel.fullness': 0.6 }), 'sea.direction_deg': 120 } },
       { t_s: 11, set: { 'mooring.radial_distance_m': 205 } },
     ],
   });

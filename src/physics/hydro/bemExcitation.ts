@@ -18,6 +18,7 @@
  */
 import type { ForceModel, ModelWarning } from '../forceModel.ts';
 import type { Sea } from '../waves/sea.ts';
+import type { SeaLayer, WaveLayerModel } from '../waves/blend.ts';
 import { WAVE_CHANNELS, seakeepingToBody } from '../waves/waveLoads.ts';
 import type { HydroDatabase } from './database.ts';
 import { cos, sin, sincos } from '../detmath.ts';
@@ -155,7 +156,12 @@ export function bemExcitationWarnings(sea: Sea, db: HydroDatabase): ModelWarning
   return w;
 }
 
-export class BemExcitationModel implements ForceModel {
+/**
+ * A WaveLayerModel, so a live sea change cross-fades it like the closed form (waves/blend.ts):
+ * only the excitation (and the drawn sea) is blended; its constant radiation damping is zero, the
+ * radiation memory of the vessel model carries the radiation through the change.
+ */
+export class BemExcitationModel implements ForceModel, WaveLayerModel {
   readonly id = 'wave';
   readonly channels: readonly string[] = WAVE_CHANNELS;
   readonly warnings: ModelWarning[];
@@ -244,6 +250,11 @@ export class BemExcitationModel implements ForceModel {
     seakeepingToBody(s, x[9], x[10], this.trig);
     for (let j = 0; j < 6; j++) tau[j] += s[j];
   }
+
+  /** Zero: with a database the radiation is in the memory (no frequency-dependent constant damping to blend). */
+  radiationDampingAt(_t: number, out: Float64Array): void { out.fill(0); }
+
+  seaLayers(): SeaLayer[] { return [{ sea: this.sea, fades: [] }]; }
 
   /** Channels: elevation at the earth origin and the loads in the seakeeping frame (N, N m). */
   sampleChannels(out: Float64Array, offset: number, t: number, x: Float64Array): void {

@@ -4,9 +4,11 @@
  *   load(t) = (1 - w(t)) load_old(t) + w(t) load_new(t),   w = 0.5 (1 - cos(pi (t - t0) / Tb)),
  * so elevation, each load component and its first derivative in w are continuous at the change
  * (Tb = 0: the new sea at once, the one step allowed). The radiation damping taken at the wave
- * frequency is blended the same way. It wraps any wave-load ForceModel that implements
- * WaveLayerModel (the closed form today, a BEM database later), and nests: a change during a blend
- * fades the blend itself out. The drawn sea uses the same layers and weights (seaLayers).
+ * frequency is blended the same way (the closed form; the BEM excitation has none, its radiation is
+ * the vessel's memory, so there only the excitation is blended). It wraps any wave-load ForceModel
+ * that implements WaveLayerModel (WaveLoadModel, BemExcitationModel, CalmWaveModel), and nests: a
+ * change during a blend fades the blend itself out. The drawn sea uses the same layers and weights
+ * (seaLayers).
  */
 import type { ForceModel, ModelWarning } from '../forceModel.ts';
 import { cos, sincos } from '../detmath.ts';
