@@ -24,7 +24,7 @@ observer.observe({ entryTypes: ['gc'] });
 const settle = () => new Promise((resolve) => setImmediate(resolve));
 
 /** Young-generation bytes per accepted step over `steps` steps, from a GC-free window. */
-async function bytesPerStep(scenario: unknown, steps: number): Promise<{ perStep: number; steps: number }> {
+async function bytesPerStep(scenario: unknown, steps: number): Promise<{ perStep: number; steps: number; time: number }> {
   const p = prepareScenario(scenario);
   if (!p.ok) throw new Error(JSON.stringify(p.issues));
   const sim = p.value.built.simulation;
@@ -47,22 +47,34 @@ async function bytesPerStep(scenario: unknown, steps: number): Promise<{ perStep
     await settle();
     if (gcCount !== gcBefore || h1 < h0) continue; // a GC ran inside the window: measure again
     expect(sim.failure).toBeNull();
-    return { perStep: Math.max(0, h1 - h0 - overhead) / n, steps: n };
+    return { perStep: Math.max(0, h1 - h0 - overhead) / n, steps: n, time: sim.time };
   }
   throw new Error('no GC-free measurement window in 5 attempts');
 }
 
 // Every preset (free-vessel perturbed so that it moves), the moored ones with their catenary
 // solves in the right-hand side and in every row.
-const CASES: [string, unknown][] = [
+// (A third entry: the time the window must end before, the end of the blend.)
+const CASES: [string, unknown, number?][] = [
   ['free-vessel (perturbed)', { ...presetScenario('free-vessel'), initial: { roll_deg: 3, pitch_deg: 1, z_m: 0.1 } }],
   ...PRESETS.filter((p) => p.name !== 'free-vessel').map((p) => [p.name, presetScenario(p.name)] as [string, unknown]),
+  // A live sea change whose cross-fade (waves/blend.ts) lasts through the measurement, for both
+  // hydrodynamics models (the blend's calls then see both wave-load classes).
+  ...(['closed-form', 'bem'] as const).map((model): [string, unknown, number] => {
+    const s = presetScenario('jonswap') as { sea: Record<string, unknown> };
+    return [`jonswap, ${model}, during a sea cross-fade`, {
+      // (Steps of at most 0.05 s, so that warm-up and window lie inside the 600 s blend.)
+      ...s, hydrodynamics: { model }, sea: { ...s.sea, transition_s: 600 }, solver: { max_step_s: 0.05 },
+      events: [{ t_s: 1, set: { 'sea.irregular.hs_m': 3, 'sea.irregular.tp_s': 10 } }],
+    }, 601];
+  }),
 ];
 
 describe('zero allocation per step while moving', () => {
-  for (const [name, scenario] of CASES) {
+  for (const [name, scenario, before] of CASES) {
     it(`${name}: stepper, RHS and output rows allocate nothing`, async () => {
       const r = await bytesPerStep(scenario, 300);
+      if (before !== undefined) expect(r.time).toBeLessThan(before);
       expect(r.steps).toBeGreaterThanOrEqual(200);
       // Any allocation per step is at least one 16-byte object; this allows a constant of a
       // few kB per window (JIT bookkeeping) and nothing that grows with the steps.

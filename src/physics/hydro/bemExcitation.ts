@@ -21,7 +21,7 @@ import type { Sea } from '../waves/sea.ts';
 import type { SeaLayer, WaveLayerModel } from '../waves/blend.ts';
 import { WAVE_CHANNELS, seakeepingToBody } from '../waves/waveLoads.ts';
 import type { HydroDatabase } from './database.ts';
-import { cos, sin, sincos } from '../detmath.ts';
+import { cos, sin, sincosAt } from '../detmath.ts';
 
 const MIRROR = [1, -1, 1, -1, 1, -1] as const;
 const TWO_PI = 2 * Math.PI;
@@ -180,6 +180,8 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
   private readonly trig = new Float64Array(4);
   private readonly scratch = new Float64Array(6);
   private readonly clock = new Float64Array(1);
+  /** [ramp, elevation] from the sea's allocation-free forms. */
+  private readonly rampValue = new Float64Array(2);
   /** Index in x of the horizontal position the wave phase is evaluated at (see VesselModel.phasePositionIndex). */
   positionIndex = 6;
 
@@ -223,7 +225,8 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
     const t = time[0];
     out[0] = out[1] = out[2] = out[3] = out[4] = out[5] = 0;
     const sea = this.sea;
-    const r = sea.ramp(t);
+    sea.rampInto(this.rampValue, 0, time);
+    const r = this.rampValue[0];
     if (r === 0 || sea.n === 0) return false;
     const px = x[this.positionIndex], py = x[this.positionIndex + 1], psi = x[11];
     if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
@@ -231,7 +234,8 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
     const cc = this.cc, ss = this.ss, sc = this.trig;
     let X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
     for (let i = 0; i < sea.n; i++) {
-      sincos(om[i] * t - kk[i] * (px * cd[i] + py * sd[i]) + ph[i], sc, 0);
+      sc[2] = om[i] * t - kk[i] * (px * cd[i] + py * sd[i]) + ph[i];
+      sincosAt(sc, 2, sc, 0);
       const st = sc[0], ct = sc[1], o = 6 * i;
       X += cc[o] * ct + ss[o] * st;
       Y += cc[o + 1] * ct + ss[o + 1] * st;
@@ -252,16 +256,22 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
   }
 
   /** Zero: with a database the radiation is in the memory (no frequency-dependent constant damping to blend). */
-  radiationDampingAt(_t: number, out: Float64Array): void { out.fill(0); }
+  radiationDampingAt(_time: Float64Array, out: Float64Array): void { out.fill(0); }
 
   seaLayers(): SeaLayer[] { return [{ sea: this.sea, fades: [] }]; }
 
   /** Channels: elevation at the earth origin and the loads in the seakeeping frame (N, N m). */
   sampleChannels(out: Float64Array, offset: number, t: number, x: Float64Array): void {
-    out[offset] = this.sea.elevation(0, 0, t);
     this.clock[0] = t;
+    this.sampleChannelsAt(out, offset, this.clock, x);
+  }
+
+  /** sampleChannels with t = time[0], allocation-free (the simulation's output rows use it). */
+  sampleChannelsAt(out: Float64Array, offset: number, time: Float64Array, x: Float64Array): void {
+    this.sea.rampAndElevationInto(this.rampValue, 0, 0, 0, time);
+    out[offset] = this.rampValue[1];
     const s = this.scratch;
-    this.seakeepingLoads(s, this.clock, x);
+    this.seakeepingLoads(s, time, x);
     for (let j = 0; j < 6; j++) out[offset + 1 + j] = s[j];
   }
 }

@@ -11,7 +11,7 @@
  * (seaLayers).
  */
 import type { ForceModel, ModelWarning } from '../forceModel.ts';
-import { cos, sincos } from '../detmath.ts';
+import { cos, sincosAt } from '../detmath.ts';
 import type { Sea } from './sea.ts';
 
 /** One factor of a layer's weight: a fade in (or out) starting at `start` over `duration` s. */
@@ -29,8 +29,10 @@ export interface SeaLayer {
 
 /** A wave-load model the blend can fade: its sea layers and its constant radiation damping. */
 export interface WaveLayerModel extends ForceModel {
-  /** Diagonal radiation damping (6) this sea adds to the vessel's D at time t (N s/m, N m s). */
-  radiationDampingAt(t: number, out: Float64Array): void;
+  /** Diagonal radiation damping (6) this sea adds to the vessel's D at time[0] (N s/m, N m s). */
+  radiationDampingAt(time: Float64Array, out: Float64Array): void;
+  /** sampleChannels with t = time[0] (allocation-free). */
+  sampleChannelsAt(out: Float64Array, offset: number, time: Float64Array, x: Float64Array): void;
   /** The seas drawn for this model, with their weights. */
   seaLayers(): SeaLayer[];
 }
@@ -54,7 +56,8 @@ export function layerWeight(layer: SeaLayer, t: number): number {
 
 export function isWaveLayerModel(m: ForceModel): m is WaveLayerModel {
   return typeof (m as Partial<WaveLayerModel>).seaLayers === 'function'
-    && typeof (m as Partial<WaveLayerModel>).radiationDampingAt === 'function';
+    && typeof (m as Partial<WaveLayerModel>).radiationDampingAt === 'function'
+    && typeof (m as Partial<WaveLayerModel>).sampleChannelsAt === 'function';
 }
 
 export class WaveBlend implements ForceModel {
@@ -67,6 +70,10 @@ export class WaveBlend implements ForceModel {
   private readonly rNext = new Float64Array(6);
   private readonly rBlend = new Float64Array(6);
   private readonly trig = new Float64Array(4);
+  /** The new model's weight at the time last asked (weightAt), and its scratch. */
+  private readonly w = new Float64Array(1);
+  private readonly wTrig = new Float64Array(3);
+  private readonly clock = new Float64Array(1);
   private readonly cPrev: Float64Array;
   private readonly cNext: Float64Array;
 
@@ -87,20 +94,33 @@ export class WaveBlend implements ForceModel {
   /** Fade weight of the new model at t. */
   weight(t: number): number { return crossFadeWeight(t, this.start, this.duration); }
 
+  /**
+   * crossFadeWeight at time[0] into this.w[0]: the time in an array and the result written, as
+   * V8 boxes doubles passed to or returned from calls it does not inline (hot path).
+   */
+  private weightAt(time: Float64Array): void {
+    const t = time[0], d = this.duration;
+    if (t < this.start) { this.w[0] = 0; return; }
+    if (!(d > 0) || t >= this.start + d) { this.w[0] = 1; return; }
+    this.wTrig[2] = (Math.PI * (t - this.start)) / d;
+    sincosAt(this.wTrig, 2, this.wTrig, 0);
+    this.w[0] = 0.5 * (1 - this.wTrig[1]);
+  }
+
   /** True when the old model no longer contributes from time t on. */
   doneAt(t: number): boolean { return t >= this.start + this.duration; }
 
   addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
-    const w = this.weight(time[0]);
-    if (w >= 1) { this.next.addLoads(tau, time, x); return; }
-    this.addExcitation(tau, time, x, w);
+    this.weightAt(time);
+    if (this.w[0] >= 1) { this.next.addLoads(tau, time, x); return; }
+    this.addExcitation(tau, time, x);
     // The vessel's D holds the new model's radiation damping: add the difference to the blend's,
     // in the seakeeping frame the vessel model applies D in (nu_s = Q nu, load Q^T D nu_s,
     // Q = Ry(theta) Rx(phi), vesselModel.ts).
-    this.radiationDampingAt(time[0], this.rPrev);
-    this.next.radiationDampingAt(time[0], this.rNext);
+    this.radiationDampingAt(time, this.rPrev);
+    this.next.radiationDampingAt(time, this.rNext);
     const sc = this.trig;
-    sincos(x[9], sc, 0); sincos(x[10], sc, 2);
+    sincosAt(x, 9, sc, 0); sincosAt(x, 10, sc, 2);
     const sphi = sc[0], cphi = sc[1], sth = sc[2], cth = sc[3];
     const q00 = cth, q01 = sth * sphi, q02 = sth * cphi, q11 = cphi, q12 = -sphi, q20 = -sth, q21 = cth * sphi, q22 = cth * cphi;
     for (let o = 0; o < 6; o += 3) {
@@ -114,33 +134,39 @@ export class WaveBlend implements ForceModel {
     }
   }
 
-  /** Adds the blended excitation only (nested blends add theirs without a damping term). */
-  private addExcitation(tau: Float64Array, time: Float64Array, x: Float64Array, w: number): void {
+  /** Adds the blended excitation only, weight this.w[0] (nested blends add theirs without a damping term). */
+  private addExcitation(tau: Float64Array, time: Float64Array, x: Float64Array): void {
     const a = this.sPrev, b = this.sNext;
     a.fill(0); b.fill(0);
     const p = this.previous;
-    if (p instanceof WaveBlend) p.addExcitation(a, time, x, p.weight(time[0]));
+    if (p instanceof WaveBlend) { p.weightAt(time); p.addExcitation(a, time, x); }
     else p.addLoads(a, time, x);
     this.next.addLoads(b, time, x);
-    const v = 1 - w;
+    const w = this.w[0], v = 1 - w;
     for (let j = 0; j < 6; j++) tau[j] += v * a[j] + w * b[j];
   }
 
   sampleChannels(out: Float64Array, offset: number, t: number, x: Float64Array): void {
-    const w = this.weight(t);
-    if (w >= 1) { this.next.sampleChannels(out, offset, t, x); return; }
-    this.previous.sampleChannels(this.cPrev, 0, t, x);
-    this.next.sampleChannels(this.cNext, 0, t, x);
-    const v = 1 - w;
+    this.clock[0] = t;
+    this.sampleChannelsAt(out, offset, this.clock, x);
+  }
+
+  sampleChannelsAt(out: Float64Array, offset: number, time: Float64Array, x: Float64Array): void {
+    this.weightAt(time);
+    if (this.w[0] >= 1) { this.next.sampleChannelsAt(out, offset, time, x); return; }
+    this.previous.sampleChannelsAt(this.cPrev, 0, time, x);
+    this.next.sampleChannelsAt(this.cNext, 0, time, x);
+    const w = this.w[0], v = 1 - w;
     for (let j = 0; j < this.channels.length; j++) out[offset + j] = v * this.cPrev[j] + w * this.cNext[j];
   }
 
-  radiationDampingAt(t: number, out: Float64Array): void {
-    const w = this.weight(t);
-    this.next.radiationDampingAt(t, out);
-    if (w >= 1) return;
+  radiationDampingAt(time: Float64Array, out: Float64Array): void {
+    this.next.radiationDampingAt(time, out);
+    this.weightAt(time);
+    if (this.w[0] >= 1) return;
     const r = this.rBlend;
-    this.previous.radiationDampingAt(t, r);
+    this.previous.radiationDampingAt(time, r);
+    const w = this.w[0];
     for (let j = 0; j < 6; j++) out[j] = (1 - w) * r[j] + w * out[j];
   }
 

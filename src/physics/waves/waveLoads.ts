@@ -21,7 +21,7 @@ import type { ForceModel, ModelWarning } from '../forceModel';
 import { BoxBargeClosedForm, type RadiationCoefficients } from './boxBargeClosedForm';
 import type { Sea } from './sea';
 import type { SeaLayer, WaveLayerModel } from './blend';
-import { cos, sin, sincos } from '../detmath';
+import { cos, sin, sincos, sincosAt } from '../detmath';
 
 export interface VesselBox {
   /** Length (m), breadth (m), draft (m) of the box. */
@@ -176,7 +176,8 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
   private readonly coefSin: Float64Array;
   private cachedHeading = NaN;
   private readonly clock = new Float64Array(1);
-  private readonly trig = new Float64Array(2);
+  /** [sin, cos, phase] scratch: the phase passed in the array (sincosAt), never as a boxed double. */
+  private readonly trig = new Float64Array(3);
   private readonly scratch = new Float64Array(6);
   private readonly radiation = new Float64Array(6);
   private readonly rot = new Float64Array(4);
@@ -300,7 +301,8 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     let X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
     for (let i = 0; i < sea.n; i++) {
       const th = om[i] * t - kk[i] * (px * cd[i] + py * sd[i]) + ph[i];
-      sincos(th, sc, 0);
+      sc[2] = th;
+      sincosAt(sc, 2, sc, 0);
       const st = sc[0], ct = sc[1];
       const o = 6 * i;
       X += sn[o] * st;
@@ -326,7 +328,7 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     for (let j = 0; j < 6; j++) tau[j] += s[j];
   }
 
-  radiationDampingAt(_t: number, out: Float64Array): void { out.set(this.radiation); }
+  radiationDampingAt(_time: Float64Array, out: Float64Array): void { out.set(this.radiation); }
 
   seaLayers(): SeaLayer[] { return [{ sea: this.sea, fades: [] }]; }
 
@@ -397,6 +399,6 @@ export class CalmWaveModel implements ForceModel, WaveLayerModel {
   addLoads(): void {}
   sampleChannels(out: Float64Array, offset: number): void { for (let j = 0; j < WAVE_CHANNELS.length; j++) out[offset + j] = 0; }
   sampleChannelsAt(out: Float64Array, offset: number): void { for (let j = 0; j < WAVE_CHANNELS.length; j++) out[offset + j] = 0; }
-  radiationDampingAt(_t: number, out: Float64Array): void { out.fill(0); }
+  radiationDampingAt(_time: Float64Array, out: Float64Array): void { out.fill(0); }
   seaLayers(): SeaLayer[] { return [{ sea: this.sea, fades: [] }]; }
 }
