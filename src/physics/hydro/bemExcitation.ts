@@ -19,7 +19,7 @@
 import type { ForceModel, ModelWarning } from '../forceModel.ts';
 import type { Sea } from '../waves/sea.ts';
 import type { SeaLayer, WaveLayerModel } from '../waves/blend.ts';
-import { WAVE_CHANNELS, seakeepingToBody } from '../waves/waveLoads.ts';
+import { WAVE_CHANNELS, seakeepingToBodyAt } from '../waves/waveLoads.ts';
 import type { HydroDatabase } from './database.ts';
 import { cos, sin, sincosAt } from '../detmath.ts';
 
@@ -251,7 +251,7 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
   addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
     const s = this.scratch;
     if (!this.seakeepingLoads(s, time, x)) return;
-    seakeepingToBody(s, x[9], x[10], this.trig);
+    seakeepingToBodyAt(s, x, this.trig);
     for (let j = 0; j < 6; j++) tau[j] += s[j];
   }
 

@@ -15,7 +15,7 @@
 import { Random } from '../random';
 import { G_DEFAULT, omegaFromK, waveNumber } from './dispersion';
 import { jonswapSpectrum } from './spectra';
-import { cos, pow, sin, sincos, tanh } from '../detmath';
+import { cos, pow, sin, sincosAt, tanh } from '../detmath';
 
 export type SeaKind = 'none' | 'regular' | 'irregular';
 
@@ -141,7 +141,7 @@ export class Sea {
   }
 
   /** Scratch of the allocation-free forms (rampInto, elevationInto). */
-  private readonly scratch = new Float64Array(2);
+  private readonly scratch = new Float64Array(3);
 
   /**
    * out[o] = ramp(time[0]) and elevation(x, y, time[0]) into out[o + 1], with no allocation (the
@@ -157,7 +157,8 @@ export class Sea {
     const a = this.amplitude, w = this.omega, k = this.k, c = this.cosDir, s = this.sinDir, p = this.phase;
     const sc = this.scratch;
     for (let i = 0; i < this.n; i++) {
-      sincos(w[i] * t - k[i] * (x * c[i] + y * s[i]) + p[i], sc, 0);
+      sc[2] = w[i] * t - k[i] * (x * c[i] + y * s[i]) + p[i];
+      sincosAt(sc, 2, sc, 0);
       z += a[i] * sc[1];
     }
     out[o + 1] = r * z;
@@ -169,7 +170,8 @@ export class Sea {
     const Tr = this.rampDuration;
     if (t <= 0) { out[o] = Tr > 0 ? 0 : t < 0 ? 0 : 1; return; }
     if (t >= Tr) { out[o] = 1; return; }
-    sincos((Math.PI * t) / Tr, this.scratch, 0);
+    this.scratch[2] = (Math.PI * t) / Tr;
+    sincosAt(this.scratch, 2, this.scratch, 0);
     out[o] = 0.5 * (1 - this.scratch[1]);
   }
 

@@ -60,6 +60,18 @@ export const WAVE_CHANNELS = ['wave_elev_m', 'wave_X_N', 'wave_Y_N', 'wave_Z_N',
 export function seakeepingToBody(v: Float64Array, phi: number, theta: number, trig: Float64Array): void {
   sincos(phi, trig, 0);
   sincos(theta, trig, 2);
+  rotateSeakeepingToBody(v, trig);
+}
+
+/** seakeepingToBody with phi = x[9], theta = x[10] read from the state (hot path: no double argument to box). */
+export function seakeepingToBodyAt(v: Float64Array, x: Float64Array, trig: Float64Array): void {
+  sincosAt(x, 9, trig, 0);
+  sincosAt(x, 10, trig, 2);
+  rotateSeakeepingToBody(v, trig);
+}
+
+/** The rotation of seakeepingToBody, trig = [sin phi, cos phi, sin theta, cos theta]. */
+function rotateSeakeepingToBody(v: Float64Array, trig: Float64Array): void {
   const sp = trig[0], cp = trig[1], st = trig[2], ct = trig[3];
   for (let o = 0; o < 6; o += 3) {
     // Ry^T
@@ -324,7 +336,7 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
   addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
     const s = this.scratch;
     this.computeLoadsAt(s, time, x);
-    seakeepingToBody(s, x[9], x[10], this.rot);
+    seakeepingToBodyAt(s, x, this.rot);
     for (let j = 0; j < 6; j++) tau[j] += s[j];
   }
 
