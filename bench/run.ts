@@ -74,12 +74,14 @@ function interleaved(jobs: (() => () => void)[], rounds = ROUNDS, clock: () => n
 function seakeepGrid(p: Prepared, tEnd: number, out: Float64Array): number {
   const integ = p.built.simulation.integrator;
   const n = Math.round(tEnd / DT) + 1;
-  const x = new Float64Array(12);
+  // The model may carry more states than the 12 of the vessel (radiation memory, the wave-phase
+  // filter): all are integrated, the 12 vessel states are compared.
+  const x = new Float64Array(p.built.simulation.model.stateSize);
   for (let k = 0; k < n; k++) {
     const tk = Math.min(k * DT, tEnd);
     while (integ.t < tk) if (!integ.step(Infinity).ok) throw new Error('integration failed');
     integ.interpolate(x, tk);
-    out.set(x, 12 * k);
+    out.set(x.subarray(0, 12), 12 * k);
   }
   return n;
 }
@@ -113,12 +115,13 @@ const STATE_NAMES = ['u', 'v', 'w', 'p', 'q', 'r', 'x', 'y', 'z', 'phi', 'theta'
  */
 function numericRun(p: Prepared, x0: Float64Array, tEnd: number, tol: number, out: Float64Array | null): { steps: number; rows: number } {
   const model = p.built.simulation.model;
-  const xs = new Float64Array(12), dx = new Float64Array(12);
+  const S = model.stateSize;
+  const xs = new Float64Array(S), dx = new Float64Array(S);
   const f = (t: number, y: number[]) => {
-    for (let i = 0; i < 12; i++) xs[i] = y[i];
+    for (let i = 0; i < S; i++) xs[i] = y[i];
     model.derivative(t, xs, dx);
-    const r = new Array<number>(12);
-    for (let i = 0; i < 12; i++) r[i] = dx[i];
+    const r = new Array<number>(S);
+    for (let i = 0; i < S; i++) r[i] = dx[i];
     return r;
   };
   const sol = numeric.dopri(0, tEnd, Array.from(x0), f, tol, 1e8);
@@ -131,7 +134,7 @@ function numericRun(p: Prepared, x0: Float64Array, tEnd: number, tol: number, ou
 }
 
 function initialState(p: Prepared): Float64Array {
-  const x0 = new Float64Array(12);
+  const x0 = new Float64Array(p.built.simulation.model.stateSize);
   p.built.simulation.integrator.interpolate(x0, 0);
   return x0;
 }
@@ -169,7 +172,8 @@ function workerPattern(s: Scenario, duration: number): () => number {
   let timer: (() => void) | null = null;
   let rows = 0;
   const host = new SimHost({
-    post: (m) => { if (m.type === 'rows') rows += m.count; },
+    // As the page does: read the rows, hand the buffer back (a transfer both ways in the browser).
+    post: (m) => { if (m.type === 'rows') { rows += m.count; host.handle({ type: 'recycle', data: m.data }); } },
     now: () => now,
     setTimer: (cb) => { timer = cb; return 1; },
     clearTimer: () => { timer = null; },
@@ -215,7 +219,7 @@ say('- **us/RHS**: one right-hand side at states of the run itself (moving).');
 say('- **overhead/step**: a step without rows minus its RHS calls (stepper, controller, dense output).');
 say('- **us/row**: the extra cost of sampling a row (dense output, wave elevation and loads, mooring solves), without CSV text; **us/CSV row** adds the number formatting.');
 say('- **x real time**: simulated s per CPU s, steps only / with rows / with CSV text (what `npm run simulate` does, the goal figure).');
-say('- **worker/whole**: the worker\'s pattern (SimHost ticks with a 60 Hz clock at 1x, rows batched and posted: about one row per three frames, so one post per row) over one advance with the same rows; set-up (load, prepareScenario) outside both; 9 rounds (`npx tsx bench/worker-frames.ts PRESET SPEED` splits the extra time into the ticks and the posts).');
+say('- **worker/whole**: the worker\'s pattern (SimHost ticks with a 60 Hz clock at 1x, rows batched and posted: about one row per three frames, so one post per row; the buffer handed back as the page does) over one advance with the same rows; set-up (load, prepareScenario) outside both; 9 rounds (`npx tsx bench/worker-frames.ts PRESET SPEED` splits the extra time into the ticks and the posts). The most load-sensitive column: for free-roll the whole run it divides by is under 1 ms, and on a shared machine two runs of the bench can differ by 2x; bench/worker-frames.ts takes 21 interleaved rounds.');
 say('- **B/step**: young-generation bytes per step while moving (0 = allocation-free).');
 say();
 const perPreset: (string | number)[][] = [['preset', 'us/RHS', 'steps', 'RHS/step', 'overhead/step us', 'us/row', 'us/CSV row', 'x real time steps', 'x rows', 'x CSV', 'worker/whole', 'B/step']];
@@ -226,7 +230,7 @@ for (const c of CASES) {
   const states: Float64Array[] = [];
   p0.built.simulation.advance(64, (r) => { void r; states.push(Float64Array.from(p0.built.simulation.integrator.y)); });
   const model = p0.built.simulation.model;
-  const dx = new Float64Array(12);
+  const dx = new Float64Array(model.stateSize);
   const nRhs = QUICK ? 20_000 : 100_000;
   const rhsJob = () => () => { for (let i = 0; i < nRhs; i++) model.derivative(10 + (i % 64) * 0.25, states[i % states.length], dx); };
 
@@ -305,7 +309,12 @@ for (const c of CASES) {
   const x0 = initialState(prepare(c.scenario));
   const pNum = prepare(c.scenario);
   // Bisection on log10(tol): error grows with tol (checked: the bracket ends are verified).
-  const errAt = (tol: number) => { numericRun(pNum, x0, HORIZON, tol, theirs); return stateErrors(theirs, ref, n).maxOverRun; };
+  const errAt = (tol: number) => {
+    numericRun(pNum, x0, HORIZON, tol, theirs);
+    const e = stateErrors(theirs, ref, n);
+    if (!Number.isFinite(e.maxOverRun) || !Number.isFinite(e.atEnd)) throw new Error(`${c.name}: numeric's error at tol ${tol} is not finite`);
+    return e.maxOverRun;
+  };
   let lo = -12, hi = -3; // lo accurate enough, hi not
   if (errAt(10 ** hi) <= eOurs.maxOverRun) lo = hi;
   for (let k = 0; k < 12 && hi - lo > 1e-3; k++) {
@@ -344,8 +353,9 @@ for (const c of frameCases) {
   const [tOrig, tOurs] = interleaved([
     () => {
       const model = prepare(c.scenario).built.simulation.model;
-      const xs = new Float64Array(12), dx = new Float64Array(12);
-      const f = (t: number, y: number[]) => { for (let i = 0; i < 12; i++) xs[i] = y[i]; model.derivative(t, xs, dx); return Array.from(dx); };
+      const S = model.stateSize;
+      const xs = new Float64Array(S), dx = new Float64Array(S);
+      const f = (t: number, y: number[]) => { for (let i = 0; i < S; i++) xs[i] = y[i]; model.derivative(t, xs, dx); return Array.from(dx); };
       return () => {
         let y = Array.from(x0);
         for (let k = 0; k < frames; k++) y = numeric.dopri(k / 60, (k + 1) / 60, y, f, 1e-8, 10000).at((k + 1) / 60);
