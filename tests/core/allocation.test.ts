@@ -35,7 +35,10 @@ async function bytesPerStep(scenario: unknown, steps: number): Promise<{ perStep
   // The measurement's own overhead (two reads of the heap statistics), from an empty window.
   const base0 = newSpaceUsed(), base1 = newSpaceUsed();
   const overhead = Math.max(0, base1 - base0);
-  for (let attempt = 0; attempt < 5; attempt++) {
+  // The least of several GC-free windows: an allocation per step shows in every window, while a
+  // one-off (a deoptimisation and re-optimisation under load, concurrent JIT bookkeeping) does not.
+  let best: { perStep: number; steps: number; time: number } | null = null;
+  for (let attempt = 0; attempt < 8; attempt++) {
     await settle();
     const gcBefore = gcCount;
     const s0 = sim.stats.accepted;
@@ -47,9 +50,12 @@ async function bytesPerStep(scenario: unknown, steps: number): Promise<{ perStep
     await settle();
     if (gcCount !== gcBefore || h1 < h0) continue; // a GC ran inside the window: measure again
     expect(sim.failure).toBeNull();
-    return { perStep: Math.max(0, h1 - h0 - overhead) / n, steps: n, time: sim.time };
+    const r = { perStep: Math.max(0, h1 - h0 - overhead) / n, steps: n, time: sim.time };
+    if (best === null || r.perStep < best.perStep) best = r;
+    if (best.perStep < 1) break;
   }
-  throw new Error('no GC-free measurement window in 5 attempts');
+  if (best === null) throw new Error('no GC-free measurement window in 8 attempts');
+  return best;
 }
 
 // Every preset (free-vessel perturbed so that it moves), the moored ones with their catenary
