@@ -12,9 +12,18 @@ export const EULER_SINGULARITY_COS = 1e-9;
  * Writes 9 numbers row-major.
  */
 export function rotationZyx(out: Float64Array, phi: number, theta: number, psi: number): Float64Array {
-  const cphi = cos(phi), sphi = sin(phi);
-  const cth = cos(theta), sth = sin(theta);
-  const cpsi = cos(psi), spsi = sin(psi);
+  const sc = ROTATION_TRIG;
+  sc[0] = sin(phi); sc[1] = cos(phi); sc[2] = sin(theta); sc[3] = cos(theta); sc[4] = sin(psi); sc[5] = cos(psi);
+  return rotationFromTrig(out, sc);
+}
+const ROTATION_TRIG = new Float64Array(6);
+
+/**
+ * The same R(Theta) from sc = [sin phi, cos phi, sin theta, cos theta, sin psi, cos psi], the
+ * layout of the hot paths' sincos scratch (nothing boxed: numbers travel in arrays).
+ */
+export function rotationFromTrig(out: Float64Array, sc: Float64Array): Float64Array {
+  const sphi = sc[0], cphi = sc[1], sth = sc[2], cth = sc[3], spsi = sc[4], cpsi = sc[5];
   out[0] = cpsi * cth;
   out[1] = -spsi * cphi + cpsi * sth * sphi;
   out[2] = spsi * sphi + cpsi * cphi * sth;

@@ -14,7 +14,7 @@ import type { ForceModel } from './forceModel.ts';
 // Offsets of nu and eta in x (forceModel.ts); local so the hot loop reads plain constants.
 const NU = 0;
 const ETA = 6;
-import { EULER_SINGULARITY_COS } from './kinematics.ts';
+import { EULER_SINGULARITY_COS, rotationFromTrig } from './kinematics.ts';
 import { coriolisTimesNu, rigidBodyMassMatrix } from './rigidBody.ts';
 import { invert } from './linalg.ts';
 import { Restoring, type RestoringKind } from './restoring.ts';
@@ -213,15 +213,13 @@ export class VesselModel {
     // sincos writes into an array: a double returned from a call V8 does not inline is boxed.
     const sc = this.trig;
     sincosAt(x, ETA + 3, sc, 0); sincosAt(x, ETA + 4, sc, 2); sincosAt(x, ETA + 5, sc, 4);
-    const sphi = sc[0], cphi = sc[1], sth = sc[2], cth = sc[3], spsi = sc[4], cpsi = sc[5];
+    const sphi = sc[0], cphi = sc[1], sth = sc[2], cth = sc[3];
     if (Math.abs(cth) < EULER_SINGULARITY_COS) {
       dx.fill(NaN);
       return;
     }
-    // R = Rz Ry Rx and T, inline to avoid recomputing the trigonometry (kinematics.ts has the reference forms).
-    R[0] = cpsi * cth; R[1] = -spsi * cphi + cpsi * sth * sphi; R[2] = spsi * sphi + cpsi * cphi * sth;
-    R[3] = spsi * cth; R[4] = cpsi * cphi + sphi * sth * spsi; R[5] = -cpsi * sphi + sth * spsi * cphi;
-    R[6] = -sth; R[7] = cth * sphi; R[8] = cth * cphi;
+    // R = Rz Ry Rx from the trigonometry already in sc, and T inline (kinematics.ts has the reference forms).
+    rotationFromTrig(R, sc);
     const tth = sth / cth;
     T[0] = 1; T[1] = sphi * tth; T[2] = cphi * tth;
     T[3] = 0; T[4] = cphi; T[5] = -sphi;

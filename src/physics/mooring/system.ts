@@ -19,6 +19,7 @@ import {
   copyCatenaryResult, createCatenaryResult, fillCatenaryProfile, solveCatenaryAt, type CatenaryResult,
 } from './catenary.ts';
 import { cos, hypotInto, sin, sincosAt } from '../detmath.ts';
+import { rotationFromTrig } from '../kinematics.ts';
 
 /** Density of steel used to convert a chain's mass in air to submerged weight (kg/m^3). */
 export const STEEL_DENSITY = 7850;
@@ -206,24 +207,14 @@ export class MooringSystem implements ForceModel {
   }
 
   /**
-   * this.rot = R(phi, theta, psi), kinematics.ts rotationZyx written out with sincosAt (angles
+   * this.rot = R(phi, theta, psi), kinematics.ts rotationFromTrig on sincosAt (angles
    * and results through arrays, so nothing is boxed on the hot path).
    */
   private setRotation(eta: ArrayLike<number>, etaOffset: number): void {
     const ang = this.angles, sc = this.trig;
     ang[0] = eta[etaOffset + 3]; ang[1] = eta[etaOffset + 4]; ang[2] = eta[etaOffset + 5];
     sincosAt(ang, 0, sc, 0); sincosAt(ang, 1, sc, 2); sincosAt(ang, 2, sc, 4);
-    const sphi = sc[0], cphi = sc[1], sth = sc[2], cth = sc[3], spsi = sc[4], cpsi = sc[5];
-    const out = this.rot;
-    out[0] = cpsi * cth;
-    out[1] = -spsi * cphi + cpsi * sth * sphi;
-    out[2] = spsi * sphi + cpsi * cphi * sth;
-    out[3] = spsi * cth;
-    out[4] = cpsi * cphi + sphi * sth * spsi;
-    out[5] = -cpsi * sphi + sth * spsi * cphi;
-    out[6] = -sth;
-    out[7] = cth * sphi;
-    out[8] = cth * cphi;
+    rotationFromTrig(this.rot, sc);
   }
 
   /** Adds the lines' body-frame load about CO at pose eta (6 numbers at etaOffset) to tau. */
