@@ -28,12 +28,6 @@
 
 const F64 = new Float64Array(1);
 const U32 = new Uint32Array(F64.buffer);
-// Arguments and results of the array-form kernels (hot-path forms at the end of the file); the
-// scalar functions call the same kernels through them, so each algorithm is written once.
-const EXP_IN = new Float64Array(3);
-const LOGC = new Float64Array(2);
-const SCALAR_IN = new Float64Array(2);
-const SCALAR_OUT = new Float64Array(1);
 F64[0] = 1;
 const HI = U32[1] === 0x3ff00000 ? 1 : 0;
 const LO = 1 - HI;
@@ -43,6 +37,16 @@ function pow2(n: number): number {
   U32[LO] = 0;
   U32[HI] = (n + 1023) << 20;
   return F64[0];
+}
+
+/** v * 2^n with a single rounding (n integer in about [-1600, 2046]). */
+function scale2(v: number, n: number): number {
+  if (n > 1023) {
+    if (n > 2046) return v * 8.98846567431158e307 * 8.98846567431158e307;
+    return v * 8.98846567431158e307 * pow2(n - 1023);
+  }
+  if (n < -1022) return (v * pow2(n + 600)) * 2.409919865102884e-181; // 2^-600
+  return v * pow2(n);
 }
 
 const SPLIT = 134217729; // 2^27 + 1, Dekker's splitter
@@ -467,10 +471,18 @@ function ddDiv(ah: number, al: number, bh: number, bl: number): number {
 
 /** e^(xh + xl) * 2^adj for |xh| <= ~746, |xl| <= ~ulp(xh); scaling rounds once. */
 function expCore(xh: number, xl: number, adj: number): number {
-  EXP_IN[0] = xh; EXP_IN[1] = xl; EXP_IN[2] = adj;
-  expCoreInto(SCALAR_OUT, 0);
-  return SCALAR_OUT[0];
+  const k = Math.round(xh * INV_LN2);
+  const hi = xh - k * LN2_HI; // exact
+  const c = xl - k * LN2_LO;
+  const rh = hi + c;
+  const bv = rh - hi;
+  const rl = (hi - (rh - bv)) + (c - bv);
+  const p = E0 + rh * (E1 + rh * (E2 + rh * (E3 + rh * (E4 + rh * (E5 + rh * (E6 + rh * (E7 + rh * (E8 + rh * (E9 + rh * E10)))))))));
+  const er = 1 + (rh + (rh * rh * p + rl * (1 + rh)));
+  return scale2(er, k + adj);
 }
+
+const EXP_IN = new Float64Array(3);
 
 /** expCore(EXP_IN[0], EXP_IN[1], EXP_IN[2]) into out[o], with no boxed double (pow's form). */
 function expCoreInto(out: Float64Array, o: number): void {
@@ -483,7 +495,7 @@ function expCoreInto(out: Float64Array, o: number): void {
   const rl = (hi - (rh - bv)) + (c - bv);
   const p = E0 + rh * (E1 + rh * (E2 + rh * (E3 + rh * (E4 + rh * (E5 + rh * (E6 + rh * (E7 + rh * (E8 + rh * (E9 + rh * E10)))))))));
   const er = 1 + (rh + (rh * rh * p + rl * (1 + rh)));
-  // er * 2^(k + adj) with a single rounding (2^m built in the exponent bits, as pow2 does).
+  // scale2(er, k + adj) written out, 2^m built in the exponent bits as pow2 does.
   const n = k + adj;
   if (n > 1023) {
     if (n > 2046) { out[o] = er * 8.98846567431158e307 * 8.98846567431158e307; return; }
@@ -607,9 +619,28 @@ export function tanh(x: number): number {
  * the final rounding (used by log1p).
  */
 function logCore(x: number, cc: number): number {
-  LOGC[0] = x; LOGC[1] = cc;
-  logCoreInto(SCALAR_OUT, 0);
-  return SCALAR_OUT[0];
+  F64[0] = x;
+  let hi = U32[HI];
+  let e = (hi >>> 20) - 1023;
+  if (e === -1023) {
+    // subnormal
+    F64[0] = x * TWO54;
+    hi = U32[HI];
+    e = (hi >>> 20) - 1077;
+  }
+  U32[HI] = (hi & 0x000fffff) | 0x3ff00000;
+  let m = F64[0]; // [1, 2)
+  if (m > SQRT2) {
+    m *= 0.5;
+    e += 1;
+  }
+  const f = m - 1; // exact
+  const s = f / (2 + f);
+  const z = s * s;
+  const r = z * (T0 + z * (T1 + z * (T2 + z * (T3 + z * (T4 + z * (T5 + z * T6))))));
+  const hfsq = 0.5 * f * f;
+  // log(1 + f) = f - (hfsq - s (hfsq + r))
+  return e * LN2_HI - ((hfsq - (s * (hfsq + r) + (e * LN2_LO + cc))) - f);
 }
 
 export function log(x: number): number {
@@ -850,9 +881,19 @@ export function atan2(y: number, x: number): number {
 // Inverse hyperbolic functions.
 
 export function asinh(x: number): number {
-  SCALAR_IN[0] = x;
-  asinhInto(SCALAR_OUT, 0, SCALAR_IN, 0);
-  return SCALAR_OUT[0];
+  const a = Math.abs(x);
+  if (a < TWO_M28) return x; // also +-0
+  if (!(a < Infinity)) return x;
+  let r: number;
+  if (a > 268435456) {
+    r = a < 8.98846567431158e307 ? logCore(2 * a, 0) : logCore(a, 0) + LN2;
+  } else if (a > 2) {
+    r = logCore(2 * a + 1 / (Math.sqrt(a * a + 1) + a), 0);
+  } else {
+    const a2 = a * a;
+    r = log1p(a + a2 / (1 + Math.sqrt(1 + a2)));
+  }
+  return x < 0 ? -r : r;
 }
 
 export function acosh(x: number): number {
@@ -902,9 +943,47 @@ export function atanh(x: number): number {
 
 /** sqrt(x^2 + y^2) without undue overflow or underflow (two arguments). */
 export function hypot(x: number, y: number): number {
-  SCALAR_IN[0] = x; SCALAR_IN[1] = y;
-  hypotInto(SCALAR_OUT, 0, SCALAR_IN, 0);
-  return SCALAR_OUT[0];
+  let a = Math.abs(x);
+  let b = Math.abs(y);
+  if (a === Infinity || b === Infinity) return Infinity;
+  if (a !== a || b !== b) return NaN;
+  if (a < b) {
+    const t = a;
+    a = b;
+    b = t;
+  }
+  if (b === 0) return a;
+  let sc = 1;
+  if (a > 1e150) {
+    a *= 2.409919865102884e-181; // 2^-600
+    b *= 2.409919865102884e-181;
+    sc = 4.149515568880993e180;
+  } else if (a < 1e-150) {
+    a *= 4.149515568880993e180;
+    b *= 4.149515568880993e180;
+    sc = 2.409919865102884e-181;
+  }
+  // a^2 + b^2 as a double-double
+  let c = SPLIT * a;
+  const ah = c - (c - a);
+  const al = a - ah;
+  const a2 = a * a;
+  const a2l = ((ah * ah - a2) + 2 * ah * al) + al * al;
+  c = SPLIT * b;
+  const bh = c - (c - b);
+  const bl = b - bh;
+  const b2 = b * b;
+  const b2l = ((bh * bh - b2) + 2 * bh * bl) + bl * bl;
+  const s = a2 + b2;
+  const sl = ((a2 - s) + b2) + (a2l + b2l); // a2 >= b2
+  const h = Math.sqrt(s);
+  c = SPLIT * h;
+  const hh = c - (c - h);
+  const hl = h - hh;
+  const h2 = h * h;
+  const h2l = ((hh * hh - h2) + 2 * hh * hl) + hl * hl;
+  const res = ((s - h2) - h2l) + sl;
+  return (h + res / (2 * h)) * sc;
 }
 
 export function cbrt(x: number): number {
@@ -993,6 +1072,8 @@ export function hypotInto(out: Float64Array, o: number, src: Float64Array, i: nu
   const res = ((s - h2) - h2l) + sl;
   out[o] = (h + res / (2 * h)) * sc;
 }
+
+const LOGC = new Float64Array(2);
 
 /** out[o] = logCore(LOGC[0], LOGC[1]). */
 function logCoreInto(out: Float64Array, o: number): void {
