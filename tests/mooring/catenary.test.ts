@@ -274,6 +274,34 @@ describe('catenary: stiffness, warm start, robustness', () => {
     expect(warm.iterations).toBeLessThanOrEqual(1);
   });
 
+  it('the stiffness predictor: a small move from a warm answer takes one Newton step, in every regime, and agrees with cold solves', () => {
+    const { W: w, EA: ea } = chain40;
+    // Seabed contact (and with friction, anchor slack), suspended and taut lines.
+    const cases: { xf: number; zf: number; L: number; cb: number; regime: CatenaryRegime }[] = [
+      { xf: 190, zf: 28, L: 200, cb: 0, regime: 'seabed_contact' },
+      { xf: 190, zf: 28, L: 200, cb: 0.5, regime: 'seabed_contact_anchor_slack' },
+      { xf: 39.5, zf: 30, L: 50, cb: 0, regime: 'suspended' },
+      { xf: 40, zf: 30, L: 49.9, cb: 0, regime: 'taut' },
+    ];
+    for (const c of cases) {
+      const warm = createCatenaryResult();
+      solveCatenary(warm, c.xf, c.zf, c.L, w, ea, c.cb);
+      expect(warm.regime).toBe(c.regime);
+      // Steps that change HF by 1e-4 of itself (mm on these lines: what a stage of a step does).
+      const dx = (1e-4 * warm.hf) / warm.stiffness[0];
+      let total = 0;
+      for (let k = 1; k <= 20; k++) {
+        const xf = c.xf + dx * k, zf = c.zf + 0.2 * dx * k;
+        solveCatenary(warm, xf, zf, c.L, w, ea, c.cb);
+        total += warm.iterations;
+        const cold = solveCold(xf, zf, c.L, w, ea, c.cb);
+        expectRel(warm.hf, cold.hf, 1e-10, 1e-9, `${c.regime} warm HF`);
+        expectRel(warm.vf, cold.vf, 1e-10, 1e-9, `${c.regime} warm VF`);
+      }
+      expect(total, c.regime).toBeLessThanOrEqual(20);
+    }
+  });
+
   it('vertical lines: hanging slack and taut', () => {
     const { W: w, EA: ea } = chain40;
     const slack = solveCold(0, 28, 40, w, ea);

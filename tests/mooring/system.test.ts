@@ -213,3 +213,24 @@ describe('mooring system: channels, status and parting', () => {
     expect(found).toBe(true);
   });
 });
+
+describe('mooring system: the step-end check', () => {
+  it('finds the lines solved at the step-end pose and leaves them bit-identical to a re-solve there', () => {
+    const a = defaultSystem(), b = defaultSystem();
+    const events: SimulationEvent[] = [];
+    for (let k = 0; k < 50; k++) {
+      const eta = [3 * Math.sin(0.1 * k), 1.5 * Math.sin(0.07 * k), 0.2 * Math.sin(0.3 * k), 0.02 * Math.sin(0.2 * k), 0.01 * Math.cos(0.15 * k), 0.05 * Math.sin(0.05 * k)];
+      const x = stateAt(eta);
+      // The last stage of a step is at its end state: a's check reuses it, b is made to re-solve.
+      loads(a, eta); loads(b, eta);
+      a.afterStepAt(Float64Array.of(k), x, events);
+      b.update(x);
+      b.afterStepAt(Float64Array.of(k), x, events);
+      for (let i = 0; i < 4; i++) {
+        const ra = a.lineResult(i), rb = b.lineResult(i);
+        expect([ra.hf, ra.vf, ra.tension, ...ra.stiffness]).toEqual([rb.hf, rb.vf, rb.tension, ...rb.stiffness]);
+      }
+    }
+    expect(events).toEqual([]);
+  });
+});

@@ -516,7 +516,16 @@ export function solveCatenaryAt(out: CatenaryResult, args: Float64Array, useWarm
   let xf = args[0];
   const zf = args[1], length = args[2], w = args[3], ea = args[4], cb = args[5];
   const warmOk = useWarmStart && out.hasSolution && out.converged && out.hf > 0 && out.vf > 0;
-  const warmH = out.hf, warmV = out.vf;
+  let warmH = out.hf, warmV = out.vf;
+  if (warmOk && out.regime !== 'hanging_slack' && out.xf > 0) {
+    // First-order predictor from the warm answer's own stiffness K = d(HF, VF)/d(XF, ZF): one
+    // Newton step for free (the closure residual moves by exactly the change of the spans), so a
+    // warm solve usually needs one iteration instead of two. The answer is the converged one
+    // either way; the seed changes only its last bits (docs/mooring.md, Solver).
+    const k0 = out.stiffness, dX = Math.abs(xf) - out.xf, dZ = zf - out.zf;
+    const ph = warmH + k0[0] * dX + k0[1] * dZ, pv = warmV + k0[2] * dX + k0[3] * dZ;
+    if (ph > 0.5 * warmH && ph < 2 * warmH && pv > 0.5 * warmV && pv < 2 * warmV) { warmH = ph; warmV = pv; }
+  }
   out.iterations = 0;
   if (!(Number.isFinite(xf) && Number.isFinite(zf) && Number.isFinite(length) && Number.isFinite(w)
     && Number.isFinite(ea) && Number.isFinite(cb))) return fail(out, 'non-finite input');

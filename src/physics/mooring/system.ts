@@ -119,6 +119,12 @@ export class MooringSystem implements ForceModel {
   private readonly trig = new Float64Array(6);
   /** [XF, ZF, L, W, EA, CB] for solveCatenaryAt. */
   private readonly solveArgs = new Float64Array(6);
+  /**
+   * The pose (6) at which every intact line's result was last solved, valid while poseSolved[6]
+   * is 1: the step-end check (afterStep) finds the lines already solved there by the step's last
+   * stage (DOPRI5's FSAL stage is at the step's end state) and does not solve them again.
+   */
+  private readonly poseSolved = new Float64Array(7);
 
   constructor(options: MooringSystemOptions) {
     this.id = options.id ?? 'mooring';
@@ -141,6 +147,7 @@ export class MooringSystem implements ForceModel {
 
   /** Restores all lines (un-parts them) and clears warm starts, for a simulation reset. */
   reset(): void {
+    this.poseSolved[6] = 0;
     for (const line of this.lines) {
       line.parted = false; line.partedAt = Number.NaN;
       line.warnedOverload = false; line.warnedUplift = false; line.warnedSolver = false;
@@ -155,6 +162,7 @@ export class MooringSystem implements ForceModel {
    * were and a parted line stays parted.
    */
   adoptStateFrom(old: MooringSystem): void {
+    this.poseSolved[6] = 0;
     for (let k = 0; k < Math.min(this.lines.length, old.lines.length); k++) {
       const a = this.lines[k], b = old.lines[k];
       copyCatenaryResult(a.result, b.result);
@@ -166,6 +174,7 @@ export class MooringSystem implements ForceModel {
 
   /** Reconnects every parted line (a live action); returns the names of the lines reconnected. */
   reconnect(): string[] {
+    this.poseSolved[6] = 0;
     const names: string[] = [];
     for (const line of this.lines) {
       if (!line.parted) continue;
@@ -220,6 +229,7 @@ export class MooringSystem implements ForceModel {
   /** Adds the lines' body-frame load about CO at pose eta (6 numbers at etaOffset) to tau. */
   private accumulate(tau: Float64Array, eta: ArrayLike<number>, etaOffset: number): void {
     this.setRotation(eta, etaOffset);
+    this.notePose(eta, etaOffset);
     const R = this.rot;
     for (let k = 0; k < this.lines.length; k++) {
       const line = this.lines[k];
@@ -296,7 +306,23 @@ export class MooringSystem implements ForceModel {
   /** Solves every intact line at state x (for outputs and drawing). */
   update(x: Float64Array): void {
     this.setRotation(x, ETA);
+    this.notePose(x, ETA);
     for (let k = 0; k < this.lines.length; k++) if (!this.lines[k].parted) this.solveLine(k, x, ETA);
+  }
+
+  /** Records the pose every intact line is about to be solved at (see poseSolved). */
+  private notePose(eta: ArrayLike<number>, etaOffset: number): void {
+    const p = this.poseSolved;
+    for (let i = 0; i < 6; i++) p[i] = eta[etaOffset + i];
+    p[6] = 1;
+  }
+
+  /** Whether every intact line's result is already the solve at the pose of state x. */
+  private solvedAt(x: Float64Array): boolean {
+    const p = this.poseSolved;
+    if (p[6] !== 1) return false;
+    for (let i = 0; i < 6; i++) if (p[i] !== x[ETA + i]) return false;
+    return true;
   }
 
   /**
@@ -358,7 +384,9 @@ export class MooringSystem implements ForceModel {
   }
 
   afterStepAt(time: Float64Array, x: Float64Array, events: SimulationEvent[]): boolean {
-    this.update(x);
+    // Re-solving at the pose the lines were last solved at would start from their own answers
+    // and take no Newton step: the same bits, so it is skipped.
+    if (!this.solvedAt(x)) this.update(x);
     let changed = false;
     for (let k = 0; k < this.lines.length; k++) {
       const line = this.lines[k], r = line.result, def = line.def;
