@@ -22,6 +22,8 @@ const ROUNDS = QUICK ? 3 : 5;
 const LONG = QUICK ? 120 : 600; // s, the real-time-factor runs
 const HORIZON = QUICK ? 30 : 120; // s, the accuracy and numeric runs
 const DT = 0.05; // the default output interval
+/** "Steps only": a run with its rows 60 s apart (11 in 600 s), so its steps and step-end checks are timed, not its rows. */
+const STEPS_ONLY = { simulation: { output_interval_s: 60 } };
 
 type Scenario = Record<string, unknown>;
 
@@ -139,6 +141,28 @@ function initialState(p: Prepared): Float64Array {
   return x0;
 }
 
+/**
+ * Every RHS call (t, x) of a steps-only run to tEnd, in order (rejected steps' stages included):
+ * replayed on a fresh model, it costs what the run's RHS calls cost, so "overhead/step" is the
+ * step's own work (stepper, controller, step-end checks), not a difference of unrelated states.
+ */
+function recordRhsCalls(s: Scenario, tEnd: number): { count: number; total: number; stateSize: number; times: Float64Array; states: Float64Array } {
+  const sim = prepare(s, STEPS_ONLY).built.simulation;
+  const model = sim.model;
+  const S = model.stateSize;
+  const times: number[] = [], states: number[] = [];
+  const before = sim.stats.rhsEvaluations; // the start (set-up, outside the timed runs too)
+  const original = model.derivativeAt.bind(model);
+  model.derivativeAt = (time, y, dy) => {
+    times.push(time[0]);
+    for (let j = 0; j < S; j++) states.push(y[j]);
+    original(time, y, dy);
+  };
+  if (!sim.advance(tEnd, () => {})) throw new Error('failed');
+  if (times.length !== sim.stats.rhsEvaluations - before) throw new Error('an RHS call went past the recorder');
+  return { count: times.length, total: sim.stats.rhsEvaluations, stateSize: S, times: Float64Array.from(times), states: Float64Array.from(states) };
+}
+
 // ------------------------------------------------------------------------------------------------
 // Allocation while moving (young generation, as tests/core/allocation.test.ts)
 
@@ -215,33 +239,38 @@ say();
 // 1. Per preset: RHS cost, steps, overhead, rows, real-time factors, allocation.
 say(`## Per preset (rtol 1e-6, ${LONG} s simulated, output every ${DT} s)`);
 say();
-say('- **us/RHS**: one right-hand side at states of the run itself (moving).');
-say('- **overhead/step**: a step without rows minus its RHS calls (stepper, controller, dense output).');
+say('- **us/RHS**: one right-hand side, replaying every RHS call (t, x) of the steps-only run in its order on a fresh model (so mooring warm starts and wave caches are those of the run).');
+say('- **overhead/step**: per round, the steps-only run minus that replay, over its steps (stepper, controller, step-end checks); the median of the rounds.');
 say('- **us/row**: the extra cost of sampling a row (dense output, wave elevation and loads, mooring solves), without CSV text; **us/CSV row** adds the number formatting.');
-say('- **x real time**: simulated s per CPU s, steps only / with rows / with CSV text (what `npm run simulate` does, the goal figure).');
-say('- **worker/whole**: the worker\'s pattern (SimHost ticks with a 60 Hz clock at 1x, rows batched and posted: about one row per three frames, so one post per row; the buffer handed back as the page does) over one advance with the same rows; set-up (load, prepareScenario) outside both; 9 rounds (`npx tsx bench/worker-frames.ts PRESET SPEED` splits the extra time into the ticks and the posts). The most load-sensitive column: for free-roll the whole run it divides by is under 1 ms, and on a shared machine two runs of the bench can differ by 2x; bench/worker-frames.ts takes 21 interleaved rounds.');
+say('- **x real time**: simulated s per CPU s, steps only (a run whose rows are 60 s apart: steps and step-end checks) / with rows / with CSV text (what `npm run simulate` does, the goal figure).');
+say('- **worker/whole**: the worker\'s pattern (SimHost ticks with a 60 Hz clock at 1x, rows batched and posted: about one row per three frames, so one post per row; the buffer handed back as the page does) over one advance with the same rows; set-up (load, prepareScenario) outside both; 9 rounds over the same simulated time as the other runs (a 60 s free-roll run is under 1 ms, too short to time on a shared machine; `npx tsx bench/worker-frames.ts PRESET SPEED SECONDS` splits the extra time into the ticks and the posts, 21 interleaved rounds).');
 say('- **B/step**: young-generation bytes per step while moving (0 = allocation-free).');
 say();
 const perPreset: (string | number)[][] = [['preset', 'us/RHS', 'steps', 'RHS/step', 'overhead/step us', 'us/row', 'us/CSV row', 'x real time steps', 'x rows', 'x CSV', 'worker/whole', 'B/step']];
 const goals: Record<string, number> = {};
 for (const c of CASES) {
-  // RHS at moving states: 64 states sampled from a short run.
-  const p0 = prepare(c.scenario);
-  const states: Float64Array[] = [];
-  p0.built.simulation.advance(64, (r) => { void r; states.push(Float64Array.from(p0.built.simulation.integrator.y)); });
-  const model = p0.built.simulation.model;
-  const dx = new Float64Array(model.stateSize);
-  const nRhs = QUICK ? 20_000 : 100_000;
-  const rhsJob = () => () => { for (let i = 0; i < nRhs; i++) model.derivative(10 + (i % 64) * 0.25, states[i % states.length], dx); };
+  // The RHS at the run's own (t, x), in the run's order (warm starts and caches as in the run).
+  const calls = recordRhsCalls(c.scenario, LONG);
+  const nRhs = calls.count;
+  const rhsJob = () => {
+    const model = prepare(c.scenario).built.simulation.model;
+    const S = calls.stateSize, xs = calls.states, ts = calls.times;
+    const x = new Float64Array(S), dx = new Float64Array(S), time = new Float64Array(1);
+    return () => {
+      for (let i = 0; i < nRhs; i++) {
+        for (let j = 0, o = i * S; j < S; j++) x[j] = xs[o + j];
+        time[0] = ts[i];
+        model.derivativeAt(time, x, dx);
+      }
+    };
+  };
 
   let stepsSim: Simulation | null = null;
+  // Steps as a run takes them (step-end checks included), rows only every 60 s (STEPS_ONLY).
   const stepsOnly = () => {
-    const sim = prepare(c.scenario).built.simulation;
+    const sim = prepare(c.scenario, STEPS_ONLY).built.simulation;
     stepsSim = sim;
-    return () => {
-      const integ = sim.integrator;
-      while (integ.t < LONG) if (!integ.step(Infinity).ok) throw new Error('failed');
-    };
+    return () => { if (!sim.advance(LONG, () => {})) throw new Error('failed'); };
   };
   const withRows = () => {
     const sim = prepare(c.scenario).built.simulation;
@@ -264,14 +293,17 @@ for (const c of CASES) {
   const rhsPerStep = sSteps.stats.rhsEvaluations / steps;
   const rows = Math.round(LONG / DT) + 1;
   const mSteps = stat(tSteps).median, mRows = stat(tRows).median, mCsv = stat(tCsv).median;
-  const overhead = ((mSteps * 1000) / steps) - rhsPerStep * usRhs.median;
+  // Per round: the steps-only run minus the replay of its own RHS calls, over its steps.
+  const overhead = stat(tSteps.map((t, i) => ((t - tRhs[i]) * 1000) / steps)).median;
+  if (calls.total !== sSteps.stats.rhsEvaluations) throw new Error(`${c.name}: the recorded run made ${calls.total} RHS calls, the timed one ${sSteps.stats.rhsEvaluations}`);
   // The worker pattern, interleaved with one advance producing the same rows.
-  const wDuration = QUICK ? 20 : 60;
+  // As long as the other runs: a 60 s whole run of free-roll is under 1 ms, too short to time on a shared machine.
+  const wDuration = LONG;
   const [tWorker, tWhole] = interleaved([
     () => { const frames = workerPattern(c.scenario, wDuration); return () => { frames(); }; },
     () => { const sim = prepare(c.scenario).built.simulation; const copy = new Float64Array(sim.channels.length); return () => { sim.advance(wDuration, (row) => { copy.set(row); }); }; },
   ], 9);
-  const workerRatio = stat(tWorker).median / stat(tWhole).median;
+  const workerRatio = stat(tWorker.map((t, i) => t / tWhole[i])).median; // paired by round
   const bps = bytesPerStep(c.scenario);
   const rtfCsv = stat(cpuCsv.map((ms) => LONG / (ms / 1000)));
   goals[c.name] = rtfCsv.median;

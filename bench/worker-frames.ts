@@ -1,6 +1,6 @@
 /**
  * Where the worker pattern's extra time goes (a measurement, not a test):
- * `npx tsx bench/worker-frames.ts [PRESET] [SPEED]` times 60 s of SimHost ticks at a 60 Hz fake
+ * `npx tsx bench/worker-frames.ts [PRESET] [SPEED] [SECONDS]` times 60 s (or SECONDS) of SimHost ticks at a 60 Hz fake
  * clock against one advance with the same rows (set-up outside both, CPU time, medians of 21
  * interleaved rounds), and the same ticks with the post replaced by dropping the batch, which
  * splits the overhead into the frames themselves and the posts (one copy into a handed-back buffer per post).
@@ -11,7 +11,7 @@ import { SimHost } from '../src/worker/host.ts';
 
 const preset = process.argv[2] ?? 'free-roll';
 const speed = Number(process.argv[3] ?? 1);
-const DURATION = 60;
+const DURATION = Number(process.argv[4] ?? 60);
 const scenario = presetScenario(preset);
 if (!scenario) throw new Error(`no preset ${preset}`);
 const cpuMs = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1000; };

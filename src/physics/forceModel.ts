@@ -53,6 +53,13 @@ export interface ForceModel {
    */
   sampleChannelsAt?(out: Float64Array, offset: number, time: Float64Array, x: Float64Array): void;
   /**
+   * The run's output grid t_k = round((t0 + k interval) 1e9)/1e9, told by the simulation when the
+   * model joins a run: a model may sample its rows on it by exact-enough recurrences (the wave
+   * elevation, Sea.originElevationInto), re-anchored at fixed grid rows so that a row never
+   * depends on which rows were sampled before it.
+   */
+  setOutputGrid?(t0: number, interval: number): void;
+  /**
    * Called once after each accepted integration step. A model that changes discontinuously
    * (a line parts) does it here, pushes an event and returns true, so the integrator restarts
    * cleanly at t. Must return false when nothing changed.

@@ -86,6 +86,7 @@ export class Simulation {
     this.warnings = model.forceModels.flatMap((m) => m.warnings);
     this.rollLimit = 0; this.pitchLimit = 0;
     this.setLimits();
+    this.tellOutputGrid();
     const start = this.integrator.reset(options.t0, options.x0);
     if (!start.ok) this.failure = start.failure;
   }
@@ -128,6 +129,11 @@ export class Simulation {
     }
     this.model = model;
     this.setLimits();
+    this.tellOutputGrid();
+  }
+
+  private tellOutputGrid(): void {
+    for (const m of this.model.forceModels) m.setOutputGrid?.(this.t0, this.outputInterval);
   }
 
   /** Simulated time reached. */

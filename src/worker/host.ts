@@ -290,6 +290,9 @@ export class SimHost {
       const playhead = r.anchorSim + ((start - r.anchorWall) / 1000) * r.speed;
       const lead = Math.max(3 * sim.outputInterval, LEAD_WALL_S * r.speed);
       const target = playhead + lead;
+      // Most frames at 1x have no row due: nothing to integrate, post or report (and no lag: the
+      // last row is within one interval of target, lead >= 3 intervals ahead of the playhead).
+      if (sim.reached(target)) { this.schedule(TICK_MS); return; }
       const reached = this.advance(r, target, start + TICK_BUDGET_MS);
       let lagging = false;
       if (reached < playhead) {

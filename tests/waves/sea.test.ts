@@ -164,3 +164,49 @@ describe('irregular sea synthesis', () => {
     expectRel(std, 0.4444, 0.1);
   });
 });
+
+describe('the elevation of output rows (Sea.originElevationInto)', () => {
+  const make = () => irregularSea({ spectrum: 'jonswap', hs_m: 2, tp_s: 8, gamma: 3.3, direction_deg: 180, components: 200, seed: 1, depth_m: 40, ramp_s: 30 });
+  type S = ReturnType<typeof make>;
+  const direct = (s: S, t: number) => { const o = new Float64Array(2); s.rampAndElevationInto(o, 0, 0, 0, Float64Array.of(t)); return o[1]; };
+  const row = (s: S, t: number) => { const o = new Float64Array(2); s.originElevationInto(o, 0, Float64Array.of(t)); return o[1]; };
+  const gridTime = (k: number, t0: number, dt: number) => Math.round((t0 + k * dt) * 1e9) / 1e9;
+
+  it('on the default 0.05 s grid over 600 s: within 1e-12 of the amplitude sum of the direct sum, bit-identical at whole seconds', () => {
+    const s = make();
+    s.setOutputGrid(0, 0.05);
+    const scale = s.amplitude.reduce((a, b) => a + b, 0);
+    let worst = 0;
+    for (let k = 0; k <= 12000; k++) {
+      const t = gridTime(k, 0, 0.05), a = row(s, t), b = direct(s, t);
+      if (k % 20 === 0) expect(a).toBe(b);
+      worst = Math.max(worst, Math.abs(a - b) / scale);
+    }
+    expect(worst).toBeLessThan(1e-12);
+    expect(worst).toBeGreaterThan(0); // the rotation is in use
+  });
+
+  it('is a function of the time alone: any output interval, any order, other times in between, with or without the table', () => {
+    const fine = make(), coarse = make(), none = make(), shuffledSea = make();
+    fine.setOutputGrid(0, 0.01); coarse.setOutputGrid(0, 0.5); shuffledSea.setOutputGrid(0, 0.05);
+    const ks = Array.from({ length: 241 }, (_, i) => i); // 0 .. 120 s every 0.5 s
+    const atCoarse = ks.map((k) => row(coarse, gridTime(k, 0, 0.5)));
+    expect(ks.map((k) => row(fine, gridTime(50 * k, 0, 0.01)))).toEqual(atCoarse);
+    expect(ks.map((k) => row(none, gridTime(k, 0, 0.5)))).toEqual(atCoarse);
+    const order = [...ks].sort((p, q) => ((p * 7919) % 241) - ((q * 7919) % 241));
+    const got = new Map<number, number>();
+    for (const k of order) { row(shuffledSea, 3.14159 + k * 1e-3); got.set(k, row(shuffledSea, gridTime(k, 0, 0.5))); }
+    expect(ks.map((k) => got.get(k))).toEqual(atCoarse);
+  });
+
+  it('at any time, on or off a grid, it agrees with the direct sum to 1e-12 of the amplitude sum', () => {
+    const s = make();
+    s.setOutputGrid(0, 1 / 60);
+    const scale = s.amplitude.reduce((a, b) => a + b, 0);
+    for (let k = 0; k < 3000; k++) {
+      const t = k === 0 ? 0 : 600 * ((k * 0.6180339887498949) % 1);
+      expect(Math.abs(row(s, t) - direct(s, t)) / scale).toBeLessThan(1e-12);
+    }
+    expect(row(s, -1)).toBe(0);
+  });
+});

@@ -260,6 +260,9 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
 
   seaLayers(): SeaLayer[] { return [{ sea: this.sea, fades: [] }]; }
 
+  /** The run's output grid, for the elevation channel's recurrence (Sea.originElevationInto). */
+  setOutputGrid(t0: number, interval: number): void { this.sea.setOutputGrid(t0, interval); }
+
   /** Channels: elevation at the earth origin and the loads in the seakeeping frame (N, N m). */
   sampleChannels(out: Float64Array, offset: number, t: number, x: Float64Array): void {
     this.clock[0] = t;
@@ -268,7 +271,7 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
 
   /** sampleChannels with t = time[0], allocation-free (the simulation's output rows use it). */
   sampleChannelsAt(out: Float64Array, offset: number, time: Float64Array, x: Float64Array): void {
-    this.sea.rampAndElevationInto(this.rampValue, 0, 0, 0, time);
+    this.sea.originElevationInto(this.rampValue, 0, time);
     out[offset] = this.rampValue[1];
     const s = this.scratch;
     this.seakeepingLoads(s, time, x);

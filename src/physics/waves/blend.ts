@@ -146,6 +146,11 @@ export class WaveBlend implements ForceModel {
     for (let j = 0; j < 6; j++) tau[j] += v * a[j] + w * b[j];
   }
 
+  setOutputGrid(t0: number, interval: number): void {
+    this.previous.setOutputGrid?.(t0, interval);
+    this.next.setOutputGrid?.(t0, interval);
+  }
+
   sampleChannels(out: Float64Array, offset: number, t: number, x: Float64Array): void {
     this.clock[0] = t;
     this.sampleChannelsAt(out, offset, this.clock, x);

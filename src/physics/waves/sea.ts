@@ -78,6 +78,10 @@ function deg(v: number): number {
   return (v * Math.PI) / 180;
 }
 
+/** Largest lag table of Sea.originElevationInto: slots (rows per second), and slots x components. */
+const LAG_SLOTS_MAX = 64;
+const LAG_TABLE_MAX = 1 << 17;
+
 export class Sea {
   readonly kind: SeaKind;
   /** Number of components. */
@@ -136,6 +140,8 @@ export class Sea {
       this.sinDir[i] = sin(this.direction[i]);
     }
     this.rampDuration = args.rampDuration;
+    this.anchorCos = new Float64Array(n);
+    this.anchorSin = new Float64Array(n);
     this.characteristics = args.characteristics;
     this.derived = Object.freeze({ ...(args.derived ?? {}) });
   }
@@ -163,6 +169,91 @@ export class Sea {
     }
     out[o + 1] = r * z;
   }
+
+  /**
+   * The run's output interval, so that originElevationInto keeps a table of the lag rotations its
+   * rows need (one slot per row within a second). Without it, or on a grid finer than 1/64 s, the
+   * rotations are computed per call: the same bits, more slowly.
+   */
+  setOutputGrid(_t0: number, interval: number): void {
+    const n = this.n;
+    const slots = interval >= 1 ? 1 : Math.ceil(1 / interval);
+    if (!(interval > 0) || n === 0 || slots > LAG_SLOTS_MAX || slots * n > LAG_TABLE_MAX) { this.lagSlots = 0; return; }
+    this.lagSlots = slots;
+    this.lagDt = interval;
+    this.lagOfSlot = new Float64Array(slots).fill(NaN);
+    this.lagRot = new Float64Array(2 * n * slots);
+  }
+
+  /**
+   * rampAndElevationInto at the earth origin, for output rows. With n = floor(t) and the lag
+   * l = t - n (exact), each component is cos(omega n + phi) turned by omega l: the phases at the
+   * whole second are kept while rows stay in it, and the turn by l' = l rounded to whole
+   * nanoseconds comes from a table (setOutputGrid), corrected to l by its first-order term
+   * (|omega (l - l')| < 1e-8, so its second-order term is below the rounding). Two products per
+   * component instead of a sine and a cosine; the result differs from the direct sum only by the
+   * rounding of omega t (below 1e-12 of the amplitude sum over a 600 s run,
+   * tests/waves/sea.test.ts) and is a function of t alone: the same bits whatever the output
+   * interval or the rows sampled before.
+   */
+  originElevationInto(out: Float64Array, o: number, time: Float64Array): void {
+    this.rampInto(out, o, time);
+    const r = out[o];
+    if (r === 0) { out[o + 1] = 0; return; }
+    const t = time[0], n = this.n, a = this.amplitude, w = this.omega, sc = this.scratch;
+    const sec = Math.floor(t);
+    const lag = t - sec;
+    const lagNs = Math.round(lag * 1e9) / 1e9;
+    const d = lag - lagNs;
+    const ca = this.anchorCos, sa = this.anchorSin;
+    if (sec !== this.anchorSecond) {
+      const p = this.phase;
+      for (let i = 0; i < n; i++) {
+        sc[2] = w[i] * sec + p[i];
+        sincosAt(sc, 2, sc, 0);
+        sa[i] = sc[0];
+        ca[i] = sc[1];
+      }
+      this.anchorSecond = sec;
+    }
+    let z = 0;
+    if (this.lagSlots > 0) {
+      const slot = Math.round(lagNs / this.lagDt) % this.lagSlots;
+      const rot = this.lagRot;
+      const b = 2 * n * slot;
+      if (this.lagOfSlot[slot] !== lagNs) {
+        for (let i = 0; i < n; i++) {
+          sc[2] = w[i] * lagNs;
+          sincosAt(sc, 2, sc, 0);
+          rot[b + 2 * i] = sc[1];
+          rot[b + 2 * i + 1] = sc[0];
+        }
+        this.lagOfSlot[slot] = lagNs;
+      }
+      for (let i = 0; i < n; i++) {
+        const c = rot[b + 2 * i], s = rot[b + 2 * i + 1], wd = w[i] * d;
+        z += a[i] * (ca[i] * (c - s * wd) - sa[i] * (s + c * wd));
+      }
+    } else {
+      for (let i = 0; i < n; i++) {
+        sc[2] = w[i] * lagNs;
+        sincosAt(sc, 2, sc, 0);
+        const c = sc[1], s = sc[0], wd = w[i] * d;
+        z += a[i] * (ca[i] * (c - s * wd) - sa[i] * (s + c * wd));
+      }
+    }
+    out[o + 1] = r * z;
+  }
+
+  /** Whole second whose component phases anchorCos/anchorSin hold (NaN: none). */
+  private anchorSecond = NaN;
+  private readonly anchorCos: Float64Array;
+  private readonly anchorSin: Float64Array;
+  /** Lag-rotation table of originElevationInto: [cos, sin] of omega_i lag at 2 (slot n + i). */
+  private lagSlots = 0;
+  private lagDt = 1;
+  private lagOfSlot = new Float64Array(0);
+  private lagRot = new Float64Array(0);
 
   /** out[o] = ramp(time[0]), allocation-free (see rampAndElevationInto). */
   rampInto(out: Float64Array, o: number, time: Float64Array): void {

@@ -351,9 +351,12 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     this.sampleChannelsAt(out, offset, this.clock, x);
   }
 
+  /** The run's output grid, for the elevation channel's recurrence (Sea.originElevationInto). */
+  setOutputGrid(t0: number, interval: number): void { this.sea.setOutputGrid(t0, interval); }
+
   sampleChannelsAt(out: Float64Array, offset: number, time: Float64Array, x: Float64Array): void {
     const e = this.rampValue;
-    this.sea.rampAndElevationInto(e, 0, 0, 0, time);
+    this.sea.originElevationInto(e, 0, time);
     out[offset] = e[1];
     const s = this.scratch;
     this.computeLoadsAt(s, time, x);
