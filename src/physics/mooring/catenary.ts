@@ -313,8 +313,8 @@ function inextensibleSeed(xf: number, zf: number, L: number, w: number, ea: numb
 // ------------------------------------------------------------------------------------------------
 // Newton
 
-// Newton outcome: [HF, VF, iterations, K11, K12, K21, K22]; returns true when converged.
-const nw = new Float64Array(7);
+// Newton outcome: [HF, VF, iterations, K11, K12, K21, K22, |T_F|]; returns true when converged.
+const nw = new Float64Array(8);
 
 // Inputs of newtonAt: [HF0, VF0, XF, ZF, L, W, EA, CB].
 const NW_IN = new Float64Array(8);
@@ -333,6 +333,8 @@ function newtonAt(maxIter: number): boolean {
   let vf = Math.max(vf0, 1e-6 * w * L);
   e[0] = hf; e[1] = vf;
   evalClosureAt();
+  // hypot(HF, VF) at the current point, which evalClosureAt leaves in EV_TMP[2].
+  let tF = EV_TMP[2];
   let ex = ev[0], ez = ev[1];
   let j11 = ev[2], j12 = ev[3], j21 = ev[4], j22 = ev[5];
   let norm = Math.max(Math.abs(ex), Math.abs(ez));
@@ -371,15 +373,13 @@ function newtonAt(maxIter: number): boolean {
       if (norm <= RESIDUAL_ACCEPT_RTOL * scale) converged = true;
       break;
     }
-    const m = EV_TMP;
-    m[0] = hfT; m[1] = vfT;
-    hypotInto(m, 2, m, 0);
-    const relStep = (lambda * Math.max(Math.abs(dh), Math.abs(dv))) / m[2];
+    tF = EV_TMP[2]; // hypot(hfT, vfT) of the accepted trial's evaluation
+    const relStep = (lambda * Math.max(Math.abs(dh), Math.abs(dv))) / tF;
     hf = hfT; vf = vfT; norm = normT;
     ex = ev[0]; ez = ev[1]; j11 = ev[2]; j12 = ev[3]; j21 = ev[4]; j22 = ev[5];
     if (lambda === 1 && relStep <= STEP_RTOL) { converged = true; it++; break; }
   }
-  nw[0] = hf; nw[1] = vf; nw[2] = it;
+  nw[0] = hf; nw[1] = vf; nw[2] = it; nw[7] = tF;
   const det = j11 * j22 - j12 * j21;
   nw[3] = j22 / det; nw[4] = -j12 / det; nw[5] = -j21 / det; nw[6] = j11 / det;
   return converged && Number.isFinite(det) && det !== 0;
@@ -455,15 +455,14 @@ function fail(out: CatenaryResult, reason: string): CatenaryResult {
   return out;
 }
 
-// [HF, VF] for finishAt, and its scratch.
+// [HF, VF, hypot(HF, VF)] for finishAt, and its scratch.
 const FIN_TMP = new Float64Array(4);
 
-/** Finishes a converged solve with HF, VF in FIN_TMP[0..1]: anchor forces, seabed length, regime, tension. */
+/** Finishes a converged solve with HF, VF, |T_F| in FIN_TMP[0..2]: anchor forces, seabed length, regime, tension. */
 function finishAt(out: CatenaryResult, iterations: number): CatenaryResult {
   const m = FIN_TMP;
   const hf = m[0], vf = m[1];
   const L = out.length, w = out.w, cb = out.cb;
-  hypotInto(m, 2, m, 0);
   out.hf = hf; out.vf = vf; out.tension = m[2];
   out.iterations = iterations;
   const wl = w * L;
@@ -577,7 +576,7 @@ export function solveCatenaryAt(out: CatenaryResult, args: Float64Array, useWarm
     iterations += nw[2];
     if (ok) {
       k[0] = nw[3]; k[1] = nw[4]; k[2] = nw[5]; k[3] = nw[6];
-      FIN_TMP[0] = nw[0]; FIN_TMP[1] = nw[1];
+      FIN_TMP[0] = nw[0]; FIN_TMP[1] = nw[1]; FIN_TMP[2] = nw[7];
       return finishAt(out, iterations);
     }
   }
