@@ -6,6 +6,7 @@
  */
 
 import { pow } from './detmath.ts';
+import { rectangleRollAddedInertiaPerRho } from './waves/sectionRollInertia.ts';
 
 export interface Environment {
   /** Water density (kg/m^3). */
@@ -183,14 +184,18 @@ export function maxFullness(load: BargeLoading, env: Environment): number {
 export interface AddedMassOptions {
   /** A33 = kappa3 rho B T L; kappa3 = 1 gives a33 = rho B T per metre (the report's corrected value). */
   readonly heaveFactor: number;
-  /** A44 = fraction * I44 about CO (the report: 0.15). */
-  readonly rollFraction: number;
+  /**
+   * A44 = fraction * I44 about CO (the report: 0.15); null: from 2-D potential theory, the
+   * section's high-frequency roll added inertia about the waterline times L (sectionRollInertia.ts).
+   */
+  readonly rollFraction: number | null;
 }
 
 /**
  * Diagonal added mass M_A about CO (kg, kg m^2):
  * A11 Soding (1982) 2.7 rho nabla^(5/3) / L^2; A22, A66 Clarke et al. (1983) regressions;
- * A33 = kappa3 rho B T L; A44 = fraction (I_x,CG + m z_g^2); A55 = A33 L^2 / 12 (uniform strips).
+ * A33 = kappa3 rho B T L; A44 = rho L a44(B, T) / rho (strip theory, high-frequency limit) or
+ * fraction (I_x,CG + m z_g^2); A55 = A33 L^2 / 12 (uniform strips).
  */
 export function addedMassDiagonal(p: BargeParticulars, env: Environment, opt: AddedMassOptions): Float64Array {
   const { length: L, breadth: B, draft: T, volume } = p;
@@ -201,7 +206,7 @@ export function addedMassDiagonal(p: BargeParticulars, env: Environment, opt: Ad
   const A66 = (rho * L * L * L * L * L / 2) * Math.PI * sq(T / L) * (1 / 12 + 0.017 * Cb * B / T - 0.33 * B / L);
   const A33 = opt.heaveFactor * rho * B * T * L;
   const I44co = p.Ig[0] + p.mass * p.rg[2] * p.rg[2];
-  const A44 = opt.rollFraction * I44co;
+  const A44 = opt.rollFraction === null ? rho * L * rectangleRollAddedInertiaPerRho(B, T) : opt.rollFraction * I44co;
   const A55 = A33 * L * L / 12;
   return Float64Array.of(A11, A22, A33, A44, A55, A66);
 }

@@ -122,7 +122,7 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   const ctx: BuildContext = { hydroModel, database: db };
   const A = addedMassDiagonal(p, env, {
     heaveFactor: num(v, 'vessel.heave_added_mass_factor'),
-    rollFraction: num(v, 'vessel.roll_added_inertia_fraction'),
+    rollFraction: optNum(v, 'vessel.roll_added_inertia_fraction'),
   });
   const extraDamping = new Float64Array(6);
   for (const build of sectionBuilders) {
