@@ -3,7 +3,7 @@
  * dense output at t0 + k * interval (computed by multiplication, so the grid does not drift),
  * independent of the step sizes. The same class runs in the CLI and in the browser's worker.
  */
-import { ETA, NU, type ModelWarning, type SimulationEvent } from './forceModel.ts';
+import { ETA, NU, STATE_SIZE, type ModelWarning, type SimulationEvent } from './forceModel.ts';
 import { DormandPrince54, type IntegrationFailure, type IntegratorStats } from './integrator/dopri5.ts';
 import { deckEdgeAngle } from './restoring.ts';
 import type { VesselModel } from './vesselModel.ts';
@@ -299,7 +299,7 @@ export class Simulation {
       const ts = Math.round((this.t0 + this.nextSample * this.outputInterval) * 1e9) / 1e9;
       if (ts > integ.t + eps || ts > tEnd + eps) return;
       clock[0] = Math.max(Math.min(ts, integ.t), integ.tPrev);
-      integ.interpolateAt(this.xs, clock);
+      this.interpolateRow(clock);
       clock[0] = ts;
       this.writeRow(this.row, clock, this.xs);
       onRow(this.row);
@@ -317,12 +317,23 @@ export class Simulation {
       const ts = Math.round((this.t0 + this.nextSample * this.outputInterval) * 1e9) / 1e9;
       if (ts > integ.t + eps || ts > tEnd + eps || ts >= tBefore - eps) return;
       clock[0] = Math.max(Math.min(ts, integ.t), integ.tPrev);
-      integ.interpolateAt(this.xs, clock);
+      this.interpolateRow(clock);
       clock[0] = ts;
       this.writeRow(this.row, clock, this.xs);
       onRow(this.row);
       this.nextSample++;
     }
+  }
+
+  /**
+   * The states a row reads into xs, from the dense output: nu and eta, and the wave-phase filter's
+   * position when there is one (not the radiation memory, which no channel reads: 96 of the 110
+   * states with the built-in database).
+   */
+  private interpolateRow(clock: Float64Array): void {
+    const integ = this.integrator, m = this.model;
+    integ.interpolateRangeAt(this.xs, clock, 0, STATE_SIZE);
+    if (m.phaseFilter > 0) integ.interpolateRangeAt(this.xs, clock, m.phasePositionIndex, m.phasePositionIndex + 2);
   }
 
   private checkValidity(x: Float64Array): void {

@@ -268,6 +268,22 @@ export class DormandPrince54 {
     return out;
   }
 
+  /** interpolateAt for the states from..to-1 only (the others in out are left as they are). */
+  interpolateRangeAt(out: Float64Array, time: Float64Array, from: number, to: number): Float64Array {
+    const tq = time[0];
+    const span = this.t - this.tPrev;
+    if (span === 0) {
+      for (let i = from; i < to; i++) out[i] = this.y[i];
+      return out;
+    }
+    const s = (tq - this.tPrev) / span;
+    const s1 = 1 - s;
+    for (let i = from; i < to; i++) {
+      out[i] = this.r1[i] + s * (this.r2[i] + s1 * (this.r3[i] + s * (this.r4[i] + s1 * this.r5[i])));
+    }
+    return out;
+  }
+
   private fail(reason: IntegrationFailureReason, detail: string): StepOutcome {
     return { ok: false, failure: { reason, t: this.t, message: `integration stopped at t = ${this.t.toFixed(6)} s: ${detail}` } };
   }
