@@ -64,6 +64,7 @@ export class SimHost {
   private batchCount = 0;
   /** Posted row buffers the page gave back ('recycle'), filled again by later posts. */
   private readonly spare: Float64Array[] = [];
+  private readonly transfer: Transferable[] = [];
   /** Analyses (the page sends them to a worker instance of their own). */
   private readonly analysis: AnalysisRunner;
 
@@ -358,7 +359,10 @@ export class SimHost {
     if (!data || data.length < used) data = new Float64Array(Math.max(used, ROWS_PER_BUFFER * cols));
     const batch = this.batch;
     for (let i = 0; i < used; i++) data[i] = batch[i];
-    this.env.post({ type: 'rows', epoch: r.epoch, data, columns: cols, count: this.batchCount, simTime: Math.max(sim.lastRowTime, sim.t0), lagging }, [data.buffer]);
+    // One transfer list, refilled: postMessage reads it during the call.
+    const transfer = this.transfer;
+    transfer[0] = data.buffer;
+    this.env.post({ type: 'rows', epoch: r.epoch, data, columns: cols, count: this.batchCount, simTime: Math.max(sim.lastRowTime, sim.t0), lagging }, transfer);
     this.batchCount = 0;
   }
 
