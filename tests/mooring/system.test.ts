@@ -234,3 +234,28 @@ describe('mooring system: the step-end check', () => {
     expect(events).toEqual([]);
   });
 });
+
+describe('mooring system: output rows', () => {
+  it('a row between two solves agrees with the full warm solve there to 1e-11, and leaves the warm starts bit for bit', () => {
+    const sampled = defaultSystem(), full = defaultSystem(), untouched = defaultSystem();
+    const pose = (s: number) => [2 * Math.sin(0.09 * s), 1.2 * Math.sin(0.05 * s), 0.3 * Math.sin(0.6 * s), 0.02 * Math.sin(0.4 * s), 0.01 * Math.cos(0.5 * s), 0.03 * Math.sin(0.07 * s)];
+    const out = new Float64Array(16);
+    let worst = 0;
+    for (let k = 1; k < 200; k++) {
+      // A step of 0.25 s: the lines solved at its end, a row at 0.4 of it.
+      for (const sys of [sampled, full, untouched]) loads(sys, pose(0.25 * k));
+      const row = stateAt(pose(0.25 * (k - 0.6)));
+      sampled.sampleChannels(out, 0, 0, row);
+      full.update(row);
+      for (let i = 0; i < 4; i++) {
+        const r = full.lineResult(i);
+        for (const [got, want] of [[out[4 * i], r.tension], [out[4 * i + 1], r.hf], [out[4 * i + 2], r.vf]]) {
+          worst = Math.max(worst, Math.abs(got * 1000 - want) / r.tension);
+        }
+        const a = sampled.lineResult(i), b = untouched.lineResult(i);
+        expect([a.hf, a.vf, ...a.stiffness]).toEqual([b.hf, b.vf, ...b.stiffness]);
+      }
+    }
+    expect(worst).toBeLessThan(1e-11);
+  });
+});

@@ -320,10 +320,17 @@ const nw = new Float64Array(8);
 const NW_IN = new Float64Array(8);
 
 /**
- * Damped Newton on the closure from (HF0, VF0) in NW_IN (inputs through an array: allocation-free,
- * see evalClosureAt); the outcome in nw.
+ * A Newton step this small (relative to the tension) from a warm seed is taken as the answer when
+ * asked (oneStep): the error after it is of the order of its square, ~1e-14 of the tension, below
+ * the solver's own tolerance (STEP_RTOL), so a sample needs no confirming evaluation.
  */
-function newtonAt(maxIter: number): boolean {
+const ONE_STEP_RTOL = 1e-6;
+
+/**
+ * Damped Newton on the closure from (HF0, VF0) in NW_IN (inputs through an array: allocation-free,
+ * see evalClosureAt); the outcome in nw. With oneStep, a first full step below ONE_STEP_RTOL ends it.
+ */
+function newtonAt(maxIter: number, oneStep = false): boolean {
   const hf0 = NW_IN[0], vf0 = NW_IN[1], xf = NW_IN[2], zf = NW_IN[3], L = NW_IN[4], w = NW_IN[5], ea = NW_IN[6], cb = NW_IN[7];
   const e = EV_IN;
   e[2] = xf; e[3] = zf; e[4] = L; e[5] = w; e[6] = ea; e[7] = cb;
@@ -347,6 +354,15 @@ function newtonAt(maxIter: number): boolean {
     if (!(Math.abs(det) > 0) || !Number.isFinite(det)) break;
     const dh = -(j22 * ex - j12 * ez) / det;
     const dv = -(-j21 * ex + j11 * ez) / det;
+    if (oneStep && it === 0 && Math.max(Math.abs(dh), Math.abs(dv)) <= ONE_STEP_RTOL * tF && hf + dh > 0 && vf + dv > 0) {
+      hf += dh; vf += dv;
+      const m = EV_TMP;
+      m[0] = hf; m[1] = vf;
+      hypotInto(m, 2, m, 0);
+      tF = m[2];
+      converged = true; it = 1;
+      break;
+    }
     // Positivity: never let HF drop below 10 % of itself (or the floor), VF below 10 %.
     let lambda = 1;
     const hfTarget = Math.max(0.1 * hf, hfFloor);
@@ -509,9 +525,10 @@ const SOLVE_IN = new Float64Array(6);
 
 /**
  * solveCatenary with its inputs in args = [XF, ZF, L, W, EA, CB]: the allocation-free form for
- * the right-hand side (numbers passed to calls that V8 does not inline are boxed).
+ * the right-hand side (numbers passed to calls that V8 does not inline are boxed). oneStep (output
+ * rows): a warm solve whose first Newton step is below ONE_STEP_RTOL of the tension ends after it.
  */
-export function solveCatenaryAt(out: CatenaryResult, args: Float64Array, useWarmStart = true): CatenaryResult {
+export function solveCatenaryAt(out: CatenaryResult, args: Float64Array, useWarmStart = true, oneStep = false): CatenaryResult {
   let xf = args[0];
   const zf = args[1], length = args[2], w = args[3], ea = args[4], cb = args[5];
   const warmOk = useWarmStart && out.hasSolution && out.converged && out.hf > 0 && out.vf > 0;
@@ -572,7 +589,7 @@ export function solveCatenaryAt(out: CatenaryResult, args: Float64Array, useWarm
     else if (!nestedBisectionSeed(xf, zf, L, w, ea, cb)) break;
     const a = NW_IN;
     a[0] = seed[0]; a[1] = seed[1]; a[2] = xf; a[3] = zf; a[4] = L; a[5] = w; a[6] = ea; a[7] = cb;
-    const ok = newtonAt(attempt === 0 ? MAX_ITER_WARM : MAX_ITER_PER_ATTEMPT);
+    const ok = attempt === 0 ? newtonAt(MAX_ITER_WARM, oneStep) : newtonAt(MAX_ITER_PER_ATTEMPT);
     iterations += nw[2];
     if (ok) {
       k[0] = nw[3]; k[1] = nw[4]; k[2] = nw[5]; k[3] = nw[6];

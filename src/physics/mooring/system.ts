@@ -191,7 +191,7 @@ export class MooringSystem implements ForceModel {
   }
 
   /** Solves `line` at pose eta (rotation already in this.rot) into `into`, which is also the warm start. */
-  private solveLineInto(into: CatenaryResult, line: LineState, eta: ArrayLike<number>, etaOffset: number): CatenaryResult {
+  private solveLineInto(into: CatenaryResult, line: LineState, eta: ArrayLike<number>, etaOffset: number, oneStep = false): CatenaryResult {
     const R = this.rot;
     const b = line.def.fairleadBody, a = line.def.anchorNed;
     const f = this.fairNed;
@@ -212,7 +212,7 @@ export class MooringSystem implements ForceModel {
     }
     args[1] = a[2] - f[2];
     args[2] = line.def.length; args[3] = line.def.submergedWeight; args[4] = line.def.ea; args[5] = line.cb;
-    return solveCatenaryAt(into, args);
+    return solveCatenaryAt(into, args, true, oneStep);
   }
 
   /**
@@ -368,7 +368,7 @@ export class MooringSystem implements ForceModel {
       let r = line.result;
       if (!line.parted) {
         r = copyCatenaryResult(line.sample, line.result);
-        this.solveLineInto(r, line, x, ETA);
+        this.solveLineInto(r, line, x, ETA, true);
       }
       const pulls = !line.parted && r.hasSolution;
       out[o] = pulls ? r.tension / 1000 : 0;
