@@ -321,8 +321,8 @@ const NW_IN = new Float64Array(8);
 
 /**
  * A Newton step this small (relative to the tension) from a warm seed is taken as the answer when
- * asked (oneStep): the error after it is of the order of its square, ~1e-14 of the tension, below
- * the solver's own tolerance (STEP_RTOL), so a sample needs no confirming evaluation.
+ * asked (oneStep): the error after it is of the order of its square, ~1e-12 of the tension, within
+ * the solver's own tolerance (STEP_RTOL), so no confirming evaluation is needed.
  */
 const ONE_STEP_RTOL = 1e-6;
 
@@ -525,8 +525,9 @@ const SOLVE_IN = new Float64Array(6);
 
 /**
  * solveCatenary with its inputs in args = [XF, ZF, L, W, EA, CB]: the allocation-free form for
- * the right-hand side (numbers passed to calls that V8 does not inline are boxed). oneStep (output
- * rows): a warm solve whose first Newton step is below ONE_STEP_RTOL of the tension ends after it.
+ * the right-hand side (numbers passed to calls that V8 does not inline are boxed). oneStep (the
+ * right-hand side and output rows): a warm solve whose first Newton step is below ONE_STEP_RTOL of
+ * the tension ends after it.
  */
 export function solveCatenaryAt(out: CatenaryResult, args: Float64Array, useWarmStart = true, oneStep = false): CatenaryResult {
   let xf = args[0];

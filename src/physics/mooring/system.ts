@@ -185,9 +185,9 @@ export class MooringSystem implements ForceModel {
   }
 
   /** Solves line k at pose eta (6 numbers at etaOffset) into its result; returns the result. */
-  private solveLine(k: number, eta: ArrayLike<number>, etaOffset: number): CatenaryResult {
+  private solveLine(k: number, eta: ArrayLike<number>, etaOffset: number, oneStep = false): CatenaryResult {
     const line = this.lines[k];
-    return this.solveLineInto(line.result, line, eta, etaOffset);
+    return this.solveLineInto(line.result, line, eta, etaOffset, oneStep);
   }
 
   /** Solves `line` at pose eta (rotation already in this.rot) into `into`, which is also the warm start. */
@@ -226,15 +226,18 @@ export class MooringSystem implements ForceModel {
     rotationFromTrig(this.rot, sc);
   }
 
-  /** Adds the lines' body-frame load about CO at pose eta (6 numbers at etaOffset) to tau. */
-  private accumulate(tau: Float64Array, eta: ArrayLike<number>, etaOffset: number): void {
+  /**
+   * Adds the lines' body-frame load about CO at pose eta (6 numbers at etaOffset) to tau. oneStep
+   * (the right-hand side): a warm solve may end after one small Newton step (solveCatenaryAt).
+   */
+  private accumulate(tau: Float64Array, eta: ArrayLike<number>, etaOffset: number, oneStep = false): void {
     this.setRotation(eta, etaOffset);
     this.notePose(eta, etaOffset);
     const R = this.rot;
     for (let k = 0; k < this.lines.length; k++) {
       const line = this.lines[k];
       if (line.parted) continue;
-      const r = this.solveLine(k, eta, etaOffset);
+      const r = this.solveLine(k, eta, etaOffset, oneStep);
       if (!r.hasSolution) continue;
       const fx = -r.hf * line.ux, fy = -r.hf * line.uy, fz = r.vf;
       // f_body = R^T F_ned.
@@ -250,7 +253,7 @@ export class MooringSystem implements ForceModel {
   }
 
   addLoads(tau: Float64Array, _time: Float64Array, x: Float64Array): void {
-    this.accumulate(tau, x, ETA);
+    this.accumulate(tau, x, ETA, true);
   }
 
   /** Body-frame mooring load [X, Y, Z, K, M, N] about CO at pose eta = [x, y, z, phi, theta, psi]. */
