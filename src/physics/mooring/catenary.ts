@@ -90,7 +90,8 @@ export function copyCatenaryResult(dst: CatenaryResult, src: CatenaryResult): Ca
   dst.anchorTension = src.anchorTension; dst.anchorUplift = src.anchorUplift;
   dst.seabedLength = src.seabedLength; dst.regime = src.regime; dst.iterations = src.iterations;
   dst.converged = src.converged; dst.reason = src.reason; dst.hasSolution = src.hasSolution;
-  dst.stiffness.set(src.stiffness);
+  const k = dst.stiffness, ks = src.stiffness;
+  k[0] = ks[0]; k[1] = ks[1]; k[2] = ks[2]; k[3] = ks[3]; // (not set(): a builtin call per copy)
   return dst;
 }
 
@@ -355,11 +356,11 @@ function newtonAt(maxIter: number, oneStep = false): boolean {
     const dh = -(j22 * ex - j12 * ez) / det;
     const dv = -(-j21 * ex + j11 * ez) / det;
     if (oneStep && it === 0 && Math.max(Math.abs(dh), Math.abs(dv)) <= ONE_STEP_RTOL * tF && hf + dh > 0 && vf + dv > 0) {
+      // |T| at the new point from |T| here to second order in the step (|d| <= 1e-6 |T|: the
+      // third-order term is below 1e-18 |T|), instead of another hypot.
+      const u = (hf * dh + vf * dv) / tF;
+      tF += u + (dh * dh + dv * dv - u * u) / (2 * tF);
       hf += dh; vf += dv;
-      const m = EV_TMP;
-      m[0] = hf; m[1] = vf;
-      hypotInto(m, 2, m, 0);
-      tF = m[2];
       converged = true; it = 1;
       break;
     }

@@ -89,6 +89,11 @@ interface LineState {
   readonly result: CatenaryResult;
   /** The answer for an output row: solved from a copy of `result`, so sampling never moves the warm start. */
   readonly sample: CatenaryResult;
+  /**
+   * The answer at the end of the previous step (the start of the current one), kept for the rows:
+   * a row's solve starts from whichever of it and `result` (the current step's end) is nearer.
+   */
+  readonly stepStart: CatenaryResult;
   /** Horizontal unit vector anchor -> fairlead of the latest solve. */
   ux: number;
   uy: number;
@@ -131,7 +136,7 @@ export class MooringSystem implements ForceModel {
     this.warningFraction = options.warningFraction ?? DEFAULT_WARNING_FRACTION;
     this.allowParting = options.allowParting ?? true;
     this.lines = options.lines.map((def, i) => ({
-      def, name: def.name ?? `line ${i + 1}`, cb: def.friction ?? 0, result: createCatenaryResult(), sample: createCatenaryResult(),
+      def, name: def.name ?? `line ${i + 1}`, cb: def.friction ?? 0, result: createCatenaryResult(), sample: createCatenaryResult(), stepStart: createCatenaryResult(),
       ux: 0, uy: 0, parted: false, partedAt: Number.NaN,
       warnedOverload: false, warnedUplift: false, warnedSolver: false,
     }));
@@ -151,8 +156,7 @@ export class MooringSystem implements ForceModel {
     for (const line of this.lines) {
       line.parted = false; line.partedAt = Number.NaN;
       line.warnedOverload = false; line.warnedUplift = false; line.warnedSolver = false;
-      const r = line.result;
-      r.hasSolution = false; r.converged = false; r.hf = 0; r.vf = 0;
+      for (const r of [line.result, line.stepStart]) { r.hasSolution = false; r.converged = false; r.hf = 0; r.vf = 0; }
     }
   }
 
@@ -166,6 +170,7 @@ export class MooringSystem implements ForceModel {
     for (let k = 0; k < Math.min(this.lines.length, old.lines.length); k++) {
       const a = this.lines[k], b = old.lines[k];
       copyCatenaryResult(a.result, b.result);
+      copyCatenaryResult(a.stepStart, b.stepStart);
       a.ux = b.ux; a.uy = b.uy;
       a.parted = b.parted; a.partedAt = b.partedAt;
       a.warnedOverload = b.warnedOverload; a.warnedUplift = b.warnedUplift; a.warnedSolver = b.warnedSolver;
@@ -370,7 +375,7 @@ export class MooringSystem implements ForceModel {
       const line = this.lines[k], o = offset + 4 * k;
       let r = line.result;
       if (!line.parted) {
-        r = copyCatenaryResult(line.sample, line.result);
+        r = copyCatenaryResult(line.sample, this.nearerWarmStart(line, x));
         this.solveLineInto(r, line, x, ETA, true);
       }
       const pulls = !line.parted && r.hasSolution;
@@ -379,6 +384,22 @@ export class MooringSystem implements ForceModel {
       out[o + 2] = pulls ? r.vf / 1000 : 0;
       out[o + 3] = line.parted ? LINE_BROKEN : this.statusOf(line, r.tension);
     }
+  }
+
+  /**
+   * The warm start for a row at state x (rotation in this.rot): the step's end (`result`) or its
+   * start (`stepStart`), whichever solved a horizontal span nearer the row's. A choice between two
+   * answers that depend only on the steps, so the row does not depend on the rows before it.
+   */
+  private nearerWarmStart(line: LineState, x: Float64Array): CatenaryResult {
+    const a = line.stepStart, b = line.result;
+    if (!(a.hasSolution && a.converged)) return b;
+    const R = this.rot, f = line.def.fairleadBody, an = line.def.anchorNed;
+    const dx = x[ETA] + R[0] * f[0] + R[1] * f[1] + R[2] * f[2] - an[0];
+    const dy = x[ETA + 1] + R[3] * f[0] + R[4] * f[1] + R[5] * f[2] - an[1];
+    // Only a choice (either answer converges to the same line): a plain square root will do.
+    const xf = Math.sqrt(dx * dx + dy * dy);
+    return Math.abs(xf - a.xf) < Math.abs(xf - b.xf) ? a : b;
   }
 
   afterStep(t: number, x: Float64Array, events: SimulationEvent[]): boolean {
@@ -390,6 +411,7 @@ export class MooringSystem implements ForceModel {
     // Re-solving at the pose the lines were last solved at would start from their own answers
     // and take no Newton step: the same bits, so it is skipped.
     if (!this.solvedAt(x)) this.update(x);
+    for (let k = 0; k < this.lines.length; k++) copyCatenaryResult(this.lines[k].stepStart, this.lines[k].result);
     let changed = false;
     for (let k = 0; k < this.lines.length; k++) {
       const line = this.lines[k], r = line.result, def = line.def;
