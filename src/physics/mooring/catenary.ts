@@ -154,15 +154,15 @@ function evalClosureAt(): void {
   const hf = EV_IN[0], vf = EV_IN[1], xf = EV_IN[2], zf = EV_IN[3], L = EV_IN[4], w = EV_IN[5], ea = EV_IN[6], cb = EV_IN[7];
   const m = EV_TMP;
   const wl = w * L;
-  m[0] = hf; m[1] = vf;
-  hypotInto(m, 2, m, 0);
-  const tF = m[2];
+  // |T| by a plain square root (IEEE-exact, so deterministic): within an ulp of hypot, and the
+  // forces here (1e-7 .. 1e12 N) are far from overflow; the iteration's hottest operation.
+  const tF = Math.sqrt(hf * hf + vf * vf);
+  m[2] = tF;
   if (vf >= wl) {
     // Fully suspended (also taut): Jonkman 2-38 with VA = VF - WL >= 0.
     const va = vf - wl;
-    m[0] = hf; m[1] = va;
-    hypotInto(m, 3, m, 0);
-    const tA = m[3];
+    const tA = Math.sqrt(hf * hf + va * va);
+    m[3] = tA;
     // asinhDifference(vf, va, wl, tF, tA)
     m[4] = (wl * (vf + va)) / (vf * tA + va * tF);
     asinhInto(m, 5, m, 4);

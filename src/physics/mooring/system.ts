@@ -18,7 +18,7 @@ import { ETA } from '../forceModel.ts';
 import {
   copyCatenaryResult, createCatenaryResult, fillCatenaryProfile, solveCatenaryAt, type CatenaryResult,
 } from './catenary.ts';
-import { cos, hypotInto, sin, sincosAt } from '../detmath.ts';
+import { cos, sin, sincosAt } from '../detmath.ts';
 import { rotationFromTrig } from '../kinematics.ts';
 
 /** Density of steel used to convert a chain's mass in air to submerged weight (kg/m^3). */
@@ -204,17 +204,16 @@ export class MooringSystem implements ForceModel {
       f[i] = eta[etaOffset + i] + R[3 * i] * b[0] + R[3 * i + 1] * b[1] + R[3 * i + 2] * b[2];
     }
     const dx = f[0] - a[0], dy = f[1] - a[1];
-    // Through arrays: a number passed to or returned from a call that is not inlined is boxed.
+    // A plain square root (IEEE-exact): spans of metres to kilometres, far from overflow.
+    const xf = Math.sqrt(dx * dx + dy * dy);
     const args = this.solveArgs;
-    args[0] = dx; args[1] = dy;
-    hypotInto(args, 0, args, 0);
-    const xf = args[0];
     // Horizontal direction anchor -> fairlead; arbitrary (and irrelevant, HF = 0) when vertical.
     // Kept only for the line's own answer (a sample leaves the line as it was).
     if (into === line.result) {
       line.ux = xf > 0 ? dx / xf : 0;
       line.uy = xf > 0 ? dy / xf : 0;
     }
+    args[0] = xf;
     args[1] = a[2] - f[2];
     args[2] = line.def.length; args[3] = line.def.submergedWeight; args[4] = line.def.ea; args[5] = line.cb;
     return solveCatenaryAt(into, args, true, oneStep);
@@ -397,8 +396,7 @@ export class MooringSystem implements ForceModel {
     const R = this.rot, f = line.def.fairleadBody, an = line.def.anchorNed;
     const dx = x[ETA] + R[0] * f[0] + R[1] * f[1] + R[2] * f[2] - an[0];
     const dy = x[ETA + 1] + R[3] * f[0] + R[4] * f[1] + R[5] * f[2] - an[1];
-    // Only a choice (either answer converges to the same line): a plain square root will do.
-    const xf = Math.sqrt(dx * dx + dy * dy);
+    const xf = Math.sqrt(dx * dx + dy * dy); // as solveLineInto
     return Math.abs(xf - a.xf) < Math.abs(xf - b.xf) ? a : b;
   }
 
