@@ -11,7 +11,7 @@ import { writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import v8 from 'node:v8';
 import numeric from 'numeric';
-import { prepareScenario, runToCsv, type Prepared } from '../src/physics/run.ts';
+import { prepareScenario, runCsv, type Prepared } from '../src/physics/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
 import type { Simulation } from '../src/physics/simulation.ts';
 import { SimHost } from '../src/worker/host.ts';
@@ -252,7 +252,8 @@ for (const c of CASES) {
     const p = prepare(c.scenario);
     return () => {
       let n = 0;
-      runToCsv(p, 'bench', (chunk) => { n += chunk.length; }, LONG);
+      // As the CLI writes it: rows as bytes (writeRows), the comment lines as text.
+      runCsv(p, 'bench', (chunk) => { n += chunk.length; }, { duration: LONG, writeRows: (bytes) => { n += bytes.length; } });
       if (n === 0) throw new Error('no CSV');
     };
   };

@@ -10,6 +10,8 @@ import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 
 export interface CliIo {
   stdout(s: string): void;
+  /** ASCII bytes to stdout (the CSV rows); without it they go through stdout as text. */
+  readonly stdoutBytes?: (bytes: Uint8Array) => void;
   stderr(s: string): void;
   /** stderr is a terminal: progress lines are shown (unless --quiet). */
   readonly isTTY?: boolean;
@@ -102,6 +104,8 @@ export function readScenarioObject(file: string, io: CliIo): Record<string, unkn
 /** Where output goes: a file (opened before any work, so a bad path costs nothing) or stdout. */
 export interface Sink {
   write(text: string): void;
+  /** ASCII bytes (CSV rows), written before the call returns. */
+  writeBytes(bytes: Uint8Array): void;
   close(): void;
   readonly target: string;
 }
@@ -113,6 +117,12 @@ export function openSink(out: string | null | undefined, io: CliIo): Sink {
       write: (text) => {
         if (!text) return;
         try { io.stdout(text); } catch (e) { throw new OutputError(fsErrorText('write', 'stdout', e)); }
+      },
+      writeBytes: (bytes) => {
+        if (bytes.length === 0) return;
+        try {
+          if (io.stdoutBytes) io.stdoutBytes(bytes); else io.stdout(Buffer.from(bytes.buffer, bytes.byteOffset, bytes.length).toString('latin1'));
+        } catch (e) { throw new OutputError(fsErrorText('write', 'stdout', e)); }
       },
       close: () => undefined,
     };
@@ -126,6 +136,10 @@ export function openSink(out: string | null | undefined, io: CliIo): Sink {
       if (!text) return;
       try { writeAll(fd, text); } catch (e) { throw new OutputError(fsErrorText('write', out, e)); }
     },
+    writeBytes: (bytes) => {
+      if (bytes.length === 0) return;
+      try { writeAllBytes(fd, bytes); } catch (e) { throw new OutputError(fsErrorText('write', out, e)); }
+    },
     close: () => {
       if (!open) return;
       open = false;
@@ -136,7 +150,11 @@ export function openSink(out: string | null | undefined, io: CliIo): Sink {
 
 /** writeSync until all bytes are out (a pipe may take them in parts; EAGAIN on a non-blocking one). */
 export function writeAll(fd: number, text: string): void {
-  const bytes = Buffer.from(text, 'utf8');
+  writeAllBytes(fd, Buffer.from(text, 'utf8'));
+}
+
+/** writeAll for bytes (the CSV rows, ASCII): no string on the way. */
+export function writeAllBytes(fd: number, bytes: Uint8Array): void {
   let off = 0;
   while (off < bytes.length) {
     try {

@@ -11,7 +11,7 @@ import {
   CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, estimateOutput, estimateWork, sizeText,
 } from '../physics/scenario/limits.ts';
 import { validate, workShapeOf } from '../physics/scenario/sections.ts';
-import { InputError, OutputError, openSink, terminalText, writeAll, type CliIo } from './io.ts';
+import { InputError, OutputError, openSink, terminalText, writeAll, writeAllBytes, type CliIo } from './io.ts';
 import { COMMANDS, OptionError, commandHelp, generalHelp, parseCommand, wantsHelp } from './options.ts';
 import { scenarioOf } from './scenario.ts';
 import { addAtEvents, parseAt } from './at.ts';
@@ -125,6 +125,7 @@ function startRun(argv: readonly string[], io: CliIo, rawIo: CliIo): number | Jo
   let lastProgress = began, shown = false;
   const steps = csvRunSteps(prepared.value, ['simulate', ...argv].join(' '), (c) => sink.write(c), {
     duration,
+    writeRows: (bytes) => sink.writeBytes(bytes),
     maxBytes,
     shouldStop: () => {
       if (stopReason === null && maxWall !== undefined && now() - began >= maxWall * 1000) stopReason = `stopped: wall-clock limit --max-wall ${maxWall} s reached`;
@@ -216,6 +217,7 @@ export async function mainAsync(argv: readonly string[], io: CliIo, signals: Nod
 export function runAsProcess(): void {
   void mainAsync(process.argv.slice(2), {
     stdout: (s) => writeAll(1, s),
+    stdoutBytes: (bytes) => writeAllBytes(1, bytes),
     stderr: (s) => { try { writeAll(2, s); } catch { /* stderr gone: nothing to tell */ } },
     isTTY: isatty(2),
   }, process).then((code) => { process.exitCode = code; });

@@ -8,7 +8,7 @@ import { SECTION_BUILDERS, findParam, validate } from './scenario/sections.ts';
 import { eventsOf } from './scenario/events.ts';
 import { LiveSchedule } from './scenario/live.ts';
 import { scenarioToJson } from './scenario/validate.ts';
-import { csvPreamble, csvRow, csvTrailer } from './output/csv.ts';
+import { CsvRowBytes, csvPreamble, csvRow, csvTrailer } from './output/csv.ts';
 import { STEPS_PER_CLOCK_CHECK } from './scenario/limits.ts';
 
 export interface Prepared {
@@ -49,6 +49,13 @@ export interface CsvRunOptions {
   readonly maxBytes?: number;
   /** Called every STEPS_PER_CLOCK_CHECK steps with the simulated time reached (progress lines; throttle it). */
   readonly onProgress?: (t: number, end: number) => void;
+  /**
+   * Where the rows go as ASCII bytes (the same characters as through `write`; a view of a reused
+   * buffer, valid during the call): the CLI writes them to its file descriptor as they are, with
+   * no string per number. Without it rows go through `write` as text (the page's export: there
+   * the engine's own String(v) is the faster formatter, docs/performance.md).
+   */
+  readonly writeRows?: (bytes: Uint8Array) => void;
 }
 
 export interface CsvRunResult {
@@ -80,16 +87,33 @@ export function* csvRunSteps(prepared: Prepared, command: string, write: (chunk:
   let buffer = '';
   const flushEvery = 256;
   let pending = 0;
-  const flush = () => { put(buffer); rows += pending; pending = 0; buffer = ''; };
-  while (!sim.reached(end) && stopped === null) {
-    const ok = sim.advance(end, (row) => {
+  const writeRows = options.writeRows;
+  const rowBytes = writeRows ? new CsvRowBytes() : null;
+  const flush = () => {
+    if (rowBytes !== null && writeRows) {
+      if (rowBytes.length > 0) { bytes += rowBytes.length; writeRows(rowBytes.view()); }
+      rowBytes.clear();
+    } else put(buffer);
+    rows += pending; pending = 0; buffer = '';
+  };
+  const onRow = rowBytes !== null
+    ? (row: Float64Array) => {
+      if (stopped !== null) return;
+      const n = rowBytes.append(row);
+      if (bytes + rowBytes.length > maxBytes) { rowBytes.drop(n); stopped = `output cap of ${maxBytes} bytes reached`; return; }
+      lastRowTime = row[0];
+      if (++pending % flushEvery === 0) flush();
+    }
+    : (row: Float64Array) => {
       if (stopped !== null) return;
       const line = csvRow(row);
       if (bytes + buffer.length + line.length > maxBytes) { stopped = `output cap of ${maxBytes} bytes reached`; return; }
       buffer += line;
       lastRowTime = row[0];
       if (++pending % flushEvery === 0) flush();
-    }, STEPS_PER_CLOCK_CHECK);
+    };
+  while (!sim.reached(end) && stopped === null) {
+    const ok = sim.advance(end, onRow, STEPS_PER_CLOCK_CHECK);
     if (!ok) break;
     stopped ??= options.shouldStop?.() ?? null;
     options.onProgress?.(Math.min(sim.time, end), end);

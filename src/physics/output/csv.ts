@@ -5,6 +5,7 @@
  * exactly specified by ECMAScript, so the same run gives the same bytes in Node and browsers.
  */
 import type { ModelWarning, SimulationEvent } from '../forceModel.ts';
+import { writeShortest } from './shortest.ts';
 
 export const SEAKEEP_VERSION = '0.1.0';
 
@@ -41,6 +42,56 @@ export function csvRow(row: ArrayLike<number>): string {
   cells.length = n;
   for (let i = 0; i < n; i++) cells[i] = String(row[i]);
   return cells.join(',') + '\n';
+}
+
+/** Bytes a cell may take: sign, 17 digits, point, exponent (writeShortest's scratch room included). */
+const MAX_CELL_BYTES = 32;
+
+/**
+ * Rows as ASCII bytes in one reused buffer: the same characters as csvRow (writeShortest is
+ * String(v) for every double) without a string per cell or per row. A Node sink writes the bytes
+ * as they are (the CLI); `text()` decodes them for a string sink.
+ */
+export class CsvRowBytes {
+  bytes = new Uint8Array(1 << 16);
+  length = 0;
+
+  /** Appends one line; returns its length in bytes. */
+  append(row: ArrayLike<number>): number {
+    const n = row.length;
+    if (this.length + (n + 1) * MAX_CELL_BYTES > this.bytes.length) {
+      const grown = new Uint8Array(Math.max(this.bytes.length * 2, this.length + (n + 1) * MAX_CELL_BYTES));
+      grown.set(this.bytes.subarray(0, this.length));
+      this.bytes = grown;
+    }
+    const out = this.bytes;
+    const start = this.length;
+    let pos = start;
+    for (let i = 0; i < n; i++) {
+      if (i > 0) out[pos++] = 44;
+      pos = writeShortest(out, pos, row[i]);
+    }
+    out[pos++] = 10;
+    this.length = pos;
+    return pos - start;
+  }
+
+  /** The bytes written so far (a view: valid until the next append or clear). */
+  view(): Uint8Array { return this.bytes.subarray(0, this.length); }
+
+  /** Drops the last `count` bytes (a row that would pass a size cap). */
+  drop(count: number): void { this.length -= count; }
+
+  clear(): void { this.length = 0; }
+
+  /** The bytes as a string (ASCII), in pieces small enough for fromCharCode's argument list. */
+  text(): string {
+    let s = '';
+    for (let i = 0; i < this.length; i += 8192) {
+      s += String.fromCharCode.apply(null, this.bytes.subarray(i, Math.min(this.length, i + 8192)) as unknown as number[]);
+    }
+    return s;
+  }
 }
 
 /** Trailing comment lines: warnings, events and an integration failure, if any. */

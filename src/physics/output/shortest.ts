@@ -1,0 +1,223 @@
+/**
+ * Exact shortest round-trip number text written as ASCII bytes into a caller's buffer: the same
+ * characters as String(v) (ECMAScript Number::toString) for every double, without making a
+ * string per number (the CSV rows' cost, issue 12).
+ *
+ * Method (a Schubfach-like scaling, done in double-double arithmetic): v = m * 2^e2 with m a
+ * 53-bit integer is scaled to S = v * 10^(16 - k), k = floor(log10 2^(e2 + 52)), so S lies in
+ * [1e16, 2e17), by a tabulated double-double T(e2) = 2^e2 * 10^(16 - k) and an exact Dekker
+ * product. The rounding interval of v (half an ulp each side; a quarter below at a power of two)
+ * scales by the same T. The shortest decimal that reads back as v is a multiple of the largest
+ * power of ten with a multiple inside that interval, and of those the one nearest v (ECMAScript's
+ * rule). The scaled quantities carry an absolute error below 1e-7 (in units of the 17th digit);
+ * where a decision is closer than SAFETY to its threshold (a decimal on the interval's edge, where
+ * round-half-even decides; two candidates equally near), and for NaN/Infinity, the text is
+ * String(v)'s own, so the output is exact either way (the fallback is rare: about 1 in 10^5 of
+ * random doubles; tests/core/shortest.test.ts and bench/csvFormat.ts check it against String).
+ */
+
+/** Decisions closer than this (units of the 17th significant digit) go to String(v). */
+const SAFETY = 1e-6;
+const TWO27 = 134217728;
+const TWO52 = 4503599627370496;
+const TWO32 = 4294967296;
+/** 10^-j, j = 0..8 (rounded: only a first guess of a quotient). */
+const INV_POW10 = [1, 0.1, 0.01, 0.001, 0.0001, 0.00001, 0.000001, 0.0000001, 0.00000001];
+/** Table index of e2 = -1126 (the smallest exponent of a normalised subnormal). */
+const E2_MIN = -1126;
+const E2_MAX = 971;
+
+/** Per e2: k, T's high part split into two 26-bit halves (Veltkamp), T's high part and low part. */
+let tK: Int16Array | null = null;
+let tHiHi: Float64Array, tHiLo: Float64Array, tHi: Float64Array, tLo: Float64Array;
+
+/** Builds the table on first use (exact BigInt arithmetic; a few ms, once). */
+function buildTable(): void {
+  const n = E2_MAX - E2_MIN + 1;
+  const kArr = new Int16Array(n);
+  tHiHi = new Float64Array(n); tHiLo = new Float64Array(n); tHi = new Float64Array(n); tLo = new Float64Array(n);
+  const pow10: bigint[] = [1n];
+  for (let i = 1; i <= 360; i++) pow10.push(pow10[i - 1] * 10n);
+  let scaleDown = 1; // 2^-124, exact
+  for (let i = 0; i < 124; i++) scaleDown *= 0.5;
+  for (let i = 0; i < n; i++) {
+    const e2 = E2_MIN + i;
+    // k: the largest with 10^k <= 2^(e2 + 52) (an estimate, corrected exactly).
+    const b = e2 + 52;
+    let k = Math.floor((b * 78913) / 262144);
+    const le = (kk: number) => (kk >= 0 ? (b >= 0 ? pow10[kk] <= 1n << BigInt(b) : false) : (b >= 0 ? true : (1n << BigInt(-b)) <= pow10[-kk]));
+    while (!le(k)) k--;
+    while (le(k + 1)) k++;
+    kArr[i] = k;
+    const q = 16 - k;
+    let num = q >= 0 ? pow10[q] : 1n, den = q < 0 ? pow10[-q] : 1n;
+    if (e2 >= 0) num <<= BigInt(e2); else den <<= BigInt(-e2);
+    const x = (num << 124n) / den; // T * 2^124, in [2^124, 2^130)
+    const hi = Number(x);
+    const lo = Number(x - BigInt(hi));
+    const h = hi * scaleDown;
+    tHi[i] = h;
+    tLo[i] = lo * scaleDown;
+    const c = h * 134217729;
+    const hh = c - (c - h);
+    tHiHi[i] = hh;
+    tHiLo[i] = h - hh;
+  }
+  tK = kArr;
+}
+
+const f64 = new Float64Array(1);
+const u32 = new Uint32Array(f64.buffer);
+f64[0] = 1;
+/** Index of the 32-bit word holding the sign and exponent (1 on little-endian machines). */
+const HI_WORD = u32[1] === 0x3ff00000 ? 1 : 0;
+const LO_WORD = 1 - HI_WORD;
+
+/** Writes the ASCII codes of s at pos; returns the position after them. */
+function writeString(out: Uint8Array, pos: number, s: string): number {
+  for (let i = 0; i < s.length; i++) out[pos++] = s.charCodeAt(i);
+  return pos;
+}
+
+/** ASCII pairs "00" to "99". */
+const PAIRS = new Uint8Array(200);
+for (let i = 0; i < 100; i++) { PAIRS[2 * i] = 48 + Math.floor(i / 10); PAIRS[2 * i + 1] = 48 + (i % 10); }
+
+/**
+ * Writes `count` decimal digits (ASCII) of the integer 0 <= x < 10^count < 2^31, leading zeros
+ * included, into out[at..]; two at a time (int32 divisions by constants).
+ */
+function putDigits(out: Uint8Array, x: number, at: number, count: number): void {
+  let i = at + count;
+  x |= 0;
+  for (; count >= 2; count -= 2) {
+    const q = (x / 100) | 0;
+    const d = (x - q * 100) << 1;
+    out[--i] = PAIRS[d + 1];
+    out[--i] = PAIRS[d];
+    x = q;
+  }
+  if (count === 1) out[--i] = 48 + x;
+}
+
+/**
+ * Writes String(v) as ASCII codes into out at pos (out must have room for 25 bytes); returns the
+ * position after the text. -0 prints as "0", as String(-0) does.
+ */
+export function writeShortest(out: Uint8Array, pos: number, v: number): number {
+  if (v === 0) { out[pos] = 48; return pos + 1; }
+  if (v !== v || v === Infinity || v === -Infinity) return writeString(out, pos, String(v));
+  const start = pos;
+  if (v < 0) { out[pos++] = 45; v = -v; }
+  if (tK === null) buildTable();
+  f64[0] = v;
+  const hiWord = u32[HI_WORD], loWord = u32[LO_WORD];
+  const biased = hiWord >>> 20;
+  const fracHi = hiWord & 0xfffff;
+  let m: number, e2: number, half = 0.5, asymmetric = false;
+  if (biased === 0) {
+    // Subnormal: normalise m to 53 bits; the ulp stays 2^-1074 (half = 2^(s-1) in T's units).
+    m = fracHi * TWO32 + loWord;
+    e2 = -1074;
+    while (m < TWO52) { m *= 2; e2--; half *= 2; }
+  } else {
+    m = fracHi * TWO32 + loWord + TWO52;
+    e2 = biased - 1075;
+    asymmetric = m === TWO52 && biased > 1;
+  }
+  const idx = e2 - E2_MIN;
+  const k = (tK as Int16Array)[idx];
+  const th = tHi[idx];
+  // S = m * T exactly as p + err (Dekker), plus m * T_lo.
+  // m's low 27 bits (the low word's, but for a normalised subnormal), as a signed half.
+  let ml = biased === 0 ? m - Math.floor(m / TWO27) * TWO27 : loWord & 0x7ffffff;
+  if (ml >= TWO27 / 2) ml -= TWO27;
+  const mh = m - ml;
+  const ah = tHiHi[idx], al = tHiLo[idx];
+  const p = m * th;
+  const err = ((mh * ah - p) + mh * al + ml * ah) + ml * al;
+  const sLo = err + m * tLo[idx];
+  // S = H * 1e8 + r, 0 <= r < 1e8 (r to about 1e-8).
+  let hPart = Math.floor(p / 1e8);
+  let r = (p - hPart * 1e8) + sLo;
+  if (r < 0) { hPart -= 1; r += 1e8; } else if (r >= 1e8) { hPart += 1; r -= 1e8; }
+  const above = th * half;
+  const below = asymmetric ? above * 0.5 : above;
+  // The levels above 8 assume one multiple of 1e8 at most in the interval: true but for the
+  // smallest subnormals (few significant bits, a wide interval).
+  if (above > 1e7) return fallback(out, start, v, pos > start);
+
+  // The largest power of ten (10^level) with a multiple in (S - below, S + above); `chosen` is
+  // that multiple over 10^level (of S's low eight digits while level < 8).
+  let level = -1, chosen = 0, tie = false, pow = 1;
+  for (let j = 0; j <= 8; j++, pow *= 10) {
+    let q = Math.floor(r * INV_POW10[j]); // may be one off: corrected next
+    let rem = r - q * pow;
+    if (rem < 0) { q -= 1; rem += pow; } else if (rem >= pow) { q += 1; rem -= pow; }
+    const dDown = rem - below, dUp = (pow - rem) - above;
+    if (Math.abs(dDown) < SAFETY || Math.abs(dUp) < SAFETY) return fallback(out, start, v, pos > start);
+    if (dDown > 0 && dUp > 0) break;
+    level = j;
+    // Of two candidates inside, the nearer (t > 0: the upper one).
+    const t = rem + rem - pow;
+    tie = dDown < 0 && dUp < 0 && Math.abs(t) < SAFETY;
+    chosen = dUp < 0 && (dDown > 0 || t > 0) ? q + 1 : q;
+  }
+  if (tie || level < 0) return fallback(out, start, v, pos > start);
+
+  // The digits go to out[pos + 1 ...] (room for a point after the first n of them).
+  const base = pos + 1;
+  let nd: number, hDigits: number;
+  if (level < 8) {
+    if (chosen * pow >= 1e8 * 10) return fallback(out, start, v, pos > start);
+    hDigits = hPart >= 1e9 ? 10 : 9;
+    putDigits(out, hPart, base, hDigits);
+    putDigits(out, chosen, base + hDigits, 8 - level);
+    nd = hDigits + 8 - level;
+  } else {
+    // A multiple of 1e8 lies in the interval (only one can: it is narrower than 23 units);
+    // its trailing zeros give the levels above 8.
+    let h = (hPart + chosen) | 0;
+    hDigits = h >= 1e9 ? 10 : 9;
+    let z = 0;
+    for (let q = (h / 10) | 0; q * 10 === h; q = (h / 10) | 0) { h = q; z++; }
+    nd = hDigits - z;
+    putDigits(out, h, base, nd);
+  }
+  // ECMAScript's n: the value is 0.d1d2... * 10^n (S has 8 + hDigits digits before its point).
+  const n = k - 8 + hDigits;
+  if (0 < n && n <= 21) {
+    if (nd <= n) {
+      // An integer: the digits one place left, then zeros.
+      for (let i = 0; i < nd; i++) out[pos + i] = out[base + i];
+      for (let i = nd; i < n; i++) out[pos + i] = 48;
+      return pos + n;
+    }
+    for (let i = 0; i < n; i++) out[pos + i] = out[base + i];
+    out[pos + n] = 46;
+    return base + nd;
+  }
+  if (-6 < n && n <= 0) {
+    // "0." and -n zeros before the digits: move them right by 1 - n.
+    const shift = 1 - n;
+    for (let i = nd - 1; i >= 0; i--) out[base + shift + i] = out[base + i];
+    out[pos] = 48; out[pos + 1] = 46;
+    for (let i = 0; i < -n; i++) out[pos + 2 + i] = 48;
+    pos = base + shift + nd;
+  } else {
+    out[pos] = out[base];
+    if (nd > 1) { out[base] = 46; pos = base + nd; } else pos = base;
+    out[pos++] = 101;
+    let x = n - 1;
+    if (x < 0) { out[pos++] = 45; x = -x; } else out[pos++] = 43;
+    const xd = x >= 100 ? 3 : x >= 10 ? 2 : 1;
+    putDigits(out, x, pos, xd);
+    pos += xd;
+  }
+  return pos;
+}
+
+/** String(v)'s text (v >= 0 here; the sign is already written when `negative`). */
+function fallback(out: Uint8Array, start: number, v: number, negative: boolean): number {
+  return writeString(out, start, String(negative ? -v : v));
+}
