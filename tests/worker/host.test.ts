@@ -1,7 +1,7 @@
 /* eslint-disable @typescript-eslint/no-explicit-any -- scenario JSON edited in place */
 /** The worker's host, driven from Node with a fake clock and timer (no Web Worker needed). */
 import { describe, expect, it } from 'vitest';
-import { prepareScenario, runToCsv } from '../../src/physics/run.ts';
+import { prepareScenario, runCsv, runToCsv } from '../../src/physics/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { findParam } from '../../src/physics/scenario/sections.ts';
 import { SPARE_BUFFERS, SimHost, TICK_MS } from '../../src/worker/host.ts';
@@ -293,6 +293,12 @@ describe('SimHost', () => {
     let ref = '';
     runToCsv(p.value, 'simulate seakeep-scenario.json --duration 3.5', (c) => { ref += c; }, 3.5);
     expect(m.text).toBe(ref);
+    // The CLI's path: rows as bytes (writeShortest), the same characters.
+    const p2 = prepareScenario(s);
+    if (!p2.ok) throw new Error('bad');
+    let cli = '';
+    runCsv(p2.value, 'simulate seakeep-scenario.json --duration 3.5', (c) => { cli += c; }, { duration: 3.5, writeRows: (b) => { cli += Buffer.from(b).toString('latin1'); } });
+    expect(m.text).toBe(cli);
     expect(m.failure).toBeNull();
   });
 
