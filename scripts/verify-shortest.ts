@@ -9,6 +9,11 @@ import { prepareScenario } from '../src/physics/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
 import { writeShortest } from '../src/physics/output/shortest.ts';
 
+// Counts the calls of String (writeShortest hands NaN, the infinities and the rare near-tie to it;
+// this script calls it once per check).
+let stringCalls = 0;
+globalThis.String = new Proxy(String, { apply(target, self, args) { stringCalls++; return Reflect.apply(target, self, args); } });
+
 const COUNT = Number(process.argv[2] ?? 10_000_000);
 let seed = Number(process.argv[3] ?? 12345) >>> 0;
 /** xorshift32: reproducible bit patterns. */
@@ -20,11 +25,14 @@ const u32 = new Uint32Array(f64.buffer);
 const u64 = new BigUint64Array(f64.buffer);
 let checked = 0, bad = 0;
 const counts: Record<string, number> = {};
+const handed: Record<string, number> = {};
 
 function check(v: number, group: string): void {
   checked++;
   counts[group] = (counts[group] ?? 0) + 1;
+  const calls = stringCalls;
   const n = writeShortest(buf, 0, v);
+  handed[group] = (handed[group] ?? 0) + stringCalls - calls;
   const s = String(v);
   let same = n === s.length;
   for (let i = 0; same && i < n; i++) same = buf[i] === s.charCodeAt(i);
@@ -81,5 +89,5 @@ for (const name of ['free-roll', 'free-vessel', 'wave-mooring', 'jonswap']) {
 for (let i = 0; i < COUNT; i++) { u32[0] = rand32(); u32[1] = rand32(); check(f64[0], 'random bits'); }
 
 console.log(`${checked} doubles checked in ${((performance.now() - t0) / 1000).toFixed(1)} s: ${bad} mismatches`);
-console.log(Object.entries(counts).map(([k, n]) => `  ${k}: ${n}`).join('\n'));
+console.log(Object.entries(counts).map(([k, n]) => `  ${k}: ${n} (${handed[k]} handed to String)`).join('\n'));
 process.exitCode = bad === 0 ? 0 : 1;

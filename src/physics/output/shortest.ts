@@ -28,14 +28,14 @@ const E2_MIN = -1126;
 const E2_MAX = 971;
 
 /** Per e2: k, T's high part split into two 26-bit halves (Veltkamp), T's high part and low part. */
-let tK: Int16Array | null = null;
-let tHiHi: Float64Array, tHiLo: Float64Array, tHi: Float64Array, tLo: Float64Array;
+const TABLE_SIZE = E2_MAX - E2_MIN + 1;
+const tK = new Int16Array(TABLE_SIZE);
+const tHiHi = new Float64Array(TABLE_SIZE), tHiLo = new Float64Array(TABLE_SIZE), tHi = new Float64Array(TABLE_SIZE), tLo = new Float64Array(TABLE_SIZE);
+let tableBuilt = false;
 
 /** Builds the table on first use (exact BigInt arithmetic; a few ms, once). */
 function buildTable(): void {
-  const n = E2_MAX - E2_MIN + 1;
-  const kArr = new Int16Array(n);
-  tHiHi = new Float64Array(n); tHiLo = new Float64Array(n); tHi = new Float64Array(n); tLo = new Float64Array(n);
+  const n = TABLE_SIZE;
   const pow10: bigint[] = [1n];
   for (let i = 1; i <= 360; i++) pow10.push(pow10[i - 1] * 10n);
   let scaleDown = 1; // 2^-124, exact
@@ -48,7 +48,7 @@ function buildTable(): void {
     const le = (kk: number) => (kk >= 0 ? (b >= 0 ? pow10[kk] <= 1n << BigInt(b) : false) : (b >= 0 ? true : (1n << BigInt(-b)) <= pow10[-kk]));
     while (!le(k)) k--;
     while (le(k + 1)) k++;
-    kArr[i] = k;
+    tK[i] = k;
     const q = 16 - k;
     let num = q >= 0 ? pow10[q] : 1n, den = q < 0 ? pow10[-q] : 1n;
     if (e2 >= 0) num <<= BigInt(e2); else den <<= BigInt(-e2);
@@ -63,7 +63,7 @@ function buildTable(): void {
     tHiHi[i] = hh;
     tHiLo[i] = h - hh;
   }
-  tK = kArr;
+  tableBuilt = true;
 }
 
 const f64 = new Float64Array(1);
@@ -109,7 +109,7 @@ export function writeShortest(out: Uint8Array, pos: number, v: number): number {
   if (v !== v || v === Infinity || v === -Infinity) return writeString(out, pos, String(v));
   const start = pos;
   if (v < 0) { out[pos++] = 45; v = -v; }
-  if (tK === null) buildTable();
+  if (!tableBuilt) buildTable();
   f64[0] = v;
   const hiWord = u32[HI_WORD], loWord = u32[LO_WORD];
   const biased = hiWord >>> 20;
@@ -126,7 +126,7 @@ export function writeShortest(out: Uint8Array, pos: number, v: number): number {
     asymmetric = m === TWO52 && biased > 1;
   }
   const idx = e2 - E2_MIN;
-  const k = (tK as Int16Array)[idx];
+  const k = tK[idx];
   const th = tHi[idx];
   // S = m * T exactly as p + err (Dekker), plus m * T_lo.
   // m's low 27 bits (the low word's, but for a normalised subnormal), as a signed half.
@@ -165,15 +165,15 @@ export function writeShortest(out: Uint8Array, pos: number, v: number): number {
   }
   if (tie || level < 0) return fallback(out, start, v, pos > start);
 
-  // The digits go to out[pos + 1 ...] (room for a point after the first n of them).
-  const base = pos + 1;
-  let nd: number, hDigits: number;
+  // The digits: nd of them, hDigits from S's part above 1e8, `low` (8 - level digits) below.
+  let nd: number, hDigits: number, high: number, low = 0, lowDigits = 0;
   if (level < 8) {
     if (chosen * pow >= 1e8 * 10) return fallback(out, start, v, pos > start);
     hDigits = hPart >= 1e9 ? 10 : 9;
-    putDigits(out, hPart, base, hDigits);
-    putDigits(out, chosen, base + hDigits, 8 - level);
-    nd = hDigits + 8 - level;
+    high = hPart;
+    low = chosen;
+    lowDigits = 8 - level;
+    nd = hDigits + lowDigits;
   } else {
     // A multiple of 1e8 lies in the interval (only one can: it is narrower than 23 units);
     // its trailing zeros give the levels above 8.
@@ -181,11 +181,24 @@ export function writeShortest(out: Uint8Array, pos: number, v: number): number {
     hDigits = h >= 1e9 ? 10 : 9;
     let z = 0;
     for (let q = (h / 10) | 0; q * 10 === h; q = (h / 10) | 0) { h = q; z++; }
+    high = h;
     nd = hDigits - z;
-    putDigits(out, h, base, nd);
   }
   // ECMAScript's n: the value is 0.d1d2... * 10^n (S has 8 + hDigits digits before its point).
   const n = k - 8 + hDigits;
+  if (-6 < n && n <= 0) {
+    // "0.", -n zeros, the digits.
+    out[pos++] = 48; out[pos++] = 46;
+    for (let i = n; i < 0; i++) out[pos++] = 48;
+    putDigits(out, high, pos, nd - lowDigits);
+    putDigits(out, low, pos + nd - lowDigits, lowDigits);
+    return pos + nd;
+  }
+  // Otherwise the digits go to out[pos + 1 ...] and the first ones move left to make room for a
+  // point (after n of them, or after the first in the exponent form).
+  const base = pos + 1;
+  putDigits(out, high, base, nd - lowDigits);
+  putDigits(out, low, base + nd - lowDigits, lowDigits);
   if (0 < n && n <= 21) {
     if (nd <= n) {
       // An integer: the digits one place left, then zeros.
@@ -197,24 +210,14 @@ export function writeShortest(out: Uint8Array, pos: number, v: number): number {
     out[pos + n] = 46;
     return base + nd;
   }
-  if (-6 < n && n <= 0) {
-    // "0." and -n zeros before the digits: move them right by 1 - n.
-    const shift = 1 - n;
-    for (let i = nd - 1; i >= 0; i--) out[base + shift + i] = out[base + i];
-    out[pos] = 48; out[pos + 1] = 46;
-    for (let i = 0; i < -n; i++) out[pos + 2 + i] = 48;
-    pos = base + shift + nd;
-  } else {
-    out[pos] = out[base];
-    if (nd > 1) { out[base] = 46; pos = base + nd; } else pos = base;
-    out[pos++] = 101;
-    let x = n - 1;
-    if (x < 0) { out[pos++] = 45; x = -x; } else out[pos++] = 43;
-    const xd = x >= 100 ? 3 : x >= 10 ? 2 : 1;
-    putDigits(out, x, pos, xd);
-    pos += xd;
-  }
-  return pos;
+  out[pos] = out[base];
+  if (nd > 1) { out[base] = 46; pos = base + nd; } else pos = base;
+  out[pos++] = 101;
+  let x = n - 1;
+  if (x < 0) { out[pos++] = 45; x = -x; } else out[pos++] = 43;
+  const xd = x >= 100 ? 3 : x >= 10 ? 2 : 1;
+  putDigits(out, x, pos, xd);
+  return pos + xd;
 }
 
 /** String(v)'s text (v >= 0 here; the sign is already written when `negative`). */
