@@ -27,43 +27,47 @@ const INV_POW10 = [1, 0.1, 0.01, 0.001, 0.0001, 0.00001, 0.000001, 0.0000001, 0.
 const E2_MIN = -1126;
 const E2_MAX = 971;
 
-/** Per e2: k, T's high part split into two 26-bit halves (Veltkamp), T's high part and low part. */
+/**
+ * Per e2: k, T's high part split into two 26-bit halves (Veltkamp), T's high part and low part;
+ * each entry made on its first use (exact BigInt arithmetic, some microseconds: a run meets a
+ * few dozen exponents, so the CLI's start-up does not pay for all 2098).
+ */
 const TABLE_SIZE = E2_MAX - E2_MIN + 1;
+const tReady = new Uint8Array(TABLE_SIZE);
 const tK = new Int16Array(TABLE_SIZE);
 const tHiHi = new Float64Array(TABLE_SIZE), tHiLo = new Float64Array(TABLE_SIZE), tHi = new Float64Array(TABLE_SIZE), tLo = new Float64Array(TABLE_SIZE);
-let tableBuilt = false;
+const POW10: bigint[] = [];
+const SCALE_DOWN = (() => { let c = 1; for (let i = 0; i < 124; i++) c *= 0.5; return c; })(); // 2^-124, exact
 
-/** Builds the table on first use (exact BigInt arithmetic; a few ms, once). */
-function buildTable(): void {
-  const n = TABLE_SIZE;
-  const pow10: bigint[] = [1n];
-  for (let i = 1; i <= 360; i++) pow10.push(pow10[i - 1] * 10n);
-  let scaleDown = 1; // 2^-124, exact
-  for (let i = 0; i < 124; i++) scaleDown *= 0.5;
-  for (let i = 0; i < n; i++) {
-    const e2 = E2_MIN + i;
-    // k: the largest with 10^k <= 2^(e2 + 52) (an estimate, corrected exactly).
-    const b = e2 + 52;
-    let k = Math.floor((b * 78913) / 262144);
-    const le = (kk: number) => (kk >= 0 ? (b >= 0 ? pow10[kk] <= 1n << BigInt(b) : false) : (b >= 0 ? true : (1n << BigInt(-b)) <= pow10[-kk]));
-    while (!le(k)) k--;
-    while (le(k + 1)) k++;
-    tK[i] = k;
-    const q = 16 - k;
-    let num = q >= 0 ? pow10[q] : 1n, den = q < 0 ? pow10[-q] : 1n;
-    if (e2 >= 0) num <<= BigInt(e2); else den <<= BigInt(-e2);
-    const x = (num << 124n) / den; // T * 2^124, in [2^124, 2^130)
-    const hi = Number(x);
-    const lo = Number(x - BigInt(hi));
-    const h = hi * scaleDown;
-    tHi[i] = h;
-    tLo[i] = lo * scaleDown;
-    const c = h * 134217729;
-    const hh = c - (c - h);
-    tHiHi[i] = hh;
-    tHiLo[i] = h - hh;
-  }
-  tableBuilt = true;
+function pow10(p: number): bigint {
+  if (POW10.length === 0) POW10.push(1n);
+  while (POW10.length <= p) POW10.push(POW10[POW10.length - 1] * 10n);
+  return POW10[p];
+}
+
+function buildEntry(i: number): void {
+  const e2 = E2_MIN + i;
+  // k: the largest with 10^k <= 2^(e2 + 52) (an estimate, corrected exactly).
+  const b = e2 + 52;
+  let k = Math.floor((b * 78913) / 262144);
+  const le = (kk: number) => (kk >= 0 ? (b >= 0 ? pow10(kk) <= 1n << BigInt(b) : false) : (b >= 0 ? true : (1n << BigInt(-b)) <= pow10(-kk)));
+  while (!le(k)) k--;
+  while (le(k + 1)) k++;
+  tK[i] = k;
+  const q = 16 - k;
+  let num = q >= 0 ? pow10(q) : 1n, den = q < 0 ? pow10(-q) : 1n;
+  if (e2 >= 0) num <<= BigInt(e2); else den <<= BigInt(-e2);
+  const x = (num << 124n) / den; // T * 2^124, in [2^124, 2^130)
+  const hi = Number(x);
+  const lo = Number(x - BigInt(hi));
+  const h = hi * SCALE_DOWN;
+  tHi[i] = h;
+  tLo[i] = lo * SCALE_DOWN;
+  const c = h * 134217729;
+  const hh = c - (c - h);
+  tHiHi[i] = hh;
+  tHiLo[i] = h - hh;
+  tReady[i] = 1;
 }
 
 const f64 = new Float64Array(1);
@@ -109,7 +113,6 @@ export function writeShortest(out: Uint8Array, pos: number, v: number): number {
   if (v !== v || v === Infinity || v === -Infinity) return writeString(out, pos, String(v));
   const start = pos;
   if (v < 0) { out[pos++] = 45; v = -v; }
-  if (!tableBuilt) buildTable();
   f64[0] = v;
   const hiWord = u32[HI_WORD], loWord = u32[LO_WORD];
   const biased = hiWord >>> 20;
@@ -126,6 +129,7 @@ export function writeShortest(out: Uint8Array, pos: number, v: number): number {
     asymmetric = m === TWO52 && biased > 1;
   }
   const idx = e2 - E2_MIN;
+  if (tReady[idx] === 0) buildEntry(idx);
   const k = tK[idx];
   const th = tHi[idx];
   // S = m * T exactly as p + err (Dekker), plus m * T_lo.
