@@ -154,18 +154,48 @@ export function writeShortest(out: Uint8Array, pos: number, v: number): number {
   // The largest power of ten (10^level) with a multiple in (S - below, S + above); `chosen` is
   // that multiple over 10^level (of S's low eight digits while level < 8).
   let level = -1, chosen = 0, tie = false, pow = 1;
-  for (let j = 0; j <= 8; j++, pow *= 10) {
-    let q = Math.floor(r * INV_POW10[j]); // may be one off: corrected next
-    let rem = r - q * pow;
-    if (rem < 0) { q -= 1; rem += pow; } else if (rem >= pow) { q += 1; rem -= pow; }
-    const dDown = rem - below, dUp = (pow - rem) - above;
-    if (Math.abs(dDown) < SAFETY || Math.abs(dUp) < SAFETY) return fallback(out, start, v, pos > start);
-    if (dDown > 0 && dUp > 0) break;
-    level = j;
+  // Levels 0 to 2 side by side (the usual answer: 15 to 17 digits), each the distance below S
+  // to the multiple under it (d) and above S to the one over it (u), minus the half-width there
+  // (negative: inside the interval).
+  const q0 = Math.floor(r), rem0 = r - q0;
+  let q1 = Math.floor(r * 0.1), rem1 = r - q1 * 10;
+  if (rem1 < 0) { q1 -= 1; rem1 += 10; } else if (rem1 >= 10) { q1 += 1; rem1 -= 10; }
+  let q2 = Math.floor(r * 0.01), rem2 = r - q2 * 100;
+  if (rem2 < 0) { q2 -= 1; rem2 += 100; } else if (rem2 >= 100) { q2 += 1; rem2 -= 100; }
+  const d0 = rem0 - below, u0 = (1 - rem0) - above;
+  const d1 = rem1 - below, u1 = (10 - rem1) - above;
+  const d2 = rem2 - below, u2 = (100 - rem2) - above;
+  if (Math.abs(d0) < SAFETY || Math.abs(u0) < SAFETY || Math.abs(d1) < SAFETY || Math.abs(u1) < SAFETY
+    || Math.abs(d2) < SAFETY || Math.abs(u2) < SAFETY) return fallback(out, start, v, pos > start);
+  if (d2 > 0 && u2 > 0) {
     // Of two candidates inside, the nearer (t > 0: the upper one).
-    const t = rem + rem - pow;
-    tie = dDown < 0 && dUp < 0 && Math.abs(t) < SAFETY;
-    chosen = dUp < 0 && (dDown > 0 || t > 0) ? q + 1 : q;
+    if (d1 < 0 || u1 < 0) {
+      const t = rem1 + rem1 - 10;
+      tie = d1 < 0 && u1 < 0 && Math.abs(t) < SAFETY;
+      chosen = u1 < 0 && (d1 > 0 || t > 0) ? q1 + 1 : q1;
+      level = 1; pow = 10;
+    } else if (d0 < 0 || u0 < 0) {
+      const t = rem0 + rem0 - 1;
+      tie = d0 < 0 && u0 < 0 && Math.abs(t) < SAFETY;
+      chosen = u0 < 0 && (d0 > 0 || t > 0) ? q0 + 1 : q0;
+      level = 0; pow = 1;
+    }
+    pow *= 10; // as after the loop below: one past the level
+  } else {
+    // Level 2 holds: on up while the next holds (short decimals).
+    pow = 100;
+    for (let j = 2; j <= 8; j++, pow *= 10) {
+      let q = Math.floor(r * INV_POW10[j]); // may be one off: corrected next
+      let rem = r - q * pow;
+      if (rem < 0) { q -= 1; rem += pow; } else if (rem >= pow) { q += 1; rem -= pow; }
+      const dDown = rem - below, dUp = (pow - rem) - above;
+      if (Math.abs(dDown) < SAFETY || Math.abs(dUp) < SAFETY) return fallback(out, start, v, pos > start);
+      if (dDown > 0 && dUp > 0) break;
+      level = j;
+      const t = rem + rem - pow;
+      tie = dDown < 0 && dUp < 0 && Math.abs(t) < SAFETY;
+      chosen = dUp < 0 && (dDown > 0 || t > 0) ? q + 1 : q;
+    }
   }
   if (tie || level < 0) return fallback(out, start, v, pos > start);
 
