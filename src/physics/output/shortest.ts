@@ -142,7 +142,7 @@ export function writeShortest(out: Uint8Array, pos: number, v: number): number {
   const err = ((mh * ah - p) + mh * al + ml * ah) + ml * al;
   const sLo = err + m * tLo[idx];
   // S = H * 1e8 + r, 0 <= r < 1e8 (r to about 1e-8).
-  let hPart = Math.floor(p / 1e8);
+  let hPart = Math.floor(p * 1e-8); // may be one off: corrected next
   let r = (p - hPart * 1e8) + sLo;
   if (r < 0) { hPart -= 1; r += 1e8; } else if (r >= 1e8) { hPart += 1; r -= 1e8; }
   const above = th * half;
