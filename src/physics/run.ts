@@ -52,8 +52,8 @@ export interface CsvRunOptions {
   /**
    * Where the rows go as ASCII bytes (the same characters as through `write`; a view of a reused
    * buffer, valid during the call): the CLI writes them to its file descriptor as they are, with
-   * no string per number. Without it rows go through `write` as text (the page's export: there
-   * the engine's own String(v) is the faster formatter, docs/performance.md).
+   * no string per number. Without it rows go through `write` as text, String(v) per number (the
+   * page's export: in Chromium String(v) is as fast, `npx tsx bench/csvFormat.ts --chromium`).
    */
   readonly writeRows?: (bytes: Uint8Array) => void;
 }

@@ -2,7 +2,8 @@
  * The CSV format shared by the CLI and the browser export: '#' comment lines (version, command,
  * scenario JSON, derived values, warnings, events, failure), a header with units in the names,
  * then one row per output time. Numbers use JavaScript's shortest round-trip form, which is
- * exactly specified by ECMAScript, so the same run gives the same bytes in Node and browsers.
+ * exactly specified by ECMAScript, so the same run gives the same bytes in Node and browsers:
+ * csvRow prints it with String(v), CsvRowBytes with writeShortest (the same characters).
  */
 import type { ModelWarning, SimulationEvent } from '../forceModel.ts';
 import { writeShortest } from './shortest.ts';
