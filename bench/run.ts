@@ -217,7 +217,7 @@ say(`## Per preset (rtol 1e-6, ${LONG} s simulated, output every ${DT} s)`);
 say();
 say('- **us/RHS**: one right-hand side at states of the run itself (moving).');
 say('- **overhead/step**: a step without rows minus its RHS calls (stepper, controller, dense output).');
-say('- **us/row**: the extra cost of sampling a row (dense output, wave elevation and loads, mooring solves), without CSV text; **us/CSV row** adds the number text, written as the CLI writes it (rows as bytes by writeShortest; `npx tsx bench/csvFormat.ts` times the formatters alone).');
+say('- **us/row**: the extra cost of sampling a row (dense output, wave elevation and loads, mooring solves), without CSV text; **us/CSV row** adds the number formatting.');
 say('- **x real time**: simulated s per CPU s, steps only / with rows / with CSV text (what `npm run simulate` does, the goal figure).');
 say('- **worker/whole**: the worker\'s pattern (SimHost ticks with a 60 Hz clock at 1x, rows batched and posted: about one row per three frames, so one post per row; the buffer handed back as the page does) over one advance with the same rows; set-up (load, prepareScenario) outside both; 9 rounds (`npx tsx bench/worker-frames.ts PRESET SPEED` splits the extra time into the ticks and the posts). The most load-sensitive column: for free-roll the whole run it divides by is under 1 ms, and on a shared machine two runs of the bench can differ by 2x; bench/worker-frames.ts takes 21 interleaved rounds.');
 say('- **B/step**: young-generation bytes per step while moving (0 = allocation-free).');
