@@ -9,11 +9,15 @@
  * half circle); the box is port-starboard symmetric, so the other half is its mirror image and the
  * database returned covers the full circle every 15 deg.
  *
+ * A and B are symmetrised ((X + X^T)/2, see symmetrise) and carry a fixed radiation-fit plan
+ * (builtinFitPlan).
+ *
  * Mass, inertia, centre of gravity and hydrostatic stiffness are NOT taken from here (null): the
  * file's use a placeholder KG; Seakeep's loading model gives them.
  */
 import bargeFile from './builtin/barge.json';
-import type { HydroDatabase } from './database.ts';
+import fitPlanFile from './builtin/barge_fit_plan.json';
+import type { HydroDatabase, RadiationFitPlan } from './database.ts';
 import { toHydroDatabase } from './convention.ts';
 
 interface BargeDraft {
@@ -48,6 +52,16 @@ export const BUILTIN_DRAFTS_M: readonly number[] = [1.5, 2.0, 2.5, 3.0, 3.5];
 export const BUILTIN_DRAFT_MIN_M = 1.5;
 export const BUILTIN_DRAFT_MAX_M = 3.5;
 
+/**
+ * The radiation-fit structure of every draft (pairs, order per pair), derived once from the data by
+ * scripts/bem/fit-plan.ts and stored: the same state layout at every draft (a live draft change
+ * keeps it) and no order search at load time. tests/hydro/fitPlan.test.ts checks it on a fine
+ * draft grid.
+ */
+export function builtinFitPlan(): RadiationFitPlan {
+  return { pairs: fitPlanFile.pairs.map((p) => ({ i: p.i, j: p.j, order: p.order })) };
+}
+
 export function builtinProvenance(): BargeFile['provenance'] {
   return file().provenance;
 }
@@ -60,6 +74,21 @@ function lerp(a: readonly number[], b: readonly number[], t: number): Float64Arr
     for (let i = 0; i < a.length; i++) out[i] = a[i] + t * (b[i] - a[i]);
   }
   return out;
+}
+
+/**
+ * Each 6x6 block replaced by its symmetric part (X + X^T)/2, in place. At zero speed A and B are
+ * symmetric (Green's theorem); the BEM's asymmetric part is solver error, largest in B15 against
+ * B51 above 3.2 rad/s (spikes up to the size of the pair's peak, docs/hydrodynamics.md §3).
+ */
+function symmetrise(flat: Float64Array): Float64Array {
+  for (let k = 0; k < flat.length; k += 36) {
+    for (let i = 0; i < 6; i++) for (let j = i + 1; j < 6; j++) {
+      const m = 0.5 * (flat[k + i * 6 + j] + flat[k + j * 6 + i]);
+      flat[k + i * 6 + j] = m; flat[k + j * 6 + i] = m;
+    }
+  }
+  return flat;
 }
 
 function split36(flat: Float64Array): Float64Array[] {
@@ -94,7 +123,7 @@ export function builtinBargeDatabase(draft_m: number): HydroDatabase {
   const deg = Math.PI / 180;
   const omega = Float64Array.from(FILE.omega);
   const volume = FILE.length_m * FILE.beam_m * draft_m;
-  return toHydroDatabase({
+  const db = toHydroDatabase({
     name: `built-in barge, T = ${draft_m} m`,
     source: `${FILE.provenance.solver}; ${FILE.provenance.mesh}; ${FILE.provenance.script}, ${FILE.provenance.date}` +
       (t === 0 ? '' : `; linear in draft between ${base.draft_m} and ${other.draft_m} m`),
@@ -103,9 +132,9 @@ export function builtinBargeDatabase(draft_m: number): HydroDatabase {
     waterDepth_m: Infinity,
     rotationCentre_m: [0, 0, 0],
     omega,
-    addedMass: split36(lerp(base.added_mass, other.added_mass, t)),
-    radiationDamping: split36(lerp(base.radiation_damping, other.radiation_damping, t)),
-    addedMassInfinite: lerp(base.added_mass_infinite, other.added_mass_infinite, t),
+    addedMass: split36(symmetrise(lerp(base.added_mass, other.added_mass, t))),
+    radiationDamping: split36(symmetrise(lerp(base.radiation_damping, other.radiation_damping, t))),
+    addedMassInfinite: symmetrise(lerp(base.added_mass_infinite, other.added_mass_infinite, t)),
     excitationOmega: omega,
     headings: Float64Array.from(FILE.headings_deg, (h) => h * deg),
     excitationRe: lerp(base.excitation_re, other.excitation_re, t),
@@ -117,4 +146,5 @@ export function builtinBargeDatabase(draft_m: number): HydroDatabase {
     draft_m,
     warnings: [],
   }, { mirrorPortStarboard: true });
+  return { ...db, radiationFitPlan: builtinFitPlan() };
 }

@@ -67,6 +67,18 @@ export interface HydroDatabase {
   /** Draft (m) at which the body was computed, when known. */
   readonly draft_m: number | null;
 
+  /**
+   * A fixed radiation-fit structure (pairs and order per pair) for databases of one family, so
+   * that they give the same state layout (the built-in barge at every draft); absent or null: the
+   * fit searches the order per pair (imported files).
+   */
+  readonly radiationFitPlan?: RadiationFitPlan | null;
+
   /** What the reader noticed (extrapolated A_inf, B not decaying at the last frequency, ...). */
   readonly warnings: readonly ModelWarning[];
+}
+
+/** Which DOF pairs the radiation fit fits and at which order (see radiationFit.ts). */
+export interface RadiationFitPlan {
+  readonly pairs: readonly { readonly i: number; readonly j: number; readonly order: number }[];
 }

@@ -22,7 +22,7 @@
  * loop) allocates nothing.
  */
 import type { ModelWarning } from '../forceModel.ts';
-import type { HydroDatabase } from './database.ts';
+import type { HydroDatabase, RadiationFitPlan } from './database.ts';
 import { cos, exp, sin } from '../detmath.ts';
 
 export const R2_TARGET = 0.99;
@@ -248,6 +248,21 @@ export function cosineTransformKernel(omega: ArrayLike<number>, B: ArrayLike<num
 // ------------------------------------------------------------------------------------------------
 // The fit.
 
+/** Old criterion (kept for now): B_ii at the last frequency still > 10 % of its peak. */
+function dampingTailWarnings(db: HydroDatabase): ModelWarning[] {
+  const last = db.omega.length - 1;
+  const notDecaying: string[] = [];
+  for (let i = 0; i < 6; i++) {
+    let bmax = 0;
+    for (let k = 0; k <= last; k++) bmax = Math.max(bmax, Math.abs(db.radiationDamping[k][i * 7]));
+    if (bmax > 0 && Math.abs(db.radiationDamping[last][i * 7]) > 0.1 * bmax) {
+      notDecaying.push(`B${i + 1}${i + 1} ${(100 * Math.abs(db.radiationDamping[last][i * 7]) / bmax).toFixed(0)} %`);
+    }
+  }
+  if (!notDecaying.length) return [];
+  return [{ code: 'hydro.damping_not_decaying', message: `${db.name}: at the last frequency ${db.omega[last].toFixed(2)} rad/s the damping is still a share of its peak (${notDecaying.join(', ')}): the radiation kernel is truncated.` }];
+}
+
 interface PairData {
   readonly omega: Float64Array;
   readonly A: Float64Array;
@@ -423,9 +438,16 @@ function fitPair(d: PairData): Candidate | null {
   return best;
 }
 
-/** Fits every significant DOF pair of the database. */
-export function fitRadiation(db: HydroDatabase): RadiationFit {
-  const warnings: ModelWarning[] = [];
+/**
+ * A fixed fit structure (issue 11, live draft changes): which pairs are fitted and at which order.
+ * fitRadiation with a plan fits exactly these pairs at exactly these orders (no order search, no
+ * negligible-pair test), so databases of one family (the built-in barge at every draft) give the
+ * same state layout. planRadiationOrders derives one from a set of databases.
+ */
+export type { RadiationFitPlan } from './database.ts';
+
+/** The significant pairs of a database (row-major) and the negligible ones. */
+function significantPairs(db: HydroDatabase): { data: PairData[]; fitted: { i: number; j: number }[]; skipped: { i: number; j: number }[] } {
   const data: PairData[] = [];
   const mag = new Float64Array(36);
   for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) {
@@ -433,30 +455,36 @@ export function fitRadiation(db: HydroDatabase): RadiationFit {
     data.push(d);
     mag[i * 6 + j] = kMagnitude(d);
   }
-  const pairs: PairFit[] = [];
-  const skipped: { i: number; j: number }[] = [];
-  const cache = new Map<string, PairFit>();
-  const last = db.omega.length - 1;
-  // One warning for every DOF concerned (one wording per code in a run's output).
-  const notDecaying: string[] = [];
-  for (let i = 0; i < 6; i++) {
-    let bmax = 0;
-    for (let k = 0; k <= last; k++) bmax = Math.max(bmax, Math.abs(db.radiationDamping[k][i * 7]));
-    if (bmax > 0 && Math.abs(db.radiationDamping[last][i * 7]) > 0.1 * bmax) {
-      notDecaying.push(`B${i + 1}${i + 1} ${(100 * Math.abs(db.radiationDamping[last][i * 7]) / bmax).toFixed(0)} %`);
-    }
-  }
-  if (notDecaying.length) {
-    warnings.push({ code: 'hydro.damping_not_decaying', message: `${db.name}: at the last frequency ${db.omega[last].toFixed(2)} rad/s the damping is still a share of its peak (${notDecaying.join(', ')}): the radiation kernel is truncated.` });
-  }
+  const fitted: { i: number; j: number }[] = [], skipped: { i: number; j: number }[] = [];
   for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) {
     const ref = Math.sqrt(mag[i * 7] * mag[j * 7]);
-    if (!(ref > 0) || !(mag[i * 6 + j] > NEGLIGIBLE_PAIR * ref)) { skipped.push({ i, j }); continue; }
+    if (!(ref > 0) || !(mag[i * 6 + j] > NEGLIGIBLE_PAIR * ref)) skipped.push({ i, j });
+    else fitted.push({ i, j });
+  }
+  return { data, fitted, skipped };
+}
+
+/** Fits every significant DOF pair of the database (or the plan's pairs at the plan's orders). */
+export function fitRadiation(db: HydroDatabase, plan: RadiationFitPlan | null = db.radiationFitPlan ?? null): RadiationFit {
+  const warnings: ModelWarning[] = [...dampingTailWarnings(db)];
+  const sig = significantPairs(db);
+  const data = sig.data;
+  let fitted = sig.fitted, skipped = sig.skipped;
+  const orderOf = new Int32Array(36);
+  if (plan) {
+    fitted = plan.pairs.map((p) => ({ i: p.i, j: p.j }));
+    for (const p of plan.pairs) orderOf[p.i * 6 + p.j] = p.order;
+    skipped = [];
+    for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) if (orderOf[i * 6 + j] === 0) skipped.push({ i, j });
+  }
+  const pairs: PairFit[] = [];
+  const cache = new Map<string, PairFit>();
+  for (const { i, j } of fitted) {
     const d = data[i * 6 + j];
-    // A symmetric partner already fitted to the same data is reused.
+    // A symmetric partner already fitted to the same data (and, with a plan, at the same order) is reused.
     const partner = cache.get(`${j},${i}`);
-    if (partner && sameData(d, data[j * 6 + i])) { pairs.push({ ...partner, i, j }); continue; }
-    const c = fitPair(d);
+    if (partner && sameData(d, data[j * 6 + i]) && (!plan || orderOf[j * 6 + i] === orderOf[i * 6 + j])) { pairs.push({ ...partner, i, j }); continue; }
+    const c = plan ? fitAtOrder(d, orderOf[i * 6 + j]) : fitPair(d);
     if (!c) {
       warnings.push({ code: 'hydro.fit_failed', message: `${db.name}: no stable fit of the radiation kernel of pair (${i + 1}, ${j + 1}); its memory is left out.` });
       skipped.push({ i, j });
@@ -464,13 +492,48 @@ export function fitRadiation(db: HydroDatabase): RadiationFit {
     }
     const f: PairFit = { ...c.fit, i, j };
     if (c.score < R2_TARGET) {
-      warnings.push({ code: 'hydro.fit_r2', message: `${db.name}: radiation fit of pair (${i + 1}, ${j + 1}) reaches only R^2(A) = ${f.r2A.toFixed(4)}, R^2(B) = ${f.r2B.toFixed(4)} at order ${f.order} (target ${R2_TARGET} by order ${MAX_ORDER}).` });
+      warnings.push({ code: 'hydro.fit_r2', message: `${db.name}: radiation fit of pair (${i + 1}, ${j + 1}) reaches only R^2(A) = ${f.r2A.toFixed(4)}, R^2(B) = ${f.r2B.toFixed(4)} at order ${f.order} (target ${R2_TARGET}${plan ? ', order fixed by the database' : ` by order ${MAX_ORDER}`}).` });
     }
     cache.set(`${i},${j}`, f);
     pairs.push(f);
   }
   const stateCount = pairs.reduce((s, p) => s + p.realPoles.length + 2 * p.complexPoles.length, 0);
   return { pairs, skipped, warnings, stateCount };
+}
+
+function fitAtOrder(d: PairData, n: number): Candidate | null {
+  const f = fitOrder(d, n);
+  if (!f || !Number.isFinite(f.r2A) || !Number.isFinite(f.r2B) || f.realPoles.length + 2 * f.complexPoles.length !== n) return null;
+  return { fit: f, score: Math.min(f.r2A, f.r2B) };
+}
+
+/**
+ * One fit structure for a family of databases (the built-in barge at its computed drafts): the
+ * pairs significant in any of them, each at the order whose WORST score min(R^2(A), R^2(B)) over
+ * the databases is best (the lowest order reaching R2_GOAL in all, else the best worst case).
+ * Set-up/offline work: it fits every pair at every order in every database.
+ */
+export function planRadiationOrders(dbs: readonly HydroDatabase[]): RadiationFitPlan & { readonly worstScore: readonly number[] } {
+  const sigs = dbs.map(significantPairs);
+  const keep = new Uint8Array(36);
+  for (const s of sigs) for (const p of s.fitted) keep[p.i * 6 + p.j] = 1;
+  const pairs: { i: number; j: number; order: number }[] = [];
+  const worstScore: number[] = [];
+  for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) {
+    if (!keep[i * 6 + j]) continue;
+    let bestOrder = 0, bestWorst = -Infinity;
+    for (let n = MIN_ORDER; n <= MAX_ORDER; n++) {
+      let worst = Infinity;
+      for (const s of sigs) {
+        const c = fitAtOrder(s.data[i * 6 + j], n);
+        worst = Math.min(worst, c ? c.score : -Infinity);
+      }
+      if (worst > bestWorst + 1e-9) { bestWorst = worst; bestOrder = n; }
+      if (worst >= R2_GOAL) break;
+    }
+    if (bestOrder > 0) { pairs.push({ i, j, order: bestOrder }); worstScore.push(bestWorst); }
+  }
+  return { pairs, worstScore };
 }
 
 function sameData(a: PairData, b: PairData): boolean {
@@ -565,6 +628,28 @@ export class RadiationMemory {
     }
   }
 
+  /**
+   * Per fitted pair (fit.pairs order) its states' offset within the radiation states and its
+   * modal blocks as small matrices (x' = A x + e_last u, mu_i += c x): for carryRadiationStates.
+   */
+  pairBlocks(): { i: number; j: number; offset: number; size: number; blocks: Block[] }[] {
+    const out: { i: number; j: number; offset: number; size: number; blocks: Block[] }[] = [];
+    let b = 0;
+    for (const p of this.fit.pairs) {
+      const count = p.realPoles.length + p.complexPoles.length;
+      const blocks: Block[] = [];
+      const offset = count > 0 ? this.off[b] : 0;
+      let size = 0;
+      for (let m = 0; m < count; m++, b++) {
+        if (this.kind[b] === 1) blocks.push({ size: 1, A: Float64Array.of(this.a0[b]), c: Float64Array.of(this.c0[b]) });
+        else blocks.push({ size: 2, A: Float64Array.of(0, this.a0[b], -this.a0[b], -this.a1[b]), c: Float64Array.of(this.c0[b], this.c1[b]) });
+        size += this.kind[b];
+      }
+      out.push({ i: p.i, j: p.j, offset, size, blocks });
+    }
+    return out;
+  }
+
   /** mu only (no derivatives), e.g. for output channels. */
   memoryForce(x: Float64Array, xo: number, mu: Float64Array): void {
     mu[0] = 0; mu[1] = 0; mu[2] = 0; mu[3] = 0; mu[4] = 0; mu[5] = 0;
@@ -573,4 +658,115 @@ export class RadiationMemory {
       mu[this.out[b]] += this.kind[b] === 1 ? this.c0[b] * x[o] : this.c0[b] * x[o] + this.c1[b] * x[o + 1];
     }
   }
+}
+
+// ------------------------------------------------------------------------------------------------
+// Carrying the memory over a change of the fit (a live draft change with the built-in database).
+
+/** Gaussian elimination with partial pivoting, M (n x n, row-major) x = b in place of b; false when singular. */
+function solveDense(M: Float64Array, b: Float64Array, n: number): boolean {
+  for (let k = 0; k < n; k++) {
+    let piv = k, best = Math.abs(M[k * n + k]);
+    for (let r = k + 1; r < n; r++) if (Math.abs(M[r * n + k]) > best) { best = Math.abs(M[r * n + k]); piv = r; }
+    if (!(best > 0)) return false;
+    if (piv !== k) {
+      for (let c = 0; c < n; c++) { const t = M[k * n + c]; M[k * n + c] = M[piv * n + c]; M[piv * n + c] = t; }
+      const t = b[k]; b[k] = b[piv]; b[piv] = t;
+    }
+    for (let r = k + 1; r < n; r++) {
+      const f = M[r * n + k] / M[k * n + k];
+      if (f === 0) continue;
+      for (let c = k; c < n; c++) M[r * n + c] -= f * M[k * n + c];
+      b[r] -= f * b[k];
+    }
+  }
+  for (let k = n - 1; k >= 0; k--) {
+    let s = b[k];
+    for (let c = k + 1; c < n; c++) s -= M[k * n + c] * b[c];
+    b[k] = s / M[k * n + k];
+  }
+  return b.every(Number.isFinite);
+}
+
+interface Block { readonly size: number; readonly A: Float64Array; readonly c: Float64Array }
+
+/**
+ * Solves A1^T X + X A2 = -c1^T c2 for X (p x q, row-major): the cross Gramian int_0^inf
+ * e^{A1^T t} c1^T c2 e^{A2 t} dt of two stable blocks.
+ */
+function crossGramian(b1: Block, b2: Block): Float64Array {
+  const p = b1.size, q = b2.size, n = p * q;
+  const M = new Float64Array(n * n), rhs = new Float64Array(n);
+  for (let r = 0; r < p; r++) for (let c = 0; c < q; c++) {
+    const row = r * q + c;
+    rhs[row] = -b1.c[r] * b2.c[c];
+    for (let m = 0; m < p; m++) M[row * n + m * q + c] += b1.A[m * p + r];
+    for (let m = 0; m < q; m++) M[row * n + r * q + m] += b2.A[m * q + c];
+  }
+  if (!solveDense(M, rhs, n)) rhs.fill(0);
+  return rhs;
+}
+
+/**
+ * New radiation states for a changed fit (same pairs, same order per pair), from the old states:
+ * per pair the states x' that reproduce the old memory force now (c' x' = c x) and, among those,
+ * minimise int_0^inf (free response of the new block - free response of the old)^2 dt (the
+ * observability and cross Gramians, Lyapunov and Sylvester equations of the modal blocks). So
+ * the memory force is continuous at the change and what the past motion left in it fades as it
+ * would have, under the new kernel. A pair whose fit did not change keeps its states exactly.
+ * Returns an error message when the structures differ. Set-up work (allocates).
+ */
+export function carryRadiationStates(from: RadiationMemory, x: ArrayLike<number>, xo: number, to: RadiationMemory, out: Float64Array, oo: number): string | null {
+  const a = from.pairBlocks(), b = to.pairBlocks();
+  if (a.length !== b.length || from.stateCount !== to.stateCount) return `the radiation fit changed from ${from.stateCount} to ${to.stateCount} states`;
+  for (let k = 0; k < a.length; k++) {
+    const pa = a[k], pb = b[k];
+    if (pa.i !== pb.i || pa.j !== pb.j || pa.size !== pb.size) return `the radiation fit changed structure at pair (${pa.i + 1}, ${pa.j + 1})`;
+  }
+  for (let k = 0; k < a.length; k++) {
+    const pa = a[k], pb = b[k], n = pb.size;
+    const xOld = new Float64Array(n);
+    for (let s = 0; s < n; s++) xOld[s] = x[xo + pa.offset + s];
+    if (sameBlocks(pa.blocks, pb.blocks)) { for (let s = 0; s < n; s++) out[oo + pb.offset + s] = xOld[s]; continue; }
+    // KKT system [W c'^T; c' 0] [x'; lambda] = [X x; c x], W and X assembled block by block.
+    const N = n + 1, M = new Float64Array(N * N), rhs = new Float64Array(N);
+    let ro = 0;
+    for (const bi of pb.blocks) {
+      let co = 0;
+      for (const bj of pb.blocks) {
+        const W = crossGramian(bi, bj);
+        for (let r = 0; r < bi.size; r++) for (let c = 0; c < bj.size; c++) M[(ro + r) * N + co + c] = W[r * bj.size + c];
+        co += bj.size;
+      }
+      co = 0;
+      for (const bj of pa.blocks) {
+        const X = crossGramian(bi, bj);
+        for (let r = 0; r < bi.size; r++) for (let c = 0; c < bj.size; c++) rhs[ro + r] += X[r * bj.size + c] * xOld[co + c];
+        co += bj.size;
+      }
+      ro += bi.size;
+    }
+    // A small ridge on W: directions the new output hardly sees get no large states.
+    let trace = 0;
+    for (let s = 0; s < n; s++) trace += M[s * N + s];
+    for (let s = 0; s < n; s++) M[s * N + s] += 1e-10 * (trace / n);
+    let muOld = 0, cs = 0;
+    for (const bj of pa.blocks) { for (let c = 0; c < bj.size; c++) muOld += bj.c[c] * xOld[cs + c]; cs += bj.size; }
+    cs = 0;
+    for (const bi of pb.blocks) { for (let c = 0; c < bi.size; c++) { M[(cs + c) * N + n] = bi.c[c]; M[n * N + cs + c] = bi.c[c]; } cs += bi.size; }
+    rhs[n] = muOld;
+    if (!solveDense(M, rhs, N)) return `the radiation states of pair (${pb.i + 1}, ${pb.j + 1}) could not be carried over`;
+    for (let s = 0; s < n; s++) out[oo + pb.offset + s] = rhs[s];
+  }
+  return null;
+}
+
+function sameBlocks(a: readonly Block[], b: readonly Block[]): boolean {
+  if (a.length !== b.length) return false;
+  for (let k = 0; k < a.length; k++) {
+    if (a[k].size !== b[k].size) return false;
+    for (let m = 0; m < a[k].A.length; m++) if (a[k].A[m] !== b[k].A[m]) return false;
+    for (let m = 0; m < a[k].c.length; m++) if (a[k].c[m] !== b[k].c[m]) return false;
+  }
+  return true;
 }

@@ -45,6 +45,12 @@ export interface BuildOptions {
   readonly equilibrium?: boolean;
   /** Edits the force-model list before the vessel model is made (a live rebuild keeps running models). */
   readonly adaptForceModels?: (models: ForceModel[]) => void;
+  /**
+   * The hydrodynamic model the running simulation uses (a live change or an event): a build whose
+   * model would differ (the built-in database's draft range left or re-entered) is refused, since
+   * the number of states would change.
+   */
+  readonly requireHydroModel?: HydroModelKind;
 }
 
 export type SectionBuilder = (
@@ -56,6 +62,8 @@ export interface BuiltSimulation {
   readonly particulars: BargeParticulars;
   readonly environment: Environment;
   readonly duration: number;
+  /** The hydrodynamic model in use: 'closed-form' also when "bem" fell back (draft outside the built-in range). */
+  readonly hydroModel: HydroModelKind;
   /** The static equilibrium pose the run started from, when asked for (m, rad). */
   readonly equilibrium: Float64Array | null;
   /** Human-readable summary of derived quantities (for CSV comments and the panel). */
@@ -91,14 +99,38 @@ export function particularsOf(v: ScenarioValues, env: Environment) {
   }, env);
 }
 
-/** The database for model 'bem': the imported one, else the built-in barge's at this draft. */
-function resolveDatabase(model: HydroModelKind, options: BuildOptions, draft: number): { db: HydroDatabase | null; issue?: ValidationIssue } {
-  if (options.hydro) return { db: options.hydro };
-  if (model !== 'bem') return { db: null };
-  if (!(draft >= BUILTIN_DRAFT_MIN_M && draft <= BUILTIN_DRAFT_MAX_M)) {
-    return { db: null, issue: { path: 'hydrodynamics.model', message: `hydrodynamics.model = "bem": the loading gives a draft of ${draft.toFixed(3)} m, outside the built-in barge database's ${BUILTIN_DRAFT_MIN_M}-${BUILTIN_DRAFT_MAX_M} m; change the loading, choose "closed-form" or import a database` } };
+/** True when the built-in barge database covers this draft (m). */
+function inBuiltinRange(draft: number): boolean {
+  return draft >= BUILTIN_DRAFT_MIN_M && draft <= BUILTIN_DRAFT_MAX_M;
+}
+
+/**
+ * The database for model 'bem': the imported one, else the built-in barge's at this draft. Outside
+ * the built-in range the closed-form model is used instead (db null, model 'closed-form') and a
+ * warning says so.
+ */
+function resolveDatabase(model: HydroModelKind, options: BuildOptions, draft: number): { db: HydroDatabase | null; model: HydroModelKind; warning?: ModelWarning } {
+  if (options.hydro) return { db: options.hydro, model: 'bem' };
+  if (model !== 'bem') return { db: null, model };
+  if (!inBuiltinRange(draft)) {
+    return {
+      db: null, model: 'closed-form',
+      warning: { code: 'hydro.builtin_draft_range', message: `hydrodynamics.model = "bem": the loading gives a draft of ${draft.toFixed(3)} m, outside the built-in barge database's ${BUILTIN_DRAFT_MIN_M}-${BUILTIN_DRAFT_MAX_M} m; the closed-form model is used instead (import a database or change the loading for BEM).` },
+    };
   }
-  return { db: builtinBargeDatabase(draft) };
+  return { db: builtinBargeDatabase(draft), model: 'bem' };
+}
+
+/**
+ * The hydrodynamic model a scenario's values give without building it: "bem" falls back to
+ * "closed-form" outside the built-in database's draft range (imported database: always "bem").
+ */
+export function effectiveHydroModel(v: ScenarioValues, hydro: HydroDatabase | null = null): HydroModelKind {
+  if (hydro) return 'bem';
+  const model = str(v, 'hydrodynamics.model') as HydroModelKind;
+  if (model !== 'bem') return model;
+  const derived = particularsOf(v, environmentOf(v));
+  return derived.ok && !inBuiltinRange(derived.value.draft) ? 'closed-form' : 'bem';
 }
 
 export function buildSimulation(scenario: ValidScenario, sectionBuilders: readonly SectionBuilder[] = [], options: BuildOptions = {}): BuildResult {
@@ -115,10 +147,17 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   const issues: ValidationIssue[] = [];
   const warnings: ModelWarning[] = [];
   // An imported database implies the BEM model: the file's body has no closed form.
-  const hydroModel: HydroModelKind = options.hydro ? 'bem' : (str(v, 'hydrodynamics.model') as HydroModelKind);
-  const resolved = resolveDatabase(hydroModel, options, p.draft);
-  if (resolved.issue) return { ok: false, issues: [resolved.issue] };
+  const requested: HydroModelKind = options.hydro ? 'bem' : (str(v, 'hydrodynamics.model') as HydroModelKind);
+  const resolved = resolveDatabase(requested, options, p.draft);
+  if (options.requireHydroModel && resolved.model !== options.requireHydroModel) {
+    const message = options.requireHydroModel === 'bem'
+      ? `the loading gives a draft of ${p.draft.toFixed(3)} m, outside the built-in barge BEM database's ${BUILTIN_DRAFT_MIN_M}-${BUILTIN_DRAFT_MAX_M} m; the run uses hydrodynamics.model = "bem" and a change cannot switch it to the closed-form model (the number of states changes): reset instead`
+      : `the loading gives a draft of ${p.draft.toFixed(3)} m, inside the built-in barge BEM database's ${BUILTIN_DRAFT_MIN_M}-${BUILTIN_DRAFT_MAX_M} m, but the run started outside it on the closed-form model; a change cannot switch it to "bem" (the number of states changes): reset instead`;
+    return { ok: false, issues: [{ path: 'hydrodynamics.model', message }] };
+  }
+  if (resolved.warning) warnings.push(resolved.warning);
   const db = resolved.db;
+  const hydroModel = resolved.model;
   const ctx: BuildContext = { hydroModel, database: db };
   const A = addedMassDiagonal(p, env, {
     heaveFactor: num(v, 'vessel.heave_added_mass_factor'),
@@ -232,7 +271,7 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   return {
     ok: true,
     value: {
-      simulation, particulars: p, environment: env, duration: num(v, 'simulation.duration_s'), equilibrium,
+      simulation, particulars: p, environment: env, duration: num(v, 'simulation.duration_s'), equilibrium, hydroModel,
       derived: {
         mass_kg: p.mass, draft_m: p.draft, KG_m: p.KG, GM_T_m: p.GM_T, GM_L_m: p.GM_L,
         free_surface_correction_m: p.freeSurfaceCorrection,

@@ -11,6 +11,9 @@
  *   finds its new equilibrium through the physics. The running wave model is cross-faded into the
  *   new one (waves/blend.ts) when the sea, the environment or the vessel changed; the new mooring
  *   system takes over the warm starts and parted lines of the old.
+ * - with the BEM model, the radiation memory's states are carried into the new fit (a draft change
+ *   with the built-in database: the same pairs and orders at every draft) so that the memory force
+ *   is continuous (hydro/radiationFit.ts carryRadiationStates).
  * - mooring.reconnect_lines: true reconnects the parted lines.
  */
 import { ETA, NU, type ForceModel } from '../forceModel.ts';
@@ -18,11 +21,14 @@ import { MooringSystem } from '../mooring/system.ts';
 import type { ScheduledChanges, Simulation } from '../simulation.ts';
 import { isWaveLayerModel, settled, WaveBlend } from '../waves/blend.ts';
 import { sincos } from '../detmath.ts';
-import { buildSimulation, type SectionBuilder } from './build.ts';
+import { buildSimulation, effectiveHydroModel, type SectionBuilder } from './build.ts';
+import type { HydroModelKind } from '../hydro/spec.ts';
 import { checkEventSet, type ScenarioEvent } from './events.ts';
 import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
 import type { ScenarioValues, ValidScenario } from './validate.ts';
 import type { HydroDatabase } from '../hydro/database.ts';
+import { carryRadiationStates } from '../hydro/radiationFit.ts';
+import { RADIATION } from '../vesselModel.ts';
 
 const DEG = Math.PI / 180;
 
@@ -56,11 +62,14 @@ export class LiveSchedule implements ScheduledChanges {
     private readonly hydro: HydroDatabase | null = null,
   ) {
     this.values = { ...scenario.values };
+    this.hydroModel = effectiveHydroModel(scenario.values, hydro);
     for (const e of events) this.pending.push({ t_s: e.t_s, set: { ...e.set } });
     this.updateNext();
   }
 
   readonly nextTime = Float64Array.of(Infinity);
+  /** The run's hydrodynamic model: a change may not switch it (the number of states would change). */
+  private readonly hydroModel: HydroModelKind;
 
   private updateNext(): void { this.nextTime[0] = this.pending.length > 0 ? this.pending[0].t_s : Infinity; }
 
@@ -83,8 +92,12 @@ export class LiveSchedule implements ScheduledChanges {
       let after: Record<string, number | string | boolean | null> = { ...this.values };
       for (const e of this.pending) after = { ...after, ...(e.set as Record<string, number | string | boolean | null>) };
       after = { ...after, ...r.values };
-      const built = buildSimulation({ values: after, freeform: this.scenario.freeform }, this.builders, { equilibrium: false, hydro: this.hydro });
-      if (!built.ok) return built.issues;
+      const built = buildSimulation({ values: after, freeform: this.scenario.freeform }, this.builders, { equilibrium: false, hydro: this.hydro, requireHydroModel: this.hydroModel });
+      if (!built.ok) {
+        // Name the change that the model check refuses (the draft follows from the loading fields).
+        const text = Object.entries(r.values).map(([p, v]) => `${p} = ${JSON.stringify(v)}`).join(', ');
+        return built.issues.map((i) => (i.path === 'hydrodynamics.model' ? { ...i, message: `${text}: ${i.message}` } : i));
+      }
     }
     let i = this.pending.length;
     while (i > 0 && this.pending[i - 1].t_s > t) i--;
@@ -146,7 +159,7 @@ export class LiveSchedule implements ScheduledChanges {
         }
       }
     };
-    const built = buildSimulation({ values: next, freeform: this.scenario.freeform }, this.builders, { equilibrium: false, adaptForceModels: adapt, hydro: this.hydro });
+    const built = buildSimulation({ values: next, freeform: this.scenario.freeform }, this.builders, { equilibrium: false, adaptForceModels: adapt, hydro: this.hydro, requireHydroModel: this.hydroModel });
     if (!built.ok) return built.issues.map((i) => i.message).join('; ');
     const model = built.value.simulation.model;
     // The body origin sits on the calm waterline at the draft: keep the keel where it is.
@@ -162,6 +175,12 @@ export class LiveSchedule implements ScheduledChanges {
       // Velocity of the new origin: v + omega x (0, 0, d).
       x[NU] += x[NU + 4] * d;
       x[NU + 1] -= x[NU + 3] * d;
+    }
+    // The radiation memory of a changed fit (the built-in database at a new draft: same pairs and
+    // orders) is carried over so that the memory force stays continuous (carryRadiationStates).
+    if (old.radiation && model.radiation && old.radiation !== model.radiation && model.stateSize === old.stateSize) {
+      const error = carryRadiationStates(old.radiation, x, RADIATION, model.radiation, x, RADIATION);
+      if (error !== null) return `${error}: reset instead`;
     }
     try {
       sim.replaceModel(model);

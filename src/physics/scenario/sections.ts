@@ -4,7 +4,7 @@
  */
 import { CORE_SPEC } from './coreSpec.ts';
 import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
-import { buildSimulation, environmentOf, num, particularsOf, type SectionBuilder } from './build.ts';
+import { buildSimulation, effectiveHydroModel, environmentOf, num, particularsOf, type SectionBuilder } from './build.ts';
 import { checkWork } from './limits.ts';
 import { MOTION_CHANNELS } from '../simulation.ts';
 import { WAVE_CHANNELS } from '../waves/waveLoads.ts';
@@ -126,7 +126,7 @@ const eventsSection: ScenarioSection = {
   spec: [],
   freeform: ['events'],
   crossCheck: (values, freeform) => validateEvents(freeform.events, values, freeform, PARAM_SECTIONS, findParam, (v) => {
-    const built = buildSimulation({ values: v, freeform }, SECTION_BUILDERS, { equilibrium: false });
+    const built = buildSimulation({ values: v, freeform }, SECTION_BUILDERS, { equilibrium: false, requireHydroModel: effectiveHydroModel(values) });
     return built.ok ? null : built.issues;
   }),
 };
