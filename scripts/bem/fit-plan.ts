@@ -1,8 +1,9 @@
 /**
  * Writes src/physics/hydro/builtin/barge_fit_plan.json: the radiation-fit structure (pairs and
  * order per pair) of the built-in barge database, one for every draft (issue 11: a live draft
- * change keeps the state layout). Rule (planRadiationOrders): per pair the order whose worst
- * min(R^2(A), R^2(B)) over the planning drafts (1.5-3.5 m every 0.125 m) is best.
+ * change keeps the state layout). Rule (planRadiationOrders): the pairs and orders of the free
+ * order search at the default draft (3 m), with each pair's worst R^2 over the planning drafts
+ * (1.5-3.5 m every 0.125 m) stated.
  * Run after a change of builtin/barge.json or of the fit: `npx tsx scripts/bem/fit-plan.ts`;
  * `--check` only compares with the committed file (exit 1 when it differs).
  * tests/hydro/fitPlan.test.ts checks the stored plan on a finer draft grid.
@@ -14,15 +15,19 @@ import { MAX_ORDER, R2_GOAL, R2_TARGET, planRadiationOrders } from '../../src/ph
 
 const path = fileURLToPath(new URL('../../src/physics/hydro/builtin/barge_fit_plan.json', import.meta.url));
 const STEP = 0.125;
+/** The default loading's draft: its fit stays what the free order search gives. */
+const REFERENCE_DRAFT_M = 3.0;
 const drafts: number[] = [];
 for (let d = BUILTIN_DRAFT_MIN_M; d <= BUILTIN_DRAFT_MAX_M + 1e-9; d += STEP) drafts.push(Math.round(d * 1000) / 1000);
 const t0 = performance.now();
 // Planned from the data alone (no stored plan in the way).
-const plan = planRadiationOrders(drafts.map((d) => ({ ...builtinBargeDatabase(d), radiationFitPlan: null })));
+const free = (d: number) => ({ ...builtinBargeDatabase(d), radiationFitPlan: null });
+const plan = planRadiationOrders(drafts.map(free), free(REFERENCE_DRAFT_M));
 const out = {
   provenance: {
     script: 'scripts/bem/fit-plan.ts',
-    rule: `per DOF pair the order (2-${MAX_ORDER}) whose worst min(R^2(A), R^2(B)) over the planning drafts is best (the lowest reaching ${R2_GOAL} at all, else the best worst case); acceptance ${R2_TARGET}`,
+    rule: `the pairs and orders of the free order search (R^2 goal ${R2_GOAL}, at most ${MAX_ORDER}) at the reference draft ${REFERENCE_DRAFT_M} m; worst_score: min(R^2(A), R^2(B)) over the planning drafts at that order (acceptance ${R2_TARGET})`,
+    reference_draft_m: REFERENCE_DRAFT_M,
     planning_drafts_m: drafts,
   },
   pairs: plan.pairs.map((p, k) => ({ i: p.i, j: p.j, order: p.order, worst_score: Number(plan.worstScore[k].toFixed(6)) })),

@@ -228,9 +228,8 @@ describe.each(MODELS)('event replay is bit for bit (%s)', (hydroModel) => {
     events: [
       { t_s: 4, set: { 'sea.regular.amplitude_m': 1 } },
       { t_s: 7.5, set: { 'initial.roll_deg': 6, 'damping.b44_N_m_s': 5e6 } },
-      // With the built-in database a new draft is a new database of another memory size (refused
-      // live): there the loading change is left out.
-      { t_s: 11, set: { ...(hydroModel === 'bem' ? {} : { 'vessel.fullness': 0.6 }), 'sea.direction_deg': 120 } },
+      // With the built-in database a new draft is a new fit of the same structure (memory carried over).
+      { t_s: 11, set: { 'vessel.fullness': 0.6, 'sea.direction_deg': 120 } },
       { t_s: 11, set: { 'mooring.radial_distance_m': 205 } },
     ],
   });

@@ -9,8 +9,8 @@
  * half circle); the box is port-starboard symmetric, so the other half is its mirror image and the
  * database returned covers the full circle every 15 deg.
  *
- * A and B are symmetrised ((X + X^T)/2, see symmetrise) and carry a fixed radiation-fit plan
- * (builtinFitPlan).
+ * The database carries a fixed radiation-fit plan (builtinFitPlan): the same state layout at
+ * every draft.
  *
  * Mass, inertia, centre of gravity and hydrostatic stiffness are NOT taken from here (null): the
  * file's use a placeholder KG; Seakeep's loading model gives them.
@@ -76,21 +76,6 @@ function lerp(a: readonly number[], b: readonly number[], t: number): Float64Arr
   return out;
 }
 
-/**
- * Each 6x6 block replaced by its symmetric part (X + X^T)/2, in place. At zero speed A and B are
- * symmetric (Green's theorem); the BEM's asymmetric part is solver error, largest in B15 against
- * B51 above 3.2 rad/s (spikes up to the size of the pair's peak, docs/hydrodynamics.md §3).
- */
-function symmetrise(flat: Float64Array): Float64Array {
-  for (let k = 0; k < flat.length; k += 36) {
-    for (let i = 0; i < 6; i++) for (let j = i + 1; j < 6; j++) {
-      const m = 0.5 * (flat[k + i * 6 + j] + flat[k + j * 6 + i]);
-      flat[k + i * 6 + j] = m; flat[k + j * 6 + i] = m;
-    }
-  }
-  return flat;
-}
-
 function split36(flat: Float64Array): Float64Array[] {
   const out: Float64Array[] = [];
   for (let k = 0; k < flat.length; k += 36) out.push(flat.slice(k, k + 36));
@@ -132,9 +117,9 @@ export function builtinBargeDatabase(draft_m: number): HydroDatabase {
     waterDepth_m: Infinity,
     rotationCentre_m: [0, 0, 0],
     omega,
-    addedMass: split36(symmetrise(lerp(base.added_mass, other.added_mass, t))),
-    radiationDamping: split36(symmetrise(lerp(base.radiation_damping, other.radiation_damping, t))),
-    addedMassInfinite: symmetrise(lerp(base.added_mass_infinite, other.added_mass_infinite, t)),
+    addedMass: split36(lerp(base.added_mass, other.added_mass, t)),
+    radiationDamping: split36(lerp(base.radiation_damping, other.radiation_damping, t)),
+    addedMassInfinite: lerp(base.added_mass_infinite, other.added_mass_infinite, t),
     excitationOmega: omega,
     headings: Float64Array.from(FILE.headings_deg, (h) => h * deg),
     excitationRe: lerp(base.excitation_re, other.excitation_re, t),

@@ -248,19 +248,48 @@ export function cosineTransformKernel(omega: ArrayLike<number>, B: ArrayLike<num
 // ------------------------------------------------------------------------------------------------
 // The fit.
 
-/** Old criterion (kept for now): B_ii at the last frequency still > 10 % of its peak. */
-function dampingTailWarnings(db: HydroDatabase): ModelWarning[] {
-  const last = db.omega.length - 1;
+/**
+ * hydro.damping_not_decaying: the data end before B_ii has clearly decayed, so the kernel is
+ * truncated there. Per diagonal DOF, from the medians of |B| over the top 30 % of the grid (two
+ * windows, [0.7, 0.85) and [0.85, 1] of the last frequency; medians so that an isolated spike
+ * does not decide), the local decay exponent p of B ~ omega^-p; it warns when B at the end is
+ * still over DAMPING_TAIL_NEGLIGIBLE of its peak and either p < 1 (not decaying like an
+ * integrable tail) or the last frequency is below DAMPING_TAIL_PEAK_RATIO times the peak's.
+ * A wall-sided hull's sway, surge and yaw damping decay only algebraically (B22 -> 4 rho g^2
+ * L / omega^3, the piston-wavemaker limit), so B(omega_max) being 20-50 % of the peak is
+ * physics, not truncation; the fit carries such a tail on with its own decay.
+ */
+export const DAMPING_TAIL_NEGLIGIBLE = 0.05;
+export const DAMPING_TAIL_PEAK_RATIO = 1.5;
+
+function median(v: number[]): number {
+  const s = v.slice().sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 ? s[m] : 0.5 * (s[m - 1] + s[m]);
+}
+
+export function dampingTailWarnings(db: HydroDatabase): ModelWarning[] {
+  const last = db.omega.length - 1, wN = db.omega[last];
   const notDecaying: string[] = [];
   for (let i = 0; i < 6; i++) {
-    let bmax = 0;
-    for (let k = 0; k <= last; k++) bmax = Math.max(bmax, Math.abs(db.radiationDamping[k][i * 7]));
-    if (bmax > 0 && Math.abs(db.radiationDamping[last][i * 7]) > 0.1 * bmax) {
-      notDecaying.push(`B${i + 1}${i + 1} ${(100 * Math.abs(db.radiationDamping[last][i * 7]) / bmax).toFixed(0)} %`);
+    let bmax = 0, wPeak = 0;
+    const lo: number[] = [], hi: number[] = [], wl: number[] = [], wh: number[] = [];
+    for (let k = 0; k <= last; k++) {
+      const b = Math.abs(db.radiationDamping[k][i * 7]), w = db.omega[k];
+      if (b > bmax) { bmax = b; wPeak = w; }
+      if (w >= 0.85 * wN) { hi.push(b); wh.push(w); } else if (w >= 0.7 * wN) { lo.push(b); wl.push(w); }
+    }
+    if (!(bmax > 0) || hi.length === 0) continue;
+    const bEnd = median(hi);
+    if (bEnd <= DAMPING_TAIL_NEGLIGIBLE * bmax) continue;
+    const w2 = median(wh), w1 = lo.length ? median(wl) : w2;
+    const p = lo.length && w2 > w1 ? Math.log(median(lo) / bEnd) / Math.log(w2 / w1) : 0;
+    if (!(p >= 1) || wN < DAMPING_TAIL_PEAK_RATIO * wPeak) {
+      notDecaying.push(`B${i + 1}${i + 1} ${(100 * bEnd / bmax).toFixed(0)} % of its peak at ${wPeak.toFixed(2)} rad/s, decay exponent ${Number.isFinite(p) ? p.toFixed(1) : 'n/a'}`);
     }
   }
   if (!notDecaying.length) return [];
-  return [{ code: 'hydro.damping_not_decaying', message: `${db.name}: at the last frequency ${db.omega[last].toFixed(2)} rad/s the damping is still a share of its peak (${notDecaying.join(', ')}): the radiation kernel is truncated.` }];
+  return [{ code: 'hydro.damping_not_decaying', message: `${db.name}: the damping has not decayed by the last frequency ${wN.toFixed(2)} rad/s (${notDecaying.join('; ')}; wanted: the last frequency at least ${DAMPING_TAIL_PEAK_RATIO} times the peak's and B falling at least as 1/omega there): the radiation kernel is truncated.` }];
 }
 
 interface PairData {
@@ -508,31 +537,26 @@ function fitAtOrder(d: PairData, n: number): Candidate | null {
 }
 
 /**
- * One fit structure for a family of databases (the built-in barge at its computed drafts): the
- * pairs significant in any of them, each at the order whose WORST score min(R^2(A), R^2(B)) over
- * the databases is best (the lowest order reaching R2_GOAL in all, else the best worst case).
- * Set-up/offline work: it fits every pair at every order in every database.
+ * One fit structure for a family of databases (the built-in barge at its planning drafts): the
+ * pairs and orders that the free search (fitRadiation without a plan) picks for the reference
+ * database `reference` (the default loading's draft, whose fit stays bit-identical), and each
+ * pair's worst score min(R^2(A), R^2(B)) over all the databases at that order. (Picking per pair
+ * the order best in the worst case instead was measured to move the time-domain beam-sea roll RAO
+ * at 2 rad/s, T = 3 m, 3.5 % off the frequency domain: those pointwise errors matter more than R^2.)
+ * Offline work.
  */
-export function planRadiationOrders(dbs: readonly HydroDatabase[]): RadiationFitPlan & { readonly worstScore: readonly number[] } {
+export function planRadiationOrders(dbs: readonly HydroDatabase[], reference: HydroDatabase): RadiationFitPlan & { readonly worstScore: readonly number[] } {
+  const ref = fitRadiation(reference, null);
+  const pairs = ref.pairs.map((p) => ({ i: p.i, j: p.j, order: p.order }));
   const sigs = dbs.map(significantPairs);
-  const keep = new Uint8Array(36);
-  for (const s of sigs) for (const p of s.fitted) keep[p.i * 6 + p.j] = 1;
-  const pairs: { i: number; j: number; order: number }[] = [];
-  const worstScore: number[] = [];
-  for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) {
-    if (!keep[i * 6 + j]) continue;
-    let bestOrder = 0, bestWorst = -Infinity;
-    for (let n = MIN_ORDER; n <= MAX_ORDER; n++) {
-      let worst = Infinity;
-      for (const s of sigs) {
-        const c = fitAtOrder(s.data[i * 6 + j], n);
-        worst = Math.min(worst, c ? c.score : -Infinity);
-      }
-      if (worst > bestWorst + 1e-9) { bestWorst = worst; bestOrder = n; }
-      if (worst >= R2_GOAL) break;
+  const worstScore = pairs.map((p) => {
+    let worst = Infinity;
+    for (const s of sigs) {
+      const c = fitAtOrder(s.data[p.i * 6 + p.j], p.order);
+      worst = Math.min(worst, c ? c.score : -Infinity);
     }
-    if (bestOrder > 0) { pairs.push({ i, j, order: bestOrder }); worstScore.push(bestWorst); }
-  }
+    return worst;
+  });
   return { pairs, worstScore };
 }
 
