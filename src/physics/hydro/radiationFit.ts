@@ -23,7 +23,7 @@
  */
 import type { ModelWarning } from '../forceModel.ts';
 import type { HydroDatabase, RadiationFitPlan } from './database.ts';
-import { cos, exp, sin } from '../detmath.ts';
+import { cos, exp, log, sin } from '../detmath.ts';
 
 export const R2_TARGET = 0.99;
 export const R2_GOAL = 0.9999;
@@ -283,7 +283,7 @@ export function dampingTailWarnings(db: HydroDatabase): ModelWarning[] {
     const bEnd = median(hi);
     if (bEnd <= DAMPING_TAIL_NEGLIGIBLE * bmax) continue;
     const w2 = median(wh), w1 = lo.length ? median(wl) : w2;
-    const p = lo.length && w2 > w1 ? Math.log(median(lo) / bEnd) / Math.log(w2 / w1) : 0;
+    const p = lo.length && w2 > w1 ? log(median(lo) / bEnd) / log(w2 / w1) : 0;
     if (!(p >= 1) || wN < DAMPING_TAIL_PEAK_RATIO * wPeak) {
       notDecaying.push(`B${i + 1}${i + 1} ${(100 * bEnd / bmax).toFixed(0)} % of its peak at ${wPeak.toFixed(2)} rad/s, decay exponent ${Number.isFinite(p) ? p.toFixed(1) : 'n/a'}`);
     }
