@@ -87,6 +87,7 @@ describe('drafts outside the built-in database (1.5-3.5 m) with model "bem"', ()
     if (!p.ok) throw new Error('invalid');
     const issues = p.value.schedule.add(5, { 'vessel.fullness': 0.7 });
     expect(issues.length).toBe(1);
+    expect(issues[0].path).toBe('vessel.fullness');
     expect(issues[0].message).toMatch(/^vessel\.fullness = 0\.7: the loading gives a draft of 3\.570 m, outside the built-in barge BEM database's 1\.5-3\.5 m; .*reset instead/);
     expect(p.value.schedule.queued.length).toBe(0);
     // The other way: a run that fell back may not switch to "bem" either.

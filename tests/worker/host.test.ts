@@ -251,6 +251,30 @@ describe('SimHost', () => {
     expect(firstDiff === -1 ? null : { t: rows[firstDiff][0], events, cols: rows[firstDiff].flatMap((v, j) => (Object.is(v, replay[firstDiff][j]) ? [] : [[j, v, replay[firstDiff][j]]])) }).toBeNull();
   });
 
+  it('bem: a live loading edit to a draft outside the built-in database is refused with the field, value and range; one inside is applied', () => {
+    const h = harness();
+    h.send({ type: 'load', epoch: 1, scenario: calm({ hydrodynamics: { model: 'bem' } }) });
+    const info = (h.out[0] as Extract<FromWorker, { type: 'loaded' }>).info;
+    const next = JSON.parse(JSON.stringify(info.scenario));
+    next.vessel.fullness = 0.7;
+    h.send({ type: 'live', epoch: 1, scenario: next });
+    const reply = h.out[h.out.length - 1];
+    expect(reply.type).toBe('live-rejected');
+    if (reply.type === 'live-rejected') {
+      expect(reply.issues[0].path).toBe('vessel.fullness');
+      expect(reply.issues[0].message).toMatch(/^vessel\.fullness = 0\.7: the loading gives a draft of 3\.570 m, outside the built-in barge BEM database's 1\.5-3\.5 m/);
+    }
+    next.vessel.fullness = 0.6;
+    h.send({ type: 'live', epoch: 1, scenario: next });
+    const ok = [...h.out].reverse().find((m) => m.type === 'live-applied');
+    expect(ok?.type === 'live-applied' && ok.applied).toEqual(['vessel.fullness']);
+    // The run goes on through the change (the memory carried over), no failure.
+    h.send({ type: 'play', epoch: 1, from: 0, speed: 4 });
+    h.run(2000);
+    expect(h.rows(1).length).toBeGreaterThan(10);
+    expect(h.out.some((m) => m.type === 'failed')).toBe(false);
+  });
+
   it('refuses a live edit that the rebuild would fail on, and leaves the run untouched', () => {
     const h = harness();
     h.send({ type: 'load', epoch: 1, scenario: calm() });

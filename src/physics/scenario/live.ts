@@ -96,7 +96,9 @@ export class LiveSchedule implements ScheduledChanges {
       if (!built.ok) {
         // Name the change that the model check refuses (the draft follows from the loading fields).
         const text = Object.entries(r.values).map(([p, v]) => `${p} = ${JSON.stringify(v)}`).join(', ');
-        return built.issues.map((i) => (i.path === 'hydrodynamics.model' ? { ...i, message: `${text}: ${i.message}` } : i));
+        // Shown at the edited field (the page's panel), not at hydrodynamics.model.
+        const field = Object.keys(r.values)[0];
+        return built.issues.map((i) => (i.path === 'hydrodynamics.model' ? { path: field, message: `${text}: ${i.message}` } : i));
       }
     }
     let i = this.pending.length;
