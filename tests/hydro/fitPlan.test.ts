@@ -19,24 +19,19 @@ describe('fixed radiation-fit structure of the built-in database', () => {
     expect(ref).toEqual(free);
   });
 
-  it('every draft on a 0.05 m grid over 1.5-3.5 m has the same pairs, orders and states; R^2 >= 0.99 except the (1,5) pair', () => {
+  it('every draft on a 0.05 m grid over 1.5-3.5 m has the same pairs, orders and states, stable poles and R^2 >= 0.99 for A and B', () => {
     expect(plan.pairs.every((p) => p.order <= MAX_ORDER)).toBe(true);
-    const worst15: number[] = [];
     for (let d = BUILTIN_DRAFT_MIN_M; d <= BUILTIN_DRAFT_MAX_M + 1e-9; d += 0.05) {
       const f = fitRadiation(builtinBargeDatabase(Math.min(d, BUILTIN_DRAFT_MAX_M)));
       expect(structure(f.pairs), `draft ${d}`).toBe(structure(ref.pairs));
       expect(f.stateCount).toBe(ref.stateCount);
-      expect(f.warnings.some((w) => w.code === 'hydro.fit_failed')).toBe(false);
+      expect(f.warnings.filter((w) => w.code.startsWith('hydro.fit'))).toEqual([]);
       for (const p of f.pairs) {
         for (const r of p.realPoles) expect(r).toBeLessThan(0);
         for (const c of p.complexPoles) expect(c.re).toBeLessThan(0);
-        if (p.i === 0 && p.j === 4) { worst15.push(Math.min(p.r2A, p.r2B)); continue; }
         expect(Math.min(p.r2A, p.r2B), `pair ${p.i + 1}${p.j + 1} at ${d.toFixed(2)} m`).toBeGreaterThanOrEqual(R2_TARGET);
       }
     }
-    // B15 carries the solver's spikes above 3.2 rad/s (docs/hydrodynamics.md §3): its fit is
-    // weaker (the free search too), and warned about where below R2_TARGET.
-    expect(Math.min(...worst15)).toBeGreaterThan(0.9);
   });
 });
 

@@ -117,13 +117,17 @@ describe('the same solve through every format', () => {
   it('the built-in data (same mesh, JSON with 6 significant digits) agree with the NetCDF4 reader at T = 3 m to 1e-5', async () => {
     const a = await nc4();
     const b = builtinBargeDatabase(3.0);
+    const b51Max = Math.max(...a.radiationDamping.map((m) => Math.abs(m[24])));
     const dofMax = [0, 1, 2, 3, 4, 5].map((d) => Math.max(...Array.from(a.excitationRe).map((re, i) => (i % 6 === d ? Math.hypot(re, a.excitationIm[i]) : 0))));
     a.omega.forEach((w, k) => {
       const j = Array.from(b.omega).findIndex((x) => Math.abs(x - w) < 1e-9);
       expect(j).toBeGreaterThanOrEqual(0);
-      for (const p of [0, 7, 14, 21, 28, 35, 4, 9]) {
+      for (const p of [0, 7, 14, 21, 28, 35, 24, 9]) {
         expectRel(b.addedMass[j][p], a.addedMass[k][p], 1e-5, Math.abs(a.addedMass[k][Math.floor(p / 6) * 7]), `A[${w}][${p}]`);
       }
+      // builtin.ts takes the surge-pitch (1,5) entry from the (5,1) one (reciprocity; B15 is the poor one).
+      expectRel(b.addedMass[j][4], a.addedMass[k][24], 1e-5, Math.abs(a.addedMass[k][0]), `A[${w}][4] = A51`);
+      expectRel(b.radiationDamping[j][4], a.radiationDamping[k][24], 1e-5, b51Max, `B[${w}][4] = B51`);
       for (const beta of [0, 180, 225, 270, 315]) {
         for (let d = 0; d < 6; d++) {
           const xa = X(a, k, ih(a, beta), d), xb = X(b, j, ih(b, beta), d);

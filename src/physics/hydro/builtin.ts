@@ -9,8 +9,8 @@
  * half circle); the box is port-starboard symmetric, so the other half is its mirror image and the
  * database returned covers the full circle every 15 deg.
  *
- * The database carries a fixed radiation-fit plan (builtinFitPlan): the same state layout at
- * every draft.
+ * The (1,5) entries of A, B and A_inf take the (5,1) ones (surgePitchReciprocity). The database
+ * carries a fixed radiation-fit plan (builtinFitPlan): the same state layout at every draft.
  *
  * Mass, inertia, centre of gravity and hydrostatic stiffness are NOT taken from here (null): the
  * file's use a placeholder KG; Seakeep's loading model gives them.
@@ -76,6 +76,17 @@ function lerp(a: readonly number[], b: readonly number[], t: number): Float64Arr
   return out;
 }
 
+/**
+ * Reciprocity for the surge-pitch pair, in place: A15 = A51 and B15 = B51 at zero speed (Green's
+ * theorem), and the solver's (1,5) entries are the poor ones: B15 has spikes up to the size of the
+ * pair's peak above 3.2 rad/s and differs from B51 by 7-9 % of the peak below it, while B51 is
+ * smooth (docs/hydrodynamics.md §3). So the (1,5) entry takes the (5,1) one.
+ */
+function surgePitchReciprocity(flat: Float64Array): Float64Array {
+  for (let k = 0; k < flat.length; k += 36) flat[k + 0 * 6 + 4] = flat[k + 4 * 6 + 0];
+  return flat;
+}
+
 function split36(flat: Float64Array): Float64Array[] {
   const out: Float64Array[] = [];
   for (let k = 0; k < flat.length; k += 36) out.push(flat.slice(k, k + 36));
@@ -117,9 +128,9 @@ export function builtinBargeDatabase(draft_m: number): HydroDatabase {
     waterDepth_m: Infinity,
     rotationCentre_m: [0, 0, 0],
     omega,
-    addedMass: split36(lerp(base.added_mass, other.added_mass, t)),
-    radiationDamping: split36(lerp(base.radiation_damping, other.radiation_damping, t)),
-    addedMassInfinite: lerp(base.added_mass_infinite, other.added_mass_infinite, t),
+    addedMass: split36(surgePitchReciprocity(lerp(base.added_mass, other.added_mass, t))),
+    radiationDamping: split36(surgePitchReciprocity(lerp(base.radiation_damping, other.radiation_damping, t))),
+    addedMassInfinite: surgePitchReciprocity(lerp(base.added_mass_infinite, other.added_mass_infinite, t)),
     excitationOmega: omega,
     headings: Float64Array.from(FILE.headings_deg, (h) => h * deg),
     excitationRe: lerp(base.excitation_re, other.excitation_re, t),
