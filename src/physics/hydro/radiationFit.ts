@@ -74,28 +74,31 @@ export function fitSummary(fit: RadiationFit): { pairs: { i: number; j: number; 
 // ------------------------------------------------------------------------------------------------
 // Small numerical helpers (set-up only).
 
-/** Least squares min |W x - y| by Householder QR (m >= n). Returns null when rank deficient. */
-function leastSquares(Wm: Float64Array[], y: Float64Array, n: number): Float64Array | null {
-  const m = y.length;
-  const A = Wm.map((r) => Float64Array.from(r));
-  const b = Float64Array.from(y);
+/**
+ * Least squares min |W x - y| by Householder QR (m >= n). W is m x n row-major in a flat array;
+ * W and y are overwritten (callers pass fresh scratch). Returns null when rank deficient.
+ * (Flat storage and one reflector buffer: the same arithmetic, in the same order, as the former
+ * array-of-rows version, so the fits are bit-identical; it was 1/4 of the fit time in GC.)
+ */
+function leastSquares(A: Float64Array, b: Float64Array, n: number): Float64Array | null {
+  const m = b.length;
+  const v = new Float64Array(m);
   for (let k = 0; k < n; k++) {
     let norm = 0;
-    for (let r = k; r < m; r++) norm += A[r][k] * A[r][k];
+    for (let r = k; r < m; r++) norm += A[r * n + k] * A[r * n + k];
     norm = Math.sqrt(norm);
     if (norm === 0) return null;
-    const alpha = A[k][k] > 0 ? -norm : norm;
-    const v = new Float64Array(m);
-    for (let r = k; r < m; r++) v[r] = A[r][k];
+    const alpha = A[k * n + k] > 0 ? -norm : norm;
+    for (let r = k; r < m; r++) v[r] = A[r * n + k];
     v[k] -= alpha;
     let vv = 0;
     for (let r = k; r < m; r++) vv += v[r] * v[r];
     if (vv === 0) continue;
     for (let c = k; c < n; c++) {
       let s = 0;
-      for (let r = k; r < m; r++) s += v[r] * A[r][c];
+      for (let r = k; r < m; r++) s += v[r] * A[r * n + c];
       const f = (2 * s) / vv;
-      for (let r = k; r < m; r++) A[r][c] -= f * v[r];
+      for (let r = k; r < m; r++) A[r * n + c] -= f * v[r];
     }
     let s = 0;
     for (let r = k; r < m; r++) s += v[r] * b[r];
@@ -104,12 +107,12 @@ function leastSquares(Wm: Float64Array[], y: Float64Array, n: number): Float64Ar
   }
   const x = new Float64Array(n);
   let dmax = 0;
-  for (let k = 0; k < n; k++) dmax = Math.max(dmax, Math.abs(A[k][k]));
+  for (let k = 0; k < n; k++) dmax = Math.max(dmax, Math.abs(A[k * n + k]));
   for (let k = n - 1; k >= 0; k--) {
-    if (!(Math.abs(A[k][k]) > 1e-13 * dmax)) return null;
+    if (!(Math.abs(A[k * n + k]) > 1e-13 * dmax)) return null;
     let s = b[k];
-    for (let c = k + 1; c < n; c++) s -= A[k][c] * x[c];
-    x[k] = s / A[k][k];
+    for (let c = k + 1; c < n; c++) s -= A[k * n + c] * x[c];
+    x[k] = s / A[k * n + k];
   }
   return x.every(Number.isFinite) ? x : null;
 }
@@ -325,9 +328,9 @@ function fitDenominator(d: PairData, n: number, w0: number, scale: number, wB: n
   const N = d.omega.length;
   const unknowns = (n - 1) + n; // p_1..p_{n-1}, q_0..q_{n-1}
   let q: Float64Array | null = null;
+  const powR = new Float64Array(n + 1), powI = new Float64Array(n + 1);
   for (let iter = 0; iter < SK_ITERATIONS; iter++) {
-    const rows: Float64Array[] = [];
-    const rhs: number[] = [];
+    const W = new Float64Array(2 * N * unknowns), rhs = new Float64Array(2 * N);
     for (let k = 0; k < N; k++) {
       const w = d.omega[k] / w0;
       const Kr = d.B[k] / scale, Ki = (d.omega[k] * (d.A[k] - d.Ainf)) / scale;
@@ -342,24 +345,21 @@ function fitDenominator(d: PairData, n: number, w0: number, scale: number, wB: n
         }
         weight = 1 / Math.max(Math.sqrt(qr * qr + qi * qi), 1e-300);
       }
-      const rowR = new Float64Array(unknowns), rowI = new Float64Array(unknowns);
+      const oR = 2 * k * unknowns, oI = oR + unknowns;
       // powers of i w
       let pr = 1, pi = 0;
-      const powR = new Float64Array(n + 1), powI = new Float64Array(n + 1);
       for (let m = 0; m <= n; m++) { powR[m] = pr; powI[m] = pi; const t = -pi * w; pi = pr * w; pr = t; }
-      for (let m = 1; m <= n - 1; m++) { rowR[m - 1] = powR[m]; rowI[m - 1] = powI[m]; }
+      const fR = weight * wB, fI = (weight * wA) / Math.max(w, 1e-6);
+      for (let m = 1; m <= n - 1; m++) { W[oR + m - 1] = powR[m] * fR; W[oI + m - 1] = powI[m] * fI; }
       for (let m = 0; m < n; m++) {
         // - K (i w)^m
-        rowR[n - 1 + m] = -(Kr * powR[m] - Ki * powI[m]);
-        rowI[n - 1 + m] = -(Kr * powI[m] + Ki * powR[m]);
+        W[oR + n - 1 + m] = -(Kr * powR[m] - Ki * powI[m]) * fR;
+        W[oI + n - 1 + m] = -(Kr * powI[m] + Ki * powR[m]) * fI;
       }
       const yR = Kr * powR[n] - Ki * powI[n], yI = Kr * powI[n] + Ki * powR[n];
-      const fR = weight * wB, fI = (weight * wA) / Math.max(w, 1e-6);
-      for (let c = 0; c < unknowns; c++) { rowR[c] *= fR; rowI[c] *= fI; }
-      rows.push(rowR, rowI);
-      rhs.push(yR * fR, yI * fI);
+      rhs[2 * k] = yR * fR; rhs[2 * k + 1] = yI * fI;
     }
-    const x = leastSquares(rows, Float64Array.from(rhs), unknowns);
+    const x = leastSquares(W, rhs, unknowns);
     if (!x) return q;
     q = x.slice(n - 1);
   }
@@ -371,8 +371,6 @@ function fitResidues(d: PairData, real: number[], cplx: { re: number; im: number
   const N = d.omega.length;
   const nr = real.length, nc = cplx.length;
   const unknowns = nr + 2 * nc;
-  const rows: Float64Array[] = [];
-  const rhs: number[] = [];
   const basis = (w: number, outR: Float64Array, outI: Float64Array) => {
     for (let m = 0; m < nr; m++) {
       const p = real[m], den = p * p + w * w;
@@ -388,23 +386,20 @@ function fitResidues(d: PairData, real: number[], cplx: { re: number; im: number
     }
   };
   const bR = new Float64Array(unknowns), bI = new Float64Array(unknowns);
+  const W = new Float64Array((2 * N + 1) * unknowns), rhs = new Float64Array(2 * N + 1);
   for (let k = 0; k < N; k++) {
     const w = d.omega[k];
     basis(w, bR, bI);
     const fR = wB, fI = wA / w;
-    const rowR = new Float64Array(unknowns), rowI = new Float64Array(unknowns);
-    for (let c = 0; c < unknowns; c++) { rowR[c] = bR[c] * fR; rowI[c] = bI[c] * fI; }
-    rows.push(rowR, rowI);
-    rhs.push((d.B[k] / scale) * fR, ((w * (d.A[k] - d.Ainf)) / scale) * fI);
+    const oR = 2 * k * unknowns, oI = oR + unknowns;
+    for (let c = 0; c < unknowns; c++) { W[oR + c] = bR[c] * fR; W[oI + c] = bI[c] * fI; }
+    rhs[2 * k] = (d.B[k] / scale) * fR; rhs[2 * k + 1] = ((w * (d.A[k] - d.Ainf)) / scale) * fI;
   }
   // K(0) = 0, weighted like many frequencies.
   basis(0, bR, bI);
   const big = 100 * Math.sqrt(N) * Math.max(wB, wA / d.omega[0]);
-  const row0 = new Float64Array(unknowns);
-  for (let c = 0; c < unknowns; c++) row0[c] = bR[c] * big;
-  rows.push(row0);
-  rhs.push(0);
-  const x = leastSquares(rows, Float64Array.from(rhs), unknowns);
+  for (let c = 0; c < unknowns; c++) W[2 * N * unknowns + c] = bR[c] * big;
+  const x = leastSquares(W, rhs, unknowns);
   if (!x) return null;
   const realResidues: number[] = [];
   for (let m = 0; m < nr; m++) realResidues.push(x[m] * scale);
