@@ -7,6 +7,8 @@
 import { describe, expect, it } from 'vitest';
 import { prepareScenario, runToCsv } from '../../src/physics/run.ts';
 import { RADIATION } from '../../src/physics/vesselModel.ts';
+import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
+import { syntheticDatabase } from './synthetic.ts';
 
 type Scenario = Record<string, unknown>;
 const BEM = { hydrodynamics: { model: 'bem' } };
@@ -17,8 +19,8 @@ const beam: Scenario = {
   simulation: { duration_s: 300 },
 };
 
-function run(s: Scenario, onChange?: (before: Float64Array, after: Float64Array) => void): number[][] {
-  const p = prepareScenario(s);
+function run(s: Scenario, onChange?: (before: Float64Array, after: Float64Array) => void, hydro: HydroDatabase | null = null): number[][] {
+  const p = prepareScenario(s, { hydro });
   if (!p.ok) throw new Error(p.issues.map((i) => i.message).join('; '));
   const sim = p.value.built.simulation;
   const sch = sim.scheduledChanges;
@@ -60,6 +62,18 @@ describe('live draft change with the built-in BEM database', () => {
       const a = amplitude(changed, j, 258, 300), b = amplitude(fresh, j, 258, 300);
       expect(Math.abs(a / b - 1), `column ${j}`).toBeLessThan(0.005);
     }
+  });
+});
+
+describe('live loading change with an imported (single-draft) database', () => {
+  it('the fit does not change, so the radiation states and the memory force are kept bit for bit', () => {
+    let same = false, scale = 0;
+    run({ ...beam, simulation: { duration_s: 40 }, events: [{ t_s: 20, set: { 'vessel.fullness': 0.6 } }] }, (b, a) => {
+      scale = Math.max(...b.map(Math.abs));
+      same = b.every((v, i) => Object.is(v, a[i]));
+    }, syntheticDatabase());
+    expect(scale).toBeGreaterThan(0);
+    expect(same).toBe(true);
   });
 });
 
