@@ -1,7 +1,7 @@
 /* eslint-disable @typescript-eslint/no-explicit-any -- scenario JSON edited in place */
 /** The worker's host, driven from Node with a fake clock and timer (no Web Worker needed). */
 import { describe, expect, it } from 'vitest';
-import { prepareScenario, runToCsv } from '../../src/physics/run.ts';
+import { prepareScenario, runCsv, runToCsv } from '../../src/physics/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { findParam } from '../../src/physics/scenario/sections.ts';
 import { SPARE_BUFFERS, SimHost, TICK_MS } from '../../src/worker/host.ts';
@@ -251,6 +251,30 @@ describe('SimHost', () => {
     expect(firstDiff === -1 ? null : { t: rows[firstDiff][0], events, cols: rows[firstDiff].flatMap((v, j) => (Object.is(v, replay[firstDiff][j]) ? [] : [[j, v, replay[firstDiff][j]]])) }).toBeNull();
   });
 
+  it('bem: a live loading edit to a draft outside the built-in database is refused with the field, value and range; one inside is applied', () => {
+    const h = harness();
+    h.send({ type: 'load', epoch: 1, scenario: calm({ hydrodynamics: { model: 'bem' } }) });
+    const info = (h.out[0] as Extract<FromWorker, { type: 'loaded' }>).info;
+    const next = JSON.parse(JSON.stringify(info.scenario));
+    next.vessel.fullness = 0.7;
+    h.send({ type: 'live', epoch: 1, scenario: next });
+    const reply = h.out[h.out.length - 1];
+    expect(reply.type).toBe('live-rejected');
+    if (reply.type === 'live-rejected') {
+      expect(reply.issues[0].path).toBe('vessel.fullness');
+      expect(reply.issues[0].message).toMatch(/^vessel\.fullness = 0\.7: the loading gives a draft of 3\.570 m, outside the built-in barge BEM database's 1\.5-3\.5 m/);
+    }
+    next.vessel.fullness = 0.6;
+    h.send({ type: 'live', epoch: 1, scenario: next });
+    const ok = [...h.out].reverse().find((m) => m.type === 'live-applied');
+    expect(ok?.type === 'live-applied' && ok.applied).toEqual(['vessel.fullness']);
+    // The run goes on through the change (the memory carried over), no failure.
+    h.send({ type: 'play', epoch: 1, from: 0, speed: 4 });
+    h.run(2000);
+    expect(h.rows(1).length).toBeGreaterThan(10);
+    expect(h.out.some((m) => m.type === 'failed')).toBe(false);
+  });
+
   it('refuses a live edit that the rebuild would fail on, and leaves the run untouched', () => {
     const h = harness();
     h.send({ type: 'load', epoch: 1, scenario: calm() });
@@ -293,6 +317,12 @@ describe('SimHost', () => {
     let ref = '';
     runToCsv(p.value, 'simulate seakeep-scenario.json --duration 3.5', (c) => { ref += c; }, 3.5);
     expect(m.text).toBe(ref);
+    // The CLI's path: rows as bytes (writeShortest), the same characters.
+    const p2 = prepareScenario(s);
+    if (!p2.ok) throw new Error('bad');
+    let cli = '';
+    runCsv(p2.value, 'simulate seakeep-scenario.json --duration 3.5', (c) => { cli += c; }, { duration: 3.5, writeRows: (b) => { cli += Buffer.from(b).toString('latin1'); } });
+    expect(m.text).toBe(cli);
     expect(m.failure).toBeNull();
   });
 
