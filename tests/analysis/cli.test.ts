@@ -13,7 +13,7 @@ const dataLines = (s: string) => s.split('\n').filter((l) => l && !l.startsWith(
 
 describe('npm run simulate -- decay | rao | mooring-curve', () => {
   it('decay --preset free-heave writes a one-row CSV with simulated and linear periods', () => {
-    const r = run(['decay', '--preset', 'free-heave']);
+    const r = run(['decay', '--preset', 'free-heave', '--set', 'hydrodynamics.model=closed-form']);
     expect(r.code).toBe(EXIT_OK);
     const [header, row] = dataLines(r.out);
     const h = header.split(','), v = row.split(',');

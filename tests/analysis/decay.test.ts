@@ -12,7 +12,7 @@ import { expectRel } from '../helpers/tolerance.ts';
 describe('free decay against linear theory', () => {
   for (const [preset, dof] of [['free-heave', 'heave'], ['free-roll', 'roll'], ['free-pitch', 'pitch']] as const) {
     it(`${preset}: period within 0.5 % and damping ratio within 5 % of the damped linear mode`, () => {
-      const r = runDecayAnalysis(presetScenario(preset));
+      const r = runDecayAnalysis({ ...presetScenario(preset), hydrodynamics: { model: 'closed-form' } });
       expect(r.ok).toBe(true);
       if (!r.ok) return;
       const d = r.value;

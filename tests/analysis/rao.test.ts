@@ -15,9 +15,9 @@ const BASE = { damping: { roll_damping_ratio: 0.05 } };
 const floorOf = (j: number) => (j >= 3 ? 0.01 * Math.PI / 180 : 1e-3);
 
 describe('RAO: time domain against the frequency domain of the same model', () => {
-  for (const [heading, omega, dofs] of [[180, 0.5, [0, 2, 4]], [180, 1.1, [0, 2, 4]], [90, 0.8, [1, 2, 3]], [90, 1.3, [1, 2, 3]]] as const) {
-    it(`heading ${heading} deg, omega ${omega} rad/s: within 2 % and 2 deg`, () => {
-      const r = runRaoCase(BASE, heading, omega);
+  for (const model of ['bem', 'closed-form'] as const) for (const [heading, omega, dofs] of [[180, 0.5, [0, 2, 4]], [180, 1.1, [0, 2, 4]], [90, 0.8, [1, 2, 3]], [90, 1.3, [1, 2, 3]]] as const) {
+    it(`${model}: heading ${heading} deg, omega ${omega} rad/s: within 2 % and 2 deg`, () => {
+      const r = runRaoCase({ ...BASE, hydrodynamics: { model } }, heading, omega);
       expect(r.ok).toBe(true);
       if (!r.ok) return;
       const v = r.value;
@@ -37,8 +37,10 @@ describe('RAO: time domain against the frequency domain of the same model', () =
     });
   }
 
-  it('long waves: heave follows the surface (RAO -> -1, z down) and pitch the wave slope', () => {
-    const r = runRaoCase(BASE, 180, 0.3);
+  // bem in deep water, the built-in database's depth: in the default 40 m this wave feels the
+  // bottom (kh = 0.65), which the deep-water excitation does not know (warning hydro.depth_mismatch).
+  for (const [model, environment] of [['closed-form', {}], ['bem', { water_depth_m: 10000 }]] as const) it(`long waves (${model}): heave follows the surface (RAO -> -1, z down) and pitch the wave slope`, () => {
+    const r = runRaoCase({ ...BASE, hydrodynamics: { model }, environment }, 180, 0.3);
     expect(r.ok).toBe(true);
     if (!r.ok) return;
     const h = amplitudePhase(r.value.timeDomain, 2);

@@ -31,7 +31,13 @@ async function bytesPerStep(scenario: unknown, steps: number): Promise<{ perStep
   const copy = new Float64Array(sim.channels.length);
   const onRow = (row: Float64Array) => { copy.set(row); };
   // Warm-up: TurboFan optimises the loop (and the ramp of the sea is over for part of it).
-  while (sim.stats.accepted < 6000) sim.advance(sim.time + 5, onRow);
+  let mark = { t: 0, n: 0 };
+  while (sim.stats.accepted < 6000) {
+    if (sim.stats.accepted < 5000) mark = { t: sim.time, n: sim.stats.accepted };
+    sim.advance(sim.time + 5, onRow);
+  }
+  // The window's length from the recent step size (steps lengthen as a free decay dies out).
+  const recentStep = (sim.time - mark.t) / (sim.stats.accepted - mark.n);
   // The measurement's own overhead (two reads of the heap statistics), from an empty window.
   const base0 = newSpaceUsed(), base1 = newSpaceUsed();
   const overhead = Math.max(0, base1 - base0);
@@ -44,7 +50,7 @@ async function bytesPerStep(scenario: unknown, steps: number): Promise<{ perStep
     const s0 = sim.stats.accepted;
     const h0 = newSpaceUsed();
     // One advance call for the whole window (a call's own number argument is boxed once).
-    sim.advance(sim.time + steps * (sim.time / sim.stats.accepted), onRow);
+    sim.advance(sim.time + steps * recentStep, onRow);
     const h1 = newSpaceUsed();
     const n = sim.stats.accepted - s0;
     await settle();
@@ -64,6 +70,9 @@ async function bytesPerStep(scenario: unknown, steps: number): Promise<{ perStep
 const CASES: [string, unknown, number?][] = [
   ['free-vessel (perturbed)', { ...presetScenario('free-vessel'), initial: { roll_deg: 3, pitch_deg: 1, z_m: 0.1 } }],
   ...PRESETS.filter((p) => p.name !== 'free-vessel').map((p) => [p.name, presetScenario(p.name)] as [string, unknown]),
+  // The presets again in the closed-form model (the default is bem).
+  ['free-vessel (perturbed), closed-form', { ...presetScenario('free-vessel'), hydrodynamics: { model: 'closed-form' }, initial: { roll_deg: 3, pitch_deg: 1, z_m: 0.1 } }],
+  ...PRESETS.filter((p) => p.name !== 'free-vessel').map((p) => [`${p.name}, closed-form`, { ...presetScenario(p.name), hydrodynamics: { model: 'closed-form' } }] as [string, unknown]),
   // A live sea change whose cross-fade (waves/blend.ts) lasts through the measurement, for both
   // hydrodynamics models (the blend's calls then see both wave-load classes).
   ...(['closed-form', 'bem'] as const).map((model): [string, unknown, number] => {

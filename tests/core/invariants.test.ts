@@ -9,7 +9,9 @@ import { naturalPeriods } from '../../src/physics/analysis/linearModes.ts';
 import { analyseDecay } from '../../src/physics/analysis/decay.ts';
 import { expectRel } from '../helpers/tolerance.ts';
 
-const UNDAMPED = { damping: { cd_linear_m_s: 0, b44_N_m_s: 0, b55_N_m_s: 0, b66_N_m_s: 0 } };
+// The closed-form model: no radiation memory, so no damping means none at all and the periods are
+// those of constant coefficients (the BEM model's decay: tests/hydro/decay.test.ts).
+const UNDAMPED = { hydrodynamics: { model: 'closed-form' }, damping: { cd_linear_m_s: 0, b44_N_m_s: 0, b55_N_m_s: 0, b66_N_m_s: 0 } };
 
 function build(s: Record<string, unknown>) {
   const r = prepareScenario(s);
@@ -81,7 +83,7 @@ describe('invariants of the free barge', () => {
   });
 
   it('damping makes the heave amplitude decay monotonically', () => {
-    const { t, y } = record({ initial: { z_m: 0.2 }, damping: { cd_linear_m_s: 2 } }, 60, 'z_m');
+    const { t, y } = record({ hydrodynamics: { model: 'closed-form' }, initial: { z_m: 0.2 }, damping: { cd_linear_m_s: 2 } }, 60, 'z_m');
     const decay = analyseDecay(t, y);
     expect(decay.peaks.length).toBeGreaterThan(4);
     for (let i = 1; i < decay.peaks.length; i++) expect(decay.peaks[i]).toBeLessThan(decay.peaks[i - 1]);
@@ -95,7 +97,8 @@ describe('particulars from loading', () => {
     expect(built.particulars.GM_T).toBeGreaterThan(0.3);
   });
   it('more cargo means a deeper draft, and overloading is refused naming the field', () => {
-    const deeper = build({ vessel: { fullness: 0.7 } });
+    // bem: tests/hydro (branch bemfit)
+    const deeper = build({ hydrodynamics: { model: 'closed-form' }, vessel: { fullness: 0.7 } });
     expect(deeper.particulars.draft).toBeGreaterThan(3.0);
     const r = prepareScenario({ vessel: { fullness: 1, cargo_density_kg_m3: 3000 } });
     expect(r.ok).toBe(false);

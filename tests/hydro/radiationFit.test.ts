@@ -94,6 +94,23 @@ describe('state-space fit of the built-in barge database (T = 3 m)', () => {
     expect(bfit.warnings.some((w) => w.code === 'hydro.fit_r2' || w.code === 'hydro.fit_failed')).toBe(false);
   });
 
+  // The fit's own tolerance, over the band of the RAO tests (tests/hydro/rao.test.ts compare the time
+  // domain with the frequency domain of these fitted A and B): each point's distance from the
+  // database, relative to the pair's range over the whole grid (max |A - A_inf|, max |B|).
+  it('over 0.3-2.0 rad/s the fitted A and B lie within 2 % of the range of the database (diagonal pairs), 5 % (couplings)', () => {
+    for (const p of bfit.pairs) {
+      const A = col(p.i, p.j, 'A'), B = col(p.i, p.j, 'B'), Ainf = bdb.addedMassInfinite[p.i * 6 + p.j];
+      const rangeA = Math.max(...A.map((a) => Math.abs(a - Ainf))), rangeB = Math.max(...B.map(Math.abs));
+      const tol = p.i === p.j ? 0.02 : 0.05;
+      bdb.omega.forEach((w, k) => {
+        if (w < 0.3 - 1e-9 || w > 2.0 + 1e-9) return;
+        const f = fittedAB(p, Ainf, w);
+        expect(Math.abs(f.A - A[k]), `A${p.i + 1}${p.j + 1} at ${w}`).toBeLessThanOrEqual(tol * rangeA);
+        expect(Math.abs(f.B - B[k]), `B${p.i + 1}${p.j + 1} at ${w}`).toBeLessThanOrEqual(tol * rangeB);
+      });
+    }
+  });
+
   // The data stop at 4 rad/s where B44 is still 13 % of its peak: a transform cut there rings
   // (period 2 pi/4 s, amplitude ~ (2/pi) B(4)/t), so the reference continues above 4 rad/s with
   // the fitted B^ up to 40 rad/s; below 4 rad/s it is the data.

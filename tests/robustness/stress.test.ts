@@ -91,6 +91,8 @@ describe('stress: extreme but valid inputs', () => {
   it('no damping at all: the energy-consistent restoring conserves energy over 60 s', () => {
     for (const model of ['linear-consistent', 'wall-sided']) {
       const prepared = prepare({
+        // Closed form: the BEM model's radiation memory always dissipates.
+        hydrodynamics: { model: 'closed-form' },
         damping: { cd_linear_m_s: 0, b44_N_m_s: 0, b55_N_m_s: 0, b66_N_m_s: 0 }, restoring: { model },
         initial: { roll_deg: 10, pitch_deg: 2, z_m: 0.3, u_m_s: 0.5, r_deg_s: 2 }, solver: { rtol: 1e-10, atol_m: 1e-12, atol_rad: 1e-12 },
       });

@@ -212,7 +212,8 @@ describe('SimHost', () => {
 
   it('live edits while playing are recorded as events whose replay gives the same rows bit for bit', () => {
     const h = harness();
-    h.send({ type: 'load', epoch: 1, scenario: { sea: { type: 'regular', regular: { amplitude_m: 0.5, period_s: 6 }, transition_s: 4 }, mooring: { enabled: true } } });
+    // bem: tests/hydro (branch bemfit)
+    h.send({ type: 'load', epoch: 1, scenario: { hydrodynamics: { model: 'closed-form' }, sea: { type: 'regular', regular: { amplitude_m: 0.5, period_s: 6 }, transition_s: 4 }, mooring: { enabled: true } } });
     const info = (h.out[0] as Extract<FromWorker, { type: 'loaded' }>).info;
     const edits: [number, (s: any) => void][] = [
       [900, (s) => { s.sea.regular.amplitude_m = 1; }],

@@ -5,8 +5,11 @@
  *    every DOF, divided by the fit of the wave elevation at the earth origin;
  *  - frequency domain: [-omega^2 (M + A) + i omega B + C] x = F of the linearised model
  *    (linearModes.ts), with F the WaveLoadModel's closed-form transfer functions at the vessel, or,
- *    with a BEM model, [-omega^2 (M_RB + A(omega)) + i omega (B(omega) + D) + C] x = F with A, B
- *    and F the database's own values at omega (interpolated linearly in omega and heading).
+ *    with a BEM model, [-omega^2 (M_RB + A(omega)) + i omega (B(omega) + D) + C] x = F with F the
+ *    database's excitation at omega (interpolated linearly in omega and heading) and A, B those
+ *    the run integrates: A_inf plus the fitted state-space memory's A(omega) - A_inf and B(omega)
+ *    (the database's own values with the convolution form, or on request, see
+ *    FrequencyDomainRadiation).
  * Phase convention: e^{+i omega t}, relative to the wave elevation at the earth origin (where the
  * vessel's origin rests); a response x(t) = a |X| cos(omega t + arg X) for zeta(0,0,t) = a cos(omega t).
  * Signs are the project's NED body frame (heave + down, roll + starboard down, pitch + bow up).
@@ -122,7 +125,14 @@ export function modelSea(model: VesselModel): Sea | null {
   return null;
 }
 
-export function frequencyDomainRao(model: VesselModel, eta0: ArrayLike<number> = [0, 0, 0, 0, 0, 0]): ComplexVector {
+/**
+ * The radiation of a BEM model's frequency domain: 'model', what the time domain integrates (the
+ * fitted state-space memory, else the database); 'database', the database's A(omega) and B(omega)
+ * interpolated linearly (how far the two are apart is the fit's own tolerance).
+ */
+export type FrequencyDomainRadiation = 'model' | 'database';
+
+export function frequencyDomainRao(model: VesselModel, eta0: ArrayLike<number> = [0, 0, 0, 0, 0, 0], radiation: FrequencyDomainRadiation = 'model'): ComplexVector {
   const bem = model.forceModels.find((f): f is BemExcitationModel => f instanceof BemExcitationModel);
   if (bem) {
     const sea = bem.sea;
@@ -138,6 +148,7 @@ export function frequencyDomainRao(model: VesselModel, eta0: ArrayLike<number> =
     }
     const sys = linearSystem(model, eta0);
     if (!hasMemory(model)) return frequencyResponse(sys, omega, { re, im });
+    if (radiation === 'model') return frequencyResponse(systemAt(model, sys, omega), omega, { re, im });
     const rad = radiationAt(bem.db, omega);
     return frequencyResponse(sys, omega, { re, im }, rad.B, rad.dA);
   }

@@ -150,7 +150,20 @@ export function bemExcitationWarnings(sea: Sea, db: HydroDatabase): ModelWarning
   if (total > 0 && below > 0) w.push({ code: 'hydro.excitation_low_frequency', message: `${(100 * below / total).toFixed(1)} % of the wave energy is below the database's lowest frequency ${om[0].toFixed(3)} rad/s: its excitation is held at that frequency's value.` });
   if (total > 0 && above > 0) w.push({ code: 'hydro.excitation_high_frequency', message: `${(100 * above / total).toFixed(1)} % of the wave energy is above the database's highest frequency ${om[om.length - 1].toFixed(3)} rad/s: its excitation is held at that frequency's value.` });
   const dbDeep = !Number.isFinite(db.waterDepth_m), seaDeep = !Number.isFinite(sea.depth);
-  if (dbDeep !== seaDeep || (!dbDeep && Math.abs(db.waterDepth_m - sea.depth) > 1e-6 * sea.depth)) {
+  if (dbDeep && !seaDeep) {
+    // Deep-water coefficients in finite depth: only the waves that feel the bottom (kh < pi,
+    // longer than twice the depth) differ, so a short-period sea in moderate depth says nothing.
+    let shallow = 0, excess = 0;
+    for (let i = 0; i < sea.n; i++) {
+      if (!(sea.k[i] * sea.depth < Math.PI)) continue;
+      const e = sea.amplitude[i] * sea.amplitude[i];
+      shallow += e;
+      excess += e * (sea.k[i] * sea.g / (sea.omega[i] * sea.omega[i]) - 1);
+    }
+    if (total > 0 && shallow > 0) {
+      w.push({ code: 'hydro.depth_mismatch', message: `The database was computed for infinite water depth; ${(100 * shallow / total).toFixed(1)} % of the wave energy is in waves longer than twice the ${sea.depth} m depth (kh < pi), which feel the bottom (their wavenumber ${(100 * excess / shallow).toFixed(1)} % above deep water's, energy-weighted): the deep-water coefficients are used as they are.` });
+    }
+  } else if (dbDeep !== seaDeep || (!dbDeep && Math.abs(db.waterDepth_m - sea.depth) > 1e-6 * sea.depth)) {
     w.push({ code: 'hydro.depth_mismatch', message: `The database was computed for water depth ${dbDeep ? 'infinite' : db.waterDepth_m + ' m'}, the sea has ${seaDeep ? 'infinite' : sea.depth + ' m'}: the coefficients are used as they are.` });
   }
   return w;

@@ -8,7 +8,7 @@ export type RadiationKind = 'state-space' | 'convolution';
 
 export const HYDRO_SPEC: readonly ParamSpec[] = [
   {
-    path: 'hydrodynamics.model', kind: 'enum', options: ['closed-form', 'bem'], default: 'closed-form',
+    path: 'hydrodynamics.model', kind: 'enum', options: ['closed-form', 'bem'], default: 'bem',
     label: 'hydrodynamic model', group: 'Hydrodynamics', applies: 'reset',
     description: 'closed-form: the box-barge strip forms with constant added mass and damping at one frequency (the report\'s model, corrected); bem: a BEM database (the built-in barge database, or the imported file): A(infinity) plus radiation memory (Cummins) and the database\'s excitation at every heading.',
   },
