@@ -356,7 +356,8 @@ describe('Seakeep in the browser', () => {
   });
 
   it('(d) a run with three live edits, exported as recorded CSV, equals the CLI replay of its exported scenario byte for byte', async () => {
-    const { page } = await open(presetScenario('wave-mooring'));
+    // bem: tests/hydro (branch bemfit)
+    const { page } = await open({ ...presetScenario('wave-mooring'), hydrodynamics: { model: 'closed-form' } });
     await setSpeed(page, 5);
     await act(page, 'play');
     await waitT(page, 3);

@@ -9,6 +9,9 @@ import { bemExcitationNed, bemMatrixNed, type BemData } from '../../src/physics/
 import { BoxBargeClosedForm } from '../../src/physics/waves/boxBargeClosedForm.ts';
 import { PORT_STARBOARD_MIRROR_SIGN } from '../../src/physics/hydro/convention.ts';
 import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
+import { modelDatabase } from '../../src/physics/analysis/memory.ts';
+import { prepareScenario } from '../../src/physics/run.ts';
+import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { readReference } from '../helpers/reference.ts';
 import { expectRel } from '../helpers/tolerance.ts';
 
@@ -160,5 +163,16 @@ describe('built-in barge BEM database', () => {
     for (const t of [1.49, 3.51, Number.NaN, -1]) {
       expect(() => builtinBargeDatabase(t)).toThrow(/draft .* outside the computed range 1\.5-3\.5 m/);
     }
+  });
+
+  it('is the default (hydrodynamics.model = "bem"): the default scenario and the presets run it, closed-form on request', () => {
+    const calm = prepareScenario({}), sea = prepareScenario(presetScenario('jonswap'));
+    if (!calm.ok || !sea.ok) throw new Error('invalid');
+    expect(calm.value.built.simulation.model.radiation).not.toBeNull();
+    expect(modelDatabase(sea.value.built.simulation.model)?.name).toBe('built-in barge, T = 3 m');
+    const cf = prepareScenario({ ...presetScenario('jonswap'), hydrodynamics: { model: 'closed-form' } });
+    if (!cf.ok) throw new Error('invalid');
+    expect(cf.value.built.simulation.model.radiation).toBeNull();
+    expect(modelDatabase(cf.value.built.simulation.model)).toBeNull();
   });
 });

@@ -25,11 +25,12 @@ function cli(args: string[]): string {
 
 describe('determinism', () => {
   it('every preset: two runs give byte-identical CSV', () => {
-    for (const p of PRESETS) {
-      const a = csvOf(presetScenario(p.name), 15);
-      const b = csvOf(presetScenario(p.name), 15);
+    for (const model of ['bem', 'closed-form']) for (const p of PRESETS) {
+      const s = { ...presetScenario(p.name), hydrodynamics: { model } };
+      const a = csvOf(s, 15);
+      const b = csvOf(s, 15);
       expect(a.length).toBeGreaterThan(1000);
-      expect(b === a, p.name).toBe(true);
+      expect(b === a, `${p.name}, ${model}`).toBe(true);
     }
   });
 
@@ -44,6 +45,7 @@ describe('determinism', () => {
     const first = cli(['--preset', 'jonswap', '--duration', '10']);
     cli(['--preset', 'wave-mooring', '--duration', '10']);
     cli(['--preset', 'beam-sea', '--set', 'sea.regular.amplitude_m=1', '--duration', '3']);
+    cli(['--preset', 'jonswap', '--set', 'hydrodynamics.model=closed-form', '--duration', '3']);
     expect(cli(['--preset', 'jonswap', '--duration', '10'])).toBe(first);
   });
 
