@@ -9,11 +9,15 @@
  * half circle); the box is port-starboard symmetric, so the other half is its mirror image and the
  * database returned covers the full circle every 15 deg.
  *
+ * The (1,5) entries of A, B and A_inf take the (5,1) ones (surgePitchReciprocity). The database
+ * carries a fixed radiation-fit plan (builtinFitPlan): the same state layout at every draft.
+ *
  * Mass, inertia, centre of gravity and hydrostatic stiffness are NOT taken from here (null): the
  * file's use a placeholder KG; Seakeep's loading model gives them.
  */
 import bargeFile from './builtin/barge.json';
-import type { HydroDatabase } from './database.ts';
+import fitPlanFile from './builtin/barge_fit_plan.json';
+import type { HydroDatabase, RadiationFitPlan } from './database.ts';
 import { toHydroDatabase } from './convention.ts';
 
 interface BargeDraft {
@@ -48,6 +52,16 @@ export const BUILTIN_DRAFTS_M: readonly number[] = [1.5, 2.0, 2.5, 3.0, 3.5];
 export const BUILTIN_DRAFT_MIN_M = 1.5;
 export const BUILTIN_DRAFT_MAX_M = 3.5;
 
+/**
+ * The radiation-fit structure of every draft (pairs, order per pair), derived once from the data by
+ * scripts/bem/fit-plan.ts and stored: the same state layout at every draft (a live draft change
+ * keeps it) and no order search at load time. tests/hydro/fitPlan.test.ts checks it on a fine
+ * draft grid.
+ */
+export function builtinFitPlan(): RadiationFitPlan {
+  return { pairs: fitPlanFile.pairs.map((p) => ({ i: p.i, j: p.j, order: p.order })) };
+}
+
 export function builtinProvenance(): BargeFile['provenance'] {
   return file().provenance;
 }
@@ -60,6 +74,17 @@ function lerp(a: readonly number[], b: readonly number[], t: number): Float64Arr
     for (let i = 0; i < a.length; i++) out[i] = a[i] + t * (b[i] - a[i]);
   }
   return out;
+}
+
+/**
+ * Reciprocity for the surge-pitch pair, in place: A15 = A51 and B15 = B51 at zero speed (Green's
+ * theorem), and the solver's (1,5) entries are the poor ones: B15 has spikes up to the size of the
+ * pair's peak above 3.2 rad/s and differs from B51 by 7-9 % of the peak below it, while B51 is
+ * smooth (docs/hydrodynamics.md §3). So the (1,5) entry takes the (5,1) one.
+ */
+function surgePitchReciprocity(flat: Float64Array): Float64Array {
+  for (let k = 0; k < flat.length; k += 36) flat[k + 0 * 6 + 4] = flat[k + 4 * 6 + 0];
+  return flat;
 }
 
 function split36(flat: Float64Array): Float64Array[] {
@@ -94,7 +119,7 @@ export function builtinBargeDatabase(draft_m: number): HydroDatabase {
   const deg = Math.PI / 180;
   const omega = Float64Array.from(FILE.omega);
   const volume = FILE.length_m * FILE.beam_m * draft_m;
-  return toHydroDatabase({
+  const db = toHydroDatabase({
     name: `built-in barge, T = ${draft_m} m`,
     source: `${FILE.provenance.solver}; ${FILE.provenance.mesh}; ${FILE.provenance.script}, ${FILE.provenance.date}` +
       (t === 0 ? '' : `; linear in draft between ${base.draft_m} and ${other.draft_m} m`),
@@ -103,9 +128,9 @@ export function builtinBargeDatabase(draft_m: number): HydroDatabase {
     waterDepth_m: Infinity,
     rotationCentre_m: [0, 0, 0],
     omega,
-    addedMass: split36(lerp(base.added_mass, other.added_mass, t)),
-    radiationDamping: split36(lerp(base.radiation_damping, other.radiation_damping, t)),
-    addedMassInfinite: lerp(base.added_mass_infinite, other.added_mass_infinite, t),
+    addedMass: split36(surgePitchReciprocity(lerp(base.added_mass, other.added_mass, t))),
+    radiationDamping: split36(surgePitchReciprocity(lerp(base.radiation_damping, other.radiation_damping, t))),
+    addedMassInfinite: surgePitchReciprocity(lerp(base.added_mass_infinite, other.added_mass_infinite, t)),
     excitationOmega: omega,
     headings: Float64Array.from(FILE.headings_deg, (h) => h * deg),
     excitationRe: lerp(base.excitation_re, other.excitation_re, t),
@@ -117,4 +142,5 @@ export function builtinBargeDatabase(draft_m: number): HydroDatabase {
     draft_m,
     warnings: [],
   }, { mirrorPortStarboard: true });
+  return { ...db, radiationFitPlan: builtinFitPlan() };
 }
