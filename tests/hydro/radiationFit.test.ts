@@ -97,11 +97,11 @@ describe('state-space fit of the built-in barge database (T = 3 m)', () => {
   // The fit's own tolerance, over the band of the RAO tests (tests/hydro/rao.test.ts compare the time
   // domain with the frequency domain of these fitted A and B): each point's distance from the
   // database, relative to the pair's range over the whole grid (max |A - A_inf|, max |B|).
-  it('over 0.3-2.0 rad/s the fitted A and B lie within 2 % of the range of the database (diagonal pairs), 5 % (couplings)', () => {
+  it('over 0.3-2.0 rad/s the fitted A and B lie within 2 % of the range of the database, every pair', () => {
     for (const p of bfit.pairs) {
       const A = col(p.i, p.j, 'A'), B = col(p.i, p.j, 'B'), Ainf = bdb.addedMassInfinite[p.i * 6 + p.j];
       const rangeA = Math.max(...A.map((a) => Math.abs(a - Ainf))), rangeB = Math.max(...B.map(Math.abs));
-      const tol = p.i === p.j ? 0.02 : 0.05;
+      const tol = 0.02;
       bdb.omega.forEach((w, k) => {
         if (w < 0.3 - 1e-9 || w > 2.0 + 1e-9) return;
         const f = fittedAB(p, Ainf, w);
