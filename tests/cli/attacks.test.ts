@@ -57,7 +57,7 @@ describe('output errors: exit 4, one line, what was written stays', () => {
     const pipe = brokenPipeAfter(3);
     const r = cli(['--preset', 'free-roll', '--duration', '60'], { stdout: pipe.stdout });
     expect(r.code).toBe(EXIT_OUTPUT);
-    expect(r.err.replace(/^warning .*\n/gm, '')).toBe('cannot write stdout: EPIPE (the reader closed the pipe)\n');
+    expect(r.err).toBe('cannot write stdout: EPIPE (the reader closed the pipe)\n');
     const rows = parseCsv(pipe.out).rows;
     expect(rows.length).toBe(2 * 256);
     rows.forEach((row, i) => expect(row[0]).toBeCloseTo(i * 0.05, 9));
@@ -196,8 +196,8 @@ describe('progress', () => {
     for (let i = 1; i < ts.length; i++) expect(ts[i]).toBeGreaterThan(ts[i - 1]);
     expect(tty.err.endsWith('\r\x1b[K')).toBe(true);
     expect(cli(['--preset', 'free-roll', '--duration', '60'], { isTTY: true, now }).out).toBe(tty.out);
-    expect(cli(['--preset', 'free-roll', '--duration', '60', '--quiet'], { isTTY: true, now }).err.replace(/^warning .*\n/gm, '')).toBe('');
-    expect(cli(['--preset', 'free-roll', '--duration', '60'], { now }).err.replace(/^warning .*\n/gm, '')).toBe('');
+    expect(cli(['--preset', 'free-roll', '--duration', '60', '--quiet'], { isTTY: true, now }).err).toBe('');
+    expect(cli(['--preset', 'free-roll', '--duration', '60'], { now }).err).toBe('');
   });
 });
 

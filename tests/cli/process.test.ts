@@ -83,7 +83,7 @@ describe('the CLI as a process', () => {
     try {
       const r = spawnSync(process.execPath, [...cliArgs, '-'], { input: '{"simulation":{"duration_s":1}}', stdio: ['pipe', full, 'pipe'], encoding: 'utf8' });
       expect(r.status).toBe(4);
-      expect(r.stderr.replace(/^warning .*\n/gm, '')).toBe('cannot write stdout: ENOSPC (no space left on the device)\n');
+      expect(r.stderr).toBe('cannot write stdout: ENOSPC (no space left on the device)\n');
     } finally { closeSync(full); }
   }, 60_000);
 });
