@@ -1,3 +1,4 @@
+import { availableParallelism } from 'node:os';
 import { defineConfig } from 'vitest/config';
 
 const ALLOCATION = 'tests/core/allocation.test.ts';
@@ -7,6 +8,9 @@ export default defineConfig({
     testTimeout: 60000,
     hookTimeout: 120000,
     pool: 'forks',
+    // Vitest's default (one worker fewer than the cores) leaves a 2-core machine running the files
+    // one at a time; the slow files are CPU-bound or wait on child processes, so use every core.
+    maxWorkers: Math.max(2, availableParallelism()),
     projects: [
       {
         extends: true,

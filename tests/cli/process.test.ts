@@ -6,7 +6,8 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { parseCsv } from '../../src/physics/output/csv.ts';
 
-const cliArgs = ['--import', 'tsx', 'src/cli/main.ts'];
+// `npm run simulate`: the precompiled CLI (rebuilt first if any source changed), as users run it.
+const cliArgs = ['scripts/simulate.mjs'];
 const dir = mkdtempSync(join(tmpdir(), 'seakeep-proc-'));
 
 describe('the CLI as a process', () => {

@@ -1,11 +1,10 @@
 /**
  * End-to-end harness: a static server for dist/ on 127.0.0.1 (random port, optional CSP header),
- * Debian's Chromium through playwright-core with a fresh profile, and a minimal PNG decoder so a
+ * Debian's Chromium through playwright-core (one per test file, a fresh context per launch()), and a minimal PNG decoder so a
  * screenshot's pixels can be checked without extra dependencies.
  */
 import { createServer, type Server } from 'node:http';
-import { mkdtempSync, readFileSync, rmSync, statSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { readFileSync, statSync } from 'node:fs';
 import { extname, join, normalize, resolve } from 'node:path';
 import { inflateSync } from 'node:zlib';
 import { chromium, type Browser, type BrowserContext } from 'playwright-core';
@@ -52,23 +51,30 @@ export async function serveDist(dir = DIST, base = '/seakeep/', csp: string | nu
 
 export interface Launched { readonly browser: Browser; readonly context: BrowserContext; close(): Promise<void> }
 
+const CHROMIUM_ARGS = [
+  '--headless', '--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+  '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync',
+];
+
+/** One Chromium per test file (its own worker process), started on first use, closed after the file. */
+let shared: Promise<Browser> | null = null;
+
+/**
+ * A fresh browser context (its own storage, like a fresh profile) of the file's shared Chromium:
+ * a launch costs about a second, a context a few milliseconds.
+ */
 export async function launch(viewport = { width: 1100, height: 720 }): Promise<Launched> {
-  const profile = mkdtempSync(join(tmpdir(), 'seakeep-chromium-'));
-  const context = await chromium.launchPersistentContext(profile, {
-    executablePath: CHROMIUM,
-    headless: true,
-    viewport,
-    acceptDownloads: true,
-    args: [
-      '--headless', '--no-sandbox', '--disable-gpu', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-      '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync',
-    ],
-  });
-  return {
-    browser: context.browser() as Browser,
-    context,
-    close: async () => { await context.close(); rmSync(profile, { recursive: true, force: true }); },
-  };
+  shared ??= chromium.launch({ executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS });
+  const browser = await shared;
+  const context = await browser.newContext({ viewport, acceptDownloads: true });
+  return { browser, context, close: () => context.close() };
+}
+
+/** Closes the shared Chromium (tests/e2e/setup.ts calls it after each file). */
+export async function closeBrowser(): Promise<void> {
+  const b = shared;
+  shared = null;
+  if (b) await (await b).close();
 }
 
 /** Decodes an 8-bit, non-interlaced RGB or RGBA PNG (what Chromium's screenshots are). */

@@ -12,7 +12,7 @@ import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { findParam } from '../../src/physics/scenario/sections.ts';
 import type { BrowserContext, Page } from 'playwright-core';
-import { DIST, launch, serveDist, scenarioHash } from './harness.ts';
+import { closeBrowser, DIST, launch, serveDist, scenarioHash } from './harness.ts';
 
 const out = process.argv[2] ?? '/tmp/sk';
 mkdirSync(out, { recursive: true });
@@ -107,3 +107,4 @@ for (const f of readdirSync(join(DIST, 'assets'))) {
 writeFileSync(join(out, 'done'), '');
 await close();
 await server.close();
+await closeBrowser();

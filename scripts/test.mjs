@@ -1,0 +1,76 @@
+/**
+ * npm test: the same checks as running them one after another (typecheck of both projects, lint,
+ * the Vitest suites, the two builds, the browser e2e suite), in parallel lanes. The e2e suite is
+ * mostly waiting on playback in wall-clock time, so it overlaps the CPU-bound checks. Each phase's
+ * output is printed whole when it ends; the exit code is non-zero if any phase failed.
+ * SEAKEEP_TEST_SERIAL=1 runs the phases one at a time (to time each).
+ */
+import { spawn } from 'node:child_process';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const bin = (name) => join(root, 'node_modules', '.bin', name);
+
+/** Lanes run in parallel; the phases of one lane run in order (the e2e suite needs the builds). */
+const LANES = [
+  [{ name: 'build e2e (vite build)', cmd: bin('vite'), args: ['build', '--logLevel', 'warn'] },
+    { name: 'build e2e (vite build --mode single)', cmd: bin('vite'), args: ['build', '--mode', 'single', '--logLevel', 'warn'] },
+    { name: 'e2e (vitest -c vitest.e2e.config.ts)', cmd: bin('vitest'), args: ['run', '-c', 'vitest.e2e.config.ts'] }],
+  [{ name: 'vitest run', cmd: bin('vitest'), args: ['run'] }],
+  // Same commands as npm run typecheck / lint: their caches (build/tsc, build/eslint) re-check only
+  // what changed; a clean clone has none and checks everything.
+  [{ name: 'typecheck (tsconfig.json)', cmd: bin('tsc'), args: ['--noEmit', '--incremental', '--tsBuildInfoFile', 'build/tsc/app.tsbuildinfo', '-p', 'tsconfig.json'] },
+    { name: 'lint (eslint .)', cmd: bin('eslint'), args: ['--cache', '--cache-strategy', 'content', '--cache-location', 'build/eslint/cache', '.'] }],
+  [{ name: 'typecheck (src/physics/tsconfig.json)', cmd: bin('tsc'), args: ['--noEmit', '--incremental', '--tsBuildInfoFile', 'build/tsc/physics.tsbuildinfo', '-p', 'src/physics/tsconfig.json'] }],
+];
+
+const children = new Set();
+const start = performance.now();
+const seconds = (t0) => ((performance.now() - t0) / 1000).toFixed(1);
+
+function runPhase(phase) {
+  return new Promise((resolve) => {
+    const t0 = performance.now();
+    const child = spawn(phase.cmd, phase.args, { cwd: root, stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, FORCE_COLOR: process.stdout.isTTY ? '1' : '0' } });
+    children.add(child);
+    const out = [];
+    child.stdout.on('data', (d) => out.push(d));
+    child.stderr.on('data', (d) => out.push(d));
+    const done = (code, why) => {
+      children.delete(child);
+      const ok = code === 0;
+      process.stdout.write(`\n=== ${phase.name}: ${ok ? 'ok' : `FAILED (${why})`} in ${seconds(t0)} s ===\n`);
+      process.stdout.write(Buffer.concat(out));
+      resolve({ name: phase.name, ok, time: seconds(t0) });
+    };
+    child.on('error', (e) => done(1, e.message));
+    child.on('close', (code, signal) => done(code, signal ?? `exit ${code}`));
+  });
+}
+
+async function runLane(lane) {
+  const results = [];
+  for (const phase of lane) {
+    const r = await runPhase(phase);
+    results.push(r);
+    if (!r.ok) break; // the rest of a lane depends on what came before it
+  }
+  return results;
+}
+
+for (const sig of ['SIGINT', 'SIGTERM']) {
+  process.on(sig, () => { for (const c of children) c.kill(sig); process.exit(130); });
+}
+
+let results;
+if (process.env.SEAKEEP_TEST_SERIAL === '1') {
+  results = [];
+  for (const lane of LANES) results.push(...(await runLane(lane)));
+} else {
+  results = (await Promise.all(LANES.map(runLane))).flat();
+}
+const failed = results.filter((r) => !r.ok);
+process.stdout.write(`\n=== npm test: ${results.map((r) => `${r.name} ${r.ok ? 'ok' : 'FAILED'} ${r.time} s`).join('; ')}\n`);
+process.stdout.write(`=== npm test: ${failed.length ? `${failed.length} phase(s) FAILED` : 'all passed'} in ${seconds(start)} s\n`);
+process.exit(failed.length || results.length < LANES.flat().length ? 1 : 0);
