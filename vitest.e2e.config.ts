@@ -10,9 +10,14 @@ export default defineConfig({
     testTimeout: 90000,
     hookTimeout: 60000,
     pool: 'forks',
-    // The files run side by side, each in its own process with its own Chromium and server: most
-    // of their time is playback in wall-clock time (waiting), not CPU.
+    // The files run side by side, each in its own process with its own Chromium and server. A
+    // playing page keeps about a third of a core busy (SwiftShader), so two files at a time on a
+    // small machine, all five on a large one.
     fileParallelism: true,
-    maxWorkers: Math.max(5, availableParallelism()),
+    maxWorkers: availableParallelism() >= 8 ? 5 : 2,
+    // Within a file, the suites marked describe.concurrent (each test its own page or context)
+    // run a few tests at a time on a large machine, one at a time on a small one.
+    // SEAKEEP_E2E_CONCURRENCY overrides it.
+    maxConcurrency: Number(process.env.SEAKEEP_E2E_CONCURRENCY) || (availableParallelism() >= 8 ? 3 : 1),
   },
 });

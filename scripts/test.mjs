@@ -6,24 +6,35 @@
  * SEAKEEP_TEST_SERIAL=1 runs the phases one at a time (to time each).
  */
 import { spawn } from 'node:child_process';
+import { availableParallelism } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const bin = (name) => join(root, 'node_modules', '.bin', name);
 
-/** Lanes run in parallel; the phases of one lane run in order (the e2e suite needs the builds). */
-const LANES = [
-  [{ name: 'build e2e (vite build)', cmd: bin('vite'), args: ['build', '--logLevel', 'warn'] },
-    { name: 'build e2e (vite build --mode single)', cmd: bin('vite'), args: ['build', '--mode', 'single', '--logLevel', 'warn'] },
-    { name: 'e2e (vitest -c vitest.e2e.config.ts)', cmd: bin('vitest'), args: ['run', '-c', 'vitest.e2e.config.ts'] }],
-  [{ name: 'vitest run', cmd: bin('vitest'), args: ['run'] }],
-  // Same commands as npm run typecheck / lint: their caches (build/tsc, build/eslint) re-check only
-  // what changed; a clean clone has none and checks everything.
-  [{ name: 'typecheck (tsconfig.json)', cmd: bin('tsc'), args: ['--noEmit', '--incremental', '--tsBuildInfoFile', 'build/tsc/app.tsbuildinfo', '-p', 'tsconfig.json'] },
-    { name: 'lint (eslint .)', cmd: bin('eslint'), args: ['--cache', '--cache-strategy', 'content', '--cache-location', 'build/eslint/cache', '.'] }],
-  [{ name: 'typecheck (src/physics/tsconfig.json)', cmd: bin('tsc'), args: ['--noEmit', '--incremental', '--tsBuildInfoFile', 'build/tsc/physics.tsbuildinfo', '-p', 'src/physics/tsconfig.json'] }],
+const E2E = [
+  { name: 'build (vite build)', cmd: bin('vite'), args: ['build', '--logLevel', 'warn'] },
+  { name: 'build (vite build --mode single)', cmd: bin('vite'), args: ['build', '--mode', 'single', '--logLevel', 'warn'] },
+  { name: 'e2e (vitest run -c vitest.e2e.config.ts)', cmd: bin('vitest'), args: ['run', '-c', 'vitest.e2e.config.ts'] },
 ];
+const UNIT = { name: 'vitest run', cmd: bin('vitest'), args: ['run'] };
+// Same commands as npm run typecheck / lint: their caches (build/tsc, build/eslint) re-check only
+// what changed; a clean clone has none and checks everything.
+const TYPECHECK_APP = { name: 'typecheck (tsconfig.json)', cmd: bin('tsc'), args: ['--noEmit', '--incremental', '--tsBuildInfoFile', 'build/tsc/app.tsbuildinfo', '-p', 'tsconfig.json'] };
+const TYPECHECK_PHYSICS = { name: 'typecheck (src/physics/tsconfig.json)', cmd: bin('tsc'), args: ['--noEmit', '--incremental', '--tsBuildInfoFile', 'build/tsc/physics.tsbuildinfo', '-p', 'src/physics/tsconfig.json'] };
+const LINT = { name: 'lint (eslint .)', cmd: bin('eslint'), args: ['--cache', '--cache-strategy', 'content', '--cache-location', 'build/eslint/cache', '.'] };
+
+/**
+ * Lanes run in parallel, the phases of one lane in order.
+ * Every phase is CPU-bound (the e2e suite through Chromium's software rendering), so a small
+ * machine gets two lanes: more would only share the same cores and stretch single tests towards
+ * their timeouts.
+ */
+const cores = availableParallelism();
+const LANES = cores >= 4
+  ? [E2E, [UNIT], [TYPECHECK_APP, LINT], [TYPECHECK_PHYSICS]]
+  : [E2E, [TYPECHECK_APP, TYPECHECK_PHYSICS, LINT, UNIT]];
 
 const children = new Set();
 const start = performance.now();
@@ -54,7 +65,7 @@ async function runLane(lane) {
   for (const phase of lane) {
     const r = await runPhase(phase);
     results.push(r);
-    if (!r.ok) break; // the rest of a lane depends on what came before it
+    if (!r.ok && lane === E2E) break; // the e2e suite needs both builds
   }
   return results;
 }

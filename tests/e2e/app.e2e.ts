@@ -88,7 +88,7 @@ afterAll(async () => {
   await server?.close();
 });
 
-describe('Seakeep in the browser', () => {
+describe.concurrent('Seakeep in the browser', () => {
   it('loads without console errors or CSP violations, draws a non-blank canvas, plays and pauses', async () => {
     const { page, errors } = await open(calm({ initial: { roll_deg: 10 } }));
     const shot = decodePng(await page.locator('#viewport canvas').screenshot());

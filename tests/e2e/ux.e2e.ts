@@ -168,7 +168,7 @@ async function checkDrawer(page: Page, vp: { width: number; height: number }): P
   await page.evaluate(() => { document.getElementById('tall-probe')!.remove(); document.getElementById('analysis')!.hidden = true; });
 }
 
-describe('layout, plots and quality at desktop and phone size', () => {
+describe.concurrent('layout, plots and quality at desktop and phone size', () => {
   for (const vp of SIZES) {
     const size = `${vp.width}x${vp.height}`;
 
