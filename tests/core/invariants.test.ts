@@ -97,8 +97,7 @@ describe('particulars from loading', () => {
     expect(built.particulars.GM_T).toBeGreaterThan(0.3);
   });
   it('more cargo means a deeper draft, and overloading is refused naming the field', () => {
-    // bem: tests/hydro (branch bemfit)
-    const deeper = build({ hydrodynamics: { model: 'closed-form' }, vessel: { fullness: 0.7 } });
+    const deeper = build({ vessel: { fullness: 0.7 } });
     expect(deeper.particulars.draft).toBeGreaterThan(3.0);
     const r = prepareScenario({ vessel: { fullness: 1, cargo_density_kg_m3: 3000 } });
     expect(r.ok).toBe(false);

@@ -184,9 +184,8 @@ describe('live initial state, loading and mooring', () => {
     expect(Math.max(...b.filter((r) => r[0] > 25).map((r) => Math.abs(r[4])))).toBeLessThan(5);
   });
 
-  it('a loading change re-derives the particulars without moving the hull: the keel stays put, then the barge settles deeper', () => {
-    // bem: tests/hydro (branch bemfit)
-    const calm = { hydrodynamics: { model: 'closed-form' }, sea: { type: 'none' }, simulation: { duration_s: 120 }, damping: { roll_damping_ratio: 0.1 } };
+  it.each(['bem', 'closed-form'])('%s: a loading change re-derives the particulars without moving the hull: the keel stays put, then the barge settles deeper', (model) => {
+    const calm = { hydrodynamics: { model }, sea: { type: 'none' }, simulation: { duration_s: 120 }, damping: { roll_damping_ratio: 0.1 } };
     const s = { ...calm, events: [{ t_s: 5, set: { 'vessel.fullness': 0.6 } }] };
     const p0 = prepareScenario(calm), p1 = prepareScenario({ ...calm, vessel: { fullness: 0.6 } });
     if (!p0.ok || !p1.ok) throw new Error('invalid');

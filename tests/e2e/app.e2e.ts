@@ -356,8 +356,7 @@ describe.concurrent('Seakeep in the browser', () => {
   });
 
   it('(d) a run with three live edits, exported as recorded CSV, equals the CLI replay of its exported scenario byte for byte', async () => {
-    // bem: tests/hydro (branch bemfit)
-    const { page } = await open({ ...presetScenario('wave-mooring'), hydrodynamics: { model: 'closed-form' } });
+    const { page } = await open(presetScenario('wave-mooring'));
     await setSpeed(page, 5);
     await act(page, 'play');
     await waitT(page, 3);

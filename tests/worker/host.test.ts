@@ -210,10 +210,9 @@ describe('SimHost', () => {
     expect(sway).toBeGreaterThan(0); // pushed east by the steady force
   });
 
-  it('live edits while playing are recorded as events whose replay gives the same rows bit for bit', () => {
+  it.each(['bem', 'closed-form'])('%s: live edits while playing are recorded as events whose replay gives the same rows bit for bit', (model) => {
     const h = harness();
-    // bem: tests/hydro (branch bemfit)
-    h.send({ type: 'load', epoch: 1, scenario: { hydrodynamics: { model: 'closed-form' }, sea: { type: 'regular', regular: { amplitude_m: 0.5, period_s: 6 }, transition_s: 4 }, mooring: { enabled: true } } });
+    h.send({ type: 'load', epoch: 1, scenario: { hydrodynamics: { model }, sea: { type: 'regular', regular: { amplitude_m: 0.5, period_s: 6 }, transition_s: 4 }, mooring: { enabled: true } } });
     const info = (h.out[0] as Extract<FromWorker, { type: 'loaded' }>).info;
     const edits: [number, (s: any) => void][] = [
       [900, (s) => { s.sea.regular.amplitude_m = 1; }],
