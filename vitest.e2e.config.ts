@@ -1,3 +1,4 @@
+import { availableParallelism } from 'node:os';
 import { defineConfig } from 'vitest/config';
 
 // End-to-end suite (tests/e2e): needs `npm run build` first (npm run test:e2e does it) and
@@ -5,9 +6,18 @@ import { defineConfig } from 'vitest/config';
 export default defineConfig({
   test: {
     include: ['tests/e2e/**/*.e2e.ts'],
+    setupFiles: ['tests/e2e/setup.ts'],
     testTimeout: 90000,
     hookTimeout: 60000,
     pool: 'forks',
-    fileParallelism: false,
+    // The files run side by side, each in its own process with its own Chromium and server. A
+    // playing page keeps about a third of a core busy (SwiftShader), so two files at a time on a
+    // small machine, all five on a large one.
+    fileParallelism: true,
+    maxWorkers: availableParallelism() >= 8 ? 5 : 2,
+    // Within a file, the suites marked describe.concurrent (each test its own page or context)
+    // run a few tests at a time on a large machine, one at a time on a small one.
+    // SEAKEEP_E2E_CONCURRENCY overrides it.
+    maxConcurrency: Number(process.env.SEAKEEP_E2E_CONCURRENCY) || (availableParallelism() >= 8 ? 3 : 1),
   },
 });
