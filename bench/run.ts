@@ -27,12 +27,17 @@ const STEPS_ONLY = { simulation: { output_interval_s: 60 } };
 
 type Scenario = Record<string, unknown>;
 
-const CASES: { name: string; scenario: Scenario }[] = [
+const PRESET_CASES: { name: string; scenario: Scenario }[] = [
   { name: 'free-roll', scenario: presetScenario('free-roll') as Scenario },
   { name: 'free-vessel perturbed', scenario: { ...presetScenario('free-vessel'), initial: { roll_deg: 3, pitch_deg: 1, z_m: 0.1, u_m_s: 0.2 } } },
   { name: 'wave-mooring', scenario: presetScenario('wave-mooring') as Scenario },
   { name: 'jonswap (200 components)', scenario: presetScenario('jonswap') as Scenario },
 ];
+const withModel = (model: 'bem' | 'closed-form') => PRESET_CASES.map((c) => ({ name: `${c.name}, ${model}`, scenario: { ...c.scenario, hydrodynamics: { model } } }));
+/** The presets as they run by default (the built-in BEM database: 110 states). */
+const BEM_CASES = withModel('bem');
+/** The report's model (12 states): also the one the numeric.js comparison and the original's pattern use. */
+const CASES = withModel('closed-form');
 
 function prepare(s: Scenario, over: Record<string, Record<string, unknown>> = {}): Prepared {
   const merged: Scenario = { ...s };
@@ -248,7 +253,7 @@ say('- **B/step**: young-generation bytes per step while moving (0 = allocation-
 say();
 const perPreset: (string | number)[][] = [['preset', 'us/RHS', 'steps', 'RHS/step', 'overhead/step us', 'us/row', 'us/CSV row', 'x real time steps', 'x rows', 'x CSV', 'worker/whole', 'B/step']];
 const goals: Record<string, number> = {};
-for (const c of CASES) {
+for (const c of [...BEM_CASES, ...CASES]) {
   // The RHS at the run's own (t, x), in the run's order (warm starts and caches as in the run).
   const calls = recordRhsCalls(c.scenario, LONG);
   const nRhs = calls.count;
@@ -321,7 +326,7 @@ tableMd(perPreset);
 say();
 
 // 2. Against numeric.dopri at equal accuracy.
-say(`## Against numeric.js \`dopri\` at equal accuracy (${HORIZON} s, the same ${DT} s output grid from each one's dense output)`);
+say(`## Against numeric.js \`dopri\` at equal accuracy (closed-form model, 12 states; ${HORIZON} s, the same ${DT} s output grid from each one's dense output)`);
 say();
 say('Reference: Seakeep at rtol 1e-11 (atol 1e-13), checked against rtol 1e-12. Error: the maximum over the 12 states of');
 say('max |y - y_ref| over the run, divided by the state\'s range (and at the end time). numeric\'s tolerance is bisected');
@@ -431,9 +436,11 @@ say('## Goal figures (issue 12)');
 say();
 tableMd([
   ['figure', 'measured (median)'],
-  ['wave-mooring, 600 s, default rows, CSV, sim s per CPU s', goals['wave-mooring']],
-  ['jonswap 200 components, 600 s, default rows, CSV, sim s per CPU s', goals['jonswap (200 components)']],
-  ['free-roll, default rows, CSV, sim s per CPU s', goals['free-roll']],
+  ...(['bem', 'closed-form'] as const).flatMap((m) => [
+    [`wave-mooring (${m}), 600 s, default rows, CSV, sim s per CPU s`, goals[`wave-mooring, ${m}`]],
+    [`jonswap 200 components (${m}), 600 s, default rows, CSV, sim s per CPU s`, goals[`jonswap (200 components), ${m}`]],
+    [`free-roll (${m}), default rows, CSV, sim s per CPU s`, goals[`free-roll, ${m}`]],
+  ]),
   ['CLI `--duration 1` wall ms / empty node', `${fmt(stat(cliTimes[0]).median)} / ${fmt(stat(cliTimes[1]).median)}`],
 ]);
 say();
