@@ -48,6 +48,7 @@ export class App {
   private epoch = 0;
   private state: RunState = 'loading';
   private info: RunInfo | null = null;
+  private hydroLabel = '';
   private rows: RowStore | null = null;
   private panelScenario: Record<string, unknown>;
   private runningScenario: Record<string, unknown>;
@@ -374,6 +375,8 @@ export class App {
         if (msg.epoch !== this.epoch) return;
         const t0 = performance.now();
         this.scene.updateView(msg.view);
+        const layers = msg.view.seaLayers;
+        this.hud.particulars(msg.view.particulars, layers.length ? layers[layers.length - 1].sea : null, msg.view.mooring?.lines.length ?? 0, this.hydroLabel);
         if (this.perf) performance.measure('sk-live-change', { start: t0, end: performance.now() });
         return;
       }
@@ -398,6 +401,13 @@ export class App {
         return;
       default: assertNever(msg);
     }
+  }
+
+  /** The hydrodynamic model of the run, for the HUD (a run cannot switch model live). */
+  private hydroLabelOf(info: RunInfo): string {
+    if (this.hydroFiles) return `${this.hydroFiles.map((f) => f.name).join(', ')} (imported BEM)`;
+    if (info.warnings.some((w) => w.code === 'hydro.builtin_draft_range')) return 'closed-form (draft outside the built-in BEM range)';
+    return getPath(info.scenario, 'hydrodynamics.model') === 'closed-form' ? 'closed-form' : 'built-in BEM';
   }
 
   private setRun(info: RunInfo): void {
@@ -425,7 +435,8 @@ export class App {
       if (JSON.stringify(getPath(this.panelScenario, p.path)) !== JSON.stringify(getPath(this.runningScenario, p.path))) this.pending.add(p.path);
     }
     this.panel.setPending(this.pending);
-    this.hud.particulars(info);
+    this.hydroLabel = this.hydroLabelOf(info);
+    this.hud.particulars(info.particulars, info.sea, nLines, this.hydroLabel);
     this.renderLog();
   }
 

@@ -3,7 +3,7 @@
  * red banner and the short-lived toast. Text only (textContent), never HTML.
  */
 import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
-import type { RunInfo } from '../worker/protocol.ts';
+import type { ParticularsInfo, SeaData } from '../worker/protocol.ts';
 
 const DEG = Math.PI / 180;
 
@@ -53,12 +53,15 @@ export class Hud {
     el('heading').textContent = `heading ${hdg.toFixed(1)} deg`;
   }
 
-  particulars(info: RunInfo): void {
-    const p = info.particulars;
-    const nLines = info.mooring?.lines.length ?? 0;
+  /**
+   * The particulars line: the box, the sea (the newest layer during a cross-fade), the lines and
+   * the hydrodynamic model in use. Called on load and after every live rebuild, so that it never
+   * shows the values from before a live change.
+   */
+  particulars(p: ParticularsInfo, sea: SeaData | null, nLines: number, hydro: string): void {
     el('particulars').textContent = `L ${p.length} m  B ${p.breadth} m  D ${p.depth} m  draft ${p.draft.toFixed(3)} m  mass ${(p.mass / 1000).toFixed(1)} t  GM_T ${p.GM_T.toFixed(3)} m  GM_L ${p.GM_L.toFixed(1)} m` +
-      (info.sea ? `  sea: ${info.sea.kind}${info.sea.kind !== 'none' ? `, period ${info.sea.characteristics.period_s.toFixed(2)} s, height ${info.sea.characteristics.height_m.toFixed(2)} m` : ''}` : '  sea: flat (no wave model)') +
-      `  lines: ${nLines}`;
+      (sea ? `  sea: ${sea.kind}${sea.kind !== 'none' ? `, period ${sea.characteristics.period_s.toFixed(2)} s, height ${sea.characteristics.height_m.toFixed(2)} m` : ''}` : '  sea: flat (no wave model)') +
+      `  lines: ${nLines}  hydro: ${hydro}`;
   }
 
   /** Frames drawn per second and the render quality in force. */

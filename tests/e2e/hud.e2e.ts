@@ -1,0 +1,81 @@
+/* eslint-disable @typescript-eslint/no-explicit-any -- page-side debug hooks are untyped */
+/**
+ * End-to-end: the HUD's particulars line follows live changes (draft after a loading change, the
+ * sea after a wave change) and names the hydrodynamic model that runs (the built-in BEM database
+ * by default, closed-form when chosen or when the loading leaves the database's draft range).
+ */
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { launch, scenarioHash, serveDist, type Launched, type StaticServer } from './harness.ts';
+
+let server: StaticServer;
+let browser: Launched;
+
+beforeAll(async () => {
+  server = await serveDist();
+  browser = await launch();
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+const SEA = { sea: { type: 'regular', regular: { amplitude_m: 0.5, period_s: 8 }, direction_deg: 90, ramp_s: 0 }, mooring: { enabled: false } };
+const hud = (page: Page) => page.evaluate(() => document.getElementById('particulars')?.textContent ?? '');
+
+async function open(scenario: unknown): Promise<Page> {
+  const page = await browser.context.newPage();
+  await page.goto(`${server.url}?fps=8${scenarioHash(scenario)}`);
+  await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'playing', null, { timeout: 30000 });
+  return page;
+}
+
+/** Types a value into a panel field and commits it (as tests/e2e/app.e2e.ts does). */
+async function type(page: Page, path: string, value: string): Promise<void> {
+  // A closed folder's fields cannot take focus: open the folders it is in first.
+  await page.evaluate((p) => {
+    const input = document.querySelector(`[data-path="${p}"] input`) as HTMLInputElement;
+    for (let f = input.closest('.lil-closed'); f; f = f.parentElement?.closest('.lil-closed') ?? null) (f.querySelector(':scope > .lil-title') as HTMLElement).click();
+  }, path);
+  await page.waitForFunction((p) => !document.querySelector(`[data-path="${p}"]`)?.closest('.lil-closed'), path, { polling: 50 });
+  await page.evaluate(([p, v]) => {
+    const input = document.querySelector(`[data-path="${p}"] input`) as HTMLInputElement;
+    input.focus();
+    input.value = v;
+    input.dispatchEvent(new Event('input', { bubbles: true }));
+    input.blur();
+  }, [path, value]);
+}
+
+const liveCount = (page: Page, n: number) => page.waitForFunction((k) => (window as any).__seakeep.state().liveEvents.length >= k, n, { timeout: 20000, polling: 50 });
+
+describe('HUD particulars', () => {
+  it('follow live loading and sea changes and name the built-in BEM model', async () => {
+    const page = await open(SEA);
+    const before = await hud(page);
+    expect(before).toMatch(/draft 3\.000 m/);
+    expect(before).toMatch(/sea: regular, period 8\.00 s, height 1\.00 m/);
+    expect(before).toMatch(/hydro: built-in BEM/);
+    await type(page, 'vessel.fullness', '0.3');
+    await liveCount(page, 1);
+    await page.waitForFunction(() => !/draft 3\.000 m/.test(document.getElementById('particulars')?.textContent ?? ''), null, { timeout: 20000, polling: 100 });
+    const draft = Number(/draft ([\d.]+) m/.exec(await hud(page))?.[1]);
+    expect(draft).toBeLessThan(3);
+    expect(draft).toBeGreaterThan(1.5);
+    await type(page, 'sea.regular.period_s', '6');
+    await liveCount(page, 2);
+    await page.waitForFunction(() => /period 6\.00 s/.test(document.getElementById('particulars')?.textContent ?? ''), null, { timeout: 20000, polling: 100 });
+    expect(await hud(page)).toMatch(/hydro: built-in BEM/);
+    await page.close();
+  });
+
+  it('say closed-form when chosen, and when the loading falls outside the built-in draft range', async () => {
+    const chosen = await open({ ...SEA, hydrodynamics: { model: 'closed-form' } });
+    expect(await hud(chosen)).toMatch(/hydro: closed-form$/);
+    await chosen.close();
+    const deep = await open({ ...SEA, vessel: { fullness: 0.75 } });
+    expect(await hud(deep)).toMatch(/hydro: closed-form \(draft outside the built-in BEM range\)/);
+    await deep.close();
+  });
+});
