@@ -20,6 +20,8 @@ import { ConvolutionRadiation } from '../hydro/convolution.ts';
 import { BUILTIN_DRAFT_MAX_M, BUILTIN_DRAFT_MIN_M, builtinBargeDatabase } from '../hydro/builtin.ts';
 import { BemExcitationModel } from '../hydro/bemExcitation.ts';
 import { WaveLoadModel } from '../waves/waveLoads.ts';
+import { CORE_SPEC } from './coreSpec.ts';
+import { SEA_SPEC } from '../waves/spec.ts';
 
 const DEG = Math.PI / 180;
 
@@ -104,6 +106,25 @@ function inBuiltinRange(draft: number): boolean {
   return draft >= BUILTIN_DRAFT_MIN_M && draft <= BUILTIN_DRAFT_MAX_M;
 }
 
+/** Fields of the closed-form model only: with "bem" (A(infinity), radiation memory, database excitation) they do nothing. */
+const CLOSED_FORM_ONLY = ['vessel.heave_added_mass_factor', 'vessel.roll_added_inertia_fraction', 'sea.loads.c3d', 'sea.loads.include_fk_horizontal', 'sea.loads.radiation_frequency'];
+const CLOSED_FORM_ONLY_SPEC = [...CORE_SPEC, ...SEA_SPEC].filter((q) => CLOSED_FORM_ONLY.includes(q.path));
+
+/**
+ * One warning naming every closed-form-only field set away from its default while "bem" runs, so
+ * that an edit without effect is never silent (a left-out optional field is its default).
+ */
+export function closedFormOnlyWarning(v: ScenarioValues): ModelWarning | null {
+  const set = CLOSED_FORM_ONLY_SPEC.filter((q) => {
+    const value = v[q.path];
+    if (value === undefined || value === null) return false;
+    return ('optional' in q && q.optional) || value !== q.default;
+  });
+  if (set.length === 0) return null;
+  const list = set.map((q) => `${q.path} = ${JSON.stringify(v[q.path])}`).join(', ');
+  return { code: 'hydro.closed_form_only', message: `${list}: closed-form model only, no effect with hydrodynamics.model = "bem" (added mass, radiation damping and wave loads come from the database).` };
+}
+
 /**
  * The database for model 'bem': the imported one, else the built-in barge's at this draft. Outside
  * the built-in range the closed-form model is used instead (db null, model 'closed-form') and a
@@ -156,6 +177,10 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
     return { ok: false, issues: [{ path: 'hydrodynamics.model', message }] };
   }
   if (resolved.warning) warnings.push(resolved.warning);
+  if (resolved.model === 'bem') {
+    const ignored = closedFormOnlyWarning(v);
+    if (ignored) warnings.push(ignored);
+  }
   const db = resolved.db;
   const hydroModel = resolved.model;
   const ctx: BuildContext = { hydroModel, database: db };

@@ -97,17 +97,17 @@ export const SEA_SPEC: readonly ParamSpec[] = [
   {
     path: 'sea.loads.c3d', kind: 'number', unit: '-', default: 0.5, min: 0, max: 2, step: 0.05,
     label: 'c3D damping factor', group: 'Sea: loads', applies: L,
-    description: 'Factor on the closed-form heave/pitch radiation damping (B33, B55 and the RAO denominator); 0.5 reproduces the BEM RAOs of this barge.',
+    description: 'Factor on the closed-form heave/pitch radiation damping (B33, B55 and the RAO denominator); 0.5 reproduces the BEM RAOs of this barge. Closed-form model only.',
   },
   {
     path: 'sea.loads.include_fk_horizontal', kind: 'boolean', default: true,
     label: 'FK surge/sway/yaw', group: 'Sea: loads', applies: L,
-    description: 'Include the Froude-Krylov surge and sway forces and yaw moment integrated over the box (no diffraction part).',
+    description: 'Include the Froude-Krylov surge and sway forces and yaw moment integrated over the box (no diffraction part). Closed-form model only (bem: the database\'s excitation).',
   },
   {
     path: 'sea.loads.radiation_frequency', kind: 'enum', options: ['wave', 'natural'], default: 'wave',
     label: 'Radiation coeff. at', group: 'Sea: loads', applies: L,
-    description: 'Frequency of the constant added mass/damping: the wave (regular) or peak (irregular) frequency, or the heave natural frequency sqrt(g/2T).',
+    description: 'Frequency of the constant added mass/damping: the wave (regular) or peak (irregular) frequency, or the heave natural frequency sqrt(g/2T). Closed-form model only (bem: radiation memory).',
   },
 ];
 
