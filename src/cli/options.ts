@@ -110,7 +110,7 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
   },
   decay: {
     name: 'decay',
-    summary: 'free decay: simulated period and damping ratio against linear theory; one CSV row',
+    summary: 'free decay (in calm water: the scenario\'s sea is switched off, with a warning): simulated period and damping ratio against linear theory; one CSV row',
     positional: SCENARIO_FILE,
     options: [
       ...SCENARIO_OPTIONS,

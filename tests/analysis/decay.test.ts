@@ -91,3 +91,19 @@ describe('dampedModes', () => {
     expect(modeOf(modes, 'yaw')).not.toBeNull();
   });
 });
+
+describe('a decay runs in calm water', () => {
+  it('the scenario\'s sea is switched off, said so: the same record as the scenario without waves, period and damping of the free mode', () => {
+    const wavy: Record<string, unknown> = { ...presetScenario('beam-sea'), initial: { roll_deg: 5 } };
+    const r = runDecayAnalysis(wavy, { dof: 'roll', duration: 40 });
+    const calm = runDecayAnalysis({ ...wavy, sea: { ...(wavy.sea as object), type: 'none' } }, { dof: 'roll', duration: 40 });
+    expect(r.ok && calm.ok).toBe(true);
+    if (!r.ok || !calm.ok) return;
+    expect(Array.from(r.value.y)).toEqual(Array.from(calm.value.y));
+    expect(r.value.warnings.find((w) => w.startsWith('decay.calm_water'))).toMatch(/sea\.type = "regular" is switched off/);
+    expect(calm.value.warnings.some((w) => w.startsWith('decay.calm_water'))).toBe(false);
+    // The free roll mode, not the 6 s wave: period and damping ratio close to the linear theory.
+    expectRel(r.value.measured.period!, r.value.theory!.dampedPeriod, 0.005);
+    expectRel(r.value.measured.dampingRatio!, r.value.theory!.zeta, 0.05);
+  });
+});

@@ -114,6 +114,22 @@ function defaultDof(scenario: unknown): DofName {
 }
 
 /**
+ * The scenario with its sea switched off: a free decay is in calm water (in waves the record is
+ * the forced response, whose period is the wave's and whose "damping" means nothing), said so.
+ */
+function inCalmWater(scenario: unknown): { scenario: unknown; warnings: string[] } {
+  if (!scenario || typeof scenario !== 'object' || Array.isArray(scenario)) return { scenario, warnings: [] };
+  const sea = (scenario as { sea?: unknown }).sea;
+  if (!sea || typeof sea !== 'object' || Array.isArray(sea)) return { scenario, warnings: [] };
+  const type = (sea as { type?: unknown }).type;
+  if (type === undefined || type === 'none') return { scenario, warnings: [] };
+  return {
+    scenario: { ...scenario, sea: { ...sea, type: 'none' } },
+    warnings: [`decay.calm_water: sea.type = ${JSON.stringify(type)} is switched off for the decay: a free decay runs in calm water (the rest of the scenario is kept).`],
+  };
+}
+
+/**
  * Runs the scenario (a free decay: an initial offset, no waves) and analyses one DOF: natural
  * period from zero up-crossings about the equilibrium, damping ratio from the logarithmic decrement
  * over up to five cycles, beside the damped mode of the linear model about that equilibrium.
@@ -132,7 +148,8 @@ export function runDecayAnalysis(scenario: unknown, opts: DecayAnalysisOptions =
  * so a caller (the CLI) can look at signals between them; returns the same result.
  */
 export function* decayAnalysisSteps(scenario: unknown, opts: DecayAnalysisOptions = {}): Generator<number, DecayAnalysisResult> {
-  const prepared = prepareScenario(scenario, { hydro: opts.hydro ?? null });
+  const calm = inCalmWater(scenario);
+  const prepared = prepareScenario(calm.scenario, { hydro: opts.hydro ?? null });
   if (!prepared.ok) return { ok: false, issues: prepared.issues };
   const built = prepared.value.built;
   const sim = built.simulation;
@@ -173,7 +190,7 @@ export function* decayAnalysisSteps(scenario: unknown, opts: DecayAnalysisOption
       periodError: rel(measured.period, theory?.dampedPeriod),
       dampingError: rel(measured.dampingRatio, theory?.zeta),
       failure: sim.failure ? sim.failure.message : null,
-      warnings: sim.warnings.map((w) => `${w.code}: ${w.message}`),
+      warnings: [...calm.warnings, ...sim.warnings.map((w) => `${w.code}: ${w.message}`)],
     },
   };
 }
