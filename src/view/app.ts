@@ -405,8 +405,8 @@ export class App {
 
   /** The hydrodynamic model of the run, for the HUD (a run cannot switch model live). */
   private hydroLabelOf(info: RunInfo): string {
-    if (this.hydroFiles) return `${this.hydroFiles.map((f) => f.name).join(', ')} (imported BEM)`;
-    if (info.warnings.some((w) => w.code === 'hydro.builtin_draft_range')) return 'closed-form (draft outside the built-in BEM range)';
+    if (this.hydroFiles) return `BEM ${this.hydroFiles.map((f) => f.name).join(', ')}`;
+    if (info.warnings.some((w) => w.code === 'hydro.builtin_draft_range')) return 'closed-form (draft outside built-in BEM range)';
     return getPath(info.scenario, 'hydrodynamics.model') === 'closed-form' ? 'closed-form' : 'built-in BEM';
   }
 

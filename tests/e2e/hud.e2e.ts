@@ -75,7 +75,7 @@ describe('HUD particulars', () => {
     expect(await hud(chosen)).toMatch(/hydro: closed-form$/);
     await chosen.close();
     const deep = await open({ ...SEA, vessel: { fullness: 0.75 } });
-    expect(await hud(deep)).toMatch(/hydro: closed-form \(draft outside the built-in BEM range\)/);
+    expect(await hud(deep)).toMatch(/hydro: closed-form \(draft outside built-in BEM range\)/);
     await deep.close();
   });
 });
