@@ -363,6 +363,8 @@ export class App {
         if (msg.epoch !== this.epoch) return;
         for (const p of msg.applied) this.pending.delete(p);
         for (const p of msg.needsReset) this.pending.add(p);
+        // An earlier refusal of an applied field (a live draft change, say) no longer holds.
+        this.panel.clearErrors(msg.applied);
         this.panel.setPending(this.pending);
         if (msg.event) {
           this.liveEvents.push(msg.event);
@@ -435,6 +437,8 @@ export class App {
       if (JSON.stringify(getPath(this.panelScenario, p.path)) !== JSON.stringify(getPath(this.runningScenario, p.path))) this.pending.add(p.path);
     }
     this.panel.setPending(this.pending);
+    // The panel's values run now: a live refusal shown under a field is out of date.
+    this.panel.clearErrors();
     this.hydroLabel = this.hydroLabelOf(info);
     this.hud.particulars(info.particulars, info.sea, nLines, this.hydroLabel);
     this.renderLog();

@@ -242,4 +242,9 @@ export class Panel {
     const e = this.entries.get(path);
     if (e) e.error.textContent = message;
   }
+
+  /** Clears the refusals under these fields (all: none given), once their values run. */
+  clearErrors(paths?: readonly string[]): void {
+    for (const [path, e] of this.entries) if (!paths || paths.includes(path)) e.error.textContent = '';
+  }
 }

@@ -78,4 +78,17 @@ describe('HUD particulars', () => {
     expect(await hud(deep)).toMatch(/hydro: closed-form \(draft outside built-in BEM range\)/);
     await deep.close();
   });
+
+  it('a live draft change outside the built-in range is refused under the field (field, value, range); Reset runs it on closed-form and clears the refusal', async () => {
+    const page = await open(SEA);
+    await type(page, 'vessel.fullness', '0.75');
+    const error = page.locator('[data-path="vessel.fullness"] + .sk-error');
+    await page.waitForFunction(() => (document.querySelector('[data-path="vessel.fullness"] + .sk-error')?.textContent ?? '') !== '', null, { timeout: 20000, polling: 100 });
+    expect(await error.textContent()).toMatch(/^vessel\.fullness = 0\.75: .*draft of 3\.\d+ m, outside the built-in barge BEM database's 1\.5-3\.5 m.*reset instead/);
+    expect(await hud(page)).toMatch(/draft 3\.000 m.*hydro: built-in BEM/);
+    await page.evaluate(() => (document.querySelector('[data-action="reset"] button') as HTMLButtonElement).click());
+    await page.waitForFunction(() => /hydro: closed-form \(draft outside/.test(document.getElementById('particulars')?.textContent ?? ''), null, { timeout: 20000, polling: 100 });
+    expect(await error.textContent()).toBe('');
+    await page.close();
+  });
 });
