@@ -393,7 +393,7 @@ export class AnalysisView {
     this.destroyChart();
     if (!c) {
       this.title.textContent = 'Hydrodynamic database';
-      this.status.textContent = 'Only an uploaded database is plotted here (Scenario: Upload hydrodynamic database); the built-in barge database is not. Its fit per DOF pair: npm run simulate -- hydro-info with the tests/reference/bem/barge_T3.nc file, or docs/hydrodynamics.md.';
+      this.status.textContent = 'Only an uploaded database is plotted here (Scenario: Upload hydrodynamic database); the built-in barge database that the default model uses is not (its radiation fit and tolerance: docs/hydrodynamics.md, section 4).';
       return;
     }
     const rot = (n: string) => ['roll', 'pitch', 'yaw'].includes(n);
