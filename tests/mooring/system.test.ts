@@ -213,3 +213,54 @@ describe('mooring system: channels, status and parting', () => {
     expect(found).toBe(true);
   });
 });
+
+describe('mooring system: the step-end check', () => {
+  it('reuses the lines solved at the step-end pose by the last stage (no re-solve), within 1e-11 of a full re-solve there', () => {
+    const a = defaultSystem(), b = defaultSystem();
+    const events: SimulationEvent[] = [];
+    const bits = (s: MooringSystem) => [0, 1, 2, 3].flatMap((i) => { const r = s.lineResult(i); return [r.hf, r.vf, r.tension, ...r.stiffness]; });
+    let worst = 0;
+    for (let k = 0; k < 50; k++) {
+      const eta = [3 * Math.sin(0.1 * k), 1.5 * Math.sin(0.07 * k), 0.2 * Math.sin(0.3 * k), 0.02 * Math.sin(0.2 * k), 0.01 * Math.cos(0.15 * k), 0.05 * Math.sin(0.05 * k)];
+      const x = stateAt(eta);
+      // The last stage of a step is at its end state: a's check reuses it, b is made to re-solve.
+      loads(a, eta); loads(b, eta);
+      const stage = bits(a);
+      a.afterStepAt(Float64Array.of(k), x, events);
+      expect(bits(a)).toEqual(stage);
+      b.update(x);
+      b.afterStepAt(Float64Array.of(k), x, events);
+      for (let i = 0; i < 4; i++) {
+        const ra = a.lineResult(i), rb = b.lineResult(i);
+        worst = Math.max(worst, Math.abs(ra.hf - rb.hf) / rb.tension, Math.abs(ra.vf - rb.vf) / rb.tension);
+      }
+    }
+    expect(worst).toBeLessThan(1e-11);
+    expect(events).toEqual([]);
+  });
+});
+
+describe('mooring system: output rows', () => {
+  it('a row between two solves agrees with the full warm solve there to 1e-11, and leaves the warm starts bit for bit', () => {
+    const sampled = defaultSystem(), full = defaultSystem(), untouched = defaultSystem();
+    const pose = (s: number) => [2 * Math.sin(0.09 * s), 1.2 * Math.sin(0.05 * s), 0.3 * Math.sin(0.6 * s), 0.02 * Math.sin(0.4 * s), 0.01 * Math.cos(0.5 * s), 0.03 * Math.sin(0.07 * s)];
+    const out = new Float64Array(16);
+    let worst = 0;
+    for (let k = 1; k < 200; k++) {
+      // A step of 0.25 s: the lines solved at its end, a row at 0.4 of it.
+      for (const sys of [sampled, full, untouched]) loads(sys, pose(0.25 * k));
+      const row = stateAt(pose(0.25 * (k - 0.6)));
+      sampled.sampleChannels(out, 0, 0, row);
+      full.update(row);
+      for (let i = 0; i < 4; i++) {
+        const r = full.lineResult(i);
+        for (const [got, want] of [[out[4 * i], r.tension], [out[4 * i + 1], r.hf], [out[4 * i + 2], r.vf]]) {
+          worst = Math.max(worst, Math.abs(got * 1000 - want) / r.tension);
+        }
+        const a = sampled.lineResult(i), b = untouched.lineResult(i);
+        expect([a.hf, a.vf, ...a.stiffness]).toEqual([b.hf, b.vf, ...b.stiffness]);
+      }
+    }
+    expect(worst).toBeLessThan(1e-11);
+  });
+});

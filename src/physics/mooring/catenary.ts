@@ -90,7 +90,8 @@ export function copyCatenaryResult(dst: CatenaryResult, src: CatenaryResult): Ca
   dst.anchorTension = src.anchorTension; dst.anchorUplift = src.anchorUplift;
   dst.seabedLength = src.seabedLength; dst.regime = src.regime; dst.iterations = src.iterations;
   dst.converged = src.converged; dst.reason = src.reason; dst.hasSolution = src.hasSolution;
-  dst.stiffness.set(src.stiffness);
+  const k = dst.stiffness, ks = src.stiffness;
+  k[0] = ks[0]; k[1] = ks[1]; k[2] = ks[2]; k[3] = ks[3]; // (not set(): a builtin call per copy)
   return dst;
 }
 
@@ -153,15 +154,15 @@ function evalClosureAt(): void {
   const hf = EV_IN[0], vf = EV_IN[1], xf = EV_IN[2], zf = EV_IN[3], L = EV_IN[4], w = EV_IN[5], ea = EV_IN[6], cb = EV_IN[7];
   const m = EV_TMP;
   const wl = w * L;
-  m[0] = hf; m[1] = vf;
-  hypotInto(m, 2, m, 0);
-  const tF = m[2];
+  // |T| by a plain square root (IEEE-exact, so deterministic): within an ulp of hypot, and the
+  // forces here (1e-7 .. 1e12 N) are far from overflow; the iteration's hottest operation.
+  const tF = Math.sqrt(hf * hf + vf * vf);
+  m[2] = tF;
   if (vf >= wl) {
     // Fully suspended (also taut): Jonkman 2-38 with VA = VF - WL >= 0.
     const va = vf - wl;
-    m[0] = hf; m[1] = va;
-    hypotInto(m, 3, m, 0);
-    const tA = m[3];
+    const tA = Math.sqrt(hf * hf + va * va);
+    m[3] = tA;
     // asinhDifference(vf, va, wl, tF, tA)
     m[4] = (wl * (vf + va)) / (vf * tA + va * tF);
     asinhInto(m, 5, m, 4);
@@ -313,17 +314,24 @@ function inextensibleSeed(xf: number, zf: number, L: number, w: number, ea: numb
 // ------------------------------------------------------------------------------------------------
 // Newton
 
-// Newton outcome: [HF, VF, iterations, K11, K12, K21, K22]; returns true when converged.
-const nw = new Float64Array(7);
+// Newton outcome: [HF, VF, iterations, K11, K12, K21, K22, |T_F|]; returns true when converged.
+const nw = new Float64Array(8);
 
 // Inputs of newtonAt: [HF0, VF0, XF, ZF, L, W, EA, CB].
 const NW_IN = new Float64Array(8);
 
 /**
- * Damped Newton on the closure from (HF0, VF0) in NW_IN (inputs through an array: allocation-free,
- * see evalClosureAt); the outcome in nw.
+ * A Newton step this small (relative to the tension) from a warm seed is taken as the answer when
+ * asked (oneStep): the error after it is of the order of its square, ~1e-12 of the tension, within
+ * the solver's own tolerance (STEP_RTOL), so no confirming evaluation is needed.
  */
-function newtonAt(maxIter: number): boolean {
+const ONE_STEP_RTOL = 1e-6;
+
+/**
+ * Damped Newton on the closure from (HF0, VF0) in NW_IN (inputs through an array: allocation-free,
+ * see evalClosureAt); the outcome in nw. With oneStep, a first full step below ONE_STEP_RTOL ends it.
+ */
+function newtonAt(maxIter: number, oneStep = false): boolean {
   const hf0 = NW_IN[0], vf0 = NW_IN[1], xf = NW_IN[2], zf = NW_IN[3], L = NW_IN[4], w = NW_IN[5], ea = NW_IN[6], cb = NW_IN[7];
   const e = EV_IN;
   e[2] = xf; e[3] = zf; e[4] = L; e[5] = w; e[6] = ea; e[7] = cb;
@@ -333,6 +341,8 @@ function newtonAt(maxIter: number): boolean {
   let vf = Math.max(vf0, 1e-6 * w * L);
   e[0] = hf; e[1] = vf;
   evalClosureAt();
+  // hypot(HF, VF) at the current point, which evalClosureAt leaves in EV_TMP[2].
+  let tF = EV_TMP[2];
   let ex = ev[0], ez = ev[1];
   let j11 = ev[2], j12 = ev[3], j21 = ev[4], j22 = ev[5];
   let norm = Math.max(Math.abs(ex), Math.abs(ez));
@@ -345,6 +355,15 @@ function newtonAt(maxIter: number): boolean {
     if (!(Math.abs(det) > 0) || !Number.isFinite(det)) break;
     const dh = -(j22 * ex - j12 * ez) / det;
     const dv = -(-j21 * ex + j11 * ez) / det;
+    if (oneStep && it === 0 && Math.max(Math.abs(dh), Math.abs(dv)) <= ONE_STEP_RTOL * tF && hf + dh > 0 && vf + dv > 0) {
+      // |T| at the new point from |T| here to second order in the step (|d| <= 1e-6 |T|: the
+      // third-order term is below 1e-18 |T|), instead of another hypot.
+      const u = (hf * dh + vf * dv) / tF;
+      tF += u + (dh * dh + dv * dv - u * u) / (2 * tF);
+      hf += dh; vf += dv;
+      converged = true; it = 1;
+      break;
+    }
     // Positivity: never let HF drop below 10 % of itself (or the floor), VF below 10 %.
     let lambda = 1;
     const hfTarget = Math.max(0.1 * hf, hfFloor);
@@ -371,15 +390,13 @@ function newtonAt(maxIter: number): boolean {
       if (norm <= RESIDUAL_ACCEPT_RTOL * scale) converged = true;
       break;
     }
-    const m = EV_TMP;
-    m[0] = hfT; m[1] = vfT;
-    hypotInto(m, 2, m, 0);
-    const relStep = (lambda * Math.max(Math.abs(dh), Math.abs(dv))) / m[2];
+    tF = EV_TMP[2]; // hypot(hfT, vfT) of the accepted trial's evaluation
+    const relStep = (lambda * Math.max(Math.abs(dh), Math.abs(dv))) / tF;
     hf = hfT; vf = vfT; norm = normT;
     ex = ev[0]; ez = ev[1]; j11 = ev[2]; j12 = ev[3]; j21 = ev[4]; j22 = ev[5];
     if (lambda === 1 && relStep <= STEP_RTOL) { converged = true; it++; break; }
   }
-  nw[0] = hf; nw[1] = vf; nw[2] = it;
+  nw[0] = hf; nw[1] = vf; nw[2] = it; nw[7] = tF;
   const det = j11 * j22 - j12 * j21;
   nw[3] = j22 / det; nw[4] = -j12 / det; nw[5] = -j21 / det; nw[6] = j11 / det;
   return converged && Number.isFinite(det) && det !== 0;
@@ -455,15 +472,14 @@ function fail(out: CatenaryResult, reason: string): CatenaryResult {
   return out;
 }
 
-// [HF, VF] for finishAt, and its scratch.
+// [HF, VF, hypot(HF, VF)] for finishAt, and its scratch.
 const FIN_TMP = new Float64Array(4);
 
-/** Finishes a converged solve with HF, VF in FIN_TMP[0..1]: anchor forces, seabed length, regime, tension. */
+/** Finishes a converged solve with HF, VF, |T_F| in FIN_TMP[0..2]: anchor forces, seabed length, regime, tension. */
 function finishAt(out: CatenaryResult, iterations: number): CatenaryResult {
   const m = FIN_TMP;
   const hf = m[0], vf = m[1];
   const L = out.length, w = out.w, cb = out.cb;
-  hypotInto(m, 2, m, 0);
   out.hf = hf; out.vf = vf; out.tension = m[2];
   out.iterations = iterations;
   const wl = w * L;
@@ -510,13 +526,24 @@ const SOLVE_IN = new Float64Array(6);
 
 /**
  * solveCatenary with its inputs in args = [XF, ZF, L, W, EA, CB]: the allocation-free form for
- * the right-hand side (numbers passed to calls that V8 does not inline are boxed).
+ * the right-hand side (numbers passed to calls that V8 does not inline are boxed). oneStep (the
+ * right-hand side and output rows): a warm solve whose first Newton step is below ONE_STEP_RTOL of
+ * the tension ends after it.
  */
-export function solveCatenaryAt(out: CatenaryResult, args: Float64Array, useWarmStart = true): CatenaryResult {
+export function solveCatenaryAt(out: CatenaryResult, args: Float64Array, useWarmStart = true, oneStep = false): CatenaryResult {
   let xf = args[0];
   const zf = args[1], length = args[2], w = args[3], ea = args[4], cb = args[5];
   const warmOk = useWarmStart && out.hasSolution && out.converged && out.hf > 0 && out.vf > 0;
-  const warmH = out.hf, warmV = out.vf;
+  let warmH = out.hf, warmV = out.vf;
+  if (warmOk && out.regime !== 'hanging_slack' && out.xf > 0) {
+    // First-order predictor from the warm answer's own stiffness K = d(HF, VF)/d(XF, ZF): one
+    // Newton step for free (the closure residual moves by exactly the change of the spans), so a
+    // warm solve usually needs one iteration instead of two. The answer is the converged one
+    // either way; the seed changes only its last bits (docs/mooring.md, Solver).
+    const k0 = out.stiffness, dX = Math.abs(xf) - out.xf, dZ = zf - out.zf;
+    const ph = warmH + k0[0] * dX + k0[1] * dZ, pv = warmV + k0[2] * dX + k0[3] * dZ;
+    if (ph > 0.5 * warmH && ph < 2 * warmH && pv > 0.5 * warmV && pv < 2 * warmV) { warmH = ph; warmV = pv; }
+  }
   out.iterations = 0;
   if (!(Number.isFinite(xf) && Number.isFinite(zf) && Number.isFinite(length) && Number.isFinite(w)
     && Number.isFinite(ea) && Number.isFinite(cb))) return fail(out, 'non-finite input');
@@ -564,11 +591,11 @@ export function solveCatenaryAt(out: CatenaryResult, args: Float64Array, useWarm
     else if (!nestedBisectionSeed(xf, zf, L, w, ea, cb)) break;
     const a = NW_IN;
     a[0] = seed[0]; a[1] = seed[1]; a[2] = xf; a[3] = zf; a[4] = L; a[5] = w; a[6] = ea; a[7] = cb;
-    const ok = newtonAt(attempt === 0 ? MAX_ITER_WARM : MAX_ITER_PER_ATTEMPT);
+    const ok = attempt === 0 ? newtonAt(MAX_ITER_WARM, oneStep) : newtonAt(MAX_ITER_PER_ATTEMPT);
     iterations += nw[2];
     if (ok) {
       k[0] = nw[3]; k[1] = nw[4]; k[2] = nw[5]; k[3] = nw[6];
-      FIN_TMP[0] = nw[0]; FIN_TMP[1] = nw[1];
+      FIN_TMP[0] = nw[0]; FIN_TMP[1] = nw[1]; FIN_TMP[2] = nw[7];
       return finishAt(out, iterations);
     }
   }

@@ -18,7 +18,7 @@ import { ETA } from '../forceModel.ts';
 import {
   copyCatenaryResult, createCatenaryResult, fillCatenaryProfile, solveCatenaryAt, type CatenaryResult,
 } from './catenary.ts';
-import { cos, hypotInto, sin, sincosAt } from '../detmath.ts';
+import { cos, sin, sincosAt } from '../detmath.ts';
 import { rotationFromTrig } from '../kinematics.ts';
 
 /** Density of steel used to convert a chain's mass in air to submerged weight (kg/m^3). */
@@ -89,6 +89,11 @@ interface LineState {
   readonly result: CatenaryResult;
   /** The answer for an output row: solved from a copy of `result`, so sampling never moves the warm start. */
   readonly sample: CatenaryResult;
+  /**
+   * The answer at the end of the previous step (the start of the current one), kept for the rows:
+   * a row's solve starts from whichever of it and `result` (the current step's end) is nearer.
+   */
+  readonly stepStart: CatenaryResult;
   /** Horizontal unit vector anchor -> fairlead of the latest solve. */
   ux: number;
   uy: number;
@@ -119,13 +124,19 @@ export class MooringSystem implements ForceModel {
   private readonly trig = new Float64Array(6);
   /** [XF, ZF, L, W, EA, CB] for solveCatenaryAt. */
   private readonly solveArgs = new Float64Array(6);
+  /**
+   * The pose (6) at which every intact line's result was last solved, valid while poseSolved[6]
+   * is 1: the step-end check (afterStep) finds the lines already solved there by the step's last
+   * stage (DOPRI5's FSAL stage is at the step's end state) and does not solve them again.
+   */
+  private readonly poseSolved = new Float64Array(7);
 
   constructor(options: MooringSystemOptions) {
     this.id = options.id ?? 'mooring';
     this.warningFraction = options.warningFraction ?? DEFAULT_WARNING_FRACTION;
     this.allowParting = options.allowParting ?? true;
     this.lines = options.lines.map((def, i) => ({
-      def, name: def.name ?? `line ${i + 1}`, cb: def.friction ?? 0, result: createCatenaryResult(), sample: createCatenaryResult(),
+      def, name: def.name ?? `line ${i + 1}`, cb: def.friction ?? 0, result: createCatenaryResult(), sample: createCatenaryResult(), stepStart: createCatenaryResult(),
       ux: 0, uy: 0, parted: false, partedAt: Number.NaN,
       warnedOverload: false, warnedUplift: false, warnedSolver: false,
     }));
@@ -141,11 +152,11 @@ export class MooringSystem implements ForceModel {
 
   /** Restores all lines (un-parts them) and clears warm starts, for a simulation reset. */
   reset(): void {
+    this.poseSolved[6] = 0;
     for (const line of this.lines) {
       line.parted = false; line.partedAt = Number.NaN;
       line.warnedOverload = false; line.warnedUplift = false; line.warnedSolver = false;
-      const r = line.result;
-      r.hasSolution = false; r.converged = false; r.hf = 0; r.vf = 0;
+      for (const r of [line.result, line.stepStart]) { r.hasSolution = false; r.converged = false; r.hf = 0; r.vf = 0; }
     }
   }
 
@@ -155,9 +166,11 @@ export class MooringSystem implements ForceModel {
    * were and a parted line stays parted.
    */
   adoptStateFrom(old: MooringSystem): void {
+    this.poseSolved[6] = 0;
     for (let k = 0; k < Math.min(this.lines.length, old.lines.length); k++) {
       const a = this.lines[k], b = old.lines[k];
       copyCatenaryResult(a.result, b.result);
+      copyCatenaryResult(a.stepStart, b.stepStart);
       a.ux = b.ux; a.uy = b.uy;
       a.parted = b.parted; a.partedAt = b.partedAt;
       a.warnedOverload = b.warnedOverload; a.warnedUplift = b.warnedUplift; a.warnedSolver = b.warnedSolver;
@@ -166,6 +179,7 @@ export class MooringSystem implements ForceModel {
 
   /** Reconnects every parted line (a live action); returns the names of the lines reconnected. */
   reconnect(): string[] {
+    this.poseSolved[6] = 0;
     const names: string[] = [];
     for (const line of this.lines) {
       if (!line.parted) continue;
@@ -176,13 +190,13 @@ export class MooringSystem implements ForceModel {
   }
 
   /** Solves line k at pose eta (6 numbers at etaOffset) into its result; returns the result. */
-  private solveLine(k: number, eta: ArrayLike<number>, etaOffset: number): CatenaryResult {
+  private solveLine(k: number, eta: ArrayLike<number>, etaOffset: number, oneStep = false): CatenaryResult {
     const line = this.lines[k];
-    return this.solveLineInto(line.result, line, eta, etaOffset);
+    return this.solveLineInto(line.result, line, eta, etaOffset, oneStep);
   }
 
   /** Solves `line` at pose eta (rotation already in this.rot) into `into`, which is also the warm start. */
-  private solveLineInto(into: CatenaryResult, line: LineState, eta: ArrayLike<number>, etaOffset: number): CatenaryResult {
+  private solveLineInto(into: CatenaryResult, line: LineState, eta: ArrayLike<number>, etaOffset: number, oneStep = false): CatenaryResult {
     const R = this.rot;
     const b = line.def.fairleadBody, a = line.def.anchorNed;
     const f = this.fairNed;
@@ -190,20 +204,19 @@ export class MooringSystem implements ForceModel {
       f[i] = eta[etaOffset + i] + R[3 * i] * b[0] + R[3 * i + 1] * b[1] + R[3 * i + 2] * b[2];
     }
     const dx = f[0] - a[0], dy = f[1] - a[1];
-    // Through arrays: a number passed to or returned from a call that is not inlined is boxed.
+    // A plain square root (IEEE-exact): spans of metres to kilometres, far from overflow.
+    const xf = Math.sqrt(dx * dx + dy * dy);
     const args = this.solveArgs;
-    args[0] = dx; args[1] = dy;
-    hypotInto(args, 0, args, 0);
-    const xf = args[0];
     // Horizontal direction anchor -> fairlead; arbitrary (and irrelevant, HF = 0) when vertical.
     // Kept only for the line's own answer (a sample leaves the line as it was).
     if (into === line.result) {
       line.ux = xf > 0 ? dx / xf : 0;
       line.uy = xf > 0 ? dy / xf : 0;
     }
+    args[0] = xf;
     args[1] = a[2] - f[2];
     args[2] = line.def.length; args[3] = line.def.submergedWeight; args[4] = line.def.ea; args[5] = line.cb;
-    return solveCatenaryAt(into, args);
+    return solveCatenaryAt(into, args, true, oneStep);
   }
 
   /**
@@ -217,14 +230,18 @@ export class MooringSystem implements ForceModel {
     rotationFromTrig(this.rot, sc);
   }
 
-  /** Adds the lines' body-frame load about CO at pose eta (6 numbers at etaOffset) to tau. */
-  private accumulate(tau: Float64Array, eta: ArrayLike<number>, etaOffset: number): void {
+  /**
+   * Adds the lines' body-frame load about CO at pose eta (6 numbers at etaOffset) to tau. oneStep
+   * (the right-hand side): a warm solve may end after one small Newton step (solveCatenaryAt).
+   */
+  private accumulate(tau: Float64Array, eta: ArrayLike<number>, etaOffset: number, oneStep = false): void {
     this.setRotation(eta, etaOffset);
+    this.notePose(eta, etaOffset);
     const R = this.rot;
     for (let k = 0; k < this.lines.length; k++) {
       const line = this.lines[k];
       if (line.parted) continue;
-      const r = this.solveLine(k, eta, etaOffset);
+      const r = this.solveLine(k, eta, etaOffset, oneStep);
       if (!r.hasSolution) continue;
       const fx = -r.hf * line.ux, fy = -r.hf * line.uy, fz = r.vf;
       // f_body = R^T F_ned.
@@ -240,7 +257,7 @@ export class MooringSystem implements ForceModel {
   }
 
   addLoads(tau: Float64Array, _time: Float64Array, x: Float64Array): void {
-    this.accumulate(tau, x, ETA);
+    this.accumulate(tau, x, ETA, true);
   }
 
   /** Body-frame mooring load [X, Y, Z, K, M, N] about CO at pose eta = [x, y, z, phi, theta, psi]. */
@@ -296,7 +313,23 @@ export class MooringSystem implements ForceModel {
   /** Solves every intact line at state x (for outputs and drawing). */
   update(x: Float64Array): void {
     this.setRotation(x, ETA);
+    this.notePose(x, ETA);
     for (let k = 0; k < this.lines.length; k++) if (!this.lines[k].parted) this.solveLine(k, x, ETA);
+  }
+
+  /** Records the pose every intact line is about to be solved at (see poseSolved). */
+  private notePose(eta: ArrayLike<number>, etaOffset: number): void {
+    const p = this.poseSolved;
+    for (let i = 0; i < 6; i++) p[i] = eta[etaOffset + i];
+    p[6] = 1;
+  }
+
+  /** Whether every intact line's result is already the solve at the pose of state x. */
+  private solvedAt(x: Float64Array): boolean {
+    const p = this.poseSolved;
+    if (p[6] !== 1) return false;
+    for (let i = 0; i < 6; i++) if (p[i] !== x[ETA + i]) return false;
+    return true;
   }
 
   /**
@@ -341,8 +374,8 @@ export class MooringSystem implements ForceModel {
       const line = this.lines[k], o = offset + 4 * k;
       let r = line.result;
       if (!line.parted) {
-        r = copyCatenaryResult(line.sample, line.result);
-        this.solveLineInto(r, line, x, ETA);
+        r = copyCatenaryResult(line.sample, this.nearerWarmStart(line, x));
+        this.solveLineInto(r, line, x, ETA, true);
       }
       const pulls = !line.parted && r.hasSolution;
       out[o] = pulls ? r.tension / 1000 : 0;
@@ -352,13 +385,31 @@ export class MooringSystem implements ForceModel {
     }
   }
 
+  /**
+   * The warm start for a row at state x (rotation in this.rot): the step's end (`result`) or its
+   * start (`stepStart`), whichever solved a horizontal span nearer the row's. A choice between two
+   * answers that depend only on the steps, so the row does not depend on the rows before it.
+   */
+  private nearerWarmStart(line: LineState, x: Float64Array): CatenaryResult {
+    const a = line.stepStart, b = line.result;
+    if (!(a.hasSolution && a.converged)) return b;
+    const R = this.rot, f = line.def.fairleadBody, an = line.def.anchorNed;
+    const dx = x[ETA] + R[0] * f[0] + R[1] * f[1] + R[2] * f[2] - an[0];
+    const dy = x[ETA + 1] + R[3] * f[0] + R[4] * f[1] + R[5] * f[2] - an[1];
+    const xf = Math.sqrt(dx * dx + dy * dy); // as solveLineInto
+    return Math.abs(xf - a.xf) < Math.abs(xf - b.xf) ? a : b;
+  }
+
   afterStep(t: number, x: Float64Array, events: SimulationEvent[]): boolean {
     this.noTime[0] = t;
     return this.afterStepAt(this.noTime, x, events);
   }
 
   afterStepAt(time: Float64Array, x: Float64Array, events: SimulationEvent[]): boolean {
-    this.update(x);
+    // Re-solving at the pose the lines were last solved at would start from their own answers
+    // and take no Newton step: the same bits, so it is skipped.
+    if (!this.solvedAt(x)) this.update(x);
+    for (let k = 0; k < this.lines.length; k++) copyCatenaryResult(this.lines[k].stepStart, this.lines[k].result);
     let changed = false;
     for (let k = 0; k < this.lines.length; k++) {
       const line = this.lines[k], r = line.result, def = line.def;
