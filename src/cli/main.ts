@@ -116,7 +116,9 @@ function startRun(argv: readonly string[], io: CliIo, rawIo: CliIo): number | Jo
     }
   }
   const sink = openSink(opt('out') as string | undefined, io);
-  for (const w of sim.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);
+  // The database's own warnings were printed when it was read; the run repeats them in its list.
+  const printed = new Set((hydro?.warnings ?? []).map((w) => `${w.code}\n${w.message}`));
+  for (const w of sim.warnings) if (!printed.has(`${w.code}\n${w.message}`)) io.stderr(`warning ${w.code}: ${w.message}\n`);
   const now = io.now ?? (() => performance.now());
   const began = now();
   const maxWall = opt('max-wall') as number | undefined;

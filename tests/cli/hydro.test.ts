@@ -70,6 +70,24 @@ describe('--hydro on the run and decay commands', () => {
     expect(csv).toMatch(/warning hydro\.headings\.partial/);
   });
 
+  it('a sea from a wide gap of the file\'s headings is warned about, naming the gap; a covered heading is not; each warning is printed once', () => {
+    // barge_T3.nc has relative headings 0, 180, 225, 270, 315 deg: nothing between 0 and 180.
+    const beam = run(['--preset', 'beam-sea', '--hydro', ref('barge_T3.nc'), '--duration', '1', '--out', join(mkdtempSync(join(tmpdir(), 'seakeep-hydro-')), 'b.csv')]);
+    expect(beam.code).toBe(EXIT_OK);
+    expect(beam.err).toMatch(/warning hydro\.heading_gap: barge_T3\.nc: 100\.0 % of the wave energy .* no headings between 0\.0 and 180\.0 deg/);
+    expect(beam.err).toMatch(/hydro\.headings\.partial: .*no headings between 0\.0 and 180\.0 deg \(a 180\.0 deg gap\)/);
+    const head = run(['--preset', 'head-sea', '--hydro', ref('barge_T3.nc'), '--duration', '1', '--out', join(mkdtempSync(join(tmpdir(), 'seakeep-hydro-')), 'h.csv')]);
+    expect(head.code).toBe(EXIT_OK);
+    expect(head.err).not.toMatch(/heading_gap:/);
+    for (const r of [beam, head]) {
+      const lines = r.err.split('\n').filter((l) => l.startsWith('warning '));
+      expect(new Set(lines).size).toBe(lines.length);
+    }
+    // The built-in database covers the circle (every 15 deg, mirrored): no gap in any sea.
+    const builtin = run(['--preset', 'beam-sea', '--duration', '1', '--out', join(mkdtempSync(join(tmpdir(), 'seakeep-hydro-')), 'i.csv')]);
+    expect(builtin.err).not.toMatch(/heading_gap|headings\.partial/);
+  });
+
   it('a bad --hydro file stops the run before it starts, naming the file (exit 2)', () => {
     const dir = mkdtempSync(join(tmpdir(), 'seakeep-hydro-'));
     const bad = join(dir, 'truncated.nc');

@@ -136,6 +136,47 @@ export class ExcitationTable {
   }
 }
 
+/** A gap between neighbouring headings above this is too wide to interpolate the excitation across. */
+export const WIDE_HEADING_GAP_RAD = Math.PI / 4;
+
+/** The arcs (from, to; rad, ascending, to may exceed 2 pi) between the database's full-circle headings wider than WIDE_HEADING_GAP_RAD. */
+export function wideHeadingGaps(db: HydroDatabase): { from: number; to: number }[] {
+  const beta = fullCircleHeadings(db).beta;
+  const gaps: { from: number; to: number }[] = [];
+  if (beta.length === 0) return gaps;
+  for (let i = 0; i < beta.length; i++) {
+    const from = beta[i], to = i + 1 < beta.length ? beta[i + 1] : beta[0] + TWO_PI;
+    if (to - from > WIDE_HEADING_GAP_RAD + 1e-9) gaps.push({ from, to });
+  }
+  return gaps;
+}
+
+/**
+ * Warns when sea energy arrives, at the vessel's initial heading, from relative headings inside a
+ * wide gap of the database (e.g. a file with 0 and 180 deg but nothing between): the excitation
+ * there is interpolated across the gap (for roll, between two zero values).
+ */
+export function headingGapWarnings(sea: Sea, db: HydroDatabase, heading_rad: number): ModelWarning[] {
+  const gaps = wideHeadingGaps(db);
+  if (gaps.length === 0) return [];
+  let inGap = 0, total = 0;
+  const hit = new Set<number>();
+  for (let i = 0; i < sea.n; i++) {
+    const e = sea.amplitude[i] * sea.amplitude[i];
+    total += e;
+    const b = wrap2pi(sea.direction[i] - heading_rad);
+    const g = gaps.findIndex((gap) => (b > gap.from && b < gap.to) || (b + TWO_PI > gap.from && b + TWO_PI < gap.to));
+    if (g >= 0) { inGap += e; hit.add(g); }
+  }
+  if (!(total > 0) || inGap === 0) return [];
+  const deg = (a: number) => (a * 180 / Math.PI).toFixed(1);
+  const arcs = [...hit].map((g) => `${deg(gaps[g].from)} and ${deg(wrap2pi(gaps[g].to) || TWO_PI)} deg`).join(', ');
+  return [{
+    code: 'hydro.heading_gap',
+    message: `${db.name}: ${(100 * inGap / total).toFixed(1)} % of the wave energy arrives (at the initial heading) from relative headings the database does not cover: no headings between ${arcs}; the excitation there is interpolated across the gap and is not reliable (compute those headings, or their mirror images for a port-starboard symmetric body).`,
+  }];
+}
+
 /** Validity warnings of the database excitation with this sea. */
 export function bemExcitationWarnings(sea: Sea, db: HydroDatabase): ModelWarning[] {
   const w: ModelWarning[] = [];

@@ -171,7 +171,7 @@ export function toHydroDatabase(raw: CapytaineConventionData, options: Conversio
   if (span < TWO_PI - 1e-9 && nOut > 0) {
     warnings.push({
       code: 'hydro.headings.partial',
-      message: `${raw.name}: the excitation covers relative headings ${fmtDeg(headings[0])} to ${fmtDeg(headings[nOut - 1])} deg only (Seakeep convention); other headings are not in the data.`,
+      message: `${raw.name}: the excitation has relative headings ${Array.from(headings, fmtDeg).join(', ')} deg only (Seakeep convention): ${largestGapText(headings)}; a sea from inside a wide gap is warned about when a run starts (hydro.heading_gap).`,
     });
   }
 
@@ -215,6 +215,13 @@ function headingSpan(sorted: Float64Array): number {
   let smallestGap = Infinity;
   for (let i = 1; i < sorted.length; i++) smallestGap = Math.min(smallestGap, sorted[i] - sorted[i - 1]);
   return largestGap <= smallestGap * 1.5 ? TWO_PI : TWO_PI - largestGap;
+}
+
+/** "no headings between A and B deg (a G deg gap)" for the largest periodic gap of sorted headings. */
+function largestGapText(sorted: Float64Array): string {
+  let from = sorted[sorted.length - 1], to = sorted[0] + TWO_PI;
+  for (let i = 1; i < sorted.length; i++) if (sorted[i] - sorted[i - 1] > to - from) { from = sorted[i - 1]; to = sorted[i]; }
+  return `no headings between ${fmtDeg(from)} and ${fmtDeg(to % TWO_PI === 0 ? TWO_PI : to % TWO_PI)} deg (a ${fmtDeg(to - from)} deg gap)`;
 }
 
 function fmtDeg(rad: number): string {

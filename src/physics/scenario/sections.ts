@@ -13,7 +13,7 @@ import { SEA_SPEC, buildSea } from '../waves/spec.ts';
 import { calmSea } from '../waves/sea.ts';
 import { CalmWaveModel, WaveLoadModel, radiationCoefficientsFor } from '../waves/waveLoads.ts';
 import { validateEvents } from './events.ts';
-import { BemExcitationModel } from '../hydro/bemExcitation.ts';
+import { BemExcitationModel, headingGapWarnings } from '../hydro/bemExcitation.ts';
 import { HYDRO_SPEC } from '../hydro/spec.ts';
 import { mooringFromScenario, mooringParamSpecs, validateMooringLines } from '../mooring/spec.ts';
 
@@ -50,7 +50,8 @@ const buildSeaSection: SectionBuilder = (scenario, p, env, ctx) => {
   if (!r.sea) return { ok: false, issues: r.issues };
   if (ctx.database) {
     // BEM: the database's excitation; radiation is A(infinity) + memory (build.ts), no constant damping.
-    return { ok: true, value: { forceModels: [new BemExcitationModel(r.sea, ctx.database)], warnings: [...r.warnings] } };
+    const gapWarnings = headingGapWarnings(r.sea, ctx.database, num(v, 'initial.yaw_deg') * Math.PI / 180);
+    return { ok: true, value: { forceModels: [new BemExcitationModel(r.sea, ctx.database)], warnings: [...r.warnings, ...gapWarnings] } };
   }
   // The report's constant-coefficient approach: radiation damping at one frequency (the wave's,
   // the spectral peak's, or the heave natural frequency), added to the user's viscous damping.
