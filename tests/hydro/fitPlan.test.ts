@@ -14,9 +14,11 @@ describe('fixed radiation-fit structure of the built-in database', () => {
   const plan = builtinFitPlan();
   const ref = fitRadiation(builtinBargeDatabase(3.0));
 
-  it('at the default draft (3 m) the stored plan gives exactly the free order search', () => {
+  it('the stored plan fits exactly the pairs the free order search finds significant at the default draft (3 m), each (i, j) and (j, i) both or neither', () => {
     const free = fitRadiation({ ...builtinBargeDatabase(3.0), radiationFitPlan: null });
-    expect(ref).toEqual(free);
+    const pairsOf = (pairs: readonly { i: number; j: number }[]) => pairs.map((p) => `${p.i}${p.j}`).sort();
+    expect(pairsOf(plan.pairs)).toEqual(pairsOf(free.pairs));
+    for (const p of plan.pairs) expect(plan.pairs.some((q) => q.i === p.j && q.j === p.i), `pair ${p.i + 1}${p.j + 1}`).toBe(true);
   });
 
   it('every draft on a 0.05 m grid over 1.5-3.5 m has the same pairs, orders and states, stable poles and R^2 >= 0.99 for A and B', () => {

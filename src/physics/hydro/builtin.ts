@@ -17,7 +17,7 @@
  */
 import bargeFile from './builtin/barge.json';
 import fitPlanFile from './builtin/barge_fit_plan.json';
-import type { HydroDatabase, RadiationFitPlan } from './database.ts';
+import type { HydroDatabase, RadiationFitBand, RadiationFitPlan } from './database.ts';
 import { toHydroDatabase } from './convention.ts';
 
 interface BargeDraft {
@@ -59,7 +59,8 @@ export const BUILTIN_DRAFT_MAX_M = 3.5;
  * draft grid.
  */
 export function builtinFitPlan(): RadiationFitPlan {
-  return { pairs: fitPlanFile.pairs.map((p) => ({ i: p.i, j: p.j, order: p.order })) };
+  const band = (fitPlanFile as { band?: RadiationFitBand | null }).band ?? null;
+  return { pairs: fitPlanFile.pairs.map((p) => ({ i: p.i, j: p.j, order: p.order })), band };
 }
 
 export function builtinProvenance(): BargeFile['provenance'] {

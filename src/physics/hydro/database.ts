@@ -81,4 +81,15 @@ export interface HydroDatabase {
 /** Which DOF pairs the radiation fit fits and at which order (see radiationFit.ts). */
 export interface RadiationFitPlan {
   readonly pairs: readonly { readonly i: number; readonly j: number; readonly order: number }[];
+  /**
+   * Optional least-squares weighting of the fit (radiationFit.ts): rows inside
+   * [lo_rad_s, hi_rad_s] weigh 1, rows outside `outside` (0 < outside <= 1). Absent: uniform.
+   */
+  readonly band?: RadiationFitBand | null;
+}
+
+export interface RadiationFitBand {
+  readonly lo_rad_s: number;
+  readonly hi_rad_s: number;
+  readonly outside: number;
 }

@@ -22,7 +22,7 @@
  * loop) allocates nothing.
  */
 import type { ModelWarning } from '../forceModel.ts';
-import type { HydroDatabase, RadiationFitPlan } from './database.ts';
+import type { HydroDatabase, RadiationFitBand, RadiationFitPlan } from './database.ts';
 import { cos, exp, log, sin } from '../detmath.ts';
 
 export const R2_TARGET = 0.99;
@@ -300,13 +300,20 @@ interface PairData {
   readonly A: Float64Array;
   readonly B: Float64Array;
   readonly Ainf: number;
+  /** Least-squares weight per frequency (the plan's band), null: uniform. */
+  readonly rowWeight: Float64Array | null;
 }
 
-function pairData(db: HydroDatabase, i: number, j: number): PairData {
+function bandWeights(omega: Float64Array, band: RadiationFitBand | null | undefined): Float64Array | null {
+  if (!band) return null;
+  return Float64Array.from(omega, (w) => (w >= band.lo_rad_s && w <= band.hi_rad_s ? 1 : band.outside));
+}
+
+function pairData(db: HydroDatabase, i: number, j: number, rowWeight: Float64Array | null = null): PairData {
   const n = db.omega.length;
   const A = new Float64Array(n), B = new Float64Array(n);
   for (let k = 0; k < n; k++) { A[k] = db.addedMass[k][i * 6 + j]; B[k] = db.radiationDamping[k][i * 6 + j]; }
-  return { omega: db.omega, A, B, Ainf: db.addedMassInfinite[i * 6 + j] };
+  return { omega: db.omega, A, B, Ainf: db.addedMassInfinite[i * 6 + j], rowWeight };
 }
 
 function kMagnitude(d: PairData): number {
@@ -349,6 +356,7 @@ function fitDenominator(d: PairData, n: number, w0: number, scale: number, wB: n
       // powers of i w
       let pr = 1, pi = 0;
       for (let m = 0; m <= n; m++) { powR[m] = pr; powI[m] = pi; const t = -pi * w; pi = pr * w; pr = t; }
+      if (d.rowWeight) weight *= d.rowWeight[k];
       const fR = weight * wB, fI = (weight * wA) / Math.max(w, 1e-6);
       for (let m = 1; m <= n - 1; m++) { W[oR + m - 1] = powR[m] * fR; W[oI + m - 1] = powI[m] * fI; }
       for (let m = 0; m < n; m++) {
@@ -390,7 +398,8 @@ function fitResidues(d: PairData, real: number[], cplx: { re: number; im: number
   for (let k = 0; k < N; k++) {
     const w = d.omega[k];
     basis(w, bR, bI);
-    const fR = wB, fI = wA / w;
+    const rw = d.rowWeight ? d.rowWeight[k] : 1;
+    const fR = wB * rw, fI = (wA * rw) / w;
     const oR = 2 * k * unknowns, oI = oR + unknowns;
     for (let c = 0; c < unknowns; c++) { W[oR + c] = bR[c] * fR; W[oI + c] = bI[c] * fI; }
     rhs[2 * k] = (d.B[k] / scale) * fR; rhs[2 * k + 1] = ((w * (d.A[k] - d.Ainf)) / scale) * fI;
@@ -471,11 +480,12 @@ function fitPair(d: PairData): Candidate | null {
 export type { RadiationFitPlan } from './database.ts';
 
 /** The significant pairs of a database (row-major) and the negligible ones. */
-function significantPairs(db: HydroDatabase): { data: PairData[]; fitted: { i: number; j: number }[]; skipped: { i: number; j: number }[] } {
+function significantPairs(db: HydroDatabase, band: RadiationFitBand | null = null): { data: PairData[]; fitted: { i: number; j: number }[]; skipped: { i: number; j: number }[] } {
   const data: PairData[] = [];
   const mag = new Float64Array(36);
+  const rowWeight = bandWeights(db.omega, band);
   for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) {
-    const d = pairData(db, i, j);
+    const d = pairData(db, i, j, rowWeight);
     data.push(d);
     mag[i * 6 + j] = kMagnitude(d);
   }
@@ -491,7 +501,7 @@ function significantPairs(db: HydroDatabase): { data: PairData[]; fitted: { i: n
 /** Fits every significant DOF pair of the database (or the plan's pairs at the plan's orders). */
 export function fitRadiation(db: HydroDatabase, plan: RadiationFitPlan | null = db.radiationFitPlan ?? null): RadiationFit {
   const warnings: ModelWarning[] = [...dampingTailWarnings(db)];
-  const sig = significantPairs(db);
+  const sig = significantPairs(db, plan?.band ?? null);
   const data = sig.data;
   let fitted = sig.fitted, skipped = sig.skipped;
   const orderOf = new Int32Array(36);
@@ -543,7 +553,7 @@ function fitAtOrder(d: PairData, n: number): Candidate | null {
 export function planRadiationOrders(dbs: readonly HydroDatabase[], reference: HydroDatabase): RadiationFitPlan & { readonly worstScore: readonly number[] } {
   const ref = fitRadiation(reference, null);
   const pairs = ref.pairs.map((p) => ({ i: p.i, j: p.j, order: p.order }));
-  const sigs = dbs.map(significantPairs);
+  const sigs = dbs.map((db) => significantPairs(db));
   const worstScore = pairs.map((p) => {
     let worst = Infinity;
     for (const s of sigs) {
