@@ -8,6 +8,8 @@
  *  - amplitude error: max_w ||X_fit| - |X_db|| / max_w |X_db| (relative to the DOF's peak over the
  *    list, so a DOF passing through zero is not judged by a ratio of two small numbers);
  *  - phase error (deg): max |arg X_fit - arg X_db| where |X_db| >= PHASE_FRACTION of that peak;
+ *  - for reference, the pointwise relative amplitude error over the same points (large near a
+ *    zero of the response, where the peak-relative error is small);
  *  - a DOF whose peak is below the response floor (1e-3 m/m, 0.01 deg/m) is not judged (null).
  */
 import type { VesselModel } from '../vesselModel.ts';
@@ -30,6 +32,8 @@ export interface DofDiscrepancy {
   /** Max phase difference (deg) where the response is not negligible. */
   readonly phaseDeg: number;
   readonly phaseAt: number;
+  /** For reference: max ||X_fit| / |X_db| - 1| pointwise, over the same points as the phase. */
+  readonly relativeAmplitude: number;
   /** Peak |X_db| over the list (m/m, rad/m). */
   readonly peak: number;
 }
@@ -95,17 +99,18 @@ export function discrepancyOf(c: FitRaoCases, radiation: readonly { dA: Float64A
       let peak = 0;
       for (const x of dbX) peak = Math.max(peak, x.a[j]);
       if (!(peak >= floorOf(j))) return null;
-      let amplitude = 0, amplitudeAt = omegas[0], phaseDeg = 0, phaseAt = omegas[0];
+      let amplitude = 0, amplitudeAt = omegas[0], phaseDeg = 0, phaseAt = omegas[0], relativeAmplitude = 0;
       for (let k = 0; k < omegas.length; k++) {
         const e = Math.abs(fitX[k].a[j] - dbX[k].a[j]) / peak;
         if (e > amplitude) { amplitude = e; amplitudeAt = omegas[k]; }
         if (dbX[k].a[j] >= Math.max(PHASE_FRACTION * peak, floorOf(j))) {
+          relativeAmplitude = Math.max(relativeAmplitude, Math.abs(fitX[k].a[j] / dbX[k].a[j] - 1));
           let d = (fitX[k].p[j] - dbX[k].p[j]) * DEG;
           d -= 360 * Math.round(d / 360);
           if (Math.abs(d) > phaseDeg) { phaseDeg = Math.abs(d); phaseAt = omegas[k]; }
         }
       }
-      return { amplitude, amplitudeAt, phaseDeg, phaseAt, peak };
+      return { amplitude, amplitudeAt, phaseDeg, phaseAt, relativeAmplitude, peak };
     });
     return { headingDeg, dofs };
   });
