@@ -12,6 +12,8 @@
  *  2. roots of Q (Durand-Kerner), unstable ones reflected into the left half plane;
  *  3. residues for those fixed poles by linear least squares, rows weighted so that the residual
  *     is (B - B^)/std(B) and (A - A^)/std(A), with K(0) = 0 as a heavily weighted row;
+ *     a plan's band (RadiationFitPlan.band) further weights the rows of steps 1 and 3 by frequency
+ *     (the built-in database: 1 inside 0.3-2.0 rad/s, 0.5 outside; R^2 stays over the whole grid);
  *  4. the order is raised from 2 until both R^2(A) and R^2(B) >= R2_GOAL (0.9999), at most
  *     MAX_ORDER; the best order is kept (accuracy is not monotonic in the order). The acceptance
  *     criterion is R2_TARGET = 0.99 (issue 11, Perez & Fossen): a pair below it gets a warning.
@@ -544,8 +546,9 @@ function fitAtOrder(d: PairData, n: number): Candidate | null {
 /**
  * One fit structure for a family of databases (the built-in barge at its planning drafts): the
  * pairs and orders that the free search (fitRadiation without a plan) picks for the reference
- * database `reference` (the default loading's draft, whose fit stays bit-identical), and each
- * pair's worst score min(R^2(A), R^2(B)) over all the databases at that order. (Picking per pair
+ * database `reference`, and each pair's worst score min(R^2(A), R^2(B)) over all the databases at
+ * that order. scripts/bem/fit-plan.ts starts from it and then chooses the orders and band by the
+ * fitted-vs-database RAO criterion (src/physics/analysis/fitRao.ts). (Picking per pair
  * the order best in the worst case instead was measured to move the time-domain beam-sea roll RAO
  * at 2 rad/s, T = 3 m, 3.5 % off the frequency domain: those pointwise errors matter more than R^2.)
  * Offline work.
