@@ -580,13 +580,19 @@ export class RadiationMemory {
   readonly stateTimeScale: Float64Array;
   private readonly nBlocks: number;
   private readonly kind: Uint8Array;
-  private readonly inp: Int32Array;
   private readonly out: Int32Array;
   private readonly off: Int32Array;
   private readonly a0: Float64Array;
   private readonly a1: Float64Array;
   private readonly c0: Float64Array;
   private readonly c1: Float64Array;
+  // The hot loop's layout (evaluate): per pair [output DOF, input DOF, first state, real blocks,
+  // complex blocks] (a pair's states are contiguous, real poles first), and the coefficients packed
+  // per block, [pole, gain] and [w_n, a1, c0/w_n, c1]: no branch on the kind, and a pair's outputs
+  // summed in a register (the same additions in the same order as block by block).
+  private readonly pairLayout: Int32Array;
+  private readonly realCoef: Float64Array;
+  private readonly complexCoef: Float64Array;
 
   constructor(fit: RadiationFit) {
     this.fit = fit;
@@ -602,7 +608,6 @@ export class RadiationMemory {
     }
     this.nBlocks = blocks.length;
     this.kind = Uint8Array.from(blocks.map((b) => b.kind));
-    this.inp = Int32Array.from(blocks.map((b) => b.j));
     this.out = Int32Array.from(blocks.map((b) => b.i));
     this.a0 = Float64Array.from(blocks.map((b) => b.a0));
     this.a1 = Float64Array.from(blocks.map((b) => b.a1));
@@ -621,6 +626,18 @@ export class RadiationMemory {
     this.stateCount = o;
     this.stateInput = Int32Array.from(si);
     this.stateTimeScale = Float64Array.from(ts);
+    // Blocks are listed pair by pair, each pair's real poles before its complex ones (above).
+    this.pairLayout = new Int32Array(5 * fit.pairs.length);
+    const rc: number[] = [], cc: number[] = [];
+    let b = 0;
+    fit.pairs.forEach((p, k) => {
+      const nr = p.realPoles.length, nc = p.complexPoles.length;
+      this.pairLayout.set([p.i, p.j, nr + nc > 0 ? this.off[b] : 0, nr, nc], 5 * k);
+      for (let m = 0; m < nr; m++, b++) rc.push(this.a0[b], this.c0[b]);
+      for (let m = 0; m < nc; m++, b++) cc.push(this.a0[b], this.a1[b], this.c0[b], this.c1[b]);
+    });
+    this.realCoef = Float64Array.from(rc);
+    this.complexCoef = Float64Array.from(cc);
   }
 
   /**
@@ -629,21 +646,24 @@ export class RadiationMemory {
    */
   evaluate(nu: Float64Array, nuo: number, x: Float64Array, xo: number, mu: Float64Array, dx: Float64Array): void {
     mu[0] = 0; mu[1] = 0; mu[2] = 0; mu[3] = 0; mu[4] = 0; mu[5] = 0;
-    const kind = this.kind, inp = this.inp, out = this.out, off = this.off;
-    const a0 = this.a0, a1 = this.a1, c0 = this.c0, c1 = this.c1;
-    for (let b = 0; b < this.nBlocks; b++) {
-      const o = xo + off[b];
-      const u = nu[nuo + inp[b]];
-      if (kind[b] === 1) {
+    const layout = this.pairLayout, rc = this.realCoef, cc = this.complexCoef;
+    let r = 0, c = 0;
+    for (let q = 0; q < layout.length; q += 5) {
+      const out = layout[q], u = nu[nuo + layout[q + 1]];
+      let o = xo + layout[q + 2];
+      let m = mu[out];
+      for (const end = r + 2 * layout[q + 3]; r < end; r += 2, o++) {
         const s = x[o];
-        dx[o] = a0[b] * s + u;
-        mu[out[b]] += c0[b] * s;
-      } else {
-        const z1 = x[o], z2 = x[o + 1], wn = a0[b];
-        dx[o] = wn * z2;
-        dx[o + 1] = -wn * z1 - a1[b] * z2 + u;
-        mu[out[b]] += c0[b] * z1 + c1[b] * z2;
+        dx[o] = rc[r] * s + u;
+        m += rc[r + 1] * s;
       }
+      for (const end = c + 4 * layout[q + 4]; c < end; c += 4, o += 2) {
+        const z1 = x[o], z2 = x[o + 1], wn = cc[c];
+        dx[o] = wn * z2;
+        dx[o + 1] = -wn * z1 - cc[c + 1] * z2 + u;
+        m += cc[c + 2] * z1 + cc[c + 3] * z2;
+      }
+      mu[out] = m;
     }
   }
 
