@@ -158,8 +158,11 @@ export class VesselModel {
     if (this.phaseFilter > 0) this.stateSize += 2;
   }
 
-  /** Mq = M_RB + Q^T M_A Q for Q = Ry(theta) Rx(phi) (row-major 3x3 in q), both blocks. */
-  private massAt(q: Float64Array): Float64Array {
+  /**
+   * Mq = M_RB + Q^T M_A Q for Q = Ry(theta) Rx(phi) (row-major 3x3 in q), both blocks. With
+   * lowerOnly, only the lower triangle (diagonal included), which is all choleskySolve6 reads.
+   */
+  private massAt(q: Float64Array, lowerOnly = false): Float64Array {
     const A = this.M_A, W = this.AQ, Mq = this.Mq, MRB = this.M_RB;
     for (let k = 0; k < 6; k++) for (let j = 0; j < 6; j++) {
       const J = j < 3 ? 0 : 3, jj = j - J;
@@ -167,7 +170,7 @@ export class VesselModel {
     }
     for (let i = 0; i < 6; i++) {
       const I = i < 3 ? 0 : 3, ii = i - I;
-      for (let j = 0; j < 6; j++) {
+      for (let j = 0, jEnd = lowerOnly ? i + 1 : 6; j < jEnd; j++) {
         Mq[i * 6 + j] = MRB[i * 6 + j] + q[ii] * W[I * 6 + j] + q[3 + ii] * W[(I + 1) * 6 + j] + q[6 + ii] * W[(I + 2) * 6 + j];
       }
     }
@@ -288,7 +291,7 @@ export class VesselModel {
     if (seakeepingA) {
       const qm = this.R9q;
       qm[0] = q00; qm[1] = q01; qm[2] = q02; qm[3] = 0; qm[4] = q11; qm[5] = q12; qm[6] = q20; qm[7] = q21; qm[8] = q22;
-      choleskySolve6(this.massAt(qm), tau, dx, NU);
+      choleskySolve6(this.massAt(qm, true), tau, dx, NU);
     } else {
       const Minv = this.Minv;
       for (let i = 0; i < 6; i++) {
