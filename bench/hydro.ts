@@ -7,7 +7,7 @@
  * The database: the built-in barge's when src/physics/hydro/builtin.ts exists, else the synthetic
  * test database (tests/hydro/synthetic.ts), which is said in the output.
  */
-import { prepareScenario, type Prepared } from '../src/physics/run.ts';
+import { prepareScenario, runCsv, type Prepared } from '../src/physics/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
 import { fitRadiation } from '../src/physics/hydro/radiationFit.ts';
 import type { HydroDatabase } from '../src/physics/hydro/database.ts';
@@ -25,10 +25,14 @@ async function database(): Promise<{ db: HydroDatabase; which: string; loadMs: n
   }
 }
 
-function prepare(preset: string, overrides: Record<string, unknown>, hydro: HydroDatabase | null): Prepared {
-  const s = presetScenario(preset);
+function prepare(preset: string, overrides: Record<string, Record<string, unknown>>, hydro: HydroDatabase | null): Prepared {
+  const s = presetScenario(preset) as Record<string, Record<string, unknown>> | undefined;
   if (!s) throw new Error(`no preset ${preset}`);
-  const r = prepareScenario({ ...s, ...overrides }, { hydro });
+  // Section by section over the preset's own (a whole-section override dropped wave-mooring's
+  // start_from_equilibrium: the 600 s run then began with a mooring transient the CLI run has not).
+  const merged: Record<string, unknown> = { ...s };
+  for (const [k, v] of Object.entries(overrides)) merged[k] = { ...(s[k] ?? {}), ...v };
+  const r = prepareScenario(merged, { hydro });
   if (!r.ok) throw new Error(r.issues.map((i) => i.message).join('; '));
   return r.value;
 }
@@ -77,6 +81,19 @@ async function main(): Promise<void> {
     const sim = p.built.simulation;
     const r = wall(() => sim.advance(duration, () => {}));
     rows.push([label, r.ms / 1000, sim.stats.accepted, duration / (r.ms / 1000), model === 'bem' ? '>= 5000' : '-']);
+  }
+  // As the CLI runs it (`--preset wave-mooring --duration 600`): rows formatted as CSV bytes (set-up
+  // and fit excluded, reported above); median of 3, after the runs above warmed the JIT.
+  for (const [label, model, hydro] of [['closed form, CSV rows', 'closed-form', null], ['bem, CSV rows', 'bem', db]] as const) {
+    let steps = 0;
+    const times: number[] = [];
+    for (let rep = 0; rep < 3; rep++) {
+      const p = prepare('wave-mooring', { hydrodynamics: { model }, simulation: { duration_s: duration } }, hydro);
+      times.push(wall(() => runCsv(p, 'bench', () => {}, { duration, writeRows: () => {} })).ms);
+      steps = p.built.simulation.stats.accepted;
+    }
+    const ms = times.sort((a, b) => a - b)[1];
+    rows.push([label, ms / 1000, steps, duration / (ms / 1000), model === 'bem' ? '>= 5000' : '-']);
   }
   console.log(table(rows));
   console.log(`(figures from a shared machine: lower bounds; ${fmt(fit.stateCount)} radiation states)`);
