@@ -6,7 +6,8 @@
  * radiation-memory states of a BEM model, VesselModel.stateSize in all)
  *   x[0..5]  = nu  = [u, v, w, p, q, r]       body-frame velocities (m/s, rad/s)
  *   x[6..11] = eta = [x, y, z, phi, theta, psi] NED position (m) and zyx Euler angles (rad)
- * Force models read only x[0..11].
+ * Force models read only x[0..11], and the wave models the wave-phase filter's position when there is one
+ * (VesselModel.phasePositionIndex): output rows interpolate only those states.
  * Loads tau = [X, Y, Z, K, M, N] are in the body frame, moments about the body origin CO
  * (midships, centreline, calm waterline), z down (Fossen 2011, Sec. 3.3).
  */
@@ -52,6 +53,13 @@ export interface ForceModel {
    * argument is boxed, see addLoads). Must not change any state the loads depend on.
    */
   sampleChannelsAt?(out: Float64Array, offset: number, time: Float64Array, x: Float64Array): void;
+  /**
+   * The run's output grid t_k = round((t0 + k interval) 1e9)/1e9, told by the simulation when the
+   * model joins a run: a model may sample its rows on it by exact-enough recurrences (the wave
+   * elevation, Sea.originElevationInto), re-anchored at fixed grid rows so that a row never
+   * depends on which rows were sampled before it.
+   */
+  setOutputGrid?(t0: number, interval: number): void;
   /**
    * Called once after each accepted integration step. A model that changes discontinuously
    * (a line parts) does it here, pushes an event and returns true, so the integrator restarts
