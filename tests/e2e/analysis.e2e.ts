@@ -8,23 +8,13 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { writeFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { runDecayAnalysis } from '../../src/physics/analysis/index.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
-import { decodePng, launch, pixelStats, scenarioHash, serveDist, type Launched, type StaticServer } from './harness.ts';
+import { decodePng, pixelStats, scenarioHash } from './harness.ts';
+import { servedPageAndBrowser } from './fixture.ts';
 
-let server: StaticServer;
-let browser: Launched;
-
-beforeAll(async () => {
-  server = await serveDist();
-  browser = await launch();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const fixture = servedPageAndBrowser();
 
 type AnState = {
   running: boolean; kind: string | null; fraction: number; progressText: string; error: string | null; cancelled: boolean;
@@ -63,7 +53,7 @@ describe('analysis view', () => {
   it('analysis: decay on free-roll and a 3-frequency RAO sweep in a worker, with progress, plots and the CLI\'s numbers', async () => {
     const T0 = Date.now();
     const mark = (what: string) => console.log(`${what}: ${((Date.now() - T0) / 1000).toFixed(1)} s`);
-    const page = await browser.context.newPage();
+    const page = await fixture.browser.context.newPage();
     const errors: string[] = [];
     await page.addInitScript(() => {
       (window as unknown as { __csp: string[] }).__csp = [];
@@ -71,7 +61,7 @@ describe('analysis view', () => {
     });
     page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
     page.on('pageerror', (e) => errors.push(String(e)));
-    await page.goto(`${server.url}?autoplay=0&fps=8${scenarioHash(presetScenario('free-roll'))}`);
+    await page.goto(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash(presetScenario('free-roll'))}`);
     await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused', null, { timeout: 20000 });
     // Open the Analysis folder (lil-gui).
     await page.evaluate(() => (document.querySelector('[data-folder="analysis"] > .lil-title') as HTMLElement).click());

@@ -8,15 +8,15 @@ import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { main } from '../../src/cli/main.ts';
 import { prepareScenario } from '../../src/physics/run.ts';
 import { findParam } from '../../src/physics/scenario/sections.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
-import { decodePng, launch, pixelStats, scenarioHash, serveDist, type Launched, type StaticServer } from './harness.ts';
+import { typeIntoField, decodePng, pixelStats, scenarioHash } from './harness.ts';
+import { servedPageAndBrowser } from './fixture.ts';
 
-let server: StaticServer;
-let browser: Launched;
+const fixture = servedPageAndBrowser();
 
 /** Calm water, no lines (when those sections exist): the free barge. */
 function calm(extra: Record<string, unknown> = {}): Record<string, unknown> {
@@ -30,7 +30,7 @@ function calm(extra: Record<string, unknown> = {}): Record<string, unknown> {
 interface Opened { page: Page; errors: string[] }
 
 async function open(scenario: unknown, query = 'autoplay=0&fps=8'): Promise<Opened> {
-  const page = await browser.context.newPage();
+  const page = await fixture.browser.context.newPage();
   const errors: string[] = [];
   await page.addInitScript(() => {
     (window as unknown as { __csp: string[] }).__csp = [];
@@ -40,7 +40,7 @@ async function open(scenario: unknown, query = 'autoplay=0&fps=8'): Promise<Open
   });
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(`${server.url}?${query}${scenario === null ? '' : scenarioHash(scenario)}`);
+  await page.goto(`${fixture.server.url}?${query}${scenario === null ? '' : scenarioHash(scenario)}`);
   await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused', null, { timeout: 20000 });
   return { page, errors };
 }
@@ -51,24 +51,7 @@ const state = (page: Page) => page.evaluate(() => (window as any).__seakeep.stat
 const act = (page: Page, name: string) => page.evaluate((n) => (document.querySelector(`[data-action="${n}"] button`) as HTMLButtonElement).click(), name);
 const waitT = (page: Page, t: number) => page.waitForFunction((tt) => (window as any).__seakeep.state().t >= tt, t, { timeout: 30000, polling: 100 });
 const setSpeed = (page: Page, s: number) => page.selectOption('[data-path="ui.speed"] select', String(s));
-/** Types a value into a panel field and commits it (Enter), without waiting for animation frames. */
-async function type(page: Page, path: string, value: string): Promise<void> {
-  // Open the folders it is in (a closed folder's fields cannot take focus); lil-gui animates that.
-  await page.evaluate((p) => {
-    const input = document.querySelector(`[data-path="${p}"] input`) as HTMLInputElement;
-    const closed: HTMLElement[] = [];
-    for (let f = input.closest('.lil-closed'); f; f = f.parentElement?.closest('.lil-closed') ?? null) closed.push(f as HTMLElement);
-    for (const f of closed) (f.querySelector(':scope > .lil-title') as HTMLElement).click();
-  }, path);
-  await page.waitForFunction((p) => !document.querySelector(`[data-path="${p}"]`)?.closest('.lil-closed'), path, { polling: 50 });
-  await page.evaluate(([p, v]) => {
-    const input = document.querySelector(`[data-path="${p}"] input`) as HTMLInputElement;
-    input.focus();
-    input.value = v;
-    input.dispatchEvent(new Event('input', { bubbles: true }));
-    input.blur();
-  }, [path, value]);
-}
+const type = typeIntoField;
 
 /** Mean period between zero up-crossings (linear interpolation). */
 function period(t: readonly number[], y: readonly number[]): number {
@@ -77,16 +60,6 @@ function period(t: readonly number[], y: readonly number[]): number {
   if (ups.length < 3) return NaN;
   return (ups[ups.length - 1] - ups[0]) / (ups.length - 1);
 }
-
-beforeAll(async () => {
-  server = await serveDist();
-  browser = await launch();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
 
 describe.concurrent('Seakeep in the browser', () => {
   it('loads without console errors or CSP violations, draws a non-blank canvas, plays and pauses', async () => {
@@ -164,7 +137,7 @@ describe.concurrent('Seakeep in the browser', () => {
     await act(page, 'pause');
     const dir = mkdtempSync(join(tmpdir(), 'seakeep-e2e-'));
     const [csvDownload] = await Promise.all([page.waitForEvent('download', { timeout: 30000 }), act(page, 'export-csv')]);
-    await csvDownload.saveAs(join(dir, 'browser.csv'));
+    await csvDownload.saveAs(join(dir, 'fixture.browser.csv'));
     const [recDownload] = await Promise.all([page.waitForEvent('download', { timeout: 30000 }), act(page, 'export-recorded')]);
     await recDownload.saveAs(join(dir, 'recorded.csv'));
     const [jsonDownload] = await Promise.all([page.waitForEvent('download'), act(page, 'download-scenario')]);
@@ -172,7 +145,7 @@ describe.concurrent('Seakeep in the browser', () => {
     await jsonDownload.saveAs(join(dir, 'seakeep-scenario.json'));
     await page.close();
 
-    const browserCsv = readFileSync(join(dir, 'browser.csv'), 'utf8');
+    const browserCsv = readFileSync(join(dir, 'fixture.browser.csv'), 'utf8');
     const command = browserCsv.split('\n')[1];
     const m = /^# command: simulate seakeep-scenario\.json --duration (\S+)$/.exec(command);
     expect(m).not.toBeNull();
@@ -232,8 +205,8 @@ describe.concurrent('Seakeep in the browser', () => {
     await page.close();
 
     // A fresh page with the saved scenario cleared: only the link carries it.
-    const p2 = await browser.context.newPage();
-    await p2.goto(`${server.url}?autoplay=0`);
+    const p2 = await fixture.browser.context.newPage();
+    await p2.goto(`${fixture.server.url}?autoplay=0`);
     await p2.evaluate(() => localStorage.clear());
     await p2.goto(url);
     await p2.reload();

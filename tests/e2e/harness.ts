@@ -7,7 +7,7 @@ import { createServer, type Server } from 'node:http';
 import { readFileSync, statSync } from 'node:fs';
 import { extname, join, normalize, resolve } from 'node:path';
 import { inflateSync } from 'node:zlib';
-import { chromium, type Browser, type BrowserContext } from 'playwright-core';
+import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
 
 export const ROOT = resolve(import.meta.dirname, '../..');
 export const DIST = join(ROOT, 'dist');
@@ -75,6 +75,23 @@ export async function closeBrowser(): Promise<void> {
   const b = shared;
   shared = null;
   if (b) await (await b).close();
+}
+
+/** Types a value into a panel field and commits it (blur), opening the closed folders it is in first. */
+export async function typeIntoField(page: Page, path: string, value: string): Promise<void> {
+  // A closed folder's fields cannot take focus; lil-gui animates the opening.
+  await page.evaluate((p) => {
+    const input = document.querySelector(`[data-path="${p}"] input`) as HTMLInputElement;
+    for (let f = input.closest('.lil-closed'); f; f = f.parentElement?.closest('.lil-closed') ?? null) (f.querySelector(':scope > .lil-title') as HTMLElement).click();
+  }, path);
+  await page.waitForFunction((p) => !document.querySelector(`[data-path="${p}"]`)?.closest('.lil-closed'), path, { polling: 50 });
+  await page.evaluate(([p, v]) => {
+    const input = document.querySelector(`[data-path="${p}"] input`) as HTMLInputElement;
+    input.focus();
+    input.value = v;
+    input.dispatchEvent(new Event('input', { bubbles: true }));
+    input.blur();
+  }, [path, value]);
 }
 
 /** Decodes an 8-bit, non-interlaced RGB or RGBA PNG (what Chromium's screenshots are). */

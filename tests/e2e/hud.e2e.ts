@@ -5,48 +5,23 @@
  * by default, closed-form when chosen or when the loading leaves the database's draft range).
  */
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, scenarioHash, serveDist, type Launched, type StaticServer } from './harness.ts';
+import { describe, expect, it } from 'vitest';
+import { typeIntoField, scenarioHash } from './harness.ts';
+import { servedPageAndBrowser } from './fixture.ts';
 
-let server: StaticServer;
-let browser: Launched;
-
-beforeAll(async () => {
-  server = await serveDist();
-  browser = await launch();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const fixture = servedPageAndBrowser();
 
 const SEA = { sea: { type: 'regular', regular: { amplitude_m: 0.5, period_s: 8 }, direction_deg: 90, ramp_s: 0 }, mooring: { enabled: false } };
 const hud = (page: Page) => page.evaluate(() => document.getElementById('particulars')?.textContent ?? '');
 
 async function open(scenario: unknown): Promise<Page> {
-  const page = await browser.context.newPage();
-  await page.goto(`${server.url}?fps=8${scenarioHash(scenario)}`);
+  const page = await fixture.browser.context.newPage();
+  await page.goto(`${fixture.server.url}?fps=8${scenarioHash(scenario)}`);
   await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'playing', null, { timeout: 30000 });
   return page;
 }
 
-/** Types a value into a panel field and commits it (as tests/e2e/app.e2e.ts does). */
-async function type(page: Page, path: string, value: string): Promise<void> {
-  // A closed folder's fields cannot take focus: open the folders it is in first.
-  await page.evaluate((p) => {
-    const input = document.querySelector(`[data-path="${p}"] input`) as HTMLInputElement;
-    for (let f = input.closest('.lil-closed'); f; f = f.parentElement?.closest('.lil-closed') ?? null) (f.querySelector(':scope > .lil-title') as HTMLElement).click();
-  }, path);
-  await page.waitForFunction((p) => !document.querySelector(`[data-path="${p}"]`)?.closest('.lil-closed'), path, { polling: 50 });
-  await page.evaluate(([p, v]) => {
-    const input = document.querySelector(`[data-path="${p}"] input`) as HTMLInputElement;
-    input.focus();
-    input.value = v;
-    input.dispatchEvent(new Event('input', { bubbles: true }));
-    input.blur();
-  }, [path, value]);
-}
+const type = typeIntoField;
 
 const liveCount = (page: Page, n: number) => page.waitForFunction((k) => (window as any).__seakeep.state().liveEvents.length >= k, n, { timeout: 20000, polling: 50 });
 

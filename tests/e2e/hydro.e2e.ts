@@ -10,22 +10,12 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { writeFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
-import { decodePng, launch, pixelStats, scenarioHash, serveDist, type Launched, type StaticServer } from './harness.ts';
+import { decodePng, pixelStats, scenarioHash } from './harness.ts';
+import { servedPageAndBrowser } from './fixture.ts';
 
-let server: StaticServer;
-let browser: Launched;
-
-beforeAll(async () => {
-  server = await serveDist();
-  browser = await launch();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const fixture = servedPageAndBrowser();
 
 const ref = (name: string) => fileURLToPath(new URL(`../reference/bem/${name}`, import.meta.url));
 
@@ -37,14 +27,14 @@ async function upload(page: Page, files: string[]): Promise<void> {
 
 describe('hydrodynamic database upload', () => {
   it('uploads a Capytaine file: summary shown, run restarted with it, bad file refused, A and B plotted against the fit', async () => {
-    const page = await browser.context.newPage();
+    const page = await fixture.browser.context.newPage();
     const errors: string[] = [];
     await page.addInitScript(() => {
       (window as unknown as { __csp: string[] }).__csp = [];
       document.addEventListener('securitypolicyviolation', (e) => { (window as unknown as { __csp: string[] }).__csp.push(`${e.violatedDirective} ${e.blockedURI}`); });
     });
     page.on('pageerror', (e) => errors.push(String(e)));
-    await page.goto(`${server.url}?autoplay=0&fps=8${scenarioHash(presetScenario('free-heave'))}`);
+    await page.goto(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash(presetScenario('free-heave'))}`);
     await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused', null, { timeout: 20000 });
 
     await upload(page, [ref('barge_T3.nc')]);

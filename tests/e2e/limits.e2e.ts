@@ -6,23 +6,13 @@
  * (measured and printed, not asserted as a timing).
  */
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { MAX_URL_PAYLOAD_CHARS } from '../../src/physics/scenario/limits.ts';
 import { mooredWith, spreadLines } from '../limits/helpers.ts';
-import { launch, scenarioHash, serveDist, type Launched, type StaticServer } from './harness.ts';
+import { scenarioHash } from './harness.ts';
+import { servedPageAndBrowser } from './fixture.ts';
 
-let server: StaticServer;
-let browser: Launched;
-
-beforeAll(async () => {
-  server = await serveDist();
-  browser = await launch();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const fixture = servedPageAndBrowser();
 
 type State = { state: string; epoch: number; rows: number; lines: number };
 const state = (page: Page) => page.evaluate(() => (window as any).__seakeep.state()) as Promise<State>;
@@ -31,8 +21,8 @@ const act = (page: Page, name: string) => page.evaluate((n) => (document.querySe
 const bannerText = (page: Page) => page.evaluate(() => (document.getElementById('banner')!.hidden ? null : document.getElementById('banner-text')!.textContent));
 
 async function fresh(url: string, storage?: string): Promise<Page> {
-  const page = await browser.context.newPage();
-  await page.goto(`${server.url}?autoplay=0&fps=8`);
+  const page = await fixture.browser.context.newPage();
+  await page.goto(`${fixture.server.url}?autoplay=0&fps=8`);
   await page.evaluate((s) => { localStorage.clear(); if (s !== undefined) localStorage.setItem('seakeep.scenario.v1', s); }, storage);
   await page.goto(url);
   await page.reload();
@@ -42,22 +32,22 @@ async function fresh(url: string, storage?: string): Promise<Page> {
 
 describe('limits in the page', () => {
   it('a link over the payload limit is refused with the limit named; the page runs the defaults', async () => {
-    const page = await fresh(`${server.url}?autoplay=0&fps=8#scenario=${'A'.repeat(MAX_URL_PAYLOAD_CHARS + 10)}`);
+    const page = await fresh(`${fixture.server.url}?autoplay=0&fps=8#scenario=${'A'.repeat(MAX_URL_PAYLOAD_CHARS + 10)}`);
     expect(await bannerText(page)).toMatch(/Could not read the link: a scenario link is 100 kB, beyond the 100 kB limit/);
     await page.close();
   });
 
   it('a truncated stored scenario is noticed, not ignored; a link with 65 lines is refused naming mooring.lines', async () => {
-    const page = await fresh(`${server.url}?autoplay=0&fps=8`, '{"vessel":{"fulln');
+    const page = await fresh(`${fixture.server.url}?autoplay=0&fps=8`, '{"vessel":{"fulln');
     expect(await bannerText(page)).toMatch(/Could not read the saved scenario: a stored scenario is not valid JSON/);
     await page.close();
-    const p2 = await fresh(`${server.url}?autoplay=0&fps=8${scenarioHash(mooredWith(spreadLines(65)))}`);
+    const p2 = await fresh(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash(mooredWith(spreadLines(65)))}`);
     expect(await bannerText(p2)).toMatch(/Could not read the link: .*mooring\.lines has more than 64 entries/);
     await p2.close();
   });
 
   it('the failure banner is cleared by a preset change (one banner, not repeating its text)', async () => {
-    const page = await fresh(`${server.url}?autoplay=0&fps=8${scenarioHash({ sea: { type: 'none' }, initial: { roll_deg: 10 }, solver: { max_steps: 100, max_step_s: 0.01 } })}`);
+    const page = await fresh(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash({ sea: { type: 'none' }, initial: { roll_deg: 10 }, solver: { max_steps: 100, max_step_s: 0.01 } })}`);
     await act(page, 'play');
     await waitState(page, 'failed');
     const text = (await bannerText(page))!;
@@ -70,7 +60,7 @@ describe('limits in the page', () => {
 
   /** Stop latencies (click to the new run loaded and paused), 4 times while playing at 1000x. */
   async function stopLatencies(scenario: unknown, query: string): Promise<number[]> {
-    const page = await fresh(`${server.url}?autoplay=0&${query}${scenarioHash(scenario)}`);
+    const page = await fresh(`${fixture.server.url}?autoplay=0&${query}${scenarioHash(scenario)}`);
     await page.selectOption('[data-path="ui.speed"] select', '1000');
     await act(page, 'play');
     await waitState(page, 'playing');
