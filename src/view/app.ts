@@ -52,6 +52,10 @@ export class App {
   private rows: RowStore | null = null;
   private panelScenario: Record<string, unknown>;
   private runningScenario: Record<string, unknown>;
+  /** What the worker runs: the loaded scenario plus the live edits it applied. */
+  private acceptedScenario: Record<string, unknown> | null = null;
+  /** Live edits posted and not yet answered, in order (the worker answers each, in order). */
+  private readonly liveInFlight: Record<string, unknown>[] = [];
   private readonly pending = new Set<string>();
   private wantPlay = false;
   private displayT = 0;
@@ -292,6 +296,7 @@ export class App {
         this.panel.setValues((p) => getPath(this.panelScenario, p));
       }
       this.runningScenario = next;
+      this.liveInFlight.push(deepClone(next));
       this.post({ type: 'live', epoch: this.epoch, scenario: next });
     } else {
       if (JSON.stringify(getPath(this.runningScenario, path)) === JSON.stringify(now)) this.pending.delete(path);
@@ -361,6 +366,7 @@ export class App {
         return;
       case 'live-applied':
         if (msg.epoch !== this.epoch) return;
+        this.acceptedScenario = this.liveInFlight.shift() ?? this.acceptedScenario;
         for (const p of msg.applied) this.pending.delete(p);
         for (const p of msg.needsReset) this.pending.add(p);
         // An earlier refusal of an applied field (a live draft change, say) no longer holds.
@@ -382,10 +388,24 @@ export class App {
         if (this.perf) performance.measure('sk-live-change', { start: t0, end: performance.now() });
         return;
       }
-      case 'live-rejected':
+      case 'live-rejected': {
         if (msg.epoch !== this.epoch) return;
+        // The run keeps what it had: take the refused values back out of the running scenario,
+        // or every later live edit would carry them and be refused too. They stay in the panel,
+        // pending (the refusal says Reset runs them).
+        const refused = this.liveInFlight.shift();
+        if (refused && this.acceptedScenario) {
+          for (const spec of ALL_PARAMS) {
+            const was = getPath(this.acceptedScenario, spec.path);
+            if (JSON.stringify(getPath(refused, spec.path)) === JSON.stringify(was)) continue;
+            setPath(this.runningScenario, spec.path, was);
+            this.pending.add(spec.path);
+          }
+          this.panel.setPending(this.pending);
+        }
         for (const i of msg.issues) this.panel.showError(i.path, i.message);
         return;
+      }
       case 'hydro-loaded':
         if (!this.hydroPending || msg.id !== this.hydroPending.id || !msg.summary) return;
         this.hydroAccepted(msg.summary, msg.curves);
@@ -415,6 +435,8 @@ export class App {
   private setRun(info: RunInfo): void {
     this.info = info;
     this.runningScenario = deepClone(info.scenario);
+    this.acceptedScenario = deepClone(info.scenario);
+    this.liveInFlight.length = 0;
     this.rows = new RowStore(info.channels, this.recordRows(info.channels.length));
     this.droppingNoticed = false;
     el('rows-notice').hidden = true;

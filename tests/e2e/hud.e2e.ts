@@ -61,6 +61,12 @@ describe('HUD particulars', () => {
     await page.waitForFunction(() => (document.querySelector('[data-path="vessel.fullness"] + .sk-error')?.textContent ?? '') !== '', null, { timeout: 20000, polling: 100 });
     expect(await error.textContent()).toMatch(/^vessel\.fullness = 0\.75: .*draft of 3\.\d+ m, outside the built-in barge BEM database's 1\.5-3\.5 m.*reset instead/);
     expect(await hud(page)).toMatch(/draft 3\.000 m.*hydro: built-in BEM/);
+    // The refused value is not carried into the next live edit: a wave change applies, and the
+    // fullness waits for Reset.
+    await type(page, 'sea.regular.amplitude_m', '0.8');
+    await page.waitForFunction(() => /height 1\.60 m/.test(document.getElementById('particulars')?.textContent ?? ''), null, { timeout: 20000, polling: 100 });
+    expect(await hud(page)).toMatch(/draft 3\.000 m/);
+    expect(await page.evaluate(() => document.querySelector('[data-path="vessel.fullness"] + .sk-error + .sk-pending-here')?.textContent ?? '')).toMatch(/^Pending: press Reset/);
     await page.evaluate(() => (document.querySelector('[data-action="reset"] button') as HTMLButtonElement).click());
     await page.waitForFunction(() => /hydro: closed-form \(draft outside/.test(document.getElementById('particulars')?.textContent ?? ''), null, { timeout: 20000, polling: 100 });
     expect(await error.textContent()).toBe('');
