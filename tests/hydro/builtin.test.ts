@@ -175,4 +175,14 @@ describe('built-in barge BEM database', () => {
     expect(cf.value.built.simulation.model.radiation).toBeNull();
     expect(modelDatabase(cf.value.built.simulation.model)).toBeNull();
   });
+
+  it('the derived values (CSV "# derived:") name the added masses for what they are: A(infinity) with bem, the constant ones with closed-form', () => {
+    const bem = prepareScenario({}), cf = prepareScenario({ hydrodynamics: { model: 'closed-form' } });
+    if (!bem.ok || !cf.ok) throw new Error('invalid');
+    const Ainf = builtinBargeDatabase(3).addedMassInfinite;
+    expect(bem.value.built.derived).toMatchObject({ A33_inf_kg: Ainf[14], A44_inf_kg_m2: Ainf[21], A55_inf_kg_m2: Ainf[28] });
+    expect(Object.keys(bem.value.built.derived)).not.toContain('A44_kg_m2');
+    expect(Object.keys(cf.value.built.derived)).toEqual(expect.arrayContaining(['A33_kg', 'A44_kg_m2', 'A55_kg_m2']));
+    expect(Object.keys(cf.value.built.derived)).not.toContain('A44_inf_kg_m2');
+  });
 });

@@ -301,7 +301,8 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
         mass_kg: p.mass, draft_m: p.draft, KG_m: p.KG, GM_T_m: p.GM_T, GM_L_m: p.GM_L,
         free_surface_correction_m: p.freeSurfaceCorrection,
         r44_m: p.radiiOfGyration[0], r55_m: p.radiiOfGyration[1], r66_m: p.radiiOfGyration[2],
-        A33_kg: A[2], A44_kg_m2: A[3], A55_kg_m2: A[4],
+        // With a database these are A(infinity)'s diagonal (the rest of the added mass is the memory's): named so.
+        ...(db ? { A33_inf_kg: A[2], A44_inf_kg_m2: A[3], A55_inf_kg_m2: A[4] } : { A33_kg: A[2], A44_kg_m2: A[3], A55_kg_m2: A[4] }),
       },
     },
   };
