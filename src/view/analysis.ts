@@ -3,15 +3,16 @@
  * over a heading and an omega range) and an overlay with a progress bar, a table of numbers and a
  * uPlot chart. The analyses run in a Web Worker instance of their own (the playback worker is
  * never blocked); the page only validates the inputs, shows progress and draws. Nothing is
- * inserted as HTML (textContent only), and the analysis code (mathjs) stays in the worker bundle:
- * this file imports no physics module.
+ * inserted as HTML (textContent only), and the analysis code (mathjs) and the built-in database
+ * stay in the worker bundle: this file imports no physics module (the built-in database's curves
+ * come from the analysis worker, 'analyse-hydro-fit').
  */
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
 import uPlot from 'uplot';
 import {
   assertNever, RAO_DOF_ORDER, RAO_PLOT_DOFS, type AnalysisResult, type DecayAnalysisData, type DecayDof, type FromWorker,
-  type HydroFitCurve, type HydroUploadFile, type RaoAnalysisData, type RaoPoint, type ToWorker,
+  type HydroFitCurve, type HydroFitData, type HydroUploadFile, type RaoAnalysisData, type RaoPoint, type ToWorker,
 } from '../worker/protocol.ts';
 import { xAxis, yAxis, yScale } from './axes.ts';
 import { download } from './share.ts';
@@ -26,6 +27,7 @@ export const RAO_CSV_FILE = 'seakeep-rao.csv';
 export const CANCEL_GRACE_MS = 3000;
 
 type PlotDof = (typeof RAO_PLOT_DOFS)[number];
+type RunKind = 'decay' | 'rao' | 'hydro';
 
 /**
  * Parses 'min:max:step' (inclusive) or 'w1,w2,...' (rad/s). Returns the list or the reason it is
@@ -84,7 +86,7 @@ function div(className: string, parent?: HTMLElement, tag = 'div'): HTMLElement 
 
 export interface AnalysisDebugState {
   readonly running: boolean;
-  readonly kind: 'decay' | 'rao' | null;
+  readonly kind: RunKind | null;
   readonly fraction: number;
   readonly progressText: string;
   readonly error: string | null;
@@ -93,18 +95,20 @@ export interface AnalysisDebugState {
   readonly rao: { heading: number; omegas: number[]; plotDof: string; td: number[]; fd: number[] } | null;
   readonly chartPoints: number;
   readonly cancelConfirmed: number;
+  /** The database plot shown last (null: none yet). */
+  readonly hydroFit: { title: string; source: 'uploaded' | 'built-in'; draft_m: number | null; pair: string; pairs: string[] } | null;
 }
 
 export class AnalysisView {
   private worker: Worker | null = null;
   private id = 0;
-  private running: { id: number; kind: 'decay' | 'rao'; omegas?: number[] } | null = null;
+  private running: { id: number; kind: RunKind; omegas?: number[] } | null = null;
   private fraction = 0;
   private error: string | null = null;
   private cancelled = false;
   /** Cancellations the worker confirmed itself (between cases). */
   private cancelConfirmed = 0;
-  private lastKind: 'decay' | 'rao' | null = null;
+  private lastKind: RunKind | null = null;
   private result: AnalysisResult | null = null;
   /** RAO cases received so far (plotted while the sweep runs). */
   private raoPoints: RaoPoint[] = [];
@@ -113,6 +117,9 @@ export class AnalysisView {
   /** The uploaded hydrodynamic database (sent to the analysis worker too) and its fit curves. */
   private hydroFiles: readonly HydroUploadFile[] | null = null;
   private hydroCurves: readonly HydroFitCurve[] = [];
+  /** The database plot on show (uploaded or built-in), redrawn when the pair changes. */
+  private hydroShown: HydroFitData | null = null;
+  private hydroTitle = '';
   private readonly hydroUi = { pair: 'heave-heave' };
   private hydroPairController: Controller | null = null;
   private readonly ui = { dof: 'largest offset', duration: '', heading: '180', omega: '0.3:1.5:0.1', plotDof: 'heave' as PlotDof };
@@ -167,10 +174,13 @@ export class AnalysisView {
     this.runButtons.push(decayBtn, raoBtn);
     this.cancelButton.disable();
     this.csvButton.disable();
-    this.hydroPairController = tag(f.add(this.hydroUi, 'pair', ['heave-heave']).name('database pair'), 'analysis.hydroPair', 'Diagonal DOF pair of the uploaded hydrodynamic database to plot.');
+    this.hydroPairController = tag(f.add(this.hydroUi, 'pair', ['heave-heave']).name('database pair'), 'analysis.hydroPair',
+      'Diagonal DOF pair of the hydrodynamic database to plot (the uploaded one, else the built-in barge database).')
+      .onChange(() => this.redrawHydroPair());
     const hydroBtn = f.add({ plot: () => this.showHydroFit() }, 'plot').name('Plot A, B vs fitted model');
     hydroBtn.domElement.dataset.action = 'plot-hydro';
-    hydroBtn.domElement.title = 'Added mass and radiation damping of the uploaded database beside its state-space radiation fit.';
+    this.runButtons.push(hydroBtn);
+    hydroBtn.domElement.title = 'Added mass and radiation damping of the database the run uses (uploaded, else the built-in barge database at the loading\'s draft) beside its state-space radiation fit.';
     dur.onFinishChange(() => this.checkDuration());
     head.onFinishChange(() => this.checkHeading());
     om.onFinishChange(() => this.checkOmega());
@@ -251,7 +261,7 @@ export class AnalysisView {
     this.worker = null;
   }
 
-  private start(kind: 'decay' | 'rao', msg: (id: number) => ToWorker, omegas?: number[]): void {
+  private start(kind: RunKind, msg: (id: number) => ToWorker, omegas?: number[]): void {
     const id = ++this.id;
     this.running = { id, kind, omegas };
     this.lastKind = kind;
@@ -296,8 +306,8 @@ export class AnalysisView {
   private cancel(): void {
     const r = this.running;
     if (!r) return;
-    if (r.kind === 'decay') {
-      // A decay is one synchronous piece inside the worker: stop the worker itself.
+    if (r.kind !== 'rao') {
+      // A decay (or a database plot) is one synchronous piece inside the worker: stop the worker itself.
       this.dropWorker();
       this.finish('cancelled', true);
     } else {
@@ -350,8 +360,12 @@ export class AnalysisView {
         this.setProgress(1);
         this.result = msg.result;
         this.finish(null, false);
-        if (msg.result.kind === 'decay') this.renderDecay(msg.result.decay);
-        else { this.raoPoints = [...msg.result.rao.points]; this.renderRao(msg.result.rao); }
+        switch (msg.result.kind) {
+          case 'decay': this.renderDecay(msg.result.decay); return;
+          case 'rao': this.raoPoints = [...msg.result.rao.points]; this.renderRao(msg.result.rao); return;
+          case 'hydro-fit': this.showHydroData(msg.result.hydroFit); return;
+          default: assertNever(msg.result);
+        }
         return;
       }
       case 'analysis-error':
@@ -378,32 +392,71 @@ export class AnalysisView {
     this.hydroFiles = files;
     this.hydroCurves = curves;
     this.worker?.postMessage({ type: 'hydro', id: 0, files } satisfies ToWorker);
-    const pairs = curves.map((c) => c.pair);
-    if (this.hydroPairController) {
-      this.hydroPairController = this.hydroPairController.options(pairs.length ? pairs : ['heave-heave']);
-      if (pairs.length && !pairs.includes(this.hydroUi.pair)) this.hydroPairController.setValue(pairs.includes('heave-heave') ? 'heave-heave' : pairs[0]);
-    }
+    this.setHydroPairs(curves);
   }
 
+  private setHydroPairs(curves: readonly HydroFitCurve[]): void {
+    const pairs = curves.map((c) => c.pair);
+    if (!this.hydroPairController) return;
+    this.hydroPairController = this.hydroPairController.options(pairs.length ? pairs : ['heave-heave']);
+    if (pairs.length && !pairs.includes(this.hydroUi.pair)) this.hydroPairController.setValue(pairs.includes('heave-heave') ? 'heave-heave' : pairs[0]);
+  }
+
+  /**
+   * An uploaded database is plotted from the curves its upload brought; otherwise the analysis
+   * worker builds the scenario's model and answers with the built-in database at the loading's
+   * draft and the run's fit (or why there is none: the closed-form model).
+   */
   private showHydroFit(): void {
-    const c = this.hydroCurves.find((x) => x.pair === this.hydroUi.pair);
+    if (this.running) return;
+    if (this.hydroCurves.length) {
+      const name = this.hydroFiles?.map((f) => f.name).join(', ') ?? 'uploaded database';
+      this.showHydroData({ name, source: 'uploaded', draft_m: null, curves: this.hydroCurves });
+      return;
+    }
+    this.title.textContent = 'Hydrodynamic database';
+    this.status.textContent = 'Building the scenario\'s hydrodynamic model in a worker...';
+    this.hydroShown = null;
+    const scenario = this.scenario();
+    this.start('hydro', (id) => ({ type: 'analyse-hydro-fit', id, scenario }));
+  }
+
+  private showHydroData(d: HydroFitData): void {
+    this.hydroShown = d;
+    if (d.source === 'built-in') this.setHydroPairs(d.curves);
+    this.renderHydroPair();
+  }
+
+  private redrawHydroPair(): void {
+    if (this.hydroShown && this.box.dataset.kind === 'hydro' && !this.box.hidden && !this.running) this.renderHydroPair();
+  }
+
+  private renderHydroPair(): void {
+    const d = this.hydroShown;
+    if (!d) return;
+    const c = d.curves.find((x) => x.pair === this.hydroUi.pair) ?? d.curves[0];
     this.box.hidden = false;
     this.box.dataset.kind = 'hydro';
+    this.box.dataset.state = 'done';
     this.table.replaceChildren();
     this.destroyChart();
+    const draft = d.draft_m === null ? 'n/a' : String(Number(d.draft_m.toFixed(3)));
+    const which = d.source === 'built-in' ? `Built-in barge database at T = ${draft} m` : `Uploaded database ${d.name}`;
     if (!c) {
-      this.title.textContent = 'Hydrodynamic database';
-      this.status.textContent = 'Only an uploaded database is plotted here (Scenario: Upload hydrodynamic database); the built-in barge database that the default model uses is not (its radiation fit and tolerance: docs/hydrodynamics.md, section 4).';
+      this.hydroTitle = `${which}: no fitted diagonal pair`;
+      this.title.textContent = this.hydroTitle;
+      this.status.textContent = 'The radiation fit holds no diagonal pair to plot.';
       return;
     }
     const rot = (n: string) => ['roll', 'pitch', 'yaw'].includes(n);
     const [a, b] = c.pair.split('-');
     const units = rot(a) && rot(b) ? ['kg m^2', 'N m s'] : rot(a) || rot(b) ? ['kg m', 'N s'] : ['kg', 'N s/m'];
-    this.title.textContent = `Database ${c.pair}: A and B beside the fitted radiation model`;
-    this.status.textContent = 'Points: the database; lines: the state-space fit (A = A_inf + Re K/(i omega), B = Re K).';
+    this.hydroTitle = `${which}, ${c.pair}: A and B beside the fitted radiation model`;
+    this.title.textContent = this.hydroTitle;
+    this.status.textContent = `Points: the database${d.source === 'built-in' ? ' the run uses at the loading\'s draft (hydrodynamics.model = "bem")' : ''}; lines: the state-space fit the run integrates (A = A_inf + Re K/(i omega), B = Re K).`;
     const data = [c.omega, c.A, c.Afit, c.B, c.Bfit];
     this.chart = new uPlot({
-      title: `${c.pair}`, width: this.chartWidth(), height: 240,
+      title: `${c.pair}, ${d.source === 'built-in' ? `built-in barge database, T = ${draft} m` : d.name}`, width: this.chartWidth(), height: 240,
       scales: { x: { time: false }, A: {}, B: {} },
       axes: [
         { label: 'omega (rad/s)', size: 30, labelSize: 14 },
@@ -558,6 +611,10 @@ export class AnalysisView {
       } : null,
       rao: pts.length ? { heading: this.raoHeading, omegas: pts.map((p) => p.omega), plotDof: this.ui.plotDof, td: pts.map((p) => p.tdAmplitude[j]), fd: pts.map((p) => p.fdAmplitude[j]) } : null,
       chartPoints: this.chart ? (this.chart.data[0]?.length ?? 0) : 0, cancelConfirmed: this.cancelConfirmed,
+      hydroFit: this.hydroShown ? {
+        title: this.hydroTitle, source: this.hydroShown.source, draft_m: this.hydroShown.draft_m, pair: this.hydroUi.pair,
+        pairs: this.hydroShown.curves.map((c) => c.pair),
+      } : null,
     };
   }
 }

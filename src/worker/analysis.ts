@@ -2,17 +2,21 @@
  * The worker side of the analysis view: a free decay (runDecayAnalysis, one synchronous piece
  * that reports fractions) or an RAO sweep run case by case (runRaoCase), each case in its own
  * timer callback so that a 'cancel-analysis' (or a newer request) is seen between cases.
- * Everything the page needs is sent as plain data (protocol.ts); the analysis code (and mathjs)
- * stays in the worker bundle.
+ * A 'hydro-fit' request plots the database the scenario's run uses beside its radiation fit (one
+ * synchronous piece). Everything the page needs is sent as plain data (protocol.ts); the analysis
+ * code, mathjs and the built-in database stay in the worker bundle.
  */
 import { checkScenarioValue } from '../physics/scenario/limits.ts';
 import { amplitudePhase, raoCsvHeader, raoCsvRow, runDecayAnalysis, runRaoCase } from '../physics/analysis/index.ts';
 import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 import type { HostEnv } from './host.ts';
 import type { HydroDatabase } from '../physics/hydro/database.ts';
-import { assertNever, type DecayAnalysisData, type RaoPoint, type ToWorker } from './protocol.ts';
+import { modelDatabase } from '../physics/analysis/memory.ts';
+import { hydroFitCurves } from '../physics/hydro/summary.ts';
+import { prepareScenario } from '../physics/run.ts';
+import { assertNever, type DecayAnalysisData, type HydroFitData, type RaoPoint, type ToWorker } from './protocol.ts';
 
-export type AnalysisRequest = Extract<ToWorker, { type: 'analyse-decay' | 'analyse-rao' | 'cancel-analysis' }>;
+export type AnalysisRequest = Extract<ToWorker, { type: 'analyse-decay' | 'analyse-rao' | 'analyse-hydro-fit' | 'cancel-analysis' }>;
 
 /** Most frequencies in one sweep (the page validates the same limit). */
 export const MAX_RAO_CASES = 200;
@@ -45,11 +49,17 @@ export class AnalysisRunner {
         if (this.job && this.job.id === msg.id) this.cancel(true);
         return;
       case 'analyse-decay':
-      case 'analyse-rao': {
+      case 'analyse-rao':
+      case 'analyse-hydro-fit': {
         this.cancel(false);
         const structure = checkScenarioValue(msg.scenario);
         if (structure) { this.fail(msg.id, issuesText([structure]), [structure]); return; }
-        if (msg.type === 'analyse-decay') this.decay(msg); else this.rao(msg);
+        switch (msg.type) {
+          case 'analyse-decay': this.decay(msg); return;
+          case 'analyse-rao': this.rao(msg); return;
+          case 'analyse-hydro-fit': this.hydroFit(msg); return;
+          default: assertNever(msg);
+        }
         return;
       }
       default: assertNever(msg);
@@ -97,6 +107,40 @@ export class AnalysisRunner {
         periodError: v.periodError, dampingError: v.dampingError, failure: v.failure, warnings: [...v.warnings],
       };
       this.env.post({ type: 'analysis-result', id, result: { kind: 'decay', decay: data } }, [data.t.buffer as ArrayBuffer, data.y.buffer as ArrayBuffer]);
+    } catch (e) {
+      this.fail(id, message(e));
+    }
+  }
+
+  /**
+   * The database the scenario's run uses (the upload, else the built-in barge's at the loading's
+   * draft) and the run's own radiation fit, as plot curves. Refused, with the reason, where the
+   * run has no fitted database: the closed-form model (chosen, or the fallback outside the
+   * built-in draft range) or the direct convolution.
+   */
+  private hydroFit(msg: Extract<ToWorker, { type: 'analyse-hydro-fit' }>): void {
+    const { id } = msg;
+    try {
+      const uploaded = this.hydro();
+      const prepared = prepareScenario(msg.scenario, { hydro: uploaded, equilibrium: false });
+      if (!prepared.ok) { this.fail(id, issuesText(prepared.issues), prepared.issues); return; }
+      const { built } = prepared.value;
+      const model = built.simulation.model;
+      const db = modelDatabase(model);
+      if (built.hydroModel === 'closed-form' || !db) {
+        const fallback = built.simulation.warnings.find((w) => w.code === 'hydro.builtin_draft_range');
+        this.fail(id, `the closed-form model has no database to plot${fallback ? ` (${fallback.message})` : ' (hydrodynamics.model = "closed-form"; choose "bem" or upload a database)'}`);
+        return;
+      }
+      if (!model.radiation) {
+        this.fail(id, `${db.name}: hydrodynamics.radiation = "convolution" convolves the database's kernel directly; there is no state-space fit to plot against (choose "state-space")`);
+        return;
+      }
+      const hydroFit: HydroFitData = {
+        name: db.name, source: uploaded ? 'uploaded' : 'built-in', draft_m: uploaded ? null : db.draft_m,
+        curves: hydroFitCurves(db, model.radiation.fit),
+      };
+      this.env.post({ type: 'analysis-result', id, result: { kind: 'hydro-fit', hydroFit } });
     } catch (e) {
       this.fail(id, message(e));
     }

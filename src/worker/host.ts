@@ -164,6 +164,7 @@ export class SimHost {
       case 'export': this.exportCsv(msg.id, msg.scenario, msg.duration, msg.command); return;
       case 'analyse-decay':
       case 'analyse-rao':
+      case 'analyse-hydro-fit':
       case 'cancel-analysis':
         this.analysis.handle(msg);
         return;

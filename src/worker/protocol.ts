@@ -170,9 +170,24 @@ export interface RaoAnalysisData {
   readonly csvHeader: readonly string[];
 }
 
+/**
+ * The database a scenario's run uses, beside its state-space radiation fit: the uploaded one, or
+ * the built-in barge database at the loading's draft.
+ */
+export interface HydroFitData {
+  /** The database's own name (the upload's file name; the built-in one names its draft). */
+  readonly name: string;
+  readonly source: 'uploaded' | 'built-in';
+  /** Draft of the built-in database (m); null for an uploaded one. */
+  readonly draft_m: number | null;
+  /** Diagonal pairs fitted (hydroFitCurves), data and model at the database's frequencies. */
+  readonly curves: readonly HydroFitCurve[];
+}
+
 export type AnalysisResult =
   | { readonly kind: 'decay'; readonly decay: DecayAnalysisData }
-  | { readonly kind: 'rao'; readonly rao: RaoAnalysisData };
+  | { readonly kind: 'rao'; readonly rao: RaoAnalysisData }
+  | { readonly kind: 'hydro-fit'; readonly hydroFit: HydroFitData };
 
 /** One uploaded hydrodynamic file, its bytes as they are (the worker detects the format). */
 export interface HydroUploadFile {
@@ -209,6 +224,12 @@ export type ToWorker =
   | { readonly type: 'analyse-decay'; readonly id: number; readonly scenario: unknown; readonly dof?: DecayDof; readonly duration?: number }
   /** RAO sweep, one runRaoCase per frequency; 'analysis-progress' (with the case) after each. */
   | { readonly type: 'analyse-rao'; readonly id: number; readonly scenario: unknown; readonly headingDeg: number; readonly omegas: readonly number[]; readonly amplitude?: number }
+  /**
+   * A(omega), B(omega) of the database the scenario's run uses (uploaded, else the built-in one at
+   * its draft) beside the run's radiation fit: 'analysis-result' {kind: 'hydro-fit'}, or
+   * 'analysis-error' when the scenario runs without a fitted database (closed-form, convolution).
+   */
+  | { readonly type: 'analyse-hydro-fit'; readonly id: number; readonly scenario: unknown }
   /**
    * A 'rows' batch handed back (transferred) after the page has read it: the worker reuses its
    * buffer for a later batch. Any run's batch may come back; a detached or foreign one is ignored.
