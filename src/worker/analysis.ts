@@ -11,7 +11,6 @@ import { amplitudePhase, raoCsvHeader, raoCsvRow, runDecayAnalysis, runRaoCase }
 import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 import type { HostEnv } from './host.ts';
 import type { HydroDatabase } from '../physics/hydro/database.ts';
-import { modelDatabase } from '../physics/analysis/memory.ts';
 import { hydroFitCurves } from '../physics/hydro/summary.ts';
 import { prepareScenario } from '../physics/run.ts';
 import { assertNever, type DecayAnalysisData, type HydroFitData, type RaoPoint, type ToWorker } from './protocol.ts';
@@ -126,7 +125,7 @@ export class AnalysisRunner {
       if (!prepared.ok) { this.fail(id, issuesText(prepared.issues), prepared.issues); return; }
       const { built } = prepared.value;
       const model = built.simulation.model;
-      const db = modelDatabase(model);
+      const db = built.database;
       if (built.hydroModel === 'closed-form' || !db) {
         const fallback = built.simulation.warnings.find((w) => w.code === 'hydro.builtin_draft_range');
         this.fail(id, `the closed-form model has no database to plot${fallback ? ` (${fallback.message})` : ' (hydrodynamics.model = "closed-form"; choose "bem" or upload a database)'}`);

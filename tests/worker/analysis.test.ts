@@ -2,6 +2,8 @@
 import { describe, expect, it } from 'vitest';
 import { runDecayAnalysis, runRaoCase, amplitudePhase, raoCsvHeader } from '../../src/physics/analysis/index.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
+import { hydroFitCurves } from '../../src/physics/hydro/summary.ts';
+import { prepareScenario } from '../../src/physics/run.ts';
 import { SimHost } from '../../src/worker/host.ts';
 import type { FromWorker, ToWorker } from '../../src/worker/protocol.ts';
 
@@ -124,5 +126,58 @@ describe('analysis in the worker host', () => {
     h.send({ type: 'analyse-rao', id: 10, scenario: {}, headingDeg: 180, omegas: [-1] });
     expect(h.of('analysis-error').map((e) => e.id)).toEqual([8, 9, 10]);
     expect(h.timers).toHaveLength(0);
+  });
+
+  /** The hydro-fit answer of one request (fails the test on anything else). */
+  const hydroFitOf = (h: ReturnType<typeof harness>, id: number) => {
+    const res = h.of('analysis-result').filter((m) => m.id === id);
+    expect(h.of('analysis-error').filter((m) => m.id === id)).toEqual([]);
+    expect(res).toHaveLength(1);
+    const r = res[0].result;
+    if (r.kind !== 'hydro-fit') throw new Error(`not hydro-fit: ${r.kind}`);
+    return r.hydroFit;
+  };
+
+  it('hydro-fit: the default (bem) scenario answers the built-in database at the loading\'s draft with the run\'s own fit', () => {
+    const h = harness();
+    const light = { vessel: { fullness: 0.2 } };
+    h.send({ type: 'analyse-hydro-fit', id: 11, scenario: {} });
+    h.send({ type: 'analyse-hydro-fit', id: 12, scenario: light });
+    expect(h.timers).toHaveLength(0); // one synchronous piece, no sweep left running
+    for (const [id, scenario] of [[11, {}], [12, light]] as const) {
+      const d = hydroFitOf(h, id);
+      const direct = prepareScenario(scenario);
+      if (!direct.ok) throw new Error('invalid');
+      const model = direct.value.built.simulation.model;
+      const db = direct.value.built.database!;
+      expect(d.source).toBe('built-in');
+      expect(d.name).toBe(db.name);
+      expect(d.name).toMatch(/^built-in barge/);
+      // The draft of the loading, not a fixed one: what the run uses.
+      expect(d.draft_m).toBe(direct.value.built.derived.draft_m);
+      expect(d.curves).toEqual(hydroFitCurves(db, model.radiation!.fit));
+      expect(d.curves.map((c) => c.pair)).toContain('heave-heave');
+    }
+    const heavy = hydroFitOf(h, 11), lighter = hydroFitOf(h, 12);
+    expect(heavy.draft_m).toBe(3);
+    expect(lighter.draft_m!).toBeLessThan(heavy.draft_m! - 0.3);
+    // A shallower draft has less heave added mass at the same frequency (A33 ~ rho L B^2: weakly in T,
+    // but the interpolation between computed drafts must change it).
+    const a33 = (d: typeof heavy) => d.curves.find((c) => c.pair === 'heave-heave')!.A;
+    expect(a33(lighter)).not.toEqual(a33(heavy));
+  });
+
+  it('hydro-fit: the closed-form model and the direct convolution are refused with the reason, and a bad scenario with its issues', () => {
+    const h = harness();
+    h.send({ type: 'analyse-hydro-fit', id: 13, scenario: { hydrodynamics: { model: 'closed-form' } } });
+    h.send({ type: 'analyse-hydro-fit', id: 14, scenario: { hydrodynamics: { radiation: 'convolution' } } });
+    h.send({ type: 'analyse-hydro-fit', id: 15, scenario: { vessel: { length_m: -5 } } });
+    expect(h.of('analysis-result')).toHaveLength(0);
+    const e = h.of('analysis-error');
+    expect(e.map((m) => m.id)).toEqual([13, 14, 15]);
+    expect(e.every((m) => !m.cancelled)).toBe(true);
+    expect(e[0].message).toMatch(/^the closed-form model has no database to plot/);
+    expect(e[1].message).toMatch(/convolution.*no state-space fit/);
+    expect(e[2].issues.map((i) => i.path)).toContain('vessel.length_m');
   });
 });

@@ -44,6 +44,12 @@ describe('hydro in the worker host', () => {
     const order = h.out.map((m) => m.type);
     expect(order.indexOf('hydro-loaded')).toBeLessThan(order.indexOf('loaded'));
     expect(order).toContain('loaded');
+    // The analysis view's plot request answers the uploaded database, with the same curves as the upload's.
+    h.send({ type: 'analyse-hydro-fit', id: 6, scenario: presetScenario('free-heave') });
+    const fit = h.out.find((m) => m.type === 'analysis-result' && m.id === 6);
+    if (fit?.type !== 'analysis-result' || fit.result.kind !== 'hydro-fit') throw new Error(`no hydro-fit: ${JSON.stringify(h.out.filter((m) => m.type === 'analysis-error'))}`);
+    expect(fit.result.hydroFit).toMatchObject({ source: 'uploaded', draft_m: null, name: loaded.summary?.name });
+    expect(fit.result.hydroFit.curves).toEqual(loaded.curves);
   });
 
   it('a refused file answers hydro-error naming the file, and the previous database and run stay', async () => {

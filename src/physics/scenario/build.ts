@@ -66,6 +66,12 @@ export interface BuiltSimulation {
   readonly duration: number;
   /** The hydrodynamic model in use: 'closed-form' also when "bem" fell back (draft outside the built-in range). */
   readonly hydroModel: HydroModelKind;
+  /**
+   * The database the run's radiation (and, in waves, excitation) comes from: the imported one or
+   * the built-in barge's at the loading's draft; null with the closed-form model. (In calm water
+   * no force model holds it, so analysis/memory.ts's modelDatabase cannot find it.)
+   */
+  readonly database: HydroDatabase | null;
   /** The static equilibrium pose the run started from, when asked for (m, rad). */
   readonly equilibrium: Float64Array | null;
   /** Human-readable summary of derived quantities (for CSV comments and the panel). */
@@ -296,7 +302,7 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   return {
     ok: true,
     value: {
-      simulation, particulars: p, environment: env, duration: num(v, 'simulation.duration_s'), equilibrium, hydroModel,
+      simulation, particulars: p, environment: env, duration: num(v, 'simulation.duration_s'), equilibrium, hydroModel, database: db,
       derived: {
         mass_kg: p.mass, draft_m: p.draft, KG_m: p.KG, GM_T_m: p.GM_T, GM_L_m: p.GM_L,
         free_surface_correction_m: p.freeSurfaceCorrection,
