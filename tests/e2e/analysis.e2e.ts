@@ -1,8 +1,9 @@
 /* eslint-disable @typescript-eslint/no-explicit-any -- page-side debug hooks are untyped */
 /**
  * End-to-end: the analysis view (free decay and RAO sweep in a worker of their own) in the built
- * site under the strict CSP. Writes the RAO overlay's screenshot to
- * $SEAKEEP_SHOTS (default: the system temp dir)/seakeep-analysis-rao.png.
+ * site under the strict CSP, and the built-in database's A and B beside the fit. Writes the RAO
+ * overlay's screenshot to $SEAKEEP_SHOTS (default: the system temp dir)/seakeep-analysis-rao.png and
+ * the built-in database plot's to seakeep-hydro-fit-builtin.png (and -chart.png).
  */
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -151,6 +152,65 @@ describe('analysis view', () => {
     await page.waitForFunction(() => (window as any).__seakeep.state().t >= 0.5, null, { timeout: 20000 });
     expect(errors).toEqual([]);
     expect(await page.evaluate(() => (window as unknown as { __csp: string[] }).__csp)).toEqual([]);
+    await page.close();
+  });
+
+  it('analysis: Plot A, B vs fitted model draws the built-in barge database at the loading\'s draft (default scenario), and refuses the closed-form model', async () => {
+    let page = await fixture.browser.context.newPage();
+    const errors: string[] = [];
+    await page.addInitScript(() => {
+      (window as unknown as { __csp: string[] }).__csp = [];
+      document.addEventListener('securitypolicyviolation', (e) => { (window as unknown as { __csp: string[] }).__csp.push(`${e.violatedDirective} ${e.blockedURI}`); });
+    });
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    page.on('pageerror', (e) => errors.push(String(e)));
+    // The default scenario (hydrodynamics.model = "bem", draft 3 m), given explicitly: the first test's is stored.
+    await page.goto(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash({})}`);
+    await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused', null, { timeout: 20000 });
+    expect(await page.evaluate(() => (window as any).__seakeep.scenario().hydrodynamics.model)).toBe('bem');
+    await page.evaluate(() => (document.querySelector('[data-folder="analysis"] > .lil-title') as HTMLElement).click());
+    await act(page, 'plot-hydro');
+    await waitDone(page);
+    await page.waitForSelector('#analysis-chart canvas', { timeout: 10000 });
+    const s = await page.evaluate(() => (window as any).__seakeep.analysis()) as AnState & { hydroFit: { title: string; source: string; draft_m: number; pair: string; pairs: string[] } | null };
+    expect(s.error).toBeNull();
+    expect(s.hydroFit).toMatchObject({ source: 'built-in', draft_m: 3, pair: 'heave-heave' });
+    expect(s.hydroFit!.pairs).toContain('roll-roll');
+    expect(await page.locator('#analysis .sk-an-title').textContent()).toBe('Built-in barge database at T = 3 m, heave-heave: A and B beside the fitted radiation model');
+    expect(await page.locator('#analysis-chart').textContent()).toContain('built-in barge database, T = 3 m');
+    expect(s.chartPoints).toBeGreaterThan(20);
+    const png = await page.locator('#analysis').screenshot();
+    const file = join(process.env.SEAKEEP_SHOTS ?? tmpdir(), 'seakeep-hydro-fit-builtin.png');
+    writeFileSync(file, png);
+    // The overlay scrolls on a short viewport: the whole chart (axes, legend) on its own too.
+    const chartPng = await page.locator('#analysis-chart').screenshot();
+    writeFileSync(file.replace(/\.png$/, '-chart.png'), chartPng);
+    console.log(`built-in database plot screenshot: ${file} (the chart alone: -chart.png)`);
+    const img = decodePng(await page.locator('#analysis-chart canvas').screenshot());
+    expect(pixelStats(img).variance).toBeGreaterThan(5);
+    expect(countColour(img, '#4363d8')).toBeGreaterThan(50); // A: points and fit
+    expect(countColour(img, '#e6194b')).toBeGreaterThan(50); // B: points and fit
+    // Another pair redraws from the same answer.
+    await set(page, 'analysis.hydroPair', 'roll-roll');
+    expect(await page.locator('#analysis .sk-an-title').textContent()).toMatch(/^Built-in barge database at T = 3 m, roll-roll:/);
+
+    expect(errors).toEqual([]);
+    expect(await page.evaluate(() => (window as unknown as { __csp: string[] }).__csp)).toEqual([]);
+    await page.close();
+
+    // The closed-form model has no database: the reason is shown, no chart (a new page: a hash change alone does not reload).
+    page = await fixture.browser.context.newPage();
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    page.on('pageerror', (e) => errors.push(String(e)));
+    await page.goto(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash({ hydrodynamics: { model: 'closed-form' } })}`);
+    await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused', null, { timeout: 20000 });
+    await page.evaluate(() => (document.querySelector('[data-folder="analysis"] > .lil-title') as HTMLElement).click());
+    await act(page, 'plot-hydro');
+    await waitDone(page);
+    expect((await an(page)).error).toMatch(/^the closed-form model has no database to plot/);
+    expect(await page.locator('#analysis-status').textContent()).toMatch(/closed-form model has no database to plot/);
+    expect(await page.locator('#analysis-chart canvas').count()).toBe(0);
+    expect(errors).toEqual([]);
     await page.close();
   });
 });
