@@ -29,7 +29,7 @@ describe('hydro.depth_mismatch', () => {
   });
 
   it('an irregular sea: the share of the energy below kh = pi, between 0 and 100 %', () => {
-    const sea = irregularSea({ spectrum: 'jonswap', hs_m: 2, tp_s: 8, direction_deg: 0, depth_m: 40, components: 100, seed: 1 });
+    const sea = irregularSea({ spectrum: 'jonswap', hs_m: 2, tp_s: 11, direction_deg: 0, depth_m: 40, components: 100, seed: 1 });
     let shallow = 0, total = 0;
     for (let i = 0; i < sea.n; i++) {
       const e = sea.amplitude[i] ** 2;
@@ -39,6 +39,15 @@ describe('hydro.depth_mismatch', () => {
     expect(shallow / total).toBeGreaterThan(0.05);
     expect(shallow / total).toBeLessThan(0.95);
     expect(depthWarning(sea)!.message).toContain(`${(100 * shallow / total).toFixed(1)} % of the wave energy`);
+  });
+
+  it('an 8 s wave in 40 m feels the bottom (kh < pi) but its wavenumber is only 1.2 % off: below the 2 % at which it is worth a warning', () => {
+    const sea = regularSea({ amplitude_m: 0.5, period_s: 8, direction_deg: 0, depth_m: 40 });
+    expect(sea.k[0] * 40).toBeLessThan(Math.PI);
+    const excess = sea.k[0] * sea.g / (sea.omega[0] * sea.omega[0]) - 1;
+    expect(excess).toBeGreaterThan(0.005);
+    expect(excess).toBeLessThan(0.02);
+    expect(depthWarning(sea)).toBeUndefined();
   });
 
   it('a database of finite depth in another depth warns whatever the waves', () => {

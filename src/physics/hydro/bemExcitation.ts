@@ -136,6 +136,9 @@ export class ExcitationTable {
   }
 }
 
+/** Energy-weighted relative wavenumber excess over deep water (whole sea) above which a deep-water database in finite depth is warned about. */
+export const DEPTH_WARNING_EXCESS = 0.02;
+
 /** A gap between neighbouring headings above this is too wide to interpolate the excitation across. */
 export const WIDE_HEADING_GAP_RAD = Math.PI / 4;
 
@@ -193,7 +196,9 @@ export function bemExcitationWarnings(sea: Sea, db: HydroDatabase): ModelWarning
   const dbDeep = !Number.isFinite(db.waterDepth_m), seaDeep = !Number.isFinite(sea.depth);
   if (dbDeep && !seaDeep) {
     // Deep-water coefficients in finite depth: only the waves that feel the bottom (kh < pi,
-    // longer than twice the depth) differ, so a short-period sea in moderate depth says nothing.
+    // longer than twice the depth) differ, so a short-period sea in moderate depth says nothing;
+    // nor does one whose wavenumbers differ by less than DEPTH_WARNING_EXCESS, energy-weighted
+    // over the whole sea (an 8 s wave in 40 m: 1.2 %), well inside the model's other errors.
     let shallow = 0, excess = 0;
     for (let i = 0; i < sea.n; i++) {
       if (!(sea.k[i] * sea.depth < Math.PI)) continue;
@@ -201,7 +206,7 @@ export function bemExcitationWarnings(sea: Sea, db: HydroDatabase): ModelWarning
       shallow += e;
       excess += e * (sea.k[i] * sea.g / (sea.omega[i] * sea.omega[i]) - 1);
     }
-    if (total > 0 && shallow > 0) {
+    if (total > 0 && shallow > 0 && excess / total > DEPTH_WARNING_EXCESS) {
       w.push({ code: 'hydro.depth_mismatch', message: `The database was computed for infinite water depth; ${(100 * shallow / total).toFixed(1)} % of the wave energy is in waves longer than twice the ${sea.depth} m depth (kh < pi), which feel the bottom (their wavenumber ${(100 * excess / shallow).toFixed(1)} % above deep water's, energy-weighted): the deep-water coefficients are used as they are.` });
     }
   } else if (dbDeep !== seaDeep || (!dbDeep && Math.abs(db.waterDepth_m - sea.depth) > 1e-6 * sea.depth)) {
