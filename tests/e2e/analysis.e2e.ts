@@ -12,7 +12,7 @@ import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { runDecayAnalysis } from '../../src/physics/analysis/index.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
-import { decodePng, pixelStats, scenarioHash } from './harness.ts';
+import { cspViolations, decodePng, pixelStats, scenarioHash, watchedPage } from './harness.ts';
 import { servedPageAndBrowser } from './fixture.ts';
 
 const fixture = servedPageAndBrowser();
@@ -54,14 +54,7 @@ describe('analysis view', () => {
   it('analysis: decay on free-roll and a 3-frequency RAO sweep in a worker, with progress, plots and the CLI\'s numbers', async () => {
     const T0 = Date.now();
     const mark = (what: string) => console.log(`${what}: ${((Date.now() - T0) / 1000).toFixed(1)} s`);
-    const page = await fixture.browser.context.newPage();
-    const errors: string[] = [];
-    await page.addInitScript(() => {
-      (window as unknown as { __csp: string[] }).__csp = [];
-      document.addEventListener('securitypolicyviolation', (e) => { (window as unknown as { __csp: string[] }).__csp.push(`${e.violatedDirective} ${e.blockedURI}`); });
-    });
-    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-    page.on('pageerror', (e) => errors.push(String(e)));
+    const { page, errors } = await watchedPage(fixture.browser.context);
     await page.goto(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash(presetScenario('free-roll'))}`);
     await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused', null, { timeout: 20000 });
     // Open the Analysis folder (lil-gui).
@@ -151,19 +144,14 @@ describe('analysis view', () => {
     await act(page, 'play');
     await page.waitForFunction(() => (window as any).__seakeep.state().t >= 0.5, null, { timeout: 20000 });
     expect(errors).toEqual([]);
-    expect(await page.evaluate(() => (window as unknown as { __csp: string[] }).__csp)).toEqual([]);
+    expect(await cspViolations(page)).toEqual([]);
     await page.close();
   });
 
   it('analysis: Plot A, B vs fitted model draws the built-in barge database at the loading\'s draft (default scenario), and refuses the closed-form model', async () => {
-    let page = await fixture.browser.context.newPage();
-    const errors: string[] = [];
-    await page.addInitScript(() => {
-      (window as unknown as { __csp: string[] }).__csp = [];
-      document.addEventListener('securitypolicyviolation', (e) => { (window as unknown as { __csp: string[] }).__csp.push(`${e.violatedDirective} ${e.blockedURI}`); });
-    });
-    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-    page.on('pageerror', (e) => errors.push(String(e)));
+    const watched = await watchedPage(fixture.browser.context);
+    let page = watched.page;
+    const errors = watched.errors;
     // The default scenario (hydrodynamics.model = "bem", draft 3 m), given explicitly: the first test's is stored.
     await page.goto(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash({})}`);
     await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused', null, { timeout: 20000 });
@@ -195,13 +183,12 @@ describe('analysis view', () => {
     expect(await page.locator('#analysis .sk-an-title').textContent()).toMatch(/^Built-in barge database at T = 3 m, roll-roll:/);
 
     expect(errors).toEqual([]);
-    expect(await page.evaluate(() => (window as unknown as { __csp: string[] }).__csp)).toEqual([]);
+    expect(await cspViolations(page)).toEqual([]);
     await page.close();
 
     // The closed-form model has no database: the reason is shown, no chart (a new page: a hash change alone does not reload).
-    page = await fixture.browser.context.newPage();
-    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-    page.on('pageerror', (e) => errors.push(String(e)));
+    const second = await watchedPage(fixture.browser.context);
+    page = second.page;
     await page.goto(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash({ hydrodynamics: { model: 'closed-form' } })}`);
     await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused', null, { timeout: 20000 });
     await page.evaluate(() => (document.querySelector('[data-folder="analysis"] > .lil-title') as HTMLElement).click());
@@ -210,7 +197,8 @@ describe('analysis view', () => {
     expect((await an(page)).error).toMatch(/^the closed-form model has no database to plot/);
     expect(await page.locator('#analysis-status').textContent()).toMatch(/closed-form model has no database to plot/);
     expect(await page.locator('#analysis-chart canvas').count()).toBe(0);
-    expect(errors).toEqual([]);
+    expect(second.errors).toEqual([]);
+    expect(await cspViolations(page)).toEqual([]);
     await page.close();
   });
 });

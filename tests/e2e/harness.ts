@@ -77,6 +77,27 @@ export async function closeBrowser(): Promise<void> {
   if (b) await (await b).close();
 }
 
+/**
+ * A new page of the context whose page errors and console errors (with `console`) are collected in
+ * `errors`, and whose CSP violations `cspViolations(page)` reads back (an init script records them).
+ */
+export async function watchedPage(context: BrowserContext, opts: { console?: boolean } = {}): Promise<{ page: Page; errors: string[] }> {
+  const page = await context.newPage();
+  const errors: string[] = [];
+  await page.addInitScript(() => {
+    (window as unknown as { __csp: string[] }).__csp = [];
+    document.addEventListener('securitypolicyviolation', (e) => { (window as unknown as { __csp: string[] }).__csp.push(`${e.violatedDirective} ${e.blockedURI}`); });
+  });
+  if (opts.console !== false) page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  return { page, errors };
+}
+
+/** The CSP violations a watchedPage saw. */
+export function cspViolations(page: Page): Promise<string[]> {
+  return page.evaluate(() => (window as unknown as { __csp: string[] }).__csp);
+}
+
 /** Types a value into a panel field and commits it (blur), opening the closed folders it is in first. */
 export async function typeIntoField(page: Page, path: string, value: string): Promise<void> {
   // A closed folder's fields cannot take focus; lil-gui animates the opening.

@@ -12,7 +12,7 @@ import { writeFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
-import { decodePng, pixelStats, scenarioHash } from './harness.ts';
+import { cspViolations, decodePng, pixelStats, scenarioHash, watchedPage } from './harness.ts';
 import { servedPageAndBrowser } from './fixture.ts';
 
 const fixture = servedPageAndBrowser();
@@ -27,13 +27,8 @@ async function upload(page: Page, files: string[]): Promise<void> {
 
 describe('hydrodynamic database upload', () => {
   it('uploads a Capytaine file: summary shown, run restarted with it, bad file refused, A and B plotted against the fit', async () => {
-    const page = await fixture.browser.context.newPage();
-    const errors: string[] = [];
-    await page.addInitScript(() => {
-      (window as unknown as { __csp: string[] }).__csp = [];
-      document.addEventListener('securitypolicyviolation', (e) => { (window as unknown as { __csp: string[] }).__csp.push(`${e.violatedDirective} ${e.blockedURI}`); });
-    });
-    page.on('pageerror', (e) => errors.push(String(e)));
+    // Page errors and CSP violations (this test has never checked the console).
+    const { page, errors } = await watchedPage(fixture.browser.context, { console: false });
     await page.goto(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash(presetScenario('free-heave'))}`);
     await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused', null, { timeout: 20000 });
 
@@ -60,7 +55,7 @@ describe('hydrodynamic database upload', () => {
     const png = await page.locator('#analysis').screenshot();
     writeFileSync(join(process.env.SEAKEEP_SHOTS ?? tmpdir(), 'seakeep-hydro-fit.png'), png);
     expect(pixelStats(decodePng(await page.locator('#analysis-chart canvas').screenshot())).variance).toBeGreaterThan(5);
-    expect(await page.evaluate(() => (window as any).__csp)).toEqual([]);
+    expect(await cspViolations(page)).toEqual([]);
     expect(errors).toEqual([]);
     await page.close();
   });
