@@ -22,6 +22,8 @@ let gcCount = 0;
 const observer = new PerformanceObserver((list) => { gcCount += list.getEntries().length; });
 observer.observe({ entryTypes: ['gc'] });
 const settle = () => new Promise((resolve) => setImmediate(resolve));
+/** Measurement windows per case at most (the least is kept). */
+const ATTEMPTS = 16;
 
 /** Young-generation bytes per accepted step over `steps` steps, from a GC-free window. */
 async function bytesPerStep(scenario: unknown, steps: number): Promise<{ perStep: number; steps: number; time: number }> {
@@ -43,9 +45,12 @@ async function bytesPerStep(scenario: unknown, steps: number): Promise<{ perStep
   const overhead = Math.max(0, base1 - base0);
   // The least of several GC-free windows: an allocation per step shows in every window, while a
   // one-off (a deoptimisation and re-optimisation under load, concurrent JIT bookkeeping) does not.
+  // Between windows the pause grows: on a loaded machine TurboFan's background compile of the hot
+  // loop can finish late, and until it does the unoptimised code boxes doubles (seen in CI once
+  // in four runs: 301 B/step in every one of 8 back-to-back windows of a case that measures 0).
   let best: { perStep: number; steps: number; time: number } | null = null;
-  for (let attempt = 0; attempt < 8; attempt++) {
-    await settle();
+  for (let attempt = 0; attempt < ATTEMPTS; attempt++) {
+    await (attempt === 0 ? settle() : new Promise((resolve) => setTimeout(resolve, 25 * attempt)));
     const gcBefore = gcCount;
     const s0 = sim.stats.accepted;
     const h0 = newSpaceUsed();
@@ -60,7 +65,7 @@ async function bytesPerStep(scenario: unknown, steps: number): Promise<{ perStep
     if (best === null || r.perStep < best.perStep) best = r;
     if (best.perStep < 1) break;
   }
-  if (best === null) throw new Error('no GC-free measurement window in 8 attempts');
+  if (best === null) throw new Error(`no GC-free measurement window in ${ATTEMPTS} attempts`);
   return best;
 }
 
