@@ -149,6 +149,22 @@ export function openSink(out: string | null | undefined, io: CliIo): Sink {
 }
 
 /** writeSync until all bytes are out (a pipe may take them in parts; EAGAIN on a non-blocking one). */
+/**
+ * Runs `steps` to its end, giving the event loop a turn every 20 ms, so that a signal handler
+ * (SIGINT, SIGTERM) runs between two steps; returns the generator's result.
+ */
+export async function runWithTurns<T>(steps: Iterator<unknown, T>): Promise<T> {
+  let turn = performance.now();
+  for (;;) {
+    const r = steps.next();
+    if (r.done) return r.value;
+    if (performance.now() - turn > 20) {
+      await new Promise((resolve) => setImmediate(resolve));
+      turn = performance.now();
+    }
+  }
+}
+
 export function writeAll(fd: number, text: string): void {
   writeAllBytes(fd, Buffer.from(text, 'utf8'));
 }

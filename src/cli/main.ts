@@ -11,7 +11,7 @@ import {
   CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, estimateOutput, estimateWork, sizeText,
 } from '../physics/scenario/limits.ts';
 import { validate, workShapeOf } from '../physics/scenario/sections.ts';
-import { InputError, OutputError, openSink, terminalText, writeAll, writeAllBytes, type CliIo } from './io.ts';
+import { InputError, OutputError, openSink, runWithTurns, terminalText, writeAll, writeAllBytes, type CliIo } from './io.ts';
 import { COMMANDS, OptionError, commandHelp, generalHelp, parseCommand, wantsHelp } from './options.ts';
 import { scenarioOf } from './scenario.ts';
 import { addAtEvents, parseAt } from './at.ts';
@@ -194,15 +194,7 @@ export async function mainAsync(argv: readonly string[], io: CliIo, signals: Nod
   signals.on('SIGINT', onInt);
   signals.on('SIGTERM', onTerm);
   try {
-    let turn = performance.now();
-    for (;;) {
-      const r = job.steps.next();
-      if (r.done) return job.finish(r.value);
-      if (performance.now() - turn > 20) {
-        await new Promise((resolve) => setImmediate(resolve));
-        turn = performance.now();
-      }
-    }
+    return job.finish(await runWithTurns(job.steps));
   } catch (e) {
     return outputFailure(io, e, job);
   } finally {

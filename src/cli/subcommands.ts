@@ -7,7 +7,7 @@ import { solveLineFromArgs } from '../physics/mooring/lineCommand.ts';
 import { MooringSystem } from '../physics/mooring/system.ts';
 import { solveStaticEquilibrium } from '../physics/analysis/statics.ts';
 import { prepareScenario } from '../physics/run.ts';
-import { InputError, OutputError, type CliIo } from './io.ts';
+import { InputError, OutputError, runWithTurns, type CliIo } from './io.ts';
 import { ANALYSIS_SUBCOMMANDS, STEPPED_SUBCOMMANDS, type Interrupt } from './analysisCommands.ts';
 import { hydroInfoCommand } from './hydroCommands.ts';
 import { COMMANDS, OptionError, parseCommand } from './options.ts';
@@ -99,16 +99,7 @@ export async function runSubcommandAsync(name: string, args: readonly string[], 
   signals.on('SIGINT', onInt);
   signals.on('SIGTERM', onTerm);
   try {
-    const steps = STEPPED_SUBCOMMANDS[name](args, io, interrupt);
-    let turn = performance.now();
-    for (;;) {
-      const r = steps.next();
-      if (r.done) return r.value;
-      if (performance.now() - turn > 20) {
-        await new Promise((resolve) => setImmediate(resolve));
-        turn = performance.now();
-      }
-    }
+    return await runWithTurns(STEPPED_SUBCOMMANDS[name](args, io, interrupt));
   } catch (e) {
     return subcommandFailure(name, e, io);
   } finally {

@@ -178,7 +178,11 @@ export class Simulation {
     }
   }
 
-  /** advance() with scheduled changes (a separate loop: the plain one stays as small as it was). */
+  /**
+   * advance() with scheduled changes (a separate loop: the plain one stays as small as it was).
+   * The step tail (finish, step, failure) is written in both loops on purpose: moved into a shared
+   * method it made the closed-form presets allocate per step (tests/core/allocation.test.ts).
+   */
   private advanceWithChanges(tEnd: number, onRow: (row: Float64Array) => void, maxSteps: number): boolean {
     const integ = this.integrator;
     const eps = 1e-9 * this.outputInterval;

@@ -63,10 +63,6 @@ export function builtinFitPlan(): RadiationFitPlan {
   return { pairs: fitPlanFile.pairs.map((p) => ({ i: p.i, j: p.j, order: p.order })), band };
 }
 
-export function builtinProvenance(): BargeFile['provenance'] {
-  return file().provenance;
-}
-
 function lerp(a: readonly number[], b: readonly number[], t: number): Float64Array {
   const out = new Float64Array(a.length);
   if (t === 0) {

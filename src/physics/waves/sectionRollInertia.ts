@@ -14,6 +14,7 @@
  * with the built-in BEM database.
  */
 import { atan, atan2, cos, log, sin } from '../detmath.ts';
+import { luSolve } from '../linalg.ts';
 
 /** Default panels on the quarter boundary: 0.1 % from the converged box value (see the test). */
 export const QUARTER_PANELS = 64;
@@ -39,7 +40,7 @@ export function rotationAddedInertiaQuarter(quarter: readonly (readonly [number,
   }
   // Image s: (y, z) -> (sy y, sz z), potential sign sy sz; a mirror reverses the orientation.
   const signs = [[1, 1], [-1, 1], [1, -1], [-1, -1]] as const;
-  const A = new Float64Array(n * n);
+  const A = Array.from({ length: n }, () => new Array<number>(n).fill(0));
   const rhs = new Float64Array(n);
   for (let i = 0; i < n; i++) {
     for (const [sy, sz] of signs) {
@@ -58,13 +59,14 @@ export function rotationAddedInertiaQuarter(quarter: readonly (readonly [number,
         const g = lnIntegral(xb, eta) - lnIntegral(xa, eta);
         // The angle the panel subtends at the field point, in (-pi, pi): no branch cut.
         const h = self ? 0 : atan2(eta * (xb - xa), xa * xb + eta * eta);
-        A[i * n + j] += sign * h / (2 * Math.PI);
+        A[i][j] += sign * h / (2 * Math.PI);
         rhs[i] += sign * vn[j] * g / (2 * Math.PI);
       }
     }
-    A[i * n + i] += 0.5;
+    A[i][i] += 0.5;
   }
-  const phi = solveDense(A, rhs, n);
+  const phi = luSolve(A, rhs);
+  if (!phi) throw new RangeError('sectionRollInertia: singular panel system');
   // Four quadrants contribute equally.
   let quarterSum = 0;
   for (let j = 0; j < n; j++) quarterSum += phi[j] * vn[j] * len[j];
@@ -108,31 +110,4 @@ function lnIntegral(x: number, eta: number): number {
   const r2 = x * x + eta * eta;
   const logTerm = x !== 0 ? 0.5 * x * log(r2) : 0;
   return logTerm - x + (eta !== 0 ? eta * atan(x / eta) : 0);
-}
-
-/** Gaussian elimination with partial pivoting (set-up only, n ~ 64). */
-function solveDense(A: Float64Array, b: Float64Array, n: number): Float64Array {
-  for (let k = 0; k < n; k++) {
-    let p = k;
-    for (let r = k + 1; r < n; r++) if (Math.abs(A[r * n + k]) > Math.abs(A[p * n + k])) p = r;
-    if (p !== k) {
-      for (let c = 0; c < n; c++) { const t = A[k * n + c]; A[k * n + c] = A[p * n + c]; A[p * n + c] = t; }
-      const t = b[k]; b[k] = b[p]; b[p] = t;
-    }
-    const pivot = A[k * n + k];
-    if (!(Math.abs(pivot) > 0)) throw new RangeError('sectionRollInertia: singular panel system');
-    for (let r = k + 1; r < n; r++) {
-      const f = A[r * n + k] / pivot;
-      if (f === 0) continue;
-      for (let c = k; c < n; c++) A[r * n + c] -= f * A[k * n + c];
-      b[r] -= f * b[k];
-    }
-  }
-  const x = new Float64Array(n);
-  for (let k = n - 1; k >= 0; k--) {
-    let s = b[k];
-    for (let c = k + 1; c < n; c++) s -= A[k * n + c] * x[c];
-    x[k] = s / A[k * n + k];
-  }
-  return x;
 }
