@@ -3,7 +3,8 @@
  * the Vitest suites, the two builds, the browser e2e suite), in parallel lanes. The e2e suite is
  * mostly waiting on playback in wall-clock time, so it overlaps the CPU-bound checks. Each phase's
  * output is printed whole when it ends; the exit code is non-zero if any phase failed.
- * SEAKEEP_TEST_SERIAL=1 runs the phases one at a time (to time each).
+ * SEAKEEP_TEST_SERIAL=1 runs the phases one at a time (to time each). The allocation test always
+ * runs last, alone (see ALLOCATION).
  */
 import { spawn } from 'node:child_process';
 import { availableParallelism } from 'node:os';
@@ -18,7 +19,14 @@ const E2E = [
   { name: 'build (vite build --mode single)', cmd: bin('vite'), args: ['build', '--mode', 'single', '--logLevel', 'warn'] },
   { name: 'e2e (vitest run -c vitest.e2e.config.ts)', cmd: bin('vitest'), args: ['run', '-c', 'vitest.e2e.config.ts'] },
 ];
-const UNIT = { name: 'vitest run', cmd: bin('vitest'), args: ['run'] };
+const UNIT = { name: 'vitest run --project unit', cmd: bin('vitest'), args: ['run', '--project', 'unit'] };
+/**
+ * The zero-allocation test runs alone, after every lane: it measures V8's young generation over
+ * TurboFan-optimised steps, and beside the e2e suite and the unit tests (two of six clean-clone
+ * runs) the hot loop was sometimes measured before it was optimised (16-300 B/step in cases that
+ * measure 0 alone).
+ */
+const ALLOCATION = { name: 'vitest run --project allocation (alone)', cmd: bin('vitest'), args: ['run', '--project', 'allocation'] };
 // Same commands as npm run typecheck / lint: their caches (build/tsc, build/eslint) re-check only
 // what changed; a clean clone has none and checks everything.
 const TYPECHECK_APP = { name: 'typecheck (tsconfig.json)', cmd: bin('tsc'), args: ['--noEmit', '--incremental', '--tsBuildInfoFile', 'build/tsc/app.tsbuildinfo', '-p', 'tsconfig.json'] };
@@ -81,7 +89,8 @@ if (process.env.SEAKEEP_TEST_SERIAL === '1') {
 } else {
   results = (await Promise.all(LANES.map(runLane))).flat();
 }
+results.push(await runPhase(ALLOCATION));
 const failed = results.filter((r) => !r.ok);
 process.stdout.write(`\n=== npm test: ${results.map((r) => `${r.name} ${r.ok ? 'ok' : 'FAILED'} ${r.time} s`).join('; ')}\n`);
 process.stdout.write(`=== npm test: ${failed.length ? `${failed.length} phase(s) FAILED` : 'all passed'} in ${seconds(start)} s\n`);
-process.exit(failed.length || results.length < LANES.flat().length ? 1 : 0);
+process.exit(failed.length || results.length < LANES.flat().length + 1 ? 1 : 0);
