@@ -4,11 +4,25 @@
  * independent of the step sizes. The same class runs in the CLI and in the browser's worker.
  */
 import { ETA, NU, STATE_SIZE, type ModelWarning, type SimulationEvent } from './forceModel.ts';
-import { DormandPrince54, type IntegrationFailure, type IntegratorStats } from './integrator/dopri5.ts';
+import { DormandPrince54, dopri5StableStep, type IntegrationFailure, type IntegratorStats } from './integrator/dopri5.ts';
 import { deckEdgeAngle } from './restoring.ts';
 import type { VesselModel } from './vesselModel.ts';
 
 const RAD_TO_DEG = 180 / Math.PI;
+/** Fraction of the stability limit taken as the largest step (see stableStepLimit). */
+const STABILITY_SAFETY = 0.9;
+
+/**
+ * The largest step that keeps h p inside DOPRI5's stability region for every pole p of the
+ * model's linear radiation memory (times STABILITY_SAFETY); Infinity without memory. Beyond it
+ * the error controller finds the limit by itself, but only through steps whose unstable growth
+ * it tolerates up to the states' absolute tolerances: noise, seen as a rest state that drifts.
+ */
+export function stableStepLimit(model: VesselModel): number {
+  let h = Infinity;
+  for (const p of model.radiation?.poles() ?? []) h = Math.min(h, dopri5StableStep(p.re, p.im));
+  return STABILITY_SAFETY * h;
+}
 
 /** The motion columns of every row (units in the names; angles in degrees at this boundary). */
 export const MOTION_CHANNELS: readonly string[] = [
@@ -71,6 +85,8 @@ export class Simulation {
   private changes: ScheduledChanges | null = null;
   private readonly changeState: Float64Array;
   private readonly bound = Float64Array.of(Infinity);
+  /** The scenario's solver.max_step_s (the integrator may be held below it: stableStepLimit). */
+  private readonly userMaxStep: number;
 
   constructor(model: VesselModel, options: SimulationOptions) {
     this.model = model;
@@ -83,6 +99,8 @@ export class Simulation {
     this.integrator = new DormandPrince54(model.stateSize, (time, y, dy) => this.model.derivativeAt(time, y, dy), {
       rtol: options.rtol, atol: options.atol, maxStep: options.maxStep, maxSteps: options.maxSteps,
     });
+    this.userMaxStep = options.maxStep;
+    this.integrator.setMaxStep(Math.min(this.userMaxStep, stableStepLimit(model)));
     this.warnings = model.forceModels.flatMap((m) => m.warnings);
     this.rollLimit = 0; this.pitchLimit = 0;
     this.setLimits();
@@ -128,6 +146,7 @@ export class Simulation {
       throw new Error(`a change cannot alter the output columns (${this.channels.length} -> ${channels.length})`);
     }
     this.model = model;
+    this.integrator.setMaxStep(Math.min(this.userMaxStep, stableStepLimit(model)));
     this.setLimits();
     this.tellOutputGrid();
   }

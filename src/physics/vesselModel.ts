@@ -22,6 +22,9 @@ import type { BargeParticulars, Environment } from './vessel.ts';
 import { sincos, sincosAt } from './detmath.ts';
 import type { RadiationMemory } from './hydro/radiationFit.ts';
 
+/** Absolute tolerance of a radiation state that has no effect (zero gain). */
+const MEMORY_ATOL_CAP = 1e100;
+
 export interface VesselModelConfig {
   readonly particulars: BargeParticulars;
   readonly environment: Environment;
@@ -178,13 +181,27 @@ export class VesselModel {
   }
 
   /**
-   * Per-state tolerances: nu and eta as before; a radiation state has the size of its input
-   * velocity times its block's time scale, so its absolute tolerance is scaled likewise.
+   * Per-state tolerances. nu and eta: atolM for lengths, atolRad for angles. A radiation state k
+   * (gain g_k into mu_i, time scale T_k = 1/|p|) matters only through its force g_k x_k, which
+   * acting over T_k changes nu_i by g_k x_k T_k / (M_RB + A_inf)_ii. Its absolute tolerance is the
+   * state error whose effect is DOF i's own absolute tolerance shared among the n_i states that
+   * feed mu_i (their errors may add): atol_k = atol_i (M_RB + A_inf)_ii / (n_i g_k T_k). Tighter
+   * gave no accuracy in the vessel states, only steps: 4.4x the steps on free-roll (issue 12).
    */
   tolerances(rtol: number, atolM: number, atolRad: number): { rtol: number[]; atol: number[] } {
     const atol = [atolM, atolM, atolM, atolRad, atolRad, atolRad, atolM, atolM, atolM, atolRad, atolRad, atolRad];
     const r = this.radiation;
-    if (r) for (let k = 0; k < r.stateCount; k++) atol.push((r.stateInput[k] < 3 ? atolM : atolRad) * Math.min(r.stateTimeScale[k], 10));
+    if (r) {
+      const feeding = [0, 0, 0, 0, 0, 0];
+      for (let k = 0; k < r.stateCount; k++) feeding[r.stateOutput[k]]++;
+      for (let k = 0; k < r.stateCount; k++) {
+        const i = r.stateOutput[k];
+        const mass = this.M_RB[i * 7] + this.M_A[i * 7];
+        const a = atol[i] * mass / (feeding[i] * r.stateGain[k] * r.stateTimeScale[k]);
+        // A state with no gain has no effect: any error is fine, but the integrator wants a number.
+        atol.push(Number.isFinite(a) ? Math.min(a, MEMORY_ATOL_CAP) : MEMORY_ATOL_CAP);
+      }
+    }
     if (this.phaseFilter > 0) atol.push(atolM, atolM);
     return { rtol: new Array<number>(this.stateSize).fill(rtol), atol };
   }

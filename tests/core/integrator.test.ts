@@ -3,7 +3,7 @@
  * orbit, dense output, and failure as data.
  */
 import { describe, expect, it } from 'vitest';
-import { DormandPrince54 } from '../../src/physics/integrator/dopri5.ts';
+import { DormandPrince54, dopri5StableStep } from '../../src/physics/integrator/dopri5.ts';
 
 /** Integrates to tEnd with fixed step h (maxStep = h, loose tolerances so nothing is rejected). */
 function fixedStepError(h: number): number {
@@ -17,7 +17,29 @@ function fixedStepError(h: number): number {
   return Math.abs(integ.y[0] - Math.exp(Math.sin(2)));
 }
 
+/** |y| after 400 fixed steps h of y' = lambda y (lambda = re + i im as a real 2x2 system), |y0| = 1. */
+function linearGrowth(re: number, im: number, h: number): number {
+  const integ = new DormandPrince54(2, (_t, y, dy) => { dy[0] = re * y[0] - im * y[1]; dy[1] = im * y[0] + re * y[1]; }, { rtol: 0, atol: 1e100, maxStep: h, initialStep: h });
+  integ.reset(0, [1, 0]);
+  for (let k = 0; k < 400; k++) expect(integ.step(Infinity).ok).toBe(true);
+  return Math.hypot(integ.y[0], integ.y[1]);
+}
+
 describe('Dormand-Prince 5(4)', () => {
+  it('knows its stability limit: below it y\' = lambda y decays step by step, above it grows', () => {
+    // The real-axis interval of DOPRI5 is about [-3.31, 0] (Hairer & Wanner I, Fig. IV.2.1).
+    expect(dopri5StableStep(-1, 0)).toBeGreaterThan(3.30);
+    expect(dopri5StableStep(-1, 0)).toBeLessThan(3.31);
+    // A pole with no damping to speak of, as a fitted radiation kernel has: far less than |z| = 3.3.
+    for (const [re, im] of [[-1, 0], [-0.3, 1], [-0.01, 3.9], [-2, 0.5]]) {
+      const h = dopri5StableStep(re, im);
+      expect(linearGrowth(re, im, 0.98 * h)).toBeLessThan(1);
+      expect(linearGrowth(re, im, 1.02 * h)).toBeGreaterThan(1);
+    }
+    expect(dopri5StableStep(-0.01, 3.9) * 3.9).toBeLessThan(2);
+    expect(dopri5StableStep(0.1, 1)).toBe(Infinity);
+  });
+
   it('converges with order close to 5', () => {
     const e1 = fixedStepError(0.2), e2 = fixedStepError(0.1), e3 = fixedStepError(0.05);
     const order1 = Math.log2(e1 / e2), order2 = Math.log2(e2 / e3);

@@ -588,8 +588,13 @@ function sameData(a: PairData, b: PairData): boolean {
 export class RadiationMemory {
   readonly stateCount: number;
   readonly fit: RadiationFit;
-  /** Per state: the input DOF j (for its absolute tolerance) and the block's time scale 1/|p| (s). */
+  /**
+   * Per state: the input DOF j, the output DOF i, the state's gain into mu_i (|r| or |c0/w_n|,
+   * |c1|) and the block's time scale 1/|p| (s): what its absolute tolerance is made of.
+   */
   readonly stateInput: Int32Array;
+  readonly stateOutput: Int32Array;
+  readonly stateGain: Float64Array;
   readonly stateTimeScale: Float64Array;
   private readonly nBlocks: number;
   private readonly kind: Uint8Array;
@@ -627,17 +632,20 @@ export class RadiationMemory {
     this.c0 = Float64Array.from(blocks.map((b) => b.c0));
     this.c1 = Float64Array.from(blocks.map((b) => b.c1));
     const off: number[] = [];
-    const si: number[] = [], ts: number[] = [];
+    const si: number[] = [], so: number[] = [], sg: number[] = [], ts: number[] = [];
     let o = 0;
     for (const b of blocks) {
       off.push(o);
       const scaleT = b.kind === 1 ? 1 / Math.abs(b.a0) : 1 / b.a0;
-      for (let k = 0; k < b.kind; k++) { si.push(b.j); ts.push(scaleT); }
+      for (let k = 0; k < b.kind; k++) { si.push(b.j); so.push(b.i); ts.push(scaleT); }
+      if (b.kind === 1) sg.push(Math.abs(b.c0)); else sg.push(Math.abs(b.c0), Math.abs(b.c1));
       o += b.kind;
     }
     this.off = Int32Array.from(off);
     this.stateCount = o;
     this.stateInput = Int32Array.from(si);
+    this.stateOutput = Int32Array.from(so);
+    this.stateGain = Float64Array.from(sg);
     this.stateTimeScale = Float64Array.from(ts);
     // Blocks are listed pair by pair, each pair's real poles before its complex ones (above).
     this.pairLayout = new Int32Array(5 * fit.pairs.length);
@@ -678,6 +686,16 @@ export class RadiationMemory {
       }
       mu[out] = m;
     }
+  }
+
+  /** The poles of the modal blocks (a complex pair once, with im > 0): what bounds an explicit step. */
+  poles(): { re: number; im: number }[] {
+    const out: { re: number; im: number }[] = [];
+    for (const p of this.fit.pairs) {
+      for (const q of p.realPoles) out.push({ re: q, im: 0 });
+      for (const q of p.complexPoles) out.push({ re: q.re, im: Math.abs(q.im) });
+    }
+    return out;
   }
 
   /**

@@ -74,7 +74,8 @@ export class DormandPrince54 {
   private readonly f: Derivative;
   private readonly rtol: Float64Array;
   private readonly atol: Float64Array;
-  private readonly maxStep: number;
+  /** Largest step (s): the option's, or less where a model's stability needs it (setMaxStep). */
+  private maxStep: number;
   private readonly initialStep: number | undefined;
   private readonly minStepFraction: number;
   private readonly maxSteps: number;
@@ -108,6 +109,15 @@ export class DormandPrince54 {
     this.yStage = mk(); this.yNew = mk();
     this.r1 = mk(); this.r2 = mk(); this.r3 = mk(); this.r4 = mk(); this.r5 = mk();
   }
+
+  /** Changes the largest step (a changed model may need a smaller one for stability). */
+  setMaxStep(h: number): void {
+    if (!(h > 0)) throw new RangeError(`integrator max step must be > 0 (got ${h})`);
+    this.maxStep = h;
+  }
+
+  /** The largest step now in force (s). */
+  get largestStep(): number { return this.maxStep; }
 
   /** Starts (or restarts after a discontinuity) at (t0, y0): evaluates f once for FSAL and picks h. */
   reset(t0: number, y0: ArrayLike<number>): StepOutcome {
@@ -316,6 +326,35 @@ export class DormandPrince54 {
     const result = Math.min(100 * h, h1, this.maxStep);
     return Number.isFinite(result) && result > 0 ? result : 1e-6;
   }
+}
+
+/**
+ * The largest h for which h lambda lies in DOPRI5's region of absolute stability, scanning out
+ * from 0 along lambda's direction: |R(z)| <= 1 with R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 +
+ * z^5/120 + z^6/600 (Hairer & Wanner, Solving ODEs I, section IV.2). Infinity for lambda with
+ * Re >= 0 (no stability limit to respect) or lambda = 0. Set-up work, not per step.
+ */
+export function dopri5StableStep(re: number, im: number): number {
+  const m = Math.sqrt(re * re + im * im); // sqrt is correctly rounded everywhere, hypot is not
+  if (!(re < 0) || m === 0) return Infinity;
+  const cr = re / m, ci = im / m;
+  const stable = (r: number): boolean => {
+    const zr = cr * r, zi = ci * r;
+    // Horner in complex arithmetic: ((((z/600 + 1/120) z + 1/24) z + 1/6) z + 1/2) z + 1) z + 1.
+    const c = [1 / 600, 1 / 120, 1 / 24, 1 / 6, 1 / 2, 1, 1];
+    let pr = c[0], pi = 0;
+    for (let k = 1; k < c.length; k++) {
+      const nr = pr * zr - pi * zi + c[k], ni = pr * zi + pi * zr;
+      pr = nr; pi = ni;
+    }
+    return pr * pr + pi * pi <= 1;
+  };
+  // Scan in steps of 1e-3 (the region's boundary is within |z| <= 3.4), then bisect the crossing.
+  let r = 0;
+  while (r < 5 && stable(r + 1e-3)) r += 1e-3;
+  let lo = r, hi = r + 1e-3;
+  for (let k = 0; k < 30; k++) { const mid = 0.5 * (lo + hi); if (stable(mid)) lo = mid; else hi = mid; }
+  return lo / m;
 }
 
 function perComponent(v: number | ArrayLike<number>, n: number, name: string): Float64Array {
