@@ -373,6 +373,55 @@ export function sincos(x: number, out: Float64Array, offset = 0): void {
 }
 
 /**
+ * sinOut[j] = sin(src[j]), cosOut[j] = cos(src[j]) for j < n: sincosAt over an array, the same
+ * operations (so the same bits) in one loop, for the wave components' phases (no call and no
+ * array round trip per element).
+ */
+export function sincosArray(src: Float64Array, n: number, sinOut: Float64Array, cosOut: Float64Array): void {
+  for (let j = 0; j < n; j++) {
+    const x = src[j];
+    let rh = x;
+    let rl = 0;
+    let q = 0;
+    if (!(Math.abs(x) <= 0.7853981633974483)) {
+      if (!(Math.abs(x) < Infinity)) {
+        sinOut[j] = x - x;
+        cosOut[j] = x - x;
+        continue;
+      }
+      if (Math.abs(x) < 1647000) {
+        const k = Math.round(x * 0.6366197723675814);
+        const t = x - k * 1.5707963267341256;
+        const w = k * 6.077100506303966e-11;
+        const y = t - w;
+        const bv = y - t;
+        const tail = ((t - (y - bv)) + (-w - bv)) - k * 2.0222662487959506e-21;
+        rh = y + tail;
+        rl = (y - rh) + tail;
+        q = k & 3;
+      } else {
+        q = reduce(x);
+        rh = RED[0];
+        rl = RED[1];
+      }
+    }
+    const z = rh * rh;
+    const sp = -0.16666666666666666 + z * (0.00833333333333093 + z * (-0.00019841269836730775 + z * (2.7557316088142892e-6 + z * (-2.5051128844138243e-8 + z * 1.591791326060528e-10))));
+    const s = Math.abs(rh) < 7.450580596923828e-9 && q === 0 ? rh : rh + (z * (rh * sp - 0.5 * rl) + rl);
+    const cp = 0.041666666666666664 + z * (-0.0013888888888887387 + z * (2.4801587298748298e-5 + z * (-2.755731726271544e-7 + z * (2.087614439109986e-9 + z * -1.1382497276277866e-11))));
+    const c = 1 - (0.5 * z - (z * z * cp - rh * rl));
+    // The quadrant by indexing and signs, not branches (a wave component's quadrant is random:
+    // a branch on it mispredicts); a product by +-1 is exact, -0 included.
+    const odd = q & 1;
+    sinOut[j] = SIGN_SIN[q] * (odd === 0 ? s : c);
+    cosOut[j] = SIGN_COS[q] * (odd === 0 ? c : s);
+  }
+}
+/** Signs of sin and cos in quadrant q: sin = (s, c, -s, -c), cos = (c, -s, -c, s). */
+const SIGN_SIN = Float64Array.of(1, 1, -1, -1);
+const SIGN_COS = Float64Array.of(1, -1, -1, 1);
+
+/**
  * sincos of src[i] into out[offset], out[offset + 1]: the hot-path form. A double passed to a
  * call that V8 does not inline is boxed (an allocation per call); an array element is not.
  */

@@ -342,6 +342,20 @@ describe('special values', () => {
       expect(Object.is(out[0], Math.sin(x)) && Object.is(out[1], Math.cos(x)), `sincos(${x})`).toBe(true);
     }
   });
+  it('sincosArray gives sin and cos bit for bit, every quadrant and tier, special values, only the first n', () => {
+    const rnd = prng(11);
+    const n = 20000;
+    const x = new Float64Array(n + 1).fill(3);
+    for (let i = 0; i < n; i++) x[i] = (rnd() - 0.5) * 10 ** (rnd() * 14 - 4);
+    x.set([NaN, Infinity, -Infinity, 0, -0, 5e-324, -1e-9, Math.PI / 4, -Math.PI / 4, 1646999.9, 1647000.1, 9e8, 1e300], 0);
+    const s = new Float64Array(n + 1).fill(7), c = new Float64Array(n + 1).fill(7);
+    D.sincosArray(x, n, s, c);
+    const bad: number[] = [];
+    for (let i = 0; i < n; i++) if (!Object.is(s[i], D.sin(x[i])) || !Object.is(c[i], D.cos(x[i]))) bad.push(x[i]);
+    expect(bad).toEqual([]);
+    expect(s[n]).toBe(7);
+    expect(c[n]).toBe(7);
+  });
 });
 
 describe('identities', () => {

@@ -21,7 +21,7 @@ import type { Sea } from '../waves/sea.ts';
 import type { SeaLayer, WaveLayerModel } from '../waves/blend.ts';
 import { WAVE_CHANNELS, seakeepingToBodyAt } from '../waves/waveLoads.ts';
 import type { HydroDatabase } from './database.ts';
-import { cos, sin, sincosAt } from '../detmath.ts';
+import { cos, sin, sincosArray } from '../detmath.ts';
 
 const MIRROR = [1, -1, 1, -1, 1, -1] as const;
 const TWO_PI = 2 * Math.PI;
@@ -235,6 +235,10 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
   private readonly cc: Float64Array;
   private readonly ss: Float64Array;
   private cachedHeading = NaN;
+  /** Per component: the phase theta_i of the last evaluation, and its sine and cosine. */
+  private readonly theta: Float64Array;
+  private readonly sinTheta: Float64Array;
+  private readonly cosTheta: Float64Array;
   private readonly wb = new Float64Array(1);
   private readonly trig = new Float64Array(4);
   private readonly scratch = new Float64Array(6);
@@ -258,6 +262,9 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
     }
     this.cc = new Float64Array(6 * n);
     this.ss = new Float64Array(6 * n);
+    this.theta = new Float64Array(n);
+    this.sinTheta = new Float64Array(n);
+    this.cosTheta = new Float64Array(n);
   }
 
   private updateHeading(psi: number): void {
@@ -289,13 +296,13 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
     if (r === 0 || sea.n === 0) return false;
     const px = x[this.positionIndex], py = x[this.positionIndex + 1], psi = x[11];
     if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
-    const om = sea.omega, kk = sea.k, cd = sea.cosDir, sd = sea.sinDir, ph = sea.phase;
-    const cc = this.cc, ss = this.ss, sc = this.trig;
+    const n = sea.n;
+    const cc = this.cc, ss = this.ss, th = this.theta, sth = this.sinTheta, cth = this.cosTheta;
+    sea.phasesInto(th, t, px, py);
+    sincosArray(th, n, sth, cth);
     let X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
-    for (let i = 0; i < sea.n; i++) {
-      sc[2] = om[i] * t - kk[i] * (px * cd[i] + py * sd[i]) + ph[i];
-      sincosAt(sc, 2, sc, 0);
-      const st = sc[0], ct = sc[1], o = 6 * i;
+    for (let i = 0; i < n; i++) {
+      const st = sth[i], ct = cth[i], o = 6 * i;
       X += cc[o] * ct + ss[o] * st;
       Y += cc[o + 1] * ct + ss[o + 1] * st;
       Z += cc[o + 2] * ct + ss[o + 2] * st;

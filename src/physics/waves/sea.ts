@@ -98,6 +98,8 @@ export class Sea {
   readonly phase: Float64Array;
   readonly cosDir: Float64Array;
   readonly sinDir: Float64Array;
+  /** Every component travels in the same direction (so has the same cosDir and sinDir). */
+  readonly longCrested: boolean;
   /** Water depth (m), Infinity = deep. */
   readonly depth: number;
   readonly g: number;
@@ -139,6 +141,9 @@ export class Sea {
       this.cosDir[i] = cos(this.direction[i]);
       this.sinDir[i] = sin(this.direction[i]);
     }
+    let one = true;
+    for (let i = 1; i < n; i++) if (this.direction[i] !== this.direction[0]) one = false;
+    this.longCrested = one;
     this.rampDuration = args.rampDuration;
     this.anchorCos = new Float64Array(n);
     this.anchorSin = new Float64Array(n);
@@ -272,6 +277,21 @@ export class Sea {
     if (t <= 0) return Tr > 0 ? 0 : t < 0 ? 0 : 1;
     if (t >= Tr) return 1;
     return 0.5 * (1 - cos((Math.PI * t) / Tr));
+  }
+
+  /**
+   * theta[i] = phaseAt(i, x, y, t) for every component, by the same operations (the same bits).
+   * A long-crested sea (one direction) computes x cos psi + y sin psi once: the same number for
+   * every component.
+   */
+  phasesInto(theta: Float64Array, t: number, x: number, y: number): void {
+    const n = this.n, w = this.omega, k = this.k, p = this.phase, c = this.cosDir, s = this.sinDir;
+    if (this.longCrested) {
+      const d = x * c[0] + y * s[0];
+      for (let i = 0; i < n; i++) theta[i] = w[i] * t - k[i] * d + p[i];
+    } else {
+      for (let i = 0; i < n; i++) theta[i] = w[i] * t - k[i] * (x * c[i] + y * s[i]) + p[i];
+    }
   }
 
   /** Phase theta_i at earth point (x, y) and time t. */

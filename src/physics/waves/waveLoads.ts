@@ -21,7 +21,7 @@ import type { ForceModel, ModelWarning } from '../forceModel';
 import { BoxBargeClosedForm, type RadiationCoefficients } from './boxBargeClosedForm';
 import type { Sea } from './sea';
 import type { SeaLayer, WaveLayerModel } from './blend';
-import { cos, sin, sincos, sincosAt } from '../detmath';
+import { cos, sin, sincos, sincosArray, sincosAt } from '../detmath';
 
 export interface VesselBox {
   /** Length (m), breadth (m), draft (m) of the box. */
@@ -190,8 +190,10 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
   private readonly coefSin: Float64Array;
   private cachedHeading = NaN;
   private readonly clock = new Float64Array(1);
-  /** [sin, cos, phase] scratch: the phase passed in the array (sincosAt), never as a boxed double. */
-  private readonly trig = new Float64Array(3);
+  /** Per component: the phase theta_i of the last evaluation, and its sine and cosine. */
+  private readonly theta: Float64Array;
+  private readonly sinTheta: Float64Array;
+  private readonly cosTheta: Float64Array;
   private readonly scratch = new Float64Array(6);
   private readonly radiation = new Float64Array(6);
   private readonly rot = new Float64Array(4);
@@ -219,6 +221,9 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     this.zint = new Float64Array(n);
     this.coefCos = new Float64Array(6 * n);
     this.coefSin = new Float64Array(6 * n);
+    this.theta = new Float64Array(n);
+    this.sinTheta = new Float64Array(n);
+    this.cosTheta = new Float64Array(n);
     const cf = this.closedForm;
     for (let i = 0; i < n; i++) {
       const zi = 2 * cf.rho * cf.g * cf.depthIntegral(sea.k[i]);
@@ -309,15 +314,13 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     // Heading changes below HEADING_TOLERANCE (rad) reuse the coefficients: their effect on the
     // loads is of relative order 1e-9, far below the integrator's tolerance.
     if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
-    const om = sea.omega, kk = sea.k, cd = sea.cosDir, sd = sea.sinDir, ph = sea.phase;
-    const c = this.coefCos, sn = this.coefSin;
-    const sc = this.trig;
+    const n = sea.n, c = this.coefCos, sn = this.coefSin;
+    const th = this.theta, sth = this.sinTheta, cth = this.cosTheta;
+    sea.phasesInto(th, t, px, py);
+    sincosArray(th, n, sth, cth);
     let X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
-    for (let i = 0; i < sea.n; i++) {
-      const th = om[i] * t - kk[i] * (px * cd[i] + py * sd[i]) + ph[i];
-      sc[2] = th;
-      sincosAt(sc, 2, sc, 0);
-      const st = sc[0], ct = sc[1];
+    for (let i = 0; i < n; i++) {
+      const st = sth[i], ct = cth[i];
       const o = 6 * i;
       X += sn[o] * st;
       Y += sn[o + 1] * st;
