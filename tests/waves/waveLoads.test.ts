@@ -98,7 +98,9 @@ describe('WaveLoadModel', () => {
     const out = new Float64Array(10);
     m.sampleChannels(out, 2, t, x);
     expect(out[2]).toBe(sea.elevation(0, 0, t));
-    for (let j = 0; j < 6; j++) expect(out[3 + j]).toBe(lr[j]);
+    // The row's loads come from the row form (RowPhases): the same to rounding (tests/waves/rowPhases.test.ts).
+    const scale = Math.max(...Array.from(lr, Math.abs));
+    for (let j = 0; j < 6; j++) expect(Math.abs(out[3 + j] - lr[j])).toBeLessThanOrEqual(1e-13 * scale);
     expect(m.id).toBe('wave');
   });
 

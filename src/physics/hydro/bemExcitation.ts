@@ -21,6 +21,7 @@ import type { Sea } from '../waves/sea.ts';
 import type { SeaLayer, WaveLayerModel } from '../waves/blend.ts';
 import { WAVE_CHANNELS, seakeepingToBodyAt } from '../waves/waveLoads.ts';
 import type { HydroDatabase } from './database.ts';
+import { RowPhases } from '../waves/rowPhases.ts';
 import { cos, sin, sincosArray } from '../detmath.ts';
 
 const MIRROR = [1, -1, 1, -1, 1, -1] as const;
@@ -239,6 +240,7 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
   private readonly theta: Float64Array;
   private readonly sinTheta: Float64Array;
   private readonly cosTheta: Float64Array;
+  private readonly rowPhases: RowPhases;
   private readonly wb = new Float64Array(1);
   private readonly trig = new Float64Array(4);
   private readonly scratch = new Float64Array(6);
@@ -265,6 +267,7 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
     this.theta = new Float64Array(n);
     this.sinTheta = new Float64Array(n);
     this.cosTheta = new Float64Array(n);
+    this.rowPhases = new RowPhases(sea);
   }
 
   private updateHeading(psi: number): void {
@@ -292,14 +295,14 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
     out[0] = out[1] = out[2] = out[3] = out[4] = out[5] = 0;
     const sea = this.sea;
     sea.rampInto(this.rampValue, 0, time);
-    const r = this.rampValue[0];
-    if (r === 0 || sea.n === 0) return false;
-    const px = x[this.positionIndex], py = x[this.positionIndex + 1], psi = x[11];
+    if (this.rampValue[0] === 0 || sea.n === 0) return false;
+    const px = x[this.positionIndex], py = x[this.positionIndex + 1];
+    const psi = x[11];
     if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
-    const n = sea.n;
-    const cc = this.cc, ss = this.ss, th = this.theta, sth = this.sinTheta, cth = this.cosTheta;
-    sea.phasesInto(th, t, px, py);
-    sincosArray(th, n, sth, cth);
+    sea.phasesInto(this.theta, t, px, py);
+    const n = sea.n, r = this.rampValue[0];
+    sincosArray(this.theta, n, this.sinTheta, this.cosTheta);
+    const cc = this.cc, ss = this.ss, sth = this.sinTheta, cth = this.cosTheta;
     let X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
     for (let i = 0; i < n; i++) {
       const st = sth[i], ct = cth[i], o = 6 * i;
@@ -313,6 +316,7 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
     out[0] = r * X; out[1] = r * Y; out[2] = r * Z; out[3] = r * K; out[4] = r * M; out[5] = r * N;
     return true;
   }
+
 
   addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
     const s = this.scratch;
@@ -335,12 +339,52 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
     this.sampleChannelsAt(out, offset, this.clock, x);
   }
 
-  /** sampleChannels with t = time[0], allocation-free (the simulation's output rows use it). */
+  /**
+   * sampleChannels with t = time[0], allocation-free (the simulation's output rows use it). The
+   * loads' phases come from the elevation's time phasors (RowPhases): they differ from the
+   * right-hand side's direct form by rounding only, and are a function of (t, x) alone.
+   */
   sampleChannelsAt(out: Float64Array, offset: number, time: Float64Array, x: Float64Array): void {
-    this.sea.originElevationInto(this.rampValue, 0, time);
-    out[offset] = this.rampValue[1];
-    const s = this.scratch;
-    this.seakeepingLoads(s, time, x);
-    for (let j = 0; j < 6; j++) out[offset + 1 + j] = s[j];
+    const e = this.rampValue;
+    // The heading's coefficients first (where the loads are not 0, as the right-hand side does).
+    this.sea.rampInto(e, 0, time);
+    const psi = x[11];
+    if (e[0] !== 0 && this.sea.n > 0 && !(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
+    if (!this.sea.rowForm(e, 0, time) || this.sea.n === 0) {
+      out[offset] = 0;
+      for (let j = 0; j < 6; j++) out[offset + 1 + j] = 0;
+      return;
+    }
+    const sea = this.sea, rp = this.rowPhases;
+    const n = sea.n, k = sea.k, c = sea.cosDir, sd = sea.sinDir, a = sea.amplitude, w = sea.omega;
+    const ca = sea.rowAnchorCos, sa = sea.rowAnchorSin, rot = sea.rowRotation;
+    const b = 2 * n * sea.rowState[1], d = sea.rowState[0];
+    rp.prepare(x, this.positionIndex);
+    const pc = rp.anchorCos, ps = rp.anchorSin, dx = rp.offset[0], dy = rp.offset[1];
+    const cc = this.cc, ss = this.ss;
+    let z = 0, X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
+    for (let i = 0; i < n; i++) {
+      // the time phasor e^{i (omega t + phi)} = tr + i ti, as in Sea.originElevationInto
+      const rc = rot[b + 2 * i], rs = rot[b + 2 * i + 1], wd = w[i] * d;
+      const cr = rc - rs * wd, ci = rs + rc * wd;
+      const tr = ca[i] * cr - sa[i] * ci, ti = sa[i] * cr + ca[i] * ci;
+      z += a[i] * tr;
+      // the position's e^{-i k D} = ec - i es, turned from the cell centre's by e^{-i u} (RowPhases)
+      const u = k[i] * (dx * c[i] + dy * sd[i]), v = u * u;
+      const cu = 1 + v * (-0.5 + v * (0.041666666666666664 + v * (-0.001388888888888889 + v * 2.48015873015873e-5)));
+      const su = u * (1 + v * (-0.16666666666666666 + v * (0.008333333333333333 + v * -0.0001984126984126984)));
+      const ec = pc[i] * cu - ps[i] * su, es = ps[i] * cu + pc[i] * su;
+      const ct = tr * ec + ti * es, st = ti * ec - tr * es, j = 6 * i;
+      X += cc[j] * ct + ss[j] * st;
+      Y += cc[j + 1] * ct + ss[j + 1] * st;
+      Z += cc[j + 2] * ct + ss[j + 2] * st;
+      K += cc[j + 3] * ct + ss[j + 3] * st;
+      M += cc[j + 4] * ct + ss[j + 4] * st;
+      N += cc[j + 5] * ct + ss[j + 5] * st;
+    }
+    const r = e[0];
+    out[offset] = r * z;
+    out[offset + 1] = r * X; out[offset + 2] = r * Y; out[offset + 3] = r * Z;
+    out[offset + 4] = r * K; out[offset + 5] = r * M; out[offset + 6] = r * N;
   }
 }

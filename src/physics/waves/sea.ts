@@ -147,6 +147,7 @@ export class Sea {
     this.rampDuration = args.rampDuration;
     this.anchorCos = new Float64Array(n);
     this.anchorSin = new Float64Array(n);
+    this.oneRotation = new Float64Array(2 * n);
     this.characteristics = args.characteristics;
     this.derived = Object.freeze({ ...(args.derived ?? {}) });
   }
@@ -202,17 +203,33 @@ export class Sea {
    * interval or the rows sampled before.
    */
   originElevationInto(out: Float64Array, o: number, time: Float64Array): void {
+    if (!this.rowForm(out, o, time)) { out[o + 1] = 0; return; }
+    const n = this.n, a = this.amplitude, w = this.omega, ca = this.anchorCos, sa = this.anchorSin;
+    const rot = this.rowRotation, b = 2 * n * this.rowState[1], d = this.rowState[0];
+    let z = 0;
+    for (let i = 0; i < n; i++) {
+      const c = rot[b + 2 * i], s = rot[b + 2 * i + 1], wd = w[i] * d;
+      z += a[i] * (ca[i] * (c - s * wd) - sa[i] * (s + c * wd));
+    }
+    out[o + 1] = out[o] * z;
+  }
+
+  /**
+   * The set-up of the row form at time[0] (originElevationInto; RowPhases uses it too): out[o] =
+   * ramp. Where the ramp is not 0 (returns true), component i's phase is turned from
+   * rowAnchorCos/rowAnchorSin[i] (omega_i n + phi_i) by [cos, sin] at rowRotation[b + 2 i],
+   * b = 2 n rowState[1], and by omega_i rowState[0] to first order.
+   */
+  rowForm(out: Float64Array, o: number, time: Float64Array): boolean {
     this.rampInto(out, o, time);
-    const r = out[o];
-    if (r === 0) { out[o + 1] = 0; return; }
-    const t = time[0], n = this.n, a = this.amplitude, w = this.omega, sc = this.scratch;
+    if (out[o] === 0) return false;
+    const t = time[0], n = this.n, w = this.omega, sc = this.scratch;
     const sec = Math.floor(t);
     const lag = t - sec;
     const lagNs = Math.round(lag * 1e9) / 1e9;
-    const d = lag - lagNs;
-    const ca = this.anchorCos, sa = this.anchorSin;
+    this.rowState[0] = lag - lagNs;
     if (sec !== this.anchorSecond) {
-      const p = this.phase;
+      const ca = this.anchorCos, sa = this.anchorSin, p = this.phase;
       for (let i = 0; i < n; i++) {
         sc[2] = w[i] * sec + p[i];
         sincosAt(sc, 2, sc, 0);
@@ -221,34 +238,33 @@ export class Sea {
       }
       this.anchorSecond = sec;
     }
-    let z = 0;
+    let rot: Float64Array = this.lagRot, slot = 0;
     if (this.lagSlots > 0) {
-      const slot = Math.round(lagNs / this.lagDt) % this.lagSlots;
-      const rot = this.lagRot;
-      const b = 2 * n * slot;
-      if (this.lagOfSlot[slot] !== lagNs) {
-        for (let i = 0; i < n; i++) {
-          sc[2] = w[i] * lagNs;
-          sincosAt(sc, 2, sc, 0);
-          rot[b + 2 * i] = sc[1];
-          rot[b + 2 * i + 1] = sc[0];
-        }
-        this.lagOfSlot[slot] = lagNs;
-      }
-      for (let i = 0; i < n; i++) {
-        const c = rot[b + 2 * i], s = rot[b + 2 * i + 1], wd = w[i] * d;
-        z += a[i] * (ca[i] * (c - s * wd) - sa[i] * (s + c * wd));
-      }
+      slot = Math.round(lagNs / this.lagDt) % this.lagSlots;
+      if (this.lagOfSlot[slot] === lagNs) { this.rowRotation = rot; this.rowState[1] = slot; return true; }
+      this.lagOfSlot[slot] = lagNs;
     } else {
-      for (let i = 0; i < n; i++) {
-        sc[2] = w[i] * lagNs;
-        sincosAt(sc, 2, sc, 0);
-        const c = sc[1], s = sc[0], wd = w[i] * d;
-        z += a[i] * (ca[i] * (c - s * wd) - sa[i] * (s + c * wd));
-      }
+      rot = this.oneRotation;
     }
-    out[o + 1] = r * z;
+    const b = 2 * n * slot;
+    for (let i = 0; i < n; i++) {
+      sc[2] = w[i] * lagNs;
+      sincosAt(sc, 2, sc, 0);
+      rot[b + 2 * i] = sc[1];
+      rot[b + 2 * i + 1] = sc[0];
+    }
+    this.rowRotation = rot;
+    this.rowState[1] = slot;
+    return true;
   }
+
+  /** The row form's current rotations (the lag table, or oneRotation without one) and [residual lag, slot]. */
+  rowRotation: Float64Array = new Float64Array(0);
+  readonly rowState = new Float64Array(2);
+  /** The lag rotation of one call, without a table. */
+  private readonly oneRotation: Float64Array;
+  get rowAnchorCos(): Float64Array { return this.anchorCos; }
+  get rowAnchorSin(): Float64Array { return this.anchorSin; }
 
   /** Whole second whose component phases anchorCos/anchorSin hold (NaN: none). */
   private anchorSecond = NaN;

@@ -20,6 +20,7 @@
 import type { ForceModel, ModelWarning } from '../forceModel';
 import { BoxBargeClosedForm, type RadiationCoefficients } from './boxBargeClosedForm';
 import type { Sea } from './sea';
+import { RowPhases } from './rowPhases';
 import type { SeaLayer, WaveLayerModel } from './blend';
 import { cos, sin, sincos, sincosArray, sincosAt } from '../detmath';
 
@@ -194,6 +195,7 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
   private readonly theta: Float64Array;
   private readonly sinTheta: Float64Array;
   private readonly cosTheta: Float64Array;
+  private readonly rowPhases: RowPhases;
   private readonly scratch = new Float64Array(6);
   private readonly radiation = new Float64Array(6);
   private readonly rot = new Float64Array(4);
@@ -224,6 +226,7 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     this.theta = new Float64Array(n);
     this.sinTheta = new Float64Array(n);
     this.cosTheta = new Float64Array(n);
+    this.rowPhases = new RowPhases(sea);
     const cf = this.closedForm;
     for (let i = 0; i < n; i++) {
       const zi = 2 * cf.rho * cf.g * cf.depthIntegral(sea.k[i]);
@@ -306,18 +309,16 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     out[0] = out[1] = out[2] = out[3] = out[4] = out[5] = 0;
     const sea = this.sea;
     sea.rampInto(this.rampValue, 0, time);
-    const r = this.rampValue[0];
-    if (r === 0 || sea.n === 0) return;
-    const px = x[this.positionIndex];
-    const py = x[this.positionIndex + 1];
-    const psi = x[11];
+    if (this.rampValue[0] === 0 || sea.n === 0) return;
     // Heading changes below HEADING_TOLERANCE (rad) reuse the coefficients: their effect on the
-    // loads is of relative order 1e-9, far below the integrator's tolerance.
+    // loads is of relative order 1e-9, far below the integrator's tolerance. (Written out here
+    // and in sampleChannelsAt: as a method of its own it made the step allocate.)
+    const psi = x[11];
     if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
-    const n = sea.n, c = this.coefCos, sn = this.coefSin;
-    const th = this.theta, sth = this.sinTheta, cth = this.cosTheta;
-    sea.phasesInto(th, t, px, py);
-    sincosArray(th, n, sth, cth);
+    sea.phasesInto(this.theta, t, x[this.positionIndex], x[this.positionIndex + 1]);
+    const n = sea.n, r = this.rampValue[0];
+    sincosArray(this.theta, n, this.sinTheta, this.cosTheta);
+    const c = this.coefCos, sn = this.coefSin, sth = this.sinTheta, cth = this.cosTheta;
     let X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
     for (let i = 0; i < n; i++) {
       const st = sth[i], ct = cth[i];
@@ -336,6 +337,7 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     out[4] = r * M;
     out[5] = r * N;
   }
+
 
   /** Adds the loads rotated from the seakeeping frame into the body frame (seakeepingToBody). */
   addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
@@ -357,13 +359,53 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
   /** The run's output grid, for the elevation channel's recurrence (Sea.originElevationInto). */
   setOutputGrid(t0: number, interval: number): void { this.sea.setOutputGrid(t0, interval); }
 
+  /**
+   * The row's channels: the elevation at the earth origin and the loads (seakeeping frame), their
+   * phases from the elevation's time phasors (RowPhases): they differ from the right-hand side's
+   * direct form by rounding only, and are a function of (t, x) alone.
+   */
   sampleChannelsAt(out: Float64Array, offset: number, time: Float64Array, x: Float64Array): void {
     const e = this.rampValue;
-    this.sea.originElevationInto(e, 0, time);
-    out[offset] = e[1];
-    const s = this.scratch;
-    this.computeLoadsAt(s, time, x);
-    for (let j = 0; j < 6; j++) out[offset + 1 + j] = s[j];
+    // The heading's coefficients first (where the loads are not 0, as the right-hand side does).
+    this.sea.rampInto(e, 0, time);
+    const psi = x[11];
+    if (e[0] !== 0 && this.sea.n > 0 && !(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
+    if (!this.sea.rowForm(e, 0, time) || this.sea.n === 0) {
+      out[offset] = 0;
+      for (let j = 0; j < 6; j++) out[offset + 1 + j] = 0;
+      return;
+    }
+    const sea = this.sea, rp = this.rowPhases;
+    const n = sea.n, k = sea.k, c = sea.cosDir, sd = sea.sinDir, a = sea.amplitude, w = sea.omega;
+    const ca = sea.rowAnchorCos, sa = sea.rowAnchorSin, rot = sea.rowRotation;
+    const b = 2 * n * sea.rowState[1], d = sea.rowState[0];
+    rp.prepare(x, this.positionIndex);
+    const pc = rp.anchorCos, ps = rp.anchorSin, dx = rp.offset[0], dy = rp.offset[1];
+    const cc = this.coefCos, ss = this.coefSin;
+    let z = 0, X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
+    for (let i = 0; i < n; i++) {
+      // the time phasor e^{i (omega t + phi)} = tr + i ti, as in Sea.originElevationInto
+      const rc = rot[b + 2 * i], rs = rot[b + 2 * i + 1], wd = w[i] * d;
+      const cr = rc - rs * wd, ci = rs + rc * wd;
+      const tr = ca[i] * cr - sa[i] * ci, ti = sa[i] * cr + ca[i] * ci;
+      z += a[i] * tr;
+      // the position's e^{-i k D} = ec - i es, turned from the cell centre's by e^{-i u} (RowPhases)
+      const u = k[i] * (dx * c[i] + dy * sd[i]), v = u * u;
+      const cu = 1 + v * (-0.5 + v * (0.041666666666666664 + v * (-0.001388888888888889 + v * 2.48015873015873e-5)));
+      const su = u * (1 + v * (-0.16666666666666666 + v * (0.008333333333333333 + v * -0.0001984126984126984)));
+      const ec = pc[i] * cu - ps[i] * su, es = ps[i] * cu + pc[i] * su;
+      const ct = tr * ec + ti * es, st = ti * ec - tr * es, j = 6 * i;
+      X += cc[j] * ct + ss[j] * st;
+      Y += cc[j + 1] * ct + ss[j + 1] * st;
+      Z += cc[j + 2] * ct + ss[j + 2] * st;
+      K += cc[j + 3] * ct + ss[j + 3] * st;
+      M += cc[j + 4] * ct + ss[j + 4] * st;
+      N += cc[j + 5] * ct + ss[j + 5] * st;
+    }
+    const r = e[0];
+    out[offset] = r * z;
+    out[offset + 1] = r * X; out[offset + 2] = r * Y; out[offset + 3] = r * Z;
+    out[offset + 4] = r * K; out[offset + 5] = r * M; out[offset + 6] = r * N;
   }
 }
 

@@ -1,0 +1,80 @@
+/**
+ * The wave phases of an output row, theta_i = omega_i t - k_i D_i + phi_i with
+ * D_i = x cos psi_i + y sin psi_i, as cos and sin without a sine and a cosine per component:
+ *   e^{i theta_i} = e^{i (omega_i t + phi_i)} e^{-i k_i D_i},
+ * the time phasor from the sea's row form (Sea.rowForm: whole-second anchor and lag table; the
+ * elevation at the earth origin comes out of the same loop), the position's phasor from an anchor at the centre (cx, cy) of a cell of a square
+ * position grid (computed there with sincos) turned by u_i = k_i (D_i - D_i(cx, cy)). The cell is
+ * small enough that |u_i| <= U_MAX, where Taylor series to u^8 (cos) and u^7 (sin) are accurate
+ * to 6e-20. The result differs from sincos of the directly rounded theta_i by rounding only (the
+ * direct form's own rounding of omega t dominates: tests/waves/rowPhases.test.ts) and is a
+ * function of (t, x, y) alone (the cell is a function of the position): the same bits whatever the
+ * output interval or the rows sampled before. Sampling changes no state the integration reads.
+ */
+import { sincosArray } from '../detmath';
+import type { Sea } from './sea';
+
+/** Largest |u_i| = k_i |D_i - D_i(cell centre)|: the Taylor series' error is below 6e-20 there. */
+const U_MAX = 0.03;
+
+export class RowPhases {
+  private readonly sea: Sea;
+  /** Cell size (m): k_max (|dx| + |dy|) <= U_MAX inside a cell. */
+  private readonly cell: number;
+  private cellX = NaN;
+  private cellY = NaN;
+  /** cos and sin of k_i D_i at the cell centre. */
+  readonly anchorCos: Float64Array;
+  readonly anchorSin: Float64Array;
+  private readonly anchorArg: Float64Array;
+
+  constructor(sea: Sea) {
+    this.sea = sea;
+    let kMax = 0;
+    for (let i = 0; i < sea.n; i++) kMax = Math.max(kMax, sea.k[i]);
+    this.cell = kMax > 0 ? U_MAX / kMax : Infinity;
+    this.anchorCos = new Float64Array(sea.n);
+    this.anchorSin = new Float64Array(sea.n);
+    this.anchorArg = new Float64Array(sea.n);
+  }
+
+  /**
+   * Sets up the position's phasor at (x, y) = (state[at], state[at + 1]): anchorCos/anchorSin
+   * hold cos, sin of k_i D_i at the cell centre, offset the position from it. Each load model
+   * writes the per-component loop itself (rowLoop below, copied: one function shared by both
+   * models' rows made the step allocate in some runs, tests/core/allocation.test.ts).
+   */
+  prepare(state: Float64Array, at: number): void {
+    const sea = this.sea, n = sea.n, k = sea.k, c = sea.cosDir, s = sea.sinDir;
+    const x = state[at], y = state[at + 1], g = this.cell;
+    const cx = Math.round(x / g) * g, cy = Math.round(y / g) * g;
+    if (cx !== this.cellX || cy !== this.cellY) {
+      const arg = this.anchorArg;
+      for (let i = 0; i < n; i++) arg[i] = k[i] * (cx * c[i] + cy * s[i]);
+      sincosArray(arg, n, this.anchorSin, this.anchorCos);
+      this.cellX = cx;
+      this.cellY = cy;
+    }
+    this.offset[0] = x - cx;
+    this.offset[1] = y - cy;
+  }
+
+  /** The position's offset from the cell centre (m): [dx, dy]. */
+  readonly offset = new Float64Array(2);
+}
+
+/*
+ * The per-component loop of a row (both load models; loads[d] = ramp * sum_i (cc[6 i + d] cos
+ * theta_i + ss[6 i + d] sin theta_i), the same sums as their right-hand side's), after
+ * sea.rowForm(e, 0, time) returned true and rowPhases.prepare(x, positionIndex):
+ *
+ *   const n = sea.n, k = sea.k, c = sea.cosDir, s = sea.sinDir, a = sea.amplitude, w = sea.omega;
+ *   const ca = sea.rowAnchorCos, sa = sea.rowAnchorSin, rot = sea.rowRotation;
+ *   const b = 2 * n * sea.rowState[1], d = sea.rowState[0];
+ *   const pc = rp.anchorCos, ps = rp.anchorSin, dx = rp.offset[0], dy = rp.offset[1];
+ *   for each i:
+ *     time phasor tr + i ti = e^{i (omega t + phi)}, as in Sea.originElevationInto (z += a tr);
+ *     u = k (dx c + dy s), cos u and sin u by Taylor series (U_MAX);
+ *     e^{-i k D} = ec - i es = (pc - i ps)(cos u - i sin u);
+ *     cos theta = tr ec + ti es, sin theta = ti ec - tr es; the six sums.
+ */
