@@ -1,15 +1,16 @@
 /**
  * The wave phases of an output row, theta_i = omega_i t - k_i D_i + phi_i with
- * D_i = x cos psi_i + y sin psi_i, as cos and sin without a sine and a cosine per component:
+ * D_i = x cos psi_i + y sin psi_i, without a sine and a cosine per component:
  *   e^{i theta_i} = e^{i (omega_i t + phi_i)} e^{-i k_i D_i},
  * the time phasor from the sea's row form (Sea.rowForm: whole-second anchor and lag table; the
- * elevation at the earth origin comes out of the same loop), the position's phasor from an anchor at the centre (cx, cy) of a cell of a square
- * position grid (computed there with sincos) turned by u_i = k_i (D_i - D_i(cx, cy)). The cell is
- * small enough that |u_i| <= U_MAX, where Taylor series to u^8 (cos) and u^7 (sin) are accurate
- * to 6e-20. The result differs from sincos of the directly rounded theta_i by rounding only (the
- * direct form's own rounding of omega t dominates: tests/waves/rowPhases.test.ts) and is a
- * function of (t, x, y) alone (the cell is a function of the position): the same bits whatever the
- * output interval or the rows sampled before. Sampling changes no state the integration reads.
+ * elevation at the earth origin comes out of the same loop), the position's phasor from an anchor
+ * at the centre (cx, cy) of a cell of a square grid (computed there with sincosArray) turned by
+ * u_i = k_i (D_i - D_i(cx, cy)). The cell is small enough that |u_i| <= U_MAX, where Taylor series
+ * to u^8 (cos) and u^7 (sin) are accurate to 6e-20. The result differs from sincos of the
+ * directly rounded theta_i by rounding only (the direct form's own rounding of omega t dominates:
+ * tests/waves/rowPhases.test.ts) and is a function of (t, x, y) alone (the cell is a function of
+ * the position): the same bits whatever the output interval or the rows sampled before. Sampling
+ * changes no state the integration reads.
  */
 import { sincosArray } from '../detmath';
 import type { Sea } from './sea';
