@@ -83,6 +83,18 @@ describe('writeShortest', () => {
     expect(mismatches(values)).toEqual([]);
   });
 
+  it('the short-decimal path (m / 1000, m < 2^31): every thousandth below 2000, output-grid times, whole numbers, neighbours and edges', () => {
+    function* values(): Generator<number> {
+      for (let m = 1; m <= 2_000_000; m++) yield m / 1000;
+      for (let k = 0; k <= 200_000; k++) yield Math.round(k * 0.05 * 1e9) / 1e9; // 10,000 s of 0.05 s rows
+      for (let k = 0; k <= 100_000; k++) yield Math.round(k * 0.013 * 1e9) / 1e9;
+      for (let m = 1; m < 2 ** 31; m = Math.floor(m * 1.37) + 1) { yield m / 1000; yield* around(m / 1000, 2); }
+      for (let i = 0; i <= 3000; i++) yield i;
+      yield* around(0.001, 3); yield* around(2097152, 3); yield* around(2097151.999, 3); yield* around(0.05, 3); yield* around(19.9, 3);
+    }
+    expect(mismatches(values())).toEqual([]);
+  });
+
   it('agrees on fast-check doubles', () => {
     fc.assert(fc.property(fc.double(), (v) => text(v) === String(v)), { numRuns: 10_000, seed: 11 });
   });

@@ -113,6 +113,16 @@ export function writeShortest(out: Uint8Array, pos: number, v: number): number {
   if (v !== v || v === Infinity || v === -Infinity) return writeString(out, pos, String(v));
   const start = pos;
   if (v < 0) { out[pos++] = 45; v = -v; }
+  // Short decimals (a row's time on the output grid, a line's status, whole numbers): v is the
+  // double nearest to m / 1000 for an integer m < 2^31. Distinct decimals of at most 15
+  // significant digits are distinct doubles, so no other decimal as short reads back as v:
+  // String(v) is m / 1000's digits, trailing zeros dropped.
+  if (v >= 0.001 && v < 2097152) {
+    // (v * 1000 is within 2 ulp of such an m: the product and abs screen out most others before
+    // the exact test's division.)
+    const f = v * 1000, m = Math.round(f);
+    if (Math.abs(f - m) <= 5e-16 * f && m / 1000 === v) return writeMillis(out, pos, m);
+  }
   f64[0] = v;
   const hiWord = u32[HI_WORD], loWord = u32[LO_WORD];
   const biased = hiWord >>> 20;
@@ -252,6 +262,22 @@ export function writeShortest(out: Uint8Array, pos: number, v: number): number {
   const xd = x >= 100 ? 3 : x >= 10 ? 2 : 1;
   putDigits(out, x, pos, xd);
   return pos + xd;
+}
+
+/** Writes m / 1000 (0 < m < 2^31) as String prints it: the integer part, then the fraction's digits without trailing zeros. */
+function writeMillis(out: Uint8Array, pos: number, m: number): number {
+  const whole = (m / 1000) | 0;
+  let frac = m - whole * 1000;
+  let digits = 1;
+  for (let p = 10; p <= whole; p *= 10) digits++;
+  putDigits(out, whole, pos, digits);
+  pos += digits;
+  if (frac === 0) return pos;
+  out[pos++] = 46;
+  let fd = 3;
+  while (frac % 10 === 0) { frac /= 10; fd--; }
+  putDigits(out, frac, pos, fd);
+  return pos + fd;
 }
 
 /** String(v)'s text (v >= 0 here; the sign is already written when `negative`). */
