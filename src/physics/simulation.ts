@@ -10,7 +10,7 @@ import type { VesselModel } from './vesselModel.ts';
 
 const RAD_TO_DEG = 180 / Math.PI;
 /** Fraction of the stability limit taken as the largest step (see stableStepLimit). */
-const STABILITY_SAFETY = 0.9;
+export const STABILITY_SAFETY = 0.9;
 
 /**
  * The largest step that keeps h p inside DOPRI5's stability region for every pole p of the

@@ -24,6 +24,8 @@ interface BargeDraft {
   readonly draft_m: number;
   readonly panels_hull: number;
   readonly panels_lid: number;
+  /** Panels along x, y, z of the box (its length, beam, draft). */
+  readonly resolution_xyz: readonly [number, number, number];
   readonly displaced_volume_m3: number;
   readonly added_mass: readonly number[];
   readonly radiation_damping: readonly number[];
@@ -139,5 +141,18 @@ export function builtinBargeDatabase(draft_m: number): HydroDatabase {
     draft_m,
     warnings: [],
   }, { mirrorPortStarboard: true });
-  return { ...db, radiationFitPlan: builtinFitPlan() };
+  return { ...db, radiationFitPlan: builtinFitPlan(), meshOmegaMax_rad_s: Math.min(meshOmegaMax(FILE, base), meshOmegaMax(FILE, other)) };
+}
+
+/**
+ * Capytaine's own rule for its mesh (it warns when a panel's radius, centre to farthest corner,
+ * exceeds an eighth of the wavelength): the deep-water frequency whose wavelength is 8 times the
+ * largest panel radius of the box's mesh at that draft (the lid's panels are smaller).
+ */
+const WAVELENGTH_PER_PANEL_RADIUS = 8;
+function meshOmegaMax(f: BargeFile, d: BargeDraft): number {
+  const [nx, ny, nz] = d.resolution_xyz;
+  const dx = f.length_m / nx, dy = f.beam_m / ny, dz = d.draft_m / nz;
+  const radius = 0.5 * Math.max(Math.sqrt(dx * dx + dy * dy), Math.sqrt(dx * dx + dz * dz), Math.sqrt(dy * dy + dz * dz));
+  return Math.sqrt((2 * Math.PI * f.g) / (WAVELENGTH_PER_PANEL_RADIUS * radius));
 }

@@ -68,6 +68,14 @@ export interface HydroDatabase {
   readonly draft_m: number | null;
 
   /**
+   * Highest frequency (rad/s) the source's panel mesh resolves, when the source states its mesh
+   * (the built-in barge: Capytaine's own rule, wavelength >= 8 times the largest panel radius).
+   * The radiation fit leaves out the data above it (radiationFit.ts, screenRadiationData).
+   * Absent or null: not known (imported files carry no mesh).
+   */
+  readonly meshOmegaMax_rad_s?: number | null;
+
+  /**
    * A fixed radiation-fit structure (pairs and order per pair) for databases of one family, so
    * that they give the same state layout (the built-in barge at every draft); absent or null: the
    * fit searches the order per pair (imported files).

@@ -38,6 +38,17 @@ export const MAX_ORDER = 10;
  * of sqrt(max_k |K_ii| max_k |K_jj|): its memory force is < 0.1 % of the diagonal ones.
  */
 export const NEGLIGIBLE_PAIR = 1e-3;
+/**
+ * Least damping ratio -Re p / |p| of a fitted complex pole (docs/hydrodynamics.md §4.3). A
+ * radiation kernel decays within a few periods; a fit that wants a sharper resonance follows a
+ * spike of the data, and its pole is moved out to this ratio at the same |p| (the residues are
+ * then fitted for the poles as moved). Above the highest frequency the fit used, the data cannot
+ * show a resonance at all: there a pole has at least 1/sqrt(2), where a second-order block's
+ * response has no peak. Both also keep DOPRI5's stability limit for the memory (the largest step,
+ * simulation.ts stableStepLimit) away from the nearly undamped poles that bound it.
+ */
+export const MIN_POLE_DAMPING_RATIO = 0.1;
+export const MIN_POLE_DAMPING_RATIO_BEYOND_DATA = Math.SQRT1_2;
 
 /** One fitted pair: poles and residues (complex pairs listed once, Im > 0), in rad/s. */
 export interface PairFit {
@@ -61,6 +72,8 @@ export interface RadiationFit {
   readonly skipped: readonly { i: number; j: number }[];
   readonly warnings: readonly ModelWarning[];
   readonly stateCount: number;
+  /** Per frequency of the database: 1 where the fit used it (screenRadiationData); R^2 is over those. */
+  readonly frequencyUsed: Uint8Array;
 }
 
 /** The summary hydro-info prints: per fitted pair its order and R^2, and the warnings. */
@@ -297,6 +310,124 @@ export function dampingTailWarnings(db: HydroDatabase): ModelWarning[] {
   return [{ code: 'hydro.damping_not_decaying', message: `${db.name}: the damping has not decayed by the last frequency ${wN.toFixed(2)} rad/s (${notDecaying.join('; ')}; wanted: the last frequency at least ${DAMPING_TAIL_PEAK_RATIO} times the peak's and B falling at least as 1/omega there): the radiation kernel is truncated.` }];
 }
 
+/**
+ * What the fit leaves out (docs/hydrodynamics.md §4.3). Radiation damping is passive (a body
+ * radiates energy, it never absorbs it from the sea at rest): the symmetric part of B(omega) is
+ * positive semi-definite. A frequency is non-passive when that part, each DOF scaled by its peak
+ * diagonal damping (B_ij / sqrt(peak_i peak_j): dimensionless), has an eigenvalue below
+ * -PASSIVITY_TOLERANCE, beyond the BEM's own accuracy (a small damping passing through zero, the
+ * couplings' reciprocity error: ~1 % on the built-in barge). Such points are panel artefacts
+ * (waves short against the panels, irregular frequencies), and a fit through them gets nearly
+ * undamped poles: a kernel ringing for minutes, and an explicit step bounded by those poles.
+ * Left out:
+ *  - every frequency above the database's mesh limit (meshOmegaMax_rad_s), where it states one;
+ *  - when the first non-passive frequency lies above every diagonal damping peak (the short-wave
+ *    end, where a mesh stops resolving the waves), it and every frequency above it;
+ *  - any other non-passive frequency, alone.
+ * Unless fewer than MIN_FIT_FREQUENCIES would stay (then nothing is left out and the warning says so).
+ */
+export const PASSIVITY_TOLERANCE = 0.02;
+export const MIN_FIT_FREQUENCIES = 8;
+
+export interface RadiationDataScreen {
+  /** Per frequency of db.omega: 1 where the fit uses it. */
+  readonly used: Uint8Array;
+  readonly warnings: readonly ModelWarning[];
+}
+
+/** Eigenvalues of a symmetric n x n matrix (row-major, overwritten) by cyclic Jacobi rotations. */
+function symmetricEigenvalues(a: Float64Array, n: number): Float64Array {
+  for (let sweep = 0; sweep < 50; sweep++) {
+    let off = 0, diag = 0;
+    for (let p = 0; p < n; p++) for (let q = 0; q < n; q++) {
+      const v = a[p * n + q] * a[p * n + q];
+      if (p === q) diag += v; else off += v;
+    }
+    if (!(off > 1e-30 * diag)) break;
+    for (let p = 0; p < n - 1; p++) for (let q = p + 1; q < n; q++) {
+      const apq = a[p * n + q];
+      if (apq === 0) continue;
+      const theta = (a[q * n + q] - a[p * n + p]) / (2 * apq);
+      const t = (theta >= 0 ? 1 : -1) / (Math.abs(theta) + Math.sqrt(theta * theta + 1));
+      const c = 1 / Math.sqrt(t * t + 1), sn = t * c;
+      for (let k = 0; k < n; k++) {
+        const akp = a[k * n + p], akq = a[k * n + q];
+        a[k * n + p] = c * akp - sn * akq; a[k * n + q] = sn * akp + c * akq;
+      }
+      for (let k = 0; k < n; k++) {
+        const apk = a[p * n + k], aqk = a[q * n + k];
+        a[p * n + k] = c * apk - sn * aqk; a[q * n + k] = sn * apk + c * aqk;
+      }
+    }
+  }
+  return Float64Array.from({ length: n }, (_, k) => a[k * n + k]);
+}
+
+/** Frequencies as compact ranges of grid points ("3.25, 3.40-3.50"). */
+function frequencyList(omega: Float64Array, ks: number[]): string {
+  const parts: string[] = [];
+  for (let m = 0; m < ks.length; m++) {
+    let e = m;
+    while (e + 1 < ks.length && ks[e + 1] === ks[e] + 1) e++;
+    parts.push(e > m ? `${omega[ks[m]].toFixed(2)}-${omega[ks[e]].toFixed(2)}` : omega[ks[m]].toFixed(2));
+    m = e;
+  }
+  return parts.join(', ');
+}
+
+export function screenRadiationData(db: HydroDatabase): RadiationDataScreen {
+  const N = db.omega.length;
+  const peak = new Float64Array(6), wPeak = new Float64Array(6);
+  for (let k = 0; k < N; k++) for (let i = 0; i < 6; i++) {
+    const b = db.radiationDamping[k][i * 7];
+    if (b > peak[i]) { peak[i] = b; wPeak[i] = db.omega[k]; }
+  }
+  const scale = Float64Array.from(peak, (p) => (p > 0 ? 1 / Math.sqrt(p) : 0));
+  // Per frequency: the lowest eigenvalue of the scaled symmetric part, and what shows it.
+  const lowest = new Float64Array(N);
+  const detail: string[] = [];
+  const S = new Float64Array(36);
+  for (let k = 0; k < N; k++) {
+    const B = db.radiationDamping[k];
+    for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) S[i * 6 + j] = 0.5 * (B[i * 6 + j] + B[j * 6 + i]) * scale[i] * scale[j];
+    let worstDiag = 0, worstDof = -1;
+    for (let i = 0; i < 6; i++) if (S[i * 7] < worstDiag) { worstDiag = S[i * 7]; worstDof = i; }
+    const ev = symmetricEigenvalues(S, 6);
+    lowest[k] = Math.min(...ev);
+    detail.push(worstDiag < -PASSIVITY_TOLERANCE
+      ? `B${worstDof + 1}${worstDof + 1} = ${(100 * worstDiag).toFixed(1)} % of its peak`
+      : `an eigenvalue of the damping matrix ${(100 * lowest[k]).toFixed(1)} % of the peak damping`);
+  }
+  const used = new Uint8Array(N).fill(1);
+  const parts: string[] = [];
+  const mesh = db.meshOmegaMax_rad_s;
+  if (mesh != null && Number.isFinite(mesh)) {
+    const above: number[] = [];
+    for (let k = 0; k < N; k++) if (db.omega[k] > mesh) { used[k] = 0; above.push(k); }
+    if (above.length) parts.push(`above ${mesh.toFixed(2)} rad/s (${above.length} frequencies), the highest frequency its panel mesh resolves`);
+  }
+  const nonPassive: number[] = [];
+  for (let k = 0; k < N; k++) if (used[k] && lowest[k] < -PASSIVITY_TOLERANCE) nonPassive.push(k);
+  if (nonPassive.length) {
+    const first = nonPassive[0];
+    if (db.omega[first] > Math.max(...wPeak)) {
+      const tail: number[] = [];
+      for (let k = first; k < N; k++) if (used[k]) { used[k] = 0; tail.push(k); }
+      parts.push(`from ${db.omega[first].toFixed(2)} rad/s up (${tail.length} frequencies), where the damping is first non-passive (${detail[first]}) above every diagonal damping peak: the short-wave end, where the mesh stops resolving the waves`);
+    } else {
+      for (const k of nonPassive) used[k] = 0;
+      parts.push(`${frequencyList(db.omega, nonPassive)} rad/s, where the damping is non-passive (${nonPassive.map((k) => `${db.omega[k].toFixed(2)}: ${detail[k]}`).join('; ')})`);
+    }
+  }
+  const kept = used.reduce((s, u) => s + u, 0);
+  if (!parts.length) return { used, warnings: [] };
+  if (kept < MIN_FIT_FREQUENCIES) {
+    return { used: new Uint8Array(N).fill(1), warnings: [{ code: 'hydro.radiation_data_left_out', message: `${db.name}: the radiation damping is not physical ${parts.join('; ')}, but leaving it out would keep only ${kept} of ${N} frequencies (at least ${MIN_FIT_FREQUENCIES} are needed): the fit uses every frequency.` }] };
+  }
+  const definition = nonPassive.length ? ` (non-passive: the damping matrix, scaled by the peak diagonal damping, has an eigenvalue below -${100 * PASSIVITY_TOLERANCE} %)` : '';
+  return { used, warnings: [{ code: 'hydro.radiation_data_left_out', message: `${db.name}: the radiation fit leaves out ${N - kept} of ${N} frequencies, keeping ${kept}: ${parts.join('; ')}${definition}.` }] };
+}
+
 interface PairData {
   readonly omega: Float64Array;
   readonly A: Float64Array;
@@ -311,11 +442,14 @@ function bandWeights(omega: Float64Array, band: RadiationFitBand | null | undefi
   return Float64Array.from(omega, (w) => (w >= band.lo_rad_s && w <= band.hi_rad_s ? 1 : band.outside));
 }
 
-function pairData(db: HydroDatabase, i: number, j: number, rowWeight: Float64Array | null = null): PairData {
-  const n = db.omega.length;
-  const A = new Float64Array(n), B = new Float64Array(n);
-  for (let k = 0; k < n; k++) { A[k] = db.addedMass[k][i * 6 + j]; B[k] = db.radiationDamping[k][i * 6 + j]; }
-  return { omega: db.omega, A, B, Ainf: db.addedMassInfinite[i * 6 + j], rowWeight };
+/** The pair's data at the frequencies the screen keeps (all, when `used` is null). */
+function pairData(db: HydroDatabase, i: number, j: number, band: RadiationFitBand | null, used: Uint8Array | null): PairData {
+  const ks: number[] = [];
+  for (let k = 0; k < db.omega.length; k++) if (!used || used[k]) ks.push(k);
+  const omega = Float64Array.from(ks, (k) => db.omega[k]);
+  const A = Float64Array.from(ks, (k) => db.addedMass[k][i * 6 + j]);
+  const B = Float64Array.from(ks, (k) => db.radiationDamping[k][i * 6 + j]);
+  return { omega, A, B, Ainf: db.addedMassInfinite[i * 6 + j], rowWeight: bandWeights(omega, band) };
 }
 
 function kMagnitude(d: PairData): number {
@@ -452,10 +586,14 @@ function fitOrder(d: PairData, n: number): PairFit | null {
     let re = r.re * w0;
     const im = r.im * w0, mag = Math.sqrt(re * re + im * im);
     if (!Number.isFinite(mag) || mag === 0) continue;
-    // Stability enforced: reflect unstable poles; keep a minimum decay rate.
-    if (re > -1e-3 * mag) re = re > 1e-3 * mag ? -re : -1e-3 * mag;
-    if (Math.abs(im) <= 1e-7 * mag) real.push(re);
-    else if (im > 0) cplx.push({ re, im });
+    // Stability enforced: unstable poles reflected; a complex pole has at least the damping ratio
+    // MIN_POLE_DAMPING_RATIO (beyond the data used, MIN_POLE_DAMPING_RATIO_BEYOND_DATA) at the same |p|.
+    if (re > 0) re = -re;
+    if (Math.abs(im) <= 1e-7 * mag) { real.push(re < 0 ? re : -1e-3 * mag); continue; }
+    if (!(im > 0)) continue;
+    const zmin = mag > d.omega[d.omega.length - 1] ? MIN_POLE_DAMPING_RATIO_BEYOND_DATA : MIN_POLE_DAMPING_RATIO;
+    if (re > -zmin * mag) cplx.push({ re: -zmin * mag, im: mag * Math.sqrt(1 - zmin * zmin) });
+    else cplx.push({ re, im });
   }
   if (real.length + cplx.length === 0) return null;
   return fitResidues(d, real, cplx, scale, wB, wA);
@@ -482,12 +620,11 @@ function fitPair(d: PairData): Candidate | null {
 export type { RadiationFitPlan } from './database.ts';
 
 /** The significant pairs of a database (row-major) and the negligible ones. */
-function significantPairs(db: HydroDatabase, band: RadiationFitBand | null = null): { data: PairData[]; fitted: { i: number; j: number }[]; skipped: { i: number; j: number }[] } {
+function significantPairs(db: HydroDatabase, band: RadiationFitBand | null, used: Uint8Array | null): { data: PairData[]; fitted: { i: number; j: number }[]; skipped: { i: number; j: number }[] } {
   const data: PairData[] = [];
   const mag = new Float64Array(36);
-  const rowWeight = bandWeights(db.omega, band);
   for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) {
-    const d = pairData(db, i, j, rowWeight);
+    const d = pairData(db, i, j, band, used);
     data.push(d);
     mag[i * 6 + j] = kMagnitude(d);
   }
@@ -502,8 +639,9 @@ function significantPairs(db: HydroDatabase, band: RadiationFitBand | null = nul
 
 /** Fits every significant DOF pair of the database (or the plan's pairs at the plan's orders). */
 export function fitRadiation(db: HydroDatabase, plan: RadiationFitPlan | null = db.radiationFitPlan ?? null): RadiationFit {
-  const warnings: ModelWarning[] = [...dampingTailWarnings(db)];
-  const sig = significantPairs(db, plan?.band ?? null);
+  const screen = screenRadiationData(db);
+  const warnings: ModelWarning[] = [...dampingTailWarnings(db), ...screen.warnings];
+  const sig = significantPairs(db, plan?.band ?? null, screen.used);
   const data = sig.data;
   let fitted = sig.fitted, skipped = sig.skipped;
   const orderOf = new Int32Array(36);
@@ -534,7 +672,7 @@ export function fitRadiation(db: HydroDatabase, plan: RadiationFitPlan | null = 
     pairs.push(f);
   }
   const stateCount = pairs.reduce((s, p) => s + p.realPoles.length + 2 * p.complexPoles.length, 0);
-  return { pairs, skipped, warnings, stateCount };
+  return { pairs, skipped, warnings, stateCount, frequencyUsed: screen.used };
 }
 
 function fitAtOrder(d: PairData, n: number): Candidate | null {
@@ -556,7 +694,7 @@ function fitAtOrder(d: PairData, n: number): Candidate | null {
 export function planRadiationOrders(dbs: readonly HydroDatabase[], reference: HydroDatabase): RadiationFitPlan & { readonly worstScore: readonly number[] } {
   const ref = fitRadiation(reference, null);
   const pairs = ref.pairs.map((p) => ({ i: p.i, j: p.j, order: p.order }));
-  const sigs = dbs.map((db) => significantPairs(db));
+  const sigs = dbs.map((db) => significantPairs(db, null, screenRadiationData(db).used));
   const worstScore = pairs.map((p) => {
     let worst = Infinity;
     for (const s of sigs) {
