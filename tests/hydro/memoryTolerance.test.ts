@@ -46,7 +46,8 @@ describe('the radiation memory in the integrator', () => {
     const s = presetScenario(name as 'free-roll') as Scenario;
     expect((s.hydrodynamics as { model?: string } | undefined)?.model ?? 'bem').toBe('bem');
     const run = grid(s, 60), ref = grid({ ...s, solver: TIGHT }, 60);
-    // Measured 1.6e-5 (free-roll) and 1.6e-6 (wave-mooring) over 120 s; the closed-form model at
+    // Measured 5.4e-5 (free-roll) and 2.0e-6 (wave-mooring) over 120 s (scripts/bem/memory-steps.ts;
+    // 1.6e-5 and 1.6e-6 with the step held to 0.325 s by the former fit); the closed-form model at
     // the same settings: 9e-3 and 2e-6 (npm run bench prints the comparison with numeric.js).
     expect(worstRelativeError(run, ref)).toBeLessThan(1e-3);
   });

@@ -7,13 +7,17 @@
  * Each significant pair is fitted by a stable, strictly proper rational function with a zero at
  * s = 0 (K(0) = int K dt = B(0) = 0), in the spirit of Perez & Fossen's frequency-domain
  * identification (MSS FDI):
+ *  0. the data that are not physical are left out (screenRadiationData: non-passive damping, and
+ *     the frequencies above a stated mesh limit), with a warning; all below is over the rest;
  *  1. denominator Q(s) of order n by linearised least squares on P(s) - K Q(s) = 0 with
  *     Sanathanan-Koerner re-weighting 1/|Q_prev(i omega)| (frequency scaled by omega_0);
- *  2. roots of Q (Durand-Kerner), unstable ones reflected into the left half plane;
+ *  2. roots of Q (Durand-Kerner), unstable ones reflected into the left half plane, complex ones
+ *     given a damping ratio of at least MIN_POLE_DAMPING_RATIO (MIN_POLE_DAMPING_RATIO_BEYOND_DATA
+ *     above the data);
  *  3. residues for those fixed poles by linear least squares, rows weighted so that the residual
  *     is (B - B^)/std(B) and (A - A^)/std(A), with K(0) = 0 as a heavily weighted row;
  *     a plan's band (RadiationFitPlan.band) further weights the rows of steps 1 and 3 by frequency
- *     (the built-in database: 1 inside 0.3-2.0 rad/s, 0.5 outside; R^2 stays over the whole grid);
+ *     (the built-in database: 1 inside 0.3-2.0 rad/s, 0.5 outside; R^2 stays over all the data used);
  *  4. the order is raised from 2 until both R^2(A) and R^2(B) >= R2_GOAL (0.9999), at most
  *     MAX_ORDER; the best order is kept (accuracy is not monotonic in the order). The acceptance
  *     criterion is R2_TARGET = 0.99 (issue 11, Perez & Fossen): a pair below it gets a warning.
