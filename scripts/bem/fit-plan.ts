@@ -7,7 +7,10 @@
  * the (i, j) and (j, i) pairs moved together) minimising the fitted-vs-database frequency-domain
  * RAO criterion (src/physics/analysis/fitRao.ts: max over drafts, headings and DOFs of
  * max(amplitude error / 2 %, phase error / 2 deg)) over the planning drafts (1.5-3.5 m every
- * 0.125 m), subject to min(R^2(A), R^2(B)) >= R2_TARGET at every planning draft; on a tie the
+ * 0.125 m), subject to min(R^2(A), R^2(B)) >= R2_TARGET at every planning draft; among the plans
+ * meeting the criterion (<= 1) first the one whose memory allows the integrator a step of at least
+ * STEP_GOAL_S at every planning draft (STABILITY_SAFETY x DOPRI5's stability limit for the poles,
+ * simulation.ts stableStepLimit; or the closest to it), then the lower criterion; on a tie the
  * lower mean square of the per-case criterion, then fewer states; the best (band, orders) is kept.
  * Run after a change of builtin/barge.json or of the fit: `npx tsx scripts/bem/fit-plan.ts`
  * (a few minutes); `--check` only compares with the committed file (exit 1 when it differs).
@@ -22,6 +25,8 @@ import type { HydroDatabase, RadiationFitBand } from '../../src/physics/hydro/da
 import { BemExcitationModel } from '../../src/physics/hydro/bemExcitation.ts';
 import { discrepancyOf, fitRaoCases, PHASE_FRACTION, type FitRaoCases } from '../../src/physics/analysis/fitRao.ts';
 import { bargeModelAtDraft, FIT_RAO_AMPLITUDE, FIT_RAO_HEADINGS_DEG, FIT_RAO_OMEGAS, FIT_RAO_PHASE_DEG } from './fitRaoCases.ts';
+import { dopri5StableStep } from '../../src/physics/integrator/dopri5.ts';
+import { STABILITY_SAFETY } from '../../src/physics/simulation.ts';
 
 const path = fileURLToPath(new URL('../../src/physics/hydro/builtin/barge_fit_plan.json', import.meta.url));
 const STEP = 0.125;
@@ -34,6 +39,11 @@ const BANDS: readonly (RadiationFitBand | null)[] = [
   { lo_rad_s: 0.3, hi_rad_s: 2.0, outside: 0.5 },
 ];
 const SWEEPS = 3;
+/**
+ * The largest step the memory should allow (s): 0.9 s, so that the default solver.max_step_s
+ * (1 s) rather than the memory's poles bounds a run's step (issue 12).
+ */
+const STEP_GOAL_S = 0.9;
 
 const drafts: number[] = [];
 for (let d = BUILTIN_DRAFT_MIN_M; d <= BUILTIN_DRAFT_MAX_M + 1e-9; d += STEP) drafts.push(Math.round(d * 1000) / 1000);
@@ -50,7 +60,7 @@ const cases: { db: HydroDatabase; c: FitRaoCases }[] = drafts.map((d) => {
 });
 
 type Plan = { i: number; j: number; order: number }[];
-interface PairCurve { dA: Float64Array; B: Float64Array; score: number; states: number }
+interface PairCurve { dA: Float64Array; B: Float64Array; score: number; states: number; /** STABILITY_SAFETY x DOPRI5's stability limit for its poles (s). */ step: number }
 const cache = new Map<string, PairCurve | null>();
 function pairAt(di: number, i: number, j: number, order: number, band: RadiationFitBand | null): PairCurve | null {
   const key = `${di} ${i} ${j} ${order} ${JSON.stringify(band)}`;
@@ -61,22 +71,26 @@ function pairAt(di: number, i: number, j: number, order: number, band: Radiation
     const p = f.pairs[0];
     const dA = new Float64Array(FIT_RAO_OMEGAS.length), B = new Float64Array(FIT_RAO_OMEGAS.length);
     FIT_RAO_OMEGAS.forEach((w, k) => { const r = fittedAB(p, 0, w); dA[k] = r.A; B[k] = r.B; });
-    v = { dA, B, score: Math.min(p.r2A, p.r2B), states: p.realPoles.length + 2 * p.complexPoles.length };
+    let h = Infinity;
+    for (const r of p.realPoles) h = Math.min(h, dopri5StableStep(r, 0));
+    for (const c of p.complexPoles) h = Math.min(h, dopri5StableStep(c.re, c.im));
+    v = { dA, B, score: Math.min(p.r2A, p.r2B), states: p.realPoles.length + 2 * p.complexPoles.length, step: STABILITY_SAFETY * h };
   }
   cache.set(key, v);
   return v;
 }
 
-interface Evaluation { J: number; minR2: number; states: number; worst: string; worstScore: number[]; /** Mean square of the per-case criterion (the tie-breaker). */ ms: number }
+interface Evaluation { J: number; minR2: number; states: number; worst: string; worstScore: number[]; /** Mean square of the per-case criterion (the tie-breaker). */ ms: number; /** The least step the memory allows over the planning drafts (s), and where. */ step: number; stepAt: string }
 function evaluate(plan: Plan, band: RadiationFitBand | null): Evaluation {
-  let J = 0, minR2 = 1, worst = '', ss = 0, n = 0;
+  let J = 0, minR2 = 1, worst = '', ss = 0, n = 0, step = Infinity, stepAt = '';
   const worstScore = plan.map(() => 1);
   for (let di = 0; di < drafts.length; di++) {
     const rad = FIT_RAO_OMEGAS.map(() => ({ dA: new Float64Array(36), B: new Float64Array(36) }));
     for (const [k, p] of plan.entries()) {
       const v = pairAt(di, p.i, p.j, p.order, band);
-      if (!v || v.states !== p.order) return { J: Infinity, minR2: -1, states: 0, ms: Infinity, worst: `no fit of (${p.i + 1},${p.j + 1}) at order ${p.order}, T ${drafts[di]} m`, worstScore };
+      if (!v || v.states !== p.order) return { J: Infinity, minR2: -1, states: 0, ms: Infinity, step: 0, stepAt: '', worst: `no fit of (${p.i + 1},${p.j + 1}) at order ${p.order}, T ${drafts[di]} m`, worstScore };
       minR2 = Math.min(minR2, v.score);
+      if (v.step < step) { step = v.step; stepAt = `T ${drafts[di]} m, pair (${p.i + 1},${p.j + 1})`; }
       worstScore[k] = Math.min(worstScore[k], v.score);
       rad.forEach((r, m) => { r.dA[p.i * 6 + p.j] = v.dA[m]; r.B[p.i * 6 + p.j] = v.B[m]; });
     }
@@ -88,13 +102,19 @@ function evaluate(plan: Plan, band: RadiationFitBand | null): Evaluation {
     });
   }
   const states = plan.reduce((s, p) => s + p.order, 0);
-  return { J: minR2 < R2_TARGET ? Infinity : J, minR2, states, worst, worstScore, ms: ss / Math.max(n, 1) };
+  return { J: minR2 < R2_TARGET ? Infinity : J, minR2, states, worst, worstScore, ms: ss / Math.max(n, 1), step, stepAt };
 }
 /**
- * Between plans missing the R^2 acceptance the higher min R^2; otherwise the lower worst case, on
- * a tie (the worst case unmoved) the lower mean square, then fewer states.
+ * Between plans missing the R^2 acceptance the higher min R^2; between plans meeting the RAO
+ * criterion the one nearer the step goal first; otherwise the lower worst case, on a tie (the
+ * worst case unmoved) the lower mean square, then fewer states.
  */
-const better = (a: Evaluation, b: Evaluation) => (!Number.isFinite(a.J) && !Number.isFinite(b.J) ? a.minR2 > b.minR2 + 1e-9 : a.J < b.J - 1e-6 || (Math.abs(a.J - b.J) <= 1e-6 && (a.ms < b.ms - 1e-9 || (Math.abs(a.ms - b.ms) <= 1e-9 && a.states < b.states))));
+const stepShort = (e: Evaluation) => Math.max(0, STEP_GOAL_S - e.step);
+function better(a: Evaluation, b: Evaluation): boolean {
+  if (!Number.isFinite(a.J) && !Number.isFinite(b.J)) return a.minR2 > b.minR2 + 1e-9;
+  if (a.J <= 1 && b.J <= 1 && Math.abs(stepShort(a) - stepShort(b)) > 1e-3) return stepShort(a) < stepShort(b);
+  return a.J < b.J - 1e-6 || (Math.abs(a.J - b.J) <= 1e-6 && (a.ms < b.ms - 1e-9 || (Math.abs(a.ms - b.ms) <= 1e-9 && a.states < b.states)));
+}
 
 let best: { band: RadiationFitBand | null; plan: Plan; e: Evaluation } | null = null;
 for (const band of BANDS) {
@@ -115,7 +135,7 @@ for (const band of BANDS) {
     }
     if (!improved) break;
   }
-  console.log(`band ${JSON.stringify(band)}: criterion ${cur.J.toFixed(3)} (worst ${cur.worst}), min R^2 ${cur.minR2.toFixed(4)}, ${cur.states} states [${seconds()} s]`);
+  console.log(`band ${JSON.stringify(band)}: criterion ${cur.J.toFixed(3)} (worst ${cur.worst}), min R^2 ${cur.minR2.toFixed(4)}, least step ${cur.step.toFixed(3)} s (${cur.stepAt}), ${cur.states} states [${seconds()} s]`);
   if (!best || better(cur, best.e)) best = { band, plan: plan.map((p) => ({ ...p })), e: cur };
 }
 if (!best || !Number.isFinite(best.e.J)) { console.error('no plan meets R^2 >= ' + R2_TARGET); process.exit(1); }
@@ -123,11 +143,13 @@ if (!best || !Number.isFinite(best.e.J)) { console.error('no plan meets R^2 >= '
 const out = {
   provenance: {
     script: 'scripts/bem/fit-plan.ts',
-    rule: `start: the free order search (R^2 goal ${R2_GOAL}, at most ${MAX_ORDER}) at ${REFERENCE_DRAFT_M} m; then per candidate band, coordinate descent over the orders minimising the fitted-vs-database frequency-domain RAO criterion max(amplitude error / ${100 * FIT_RAO_AMPLITUDE} % of the DOF's peak, phase error / ${FIT_RAO_PHASE_DEG} deg where |X| >= ${100 * PHASE_FRACTION} % of the peak) over the planning drafts, headings ${FIT_RAO_HEADINGS_DEG.join(', ')} deg, ${FIT_RAO_OMEGAS[0]}-${FIT_RAO_OMEGAS[FIT_RAO_OMEGAS.length - 1]} rad/s, subject to min(R^2(A), R^2(B)) >= ${R2_TARGET} at every planning draft; worst_score: that minimum per pair`,
+    rule: `start: the free order search (R^2 goal ${R2_GOAL}, at most ${MAX_ORDER}) at ${REFERENCE_DRAFT_M} m; then per candidate band, coordinate descent over the orders minimising the fitted-vs-database frequency-domain RAO criterion max(amplitude error / ${100 * FIT_RAO_AMPLITUDE} % of the DOF's peak, phase error / ${FIT_RAO_PHASE_DEG} deg where |X| >= ${100 * PHASE_FRACTION} % of the peak) over the planning drafts, headings ${FIT_RAO_HEADINGS_DEG.join(', ')} deg, ${FIT_RAO_OMEGAS[0]}-${FIT_RAO_OMEGAS[FIT_RAO_OMEGAS.length - 1]} rad/s, subject to min(R^2(A), R^2(B)) >= ${R2_TARGET} at every planning draft; among plans meeting the criterion first the one whose poles allow the integrator (${STABILITY_SAFETY} x DOPRI5's stability limit) a step of at least ${STEP_GOAL_S} s at every planning draft, or the nearest; worst_score: that minimum per pair`,
     reference_draft_m: REFERENCE_DRAFT_M,
     planning_drafts_m: drafts,
     criterion: Number(best.e.J.toFixed(4)),
     criterion_worst: best.e.worst,
+    least_step_s: Number(best.e.step.toFixed(4)),
+    least_step_at: best.e.stepAt,
   },
   band: best.band,
   pairs: best.plan.map((p, k) => ({ i: p.i, j: p.j, order: p.order, worst_score: Number(best!.e.worstScore[k].toFixed(6)) })),

@@ -153,7 +153,7 @@ describe('the built-in barge fit', () => {
     expect(w?.message).toMatch(/from 3\.25 rad\/s up .*B33 = -/);
   });
 
-  it(`every draft 1.5-3.5 m (0.125 m grid): every pole meets the damping-ratio floor, and the largest step the memory allows (${STABILITY_SAFETY} of DOPRI5's stability limit) is at least 0.7 s`, () => {
+  it(`every draft 1.5-3.5 m (0.125 m grid): every pole meets the damping-ratio floor, and the largest step the memory allows (${STABILITY_SAFETY} of DOPRI5's stability limit) is at least 0.9 s (the goal: the default solver.max_step_s, 1 s, binds rather than the memory)`, () => {
     for (const d of drafts) {
       const db = builtinBargeDatabase(d);
       const fit = fitRadiation(db);
@@ -164,7 +164,7 @@ describe('the built-in barge fit', () => {
         for (const c of p.complexPoles) h = Math.min(h, dopri5StableStep(c.re, c.im));
       }
       // Before the screen and the floor: 0.305-0.358 s (poles of damping ratio 0.001 at 3.2-4.0 rad/s).
-      expect(STABILITY_SAFETY * h, `T ${d} m`).toBeGreaterThanOrEqual(0.7);
+      expect(STABILITY_SAFETY * h, `T ${d} m`).toBeGreaterThanOrEqual(0.9);
     }
   });
 });

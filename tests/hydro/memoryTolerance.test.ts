@@ -46,21 +46,26 @@ describe('the radiation memory in the integrator', () => {
     const s = presetScenario(name as 'free-roll') as Scenario;
     expect((s.hydrodynamics as { model?: string } | undefined)?.model ?? 'bem').toBe('bem');
     const run = grid(s, 60), ref = grid({ ...s, solver: TIGHT }, 60);
-    // Measured 5.4e-5 (free-roll) and 2.0e-6 (wave-mooring) over 120 s (scripts/bem/memory-steps.ts;
+    // Measured 5.5e-5 (free-roll) and 1.6e-6 (wave-mooring) over 120 s (scripts/bem/memory-steps.ts;
     // 1.6e-5 and 1.6e-6 with the step held to 0.325 s by the former fit); the closed-form model at
     // the same settings: 9e-3 and 2e-6 (npm run bench prints the comparison with numeric.js).
     expect(worstRelativeError(run, ref)).toBeLessThan(1e-3);
   });
 
   it('holds the step inside the stability region of every memory pole, below the scenario\'s max step', () => {
-    const p = prepareScenario(presetScenario('free-roll') as Scenario);
+    // A max step of 5 s: the memory's limit (about 1.1 s for the built-in fit at 3 m) is what binds.
+    const p = prepareScenario({ ...presetScenario('free-roll'), solver: { max_step_s: 5 } });
     if (!p.ok) throw new Error('set-up');
     const sim = p.value.built.simulation;
     const poles = sim.model.radiation!.poles();
     const limit = Math.min(...poles.map((q) => dopri5StableStep(q.re, q.im)));
-    expect(limit).toBeLessThan(1); // the default solver.max_step_s: the limit is what binds
+    expect(0.9 * limit).toBeLessThan(5);
     expect(sim.integrator.largestStep).toBeCloseTo(0.9 * limit, 12);
     expect(stableStepLimit(sim.model)).toBe(sim.integrator.largestStep);
+    // The default max step (1 s) is kept where it is smaller than the memory's limit.
+    const d = prepareScenario(presetScenario('free-roll') as Scenario);
+    if (!d.ok) throw new Error('set-up');
+    expect(d.value.built.simulation.integrator.largestStep).toBe(Math.min(1, 0.9 * limit));
     // A user's smaller max step is kept.
     const q = prepareScenario({ ...presetScenario('free-roll'), solver: { max_step_s: 0.05 } });
     if (!q.ok) throw new Error('set-up');

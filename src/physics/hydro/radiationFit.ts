@@ -17,7 +17,7 @@
  *  3. residues for those fixed poles by linear least squares, rows weighted so that the residual
  *     is (B - B^)/std(B) and (A - A^)/std(A), with K(0) = 0 as a heavily weighted row;
  *     a plan's band (RadiationFitPlan.band) further weights the rows of steps 1 and 3 by frequency
- *     (the built-in database: 1 inside 0.3-2.0 rad/s, 0.5 outside; R^2 stays over all the data used);
+ *     (the built-in database: 1 inside 0.25-2.5 rad/s, 0.3 outside; R^2 stays over all the data used);
  *  4. the order is raised from 2 until both R^2(A) and R^2(B) >= R2_GOAL (0.9999), at most
  *     MAX_ORDER; the best order is kept (accuracy is not monotonic in the order). The acceptance
  *     criterion is R2_TARGET = 0.99 (issue 11, Perez & Fossen): a pair below it gets a warning.
