@@ -4,7 +4,11 @@
  * the warning hydro.radiation_data_left_out; and the damping-ratio floor of the fitted poles, which keeps
  * a spike the screen cannot see (a positive one) from becoming a nearly undamped pole.
  */
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
+import { readHydroDatabase } from '../../src/physics/hydro/readers/index.ts';
+import { quietJsfiveWarnings } from '../helpers/quietJsfive.ts';
 import {
   MIN_FIT_FREQUENCIES, MIN_POLE_DAMPING_RATIO, MIN_POLE_DAMPING_RATIO_BEYOND_DATA, R2_TARGET,
   fitRadiation, fittedAB, screenRadiationData, type RadiationFit,
@@ -16,6 +20,7 @@ import { STABILITY_SAFETY } from '../../src/physics/simulation.ts';
 import { analyticK, linspace, syntheticDatabase, SYNTHETIC_AINF } from './synthetic.ts';
 
 const HEAVE = 2;
+quietJsfiveWarnings();
 
 /**
  * The synthetic database with an artefact in heave planted on grid frequency k: a nearly undamped
@@ -141,14 +146,32 @@ describe('the fit leaves out non-passive damping', () => {
   });
 });
 
+describe('an imported file', () => {
+  it('the Capytaine test file (40 frequencies, 0.1-4 rad/s): its short-wave end is left out with a warning, and its poles meet the floor', async () => {
+    const name = 'barge_T3.nc';
+    const db = await readHydroDatabase([{ name, bytes: new Uint8Array(readFileSync(fileURLToPath(new URL(`../reference/bem/${name}`, import.meta.url)))) }]);
+    const fit = fitRadiation(db);
+    const w = fit.warnings.find((x) => x.code === 'hydro.radiation_data_left_out');
+    expect(w?.message).toMatch(/^barge_T3\.nc: .* from \d\.\d\d rad\/s up .* where the damping is first non-passive \(B\d\d = -/);
+    expect(fit.notes).toEqual([]);
+    const top = db.omega.findIndex((_, k) => !fit.frequencyUsed[k]);
+    expect(top).toBeGreaterThan(0);
+    db.omega.forEach((x, k) => expect(fit.frequencyUsed[k], `${x} rad/s`).toBe(k < top ? 1 : 0));
+    expectFloors(fit, db);
+  });
+});
+
 describe('the built-in barge fit', () => {
   const drafts: number[] = [];
   for (let d = BUILTIN_DRAFT_MIN_M; d <= BUILTIN_DRAFT_MAX_M + 1e-9; d += 0.125) drafts.push(Math.round(d * 1000) / 1000);
 
-  it('leaves out the short-wave end: above the mesh limit (Capytaine\'s wavelength >= 8 panel radii: 3.30 rad/s for 1 m panels), and from 3.25 rad/s at 3 m, where B33 is first negative', () => {
+  it('leaves out the short-wave end, with a note: above the mesh limit (Capytaine\'s wavelength >= 8 panel radii: 3.30 rad/s for 1 m panels), and from 3.25 rad/s at 3 m, where B33 is first negative', () => {
     const db = builtinBargeDatabase(3);
     expect(db.meshOmegaMax_rad_s).toBeCloseTo(Math.sqrt(2 * Math.PI * db.g / (8 * Math.SQRT1_2)), 12);
-    const w = fitRadiation(db).warnings.find((x) => x.code === 'hydro.radiation_data_left_out');
+    const fit = fitRadiation(db);
+    // Documented artefacts (docs/hydrodynamics.md §3): a note for hydro-info, not a warning on every run.
+    expect(fit.warnings.some((x) => x.code === 'hydro.radiation_data_left_out')).toBe(false);
+    const w = fit.notes.find((x) => x.code === 'hydro.radiation_data_left_out');
     expect(w?.message).toMatch(/above 3\.30 rad\/s/);
     expect(w?.message).toMatch(/from 3\.25 rad\/s up .*B33 = -/);
   });

@@ -141,7 +141,7 @@ export function builtinBargeDatabase(draft_m: number): HydroDatabase {
     draft_m,
     warnings: [],
   }, { mirrorPortStarboard: true });
-  return { ...db, radiationFitPlan: builtinFitPlan(), meshOmegaMax_rad_s: Math.min(meshOmegaMax(FILE, base), meshOmegaMax(FILE, other)) };
+  return { ...db, radiationFitPlan: builtinFitPlan(), meshOmegaMax_rad_s: Math.min(meshOmegaMax(FILE, base), meshOmegaMax(FILE, other)), artefactsDocumented: true };
 }
 
 /**

@@ -74,6 +74,12 @@ export interface HydroDatabase {
    * Absent or null: not known (imported files carry no mesh).
    */
   readonly meshOmegaMax_rad_s?: number | null;
+  /**
+   * True for a database whose unphysical data are known and documented (the built-in barge:
+   * docs/hydrodynamics.md §3): what the radiation fit leaves out of it is a note (hydro-info,
+   * RadiationFit.notes), not a warning on every run. Absent: a warning (imported files).
+   */
+  readonly artefactsDocumented?: boolean;
 
   /**
    * A fixed radiation-fit structure (pairs and order per pair) for databases of one family, so

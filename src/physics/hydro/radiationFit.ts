@@ -75,18 +75,21 @@ export interface RadiationFit {
   /** Pairs left out as negligible. */
   readonly skipped: readonly { i: number; j: number }[];
   readonly warnings: readonly ModelWarning[];
+  /** What the fit left out of a database whose artefacts are documented (db.artefactsDocumented): hydro-info's notes, not a run's warnings. */
+  readonly notes: readonly ModelWarning[];
   readonly stateCount: number;
   /** Per frequency of the database: 1 where the fit used it (screenRadiationData); R^2 is over those. */
   readonly frequencyUsed: Uint8Array;
 }
 
 /** The summary hydro-info prints: per fitted pair its order and R^2, and the warnings. */
-export function fitSummary(fit: RadiationFit): { pairs: { i: number; j: number; order: number; r2A: number; r2B: number }[]; skipped: { i: number; j: number }[]; stateCount: number; warnings: ModelWarning[] } {
+export function fitSummary(fit: RadiationFit): { pairs: { i: number; j: number; order: number; r2A: number; r2B: number }[]; skipped: { i: number; j: number }[]; stateCount: number; warnings: ModelWarning[]; notes: ModelWarning[] } {
   return {
     pairs: fit.pairs.map((p) => ({ i: p.i, j: p.j, order: p.order, r2A: p.r2A, r2B: p.r2B })),
     skipped: fit.skipped.map((s) => ({ ...s })),
     stateCount: fit.stateCount,
     warnings: [...fit.warnings],
+    notes: [...fit.notes],
   };
 }
 
@@ -644,7 +647,8 @@ function significantPairs(db: HydroDatabase, band: RadiationFitBand | null, used
 /** Fits every significant DOF pair of the database (or the plan's pairs at the plan's orders). */
 export function fitRadiation(db: HydroDatabase, plan: RadiationFitPlan | null = db.radiationFitPlan ?? null): RadiationFit {
   const screen = screenRadiationData(db);
-  const warnings: ModelWarning[] = [...dampingTailWarnings(db), ...screen.warnings];
+  const warnings: ModelWarning[] = [...dampingTailWarnings(db), ...(db.artefactsDocumented ? [] : screen.warnings)];
+  const notes: ModelWarning[] = db.artefactsDocumented ? [...screen.warnings] : [];
   const sig = significantPairs(db, plan?.band ?? null, screen.used);
   const data = sig.data;
   let fitted = sig.fitted, skipped = sig.skipped;
@@ -676,7 +680,7 @@ export function fitRadiation(db: HydroDatabase, plan: RadiationFitPlan | null = 
     pairs.push(f);
   }
   const stateCount = pairs.reduce((s, p) => s + p.realPoles.length + 2 * p.complexPoles.length, 0);
-  return { pairs, skipped, warnings, stateCount, frequencyUsed: screen.used };
+  return { pairs, skipped, warnings, notes, stateCount, frequencyUsed: screen.used };
 }
 
 function fitAtOrder(d: PairData, n: number): Candidate | null {

@@ -33,6 +33,8 @@ export interface HydroSummary {
   /** The radiation-memory fit, when one was made. */
   readonly fit: { readonly stateCount: number; readonly pairs: readonly HydroFitPairSummary[]; readonly negligiblePairs: readonly string[] } | null;
   readonly warnings: readonly ModelWarning[];
+  /** What the radiation fit left out of a database whose artefacts are documented (the built-in barge). */
+  readonly notes: readonly ModelWarning[];
 }
 
 const round = (x: number, digits = 6) => Number(x.toPrecision(digits));
@@ -46,6 +48,7 @@ export interface FitLike {
   readonly skipped: readonly { readonly i: number; readonly j: number }[];
   readonly stateCount: number;
   readonly warnings: readonly ModelWarning[];
+  readonly notes?: readonly ModelWarning[];
 }
 
 export function summarizeDatabase(db: HydroDatabase, fit: FitLike | null = null): HydroSummary {
@@ -75,6 +78,7 @@ export function summarizeDatabase(db: HydroDatabase, fit: FitLike | null = null)
       }
       : null,
     warnings: [...db.warnings, ...(fit ? fit.warnings : [])],
+    notes: [...(fit?.notes ?? [])],
   };
 }
 
