@@ -325,6 +325,28 @@ for (const c of [...BEM_CASES, ...CASES]) {
 tableMd(perPreset);
 say();
 
+// 1b. How accurate the timed runs are: every preset, both models, default tolerances.
+say(`## Accuracy of the runs above (default tolerances, ${HORIZON} s, vessel states)`);
+say();
+say('Error: the maximum over the 12 vessel states of max |y - y_ref| over the run on the output grid, divided by the');
+say('state\'s range; reference: the same scenario at rtol 1e-11 (atol 1e-13), checked against rtol 1e-12. The BEM');
+say('model\'s memory states are integrated with tolerances derived from their effect on the vessel (docs/hydrodynamics.md).');
+say();
+const acc: (string | number)[][] = [['preset', 'ref self-check', 'error (run / end, worst state)', 'steps']];
+for (const c of [...BEM_CASES, ...CASES]) {
+  const n = Math.round(HORIZON / DT) + 1;
+  const ref = new Float64Array(12 * n), ref2 = new Float64Array(12 * n), ours = new Float64Array(12 * n);
+  const tight = (rtol: number) => prepare(c.scenario, { solver: { rtol, atol_m: 1e-13, atol_rad: 1e-13 } });
+  seakeepGrid(tight(1e-11), HORIZON, ref);
+  seakeepGrid(tight(1e-12), HORIZON, ref2);
+  const p = prepare(c.scenario);
+  seakeepGrid(p, HORIZON, ours);
+  const e = stateErrors(ours, ref, n);
+  acc.push([c.name, fmt(stateErrors(ref, ref2, n).maxOverRun), `${fmt(e.maxOverRun)} / ${fmt(e.atEnd)} (${STATE_NAMES[e.worst]})`, String(p.built.simulation.stats.accepted)]);
+}
+tableMd(acc);
+say();
+
 // 2. Against numeric.dopri at equal accuracy.
 say(`## Against numeric.js \`dopri\` at equal accuracy (closed-form model, 12 states; ${HORIZON} s, the same ${DT} s output grid from each one's dense output)`);
 say();
