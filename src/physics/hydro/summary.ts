@@ -33,7 +33,7 @@ export interface HydroSummary {
   /** The radiation-memory fit, when one was made. */
   readonly fit: { readonly stateCount: number; readonly pairs: readonly HydroFitPairSummary[]; readonly negligiblePairs: readonly string[] } | null;
   readonly warnings: readonly ModelWarning[];
-  /** What the radiation fit left out of a database whose artefacts are documented (the built-in barge). */
+  /** What the radiation fit left out of a database whose artefacts are documented (the built-in barge; imported files: none, they get warnings). */
   readonly notes: readonly ModelWarning[];
 }
 
