@@ -411,7 +411,7 @@ export class AnalysisView {
     if (this.running) return;
     if (this.hydroCurves.length) {
       const name = this.hydroFiles?.map((f) => f.name).join(', ') ?? 'uploaded database';
-      this.showHydroData({ name, source: 'uploaded', draft_m: null, curves: this.hydroCurves });
+      this.showHydroData({ name, source: 'uploaded', draft_m: null, curves: this.hydroCurves, leftOut: [] });
       return;
     }
     this.title.textContent = 'Hydrodynamic database';
@@ -453,7 +453,7 @@ export class AnalysisView {
     const units = rot(a) && rot(b) ? ['kg m^2', 'N m s'] : rot(a) || rot(b) ? ['kg m', 'N s'] : ['kg', 'N s/m'];
     this.hydroTitle = `${which}, ${c.pair}: A and B beside the fitted radiation model`;
     this.title.textContent = this.hydroTitle;
-    this.status.textContent = `Points: the database${d.source === 'built-in' ? ' the run uses at the loading\'s draft (hydrodynamics.model = "bem")' : ''}; lines: the state-space fit the run integrates (A = A_inf + Re K/(i omega), B = Re K).`;
+    this.status.textContent = `Points: the database${d.source === 'built-in' ? ' the run uses at the loading\'s draft (hydrodynamics.model = "bem")' : ''}; lines: the state-space fit the run integrates (A = A_inf + Re K/(i omega), B = Re K).${d.leftOut.length ? ` ${d.leftOut.join(' ')}` : ''}`;
     const data = [c.omega, c.A, c.Afit, c.B, c.Bfit];
     this.chart = new uPlot({
       title: `${c.pair}, ${d.source === 'built-in' ? `built-in barge database, T = ${draft} m` : d.name}`, width: this.chartWidth(), height: 240,

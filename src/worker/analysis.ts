@@ -138,6 +138,7 @@ export class AnalysisRunner {
       const hydroFit: HydroFitData = {
         name: db.name, source: uploaded ? 'uploaded' : 'built-in', draft_m: uploaded ? null : db.draft_m,
         curves: hydroFitCurves(db, model.radiation.fit),
+        leftOut: [...model.radiation.fit.notes, ...model.radiation.fit.warnings].filter((w) => w.code === 'hydro.radiation_data_left_out').map((w) => w.message),
       };
       this.env.post({ type: 'analysis-result', id, result: { kind: 'hydro-fit', hydroFit } });
     } catch (e) {

@@ -182,6 +182,8 @@ export interface HydroFitData {
   readonly draft_m: number | null;
   /** Diagonal pairs fitted (hydroFitCurves), data and model at the database's frequencies. */
   readonly curves: readonly HydroFitCurve[];
+  /** What the fit left out of the data and why (RadiationFit notes and warnings), as sentences. */
+  readonly leftOut: readonly string[];
 }
 
 export type AnalysisResult =

@@ -166,6 +166,8 @@ describe('analysis view', () => {
     expect(s.hydroFit!.pairs).toContain('roll-roll');
     expect(await page.locator('#analysis .sk-an-title').textContent()).toBe('Built-in barge database at T = 3 m, heave-heave: A and B beside the fitted radiation model');
     expect(await page.locator('#analysis-chart').textContent()).toContain('built-in barge database, T = 3 m');
+    // What the fit left out of the data (the short-wave end above the mesh limit) is said with the plot.
+    expect(await page.locator('#analysis-status').textContent()).toMatch(/the radiation fit leaves out \d+ of \d+ frequencies.*panel mesh/);
     expect(s.chartPoints).toBeGreaterThan(20);
     const png = await page.locator('#analysis').screenshot();
     const file = join(process.env.SEAKEEP_SHOTS ?? tmpdir(), 'seakeep-hydro-fit-builtin.png');
