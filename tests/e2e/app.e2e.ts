@@ -13,7 +13,7 @@ import { main } from '../../src/cli/main.ts';
 import { prepareScenario } from '../../src/physics/run.ts';
 import { findParam } from '../../src/physics/scenario/sections.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
-import { typeIntoField, decodePng, pixelStats, scenarioHash } from './harness.ts';
+import { typeIntoField, decodePng, isolatedPage, pixelStats, scenarioHash } from './harness.ts';
 import { servedPageAndBrowser } from './fixture.ts';
 
 const fixture = servedPageAndBrowser();
@@ -204,12 +204,9 @@ describe.concurrent('Seakeep in the browser', () => {
     const scenario = await page.evaluate(() => (window as any).__seakeep.scenario());
     await page.close();
 
-    // A fresh page with the saved scenario cleared: only the link carries it.
-    const p2 = await fixture.browser.context.newPage();
-    await p2.goto(`${fixture.server.url}?autoplay=0`);
-    await p2.evaluate(() => localStorage.clear());
+    // A fresh profile (nothing saved): only the link carries the scenario.
+    const p2 = await isolatedPage(fixture.browser.browser);
     await p2.goto(url);
-    await p2.reload();
     await p2.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused', null, { timeout: 20000 });
     expect(await p2.evaluate(() => (window as any).__seakeep.scenario())).toEqual(scenario);
     expect(await p2.evaluate(() => (window as any).__seakeep.running().initial.roll_deg)).toBe(7.5);
@@ -371,7 +368,9 @@ describe.concurrent('Seakeep in the browser', () => {
   });
 
   it('(measure) frame time of a live sea change on the main thread (jonswap, 200 components, Hs 2 -> 3 m)', async () => {
-    const { page } = await open(presetScenario('jonswap'), 'autoplay=0&perf=1');
+    // Frames capped at 8 per second like the other tests: sk-frame is each frame's own main-thread
+    // time, which the cap does not change (uncapped, this test alone drew for 10 s at full rate).
+    const { page } = await open(presetScenario('jonswap'), 'autoplay=0&fps=8&perf=1');
     await act(page, 'play');
     await waitT(page, 4);
     await type(page, 'sea.irregular.hs_m', '3');

@@ -70,6 +70,23 @@ export async function launch(viewport = { width: 1100, height: 720 }): Promise<L
   return { browser, context, close: () => context.close() };
 }
 
+/**
+ * A page in a browser context of its own, whose storage is empty or holds only the given
+ * localStorage entries of `origin` (set before the first load). One page load, where clearing the
+ * shared context's storage first took three (load, clear, load, and a reload for a hash-only URL
+ * change): a load costs Chromium about a CPU-second under SwiftShader. Closing the page closes
+ * its context.
+ */
+export async function isolatedPage(browser: Browser, opts: { origin?: string; localStorage?: Record<string, string>; viewport?: { width: number; height: number } } = {}): Promise<Page> {
+  const origins = opts.origin && opts.localStorage
+    ? [{ origin: opts.origin, localStorage: Object.entries(opts.localStorage).map(([name, value]) => ({ name, value })) }]
+    : [];
+  const context = await browser.newContext({ viewport: opts.viewport ?? { width: 1100, height: 720 }, acceptDownloads: true, storageState: { cookies: [], origins } });
+  const page = await context.newPage();
+  page.once('close', () => { void context.close(); });
+  return page;
+}
+
 /** Closes the shared Chromium (tests/e2e/setup.ts calls it after each file). */
 export async function closeBrowser(): Promise<void> {
   const b = shared;

@@ -9,7 +9,7 @@ import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { MAX_URL_PAYLOAD_CHARS } from '../../src/physics/scenario/limits.ts';
 import { mooredWith, spreadLines } from '../limits/helpers.ts';
-import { scenarioHash } from './harness.ts';
+import { isolatedPage, scenarioHash } from './harness.ts';
 import { servedPageAndBrowser } from './fixture.ts';
 
 const fixture = servedPageAndBrowser();
@@ -20,12 +20,10 @@ const waitState = (page: Page, s: string) => page.waitForFunction((w) => (window
 const act = (page: Page, name: string) => page.evaluate((n) => (document.querySelector(`[data-action="${n}"] button`) as HTMLButtonElement).click(), name);
 const bannerText = (page: Page) => page.evaluate(() => (document.getElementById('banner')!.hidden ? null : document.getElementById('banner-text')!.textContent));
 
+/** A fresh profile (nothing stored, or only `storage` as the saved scenario) opening `url`. */
 async function fresh(url: string, storage?: string): Promise<Page> {
-  const page = await fixture.browser.context.newPage();
-  await page.goto(`${fixture.server.url}?autoplay=0&fps=8`);
-  await page.evaluate((s) => { localStorage.clear(); if (s !== undefined) localStorage.setItem('seakeep.scenario.v1', s); }, storage);
+  const page = await isolatedPage(fixture.browser.browser, { origin: new URL(fixture.server.url).origin, localStorage: storage === undefined ? {} : { 'seakeep.scenario.v1': storage } });
   await page.goto(url);
-  await page.reload();
   await waitState(page, 'paused');
   return page;
 }
@@ -66,7 +64,8 @@ describe('limits in the page', () => {
     await waitState(page, 'playing');
     const times: number[] = [];
     for (let i = 0; i < 4; i++) {
-      await page.waitForTimeout(1000);
+      // Long enough for the worker to be deep in a tick (its first tick starts at once).
+      await page.waitForTimeout(500);
       const epoch = (await state(page)).epoch;
       times.push(await page.evaluate(async (e) => {
         const t0 = performance.now();

@@ -74,6 +74,8 @@ async function open(b: Launched, url: string, scenario: unknown, query = 'fps=8'
 /** The layout and plot checks of one page at one size. */
 async function checkPage(page: Page, vp: { width: number; height: number }, errors: string[]): Promise<void> {
   const W = vp.width, H = vp.height;
+  // 5x: the 2.5 simulated seconds of waves the plots need in half a second of drawing.
+  await choose(page, 'ui.speed', '5');
   await page.waitForFunction(() => (window as any).__seakeep.state().t > 2.5, null, { timeout: 45000, polling: 100 });
 
   const canvas = pixelStats(decodePng(await page.locator('#viewport canvas').screenshot()));
