@@ -43,7 +43,15 @@ const cores = availableParallelism();
 const LANES = cores >= 4
   ? [E2E, [UNIT], [TYPECHECK_APP, LINT], [TYPECHECK_PHYSICS]]
   : [E2E, [TYPECHECK_APP, TYPECHECK_PHYSICS, LINT, UNIT]];
+/**
+ * The lanes beside the e2e suite run at a lower CPU priority (nice 10, inherited by their worker
+ * processes): the e2e tests play simulated time on the wall clock, so every second the browser
+ * waits for a core is a second more of a page drawing, while the unit tests take the same CPU
+ * whenever they get it. SEAKEEP_TEST_NICE=0 turns it off.
+ */
+const BESIDE_E2E_NICE = Number(process.env.SEAKEEP_TEST_NICE ?? 10);
 
+const SERIAL = process.env.SEAKEEP_TEST_SERIAL === '1';
 const children = new Set();
 const start = performance.now();
 const seconds = (t0) => ((performance.now() - t0) / 1000).toFixed(1);
@@ -51,7 +59,10 @@ const seconds = (t0) => ((performance.now() - t0) / 1000).toFixed(1);
 function runPhase(phase) {
   return new Promise((resolve) => {
     const t0 = performance.now();
-    const child = spawn(phase.cmd, phase.args, { cwd: root, stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, FORCE_COLOR: process.stdout.isTTY ? '1' : '0' } });
+    // nice(1) rather than os.setPriority after the spawn: Linux priorities are per thread, and the
+    // child's first threads may start before the parent could lower them.
+    const [cmd, args] = phase.nice && process.platform !== 'win32' ? ['nice', ['-n', String(phase.nice), phase.cmd, ...phase.args]] : [phase.cmd, phase.args];
+    const child = spawn(cmd, args, { cwd: root, stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, FORCE_COLOR: process.stdout.isTTY ? '1' : '0' } });
     children.add(child);
     const out = [];
     child.stdout.on('data', (d) => out.push(d));
@@ -71,7 +82,7 @@ function runPhase(phase) {
 async function runLane(lane) {
   const results = [];
   for (const phase of lane) {
-    const r = await runPhase(phase);
+    const r = await runPhase(lane === E2E || SERIAL ? phase : { ...phase, nice: BESIDE_E2E_NICE });
     results.push(r);
     if (!r.ok && lane === E2E) break; // the e2e suite needs both builds
   }
@@ -83,7 +94,7 @@ for (const sig of ['SIGINT', 'SIGTERM']) {
 }
 
 let results;
-if (process.env.SEAKEEP_TEST_SERIAL === '1') {
+if (SERIAL) {
   results = [];
   for (const lane of LANES) results.push(...(await runLane(lane)));
 } else {
