@@ -10,6 +10,10 @@ export default defineConfig({
     testTimeout: 90000,
     hookTimeout: 60000,
     pool: 'forks',
+    // One process per worker for the files it runs, not one per file: each file still gets its own
+    // Chromium (tests/e2e/setup.ts closes it after the file) and its own server, but the harness
+    // and the core it imports load once per worker.
+    isolate: false,
     // The files run side by side, each in its own process with its own Chromium and server. A
     // playing page keeps about a third of a core busy (SwiftShader), so two files at a time on a
     // small machine, all five on a large one.
