@@ -13,6 +13,7 @@ import { stableStepLimit, STABILITY_SAFETY } from '../../src/physics/simulation.
 import { dopri5StableStep } from '../../src/physics/integrator/dopri5.ts';
 import { BUILTIN_DRAFT_MAX_M, BUILTIN_DRAFT_MIN_M, builtinBargeDatabase } from '../../src/physics/hydro/builtin.ts';
 import { fitRadiation } from '../../src/physics/hydro/radiationFit.ts';
+import { vesselStateGrid, worstRelativeError } from '../../src/physics/analysis/accuracy.ts';
 
 type Scenario = Record<string, unknown>;
 const arg = (name: string, dflt: string) => { const k = process.argv.indexOf(name); return k > 0 ? process.argv[k + 1] : dflt; };
@@ -26,26 +27,7 @@ function build(s: Scenario) {
   return p.value.built.simulation;
 }
 
-function grid(s: Scenario, tEnd: number): Float64Array[] {
-  const sim = build(s), integ = sim.integrator;
-  const x = new Float64Array(sim.model.stateSize), rows: Float64Array[] = [];
-  for (let k = 0; k * 0.05 <= tEnd + 1e-9; k++) {
-    while (integ.t < k * 0.05) if (!integ.step(Infinity).ok) throw new Error('integration failed');
-    integ.interpolate(x, k * 0.05);
-    rows.push(x.slice(0, 12));
-  }
-  return rows;
-}
-
-function worstRelativeError(a: Float64Array[], ref: Float64Array[]): number {
-  let worst = 0;
-  for (let i = 0; i < 12; i++) {
-    let lo = Infinity, hi = -Infinity, e = 0;
-    ref.forEach((r, k) => { lo = Math.min(lo, r[i]); hi = Math.max(hi, r[i]); e = Math.max(e, Math.abs(a[k][i] - r[i])); });
-    worst = Math.max(worst, e / Math.max(hi - lo, i % 6 < 3 ? 1e-6 : 1e-8));
-  }
-  return worst;
-}
+const grid = (s: Scenario, tEnd: number) => vesselStateGrid(build(s), tEnd);
 
 for (const name of presets) {
   const s = presetScenario(name) as Scenario | undefined;

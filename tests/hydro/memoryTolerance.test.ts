@@ -10,35 +10,16 @@ import { prepareScenario } from '../../src/physics/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { stableStepLimit } from '../../src/physics/simulation.ts';
 import { dopri5StableStep } from '../../src/physics/integrator/dopri5.ts';
+import { vesselStateGrid, worstRelativeError } from '../../src/physics/analysis/accuracy.ts';
 
 type Scenario = Record<string, unknown>;
 const TIGHT = { rtol: 1e-11, atol_m: 1e-13, atol_rad: 1e-14 };
 
-/** The 12 vessel states every 0.05 s to tEnd, from the dense output. */
+/** The 12 vessel states every 0.05 s to tEnd. */
 function grid(s: Scenario, tEnd: number): Float64Array[] {
   const p = prepareScenario(s);
   if (!p.ok) throw new Error(p.issues.map((i) => i.message).join('; '));
-  const integ = p.value.built.simulation.integrator;
-  const x = new Float64Array(p.value.built.simulation.model.stateSize);
-  const rows: Float64Array[] = [];
-  for (let k = 0; k * 0.05 <= tEnd + 1e-9; k++) {
-    while (integ.t < k * 0.05) expect(integ.step(Infinity).ok).toBe(true);
-    integ.interpolate(x, k * 0.05);
-    rows.push(x.slice(0, 12));
-  }
-  return rows;
-}
-
-/** Largest error over the run of any vessel state, relative to that state's range in the reference. */
-function worstRelativeError(a: Float64Array[], ref: Float64Array[]): number {
-  let worst = 0;
-  for (let i = 0; i < 12; i++) {
-    let lo = Infinity, hi = -Infinity, e = 0;
-    ref.forEach((r, k) => { lo = Math.min(lo, r[i]); hi = Math.max(hi, r[i]); e = Math.max(e, Math.abs(a[k][i] - r[i])); });
-    const floor = i % 6 < 3 ? 1e-6 : 1e-8;
-    worst = Math.max(worst, e / Math.max(hi - lo, floor));
-  }
-  return worst;
+  return vesselStateGrid(p.value.built.simulation, tEnd);
 }
 
 describe('the radiation memory in the integrator', () => {
