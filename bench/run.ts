@@ -248,7 +248,7 @@ say('- **us/RHS**: one right-hand side, replaying every RHS call (t, x) of the s
 say('- **overhead/step**: per round, the steps-only run minus that replay, over its steps (stepper, controller, step-end checks); the median of the rounds.');
 say('- **us/row**: the extra cost of sampling a row (dense output, wave elevation and loads, mooring solves), without CSV text; **us/CSV row** adds the number formatting.');
 say('- **x real time**: simulated s per CPU s, steps only (a run whose rows are 60 s apart: steps and step-end checks) / with rows / with CSV text (what `npm run simulate` does, the goal figure).');
-say('- **worker/whole**: the worker\'s pattern (SimHost ticks with a 60 Hz clock at 1x, rows batched and posted: about one row per three frames, so one post per row; the buffer handed back as the page does) over one advance with the same rows; set-up (load, prepareScenario) outside both; 9 rounds over the same simulated time as the other runs (a 60 s free-roll run is under 1 ms, too short to time on a shared machine; `npx tsx bench/worker-frames.ts PRESET SPEED SECONDS` splits the extra time into the ticks and the posts, 21 interleaved rounds).');
+say('- **worker/whole**: (with the extra CPU per simulated second: at 1x, per wall second) the worker\'s pattern (SimHost ticks with a 60 Hz clock at 1x, rows batched and posted: about one row per three frames, so one post per row; the buffer handed back as the page does) over one advance with the same rows; set-up (load, prepareScenario) outside both; 9 rounds over the same simulated time as the other runs (a 60 s free-roll run is under 1 ms, too short to time on a shared machine; `npx tsx bench/worker-frames.ts PRESET SPEED SECONDS` splits the extra time into the ticks and the posts, 21 interleaved rounds).');
 say('- **B/step**: young-generation bytes per step while moving (0 = allocation-free).');
 say();
 const perPreset: (string | number)[][] = [['preset', 'us/RHS', 'steps', 'RHS/step', 'overhead/step us', 'us/row', 'us/CSV row', 'x real time steps', 'x rows', 'x CSV', 'worker/whole', 'B/step']];
@@ -318,7 +318,7 @@ for (const c of [...BEM_CASES, ...CASES]) {
     ((mRows - mSteps) * 1000) / rows, ((mCsv - mSteps) * 1000) / rows,
     showStat(stat(tSteps.map((t) => LONG / (t / 1000)))), showStat(stat(tRows.map((t) => LONG / (t / 1000)))),
     showStat(rtfCsv),
-    `${fmt(workerRatio)} (${fmt(stat(tWorker).median)} vs ${fmt(stat(tWhole).median)} ms, ${wDuration} s)`, bps,
+    `${fmt(workerRatio)} (${fmt(stat(tWorker).median)} vs ${fmt(stat(tWhole).median)} ms, ${wDuration} s: +${fmt((1000 * (stat(tWorker).median - stat(tWhole).median)) / wDuration)} us per simulated s)`, bps,
   ]);
   console.error(`  ${c.name} done (${fmt((nowMs() - started) / 1000)} s)`);
 }
