@@ -46,6 +46,9 @@ export class Plots {
     this.area = document.createElement('div');
     this.area.className = 'sk-chart-area';
     container.append(this.tabs, this.area);
+    // The charts' heights are what their boxes leave after the legends, which wrap with the width:
+    // whenever the area's size settles or changes (page layout, the panel opening), size them again.
+    if (typeof ResizeObserver !== 'undefined') new ResizeObserver(() => this.resize()).observe(this.area);
   }
 
   /** Builds the charts for a run's channels; mbl per line (kN). */
@@ -124,16 +127,21 @@ export class Plots {
   resize(): void {
     const tabbed = this.tabbed;
     this.container.classList.toggle('sk-tabbed', tabbed);
-    for (const c of this.charts) {
-      if (tabbed && c.def.id !== this.active) continue;
-      const width = tabbed ? this.area.clientWidth - 4 : c.box.clientWidth;
-      // The canvas gets what the box leaves after the title and the legend (which wraps to fit).
-      const title = c.plot.root.querySelector('.u-title') as HTMLElement | null;
-      const legend = c.plot.root.querySelector('.u-legend') as HTMLElement | null;
-      c.plot.setSize({ width: Math.max(width, 160), height: 100 });
-      const h = c.box.clientHeight - (title?.offsetHeight ?? 0) - (legend?.offsetHeight ?? 0) - 2;
-      c.plot.setSize({ width: Math.max(width, 160), height: Math.max(h, 90) });
-    }
+    const shown = this.charts.filter((c) => !tabbed || c.def.id === this.active);
+    const widths = shown.map((c) => Math.max(tabbed ? this.area.clientWidth - 4 : c.box.clientWidth, 160));
+    shown.forEach((c, i) => c.plot.setSize({ width: widths[i], height: 100 }));
+    // uPlot applies a size in a microtask: the legends wrap to the new widths only after it, so
+    // they are measured in the next one (measured at once, a legend could still be laid out at
+    // the old width, and the canvas got what three lines of it would have left).
+    queueMicrotask(() => {
+      shown.forEach((c, i) => {
+        // The canvas gets what the box leaves after the title and the legend (which wraps to fit).
+        const title = c.plot.root.querySelector('.u-title') as HTMLElement | null;
+        const legend = c.plot.root.querySelector('.u-legend') as HTMLElement | null;
+        const h = c.box.clientHeight - (title?.offsetHeight ?? 0) - (legend?.offsetHeight ?? 0) - 2;
+        c.plot.setSize({ width: widths[i], height: Math.max(h, 90) });
+      });
+    });
   }
 
   /** Redraws the window ending at time t. */

@@ -21,6 +21,8 @@ const MAX_STATUS_HEIGHT = 80;
 const SIZES = [{ width: 1280, height: 800 }, { width: 390, height: 844 }] as const;
 const MOTION_PLOTS = ['translations', 'rotations', 'wave'];
 const WAVE = { sea: { type: 'regular', regular: { amplitude_m: 1, period_s: 6 }, direction_deg: 135, ramp_s: 0 }, mooring: { enabled: false }, initial: { roll_deg: 3 } };
+/** WAVE on lines: a fourth chart (tension) whose six-entry legend wraps to two lines. */
+const WAVE_MOORED = { ...WAVE, mooring: { enabled: true, line_length_m: 210 } };
 
 let site: StaticServer;
 let dev: ViteDevServer;
@@ -116,6 +118,9 @@ async function checkPage(page: Page, vp: { width: number; height: number }, erro
       for (const other of charts) if (other !== id) expect(await box(page, `.sk-chart[data-chart="${other}"] canvas`), `${other} hidden`).toBeNull();
     } else {
       for (const o of seen) expect(overlap(b!, o), `${id} overlaps another plot`).toBe(false);
+      // Side by side, a chart whose legend wraps to one more line keeps most of its height (the
+      // legend was once measured before the width applied: 35 px for the tension chart's canvas).
+      for (const o of seen) expect(b!.height, `${id} height beside ${o.height} px`).toBeGreaterThanOrEqual(0.8 * o.height);
       seen.push(b!);
     }
     const legend = await box(page, `.sk-chart[data-chart="${id}"] .u-legend`);
@@ -188,7 +193,7 @@ describe.concurrent('layout, plots and quality at desktop and phone size', () =>
     it(`built site at ${size}: layout, plots, drawer, About`, async () => {
       const b = await launch(vp);
       try {
-        const { page, errors } = await open(b, site.url, WAVE);
+        const { page, errors } = await open(b, site.url, WAVE_MOORED);
         await checkPage(page, vp, errors);
         await checkDrawer(page, vp);
         expect(await page.evaluate(() => (window as any).__csp)).toEqual([]);
