@@ -199,12 +199,13 @@ function bytesPerStep(s: Scenario): number {
 function workerPattern(s: Scenario, duration: number): () => number {
   let now = 0;
   let timer: (() => void) | null = null;
+  let due = 0; // a timer fires at the first frame at or after its time, as setTimeout does
   let rows = 0;
   const host = new SimHost({
     // As the page does: read the rows, hand the buffer back (a transfer both ways in the browser).
     post: (m) => { if (m.type === 'rows') { rows += m.count; host.handle({ type: 'recycle', data: m.data }); } },
     now: () => now,
-    setTimer: (cb) => { timer = cb; return 1; },
+    setTimer: (cb, ms) => { timer = cb; due = now + ms; return 1; },
     clearTimer: () => { timer = null; },
   });
   // Set-up (load: prepareScenario, the run info, the t0 row) is outside the timed part.
@@ -215,6 +216,7 @@ function workerPattern(s: Scenario, duration: number): () => number {
     for (let k = 0; k < frames; k++) {
       now += 1000 / 60;
       const cb = timer as (() => void) | null;
+      if (cb && now < due) continue;
       timer = null;
       if (cb) cb(); else host.tick();
     }

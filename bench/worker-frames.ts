@@ -31,8 +31,9 @@ function ticks(post: boolean): () => void {
   return () => {
     let now = 0;
     let timer: (() => void) | null = null;
+    let due = 0; // a timer fires at the first frame at or after its time, as setTimeout does
     // The post hands the buffer back as the page does ('recycle'; a transfer both ways in the browser).
-    const host: SimHost = new SimHost({ post: (m) => { if (m.type === 'rows') host.handle({ type: 'recycle', data: m.data }); }, now: () => now, setTimer: (cb) => { timer = cb; return 1; }, clearTimer: () => { timer = null; } });
+    const host: SimHost = new SimHost({ post: (m) => { if (m.type === 'rows') host.handle({ type: 'recycle', data: m.data }); }, now: () => now, setTimer: (cb, ms) => { timer = cb; due = now + ms; return 1; }, clearTimer: () => { timer = null; } });
     // Without posts: the batch is dropped where flush would copy and post it.
     if (!post) (host as unknown as { flush(): void }).flush = function (this: { batchCount: number }) { this.batchCount = 0; };
     host.handle({ type: 'load', epoch: 1, scenario });
@@ -42,6 +43,7 @@ function ticks(post: boolean): () => void {
     for (let k = 0; k < frames; k++) {
       now += 1000 / 60;
       const cb = timer as (() => void) | null;
+      if (cb && now < due) continue;
       timer = null;
       if (cb) cb(); else host.tick();
     }

@@ -32,8 +32,14 @@ export interface HostEnv {
   clearTimer(handle: unknown): void;
 }
 
-/** Milliseconds between ticks while playing. */
+/** Milliseconds between ticks while playing (the least: see IDLE_TICK_MAX_MS). */
 export const TICK_MS = 15;
+/**
+ * Longest wait between ticks while playing: with no row due before it (1x, rows 0.05 s apart:
+ * every third 60 Hz frame), the next tick is set for when the lead will reach the next row, at
+ * most this far off, so a waking worker is not spent on frames with nothing to do.
+ */
+export const IDLE_TICK_MAX_MS = 50;
 /** Integration time budget per tick (ms), so 'pause' and 'speed' are handled promptly. */
 export const TICK_BUDGET_MS = 10;
 /** How far ahead of the playhead the worker integrates, in wall-clock seconds of playback. */
@@ -157,6 +163,8 @@ export class SimHost {
         r.speed = clampSpeed(msg.speed);
         r.anchorSim = msg.from;
         r.anchorWall = this.env.now();
+        // A tick set for the old speed may be up to IDLE_TICK_MAX_MS off: tick now instead.
+        if (r.playing && !r.failed) { this.stopTimer(); this.schedule(0); }
         return;
       }
       case 'live': this.live(msg.epoch, msg.scenario); return;
@@ -294,7 +302,12 @@ export class SimHost {
       const target = playhead + lead;
       // Most frames at 1x have no row due: nothing to integrate, post or report (and no lag: the
       // last row is within one interval of target, lead >= 3 intervals ahead of the playhead).
-      if (sim.reached(target)) { this.schedule(TICK_MS); return; }
+      if (sim.reached(target)) {
+        // Wall time until playhead + lead reaches the next row (playhead moves at speed).
+        const wait = ((sim.nextSampleTime - lead - playhead) / r.speed) * 1000;
+        this.schedule(Math.min(Math.max(wait, TICK_MS), IDLE_TICK_MAX_MS));
+        return;
+      }
       const reached = this.advance(r, target, start + TICK_BUDGET_MS);
       let lagging = false;
       if (reached < playhead) {
