@@ -349,10 +349,11 @@ export function dopri5StableStep(re: number, im: number): number {
     }
     return pr * pr + pi * pi <= 1;
   };
-  // Scan in steps of 1e-3 (the region's boundary is within |z| <= 3.4), then bisect the crossing.
+  // Scan in steps of 0.01 (the boundary lies within |z| <= 3.4; near 0, |R(z)| < 1 for Re z <= 0
+  // since R(iy) = e^(iy) - y^6/3600 + O(y^7)), then bisect the first crossing.
   let r = 0;
-  while (r < 5 && stable(r + 1e-3)) r += 1e-3;
-  let lo = r, hi = r + 1e-3;
+  while (r < 5 && stable(r + 0.01)) r += 0.01;
+  let lo = r, hi = r + 0.01;
   for (let k = 0; k < 30; k++) { const mid = 0.5 * (lo + hi); if (stable(mid)) lo = mid; else hi = mid; }
   return lo / m;
 }
