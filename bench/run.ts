@@ -253,9 +253,11 @@ say('- **x real time**: simulated s per CPU s, steps only (a run whose rows are 
 say('- **worker/whole**: (with the extra CPU per simulated second: at 1x, per wall second) the worker\'s pattern (SimHost ticks with a 60 Hz clock at 1x, rows batched and posted: about one row per three frames, so one post per row; the buffer handed back as the page does) over one advance with the same rows; set-up (load, prepareScenario) outside both; 9 rounds over the same simulated time as the other runs (a 60 s free-roll run is under 1 ms, too short to time on a shared machine; `npx tsx bench/worker-frames.ts PRESET SPEED SECONDS` splits the extra time into the ticks and the posts, 21 interleaved rounds).');
 say('- **B/step**: young-generation bytes per step while moving (0 = allocation-free).');
 say();
+const ALL_CASES = [...BEM_CASES, ...CASES];
 const perPreset: (string | number)[][] = [['preset', 'us/RHS', 'steps', 'RHS/step', 'overhead/step us', 'us/row', 'us/CSV row', 'x real time steps', 'x rows', 'x CSV', 'worker/whole', 'B/step']];
 const goals: Record<string, number> = {};
-for (const c of [...BEM_CASES, ...CASES]) {
+const WORKER_COLUMN = perPreset[0].indexOf('worker/whole');
+for (const c of ALL_CASES) {
   // The RHS at the run's own (t, x), in the run's order (warm starts and caches as in the run).
   const calls = recordRhsCalls(c.scenario, LONG);
   const nRhs = calls.count;
@@ -304,14 +306,6 @@ for (const c of [...BEM_CASES, ...CASES]) {
   // Per round: the steps-only run minus the replay of its own RHS calls, over its steps.
   const overhead = stat(tSteps.map((t, i) => ((t - tRhs[i]) * 1000) / steps)).median;
   if (calls.total !== sSteps.stats.rhsEvaluations) throw new Error(`${c.name}: the recorded run made ${calls.total} RHS calls, the timed one ${sSteps.stats.rhsEvaluations}`);
-  // The worker pattern, interleaved with one advance producing the same rows.
-  // As long as the other runs: a 60 s whole run of free-roll is under 1 ms, too short to time on a shared machine.
-  const wDuration = LONG;
-  const [tWorker, tWhole] = interleaved([
-    () => { const frames = workerPattern(c.scenario, wDuration); return () => { frames(); }; },
-    () => { const sim = prepare(c.scenario).built.simulation; const copy = new Float64Array(sim.channels.length); return () => { sim.advance(wDuration, (row) => { copy.set(row); }); }; },
-  ], 9);
-  const workerRatio = stat(tWorker.map((t, i) => t / tWhole[i])).median; // paired by round
   const bps = bytesPerStep(c.scenario);
   const rtfCsv = stat(cpuCsv.map((ms) => LONG / (ms / 1000)));
   goals[c.name] = rtfCsv.median;
@@ -319,10 +313,23 @@ for (const c of [...BEM_CASES, ...CASES]) {
     c.name, showStat(usRhs), `${sSteps.stats.accepted} (+${sSteps.stats.rejected} rejected)`, rhsPerStep, overhead,
     ((mRows - mSteps) * 1000) / rows, ((mCsv - mSteps) * 1000) / rows,
     showStat(stat(tSteps.map((t) => LONG / (t / 1000)))), showStat(stat(tRows.map((t) => LONG / (t / 1000)))),
-    showStat(rtfCsv),
-    `${fmt(workerRatio)} (${fmt(stat(tWorker).median)} vs ${fmt(stat(tWhole).median)} ms, ${wDuration} s: +${fmt((1000 * (stat(tWorker).median - stat(tWhole).median)) / wDuration)} us per simulated s)`, bps,
+    showStat(rtfCsv), '', bps,
   ]);
   console.error(`  ${c.name} done (${fmt((nowMs() - started) / 1000)} s)`);
+}
+// The worker pattern, after every preset's CLI-like runs above: SimHost's calls into the same
+// Simulation methods change what V8 compiles for them (in one run the CSV figure of wave-mooring
+// dropped from 6.6e3 to 4.0e3 when the worker pattern's ticks changed), and the CLI never runs it.
+for (const [k, c] of ALL_CASES.entries()) {
+  // Interleaved with one advance producing the same rows; as long as the other runs (a 60 s
+  // whole run of free-roll is under 1 ms, too short to time on a shared machine).
+  const wDuration = LONG;
+  const [tWorker, tWhole] = interleaved([
+    () => { const frames = workerPattern(c.scenario, wDuration); return () => { frames(); }; },
+    () => { const sim = prepare(c.scenario).built.simulation; const copy = new Float64Array(sim.channels.length); return () => { sim.advance(wDuration, (row) => { copy.set(row); }); }; },
+  ], 9);
+  const workerRatio = stat(tWorker.map((t, i) => t / tWhole[i])).median; // paired by round
+  perPreset[k + 1][WORKER_COLUMN] = `${fmt(workerRatio)} (${fmt(stat(tWorker).median)} vs ${fmt(stat(tWhole).median)} ms, ${wDuration} s: +${fmt((1000 * (stat(tWorker).median - stat(tWhole).median)) / wDuration)} us per simulated s)`;
 }
 tableMd(perPreset);
 say();
