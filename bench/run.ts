@@ -176,19 +176,27 @@ function newSpaceUsed(): number {
   return NaN;
 }
 
+/**
+ * Young-generation bytes per step while moving: the slope between a short and a long window (300
+ * and 1500 steps), so that what one advance() call allocates (its boxed time argument and the
+ * like, ~80 bytes: the 0.3-1 B/step this printed before) cancels and only per-step allocation is
+ * left. The least over 5 pairs of windows without a GC in them.
+ */
 function bytesPerStep(s: Scenario): number {
   const sim = prepare(s).built.simulation;
   const copy = new Float64Array(sim.channels.length);
   const onRow = (row: Float64Array) => { copy.set(row); };
   while (sim.stats.accepted < 6000) sim.advance(sim.time + 5, onRow);
-  const b0 = newSpaceUsed(), b1 = newSpaceUsed();
-  const overhead = Math.max(0, b1 - b0); // the statistics call itself
+  const window = (steps: number): { bytes: number; steps: number } | null => {
+    const s0 = sim.stats.accepted, h0 = newSpaceUsed();
+    sim.advance(sim.time + steps * (sim.time / sim.stats.accepted), onRow);
+    const h1 = newSpaceUsed();
+    return h1 >= h0 ? { bytes: h1 - h0, steps: sim.stats.accepted - s0 } : null; // a GC ran: measure again
+  };
   let best = Infinity;
   for (let a = 0; a < 5; a++) {
-    const s0 = sim.stats.accepted, h0 = newSpaceUsed();
-    sim.advance(sim.time + 300 * (sim.time / sim.stats.accepted), onRow);
-    const h1 = newSpaceUsed();
-    if (h1 >= h0) best = Math.min(best, Math.max(0, h1 - h0 - overhead) / (sim.stats.accepted - s0));
+    const short = window(300), long = window(1500);
+    if (short && long && long.steps > short.steps) best = Math.min(best, Math.max(0, (long.bytes - short.bytes) / (long.steps - short.steps)));
   }
   return best;
 }
@@ -251,7 +259,7 @@ say('- **overhead/step**: per round, the steps-only run minus that replay, over 
 say('- **us/row**: the extra cost of sampling a row (dense output, wave elevation and loads, mooring solves), without CSV text; **us/CSV row** adds the number formatting.');
 say('- **x real time**: simulated s per CPU s, steps only (a run whose rows are 60 s apart: steps and step-end checks) / with rows / with CSV text (what `npm run simulate` does, the goal figure).');
 say('- **worker/whole**: (with the extra CPU per simulated second: at 1x, per wall second) the worker\'s pattern (SimHost ticks with a 60 Hz clock at 1x, rows batched and posted: about one row per three frames, so one post per row; the buffer handed back as the page does) over one advance with the same rows; set-up (load, prepareScenario) outside both; 9 rounds over the same simulated time as the other runs (a 60 s free-roll run is under 1 ms, too short to time on a shared machine; `npx tsx bench/worker-frames.ts PRESET SPEED SECONDS` splits the extra time into the ticks and the posts, 21 interleaved rounds).');
-say('- **B/step**: young-generation bytes per step while moving (0 = allocation-free).');
+say('- **B/step**: young-generation bytes per step while moving, the slope between a 300-step and a 1500-step window (so what one advance() call allocates cancels; 0 = allocation-free); tests/core/allocation.test.ts enforces it on every preset.');
 say();
 const ALL_CASES = [...BEM_CASES, ...CASES];
 const perPreset: (string | number)[][] = [['preset', 'us/RHS', 'steps', 'RHS/step', 'overhead/step us', 'us/row', 'us/CSV row', 'x real time steps', 'x rows', 'x CSV', 'worker/whole', 'B/step']];
