@@ -667,8 +667,9 @@ export class App {
 }
 
 /** Issues as one line, each with its field: 'mooring.lines[2].length_m: must be ...'. */
+/** Issues as one line; a message that already names its field is not prefixed with it again. */
 function issueText(issues: readonly ValidationIssue[]): string {
-  return issues.map((i) => (i.path && i.path !== '(scenario)' ? `${i.path}: ${i.message}` : i.message)).join('; ');
+  return issues.map((i) => (i.path && i.path !== '(scenario)' && !i.message.startsWith(i.path) ? `${i.path}: ${i.message}` : i.message)).join('; ');
 }
 
 function capitalise(s: string): string {

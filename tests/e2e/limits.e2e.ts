@@ -5,6 +5,9 @@
  * scenario; the worker answers Stop within one tick during the heaviest accepted scenario
  * (measured and printed, not asserted as a timing).
  */
+import { writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { MAX_URL_PAYLOAD_CHARS } from '../../src/physics/scenario/limits.ts';
@@ -54,6 +57,28 @@ describe('limits in the page', () => {
     await page.selectOption('[data-path="ui.preset"] select', 'free-roll');
     await page.waitForFunction(() => document.getElementById('banner')!.hidden, null, { timeout: 20000 });
     await page.close();
+  });
+
+  it('an uploaded scenario out of range is refused naming each field once, in a banner that leaves the toolbar clear', async () => {
+    const bad = join(tmpdir(), 'seakeep-out-of-range.json');
+    writeFileSync(bad, JSON.stringify({ vessel: { fullness: 5 }, sea: { type: 'regular', regular: { amplitude_m: -1 } } }));
+    for (const viewport of [{ width: 1280, height: 800 }, { width: 390, height: 844 }]) {
+      const page = await isolatedPage(fixture.browser.browser, { viewport });
+      await page.goto(`${fixture.server.url}?autoplay=0&fps=8`);
+      await waitState(page, 'paused');
+      const [chooser] = await Promise.all([page.waitForEvent('filechooser'), act(page, 'upload-scenario')]);
+      await chooser.setFiles(bad);
+      await page.waitForFunction(() => !document.getElementById('banner')!.hidden, null, { timeout: 10000 });
+      const text = (await bannerText(page))!;
+      expect(text).toMatch(/^Scenario refused: vessel\.fullness = 5 is outside the valid range \[0, 1\]; sea\.regular\.amplitude_m = -1 m is outside the valid range \[0, 10\] m$/);
+      // The banner sits below the toolbar: About and Settings stay visible and clickable.
+      const banner = (await page.locator('#banner').boundingBox())!;
+      for (const b of await page.locator('#toolbar button').all()) {
+        const t = (await b.boundingBox())!;
+        expect(t.y + t.height, `${viewport.width} px: toolbar above the banner`).toBeLessThanOrEqual(banner.y);
+      }
+      await page.close();
+    }
   });
 
   /** Stop latencies (click to the new run loaded and paused), 4 times while playing at 1000x. */
