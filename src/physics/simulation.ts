@@ -97,10 +97,9 @@ export class Simulation {
     this.xs = new Float64Array(model.stateSize);
     this.changeState = new Float64Array(model.stateSize);
     this.integrator = new DormandPrince54(model.stateSize, (time, y, dy) => this.model.derivativeAt(time, y, dy), {
-      rtol: options.rtol, atol: options.atol, maxStep: options.maxStep, maxSteps: options.maxSteps,
+      rtol: options.rtol, atol: options.atol, maxStep: Math.min(options.maxStep, stableStepLimit(model)), maxSteps: options.maxSteps,
     });
     this.userMaxStep = options.maxStep;
-    this.integrator.setMaxStep(Math.min(this.userMaxStep, stableStepLimit(model)));
     this.warnings = model.forceModels.flatMap((m) => m.warnings);
     this.rollLimit = 0; this.pitchLimit = 0;
     this.setLimits();

@@ -135,6 +135,7 @@ export class Plots {
     // the old width, and the canvas got what three lines of it would have left).
     queueMicrotask(() => {
       shown.forEach((c, i) => {
+        if (!this.charts.includes(c)) return; // destroyed by a setup() in between
         // The canvas gets what the box leaves after the title and the legend (which wraps to fit).
         const title = c.plot.root.querySelector('.u-title') as HTMLElement | null;
         const legend = c.plot.root.querySelector('.u-legend') as HTMLElement | null;

@@ -2,9 +2,9 @@
  * The set-up solvers that replace mathjs on the run path (so the CLI starts without loading it)
  * give bit-identical answers to mathjs's inv and lusolve, and solve their systems.
  */
-import { inv, lusolve } from 'mathjs';
+import { eigs, inv, lusolve } from 'mathjs';
 import { describe, expect, it } from 'vitest';
-import { fromRows, invert, luSolve, toRows } from '../../src/physics/linalg.ts';
+import { fromRows, invert, luSolve, symmetricEigenvalues, toRows } from '../../src/physics/linalg.ts';
 import { Random } from '../../src/physics/random.ts';
 import { prepareScenario } from '../../src/physics/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
@@ -62,5 +62,17 @@ describe('set-up linear algebra (mathjs replicas)', () => {
     expect(invert(new Float64Array(36), 6)).toBeNull();
     const zero = Array.from({ length: 6 }, () => new Array<number>(6).fill(0));
     expect(luSolve(zero, [1, 0, 0, 0, 0, 0])).toBeNull();
+  });
+
+  it('symmetricEigenvalues (the radiation fit\'s passivity screen) agrees with mathjs eigs on random symmetric 6x6 matrices, indefinite ones included', () => {
+    const rnd = new Random(7);
+    for (let trial = 0; trial < 20; trial++) {
+      const a = new Float64Array(36);
+      for (let i = 0; i < 6; i++) for (let j = i; j < 6; j++) { const v = rnd.uniform(-1, 1); a[i * 6 + j] = v; a[j * 6 + i] = v; }
+      const expected = (eigs(toRows(a, 6)).values as number[]).map(Number).sort((x, y) => x - y);
+      const got = Array.from(symmetricEigenvalues(Float64Array.from(a), 6)).sort((x, y) => x - y);
+      const scale = Math.max(...expected.map(Math.abs));
+      got.forEach((v, k) => expect(Math.abs(v - expected[k]) / scale, `trial ${trial}, eigenvalue ${k}`).toBeLessThan(1e-12));
+    }
   });
 });

@@ -30,6 +30,7 @@
 import type { ModelWarning } from '../forceModel.ts';
 import type { HydroDatabase, RadiationFitBand, RadiationFitPlan } from './database.ts';
 import { cos, exp, log, sin } from '../detmath.ts';
+import { symmetricEigenvalues } from '../linalg.ts';
 
 export const R2_TARGET = 0.99;
 export const R2_GOAL = 0.9999;
@@ -340,34 +341,6 @@ export interface RadiationDataScreen {
   /** Per frequency of db.omega: 1 where the fit uses it. */
   readonly used: Uint8Array;
   readonly warnings: readonly ModelWarning[];
-}
-
-/** Eigenvalues of a symmetric n x n matrix (row-major, overwritten) by cyclic Jacobi rotations. */
-function symmetricEigenvalues(a: Float64Array, n: number): Float64Array {
-  for (let sweep = 0; sweep < 50; sweep++) {
-    let off = 0, diag = 0;
-    for (let p = 0; p < n; p++) for (let q = 0; q < n; q++) {
-      const v = a[p * n + q] * a[p * n + q];
-      if (p === q) diag += v; else off += v;
-    }
-    if (!(off > 1e-30 * diag)) break;
-    for (let p = 0; p < n - 1; p++) for (let q = p + 1; q < n; q++) {
-      const apq = a[p * n + q];
-      if (apq === 0) continue;
-      const theta = (a[q * n + q] - a[p * n + p]) / (2 * apq);
-      const t = (theta >= 0 ? 1 : -1) / (Math.abs(theta) + Math.sqrt(theta * theta + 1));
-      const c = 1 / Math.sqrt(t * t + 1), sn = t * c;
-      for (let k = 0; k < n; k++) {
-        const akp = a[k * n + p], akq = a[k * n + q];
-        a[k * n + p] = c * akp - sn * akq; a[k * n + q] = sn * akp + c * akq;
-      }
-      for (let k = 0; k < n; k++) {
-        const apk = a[p * n + k], aqk = a[q * n + k];
-        a[p * n + k] = c * apk - sn * aqk; a[q * n + k] = sn * apk + c * aqk;
-      }
-    }
-  }
-  return Float64Array.from({ length: n }, (_, k) => a[k * n + k]);
 }
 
 /** Frequencies as compact ranges of grid points ("3.25, 3.40-3.50"). */

@@ -328,6 +328,9 @@ export class DormandPrince54 {
   }
 }
 
+/** DOPRI5's stability polynomial R(z), highest power first (z^6/600 ... 1). */
+const STABILITY_POLYNOMIAL = [1 / 600, 1 / 120, 1 / 24, 1 / 6, 1 / 2, 1, 1];
+
 /**
  * The largest h for which h lambda lies in DOPRI5's region of absolute stability, scanning out
  * from 0 along lambda's direction: |R(z)| <= 1 with R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 +
@@ -341,10 +344,9 @@ export function dopri5StableStep(re: number, im: number): number {
   const stable = (r: number): boolean => {
     const zr = cr * r, zi = ci * r;
     // Horner in complex arithmetic: ((((z/600 + 1/120) z + 1/24) z + 1/6) z + 1/2) z + 1) z + 1.
-    const c = [1 / 600, 1 / 120, 1 / 24, 1 / 6, 1 / 2, 1, 1];
-    let pr = c[0], pi = 0;
-    for (let k = 1; k < c.length; k++) {
-      const nr = pr * zr - pi * zi + c[k], ni = pr * zi + pi * zr;
+    let pr = STABILITY_POLYNOMIAL[0], pi = 0;
+    for (let k = 1; k < STABILITY_POLYNOMIAL.length; k++) {
+      const nr = pr * zr - pi * zi + STABILITY_POLYNOMIAL[k], ni = pr * zi + pi * zr;
       pr = nr; pi = ni;
     }
     return pr * pr + pi * pi <= 1;

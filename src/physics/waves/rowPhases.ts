@@ -12,8 +12,8 @@
  * the position): the same bits whatever the output interval or the rows sampled before. Sampling
  * changes no state the integration reads.
  */
-import { sincosArray } from '../detmath';
-import type { Sea } from './sea';
+import { sincosArray } from '../detmath.ts';
+import type { Sea } from './sea.ts';
 
 /** Largest |u_i| = k_i |D_i - D_i(cell centre)|: the Taylor series' error is below 6e-20 there. */
 const U_MAX = 0.03;
