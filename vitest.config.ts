@@ -31,6 +31,11 @@ export default defineConfig({
           // A module graph of its own: type feedback left by other files (shared graph) can
           // deoptimise the hot loop and make it allocate, which says nothing about the step.
           isolate: true,
+          // TurboFan compiles on the main thread when a function gets hot, not in a background
+          // thread that a loaded (or CPU-stolen) machine may not run for seconds: until the
+          // optimised code is installed, the unoptimised code boxes doubles, and a CI run once
+          // measured 3 kB/step in 7 cases that measure 0 (the window retries were not enough).
+          execArgv: ['--no-concurrent-recompilation'],
         },
       },
     ],

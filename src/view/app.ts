@@ -28,6 +28,8 @@ import { RowStore } from './store.ts';
 export { cliCommand, CSV_FILE, SCENARIO_FILE } from './exports.ts';
 
 const DEG = Math.PI / 180;
+/** How long a page that is not playing keeps drawing after the last thing that could change it (ms). */
+const IDLE_AFTER_MS = 1000;
 
 type RunState = 'loading' | 'paused' | 'playing' | 'failed' | 'crashed' | 'invalid';
 
@@ -72,6 +74,16 @@ export class App {
   /** Minimum milliseconds between drawn frames (?fps=N; 0 = every animation frame). */
   private readonly minFrameMs: number;
   private lastDraw = -Infinity;
+  /**
+   * Frames are drawn while playing, and otherwise only until this time (performance.now() ms):
+   * a paused page redrew the same picture at full rate (1.7 CPU cores under SwiftShader, 0.5 at
+   * 8 fps) though nothing in it moves. User input, a resize, a worker message or a camera change
+   * wakes it for IDLE_AFTER_MS (covers OrbitControls' own follow-up and the plots' settling).
+   */
+  private awakeUntil = Infinity;
+  private drawnState: RunState | null = null;
+  /** A frame callback (or the timer before one) is scheduled. */
+  private framePending = false;
   private readonly scene: SeakeepScene;
   private readonly plots: Plots;
   private readonly panel: Panel;
@@ -132,7 +144,12 @@ export class App {
     this.panel.setValues((p) => getPath(this.panelScenario, p));
     el('banner-restart').addEventListener('click', () => this.restart());
     el('banner-close').addEventListener('click', () => this.hud.hideBanner());
-    const refit = () => { this.scene.resize(); this.plots.resize(); };
+    const wake = () => { this.wake(); };
+    for (const type of ['pointerdown', 'pointermove', 'pointerup', 'wheel', 'keydown', 'keyup', 'input', 'change', 'click', 'touchstart', 'touchmove', 'focusin']) {
+      window.addEventListener(type, wake, { capture: true, passive: true });
+    }
+    this.scene.controls.addEventListener('change', wake);
+    const refit = () => { this.wake(); this.scene.resize(); this.plots.resize(); };
     window.addEventListener('resize', refit);
     installLayout(this.panel.gui.domElement, refit);
     window.addEventListener('keydown', (e) => {
@@ -141,7 +158,7 @@ export class App {
     this.exposeDebug();
     this.link.start();
     this.load(this.panelScenario);
-    requestAnimationFrame(this.frame);
+    this.requestFrame();
   }
 
   // ---------------------------------------------------------------------------------------------
@@ -315,7 +332,7 @@ export class App {
 
   private load(scenario: Record<string, unknown>): void {
     this.epoch++;
-    this.state = 'loading';
+    this.state = 'loading'; this.wake();
     this.failure = null;
     this.lagging = false;
     this.displayT = 0;
@@ -324,7 +341,14 @@ export class App {
     this.post({ type: 'load', epoch: this.epoch, scenario });
   }
 
+  /** Draws frames for the next IDLE_AFTER_MS even while not playing (see awakeUntil). */
+  private wake(): void {
+    this.awakeUntil = performance.now() + IDLE_AFTER_MS;
+    this.requestFrame();
+  }
+
   private onMessage(msg: FromWorker): void {
+    this.wake();
     switch (msg.type) {
       case 'loaded': {
         if (msg.epoch !== this.epoch) return;
@@ -471,6 +495,7 @@ export class App {
     this.wantPlay = true;
     if (this.state !== 'paused' && this.state !== 'playing') return; // plays once loaded
     this.state = 'playing';
+    this.wake();
     this.clock.anchor(this.displayT, performance.now());
     this.post({ type: 'play', epoch: this.epoch, from: this.displayT, speed: this.clock.speed });
   }
@@ -479,7 +504,7 @@ export class App {
     this.wantPlay = false;
     if (this.state !== 'playing') return;
     this.displayT = this.currentTime(performance.now());
-    this.state = 'paused';
+    this.state = 'paused'; this.wake();
     this.post({ type: 'pause', epoch: this.epoch });
   }
 
@@ -504,7 +529,7 @@ export class App {
 
   private crash(message: string): void {
     this.displayT = this.currentTime(performance.now());
-    this.state = 'crashed';
+    this.state = 'crashed'; this.wake();
     this.failure = message;
     this.link.terminate();
     this.hud.banner(`${message}. The recorded rows are kept. Restart starts a fresh worker.`, true, true);
@@ -531,7 +556,7 @@ export class App {
   // Frame
 
   private readonly frame = (): void => {
-    requestAnimationFrame(this.frame);
+    this.framePending = false;
     const start = performance.now();
     // A drawn frame's time runs from its start to the next frame callback (render and compositing included).
     if (this.drawnAt !== null) {
@@ -539,13 +564,32 @@ export class App {
       if (level !== null) this.applyQuality();
       this.drawnAt = null;
     }
-    if (start - this.lastDraw < this.minFrameMs - 2) return;
+    if (this.state !== this.drawnState) { this.drawnState = this.state; this.awakeUntil = start + IDLE_AFTER_MS; }
+    // Idle: no callbacks at all until wake() (an empty animation frame still costs the page a frame).
+    if (this.state !== 'playing' && start > this.awakeUntil) {
+      this.hud.idle();
+      this.fps = NaN; this.fpsFrames = 0; this.fpsClock = start;
+      return;
+    }
+    const wait = this.lastDraw + this.minFrameMs - 2 - start;
+    if (wait > 0) {
+      // Under a frame cap (?fps=N), sleep to just before the next frame is due rather than take every vsync.
+      if (wait > 20) { this.framePending = true; setTimeout(() => { requestAnimationFrame(this.frame); }, wait - 12); } else this.requestFrame();
+      return;
+    }
     this.lastDraw = start;
     this.drawnAt = start;
     this.countFps(start);
     this.drawFrame(start);
     if (this.perf) performance.measure('sk-frame', { start, end: performance.now() });
+    this.requestFrame();
   };
+
+  private requestFrame(): void {
+    if (this.framePending) return;
+    this.framePending = true;
+    requestAnimationFrame(this.frame);
+  }
 
   private drawFrame(now: number): void {
     const rows = this.rows;

@@ -70,6 +70,12 @@ export class Hud {
     el('sim-fps').title = `render quality ${mode}${mode === 'auto' ? ` (now ${level})` : ''}`;
   }
 
+  /** Not playing and nothing changed: the page draws no frames (until input, a resize or a message). */
+  idle(): void {
+    el('sim-fps').textContent = 'idle';
+    el('sim-fps').title = 'not playing and nothing changed: no frames are drawn';
+  }
+
   /** The visible notice once the record cap starts dropping the oldest rows. */
   rowsNotice(dropped: number, capacity: number, firstTime: number): void {
     const box = el('rows-notice');

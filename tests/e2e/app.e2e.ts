@@ -247,8 +247,8 @@ describe.concurrent('Seakeep in the browser', () => {
     await setSpeed(page, 20);
     await act(page, 'play');
     await waitT(page, 40);
-    // Slower, so that the pause lands within the plots' 60 s window after the change.
-    await setSpeed(page, 5);
+    // Slower, so that the pause lands within the plots' 60 s window after the change (17 s of it to spare).
+    await setSpeed(page, 10);
     const epoch = (await state(page)).epoch;
     await type(page, 'sea.regular.amplitude_m', '1');
     await waitEvents(page, 1);
@@ -272,7 +272,7 @@ describe.concurrent('Seakeep in the browser', () => {
     await setSpeed(page, 20);
     await act(page, 'play');
     await waitT(page, 30);
-    await setSpeed(page, 5);
+    await setSpeed(page, 10);
     const epoch = (await state(page)).epoch;
     await type(page, 'sea.direction_deg', '90');
     await waitEvents(page, 1);
@@ -365,32 +365,5 @@ describe.concurrent('Seakeep in the browser', () => {
     console.log(`e2e (d): events at ${events.map((e) => e.t_s).join(', ')} s; ${rows} lines, ${recorded.length} bytes; identical: ${recorded === cli}`);
     expect(recorded.length).toBeGreaterThan(1000);
     expect(recorded).toBe(cli);
-  });
-
-  it('(measure) frame time of a live sea change on the main thread (jonswap, 200 components, Hs 2 -> 3 m)', async () => {
-    // Frames capped at 8 per second like the other tests: sk-frame is each frame's own main-thread
-    // time, which the cap does not change (uncapped, this test alone drew for 10 s at full rate).
-    const { page } = await open(presetScenario('jonswap'), 'autoplay=0&fps=8&perf=1');
-    await act(page, 'play');
-    await waitT(page, 4);
-    await type(page, 'sea.irregular.hs_m', '3');
-    await waitEvents(page, 1);
-    const te = (await liveEvents(page))[0].t_s;
-    await waitT(page, te + 6);
-    await act(page, 'pause');
-    const m = await page.evaluate(() => ({
-      change: performance.getEntriesByName('sk-live-change').map((e) => e.duration),
-      frames: performance.getEntriesByName('sk-frame').map((e) => ({ at: e.startTime, d: e.duration })),
-      drawn: (window as any).__seakeep.drawn() as { t: number; at: number }[],
-    }));
-    await page.close();
-    expect(m.change.length).toBe(1);
-    // Frames before the change time and during the blend (by the simulated time they drew).
-    const split = (lo: number, hi: number) => {
-      const ats = m.drawn.filter((x) => x.t >= lo && x.t < hi).map((x) => x.at);
-      const d = m.frames.filter((f) => ats.some((a) => Math.abs(a - f.at) < 0.5)).map((f) => f.d).sort((a, b) => a - b);
-      return d.length ? `median ${d[Math.floor(d.length / 2)].toFixed(1)} ms, max ${d[d.length - 1].toFixed(1)} ms (${d.length} frames)` : 'no frames';
-    };
-    console.log(`e2e (measure): main thread: the 'changed' message (hull, sea layers 2 x 200 components, lines) ${m.change[0].toFixed(1)} ms; frames before the change ${split(0, te)}; during the blend ${split(te, te + 10)} (SwiftShader, loaded machine)`);
   });
 });

@@ -4,8 +4,8 @@
  * built site (sub-path, strict CSP header) and the single-file page opened from file://. Each:
  * no console errors, a non-blank canvas, the key elements (status box, Settings toggle, each plot)
  * inside the viewport, not overlapping, at a readable size, and every motion plot with at least
- * three numeric y tick labels while a regular wave plays. Plus the drawer, the About box, the
- * record-cap notice and the frame rate under SwiftShader (printed, not asserted).
+ * three numeric y tick labels while a regular wave plays. Plus the drawer, the About box and the
+ * record-cap notice (the frame rate under SwiftShader is measured by `npm run bench:page`).
  */
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
@@ -215,6 +215,47 @@ describe.concurrent('layout, plots and quality at desktop and phone size', () =>
     }, 150000);
   }
 
+  it('a paused page stops drawing; a camera drag, a resize and play draw again', async () => {
+    const b = await launch({ width: 1100, height: 720 });
+    try {
+      const { page, errors } = await open(b, site.url, WAVE);
+      const frames = async () => (await state(page)).frames as number;
+      const shot = async () => decodePng(await page.locator('#viewport canvas').screenshot());
+      await page.waitForFunction(() => (window as any).__seakeep.state().t > 1, null, { timeout: 30000, polling: 100 });
+      await click(page, '[data-action="pause"] button');
+      await page.waitForTimeout(1600); // it draws for a second after the last change
+      const idle = await frames();
+      await page.waitForTimeout(1200);
+      expect(await frames(), 'no frames while paused and untouched').toBe(idle);
+      expect(await page.locator('#sim-fps').textContent()).toBe('idle');
+      // Orbit the camera: the view turns, drawn although paused.
+      const before = await shot();
+      await page.mouse.move(550, 300);
+      await page.mouse.down();
+      await page.mouse.move(700, 330, { steps: 6 });
+      await page.mouse.up();
+      await page.waitForTimeout(500);
+      const dragged = await frames();
+      expect(dragged).toBeGreaterThan(idle);
+      const after = await shot();
+      let changed = 0;
+      for (let i = 0; i < before.data.length; i += 4 * 16) if (Math.abs(before.data[i] - after.data[i]) + Math.abs(before.data[i + 2] - after.data[i + 2]) > 24) changed++;
+      expect(changed, 'pixels changed by the drag (1 in 16 sampled)').toBeGreaterThan(200);
+      await page.waitForTimeout(1600);
+      const settled = await frames();
+      await page.setViewportSize({ width: 900, height: 640 });
+      await page.waitForTimeout(500);
+      expect(await frames()).toBeGreaterThan(settled);
+      await click(page, '[data-action="play"] button');
+      await page.waitForTimeout(1500);
+      const playing = await frames();
+      await page.waitForTimeout(1500);
+      expect(await frames()).toBeGreaterThan(playing + 3);
+      expect(errors).toEqual([]);
+      await page.close();
+    } finally { await b.close(); }
+  }, 60000);
+
   it('a record cap shows a visible notice once old rows are dropped', async () => {
     const b = await launch({ width: 1280, height: 800 });
     try {
@@ -234,20 +275,4 @@ describe.concurrent('layout, plots and quality at desktop and phone size', () =>
       await page.close();
     } finally { await b.close(); }
   }, 120000);
-
-  it('frame rate at 1280x800 under SwiftShader with adaptive quality (reported, not asserted)', async () => {
-    const b = await launch({ width: 1280, height: 800 });
-    try {
-      const { page, errors } = await open(b, site.url, WAVE, '');
-      await page.waitForTimeout(6000); // let the controller settle
-      const f0 = (await state(page)).frames, t0 = Date.now();
-      await page.waitForTimeout(5000);
-      const s = await state(page);
-      const fps = ((s.frames - f0) * 1000) / (Date.now() - t0);
-      console.log(`frame rate 1280x800 (SwiftShader, regular wave, auto quality): ${fps.toFixed(1)} fps; quality ${JSON.stringify(s.quality)}`);
-      expect(s.quality.mode).toBe('auto');
-      expect(errors).toEqual([]);
-      await page.close();
-    } finally { await b.close(); }
-  }, 60000);
 });
