@@ -55,7 +55,7 @@ describe('analysis view', () => {
     const T0 = Date.now();
     const mark = (what: string) => console.log(`${what}: ${((Date.now() - T0) / 1000).toFixed(1)} s`);
     const { page, errors } = await watchedPage(fixture.browser.context);
-    await page.goto(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash(presetScenario('free-roll'))}`);
+    await page.goto(`${fixture.server.url}?autoplay=0&fps=4${scenarioHash(presetScenario('free-roll'))}`);
     await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused', null, { timeout: 20000 });
     // Open the Analysis folder (lil-gui).
     await page.evaluate(() => (document.querySelector('[data-folder="analysis"] > .lil-title') as HTMLElement).click());
@@ -153,7 +153,7 @@ describe('analysis view', () => {
     let page = watched.page;
     const errors = watched.errors;
     // The default scenario (hydrodynamics.model = "bem", draft 3 m), given explicitly: the first test's is stored.
-    await page.goto(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash({})}`);
+    await page.goto(`${fixture.server.url}?autoplay=0&fps=4${scenarioHash({})}`);
     await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused', null, { timeout: 20000 });
     expect(await page.evaluate(() => (window as any).__seakeep.scenario().hydrodynamics.model)).toBe('bem');
     await page.evaluate(() => (document.querySelector('[data-folder="analysis"] > .lil-title') as HTMLElement).click());
@@ -191,7 +191,7 @@ describe('analysis view', () => {
     // The closed-form model has no database: the reason is shown, no chart (a new page: a hash change alone does not reload).
     const second = await watchedPage(fixture.browser.context);
     page = second.page;
-    await page.goto(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash({ hydrodynamics: { model: 'closed-form' } })}`);
+    await page.goto(`${fixture.server.url}?autoplay=0&fps=4${scenarioHash({ hydrodynamics: { model: 'closed-form' } })}`);
     await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused', null, { timeout: 20000 });
     await page.evaluate(() => (document.querySelector('[data-folder="analysis"] > .lil-title') as HTMLElement).click());
     await act(page, 'plot-hydro');

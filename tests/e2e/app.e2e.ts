@@ -29,7 +29,7 @@ function calm(extra: Record<string, unknown> = {}): Record<string, unknown> {
 
 interface Opened { page: Page; errors: string[] }
 
-async function open(scenario: unknown, query = 'autoplay=0&fps=8'): Promise<Opened> {
+async function open(scenario: unknown, query = 'autoplay=0&fps=4'): Promise<Opened> {
   const page = await fixture.browser.context.newPage();
   const errors: string[] = [];
   await page.addInitScript(() => {

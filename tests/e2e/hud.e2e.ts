@@ -16,7 +16,7 @@ const hud = (page: Page) => page.evaluate(() => document.getElementById('particu
 
 async function open(scenario: unknown): Promise<Page> {
   const page = await fixture.browser.context.newPage();
-  await page.goto(`${fixture.server.url}?fps=8${scenarioHash(scenario)}`);
+  await page.goto(`${fixture.server.url}?fps=4${scenarioHash(scenario)}`);
   await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'playing', null, { timeout: 30000 });
   return page;
 }

@@ -29,7 +29,7 @@ describe('hydrodynamic database upload', () => {
   it('uploads a Capytaine file: summary shown, run restarted with it, bad file refused, A and B plotted against the fit', async () => {
     // Page errors and CSP violations (this test has never checked the console).
     const { page, errors } = await watchedPage(fixture.browser.context, { console: false });
-    await page.goto(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash(presetScenario('free-heave'))}`);
+    await page.goto(`${fixture.server.url}?autoplay=0&fps=4${scenarioHash(presetScenario('free-heave'))}`);
     await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused', null, { timeout: 20000 });
 
     await upload(page, [ref('barge_T3.nc')]);

@@ -33,22 +33,22 @@ async function fresh(url: string, storage?: string): Promise<Page> {
 
 describe('limits in the page', () => {
   it('a link over the payload limit is refused with the limit named; the page runs the defaults', async () => {
-    const page = await fresh(`${fixture.server.url}?autoplay=0&fps=8#scenario=${'A'.repeat(MAX_URL_PAYLOAD_CHARS + 10)}`);
+    const page = await fresh(`${fixture.server.url}?autoplay=0&fps=4#scenario=${'A'.repeat(MAX_URL_PAYLOAD_CHARS + 10)}`);
     expect(await bannerText(page)).toMatch(/Could not read the link: a scenario link is 100 kB, beyond the 100 kB limit/);
     await page.close();
   });
 
   it('a truncated stored scenario is noticed, not ignored; a link with 65 lines is refused naming mooring.lines', async () => {
-    const page = await fresh(`${fixture.server.url}?autoplay=0&fps=8`, '{"vessel":{"fulln');
+    const page = await fresh(`${fixture.server.url}?autoplay=0&fps=4`, '{"vessel":{"fulln');
     expect(await bannerText(page)).toMatch(/Could not read the saved scenario: a stored scenario is not valid JSON/);
     await page.close();
-    const p2 = await fresh(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash(mooredWith(spreadLines(65)))}`);
+    const p2 = await fresh(`${fixture.server.url}?autoplay=0&fps=4${scenarioHash(mooredWith(spreadLines(65)))}`);
     expect(await bannerText(p2)).toMatch(/Could not read the link: .*mooring\.lines has more than 64 entries/);
     await p2.close();
   });
 
   it('the failure banner is cleared by a preset change (one banner, not repeating its text)', async () => {
-    const page = await fresh(`${fixture.server.url}?autoplay=0&fps=8${scenarioHash({ sea: { type: 'none' }, initial: { roll_deg: 10 }, solver: { max_steps: 100, max_step_s: 0.01 } })}`);
+    const page = await fresh(`${fixture.server.url}?autoplay=0&fps=4${scenarioHash({ sea: { type: 'none' }, initial: { roll_deg: 10 }, solver: { max_steps: 100, max_step_s: 0.01 } })}`);
     await act(page, 'play');
     await waitState(page, 'failed');
     const text = (await bannerText(page))!;
@@ -64,7 +64,7 @@ describe('limits in the page', () => {
     writeFileSync(bad, JSON.stringify({ vessel: { fullness: 5 }, sea: { type: 'regular', regular: { amplitude_m: -1 } } }));
     for (const viewport of [{ width: 1280, height: 800 }, { width: 390, height: 844 }]) {
       const page = await isolatedPage(fixture.browser.browser, { viewport });
-      await page.goto(`${fixture.server.url}?autoplay=0&fps=8`);
+      await page.goto(`${fixture.server.url}?autoplay=0&fps=4`);
       await waitState(page, 'paused');
       const [chooser] = await Promise.all([page.waitForEvent('filechooser'), act(page, 'upload-scenario')]);
       await chooser.setFiles(bad);
@@ -108,7 +108,7 @@ describe('limits in the page', () => {
     const heavy = mooredWith(spreadLines(40), { solver: { max_step_s: 1e-4 }, simulation: { output_interval_s: 60 } });
     const light = { sea: { type: 'none' }, initial: { roll_deg: 5 } };
     // fps=1 leaves the main thread mostly free, so the figure is the worker's and the message's
-    // (with fps=8 SwiftShader frames hold the main thread for about 1 s, heavy or calm alike).
+    // (with fps=4 SwiftShader frames hold the main thread for about 1 s, heavy or calm alike).
     for (const query of ['fps=1']) {
       const h = await stopLatencies(heavy, query), l = await stopLatencies(light, query);
       console.log(`[limits] ${query}: Stop answered in ${h.map((t) => t.toFixed(0)).join(', ')} ms (heavy) vs ${l.map((t) => t.toFixed(0)).join(', ')} ms (calm free barge)`);

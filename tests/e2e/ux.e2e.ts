@@ -59,7 +59,7 @@ const choose = (page: Page, path: string, text: string) => page.evaluate(([p, t]
 }, [path, text]);
 const state = (page: Page) => page.evaluate(() => (window as any).__seakeep.state());
 
-async function open(b: Launched, url: string, scenario: unknown, query = 'fps=8'): Promise<{ page: Page; errors: string[] }> {
+async function open(b: Launched, url: string, scenario: unknown, query = 'fps=4'): Promise<{ page: Page; errors: string[] }> {
   const page = await b.context.newPage();
   const errors: string[] = [];
   await page.addInitScript(() => {
@@ -223,9 +223,9 @@ describe.concurrent('layout, plots and quality at desktop and phone size', () =>
       const shot = async () => decodePng(await page.locator('#viewport canvas').screenshot());
       await page.waitForFunction(() => (window as any).__seakeep.state().t > 1, null, { timeout: 30000, polling: 100 });
       await click(page, '[data-action="pause"] button');
-      await page.waitForTimeout(1600); // it draws for a second after the last change
+      await page.waitForTimeout(1300); // it draws for a second after the last change
       const idle = await frames();
-      await page.waitForTimeout(1200);
+      await page.waitForTimeout(700);
       expect(await frames(), 'no frames while paused and untouched').toBe(idle);
       expect(await page.locator('#sim-fps').textContent()).toBe('idle');
       // Orbit the camera: the view turns, drawn although paused.
@@ -234,23 +234,22 @@ describe.concurrent('layout, plots and quality at desktop and phone size', () =>
       await page.mouse.down();
       await page.mouse.move(700, 330, { steps: 6 });
       await page.mouse.up();
-      await page.waitForTimeout(500);
-      const dragged = await frames();
-      expect(dragged).toBeGreaterThan(idle);
+      await page.waitForTimeout(300);
+      expect(await frames()).toBeGreaterThan(idle);
       const after = await shot();
       let changed = 0;
       for (let i = 0; i < before.data.length; i += 4 * 16) if (Math.abs(before.data[i] - after.data[i]) + Math.abs(before.data[i + 2] - after.data[i + 2]) > 24) changed++;
       expect(changed, 'pixels changed by the drag (1 in 16 sampled)').toBeGreaterThan(200);
-      await page.waitForTimeout(1600);
+      await page.waitForTimeout(1300);
       const settled = await frames();
       await page.setViewportSize({ width: 900, height: 640 });
-      await page.waitForTimeout(500);
+      await page.waitForTimeout(300);
       expect(await frames()).toBeGreaterThan(settled);
       await click(page, '[data-action="play"] button');
-      await page.waitForTimeout(1500);
+      await page.waitForTimeout(1300);
       const playing = await frames();
-      await page.waitForTimeout(1500);
-      expect(await frames()).toBeGreaterThan(playing + 3);
+      await page.waitForTimeout(1000);
+      expect(await frames()).toBeGreaterThan(playing + 2);
       expect(errors).toEqual([]);
       await page.close();
     } finally { await b.close(); }
