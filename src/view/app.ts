@@ -81,7 +81,6 @@ export class App {
    * wakes it for IDLE_AFTER_MS (covers OrbitControls' own follow-up and the plots' settling).
    */
   private awakeUntil = Infinity;
-  private drawnState: RunState | null = null;
   /** A frame callback (or the timer before one) is scheduled. */
   private framePending = false;
   private readonly scene: SeakeepScene;
@@ -332,13 +331,19 @@ export class App {
 
   private load(scenario: Record<string, unknown>): void {
     this.epoch++;
-    this.state = 'loading'; this.wake();
+    this.setState('loading');
     this.failure = null;
     this.lagging = false;
     this.displayT = 0;
     // A new scenario clears the banner of the last run's failure (not a refusal of an input).
     this.hud.clearRunBanner();
     this.post({ type: 'load', epoch: this.epoch, scenario });
+  }
+
+  /** Every change of the run state goes through here: the picture may change with it. */
+  private setState(state: RunState): void {
+    this.state = state;
+    this.wake();
   }
 
   /** Draws frames for the next IDLE_AFTER_MS even while not playing (see awakeUntil). */
@@ -353,13 +358,13 @@ export class App {
       case 'loaded': {
         if (msg.epoch !== this.epoch) return;
         this.setRun(msg.info);
-        this.state = 'paused';
+        this.setState('paused');
         if (this.wantPlay) this.play();
         return;
       }
       case 'invalid':
         if (msg.epoch !== this.epoch) return;
-        this.state = 'invalid';
+        this.setState('invalid');
         this.hud.banner(`The scenario cannot run: ${issueText(msg.issues)}`, false, true);
         for (const i of msg.issues) this.panel.showError(i.path, i.message);
         return;
@@ -383,7 +388,7 @@ export class App {
       case 'failed':
         if (msg.epoch !== this.epoch) return;
         this.displayT = this.currentTime(performance.now());
-        this.state = 'failed';
+        this.setState('failed');
         this.failure = msg.message;
         // The core's message already says where it stopped ('integration stopped at t = ...').
         this.hud.banner(`${/^integration stopped/i.test(msg.message) ? capitalise(msg.message) : `Integration stopped at t = ${msg.t.toFixed(3)} s: ${msg.message}`}. The rows up to it are kept (plots, Export recorded CSV).`, true, true);
@@ -494,8 +499,7 @@ export class App {
     if (this.state === 'failed' || this.state === 'crashed' || this.state === 'invalid') return;
     this.wantPlay = true;
     if (this.state !== 'paused' && this.state !== 'playing') return; // plays once loaded
-    this.state = 'playing';
-    this.wake();
+    this.setState('playing');
     this.clock.anchor(this.displayT, performance.now());
     this.post({ type: 'play', epoch: this.epoch, from: this.displayT, speed: this.clock.speed });
   }
@@ -504,7 +508,7 @@ export class App {
     this.wantPlay = false;
     if (this.state !== 'playing') return;
     this.displayT = this.currentTime(performance.now());
-    this.state = 'paused'; this.wake();
+    this.setState('paused');
     this.post({ type: 'pause', epoch: this.epoch });
   }
 
@@ -529,7 +533,7 @@ export class App {
 
   private crash(message: string): void {
     this.displayT = this.currentTime(performance.now());
-    this.state = 'crashed'; this.wake();
+    this.setState('crashed');
     this.failure = message;
     this.link.terminate();
     this.hud.banner(`${message}. The recorded rows are kept. Restart starts a fresh worker.`, true, true);
@@ -564,7 +568,6 @@ export class App {
       if (level !== null) this.applyQuality();
       this.drawnAt = null;
     }
-    if (this.state !== this.drawnState) { this.drawnState = this.state; this.awakeUntil = start + IDLE_AFTER_MS; }
     // Idle: no callbacks at all until wake() (an empty animation frame still costs the page a frame).
     if (this.state !== 'playing' && start > this.awakeUntil) {
       this.hud.idle();
@@ -574,7 +577,7 @@ export class App {
     const wait = this.lastDraw + this.minFrameMs - 2 - start;
     if (wait > 0) {
       // Under a frame cap (?fps=N), sleep to just before the next frame is due rather than take every vsync.
-      if (wait > 20) { this.framePending = true; setTimeout(() => { requestAnimationFrame(this.frame); }, wait - 12); } else this.requestFrame();
+      if (wait > 20) { this.framePending = true; setTimeout(this.frameAfterSleep, wait - 12); } else this.requestFrame();
       return;
     }
     this.lastDraw = start;
@@ -584,6 +587,8 @@ export class App {
     if (this.perf) performance.measure('sk-frame', { start, end: performance.now() });
     this.requestFrame();
   };
+
+  private readonly frameAfterSleep = (): void => { requestAnimationFrame(this.frame); };
 
   private requestFrame(): void {
     if (this.framePending) return;
