@@ -247,8 +247,8 @@ describe.concurrent('Seakeep in the browser', () => {
     await setSpeed(page, 20);
     await act(page, 'play');
     await waitT(page, 40);
-    // Slower, so that the pause lands within the plots' 60 s window after the change (17 s of it to spare).
-    await setSpeed(page, 10);
+    // Slower, so that the pause lands within the plots' 60 s window after the change.
+    await setSpeed(page, 5);
     const epoch = (await state(page)).epoch;
     await type(page, 'sea.regular.amplitude_m', '1');
     await waitEvents(page, 1);
@@ -272,7 +272,7 @@ describe.concurrent('Seakeep in the browser', () => {
     await setSpeed(page, 20);
     await act(page, 'play');
     await waitT(page, 30);
-    await setSpeed(page, 10);
+    await setSpeed(page, 5);
     const epoch = (await state(page)).epoch;
     await type(page, 'sea.direction_deg', '90');
     await waitEvents(page, 1);

@@ -222,33 +222,33 @@ describe.concurrent('layout, plots and quality at desktop and phone size', () =>
       const frames = async () => (await state(page)).frames as number;
       const shot = async () => decodePng(await page.locator('#viewport canvas').screenshot());
       await page.waitForFunction(() => (window as any).__seakeep.state().t > 1, null, { timeout: 30000, polling: 100 });
+      const idleNow = () => page.waitForFunction(() => document.getElementById('sim-fps')?.textContent === 'idle', null, { timeout: 20000, polling: 100 });
+      const moreFrames = (than: number) => page.waitForFunction((n) => (window as any).__seakeep.state().frames > n, than, { timeout: 20000, polling: 50 });
       await click(page, '[data-action="pause"] button');
-      await page.waitForTimeout(1300); // it draws for a second after the last change
+      // It draws for a second after the last change (the pause, the worker's last messages), then idles.
+      await idleNow();
       const idle = await frames();
       await page.waitForTimeout(700);
       expect(await frames(), 'no frames while paused and untouched').toBe(idle);
-      expect(await page.locator('#sim-fps').textContent()).toBe('idle');
       // Orbit the camera: the view turns, drawn although paused.
       const before = await shot();
       await page.mouse.move(550, 300);
       await page.mouse.down();
       await page.mouse.move(700, 330, { steps: 6 });
       await page.mouse.up();
+      await moreFrames(idle);
       await page.waitForTimeout(300);
-      expect(await frames()).toBeGreaterThan(idle);
       const after = await shot();
       let changed = 0;
       for (let i = 0; i < before.data.length; i += 4 * 16) if (Math.abs(before.data[i] - after.data[i]) + Math.abs(before.data[i + 2] - after.data[i + 2]) > 24) changed++;
       expect(changed, 'pixels changed by the drag (1 in 16 sampled)').toBeGreaterThan(200);
-      await page.waitForTimeout(1300);
-      const settled = await frames();
+      await idleNow();
       await page.setViewportSize({ width: 900, height: 640 });
-      await page.waitForTimeout(300);
-      expect(await frames()).toBeGreaterThan(settled);
+      await moreFrames(await frames());
       await click(page, '[data-action="play"] button');
-      await page.waitForTimeout(1300);
+      await page.waitForFunction(() => /fps$/.test(document.getElementById('sim-fps')?.textContent ?? ''), null, { timeout: 20000, polling: 100 });
       const playing = await frames();
-      await page.waitForTimeout(1000);
+      await page.waitForTimeout(1500);
       expect(await frames()).toBeGreaterThan(playing + 2);
       expect(errors).toEqual([]);
       await page.close();
