@@ -6,12 +6,33 @@
  * random slicings (tests/robustness/slicings.ts).
  */
 import fc from 'fast-check';
+import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { describe, expect, it } from 'vitest';
 import {
   PARTING, SLICING_CASES, SLICING_DURATION as DURATION, checkSlicing, rowsOf, simulationOf, slicingArb, slicingCaseArb,
 } from './slicings.ts';
 
+/**
+ * A free barge yawing in an oblique sea, both models: the wave-load models keep heading-dependent
+ * coefficients that the right-hand side and the rows both refresh when the yaw moves, so this is
+ * where a row could change what the next step sees.
+ */
+const YAWING = (['bem', 'closed-form'] as const).map((model) => ({
+  name: `free-vessel yawing in an oblique sea, ${model}`,
+  scenario: { ...presetScenario('free-vessel'), hydrodynamics: { model }, sea: { type: 'regular', regular: { amplitude_m: 1, period_s: 7 }, direction_deg: 135, ramp_s: 2 } },
+}));
+
 describe('determinism across slicings (every preset)', () => {
+  it('the yawing cases do yaw (their heading coefficients are refreshed along the run)', () => {
+    for (const c of YAWING) {
+      const sim = simulationOf(c.scenario);
+      sim.advance(DURATION, () => {});
+      const x = new Float64Array(sim.model.stateSize);
+      sim.integrator.interpolate(x, sim.integrator.t);
+      expect(Math.abs(x[11]), c.name).toBeGreaterThan(1e-4);
+    }
+  });
+
   for (const c of SLICING_CASES) {
     it(`${c.name}: random slicings give bit-identical rows to one advance`, () => {
       const whole = rowsOf(simulationOf(c.scenario), [DURATION]);
@@ -43,7 +64,7 @@ describe('determinism across slicings (every preset)', () => {
   });
 
   it('sampling never changes the trajectory: rows every 0.01 s and every 0.5 s agree bit for bit at common times', () => {
-    for (const c of SLICING_CASES) {
+    for (const c of [...SLICING_CASES, ...YAWING]) {
       const at = (interval: number) => {
         const s = c.scenario as Record<string, Record<string, unknown>>;
         return rowsOf(simulationOf({ ...s, simulation: { ...s.simulation, output_interval_s: interval } }), [DURATION]);

@@ -236,6 +236,10 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
   private readonly cc: Float64Array;
   private readonly ss: Float64Array;
   private cachedHeading = NaN;
+  /** The output rows' copy of the heading coefficients and their heading (see sampleChannelsAt). */
+  private rowCachedHeading = NaN;
+  private readonly rowCc: Float64Array;
+  private readonly rowSs: Float64Array;
   /** Per component: the phase theta_i of the last evaluation, and its sine and cosine. */
   private readonly theta: Float64Array;
   private readonly sinTheta: Float64Array;
@@ -264,15 +268,17 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
     }
     this.cc = new Float64Array(6 * n);
     this.ss = new Float64Array(6 * n);
+    this.rowCc = new Float64Array(6 * n);
+    this.rowSs = new Float64Array(6 * n);
     this.theta = new Float64Array(n);
     this.sinTheta = new Float64Array(n);
     this.cosTheta = new Float64Array(n);
     this.rowPhases = new RowPhases(sea);
   }
 
-  private updateHeading(psi: number): void {
+  private updateHeading(psi: number, cc: Float64Array, ss: Float64Array): void {
     const sea = this.sea, nHf = this.nHf, grid = this.table.beta;
-    const tr = this.tabRe, ti = this.tabIm, cc = this.cc, ss = this.ss;
+    const tr = this.tabRe, ti = this.tabIm;
     for (let i = 0; i < sea.n; i++) {
       const lo = periodicBracket(grid, sea.direction[i] - psi, this.wb);
       const hi = lo + 1 < nHf ? lo + 1 : 0;
@@ -286,7 +292,6 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
         ss[o + d] = -a * xi;
       }
     }
-    this.cachedHeading = psi;
   }
 
   /** The six loads in the seakeeping frame (before the attitude rotation) at (t, x). */
@@ -298,7 +303,7 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
     if (this.rampValue[0] === 0 || sea.n === 0) return false;
     const px = x[this.positionIndex], py = x[this.positionIndex + 1];
     const psi = x[11];
-    if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
+    if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) { this.updateHeading(psi, this.cc, this.ss); this.cachedHeading = psi; }
     sea.phasesInto(this.theta, t, px, py);
     const n = sea.n, r = this.rampValue[0];
     sincosArray(this.theta, n, this.sinTheta, this.cosTheta);
@@ -349,7 +354,10 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
     // The heading's coefficients first (where the loads are not 0, as the right-hand side does).
     this.sea.rampInto(e, 0, time);
     const psi = x[11];
-    if (e[0] !== 0 && this.sea.n > 0 && !(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
+    // The right-hand side's coefficients where they hold for this heading, else the rows' own:
+    // a row never refreshes what the next step sees (sampling must not change the trajectory).
+    const own = e[0] !== 0 && this.sea.n > 0 && !(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE);
+    if (own && !(Math.abs(psi - this.rowCachedHeading) <= HEADING_TOLERANCE)) { this.updateHeading(psi, this.rowCc, this.rowSs); this.rowCachedHeading = psi; }
     if (!this.sea.rowForm(e, 0, time) || this.sea.n === 0) {
       out[offset] = 0;
       for (let j = 0; j < 6; j++) out[offset + 1 + j] = 0;
@@ -361,7 +369,7 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
     const b = 2 * n * sea.rowState[1], d = sea.rowState[0];
     rp.prepare(x, this.positionIndex);
     const pc = rp.anchorCos, ps = rp.anchorSin, dx = rp.offset[0], dy = rp.offset[1];
-    const cc = this.cc, ss = this.ss;
+    const cc = own ? this.rowCc : this.cc, ss = own ? this.rowSs : this.ss;
     let z = 0, X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
     for (let i = 0; i < n; i++) {
       // the time phasor e^{i (omega t + phi)} = tr + i ti, as in Sea.originElevationInto

@@ -190,6 +190,10 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
   private readonly coefCos: Float64Array;
   private readonly coefSin: Float64Array;
   private cachedHeading = NaN;
+  /** The output rows' copy of the heading coefficients and their heading (see sampleChannelsAt). */
+  private rowCachedHeading = NaN;
+  private readonly rowCoefCos: Float64Array;
+  private readonly rowCoefSin: Float64Array;
   private readonly clock = new Float64Array(1);
   /** Per component: the phase theta_i of the last evaluation, and its sine and cosine. */
   private readonly theta: Float64Array;
@@ -223,6 +227,8 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     this.zint = new Float64Array(n);
     this.coefCos = new Float64Array(6 * n);
     this.coefSin = new Float64Array(6 * n);
+    this.rowCoefCos = new Float64Array(6 * n);
+    this.rowCoefSin = new Float64Array(6 * n);
     this.theta = new Float64Array(n);
     this.sinTheta = new Float64Array(n);
     this.cosTheta = new Float64Array(n);
@@ -251,7 +257,7 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
    * load_j = sum_i (c_j,i cos(theta_i) + s_j,i sin(theta_i)). They change only with the heading
    * (and, with forward speed, the encounter frequency, which also depends on the heading only).
    */
-  private updateHeading(psi: number): void {
+  private updateHeading(psi: number, c: Float64Array, sn: Float64Array): void {
     const sea = this.sea;
     const cv = cos(psi);
     const sv = sin(psi);
@@ -262,7 +268,6 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     const fk = this.includeFkHorizontal;
     const U = this.speed;
     const amp = sea.amplitude, om = sea.omega, kk = sea.k, cd = sea.cosDir, sd = sea.sinDir;
-    const c = this.coefCos, sn = this.coefSin;
     for (let i = 0; i < sea.n; i++) {
       const k = kk[i];
       const cb = cd[i] * cv + sd[i] * sv; // cos(psi_i - psi)
@@ -294,7 +299,6 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
         c[o + 5] = a * zi * (sy * P - sx * sk * B3 * kernelSC(y0, sy, cy));
       }
     }
-    this.cachedHeading = psi;
   }
 
   /** Writes (not adds) the six first-order loads at (t, x), seakeeping frame, into out[0..5]. Allocation-free. */
@@ -314,7 +318,7 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     // loads is of relative order 1e-9, far below the integrator's tolerance. (Written out here
     // and in sampleChannelsAt: as a method of its own it made the step allocate.)
     const psi = x[11];
-    if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
+    if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) { this.updateHeading(psi, this.coefCos, this.coefSin); this.cachedHeading = psi; }
     sea.phasesInto(this.theta, t, x[this.positionIndex], x[this.positionIndex + 1]);
     const n = sea.n, r = this.rampValue[0];
     sincosArray(this.theta, n, this.sinTheta, this.cosTheta);
@@ -369,7 +373,10 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     // The heading's coefficients first (where the loads are not 0, as the right-hand side does).
     this.sea.rampInto(e, 0, time);
     const psi = x[11];
-    if (e[0] !== 0 && this.sea.n > 0 && !(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) this.updateHeading(psi);
+    // The right-hand side's coefficients where they hold for this heading, else the rows' own:
+    // a row never refreshes what the next step sees (sampling must not change the trajectory).
+    const own = e[0] !== 0 && this.sea.n > 0 && !(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE);
+    if (own && !(Math.abs(psi - this.rowCachedHeading) <= HEADING_TOLERANCE)) { this.updateHeading(psi, this.rowCoefCos, this.rowCoefSin); this.rowCachedHeading = psi; }
     if (!this.sea.rowForm(e, 0, time) || this.sea.n === 0) {
       out[offset] = 0;
       for (let j = 0; j < 6; j++) out[offset + 1 + j] = 0;
@@ -381,7 +388,7 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     const b = 2 * n * sea.rowState[1], d = sea.rowState[0];
     rp.prepare(x, this.positionIndex);
     const pc = rp.anchorCos, ps = rp.anchorSin, dx = rp.offset[0], dy = rp.offset[1];
-    const cc = this.coefCos, ss = this.coefSin;
+    const cc = own ? this.rowCoefCos : this.coefCos, ss = own ? this.rowCoefSin : this.coefSin;
     let z = 0, X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
     for (let i = 0; i < n; i++) {
       // the time phasor e^{i (omega t + phi)} = tr + i ti, as in Sea.originElevationInto
