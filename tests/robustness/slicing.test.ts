@@ -13,14 +13,22 @@ import {
 } from './slicings.ts';
 
 /**
- * A free barge yawing in an oblique sea, both models: the wave-load models keep heading-dependent
- * coefficients that the right-hand side and the rows both refresh when the yaw moves, so this is
- * where a row could change what the next step sees.
+ * A free barge yawing, both models: the wave-load models keep heading-dependent coefficients,
+ * refreshed when the yaw moves by more than 1e-9 rad, and a row once refreshed the same copy the
+ * steps use. In an oblique sea the yaw moves fast; with a yaw rate of 1e-6 deg/s in a head sea it
+ * creeps through the tolerance, where a row's refresh changed the trajectory (this fails on the
+ * old code: 192 motion cells of the 17 rows differed between the two samplings).
  */
-const YAWING = (['bem', 'closed-form'] as const).map((model) => ({
-  name: `free-vessel yawing in an oblique sea, ${model}`,
-  scenario: { ...presetScenario('free-vessel'), hydrodynamics: { model }, sea: { type: 'regular', regular: { amplitude_m: 1, period_s: 7 }, direction_deg: 135, ramp_s: 2 } },
-}));
+const YAWING = (['bem', 'closed-form'] as const).flatMap((model) => [
+  {
+    name: `free-vessel yawing in an oblique sea, ${model}`, minYaw: 1e-4,
+    scenario: { ...presetScenario('free-vessel'), hydrodynamics: { model }, sea: { type: 'regular', regular: { amplitude_m: 1, period_s: 7 }, direction_deg: 135, ramp_s: 2 } },
+  },
+  {
+    name: `free-vessel creeping in yaw in a head sea, ${model}`, minYaw: 1e-7,
+    scenario: { ...presetScenario('free-vessel'), hydrodynamics: { model }, sea: { type: 'regular', regular: { amplitude_m: 1, period_s: 7 }, direction_deg: 180, ramp_s: 2 }, initial: { r_deg_s: 1e-6 } },
+  },
+]);
 
 describe('determinism across slicings (every preset)', () => {
   it('the yawing cases do yaw (their heading coefficients are refreshed along the run)', () => {
@@ -29,7 +37,7 @@ describe('determinism across slicings (every preset)', () => {
       sim.advance(DURATION, () => {});
       const x = new Float64Array(sim.model.stateSize);
       sim.integrator.interpolate(x, sim.integrator.t);
-      expect(Math.abs(x[11]), c.name).toBeGreaterThan(1e-4);
+      expect(Math.abs(x[11]), c.name).toBeGreaterThan(c.minYaw);
     }
   });
 

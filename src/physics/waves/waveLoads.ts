@@ -190,7 +190,7 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
   private readonly coefCos: Float64Array;
   private readonly coefSin: Float64Array;
   private cachedHeading = NaN;
-  /** The output rows' copy of the heading coefficients and their heading (see sampleChannelsAt). */
+  /** The output rows' own heading coefficients and the heading they are for (see sampleChannelsAt). */
   private rowCachedHeading = NaN;
   private readonly rowCoefCos: Float64Array;
   private readonly rowCoefSin: Float64Array;
@@ -373,10 +373,11 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     // The heading's coefficients first (where the loads are not 0, as the right-hand side does).
     this.sea.rampInto(e, 0, time);
     const psi = x[11];
-    // The right-hand side's coefficients where they hold for this heading, else the rows' own:
-    // a row never refreshes what the next step sees (sampling must not change the trajectory).
+    // The right-hand side's coefficients where they hold for this heading, else the rows' own at
+    // exactly this heading: a row never refreshes what the next step sees (sampling must not change
+    // the trajectory), and no row depends on the rows before it.
     const own = e[0] !== 0 && this.sea.n > 0 && !(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE);
-    if (own && !(Math.abs(psi - this.rowCachedHeading) <= HEADING_TOLERANCE)) { this.updateHeading(psi, this.rowCoefCos, this.rowCoefSin); this.rowCachedHeading = psi; }
+    if (own && psi !== this.rowCachedHeading) { this.updateHeading(psi, this.rowCoefCos, this.rowCoefSin); this.rowCachedHeading = psi; }
     if (!this.sea.rowForm(e, 0, time) || this.sea.n === 0) {
       out[offset] = 0;
       for (let j = 0; j < 6; j++) out[offset + 1 + j] = 0;
