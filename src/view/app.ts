@@ -6,7 +6,7 @@
  */
 import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
 import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
-import { ALL_PARAMS, findParam, validate } from '../physics/scenario/sections.ts';
+import { ALL_PARAMS, findParam, validateWithoutModels } from '../physics/scenario/sections.ts';
 import { scenarioToJson, setPath } from '../physics/scenario/validate.ts';
 import { assertNever, type FromWorker, type HydroFitCurve, type HydroSummary, type HydroUploadFile, type LiveEvent, type RunInfo, type ToWorker } from '../worker/protocol.ts';
 import { AnalysisView } from './analysis.ts';
@@ -172,18 +172,18 @@ export class App {
       const read = get();
       if (read === null) continue;
       if (!read.ok) { this.hud.banner(`Could not read ${what}: ${issueText(read.issues)}. Using the defaults.`, false); continue; }
-      const v = validate(read.value);
+      const v = validateWithoutModels(read.value);
       if (v.ok) return scenarioToJson(v.scenario);
       this.hud.banner(`The scenario in ${what} is invalid and was not loaded: ${issueText(v.issues)}`, false);
     }
-    const v = validate({});
+    const v = validateWithoutModels({});
     if (!v.ok) throw new Error('default scenario invalid');
     return scenarioToJson(v.scenario);
   }
 
   /** Takes a new complete scenario into the panel and runs it from the start. */
   private adopt(raw: unknown, label: string): boolean {
-    const v = validate(raw);
+    const v = validateWithoutModels(raw);
     if (!v.ok) {
       this.hud.banner(`Scenario refused: ${issueText(v.issues)}`, false);
       return false;
@@ -287,7 +287,7 @@ export class App {
   private edit(path: string, value: unknown): string | null {
     const candidate = deepClone(this.panelScenario);
     setPath(candidate, path, value);
-    const v = validate(candidate);
+    const v = validateWithoutModels(candidate);
     if (!v.ok) {
       const mine = v.issues.filter((i) => i.path === path);
       return (mine.length ? mine : v.issues).map((i) => i.message).join('; ');

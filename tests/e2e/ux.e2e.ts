@@ -7,6 +7,7 @@
  * three numeric y tick labels while a regular wave plays. Plus the drawer, the About box and the
  * record-cap notice (the frame rate under SwiftShader is measured by `npm run bench:page`).
  */
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { createServer, type ViteDevServer } from 'vite';
@@ -174,6 +175,25 @@ async function checkDrawer(page: Page, vp: { width: number; height: number }): P
   expect(overlap(analysis!, plots!), 'analysis overlay clear of the plots').toBe(false);
   await page.evaluate(() => { document.getElementById('tall-probe')!.remove(); document.getElementById('analysis')!.hidden = true; });
 }
+
+describe('what the built page loads', () => {
+  it('the page\'s own script carries neither mathjs nor the built-in BEM database; the worker carries both', () => {
+    const html = readFileSync(join(DIST, 'index.html'), 'utf8');
+    const entry = /<script[^>]+src="\.\/(assets\/index-[^"]+\.js)"/.exec(html)?.[1];
+    expect(entry).toBeTruthy();
+    const page = readFileSync(join(DIST, entry!), 'utf8');
+    // (The page names its worker relative to its own folder.)
+    const workerFile = /worker-[\w-]+\.js/.exec(page)?.[0];
+    expect(workerFile, 'the page refers to its worker bundle').toBeTruthy();
+    const worker = readFileSync(join(DIST, 'assets', workerFile!), 'utf8');
+    // The database's provenance string and mathjs's typed-function, seen in the worker.
+    for (const marker of ['Capytaine 3.0.0, default BEMSolver', 'typed-function']) {
+      expect(worker.includes(marker), `worker: ${marker}`).toBe(true);
+      expect(page.includes(marker), `page: ${marker}`).toBe(false);
+    }
+    console.log(`page script ${(page.length / 1024).toFixed(0)} kB, worker ${(worker.length / 1024).toFixed(0)} kB`);
+  });
+});
 
 describe.concurrent('layout, plots and quality at desktop and phone size', () => {
   for (const vp of SIZES) {

@@ -160,8 +160,8 @@ export function effectiveHydroModel(v: ScenarioValues, hydro: HydroDatabase | nu
   return derived.ok && !inBuiltinRange(derived.value.draft) ? 'closed-form' : 'bem';
 }
 
-export function buildSimulation(scenario: ValidScenario, sectionBuilders: readonly SectionBuilder[] = [], options: BuildOptions = {}): BuildResult {
-  const v = scenario.values;
+/** The loading and the draft against the depth: what every build checks first. */
+function loadingOf(v: ScenarioValues): { ok: true; env: Environment; p: BargeParticulars } | { ok: false; issues: ValidationIssue[] } {
   const env = environmentOf(v);
   const derived = particularsOf(v, env);
   if (!derived.ok) return { ok: false, issues: derived.issues };
@@ -169,6 +169,44 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   if (!(env.waterDepth > p.draft)) {
     return { ok: false, issues: [{ path: 'environment.water_depth_m', message: `environment.water_depth_m = ${env.waterDepth} m must exceed the draft ${p.draft.toFixed(3)} m` }] };
   }
+  return { ok: true, env, p };
+}
+
+/** The refusal of a build whose hydrodynamic model differs from the one the run requires (null when it does not). */
+function modelSwitchIssue(required: HydroModelKind | undefined, model: HydroModelKind, draft: number): ValidationIssue | null {
+  if (!required || model === required) return null;
+  const message = required === 'bem'
+    ? `the loading gives a draft of ${draft.toFixed(3)} m, outside the built-in barge BEM database's ${BUILTIN_DRAFT_MIN_M}-${BUILTIN_DRAFT_MAX_M} m; the run uses hydrodynamics.model = "bem" and a change cannot switch it to the closed-form model (the number of states changes): reset instead`
+    : `the loading gives a draft of ${draft.toFixed(3)} m, inside the built-in barge BEM database's ${BUILTIN_DRAFT_MIN_M}-${BUILTIN_DRAFT_MAX_M} m, but the run started outside it on the closed-form model; a change cannot switch it to "bem" (the number of states changes): reset instead`;
+  return { path: 'hydrodynamics.model', message };
+}
+
+/**
+ * What buildSimulation (no imported database, no equilibrium) would refuse, found without building
+ * the vessel model or reading the built-in database: the loading, the draft against the depth, a
+ * required hydrodynamic model the draft does not allow, and the sections' own builds on the
+ * closed-form path (the sea and the lines do not depend on the hydrodynamic model). Null when
+ * none. The page checks a scenario's events with it (sections.ts, validateWithoutModels).
+ */
+export function buildIssues(scenario: ValidScenario, sectionBuilders: readonly SectionBuilder[], requireHydroModel?: HydroModelKind): ValidationIssue[] | null {
+  const loading = loadingOf(scenario.values);
+  if (!loading.ok) return loading.issues;
+  const model = effectiveHydroModel(scenario.values);
+  const switched = modelSwitchIssue(requireHydroModel, model, loading.p.draft);
+  if (switched) return [switched];
+  const issues: ValidationIssue[] = [];
+  for (const build of sectionBuilders) {
+    const r = build(scenario, loading.p, loading.env, { hydroModel: model, database: null });
+    if (!r.ok) issues.push(...r.issues);
+  }
+  return issues.length > 0 ? issues : null;
+}
+
+export function buildSimulation(scenario: ValidScenario, sectionBuilders: readonly SectionBuilder[] = [], options: BuildOptions = {}): BuildResult {
+  const v = scenario.values;
+  const loading = loadingOf(v);
+  if (!loading.ok) return { ok: false, issues: loading.issues };
+  const { env, p } = loading;
 
   const forceModels: ForceModel[] = [];
   const issues: ValidationIssue[] = [];
@@ -176,12 +214,8 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   // An imported database implies the BEM model: the file's body has no closed form.
   const requested: HydroModelKind = options.hydro ? 'bem' : (str(v, 'hydrodynamics.model') as HydroModelKind);
   const resolved = resolveDatabase(requested, options, p.draft);
-  if (options.requireHydroModel && resolved.model !== options.requireHydroModel) {
-    const message = options.requireHydroModel === 'bem'
-      ? `the loading gives a draft of ${p.draft.toFixed(3)} m, outside the built-in barge BEM database's ${BUILTIN_DRAFT_MIN_M}-${BUILTIN_DRAFT_MAX_M} m; the run uses hydrodynamics.model = "bem" and a change cannot switch it to the closed-form model (the number of states changes): reset instead`
-      : `the loading gives a draft of ${p.draft.toFixed(3)} m, inside the built-in barge BEM database's ${BUILTIN_DRAFT_MIN_M}-${BUILTIN_DRAFT_MAX_M} m, but the run started outside it on the closed-form model; a change cannot switch it to "bem" (the number of states changes): reset instead`;
-    return { ok: false, issues: [{ path: 'hydrodynamics.model', message }] };
-  }
+  const switched = modelSwitchIssue(options.requireHydroModel, resolved.model, p.draft);
+  if (switched) return { ok: false, issues: [switched] };
   if (resolved.warning) warnings.push(resolved.warning);
   if (resolved.model === 'bem') {
     const ignored = closedFormOnlyWarning(v);

@@ -4,7 +4,7 @@
  */
 import { CORE_SPEC } from './coreSpec.ts';
 import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
-import { buildSimulation, effectiveHydroModel, environmentOf, num, particularsOf, type SectionBuilder } from './build.ts';
+import { buildIssues, buildSimulation, effectiveHydroModel, environmentOf, num, particularsOf, type SectionBuilder } from './build.ts';
 import { checkWork } from './limits.ts';
 import { MOTION_CHANNELS } from '../simulation.ts';
 import { WAVE_CHANNELS } from '../waves/waveLoads.ts';
@@ -122,7 +122,7 @@ const PARAM_SECTIONS: readonly ScenarioSection[] = [
   mooringSection,
 ];
 
-/** `events`: timed live changes, checked against the spec and the other sections' cross-checks. */
+/** `events`: timed live changes, checked against the spec and the other sections' cross-checks, and by building the state after each. */
 const eventsSection: ScenarioSection = {
   spec: [],
   freeform: ['events'],
@@ -132,7 +132,16 @@ const eventsSection: ScenarioSection = {
   }),
 };
 
+/** `events` as above, each changed state checked by buildIssues instead of a build (validateWithoutModels). */
+const eventsSectionWithoutModels: ScenarioSection = {
+  spec: [],
+  freeform: ['events'],
+  crossCheck: (values, freeform) => validateEvents(freeform.events, values, freeform, PARAM_SECTIONS, findParam,
+    (v) => buildIssues({ values: v, freeform }, SECTION_BUILDERS, effectiveHydroModel(values))),
+};
+
 export const SECTIONS: readonly ScenarioSection[] = [...PARAM_SECTIONS, eventsSection];
+const SECTIONS_WITHOUT_MODELS: readonly ScenarioSection[] = [...PARAM_SECTIONS, eventsSectionWithoutModels];
 
 export const SECTION_BUILDERS: readonly SectionBuilder[] = [buildSeaSection, buildMooringSection];
 
@@ -147,4 +156,16 @@ export function findParam(path: string): ParamSpec | undefined {
 /** Validates any JSON value as a scenario against every section. */
 export function validate(input: unknown): ValidationResult {
   return validateScenario(input, SECTIONS);
+}
+
+/**
+ * validate() with a scenario's events checked by buildIssues (the same refusals: the loading and
+ * the draft after each change, the draft against the depth, the built-in database's draft range,
+ * the sea and the lines) instead of building each changed state: the page's check. The page then
+ * carries no vessel-model build and no built-in BEM database (565 kB, 190 kB gzipped), and a
+ * panel edit of a scenario with events builds no model on the main thread. The worker loads every
+ * scenario through validate().
+ */
+export function validateWithoutModels(input: unknown): ValidationResult {
+  return validateScenario(input, SECTIONS_WITHOUT_MODELS);
 }
