@@ -8,13 +8,16 @@
  * - the frame rate at 1280x800 with `auto` quality, uncapped, and the level it settles at;
  * - main-thread time of a live sea change on jonswap (200 components, Hs 2 -> 3 m): the 'changed'
  *   message and the frames before and during the cross-fade.
- * Linux only (reads /proc/PID/stat).
+ * Linux only (reads /proc/PID/stat). Writes docs/performance-page.md.
  */
 import { execFileSync } from 'node:child_process';
-import { readFileSync } from 'node:fs';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { cpus } from 'node:os';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
 import type { Page } from 'playwright-core';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
-import { closeBrowser, launch, scenarioHash, serveDist, typeIntoField } from '../tests/e2e/harness.ts';
+import { closeBrowser, DIST, launch, scenarioHash, serveDist, typeIntoField } from '../tests/e2e/harness.ts';
 
 const WAVE = { sea: { type: 'regular', regular: { amplitude_m: 1, period_s: 6 }, direction_deg: 135, ramp_s: 0 }, mooring: { enabled: false }, initial: { roll_deg: 3 } };
 const TICKS = 100; // USER_HZ: /proc/PID/stat's unit
@@ -44,7 +47,18 @@ async function cpuOver(ms: number): Promise<number> {
   return (chromiumCpu() - c0) / ((Date.now() - t0) / 1000);
 }
 
+const lines: string[] = [];
+const say = (line: string) => { console.log(line); lines.push(`- ${line}`); };
 const site = await serveDist();
+{
+  // What a first visit downloads: the page's script and its worker (the built site), and the single file.
+  const entry = /<script[^>]+src="\.\/(assets\/index-[^"]+\.js)"/.exec(readFileSync(join(DIST, 'index.html'), 'utf8'))?.[1] ?? '';
+  const page = readFileSync(join(DIST, entry));
+  const worker = readFileSync(join(DIST, 'assets', /worker-[\w-]+\.js/.exec(page.toString('utf8'))?.[0] ?? ''));
+  const single = readFileSync(join(DIST, 'seakeep.html'));
+  const kB = (b: Buffer) => `${(b.length / 1024).toFixed(0)} kB (${(gzipSync(b).length / 1024).toFixed(0)} kB gzipped)`;
+  say(`sizes: page script ${kB(page)}, its worker ${kB(worker)}, single-file page ${kB(single)}`);
+}
 const b = await launch({ width: 1280, height: 800 });
 try {
   {
@@ -57,7 +71,7 @@ try {
     await act(page, 'pause');
     await new Promise((r) => setTimeout(r, 2000)); // the page draws for a second after the last change
     const paused = await cpuOver(5000);
-    console.log(`Chromium CPU, wave-mooring at 1280x800: playing (8 fps) ${playing.toFixed(2)} cores; paused ${paused.toFixed(3)} cores`);
+    say(`Chromium CPU (every process), wave-mooring at 1280x800: playing at 8 fps ${playing.toFixed(2)} cores; paused ${paused.toFixed(3)} cores`);
     await page.close();
   }
   {
@@ -69,7 +83,7 @@ try {
     await page.waitForTimeout(5000);
     const s = await state(page);
     const fps = ((s.frames - f0) * 1000) / (Date.now() - t0);
-    console.log(`frame rate 1280x800 (SwiftShader, regular wave, auto quality, uncapped): ${fps.toFixed(1)} fps; quality ${JSON.stringify(s.quality)}`);
+    say(`frame rate at 1280x800 (regular wave, auto quality, uncapped): ${fps.toFixed(1)} fps; quality ${JSON.stringify(s.quality)}`);
     await page.close();
   }
   {
@@ -94,10 +108,18 @@ try {
       const d = m.frames.filter((f) => ats.some((a) => Math.abs(a - f.at) < 0.5)).map((f) => f.d).sort((x, y) => x - y);
       return d.length ? `median ${d[Math.floor(d.length / 2)].toFixed(1)} ms, max ${d[d.length - 1].toFixed(1)} ms (${d.length} frames)` : 'no frames';
     };
-    console.log(`live sea change (jonswap, 200 components, Hs 2 -> 3 m), main thread: the 'changed' message ${m.change.map((c) => `${c.toFixed(1)} ms`).join(', ')}; frames before the change ${split(0, te)}; during the blend ${split(te, te + 10)}`);
+    say(`live sea change (jonswap, 200 components, Hs 2 -> 3 m), main thread: the 'changed' message ${m.change.map((c) => `${c.toFixed(1)} ms`).join(', ')}; frames before the change ${split(0, te)}; during the blend ${split(te, te + 10)}`);
   }
 } finally {
   await b.close();
   await closeBrowser();
   await site.close();
 }
+writeFileSync(new URL('../docs/performance-page.md', import.meta.url), [
+  '# The page\'s performance',
+  '',
+  `Written by \`npm run bench:page\` on ${new Date().toISOString().slice(0, 10)}: headless Chromium (${process.env.CHROMIUM_PATH ?? '/usr/bin/chromium'}) with SwiftShader, no GPU, ${cpus().length} x ${cpus()[0]?.model ?? 'CPU'}; a shared machine, so lower bounds on speed. One run each (bench/page.ts).`,
+  '',
+  ...lines,
+  '',
+].join('\n'));
