@@ -152,7 +152,7 @@ export class SeakeepScene {
     // Multisampling is the largest per-pixel cost of a software rasteriser (SwiftShader, llvmpipe): off there.
     this.software = softwareRenderer();
     this.renderer = new WebGLRenderer({ antialias: !this.software, powerPreference: 'high-performance' });
-    this.renderer.setPixelRatio(maxPixelRatio());
+    this.pixelRatio = maxPixelRatio();
     this.renderer.setClearColor(SKY);
     container.appendChild(this.renderer.domElement);
     this.camera = new PerspectiveCamera(45, 1, 0.3, 8000);
@@ -193,7 +193,7 @@ export class SeakeepScene {
    * with `seaSegments` cells per side.
    */
   setQuality(pixelScale: number, seaSegments: number): void {
-    this.renderer.setPixelRatio(maxPixelRatio() * pixelScale);
+    this.pixelRatio = maxPixelRatio() * pixelScale;
     if (seaSegments !== this.seaSegments) {
       this.seaSegments = seaSegments;
       this.seaMesh.geometry.dispose();
@@ -210,10 +210,21 @@ export class SeakeepScene {
 
   resize(): void {
     const w = this.container.clientWidth || 800, h = this.container.clientHeight || 600;
-    this.renderer.setSize(w, h, false);
+    const ratio = this.pixelRatio;
+    // Setting a canvas's size reallocates its drawing buffer even to the same size (tens of ms
+    // under a software rasteriser; at start-up it happened four times): only on a change, and
+    // size and pixel ratio in one go.
+    if (w === this.sized[0] && h === this.sized[1] && ratio === this.sized[2]) return;
+    this.sized[0] = w; this.sized[1] = h; this.sized[2] = ratio;
+    this.renderer.setDrawingBufferSize(w, h, ratio);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
   }
+
+  /** The CSS size and pixel ratio the canvas was last sized for. */
+  private readonly sized = [NaN, NaN, NaN];
+  /** The drawing buffer's pixels per CSS pixel (device ratio, at most 2, times the quality's scale). */
+  private pixelRatio = 1;
 
   /** Rebuilds the hull, sea, seabed and lines for a new run. */
   setRun(p: ParticularsInfo, waterDepth: number, sea: SeaData | null, mooring: MooringData | null): void {
