@@ -36,6 +36,16 @@ describe('parameter spec', () => {
     expect(r.issues.find((i) => i.path === 'vessel.length_m')!.message).toMatch(/= -3 m is outside the valid range \[5, 400\] m/);
   });
 
+  it('a "0 or [min, max]" field (the wave phase filter): 0 and the range pass, between them is refused with the field, value and set', () => {
+    for (const ok of [0, 1, 60, 3600]) expect(validate({ hydrodynamics: { phase_filter_s: ok } }).ok, String(ok)).toBe(true);
+    // 1e-98 s once passed as "in [0, 3600]" and made the run stiff: 0.2 ns steps, no end in sight.
+    for (const bad of [1e-98, 0.5, -1, 3601]) {
+      const v = validate({ hydrodynamics: { phase_filter_s: bad } });
+      expect(v.ok, String(bad)).toBe(false);
+      if (!v.ok) expect(v.issues[0]).toEqual({ path: 'hydrodynamics.phase_filter_s', message: `hydrodynamics.phase_filter_s = ${bad} s is outside the valid range 0 or [1, 3600] s` });
+    }
+  });
+
   it('docs/scenario.md is generated from the spec and up to date (run npm run docs)', () => {
     const doc = readFileSync(new URL('../../docs/scenario.md', import.meta.url), 'utf8');
     expect(doc).toBe(scenarioMarkdown(ALL_PARAMS));

@@ -60,6 +60,7 @@ export function valueFor(p: ParamSpec): fc.Arbitrary<unknown> {
         { weight: 1, arbitrary: junkValue },
       ];
       if (p.optional) arbs.push({ weight: 1, arbitrary: fc.constant(null) });
+      if (p.orZero) arbs.push({ weight: 1, arbitrary: fc.constantFrom(0, -0, p.min / 1e6, 1e-98) });
       if (p.integer) arbs.push({ weight: 1, arbitrary: fc.double({ min: lo, max: Math.min(hi, 1e6), noNaN: true }) });
       return fc.oneof(...arbs);
     }
@@ -81,6 +82,7 @@ export function validValueFor(p: ParamSpec): fc.Arbitrary<unknown> {
         : fc.double({ min: p.min, max: p.max, noNaN: true, noDefaultInfinity: true, minExcluded: p.minExclusive, maxExcluded: p.maxExclusive }),
       fc.constantFrom(p.default, p.minExclusive ? p.min + (p.max - p.min) * 1e-6 : p.min, p.maxExclusive ? p.max - (p.max - p.min) * 1e-6 : p.max)];
       if (p.optional) arbs.push(fc.constant(null));
+      if (p.orZero) arbs.push(fc.constant(0));
       return fc.oneof(...arbs);
     }
     case 'enum': return fc.constantFrom(...p.options);

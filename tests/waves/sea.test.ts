@@ -78,6 +78,26 @@ describe('regular sea', () => {
 });
 
 describe('irregular sea synthesis', () => {
+  it('an Hs whose square underflows (1e-200 m, valid) keeps Hs = 1 m\'s frequencies and a calm, finite run', async () => {
+    const base = { spectrum: 'jonswap' as const, tp_s: 8, gamma: 3.3, components: 50, seed: 3, direction_deg: 180 };
+    const tiny = irregularSea({ ...base, hs_m: 1e-200 }), unit = irregularSea({ ...base, hs_m: 1 });
+    // (Before: the equal-energy edges came out 0/0 = NaN and the run stopped at t = 0.)
+    for (let i = 0; i < 50; i++) {
+      expect(Number.isFinite(tiny.omega[i]), `omega ${i}`).toBe(true);
+      expect(Math.abs(tiny.omega[i] - unit.omega[i])).toBeLessThanOrEqual(1e-12 * unit.omega[i]);
+      expect(tiny.amplitude[i]).toBe(1e-200 / Math.sqrt(8 * 50));
+    }
+    const { prepareScenario } = await import('../../src/physics/run.ts');
+    const p = prepareScenario({ sea: { type: 'jonswap', irregular: { hs_m: 1e-200, tp_s: 8 } }, initial: { roll_deg: 2 } });
+    if (!p.ok) throw new Error(JSON.stringify(p.issues));
+    const sim = p.value.built.simulation;
+    let finite = true;
+    expect(sim.advance(20, (row) => { for (const v of row) if (!Number.isFinite(v)) finite = false; })).toBe(true);
+    expect(sim.failure).toBeNull();
+    expect(finite).toBe(true);
+  });
+
+
   const base = { spectrum: 'jonswap' as const, hs_m: 2.5, tp_s: 8, gamma: 3.3, direction_deg: 180, depth_m: Infinity, ramp_s: 0 };
 
   it('zeroth moment sum a_i^2/2 = Hs^2/16; synthesized distribution follows the spectrum', () => {

@@ -18,8 +18,8 @@ export const HYDRO_SPEC: readonly ParamSpec[] = [
     description: 'With model bem: state-space (fitted per DOF pair, integrated with the vessel states; fast) or convolution (direct convolution of the cosine-transform kernel over the velocity history; slow, the reference).',
   },
   {
-    path: 'hydrodynamics.phase_filter_s', kind: 'number', default: 60, min: 0, max: 3600, unit: 's',
+    path: 'hydrodynamics.phase_filter_s', kind: 'number', default: 60, min: 1, orZero: true, max: 3600, unit: 's',
     label: 'wave phase position filter (s)', group: 'Hydrodynamics', applies: 'reset',
-    description: 'Time constant of the low-pass filtered horizontal position at which the first-order wave loads are phased (both models). It keeps the Doppler shift of a moving vessel but not the wave-frequency excursion, whose product with the load would be a spurious mean drift force. 0: the actual position.',
+    description: 'Time constant of the low-pass filtered horizontal position at which the first-order wave loads are phased (both models). It keeps the Doppler shift of a moving vessel but not the wave-frequency excursion, whose product with the load would be a spurious mean drift force. 0: the actual position. At least 1 s otherwise: a shorter filter follows the wave-frequency motion it is there to remove, and one far below the time step makes the run stiff (1e-98 s crawled at 0.2 ns steps).',
   },
 ];

@@ -34,6 +34,8 @@ export interface NumberParam extends ParamBase {
   /** When true the bound itself is invalid (e.g. a length must be > 0). */
   readonly minExclusive?: boolean;
   readonly maxExclusive?: boolean;
+  /** 0 is valid too, below min (the feature off): "0 or [min, max]". */
+  readonly orZero?: boolean;
   readonly integer?: boolean;
   /** Panel slider step. */
   readonly step?: number;

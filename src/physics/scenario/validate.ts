@@ -107,6 +107,7 @@ export function checkValue(p: ParamSpec, v: unknown, present: boolean): Checked 
       if (p.integer && !Number.isInteger(v)) {
         return { issue: { path: p.path, message: `${p.path} must be a whole number in ${rangeText(p)}, got ${v}` } };
       }
+      if (p.orZero && v === 0) return { value: 0 };
       const low = p.minExclusive ? v <= p.min : v < p.min;
       const high = p.maxExclusive ? v >= p.max : v > p.max;
       if (low || high) return { issue: { path: p.path, message: `${p.path} = ${v} ${p.unit === '-' ? '' : p.unit + ' '}is outside the valid range ${rangeText(p)}` } };
@@ -123,11 +124,11 @@ export function checkValue(p: ParamSpec, v: unknown, present: boolean): Checked 
   }
 }
 
-/** The valid range of a number parameter as text, e.g. '(0, 400] m'. */
+/** The valid range of a number parameter as text, e.g. '(0, 400] m', '0 or [1, 3600] s'. */
 export function rangeText(p: NumberParam): string {
   const unit = p.unit === '-' ? '' : ` ${p.unit}`;
   const opt = p.optional ? ' (or null to derive it)' : '';
-  return `${p.minExclusive ? '(' : '['}${p.min}, ${p.max}${p.maxExclusive ? ')' : ']'}${unit}${opt}`;
+  return `${p.orZero ? '0 or ' : ''}${p.minExclusive ? '(' : '['}${p.min}, ${p.max}${p.maxExclusive ? ')' : ']'}${unit}${opt}`;
 }
 
 /**

@@ -537,19 +537,27 @@ export function irregularSea(inp: IrregularSeaInput): Sea {
   const M = 4096;
   const cum = new Float64Array(M + 1);
   const dw = (whi - wlo) / M;
-  let prev = jonswapSpectrum(wlo, hs, tp, gamma);
-  for (let j = 1; j <= M; j++) {
-    const cur = jonswapSpectrum(wlo + j * dw, hs, tp, gamma);
-    cum[j] = cum[j - 1] + 0.5 * (prev + cur) * dw;
-    prev = cur;
-  }
+  const tabulate = (h: number) => {
+    let prev = jonswapSpectrum(wlo, h, tp, gamma);
+    for (let j = 1; j <= M; j++) {
+      const cur = jonswapSpectrum(wlo + j * dw, h, tp, gamma);
+      cum[j] = cum[j - 1] + 0.5 * (prev + cur) * dw;
+      prev = cur;
+    }
+  };
+  tabulate(hs);
   const m0range = cum[M];
+  // S is proportional to Hs^2, so the equal-energy edges depend on the shape alone: for an Hs whose
+  // square underflows (below ~1e-154 m) the table is all zeros, and the edges came out NaN (0/0),
+  // so the run stopped at t = 0 with a non-finite right-hand side. Tabulate the shape instead.
+  if (!(m0range > 0)) tabulate(1);
+  const m0edges = cum[M];
   const edges = new Float64Array(N + 1);
   edges[0] = wlo;
   edges[N] = whi;
   let jj = 0;
   for (let i = 1; i < N; i++) {
-    const target = (m0range * i) / N;
+    const target = (m0edges * i) / N;
     while (jj < M && cum[jj + 1] < target) jj++;
     const f = (target - cum[jj]) / (cum[jj + 1] - cum[jj]);
     edges[i] = wlo + (jj + f) * dw;
