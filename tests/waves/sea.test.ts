@@ -79,7 +79,7 @@ describe('regular sea', () => {
 
 describe('irregular sea synthesis', () => {
   it('an Hs whose square underflows (1e-200 m, valid) keeps Hs = 1 m\'s frequencies and a calm, finite run', async () => {
-    const base = { spectrum: 'jonswap' as const, tp_s: 8, gamma: 3.3, components: 50, seed: 3, direction_deg: 180 };
+    const base = { spectrum: 'jonswap' as const, tp_s: 8, gamma: 3.3, components: 50, seed: 3, direction_deg: 180, depth_m: Infinity };
     const tiny = irregularSea({ ...base, hs_m: 1e-200 }), unit = irregularSea({ ...base, hs_m: 1 });
     // (Before: the equal-energy edges came out 0/0 = NaN and the run stopped at t = 0.)
     for (let i = 0; i < 50; i++) {
