@@ -350,7 +350,7 @@ say('state\'s range; reference: the same scenario at rtol 1e-11 (atol 1e-13), ch
 say('model\'s memory states are integrated with tolerances derived from their effect on the vessel (docs/hydrodynamics.md).');
 say();
 const acc: (string | number)[][] = [['preset', 'ref self-check', 'error (run / end, worst state)', 'steps']];
-for (const c of [...BEM_CASES, ...CASES]) {
+for (const c of ALL_CASES) {
   const n = Math.round(HORIZON / DT) + 1;
   const ref = new Float64Array(12 * n), ref2 = new Float64Array(12 * n), ours = new Float64Array(12 * n);
   const tight = (rtol: number) => prepare(c.scenario, { solver: { rtol, atol_m: 1e-13, atol_rad: 1e-13 } });

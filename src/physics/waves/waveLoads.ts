@@ -20,7 +20,7 @@
 import type { ForceModel, ModelWarning } from '../forceModel';
 import { BoxBargeClosedForm, type RadiationCoefficients } from './boxBargeClosedForm';
 import type { Sea } from './sea';
-import { RowPhases } from './rowPhases';
+import { RowPhases, rowChannelsInto } from './rowPhases';
 import type { SeaLayer, WaveLayerModel } from './blend';
 import { cos, sin, sincos, sincosArray, sincosAt } from '../detmath';
 
@@ -342,7 +342,6 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     out[5] = r * N;
   }
 
-
   /** Adds the loads rotated from the seakeeping frame into the body frame (seakeepingToBody). */
   addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
     const s = this.scratch;
@@ -383,37 +382,7 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
       for (let j = 0; j < 6; j++) out[offset + 1 + j] = 0;
       return;
     }
-    const sea = this.sea, rp = this.rowPhases;
-    const n = sea.n, k = sea.k, c = sea.cosDir, sd = sea.sinDir, a = sea.amplitude, w = sea.omega;
-    const ca = sea.rowAnchorCos, sa = sea.rowAnchorSin, rot = sea.rowRotation;
-    const b = 2 * n * sea.rowState[1], d = sea.rowState[0];
-    rp.prepare(x, this.positionIndex);
-    const pc = rp.anchorCos, ps = rp.anchorSin, dx = rp.offset[0], dy = rp.offset[1];
-    const cc = own ? this.rowCoefCos : this.coefCos, ss = own ? this.rowCoefSin : this.coefSin;
-    let z = 0, X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
-    for (let i = 0; i < n; i++) {
-      // the time phasor e^{i (omega t + phi)} = tr + i ti, as in Sea.originElevationInto
-      const rc = rot[b + 2 * i], rs = rot[b + 2 * i + 1], wd = w[i] * d;
-      const cr = rc - rs * wd, ci = rs + rc * wd;
-      const tr = ca[i] * cr - sa[i] * ci, ti = sa[i] * cr + ca[i] * ci;
-      z += a[i] * tr;
-      // the position's e^{-i k D} = ec - i es, turned from the cell centre's by e^{-i u} (RowPhases)
-      const u = k[i] * (dx * c[i] + dy * sd[i]), v = u * u;
-      const cu = 1 + v * (-0.5 + v * (0.041666666666666664 + v * (-0.001388888888888889 + v * 2.48015873015873e-5)));
-      const su = u * (1 + v * (-0.16666666666666666 + v * (0.008333333333333333 + v * -0.0001984126984126984)));
-      const ec = pc[i] * cu - ps[i] * su, es = ps[i] * cu + pc[i] * su;
-      const ct = tr * ec + ti * es, st = ti * ec - tr * es, j = 6 * i;
-      X += cc[j] * ct + ss[j] * st;
-      Y += cc[j + 1] * ct + ss[j + 1] * st;
-      Z += cc[j + 2] * ct + ss[j + 2] * st;
-      K += cc[j + 3] * ct + ss[j + 3] * st;
-      M += cc[j + 4] * ct + ss[j + 4] * st;
-      N += cc[j + 5] * ct + ss[j + 5] * st;
-    }
-    const r = e[0];
-    out[offset] = r * z;
-    out[offset + 1] = r * X; out[offset + 2] = r * Y; out[offset + 3] = r * Z;
-    out[offset + 4] = r * K; out[offset + 5] = r * M; out[offset + 6] = r * N;
+    rowChannelsInto(out, offset, this.sea, this.rowPhases, x, this.positionIndex, own ? this.rowCoefCos : this.coefCos, own ? this.rowCoefSin : this.coefSin, e);
   }
 }
 
