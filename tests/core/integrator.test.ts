@@ -104,6 +104,53 @@ describe('Dormand-Prince 5(4)', () => {
     expect(Number.isFinite(integ.y[0])).toBe(true);
   });
 
+  it('makes dense output per state on first use: any order of ranges gives the same bits as the whole vector', () => {
+    // Two uncoupled oscillators (4 states), stepped identically by two integrators.
+    const f = (_t: Float64Array, y: Float64Array, dy: Float64Array) => { dy[0] = y[1]; dy[1] = -4 * y[0] - 0.1 * y[1]; dy[2] = y[3]; dy[3] = -0.25 * y[2]; };
+    const a = new DormandPrince54(4, f, { rtol: 1e-7, atol: 1e-9 }), b = new DormandPrince54(4, f, { rtol: 1e-7, atol: 1e-9 });
+    a.reset(0, [1, 0, 0, 1]); b.reset(0, [1, 0, 0, 1]);
+    const whole = new Float64Array(4), parts = new Float64Array(4), scratch = new Float64Array(4), time = new Float64Array(1);
+    let compared = 0;
+    while (a.t < 20) {
+      expect(a.step(Infinity).ok).toBe(true);
+      expect(b.step(Infinity).ok).toBe(true);
+      time[0] = a.tPrev + 0.37 * (a.t - a.tPrev);
+      a.interpolateAt(whole, time);
+      // Fresh coefficients every step (stale ones would fail this): y2 = 2 sin(t/2), y3 = cos(t/2).
+      expect(Math.abs(whole[2] - 2 * Math.sin(0.5 * time[0]))).toBeLessThan(1e-5);
+      expect(Math.abs(whole[3] - Math.cos(0.5 * time[0]))).toBeLessThan(1e-5);
+      // b: states 2-3 first at another time, then 0-1, then the whole vector again.
+      const other = new Float64Array([a.tPrev + 0.9 * (a.t - a.tPrev)]);
+      b.interpolateRangeAt(scratch, other, 2, 4);
+      b.interpolateRangeAt(parts, time, 0, 2);
+      b.interpolateRangeAt(parts, time, 2, 4);
+      expect(Array.from(parts)).toEqual(Array.from(whole));
+      b.interpolateAt(scratch, time);
+      expect(Array.from(scratch)).toEqual(Array.from(whole));
+      compared++;
+    }
+    expect(compared).toBeGreaterThan(10);
+  });
+
+  it('refuses to read dense output that a failed step overwrote, instead of returning garbage', () => {
+    // Finite up to t = 1, NaN after: the step across t = 1 shrinks until it underflows.
+    const integ = new DormandPrince54(2, (time, y, dy) => { dy[0] = time[0] > 1 ? NaN : y[1]; dy[1] = -y[0]; }, { rtol: 1e-8, atol: 1e-10 });
+    integ.reset(0, [1, 0]);
+    const out = new Float64Array(2), time = new Float64Array(1);
+    let outcome = integ.step(Infinity);
+    while (outcome.ok) {
+      time[0] = 0.5 * (integ.tPrev + integ.t);
+      integ.interpolateRangeAt(out, time, 0, 1); // state 0 read on every accepted step, state 1 never
+      outcome = integ.step(Infinity);
+    }
+    expect(outcome.ok).toBe(false);
+    expect(integ.t).toBeLessThanOrEqual(1);
+    // State 0's coefficients were made before the failure: still readable. State 1's were not.
+    expect(() => integ.interpolateRangeAt(out, time, 0, 1)).not.toThrow();
+    expect(Math.abs(out[0] - Math.cos(time[0]))).toBeLessThan(1e-6);
+    expect(() => integ.interpolateAt(out, time)).toThrow(/overwrote its stages/);
+  });
+
   it('reports too many steps', () => {
     const integ = new DormandPrince54(1, (time, _y, dy) => { dy[0] = Math.cos(100 * time[0]); }, { rtol: 1e-10, atol: 1e-12, maxSteps: 50 });
     integ.reset(0, [0]);

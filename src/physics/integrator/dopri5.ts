@@ -4,6 +4,12 @@
  * so a step allocates nothing.
  *
  * Failure is data: step() returns a typed outcome, and the state before the failure is kept.
+ *
+ * An accepted step swaps buffers instead of copying them (y and y_new, k1 and k7), and its
+ * dense-output coefficients are made per state on first use: rows read 12-14 of the 110 states
+ * of a BEM model, so the radiation memory's coefficients are never made (same arithmetic, so
+ * the same bits). They are valid until the next call to step(), whose stages overwrite what they
+ * are made from.
  */
 import * as tableau from './tableau.ts';
 import { pow, powInto } from '../detmath.ts';
@@ -62,9 +68,9 @@ const OK: StepOutcome = { ok: true };
 
 export class DormandPrince54 {
   readonly n: number;
-  /** Time and state at the end of the last accepted step. */
+  /** Time and state at the end of the last accepted step (read y afresh: a step swaps buffers). */
   t = 0;
-  readonly y: Float64Array;
+  y: Float64Array;
   /** Start of the last accepted step (dense output is valid on [tPrev, t]). */
   tPrev = 0;
   /** Step size proposed for the next step. */
@@ -79,18 +85,29 @@ export class DormandPrince54 {
   private readonly initialStep: number | undefined;
   private readonly minStepFraction: number;
   private readonly maxSteps: number;
-  private readonly k1: Float64Array; private readonly k2: Float64Array; private readonly k3: Float64Array;
+  // k1 and k7 swap on acceptance: after a step, k1 is f at its end (FSAL) and k7 f at its start.
+  private k1: Float64Array; private readonly k2: Float64Array; private readonly k3: Float64Array;
   private readonly k4: Float64Array; private readonly k5: Float64Array; private readonly k6: Float64Array;
-  private readonly k7: Float64Array;
+  private k7: Float64Array;
   private readonly yStage: Float64Array;
   private readonly stageTime = new Float64Array(1);
   private readonly queryTime = new Float64Array(1);
   /** Scratch of the step-size controller: err^EXPO1, errOld^BETA. */
   private readonly controller = new Float64Array(2);
-  private readonly yNew: Float64Array;
-  // Dense-output coefficients of the last accepted step (Hairer's rcont1..5).
-  private readonly r1: Float64Array; private readonly r2: Float64Array; private readonly r3: Float64Array;
+  private yNew: Float64Array;
+  /** State at the start of the last accepted step (Hairer's rcont1). */
+  private yOld: Float64Array;
+  // Dense-output coefficients of the last accepted step (Hairer's rcont2..5), state i made when
+  // made[i] === denseStep (see makeDense).
+  private readonly r2: Float64Array; private readonly r3: Float64Array;
   private readonly r4: Float64Array; private readonly r5: Float64Array;
+  private readonly made: Float64Array;
+  /** Counts accepted steps (and restarts): which dense coefficients are current. */
+  private denseStep = 0;
+  /** Size of the last accepted step. */
+  private hLast = 0;
+  /** False once a step() has overwritten the stages the last step's missing coefficients need. */
+  private stagesIntact = true;
   private errOld = 1e-4;
   private lastRejected = false;
 
@@ -106,8 +123,9 @@ export class DormandPrince54 {
     const mk = () => new Float64Array(n);
     this.y = mk();
     this.k1 = mk(); this.k2 = mk(); this.k3 = mk(); this.k4 = mk(); this.k5 = mk(); this.k6 = mk(); this.k7 = mk();
-    this.yStage = mk(); this.yNew = mk();
-    this.r1 = mk(); this.r2 = mk(); this.r3 = mk(); this.r4 = mk(); this.r5 = mk();
+    this.yStage = mk(); this.yNew = mk(); this.yOld = mk();
+    this.r2 = mk(); this.r3 = mk(); this.r4 = mk(); this.r5 = mk();
+    this.made = new Float64Array(n).fill(-1);
   }
 
   /** Changes the largest step (a changed model may need a smaller one for stability). */
@@ -131,10 +149,9 @@ export class DormandPrince54 {
     this.errOld = 1e-4;
     this.lastRejected = false;
     this.h = this.initialStep ?? this.estimateInitialStep();
-    // Dense output over a zero-length step is the state itself.
-    for (let i = 0; i < this.n; i++) {
-      this.r1[i] = this.y[i]; this.r2[i] = 0; this.r3[i] = 0; this.r4[i] = 0; this.r5[i] = 0;
-    }
+    // Dense output over a zero-length step is the state itself (interpolate's span === 0).
+    this.denseStep++;
+    this.stagesIntact = true;
     return OK;
   }
 
@@ -180,6 +197,7 @@ export class DormandPrince54 {
         return this.fail('step-size-underflow', `step size ${h.toExponential(3)} s fell below ${hMin.toExponential(3)} s`);
       }
       const t = this.t;
+      this.stagesIntact = false;
       for (let i = 0; i < n; i++) ys[i] = y[i] + h * A21 * k1[i];
       ts[0] = t + C2 * h;
       f(ts, ys, k2);
@@ -205,7 +223,8 @@ export class DormandPrince54 {
       for (let i = 0; i < n; i++) {
         const e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
         const sc = this.atol[i] + this.rtol[i] * Math.max(Math.abs(y[i]), Math.abs(yn[i]));
-        sum += (e / sc) * (e / sc);
+        const q = e / sc;
+        sum += q * q;
       }
       const err = Math.sqrt(sum / n);
 
@@ -233,17 +252,15 @@ export class DormandPrince54 {
         if (this.lastRejected) hNew = Math.min(hNew, h);
         this.errOld = Math.max(err, 1e-4);
         this.lastRejected = false;
-        for (let i = 0; i < n; i++) {
-          const dy = yn[i] - y[i];
-          const bspl = h * k1[i] - dy;
-          this.r1[i] = y[i];
-          this.r2[i] = dy;
-          this.r3[i] = bspl;
-          this.r4[i] = dy - h * k7[i] - bspl;
-          this.r5[i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
-          y[i] = yn[i];
-          k1[i] = k7[i];
-        }
+        // The new state and FSAL derivative by swapping buffers; the old ones stay for makeDense.
+        this.yNew = this.yOld;
+        this.yOld = y;
+        this.y = yn;
+        this.k1 = k7;
+        this.k7 = k1;
+        this.hLast = h;
+        this.denseStep++;
+        this.stagesIntact = true;
         this.tPrev = t;
         this.t = tNew;
         this.h = hNew;
@@ -264,34 +281,43 @@ export class DormandPrince54 {
 
   /** interpolate() with the time in time[0], allocation-free (see Derivative). */
   interpolateAt(out: Float64Array, time: Float64Array): Float64Array {
-    const tq = time[0];
-    const span = this.t - this.tPrev;
-    if (span === 0) {
-      for (let i = 0; i < this.n; i++) out[i] = this.y[i];
-      return out;
-    }
-    const s = (tq - this.tPrev) / span;
-    const s1 = 1 - s;
-    for (let i = 0; i < this.n; i++) {
-      out[i] = this.r1[i] + s * (this.r2[i] + s1 * (this.r3[i] + s * (this.r4[i] + s1 * this.r5[i])));
-    }
-    return out;
+    return this.interpolateRangeAt(out, time, 0, this.n);
   }
 
   /** interpolateAt for the states from..to-1 only (the others in out are left as they are). */
   interpolateRangeAt(out: Float64Array, time: Float64Array, from: number, to: number): Float64Array {
     const tq = time[0];
     const span = this.t - this.tPrev;
+    const y = this.y;
     if (span === 0) {
-      for (let i = from; i < to; i++) out[i] = this.y[i];
+      for (let i = from; i < to; i++) out[i] = y[i];
       return out;
     }
     const s = (tq - this.tPrev) / span;
     const s1 = 1 - s;
+    const made = this.made, step = this.denseStep;
+    const r1 = this.yOld, r2 = this.r2, r3 = this.r3, r4 = this.r4, r5 = this.r5;
     for (let i = from; i < to; i++) {
-      out[i] = this.r1[i] + s * (this.r2[i] + s1 * (this.r3[i] + s * (this.r4[i] + s1 * this.r5[i])));
+      if (made[i] !== step) this.makeDense(i);
+      out[i] = r1[i] + s * (r2[i] + s1 * (r3[i] + s * (r4[i] + s1 * r5[i])));
     }
     return out;
+  }
+
+  /**
+   * State i's dense-output coefficients of the last accepted step (Hairer's dopri5.f), from its
+   * start and end states and stages: k7 holds f at the start, k1 f at the end (swapped).
+   */
+  private makeDense(i: number): void {
+    if (!this.stagesIntact) throw new Error('dense output of the last step read after a later step() overwrote its stages');
+    const h = this.hLast, kStart = this.k7, kEnd = this.k1;
+    const dy = this.y[i] - this.yOld[i];
+    const bspl = h * kStart[i] - dy;
+    this.r2[i] = dy;
+    this.r3[i] = bspl;
+    this.r4[i] = dy - h * kEnd[i] - bspl;
+    this.r5[i] = h * (D1 * kStart[i] + D3 * this.k3[i] + D4 * this.k4[i] + D5 * this.k5[i] + D6 * this.k6[i] + D7 * kEnd[i]);
+    this.made[i] = this.denseStep;
   }
 
   private fail(reason: IntegrationFailureReason, detail: string): StepOutcome {
