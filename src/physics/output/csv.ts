@@ -70,7 +70,10 @@ export class CsvRowBytes {
     let pos = start;
     for (let i = 0; i < n; i++) {
       if (i > 0) out[pos++] = 44;
-      pos = writeShortest(out, pos, row[i]);
+      const v = row[i];
+      // Zero (a calm channel: often half a row) without the call.
+      if (v === 0) out[pos++] = 48;
+      else pos = writeShortest(out, pos, v);
     }
     out[pos++] = 10;
     this.length = pos;
