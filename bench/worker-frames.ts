@@ -12,7 +12,7 @@ import { SimHost } from '../src/worker/host.ts';
 const preset = process.argv[2] ?? 'free-roll';
 const speed = Number(process.argv[3] ?? 1);
 const DURATION = Number(process.argv[4] ?? 60);
-const scenario = presetScenario(preset);
+const scenario = process.env.MODEL ? { ...presetScenario(preset), hydrodynamics: { model: process.env.MODEL } } : presetScenario(preset);
 if (!scenario) throw new Error(`no preset ${preset}`);
 const cpuMs = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1000; };
 let last = 0;

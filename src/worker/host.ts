@@ -35,11 +35,19 @@ export interface HostEnv {
 /** Milliseconds between ticks while playing (the least: see IDLE_TICK_MAX_MS). */
 export const TICK_MS = 15;
 /**
- * Longest wait between ticks while playing: with no row due before it (1x, rows 0.05 s apart:
- * every third 60 Hz frame), the next tick is set for when the lead will reach the next row, at
- * most this far off, so a waking worker is not spent on frames with nothing to do.
+ * Longest wait between ticks while playing: with no row due before it (1x, rows 0.05 s apart),
+ * the next tick is set for when the lead will reach the next row, at most this far off, so a
+ * waking worker is not spent on frames with nothing to do.
  */
-export const IDLE_TICK_MAX_MS = 50;
+export const IDLE_TICK_MAX_MS = 200;
+/**
+ * Once a row is due, a tick integrates this much wall-clock time of playback beyond the lead,
+ * so that a worker wakes and posts about ten times a second at 1x (two or three rows a post)
+ * instead of once per row: the fixed cost of a wake and a post, paid per batch. It adds as much
+ * to how far ahead of the playhead a live edit lands (the step in progress adds more: up to a
+ * second of a calm free decay).
+ */
+export const BATCH_WALL_S = 0.1;
 /** Integration time budget per tick (ms), so 'pause' and 'speed' are handled promptly. */
 export const TICK_BUDGET_MS = 10;
 /** How far ahead of the playhead the worker integrates, in wall-clock seconds of playback. */
@@ -308,7 +316,7 @@ export class SimHost {
         this.schedule(Math.min(Math.max(wait, TICK_MS), IDLE_TICK_MAX_MS));
         return;
       }
-      const reached = this.advance(r, target, start + TICK_BUDGET_MS);
+      const reached = this.advance(r, target + BATCH_WALL_S * r.speed, start + TICK_BUDGET_MS);
       let lagging = false;
       if (reached < playhead) {
         // Behind: re-anchor so that the debt does not grow (the run slows down).
@@ -317,6 +325,12 @@ export class SimHost {
         r.anchorWall = this.env.now();
       }
       if (lagging) this.env.post({ type: 'rows', epoch: r.epoch, data: new Float64Array(0), columns: sim.channels.length, count: 0, simTime: Math.max(sim.lastRowTime, sim.t0), lagging });
+      // Caught up: sleep until the next row is due (not one more tick to find nothing to do).
+      else if (r.playing && !r.failed && sim.reached(target)) {
+        const wait = ((sim.nextSampleTime - lead - playhead) / r.speed) * 1000;
+        this.schedule(Math.min(Math.max(wait, TICK_MS), IDLE_TICK_MAX_MS));
+        return;
+      }
     } catch (e) {
       r.playing = false;
       this.env.post({ type: 'error', epoch: r.epoch, message: e instanceof Error ? `${e.name}: ${e.message}` : String(e) });

@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { prepareScenario, runCsv, runToCsv } from '../../src/physics/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { findParam } from '../../src/physics/scenario/sections.ts';
-import { SPARE_BUFFERS, SimHost, TICK_MS } from '../../src/worker/host.ts';
+import { BATCH_WALL_S, LEAD_WALL_S, SPARE_BUFFERS, SimHost, TICK_MS } from '../../src/worker/host.ts';
 import type { FromWorker, ToWorker } from '../../src/worker/protocol.ts';
 
 /** A scenario without sea and mooring (when those sections exist), so runs are quick. */
@@ -77,7 +77,7 @@ describe('SimHost', () => {
     const r = h.rows(1);
     const tLast = r[r.length - 1][0];
     expect(tLast).toBeGreaterThanOrEqual(4);
-    expect(tLast).toBeLessThan(4 + 0.12 * 4 + 0.2); // at most the lead ahead
+    expect(tLast).toBeLessThan(4 + (LEAD_WALL_S + BATCH_WALL_S) * 4 + 0.2); // at most the lead and a batch ahead
     r.forEach((row, i) => expect(row[0]).toBeCloseTo(i * 0.05, 9));
     h.send({ type: 'pause', epoch: 1 });
     const n = h.rows(1).length;
@@ -133,7 +133,8 @@ describe('SimHost', () => {
     });
     host.handle({ type: 'load', epoch: 1, scenario });
     host.handle({ type: 'play', epoch: 1, from: 0, speed: 3 });
-    for (let k = 0; k < 200; k++) {
+    // 7 s of frames: about ten posts a second (BATCH_WALL_S).
+    for (let k = 0; k < 420; k++) {
       now += 1000 / 60;
       const cb = timer as (() => void) | null;
       timer = null;
@@ -153,6 +154,20 @@ describe('SimHost', () => {
     for (const data of [new Float64Array(0), whole.subarray(8), new Uint8Array(8), null, whole, whole] as unknown as Float64Array[]) host.handle({ type: 'recycle', data });
     host.tick();
     expect(errors).toBe(0);
+  });
+
+  it('at 1x posts a batch of rows up to about ten times a second (rows 0.05 s apart), not one post per row', () => {
+    const h = harness();
+    h.send({ type: 'load', epoch: 1, scenario: calm({ initial: { roll_deg: 10 } }) });
+    h.send({ type: 'play', epoch: 1, from: 0, speed: 1 });
+    h.run(10000, 1000 / 60);
+    const posts = h.out.filter((m) => m.type === 'rows' && m.count > 0).length;
+    const rows = h.rows(1).length;
+    expect(rows).toBeGreaterThanOrEqual(200); // 10 s of rows, none missing
+    // Each post carries BATCH_WALL_S or more of rows (the old pattern: 20 posts a second, one row each).
+    expect(posts).toBeLessThanOrEqual((10 / BATCH_WALL_S) * 1.2);
+    expect(posts).toBeGreaterThanOrEqual(40);
+    expect(rows / posts).toBeGreaterThanOrEqual(2);
   });
 
   it('a new load (stop, reset) starts a new epoch from the initial state, every time', () => {
