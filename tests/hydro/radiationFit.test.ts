@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { R2_TARGET, MAX_ORDER, cosineTransformKernel, fitRadiation, fitSummary, fittedAB, pairImpulseResponse } from '../../src/physics/hydro/radiationFit.ts';
+import { R2_TARGET, MAX_ORDER, cosineTransformKernel, cosineTransformKernels, fitRadiation, fitSummary, fittedAB, pairImpulseResponse } from '../../src/physics/hydro/radiationFit.ts';
 import { analyticKernel, syntheticDatabase, SYNTHETIC_KERNELS } from './synthetic.ts';
 import { builtinBargeDatabase } from '../../src/physics/hydro/builtin.ts';
+import { cos, sin } from '../../src/physics/detmath.ts';
 
 const db = syntheticDatabase();
 const fit = fitRadiation(db);
@@ -49,6 +50,30 @@ describe('state-space fit of the radiation kernel', () => {
       for (let t = 1; t <= 30; t += 0.5) {
         expect(Math.abs(cosineTransformKernel(db.omega, B, t) - analyticKernel(i, j, t)), `K${i + 1}${j + 1}(${t})`).toBeLessThanOrEqual(0.02 * peak);
       }
+    }
+  });
+
+  it('the kernels of several pairs at once (shared trigonometry) are each segment-by-segment integral, bit for bit', () => {
+    // The integral written out segment by segment, each with its own sines and cosines.
+    const bySegment = (om: ArrayLike<number>, B: ArrayLike<number>, t: number) => {
+      let total = 0;
+      for (let k = 0; k < om.length; k++) {
+        const lo = k > 0 ? om[k - 1] : 0, hi = om[k], bl = k > 0 ? B[k - 1] : 0, bh = B[k], h = hi - lo;
+        if (!(h > 0)) continue;
+        if (Math.abs(t * h) < 1e-4) { total += 0.5 * (bl + bh) * h * cos(0.5 * (lo + hi) * t); continue; }
+        const slope = (bh - bl) / h;
+        total += bl * (sin(hi * t) - sin(lo * t)) / t + slope * ((cos(hi * t) - cos(lo * t)) / (t * t) + ((hi - lo) * sin(hi * t)) / t);
+      }
+      return (2 / Math.PI) * total;
+    };
+    const pairs = [[0, 0], [2, 2], [3, 3], [0, 4], [4, 4]].map(([i, j]) => column(i, j, 'B'));
+    const out = new Float64Array(pairs.length);
+    for (const t of [0, 1e-6, 0.01, 0.37, 1, 7.5, 29.99, 40]) {
+      cosineTransformKernels(db.omega, pairs, t, out);
+      pairs.forEach((B, q) => {
+        expect(Object.is(out[q], bySegment(db.omega, B, t)), `pair ${q} at t = ${t}`).toBe(true);
+        expect(Object.is(cosineTransformKernel(db.omega, B, t), out[q])).toBe(true);
+      });
     }
   });
 

@@ -2,7 +2,7 @@
  * The radiation memory by direct convolution (docs/hydrodynamics.md §3.4): the reference for the
  * state-space fit in tests and a selectable option (`hydrodynamics.radiation = "convolution"`).
  *   mu_i(t) = sum_j int_{t - T_K}^{t} K_ij(t - tau) nu_j(tau) d tau,
- * K_ij(t) = (2/pi) int B_ij cos(omega t) d omega (cosineTransformKernel), tabulated every DT_K up
+ * K_ij(t) = (2/pi) int B_ij cos(omega t) d omega (cosineTransformKernels), tabulated every DT_K up
  * to T_K and interpolated linearly. nu is stored at the end of every accepted step (afterStep)
  * and the integral is the trapezoid rule over those samples plus the open segment up to the
  * evaluation time with the current nu. Cost grows with the history length (pairs x samples per
@@ -10,7 +10,7 @@
  */
 import type { ForceModel, ModelWarning, SimulationEvent } from '../forceModel.ts';
 import type { HydroDatabase } from './database.ts';
-import { NEGLIGIBLE_PAIR, cosineTransformKernel } from './radiationFit.ts';
+import { NEGLIGIBLE_PAIR, cosineTransformKernels } from './radiationFit.ts';
 
 export const DT_K = 0.01;
 
@@ -48,15 +48,20 @@ export class ConvolutionRadiation implements ForceModel {
       }
     }
     const I: number[] = [], J: number[] = [];
-    this.kernel = [];
-    const B = new Float64Array(db.omega.length);
+    const Bs: Float64Array[] = [];
     for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) {
       const ref = Math.sqrt(mag[i * 7] * mag[j * 7]);
       if (!(ref > 0) || !(mag[i * 6 + j] > NEGLIGIBLE_PAIR * ref)) continue;
+      const B = new Float64Array(db.omega.length);
       for (let k = 0; k < db.omega.length; k++) B[k] = db.radiationDamping[k][i * 6 + j];
-      const K = new Float64Array(this.nK);
-      for (let n = 0; n < this.nK; n++) K[n] = cosineTransformKernel(db.omega, B, n * DT_K);
-      I.push(i); J.push(j); this.kernel.push(K);
+      I.push(i); J.push(j); Bs.push(B);
+    }
+    // Every pair's kernel at once per time: the trigonometry is shared (cosineTransformKernels).
+    this.kernel = Bs.map(() => new Float64Array(this.nK));
+    const at = new Float64Array(Bs.length);
+    for (let n = 0; n < this.nK; n++) {
+      cosineTransformKernels(db.omega, Bs, n * DT_K, at);
+      for (let q = 0; q < Bs.length; q++) this.kernel[q][n] = at[q];
     }
     this.pairI = Int32Array.from(I);
     this.pairJ = Int32Array.from(J);

@@ -252,23 +252,44 @@ export function fittedAB(p: PairFit, Ainf: number, omega: number): { A: number; 
  * frequency; each segment is integrated exactly (no aliasing at large t).
  */
 export function cosineTransformKernel(omega: ArrayLike<number>, B: ArrayLike<number>, t: number): number {
-  let w0 = 0, b0 = 0, s = 0;
+  const out = new Float64Array(1);
+  cosineTransformKernels(omega, [B], t, out);
+  return out[0];
+}
+
+/**
+ * cosineTransformKernel of several B_ij at one t, into out[p]: the sines and cosines of omega t
+ * are the same for every pair, and each is computed once (a segment's upper end is the next
+ * one's lower end: the same argument, so the same bits). The table of a convolution model
+ * (ConvolutionRadiation: 4,001 times, every significant pair) is made this way.
+ */
+export function cosineTransformKernels(omega: ArrayLike<number>, Bs: readonly ArrayLike<number>[], t: number, out: Float64Array): void {
+  const np = Bs.length;
+  for (let q = 0; q < np; q++) out[q] = 0;
+  let w0 = 0, s0 = sin(w0 * t), c0 = cos(w0 * t);
   for (let k = 0; k <= omega.length - 1; k++) {
-    const w1 = omega[k], b1 = B[k];
+    const w1 = omega[k];
     const h = w1 - w0;
+    const s1 = sin(w1 * t), c1 = cos(w1 * t);
     if (h > 0) {
       if (Math.abs(t * h) < 1e-4) {
-        s += 0.5 * (b0 + b1) * h * cos(0.5 * (w0 + w1) * t);
+        const cm = cos(0.5 * (w0 + w1) * t);
+        for (let q = 0; q < np; q++) {
+          const B = Bs[q], b0 = k > 0 ? B[k - 1] : 0, b1 = B[k];
+          out[q] += 0.5 * (b0 + b1) * h * cm;
+        }
       } else {
-        const slope = (b1 - b0) / h;
         // int (b0 + slope (w - w0)) cos(w t) dw over [w0, w1]
-        const s0 = sin(w0 * t), s1 = sin(w1 * t), c0 = cos(w0 * t), c1 = cos(w1 * t);
-        s += b0 * (s1 - s0) / t + slope * ((c1 - c0) / (t * t) + ((w1 - w0) * s1) / t);
+        for (let q = 0; q < np; q++) {
+          const B = Bs[q], b0 = k > 0 ? B[k - 1] : 0, b1 = B[k];
+          const slope = (b1 - b0) / h;
+          out[q] += b0 * (s1 - s0) / t + slope * ((c1 - c0) / (t * t) + ((w1 - w0) * s1) / t);
+        }
       }
     }
-    w0 = w1; b0 = b1;
+    w0 = w1; s0 = s1; c0 = c1;
   }
-  return (2 / Math.PI) * s;
+  for (let q = 0; q < np; q++) out[q] = (2 / Math.PI) * out[q];
 }
 
 // ------------------------------------------------------------------------------------------------
