@@ -10,7 +10,8 @@ import { BoxBargeClosedForm } from '../../src/physics/waves/boxBargeClosedForm.t
 import { PORT_STARBOARD_MIRROR_SIGN } from '../../src/physics/hydro/convention.ts';
 import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
 import { modelDatabase } from '../../src/physics/analysis/memory.ts';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario, runCsv } from '../../src/physics/run.ts';
+import { fitRadiation } from '../../src/physics/hydro/radiationFit.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { readReference } from '../helpers/reference.ts';
 import { expectRel } from '../helpers/tolerance.ts';
@@ -157,6 +158,31 @@ describe('built-in barge BEM database', () => {
     const top = builtinBargeDatabase(3.5);
     expect(top.draft_m).toBe(3.5);
     expect(top.addedMass[20][14]).toBeGreaterThan(b.addedMass[20][14] * 0.5);
+  });
+
+  it('is made once per draft and fitted once: the same objects again, a fresh fit equal to the cached one, repeated runs byte-identical', () => {
+    const a = builtinBargeDatabase(2.9), b = builtinBargeDatabase(2.9);
+    expect(b).toBe(a);
+    expect(builtinBargeDatabase(2.95)).not.toBe(a);
+    const fit = fitRadiation(a);
+    expect(fitRadiation(a)).toBe(fit);
+    // Another plan (none: the free order search) is a fit of its own, not the cached one.
+    expect(fitRadiation(a, null)).not.toBe(fit);
+    // A database made afresh (a copy: fitRadiation's cache is per object) fits to the same poles and residues.
+    expect(fitRadiation({ ...a })).toEqual(fit);
+    // Three runs of one scenario, each building its model from the cached database and fit.
+    const scenario = { ...presetScenario('wave-mooring'), vessel: { fullness: 0.45 } };
+    const csv = () => {
+      const p = prepareScenario(scenario);
+      if (!p.ok) throw new Error(JSON.stringify(p.issues));
+      let text = '';
+      runCsv(p.value, 'test', (c) => { text += c; }, { duration: 30 });
+      return text;
+    };
+    const first = csv();
+    expect(first.length).toBeGreaterThan(10000);
+    expect(csv()).toBe(first);
+    expect(csv()).toBe(first);
   });
 
   it('refuses drafts outside 1.5-3.5 m with a message naming the draft and the range', () => {

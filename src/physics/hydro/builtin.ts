@@ -93,10 +93,32 @@ function split36(flat: Float64Array): Float64Array[] {
 }
 
 /**
+ * Databases already made, by draft, oldest first: the page's Stop, Reset and presets, every case
+ * of an RAO sweep and the tests ask for the same few drafts again and again. A database is never
+ * changed after it is made (every user copies what it adapts), so sharing one is the same as
+ * making it anew; with it, fitRadiation's cache holds its fit.
+ */
+const MADE = new Map<number, HydroDatabase>();
+const MADE_MAX = 8;
+
+/**
  * The default barge's BEM database at `draft_m` (m), in Seakeep's conventions. Throws a
  * RangeError naming the draft and the valid range outside 1.5-3.5 m.
  */
 export function builtinBargeDatabase(draft_m: number): HydroDatabase {
+  const made = MADE.get(draft_m);
+  if (made) {
+    MADE.delete(draft_m);
+    MADE.set(draft_m, made);
+    return made;
+  }
+  const db = makeBuiltinBargeDatabase(draft_m);
+  MADE.set(draft_m, db);
+  if (MADE.size > MADE_MAX) MADE.delete(MADE.keys().next().value as number);
+  return db;
+}
+
+function makeBuiltinBargeDatabase(draft_m: number): HydroDatabase {
   if (!Number.isFinite(draft_m) || draft_m < BUILTIN_DRAFT_MIN_M || draft_m > BUILTIN_DRAFT_MAX_M) {
     throw new RangeError(
       `built-in barge BEM database: draft ${draft_m} m is outside the computed range ${BUILTIN_DRAFT_MIN_M}-${BUILTIN_DRAFT_MAX_M} m; ` +

@@ -638,8 +638,24 @@ function significantPairs(db: HydroDatabase, band: RadiationFitBand | null, used
   return { data, fitted, skipped };
 }
 
+/**
+ * The last fit of each database object (and the plan it was made with): the same database is
+ * fitted again at every load of a run, every RAO case and every reset (10-40 ms each, most of a
+ * run's set-up); a fit is a function of the database and the plan alone and is never changed
+ * after it is made, so the cached one is the one a new fit would give.
+ */
+const FITS = new WeakMap<HydroDatabase, { readonly plan: RadiationFitPlan | null; readonly fit: RadiationFit }>();
+
 /** Fits every significant DOF pair of the database (or the plan's pairs at the plan's orders). */
 export function fitRadiation(db: HydroDatabase, plan: RadiationFitPlan | null = db.radiationFitPlan ?? null): RadiationFit {
+  const last = FITS.get(db);
+  if (last && last.plan === plan) return last.fit;
+  const fit = fitRadiationAnew(db, plan);
+  FITS.set(db, { plan, fit });
+  return fit;
+}
+
+function fitRadiationAnew(db: HydroDatabase, plan: RadiationFitPlan | null): RadiationFit {
   const screen = screenRadiationData(db);
   const warnings: ModelWarning[] = [...dampingTailWarnings(db), ...(db.artefactsDocumented ? [] : screen.warnings)];
   const notes: ModelWarning[] = db.artefactsDocumented ? [...screen.warnings] : [];
