@@ -4,14 +4,14 @@
  * barge_bem.json, converted by the project's older, separate code in analysis/bem.ts).
  */
 import { describe, expect, it } from 'vitest';
-import { builtinBargeDatabase, BUILTIN_DRAFTS_M } from '../../src/physics/hydro/builtin.ts';
+import { builtinBargeDatabase, BUILTIN_DRAFTS_M, DEFAULT_FIT_DRAFT_M, storedFitApplies } from '../../src/physics/hydro/builtin.ts';
 import { bemExcitationNed, bemMatrixNed, type BemData } from '../../src/physics/analysis/bem.ts';
 import { BoxBargeClosedForm } from '../../src/physics/waves/boxBargeClosedForm.ts';
 import { PORT_STARBOARD_MIRROR_SIGN } from '../../src/physics/hydro/convention.ts';
 import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
 import { modelDatabase } from '../../src/physics/analysis/memory.ts';
 import { prepareScenario, runCsv } from '../../src/physics/run.ts';
-import { fitRadiation } from '../../src/physics/hydro/radiationFit.ts';
+import { fitInputFingerprint, fitRadiation, fitRadiationAnew } from '../../src/physics/hydro/radiationFit.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { readReference } from '../helpers/reference.ts';
 import { expectRel } from '../helpers/tolerance.ts';
@@ -183,6 +183,18 @@ describe('built-in barge BEM database', () => {
     expect(first.length).toBeGreaterThan(10000);
     expect(csv()).toBe(first);
     expect(csv()).toBe(first);
+  });
+
+  it('the stored fit of the default draft is the one a fresh fit gives, bit for bit, and is used (else: npx tsx scripts/bem/fit-default.ts)', () => {
+    const db = builtinBargeDatabase(DEFAULT_FIT_DRAFT_M);
+    expect(storedFitApplies(db), 'builtin/barge_fit_default.json was made from other data or another plan').toBe(true);
+    // toEqual compares numbers with Object.is: the same doubles, -0 included.
+    expect(fitRadiation(db)).toEqual(fitRadiationAnew(db, db.radiationFitPlan ?? null));
+    // Any other draft (or changed data) is fitted at first use.
+    expect(storedFitApplies(builtinBargeDatabase(2.5))).toBe(false);
+    const other = { ...db, radiationDamping: db.radiationDamping.map((b, k) => (k === 7 ? b.map((x, p) => (p === 14 ? x * (1 + 1e-15) : x)) : b)) };
+    expect(fitInputFingerprint(other)).not.toBe(fitInputFingerprint(db));
+    expect(storedFitApplies(other)).toBe(false);
   });
 
   it('refuses drafts outside 1.5-3.5 m with a message naming the draft and the range', () => {

@@ -17,8 +17,10 @@
  */
 import bargeFile from './builtin/barge.json';
 import fitPlanFile from './builtin/barge_fit_plan.json';
+import defaultFitFile from './builtin/barge_fit_default.json';
 import type { HydroDatabase, RadiationFitBand, RadiationFitPlan } from './database.ts';
 import { toHydroDatabase } from './convention.ts';
+import { fitFromJson, fitInputFingerprint, rememberFit } from './radiationFit.ts';
 
 interface BargeDraft {
   readonly draft_m: number;
@@ -113,9 +115,30 @@ export function builtinBargeDatabase(draft_m: number): HydroDatabase {
     return made;
   }
   const db = makeBuiltinBargeDatabase(draft_m);
+  if (draft_m === DEFAULT_FIT_DRAFT_M) rememberStoredFit(db);
   MADE.set(draft_m, db);
   if (MADE.size > MADE_MAX) MADE.delete(MADE.keys().next().value as number);
   return db;
+}
+
+/** The draft of the stored fit (builtin/barge_fit_default.json): the default loading's. */
+export const DEFAULT_FIT_DRAFT_M = 3;
+
+/**
+ * Hands the stored fit of the default draft to fitRadiation's cache, if it was made from this
+ * very data and plan (scripts/bem/fit-default.ts; otherwise the fit is made at first use, as at
+ * any other draft).
+ */
+function rememberStoredFit(db: HydroDatabase): void {
+  if (storedFitApplies(db)) rememberFit(db, db.radiationFitPlan ?? null, fitFromJson(storedDefaultFit().fit));
+}
+
+const storedDefaultFit = () => defaultFitFile as unknown as { draft_m: number; plan: RadiationFitPlan | null; fingerprint: string; fit: unknown };
+
+/** Whether the stored fit was made from this database's draft, data and plan. */
+export function storedFitApplies(db: HydroDatabase): boolean {
+  const stored = storedDefaultFit();
+  return stored.draft_m === db.draft_m && JSON.stringify(stored.plan) === JSON.stringify(db.radiationFitPlan ?? null) && stored.fingerprint === fitInputFingerprint(db);
 }
 
 function makeBuiltinBargeDatabase(draft_m: number): HydroDatabase {

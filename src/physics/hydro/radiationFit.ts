@@ -655,7 +655,48 @@ export function fitRadiation(db: HydroDatabase, plan: RadiationFitPlan | null = 
   return fit;
 }
 
-function fitRadiationAnew(db: HydroDatabase, plan: RadiationFitPlan | null): RadiationFit {
+/**
+ * Puts a fit made elsewhere (the built-in database's stored fit at its default draft) in
+ * fitRadiation's cache: the caller vouches that fitRadiationAnew(db, plan) gives the same.
+ */
+export function rememberFit(db: HydroDatabase, plan: RadiationFitPlan | null, fit: RadiationFit): void {
+  FITS.set(db, { plan, fit });
+}
+
+/** A fit as plain JSON (shortest round-trip numbers: the same doubles when read back). */
+export function fitToJson(fit: RadiationFit): unknown {
+  return { ...fit, frequencyUsed: Array.from(fit.frequencyUsed) };
+}
+
+/** fitToJson's output back as a fit. */
+export function fitFromJson(json: unknown): RadiationFit {
+  const f = json as Omit<RadiationFit, 'frequencyUsed'> & { frequencyUsed: number[] };
+  return { ...f, frequencyUsed: Uint8Array.from(f.frequencyUsed) };
+}
+
+/**
+ * A fingerprint of what a fit reads from a database (omega, A, B, A_inf, the flag): two 32-bit
+ * FNV-1a hashes of their bytes, as hex, so a stored fit is used only with the very data it was
+ * made from.
+ */
+export function fitInputFingerprint(db: HydroDatabase): string {
+  let h1 = 0x811c9dc5 | 0, h2 = 0x01000193 ^ 0x5bd1e995;
+  const add = (a: Float64Array) => {
+    const w = new Uint32Array(a.buffer, a.byteOffset, a.length * 2);
+    for (let i = 0; i < w.length; i++) {
+      h1 = Math.imul(h1 ^ w[i], 0x01000193);
+      h2 = Math.imul(h2 ^ w[i] ^ (i & 0xff), 0x01000193);
+    }
+  };
+  add(db.omega);
+  for (let k = 0; k < db.omega.length; k++) { add(db.addedMass[k]); add(db.radiationDamping[k]); }
+  add(db.addedMassInfinite);
+  const hex = (x: number) => (x >>> 0).toString(16).padStart(8, '0');
+  return `${hex(h1)}${hex(h2)}${db.artefactsDocumented ? 'd' : ''}`;
+}
+
+/** fitRadiation without its cache (the stored fit's generator and check use it). */
+export function fitRadiationAnew(db: HydroDatabase, plan: RadiationFitPlan | null): RadiationFit {
   const screen = screenRadiationData(db);
   const warnings: ModelWarning[] = [...dampingTailWarnings(db), ...(db.artefactsDocumented ? [] : screen.warnings)];
   const notes: ModelWarning[] = db.artefactsDocumented ? [...screen.warnings] : [];
