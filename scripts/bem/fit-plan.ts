@@ -14,6 +14,8 @@
  * lower mean square of the per-case criterion, then fewer states; the best (band, orders) is kept.
  * Run after a change of builtin/barge.json or of the fit: `npx tsx scripts/bem/fit-plan.ts`
  * (a few minutes); `--check` only compares with the committed file (exit 1 when it differs).
+ * A new plan also needs a new stored default-draft fit: `npx tsx scripts/bem/fit-default.ts`
+ * (until then the fit is made at first use; tests/hydro/builtin.test.ts fails to say so).
  * tests/hydro/fitPlan.test.ts checks the stored plan on a finer draft grid, tests/hydro/fitRao.test.ts
  * the RAO criterion.
  */
