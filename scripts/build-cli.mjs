@@ -63,6 +63,15 @@ async function build(hash) {
           b.onResolve({ filter: /^mathjs$/ }, () => ({ path: 'mathjs', namespace: 'lazy-mathjs' }));
           b.onLoad({ filter: /.*/, namespace: 'lazy-mathjs' }, () => ({ contents: MATHJS_SHIM, loader: 'js', resolveDir: tmp }));
         },
+      }, {
+        // The project's JSON (the built-in database: 0.6 MB) as JSON.parse of a string rather than
+        // an object literal: V8 reads it faster (33 -> 23 ms for barge.json, measured in Node).
+        name: 'json-as-string',
+        setup(b) {
+          b.onLoad({ filter: /[\\/]src[\\/].*\.json$/ }, (args) => ({
+            contents: `export default JSON.parse(${JSON.stringify(JSON.stringify(JSON.parse(readFileSync(args.path, 'utf8'))))});`, loader: 'js',
+          }));
+        },
       }],
       external: ['./mathjs.cjs'],
     });
