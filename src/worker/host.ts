@@ -74,7 +74,7 @@ interface Run {
 export class SimHost {
   private run: Run | null = null;
   private timer: unknown = null;
-  private batch = new Float64Array(0);
+  private batch: Float64Array = new Float64Array(0);
   private batchCount = 0;
   /** Posted row buffers the page gave back ('recycle'), filled again by later posts. */
   private readonly spare: Float64Array[] = [];
@@ -380,13 +380,12 @@ export class SimHost {
     if (this.batchCount === 0) return;
     const sim = r.prepared.built.simulation;
     const cols = sim.channels.length;
-    // A copy of the used part, transferred (the batch buffer itself is reused): into a buffer the
-    // page gave back when one is big enough, else a new one with room for the usual batches.
-    const used = this.batchCount * cols;
-    let data = this.spare.pop();
-    if (!data || data.length < used) data = new Float64Array(Math.max(used, ROWS_PER_BUFFER * cols));
-    const batch = this.batch;
-    for (let i = 0; i < used; i++) data[i] = batch[i];
+    // The batch itself is transferred, and a buffer the page gave back (or a new one) becomes the
+    // next batch: no copy. The page reads count x columns values of it.
+    const data = this.batch;
+    let next = this.spare.pop();
+    if (!next || next.length < data.length) next = new Float64Array(Math.max(data.length, ROWS_PER_BUFFER * cols));
+    this.batch = next;
     // One transfer list, refilled: postMessage reads it during the call.
     const transfer = this.transfer;
     transfer[0] = data.buffer;

@@ -248,7 +248,9 @@ export type FromWorker =
   | { readonly type: 'loaded'; readonly epoch: number; readonly info: RunInfo }
   | { readonly type: 'invalid'; readonly epoch: number; readonly issues: readonly ValidationIssue[] }
   | {
-    readonly type: 'rows'; readonly epoch: number; readonly data: Float64Array; readonly columns: number;
+    readonly type: 'rows'; readonly epoch: number;
+    /** count rows of `columns` values from the start (the buffer may be longer: it is the worker's batch, transferred). */
+    readonly data: Float64Array; readonly columns: number;
     readonly count: number;
     /** Simulated time reached by the integrator. */
     readonly simTime: number;
