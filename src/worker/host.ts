@@ -42,8 +42,8 @@ export const TICK_MS = 15;
 export const IDLE_TICK_MAX_MS = 200;
 /**
  * Once a row is due, a tick integrates this much wall-clock time of playback beyond the lead,
- * so that a worker wakes and posts about ten times a second at 1x (two or three rows a post)
- * instead of once per row: the fixed cost of a wake and a post, paid per batch. It adds as much
+ * so that a worker wakes and posts about seven times a second at 1x (three rows of 0.05 s a
+ * post) instead of once per row: the fixed cost of a wake and a post, paid per batch. It adds as much
  * to how far ahead of the playhead a live edit lands (the step in progress adds more: up to a
  * second of a calm free decay).
  */
