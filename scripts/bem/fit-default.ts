@@ -7,10 +7,10 @@
  * Run after a change of builtin/barge.json, of barge_fit_plan.json or of the fit:
  * `npx tsx scripts/bem/fit-default.ts`; `--check` only compares (exit 1 when it differs).
  */
-import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { builtinBargeDatabase, DEFAULT_FIT_DRAFT_M } from '../../src/physics/hydro/builtin.ts';
 import { fitInputFingerprint, fitRadiationAnew, fitToJson } from '../../src/physics/hydro/radiationFit.ts';
+import { writeOrCheck } from './generated.ts';
 
 const OUT = fileURLToPath(new URL('../../src/physics/hydro/builtin/barge_fit_default.json', import.meta.url));
 const db = builtinBargeDatabase(DEFAULT_FIT_DRAFT_M);
@@ -23,10 +23,5 @@ const stored = {
   fit: fitToJson(fitRadiationAnew(db, plan)),
 };
 const text = JSON.stringify(stored, null, 1) + '\n';
-if (process.argv.includes('--check')) {
-  const same = readFileSync(OUT, 'utf8') === text;
-  console.log(same ? 'barge_fit_default.json is up to date' : 'barge_fit_default.json differs from a fresh fit: run npx tsx scripts/bem/fit-default.ts');
-  process.exit(same ? 0 : 1);
-}
-writeFileSync(OUT, text);
+writeOrCheck(OUT, text, 'run npx tsx scripts/bem/fit-default.ts');
 console.log(`wrote ${OUT} (${text.length} bytes, ${stored.fit && (stored.fit as { stateCount: number }).stateCount} states)`);

@@ -19,7 +19,6 @@
  * tests/hydro/fitPlan.test.ts checks the stored plan on a finer draft grid, tests/hydro/fitRao.test.ts
  * the RAO criterion.
  */
-import { readFileSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { BUILTIN_DRAFT_MAX_M, BUILTIN_DRAFT_MIN_M, builtinBargeDatabase } from '../../src/physics/hydro/builtin.ts';
 import { MAX_ORDER, MIN_ORDER, R2_GOAL, R2_TARGET, fitRadiation, fittedAB, planRadiationOrders } from '../../src/physics/hydro/radiationFit.ts';
@@ -29,6 +28,7 @@ import { discrepancyOf, fitRaoCases, PHASE_FRACTION, type FitRaoCases } from '..
 import { bargeModelAtDraft, FIT_RAO_AMPLITUDE, FIT_RAO_HEADINGS_DEG, FIT_RAO_OMEGAS, FIT_RAO_PHASE_DEG } from './fitRaoCases.ts';
 import { dopri5StableStep } from '../../src/physics/integrator/dopri5.ts';
 import { STABILITY_SAFETY } from '../../src/physics/simulation.ts';
+import { writeOrCheck } from './generated.ts';
 
 const path = fileURLToPath(new URL('../../src/physics/hydro/builtin/barge_fit_plan.json', import.meta.url));
 const STEP = 0.125;
@@ -157,11 +157,6 @@ const out = {
   pairs: best.plan.map((p, k) => ({ i: p.i, j: p.j, order: p.order, worst_score: Number(best!.e.worstScore[k].toFixed(6)) })),
 };
 const text = JSON.stringify(out, null, 1) + '\n';
-if (process.argv.includes('--check')) {
-  const same = readFileSync(path, 'utf8') === text;
-  console.log(same ? 'barge_fit_plan.json is current' : 'barge_fit_plan.json differs from the plan derived now');
-  process.exit(same ? 0 : 1);
-}
-writeFileSync(path, text);
+writeOrCheck(path, text, 'run npx tsx scripts/bem/fit-plan.ts, then scripts/bem/fit-default.ts');
 console.log(`wrote ${path} (${seconds()} s)`);
 console.log(out.pairs.map((p) => `(${p.i + 1},${p.j + 1}) order ${p.order} worst R^2 ${p.worst_score}`).join('\n'));
