@@ -72,10 +72,16 @@ function docsPages(): Plugin {
   };
 }
 
+/**
+ * JSON modules (the built-in database, 0.6 MB) as JSON.parse of a string, faster to read than an
+ * object literal; only default imports of JSON exist, so no named exports.
+ */
+const JSON_MODULES = { stringify: true, namedExports: false } as const;
+
 // base './' so the built site works from any static host and from a sub-path.
 export default defineConfig(({ mode }) => mode === 'single' ? {
   base: './',
-  json: { stringify: true, namedExports: false },
+  json: JSON_MODULES,
   // A classic worker: Chromium refuses module workers from blob: URLs on a file:// (opaque) origin.
   worker: { format: 'iife' },
   resolve: { alias: [{ find: /^\.\/spawnWorker\.ts$/, replacement: resolve('src/view/spawnWorker.inline.ts') }] },
@@ -83,8 +89,7 @@ export default defineConfig(({ mode }) => mode === 'single' ? {
   build: { target: 'es2022', sourcemap: false, outDir: SINGLE_TMP, emptyOutDir: true, chunkSizeWarningLimit: 2000 },
 } : {
   base: './',
-  // JSON modules (the built-in database) as JSON.parse of a string: faster to read than a literal.
-  json: { stringify: true, namedExports: false },
+  json: JSON_MODULES,
   worker: { format: 'es' },
   plugins: [docsPages()],
   build: { target: 'es2022', sourcemap: false, chunkSizeWarningLimit: 800 },

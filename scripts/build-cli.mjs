@@ -68,7 +68,7 @@ async function build(hash) {
         // an object literal: V8 reads it faster (33 -> 23 ms for barge.json, measured in Node).
         name: 'json-as-string',
         setup(b) {
-          b.onLoad({ filter: /[\\/]src[\\/].*\.json$/ }, (args) => ({
+          b.onLoad({ filter: /\.json$/ }, (args) => (relative(join(root, 'src'), args.path).startsWith('..') ? undefined : {
             contents: `export default JSON.parse(${JSON.stringify(JSON.stringify(JSON.parse(readFileSync(args.path, 'utf8'))))});`, loader: 'js',
           }));
         },

@@ -310,23 +310,21 @@ export class SimHost {
       const target = playhead + lead;
       // Most frames at 1x have no row due: nothing to integrate, post or report (and no lag: the
       // last row is within one interval of target, lead >= 3 intervals ahead of the playhead).
-      if (sim.reached(target)) {
+      let due = !sim.reached(target);
+      if (due) {
+        const reached = this.advance(r, target + BATCH_WALL_S * r.speed, start + TICK_BUDGET_MS);
+        if (reached < playhead) {
+          // Behind: re-anchor so that the debt does not grow (the run slows down).
+          r.anchorSim = reached;
+          r.anchorWall = this.env.now();
+          this.env.post({ type: 'rows', epoch: r.epoch, data: new Float64Array(0), columns: sim.channels.length, count: 0, simTime: Math.max(sim.lastRowTime, sim.t0), lagging: true });
+        } else {
+          // Caught up: sleep as below (not one more tick to find nothing to do).
+          due = !(r.playing && !r.failed && sim.reached(target));
+        }
+      }
+      if (!due) {
         // Wall time until playhead + lead reaches the next row (playhead moves at speed).
-        const wait = ((sim.nextSampleTime - lead - playhead) / r.speed) * 1000;
-        this.schedule(Math.min(Math.max(wait, TICK_MS), IDLE_TICK_MAX_MS));
-        return;
-      }
-      const reached = this.advance(r, target + BATCH_WALL_S * r.speed, start + TICK_BUDGET_MS);
-      let lagging = false;
-      if (reached < playhead) {
-        // Behind: re-anchor so that the debt does not grow (the run slows down).
-        lagging = true;
-        r.anchorSim = reached;
-        r.anchorWall = this.env.now();
-      }
-      if (lagging) this.env.post({ type: 'rows', epoch: r.epoch, data: new Float64Array(0), columns: sim.channels.length, count: 0, simTime: Math.max(sim.lastRowTime, sim.t0), lagging });
-      // Caught up: sleep until the next row is due (not one more tick to find nothing to do).
-      else if (r.playing && !r.failed && sim.reached(target)) {
         const wait = ((sim.nextSampleTime - lead - playhead) / r.speed) * 1000;
         this.schedule(Math.min(Math.max(wait, TICK_MS), IDLE_TICK_MAX_MS));
         return;
