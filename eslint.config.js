@@ -26,11 +26,11 @@ export default tseslint.config(
       }],
       'no-restricted-globals': ['error', 'window', 'document', 'self', 'performance', 'setTimeout', 'setInterval', 'requestAnimationFrame', 'postMessage', 'process', 'Date', 'console'],
       'no-restricted-properties': ['error',
-        { object: 'Math', property: 'random', message: 'Use the seeded PRNG in src/physics/random.ts.' },
-        // Engines differ in the last bits of these (Node vs Chromium): use src/physics/detmath.ts.
+        { object: 'Math', property: 'random', message: 'Use the seeded PRNG in src/physics/math/random.ts.' },
+        // Engines differ in the last bits of these (Node vs Chromium): use src/physics/math/detmath.ts.
         ...['sin', 'cos', 'tan', 'exp', 'log', 'pow', 'atan', 'atan2', 'tanh', 'sinh', 'cosh', 'asinh', 'acosh', 'atanh',
           'log1p', 'expm1', 'hypot', 'cbrt', 'log10', 'log2', 'asin', 'acos'].map((property) => ({
-          object: 'Math', property, message: 'Not bit-identical across engines: import it from src/physics/detmath.ts.',
+          object: 'Math', property, message: 'Not bit-identical across engines: import it from src/physics/math/detmath.ts.',
         })),
       ],
       'no-restricted-syntax': ['error',
@@ -41,7 +41,7 @@ export default tseslint.config(
   },
   {
     // detmath implements the functions the rule above forbids (and may reference Math for checks).
-    files: ['src/physics/detmath.ts'],
+    files: ['src/physics/math/detmath.ts'],
     rules: { 'no-restricted-properties': 'off', 'no-restricted-syntax': 'off' },
   },
   {

@@ -7,6 +7,7 @@
  *   git worktree add /tmp/base REV && ln -s "$PWD/node_modules" /tmp/base/
  *   npx tsx bench/compare.mts /tmp/base [ROUNDS]
  */
+import { existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -15,7 +16,7 @@ if (!other) throw new Error('usage: npx tsx bench/compare.mts OTHER_CHECKOUT [RO
 const trees = { before: resolve(other), now: resolve(fileURLToPath(new URL('..', import.meta.url))) } as const;
 // eslint-disable-next-line @typescript-eslint/no-explicit-any -- two versions of the same modules
 const mods: Record<string, any> = {};
-for (const [k, d] of Object.entries(trees)) mods[k] = { run: await import(`${d}/src/physics/run.ts`), presets: await import(`${d}/src/physics/scenario/presets.ts`) };
+for (const [k, d] of Object.entries(trees)) mods[k] = { run: await import(existsSync(`${d}/src/physics/system/run.ts`) ? `${d}/src/physics/system/run.ts` : `${d}/src/physics/run.ts`), presets: await import(`${d}/src/physics/scenario/presets.ts`) };
 const cpu = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1000; };
 const cases: [string, string][] = [];
 for (const m of ['bem', 'closed-form']) for (const p of ['free-roll', 'wave-mooring', 'jonswap']) cases.push([p, m]);

@@ -7,7 +7,7 @@
  */
 import { build } from 'esbuild';
 import { chromium } from 'playwright-core';
-import { prepareScenario } from '../src/physics/run.ts';
+import { prepareScenario } from '../src/physics/system/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
 import { measure } from './csvFormatCore.ts';
 

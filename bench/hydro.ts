@@ -7,7 +7,7 @@
  * The database: the built-in barge's when src/physics/hydro/builtin.ts exists, else the synthetic
  * test database (tests/hydro/synthetic.ts), which is said in the output.
  */
-import { prepareScenario, runCsv, type Prepared } from '../src/physics/run.ts';
+import { prepareScenario, runCsv, type Prepared } from '../src/physics/system/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
 import { fitRadiation } from '../src/physics/hydro/radiationFit.ts';
 import type { HydroDatabase } from '../src/physics/hydro/database.ts';

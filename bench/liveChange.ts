@@ -6,7 +6,7 @@
  * Wall-clock medians on this machine (a lower bound on a loaded one); the same code runs in the
  * browser's worker.
  */
-import { addChange, prepareScenario } from '../src/physics/run.ts';
+import { addChange, prepareScenario } from '../src/physics/system/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
 
 const median = (a: number[]) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];

@@ -11,9 +11,9 @@ import { writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import v8 from 'node:v8';
 import numeric from 'numeric';
-import { prepareScenario, runCsv, type Prepared } from '../src/physics/run.ts';
+import { prepareScenario, runCsv, type Prepared } from '../src/physics/system/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
-import type { Simulation } from '../src/physics/simulation.ts';
+import type { Simulation } from '../src/physics/system/simulation.ts';
 import { SimHost } from '../src/worker/host.ts';
 import { fmt } from './harness.ts';
 

@@ -5,9 +5,9 @@
  * least of interleaved rounds, us per call. Prints figures, asserts nothing; a loaded machine
  * makes them lower bounds on speed. `npx tsx bench/waveLoads.ts [rounds, default 12]`.
  */
-import { prepareScenario } from '../src/physics/run.ts';
+import { prepareScenario } from '../src/physics/system/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
-import type { ForceModel } from '../src/physics/forceModel.ts';
+import type { ForceModel } from '../src/physics/body/forceModel.ts';
 
 const ROUNDS = Number(process.argv[2] ?? 12);
 const cpuUs = () => { const u = process.cpuUsage(); return u.user + u.system; };

@@ -5,7 +5,7 @@
  * interleaved rounds), and the same ticks with the post replaced by dropping the batch, which
  * splits the overhead into the frames themselves and the posts (one copy into a handed-back buffer per post).
  */
-import { prepareScenario } from '../src/physics/run.ts';
+import { prepareScenario } from '../src/physics/system/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
 import { SimHost } from '../src/worker/host.ts';
 

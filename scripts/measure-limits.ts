@@ -6,7 +6,7 @@
  *   npm run measure-limits -- [SECONDS_OF_PLAYBACK]
  * Timings on a loaded machine are lower bounds of what a quiet one does.
  */
-import { prepareScenario } from '../src/physics/run.ts';
+import { prepareScenario } from '../src/physics/system/run.ts';
 import { RECORD_MAX_BYTES, RECORD_MAX_ROWS } from '../src/physics/scenario/limits.ts';
 import { validate } from '../src/physics/scenario/sections.ts';
 import { RowStore } from '../src/view/store.ts';

@@ -12,8 +12,8 @@
  *    (a moored barge must stay put).
  * Exit code 1 if any preset failed a check.
  */
-import { ETA, NU, STATE_SIZE } from '../src/physics/forceModel.ts';
-import { prepareScenario, runToCsv } from '../src/physics/run.ts';
+import { ETA, NU, STATE_SIZE } from '../src/physics/body/forceModel.ts';
+import { prepareScenario, runToCsv } from '../src/physics/system/run.ts';
 import { PRESETS, presetScenario } from '../src/physics/scenario/presets.ts';
 
 const duration = Number(process.argv[2] ?? 21_600);

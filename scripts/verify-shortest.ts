@@ -5,7 +5,7 @@
  * exponent form, -0, NaN, infinities) and on the rows of preset runs. Exits 1 on any mismatch.
  * `npx tsx scripts/verify-shortest.ts [random-count, default 10000000] [seed]`.
  */
-import { prepareScenario } from '../src/physics/run.ts';
+import { prepareScenario } from '../src/physics/system/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
 import { writeShortest } from '../src/physics/output/shortest.ts';
 

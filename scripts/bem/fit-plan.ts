@@ -27,7 +27,7 @@ import { BemExcitationModel } from '../../src/physics/hydro/bemExcitation.ts';
 import { discrepancyOf, fitRaoCases, PHASE_FRACTION, type FitRaoCases } from '../../src/physics/analysis/fitRao.ts';
 import { bargeModelAtDraft, FIT_RAO_AMPLITUDE, FIT_RAO_HEADINGS_DEG, FIT_RAO_OMEGAS, FIT_RAO_PHASE_DEG } from './fitRaoCases.ts';
 import { dopri5StableStep } from '../../src/physics/integrator/dopri5.ts';
-import { STABILITY_SAFETY } from '../../src/physics/simulation.ts';
+import { STABILITY_SAFETY } from '../../src/physics/system/simulation.ts';
 import { writeOrCheck } from './generated.ts';
 
 const path = fileURLToPath(new URL('../../src/physics/hydro/builtin/barge_fit_plan.json', import.meta.url));

@@ -1,6 +1,6 @@
 /** The cases of the fitted-vs-database RAO criterion (scripts/bem/fit-rao.ts, fit-plan.ts, tests/hydro/fitRao.test.ts). */
-import { prepareScenario } from '../../src/physics/run.ts';
-import type { VesselModel } from '../../src/physics/vesselModel.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
+import type { VesselModel } from '../../src/physics/body/vesselModel.ts';
 
 /** The criterion (issue 11): amplitude error relative to the DOF's peak, phase error in deg. */
 export const FIT_RAO_AMPLITUDE = 0.02;

@@ -7,9 +7,9 @@
  * Also the stability limit of the built-in fit at every draft of a 0.125 m grid.
  * `npx tsx scripts/bem/memory-steps.ts [--duration 600] [--check 120] [--presets free-roll,wave-mooring,jonswap]`
  */
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
-import { stableStepLimit, STABILITY_SAFETY } from '../../src/physics/simulation.ts';
+import { stableStepLimit, STABILITY_SAFETY } from '../../src/physics/system/simulation.ts';
 import { dopri5StableStep } from '../../src/physics/integrator/dopri5.ts';
 import { BUILTIN_DRAFT_MAX_M, BUILTIN_DRAFT_MIN_M, builtinBargeDatabase } from '../../src/physics/hydro/builtin.ts';
 import { fitRadiation } from '../../src/physics/hydro/radiationFit.ts';

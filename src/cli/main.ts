@@ -6,7 +6,7 @@
  * error, 5 stopped by a limit, 130/143 interrupted; rows computed before any of these are kept.
  */
 import { isatty } from 'node:tty';
-import { csvRunSteps, prepareScenario, type CsvRunResult } from '../physics/run.ts';
+import { csvRunSteps, prepareScenario, type CsvRunResult } from '../physics/system/run.ts';
 import {
   CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, estimateOutput, estimateWork, sizeText,
 } from '../physics/scenario/limits.ts';

@@ -6,7 +6,7 @@
 import { solveLineFromArgs } from '../physics/mooring/lineCommand.ts';
 import { MooringSystem } from '../physics/mooring/system.ts';
 import { solveStaticEquilibrium } from '../physics/analysis/statics.ts';
-import { prepareScenario } from '../physics/run.ts';
+import { prepareScenario } from '../physics/system/run.ts';
 import { InputError, OutputError, runWithTurns, type CliIo } from './io.ts';
 import { ANALYSIS_SUBCOMMANDS, STEPPED_SUBCOMMANDS, type Interrupt } from './analysisCommands.ts';
 import { hydroInfoCommand } from './hydroCommands.ts';

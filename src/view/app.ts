@@ -4,7 +4,7 @@
  * computed by the worker (interpolating linearly between grid rows for display) and solves the
  * mooring lines' shapes at the drawn pose.
  */
-import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
+import type { ModelWarning, SimulationEvent } from '../physics/body/forceModel.ts';
 import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
 import { ALL_PARAMS, findParam, validateWithoutModels } from '../physics/scenario/sections.ts';
 import { scenarioToJson, setPath } from '../physics/scenario/validate.ts';

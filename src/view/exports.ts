@@ -3,7 +3,7 @@
  * own), and the rows as played (live changes included), both in the CLI's CSV format.
  */
 import { csvPreamble, csvRow, csvTrailer } from '../physics/output/csv.ts';
-import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
+import type { ModelWarning, SimulationEvent } from '../physics/body/forceModel.ts';
 import type { FromWorker, HydroUploadFile, RunInfo, ToWorker } from '../worker/protocol.ts';
 import type { Hud } from './hud.ts';
 import { download } from './share.ts';

@@ -10,7 +10,7 @@
  *   local.x = starboard, local.y = up (-z_b), local.z = aft (-x_b).
  * Nothing here depends on three.js itself (plain numbers), so it is unit-tested in Node.
  */
-import { rotationZyx } from '../physics/kinematics.ts';
+import { rotationZyx } from '../physics/body/kinematics.ts';
 
 /** v_three = C v_ned, into out (length >= offset + 3). */
 export function nedToThree(x: number, y: number, z: number, out: { x: number; y: number; z: number }): void {

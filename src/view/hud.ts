@@ -2,7 +2,7 @@
  * The heads-up display: status line, particulars, compass, the log of warnings and events, the
  * red banner and the short-lived toast. Text only (textContent), never HTML.
  */
-import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
+import type { ModelWarning, SimulationEvent } from '../physics/body/forceModel.ts';
 import type { ParticularsInfo, SeaData } from '../worker/protocol.ts';
 
 const DEG = Math.PI / 180;

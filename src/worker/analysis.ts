@@ -12,7 +12,7 @@ import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 import type { HostEnv } from './host.ts';
 import type { HydroDatabase } from '../physics/hydro/database.ts';
 import { hydroFitCurves } from '../physics/hydro/summary.ts';
-import { prepareScenario } from '../physics/run.ts';
+import { prepareScenario } from '../physics/system/run.ts';
 import { assertNever, type DecayAnalysisData, type HydroFitData, type RaoPoint, type ToWorker } from './protocol.ts';
 
 export type AnalysisRequest = Extract<ToWorker, { type: 'analyse-decay' | 'analyse-rao' | 'analyse-hydro-fit' | 'cancel-analysis' }>;

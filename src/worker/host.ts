@@ -9,14 +9,14 @@
  * is drawn and plotted does not depend on the frame rate or the tick rate. If the integration
  * cannot keep up, the playhead is re-anchored (the run slows down instead of piling up debt).
  */
-import type { ForceModel, ModelWarning } from '../physics/forceModel.ts';
+import type { ForceModel, ModelWarning } from '../physics/body/forceModel.ts';
 import { MooringSystem } from '../physics/mooring/system.ts';
-import { addChange, prepareScenario, runCsv, type Prepared, type PrepareResult } from '../physics/run.ts';
+import { addChange, prepareScenario, runCsv, type Prepared, type PrepareResult } from '../physics/system/run.ts';
 import type { HydroDatabase } from '../physics/hydro/database.ts';
 import { EXPORT_MAX_BYTES, STEPS_PER_CLOCK_CHECK, checkScenarioValue, estimateOutput, sizeText } from '../physics/scenario/limits.ts';
 import { findParam, validate } from '../physics/scenario/sections.ts';
 import { scenarioToJson } from '../physics/scenario/validate.ts';
-import type { Simulation } from '../physics/simulation.ts';
+import type { Simulation } from '../physics/system/simulation.ts';
 import { isWaveLayerModel, type SeaLayer } from '../physics/waves/blend.ts';
 import type { Sea } from '../physics/waves/sea.ts';
 import { AnalysisRunner } from './analysis.ts';

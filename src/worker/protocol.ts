@@ -12,7 +12,7 @@
  * once it has copied the rows out, and the worker fills it again, so a post allocates nothing. They are the simulation's own
  * output rows, sampled from the dense output on the fixed grid k * output_interval_s.
  */
-import type { ModelWarning, SimulationEvent } from '../physics/forceModel.ts';
+import type { ModelWarning, SimulationEvent } from '../physics/body/forceModel.ts';
 import type { HydroFitCurve, HydroSummary } from '../physics/hydro/summary.ts';
 
 export type { HydroFitCurve, HydroSummary };

@@ -5,7 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import { runDecayAnalysis } from '../../src/physics/analysis/decay.ts';
 import { dampedModes, linearSystem, modeOf, naturalPeriods } from '../../src/physics/analysis/linearModes.ts';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { expectRel } from '../helpers/tolerance.ts';
 

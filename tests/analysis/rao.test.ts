@@ -8,7 +8,7 @@ import { describe, expect, it } from 'vitest';
 import { amplitudePhase, raoAgreement, raoCsvHeader, raoCsvRow, raoScenario, raoSweep, runRaoCase } from '../../src/physics/analysis/rao.ts';
 import { bemExcitationNed, bemRaos, type BemData } from '../../src/physics/analysis/bem.ts';
 import { linearSystem } from '../../src/physics/analysis/linearModes.ts';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { readReference } from '../helpers/reference.ts';
 
 const BASE = { damping: { roll_damping_ratio: 0.05 } };

@@ -6,7 +6,7 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { main, EXIT_INTEGRATION, EXIT_INVALID, EXIT_OK } from '../../src/cli/main.ts';
 import { parseCsv } from '../../src/physics/output/csv.ts';
-import { MOTION_CHANNELS } from '../../src/physics/simulation.ts';
+import { MOTION_CHANNELS } from '../../src/physics/system/simulation.ts';
 
 function run(args: string[]) {
   let out = '', err = '';

@@ -10,7 +10,7 @@
 import { PerformanceObserver } from 'node:perf_hooks';
 import v8 from 'node:v8';
 import { describe, expect, it } from 'vitest';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { PRESETS, presetScenario } from '../../src/physics/scenario/presets.ts';
 
 function newSpaceUsed(): number {

@@ -5,7 +5,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { CsvRowBytes, csvRow, formatNumber } from '../../src/physics/output/csv.ts';
-import { prepareScenario, runCsv } from '../../src/physics/run.ts';
+import { prepareScenario, runCsv } from '../../src/physics/system/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 
 const special = [0, -0, NaN, Infinity, -Infinity, 1e21, 1e-7, 9.999999999999999e20, 1.0000000000000001e-7, 5e-324, Number.MAX_VALUE, -2.5217287401658622e-14, 0.05, 19.9, 2 ** 53, 123456789012345680000];

@@ -1,5 +1,5 @@
 /**
- * src/physics/detmath.ts: deterministic elementary functions built only from IEEE-exact
+ * src/physics/math/detmath.ts: deterministic elementary functions built only from IEEE-exact
  * operations (docs/determinism.md).
  *
  * - golden bits: a fixed table of (input, bits our implementation gave once) so any engine that
@@ -10,7 +10,7 @@
  *
  * Speed (no timed assertions here). A snippet to compare, e.g. with `npx tsx bench.ts`:
  *
- *   import { sin, sincos } from './src/physics/detmath.ts';
+ *   import { sin, sincos } from './src/physics/math/detmath.ts';
  *   const xs = Float64Array.from({ length: 4096 }, (_, i) => ((i * 0.618034) % 1) * 2e5 - 1e5);
  *   const out = new Float64Array(2);
  *   for (const [name, f] of [['Math.sin', Math.sin], ['detmath.sin', sin]] as const) {
@@ -23,7 +23,7 @@
  *   console.log('detmath.sincos', ((performance.now() - t0) / 1e7 * 1e6).toFixed(1), 'ns', s);
  */
 import { describe, expect, it } from 'vitest';
-import * as D from '../../src/physics/detmath.ts';
+import * as D from '../../src/physics/math/detmath.ts';
 
 type Unary = (x: number) => number;
 type Binary = (x: number, y: number) => number;

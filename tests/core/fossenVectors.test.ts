@@ -4,13 +4,13 @@
  * restoring and the full state derivative, relative 1e-10 or better.
  */
 import { describe, expect, it } from 'vitest';
-import { ETA, type ForceModel } from '../../src/physics/forceModel.ts';
-import { eulerRateMatrix, kinematicMatrix, rotationZyx } from '../../src/physics/kinematics.ts';
-import { fromRows, matVec, skew3 } from '../../src/physics/linalg.ts';
-import { coriolisMatrix, coriolisTimesNu, rigidBodyMassMatrix } from '../../src/physics/rigidBody.ts';
-import { Restoring } from '../../src/physics/restoring.ts';
-import { addedMassDiagonal, bargeParticularsFromMassProperties } from '../../src/physics/vessel.ts';
-import { VesselModel } from '../../src/physics/vesselModel.ts';
+import { ETA, type ForceModel } from '../../src/physics/body/forceModel.ts';
+import { eulerRateMatrix, kinematicMatrix, rotationZyx } from '../../src/physics/body/kinematics.ts';
+import { fromRows, matVec, skew3 } from '../../src/physics/math/linalg.ts';
+import { coriolisMatrix, coriolisTimesNu, rigidBodyMassMatrix } from '../../src/physics/body/rigidBody.ts';
+import { Restoring } from '../../src/physics/body/restoring.ts';
+import { addedMassDiagonal, bargeParticularsFromMassProperties } from '../../src/physics/body/vessel.ts';
+import { VesselModel } from '../../src/physics/body/vesselModel.ts';
 import { naturalPeriods } from '../../src/physics/analysis/linearModes.ts';
 import { expectAllRel, expectRel } from '../helpers/tolerance.ts';
 import { readReference } from '../helpers/reference.ts';

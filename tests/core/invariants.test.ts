@@ -4,7 +4,7 @@
  * linear theory of the same coefficients, and damping makes amplitudes decay monotonically.
  */
 import { describe, expect, it } from 'vitest';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { naturalPeriods } from '../../src/physics/analysis/linearModes.ts';
 import { analyseDecay } from '../../src/physics/analysis/decay.ts';
 import { expectRel } from '../helpers/tolerance.ts';

@@ -4,9 +4,9 @@
  */
 import { eigs, inv, lusolve } from 'mathjs';
 import { describe, expect, it } from 'vitest';
-import { fromRows, invert, luSolve, symmetricEigenvalues, toRows } from '../../src/physics/linalg.ts';
-import { Random } from '../../src/physics/random.ts';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { fromRows, invert, luSolve, symmetricEigenvalues, toRows } from '../../src/physics/math/linalg.ts';
+import { Random } from '../../src/physics/math/random.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 
 function randomMatrix(next: () => number, n: number, scale: number[]): number[][] {

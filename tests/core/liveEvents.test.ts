@@ -4,7 +4,7 @@
  * replay bit for bit whatever the slicing, and the validation of events.
  */
 import { describe, expect, it } from 'vitest';
-import { prepareScenario, runToCsv } from '../../src/physics/run.ts';
+import { prepareScenario, runToCsv } from '../../src/physics/system/run.ts';
 import { validate } from '../../src/physics/scenario/sections.ts';
 import { MAX_EVENTS } from '../../src/physics/scenario/events.ts';
 import { WAVE_CHANNELS, WaveLoadModel } from '../../src/physics/waves/waveLoads.ts';

@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { ALL_PARAMS, validate } from '../../src/physics/scenario/sections.ts';
 import { scenarioMarkdown } from '../../src/physics/scenario/docs.ts';
 import { PRESETS } from '../../src/physics/scenario/presets.ts';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 
 describe('parameter spec', () => {
   it('every default is inside its own valid range and paths are unique', () => {

@@ -10,7 +10,7 @@ import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { main } from '../../src/cli/main.ts';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { findParam } from '../../src/physics/scenario/sections.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { typeIntoField, decodePng, isolatedPage, pixelStats, scenarioHash } from './harness.ts';
@@ -125,7 +125,7 @@ describe.concurrent('Seakeep in the browser', () => {
     expect(Math.abs(browserPeriod / cliPeriod - 1)).toBeLessThan(0.02);
   });
 
-  // Byte-for-byte identity: the core uses its own elementary functions (src/physics/detmath.ts),
+  // Byte-for-byte identity: the core uses its own elementary functions (src/physics/math/detmath.ts),
   // because Node's V8 and Chromium's differ in the last bit of Math.sin/cos/exp/pow, and its steps
   // do not depend on how playback slices the run (Simulation.advance).
   it('exports the CLI\'s CSV byte for byte, and the rows recorded while playing equal the CLI\'s rows', async () => {

@@ -10,7 +10,7 @@ import { BoxBargeClosedForm } from '../../src/physics/waves/boxBargeClosedForm.t
 import { PORT_STARBOARD_MIRROR_SIGN } from '../../src/physics/hydro/convention.ts';
 import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
 import { modelDatabase } from '../../src/physics/analysis/memory.ts';
-import { prepareScenario, runCsv } from '../../src/physics/run.ts';
+import { prepareScenario, runCsv } from '../../src/physics/system/run.ts';
 import { fitInputFingerprint, fitRadiation, fitRadiationAnew } from '../../src/physics/hydro/radiationFit.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { readReference } from '../helpers/reference.ts';

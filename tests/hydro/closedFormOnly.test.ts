@@ -4,7 +4,7 @@
  * is set away from its default; with "closed-form" they act and no such warning appears.
  */
 import { describe, expect, it } from 'vitest';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 
 type Scenario = Record<string, unknown>;
 const beam = (model: string, extra: { vessel?: Scenario; sea?: Scenario } = {}): Scenario => ({

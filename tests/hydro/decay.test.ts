@@ -3,7 +3,7 @@
  * cosine-transform kernel of the same database (issue 11): within 1 % in amplitude over 60 s.
  */
 import { describe, expect, it } from 'vitest';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
 import { syntheticDatabase } from './synthetic.ts';
 import { builtinBargeDatabase } from '../../src/physics/hydro/builtin.ts';

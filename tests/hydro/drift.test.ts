@@ -6,7 +6,7 @@
  * closed-form and with the BEM model. (The report's body-axis loads drifted 310 m in 300 s.)
  */
 import { describe, expect, it } from 'vitest';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { findPreset } from '../../src/physics/scenario/presets.ts';
 import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
 import { syntheticDatabase } from './synthetic.ts';

@@ -16,7 +16,7 @@ import {
 import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
 import { BUILTIN_DRAFT_MAX_M, BUILTIN_DRAFT_MIN_M, builtinBargeDatabase } from '../../src/physics/hydro/builtin.ts';
 import { dopri5StableStep } from '../../src/physics/integrator/dopri5.ts';
-import { STABILITY_SAFETY } from '../../src/physics/simulation.ts';
+import { STABILITY_SAFETY } from '../../src/physics/system/simulation.ts';
 import { analyticK, linspace, syntheticDatabase, SYNTHETIC_AINF } from './synthetic.ts';
 
 const HEAVE = 2;

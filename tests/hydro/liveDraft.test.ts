@@ -5,8 +5,8 @@
  * back to the closed-form model with a warning, and a live change there is refused.
  */
 import { describe, expect, it } from 'vitest';
-import { prepareScenario, runToCsv } from '../../src/physics/run.ts';
-import { RADIATION } from '../../src/physics/vesselModel.ts';
+import { prepareScenario, runToCsv } from '../../src/physics/system/run.ts';
+import { RADIATION } from '../../src/physics/body/vesselModel.ts';
 import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
 import { syntheticDatabase } from './synthetic.ts';
 

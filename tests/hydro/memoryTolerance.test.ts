@@ -6,9 +6,9 @@
  * brings the limit of its new fit.
  */
 import { describe, expect, it } from 'vitest';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
-import { stableStepLimit } from '../../src/physics/simulation.ts';
+import { stableStepLimit } from '../../src/physics/system/simulation.ts';
 import { dopri5StableStep } from '../../src/physics/integrator/dopri5.ts';
 import { vesselStateGrid, worstRelativeError } from '../../src/physics/analysis/accuracy.ts';
 

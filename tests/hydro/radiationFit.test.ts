@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { R2_TARGET, MAX_ORDER, cosineTransformKernel, cosineTransformKernels, fitRadiation, fitSummary, fittedAB, pairImpulseResponse } from '../../src/physics/hydro/radiationFit.ts';
 import { analyticKernel, syntheticDatabase, SYNTHETIC_KERNELS } from './synthetic.ts';
 import { builtinBargeDatabase } from '../../src/physics/hydro/builtin.ts';
-import { cos, sin } from '../../src/physics/detmath.ts';
+import { cos, sin } from '../../src/physics/math/detmath.ts';
 
 const db = syntheticDatabase();
 const fit = fitRadiation(db);

@@ -11,7 +11,7 @@
 import { describe, expect, it } from 'vitest';
 import { amplitudePhase, frequencyDomainRao, raoAgreement, runRaoCase } from '../../src/physics/analysis/rao.ts';
 import { fitRaoCases, PHASE_FRACTION } from '../../src/physics/analysis/fitRao.ts';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
 import { syntheticDatabase } from './synthetic.ts';
 

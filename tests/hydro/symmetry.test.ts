@@ -7,7 +7,7 @@ import { describe, expect, it } from 'vitest';
 import { runRaoCase } from '../../src/physics/analysis/rao.ts';
 import { ExcitationTable } from '../../src/physics/hydro/bemExcitation.ts';
 import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { syntheticDatabase } from './synthetic.ts';
 
 const MIRROR = [1, -1, 1, -1, 1, -1];

@@ -5,7 +5,7 @@ import {
   LIMITS, MAX_MOORING_LINES, checkScenarioValue, checkWork, escapeControl, estimateWork, limitsMarkdown, parseScenarioText, safeText, scanJsonText,
 } from '../../src/physics/scenario/limits.ts';
 import { validate } from '../../src/physics/scenario/sections.ts';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { mooredWith, spreadLines } from './helpers.ts';
 
 describe('limits.ts', () => {

@@ -4,7 +4,7 @@
  * mid-run, stops pulling, is recorded as an event, and the run goes on.
  */
 import { describe, expect, it } from 'vitest';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { main } from '../../src/cli/main.ts';
 

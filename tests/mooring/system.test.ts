@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { ETA, STATE_SIZE, type SimulationEvent } from '../../src/physics/forceModel.ts';
-import { rotationZyx } from '../../src/physics/kinematics.ts';
+import { ETA, STATE_SIZE, type SimulationEvent } from '../../src/physics/body/forceModel.ts';
+import { rotationZyx } from '../../src/physics/body/kinematics.ts';
 import { createCatenaryResult, solveCatenary } from '../../src/physics/mooring/catenary.ts';
 import {
   DEFAULT_SPREAD, LINE_BROKEN, LINE_OK, LINE_WARNING, MooringSystem, chainEaFromMass, defaultSpreadLines,

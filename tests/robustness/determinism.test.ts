@@ -6,7 +6,7 @@
 import { spawnSync } from 'node:child_process';
 import { describe, expect, it } from 'vitest';
 import { main } from '../../src/cli/main.ts';
-import { prepareScenario, runToCsv } from '../../src/physics/run.ts';
+import { prepareScenario, runToCsv } from '../../src/physics/system/run.ts';
 import { PRESETS, presetScenario } from '../../src/physics/scenario/presets.ts';
 
 function csvOf(scenario: unknown, duration: number): string {

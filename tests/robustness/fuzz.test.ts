@@ -8,7 +8,7 @@ import fc from 'fast-check';
 import { afterAll, describe, expect, it } from 'vitest';
 import { argvArb, deepNest, hashArb, scenarioArb, scenarioTextArb, subcommandArgvArb } from './arbitraries.ts';
 import { checkCli, checkHash, checkScenario, checkText, cleanTmp, newStats, runCli } from './properties.ts';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { MAX_JSON_DEPTH, MAX_SCENARIO_TEXT_CHARS, MAX_URL_PAYLOAD_CHARS, checkInputSize, jsonDepth, parseScenarioText } from '../../src/physics/scenario/limits.ts';
 
 const SEED = Number(process.env.FUZZ_SEED ?? 20260501);

@@ -9,7 +9,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { main } from '../../src/cli/main.ts';
 import { csvPreamble, csvRow, csvTrailer } from '../../src/physics/output/csv.ts';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { parseScenarioText } from '../../src/physics/scenario/limits.ts';
 import type { ValidationIssue } from '../../src/physics/scenario/paramSpec.ts';
 import { ALL_PARAMS } from '../../src/physics/scenario/sections.ts';

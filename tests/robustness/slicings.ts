@@ -4,9 +4,9 @@
  * call, and the rows must be bit-identical whatever the slices.
  */
 import fc from 'fast-check';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { PRESETS, presetScenario } from '../../src/physics/scenario/presets.ts';
-import type { Simulation } from '../../src/physics/simulation.ts';
+import type { Simulation } from '../../src/physics/system/simulation.ts';
 import { SimHost } from '../../src/worker/host.ts';
 
 export const SLICING_DURATION = 8;

@@ -5,9 +5,9 @@
  */
 import { describe, expect, it } from 'vitest';
 import { main, EXIT_INTEGRATION } from '../../src/cli/main.ts';
-import { ETA } from '../../src/physics/forceModel.ts';
+import { ETA } from '../../src/physics/body/forceModel.ts';
 import { parseCsv } from '../../src/physics/output/csv.ts';
-import { prepareScenario, runToCsv, type Prepared } from '../../src/physics/run.ts';
+import { prepareScenario, runToCsv, type Prepared } from '../../src/physics/system/run.ts';
 
 function prepare(s: unknown): Prepared {
   const p = prepareScenario(s);

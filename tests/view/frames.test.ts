@@ -1,6 +1,6 @@
 /** NED -> three.js conversion (src/view/frames.ts): axes, handedness and the body rotation C R C^T. */
 import { describe, expect, it } from 'vitest';
-import { rotationZyx } from '../../src/physics/kinematics.ts';
+import { rotationZyx } from '../../src/physics/body/kinematics.ts';
 import { bodyRotationInThree, localToBody, nedToThree, poseToThree, quaternionOfMatrix, threeToNed } from '../../src/view/frames.ts';
 
 const DEG = Math.PI / 180;

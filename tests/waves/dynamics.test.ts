@@ -4,7 +4,7 @@
  * (symmetry), beam seas roll it, and the CSV carries the wave elevation and loads.
  */
 import { describe, expect, it } from 'vitest';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { expectRel } from '../helpers/tolerance.ts';
 
 function runColumns(scenario: Record<string, unknown>, duration: number, columns: string[]) {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { Random } from '../../src/physics/random';
+import { Random } from '../../src/physics/math/random';
 
 describe('Random (sfc32 seeded by splitmix32)', () => {
   it('is deterministic for a seed and differs between seeds', () => {

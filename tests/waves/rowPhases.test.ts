@@ -11,9 +11,9 @@ import { WaveLoadModel } from '../../src/physics/waves/waveLoads.ts';
 import { BemExcitationModel } from '../../src/physics/hydro/bemExcitation.ts';
 import { builtinBargeDatabase } from '../../src/physics/hydro/builtin.ts';
 import { irregularSea, regularSea, type Sea } from '../../src/physics/waves/sea.ts';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
-import type { ForceModel } from '../../src/physics/forceModel.ts';
+import type { ForceModel } from '../../src/physics/body/forceModel.ts';
 
 const VESSEL = { L: 42, B: 8, T: 3 };
 const jonswap = (spreading_n = 0) => irregularSea({ spectrum: 'jonswap', hs_m: 2, tp_s: 8, gamma: 3.3, direction_deg: 150, components: 200, seed: 1, depth_m: 40, ramp_s: 30, spreading_n });

@@ -87,7 +87,7 @@ describe('irregular sea synthesis', () => {
       expect(Math.abs(tiny.omega[i] - unit.omega[i])).toBeLessThanOrEqual(1e-12 * unit.omega[i]);
       expect(tiny.amplitude[i]).toBe(1e-200 / Math.sqrt(8 * 50));
     }
-    const { prepareScenario } = await import('../../src/physics/run.ts');
+    const { prepareScenario } = await import('../../src/physics/system/run.ts');
     const p = prepareScenario({ sea: { type: 'jonswap', irregular: { hs_m: 1e-200, tp_s: 8 } }, initial: { roll_deg: 2 } });
     if (!p.ok) throw new Error(JSON.stringify(p.issues));
     const sim = p.value.built.simulation;

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 
 /** Warnings of a built run, for a scenario. */
 function warningsOf(raw: unknown) {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { STATE_SIZE } from '../../src/physics/forceModel';
+import { STATE_SIZE } from '../../src/physics/body/forceModel';
 import { BoxBargeClosedForm } from '../../src/physics/waves/boxBargeClosedForm';
 import { calmSea, irregularSea, regularSea, Sea } from '../../src/physics/waves/sea';
 import { WAVE_CHANNELS, WaveLoadModel, radiationCoefficientsFor, radiationFrequency, waveValidityWarnings } from '../../src/physics/waves/waveLoads';

@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { runDecayAnalysis, runRaoCase, amplitudePhase, raoCsvHeader } from '../../src/physics/analysis/index.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { hydroFitCurves } from '../../src/physics/hydro/summary.ts';
-import { prepareScenario } from '../../src/physics/run.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
 import { SimHost } from '../../src/worker/host.ts';
 import type { FromWorker, ToWorker } from '../../src/worker/protocol.ts';
 

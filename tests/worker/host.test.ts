@@ -1,7 +1,7 @@
 /* eslint-disable @typescript-eslint/no-explicit-any -- scenario JSON edited in place */
 /** The worker's host, driven from Node with a fake clock and timer (no Web Worker needed). */
 import { describe, expect, it } from 'vitest';
-import { prepareScenario, runCsv, runToCsv } from '../../src/physics/run.ts';
+import { prepareScenario, runCsv, runToCsv } from '../../src/physics/system/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { findParam } from '../../src/physics/scenario/sections.ts';
 import { BATCH_WALL_S, LEAD_WALL_S, SPARE_BUFFERS, SimHost, TICK_MS } from '../../src/worker/host.ts';

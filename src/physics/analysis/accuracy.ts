@@ -3,7 +3,7 @@
  * scenario): what the integrator's tolerances buy. Used by tests/hydro/memoryTolerance.test.ts
  * and scripts/bem/memory-steps.ts.
  */
-import type { Simulation } from '../simulation.ts';
+import type { Simulation } from '../system/simulation.ts';
 
 /** The 12 vessel states every dt to tEnd from the run's dense output (steps the run as needed). */
 export function vesselStateGrid(sim: Simulation, tEnd: number, dt = 0.05): Float64Array[] {

@@ -10,7 +10,7 @@
  * port-starboard symmetry X(360 - b) = P X(b), P = diag(1, -1, 1, -1, 1, -1).
  */
 import { frequencyResponse, type ComplexVector } from './linearModes.ts';
-import { cos, sin } from '../detmath.ts';
+import { cos, sin } from '../math/detmath.ts';
 
 export const BEM_FRAME_SIGN = [1, -1, -1, 1, -1, -1] as const;
 const MIRROR_SIGN = [1, -1, 1, -1, 1, -1] as const;

@@ -5,10 +5,10 @@
  * scenario and puts the linear theory of the same model beside the measured values.
  */
 import type { HydroDatabase } from '../hydro/database.ts';
-import { prepareScenario } from '../run.ts';
+import { prepareScenario } from '../system/run.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { dampedModes, linearSystem, modeOf, DOF_NAMES, type DampedMode, type DofName } from './linearModes.ts';
-import { log } from '../detmath.ts';
+import { log } from '../math/detmath.ts';
 import { modelRadiationAt, ownFrequencyMode } from './memory.ts';
 
 export interface DecayResult {

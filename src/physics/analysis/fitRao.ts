@@ -12,13 +12,13 @@
  *    zero of the response, where the peak-relative error is small);
  *  - a DOF whose peak is below the response floor (1e-3 m/m, 0.01 deg/m) is not judged (null).
  */
-import type { VesselModel } from '../vesselModel.ts';
+import type { VesselModel } from '../body/vesselModel.ts';
 import { BemExcitationModel } from '../hydro/bemExcitation.ts';
 import { fittedAB, type RadiationFit } from '../hydro/radiationFit.ts';
 import { waveNumber } from '../waves/dispersion.ts';
 import { frequencyResponse, linearSystem, type ComplexVector, type LinearSystem } from './linearModes.ts';
 import { radiationAt } from './memory.ts';
-import { atan2, hypot } from '../detmath.ts';
+import { atan2, hypot } from '../math/detmath.ts';
 
 export const PHASE_FRACTION = 0.05;
 const DEG = 180 / Math.PI;

@@ -4,10 +4,10 @@
  * sway-roll couple through m z_g). Set-up work, so mathjs is fine here.
  */
 import { complex, eigs, inv, lusolve, type Complex } from 'mathjs';
-import { toRows } from '../linalg.ts';
+import { toRows } from '../math/linalg.ts';
 import { staticResidual } from './statics.ts';
-import type { VesselModel } from '../vesselModel.ts';
-import { hypot } from '../detmath.ts';
+import type { VesselModel } from '../body/vesselModel.ts';
+import { hypot } from '../math/detmath.ts';
 
 export interface NaturalPeriods {
   /** Seconds; null where the mode has no restoring or is unstable. */

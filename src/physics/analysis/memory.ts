@@ -7,7 +7,7 @@ import { BemExcitationModel } from '../hydro/bemExcitation.ts';
 import { ConvolutionRadiation } from '../hydro/convolution.ts';
 import type { HydroDatabase } from '../hydro/database.ts';
 import { fittedAB } from '../hydro/radiationFit.ts';
-import type { VesselModel } from '../vesselModel.ts';
+import type { VesselModel } from '../body/vesselModel.ts';
 import { dampedModes, type DampedMode, type DofName, type LinearSystem } from './linearModes.ts';
 
 /** The database of a BEM model (its excitation model or radiation), or null for the closed form. */

@@ -4,7 +4,7 @@
  * heel and trim from the lines' vertical pull are not solved for), with the tangent stiffness at
  * the mean pose from MooringSystem.restoringStiffness beside it.
  */
-import { prepareScenario } from '../run.ts';
+import { prepareScenario } from '../system/run.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { MooringSystem } from '../mooring/system.ts';
 

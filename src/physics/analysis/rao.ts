@@ -17,19 +17,19 @@
  * Each frequency is its own scenario (the radiation damping is taken at the wave frequency), so a
  * sweep is a list of independent cases: run them in parallel where the platform allows.
  */
-import { prepareScenario } from '../run.ts';
+import { prepareScenario } from '../system/run.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { WaveLoadModel } from '../waves/waveLoads.ts';
 import { BemExcitationModel } from '../hydro/bemExcitation.ts';
 import type { HydroDatabase } from '../hydro/database.ts';
 import type { Sea } from '../waves/sea.ts';
-import type { VesselModel } from '../vesselModel.ts';
+import type { VesselModel } from '../body/vesselModel.ts';
 import { DOF_COLUMNS } from './decay.ts';
 import { hasMemory, modelDatabase, radiationAt, systemAt } from './memory.ts';
 
 export { modelDatabase, radiationAt } from './memory.ts';
 import { dampedModes, frequencyResponse, linearSystem, DOF_NAMES, type ComplexVector, type LinearSystem } from './linearModes.ts';
-import { atan2, cos, exp, hypot, log, sin } from '../detmath.ts';
+import { atan2, cos, exp, hypot, log, sin } from '../math/detmath.ts';
 
 const DEG = 180 / Math.PI;
 

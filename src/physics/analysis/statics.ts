@@ -3,10 +3,10 @@
  * find eta with nu = 0 such that tau(eta) - g(eta) = 0. Damped Newton with a central-difference
  * Jacobian and an LU solve (linalg.ts luSolve, mathjs's algorithm): set-up work, run once before a simulation.
  */
-import { luSolve } from '../linalg.ts';
-import { ETA, STATE_SIZE } from '../forceModel.ts';
-import { eulerRateMatrix, rotationZyx } from '../kinematics.ts';
-import type { VesselModel } from '../vesselModel.ts';
+import { luSolve } from '../math/linalg.ts';
+import { ETA, STATE_SIZE } from '../body/forceModel.ts';
+import { eulerRateMatrix, rotationZyx } from '../body/kinematics.ts';
+import type { VesselModel } from '../body/vesselModel.ts';
 
 export interface EquilibriumResult {
   readonly ok: boolean;

@@ -16,13 +16,13 @@
  * Set-up: the frequency interpolation for every component is done once (a table over the
  * headings); a yaw change re-interpolates in beta only (no trig). The hot path allocates nothing.
  */
-import type { ForceModel, ModelWarning } from '../forceModel.ts';
+import type { ForceModel, ModelWarning } from '../body/forceModel.ts';
 import type { Sea } from '../waves/sea.ts';
 import type { SeaLayer, WaveLayerModel } from '../waves/blend.ts';
 import { WAVE_CHANNELS, seakeepingToBodyAt } from '../waves/waveLoads.ts';
 import type { HydroDatabase } from './database.ts';
 import { RowPhases, rowChannelsInto } from '../waves/rowPhases.ts';
-import { cos, sin, sincosArray } from '../detmath.ts';
+import { cos, sin, sincosArray } from '../math/detmath.ts';
 
 const MIRROR = [1, -1, 1, -1, 1, -1] as const;
 const TWO_PI = 2 * Math.PI;

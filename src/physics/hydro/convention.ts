@@ -14,8 +14,8 @@
  * - WAMIT files (e^{+i omega t}, z up, y to port, heading from +x towards +y) are brought to the
  *   Capytaine convention by their reader (conjugation) before this, so there is one conversion.
  */
-import type { ModelWarning } from '../forceModel.ts';
-import { cos, sin } from '../detmath.ts';
+import type { ModelWarning } from '../body/forceModel.ts';
+import { cos, sin } from '../math/detmath.ts';
 import type { HydroDatabase } from './database.ts';
 
 /** Sign of each DOF between Capytaine's axes and NED (a 180 deg rotation about x). */

@@ -8,7 +8,7 @@
  * evaluation time with the current nu. Cost grows with the history length (pairs x samples per
  * evaluation): this is the slow, simple reference, not the default.
  */
-import type { ForceModel, ModelWarning, SimulationEvent } from '../forceModel.ts';
+import type { ForceModel, ModelWarning, SimulationEvent } from '../body/forceModel.ts';
 import type { HydroDatabase } from './database.ts';
 import { NEGLIGIBLE_PAIR, cosineTransformKernels } from './radiationFit.ts';
 

@@ -16,7 +16,7 @@
  *   travelling towards starboard (coming from port). This is Seakeep's sea convention with the
  *   vessel's yaw subtracted (beta = psi_wave - psi).
  */
-import type { ModelWarning } from '../forceModel.ts';
+import type { ModelWarning } from '../body/forceModel.ts';
 
 export const HYDRO_DOFS = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'] as const;
 

@@ -27,10 +27,10 @@
  * block is stable by construction. Set-up work: allocates freely; RadiationMemory.evaluate (the hot
  * loop) allocates nothing.
  */
-import type { ModelWarning } from '../forceModel.ts';
+import type { ModelWarning } from '../body/forceModel.ts';
 import type { HydroDatabase, RadiationFitBand, RadiationFitPlan } from './database.ts';
-import { cos, exp, log, sin } from '../detmath.ts';
-import { symmetricEigenvalues } from '../linalg.ts';
+import { cos, exp, log, sin } from '../math/detmath.ts';
+import { symmetricEigenvalues } from '../math/linalg.ts';
 
 export const R2_TARGET = 0.99;
 export const R2_GOAL = 0.9999;

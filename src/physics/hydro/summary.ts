@@ -2,7 +2,7 @@
  * What `hydro-info` prints and the page shows after an upload: a plain-JSON summary of a
  * HydroDatabase (degrees at this boundary, as everywhere outside the core).
  */
-import type { ModelWarning } from '../forceModel.ts';
+import type { ModelWarning } from '../body/forceModel.ts';
 import { HYDRO_DOFS, type HydroDatabase } from './database.ts';
 import { fittedAB, type RadiationFit } from './radiationFit.ts';
 

@@ -12,7 +12,7 @@
  * are made from.
  */
 import * as tableau from './tableau.ts';
-import { pow, powInto } from '../detmath.ts';
+import { pow, powInto } from '../math/detmath.ts';
 
 // Local copies: some module loaders (tsx in Node) turn namespace members into getters, which
 // would cost a call per coefficient inside the stage loops.

@@ -20,7 +20,7 @@
  */
 
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
-import { asinh, asinhInto, atanh, exp, hypot, hypotInto, log, log1p, sinh, tanh } from '../detmath.ts';
+import { asinh, asinhInto, atanh, exp, hypot, hypotInto, log, log1p, sinh, tanh } from '../math/detmath.ts';
 
 export type CatenaryRegime =
   | 'invalid'

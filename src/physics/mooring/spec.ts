@@ -12,7 +12,7 @@ import {
   DEFAULT_WARNING_FRACTION, MooringSystem, chainEaFromMass, defaultSpreadLines,
   submergedWeightFromMass, type HullBox, type MooringLineDef,
 } from './system.ts';
-import { hypot } from '../detmath.ts';
+import { hypot } from '../math/detmath.ts';
 import { MAX_MOORING_LINES } from '../scenario/limits.ts';
 
 /** Characters of a mooring line's name. */

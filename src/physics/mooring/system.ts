@@ -13,13 +13,13 @@
  * integrators call for rejected trial stages too).
  */
 
-import type { ForceModel, ModelWarning, SimulationEvent } from '../forceModel.ts';
-import { ETA } from '../forceModel.ts';
+import type { ForceModel, ModelWarning, SimulationEvent } from '../body/forceModel.ts';
+import { ETA } from '../body/forceModel.ts';
 import {
   copyCatenaryResult, createCatenaryResult, fillCatenaryProfile, solveCatenaryAt, type CatenaryResult,
 } from './catenary.ts';
-import { cos, sin, sincosAt } from '../detmath.ts';
-import { rotationFromTrig } from '../kinematics.ts';
+import { cos, sin, sincosAt } from '../math/detmath.ts';
+import { rotationFromTrig } from '../body/kinematics.ts';
 
 /** Density of steel used to convert a chain's mass in air to submerged weight (kg/m^3). */
 export const STEEL_DENSITY = 7850;

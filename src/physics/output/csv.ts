@@ -5,7 +5,7 @@
  * exactly specified by ECMAScript, so the same run gives the same bytes in Node and browsers:
  * csvRow prints it with String(v), CsvRowBytes with writeShortest (the same characters).
  */
-import type { ModelWarning, SimulationEvent } from '../forceModel.ts';
+import type { ModelWarning, SimulationEvent } from '../body/forceModel.ts';
 import { writeShortest } from './shortest.ts';
 
 export const SEAKEEP_VERSION = '0.1.0';

@@ -3,12 +3,12 @@
  * damping, restoring, the force models, the initial state and the solver settings. SI from here
  * on: degrees are converted here, once.
  */
-import { type ForceModel, type ModelWarning } from '../forceModel.ts';
-import { Simulation } from '../simulation.ts';
-import { SteadyLoad } from '../steadyLoad.ts';
-import type { RestoringKind } from '../restoring.ts';
-import { addedMassDiagonal, deriveBargeParticulars, type BargeParticulars, type Environment } from '../vessel.ts';
-import { VesselModel } from '../vesselModel.ts';
+import { type ForceModel, type ModelWarning } from '../body/forceModel.ts';
+import { Simulation } from '../system/simulation.ts';
+import { SteadyLoad } from '../body/steadyLoad.ts';
+import type { RestoringKind } from '../body/restoring.ts';
+import { addedMassDiagonal, deriveBargeParticulars, type BargeParticulars, type Environment } from '../body/vessel.ts';
+import { VesselModel } from '../body/vesselModel.ts';
 import { solveStaticEquilibrium } from '../analysis/statics.ts';
 import type { ValidationIssue } from './paramSpec.ts';
 import { WaveBlend } from '../waves/blend.ts';

@@ -16,11 +16,11 @@
  *   is continuous (hydro/radiationFit.ts carryRadiationStates).
  * - mooring.reconnect_lines: true reconnects the parted lines.
  */
-import { ETA, NU, type ForceModel } from '../forceModel.ts';
+import { ETA, NU, type ForceModel } from '../body/forceModel.ts';
 import { MooringSystem } from '../mooring/system.ts';
-import type { ScheduledChanges, Simulation } from '../simulation.ts';
+import type { ScheduledChanges, Simulation } from '../system/simulation.ts';
 import { isWaveLayerModel, settled, WaveBlend } from '../waves/blend.ts';
-import { sincos } from '../detmath.ts';
+import { sincos } from '../math/detmath.ts';
 import { buildSimulation, effectiveHydroModel, type SectionBuilder } from './build.ts';
 import type { HydroModelKind } from '../hydro/spec.ts';
 import { checkEventSet, type ScenarioEvent } from './events.ts';
@@ -28,7 +28,7 @@ import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
 import type { ScenarioValues, ValidScenario } from './validate.ts';
 import type { HydroDatabase } from '../hydro/database.ts';
 import { carryRadiationStates } from '../hydro/radiationFit.ts';
-import { RADIATION } from '../vesselModel.ts';
+import { RADIATION } from '../body/vesselModel.ts';
 
 const DEG = Math.PI / 180;
 

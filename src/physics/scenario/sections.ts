@@ -6,7 +6,7 @@ import { CORE_SPEC } from './coreSpec.ts';
 import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
 import { buildIssues, buildSimulation, effectiveHydroModel, environmentOf, num, particularsOf, type SectionBuilder } from './build.ts';
 import { checkWork } from './limits.ts';
-import { MOTION_CHANNELS } from '../simulation.ts';
+import { MOTION_CHANNELS } from '../system/simulation.ts';
 import { WAVE_CHANNELS } from '../waves/waveLoads.ts';
 import { scenarioToJson, validateScenario, type ScenarioSection, type ScenarioValues, type ValidationResult } from './validate.ts';
 import { SEA_SPEC, buildSea } from '../waves/spec.ts';

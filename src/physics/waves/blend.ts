@@ -10,8 +10,8 @@
  * change during a blend fades the blend itself out. The drawn sea uses the same layers and weights
  * (seaLayers).
  */
-import type { ForceModel, ModelWarning } from '../forceModel.ts';
-import { cos, sincosAt } from '../detmath.ts';
+import type { ForceModel, ModelWarning } from '../body/forceModel.ts';
+import { cos, sincosAt } from '../math/detmath.ts';
 import type { Sea } from './sea.ts';
 
 /** One factor of a layer's weight: a fade in (or out) starting at `start` over `duration` s. */

@@ -21,7 +21,7 @@
  */
 
 import { G_DEFAULT } from './dispersion';
-import { cos, exp, expm1, pow, sin } from '../detmath';
+import { cos, exp, expm1, pow, sin } from '../math/detmath';
 
 export interface BoxBargeGeometry {
   /** Length (m). */

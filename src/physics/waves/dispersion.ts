@@ -2,7 +2,7 @@
  * Linear (Airy) dispersion relation omega^2 = g k tanh(k h), for any depth h (h = Infinity is
  * deep water, where k = omega^2/g exactly).
  */
-import { pow, sinh, tanh } from '../detmath';
+import { pow, sinh, tanh } from '../math/detmath';
 
 export const G_DEFAULT = 9.81;
 

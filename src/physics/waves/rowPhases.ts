@@ -12,7 +12,7 @@
  * the position): the same bits whatever the output interval or the rows sampled before. Sampling
  * changes no state the integration reads.
  */
-import { sincosArray } from '../detmath.ts';
+import { sincosArray } from '../math/detmath.ts';
 import type { Sea } from './sea.ts';
 
 /** Largest |u_i| = k_i |D_i - D_i(cell centre)|: the Taylor series' error is below 6e-20 there. */

@@ -7,15 +7,15 @@
  * and zeta = ramp(t) * sum_i zeta_i (un-displaced Eulerian elevation).
  * Nautical "coming from" direction = psi + 180 deg.
  *
- * Determinism: the PRNG (src/physics/random.ts) is bit-identical in every engine; the component
+ * Determinism: the PRNG (src/physics/math/random.ts) is bit-identical in every engine; the component
  * arrays also go through Math.exp/pow/log/sqrt/cos, which every mainstream engine (V8, SpiderMonkey:
  * fdlibm ports) computes identically, but ECMAScript does not require it bit for bit.
  */
 
-import { Random } from '../random';
+import { Random } from '../math/random';
 import { G_DEFAULT, omegaFromK, waveNumber } from './dispersion';
 import { jonswapSpectrum } from './spectra';
-import { cos, pow, sin, sincosAt, tanh } from '../detmath';
+import { cos, pow, sin, sincosAt, tanh } from '../math/detmath';
 
 export type SeaKind = 'none' | 'regular' | 'irregular';
 

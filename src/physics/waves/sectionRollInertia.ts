@@ -13,8 +13,8 @@
  * b^2)^2 / 8 (tests/core/sectionRollInertia.test.ts); docs/hydrodynamics.md compares the box
  * with the built-in BEM database.
  */
-import { atan, atan2, cos, log, sin } from '../detmath.ts';
-import { luSolve } from '../linalg.ts';
+import { atan, atan2, cos, log, sin } from '../math/detmath.ts';
+import { luSolve } from '../math/linalg.ts';
 
 /** Default panels on the quarter boundary: 0.1 % from the converged box value (see the test). */
 export const QUARTER_PANELS = 64;

@@ -12,13 +12,13 @@
  * null or absent; their spec default is only the panel's initial value.
  */
 
-import type { ModelWarning } from '../forceModel';
+import type { ModelWarning } from '../body/forceModel';
 import type { NumberParam, ParamSpec, ValidationIssue } from '../scenario/paramSpec';
 import { checkValue } from '../scenario/validate';
 import { calmSea, irregularSea, regularSea, type Sea } from './sea';
 import { G_DEFAULT } from './dispersion';
 import { steepnessWarning, type RadiationFrequencyMode } from './waveLoads';
-import { tanh } from '../detmath';
+import { tanh } from '../math/detmath';
 
 const R = 'reset' as const;
 const L = 'live' as const;

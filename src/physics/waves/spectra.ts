@@ -2,7 +2,7 @@
  * Wave spectra in the DNV-RP-C205 forms (omega in rad/s, one-sided, S in m^2 s/rad),
  * omega_p = 2 pi / Tp, Hs = 4 sqrt(m0).
  */
-import { exp, log, pow } from '../detmath';
+import { exp, log, pow } from '../math/detmath';
 
 /** Pierson-Moskowitz: S = 5/16 Hs^2 wp^4 w^-5 exp(-5/4 (w/wp)^-4). */
 export function pmSpectrum(omega: number, hs: number, tp: number): number {

@@ -17,12 +17,12 @@
  * trig). No heading bins, no interpolation, no allocation per call.
  */
 
-import type { ForceModel, ModelWarning } from '../forceModel';
+import type { ForceModel, ModelWarning } from '../body/forceModel';
 import { BoxBargeClosedForm, type RadiationCoefficients } from './boxBargeClosedForm';
 import type { Sea } from './sea';
 import { RowPhases, rowChannelsInto } from './rowPhases';
 import type { SeaLayer, WaveLayerModel } from './blend';
-import { cos, sin, sincos, sincosArray, sincosAt } from '../detmath';
+import { cos, sin, sincos, sincosArray, sincosAt } from '../math/detmath';
 
 export interface VesselBox {
   /** Length (m), breadth (m), draft (m) of the box. */

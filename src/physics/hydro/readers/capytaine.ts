@@ -4,7 +4,7 @@
  * NAME (Capytaine 2.3.x stores added_mass(omega, radiating_dof, influenced_dof), 3.0 the other way
  * round); any other dimension must have size 1. DOFs are found by name (Surge ... Yaw) too.
  */
-import type { ModelWarning } from '../../forceModel.ts';
+import type { ModelWarning } from '../../body/forceModel.ts';
 import type { CapytaineConventionData } from '../convention.ts';
 import { HydroReadError, MIN_FREQUENCIES } from './errors.ts';
 import type { NcDataset, NcVariable } from './ncModel.ts';

@@ -13,7 +13,7 @@
  * (force mode, motion mode), WAMIT's and BEMIO's meaning; Capytaine 3.0.0's exporter writes
  * (radiating, influenced), the transpose, which shows only in the (numerically) asymmetric part.
  */
-import type { ModelWarning } from '../../forceModel.ts';
+import type { ModelWarning } from '../../body/forceModel.ts';
 import type { CapytaineConventionData } from '../convention.ts';
 import { HydroReadError, MIN_FREQUENCIES } from './errors.ts';
 import { asciiText } from './sniff.ts';

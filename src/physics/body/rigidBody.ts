@@ -1,7 +1,7 @@
 /**
  * Rigid-body and added-mass inertia about the body origin CO, Fossen (2011) Sec. 3.3 and 6.3.
  */
-import { skew3 } from './linalg.ts';
+import { skew3 } from '../math/linalg.ts';
 
 /**
  * M_RB = [ m I3, -m S(r_g) ; m S(r_g), I_b ] with I_b = I_g - m S(r_g)^2 (Huygens-Steiner),

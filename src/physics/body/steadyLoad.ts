@@ -1,6 +1,6 @@
 /** A steady environmental load (wind or current) given in NED, applied at the body origin. */
 import { ETA, type ForceModel, type ModelWarning } from './forceModel.ts';
-import { sincosAt } from './detmath.ts';
+import { sincosAt } from '../math/detmath.ts';
 
 export class SteadyLoad implements ForceModel {
   readonly id = 'steady';

@@ -2,7 +2,7 @@
  * Kinematics of the zyx (yaw-pitch-roll) Euler angles, Fossen (2011) Sec. 2.2.1.
  * eta_dot = J(eta) nu with J = blockdiag(R(Theta), T(Theta)).
  */
-import { cos, sin } from './detmath';
+import { cos, sin } from '../math/detmath';
 
 /** |cos(theta)| below this is treated as the Euler singularity at theta = +-90 deg. */
 export const EULER_SINGULARITY_COS = 1e-9;

@@ -12,7 +12,7 @@
  * z, phi, theta are measured from the calm-water equilibrium, so g(0) = 0 (W = B at rest).
  */
 import type { BargeParticulars, Environment } from './vessel.ts';
-import { atan, cos, sincosAt } from './detmath.ts';
+import { atan, cos, sincosAt } from '../math/detmath.ts';
 
 export type RestoringKind = 'linear' | 'linear-consistent' | 'wall-sided';
 export const RESTORING_KINDS: readonly RestoringKind[] = ['wall-sided', 'linear-consistent', 'linear'];

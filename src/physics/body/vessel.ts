@@ -5,8 +5,8 @@
  * Nothing here is hard-coded to the 42 m barge: change L, B, D or the loading and all follows.
  */
 
-import { pow } from './detmath.ts';
-import { rectangleRollAddedInertiaPerRho } from './waves/sectionRollInertia.ts';
+import { pow } from '../math/detmath.ts';
+import { rectangleRollAddedInertiaPerRho } from '../waves/sectionRollInertia.ts';
 
 export interface Environment {
   /** Water density (kg/m^3). */

@@ -16,11 +16,11 @@ const NU = 0;
 const ETA = 6;
 import { EULER_SINGULARITY_COS, rotationFromTrig } from './kinematics.ts';
 import { coriolisTimesNu, rigidBodyMassMatrix } from './rigidBody.ts';
-import { invert } from './linalg.ts';
+import { invert } from '../math/linalg.ts';
 import { Restoring, type RestoringKind } from './restoring.ts';
 import type { BargeParticulars, Environment } from './vessel.ts';
-import { sincos, sincosAt } from './detmath.ts';
-import type { RadiationMemory } from './hydro/radiationFit.ts';
+import { sincos, sincosAt } from '../math/detmath.ts';
+import type { RadiationMemory } from '../hydro/radiationFit.ts';
 
 /** Absolute tolerance of a radiation state that has no effect (zero gain). */
 const MEMORY_ATOL_CAP = 1e100;

@@ -2,14 +2,14 @@
  * One entry point from scenario JSON to CSV, used by the CLI and by the browser's export, so a
  * scenario gives byte-identical CSV in both.
  */
-import { buildSimulation, type BuildOptions, type BuiltSimulation } from './scenario/build.ts';
-import type { ValidationIssue } from './scenario/paramSpec.ts';
-import { SECTION_BUILDERS, findParam, validate } from './scenario/sections.ts';
-import { eventsOf } from './scenario/events.ts';
-import { LiveSchedule } from './scenario/live.ts';
-import { scenarioToJson } from './scenario/validate.ts';
-import { CsvRowBytes, csvPreamble, csvRow, csvTrailer } from './output/csv.ts';
-import { STEPS_PER_CLOCK_CHECK } from './scenario/limits.ts';
+import { buildSimulation, type BuildOptions, type BuiltSimulation } from '../scenario/build.ts';
+import type { ValidationIssue } from '../scenario/paramSpec.ts';
+import { SECTION_BUILDERS, findParam, validate } from '../scenario/sections.ts';
+import { eventsOf } from '../scenario/events.ts';
+import { LiveSchedule } from '../scenario/live.ts';
+import { scenarioToJson } from '../scenario/validate.ts';
+import { CsvRowBytes, csvPreamble, csvRow, csvTrailer } from '../output/csv.ts';
+import { STEPS_PER_CLOCK_CHECK } from '../scenario/limits.ts';
 
 export interface Prepared {
   readonly built: BuiltSimulation;

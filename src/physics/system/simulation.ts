@@ -3,10 +3,10 @@
  * dense output at t0 + k * interval (computed by multiplication, so the grid does not drift),
  * independent of the step sizes. The same class runs in the CLI and in the browser's worker.
  */
-import { ETA, NU, STATE_SIZE, type ModelWarning, type SimulationEvent } from './forceModel.ts';
-import { DormandPrince54, dopri5StableStep, type IntegrationFailure, type IntegratorStats } from './integrator/dopri5.ts';
-import { deckEdgeAngle } from './restoring.ts';
-import type { VesselModel } from './vesselModel.ts';
+import { ETA, NU, STATE_SIZE, type ModelWarning, type SimulationEvent } from '../body/forceModel.ts';
+import { DormandPrince54, dopri5StableStep, type IntegrationFailure, type IntegratorStats } from '../integrator/dopri5.ts';
+import { deckEdgeAngle } from '../body/restoring.ts';
+import type { VesselModel } from '../body/vesselModel.ts';
 
 const RAD_TO_DEG = 180 / Math.PI;
 /** Fraction of the stability limit taken as the largest step (see stableStepLimit). */
