@@ -92,9 +92,9 @@ const fmt = (v: number | null | undefined) => (v == null || !Number.isFinite(v) 
 function* decaySteps(args: readonly string[], io: CliIo, interrupt: Interrupt): Generator<void, number> {
   const { scenario, options } = parseArgs('decay', args, io);
   const dofText = options.get('dof') as DofName | undefined;
-  const duration = options.get('duration') as number | undefined;
+  // --duration is the scenario's simulation.duration_s (scenarioOf), which the analysis runs for.
   const sink = openSink(options.get('out') as string | undefined, io);
-  const steps = decayAnalysisSteps(scenario, { dof: dofText, duration, hydro: hydroOption(options) });
+  const steps = decayAnalysisSteps(scenario, { dof: dofText, hydro: hydroOption(options) });
   let r: DecayAnalysisResult;
   for (;;) {
     const step = steps.next();

@@ -8,7 +8,7 @@
 import { isatty } from 'node:tty';
 import { csvRunSteps, prepareScenario, type CsvRunResult } from '../physics/system/run.ts';
 import {
-  CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, estimateOutput, estimateWork, sizeText,
+  CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, estimateOutput, estimateWork, safeText, sizeText,
 } from '../physics/scenario/limits.ts';
 import { validate, workShapeOf } from '../physics/scenario/sections.ts';
 import { InputError, OutputError, openSink, runWithTurns, terminalText, writeAll, writeAllBytes, type CliIo } from './io.ts';
@@ -53,7 +53,7 @@ function invalidText(issues: readonly { path: string; message: string }[]): stri
 /** Parses argv and either finishes (an exit code) or returns the run to drive. */
 function start(argv: readonly string[], rawIo: CliIo): number | Job {
   const io = safeIo(rawIo);
-  if (argv[0] === 'help') { io.stdout(argv[1] && Object.hasOwn(COMMANDS, argv[1]) ? commandHelp(argv[1]) : generalHelp()); return EXIT_OK; }
+  if (argv[0] === 'help') return help(argv[1], io);
   if (argv.length > 0 && Object.hasOwn(SUBCOMMANDS, argv[0])) {
     if (wantsHelp(argv.slice(1))) { io.stdout(commandHelp(argv[0])); return EXIT_OK; }
     return runSubcommand(argv[0], argv.slice(1), io);
@@ -67,6 +67,14 @@ function start(argv: readonly string[], rawIo: CliIo): number | Job {
     if (e instanceof OutputError) { io.stderr(`${e.message}\n`); return EXIT_OUTPUT; }
     throw e;
   }
+}
+
+/** `help` (the general help), `help SUBCOMMAND`; an unknown name is an error naming the subcommands. */
+function help(name: string | undefined, io: CliIo): number {
+  if (name === undefined) { io.stdout(generalHelp()); return EXIT_OK; }
+  if (Object.hasOwn(COMMANDS, name)) { io.stdout(commandHelp(name)); return EXIT_OK; }
+  io.stderr(`help: unknown subcommand '${safeText(name)}'; subcommands: ${Object.keys(COMMANDS).join(', ')} (npm run simulate -- help lists them with what each does)\n`);
+  return EXIT_INVALID;
 }
 
 function startRun(argv: readonly string[], io: CliIo, rawIo: CliIo): number | Job {
@@ -91,7 +99,7 @@ function startRun(argv: readonly string[], io: CliIo, rawIo: CliIo): number | Jo
   if (!prepared.ok) { io.stderr(invalidText(prepared.issues)); return EXIT_INVALID; }
   const built = prepared.value.built;
   const sim = built.simulation;
-  const duration = (opt('duration') as number | undefined) ?? built.duration;
+  const duration = built.duration; // --duration sets simulation.duration_s (scenarioOf)
 
   // Output and work, before anything runs or any file is opened.
   const size = estimateOutput(duration, sim.outputInterval, sim.channels.length);

@@ -30,6 +30,11 @@ export interface OptionSpec {
   readonly choices?: readonly string[];
   readonly example: string;
   readonly help: string;
+  /**
+   * The scenario field the value sets (as `--set FIELD=value` would, after the --set options), so
+   * that the run's warnings and the CSV's `# scenario:` line agree with what runs.
+   */
+  readonly field?: string;
 }
 
 export interface CommandSpec {
@@ -73,7 +78,7 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
     options: [
       ...SCENARIO_OPTIONS,
       { name: 'at', kind: 'text', value: 'T:PATH=VALUE', repeatable: true, example: '30:sea.regular.amplitude_m=1', help: 'a timed live change: set a live field at T s (added to the scenario\'s events, validated with them); repeat for more' },
-      { name: 'duration', kind: 'number', value: 'S', unit: 's', default: 'simulation.duration_s (60)', min: 0, max: 604800, example: '120', help: 'simulated time, in (0, 604800]' },
+      { name: 'duration', kind: 'number', value: 'S', unit: 's', default: 'simulation.duration_s (60)', min: 0, max: 604800, example: '120', help: 'simulated time, in (0, 604800]; the scenario\'s events after it are left out (said on stderr)', field: 'simulation.duration_s' },
       OUT,
       { name: 'max-rows', kind: 'integer', value: 'N', unit: 'rows', default: String(CLI_MAX_ROWS), min: 1, max: 1e12, example: '20000000', help: 'refuse a run that would write more rows (duration / output interval + 1), before it starts' },
       { name: 'max-bytes', kind: 'integer', value: 'N', unit: 'bytes', default: String(CLI_MAX_BYTES), min: 1, max: 1e15, example: '5000000000', help: 'refuse a run estimated to write more, and stop (exit 5) if the output reaches it' },
@@ -115,7 +120,7 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
     options: [
       ...SCENARIO_OPTIONS,
       { name: 'dof', kind: 'enum', value: 'DOF', choices: ['heave', 'roll', 'pitch', 'surge', 'sway', 'yaw'], default: 'the DOF of the initial offset', example: 'roll', help: 'degree of freedom to analyse' },
-      { name: 'duration', kind: 'number', value: 'S', unit: 's', default: 'enough for the decay', min: 1e-3, max: 604800, example: '120', help: 'simulated time of the record' },
+      { name: 'duration', kind: 'number', value: 'S', unit: 's', default: 'simulation.duration_s', min: 1e-3, max: 604800, example: '120', help: 'simulated time of the record', field: 'simulation.duration_s' },
       OUT,
       HYDRO,
     ],
@@ -160,6 +165,7 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
 export type OptionValue = number | string | boolean | string[];
 
 export interface ParsedCommand {
+  readonly spec: CommandSpec;
   readonly file: string | null;
   readonly values: ReadonlyMap<string, OptionValue>;
 }
@@ -193,7 +199,7 @@ export function parseCommand(spec: CommandSpec, argv: readonly string[]): Parsed
     if (o.required && !values.has(o.name)) throw new OptionError(`--${o.name} is required (${o.unit ? `${o.unit}: ` : ''}${o.help}; e.g. --${o.name} ${o.example})`);
   }
   if (file !== null && values.has('preset')) throw new OptionError('give either a scenario file or --preset, not both');
-  return { file, values };
+  return { spec, file, values };
 }
 
 function convert(o: OptionSpec, text: string): OptionValue {
@@ -243,6 +249,7 @@ export function commandHelp(name: string): string {
       o.choices && o.name !== 'preset' ? `one of ${o.choices.join(', ')}` : null,
       o.choices && o.name === 'preset' ? `presets: ${o.choices.join(', ')}` : null,
       o.repeatable ? 'repeatable' : null,
+      o.field ? `sets ${o.field}` : null,
       o.kind === 'flag' ? null : `e.g. --${o.name} ${o.example}`,
     ].filter(Boolean).join('; ');
     lines.push(`  ${flag.padEnd(22)} ${o.help}${facts ? ` (${facts})` : ''}`);

@@ -1,7 +1,11 @@
-/** The scenario of a command: a preset or a file (or stdin), then the --set overrides, within the limits. */
+/**
+ * The scenario of a command: a preset or a file (or stdin), then the --set overrides, then the
+ * options that set a scenario field (`--duration`: OptionSpec.field), within the limits.
+ */
 import { presetScenario } from '../physics/scenario/presets.ts';
 import { findParam } from '../physics/scenario/sections.ts';
-import { parseTextValue, setPath } from '../physics/scenario/validate.ts';
+import { checkValue, parseTextValue, setPath } from '../physics/scenario/validate.ts';
+import { withRunDuration } from '../physics/scenario/events.ts';
 import { safeText } from '../physics/scenario/limits.ts';
 import { readScenarioObject, type CliIo } from './io.ts';
 import { OptionError, type ParsedCommand } from './options.ts';
@@ -11,7 +15,22 @@ export function scenarioOf(parsed: ParsedCommand, io: CliIo): Record<string, unk
   let scenario: Record<string, unknown> = {};
   if (preset) scenario = presetScenario(preset)!;
   else if (parsed.file) scenario = readScenarioObject(parsed.file, io);
-  for (const s of (parsed.values.get('set') as string[] | undefined) ?? []) applySet(scenario, s);
+  const sets = (parsed.values.get('set') as string[] | undefined) ?? [];
+  for (const s of sets) applySet(scenario, s);
+  for (const o of parsed.spec.options) {
+    const value = parsed.values.get(o.name);
+    if (!o.field || value === undefined) continue;
+    if (sets.some((s) => s.startsWith(`${o.field}=`))) throw new OptionError(`give --${o.name} or --set ${o.field}=..., not both`);
+    const p = findParam(o.field)!;
+    const checked = checkValue(p, value, true);
+    if ('issue' in checked) throw new OptionError(`--${o.name} ${String(value)}: ${checked.issue.message}`);
+    if (o.field !== 'simulation.duration_s') { setPath(scenario, o.field, value); continue; }
+    const run = withRunDuration(scenario, value as number);
+    scenario = run.scenario;
+    if (run.droppedTimes.length > 0) {
+      io.stderr(`warning cli.events_after_duration: ${run.droppedTimes.length} of the scenario's events (t_s = ${run.droppedTimes.slice(0, 5).join(', ')}${run.droppedTimes.length > 5 ? ', ...' : ''} s) come after --${o.name} ${String(value)} s: they are not run, and the scenario written with the results leaves them out\n`);
+    }
+  }
   return scenario;
 }
 

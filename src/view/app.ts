@@ -128,7 +128,7 @@ export class App {
       setSpeed: (s) => this.setSpeed(s), setFollow: (on) => { this.scene.follow = on; },
       preset: (name) => this.applyPreset(name), defaults: () => this.adopt({}, 'defaults'),
       exportCsv: () => exportCliCsv(this.replayScenario(), this.rows, this.displayT, this.hud, this.hydroFiles),
-      exportRecorded: () => { if (this.rows && this.info) exportRecordedCsv({ rows: this.rows, info: this.info, scenario: this.replayScenario(), warnings: this.warnings, events: this.events, failure: this.failure }); },
+      exportRecorded: () => { if (this.rows && this.info) exportRecordedCsv({ rows: this.rows, info: this.info, scenario: this.replayScenario(), warnings: this.warnings, events: this.events, failure: this.failure }, this.hud, this.hydroFiles); },
       downloadScenario: () => download(SCENARIO_FILE, JSON.stringify(this.shareScenario(), null, 2) + '\n', 'application/json'),
       uploadScenario: () => { void this.upload(); },
       uploadHydro: () => { void this.uploadHydro(); },
@@ -444,7 +444,7 @@ export class App {
         this.hydroPending = null;
         this.hud.banner(`Hydrodynamic database refused: ${msg.message}`, false);
         return;
-      case 'csv': return; // answered by export workers only
+      case 'csv': case 'run-warnings': return; // answered by export workers only
       case 'analysis-progress': case 'analysis-result': case 'analysis-error':
         return; // answered by the analysis worker only (AnalysisView)
       case 'error':

@@ -9,6 +9,7 @@ import type { Hud } from './hud.ts';
 import { download } from './share.ts';
 import type { RowStore } from './store.ts';
 import { spawnSimWorker } from './spawnWorker.ts';
+import { withRunDuration } from '../physics/scenario/events.ts';
 
 export const SCENARIO_FILE = 'seakeep-scenario.json';
 export const CSV_FILE = 'seakeep.csv';
@@ -58,32 +59,71 @@ export function exportCliCsv(scenario: Record<string, unknown>, rows: RowStore |
 export interface Recording {
   readonly rows: RowStore;
   readonly info: RunInfo;
+  /** The run's scenario with its live changes as events (what Download scenario JSON gives). */
   readonly scenario: Record<string, unknown>;
+  /** The run's warnings: info.warnings (its build), then those raised while it ran. */
   readonly warnings: readonly ModelWarning[];
   readonly events: readonly SimulationEvent[];
   readonly failure: string | null;
+}
+
+/** The time of the last row played (0: none). */
+function lastRowTime(r: Recording): number {
+  return r.rows.length > 0 ? r.rows.lastTime() : 0;
+}
+
+/** The scenario of a run to the last row played, as the CLI's --duration makes it (events after it left out). */
+export function recordedScenario(r: Recording): Record<string, unknown> {
+  return withRunDuration(r.scenario, lastRowTime(r)).scenario;
 }
 
 /**
  * The rows as played, in the CLI's CSV format. `scenario` is the run's scenario with its live
  * changes as events, so the file is byte for byte what `npm run <command line in it>` writes
  * with that scenario saved as SCENARIO_FILE (unless the oldest rows were dropped: then it says so).
+ * `buildWarnings` are those of a build of recordedScenario(r) (the sea's record-length warning
+ * depends on the run's length; the worker answers 'run-warnings'): the trailer lists them, then
+ * the warnings raised while the rows were played.
  */
-export function recordedCsvParts(r: Recording): string[] {
+export function recordedCsvParts(r: Recording, buildWarnings: readonly ModelWarning[] = r.info.warnings): string[] {
   const { rows, info } = r;
-  const last = rows.length > 0 ? rows.lastTime() : 0;
+  const last = lastRowTime(r);
   const command = rows.dropped
     ? `seakeep browser recording (live changes included; the first ${rows.dropped} rows were dropped)`
     : cliCommand(last);
-  const parts = [csvPreamble({ command, scenario: r.scenario, derived: info.derived }, info.channels)];
+  const parts = [csvPreamble({ command, scenario: recordedScenario(r), derived: info.derived }, info.channels)];
   const buf = new Float64Array(rows.columns);
   for (let i = 0; i < rows.length; i++) parts.push(csvRow(rows.row(i, buf)));
-  // The worker may have integrated a little past the last row played: its later events are not in it.
+  // The worker may have integrated a little past the last row played: its later events (and the
+  // warnings they raised) are not in it.
   const events = r.events.filter((e) => e.t <= last + 1e-9);
-  parts.push(csvTrailer(r.warnings, events, r.failure));
+  const key = (code: string, message: string) => `${code}\u0000${message}`;
+  const late = new Set(r.events.filter((e) => e.t > last + 1e-9).map((e) => key(e.code, e.message)));
+  const raised = r.warnings.slice(info.warnings.length).filter((w) => !late.has(key(w.code, w.message)));
+  parts.push(csvTrailer([...buildWarnings, ...raised], events, r.failure));
   return parts;
 }
 
-export function exportRecordedCsv(r: Recording): void {
-  download(RECORDED_CSV_FILE, recordedCsvParts(r), 'text/csv'); // parts: no single huge string
+/**
+ * Export recorded CSV: asks a worker of its own for the build warnings of the recorded scenario
+ * (with the uploaded database's files, if any), then downloads the file. Should that fail, the
+ * file still comes, with the run's own warnings, and the banner says why.
+ */
+export function exportRecordedCsv(r: Recording, hud: Hud, hydro: readonly HydroUploadFile[] | null = null): void {
+  const id = ++exportId;
+  const w = spawnSimWorker();
+  const done = (warnings: readonly ModelWarning[] | null, failure: string | null) => {
+    w.terminate();
+    download(RECORDED_CSV_FILE, recordedCsvParts(r, warnings ?? r.info.warnings), 'text/csv'); // parts: no single huge string
+    if (failure) hud.banner(`Exported ${RECORDED_CSV_FILE} with the run's warnings: the scenario could not be built again for its trailer (${failure})`, false);
+  };
+  w.onmessage = (e: MessageEvent<FromWorker>) => {
+    const msg = e.data;
+    if (msg.type === 'error') { done(null, msg.message); return; }
+    if (msg.type !== 'run-warnings' || msg.id !== id) return;
+    done(msg.failure ? null : msg.warnings, msg.failure);
+  };
+  w.onerror = (e) => { e.preventDefault(); done(null, e.message || 'the worker stopped'); };
+  if (hydro) w.postMessage({ type: 'hydro', id, files: hydro } satisfies ToWorker);
+  w.postMessage({ type: 'run-warnings', id, scenario: recordedScenario(r) } satisfies ToWorker);
 }

@@ -15,7 +15,8 @@ import { addChange, prepareScenario, runCsv, type Prepared, type PrepareResult }
 import type { HydroDatabase } from '../physics/hydro/database.ts';
 import { EXPORT_MAX_BYTES, STEPS_PER_CLOCK_CHECK, checkScenarioValue, estimateOutput, sizeText } from '../physics/scenario/limits.ts';
 import { findParam, validate } from '../physics/scenario/sections.ts';
-import { scenarioToJson } from '../physics/scenario/validate.ts';
+import { isPlainObject, scenarioToJson } from '../physics/scenario/validate.ts';
+import { withRunDuration } from '../physics/scenario/events.ts';
 import type { Simulation } from '../physics/system/simulation.ts';
 import { isWaveLayerModel, type SeaLayer } from '../physics/waves/blend.ts';
 import type { Sea } from '../physics/waves/sea.ts';
@@ -178,6 +179,7 @@ export class SimHost {
       case 'live': this.live(msg.epoch, msg.scenario); return;
       case 'recycle': this.recycle(msg.data); return;
       case 'export': this.exportCsv(msg.id, msg.scenario, msg.duration, msg.command); return;
+      case 'run-warnings': this.runWarnings(msg.id, msg.scenario); return;
       case 'analyse-decay':
       case 'analyse-rao':
       case 'analyse-hydro-fit':
@@ -196,7 +198,9 @@ export class SimHost {
   private exportCsv(id: number, scenario: unknown, duration: number, command: string): void {
     const reply = (text: string, failure: string | null) => this.env.post({ type: 'csv', id, text, failure });
     try {
-      const prepared = checkedPrepare(scenario, this.hydro);
+      // As the CLI's --duration: the scenario says the run's length and holds only its events.
+      const run = isPlainObject(scenario) ? withRunDuration(scenario, duration).scenario : scenario;
+      const prepared = checkedPrepare(run, this.hydro);
       if (!prepared.ok) { reply('', prepared.issues.map((i) => `${i.path}: ${i.message}`).join('; ')); return; }
       const sim = prepared.value.built.simulation;
       const size = estimateOutput(duration, sim.outputInterval, sim.channels.length);
@@ -210,6 +214,18 @@ export class SimHost {
     } catch (e) {
       reply('', `the export failed: ${e instanceof Error ? `${e.name}: ${e.message}` : String(e)}`);
     }
+  }
+
+  private runWarnings(id: number, scenario: unknown): void {
+    let warnings: ModelWarning[] = [], failure: string | null = null;
+    try {
+      const prepared = checkedPrepare(scenario, this.hydro);
+      if (prepared.ok) warnings = [...prepared.value.built.simulation.warnings];
+      else failure = prepared.issues.map((i) => `${i.path}: ${i.message}`).join('; ');
+    } catch (e) {
+      failure = e instanceof Error ? `${e.name}: ${e.message}` : String(e);
+    }
+    this.env.post({ type: 'run-warnings', id, warnings, failure });
   }
 
   private current(epoch: number): Run | null {

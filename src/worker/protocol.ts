@@ -222,6 +222,12 @@ export type ToWorker =
    * CSV text. Does not touch the interactive run.
    */
   | { readonly type: 'export'; readonly id: number; readonly scenario: unknown; readonly duration: number; readonly command: string }
+  /**
+   * The warnings a build of the scenario gives (those a CLI run lists before any row; the sea's
+   * record length depends on simulation.duration_s): 'run-warnings'. Export recorded CSV asks
+   * for them for the played length. Does not touch the interactive run.
+   */
+  | { readonly type: 'run-warnings'; readonly id: number; readonly scenario: unknown }
   /** Free-decay analysis of the scenario (runDecayAnalysis). Replies 'analysis-progress' (fractions), then 'analysis-result' or 'analysis-error'. */
   | { readonly type: 'analyse-decay'; readonly id: number; readonly scenario: unknown; readonly dof?: DecayDof; readonly duration?: number }
   /** RAO sweep, one runRaoCase per frequency; 'analysis-progress' (with the case) after each. */
@@ -267,6 +273,8 @@ export type FromWorker =
   | { readonly type: 'changed'; readonly epoch: number; readonly t: number; readonly view: ViewData }
   | { readonly type: 'live-rejected'; readonly epoch: number; readonly issues: readonly ValidationIssue[] }
   | { readonly type: 'csv'; readonly id: number; readonly text: string; readonly failure: string | null }
+  /** The build warnings asked for ('run-warnings'); `failure` when the scenario does not build. */
+  | { readonly type: 'run-warnings'; readonly id: number; readonly warnings: readonly ModelWarning[]; readonly failure: string | null }
   /** Fraction done (0..1); for an RAO sweep also the case just finished. */
   | { readonly type: 'analysis-progress'; readonly id: number; readonly fraction: number; readonly done: number; readonly total: number; readonly rao?: RaoPoint }
   | { readonly type: 'analysis-result'; readonly id: number; readonly result: AnalysisResult }

@@ -2,7 +2,7 @@
 /**
  * Screenshots and performance figures (not part of `npm test`; run after `npm run build`):
  *   npx tsx tests/e2e/shots.ts [outDir]
- * Writes VIEW-1280x800.png and VIEW-390x844.png for every view (rest, roll, sea, moored, tension,
+ * Writes VIEW-1280x800.png, VIEW-390x844.png and VIEW-844x390.png (phone landscape) for every view (rest, roll, sea, moored, tension,
  * panel, about, decay; ONLY=rest,roll picks some), moored and panel at tablet size (800x1280), and
  * prints main-thread scripting time per frame (median of the performance timeline's sk-frame +
  * sk-message measures), time to the first drawn frame and the gzipped bundle sizes.
@@ -17,7 +17,7 @@ import { closeBrowser, DIST, launch, serveDist, scenarioHash } from './harness.t
 const out = process.argv[2] ?? '/tmp/sk';
 mkdirSync(out, { recursive: true });
 const server = await serveDist();
-const SIZES = [{ width: 1280, height: 800 }, { width: 390, height: 844 }, { width: 800, height: 1280 }];
+const SIZES = [{ width: 1280, height: 800 }, { width: 390, height: 844 }, { width: 844, height: 390 }, { width: 800, height: 1280 }];
 /** The tablet size gets a few views only. */
 const TABLET_VIEWS = ['moored', 'panel'];
 const calm = { ...(findParam('sea.type') ? { sea: { type: 'none' } } : {}), ...(findParam('mooring.enabled') ? { mooring: { enabled: false } } : {}) };

@@ -3,6 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { prepareScenario, runCsv, runToCsv } from '../../src/physics/system/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
+import { withRunDuration } from '../../src/physics/scenario/events.ts';
 import { findParam } from '../../src/physics/scenario/sections.ts';
 import { BATCH_WALL_S, LEAD_WALL_S, SPARE_BUFFERS, SimHost, TICK_MS } from '../../src/worker/host.ts';
 import type { FromWorker, ToWorker } from '../../src/worker/protocol.ts';
@@ -327,13 +328,14 @@ describe('SimHost', () => {
     h.send({ type: 'export', id: 7, scenario: s, duration: 3.5, command: 'simulate seakeep-scenario.json --duration 3.5' });
     const m = h.out[0];
     expect(m.type).toBe('csv');
-    const p = prepareScenario(s);
+    // As the CLI's --duration: the scenario written says the run's length (issue 25).
+    const p = prepareScenario(withRunDuration(s, 3.5).scenario);
     if (!p.ok || m.type !== 'csv') throw new Error('bad');
     let ref = '';
     runToCsv(p.value, 'simulate seakeep-scenario.json --duration 3.5', (c) => { ref += c; }, 3.5);
     expect(m.text).toBe(ref);
     // The CLI's path: rows as bytes (writeShortest), the same characters.
-    const p2 = prepareScenario(s);
+    const p2 = prepareScenario(withRunDuration(s, 3.5).scenario);
     if (!p2.ok) throw new Error('bad');
     let cli = '';
     runCsv(p2.value, 'simulate seakeep-scenario.json --duration 3.5', (c) => { cli += c; }, { duration: 3.5, writeRows: (b) => { cli += Buffer.from(b).toString('latin1'); } });

@@ -117,3 +117,24 @@ export function eventsOf(freeform: Readonly<Record<string, unknown>>): ScenarioE
   const raw = freeform.events;
   return Array.isArray(raw) ? (raw as ScenarioEvent[]).map((e) => ({ t_s: e.t_s, set: { ...e.set } })) : [];
 }
+
+/**
+ * The scenario as a run of `duration` s makes it: `simulation.duration_s` set to it and the
+ * events after it (which that run never reaches) left out, so that the scenario a run writes (the
+ * CSV's `# scenario:` line) and the warnings it gives are those of the run. The CLI's `--duration`
+ * and the page's exports (run to the played time) both go through here. Does not modify its input;
+ * entries that are not well-formed events are kept, for validation to refuse.
+ */
+export function withRunDuration(scenario: Readonly<Record<string, unknown>>, duration: number): { scenario: Record<string, unknown>; droppedTimes: number[] } {
+  const simulation = isPlainObject(scenario.simulation) ? scenario.simulation : {};
+  const out: Record<string, unknown> = { ...scenario, simulation: { ...simulation, duration_s: duration } };
+  const droppedTimes: number[] = [];
+  if (Array.isArray(scenario.events)) {
+    out.events = scenario.events.filter((e: unknown) => {
+      const late = isPlainObject(e) && typeof e.t_s === 'number' && e.t_s > duration;
+      if (late) droppedTimes.push(e.t_s as number);
+      return !late;
+    });
+  }
+  return { scenario: out, droppedTimes };
+}
