@@ -36,6 +36,7 @@ function hydroOption(o: ReadonlyMap<string, unknown>): HydroDatabase | null {
 import { decayAnalysisSteps, type DecayAnalysisResult } from '../physics/analysis/decay.ts';
 import type { DofName } from '../physics/analysis/linearModes.ts';
 import { mooringCurveForScenarioSteps } from '../physics/analysis/mooringCurve.ts';
+import { lineChannelStems } from '../physics/mooring/system.ts';
 import {
   parseOmegaList, raoCsvHeader, raoCsvRow, runRaoCase, type RaoCaseOutcome, type RaoOptions,
 } from '../physics/analysis/rao.ts';
@@ -329,7 +330,7 @@ function* mooringCurveSteps(args: readonly string[], io: CliIo, interrupt: Inter
   })();
   if (!r.ok) { sink.close(); return invalidScenario(io, r.issues); }
   const c = r.value;
-  const header = ['offset_m', 'restoring_force_kN', ...c.lineNames.map((_, k) => `line${k + 1}_tension_kN`)];
+  const header = ['offset_m', 'restoring_force_kN', ...lineChannelStems(c.lineNames).map((stem) => `${stem}_tension_kN`)];
   const text = commandComment('mooring-curve', args)
     + `# ${dof} offset from the mean pose [${Array.from(c.meanPose).map((v) => String(v)).join(', ')}] (m, rad), other DOFs held; restoring force = -tau_${dof === 'surge' ? 'X' : 'Y'}\n`
     + `# tangent stiffness at the mean pose (restoringStiffness): ${c.stiffnessAtMean} N/m\n`

@@ -480,7 +480,7 @@ export class App {
     this.probe.clear();
     const depth = Number(getPath(info.scenario, 'environment.water_depth_m') ?? 40);
     this.scene.setRun(info.particulars, depth, info.sea, info.mooring);
-    this.plots.setup(info.channels, info.mooring?.lines.map((l) => l.name) ?? [], info.mooring?.lines.map((l) => l.mbl / 1000) ?? [], info.mooring?.warningFraction ?? 0.6);
+    this.plots.setup(info.channels, info.mooring?.lines ?? [], info.mooring?.warningFraction ?? 0.6);
     this.displayT = info.t0;
     // Pending = panel values that differ from what now runs.
     this.pending.clear();
@@ -608,8 +608,9 @@ export class App {
     eta[3] = r[c.roll_deg] * DEG; eta[4] = r[c.pitch_deg] * DEG; eta[5] = r[c.yaw_deg] * DEG;
     const nearest = rows.indexAtOrBefore(t);
     for (let k = 0; k < this.utilisation.length; k++) {
-      const tc = c[`line${k + 1}_tension_kN`], sc = c[`line${k + 1}_status`];
-      const mbl = this.info.mooring!.lines[k].mbl / 1000;
+      const line = this.info.mooring!.lines[k];
+      const tc = c[`${line.channel}_tension_kN`], sc = c[`${line.channel}_status`];
+      const mbl = line.mbl / 1000;
       this.utilisation[k] = tc !== undefined ? r[tc] / mbl : NaN;
       this.parted[k] = sc !== undefined && nearest >= 0 && rows.get(nearest, sc) === 2 && rows.get(nearest, tc) === 0 ? 1 : 0;
     }

@@ -52,7 +52,7 @@ export class Plots {
   }
 
   /** Builds the charts for a run's channels; mbl per line (kN). */
-  setup(channels: readonly string[], lineNames: readonly string[], mblKn: readonly number[], warningFraction: number): void {
+  setup(channels: readonly string[], mooringLines: readonly { name: string; channel: string; mbl: number }[], warningFraction: number): void {
     for (const c of this.charts) { c.plot.destroy(); c.box.remove(); }
     this.charts = [];
     this.tabs.replaceChildren();
@@ -69,9 +69,11 @@ export class Plots {
       defs.push({ id: 'wave', title: 'Wave elevation at the origin (up +)', tab: 'Wave', yLabel: 'elevation (m)', unit: 'm', constants: [], series: [{ channel: 'wave_elev_m', label: 'elevation', color: COLORS[3] }] });
     }
     const lines: SeriesDef[] = [];
-    for (let i = 1; has(`line${i}_tension_kN`); i++) lines.push({ channel: `line${i}_tension_kN`, label: lineNames[i - 1] ?? `line ${i}`, color: COLORS[(i + 3) % COLORS.length] });
+    mooringLines.forEach((l, i) => {
+      if (has(`${l.channel}_tension_kN`)) lines.push({ channel: `${l.channel}_tension_kN`, label: l.name, color: COLORS[(i + 4) % COLORS.length] });
+    });
     if (lines.length) {
-      const mbl = Math.min(...mblKn);
+      const mbl = Math.min(...mooringLines.map((l) => l.mbl / 1000));
       defs.push({ id: 'tension', title: 'Line top tension', tab: 'Tension', yLabel: 'tension (kN)', unit: 'kN', series: lines, constants: [
         { label: `MBL ${mbl.toFixed(0)} kN`, value: mbl, color: '#d00000' },
         { label: `warning ${(warningFraction * mbl).toFixed(0)} kN`, value: warningFraction * mbl, color: '#e0a000' }] });

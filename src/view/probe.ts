@@ -63,7 +63,7 @@ export class Probe {
       if (!m || !def) return;
       const res = m.lineResult(sel.index);
       const k = sel.index + 1, i = rows.indexAtOrBefore(t);
-      const st = cols[`line${k}_status`];
+      const st = cols[`${def.channel}_status`];
       const status = parted[sel.index] ? 'parted' : st !== undefined && i >= 0 ? ['OK', 'warning', 'at or above MBL'][rows.get(i, st)] ?? '?' : '?';
       lines.push(`Line ${k}: ${def.name}`);
       if (parted[sel.index]) {

@@ -484,7 +484,7 @@ function mooringDataOf(models: readonly ForceModel[]): MooringData | null {
     for (let k = 0; k < m.lineCount; k++) {
       const d = m.lineDef(k);
       lines.push({
-        name: m.lineName(k), anchorNed: [d.anchorNed[0], d.anchorNed[1], d.anchorNed[2]] as const,
+        name: m.lineName(k), channel: m.lineChannel(k), anchorNed: [d.anchorNed[0], d.anchorNed[1], d.anchorNed[2]] as const,
         fairleadBody: [d.fairleadBody[0], d.fairleadBody[1], d.fairleadBody[2]] as const,
         length: d.length, submergedWeight: d.submergedWeight, ea: d.ea, mbl: d.mbl, friction: d.friction ?? 0,
       });

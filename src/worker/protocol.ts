@@ -74,6 +74,8 @@ export interface LiveEvent {
 /** One mooring line definition (SI), as given to MooringSystem. */
 export interface LineData {
   readonly name: string;
+  /** The first part of the line's row columns ('bow_starboard': bow_starboard_tension_kN, ..._status); not a MooringLineDef field. */
+  readonly channel: string;
   readonly anchorNed: readonly [number, number, number];
   readonly fairleadBody: readonly [number, number, number];
   readonly length: number;

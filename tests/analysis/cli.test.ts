@@ -52,7 +52,7 @@ describe('npm run simulate -- decay | rao | mooring-curve', () => {
     const r = run(['mooring-curve', '--preset', 'wave-mooring', '--dof', 'sway', '--offsets', '-1:1:1']);
     expect(r.code).toBe(EXIT_OK);
     const lines = dataLines(r.out);
-    expect(lines[0]).toBe('offset_m,restoring_force_kN,line1_tension_kN,line2_tension_kN,line3_tension_kN,line4_tension_kN');
+    expect(lines[0]).toBe('offset_m,restoring_force_kN,bow_starboard_tension_kN,bow_port_tension_kN,stern_port_tension_kN,stern_starboard_tension_kN');
     expect(lines).toHaveLength(4);
     expect(r.out).toMatch(/tangent stiffness at the mean pose/);
   });

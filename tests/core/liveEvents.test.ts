@@ -216,7 +216,7 @@ describe('live initial state, loading and mooring', () => {
     // Still parted after the anchors moved (a change keeps the lines' state), reconnected after the action.
     expect(statusCols.some((j) => at(tPart)[j] === 2)).toBe(true);
     expect(statusCols.every((j) => at(tPart + 1)[j] !== 2)).toBe(true);
-    const tension = channels.indexOf('line1_tension_kN');
+    const tension = channels.indexOf('bow_starboard_tension_kN');
     expect(r2.slice(-20).every((r) => Number.isFinite(r[tension]) && r[tension] > 0)).toBe(true);
   });
 });

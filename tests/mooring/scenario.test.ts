@@ -18,7 +18,7 @@ describe('mooring in a run', () => {
   it('the wave-mooring preset runs with finite, positive line tensions below the breaking load', () => {
     const built = prepared(presetScenario('wave-mooring')!);
     const sim = built.simulation;
-    const cols = [1, 2, 3, 4].map((i) => sim.channels.indexOf(`line${i}_tension_kN`));
+    const cols = ['bow_starboard', 'bow_port', 'stern_port', 'stern_starboard'].map((l) => sim.channels.indexOf(`${l}_tension_kN`));
     cols.forEach((c) => expect(c).toBeGreaterThan(0));
     let min = Infinity, max = -Infinity;
     expect(sim.advance(120, (row) => {
@@ -46,8 +46,8 @@ describe('mooring in a run', () => {
       simulation: { duration_s: 200 },
     });
     const sim = built.simulation;
-    const status = [1, 2, 3, 4].map((i) => sim.channels.indexOf(`line${i}_status`));
-    const tension = [1, 2, 3, 4].map((i) => sim.channels.indexOf(`line${i}_tension_kN`));
+    const status = ['bow_starboard', 'bow_port', 'stern_port', 'stern_starboard'].map((l) => sim.channels.indexOf(`${l}_status`));
+    const tension = ['bow_starboard', 'bow_port', 'stern_port', 'stern_starboard'].map((l) => sim.channels.indexOf(`${l}_tension_kN`));
     const rows: number[][] = [];
     expect(sim.advance(200, (row) => rows.push(Array.from(row)))).toBe(true);
     expect(sim.events.length).toBeGreaterThan(0);

@@ -1,9 +1,11 @@
 import { describe, expect, it } from 'vitest';
+import { main } from '../../src/cli/main.ts';
+import { parseCsv } from '../../src/physics/output/csv.ts';
 import { ETA, STATE_SIZE, type SimulationEvent } from '../../src/physics/body/forceModel.ts';
 import { rotationZyx } from '../../src/physics/body/kinematics.ts';
 import { createCatenaryResult, solveCatenary } from '../../src/physics/mooring/catenary.ts';
 import {
-  DEFAULT_SPREAD, LINE_BROKEN, LINE_OK, LINE_WARNING, MooringSystem, chainEaFromMass, defaultSpreadLines,
+  DEFAULT_SPREAD, LINE_BROKEN, LINE_OK, LINE_WARNING, MooringSystem, chainEaFromMass, defaultSpreadLines, lineChannelStems,
   submergedWeightFromMass, type MooringLineDef,
 } from '../../src/physics/mooring/system.ts';
 import { expectRel } from './helpers.ts';
@@ -139,9 +141,10 @@ describe('mooring system: default spread', () => {
 });
 
 describe('mooring system: channels, status and parting', () => {
-  it('names four channels per line and writes tension, H, V (kN) and status', () => {
+  it('names four channels per line, as the page names the line, and writes tension, H, V (kN) and status', () => {
     const sys = defaultSystem();
-    expect(sys.channels.slice(0, 4)).toEqual(['line1_tension_kN', 'line1_fairlead_H_kN', 'line1_fairlead_V_kN', 'line1_status']);
+    expect(sys.channels.slice(0, 4)).toEqual(['bow_starboard_tension_kN', 'bow_starboard_fairlead_H_kN', 'bow_starboard_fairlead_V_kN', 'bow_starboard_status']);
+    expect(sys.channels.filter((c) => c.endsWith('_tension_kN'))).toEqual(['bow_starboard_tension_kN', 'bow_port_tension_kN', 'stern_port_tension_kN', 'stern_starboard_tension_kN']);
     expect(sys.channels).toHaveLength(16);
     const out = new Float64Array(2 + 16);
     const x = stateAt([0, 0, 0, 0, 0, 0]);
@@ -262,5 +265,25 @@ describe('mooring system: output rows', () => {
       }
     }
     expect(worst).toBeLessThan(1e-11);
+  });
+});
+
+describe('line channel names (issue 25: the CSV names the lines as the page does)', () => {
+  it('derive from the display names: lower case, one _ per run of other characters, unique, never empty', () => {
+    expect(lineChannelStems(['bow starboard', 'bow port', 'stern port', 'stern starboard'])).toEqual(['bow_starboard', 'bow_port', 'stern_port', 'stern_starboard']);
+    expect(lineChannelStems(['Spring, fwd', 'spring fwd', '', '7', '  ', 'Bug-Steuerbord'])).toEqual(['spring_fwd', 'spring_fwd_2', 'line_3', 'line_7', 'line_5', 'bug_steuerbord']);
+    expect(lineChannelStems(['line 1', 'line 2'])).toEqual(['line_1', 'line_2']);
+    const long = lineChannelStems(['x'.repeat(39) + ' y'])[0];
+    expect(long).toBe('x'.repeat(39));
+  });
+
+  it('the CLI header of wave-mooring and of named custom lines', () => {
+    let out = '';
+    expect(main(['--preset', 'wave-mooring', '--duration', '0.1'], { stdout: (s) => { out += s; }, stderr: () => undefined })).toBe(0);
+    const header = parseCsv(out).header;
+    for (const l of ['bow_starboard', 'bow_port', 'stern_port', 'stern_starboard']) {
+      for (const q of ['tension_kN', 'fairlead_H_kN', 'fairlead_V_kN', 'status']) expect(header).toContain(`${l}_${q}`);
+    }
+    expect(header.some((h) => /^line\d/.test(h))).toBe(false);
   });
 });

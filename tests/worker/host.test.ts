@@ -352,6 +352,7 @@ describe('SimHost', () => {
     if (m.type !== 'loaded') return;
     expect(m.info.sea?.amplitude.length).toBe(1);
     expect(m.info.mooring?.lines.length).toBe(4);
-    expect(m.info.channels).toContain('line1_tension_kN');
+    expect(m.info.channels).toContain('bow_starboard_tension_kN');
+    expect(m.info.mooring?.lines.map((l) => [l.name, l.channel])).toEqual([['bow starboard', 'bow_starboard'], ['bow port', 'bow_port'], ['stern port', 'stern_port'], ['stern starboard', 'stern_starboard']]);
   });
 });

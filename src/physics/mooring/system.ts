@@ -107,6 +107,8 @@ interface LineState {
 export class MooringSystem implements ForceModel {
   readonly id: string;
   readonly channels: readonly string[];
+  /** Per line, the first part of its column names (lineChannelStems of the names). */
+  private readonly channelStems: readonly string[];
   readonly warnings: ModelWarning[] = [];
   /** Fraction of the MBL above which a line is flagged (a live setting: it only changes the status). */
   warningFraction: number;
@@ -140,9 +142,10 @@ export class MooringSystem implements ForceModel {
       ux: 0, uy: 0, parted: false, partedAt: Number.NaN,
       warnedOverload: false, warnedUplift: false, warnedSolver: false,
     }));
+    this.channelStems = lineChannelStems(this.lines.map((l) => l.name));
     const channels: string[] = [];
-    for (let i = 1; i <= this.lines.length; i++) {
-      channels.push(`line${i}_tension_kN`, `line${i}_fairlead_H_kN`, `line${i}_fairlead_V_kN`, `line${i}_status`);
+    for (const stem of this.channelStems) {
+      channels.push(`${stem}_tension_kN`, `${stem}_fairlead_H_kN`, `${stem}_fairlead_V_kN`, `${stem}_status`);
     }
     this.channels = channels;
     this.profile2d = new Float64Array(2 * 256);
@@ -304,6 +307,9 @@ export class MooringSystem implements ForceModel {
   isParted(k: number): boolean { return this.lines[k].parted; }
 
   lineName(k: number): string { return this.lines[k].name; }
+
+  /** The first part of line k's CSV columns, from its name ('bow_starboard': bow_starboard_tension_kN, ...). */
+  lineChannel(k: number): string { return this.channelStems[k]; }
 
   lineDef(k: number): MooringLineDef { return this.lines[k].def; }
 
@@ -503,5 +509,25 @@ export function defaultSpreadLines(
       mbl: spread.mbl,
       friction: spread.friction ?? 0,
     };
+  });
+}
+
+/**
+ * The first part of each line's CSV columns, from its display name as the page shows it: 'bow
+ * starboard' -> 'bow_starboard' (bow_starboard_tension_kN, ..._fairlead_H_kN, ..._fairlead_V_kN,
+ * ..._status). Lower case, every run of other characters than a-z and 0-9 one '_'; a name that
+ * leaves nothing is 'line_i', one that starts with a digit gets 'line_' before it, and a stem met
+ * before gets '_i' after it (i the line's 1-based number), so every column is unique and safe in a
+ * CSV header.
+ */
+export function lineChannelStems(names: readonly string[]): string[] {
+  const used = new Set<string>();
+  return names.map((name, k) => {
+    let stem = name.toLowerCase().replace(/[^a-z0-9]+/g, '_').slice(0, 40).replace(/^_+|_+$/g, '');
+    if (stem === '') stem = `line_${k + 1}`;
+    else if (/^[0-9]/.test(stem)) stem = `line_${stem}`;
+    while (used.has(stem)) stem = `${stem}_${k + 1}`;
+    used.add(stem);
+    return stem;
   });
 }
