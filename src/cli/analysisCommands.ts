@@ -15,6 +15,8 @@ import { availableParallelism } from 'node:os';
 import { isMainThread, receiveMessageOnPort, MessageChannel, Worker, workerData, type MessagePort } from 'node:worker_threads';
 import type { CliIo } from './io.ts';
 import { openSink } from './io.ts';
+import { setPhase } from './failure.ts';
+import { NumericalError } from '../physics/math/numericalError.ts';
 import { COMMANDS, parseCommand, OptionError as ArgError, type ParsedCommand } from './options.ts';
 import { scenarioOf } from './scenario.ts';
 import { escapeControl } from '../physics/scenario/limits.ts';
@@ -52,7 +54,9 @@ interface ParsedArgs {
 
 /** Scenario (file, stdin or preset, then --set) and the command's own options, from its table in options.ts. */
 function parseArgs(name: string, args: readonly string[], io: CliIo): ParsedArgs {
+  setPhase('reading the command line');
   const parsed = parseCommand(COMMANDS[name], args);
+  setPhase('reading the scenario');
   return { scenario: scenarioOf(parsed, io), options: parsed.values };
 }
 
@@ -95,7 +99,10 @@ function* decaySteps(args: readonly string[], io: CliIo, interrupt: Interrupt): 
   const dofText = options.get('dof') as DofName | undefined;
   // --duration is the scenario's simulation.duration_s (scenarioOf), which the analysis runs for.
   const sink = openSink(options.get('out') as string | undefined, io);
-  const steps = decayAnalysisSteps(scenario, { dof: dofText, hydro: hydroOption(options) });
+  setPhase('reading the hydrodynamic database');
+  const hydro = hydroOption(options);
+  setPhase('running the decay and its linear theory');
+  const steps = decayAnalysisSteps(scenario, { dof: dofText, hydro });
   let r: DecayAnalysisResult;
   for (;;) {
     const step = steps.next();
@@ -139,7 +146,11 @@ interface WorkerSetup {
   readonly counter: SharedArrayBuffer;
 }
 
-type WorkerReply = { index: number; outcome: RaoCaseOutcome } | { fatal: string };
+/** A case's outcome, or why it has none: a NumericalError (kept as one), or anything else (an internal error). */
+type WorkerReply =
+  | { index: number; outcome: RaoCaseOutcome }
+  | { numerical: { routine: NumericalError['routine']; subject: string; reason: string } }
+  | { fatal: string; stack?: string };
 
 /**
  * The tsx loader has to be registered inside each worker before it can import this .ts file; the
@@ -149,11 +160,11 @@ function workerBoot(): string {
   const self = import.meta.url;
   if (!/\.ts$/.test(self)) {
     return `const { workerData } = require('node:worker_threads');
-import(${JSON.stringify(self)}).catch((e) => { workerData.port.postMessage({ fatal: String(e && e.stack || e) }); const c = new Int32Array(workerData.counter); Atomics.add(c, 0, 1); Atomics.notify(c, 0); });`;
+import(${JSON.stringify(self)}).catch((e) => { workerData.port.postMessage({ fatal: String(e && e.message || e), stack: String(e && e.stack || e) }); const c = new Int32Array(workerData.counter); Atomics.add(c, 0, 1); Atomics.notify(c, 0); });`;
   }
   const api = import.meta.resolve('tsx/esm/api');
   return `const { workerData } = require('node:worker_threads');
-const fail = (e) => { workerData.port.postMessage({ fatal: String(e && e.stack || e) }); const c = new Int32Array(workerData.counter); Atomics.add(c, 0, 1); Atomics.notify(c, 0); };
+const fail = (e) => { workerData.port.postMessage({ fatal: String(e && e.message || e), stack: String(e && e.stack || e) }); const c = new Int32Array(workerData.counter); Atomics.add(c, 0, 1); Atomics.notify(c, 0); };
 import(${JSON.stringify(api)}).then((m) => { m.register(); return import(${JSON.stringify(self)}); }).catch(fail);`;
 }
 
@@ -166,7 +177,9 @@ if (!isMainThread && (workerData as WorkerSetup | null)?.seakeepRaoWorker) {
     try {
       reply = { index: job.index, outcome: runRaoCase(setup.base, setup.headingDeg, job.omega, setup.opts) };
     } catch (e) {
-      reply = { fatal: String((e as Error).stack ?? e) };
+      reply = e instanceof NumericalError
+        ? { numerical: { routine: e.routine, subject: e.subject, reason: e.reason } }
+        : { fatal: String((e as Error)?.message ?? e), stack: String((e as Error)?.stack ?? e) };
     }
     setup.port.postMessage(reply);
     Atomics.add(counter, 0, 1);
@@ -177,6 +190,15 @@ if (!isMainThread && (workerData as WorkerSetup | null)?.seakeepRaoWorker) {
 /** Default number of worker threads: the machine's parallelism, at most one per 4 cases (a worker costs a start-up). */
 export function defaultJobs(cases: number): number {
   return Math.max(1, Math.min(availableParallelism(), Math.ceil(cases / 4)));
+}
+
+/**
+ * Worker threads for a request of `jobs`: at most the machine's cores (more only share them, and
+ * each costs a V8 isolate: 256 of them took 6 GB), with a note when the request is cut.
+ */
+export function cappedJobs(jobs: number, cores = availableParallelism()): { jobs: number; note: string | null } {
+  if (jobs <= cores) return { jobs, note: null };
+  return { jobs: cores, note: `--jobs ${jobs} is more than this machine's ${cores} core${cores === 1 ? '' : 's'}: ${cores} worker thread${cores === 1 ? '' : 's'} used` };
 }
 
 /**
@@ -221,11 +243,14 @@ export function* raoCasesSteps(
   const dispatch = (port: MessagePort) => {
     if (next < n) { port.postMessage({ index: next, omega: omegas[next] }); next++; } else port.postMessage(null);
   };
+  // A worker that dies (out of memory, cannot start) is an error here, not an uncaught event.
+  let died: Error | null = null;
   try {
     for (let j = 0; j < Math.min(jobs, n); j++) {
       const { port1, port2 } = new MessageChannel();
       const setup: WorkerSetup = { seakeepRaoWorker: true, base, headingDeg, opts, port: port2, counter: counter.buffer as SharedArrayBuffer };
       const worker = new Worker(workerBoot(), { eval: true, workerData: setup, transferList: [port2] });
+      worker.on('error', (e) => { died ??= e; Atomics.add(counter, 0, 1); Atomics.notify(counter, 0); });
       pool.push({ worker, port: port1 });
       dispatch(port1);
     }
@@ -233,10 +258,12 @@ export function* raoCasesSteps(
     while (done < n && !stop()) {
       Atomics.wait(counter, 0, seen, 20);
       seen = Atomics.load(counter, 0);
+      if (died) throw workerFailure((died as Error).message, (died as Error).stack);
       for (const p of pool) {
         for (let m = receiveMessageOnPort(p.port); m; m = receiveMessageOnPort(p.port)) {
           const reply = m.message as WorkerReply;
-          if ('fatal' in reply) throw new Error(`RAO worker failed: ${reply.fatal}`);
+          if ('numerical' in reply) throw new NumericalError(reply.numerical.routine, reply.numerical.subject, reply.numerical.reason);
+          if ('fatal' in reply) throw workerFailure(reply.fatal, reply.stack);
           results[reply.index] = reply.outcome;
           done++;
           onCase?.(done, n, reply.index, reply.outcome);
@@ -251,6 +278,13 @@ export function* raoCasesSteps(
   return results;
 }
 
+/** A worker thread's failure, with the worker's own trace (printed with --debug). */
+function workerFailure(message: string, stack: string | undefined): Error {
+  const e = new Error(`an RAO worker thread failed: ${message.split('\n')[0]}`);
+  if (stack) e.stack = `${e.message}\n(in the worker) ${stack}`;
+  return e;
+}
+
 function* raoSteps(args: readonly string[], io: CliIo, interrupt: Interrupt): Generator<void, number> {
   const { scenario, options } = parseArgs('rao', args, io);
   const heading = options.get('heading') as number;
@@ -260,12 +294,18 @@ function* raoSteps(args: readonly string[], io: CliIo, interrupt: Interrupt): Ge
     throw new ArgError(`--omega must be positive frequencies in [${(2 * Math.PI / 30).toFixed(4)}, ${(4 * Math.PI).toFixed(4)}] rad/s (wave periods 0.5-30 s) as A:B:STEP or a comma list, got '${escapeControl(omegaText.slice(0, 80))}'`);
   }
   const amplitude = (options.get('amplitude') as number | undefined) ?? 0.01;
-  const jobs = (options.get('jobs') as number | undefined) ?? defaultJobs(omegas.length);
+  const requested = options.get('jobs') as number | undefined;
+  const capped = cappedJobs(requested ?? defaultJobs(omegas.length));
+  if (capped.note && requested !== undefined) io.stderr(`rao: ${capped.note}\n`);
+  const jobs = capped.jobs;
   // Validate the first case before starting workers, so a bad scenario exits 2 at once.
+  setPhase('reading the hydrodynamic database');
   const hydro = hydroOption(options);
+  setPhase('checking the first RAO case');
   const first = runRaoCase(scenario, heading, omegas[0], { amplitude, maxSettle: 0, windowCycles: 2, hydro });
   if (!first.ok) return invalidScenario(io, first.issues);
   const sink = openSink(options.get('out') as string | undefined, io);
+  setPhase('running the RAO cases');
   const progress = io.isTTY === true && options.get('quiet') !== true && omegas.length > 1;
   sink.write(`${commandComment('rao', args)}# phase: e^{+i omega t}, relative to the wave elevation at the earth origin; NED signs (heave + down, roll + starboard down, pitch + bow up); td = time domain (least-squares fit), fd = frequency domain of the same linear model\n${raoCsvHeader().join(',')}\n`);
   // Rows and progress in the order of the frequencies, each as soon as it and those before it are done.
@@ -318,6 +358,7 @@ function* mooringCurveSteps(args: readonly string[], io: CliIo, interrupt: Inter
   const offsets = parseRange(offsetsText);
   if (!offsets || offsets.some((d) => Math.abs(d) > 150)) throw new ArgError(`--offsets must be A:B:STEP or a comma list of offsets within +-150 m, got '${escapeControl(offsetsText.slice(0, 80))}'`);
   const sink = openSink(options.get('out') as string | undefined, io);
+  setPhase('computing the mooring curve');
   // The header needs the stiffness, taken after the curve (as ever, so the rows keep their bits):
   // the rows are written at the end, or with a trailer when a signal stops the curve early.
   const r = yield* (function* () {

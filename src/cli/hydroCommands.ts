@@ -16,6 +16,7 @@ import { readNetcdf3 } from '../physics/hydro/readers/netcdf3.ts';
 import { fitRadiation, fitSummary } from '../physics/hydro/radiationFit.ts';
 import { summarizeDatabase } from '../physics/hydro/summary.ts';
 import type { CliIo } from './io.ts';
+import { setPhase } from './failure.ts';
 
 export const HYDRO_INFO_USAGE = 'usage: npm run simulate -- hydro-info FILE[,FILE...]   (Capytaine .nc, or WAMIT .1[,.3][,.hst]; JSON on stdout)';
 
@@ -43,6 +44,7 @@ export function hydroInfoCommand(args: readonly string[], io: CliIo): number {
   if (args.includes('--help') || args.includes('-h')) { io.stdout(`${HYDRO_INFO_USAGE}\n`); return 0; }
   if (args.length !== 1) { io.stderr(`hydro-info: give one FILE or a comma-separated WAMIT set\n${HYDRO_INFO_USAGE}\n`); return 2; }
   let db: HydroDatabase;
+  setPhase(`reading the hydrodynamic database ${args[0]}`);
   try {
     db = loadHydroOption(args[0]);
   } catch (e) {
@@ -50,12 +52,14 @@ export function hydroInfoCommand(args: readonly string[], io: CliIo): number {
     throw e;
   }
   let fit: ReturnType<typeof fitRadiation>;
+  setPhase(`fitting the radiation memory of ${db.name}`);
   try {
     fit = fitRadiation(db);
   } catch (e) {
     io.stderr(`hydro-info: ${db.name}: radiation-memory fit failed: ${(e as Error).message}\n`);
     return 2;
   }
+  setPhase(`summarising ${db.name}`);
   const summary = summarizeDatabase(db, fitSummary(fit));
   io.stdout(JSON.stringify(summary, null, 2) + '\n');
   for (const w of summary.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);

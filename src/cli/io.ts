@@ -1,12 +1,18 @@
 /**
- * The CLI's edges: reading a scenario (file or stdin) within the size limit, writing output with
- * every error turned into one line and exit code 4, and text safe for a terminal.
+ * The CLI's input edge: reading a scenario (file or stdin) within the size limit. Output (stdout,
+ * files, stderr) is output.ts.
  */
-import { closeSync, openSync, readSync, writeSync } from 'node:fs';
+import { closeSync, openSync, readSync } from 'node:fs';
 import {
-  MAX_SCENARIO_TEXT_CHARS, checkInputSize, escapeControl, parseScenarioText, safeText,
+  MAX_SCENARIO_TEXT_CHARS, checkInputSize, parseScenarioText, safeText,
 } from '../physics/scenario/limits.ts';
 import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
+import { fsErrorText } from './output.ts';
+
+// Everything written (stdout, files, stderr) goes through output.ts; re-exported for the callers of old.
+export {
+  OutputError, fsErrorText, openSink, outputIo, terminalText, writeAll, writeAllBytes, type Sink,
+} from './output.ts';
 
 export interface CliIo {
   stdout(s: string): void;
@@ -21,33 +27,9 @@ export interface CliIo {
   readonly readStdin?: (maxBytes: number) => Uint8Array;
 }
 
-/** An output that could not be written (exit code 4). */
-export class OutputError extends Error {}
-
 /** A scenario input that cannot be read or parsed (exit code 2), with its issues. */
 export class InputError extends Error {
   constructor(readonly issues: ValidationIssue[]) { super(issues.map((i) => i.message).join('; ')); }
-}
-
-const REASONS: Record<string, string> = {
-  EISDIR: 'it is a folder',
-  ENOENT: 'no such file or folder',
-  ENOTDIR: 'a part of the path is not a folder',
-  EACCES: 'permission denied',
-  EPERM: 'not permitted',
-  ENOSPC: 'no space left on the device',
-  EDQUOT: 'disk quota exceeded',
-  EFBIG: 'the file is too large for the file system',
-  EPIPE: 'the reader closed the pipe',
-  EROFS: 'read-only file system',
-  EIO: 'input/output error',
-};
-
-/** One line for a file-system error: 'cannot write x.csv: EISDIR (it is a folder)'. */
-export function fsErrorText(verb: string, target: string, e: unknown): string {
-  const code = (e as NodeJS.ErrnoException | null)?.code;
-  const reason = code ? `${code} (${REASONS[code] ?? 'error'})` : safeText(String((e as Error)?.message ?? e), 120);
-  return `cannot ${verb} ${safeText(target)}: ${reason}`;
 }
 
 /** Reads at most limit + 1 bytes from a file descriptor (so /dev/zero or a huge file stops there). */
@@ -101,54 +83,7 @@ export function readScenarioObject(file: string, io: CliIo): Record<string, unkn
   return parsed.value;
 }
 
-/** Where output goes: a file (opened before any work, so a bad path costs nothing) or stdout. */
-export interface Sink {
-  write(text: string): void;
-  /** ASCII bytes (CSV rows), written before the call returns. */
-  writeBytes(bytes: Uint8Array): void;
-  close(): void;
-  readonly target: string;
-}
 
-export function openSink(out: string | null | undefined, io: CliIo): Sink {
-  if (!out) {
-    return {
-      target: 'stdout',
-      write: (text) => {
-        if (!text) return;
-        try { io.stdout(text); } catch (e) { throw new OutputError(fsErrorText('write', 'stdout', e)); }
-      },
-      writeBytes: (bytes) => {
-        if (bytes.length === 0) return;
-        try {
-          if (io.stdoutBytes) io.stdoutBytes(bytes); else io.stdout(Buffer.from(bytes.buffer, bytes.byteOffset, bytes.length).toString('latin1'));
-        } catch (e) { throw new OutputError(fsErrorText('write', 'stdout', e)); }
-      },
-      close: () => undefined,
-    };
-  }
-  let fd: number;
-  try { fd = openSync(out, 'w'); } catch (e) { throw new OutputError(fsErrorText('write', out, e)); }
-  let open = true;
-  return {
-    target: out,
-    write: (text) => {
-      if (!text) return;
-      try { writeAll(fd, text); } catch (e) { throw new OutputError(fsErrorText('write', out, e)); }
-    },
-    writeBytes: (bytes) => {
-      if (bytes.length === 0) return;
-      try { writeAllBytes(fd, bytes); } catch (e) { throw new OutputError(fsErrorText('write', out, e)); }
-    },
-    close: () => {
-      if (!open) return;
-      open = false;
-      try { closeSync(fd); } catch (e) { throw new OutputError(fsErrorText('close', out, e)); }
-    },
-  };
-}
-
-/** writeSync until all bytes are out (a pipe may take them in parts; EAGAIN on a non-blocking one). */
 /**
  * Runs `steps` to its end, giving the event loop a turn every 20 ms, so that a signal handler
  * (SIGINT, SIGTERM) runs between two steps; returns the generator's result.
@@ -165,24 +100,3 @@ export async function runWithTurns<T>(steps: Iterator<unknown, T>): Promise<T> {
   }
 }
 
-export function writeAll(fd: number, text: string): void {
-  writeAllBytes(fd, Buffer.from(text, 'utf8'));
-}
-
-/** writeAll for bytes (the CSV rows, ASCII): no string on the way. */
-export function writeAllBytes(fd: number, bytes: Uint8Array): void {
-  let off = 0;
-  while (off < bytes.length) {
-    try {
-      off += writeSync(fd, bytes, off, bytes.length - off);
-    } catch (e) {
-      if ((e as NodeJS.ErrnoException).code === 'EAGAIN') { Atomics.wait(new Int32Array(new SharedArrayBuffer(4)), 0, 0, 2); continue; }
-      throw e;
-    }
-  }
-}
-
-/** A message made safe for a terminal: control characters escaped (newlines kept), each line cut to 2000 characters. */
-export function terminalText(s: string): string {
-  return s.split('\n').map((line) => escapeControl(line.length > 2000 ? `${line.slice(0, 2000)}... (${line.length} characters)` : line)).join('\n');
-}

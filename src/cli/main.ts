@@ -11,8 +11,10 @@ import {
   CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, estimateOutput, estimateWork, safeText, sizeText,
 } from '../physics/scenario/limits.ts';
 import { validate, workShapeOf } from '../physics/scenario/sections.ts';
-import { InputError, OutputError, openSink, runWithTurns, terminalText, writeAll, writeAllBytes, type CliIo } from './io.ts';
+import { openSink, runWithTurns, type CliIo } from './io.ts';
+import { outputIo, rawStderr, writeAll, writeAllBytes } from './output.ts';
 import { COMMANDS, OptionError, commandHelp, generalHelp, parseCommand, wantsHelp } from './options.ts';
+import { beginCommand, commandOf, exitForError, invalidText, setPhase, takeDebugFlag, type FailureContext } from './failure.ts';
 import { scenarioOf } from './scenario.ts';
 import { addAtEvents, parseAt } from './at.ts';
 import { isSteppedSubcommand, runSubcommand, runSubcommandAsync, SUBCOMMANDS } from './subcommands.ts';
@@ -30,7 +32,8 @@ export const EXIT_LIMIT = 5;
 export const EXIT_SIGINT = 130;
 export const EXIT_SIGTERM = 143;
 
-export class UsageError extends Error {}
+export { UsageError } from './failure.ts';
+export { EXIT_INTERNAL } from './failure.ts';
 
 /** A run under way: its steps (a generator) and what to do at its end. */
 interface Job {
@@ -41,32 +44,19 @@ interface Job {
   abort(): void;
 }
 
-/** The io with every stderr message made safe for a terminal. */
-function safeIo(io: CliIo): CliIo {
-  return { ...io, stderr: (s) => io.stderr(terminalText(s)) };
-}
-
-function invalidText(issues: readonly { path: string; message: string }[]): string {
-  return `invalid scenario:\n${issues.map((i) => `  ${i.path}: ${i.message}`).join('\n')}\n`;
-}
-
-/** Parses argv and either finishes (an exit code) or returns the run to drive. */
-function start(argv: readonly string[], rawIo: CliIo): number | Job {
-  const io = safeIo(rawIo);
+/**
+ * Parses argv and either finishes (an exit code) or returns the run to drive. `io` is the guarded
+ * io of output.ts: every write, help texts included, goes through it. Throws; the caller's
+ * handler (failure.ts) turns every error into its line and exit code.
+ */
+function start(argv: readonly string[], io: CliIo): number | Job {
   if (argv[0] === 'help') return help(argv[1], io);
   if (argv.length > 0 && Object.hasOwn(SUBCOMMANDS, argv[0])) {
     if (wantsHelp(argv.slice(1))) { io.stdout(commandHelp(argv[0])); return EXIT_OK; }
     return runSubcommand(argv[0], argv.slice(1), io);
   }
   if (wantsHelp(argv)) { io.stdout(generalHelp() + '\n' + commandHelp('simulate')); return EXIT_OK; }
-  try {
-    return startRun(argv, io, rawIo);
-  } catch (e) {
-    if (e instanceof OptionError || e instanceof UsageError) { io.stderr(`${e.message}\n(every option: npm run simulate -- help simulate)\n`); return EXIT_INVALID; }
-    if (e instanceof InputError) { io.stderr(invalidText(e.issues)); return EXIT_INVALID; }
-    if (e instanceof OutputError) { io.stderr(`${e.message}\n`); return EXIT_OUTPUT; }
-    throw e;
-  }
+  return startRun(argv, io);
 }
 
 /** `help` (the general help), `help SUBCOMMAND`; an unknown name is an error naming the subcommands. */
@@ -77,9 +67,11 @@ function help(name: string | undefined, io: CliIo): number {
   return EXIT_INVALID;
 }
 
-function startRun(argv: readonly string[], io: CliIo, rawIo: CliIo): number | Job {
+function startRun(argv: readonly string[], io: CliIo): number | Job {
+  setPhase('reading the command line');
   const parsed = parseCommand(COMMANDS.simulate, argv);
   const opt = (name: string) => parsed.values.get(name);
+  setPhase('reading the scenario');
   const scenario = scenarioOf(parsed, io);
   addAtEvents(scenario, ((parsed.values.get('at') as string[] | undefined) ?? []).map((text) => {
     const r = parseAt(text);
@@ -89,12 +81,14 @@ function startRun(argv: readonly string[], io: CliIo, rawIo: CliIo): number | Jo
   const hydroSpec = parsed.values.get('hydro') as string | undefined;
   let hydro: HydroDatabase | null = null;
   if (hydroSpec !== undefined) {
+    setPhase(`reading the hydrodynamic database ${hydroSpec}`);
     try { hydro = loadHydroOption(hydroSpec); } catch (e) {
       if (e instanceof HydroReadError) { io.stderr(`--hydro: ${e.message}\n`); return EXIT_INVALID; }
       throw e;
     }
     for (const w of hydro.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);
   }
+  setPhase('preparing the scenario');
   const prepared = prepareScenario(scenario, { hydro });
   if (!prepared.ok) { io.stderr(invalidText(prepared.issues)); return EXIT_INVALID; }
   const built = prepared.value.built;
@@ -123,7 +117,9 @@ function startRun(argv: readonly string[], io: CliIo, rawIo: CliIo): number | Jo
       return EXIT_INVALID;
     }
   }
+  setPhase('opening the output');
   const sink = openSink(opt('out') as string | undefined, io);
+  setPhase('running the simulation');
   // The database's own warnings were printed when it was read; the run repeats them in its list.
   const printed = new Set((hydro?.warnings ?? []).map((w) => `${w.code}\n${w.message}`));
   for (const w of sim.warnings) if (!printed.has(`${w.code}\n${w.message}`)) io.stderr(`warning ${w.code}: ${w.message}\n`);
@@ -146,7 +142,7 @@ function startRun(argv: readonly string[], io: CliIo, rawIo: CliIo): number | Jo
       if (at - lastProgress < 500) return;
       lastProgress = at;
       shown = true;
-      rawIo.stderr(`\rsimulate: t = ${t.toFixed(1)} of ${end} s (${((100 * t) / end).toFixed(0)} %), ${((at - began) / 1000).toFixed(0)} s`);
+      rawStderr(io)(`\rsimulate: t = ${t.toFixed(1)} of ${end} s (${((100 * t) / end).toFixed(0)} %), ${((at - began) / 1000).toFixed(0)} s`);
     } : undefined,
   });
   return {
@@ -154,7 +150,7 @@ function startRun(argv: readonly string[], io: CliIo, rawIo: CliIo): number | Jo
     stop(reason, code) { stopReason ??= reason; stopCode = code; },
     abort() { try { sink.close(); } catch { /* already failing */ } },
     finish(result) {
-      if (shown) rawIo.stderr('\r\x1b[K'); // the progress line is ours: raw control characters
+      if (shown) rawStderr(io)('\r\x1b[K'); // the progress line is ours: raw control characters
       sink.close();
       for (const e of sim.events) io.stderr(`event t=${e.t.toFixed(3)} s ${e.code}: ${e.message}\n`);
       if (result.failure) { io.stderr(`${result.failure}\n`); return EXIT_INTEGRATION; }
@@ -168,23 +164,30 @@ function startRun(argv: readonly string[], io: CliIo, rawIo: CliIo): number | Jo
   };
 }
 
-function outputFailure(io: CliIo, e: unknown, job: Job): number {
-  job.abort();
-  if (e instanceof OutputError) { io.stderr(`${terminalText(e.message)}\n`); return EXIT_OUTPUT; }
-  throw e;
+/** The command line's context for the top-level handler, and the guarded io. */
+function begin(argv: readonly string[], rawIo: CliIo): { args: string[]; io: CliIo; ctx: FailureContext } {
+  beginCommand();
+  const { args, debug } = takeDebugFlag(argv);
+  return { args, io: outputIo(rawIo), ctx: { command: commandOf(args, SUBCOMMANDS), argv: args, debug } };
 }
 
-/** Runs a command to its end, synchronously (tests call this in-process with injected streams). */
-export function main(argv: readonly string[], io: CliIo): number {
-  const job = start(argv, io);
-  if (typeof job === 'number') return job;
+/**
+ * Runs a command to its end, synchronously (tests call this in-process with injected streams).
+ * Never throws: every error is one line and an exit code (failure.ts).
+ */
+export function main(argv: readonly string[], rawIo: CliIo): number {
+  const { args, io, ctx } = begin(argv, rawIo);
+  let job: number | Job | null = null;
   try {
+    job = start(args, io);
+    if (typeof job === 'number') return job;
     for (;;) {
       const r = job.steps.next();
       if (r.done) return job.finish(r.value);
     }
   } catch (e) {
-    return outputFailure(io, e, job);
+    if (job !== null && typeof job !== 'number') job.abort();
+    return exitForError(e, ctx, io);
   }
 }
 
@@ -193,18 +196,26 @@ export function main(argv: readonly string[], io: CliIo): number {
  * its next look at the clock, with a `# interrupted at t = ...` trailer; `decay`, `rao` and
  * `mooring-curve` are driven the same way (runSubcommandAsync) and stop at their next step.
  */
-export async function mainAsync(argv: readonly string[], io: CliIo, signals: NodeJS.EventEmitter): Promise<number> {
-  if (isSteppedSubcommand(argv[0]) && !wantsHelp(argv.slice(1))) return runSubcommandAsync(argv[0], argv.slice(1), safeIo(io), signals, EXIT_SIGINT, EXIT_SIGTERM);
-  const job = start(argv, io);
+export async function mainAsync(argv: readonly string[], rawIo: CliIo, signals: NodeJS.EventEmitter): Promise<number> {
+  const { args, io, ctx } = begin(argv, rawIo);
+  if (isSteppedSubcommand(args[0]) && !wantsHelp(args.slice(1))) return runSubcommandAsync(args[0], args.slice(1), io, signals, EXIT_SIGINT, EXIT_SIGTERM, ctx);
+  let job: number | Job;
+  try {
+    job = start(args, io);
+  } catch (e) {
+    return exitForError(e, ctx, io);
+  }
   if (typeof job === 'number') return job;
-  const onInt = () => job.stop('interrupted', EXIT_SIGINT);
-  const onTerm = () => job.stop('interrupted', EXIT_SIGTERM);
+  const running = job;
+  const onInt = () => running.stop('interrupted', EXIT_SIGINT);
+  const onTerm = () => running.stop('interrupted', EXIT_SIGTERM);
   signals.on('SIGINT', onInt);
   signals.on('SIGTERM', onTerm);
   try {
-    return job.finish(await runWithTurns(job.steps));
+    return running.finish(await runWithTurns(running.steps));
   } catch (e) {
-    return outputFailure(io, e, job);
+    running.abort();
+    return exitForError(e, ctx, io);
   } finally {
     signals.off('SIGINT', onInt);
     signals.off('SIGTERM', onTerm);
@@ -217,12 +228,23 @@ export async function mainAsync(argv: readonly string[], io: CliIo, signals: Nod
  * trailer. Used by the bundle's entry (bin.ts) and by `node --import tsx src/cli/main.ts`.
  */
 export function runAsProcess(): void {
-  void mainAsync(process.argv.slice(2), {
+  const argv = process.argv.slice(2);
+  const io: CliIo = {
     stdout: (s) => writeAll(1, s),
     stdoutBytes: (bytes) => writeAllBytes(1, bytes),
     stderr: (s) => { try { writeAll(2, s); } catch { /* stderr gone: nothing to tell */ } },
     isTTY: isatty(2),
-  }, process).then((code) => { process.exitCode = code; });
+  };
+  // The last net: an error outside the commands' own handler (a callback, a worker event) is one
+  // line and exit 1 too, never Node's trace.
+  const last = (e: unknown) => {
+    const { args, debug } = takeDebugFlag(argv);
+    process.exitCode = exitForError(e, { command: commandOf(args, SUBCOMMANDS), argv: args, debug }, outputIo(io));
+    process.exit();
+  };
+  process.on('uncaughtException', last);
+  process.on('unhandledRejection', last);
+  void mainAsync(argv, io, process).then((code) => { process.exitCode = code; }, last);
 }
 
 // Run when executed directly (not when imported by tests or by the bundle's entry).

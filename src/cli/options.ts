@@ -49,8 +49,9 @@ export interface CommandSpec {
 /** Exit codes of every subcommand. */
 export const EXIT_CODES: readonly { readonly code: string; readonly what: string }[] = [
   { code: '0', what: 'success' },
+  { code: '1', what: 'internal error (a bug): one line naming the subcommand, its input and what it was doing; --debug prints the trace' },
   { code: '2', what: 'invalid input: every problem on stderr, naming the field or option, the value and the valid range' },
-  { code: '3', what: 'integration failure: the rows up to the failure are written, with a "# failure:" line' },
+  { code: '3', what: 'integration failure (the rows up to the failure are written, with a "# failure:" line), or a numerical routine that cannot answer (one line naming the routine, the matrix and why)' },
   { code: '4', what: 'output error (a folder, a missing folder, a full disk, a closed pipe): one line on stderr; what was written stays' },
   { code: '5', what: 'stopped by a limit (--max-wall, --max-bytes): the rows so far are written, with a "# ... not complete" line' },
   { code: '130, 143', what: 'interrupted (SIGINT, SIGTERM): the rows so far are written, with a "# interrupted at t = ..." line (rao: "# interrupted at omega = ...", mooring-curve: "# interrupted at offset ...", decay: no result, said so)' },
@@ -135,7 +136,7 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
       { name: 'heading', kind: 'number', value: 'DEG', unit: 'deg', required: true, min: -360, max: 360, example: '180', help: 'wave heading: 180 head seas, 90 beam seas from port' },
       { name: 'omega', kind: 'text', value: 'LIST', unit: 'rad/s', required: true, example: '0.3:2.0:0.1', help: 'frequencies as A:B:STEP or W1,W2,... within 0.2094-12.566 rad/s (periods 0.5-30 s)' },
       { name: 'amplitude', kind: 'number', value: 'M', unit: 'm', default: '0.01', min: 1e-4, max: 1, example: '0.05', help: 'wave amplitude of each case' },
-      { name: 'jobs', kind: 'integer', value: 'N', unit: 'threads', default: 'cores, at most one per 4 cases', min: 1, max: 256, example: '4', help: 'worker threads' },
+      { name: 'jobs', kind: 'integer', value: 'N', unit: 'threads', default: 'cores, at most one per 4 cases', min: 1, max: 256, example: '4', help: 'worker threads; more than the machine\'s cores are cut to the cores, with a note' },
       OUT,
       HYDRO,
     ],
@@ -254,7 +255,7 @@ export function commandHelp(name: string): string {
     ].filter(Boolean).join('; ');
     lines.push(`  ${flag.padEnd(22)} ${o.help}${facts ? ` (${facts})` : ''}`);
   }
-  lines.push(`  ${'--help, -h'.padEnd(22)} this help`, '', 'examples:', ...spec.examples.map((e) => `  ${e}`), '', exitCodeText());
+  lines.push(`  ${'--help, -h'.padEnd(22)} this help`, `  ${'--debug'.padEnd(22)} on an internal error, print its stack trace too`, '', 'examples:', ...spec.examples.map((e) => `  ${e}`), '', exitCodeText());
   return lines.join('\n') + '\n';
 }
 

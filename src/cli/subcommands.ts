@@ -7,10 +7,11 @@ import { solveLineFromArgs } from '../physics/mooring/lineCommand.ts';
 import { MooringSystem } from '../physics/mooring/system.ts';
 import { solveStaticEquilibrium } from '../physics/analysis/statics.ts';
 import { prepareScenario } from '../physics/system/run.ts';
-import { InputError, OutputError, runWithTurns, type CliIo } from './io.ts';
+import { runWithTurns, type CliIo } from './io.ts';
+import { exitForError, invalidText, setPhase, type FailureContext } from './failure.ts';
 import { ANALYSIS_SUBCOMMANDS, STEPPED_SUBCOMMANDS, type Interrupt } from './analysisCommands.ts';
 import { hydroInfoCommand } from './hydroCommands.ts';
-import { COMMANDS, OptionError, parseCommand } from './options.ts';
+import { COMMANDS, parseCommand } from './options.ts';
 import { scenarioOf } from './scenario.ts';
 
 export { OptionError } from './options.ts';
@@ -18,7 +19,7 @@ export { OptionError } from './options.ts';
 export type Subcommand = (args: readonly string[], io: CliIo) => number;
 
 function invalid(io: CliIo, issues: readonly { path: string; message: string }[], what = 'scenario'): number {
-  io.stderr(`invalid ${what}:\n${issues.map((i) => `  ${i.path}: ${i.message}`).join('\n')}\n`);
+  io.stderr(invalidText(issues, what));
   return 2;
 }
 
@@ -36,9 +37,13 @@ const line: Subcommand = (args, io) => {
 };
 
 const statics: Subcommand = (args, io) => {
-  const prepared = prepareScenario(scenarioOf(parseCommand(COMMANDS.static, args), io));
+  setPhase('reading the scenario');
+  const scenario = scenarioOf(parseCommand(COMMANDS.static, args), io);
+  setPhase('preparing the scenario');
+  const prepared = prepareScenario(scenario);
   if (!prepared.ok) return invalid(io, prepared.issues);
   const model = prepared.value.built.simulation.model;
+  setPhase('solving the static equilibrium');
   const eq = solveStaticEquilibrium(model);
   const deg = 180 / Math.PI;
   const mooring = model.forceModels.find((m): m is MooringSystem => m instanceof MooringSystem);
@@ -69,19 +74,9 @@ export const SUBCOMMANDS: Record<string, Subcommand> = {
   'hydro-info': hydroInfoCommand,
 };
 
+/** Runs a subcommand; whatever it throws is left to the top-level handler (failure.ts). */
 export function runSubcommand(name: string, args: readonly string[], io: CliIo): number {
-  try {
-    return SUBCOMMANDS[name](args, io);
-  } catch (e) {
-    return subcommandFailure(name, e, io);
-  }
-}
-
-function subcommandFailure(name: string, e: unknown, io: CliIo): number {
-  if (e instanceof OptionError) { io.stderr(`${name}: ${e.message}\n(every option: npm run simulate -- help ${name})\n`); return 2; }
-  if (e instanceof InputError) return invalid(io, e.issues);
-  if (e instanceof OutputError) { io.stderr(`${name}: ${e.message}\n`); return 4; }
-  throw e;
+  return SUBCOMMANDS[name](args, io);
 }
 
 export function isSteppedSubcommand(name: string | undefined): boolean {
@@ -92,7 +87,7 @@ export function isSteppedSubcommand(name: string | undefined): boolean {
  * A stepped analysis command, giving the event loop a turn every 20 ms so that SIGINT (130) and
  * SIGTERM (143) stop it at its next step with a `# interrupted ...` trailer.
  */
-export async function runSubcommandAsync(name: string, args: readonly string[], io: CliIo, signals: NodeJS.EventEmitter, sigint: number, sigterm: number): Promise<number> {
+export async function runSubcommandAsync(name: string, args: readonly string[], io: CliIo, signals: NodeJS.EventEmitter, sigint: number, sigterm: number, ctx: FailureContext): Promise<number> {
   const interrupt: Interrupt = { code: null };
   const onInt = () => { interrupt.code ??= sigint; };
   const onTerm = () => { interrupt.code ??= sigterm; };
@@ -101,7 +96,7 @@ export async function runSubcommandAsync(name: string, args: readonly string[], 
   try {
     return await runWithTurns(STEPPED_SUBCOMMANDS[name](args, io, interrupt));
   } catch (e) {
-    return subcommandFailure(name, e, io);
+    return exitForError(e, ctx, io);
   } finally {
     signals.off('SIGINT', onInt);
     signals.off('SIGTERM', onTerm);

@@ -10,6 +10,7 @@ import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { dampedModes, linearSystem, modeOf, DOF_NAMES, type DampedMode, type DofName } from './linearModes.ts';
 import { log } from '../math/detmath.ts';
 import { modelRadiationAt, ownFrequencyMode } from './memory.ts';
+import { NumericalError } from '../math/numericalError.ts';
 
 export interface DecayResult {
   /** Mean up-crossing interval (s); null with fewer than two up-crossings. */
@@ -178,9 +179,17 @@ export function* decayAnalysisSteps(scenario: unknown, opts: DecayAnalysisOption
   let used = k;
   while (used > 1 && Math.abs(y[used - 1] - mean) < 1e-3 * peak) used--;
   const measured = analyseDecay(t.subarray(0, used), y.subarray(0, used), mean);
-  const sys = linearSystem(sim.model, eq);
-  const modes = dampedModes(sys);
-  const theory = ownFrequencyMode(sim.model, sys, dof, modeOf(modes, dof));
+  // The linear theory beside the record; when its eigen-analysis cannot answer, the record's own
+  // period and damping still stand, and a warning says why there is no theory.
+  let modes: DampedMode[] = [], theory: DampedMode | null = null, theoryWarning: string | null = null;
+  try {
+    const sys = linearSystem(sim.model, eq);
+    modes = dampedModes(sys);
+    theory = ownFrequencyMode(sim.model, sys, dof, modeOf(modes, dof));
+  } catch (e) {
+    if (!(e instanceof NumericalError)) throw e;
+    theoryWarning = `decay.theory: no linear theory to compare with: ${e.message}; the simulated period and damping ratio are given alone`;
+  }
   const theoryBasis = theory && modelRadiationAt(sim.model, theory.omegaN) ? 'A and B of the radiation memory at omega_n (iterated)' : 'constant A and B';
   const rel = (a: number | null | undefined, b: number | null | undefined) => (a != null && b != null && b !== 0 ? (a - b) / b : null);
   return {
@@ -190,7 +199,7 @@ export function* decayAnalysisSteps(scenario: unknown, opts: DecayAnalysisOption
       periodError: rel(measured.period, theory?.dampedPeriod),
       dampingError: rel(measured.dampingRatio, theory?.zeta),
       failure: sim.failure ? sim.failure.message : null,
-      warnings: [...calm.warnings, ...sim.warnings.map((w) => `${w.code}: ${w.message}`)],
+      warnings: [...calm.warnings, ...sim.warnings.map((w) => `${w.code}: ${w.message}`), ...(theoryWarning ? [theoryWarning] : [])],
     },
   };
 }

@@ -3,8 +3,10 @@
  * generalized eigenproblem G x = omega^2 M x in the CO, all six DOFs free (surge-pitch and
  * sway-roll couple through m z_g). Set-up work, so mathjs is fine here.
  */
-import { complex, eigs, inv, lusolve, type Complex } from 'mathjs';
-import { toRows } from '../math/linalg.ts';
+import { complex, eigs, lusolve, type Complex } from 'mathjs';
+import { invert } from '../math/linalg.ts';
+import { eigenPairs } from '../math/eigen.ts';
+import { NumericalError, numerically } from '../math/numericalError.ts';
 import { staticResidual } from './statics.ts';
 import type { VesselModel } from '../body/vesselModel.ts';
 import { hypot } from '../math/detmath.ts';
@@ -26,7 +28,7 @@ export function naturalPeriods(model: VesselModel): NaturalPeriods {
     for (let j = 0; j < 6; j++) row.push(S[i] * 0.5 * (model.Minv[i * 6 + j] + model.Minv[j * 6 + i]) * S[j]);
     A.push(row);
   }
-  const { eigenvectors } = eigs(A);
+  const { eigenvectors } = numerically('eigen-analysis', 'the restoring-weighted inverse mass matrix (natural periods)', () => eigs(A));
   const result: Record<number, number | null> = { 2: null, 3: null, 4: null };
   for (const { value, vector } of eigenvectors) {
     const w2 = Number(value);
@@ -104,32 +106,35 @@ function reIm(v: unknown): [number, number] {
   return [Number(c.re ?? 0), Number(c.im ?? 0)];
 }
 
+/** The 12 x 12 state matrix of the linear system's damped modes. */
+export const STATE_MATRIX = 'the 12 x 12 state matrix [[-M^-1 D, -M^-1 C], [I, 0]] of the linear model';
+
 /**
  * Damped modes of the linear system: eigenvalues of A = [[-M^-1 D, -M^-1 C], [I, 0]] (state
- * [eta_dot; eta]) by mathjs eigs, one entry per complex pair (Im > 0), sorted by frequency.
- * Real eigenvalues (surge, sway, yaw of a free body: velocity decay without restoring) are left out.
+ * [eta_dot; eta]) by the Francis QR iteration (math/eigen.ts), one entry per complex pair
+ * (Im > 0), sorted by frequency. Real eigenvalues (surge, sway, yaw of a free body: velocity decay
+ * without restoring) are left out. Throws NumericalError (a singular mass matrix, no convergence).
  */
 export function dampedModes(sys: LinearSystem): DampedMode[] {
-  const Minv = inv(toRows(sys.M, 6)) as number[][];
-  const A: number[][] = Array.from({ length: 12 }, () => new Array<number>(12).fill(0));
+  const Minv = invert(sys.M, 6);
+  if (!Minv) throw new NumericalError('inverse', 'the mass matrix M = M_RB + M_A of the linear model', 'it is singular');
+  const A = new Float64Array(144);
   for (let i = 0; i < 6; i++) {
     for (let j = 0; j < 6; j++) {
       let d = 0, c = 0;
-      for (let k = 0; k < 6; k++) { d += Minv[i][k] * sys.D[k * 6 + j]; c += Minv[i][k] * sys.C[k * 6 + j]; }
-      A[i][j] = -d; A[i][6 + j] = -c;
+      for (let k = 0; k < 6; k++) { d += Minv[i * 6 + k] * sys.D[k * 6 + j]; c += Minv[i * 6 + k] * sys.C[k * 6 + j]; }
+      A[i * 12 + j] = -d; A[i * 12 + 6 + j] = -c;
     }
-    A[6 + i][i] = 1;
+    A[(6 + i) * 12 + i] = 1;
   }
-  const { eigenvectors } = eigs(A, { precision: 1e-10 });
   const modes: DampedMode[] = [];
-  for (const { value, vector } of eigenvectors) {
-    const [re, im] = reIm(value);
+  for (const pair of eigenPairs(A, 12, STATE_MATRIX)) {
+    const { re, im } = pair;
     const wn = hypot(re, im);
     if (!(im > 1e-9 * Math.max(1, wn))) continue;
-    const vec = toNumberArray(vector).map(reIm);
     let dominant = 0, best = -1;
     for (let i = 0; i < 6; i++) {
-      const w = hypot(vec[6 + i][0], vec[6 + i][1]) * Math.sqrt(Math.abs(sys.M[i * 7]));
+      const w = hypot(pair.vectorRe[6 + i], pair.vectorIm[6 + i]) * Math.sqrt(Math.abs(sys.M[i * 7]));
       if (w > best) { best = w; dominant = i; }
     }
     const Cii = sys.C[dominant * 7], Mii = sys.M[dominant * 7], Dii = sys.D[dominant * 7];
@@ -172,10 +177,12 @@ export function frequencyResponse(sys: LinearSystem, omega: number, F: ComplexVe
     Z.push(row);
   }
   const rhs = Array.from({ length: 6 }, (_, i) => [complex(F.re[i], F.im[i])]);
-  const x = lusolve(Z as unknown as number[][], rhs as unknown as number[][]) as unknown as unknown[][];
+  const subject = `the 6 x 6 impedance matrix -omega^2 M + i omega D + C at omega = ${omega} rad/s`;
+  const x = numerically('linear solve', subject, () => lusolve(Z as unknown as number[][], rhs as unknown as number[][]) as unknown as unknown[][]);
   const out = { re: new Float64Array(6), im: new Float64Array(6) };
   for (let i = 0; i < 6; i++) {
     const [r, m] = reIm(toNumberArray(x[i])[0]);
+    if (!Number.isFinite(r) || !Number.isFinite(m)) throw new NumericalError('linear solve', subject, `the response of ${DOF_NAMES[i]} is not finite (the matrix is singular at this frequency)`);
     out.re[i] = r; out.im[i] = m;
   }
   return out;

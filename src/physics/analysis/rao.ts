@@ -30,6 +30,7 @@ import { hasMemory, modelDatabase, radiationAt, systemAt } from './memory.ts';
 export { modelDatabase, radiationAt } from './memory.ts';
 import { dampedModes, frequencyResponse, linearSystem, DOF_NAMES, type ComplexVector, type LinearSystem } from './linearModes.ts';
 import { atan2, cos, exp, hypot, log, sin } from '../math/detmath.ts';
+import { NumericalError } from '../math/numericalError.ts';
 
 const DEG = 180 / Math.PI;
 
@@ -299,10 +300,18 @@ export function runRaoCase(base: Readonly<Record<string, unknown>>, headingDeg: 
   const sea = (scenario.sea as Record<string, unknown>);
   const rampEnd = sea.ramp_s as number;
 
-  const sigma = slowestDecayRate(model, eq, omega);
+  const warnings: string[] = sim.warnings.map((w) => `${w.code}: ${w.message}`);
+  let sigma: number;
+  try {
+    sigma = slowestDecayRate(model, eq, omega);
+  } catch (e) {
+    if (!(e instanceof NumericalError)) throw e;
+    // No modes: wait the longest (the cap) before the window, and say why.
+    sigma = 0;
+    warnings.push(`rao.modes: ${e.message}; the transient decay is unknown, so the wait before the fit window is the cap`);
+  }
   const eps = opts.settleTolerance ?? 1e-3;
   const maxSettle = opts.maxSettle ?? 1500;
-  const warnings: string[] = sim.warnings.map((w) => `${w.code}: ${w.message}`);
   let settleTime = sigma > 0 ? log(1 / eps) / sigma : maxSettle;
   if (settleTime > maxSettle) {
     warnings.push(`rao.settle: the slowest mode decays at ${sigma.toExponential(2)} 1/s; the wait was capped at ${maxSettle} s (transient about ${(exp(-sigma * maxSettle) * 100).toPrecision(2)} % left)`);

@@ -17,6 +17,7 @@ const ETA = 6;
 import { EULER_SINGULARITY_COS, rotationFromTrig } from './kinematics.ts';
 import { coriolisTimesNu, rigidBodyMassMatrix } from './rigidBody.ts';
 import { invert } from '../math/linalg.ts';
+import { NumericalError } from '../math/numericalError.ts';
 import { Restoring, type RestoringKind } from './restoring.ts';
 import type { BargeParticulars, Environment } from './vessel.ts';
 import { sincos, sincosAt } from '../math/detmath.ts';
@@ -145,7 +146,7 @@ export class VesselModel {
     this.M = new Float64Array(36);
     for (let i = 0; i < 36; i++) this.M[i] = this.M_RB[i] + this.M_A[i];
     const Minv = invert(this.M, 6);
-    if (!Minv) throw new Error('Cannot calculate inverse, determinant is zero');
+    if (!Minv) throw new NumericalError('inverse', 'the mass matrix M = M_RB + M_A', 'it is singular (check the mass, inertia and added mass)');
     this.Minv = Minv;
     this.D_L = Float64Array.from(cfg.linearDamping);
     this.D_Q = Float64Array.from(cfg.quadraticDamping);
