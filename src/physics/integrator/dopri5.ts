@@ -354,6 +354,9 @@ export class DormandPrince54 {
   }
 }
 
+/** Fraction of a stability limit (dopri5StableStep) taken as the largest step. */
+export const STABILITY_SAFETY = 0.9;
+
 /** DOPRI5's stability polynomial R(z), highest power first (z^6/600 ... 1). */
 const STABILITY_POLYNOMIAL = [1 / 600, 1 / 120, 1 / 24, 1 / 6, 1 / 2, 1, 1];
 

@@ -4,13 +4,12 @@
  * independent of the step sizes. The same class runs in the CLI and in the browser's worker.
  */
 import { ETA, NU, STATE_SIZE, type ModelWarning, type SimulationEvent } from '../body/forceModel.ts';
-import { DormandPrince54, dopri5StableStep, type IntegrationFailure, type IntegratorStats } from '../integrator/dopri5.ts';
+import { DormandPrince54, STABILITY_SAFETY, dopri5StableStep, type IntegrationFailure, type IntegratorStats } from '../integrator/dopri5.ts';
 import { deckEdgeAngle } from '../body/restoring.ts';
 import type { VesselModel } from '../body/vesselModel.ts';
 
 const RAD_TO_DEG = 180 / Math.PI;
-/** Fraction of the stability limit taken as the largest step (see stableStepLimit). */
-export const STABILITY_SAFETY = 0.9;
+export { STABILITY_SAFETY };
 
 /**
  * The largest step that keeps h p inside DOPRI5's stability region for every pole p of the
