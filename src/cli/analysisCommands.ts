@@ -21,19 +21,12 @@ import { COMMANDS, parseCommand, OptionError as ArgError, type ParsedCommand } f
 import { scenarioOf } from './scenario.ts';
 import { escapeControl } from '../physics/scenario/limits.ts';
 import { loadHydroOption } from './hydroCommands.ts';
-import { HydroReadError } from '../physics/hydro/readers/errors.ts';
 import type { HydroDatabase } from '../physics/hydro/database.ts';
 
-/** --hydro FILE[,FILE...]: the database, or null; a refused file is an option error naming it. */
+/** --hydro FILE[,FILE...]: the database, or null; a refused file is a HydroReadError (exit 2, one line). */
 function hydroOption(o: ReadonlyMap<string, unknown>): HydroDatabase | null {
   const spec = o.get('hydro') as string | undefined;
-  if (spec === undefined) return null;
-  try {
-    return loadHydroOption(spec);
-  } catch (e) {
-    if (e instanceof HydroReadError) throw new ArgError(`--hydro: ${e.message}`);
-    throw e;
-  }
+  return spec === undefined ? null : loadHydroOption(spec);
 }
 import { decayAnalysisSteps, type DecayAnalysisResult } from '../physics/analysis/decay.ts';
 import type { DofName } from '../physics/analysis/linearModes.ts';

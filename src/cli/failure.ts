@@ -80,7 +80,7 @@ export function exitForError(e: unknown, ctx: FailureContext, io: CliIo): number
   }
   if (e instanceof InputError) { io.stderr(invalidText(e.issues)); return 2; }
   if (e instanceof OutputError) { io.stderr(`${prefix}${e.message}\n`); return 4; }
-  if (e instanceof HydroReadError) { io.stderr(`${prefix}${e.message}\n`); return 2; }
+  if (e instanceof HydroReadError) { io.stderr(`${prefix}${ctx.command === 'hydro-info' ? '' : '--hydro: '}${e.message}\n`); return 2; }
   if (e instanceof NumericalError) {
     io.stderr(`${prefix}${e.message} (${inputOf(ctx.command, ctx.argv)})\n`);
     return 3;

@@ -66,3 +66,29 @@ describe('hydro in the worker host', () => {
     expect(cleared).toEqual({ type: 'hydro-loaded', id: 5, summary: null, curves: [] });
   });
 });
+
+describe('hostile uploads (issue 26): a refusal message, the running scenario untouched', () => {
+  it('bombs, absurd values and fill values answer hydro-error naming the file and the variable; nothing else is posted', async () => {
+    const { netcdf4Bomb, patchNetcdf3, patchNetcdf4, referenceBytes, netcdf3DimensionLength } = await import('../helpers/hostileHydro.ts');
+    const ab = (b: Uint8Array) => b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer;
+    const cases: [string, Uint8Array, RegExp][] = [
+      ['bomb.nc', netcdf4Bomb(1e6), /^bomb\.nc: omega: declares 1000000 frequencies, beyond the limit of 1000/],
+      ['huge3.nc', netcdf3DimensionLength(referenceBytes('barge_T3_netcdf3.nc'), 'omega', 2 ** 31 - 1), /^huge3\.nc: omega: declares 2147483647 frequencies/],
+      ['am.nc', patchNetcdf4(referenceBytes('barge_T3.nc'), 'added_mass', [[14, 1e300]]), /^am\.nc: added_mass: 1\.000e\+300 kg at omega 0\.1000 rad\/s, heave-heave/],
+      ['inertia3.nc', patchNetcdf3(referenceBytes('barge_T3_netcdf3.nc'), 'inertia_matrix', [[21, -8.5e6]]), /^inertia3\.nc: inertia_matrix: the mass matrix is not positive definite/],
+      ['fill.nc', patchNetcdf4(referenceBytes('barge_T3.nc'), 'omega', [[2, 9.969209968386869e36]]), /^fill\.nc: omega: holds the fill value/],
+    ];
+    const h = harness();
+    h.send({ type: 'load', epoch: 1, scenario: presetScenario('free-heave') });
+    expect(h.out.some((m) => m.type === 'loaded')).toBe(true);
+    let id = 10;
+    for (const [name, bytes, message] of cases) {
+      const before = h.out.length;
+      h.send({ type: 'hydro', id: ++id, files: [{ name, bytes: ab(bytes) }] });
+      for (let i = 0; i < 400 && !h.out.slice(before).some((m) => m.type === 'hydro-error'); i++) await new Promise((r) => setTimeout(r, 25));
+      const posted = h.out.slice(before);
+      expect(posted.map((m) => m.type), name).toEqual(['hydro-error']);
+      expect(posted[0].type === 'hydro-error' && posted[0].message, name).toMatch(message);
+    }
+  });
+});

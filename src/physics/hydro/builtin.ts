@@ -21,6 +21,7 @@ import defaultFitFile from './builtin/barge_fit_default.json';
 import type { HydroDatabase, RadiationFitBand, RadiationFitPlan } from './database.ts';
 import { toHydroDatabase } from './convention.ts';
 import { fitFromJson, fitInputFingerprint, rememberFit } from './radiationFit.ts';
+import { capytaineNames, checkHydroPhysics } from './physicalChecks.ts';
 
 interface BargeDraft {
   readonly draft_m: number;
@@ -186,7 +187,10 @@ function makeBuiltinBargeDatabase(draft_m: number): HydroDatabase {
     draft_m,
     warnings: [],
   }, { mirrorPortStarboard: true });
-  return { ...db, radiationFitPlan: builtinFitPlan(), meshOmegaMax_rad_s: Math.min(meshOmegaMax(FILE, base), meshOmegaMax(FILE, other)), artefactsDocumented: true };
+  const out: HydroDatabase = { ...db, radiationFitPlan: builtinFitPlan(), meshOmegaMax_rad_s: Math.min(meshOmegaMax(FILE, base), meshOmegaMax(FILE, other)), artefactsDocumented: true };
+  // The same physical checks as every file (it passes them with no warning: tests/hydro/physicalChecks.test.ts).
+  const warnings = checkHydroPhysics(out, capytaineNames('builtin/barge.json'));
+  return warnings.length ? { ...out, warnings: [...out.warnings, ...warnings] } : out;
 }
 
 /**

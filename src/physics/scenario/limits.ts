@@ -44,6 +44,15 @@ export const RECORD_MAX_ROWS = 200_000;
 export const STEPS_PER_CLOCK_CHECK = 8;
 /** Largest hydrodynamic database file (bytes), checked from its size before it is read or parsed. */
 export const MAX_HYDRO_FILE_BYTES = 64 * 1024 * 1024;
+/**
+ * What a hydrodynamic file may declare, checked from its headers before anything is unpacked or
+ * allocated (a compressed file can declare far more than it holds): frequencies, headings, DOFs,
+ * and the bytes of all its variables once unpacked (no more than the largest file uncompressed).
+ */
+export const MAX_HYDRO_FREQUENCIES = 1000;
+export const MAX_HYDRO_HEADINGS = 360;
+export const MAX_HYDRO_DOFS = 60;
+export const MAX_HYDRO_UNPACKED_BYTES = 64 * 1024 * 1024;
 
 /** The table of docs/robustness.md (a test checks that the page lists exactly these). */
 export const LIMITS: readonly { readonly name: string; readonly value: number; readonly unit: string; readonly what: string }[] = [
@@ -64,6 +73,10 @@ export const LIMITS: readonly { readonly name: string; readonly value: number; r
   { name: 'RECORD_MAX_BYTES', value: RECORD_MAX_BYTES, unit: 'bytes', what: 'the page\'s row record (oldest rows dropped beyond, with a notice)' },
   { name: 'RECORD_MAX_ROWS', value: RECORD_MAX_ROWS, unit: 'rows', what: 'the page\'s row record' },
   { name: 'MAX_HYDRO_FILE_BYTES', value: MAX_HYDRO_FILE_BYTES, unit: 'bytes', what: 'one hydrodynamic database file (`--hydro`, `hydro-info`, *Upload hydrodynamic database*), from its size before reading or parsing (docs/hydrodynamics.md)' },
+  { name: 'MAX_HYDRO_FREQUENCIES', value: MAX_HYDRO_FREQUENCIES, unit: 'frequencies', what: 'declared in a hydrodynamic file (its `omega` dimension, WAMIT periods), checked before unpacking' },
+  { name: 'MAX_HYDRO_HEADINGS', value: MAX_HYDRO_HEADINGS, unit: 'headings', what: 'declared in a hydrodynamic file (`wave_direction`, WAMIT BETA)' },
+  { name: 'MAX_HYDRO_DOFS', value: MAX_HYDRO_DOFS, unit: 'DOFs', what: 'declared in a hydrodynamic file (`influenced_dof`, `radiating_dof`, WAMIT mode indices)' },
+  { name: 'MAX_HYDRO_UNPACKED_BYTES', value: MAX_HYDRO_UNPACKED_BYTES, unit: 'bytes', what: 'all the variables of a hydrodynamic file once unpacked (decompressed), from the declared shapes before any is read; each compressed chunk is inflated at most to its declared size' },
   { name: 'STEPS_PER_CLOCK_CHECK', value: STEPS_PER_CLOCK_CHECK, unit: 'steps', what: 'integrator steps between looks at the clock (worker pause/stop, CLI `--max-wall`, signals)' },
 ];
 

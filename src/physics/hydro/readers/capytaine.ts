@@ -7,7 +7,7 @@
 import type { ModelWarning } from '../../body/forceModel.ts';
 import type { CapytaineConventionData } from '../convention.ts';
 import { HydroReadError, MIN_FREQUENCIES } from './errors.ts';
-import type { NcDataset, NcVariable } from './ncModel.ts';
+import { isDefaultFill, type NcDataset, type NcVariable } from './ncModel.ts';
 
 const DOF_NAMES = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'] as const;
 
@@ -36,7 +36,9 @@ class NamedArray {
   at(sel: Selector): number {
     let k = 0;
     for (const [d, i] of Object.entries(sel)) k += (this.strides.get(d) ?? 0) * i;
-    return (this.v.data as ArrayLike<number>)[k];
+    const x = (this.v.data as ArrayLike<number>)[k];
+    if (x === this.v.fillValue || isDefaultFill(x)) throw new HydroReadError(this.file, this.v.name, `holds the fill value ${x} (a missing value, not data) at ${Object.entries(sel).map(([d, i]) => `${d} ${i}`).join(', ')}`);
+    return x;
   }
 }
 
@@ -48,7 +50,10 @@ function need(nc: NcDataset, name: string, why: string): NcVariable {
 
 function numbers(nc: NcDataset, v: NcVariable): number[] {
   if (typeof (v.data as ArrayLike<unknown>)[0] === 'string') throw new HydroReadError(nc.file, v.name, 'holds text where numbers were expected');
-  return Array.from(v.data as ArrayLike<number>);
+  const out = Array.from(v.data as ArrayLike<number>);
+  const k = out.findIndex((x) => x === v.fillValue || isDefaultFill(x));
+  if (k >= 0) throw new HydroReadError(nc.file, v.name, `holds the fill value ${out[k]} (a missing value, not data) at entry ${k}`);
+  return out;
 }
 
 function strings(nc: NcDataset, v: NcVariable): string[] {
@@ -147,6 +152,8 @@ export function capytaineFromNc(nc: NcDataset): CapytaineConventionData {
   const exName = parts.length === 1 ? 'excitation_force' : 'diffraction_force + Froude_Krylov_force';
   const headings = numbers(nc, need(nc, 'wave_direction', 'the wave headings of the excitation'));
   for (const b of headings) if (!Number.isFinite(b)) throw new HydroReadError(nc.file, 'wave_direction', `non-finite heading ${b}`);
+  // Capytaine's headings are radians; a file in degrees would be wrapped into nonsense silently.
+  for (const [k, b] of headings.entries()) if (Math.abs(b) > 2 * Math.PI + 1e-6) throw new HydroReadError(nc.file, 'wave_direction', `heading ${b} (entry ${k}) is beyond one turn: headings are in radians (degrees given?)`);
   const nh = headings.length;
   const nw = finite.length;
   const excitationRe = new Float64Array(nw * nh * 6);

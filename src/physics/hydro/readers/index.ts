@@ -11,6 +11,7 @@ import { checkHydroFileSize, HydroReadError } from './errors.ts';
 import { sniffFormat, type HydroFormat } from './sniff.ts';
 import { readWamit, type WamitOptions } from './wamit.ts';
 import type { NcDataset } from './ncModel.ts';
+import { capytaineNames, checkHydroPhysics, wamitNames, type HydroVariableNames } from '../physicalChecks.ts';
 
 export { checkHydroFileSize, HydroReadError, MAX_HYDRO_FILE_BYTES } from './errors.ts';
 export { sniffFormat, type HydroFormat } from './sniff.ts';
@@ -67,7 +68,8 @@ export function readHydroDatabaseWith(parsers: NetcdfParsers | null, files: read
     const f = netcdf[0];
     if (!parsers) throw new HydroReadError(f.name, null, 'the NetCDF parsers were not loaded');
     const nc = f.format === 'hdf5' ? parsers.readNetcdf4(f.name, f.bytes) : parsers.readNetcdf3(f.name, f.bytes);
-    return toHydroDatabase(capytaineFromNc(nc), options);
+    const db = toHydroDatabase(capytaineFromNc(nc), options);
+    return checked(db, capytaineNames(f.name, db.addedMassInfiniteSource));
   }
   const pick = (format: HydroFormat, label: string, required: boolean) => {
     const found = typed.filter((f) => f.format === format);
@@ -76,9 +78,13 @@ export function readHydroDatabaseWith(parsers: NetcdfParsers | null, files: read
     return found[0] ?? null;
   };
   const radiation = pick('wamit-1', '.1', true)!;
-  return toHydroDatabase(readWamit({
-    radiation,
-    excitation: pick('wamit-3', '.3', false),
-    hydrostatics: pick('wamit-hst', '.hst', false),
-  }, options), options);
+  const excitation = pick('wamit-3', '.3', false), hydrostatics = pick('wamit-hst', '.hst', false);
+  const db = toHydroDatabase(readWamit({ radiation, excitation, hydrostatics }, options), options);
+  return checked(db, wamitNames(radiation.name, excitation?.name ?? null, hydrostatics?.name ?? null));
+}
+
+/** The database after its physical checks (physicalChecks.ts): refused, or with their warnings added. */
+function checked(db: HydroDatabase, names: HydroVariableNames): HydroDatabase {
+  const warnings = checkHydroPhysics(db, names);
+  return warnings.length ? { ...db, warnings: [...db.warnings, ...warnings] } : db;
 }

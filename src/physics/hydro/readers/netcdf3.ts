@@ -5,7 +5,11 @@
  */
 import { NetCDFReader } from 'netcdfjs';
 import { HydroReadError } from './errors.ts';
-import type { NcDataset, NcVariable } from './ncModel.ts';
+import { fillValueOf, type NcDataset, type NcVariable } from './ncModel.ts';
+import { checkDeclaredDimension, UnpackBudget } from './unpackLimits.ts';
+
+/** Bytes of one value of each NetCDF3 type. */
+const TYPE_BYTES: Readonly<Record<string, number>> = { byte: 1, char: 1, short: 2, int: 4, float: 4, double: 8 };
 
 export function readNetcdf3(file: string, bytes: Uint8Array): NcDataset {
   let reader: NetCDFReader;
@@ -14,8 +18,18 @@ export function readNetcdf3(file: string, bytes: Uint8Array): NcDataset {
   } catch (e) {
     throw new HydroReadError(file, null, `not a readable NetCDF3 file (truncated or corrupt): ${(e as Error).message}`);
   }
-  const dimList = reader.dimensions;
+  // The record (unlimited) dimension's length is the header's record count.
+  const records = reader.header.recordDimension;
+  const dimList = reader.dimensions.map((d, id) => (id === records.id ? { name: d.name, size: records.length } : d));
   const dimensions = new Map<string, number>(dimList.map((d) => [d.name, d.size]));
+  // What the header declares, before any value is read or any array made for it: a header may
+  // claim 2^31 - 1 frequencies in a file of a few bytes.
+  for (const d of dimList) checkDeclaredDimension(file, d.name, d.size);
+  const budget = new UnpackBudget(file);
+  for (const v of reader.variables) {
+    const shape = (v.dimensions as number[]).map((id) => dimList[id]?.size ?? 0);
+    budget.take(v.name, shape, TYPE_BYTES[v.type] ?? 8);
+  }
   const variables = new Map<string, NcVariable>();
   for (const v of reader.variables) {
     const dimIds = v.dimensions as number[];
@@ -43,7 +57,8 @@ export function readNetcdf3(file: string, bytes: Uint8Array): NcDataset {
       const data = new Float64Array(n);
       if (raw.length < n) throw new HydroReadError(file, v.name, `holds ${raw.length} values where its dimensions need ${n} (truncated)`);
       for (let k = 0; k < n; k++) data[k] = Number(raw[k]);
-      variables.set(v.name, { name: v.name, dims, shape, data });
+      const fill = (v.attributes as { name: string; value: unknown }[]).find((a) => a.name === '_FillValue');
+      variables.set(v.name, { name: v.name, dims, shape, data, fillValue: fillValueOf(fill?.value, v.type) });
     }
   }
   return { file, format: reader.version === 'classic format' ? 'NetCDF3 classic' : 'NetCDF3 64-bit offset', variables, dimensions };

@@ -17,6 +17,7 @@ import type { ModelWarning } from '../../body/forceModel.ts';
 import type { CapytaineConventionData } from '../convention.ts';
 import { HydroReadError, MIN_FREQUENCIES } from './errors.ts';
 import { asciiText } from './sniff.ts';
+import { MAX_HYDRO_FREQUENCIES, MAX_HYDRO_HEADINGS } from '../../scenario/limits.ts';
 
 export interface WamitOptions {
   /** Length scale ULEN used by the run (m); default 1. */
@@ -108,7 +109,11 @@ export function readWamit(files: WamitFiles, options: WamitOptions = {}): Capyta
     if (!(per > 0)) throw new HydroReadError(r, `line ${n + 1}`, `period ${per} s is neither positive, 0 (infinite frequency) nor -1 (zero frequency)`);
     if (row.length !== 5) throw new HydroReadError(r, `line ${n + 1}`, `a finite period needs both Abar and Bbar`);
     let e = byPeriod.get(per);
-    if (!e) { e = { a: new Float64Array(36), b: new Float64Array(36), seen: new Uint8Array(36) }; byPeriod.set(per, e); }
+    if (!e) {
+      if (byPeriod.size >= MAX_HYDRO_FREQUENCIES) throw new HydroReadError(r, `line ${n + 1}`, `more than ${MAX_HYDRO_FREQUENCIES} periods, beyond the limit of ${MAX_HYDRO_FREQUENCIES} frequencies (MAX_HYDRO_FREQUENCIES)`);
+      e = { a: new Float64Array(36), b: new Float64Array(36), seen: new Uint8Array(36) };
+      byPeriod.set(per, e);
+    }
     e.a[i * 6 + j] = row[3] * scale;
     e.b[i * 6 + j] = row[4] * scale * omegaOfPeriod(per);
     e.seen[i * 6 + j] = 1;
@@ -134,10 +139,12 @@ export function readWamit(files: WamitFiles, options: WamitOptions = {}): Capyta
     const x = files.excitation.name;
     const rows = parseRows(x, files.excitation.bytes, [7]);
     const pers = new Set<number>(), betas = new Set<number>();
-    for (const row of rows) {
+    for (const [n, row] of rows.entries()) {
       if (row[0] <= 0) continue; // zero or infinite frequency: no diffraction
       pers.add(row[0]);
       betas.add(row[1]);
+      if (pers.size > MAX_HYDRO_FREQUENCIES) throw new HydroReadError(x, `line ${n + 1}`, `more than ${MAX_HYDRO_FREQUENCIES} periods, beyond the limit of ${MAX_HYDRO_FREQUENCIES} frequencies (MAX_HYDRO_FREQUENCIES)`);
+      if (betas.size > MAX_HYDRO_HEADINGS) throw new HydroReadError(x, `line ${n + 1}`, `more than ${MAX_HYDRO_HEADINGS} headings, beyond the limit of ${MAX_HYDRO_HEADINGS} (MAX_HYDRO_HEADINGS)`);
     }
     const perList = [...pers].sort((a, b) => b - a);
     const betaList = [...betas].sort((a, b) => a - b);
