@@ -6,7 +6,7 @@
  * error, 5 stopped by a limit, 130/143 interrupted; rows computed before any of these are kept.
  */
 import { isatty } from 'node:tty';
-import { csvRunSteps, prepareScenario, type CsvRunResult } from '../physics/system/run.ts';
+import { csvRunSteps, prepareScenario, type CsvRunOptions, type CsvRunResult } from '../physics/system/run.ts';
 import {
   CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, estimateOutput, estimateWork, safeText, sizeText,
 } from '../physics/scenario/limits.ts';
@@ -20,6 +20,8 @@ import { addAtEvents, parseAt } from './at.ts';
 import { isSteppedSubcommand, runSubcommand, runSubcommandAsync, SUBCOMMANDS } from './subcommands.ts';
 import { loadHydroOption } from './hydroCommands.ts';
 import { HydroReadError } from '../physics/hydro/readers/errors.ts';
+import { sweepMain } from './sweep/command.ts';
+import { parquetRunSteps } from './parquetRun.ts';
 import type { HydroDatabase } from '../physics/hydro/database.ts';
 
 export type { CliIo } from './io.ts';
@@ -51,6 +53,11 @@ interface Job {
  */
 function start(argv: readonly string[], io: CliIo): number | Job {
   if (argv[0] === 'help') return help(argv[1], io);
+  if (argv[0] === 'sweep') {
+    if (wantsHelp(argv.slice(1))) { io.stdout(commandHelp('sweep')); return EXIT_OK; }
+    io.stderr('sweep runs asynchronously: through the process (npm run simulate -- sweep ...) or mainAsync\n');
+    return EXIT_INVALID;
+  }
   if (argv.length > 0 && Object.hasOwn(SUBCOMMANDS, argv[0])) {
     if (wantsHelp(argv.slice(1))) { io.stdout(commandHelp(argv[0])); return EXIT_OK; }
     return runSubcommand(argv[0], argv.slice(1), io);
@@ -129,7 +136,7 @@ function startRun(argv: readonly string[], io: CliIo): number | Job {
   let stopReason: string | null = null, stopCode = EXIT_LIMIT;
   const progress = io.isTTY === true && opt('quiet') !== true;
   let lastProgress = began, shown = false;
-  const steps = csvRunSteps(prepared.value, ['simulate', ...argv].join(' '), (c) => sink.write(c), {
+  const runOptions: CsvRunOptions = {
     duration,
     writeRows: (bytes) => sink.writeBytes(bytes),
     maxBytes,
@@ -144,7 +151,11 @@ function startRun(argv: readonly string[], io: CliIo): number | Job {
       shown = true;
       rawStderr(io)(`\rsimulate: t = ${t.toFixed(1)} of ${end} s (${((100 * t) / end).toFixed(0)} %), ${((at - began) / 1000).toFixed(0)} s`);
     } : undefined,
-  });
+  };
+  const command = ['simulate', ...argv].join(' ');
+  const steps = opt('format') === 'parquet'
+    ? parquetRunSteps(prepared.value, command, sink, runOptions)
+    : csvRunSteps(prepared.value, command, (c) => sink.write(c), runOptions);
   return {
     steps,
     stop(reason, code) { stopReason ??= reason; stopCode = code; },
@@ -198,6 +209,7 @@ export function main(argv: readonly string[], rawIo: CliIo): number {
  */
 export async function mainAsync(argv: readonly string[], rawIo: CliIo, signals: NodeJS.EventEmitter): Promise<number> {
   const { args, io, ctx } = begin(argv, rawIo);
+  if (args[0] === 'sweep' && !wantsHelp(args.slice(1))) return sweepMain(args.slice(1), io, signals, EXIT_SIGINT, EXIT_SIGTERM, { ...ctx, command: 'sweep' });
   if (isSteppedSubcommand(args[0]) && !wantsHelp(args.slice(1))) return runSubcommandAsync(args[0], args.slice(1), io, signals, EXIT_SIGINT, EXIT_SIGTERM, ctx);
   let job: number | Job;
   try {

@@ -9,6 +9,7 @@ import { PRESETS } from '../physics/scenario/presets.ts';
 import {
   CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, MAX_ARGUMENT_CHARS, safeText,
 } from '../physics/scenario/limits.ts';
+import { SWEEP_COMMAND, SWEEP_SPECS } from './sweep/options.ts';
 
 export class OptionError extends Error {}
 
@@ -44,6 +45,8 @@ export interface CommandSpec {
   readonly positional?: { readonly name: string; readonly help: string; readonly noPreset?: true };
   readonly options: readonly OptionSpec[];
   readonly examples: readonly string[];
+  /** A command of commands (sweep): its help is this text instead (each part from optionsHelp). */
+  readonly helpText?: () => string;
 }
 
 /** Exit codes of every subcommand. */
@@ -86,9 +89,11 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
       { name: 'max-wall', kind: 'number', value: 'S', unit: 's', default: 'none', min: 0, max: 1e7, example: '30', help: 'stop after this much wall-clock time (exit 5), keeping the rows computed, with a trailer saying so' },
       { name: 'allow-long', kind: 'flag', example: '', help: `run a scenario whose estimated wall time exceeds ${CLI_WORK_BUDGET_S} s (otherwise refused before it starts)` },
       HYDRO,
+      { name: 'format', kind: 'enum', value: 'FORMAT', choices: ['csv', 'parquet'], default: 'csv', example: 'parquet', help: 'the time series as CSV text or as a Parquet file (every number the exact float64; the preamble, warnings and events in its key-value metadata)' },
     ],
     examples: [
       'npm run simulate -- --preset free-roll --duration 60 --out roll.csv',
+      'npm run simulate -- --preset jonswap --duration 10800 --format parquet --out storm.parquet',
       'npm run simulate -- scenario.json --set vessel.fullness=0.6 --set initial.roll_deg=10',
       'npm run simulate -- --preset wave-mooring --at 60:sea.regular.amplitude_m=1 --at 90:initial.roll_deg=10',
       'cat scenario.json | npm run simulate -- - --max-wall 30',
@@ -161,6 +166,7 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
     ],
     examples: ['npm run simulate -- mooring-curve --preset wave-mooring --dof surge'],
   },
+  sweep: { ...SWEEP_COMMAND, helpText: () => `${SWEEP_COMMAND.name}: ${SWEEP_COMMAND.summary}\n\n${SWEEP_SPECS.map(optionsHelp).join('\n')}\n${exitCodeText()}\n` },
 };
 
 export type OptionValue = number | string | boolean | string[];
@@ -237,6 +243,13 @@ function suggest(name: string, spec: CommandSpec): string {
 export function commandHelp(name: string): string {
   const spec = COMMANDS[name];
   if (!spec) return generalHelp();
+  if (spec.helpText) return spec.helpText();
+  return optionsHelp(spec) + '\n' + exitCodeText() + '\n';
+}
+
+/** A command's summary, usage, options and examples (commandHelp without the exit codes). */
+export function optionsHelp(spec: CommandSpec): string {
+  const name = spec.name;
   const prefix = name === 'simulate' ? 'npm run simulate --' : `npm run simulate -- ${name}`;
   const required = spec.options.filter((o) => o.required).map((o) => `--${o.name} ${o.value}`);
   const usage = [prefix, spec.positional ? (spec.positional.noPreset ? spec.positional.name : `[${spec.positional.name} | --preset NAME]`) : '', ...required, '[options]'].filter(Boolean).join(' ');
@@ -255,7 +268,7 @@ export function commandHelp(name: string): string {
     ].filter(Boolean).join('; ');
     lines.push(`  ${flag.padEnd(22)} ${o.help}${facts ? ` (${facts})` : ''}`);
   }
-  lines.push(`  ${'--help, -h'.padEnd(22)} this help`, `  ${'--debug'.padEnd(22)} on an internal error, print its stack trace too`, '', 'examples:', ...spec.examples.map((e) => `  ${e}`), '', exitCodeText());
+  lines.push(`  ${'--help, -h'.padEnd(22)} this help`, `  ${'--debug'.padEnd(22)} on an internal error, print its stack trace too`, '', 'examples:', ...spec.examples.map((e) => `  ${e}`));
   return lines.join('\n') + '\n';
 }
 
@@ -274,7 +287,7 @@ export function generalHelp(): string {
   ].join('\n') + '\n';
 }
 
-function exitCodeText(): string {
+export function exitCodeText(): string {
   return ['exit codes:', ...EXIT_CODES.map((e) => `  ${e.code.padEnd(8)} ${e.what}`)].join('\n');
 }
 

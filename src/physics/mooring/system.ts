@@ -153,6 +153,9 @@ export class MooringSystem implements ForceModel {
 
   get lineCount(): number { return this.lines.length; }
 
+  /** Line k's minimum breaking load (N). */
+  lineBreakingLoad(k: number): number { return this.lines[k].def.mbl; }
+
   /** Restores all lines (un-parts them) and clears warm starts, for a simulation reset. */
   reset(): void {
     this.poseSolved[6] = 0;

@@ -1,0 +1,305 @@
+/**
+ * `sweep run CASES.jsonl [--index I --count N] [--jobs J] --out DIR`: one shard of a plan, the
+ * cases whose index i has i mod N = I, on J worker threads. Each case's result is written
+ * atomically to DIR/cases/CASE_ID.json as soon as it is done, so a shard killed at any point
+ * and run again redoes only the cases without one; a case that fails (an invalid scenario, an
+ * integration failure, an internal error) is recorded with its reason and the shard goes on.
+ * The shard ends with DIR/shard-I-of-N.parquet (its rows) and DIR/shard-I-of-N.json (the
+ * manifest, written last). This module is also the entry of the worker threads.
+ */
+import { availableParallelism, hostname } from 'node:os';
+import { existsSync, mkdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { isMainThread, receiveMessageOnPort, MessageChannel, Worker, workerData, type MessagePort } from 'node:worker_threads';
+import { runCase, type CaseOutcome, type CaseSettings } from '../../physics/sweep/runCase.ts';
+import { SEAKEEP_VERSION } from '../../physics/output/csv.ts';
+import { InputError, OutputError, fsErrorText, type CliIo } from '../io.ts';
+import { OptionError } from '../options.ts';
+import { writeFileAtomic, writeParquetFile, type TableColumn } from '../parquet.ts';
+import type { Plan, PlanCase } from './plan.ts';
+import { encodeNumber, statisticsMetadata, tableColumns, type CaseRecord } from './table.ts';
+
+/** Most worker threads a shard starts. */
+export const MAX_SWEEP_JOBS = 64;
+
+export interface Shard {
+  readonly index: number;
+  readonly count: number;
+  /** Where the index came from ('--index', 'SLURM_ARRAY_TASK_ID', ...). */
+  readonly source: string;
+}
+
+type Env = Readonly<Record<string, string | undefined>>;
+
+function envInteger(env: Env, name: string): number | null {
+  const v = env[name];
+  if (v === undefined || v === '') return null;
+  if (!/^\d+$/.test(v.trim())) throw new OptionError(`${name} must be a whole number, got '${v.slice(0, 40)}'`);
+  return Number(v.trim());
+}
+
+/**
+ * The shard: --index/--count, else Slurm's array (SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN of
+ * SLURM_ARRAY_TASK_COUNT), a Kubernetes Indexed Job (JOB_COMPLETION_INDEX, with --count or
+ * SEAKEEP_SHARD_COUNT), an AWS Batch array (AWS_BATCH_JOB_ARRAY_INDEX of AWS_BATCH_JOB_ARRAY_SIZE),
+ * else the whole plan (0 of 1).
+ */
+export function resolveShard(index: number | undefined, count: number | undefined, env: Env): Shard {
+  let found: { index: number; count: number | null; source: string } | null = null;
+  const slurm = envInteger(env, 'SLURM_ARRAY_TASK_ID');
+  const k8s = envInteger(env, 'JOB_COMPLETION_INDEX');
+  const aws = envInteger(env, 'AWS_BATCH_JOB_ARRAY_INDEX');
+  if (index !== undefined) found = { index, count: count ?? null, source: '--index' };
+  else if (slurm !== null) {
+    const step = envInteger(env, 'SLURM_ARRAY_TASK_STEP');
+    if (step !== null && step !== 1) throw new OptionError(`the Slurm array has a step of ${step} (SLURM_ARRAY_TASK_STEP): submit a contiguous array (--array=0-N-1) or give --index and --count`);
+    found = { index: slurm - (envInteger(env, 'SLURM_ARRAY_TASK_MIN') ?? 0), count: envInteger(env, 'SLURM_ARRAY_TASK_COUNT'), source: 'SLURM_ARRAY_TASK_ID' };
+  } else if (k8s !== null) found = { index: k8s, count: envInteger(env, 'SEAKEEP_SHARD_COUNT'), source: 'JOB_COMPLETION_INDEX' };
+  else if (aws !== null) found = { index: aws, count: envInteger(env, 'AWS_BATCH_JOB_ARRAY_SIZE'), source: 'AWS_BATCH_JOB_ARRAY_INDEX' };
+  if (found === null) {
+    if (count !== undefined && count !== 1) throw new OptionError(`--count ${count} needs --index (or an array task's index: SLURM_ARRAY_TASK_ID, JOB_COMPLETION_INDEX, AWS_BATCH_JOB_ARRAY_INDEX)`);
+    return { index: 0, count: 1, source: 'the whole plan' };
+  }
+  const n = count ?? found.count;
+  if (n === null) {
+    throw new OptionError(found.source === 'JOB_COMPLETION_INDEX'
+      ? 'a Kubernetes Indexed Job gives the index (JOB_COMPLETION_INDEX) but not the count: give --count N or set SEAKEEP_SHARD_COUNT (sweep emit k8s does)'
+      : `${found.source} gives the index ${found.index}: give --count N too`);
+  }
+  if (found.index < 0 || found.index >= n) throw new OptionError(`the shard index ${found.index} (${found.source}) must be in [0, ${n - 1}] for ${n} shards`);
+  return { index: found.index, count: n, source: found.source };
+}
+
+export function shardName(shard: Shard): string {
+  return `shard-${shard.index}-of-${shard.count}`;
+}
+
+/** A case outcome as the record file holds it. */
+export function caseRecord(plan: string, c: PlanCase, o: CaseOutcome): CaseRecord {
+  const stats: Record<string, ReturnType<typeof encodeNumber>> = {};
+  for (const [k, v] of Object.entries(o.stats)) stats[k] = encodeNumber(v);
+  return { plan, id: c.id, index: c.index, inputs: c.inputs, status: o.status, error: o.error, warnings: o.warnings, from_s: encodeNumber(o.from_s), rows: o.rows, stats };
+}
+
+/** The time series of a case as a Parquet file's columns (every channel a DOUBLE). */
+export function seriesColumns(series: NonNullable<CaseOutcome['series']>, rows: number): TableColumn[] {
+  return series.channels.map((name, i) => ({ name, type: 'DOUBLE', nullable: false, data: series.columns[i].subarray(0, rows) }));
+}
+
+interface CaseJob { readonly index: number; readonly id: string; readonly scenario: Record<string, unknown>; readonly inputs: PlanCase['inputs'] }
+
+/** Runs one case (never throws: an internal error is a failed case) and writes its series when asked. */
+function runOne(job: CaseJob, settings: CaseSettings, seriesDir: string | null, plan: string): CaseOutcome {
+  let o: CaseOutcome;
+  try {
+    o = runCase(job.scenario, settings, { series: seriesDir !== null });
+  } catch (e) {
+    return { status: 'failed', error: `internal error: ${String((e as Error)?.message ?? e).slice(0, 500)}`, warnings: [], from_s: NaN, rows: 0, stats: {} };
+  }
+  if (seriesDir !== null && o.series) {
+    const rows = o.series.columns[0].length;
+    writeParquetFile(join(seriesDir, `${job.id}.parquet`), seriesColumns(o.series, rows), {
+      'seakeep.case': JSON.stringify({ plan, id: job.id, index: job.index, inputs: job.inputs }),
+      'seakeep.scenario': JSON.stringify(job.scenario),
+      'seakeep.version': SEAKEEP_VERSION,
+    });
+  }
+  const { series: _series, ...rest } = o;
+  void _series;
+  return rest;
+}
+
+// ------------------------------------------------------------------------------------------------
+// worker threads
+
+interface WorkerSetup {
+  readonly seakeepSweepWorker: true;
+  readonly settings: CaseSettings;
+  readonly seriesDir: string | null;
+  readonly plan: string;
+  readonly port: MessagePort;
+  readonly counter: SharedArrayBuffer;
+}
+
+type WorkerReply = { id: string; outcome: CaseOutcome } | { id: string; outputError: string } | { fatal: string };
+
+if (!isMainThread && (workerData as WorkerSetup | null)?.seakeepSweepWorker) {
+  const setup = workerData as WorkerSetup;
+  const counter = new Int32Array(setup.counter);
+  setup.port.on('message', (job: CaseJob | null) => {
+    if (job === null) { setup.port.close(); return; }
+    let reply: WorkerReply;
+    try {
+      reply = { id: job.id, outcome: runOne(job, setup.settings, setup.seriesDir, setup.plan) };
+    } catch (e) {
+      reply = e instanceof OutputError ? { id: job.id, outputError: e.message } : { fatal: String((e as Error).stack ?? e) };
+    }
+    setup.port.postMessage(reply);
+    Atomics.add(counter, 0, 1);
+    Atomics.notify(counter, 0);
+  });
+}
+
+/** The worker's boot: the bundle imports itself; under tsx (tests) the loader is registered first. */
+function workerBoot(): string {
+  const self = import.meta.url;
+  const fail = `const fail = (e) => { workerData.port.postMessage({ fatal: String(e && e.stack || e) }); const c = new Int32Array(workerData.counter); Atomics.add(c, 0, 1); Atomics.notify(c, 0); };`;
+  if (!/\.ts$/.test(self)) return `const { workerData } = require('node:worker_threads');\n${fail}\nimport(${JSON.stringify(self)}).catch(fail);`;
+  const api = import.meta.resolve('tsx/esm/api');
+  return `const { workerData } = require('node:worker_threads');\n${fail}\nimport(${JSON.stringify(api)}).then((m) => { m.register(); return import(${JSON.stringify(self)}); }).catch(fail);`;
+}
+
+// ------------------------------------------------------------------------------------------------
+// the shard
+
+export interface ShardOptions {
+  readonly out: string;
+  readonly jobs?: number;
+  readonly series: boolean;
+  readonly retryFailed: boolean;
+  readonly progress: boolean;
+}
+
+export interface ShardResult {
+  readonly interrupted: boolean;
+  readonly total: number;
+  readonly skipped: number;
+  readonly ran: number;
+  readonly failed: number;
+  readonly jobs: number;
+}
+
+function mkdir(path: string): void {
+  try { mkdirSync(path, { recursive: true }); } catch (e) { throw new OutputError(fsErrorText('create the folder', path, e)); }
+}
+
+/** The record of a case already done in this folder, or null; a record of another plan is refused. */
+function existingRecord(path: string, c: PlanCase, plan: string): CaseRecord | null {
+  if (!existsSync(path)) return null;
+  let r: CaseRecord;
+  try { r = JSON.parse(readFileSync(path, 'utf8')) as CaseRecord; } catch { return null; }
+  if (r.plan !== plan) throw new InputError([{ path, message: `${path} is a result of plan ${String(r.plan).slice(0, 20)}, not of this plan ${plan}: give another --out folder for another plan` }]);
+  return r.id === c.id && r.index === c.index ? r : null;
+}
+
+/**
+ * A results folder belongs to one plan: DIR/plan.json names it (written by the first shard to
+ * start; concurrent shards write the same bytes). Results of another plan there are refused.
+ */
+function claimFolder(out: string, plan: Plan): void {
+  const path = join(out, 'plan.json');
+  const text = JSON.stringify({ kind: 'seakeep-sweep-results', plan: plan.header.plan, cases: plan.header.cases, seakeep: SEAKEEP_VERSION }) + '\n';
+  if (existsSync(path)) {
+    let owner: { plan?: unknown } = {};
+    try { owner = JSON.parse(readFileSync(path, 'utf8')) as { plan?: unknown }; } catch { /* rewritten below */ }
+    if (owner.plan !== undefined && owner.plan !== plan.header.plan) {
+      throw new InputError([{ path, message: `${out} holds the results of plan ${String(owner.plan).slice(0, 20)} (${path}), not of this plan ${plan.header.plan}: give another --out folder for another plan` }]);
+    }
+    if (owner.plan === plan.header.plan) return;
+  }
+  writeFileAtomic(path, text);
+}
+
+/**
+ * Runs the shard as steps (yields between cases, or at most 20 ms apart with workers); stops,
+ * terminating the workers, when `stop()` says so: the cases done are kept, no table is written.
+ */
+export function* runShardSteps(plan: Plan, shard: Shard, options: ShardOptions, io: CliIo, stop: () => boolean): Generator<void, ShardResult> {
+  const began = Date.now();
+  const { header } = plan;
+  const out = options.out;
+  const casesDir = join(out, 'cases');
+  const seriesDir = options.series ? join(out, 'series') : null;
+  mkdir(out);
+  claimFolder(out, plan);
+  mkdir(casesDir);
+  if (seriesDir) mkdir(seriesDir);
+  const mine = plan.cases.filter((c) => c.index % shard.count === shard.index);
+  const records = new Map<string, CaseRecord>();
+  const todo: PlanCase[] = [];
+  for (const c of mine) {
+    const r = existingRecord(join(casesDir, `${c.id}.json`), c, header.plan);
+    const redo = r === null || (options.retryFailed && r.status === 'failed') || (seriesDir !== null && r.status === 'ok' && !existsSync(join(seriesDir, `${c.id}.parquet`)));
+    if (redo) todo.push(c); else records.set(c.id, r!);
+  }
+  const skipped = records.size;
+  const jobs = Math.max(1, Math.min(options.jobs ?? availableParallelism(), MAX_SWEEP_JOBS, todo.length));
+  let ran = 0, failed = 0;
+  const note = (c: PlanCase, o: CaseOutcome) => {
+    const record = caseRecord(header.plan, c, o);
+    writeFileAtomic(join(casesDir, `${c.id}.json`), JSON.stringify(record) + '\n');
+    records.set(c.id, record);
+    ran++;
+    if (o.status === 'failed') { failed++; io.stderr(`sweep run: case ${c.index} (${c.id}) failed: ${o.error}\n`); }
+    if (options.progress) io.stderr(`sweep run: ${shardName(shard)}: ${skipped + ran}/${mine.length} cases (${ran} run, ${skipped} already done)\n`);
+  };
+  const interrupted = yield* runCases(todo, jobs, header.statistics, seriesDir, header.plan, note, stop);
+  if (!interrupted) {
+    const done = mine.map((c) => records.get(c.id)!);
+    const name = shardName(shard);
+    const meta = {
+      plan: header.plan, seakeep: SEAKEEP_VERSION, plan_cases: header.cases, shard: { index: shard.index, count: shard.count },
+      varied: header.varied, statistics: header.statistics, statistics_info: statisticsMetadata(header.statistics),
+    };
+    writeParquetFile(join(out, `${name}.parquet`), tableColumns(done, header.varied), { 'seakeep.sweep': JSON.stringify(meta) });
+    const manifest = {
+      kind: 'seakeep-sweep-shard', ...meta, table: `${name}.parquet`, series: seriesDir !== null ? 'series/' : null,
+      cases: mine.map((c) => c.id), ok: done.filter((r) => r.status === 'ok').length, failed: done.filter((r) => r.status === 'failed').length,
+      ran, skipped, jobs, index_from: shard.source, host: hostname(), node: process.version,
+      started: new Date(began).toISOString(), finished: new Date().toISOString(), wall_s: (Date.now() - began) / 1000,
+    };
+    writeFileAtomic(join(out, `${name}.json`), JSON.stringify(manifest, null, 1) + '\n');
+  }
+  return { interrupted, total: mine.length, skipped, ran, failed, jobs };
+}
+
+/** Runs the cases in this thread (jobs 1) or on a pool; true when stopped before the end. */
+function* runCases(
+  todo: readonly PlanCase[], jobs: number, settings: CaseSettings, seriesDir: string | null, plan: string,
+  note: (c: PlanCase, o: CaseOutcome) => void, stop: () => boolean,
+): Generator<void, boolean> {
+  const job = (c: PlanCase): CaseJob => ({ index: c.index, id: c.id, scenario: c.scenario, inputs: c.inputs });
+  if (jobs <= 1) {
+    for (const c of todo) {
+      if (stop()) return true;
+      note(c, runOne(job(c), settings, seriesDir, plan));
+      yield;
+    }
+    return false;
+  }
+  const byId = new Map(todo.map((c) => [c.id, c]));
+  const counter = new Int32Array(new SharedArrayBuffer(4));
+  const pool: { worker: Worker; port: MessagePort }[] = [];
+  let next = 0, done = 0;
+  const dispatch = (port: MessagePort) => {
+    if (next < todo.length) port.postMessage(job(todo[next++])); else port.postMessage(null);
+  };
+  try {
+    for (let j = 0; j < jobs; j++) {
+      const { port1, port2 } = new MessageChannel();
+      const setup: WorkerSetup = { seakeepSweepWorker: true, settings, seriesDir, plan, port: port2, counter: counter.buffer as SharedArrayBuffer };
+      pool.push({ worker: new Worker(workerBoot(), { eval: true, workerData: setup, transferList: [port2] }), port: port1 });
+      dispatch(port1);
+    }
+    let seen = 0;
+    while (done < todo.length) {
+      if (stop()) return true;
+      Atomics.wait(counter, 0, seen, 20);
+      seen = Atomics.load(counter, 0);
+      for (const p of pool) {
+        for (let m = receiveMessageOnPort(p.port); m; m = receiveMessageOnPort(p.port)) {
+          const reply = m.message as WorkerReply;
+          if ('fatal' in reply) throw new Error(`sweep worker failed: ${reply.fatal}`);
+          if ('outputError' in reply) throw new OutputError(reply.outputError);
+          done++;
+          note(byId.get(reply.id)!, reply.outcome);
+          dispatch(p.port);
+        }
+      }
+      if (done < todo.length) yield;
+    }
+  } finally {
+    for (const p of pool) { p.port.close(); void p.worker.terminate(); }
+  }
+  return false;
+}
