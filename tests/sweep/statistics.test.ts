@@ -54,7 +54,7 @@ describe('channel statistics against hand computations', () => {
     const channels = ['t_s', 'z_m', 'wave_elev_m', 'wave_Z_N', 'line1_tension_kN', 'line1_status', 'line2_tension_kN'];
     const rec = new SeriesRecorder(channels.length, 2);
     for (let i = 0; i < 9; i++) rec.push([i, (i % 2) * 2, i % 3, 5, 100 + i, i === 7 ? 2 : 0, 50]);
-    const out = caseStatistics({ channels, columns: rec.views(), count: rec.count, from_s: 1, mpmDuration_s: 3600, lineMbl_N: [500e3, 250e3] });
+    const out = caseStatistics({ channels, columns: rec.views(), count: rec.count, from_s: 1, mpmDuration_s: 3600, lines: [{ stem: 'line1', mbl_N: 500e3 }, { stem: 'line2', mbl_N: 250e3 }] });
     expect(out.rows).toBe(8);
     const v = out.values;
     // z over rows 1..8: 2,0,2,0,2,0,2,0: mean 1, std 1.

@@ -171,7 +171,7 @@ describe('sweep run and gather', () => {
     const ids = t.rows.map((r) => r.case_id as string);
     expect(ids).toEqual([...ids].sort());
     expect(t.columns.slice(0, 7)).toEqual(['case_id', 'case_index', 'status', 'error', 'warnings', 'sea.regular.amplitude_m', 'sea.direction_deg']);
-    for (const c of ['z_m_mean', 'z_m_std', 'z_m_sig', 'z_m_tz', 'z_m_mpm', 'roll_deg_max', 'wave_elev_m_sig', 'line1_tension_kN_max_over_mbl', 'line4_status_max']) expect(t.columns).toContain(c);
+    for (const c of ['z_m_mean', 'z_m_std', 'z_m_sig', 'z_m_tz', 'z_m_mpm', 'roll_deg_max', 'wave_elev_m_sig', 'bow_starboard_tension_kN_max_over_mbl', 'stern_starboard_status_max']) expect(t.columns).toContain(c);
     const meta = JSON.parse(t.meta['seakeep.sweep']) as { statistics_info: { window: string } };
     expect(meta.statistics_info.window).toMatch(/start-up ramp/);
     expect(t.rows.every((r) => r.stats_from_s === 22 && r.status === 'ok')).toBe(true);

@@ -22,6 +22,7 @@ interface Manifest {
   readonly shard: { readonly index: number; readonly count: number };
   readonly varied: readonly { readonly key: string; readonly type: InputType }[];
   readonly statistics: CaseSettings;
+  readonly channels: readonly string[];
   readonly table: string;
   readonly cases: readonly string[];
 }
@@ -100,13 +101,13 @@ export async function gatherShards(dir: string, options: GatherOptions, io: CliI
     if (!options.allowPartial) refuse([{ path: dir, message: `${text}, or add --allow-partial` }]);
     io.stderr(`sweep gather: warning: ${text}\n`);
   }
-  const columns = tableColumns(records, first.varied);
+  const columns = tableColumns(records, first.varied, first.channels);
   const format = options.format ?? (extname(options.out).toLowerCase() === '.csv' ? 'csv' : 'parquet');
   if (format === 'csv') writeFileAtomic(options.out, tableCsv(columns));
   else {
     writeParquetFile(options.out, columns, {
       'seakeep.sweep': JSON.stringify({
-        plan: expected, seakeep: SEAKEEP_VERSION, plan_cases: first.plan_cases, rows: records.length, varied: first.varied,
+        plan: expected, seakeep: SEAKEEP_VERSION, plan_cases: first.plan_cases, rows: records.length, varied: first.varied, channels: first.channels,
         statistics: first.statistics, statistics_info: statisticsMetadata(first.statistics), sorted_by: 'case_id',
       }),
     });

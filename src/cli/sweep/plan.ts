@@ -40,6 +40,8 @@ export interface PlanHeader {
   readonly design: string;
   readonly varied: readonly { readonly key: string; readonly type: InputType }[];
   readonly statistics: CaseSettings;
+  /** The first case's channels: the order of the table's statistics columns. */
+  readonly channels: readonly string[];
   readonly spec: unknown;
 }
 
@@ -213,18 +215,18 @@ export function makePlan(spec: unknown, specFile: string, io: CliIo, allowLarge 
     cases.push({ index, id, inputs, scenario: complete });
   });
   if (bad.length > 0) throw new InputError(bad);
+  const first = prepareScenario(cases[0].scenario);
+  const known = first.ok ? first.value.built.simulation.channels : [];
   if (statistics.channels) {
-    // Channels named against the first case's columns (a case without one, e.g. without lines, leaves it empty).
-    const first = prepareScenario(cases[0].scenario);
-    const known = first.ok ? first.value.built.simulation.channels : [];
+    // Channels named against the first case's columns.
     const all = new Set(known);
-    const unknown = statistics.channels.filter((c) => !all.has(c) && !/^line\d+_/.test(c));
+    const unknown = statistics.channels.filter((c) => !all.has(c));
     if (unknown.length > 0) throw new InputError([{ path: 'statistics.channels', message: `statistics.channels: unknown channel '${unknown[0].slice(0, 80)}' (the first case's channels: ${known.slice(1).join(', ')})` }]);
   }
   const plan = planHash(statistics, cases.map((c) => c.id));
   const header: PlanHeader = {
     kind: 'plan', seakeep: SEAKEEP_VERSION, plan, cases: cases.length, design: (spec.design as string | undefined) ?? 'full-factorial',
-    varied: design.value.keys.map((key) => ({ key, type: inputType(key) })), statistics, spec,
+    varied: design.value.keys.map((key) => ({ key, type: inputType(key) })), statistics, channels: known, spec,
   };
   return { header, cases: cases.map((c) => ({ kind: 'case', plan, ...c })), estimatedCpuSeconds: cpu };
 }

@@ -239,9 +239,9 @@ export function* runShardSteps(plan: Plan, shard: Shard, options: ShardOptions, 
     const name = shardName(shard);
     const meta = {
       plan: header.plan, seakeep: SEAKEEP_VERSION, plan_cases: header.cases, shard: { index: shard.index, count: shard.count },
-      varied: header.varied, statistics: header.statistics, statistics_info: statisticsMetadata(header.statistics),
+      varied: header.varied, channels: header.channels, statistics: header.statistics, statistics_info: statisticsMetadata(header.statistics),
     };
-    writeParquetFile(join(out, `${name}.parquet`), tableColumns(done, header.varied), { 'seakeep.sweep': JSON.stringify(meta) });
+    writeParquetFile(join(out, `${name}.parquet`), tableColumns(done, header.varied, header.channels), { 'seakeep.sweep': JSON.stringify(meta) });
     const manifest = {
       kind: 'seakeep-sweep-shard', ...meta, table: `${name}.parquet`, series: seriesDir !== null ? 'series/' : null,
       cases: mine.map((c) => c.id), ok: done.filter((r) => r.status === 'ok').length, failed: done.filter((r) => r.status === 'failed').length,

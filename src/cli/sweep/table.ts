@@ -64,34 +64,34 @@ export function statisticsMetadata(settings: CaseSettings): Record<string, unkno
 }
 
 const STAT_ORDER: readonly string[] = [...CHANNEL_STATS, MAX_OVER_MBL];
-const CHANNEL_ORDER: readonly string[] = [...MOTION_CHANNELS, ...WAVE_CHANNELS];
-const LINE_PARTS: readonly string[] = ['tension_kN', 'fairlead_H_kN', 'fairlead_V_kN', 'status'];
+const DEFAULT_CHANNEL_ORDER: readonly string[] = [...MOTION_CHANNELS, ...WAVE_CHANNELS];
 
-/** A statistics column's place: by channel (motions, waves, line 1, 2, ..., others by name), then by statistic. */
-function statColumnKey(name: string): [number, number, string] {
-  const m = /^(.+?)_(max_over_mbl|mean|std|min|max|sig|tz|mpm)$/.exec(name);
-  const channel = m ? m[1] : name, stat = m ? STAT_ORDER.indexOf(m[2]) : 99;
-  let rank = CHANNEL_ORDER.indexOf(channel);
-  const line = /^line(\d+)_(.+)$/.exec(channel);
-  if (rank < 0 && line) rank = 1000 + Number(line[1]) * 10 + Math.max(0, LINE_PARTS.indexOf(line[2]));
-  if (rank < 0) rank = 1e9;
-  return [rank, stat, channel];
-}
-
-function compareStatColumns(a: string, b: string): number {
-  const ka = statColumnKey(a), kb = statColumnKey(b);
-  return ka[0] - kb[0] || (ka[2] < kb[2] ? -1 : ka[2] > kb[2] ? 1 : 0) || ka[1] - kb[1] || (a < b ? -1 : a > b ? 1 : 0);
+/**
+ * The order of the statistics columns: by channel in `channels` (the plan's first case's columns;
+ * a channel of other cases only comes after, by name), then by statistic. A fixed order, so the
+ * table's columns do not depend on how the cases were sharded.
+ */
+function statColumnOrder(channels: readonly string[]): (a: string, b: string) => number {
+  const rankOf = new Map(channels.map((c, i) => [c, i]));
+  const key = (name: string): [number, string, number] => {
+    const m = /^(.+?)_(max_over_mbl|mean|std|min|max|sig|tz|mpm)$/.exec(name);
+    const channel = m ? m[1] : name;
+    return [rankOf.get(channel) ?? 1e9, channel, m ? STAT_ORDER.indexOf(m[2]) : 99];
+  };
+  return (a, b) => {
+    const ka = key(a), kb = key(b);
+    return ka[0] - kb[0] || (ka[1] < kb[1] ? -1 : ka[1] > kb[1] ? 1 : 0) || ka[2] - kb[2] || (a < b ? -1 : a > b ? 1 : 0);
+  };
 }
 
 /**
  * The table of `records` (rows in the order given): fixed columns, the inputs, then every
- * statistics column any case has, in a fixed order (statColumnKey), so the columns do not depend
- * on how the cases were sharded.
+ * statistics column any case has, in a fixed order (statColumnOrder).
  */
-export function tableColumns(records: readonly CaseRecord[], varied: readonly { key: string; type: InputType }[]): TableColumn[] {
+export function tableColumns(records: readonly CaseRecord[], varied: readonly { key: string; type: InputType }[], channels: readonly string[] = DEFAULT_CHANNEL_ORDER): TableColumn[] {
   const seen = new Set<string>();
   for (const r of records) for (const k of Object.keys(r.stats)) seen.add(k);
-  const statNames = [...seen].sort(compareStatColumns);
+  const statNames = [...seen].sort(statColumnOrder(channels));
   const text = (f: (r: CaseRecord) => string | null): (string | null)[] => records.map(f);
   const columns: TableColumn[] = [
     { name: 'case_id', type: 'STRING', nullable: false, data: records.map((r) => r.id) },

@@ -61,9 +61,9 @@ export function runCase(scenario: unknown, settings: CaseSettings = DEFAULT_CASE
   for (const e of sim.events) warnings.push(`event t=${e.t} s ${e.code}: ${e.message}`);
   if (sim.failure) return failed(`integration failure: ${sim.failure.message}`, from_s, warnings);
   const mooring = sim.model.forceModels.find((m): m is MooringSystem => m instanceof MooringSystem);
-  const lineMbl_N = mooring ? Array.from({ length: mooring.lineCount }, (_, k) => mooring.lineBreakingLoad(k)) : [];
+  const lines = mooring ? Array.from({ length: mooring.lineCount }, (_, k) => ({ stem: mooring.lineChannel(k), mbl_N: mooring.lineBreakingLoad(k) })) : [];
   const columns = recorder.views();
-  const stats = caseStatistics({ channels: sim.channels, columns, count: recorder.count, from_s, mpmDuration_s: settings.mpmDuration_s, lineMbl_N, keep: settings.channels });
+  const stats = caseStatistics({ channels: sim.channels, columns, count: recorder.count, from_s, mpmDuration_s: settings.mpmDuration_s, lines, keep: settings.channels });
   if (stats.rows === 0) return failed(`no rows at or after ${from_s} s`, from_s, warnings);
   return {
     status: 'ok', error: null, warnings, from_s, rows: stats.rows, stats: stats.values,

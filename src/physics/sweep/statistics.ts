@@ -7,7 +7,7 @@
  *          mean level (crossing times interpolated linearly between rows) over the crossings - 1,
  *   mpm  = the most probable maximum over `mpmDuration_s` (Rayleigh): mean + std sqrt(2 ln N),
  *          N = mpmDuration_s / tz response cycles (a narrow-banded Gaussian process),
- * and per mooring line the largest tension over its MBL. Pure: no allocation rules apply (set-up
+ * and per mooring line (`<line>_tension_kN`) the largest tension over its MBL. Pure: no allocation rules apply (set-up
  * work, once per case), but every result is a deterministic function of the rows.
  */
 import { MOTION_CHANNELS } from '../system/simulation.ts';
@@ -20,7 +20,7 @@ export type ChannelStat = typeof CHANNEL_STATS[number];
 /** Default duration of the most probable maximum: a 3-hour storm (s). */
 export const DEFAULT_MPM_DURATION_S = 10800;
 
-/** The suffix of a line's largest tension over its MBL: `line1_tension_kN_max_over_mbl`. */
+/** The suffix of a line's largest tension over its MBL: `bow_port_tension_kN_max_over_mbl`. */
 export const MAX_OVER_MBL = 'max_over_mbl';
 
 /** Channels whose significant value (4 std) is kept: the wave elevation and the vessel's motions. */
@@ -33,10 +33,10 @@ export function isStatusChannel(name: string): boolean {
   return name.endsWith('_status');
 }
 
-/** The mooring-line index of a tension channel (`line3_tension_kN` -> 2), or -1. */
-export function tensionLineIndex(name: string): number {
-  const m = /^line(\d+)_tension_kN$/.exec(name);
-  return m ? Number(m[1]) - 1 : -1;
+/** A mooring line as the statistics see it: the stem of its columns (`bow_port`) and its MBL. */
+export interface LineBreakingLoad {
+  readonly stem: string;
+  readonly mbl_N: number;
 }
 
 export interface ChannelStatistics {
@@ -105,8 +105,8 @@ export interface CaseStatisticsInput {
   /** Start of the window (s): the sea's start-up ramp. */
   readonly from_s: number;
   readonly mpmDuration_s: number;
-  /** Each line's MBL (N), by line index (line1 is index 0). */
-  readonly lineMbl_N: readonly number[];
+  /** Each mooring line's column stem and MBL: `<stem>_tension_kN` gets `_max_over_mbl`. */
+  readonly lines: readonly LineBreakingLoad[];
   /** Channels to keep (default: every channel but time). */
   readonly keep?: readonly string[];
 }
@@ -117,6 +117,7 @@ export function caseStatistics(input: CaseStatisticsInput): { rows: number; valu
   const t = columns[0];
   const from = firstIndexAtOrAfter(t, count, input.from_s);
   const keep = input.keep ? new Set(input.keep) : null;
+  const mblOf = new Map(input.lines.map((l) => [`${l.stem}_tension_kN`, l.mbl_N]));
   const values: Record<string, number | null> = {};
   for (let c = 1; c < channels.length; c++) {
     const name = channels[c];
@@ -130,8 +131,8 @@ export function caseStatistics(input: CaseStatisticsInput): { rows: number; valu
     if (isSignificantChannel(name)) values[`${name}_sig`] = 4 * s.std;
     values[`${name}_tz`] = s.tz;
     values[`${name}_mpm`] = s.mpm;
-    const line = tensionLineIndex(name);
-    if (line >= 0 && line < input.lineMbl_N.length) values[`${name}_${MAX_OVER_MBL}`] = (s.max * 1000) / input.lineMbl_N[line];
+    const mbl = mblOf.get(name);
+    if (mbl !== undefined) values[`${name}_${MAX_OVER_MBL}`] = (s.max * 1000) / mbl;
   }
   return { rows: count - from, values };
 }
