@@ -16,6 +16,7 @@ import { presetScenario } from '../src/physics/scenario/presets.ts';
 import type { Simulation } from '../src/physics/system/simulation.ts';
 import { SimHost } from '../src/worker/host.ts';
 import { fmt } from './harness.ts';
+import { twinBench } from './twin.ts';
 
 const QUICK = process.argv.includes('--quick');
 const ROUNDS = QUICK ? 3 : 5;
@@ -470,6 +471,8 @@ tableMd(cliRows);
 say();
 say(`free-roll --duration 1 / empty node: ${fmt(stat(cliTimes[0]).median / stat(cliTimes[1]).median)}x.`);
 say();
+
+for (const line of twinBench(QUICK)) say(line);
 
 say('## Goal figures (issue 12)');
 say();

@@ -7,7 +7,7 @@
 import { parseDecimal } from '../physics/scenario/validate.ts';
 import { PRESETS } from '../physics/scenario/presets.ts';
 import {
-  CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, MAX_ARGUMENT_CHARS, safeText,
+  MAX_RECORD_FILE_BYTES, CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, MAX_ARGUMENT_CHARS, safeText,
 } from '../physics/scenario/limits.ts';
 import { SWEEP_COMMAND, SWEEP_SPECS } from './sweep/options.ts';
 
@@ -73,6 +73,17 @@ const SCENARIO_FILE = { name: 'FILE.json', help: 'scenario JSON file, or - for s
 const HYDRO: OptionSpec = { name: 'hydro', kind: 'text', value: 'FILE[,FILE...]', default: 'none (the scenario\'s model)', example: 'body.nc', help: 'hydrodynamic database: one Capytaine NetCDF file, or WAMIT .1[,.3][,.hst] (docs/hydrodynamics.md); the vessel is then the file\'s body' };
 
 const OUT: OptionSpec = { name: 'out', kind: 'text', value: 'FILE.csv', default: 'stdout', example: 'roll.csv', help: 'write the CSV to this file' };
+
+/** The measured record of compare and calibrate (src/cli/twinCommands.ts). */
+const TWIN_OPTIONS: readonly OptionSpec[] = [
+  { name: 'measured', kind: 'text', value: 'FILE', default: 'the scenario\'s own measured record', example: 'examples/twin/roll-decay.csv', help: `measured record: a delimited table (comma, semicolon, tab or whitespace; # comments; units in [ ] or ( ) in the names) or OpenFAST .out text, at most ${MAX_RECORD_FILE_BYTES / 1048576} MiB` },
+  { name: 'map', kind: 'text', value: 'CHANNEL=COLUMN[:UNIT][:flip]', repeatable: true, default: 'guessed from the header', example: 'roll=Roll [deg]:deg:flip', help: 'a channel (time, surge, sway, heave, roll, pitch, yaw, eta, tension:LINE) from a column, with its unit (s, ms, m, cm, mm, deg, rad, N, kN; may be left out when the header gives it) and :flip for the other sign convention; repeat for each' },
+  { name: 'window', kind: 'text', value: 'T0:T1', unit: 's', default: 'decay: from the first complete half cycle; waves: after the ramp and a minute', example: '5:120', help: 'record time compared (and fitted)' },
+  { name: 'time-offset', kind: 'number', value: 'S', unit: 's', default: 'decay 0, waves by cross-correlation', min: -604800, max: 604800, example: '1.5', help: 'the measured sample at record time t is compared with the run at t - start - S' },
+  { name: 'align', kind: 'text', value: 'CHANNEL', default: 'heave, else the first motion', example: 'roll', help: 'channel of the cross-correlation (wave records)' },
+];
+
+const TWIN_OUT: OptionSpec = { name: 'out', kind: 'text', value: 'FILE.json', default: 'stdout', example: 'out.json', help: 'write the JSON to this file' };
 
 export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
   simulate: {
@@ -153,6 +164,33 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
     positional: { name: 'FILE[,FILE...]', help: 'one Capytaine NetCDF file, or WAMIT .1[,.3][,.hst] separated by commas (at most 64 MiB each)', noPreset: true },
     options: [],
     examples: ['npm run simulate -- hydro-info body.nc', 'npm run simulate -- hydro-info body.1,body.3,body.hst'],
+  },
+  compare: {
+    name: 'compare',
+    summary: 'a scenario beside a measured record (docs/twin.md): per channel relative L2 error, Sprague-Geers M/P/C, R^2, decay period and damping, the time offset; JSON (CMP.json)',
+    positional: SCENARIO_FILE,
+    options: [...SCENARIO_OPTIONS, ...TWIN_OPTIONS, { ...TWIN_OUT, example: 'cmp.json' }, HYDRO],
+    examples: [
+      'npm run simulate -- compare --preset free-roll --measured examples/twin/roll-decay.csv --map time=time:s --map roll=roll:deg:flip --out cmp.json',
+      'npm run simulate -- compare calibrated.json',
+    ],
+  },
+  calibrate: {
+    name: 'calibrate',
+    summary: 'fit scenario fields to a measured record by bounded Levenberg-Marquardt, each residual a run (docs/twin.md); JSON (FIT.json) with the values, their standard deviations, flags, metrics before and after, the calibrated scenario',
+    positional: SCENARIO_FILE,
+    options: [
+      ...SCENARIO_OPTIONS, ...TWIN_OPTIONS,
+      { name: 'fit', kind: 'text', value: 'PATH[=LO:HI]', repeatable: true, required: true, example: 'damping.b44_N_m_s=0:1e8', help: 'a live numeric scenario field to fit, within its valid range or LO:HI inside it (a field left to be derived, such as vessel.kg_m, starts from its derived value); repeat for more' },
+      { name: 'max-iterations', kind: 'integer', value: 'N', unit: 'iterations', default: '30', min: 1, max: 1000, example: '10', help: 'Levenberg-Marquardt iterations at most (a fit that has not converged by then says so and returns its best point)' },
+      { name: 'jobs', kind: 'integer', value: 'N', unit: 'threads', default: 'cores, at most one per fitted field (1 when a run takes under 0.15 s)', min: 1, max: 256, example: '2', help: 'worker threads that evaluate a Jacobian\'s runs side by side (the result is the same bits with any number)' },
+      { ...TWIN_OUT, example: 'fit.json' },
+      HYDRO,
+    ],
+    examples: [
+      'npm run simulate -- calibrate --preset free-roll --measured examples/twin/roll-decay.csv --map time=time:s --map roll=roll:deg:flip --fit damping.b44_N_m_s --fit damping.b44_quadratic_N_m_s2 --out fit.json',
+      'npm run simulate -- calibrate --preset beam-sea --measured examples/twin/wave-response.csv --fit vessel.kg_m --fit damping.roll_damping_ratio --window 100:600 --out fit.json',
+    ],
   },
   'mooring-curve': {
     name: 'mooring-curve',

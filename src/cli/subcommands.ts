@@ -11,6 +11,7 @@ import { runWithTurns, type CliIo } from './io.ts';
 import { exitForError, invalidText, setPhase, type FailureContext } from './failure.ts';
 import { ANALYSIS_SUBCOMMANDS, STEPPED_SUBCOMMANDS, type Interrupt } from './analysisCommands.ts';
 import { hydroInfoCommand } from './hydroCommands.ts';
+import { TWIN_STEPPED, TWIN_SUBCOMMANDS } from './twinCommands.ts';
 import { COMMANDS, parseCommand } from './options.ts';
 import { scenarioOf } from './scenario.ts';
 
@@ -72,6 +73,7 @@ export const SUBCOMMANDS: Record<string, Subcommand> = {
   static: statics,
   ...ANALYSIS_SUBCOMMANDS,
   'hydro-info': hydroInfoCommand,
+  ...TWIN_SUBCOMMANDS,
 };
 
 /** Runs a subcommand; whatever it throws is left to the top-level handler (failure.ts). */
@@ -80,7 +82,7 @@ export function runSubcommand(name: string, args: readonly string[], io: CliIo):
 }
 
 export function isSteppedSubcommand(name: string | undefined): boolean {
-  return name !== undefined && Object.hasOwn(STEPPED_SUBCOMMANDS, name);
+  return name !== undefined && (Object.hasOwn(STEPPED_SUBCOMMANDS, name) || Object.hasOwn(TWIN_STEPPED, name));
 }
 
 /**
@@ -94,7 +96,7 @@ export async function runSubcommandAsync(name: string, args: readonly string[], 
   signals.on('SIGINT', onInt);
   signals.on('SIGTERM', onTerm);
   try {
-    return await runWithTurns(STEPPED_SUBCOMMANDS[name](args, io, interrupt));
+    return await runWithTurns((STEPPED_SUBCOMMANDS[name] ?? TWIN_STEPPED[name])(args, io, interrupt));
   } catch (e) {
     return exitForError(e, ctx, io);
   } finally {

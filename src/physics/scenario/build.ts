@@ -289,7 +289,12 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   D[35] = num(v, 'damping.b66_N_m_s');
   for (let i = 0; i < 6; i++) D[i * 7] += extraDamping[i];
   const cq = num(v, 'damping.quadratic_cd');
-  const DQ = Float64Array.of(0.5 * rho * cq * B * T, 0.5 * rho * cq * L * T, 0.5 * rho * cq * L * B, 0, 0, 0);
+  // Quadratic damping, -DQ_i |nu_i| nu_i: the drag coefficient's surge, sway and heave, and the
+  // heave, roll and pitch coefficients of their own (the twin's calibration fits them).
+  const DQ = Float64Array.of(
+    0.5 * rho * cq * B * T, 0.5 * rho * cq * L * T, 0.5 * rho * cq * L * B + num(v, 'damping.b33_quadratic_N_s2_m2'),
+    num(v, 'damping.b44_quadratic_N_m_s2'), num(v, 'damping.b55_quadratic_N_m_s2'), 0,
+  );
 
   const model = new VesselModel({
     particulars: p, environment: env, addedMass: M_A, linearDamping: D, quadraticDamping: DQ,

@@ -3,6 +3,7 @@ import { PRESETS } from './presets.ts';
 import type { ParamSpec } from './paramSpec.ts';
 import { rangeText } from './validate.ts';
 import { EVENT_ACTIONS, MAX_EVENTS } from './events.ts';
+import { MAX_RECORD_CELLS, MAX_RECORD_COLUMNS, MAX_RECORD_ROWS } from './limits.ts';
 
 export function scenarioMarkdown(params: readonly ParamSpec[]): string {
   const lines: string[] = [
@@ -49,6 +50,30 @@ export function scenarioMarkdown(params: readonly ParamSpec[]): string {
     '  old wave components into the new ones over `sea.transition_s` (0 = at once): elevation and',
     '  wave loads stay continuous. Mooring lines re-solve from their warm starts; parted lines stay parted.',
     ...Object.entries(EVENT_ACTIONS).map(([path, what]) => `- \`${path}\`: ${what} (an action, not a field).`),
+    '',
+  );
+  lines.push(
+    '## Measured record',
+    '',
+    '`measured`: a measured record, its channel map, window and time offset (docs/twin.md), saved, shared and',
+    'replayed with the rest of the scenario; `compare` and `calibrate` run beside it, and `sea.type = "measured"`',
+    'is made from its `eta` channel:',
+    '',
+    '    "measured": { "file": "roll-decay.csv", "format": "delimited",',
+    '                  "columns": ["Time [s]", "Roll [rad]"], "data": [[0, 0.1, ...], [0.21, 0.2098, ...]],',
+    '                  "map": [{ "channel": "time", "column": "Time [s]", "unit": "s", "flip": false },',
+    '                          { "channel": "roll", "column": "Roll [rad]", "unit": "rad", "flip": true }],',
+    '                  "window_s": null, "time_offset_s": null, "align_channel": null }',
+    '',
+    `- \`columns\`: the kept (mapped) columns, at most ${MAX_RECORD_COLUMNS}; \`data\`: one array per column, the values as in the file`,
+    `  (null for a bad cell), at most ${MAX_RECORD_ROWS} rows and ${MAX_RECORD_CELLS} values in all.`,
+    '- `map`: `channel` time, surge, sway, heave, roll, pitch, yaw, eta or tension:<line name>; `unit` s, ms (time), m, cm, mm',
+    '  (lengths), deg, rad (angles), N, kN (tension); `flip` the other sign. Time must increase on every row.',
+    '- `window_s`: [T0, T1] of record time compared, inside the record, or null (automatic); `time_offset_s`: null',
+    '  (cross-correlation for a record with eta, 0 for a decay) or seconds; `align_channel`: null or a mapped motion.',
+    '',
+    '`sea.spectrum.table` (with `sea.type = "spectrum"`): `[[x, S], ...]`, 2 to 1000 rows, x increasing in (0, 100]',
+    '(Hz or rad/s as `sea.spectrum.variable` says), S in [0, 10000] (m^2/Hz or m^2 s/rad), linear between the points.',
     '',
   );
   lines.push('## Presets', '', '`npm run simulate -- --preset NAME`; in the browser, the Presets menu.', '', '| name | what |', '|---|---|');

@@ -53,6 +53,16 @@ export const MAX_HYDRO_FREQUENCIES = 1000;
 export const MAX_HYDRO_HEADINGS = 360;
 export const MAX_HYDRO_DOFS = 60;
 export const MAX_HYDRO_UNPACKED_BYTES = 64 * 1024 * 1024;
+/** Largest measured-record file (a delimited table or an OpenFAST .out), checked from its size before it is read (bytes). */
+export const MAX_RECORD_FILE_BYTES = 32 * 1024 * 1024;
+/** Rows of a measured record (a file, or a scenario's `measured.data`). */
+export const MAX_RECORD_ROWS = 50_000;
+/** Columns of a measured-record file (an OpenFAST .out has many channels). */
+export const MAX_RECORD_FILE_COLUMNS = 1000;
+/** Columns a scenario's `measured` record keeps (the mapped ones: time, six motions, eta, line tensions). */
+export const MAX_RECORD_COLUMNS = 24;
+/** Values of a scenario's `measured.data` altogether. */
+export const MAX_RECORD_CELLS = 400_000;
 
 /** The table of docs/robustness.md (a test checks that the page lists exactly these). */
 export const LIMITS: readonly { readonly name: string; readonly value: number; readonly unit: string; readonly what: string }[] = [
@@ -77,6 +87,11 @@ export const LIMITS: readonly { readonly name: string; readonly value: number; r
   { name: 'MAX_HYDRO_HEADINGS', value: MAX_HYDRO_HEADINGS, unit: 'headings', what: 'declared in a hydrodynamic file (`wave_direction`, WAMIT BETA)' },
   { name: 'MAX_HYDRO_DOFS', value: MAX_HYDRO_DOFS, unit: 'DOFs', what: 'declared in a hydrodynamic file (`influenced_dof`, `radiating_dof`, WAMIT mode indices)' },
   { name: 'MAX_HYDRO_UNPACKED_BYTES', value: MAX_HYDRO_UNPACKED_BYTES, unit: 'bytes', what: 'all the variables of a hydrodynamic file once unpacked (decompressed), from the declared shapes before any is read; each compressed chunk is inflated at most to its declared size' },
+  { name: 'MAX_RECORD_FILE_BYTES', value: MAX_RECORD_FILE_BYTES, unit: 'bytes', what: 'one measured-record file (`calibrate`/`compare --measured`, the page\'s *Load record file*), from its size before reading (docs/twin.md)' },
+  { name: 'MAX_RECORD_ROWS', value: MAX_RECORD_ROWS, unit: 'rows', what: 'a measured record: the file\'s data rows, and each column of a scenario\'s `measured.data`' },
+  { name: 'MAX_RECORD_FILE_COLUMNS', value: MAX_RECORD_FILE_COLUMNS, unit: 'columns', what: 'columns of a measured-record file' },
+  { name: 'MAX_RECORD_COLUMNS', value: MAX_RECORD_COLUMNS, unit: 'columns', what: 'columns a scenario\'s `measured` record keeps (`measured.columns`, `measured.data`, `measured.map`)' },
+  { name: 'MAX_RECORD_CELLS', value: MAX_RECORD_CELLS, unit: 'values', what: 'all values of a scenario\'s `measured.data` (the whole scenario stays within `MAX_SCENARIO_TEXT_CHARS`; a link within `MAX_URL_PAYLOAD_CHARS`)' },
   { name: 'STEPS_PER_CLOCK_CHECK', value: STEPS_PER_CLOCK_CHECK, unit: 'steps', what: 'integrator steps between looks at the clock (worker pause/stop, CLI `--max-wall`, signals)' },
 ];
 
@@ -231,10 +246,15 @@ export function scanJsonText(text: string): ValidationIssue | null {
   return null;
 }
 
+/** Values checkScenarioValue visits at most: a full measured record and the rest of a scenario. */
+const MAX_SCENARIO_VALUES = MAX_RECORD_CELLS + 200_000;
+
 /** The length limit of the array at a path. */
 export function arrayLimitFor(path: string): number {
   if (path === 'mooring.lines') return MAX_MOORING_LINES;
   if (path === 'events') return MAX_EVENTS;
+  if (path === 'measured.columns' || path === 'measured.data' || path === 'measured.map') return MAX_RECORD_COLUMNS;
+  if (/^measured\.data\[\d+\]$/.test(path)) return MAX_RECORD_ROWS;
   return MAX_ARRAY_ITEMS;
 }
 
@@ -249,7 +269,7 @@ export function checkScenarioValue(value: unknown): ValidationIssue | null {
   while (stack.length > 0) {
     const { v, path, depth } = stack.pop()!;
     const at = path || '(scenario)';
-    if (++visited > 200_000) return { path: '(scenario)', message: `the scenario holds more than 200000 values, beyond any scenario the limits allow` };
+    if (++visited > MAX_SCENARIO_VALUES) return { path: '(scenario)', message: `the scenario holds more than ${MAX_SCENARIO_VALUES} values, beyond any scenario the limits allow` };
     if (typeof v === 'string') {
       if (v.length > MAX_STRING_CHARS) return { path: at, message: `a text of ${v.length} characters at ${at}, beyond the ${MAX_STRING_CHARS}-character limit` };
       continue;

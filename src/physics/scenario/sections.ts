@@ -16,6 +16,8 @@ import { validateEvents } from './events.ts';
 import { BemExcitationModel, headingGapWarnings } from '../hydro/bemExcitation.ts';
 import { HYDRO_SPEC } from '../hydro/spec.ts';
 import { mooringFromScenario, mooringParamSpecs, validateMooringLines } from '../mooring/spec.ts';
+import { checkMeasured, elevationOf } from '../twin/scenario.ts';
+import { MEASURED_MAX_COMPONENTS } from '../waves/measured.ts';
 
 /** The nested `sea` object of a validated scenario, with the regular-wave period defaulted when neither period nor wavelength is given. */
 function seaObject(values: ScenarioValues, freeform: Readonly<Record<string, unknown>>): Record<string, unknown> {
@@ -31,11 +33,19 @@ function seaObject(values: ScenarioValues, freeform: Readonly<Record<string, unk
 
 const seaSection: ScenarioSection = {
   spec: SEA_SPEC,
+  freeform: ['sea.spectrum.table'],
   crossCheck(values, freeform) {
     if (values['sea.type'] === 'none') return [];
-    const r = buildSea(seaObject(values, freeform), num(values, 'environment.water_depth_m'), num(values, 'simulation.duration_s'), num(values, 'environment.gravity_m_s2'));
+    const r = buildSea(seaObject(values, freeform), num(values, 'environment.water_depth_m'), num(values, 'simulation.duration_s'), num(values, 'environment.gravity_m_s2'), elevationOf(freeform));
     return r.issues;
   },
+};
+
+/** `measured`: a measured record, its channel map, window and time offset (twin/scenario.ts, docs/twin.md). */
+const measuredSection: ScenarioSection = {
+  spec: [],
+  freeform: ['measured'],
+  crossCheck: (_values, freeform) => checkMeasured(freeform.measured),
 };
 
 const buildSeaSection: SectionBuilder = (scenario, p, env, ctx) => {
@@ -46,7 +56,7 @@ const buildSeaSection: SectionBuilder = (scenario, p, env, ctx) => {
     // without changing the output columns; no radiation damping is added in calm water.
     return { ok: true, value: { forceModels: [new CalmWaveModel(calmSea(env.waterDepth, env.g))] } };
   }
-  const r = buildSea(seaObject(v, scenario.freeform), env.waterDepth, num(v, 'simulation.duration_s'), env.g);
+  const r = buildSea(seaObject(v, scenario.freeform), env.waterDepth, num(v, 'simulation.duration_s'), env.g, elevationOf(scenario.freeform));
   if (!r.sea) return { ok: false, issues: r.issues };
   if (ctx.database) {
     // BEM: the database's excitation; radiation is A(infinity) + memory (build.ts), no constant damping.
@@ -94,7 +104,12 @@ export function workShapeOf(values: ScenarioValues, freeform: Readonly<Record<st
   const explicit = freeform['mooring.lines'];
   const lines = values['mooring.enabled'] === true ? (Array.isArray(explicit) ? explicit.length : 4) : 0;
   const sea = values['sea.type'];
-  const components = sea === 'none' ? 0 : sea === 'regular' ? 1 : num(values, 'sea.irregular.components');
+  // A measured sea has at most one component per two samples of its record, and at most its cap.
+  const data = (freeform.measured as { data?: unknown } | undefined)?.data;
+  const rows = Array.isArray(data) && Array.isArray(data[0]) ? data[0].length : 0;
+  const components = sea === 'none' ? 0 : sea === 'regular' ? 1
+    : sea === 'measured' ? Math.min(num(values, 'sea.measured.max_components') ?? MEASURED_MAX_COMPONENTS, Math.ceil(rows / 2))
+      : num(values, 'sea.irregular.components');
   return {
     lines, components,
     maxStep_s: num(values, 'solver.max_step_s'),
@@ -118,6 +133,7 @@ const coreSection: ScenarioSection = {
 const PARAM_SECTIONS: readonly ScenarioSection[] = [
   coreSection,
   { spec: HYDRO_SPEC },
+  measuredSection,
   seaSection,
   mooringSection,
 ];

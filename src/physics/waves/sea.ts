@@ -562,15 +562,44 @@ export function irregularSea(inp: IrregularSeaInput): Sea {
     const f = (target - cum[jj]) / (cum[jj + 1] - cum[jj]);
     edges[i] = wlo + (jj + f) * dw;
   }
-  const rng = new Random(inp.seed ?? 1);
+  const { omega, phase, direction } = drawComponents(edges, N, inp.seed ?? 1, deg(inp.direction_deg), inp.spreading_n ?? 0);
+  const amp = new Float64Array(N).fill(hs / Math.sqrt(8 * N));
+  const dir0 = deg(inp.direction_deg);
+  const kp = waveNumber(wp, inp.depth_m, g);
+  return new Sea({
+    kind: 'irregular',
+    amplitude: amp,
+    omega,
+    direction,
+    phase,
+    depth: inp.depth_m,
+    g,
+    rampDuration: inp.ramp_s ?? DEFAULT_RAMP_S,
+    characteristics: {
+      omega: wp,
+      period_s: tp,
+      wavelength_m: (2 * Math.PI) / kp,
+      k: kp,
+      height_m: hs,
+      steepness: (2 * Math.PI * hs) / (g * tp * tp),
+      direction_rad: dir0,
+    },
+    derived: { gamma, omega_lo_rad_s: wlo, omega_hi_rad_s: whi, m0_spectrum_in_range_m2: m0range, m0_synth_m2: (hs * hs) / 16 },
+  });
+}
+
+/**
+ * The seeded draws of an equal-energy sea (irregularSea, spectrumTableSea): omega_i uniform in bin i
+ * (edges), phases uniform in [0, 2 pi), and with spreading n > 0 directions from D ~ cos^n by
+ * inverse CDF. PRNG draw order: N jitters, N phases, then N directions.
+ */
+function drawComponents(edges: Float64Array, N: number, seed: number, dir0: number, n: number): { omega: Float64Array; phase: Float64Array; direction: Float64Array } {
+  const rng = new Random(seed);
   const omega = new Float64Array(N);
   for (let i = 0; i < N; i++) omega[i] = edges[i] + rng.nextFloat() * (edges[i + 1] - edges[i]);
   const phase = new Float64Array(N);
   for (let i = 0; i < N; i++) phase[i] = 2 * Math.PI * rng.nextFloat();
-  const amp = new Float64Array(N).fill(hs / Math.sqrt(8 * N));
-  const dir0 = deg(inp.direction_deg);
   const direction = new Float64Array(N).fill(dir0);
-  const n = inp.spreading_n ?? 0;
   if (n > 0) {
     // inverse CDF of cos^n on [-pi/2, pi/2]
     const K = 1024;
@@ -594,6 +623,75 @@ export function irregularSea(inp: IrregularSeaInput): Sea {
       direction[i] = dir0 - Math.PI / 2 + (lo + f) * dth;
     }
   }
+  return { omega, phase, direction };
+}
+
+export interface SpectrumTableSeaInput {
+  /** Abscissae, increasing: frequency f (Hz) or omega (rad/s) as `variable` says. */
+  readonly x: ArrayLike<number>;
+  /** One-sided spectral density at x: m^2/Hz for f, m^2 s/rad for omega; linear between points. */
+  readonly s: ArrayLike<number>;
+  readonly variable: 'frequency_hz' | 'omega_rad_s';
+  readonly components?: number;
+  readonly seed?: number;
+  readonly direction_deg: number;
+  readonly spreading_n?: number;
+  readonly ramp_s?: number;
+  readonly depth_m: number;
+  readonly g?: number;
+}
+
+/**
+ * A long-crested (or cos^n-spread) sea from a tabulated spectrum (sea.type = "spectrum"): a
+ * measured or design S(f) or S(omega), linear between its points and zero outside them, by the
+ * same single summation with equal-energy bins and seeded phases as irregularSea (same draws):
+ * a_i = sqrt(2 m0 / N) with m0 the table's exact integral, so Hs = 4 sqrt(m0).
+ */
+export function spectrumTableSea(inp: SpectrumTableSeaInput): Sea {
+  const g = inp.g ?? G_DEFAULT;
+  const N = inp.components ?? DEFAULT_COMPONENTS;
+  const toOmega = inp.variable === 'frequency_hz' ? 2 * Math.PI : 1;
+  const n = inp.x.length;
+  const w = new Float64Array(n), S = new Float64Array(n);
+  for (let i = 0; i < n; i++) { w[i] = inp.x[i] * toOmega; S[i] = inp.s[i] / toOmega; }
+  let m0 = 0, ip = 0;
+  for (let i = 1; i < n; i++) {
+    m0 += 0.5 * (S[i - 1] + S[i]) * (w[i] - w[i - 1]);
+    if (S[i] > S[ip]) ip = i;
+  }
+  if (!(n >= 2) || !(m0 > 0) || !(N >= 1) || !Number.isInteger(N)) throw new RangeError('spectrumTableSea: invalid table or components');
+  const wlo = w[0], whi = w[n - 1];
+  const M = 4096;
+  const cum = new Float64Array(M + 1);
+  const dw = (whi - wlo) / M;
+  let seg = 0;
+  const at = (om: number) => {
+    while (seg < n - 2 && w[seg + 1] < om) seg++;
+    const f = (om - w[seg]) / (w[seg + 1] - w[seg]);
+    return S[seg] + Math.min(1, Math.max(0, f)) * (S[seg + 1] - S[seg]);
+  };
+  let prev = at(wlo);
+  for (let j = 1; j <= M; j++) {
+    const cur = at(j === M ? whi : wlo + j * dw);
+    cum[j] = cum[j - 1] + 0.5 * (prev + cur) * dw;
+    prev = cur;
+  }
+  const edges = new Float64Array(N + 1);
+  edges[0] = wlo;
+  edges[N] = whi;
+  let jj = 0;
+  for (let i = 1; i < N; i++) {
+    const target = (cum[M] * i) / N;
+    while (jj < M && cum[jj + 1] < target) jj++;
+    const d = cum[jj + 1] - cum[jj];
+    const f = d > 0 ? (target - cum[jj]) / d : 0;
+    edges[i] = wlo + (jj + f) * dw;
+  }
+  const { omega, phase, direction } = drawComponents(edges, N, inp.seed ?? 1, deg(inp.direction_deg), inp.spreading_n ?? 0);
+  const hs = 4 * Math.sqrt(m0);
+  const amp = new Float64Array(N).fill(Math.sqrt((2 * m0) / N));
+  const wp = w[ip];
+  const tp = (2 * Math.PI) / wp;
   const kp = waveNumber(wp, inp.depth_m, g);
   return new Sea({
     kind: 'irregular',
@@ -605,14 +703,9 @@ export function irregularSea(inp: IrregularSeaInput): Sea {
     g,
     rampDuration: inp.ramp_s ?? DEFAULT_RAMP_S,
     characteristics: {
-      omega: wp,
-      period_s: tp,
-      wavelength_m: (2 * Math.PI) / kp,
-      k: kp,
-      height_m: hs,
-      steepness: (2 * Math.PI * hs) / (g * tp * tp),
-      direction_rad: dir0,
+      omega: wp, period_s: tp, wavelength_m: (2 * Math.PI) / kp, k: kp, height_m: hs,
+      steepness: (2 * Math.PI * hs) / (g * tp * tp), direction_rad: deg(inp.direction_deg),
     },
-    derived: { gamma, omega_lo_rad_s: wlo, omega_hi_rad_s: whi, m0_spectrum_in_range_m2: m0range, m0_synth_m2: (hs * hs) / 16 },
+    derived: { hs_m: hs, tp_s: tp, m0_spectrum_m2: m0, omega_lo_rad_s: wlo, omega_hi_rad_s: whi },
   });
 }

@@ -15,7 +15,8 @@
 import type { ModelWarning } from '../body/forceModel';
 import type { NumberParam, ParamSpec, ValidationIssue } from '../scenario/paramSpec';
 import { checkValue } from '../scenario/validate';
-import { calmSea, irregularSea, regularSea, type Sea } from './sea';
+import { calmSea, irregularSea, regularSea, spectrumTableSea, type Sea } from './sea';
+import { MEASURED_DEFAULT_COMPONENTS, MEASURED_MAX_COMPONENTS, decomposeElevationCached, measuredSea } from './measured.ts';
 import { G_DEFAULT } from './dispersion';
 import { steepnessWarning, type RadiationFrequencyMode } from './waveLoads';
 import { tanh } from '../math/detmath';
@@ -25,9 +26,9 @@ const L = 'live' as const;
 
 export const SEA_SPEC: readonly ParamSpec[] = [
   {
-    path: 'sea.type', kind: 'enum', options: ['none', 'regular', 'jonswap', 'pm'], default: 'none',
+    path: 'sea.type', kind: 'enum', options: ['none', 'regular', 'jonswap', 'pm', 'measured', 'spectrum'], default: 'none',
     label: 'Sea', group: 'Sea', applies: L,
-    description: 'Calm water, one regular Airy wave, or a long-crested irregular sea from a JONSWAP or Pierson-Moskowitz spectrum.',
+    description: 'Calm water, one regular Airy wave, a long-crested irregular sea from a JONSWAP or Pierson-Moskowitz spectrum, the measured sea (the eta channel of the scenario\'s measured record, decomposed by FFT: docs/twin.md), or a sea from a tabulated spectrum (sea.spectrum.table).',
   },
   {
     path: 'sea.direction_deg', kind: 'number', unit: 'deg', default: 180, min: -360, max: 360, step: 5,
@@ -93,6 +94,26 @@ export const SEA_SPEC: readonly ParamSpec[] = [
     path: 'sea.irregular.spreading_n', kind: 'number', unit: '-', default: 0, min: 0, max: 50, step: 1,
     label: 'Spreading n', group: 'Sea: irregular', applies: L,
     description: 'Directional spreading D ~ cos^n(psi - psi_mean), |psi - psi_mean| <= 90 deg (n = 2-4 wind sea, >= 6 swell); 0 = long-crested.',
+  },
+  {
+    path: 'sea.measured.band_min_hz', kind: 'number', unit: 'Hz', default: 0.02, min: 0, max: 100, step: 0.005, optional: true,
+    label: 'Band from', group: 'Sea: measured', applies: L,
+    description: 'Lowest frequency of the measured sea\'s components (the FFT bins of the eta record at or above it). Empty: automatic, where the tails outside the band hold at most 0.005 % of the record\'s variance (0.71 % rms).',
+  },
+  {
+    path: 'sea.measured.band_max_hz', kind: 'number', unit: 'Hz', default: 1, min: 0, max: 100, minExclusive: true, step: 0.05, optional: true,
+    label: 'Band to', group: 'Sea: measured', applies: L,
+    description: 'Highest frequency of the measured sea\'s components. Empty: automatic (see band from).',
+  },
+  {
+    path: 'sea.measured.max_components', kind: 'number', unit: '-', default: MEASURED_DEFAULT_COMPONENTS, min: 1, max: MEASURED_MAX_COMPONENTS, integer: true, step: 1,
+    label: 'Max components', group: 'Sea: measured', applies: L,
+    description: 'Most components of the measured sea: beyond it the most energetic bins of the band are kept and a warning gives the variance left out.',
+  },
+  {
+    path: 'sea.spectrum.variable', kind: 'enum', options: ['frequency_hz', 'omega_rad_s'], default: 'frequency_hz',
+    label: 'Table abscissa', group: 'Sea: spectrum', applies: L,
+    description: 'What sea.spectrum.table\'s first column is: frequency f (Hz, S in m^2/Hz) or omega (rad/s, S in m^2 s/rad). The table itself, [[x, S], ...] with x increasing, is given in the scenario file (sea.spectrum.table); components, seed and spreading are sea.irregular\'s.',
   },
   {
     path: 'sea.loads.c3d', kind: 'number', unit: '-', default: 0.5, min: 0, max: 2, step: 0.05,
@@ -197,7 +218,16 @@ export function validatePeriodOrWavelength(regular: unknown): ValidationIssue[] 
  * @param depth_m water depth (m; Infinity = deep), from environment.water_depth_m
  * @param duration_s run duration (s), used for the record-length check
  */
-export function buildSea(seaObj: unknown, depth_m: number, duration_s: number, g: number = G_DEFAULT): BuildSeaResult {
+/** The elevation record a measured sea is made from: record time (s) and eta (m, up; NaN = bad cell), time 0 at `start`. */
+export interface ElevationInput {
+  readonly t: ArrayLike<number>;
+  readonly eta: ArrayLike<number>;
+  readonly start: number;
+  /** Where the record comes from, for messages ('measured.map (eta)'). */
+  readonly source: string;
+}
+
+export function buildSea(seaObj: unknown, depth_m: number, duration_s: number, g: number = G_DEFAULT, elevation: ElevationInput | null = null): BuildSeaResult {
   const issues: ValidationIssue[] = [];
   const warnings: ModelWarning[] = [];
   const o = isRecord(seaObj) ? seaObj : {};
@@ -254,6 +284,8 @@ export function buildSea(seaObj: unknown, depth_m: number, duration_s: number, g
     }
     return { sea, issues, warnings, loads };
   }
+  if (type === 'measured') return buildMeasured(o, dir, ramp, depth_m, duration_s, g, elevation, issues, warnings, loads);
+  if (type === 'spectrum') return buildSpectrum(o, dir, ramp, depth_m, g, issues, warnings, loads);
   // irregular
   const ir = sub(o, 'irregular');
   const hs = num(ir, 'hs_m', 'sea.irregular.hs_m', issues);
@@ -295,5 +327,86 @@ export function buildSea(seaObj: unknown, depth_m: number, duration_s: number, g
       message: `${ncomp} components over ${wlo.toFixed(2)}-${whi.toFixed(2)} rad/s have a mean spacing whose equal-spacing repeat period is ${tRep.toFixed(0)} s < run duration ${duration_s} s. The frequencies are jittered so the record does not repeat exactly, but its statistics resolve less than the run; consider more components.`,
     });
   }
+  return { sea, issues, warnings, loads };
+}
+
+function depthLimited(hs: number, depth_m: number, path: string): ValidationIssue | null {
+  return depth_m !== Infinity && hs > 0.78 * depth_m
+    ? { path, message: `Hs = ${hs.toFixed(2)} m exceeds 0.78 x depth (${(0.78 * depth_m).toFixed(2)} m): depth-limited breaking.` }
+    : null;
+}
+
+/** sea.type = "measured": the FFT decomposition of the record's eta (waves/measured.ts). */
+function buildMeasured(
+  o: Record<string, unknown>, dir: number | null, ramp: number | null, depth_m: number, duration_s: number, g: number,
+  elevation: ElevationInput | null, issues: ValidationIssue[], warnings: ModelWarning[], loads: SeaLoadSettings,
+): BuildSeaResult {
+  const m = sub(o, 'measured');
+  const lo = num(m, 'band_min_hz', 'sea.measured.band_min_hz', issues);
+  const hi = num(m, 'band_max_hz', 'sea.measured.band_max_hz', issues);
+  const cap = num(m, 'max_components', 'sea.measured.max_components', issues);
+  if (issues.length > 0 || dir === null || ramp === null || cap === null) return { sea: null, issues, warnings, loads };
+  if (lo !== null && hi !== null && !(hi > lo)) {
+    issues.push({ path: 'sea.measured.band_max_hz', message: `sea.measured.band_max_hz = ${hi} Hz must be above sea.measured.band_min_hz = ${lo} Hz` });
+    return { sea: null, issues, warnings, loads };
+  }
+  if (!elevation) {
+    issues.push({ path: 'sea.type', message: 'sea.type = "measured" needs a measured record with an eta channel (the scenario\'s measured section: measured.map with {"channel": "eta", ...}; docs/twin.md)' });
+    return { sea: null, issues, warnings, loads };
+  }
+  const d = decomposeElevationCached(elevation.t, elevation.eta, { bandMinHz: lo, bandMaxHz: hi, maxComponents: cap, start: elevation.start });
+  if (!d.ok) { issues.push({ path: 'sea.type', message: `sea.type = "measured" (${elevation.source}): ${d.message}` }); return { sea: null, issues, warnings, loads }; }
+  const dec = d.value;
+  const sea = measuredSea({ decomposition: dec, direction_deg: dir, ramp_s: ramp, depth_m, g });
+  const breaking = depthLimited(sea.characteristics.height_m, depth_m, 'sea.type');
+  if (breaking) { issues.push(breaking); return { sea: null, issues, warnings, loads }; }
+  if (dec.reproductionRmsFraction > 0.01) {
+    warnings.push({ code: 'sea.measured_band', message: `The measured sea's ${sea.n} components (${dec.bandMinHz.toPrecision(3)}-${dec.bandMaxHz.toPrecision(3)} Hz${dec.binsInBand > sea.n ? `, the ${sea.n} most energetic of ${dec.binsInBand} in the band` : ''}) reproduce the record to ${(100 * dec.reproductionRmsFraction).toFixed(2)} % rms, more than 1 %: widen the band or raise sea.measured.max_components.` });
+  }
+  if (duration_s > dec.period + 1e-9) {
+    warnings.push({ code: 'sea.measured_repeat', message: `The run (${duration_s} s) is longer than the elevation record (${dec.period.toPrecision(4)} s): the measured sea repeats it periodically beyond its end.` });
+  }
+  if (sea.characteristics.steepness > 1 / 15) warnings.push(steepnessWarning('irregular', sea.characteristics.steepness));
+  return { sea, issues, warnings, loads };
+}
+
+/** sea.type = "spectrum": the table sea.spectrum.table (S(f) or S(omega)), equal-energy bins, seeded phases. */
+function buildSpectrum(
+  o: Record<string, unknown>, dir: number | null, ramp: number | null, depth_m: number, g: number,
+  issues: ValidationIssue[], warnings: ModelWarning[], loads: SeaLoadSettings,
+): BuildSeaResult {
+  const sp = sub(o, 'spectrum');
+  const variable = enumVal(sp, 'variable', 'sea.spectrum.variable', issues);
+  const ir = sub(o, 'irregular');
+  const ncomp = num(ir, 'components', 'sea.irregular.components', issues);
+  const seed = num(ir, 'seed', 'sea.irregular.seed', issues);
+  const spread = num(ir, 'spreading_n', 'sea.irregular.spreading_n', issues);
+  const table = sp.table;
+  const at = 'sea.spectrum.table';
+  const x: number[] = [], S: number[] = [];
+  if (!Array.isArray(table) || table.length < 2) {
+    issues.push({ path: table === undefined ? 'sea.type' : at, message: `sea.type = "spectrum" needs ${at}: a list of at least 2 [x, S] pairs (x = f in Hz or omega in rad/s as sea.spectrum.variable says, increasing; S >= 0), got ${table === undefined ? 'none' : Array.isArray(table) ? `${table.length} rows` : typeof table}` });
+  } else {
+    for (let i = 0; i < table.length; i++) {
+      const row: unknown = table[i];
+      if (!Array.isArray(row) || row.length !== 2 || !row.every((v) => typeof v === 'number' && Number.isFinite(v))) {
+        issues.push({ path: `${at}[${i}]`, message: `${at}[${i}] must be [x, S], two finite numbers` });
+        break;
+      }
+      const [xi, si] = row as number[];
+      if (!(xi > 0) || xi > 100) { issues.push({ path: `${at}[${i}]`, message: `${at}[${i}]: x = ${xi} must be in (0, 100] (Hz or rad/s)` }); break; }
+      if (!(si >= 0) || si > 1e4) { issues.push({ path: `${at}[${i}]`, message: `${at}[${i}]: S = ${si} must be in [0, 10000] (m^2/Hz or m^2 s/rad)` }); break; }
+      if (x.length > 0 && !(xi > x[x.length - 1])) { issues.push({ path: `${at}[${i}]`, message: `${at}[${i}]: x = ${xi} does not increase (the row before: ${x[x.length - 1]})` }); break; }
+      x.push(xi); S.push(si);
+    }
+  }
+  if (issues.length > 0 || dir === null || ramp === null || ncomp === null || seed === null || spread === null || variable === null) return { sea: null, issues, warnings, loads };
+  let m0 = 0;
+  for (let i = 1; i < x.length; i++) m0 += 0.5 * (S[i - 1] + S[i]) * (x[i] - x[i - 1]);
+  if (!(m0 > 0)) { issues.push({ path: at, message: `${at} holds no energy (its integral is 0)` }); return { sea: null, issues, warnings, loads }; }
+  const sea = spectrumTableSea({ x, s: S, variable: variable as 'frequency_hz' | 'omega_rad_s', components: ncomp, seed, direction_deg: dir, spreading_n: spread, ramp_s: ramp, depth_m, g });
+  const breaking = depthLimited(sea.characteristics.height_m, depth_m, at);
+  if (breaking) { issues.push(breaking); return { sea: null, issues, warnings, loads }; }
+  if (sea.characteristics.steepness > 1 / 15) warnings.push(steepnessWarning('irregular', sea.characteristics.steepness));
   return { sea, issues, warnings, loads };
 }

@@ -1,0 +1,279 @@
+/**
+ * Calibration: bounded nonlinear least squares (twin/lm.ts) over chosen scenario fields, each
+ * residual a deterministic run of the twin (twin/twin.ts). Written as a generator of evaluation
+ * batches, so that the CLI can evaluate a Jacobian's columns in worker threads and the page's
+ * worker one run per timer callback (progress, Cancel), with the same arithmetic and order.
+ *
+ * Parameters: any live numeric field (--fit PATH[=LO:HI]), bounded by its valid range or LO:HI
+ * inside it; a field left to be derived (null: KG, a radius of gyration, the roll added inertia
+ * fraction) starts from its derived value. The time offset is chosen once, at the start (given,
+ * 0 for a decay, else cross-correlation), and held through the fit. Output: the fitted values with
+ * their standard deviations, a flag on a parameter at a bound or correlated with another
+ * (|r| > 0.95: not identifiable from this record), metrics before and after, the calibrated scenario.
+ */
+import type { HydroDatabase } from '../hydro/database.ts';
+import type { ValidationIssue } from '../scenario/paramSpec.ts';
+import { findParam } from '../scenario/sections.ts';
+import { safeText } from '../scenario/limits.ts';
+import { levenbergMarquardt, type LmRequest, type LmResult } from './lm.ts';
+import { compareRun, fitDuration, prepareTwin, runTwin, twinResidual, withValues, type Comparison, type TwinResult, type TwinRun, type TwinSetup } from './twin.ts';
+
+/** |r| above which two parameters are flagged as not separately identifiable. */
+export const CORRELATION_FLAG = 0.95;
+export const DEFAULT_MAX_ITERATIONS = 30;
+
+export interface FitSpec {
+  readonly path: string;
+  readonly lo?: number;
+  readonly hi?: number;
+}
+
+/** `PATH[=LO:HI]` of --fit (and the page's fit list). */
+export function parseFitSpec(text: string): { ok: true; value: FitSpec } | { ok: false; message: string } {
+  const t = text.trim();
+  const eq = t.indexOf('=');
+  if (eq < 0) return { ok: true, value: { path: t } };
+  const path = t.slice(0, eq).trim();
+  const m = /^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*:\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*$/.exec(t.slice(eq + 1));
+  if (!m) return { ok: false, message: `--fit ${safeText(t)}: the bounds must be LO:HI, two plain numbers (e.g. ${safeText(path)}=0:1e8)` };
+  const lo = Number(m[1]), hi = Number(m[2]);
+  if (!(hi > lo)) return { ok: false, message: `--fit ${safeText(t)}: HI must be above LO` };
+  return { ok: true, value: { path, lo, hi } };
+}
+
+/** Derived values a null field starts from (the build's derived quantities). */
+function derivedStart(path: string, run: TwinRun): number | null {
+  const d = run.derived;
+  switch (path) {
+    case 'vessel.kg_m': return d.KG_m ?? null;
+    case 'vessel.r44_m': return d.r44_m ?? null;
+    case 'vessel.r55_m': return d.r55_m ?? null;
+    case 'vessel.r66_m': return d.r66_m ?? null;
+    case 'vessel.roll_added_inertia_fraction': return d.A44_kg_m2 !== undefined && run.rollInertiaCO > 0 ? d.A44_kg_m2 / run.rollInertiaCO : null;
+    default: return null;
+  }
+}
+
+function getPath(obj: Record<string, unknown>, path: string): unknown {
+  let node: unknown = obj;
+  for (const k of path.split('.')) {
+    if (typeof node !== 'object' || node === null) return undefined;
+    node = (node as Record<string, unknown>)[k];
+  }
+  return node;
+}
+
+export interface ResolvedFit {
+  readonly paths: readonly string[];
+  readonly x0: readonly number[];
+  readonly lo: readonly number[];
+  readonly hi: readonly number[];
+  readonly typical: readonly number[];
+}
+
+/** Checks the fitted fields and finds their starts and bounds; every problem names the field. */
+export function resolveFits(setup: TwinSetup, run: TwinRun, fits: readonly FitSpec[]): TwinResult<ResolvedFit> {
+  const issues: ValidationIssue[] = [];
+  const paths: string[] = [], x0: number[] = [], lo: number[] = [], hi: number[] = [], typical: number[] = [];
+  if (fits.length === 0) return { ok: false, issues: [{ path: '--fit', message: 'give at least one field to fit (--fit PATH[=LO:HI], e.g. --fit damping.b44_N_m_s)' }] };
+  for (const f of fits) {
+    const p = findParam(f.path);
+    const at = `--fit ${safeText(f.path)}`;
+    if (!p) { issues.push({ path: f.path, message: `${at}: unknown field (docs/scenario.md lists them)` }); continue; }
+    if (p.kind !== 'number' || p.integer) { issues.push({ path: f.path, message: `${at}: only a continuous number field can be fitted (this one is ${p.kind === 'number' ? 'a whole number' : p.kind})` }); continue; }
+    if (p.applies !== 'live') { issues.push({ path: f.path, message: `${at}: a reset-only field cannot be fitted (only live numeric fields: docs/scenario.md)` }); continue; }
+    if (Object.hasOwn(setup.initialFromRecord, f.path)) { issues.push({ path: f.path, message: `${at}: taken from the record at the window start (the decay's measured initial state), not fitted` }); continue; }
+    if (paths.includes(f.path)) { issues.push({ path: f.path, message: `${at}: given twice` }); continue; }
+    const low = f.lo ?? p.min, high = f.hi ?? p.max;
+    if (low < p.min || high > p.max || (p.minExclusive && low <= p.min && f.lo !== undefined) || !(high > low)) {
+      issues.push({ path: f.path, message: `${at}=${low}:${high}: the bounds must lie inside the field's valid range [${p.min}, ${p.max}]${p.unit !== '-' ? ` ${p.unit}` : ''}` });
+      continue;
+    }
+    const span = high - low;
+    const l = p.minExclusive && low <= p.min ? low + Math.max(1e-9 * span, 1e-12) : low;
+    const h = p.maxExclusive && high >= p.max ? high - 1e-9 * span : high;
+    let start = getPath(setup.runScenario, f.path);
+    if (start === null || start === undefined) start = derivedStart(f.path, run);
+    if (typeof start !== 'number' || !Number.isFinite(start)) {
+      issues.push({ path: f.path, message: `${at}: the field is left to be derived and has no derived value to start from: give a start with --set ${safeText(f.path)}=VALUE` });
+      continue;
+    }
+    if (start < l || start > h) { issues.push({ path: f.path, message: `${at}: the start ${start} lies outside the bounds [${l}, ${h}]` }); continue; }
+    paths.push(f.path); x0.push(start); lo.push(l); hi.push(h);
+    typical.push(Math.abs(start) > 0 ? Math.abs(start) : Math.max(1e-3 * (Number.isFinite(span) ? span : 1), 1e-12));
+  }
+  return issues.length > 0 ? { ok: false, issues } : { ok: true, value: { paths, x0, lo, hi, typical } };
+}
+
+/** What an evaluator needs to set itself up (once) and evaluate points of one calibration. */
+export interface EvaluationContext {
+  /** The scenario given (with its measured record): prepareTwin of it is the same everywhere. */
+  readonly scenario: Record<string, unknown>;
+  readonly paths: readonly string[];
+  readonly offset: number;
+  /** Run length of every evaluation (s): the fitted channels' last sample after the offset (fitDuration). */
+  readonly duration: number;
+}
+
+/** One batch to evaluate: residual vectors at these points (null for a point that does not run). */
+export interface EvaluationBatch extends LmRequest {
+  readonly context: EvaluationContext;
+}
+
+/** The values of a point, as the scenario fields they set. */
+export function valuesOf(paths: readonly string[], x: ArrayLike<number>): Record<string, number> {
+  const out: Record<string, number> = {};
+  paths.forEach((p, j) => { out[p] = x[j]; });
+  return out;
+}
+
+/** One evaluation: a run at the point and its residual (null if it does not run). */
+export function evaluatePoint(setup: TwinSetup, ctx: EvaluationContext, x: ArrayLike<number>): Float64Array | null {
+  const run = runTwin(setup, valuesOf(ctx.paths, x), ctx.duration);
+  return run.ok ? twinResidual(setup, run.value, ctx.offset) : null;
+}
+
+export interface FittedParameter {
+  readonly initial: number;
+  readonly value: number;
+  readonly std: number | null;
+  readonly lo: number;
+  readonly hi: number;
+  readonly at_bound: 'lower' | 'upper' | null;
+  /** Other parameters with |r| > 0.95: this record cannot tell them apart. */
+  readonly correlated_with: readonly { readonly path: string; readonly r: number }[];
+  readonly identifiable: boolean;
+}
+
+/** Per-channel metrics as FIT.json and CMP.json write them. */
+export type MetricsTable = Readonly<Record<string, Readonly<Record<string, number | null>>>>;
+
+export interface CalibrationResult {
+  readonly parameters: Readonly<Record<string, FittedParameter>>;
+  readonly metrics: { readonly before: MetricsTable; readonly after: MetricsTable };
+  readonly time_offset_s: number;
+  readonly converged: boolean;
+  readonly message: string;
+  readonly iterations: number;
+  /** Runs of the core: the fit's evaluations and the before and after runs. */
+  readonly runs: number;
+  readonly cost_before: number;
+  readonly cost_after: number;
+  readonly window_s: readonly [number, number];
+  readonly kind: 'decay' | 'waves';
+  readonly offset_source: string;
+  readonly correlation: readonly (readonly (number | null)[])[];
+  readonly warnings: readonly string[];
+  /** The calibrated scenario: the run scenario with the fitted values, its window and offset resolved. */
+  readonly scenario: Record<string, unknown>;
+  readonly before: Comparison;
+  readonly after: Comparison;
+}
+
+/** A comparison's metrics as plain JSON numbers (NaN/Infinity as null). */
+export function metricsTable(c: Comparison): MetricsTable {
+  const out: Record<string, Record<string, number | null>> = {};
+  for (const [ch, m] of Object.entries(c.metrics)) {
+    const row: Record<string, number | null> = {};
+    for (const [k, v] of Object.entries(m)) row[k] = typeof v === 'number' && Number.isFinite(v) ? v : null;
+    out[ch] = row;
+  }
+  return out;
+}
+
+export interface CalibrationOptions {
+  readonly hydro?: HydroDatabase | null;
+  readonly maxIterations?: number;
+}
+
+/** The scenario a calibration ends with: the run scenario, the fitted values, window and offset written in. */
+export function calibratedScenario(setup: TwinSetup, paths: readonly string[], x: ArrayLike<number>, offset: number): Record<string, unknown> {
+  const s = withValues(setup.runScenario, valuesOf(paths, x));
+  const measured = { ...(s.measured as Record<string, unknown>), window_s: [setup.window[0], setup.window[1]], time_offset_s: offset };
+  return { ...s, measured };
+}
+
+/**
+ * The calibration as a generator: it yields evaluation batches (answer each with the residuals of
+ * its points, in order) and returns the result or the issues that stopped it before it began.
+ */
+export function* calibrationSteps(scenario: unknown, fits: readonly FitSpec[], opts: CalibrationOptions = {}): Generator<EvaluationBatch, TwinResult<CalibrationResult>, readonly (Float64Array | null)[]> {
+  const prepared = prepareTwin(scenario, { hydro: opts.hydro ?? null });
+  if (!prepared.ok) return prepared;
+  const setup = prepared.value;
+  const first = runTwin(setup);
+  if (!first.ok) return first;
+  if (first.value.failure) return { ok: false, issues: [{ path: '(run)', message: `the run at the start values failed: ${first.value.failure}` }] };
+  const before = compareRun(setup, first.value);
+  const resolved = resolveFits(setup, first.value, fits);
+  if (!resolved.ok) return resolved;
+  const rf = resolved.value;
+  const context: EvaluationContext = {
+    scenario: scenario as Record<string, unknown>, paths: rf.paths, offset: before.time_offset_s,
+    duration: Math.min(fitDuration(setup, before.time_offset_s, first.value.dt), setup.runScenario.simulation ? ((setup.runScenario.simulation as Record<string, number>).duration_s) : Infinity),
+  };
+  const lm = levenbergMarquardt({ x0: rf.x0, lo: rf.lo, hi: rf.hi, typical: rf.typical, maxIterations: opts.maxIterations ?? DEFAULT_MAX_ITERATIONS });
+  let reply: readonly (Float64Array | null)[] = [];
+  let result: LmResult;
+  for (;;) {
+    const step = lm.next(reply);
+    if (step.done) { result = step.value; break; }
+    reply = yield { ...step.value, context };
+  }
+  const finalRun = runTwin(setup, valuesOf(rf.paths, result.x));
+  if (!finalRun.ok) return finalRun;
+  const after = compareRun(setup, finalRun.value, before.time_offset_s);
+  const p = rf.paths.length;
+  const parameters: Record<string, FittedParameter> = {};
+  const correlation: (number | null)[][] = [];
+  for (let j = 0; j < p; j++) {
+    const row: (number | null)[] = [];
+    const strong: { path: string; r: number }[] = [];
+    for (let k = 0; k < p; k++) {
+      const r = result.correlation[j * p + k];
+      row.push(Number.isFinite(r) ? r : null);
+      if (k !== j && Number.isFinite(r) && Math.abs(r) > CORRELATION_FLAG) strong.push({ path: rf.paths[k], r });
+    }
+    correlation.push(row);
+    const std = result.std[j];
+    parameters[rf.paths[j]] = {
+      initial: rf.x0[j], value: result.x[j], std: Number.isFinite(std) ? std : null, lo: rf.lo[j], hi: rf.hi[j],
+      at_bound: result.atBound[j], correlated_with: strong, identifiable: result.atBound[j] === null && strong.length === 0 && Number.isFinite(std),
+    };
+  }
+  const warnings = [...before.warnings];
+  if (!result.converged) warnings.push(`twin.not_converged: ${result.message}`);
+  for (const [path, f] of Object.entries(parameters)) {
+    if (f.at_bound) warnings.push(`twin.at_bound: ${path} = ${f.value} ended at its ${f.at_bound} bound (${f.at_bound === 'lower' ? f.lo : f.hi}): widen the bound or fix the field`);
+    if (f.correlated_with.length > 0) warnings.push(`twin.correlated: ${path} is correlated with ${f.correlated_with.map((c) => `${c.path} (r = ${c.r.toFixed(3)})`).join(', ')}: this record cannot identify them separately`);
+  }
+  return {
+    ok: true,
+    value: {
+      parameters, metrics: { before: metricsTable(before), after: metricsTable(after) }, time_offset_s: before.time_offset_s,
+      converged: result.converged, message: result.message, iterations: result.iterations, runs: result.evaluations + 2,
+      cost_before: before.cost, cost_after: after.cost, window_s: setup.window, kind: setup.kind, offset_source: before.offset_source,
+      correlation, warnings, scenario: calibratedScenario(setup, rf.paths, result.x, before.time_offset_s), before, after,
+    },
+  };
+}
+
+/** A calibration evaluated in this thread, one point after another (tests, scripts, the page's worker logic). */
+export function calibrate(scenario: unknown, fits: readonly FitSpec[], opts: CalibrationOptions & { onBatch?: (b: EvaluationBatch) => void } = {}): TwinResult<CalibrationResult> {
+  const steps = calibrationSteps(scenario, fits, opts);
+  let setup: TwinSetup | null = null;
+  let reply: readonly (Float64Array | null)[] = [];
+  for (;;) {
+    const s = steps.next(reply);
+    if (s.done) return s.value;
+    const batch = s.value;
+    opts.onBatch?.(batch);
+    if (!setup) {
+      const p = prepareTwin(batch.context.scenario, { hydro: opts.hydro ?? null });
+      if (!p.ok) return p;
+      setup = p.value;
+    }
+    const su = setup;
+    reply = batch.points.map((x) => evaluatePoint(su, batch.context, x));
+  }
+}
