@@ -153,10 +153,11 @@ function warn(io: CliIo, name: string, warnings: readonly string[]): void {
 
 function* compareSteps(args: readonly string[], io: CliIo): Generator<void, number> {
   const { scenario, options, hydro } = twinScenario('compare', args, io);
-  const r = compareScenario(scenario, { hydro });
-  if (!r.ok) return invalid(io, 'compare', r.issues);
-  const { setup, comparison: c } = r.value;
+  // Opened before the work, so that an output that cannot be written costs nothing.
   const sink = openSink(options.get('out') as string | undefined, io);
+  const r = compareScenario(scenario, { hydro });
+  if (!r.ok) { sink.close(); return invalid(io, 'compare', r.issues); }
+  const { setup, comparison: c } = r.value;
   sink.write(twinJson({
     metrics: { before: metricsTable(c) }, time_offset_s: c.time_offset_s, window_s: c.window_s, record: recordJson(setup, c),
     initial_from_record: c.initial_from_record, decay: decayJson(c), cost: c.cost, failure: c.failure, warnings: c.warnings,
@@ -186,6 +187,7 @@ function* calibrateSteps(args: readonly string[], io: CliIo, interrupt: Interrup
   const jobsOpt = options.get('jobs') as number | undefined;
   const maxIterations = options.get('max-iterations') as number | undefined;
   const progress = io.isTTY === true && options.get('quiet') !== true;
+  const sink = openSink(options.get('out') as string | undefined, io);
   const steps = calibrationSteps(scenario, fits, { hydro, maxIterations });
   let setup: TwinSetup | null = null;
   let pool: TwinPool | null = null;
@@ -200,7 +202,7 @@ function* calibrateSteps(args: readonly string[], io: CliIo, interrupt: Interrup
       const batch = step.value;
       if (!setup) {
         const p = prepareTwin(batch.context.scenario, { hydro });
-        if (!p.ok) return invalid(io, 'calibrate', p.issues);
+        if (!p.ok) { sink.close(); return invalid(io, 'calibrate', p.issues); }
         setup = p.value;
       }
       const su = setup;
@@ -219,6 +221,7 @@ function* calibrateSteps(args: readonly string[], io: CliIo, interrupt: Interrup
       yield;
       if (interrupt.code !== null) {
         if (progress) io.stderr('\r\x1b[K');
+        sink.close();
         io.stderr(`calibrate: interrupted at iteration ${batch.iteration} after ${runs} runs: no result written; the fit is not complete\n`);
         return interrupt.code;
       }
@@ -228,10 +231,9 @@ function* calibrateSteps(args: readonly string[], io: CliIo, interrupt: Interrup
   }
   if (progress) io.stderr('\r\x1b[K');
   const r = final!;
-  if (!r.ok) return invalid(io, 'calibrate', r.issues);
+  if (!r.ok) { sink.close(); return invalid(io, 'calibrate', r.issues); }
   const v: CalibrationResult = r.value;
   const wall = (performance.now() - began) / 1000;
-  const sink = openSink(options.get('out') as string | undefined, io);
   sink.write(twinJson({
     parameters: v.parameters, metrics: v.metrics, time_offset_s: v.time_offset_s,
     converged: v.converged, message: v.message, iterations: v.iterations, runs: v.runs, cost_before: v.cost_before, cost_after: v.cost_after,

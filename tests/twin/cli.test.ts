@@ -130,3 +130,24 @@ describe('calibrate', () => {
     expect(cli(['compare', '--help']).out).toMatch(/compare: a scenario beside a measured record/);
   });
 });
+
+describe('outputs that cannot be written (the shared output path, issue 26)', () => {
+  it('compare and calibrate with stdout on /dev/full, and --out to a folder: exit 4, one line, no trace', async () => {
+    const { spawnSync } = await import('node:child_process');
+    spawnSync(process.execPath, ['scripts/build-cli.mjs']);
+    const base = ['--preset', 'free-roll', '--measured', DECAY, ...DECAY_MAP];
+    const runs = [['compare', ...base], ['calibrate', ...base, '--fit', 'damping.b44_N_m_s', '--max-iterations', '1']];
+    for (const args of runs) {
+      const { openSync, closeSync } = await import('node:fs');
+      const full = openSync('/dev/full', 'w');
+      const r = spawnSync(process.execPath, ['build/cli/seakeep.mjs', ...args], { stdio: ['ignore', full, 'pipe'], encoding: 'utf8' });
+      closeSync(full);
+      expect(r.status, r.stderr).toBe(4);
+      expect(r.stderr.trimEnd().split('\n').filter((l) => !/warning /.test(l)).at(-1)).toMatch(/cannot write stdout: ENOSPC/);
+      expect(r.stderr).not.toMatch(/\n\s+at /);
+      const folder = cli([...args, '--out', dir]);
+      expect(folder.code).toBe(4);
+      expect(folder.err).toMatch(/cannot write .*: EISDIR \(it is a folder\)/);
+    }
+  }, 120_000);
+});
