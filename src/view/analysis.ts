@@ -14,7 +14,8 @@ import {
   assertNever, RAO_DOF_ORDER, RAO_PLOT_DOFS, type AnalysisResult, type DecayAnalysisData, type DecayDof, type FromWorker,
   type HydroFitCurve, type HydroFitData, type HydroUploadFile, type RaoAnalysisData, type RaoPoint, type ToWorker,
 } from '../worker/protocol.ts';
-import { xAxis, yAxis, yScale } from './axes.ts';
+import { lineSeries, markPointLegend, pointSeries, xAxis, yAxis, yScale } from './axes.ts';
+import { addSaveButtons } from './chartExport.ts';
 import { download } from './share.ts';
 import { spawnSimWorker } from './spawnWorker.ts';
 
@@ -134,6 +135,8 @@ export class AnalysisView {
   private readonly status: HTMLElement;
   private readonly table: HTMLTableElement;
   private readonly chartBox: HTMLElement;
+  /** The chart's box with its save buttons. */
+  private readonly chartHolder: HTMLElement;
 
   constructor(gui: GUI, private readonly scenario: () => Record<string, unknown>) {
     const f = gui.addFolder('Analysis');
@@ -204,12 +207,15 @@ export class AnalysisView {
     this.progress.value = 0;
     this.progressText = div('', prog, 'span');
     this.progressText.id = 'analysis-progress-text';
+    // The chart first, sized to what the overlay leaves (chartHeight), so its axes are in view;
+    // the explanation and the table below it.
+    this.chartHolder = div('sk-an-chart', this.box);
+    this.chartBox = div('', this.chartHolder);
+    this.chartBox.id = 'analysis-chart';
     this.status = div('sk-an-status', this.box);
     this.status.id = 'analysis-status';
     this.table = div('sk-an-table', this.box, 'table') as HTMLTableElement;
     this.table.id = 'analysis-table';
-    this.chartBox = div('sk-an-chart', this.box);
-    this.chartBox.id = 'analysis-chart';
   }
 
   // ---------------------------------------------------------------------------------------------
@@ -454,24 +460,25 @@ export class AnalysisView {
     this.hydroTitle = `${which}, ${c.pair}: A and B beside the fitted radiation model`;
     this.title.textContent = this.hydroTitle;
     this.status.textContent = `Points: the database${d.source === 'built-in' ? ' the run uses at the loading\'s draft (hydrodynamics.model = "bem")' : ''}; lines: the state-space fit the run integrates (A = A_inf + Re K/(i omega), B = Re K).${d.leftOut.length ? ` ${d.leftOut.join(' ')}` : ''}`;
+    // Data as hollow points, the fit as lines drawn over them: A blue (left axis), B red (right).
     const data = [c.omega, c.A, c.Afit, c.B, c.Bfit];
-    this.chart = new uPlot({
-      title: `${c.pair}, ${d.source === 'built-in' ? `built-in barge database, T = ${draft} m` : d.name}`, width: this.chartWidth(), height: 240,
+    this.drawChart({
+      title: `${c.pair}, ${d.source === 'built-in' ? `built-in barge database, T = ${draft} m` : d.name}`, width: this.chartWidth(), height: this.chartHeight(2),
       scales: { x: { time: false }, A: {}, B: {} },
       axes: [
-        { label: 'omega (rad/s)', size: 30, labelSize: 14 },
-        { scale: 'A', label: `A (${units[0]})`, size: 70, labelSize: 14 },
-        { scale: 'B', label: `B (${units[1]})`, side: 1, size: 70, labelSize: 14, grid: { show: false } },
+        xAxis('omega (rad/s)'),
+        { ...yAxis('hydro-A', `A (${units[0]})`), scale: 'A' },
+        { ...yAxis('hydro-B', `B (${units[1]})`, 1), scale: 'B', grid: { show: false } },
       ],
       legend: { show: true, live: false }, cursor: { show: false },
       series: [
         { label: 'omega (rad/s)' },
-        { label: 'A database', scale: 'A', stroke: '#4363d8', width: 0, paths: () => null, points: { show: true, size: 6, stroke: '#4363d8', fill: '#4363d8' } },
-        { label: 'A fit', scale: 'A', stroke: '#4363d8', width: 2, points: { show: false } },
-        { label: 'B database', scale: 'B', stroke: '#e6194b', width: 0, paths: () => null, points: { show: true, size: 6, stroke: '#e6194b', fill: '#e6194b' } },
-        { label: 'B fit', scale: 'B', stroke: '#e6194b', width: 2, points: { show: false } },
+        pointSeries('A database', '#4363d8', { scale: 'A' }),
+        lineSeries('A fit', '#4363d8', { scale: 'A' }),
+        pointSeries('B database', '#e6194b', { scale: 'B' }),
+        lineSeries('B fit', '#e6194b', { scale: 'B' }),
       ],
-    }, data as unknown as uPlot.AlignedData, this.chartBox);
+    }, data as unknown as uPlot.AlignedData, `seakeep-hydro-${c.pair}`);
   }
 
   // ---------------------------------------------------------------------------------------------
@@ -496,7 +503,27 @@ export class AnalysisView {
   }
 
   private chartWidth(): number {
-    return Math.max(300, (this.box.clientWidth || 560) - 16);
+    return Math.max(240, (this.box.clientWidth || 560) - 18);
+  }
+
+  /**
+   * The plot's height: what the overlay's maximum height leaves under the header and progress bar
+   * for the plot, after its title and a legend of `legendLines` lines (the axes are inside the
+   * plot's canvas), between 110 and 240 px, so the whole chart is in view without scrolling.
+   */
+  private chartHeight(legendLines = 1): number {
+    this.box.hidden = false;
+    const max = parseFloat(getComputedStyle(this.box).maxHeight);
+    const top = this.chartHolder.offsetTop;
+    const room = (Number.isFinite(max) ? max : 400) - top - 16 - 14 * legendLines - 12;
+    return Math.round(Math.min(240, Math.max(110, room)));
+  }
+
+  /** Draws a new chart in the overlay. */
+  private drawChart(opts: uPlot.Options, data: uPlot.AlignedData, name: string): void {
+    this.chart = new uPlot(opts, data, this.chartBox);
+    markPointLegend(this.chart);
+    addSaveButtons(this.chart, name);
   }
 
   private renderDecay(d: DecayAnalysisData): void {
@@ -514,8 +541,8 @@ export class AnalysisView {
     const mean = new Float64Array(n).fill(d.mean);
     const series: uPlot.Series[] = [
       { label: 't (s)' },
-      { label: `${d.dof} (${d.unit})`, stroke: '#4363d8', width: 1.5, points: { show: false } },
-      { label: 'equilibrium', stroke: '#888', width: 1, dash: [4, 4], points: { show: false } },
+      lineSeries(`${d.dof} (${d.unit}), simulated`, '#4363d8', { width: 1.5 }),
+      lineSeries('equilibrium', '#888', { width: 1, dash: [4, 4] }),
     ];
     const data: Float64Array[] = [d.t, d.y, mean];
     if (th && n > 0) {
@@ -528,16 +555,16 @@ export class AnalysisView {
         const e = a0 * Math.exp(-th.zeta * th.omegaN * (d.t[i] - t0));
         up[i] = d.mean + e; lo[i] = d.mean - e;
       }
-      series.push({ label: 'theory envelope (upper)', stroke: '#e6194b', width: 1, dash: [6, 4], points: { show: false } },
-        { label: 'theory envelope (lower)', stroke: '#e6194b', width: 1, dash: [6, 4], points: { show: false } });
+      series.push(lineSeries('linear theory envelope (upper)', '#e6194b', { width: 1.5, dash: [6, 4] }),
+        lineSeries('linear theory envelope (lower)', '#e6194b', { width: 1.5, dash: [6, 4] }));
       data.push(up, lo);
     }
-    this.chart = new uPlot({
-      title: `Free decay of ${d.dof}`, width: this.chartWidth(), height: 200,
+    this.drawChart({
+      title: `Free decay of ${d.dof}`, width: this.chartWidth(), height: this.chartHeight(2),
       scales: { x: { time: false }, y: yScale(d.unit) },
       axes: [xAxis('t (s)'), yAxis('analysis', `${d.dof} (${d.unit})`)],
       legend: { show: true, live: false }, cursor: { show: false }, series,
-    }, data as unknown as uPlot.AlignedData, this.chartBox);
+    }, data as unknown as uPlot.AlignedData, `seakeep-decay-${d.dof}`);
   }
 
   private renderRao(full?: RaoAnalysisData): void {
@@ -559,14 +586,14 @@ export class AnalysisView {
     const xs = pts.map((p) => p.omega);
     const data = [xs, pts.map((p) => p.tdAmplitude[j]), pts.map((p) => p.fdAmplitude[j])] as uPlot.AlignedData;
     if (this.chart && this.chart.series.length === 3 && this.box.dataset.chartKind === `rao-${dof}`) {
-      this.chart.setData(data);
+      this.chart.setData([data[0], data[2], data[1]] as uPlot.AlignedData);
       return;
     }
     this.destroyChart();
     this.box.dataset.chartKind = `rao-${dof}`;
     const lo = OMEGA_MIN, hi = OMEGA_MAX;
-    this.chart = new uPlot({
-      title: `RAO ${dof}, heading ${this.raoHeading} deg`, width: this.chartWidth(), height: 200,
+    this.drawChart({
+      title: `RAO ${dof}, heading ${this.raoHeading} deg`, width: this.chartWidth(), height: this.chartHeight(),
       scales: {
         x: { time: false, range: (_u, min, max) => (min === max ? [Math.max(lo, min - 0.1), Math.min(hi, max + 0.1)] : [min - 0.03 * (max - min), max + 0.03 * (max - min)]) },
         y: { range: (_u, _min, max) => [0, niceCeil(max > 0 ? max * 1.1 : 1)] },
@@ -575,10 +602,10 @@ export class AnalysisView {
       legend: { show: true, live: false }, cursor: { show: false },
       series: [
         { label: 'omega (rad/s)' },
-        { label: 'time domain (simulation)', stroke: '#e6194b', width: 0, paths: () => null, points: { show: true, size: 9, stroke: '#e6194b', fill: '#e6194b' } },
-        { label: 'frequency domain (linear)', stroke: '#4363d8', width: 2, points: { show: false } },
+        lineSeries('frequency domain (linear model)', '#4363d8'),
+        pointSeries('time domain (simulation)', '#e6194b', { size: 11 }),
       ],
-    }, data, this.chartBox);
+    }, [data[0], data[2], data[1]] as uPlot.AlignedData, `seakeep-rao-${dof}`);
   }
 
   private downloadCsv(): void {
@@ -596,6 +623,9 @@ export class AnalysisView {
     for (const p of pts) text += `${p.csvRow.map(String).join(',')}\n`;
     download(RAO_CSV_FILE, text, 'text/csv');
   }
+
+  /** The chart on show (tests). */
+  get chartInstance(): uPlot | null { return this.chart; }
 
   /** For tests and debugging. */
   debugState(): AnalysisDebugState {

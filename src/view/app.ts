@@ -1,8 +1,9 @@
 /**
- * The page: ties the worker link and playback clock, the record of rows, the scene, the plots,
- * the HUD, the probe and the panel together. The main thread never integrates: it draws rows
- * computed by the worker (interpolating linearly between grid rows for display) and solves the
- * mooring lines' shapes at the drawn pose.
+ * The page: a thin App that ties the modules together: the worker link and playback clock, the
+ * record of rows, the scene, the plots, the HUD and log, the probe, the panel, the analyses, the
+ * exports and the layout. The main thread never integrates: it draws rows computed by the worker
+ * (interpolating linearly between grid rows for display) and solves the mooring lines' shapes at
+ * the drawn pose.
  */
 import type { ModelWarning, SimulationEvent } from '../physics/body/forceModel.ts';
 import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
@@ -10,39 +11,28 @@ import { ALL_PARAMS, findParam, validateWithoutModels } from '../physics/scenari
 import { scenarioToJson, setPath } from '../physics/scenario/validate.ts';
 import { assertNever, type FromWorker, type HydroFitCurve, type HydroSummary, type HydroUploadFile, type LiveEvent, type RunInfo, type ToWorker } from '../worker/protocol.ts';
 import { AnalysisView } from './analysis.ts';
-import { exportCliCsv, exportRecordedCsv, SCENARIO_FILE } from './exports.ts';
-import { el, Hud } from './hud.ts';
-import { installLayout } from './layout.ts';
+import { exportCliCsv, exportRecordedCsv, replayScenarioOf, SCENARIO_FILE } from './exports.ts';
+import { FrameLoop } from './frameLoop.ts';
+import { el, Hud, RunLog } from './hud.ts';
+import { hydroSummaryText, pickHydroFiles } from './hydroUpload.ts';
+import { Layout } from './layout.ts';
 import { DEFAULT_RECORD_CAP, Panel } from './panel.ts';
 import { PlaybackClock, SimLink } from './playback.ts';
 import { Plots } from './plots.ts';
 import { Probe } from './probe.ts';
-import { QUALITY_LEVELS, QualityController, type QualityMode } from './quality.ts';
+import { QualityController, autoFloorLevel, startLevel, QUALITY_LEVELS, type QualityMode } from './quality.ts';
 import { SeakeepScene } from './scene.ts';
-import { download, hashOf, loadStored, pickFiles, pickScenarioFile, scenarioFromHash, store as storeScenario } from './share.ts';
+import { download, hashOf, pickScenarioFile, store as storeScenario } from './share.ts';
+import { Intro, startScenario } from './startup.ts';
+import { RowStore, withCapacity } from './store.ts';
+import { capitalise, deepClone, getPath, issueText } from './util.ts';
 import { RECORD_MAX_BYTES, safeText, sizeText } from '../physics/scenario/limits.ts';
-import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
-import { checkHydroFileSize, HydroReadError } from '../physics/hydro/readers/errors.ts';
-import { RowStore } from './store.ts';
 
 export { cliCommand, CSV_FILE, SCENARIO_FILE } from './exports.ts';
 
 const DEG = Math.PI / 180;
-/** How long a page that is not playing keeps drawing after the last thing that could change it (ms). */
-const IDLE_AFTER_MS = 1000;
 
 type RunState = 'loading' | 'paused' | 'playing' | 'failed' | 'crashed' | 'invalid';
-
-function deepClone<T>(v: T): T { return JSON.parse(JSON.stringify(v)) as T; }
-
-function getPath(obj: Record<string, unknown>, path: string): unknown {
-  let node: unknown = obj;
-  for (const k of path.split('.')) {
-    if (typeof node !== 'object' || node === null) return undefined;
-    node = (node as Record<string, unknown>)[k];
-  }
-  return node;
-}
 
 export class App {
   private readonly link: SimLink;
@@ -68,21 +58,15 @@ export class App {
   /** The live changes of this run, as applied (time on the output grid): the scenario's events for a replay. */
   private liveEvents: LiveEvent[] = [];
   private warnings: ModelWarning[] = [];
+  /** The run's warnings and events in time order, as the log shows them. */
+  private runLog = new RunLog();
   private frameCount = 0;
   private firstFrameMs: number | null = null;
   private readonly perf: boolean;
-  /** Minimum milliseconds between drawn frames (?fps=N; 0 = every animation frame). */
-  private readonly minFrameMs: number;
-  private lastDraw = -Infinity;
-  /**
-   * Frames are drawn while playing, and otherwise only until this time (performance.now() ms):
-   * a paused page redrew the same picture at full rate (1.7 CPU cores under SwiftShader, 0.5 at
-   * 8 fps) though nothing in it moves. User input, a resize, a worker message or a camera change
-   * wakes it for IDLE_AFTER_MS (covers OrbitControls' own follow-up and the plots' settling).
-   */
-  private awakeUntil = Infinity;
-  /** A frame callback (or the timer before one) is scheduled. */
-  private framePending = false;
+  private readonly frames: FrameLoop;
+  private readonly quality: QualityController;
+  private readonly layout: Layout;
+  private readonly intro: Intro;
   private readonly scene: SeakeepScene;
   private readonly plots: Plots;
   private readonly panel: Panel;
@@ -91,7 +75,7 @@ export class App {
   private hydroFiles: readonly HydroUploadFile[] | null = null;
   private hydroPending: { id: number; files: readonly HydroUploadFile[] } | null = null;
   private hydroId = 0;
-  private readonly hud = new Hud();
+  private readonly hud: Hud;
   private readonly probe: Probe;
   private sampleRow = new Float64Array(0);
   private readonly eta = new Float64Array(6);
@@ -101,12 +85,6 @@ export class App {
   private hudClock = 0;
   private readonly drawnLog: { t: number; roll_deg: number; at: number }[] = [];
   private plotClock = 0;
-  private readonly quality: QualityController;
-  /** Start of the last drawn frame, until the next frame callback measures it. */
-  private drawnAt: number | null = null;
-  private fps = NaN;
-  private fpsFrames = 0;
-  private fpsClock = 0;
   private recordCap = DEFAULT_RECORD_CAP;
 
   constructor() {
@@ -114,11 +92,17 @@ export class App {
     this.perf = params.get('perf') === '1';
     this.wantPlay = params.get('autoplay') !== '0';
     const fps = Number(params.get('fps'));
-    this.minFrameMs = fps > 0 ? 1000 / fps : 0;
     this.scene = new SeakeepScene(el('viewport'));
-    // Without a GPU start at 'low' (a slow first few seconds otherwise); the controller adapts from there.
-    this.quality = new QualityController(undefined, this.scene.software ? 1 : QUALITY_LEVELS.length - 1);
+    // Without a GPU start at 'low' (a slow first few seconds otherwise); the controller adapts from
+    // there, never below half the CSS resolution in 'auto'.
+    this.quality = new QualityController(undefined, startLevel(this.scene.software), autoFloorLevel(this.scene.deviceRatio));
     this.applyQuality();
+    this.frames = new FrameLoop(fps > 0 ? 1000 / fps : 0, this.quality, {
+      draw: (now) => this.drawFrame(now),
+      playing: () => this.state === 'playing',
+      idle: () => this.hud.idle(),
+      qualityChanged: () => this.applyQuality(),
+    }, this.perf);
     this.plots = new Plots(el('plots'));
     this.link = new SimLink((m) => this.onMessage(m), (m) => this.crash(m), this.perf);
     this.probe = new Probe(this.scene, () => ({ rows: this.rows, info: this.info, cols: this.cols, parted: this.parted, displayT: this.displayT }));
@@ -129,65 +113,55 @@ export class App {
       preset: (name) => this.applyPreset(name), defaults: () => this.adopt({}, 'defaults'),
       exportCsv: () => exportCliCsv(this.replayScenario(), this.rows, this.displayT, this.hud, this.hydroFiles),
       exportRecorded: () => { if (this.rows && this.info) exportRecordedCsv({ rows: this.rows, info: this.info, scenario: this.replayScenario(), warnings: this.warnings, events: this.events, failure: this.failure }, this.hud, this.hydroFiles); },
-      downloadScenario: () => download(SCENARIO_FILE, JSON.stringify(this.shareScenario(), null, 2) + '\n', 'application/json'),
+      downloadScenario: () => { download(SCENARIO_FILE, JSON.stringify(this.shareScenario(), null, 2) + '\n', 'application/json'); this.hud.success(); },
       uploadScenario: () => { void this.upload(); },
       uploadHydro: () => { void this.uploadHydro(); },
       copyLink: () => { void this.copyLink(); },
       setQuality: (m) => this.setQuality(m),
+      setSeaGrid: (on) => { this.scene.seaGrid = on; this.wake(); },
       setRecordCap: (n) => this.setRecordCap(n),
     });
-    this.panelScenario = this.initialScenario();
+    const refit = () => { this.wake(); this.scene.resize(); this.plots.resize(); };
+    window.addEventListener('resize', refit);
+    this.layout = new Layout(this.panel.gui.domElement, refit);
+    this.hud = new Hud(this.layout.mode === 'wide');
+    this.intro = new Intro({ calm: () => this.adopt({}, 'defaults'), decay: () => this.applyPreset('free-roll') });
+    const start = startScenario(this.hud);
+    this.panelScenario = start.scenario;
     this.runningScenario = deepClone(this.panelScenario);
+    if (start.firstView) this.intro.show();
     // Analyses run on the panel's scenario (every edit included), in a worker of their own.
     this.analysis = new AnalysisView(this.panel.gui, () => deepClone(this.panelScenario));
     this.panel.setValues((p) => getPath(this.panelScenario, p));
+    this.panel.setPresetLabel(start.label);
     el('banner-restart').addEventListener('click', () => this.restart());
     el('banner-close').addEventListener('click', () => this.hud.hideBanner());
     const wake = () => { this.wake(); };
-    for (const type of ['pointerdown', 'pointermove', 'pointerup', 'wheel', 'keydown', 'keyup', 'input', 'change', 'click', 'touchstart', 'touchmove', 'focusin']) {
+    for (const type of ['pointerdown', 'pointermove', 'pointerup', 'wheel', 'keydown', 'keyup', 'input', 'change', 'click', 'touchstart', 'touchmove', 'focusin', 'toggle']) {
       window.addEventListener(type, wake, { capture: true, passive: true });
     }
     this.scene.controls.addEventListener('change', wake);
-    const refit = () => { this.wake(); this.scene.resize(); this.plots.resize(); };
-    window.addEventListener('resize', refit);
-    installLayout(this.panel.gui.domElement, refit);
     window.addEventListener('keydown', (e) => {
       if (e.key === ' ' && (e.target as HTMLElement).tagName !== 'INPUT') { e.preventDefault(); if (this.state === 'playing') this.pause(); else this.play(); }
     });
     this.exposeDebug();
     this.link.start();
     this.load(this.panelScenario);
-    this.requestFrame();
+    this.frames.request();
   }
 
   // ---------------------------------------------------------------------------------------------
   // Scenario sources
 
-  private initialScenario(): Record<string, unknown> {
-    const sources: [string, () => ReturnType<typeof loadStored>][] = [
-      ['the link', () => scenarioFromHash(location.hash)],
-      ['the saved scenario', () => loadStored()],
-    ];
-    for (const [what, get] of sources) {
-      const read = get();
-      if (read === null) continue;
-      if (!read.ok) { this.hud.banner(`Could not read ${what}: ${issueText(read.issues)}. Using the defaults.`, false); continue; }
-      const v = validateWithoutModels(read.value);
-      if (v.ok) return scenarioToJson(v.scenario);
-      this.hud.banner(`The scenario in ${what} is invalid and was not loaded: ${issueText(v.issues)}`, false);
-    }
-    const v = validateWithoutModels({});
-    if (!v.ok) throw new Error('default scenario invalid');
-    return scenarioToJson(v.scenario);
-  }
-
   /** Takes a new complete scenario into the panel and runs it from the start. */
   private adopt(raw: unknown, label: string): boolean {
     const v = validateWithoutModels(raw);
     if (!v.ok) {
-      this.hud.banner(`Scenario refused: ${issueText(v.issues)}`, false);
+      this.hud.banner(`Scenario refused: ${issueText(v.issues)}`, 'refusal');
       return false;
     }
+    this.hud.success();
+    this.intro.hide();
     this.panelScenario = scenarioToJson(v.scenario);
     this.panel.setValues((p) => getPath(this.panelScenario, p));
     this.panel.setPresetLabel(PRESETS.some((p) => p.name === label) ? label : '(custom)');
@@ -204,31 +178,14 @@ export class App {
   private async upload(): Promise<void> {
     const f = await pickScenarioFile();
     if (!f) return;
-    if (!f.result.ok) { this.hud.banner(`${safeText(f.name)} was not loaded: ${issueText(f.result.issues)}`, false); return; }
+    if (!f.result.ok) { this.hud.banner(`${safeText(f.name)} was not loaded: ${issueText(f.result.issues)}`, 'refusal'); return; }
     this.adopt(f.result.value, 'upload');
   }
 
-  /**
-   * Upload hydrodynamic database: one Capytaine .nc, or WAMIT .1 (+ .3, .hst) picked together.
-   * Sizes are checked before reading; the worker reads, converts and fits them, and the run is
-   * reloaded with the database only once it is accepted (a refusal leaves the run as it is).
-   */
+  /** Upload hydrodynamic database (hydroUpload.ts): the worker reads the files; the run reloads once they are accepted. */
   private async uploadHydro(): Promise<void> {
-    const picked = await pickFiles('.nc,.h5,.hdf5,.1,.3,.hst,application/x-netcdf');
-    if (picked.length === 0) return;
-    try {
-      for (const f of picked) checkHydroFileSize(f.name, f.size);
-    } catch (e) {
-      if (e instanceof HydroReadError) { this.hud.banner(`Hydrodynamic database refused: ${e.message}`, false); return; }
-      throw e;
-    }
-    let files: HydroUploadFile[];
-    try {
-      files = await Promise.all(picked.map(async (f) => ({ name: f.name, bytes: await f.arrayBuffer() })));
-    } catch (e) {
-      this.hud.banner(`Could not read ${picked.map((f) => f.name).join(', ')}: ${(e as Error).message}`, false);
-      return;
-    }
+    const files = await pickHydroFiles(this.hud);
+    if (!files) return;
     this.hydroPending = { id: ++this.hydroId, files };
     this.hud.toast(`Reading ${files.map((f) => f.name).join(', ')}...`);
     this.post({ type: 'hydro', id: this.hydroId, files });
@@ -239,12 +196,8 @@ export class App {
     this.hydroPending = null;
     this.hydroFiles = files;
     this.analysis.setHydro(files, curves);
-    const s = summary;
-    const fit = s.fit ? `; radiation fit ${s.fit.pairs.length} pairs, ${s.fit.stateCount} states, orders ${s.fit.pairs.map((p) => `${p.pair} ${p.order} (R2 A ${p.r2A}, B ${p.r2B})`).join(', ')}` : '';
-    this.panel.showHydroSummary(`${s.name}: ${s.dofs.length} DOFs; omega ${s.frequencies.min_rad_s}-${s.frequencies.max_rad_s} rad/s (${s.frequencies.count}); `
-      + `headings ${s.headings.values_deg.join(', ')} deg; A_inf from ${s.addedMassInfiniteSource === 'file' ? 'the file' : 'extrapolation'}${fit}.`
-      + (s.warnings.length ? ` Warnings: ${s.warnings.map((w) => w.message).join(' ')}` : ''));
-    this.hud.toast(`Hydrodynamic database ${s.name} in use: the run restarts with it.`);
+    this.panel.showHydroSummary(hydroSummaryText(summary));
+    this.hud.success(`Hydrodynamic database ${summary.name} in use: the run restarts with it.`);
     this.reset();
   }
 
@@ -255,15 +208,7 @@ export class App {
 
   /** The scenario the current run started from, with every live change as a timed event: the CLI replays it. */
   private replayScenario(): Record<string, unknown> {
-    const base = deepClone(this.info?.scenario ?? this.runningScenario);
-    if (this.liveEvents.length === 0) return base;
-    const events = Array.isArray(base.events) ? [...(base.events as LiveEvent[])] : [];
-    for (const e of this.liveEvents) {
-      let i = events.length;
-      while (i > 0 && events[i - 1].t_s > e.t_s) i--;
-      events.splice(i, 0, e);
-    }
-    return { ...base, events };
+    return replayScenarioOf(this.info?.scenario ?? this.runningScenario, this.liveEvents);
   }
 
   /** What Download and the share link carry: the run with its live changes once there are any, else the panel's scenario. */
@@ -275,7 +220,7 @@ export class App {
     this.persist();
     try {
       await navigator.clipboard.writeText(location.href);
-      this.hud.toast('Link copied: it encodes the whole scenario.');
+      this.hud.success('Link copied: it encodes the whole scenario.');
     } catch {
       this.hud.toast('The address bar now holds the share link.');
     }
@@ -294,6 +239,8 @@ export class App {
     }
     this.panelScenario = scenarioToJson(v.scenario);
     this.panel.setPresetLabel('(custom)');
+    this.hud.success();
+    this.intro.hide();
     this.persist();
     const spec = findParam(path);
     const now = getPath(this.panelScenario, path);
@@ -346,10 +293,9 @@ export class App {
     this.wake();
   }
 
-  /** Draws frames for the next IDLE_AFTER_MS even while not playing (see awakeUntil). */
+  /** Draws frames for a while even when not playing: something may have changed the picture (FrameLoop). */
   private wake(): void {
-    this.awakeUntil = performance.now() + IDLE_AFTER_MS;
-    this.requestFrame();
+    this.frames.wake();
   }
 
   private onMessage(msg: FromWorker): void {
@@ -365,7 +311,7 @@ export class App {
       case 'invalid':
         if (msg.epoch !== this.epoch) return;
         this.setState('invalid');
-        this.hud.banner(`The scenario cannot run: ${issueText(msg.issues)}`, false, true);
+        this.hud.banner(`The scenario cannot run: ${issueText(msg.issues)}`, 'run');
         for (const i of msg.issues) this.panel.showError(i.path, i.message);
         return;
       case 'rows':
@@ -383,7 +329,8 @@ export class App {
         if (msg.epoch !== this.epoch) return;
         this.events.push(...msg.events);
         this.warnings.push(...msg.warnings);
-        this.renderLog();
+        this.runLog.add(msg.events, msg.warnings, this.rows?.lastTime() ?? 0);
+        this.hud.log(this.runLog);
         return;
       case 'failed':
         if (msg.epoch !== this.epoch) return;
@@ -391,7 +338,7 @@ export class App {
         this.setState('failed');
         this.failure = msg.message;
         // The core's message already says where it stopped ('integration stopped at t = ...').
-        this.hud.banner(`${/^integration stopped/i.test(msg.message) ? capitalise(msg.message) : `Integration stopped at t = ${msg.t.toFixed(3)} s: ${msg.message}`}. The rows up to it are kept (plots, Export recorded CSV).`, true, true);
+        this.hud.banner(`${/^integration stopped/i.test(msg.message) ? capitalise(msg.message) : `Integration stopped at t = ${msg.t.toFixed(3)} s: ${msg.message}`}. The rows up to it are kept (plots, Export recorded CSV).`, 'run', true);
         return;
       case 'live-applied':
         if (msg.epoch !== this.epoch) return;
@@ -442,7 +389,7 @@ export class App {
       case 'hydro-error':
         if (!this.hydroPending || msg.id !== this.hydroPending.id) return;
         this.hydroPending = null;
-        this.hud.banner(`Hydrodynamic database refused: ${msg.message}`, false);
+        this.hud.banner(`Hydrodynamic database refused: ${msg.message}`, 'refusal');
         return;
       case 'csv': case 'run-warnings': return; // answered by export workers only
       case 'analysis-progress': case 'analysis-result': case 'analysis-error':
@@ -477,10 +424,12 @@ export class App {
     this.events = [];
     this.liveEvents = [];
     this.warnings = [...info.warnings];
+    this.runLog = new RunLog(info.warnings);
+    this.hud.clearLog();
     this.probe.clear();
     const depth = Number(getPath(info.scenario, 'environment.water_depth_m') ?? 40);
     this.scene.setRun(info.particulars, depth, info.sea, info.mooring);
-    this.plots.setup(info.channels, info.mooring?.lines ?? [], info.mooring?.warningFraction ?? 0.6);
+    this.plots.setup(info);
     this.displayT = info.t0;
     // Pending = panel values that differ from what now runs.
     this.pending.clear();
@@ -492,7 +441,7 @@ export class App {
     this.panel.clearErrors();
     this.hydroLabel = this.hydroLabelOf(info);
     this.hud.particulars(info.particulars, info.sea, nLines, this.hydroLabel);
-    this.renderLog();
+    this.hud.log(this.runLog);
   }
 
   private play(): void {
@@ -536,7 +485,7 @@ export class App {
     this.setState('crashed');
     this.failure = message;
     this.link.terminate();
-    this.hud.banner(`${message}. The recorded rows are kept. Restart starts a fresh worker.`, true, true);
+    this.hud.banner(`${message}. The recorded rows are kept. Restart starts a fresh worker.`, 'run', true);
   }
 
   private setSpeed(s: number): void {
@@ -558,43 +507,6 @@ export class App {
 
   // ---------------------------------------------------------------------------------------------
   // Frame
-
-  private readonly frame = (): void => {
-    this.framePending = false;
-    const start = performance.now();
-    // A drawn frame's time runs from its start to the next frame callback (render and compositing included).
-    if (this.drawnAt !== null) {
-      const level = this.quality.frame(start - this.drawnAt);
-      if (level !== null) this.applyQuality();
-      this.drawnAt = null;
-    }
-    // Idle: no callbacks at all until wake() (an empty animation frame still costs the page a frame).
-    if (this.state !== 'playing' && start > this.awakeUntil) {
-      this.hud.idle();
-      this.fps = NaN; this.fpsFrames = 0; this.fpsClock = start;
-      return;
-    }
-    const wait = this.lastDraw + this.minFrameMs - 2 - start;
-    if (wait > 0) {
-      // Under a frame cap (?fps=N), sleep to just before the next frame is due rather than take every vsync.
-      if (wait > 20) { this.framePending = true; setTimeout(this.frameAfterSleep, wait - 12); } else this.requestFrame();
-      return;
-    }
-    this.lastDraw = start;
-    this.drawnAt = start;
-    this.countFps(start);
-    this.drawFrame(start);
-    if (this.perf) performance.measure('sk-frame', { start, end: performance.now() });
-    this.requestFrame();
-  };
-
-  private readonly frameAfterSleep = (): void => { requestAnimationFrame(this.frame); };
-
-  private requestFrame(): void {
-    if (this.framePending) return;
-    this.framePending = true;
-    requestAnimationFrame(this.frame);
-  }
 
   private drawFrame(now: number): void {
     const rows = this.rows;
@@ -640,18 +552,10 @@ export class App {
     if (now - this.hudClock > 100 || this.state !== 'playing') {
       this.hudClock = now;
       this.hud.status(t, this.state, this.lagging, this.clock.speed, this.scene.viewBearing(), this.eta[5]);
-      this.hud.fps(this.fps, this.quality.currentMode, this.quality.levelInfo.name);
+      this.hud.fps(this.frames.fps, this.quality.currentMode, this.quality.levelInfo.name);
       this.hud.rowsNotice(rows.dropped, rows.capacity, rows.firstTime());
       this.probe.render(t);
-    }
-  }
-
-  private countFps(now: number): void {
-    this.fpsFrames++;
-    if (now - this.fpsClock >= 1000) {
-      this.fps = (1000 * this.fpsFrames) / (now - this.fpsClock);
-      this.fpsFrames = 0;
-      this.fpsClock = now;
+      this.hud.fitLog(this.scene.hullScreenRect());
     }
   }
 
@@ -676,18 +580,7 @@ export class App {
   /** A new cap takes effect at once: the newest rows are kept. */
   private setRecordCap(rows: number): void {
     this.recordCap = rows;
-    const old = this.rows;
-    if (!old || !this.info) return;
-    const next = new RowStore(this.info.channels, this.recordRows(this.info.channels.length));
-    const buf = new Float64Array(old.columns);
-    const from = Math.max(0, old.length - next.capacity);
-    for (let i = from; i < old.length; i++) next.append(old.row(i, buf), 1);
-    next.dropped = old.dropped + from;
-    this.rows = next;
-  }
-
-  private renderLog(): void {
-    this.hud.log(this.warnings, this.events);
+    if (this.rows && this.info) this.rows = withCapacity(this.rows, this.recordRows(this.info.channels.length));
   }
 
   // ---------------------------------------------------------------------------------------------
@@ -700,10 +593,12 @@ export class App {
         rows: this.rows?.length ?? 0, lastRowTime: this.rows?.lastTime() ?? NaN, failure: this.failure,
         pending: [...this.pending], liveEvents: deepClone(this.liveEvents), channels: this.info?.channels ?? [], sea: this.info?.sea?.kind ?? null,
         lines: this.info?.mooring?.lines.length ?? 0,
-        fps: this.fps, quality: { mode: this.quality.currentMode, level: this.quality.levelInfo.name, ...this.scene.qualityState() },
+        fps: this.frames.fps, quality: { mode: this.quality.currentMode, level: this.quality.levelInfo.name, ...this.scene.qualityState() },
         dropped: this.rows?.dropped ?? 0, capacity: this.rows?.capacity ?? 0,
       }),
-      log: () => [...document.querySelectorAll('#log li')].map((li) => li.textContent),
+      log: () => this.hud.logTexts(),
+      hull: () => this.scene.hullScreenRect(),
+      layout: () => this.layout.mode,
       qualityLevels: () => QUALITY_LEVELS.map((l) => l.name),
       plotted: (channel: string) => this.plots.plotted(channel),
       drawn: () => this.drawnLog.slice(),
@@ -712,16 +607,8 @@ export class App {
       scenario: () => deepClone(this.panelScenario),
       running: () => deepClone(this.runningScenario),
       analysis: () => this.analysis.debugState(),
+      chart: (id: string) => this.plots.chart(id),
+      analysisChart: () => this.analysis.chartInstance,
     };
   }
-}
-
-/** Issues as one line, each with its field: 'mooring.lines[2].length_m: must be ...'. */
-/** Issues as one line; a message that already names its field is not prefixed with it again. */
-function issueText(issues: readonly ValidationIssue[]): string {
-  return issues.map((i) => (i.path && i.path !== '(scenario)' && !i.message.startsWith(i.path) ? `${i.path}: ${i.message}` : i.message)).join('; ');
-}
-
-function capitalise(s: string): string {
-  return s.charAt(0).toUpperCase() + s.slice(1);
 }

@@ -61,16 +61,44 @@ export const drawnTicks = new Map<string, string[]>();
 const FONT = '11px system-ui, sans-serif';
 const LABEL_FONT = '600 11px system-ui, sans-serif';
 
+/**
+ * A series drawn as points (data: the database's values, the simulation's RAO), hollow so that a
+ * fitted line through them stays visible; drawLine(...) is the fit or theory, a line.
+ */
+export function pointSeries(label: string, color: string, opts: { scale?: string; size?: number } = {}): uPlot.Series {
+  const size = opts.size ?? 7;
+  return { label, scale: opts.scale, stroke: color, width: 0, paths: () => null, points: { show: true, size, width: size > 8 ? 2.5 : 1.5, stroke: color, fill: '#fff' } };
+}
+
+/** A series drawn as a line (a fit, a theory, a record). */
+export function lineSeries(label: string, color: string, opts: { scale?: string; width?: number; dash?: number[] } = {}): uPlot.Series {
+  return { label, scale: opts.scale, stroke: color, width: opts.width ?? 2, dash: opts.dash, points: { show: false } };
+}
+
+/** Legend markers that say which series are points (a dot) and which lines (a bar): style.css .sk-point-series. */
+export function markPointLegend(u: uPlot): void {
+  const rows = u.root.querySelectorAll('.u-legend .u-series');
+  // The legend may leave out the x series (uPlot does with live: false).
+  const offset = rows.length === u.series.length ? 0 : 1;
+  u.series.forEach((s, i) => {
+    if (i > 0 && s.width === 0 && s.points?.show) rows[i - offset]?.classList.add('sk-point-series');
+  });
+}
+
 /** The x axis: time or frequency, with its unit in the label. */
 export function xAxis(label: string): uPlot.Axis {
   // size = tick (4) + gap (5) + an 11 px line of values, so the axis label below never overlaps them.
   return { label, font: FONT, labelFont: LABEL_FONT, size: 24, gap: 5, ticks: { size: 4 }, labelSize: 16, labelGap: 0, space: 48, values: (_u, splits) => tickLabels(splits) };
 }
 
-/** A y axis with its unit in the label and at least three labelled ticks in a ~90 px plot. */
-export function yAxis(id: string, label: string): uPlot.Axis {
+/**
+ * A y axis with its unit in the label and at least three labelled ticks in a ~90 px plot; its
+ * width follows its longest tick label, and the label sits outside that width with a gap, so it
+ * never runs into the ticks ("A (kg)" beside "2,500,000"). `side` 1 puts it at the right.
+ */
+export function yAxis(id: string, label: string, side: 1 | 3 = 3): uPlot.Axis {
   return {
-    label, font: FONT, labelFont: LABEL_FONT, labelSize: 16, labelGap: 0, space: 18, gap: 4, ticks: { size: 4 },
+    side, label, font: FONT, labelFont: LABEL_FONT, labelSize: 18, labelGap: 2, space: 18, gap: 4, ticks: { size: 4 },
     size: (_u, values) => yAxisSize(values),
     values: (_u, splits) => {
       const v = tickLabels(splits);

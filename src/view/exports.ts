@@ -4,7 +4,7 @@
  */
 import { csvPreamble, csvRow, csvTrailer } from '../physics/output/csv.ts';
 import type { ModelWarning, SimulationEvent } from '../physics/body/forceModel.ts';
-import type { FromWorker, HydroUploadFile, RunInfo, ToWorker } from '../worker/protocol.ts';
+import type { FromWorker, HydroUploadFile, LiveEvent, RunInfo, ToWorker } from '../worker/protocol.ts';
 import type { Hud } from './hud.ts';
 import { download } from './share.ts';
 import type { RowStore } from './store.ts';
@@ -24,6 +24,19 @@ export function cliCommand(duration: number, hydroNames: readonly string[] = [])
   return `simulate ${SCENARIO_FILE} --duration ${duration}${hydro}`;
 }
 
+/** The scenario a run started from, with its live changes merged into its events in time order: what the CLI replays. */
+export function replayScenarioOf(base: Record<string, unknown>, liveEvents: readonly LiveEvent[]): Record<string, unknown> {
+  const copy = JSON.parse(JSON.stringify(base)) as Record<string, unknown>;
+  if (liveEvents.length === 0) return copy;
+  const events = Array.isArray(copy.events) ? [...(copy.events as LiveEvent[])] : [];
+  for (const e of liveEvents) {
+    let i = events.length;
+    while (i > 0 && events[i - 1].t_s > e.t_s) i--;
+    events.splice(i, 0, e);
+  }
+  return { ...copy, events };
+}
+
 let exportId = 0;
 
 /** Re-runs `scenario` in a separate worker exactly as the CLI does, to the played time (or its duration). */
@@ -41,16 +54,16 @@ export function exportCliCsv(scenario: Record<string, unknown>, rows: RowStore |
   hud.toast(`Exporting: running the scenario to ${duration} s as "${command}"...`);
   w.onmessage = (e: MessageEvent<FromWorker>) => {
     const msg = e.data;
-    if (msg.type === 'error') { w.terminate(); hud.banner(`Export failed: ${msg.message}`, false); return; }
+    if (msg.type === 'error') { w.terminate(); hud.banner(`Export failed: ${msg.message}`, 'refusal'); return; }
     if (msg.type !== 'csv' || msg.id !== id) return;
     w.terminate();
-    if (!msg.text) { hud.banner(`Export failed: ${msg.failure}`, false); return; }
+    if (!msg.text) { hud.banner(`Export failed: ${msg.failure}`, 'refusal'); return; }
     download(CSV_FILE, msg.text, 'text/csv');
-    if (msg.failure) { hud.banner(`Exported ${CSV_FILE}, but the run did not finish: ${msg.failure}`, false); return; }
-    hud.toast(`Exported ${CSV_FILE}: identical to "npm run ${command}" with ${SCENARIO_FILE} from Download scenario JSON${hydro ? ' and the uploaded database\'s files beside it' : ''}.`);
+    if (msg.failure) { hud.banner(`Exported ${CSV_FILE}, but the run did not finish: ${msg.failure}`, 'refusal'); return; }
+    hud.success(`Exported ${CSV_FILE}: identical to "npm run ${command}" with ${SCENARIO_FILE} from Download scenario JSON${hydro ? ' and the uploaded database\'s files beside it' : ''}.`);
   };
-  w.onerror = (e) => { e.preventDefault(); w.terminate(); hud.banner(`Export failed: ${e.message || 'the export worker stopped (out of memory?)'}`, false); };
-  w.onmessageerror = () => { w.terminate(); hud.banner('Export failed: the CSV could not be passed back to the page', false); };
+  w.onerror = (e) => { e.preventDefault(); w.terminate(); hud.banner(`Export failed: ${e.message || 'the export worker stopped (out of memory?)'}`, 'refusal'); };
+  w.onmessageerror = () => { w.terminate(); hud.banner('Export failed: the CSV could not be passed back to the page', 'refusal'); };
   if (hydro) w.postMessage({ type: 'hydro', id, files: hydro } satisfies ToWorker);
   const msg: ToWorker = { type: 'export', id, scenario, duration, command };
   w.postMessage(msg);
@@ -115,7 +128,8 @@ export function exportRecordedCsv(r: Recording, hud: Hud, hydro: readonly HydroU
   const done = (warnings: readonly ModelWarning[] | null, failure: string | null) => {
     w.terminate();
     download(RECORDED_CSV_FILE, recordedCsvParts(r, warnings ?? r.info.warnings), 'text/csv'); // parts: no single huge string
-    if (failure) hud.banner(`Exported ${RECORDED_CSV_FILE} with the run's warnings: the scenario could not be built again for its trailer (${failure})`, false);
+    if (failure) hud.banner(`Exported ${RECORDED_CSV_FILE} with the run's warnings: the scenario could not be built again for its trailer (${failure})`, 'refusal');
+    else hud.success(`Exported ${RECORDED_CSV_FILE}: the rows as played, as "npm run ${cliCommand(lastRowTime(r))}" writes them with ${SCENARIO_FILE}.`);
   };
   w.onmessage = (e: MessageEvent<FromWorker>) => {
     const msg = e.data;

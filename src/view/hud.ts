@@ -13,30 +13,73 @@ export function el<T extends HTMLElement = HTMLElement>(id: string): T {
   return e as T;
 }
 
-/** The log's entries: each warning once (timed if it also came as an event), then the other events. */
-export function logEntries(warnings: readonly ModelWarning[], events: readonly SimulationEvent[]): { text: string; warning: boolean }[] {
-  const seen = new Set<string>();
-  const key = (code: string, message: string) => `${code}\u0000${message}`;
-  const timed = new Map(events.map((e) => [key(e.code, e.message), e]));
-  const out: { text: string; warning: boolean }[] = [];
-  for (const w of warnings) {
-    const k = key(w.code, w.message);
-    if (seen.has(k)) continue;
-    seen.add(k);
-    const e = timed.get(k);
-    out.push({ text: e ? `t = ${e.t.toFixed(2)} s warning ${w.code}: ${w.message}` : `warning ${w.code}: ${w.message}`, warning: true });
+/** One line of the log: its simulated time (null: raised when the run was built), text, and whether it is a warning. */
+export interface LogEntry { readonly t: number | null; readonly text: string; readonly warning: boolean }
+
+const logKey = (code: string, message: string) => `${code}\u0000${message}`;
+
+/**
+ * The run's log of warnings and events, in time order: the warnings of the build first (at the
+ * start), then, batch by batch as the worker reports them (batches come in the order of
+ * simulated time), each event and each warning raised while running, by time. A warning raised
+ * as an event too is listed once, with the event's time; a warning without an event takes the time
+ * its batch was reported at (`at`). A repeated warning (same code and wording) is listed once.
+ * Pure: tested in Node (tests/view/hud.test.ts).
+ */
+export class RunLog {
+  private readonly items: LogEntry[] = [];
+  private readonly seen = new Set<string>();
+  private warningCount = 0;
+  private eventCount = 0;
+
+  constructor(startWarnings: readonly ModelWarning[] = []) {
+    for (const w of startWarnings) this.push(null, w.code, w.message, true);
   }
-  for (const e of events) {
-    const k = key(e.code, e.message);
-    if (seen.has(k)) continue;
-    seen.add(k);
-    out.push({ text: `t = ${e.t.toFixed(2)} s ${e.code}: ${e.message}`, warning: false });
+
+  get entries(): readonly LogEntry[] { return this.items; }
+  get warnings(): number { return this.warningCount; }
+  get events(): number { return this.eventCount; }
+
+  add(events: readonly SimulationEvent[], warnings: readonly ModelWarning[], at: number): void {
+    const timedKeys = new Set(events.map((e) => logKey(e.code, e.message)));
+    const warned = new Set(warnings.map((w) => logKey(w.code, w.message)));
+    const batch = [
+      ...events.map((e) => ({ t: e.t, code: e.code, message: e.message, warning: warned.has(logKey(e.code, e.message)) })),
+      ...warnings.filter((w) => !timedKeys.has(logKey(w.code, w.message))).map((w) => ({ t: at, code: w.code, message: w.message, warning: true })),
+    ];
+    batch.sort((a, b) => a.t - b.t); // stable: same-time entries keep the worker's order
+    for (const b of batch) this.push(b.t, b.code, b.message, b.warning);
   }
-  return out;
+
+  private push(t: number | null, code: string, message: string, warning: boolean): void {
+    const k = logKey(code, message);
+    if (this.seen.has(k)) return;
+    this.seen.add(k);
+    if (warning) this.warningCount++; else this.eventCount++;
+    const kind = warning ? `warning ${code}` : code;
+    this.items.push({ t, text: t === null ? `${kind}: ${message}` : `t = ${t.toFixed(2)} s ${kind}: ${message}`, warning });
+  }
 }
+
+/** A banner's kind: a refused input (cleared by the next success) or the run's failure (cleared by the next run). */
+export type BannerKind = 'refusal' | 'run';
+
+/** A screen rectangle (CSS px from the window's top left). */
+export interface ScreenRect { readonly left: number; readonly top: number; readonly right: number; readonly bottom: number }
 
 export class Hud {
   private toastTimer = 0;
+  private bannerKind: BannerKind = 'refusal';
+  /** Entries of the log already in the list. */
+  private logShown = 0;
+
+  constructor(wide: boolean) {
+    // The log starts open on a wide screen, closed (its summary line) on a small one.
+    el<HTMLDetailsElement>('log-box').open = wide;
+    // On a small screen the particulars are one line: a tap shows them all.
+    const p = el('particulars');
+    p.addEventListener('click', () => p.classList.toggle('sk-open'));
+  }
 
   /** Time, state and speed; the compass from the camera bearing and the yaw (rad). */
   status(t: number, state: string, lagging: boolean, speed: number, bearing: number, yaw: number): void {
@@ -84,28 +127,59 @@ export class Hud {
     box.textContent = `Record full: keeping the newest ${capacity.toLocaleString('en-US')} rows (from t = ${firstTime.toFixed(1)} s); ${dropped.toLocaleString('en-US')} older rows dropped. Raise "record cap (rows)" under Playback; Export CSV (as CLI) is not limited.`;
   }
 
-  /**
-   * One entry per warning: a warning raised during the run is also an event (with its time); it
-   * is listed once, as the event, marked as a warning.
-   */
-  log(warnings: readonly ModelWarning[], events: readonly SimulationEvent[]): void {
-    const log = el('log');
-    log.replaceChildren();
-    const items = logEntries(warnings, events);
-    for (const item of items.slice(-8)) {
+  /** The log box: every entry of the run, the newest last; the summary counts them (and names the newest while closed). */
+  log(log: RunLog): void {
+    const box = el<HTMLDetailsElement>('log-box'), list = el('log');
+    const entries = log.entries;
+    box.hidden = entries.length === 0;
+    if (entries.length < this.logShown) { list.replaceChildren(); this.logShown = 0; }
+    if (entries.length === this.logShown) return;
+    const stick = list.scrollTop + list.clientHeight >= list.scrollHeight - 4;
+    for (let i = this.logShown; i < entries.length; i++) {
       const li = document.createElement('li');
-      li.textContent = item.text;
-      if (item.warning) li.className = 'sk-warning';
-      log.appendChild(li);
+      li.textContent = entries[i].text;
+      if (entries[i].warning) li.className = 'sk-warning';
+      list.appendChild(li);
     }
+    this.logShown = entries.length;
+    const n = (k: number, what: string) => `${k} ${what}${k === 1 ? '' : 's'}`;
+    el('log-summary').textContent = `Log: ${n(log.warnings, 'warning')}, ${n(log.events, 'event')}${entries.length ? ` (newest: ${entries[entries.length - 1].text})` : ''}`;
+    if (stick) list.scrollTop = list.scrollHeight;
   }
 
-  /** Whether the banner shows a failure of the current run (which the next scenario clears). */
-  private bannerIsRun = false;
+  /** A new run: the log starts empty (its own build warnings come next). */
+  clearLog(): void {
+    el('log').replaceChildren();
+    this.logShown = 0;
+    el('log-box').hidden = true;
+  }
 
-  /** The one banner; `run` marks a failure of the current run, cleared by clearRunBanner. */
-  banner(text: string, restart: boolean, run = false): void {
-    this.bannerIsRun = run;
+  /** The log's entries as shown (tests). */
+  logTexts(): string[] {
+    return [...el('log').children].map((li) => li.textContent ?? '');
+  }
+
+  /**
+   * Keeps the open log above the hull: where the two overlap side by side, the list's height is
+   * what is left above the hull's top (scrolling inside); too little left, and only its summary
+   * shows (`sk-squeezed`).
+   */
+  fitLog(hull: ScreenRect | null): void {
+    const box = el('log-box'), list = el('log');
+    if (box.hidden) return;
+    box.classList.remove('sk-squeezed');
+    list.style.maxHeight = '';
+    if (!hull || !(box as HTMLDetailsElement).open) return;
+    const b = box.getBoundingClientRect();
+    if (hull.right <= b.left || hull.left >= b.right) return;
+    const room = hull.top - list.getBoundingClientRect().top - 6;
+    if (room < 28) box.classList.add('sk-squeezed');
+    else if (room < list.scrollHeight) list.style.maxHeight = `${Math.floor(room)}px`;
+  }
+
+  /** The one banner (a new one replaces the last); `restart` offers Restart. */
+  banner(text: string, kind: BannerKind, restart = false): void {
+    this.bannerKind = kind;
     el('banner-text').textContent = text;
     el('banner-restart').hidden = !restart;
     el('banner').hidden = false;
@@ -113,8 +187,17 @@ export class Hud {
 
   hideBanner(): void { el('banner').hidden = true; }
 
-  /** A new scenario: hides the banner if it shows the last run's failure (a refused input stays). */
-  clearRunBanner(): void { if (this.bannerIsRun) this.hideBanner(); }
+  /** A new run: hides the banner if it shows the last run's failure (a refused input stays until a success). */
+  clearRunBanner(): void { if (this.bannerKind === 'run') this.hideBanner(); }
+
+  /**
+   * Something the user did succeeded: the banner of an earlier refusal is out of date and goes (a
+   * run's failure stays until the next run); the text, if any, shows as a toast.
+   */
+  success(text?: string): void {
+    if (this.bannerKind === 'refusal') this.hideBanner();
+    if (text) this.toast(text);
+  }
 
   toast(text: string): void {
     const t = el('toast');

@@ -31,6 +31,8 @@ export interface PanelActions {
   copyLink(): void;
   /** Render quality: 'auto' adapts to the frame time; the others hold a level. */
   setQuality(mode: QualityMode): void;
+  /** Grid lines on the sea (drawing only). */
+  setSeaGrid(on: boolean): void;
   /** Most rows the page keeps (the oldest are dropped beyond it). */
   setRecordCap(rows: number): void;
 }
@@ -54,7 +56,7 @@ export class Panel {
   readonly gui: GUI;
   private readonly entries = new Map<string, Entry>();
   private readonly pendingNote: HTMLElement;
-  private readonly ui = { speed: 1, follow: true, preset: '(custom)', quality: 'auto' as QualityMode, recordCap: DEFAULT_RECORD_CAP, zeroVelocities: false };
+  private readonly ui = { speed: 1, follow: true, preset: '(custom)', quality: 'auto' as QualityMode, seaGrid: true, recordCap: DEFAULT_RECORD_CAP, zeroVelocities: false };
   private speedController!: Controller;
   private presetController!: Controller;
 
@@ -77,10 +79,13 @@ export class Panel {
     }
     this.speedController = play.add(this.ui, 'speed', SPEEDS).name('speed (x real time)').onChange((v: number) => a.setSpeed(Number(v)));
     this.speedController.domElement.dataset.path = 'ui.speed';
-    play.add(this.ui, 'follow').name('camera follows barge').onChange((v: boolean) => a.setFollow(v));
+    play.add(this.ui, 'follow').name('camera follows barge').onChange((v: boolean) => a.setFollow(v)).domElement.dataset.path = 'ui.follow';
     const quality = play.add(this.ui, 'quality', [...QUALITY_MODES]).name('render quality').onChange((v: QualityMode) => a.setQuality(v));
     quality.domElement.dataset.path = 'ui.quality';
     quality.domElement.title = 'auto: lower the pixel ratio and the sea mesh step by step when frames take too long, raise them again with headroom. Drawing only: the physics and the recorded rows do not change.';
+    const grid = play.add(this.ui, 'seaGrid').name('sea grid lines').onChange((v: boolean) => a.setSeaGrid(v));
+    grid.domElement.dataset.path = 'ui.seaGrid';
+    grid.domElement.title = 'Lines 5 m apart, fixed to the earth, drawn on the moving sea surface: the waves\' shape and travel show in them (drawing only).';
     const caps = Object.fromEntries(RECORD_CAPS.map((n) => [`${n.toLocaleString('en-US')} rows`, n]));
     const cap = play.add(this.ui, 'recordCap', caps).name('record cap (rows)').onChange((v: number) => a.setRecordCap(Number(v)));
     cap.domElement.dataset.path = 'ui.recordCap';
@@ -102,7 +107,7 @@ export class Panel {
       'Upload scenario JSON': () => a.uploadScenario(),
       'Upload hydrodynamic database': () => a.uploadHydro(),
       'Copy share link': () => a.copyLink(),
-      'All defaults': () => a.defaults(),
+      'Calm free barge (all defaults)': () => a.defaults(),
     };
     const ids = ['export-csv', 'export-recorded', 'download-scenario', 'upload-scenario', 'upload-hydro', 'copy-link', 'defaults'];
     (Object.keys(fileActions) as (keyof typeof fileActions)[]).forEach((k, i) => { file.add(fileActions, k).domElement.dataset.action = ids[i]; });

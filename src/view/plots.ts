@@ -6,20 +6,64 @@
  * narrow ones (a phone) one at a time behind tabs, at full width.
  */
 import uPlot from 'uplot';
+import type { RunInfo } from '../worker/protocol.ts';
 import { drawnTicks, xAxis, yAxis, yScale } from './axes.ts';
+import { addSaveButtons } from './chartExport.ts';
 import type { RowStore } from './store.ts';
 
 const MAX_POINTS = 1500;
-const COLORS = ['#e6194b', '#3cb44b', '#4363d8', '#f58231', '#911eb4', '#42d4f4', '#f032e6', '#9a6324', '#808000', '#000075'];
+export const COLORS = ['#e6194b', '#3cb44b', '#4363d8', '#f58231', '#911eb4', '#42d4f4', '#f032e6', '#9a6324', '#808000', '#000075'];
 /** Below this container width the charts become tabs (one at a time, full width)... */
 export const TABS_BELOW_PX = 700;
 /** ...and also where side by side they would be narrower than this (a tablet with four charts). */
 export const MIN_CHART_PX = 240;
 
-interface SeriesDef { readonly channel: string; readonly label: string; readonly color: string }
-interface ChartDef {
+export interface SeriesDef { readonly channel: string; readonly label: string; readonly color: string }
+/** One time-series chart: its tab, title, y axis, the channels it draws and constant lines (limits). */
+export interface ChartDef {
   readonly id: string; readonly title: string; readonly tab: string; readonly yLabel: string; readonly unit: string;
-  readonly series: SeriesDef[]; readonly constants: { label: string; value: number; color: string }[];
+  readonly series: readonly SeriesDef[]; readonly constants: readonly { label: string; value: number; color: string }[];
+}
+
+/**
+ * The charts a run gets, from its channels (and mooring lines): each provider gives zero or more,
+ * in tab order. A view module adds its own with registerCharts (one line of wiring); the layout
+ * shows them side by side or behind tabs as space allows.
+ */
+export type ChartProvider = (info: RunInfo) => readonly ChartDef[];
+
+const motionCharts: ChartProvider = () => [
+  { id: 'translations', title: 'Surge x, sway y, heave z (down +)', tab: 'Translations', yLabel: 'position (m)', unit: 'm', constants: [], series: [
+    { channel: 'x_m', label: 'surge x', color: COLORS[0] }, { channel: 'y_m', label: 'sway y', color: COLORS[1] },
+    { channel: 'z_m', label: 'heave z', color: COLORS[2] }] },
+  { id: 'rotations', title: 'Roll, pitch, yaw', tab: 'Rotations', yLabel: 'angle (deg)', unit: 'deg', constants: [], series: [
+    { channel: 'roll_deg', label: 'roll', color: COLORS[0] }, { channel: 'pitch_deg', label: 'pitch', color: COLORS[1] },
+    { channel: 'yaw_deg', label: 'yaw', color: COLORS[2] }] },
+];
+
+const waveChart: ChartProvider = (info) => (info.channels.includes('wave_elev_m')
+  ? [{ id: 'wave', title: 'Wave elevation at the origin (up +)', tab: 'Wave', yLabel: 'elevation (m)', unit: 'm', constants: [], series: [{ channel: 'wave_elev_m', label: 'elevation', color: COLORS[3] }] }]
+  : []);
+
+/** Each line's top tension, named as the line, with the smallest MBL (red dashed) and the warning level (orange dashed). */
+const tensionChart: ChartProvider = (info) => {
+  const m = info.mooring;
+  if (!m) return [];
+  const lines = m.lines.filter((l) => info.channels.includes(`${l.channel}_tension_kN`));
+  if (lines.length === 0) return [];
+  const mbl = Math.min(...lines.map((l) => l.mbl / 1000));
+  return [{ id: 'tension', title: 'Line top tension', tab: 'Tension', yLabel: 'tension (kN)', unit: 'kN',
+    series: lines.map((l, i) => ({ channel: `${l.channel}_tension_kN`, label: l.name, color: COLORS[(i + 4) % COLORS.length] })),
+    constants: [
+      { label: `MBL ${mbl.toFixed(0)} kN`, value: mbl, color: '#d00000' },
+      { label: `warning ${(m.warningFraction * mbl).toFixed(0)} kN`, value: m.warningFraction * mbl, color: '#e0a000' }] }];
+};
+
+const PROVIDERS: ChartProvider[] = [motionCharts, waveChart, tensionChart];
+
+/** Adds a view's charts to every later run (after the built-in ones, in the order registered). */
+export function registerCharts(provider: ChartProvider): void {
+  PROVIDERS.push(provider);
 }
 
 interface Chart {
@@ -51,34 +95,14 @@ export class Plots {
     if (typeof ResizeObserver !== 'undefined') new ResizeObserver(() => this.resize()).observe(this.area);
   }
 
-  /** Builds the charts for a run's channels; mbl per line (kN). */
-  setup(channels: readonly string[], mooringLines: readonly { name: string; channel: string; mbl: number }[], warningFraction: number): void {
+  /** Builds the charts of a run (every provider's, for its channels). */
+  setup(info: RunInfo): void {
     for (const c of this.charts) { c.plot.destroy(); c.box.remove(); }
     this.charts = [];
     this.tabs.replaceChildren();
-    const has = (c: string) => channels.includes(c);
-    const defs: ChartDef[] = [
-      { id: 'translations', title: 'Surge x, sway y, heave z (down +)', tab: 'Translations', yLabel: 'position (m)', unit: 'm', constants: [], series: [
-        { channel: 'x_m', label: 'surge x', color: COLORS[0] }, { channel: 'y_m', label: 'sway y', color: COLORS[1] },
-        { channel: 'z_m', label: 'heave z', color: COLORS[2] }] },
-      { id: 'rotations', title: 'Roll, pitch, yaw', tab: 'Rotations', yLabel: 'angle (deg)', unit: 'deg', constants: [], series: [
-        { channel: 'roll_deg', label: 'roll', color: COLORS[0] }, { channel: 'pitch_deg', label: 'pitch', color: COLORS[1] },
-        { channel: 'yaw_deg', label: 'yaw', color: COLORS[2] }] },
-    ];
-    if (has('wave_elev_m')) {
-      defs.push({ id: 'wave', title: 'Wave elevation at the origin (up +)', tab: 'Wave', yLabel: 'elevation (m)', unit: 'm', constants: [], series: [{ channel: 'wave_elev_m', label: 'elevation', color: COLORS[3] }] });
-    }
-    const lines: SeriesDef[] = [];
-    mooringLines.forEach((l, i) => {
-      if (has(`${l.channel}_tension_kN`)) lines.push({ channel: `${l.channel}_tension_kN`, label: l.name, color: COLORS[(i + 4) % COLORS.length] });
-    });
-    if (lines.length) {
-      const mbl = Math.min(...mooringLines.map((l) => l.mbl / 1000));
-      defs.push({ id: 'tension', title: 'Line top tension', tab: 'Tension', yLabel: 'tension (kN)', unit: 'kN', series: lines, constants: [
-        { label: `MBL ${mbl.toFixed(0)} kN`, value: mbl, color: '#d00000' },
-        { label: `warning ${(warningFraction * mbl).toFixed(0)} kN`, value: warningFraction * mbl, color: '#e0a000' }] });
-    }
-    if (!defs.some((d) => d.id === this.active)) this.active = defs[0].id;
+    const channels = info.channels;
+    const defs = PROVIDERS.flatMap((p) => p(info));
+    if (defs.length && !defs.some((d) => d.id === this.active)) this.active = defs[0].id;
     for (const def of defs) {
       const tab = document.createElement('button');
       tab.type = 'button';
@@ -109,6 +133,7 @@ export class Plots {
         ],
       };
       const plot = new uPlot(opts, arrays.map((a) => a.subarray(0, 0)) as uPlot.AlignedData, box);
+      addSaveButtons(plot, `seakeep-${def.id}`);
       this.charts.push({ def, plot, cols: def.series.map((s) => channels.indexOf(s.channel)), arrays, box });
     }
     this.show(this.active);
@@ -181,6 +206,11 @@ export class Plots {
       return { t: Array.from(data[0] as ArrayLike<number>), y: Array.from(data[s + 1] as ArrayLike<number>) };
     }
     return null;
+  }
+
+  /** The uPlot chart of an id (tests, export). */
+  chart(id: string): uPlot | null {
+    return this.charts.find((c) => c.def.id === id)?.plot ?? null;
   }
 
   /** Chart ids and the y tick labels each last drew (tests). */

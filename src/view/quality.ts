@@ -37,6 +37,25 @@ export interface QualityOptions {
 
 export const DEFAULT_QUALITY_OPTIONS: QualityOptions = { budgetMs: 1000 / 30, headroom: 0.55, window: 12, upWindows: 3 };
 
+/** The auto controller never draws the canvas at fewer device pixels per CSS pixel than this. */
+export const AUTO_MIN_PIXELS_PER_CSS_PX = 0.5;
+
+/**
+ * The lowest level 'auto' may step down to on a screen of `deviceRatio` device pixels per CSS
+ * pixel (capped at 2, as the scene): the first whose canvas keeps at least half the CSS
+ * resolution (on a 1x screen 'low', 0.55; 'lowest', 0.4, drew a 1280 x 550 view as 512 x 220).
+ */
+export function autoFloorLevel(deviceRatio: number): number {
+  const r = Math.min(Math.max(deviceRatio || 1, 0.5), 2);
+  const i = QUALITY_LEVELS.findIndex((l) => l.pixelScale * r >= AUTO_MIN_PIXELS_PER_CSS_PX - 1e-9);
+  return i < 0 ? QUALITY_LEVELS.length - 1 : i;
+}
+
+/** Where 'auto' starts: 'low' on a software rasteriser (a slow first few seconds otherwise), else 'high'. */
+export function startLevel(software: boolean): number {
+  return software ? QUALITY_LEVELS.findIndex((l) => l.name === 'low') : QUALITY_LEVELS.length - 1;
+}
+
 export class QualityController {
   private mode: QualityMode = 'auto';
   private current: number;
@@ -46,8 +65,9 @@ export class QualityController {
   /** Set right after an up-step: a slow window straight after it means the step did not fit. */
   private justRaised = false;
 
-  constructor(private readonly opts: QualityOptions = DEFAULT_QUALITY_OPTIONS, start = QUALITY_LEVELS.length - 1) {
-    this.current = start;
+  /** `floor`: the lowest level 'auto' steps down to (autoFloorLevel); a fixed mode may go lower. */
+  constructor(private readonly opts: QualityOptions = DEFAULT_QUALITY_OPTIONS, start = QUALITY_LEVELS.length - 1, private readonly floor = 0) {
+    this.current = Math.max(start, floor);
     this.upWindowsNeeded = opts.upWindows;
   }
 
@@ -61,6 +81,7 @@ export class QualityController {
     this.samples.length = 0;
     this.goodWindows = 0;
     if (mode !== 'auto') this.current = QUALITY_LEVELS.findIndex((l) => l.name === mode);
+    else this.current = Math.max(this.current, this.floor);
     return this.current;
   }
 
@@ -80,7 +101,7 @@ export class QualityController {
       this.goodWindows = 0;
       if (this.justRaised) this.upWindowsNeeded = Math.min(this.upWindowsNeeded * 2, 64);
       this.justRaised = false;
-      if (this.current > 0) { this.current--; return this.current; }
+      if (this.current > this.floor) { this.current--; return this.current; }
       return null;
     }
     this.justRaised = false;

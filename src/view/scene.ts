@@ -23,6 +23,8 @@ const LINE_POINTS = 96;
 /** Sea grid span (m) and the share of it drawn at the fine central spacing. */
 const SEA_SIZE = 2400;
 const SEA_ALPHA = 0.08;
+/** Spacing of the grid drawn on the sea (m): a few lines along the 42 m barge. */
+const SEA_GRID_STEP_M = 5;
 
 /** Whether WebGL would run on a CPU rasteriser (renderer string of a throw-away context). */
 function softwareRenderer(): boolean {
@@ -81,6 +83,9 @@ uniform float uOpacity;
 uniform vec3 uFogColor;
 uniform float uFogNear;
 uniform float uFogFar;
+uniform float uHeightScale;
+uniform float uGrid;
+uniform float uGridStep;
 varying vec3 vNormalW;
 varying vec3 vWorld;
 varying float vH;
@@ -91,10 +96,24 @@ void main() {
   float fres = pow(1.0 - max(dot(n, v), 0.0), 3.0);
   float diff = max(dot(n, uSun), 0.0);
   vec3 col = mix(uDeep * (0.35 + 0.65 * diff), uSky, 0.08 + 0.7 * fres);
-  col *= 1.0 + 0.12 * clamp(vH, -2.0, 2.0);
+  // Crests lighter, troughs darker, scaled to the sea's own height (uHeightScale = 1 / its
+  // amplitude), so a 0.5 m swell reads as well as a 3 m sea.
+  col *= 1.0 + 0.3 * clamp(vH * uHeightScale, -1.2, 1.2);
   vec3 hv = normalize(uSun + v);
   col += vec3(0.6) * pow(max(dot(n, hv), 0.0), 60.0);
-  float f = smoothstep(uFogNear, uFogFar, length(cameraPosition - vWorld));
+  float dist = length(cameraPosition - vWorld);
+  if (uGrid > 0.5) {
+    // A grid fixed to the earth (uGridStep apart) on the moving surface: the waves' shape and
+    // travel show in its lines. Anti-aliased with the screen-space derivative, faded with distance.
+    // Where the lines come closer than a few pixels they fade out (no moire in the distance).
+    vec2 g = vWorld.xz / uGridStep;
+    vec2 fw = max(fwidth(g), vec2(1e-4));
+    vec2 d = abs(fract(g - 0.5) - 0.5) / fw;
+    float line = 1.0 - min(min(d.x, d.y), 1.0);
+    float dense = smoothstep(0.12, 0.3, max(fw.x, fw.y));
+    col = mix(col, vec3(0.93, 0.97, 1.0), 0.4 * line * (1.0 - dense) * (1.0 - smoothstep(150.0, 700.0, dist)));
+  }
+  float f = smoothstep(uFogNear, uFogFar, dist);
   gl_FragColor = vec4(mix(col, uFogColor, f), mix(uOpacity, 1.0, f));
 }`;
 
@@ -147,6 +166,8 @@ export class SeakeepScene {
   private readonly lastTarget = new Vector3();
   private readonly raycaster = new Raycaster();
   private waterDepth = 40;
+  /** The drawn hull's box (m): length, breadth, draft and freeboard. */
+  private hullBox = { L: 42, B: 8, T: 3, free: 1 };
 
   constructor(private readonly container: HTMLElement) {
     // Multisampling is the largest per-pixel cost of a software rasteriser (SwiftShader, llvmpipe): off there.
@@ -179,6 +200,7 @@ export class SeakeepScene {
         uSun: { value: sun.position.clone().normalize() }, uDeep: { value: new Color(0x1f6f9a) },
         uSky: { value: new Color(0xcfe3f2) }, uOpacity: { value: 0.82 }, uFogColor: { value: SKY },
         uFogNear: { value: 400 }, uFogFar: { value: 2500 },
+        uHeightScale: { value: 1 }, uGrid: { value: 1 }, uGridStep: { value: SEA_GRID_STEP_M },
       },
     });
     this.seaMesh = new Mesh(seaGrid(this.seaSegments, SEA_SIZE, SEA_ALPHA), this.seaMaterial);
@@ -200,6 +222,33 @@ export class SeakeepScene {
       this.seaMesh.geometry = seaGrid(seaSegments, SEA_SIZE, SEA_ALPHA);
     }
     this.resize();
+  }
+
+  /** Device pixels per CSS pixel the canvas may use (the device's, at most 2). */
+  get deviceRatio(): number { return maxPixelRatio(); }
+
+  /** Grid lines on the sea (the panel's 'sea grid lines'): the waves' shape and travel show in them. */
+  set seaGrid(on: boolean) { this.seaMaterial.uniforms.uGrid.value = on ? 1 : 0; }
+  get seaGrid(): boolean { return this.seaMaterial.uniforms.uGrid.value === 1; }
+
+  /**
+   * The hull's box as drawn last, on screen (CSS px from the window's top left; null when part of
+   * it is behind the camera): the HUD keeps its log clear of it.
+   */
+  hullScreenRect(): { left: number; top: number; right: number; bottom: number } | null {
+    const r = this.renderer.domElement.getBoundingClientRect();
+    const { B, L, T, free } = this.hullBox;
+    let left = Infinity, top = Infinity, right = -Infinity, bottom = -Infinity;
+    this.hull.updateMatrixWorld();
+    for (let i = 0; i < 8; i++) {
+      const v = this.tmpV.set(i & 1 ? B / 2 : -B / 2, i & 2 ? free : -T, i & 4 ? L / 2 : -L / 2).applyMatrix4(this.hull.matrixWorld);
+      v.applyMatrix4(this.camera.matrixWorldInverse);
+      if (v.z >= -this.camera.near) return null;
+      v.applyMatrix4(this.camera.projectionMatrix);
+      const x = r.left + (v.x + 1) / 2 * r.width, y = r.top + (1 - v.y) / 2 * r.height;
+      left = Math.min(left, x); right = Math.max(right, x); top = Math.min(top, y); bottom = Math.max(bottom, y);
+    }
+    return { left, top, right, bottom };
   }
 
   /** The drawing buffer's size and the sea grid's cells per side (tests, HUD). */
@@ -248,6 +297,7 @@ export class SeakeepScene {
     disposeChildren(this.hull);
     this.hullPickables.length = 0;
     const L = p.length, B = p.breadth, T = Math.min(p.draft, p.depth), free = Math.max(p.depth - T, 0.02);
+    this.hullBox = { L, B, T, free };
     const bottomMat = new MeshLambertMaterial({ color: 0x9b2a22 });
     const sideMat = new MeshLambertMaterial({ color: 0x33475b });
     const deckMat = new MeshLambertMaterial({ color: 0xc9c2a8 });
@@ -300,6 +350,10 @@ export class SeakeepScene {
     }
     this.seaMaterial.uniforms.uComp.value = this.seaTexture;
     this.seaMaterial.uniforms.uCount.value = n;
+    // sqrt(2 sum a^2): a regular wave's amplitude, twice the standard deviation of an irregular sea.
+    let a2 = 0;
+    for (const { sea: sd } of this.layers) for (let i = 0; i < sd.n; i++) a2 += sd.amplitude[i] * sd.amplitude[i];
+    this.seaMaterial.uniforms.uHeightScale.value = 1 / Math.max(Math.sqrt(2 * a2), 0.02);
   }
 
   private buildMooring(data: MooringData | null): void {

@@ -71,6 +71,18 @@ export function download(name: string, text: string | readonly string[], type: s
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
+/** Offers a Blob (an image) as a download. */
+export function downloadBlob(name: string, blob: Blob): void {
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.appendChild(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
 /** Asks for a scenario file and resolves with its JSON object or the refusal (null when cancelled); the size is checked before reading. */
 export function pickScenarioFile(): Promise<{ name: string; result: ParseTextResult } | null> {
   return new Promise((resolve) => {

@@ -86,3 +86,13 @@ export class RowStore {
     return out;
   }
 }
+
+/** A record of `capacity` rows holding the newest rows of `old` (a new record cap takes effect at once). */
+export function withCapacity(old: RowStore, capacity: number): RowStore {
+  const next = new RowStore(old.channels, capacity);
+  const buf = new Float64Array(old.columns);
+  const from = Math.max(0, old.length - next.capacity);
+  for (let i = from; i < old.length; i++) next.append(old.row(i, buf), 1);
+  next.dropped = old.dropped + from;
+  return next;
+}

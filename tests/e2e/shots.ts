@@ -2,8 +2,8 @@
 /**
  * Screenshots and performance figures (not part of `npm test`; run after `npm run build`):
  *   npx tsx tests/e2e/shots.ts [outDir]
- * Writes VIEW-1280x800.png, VIEW-390x844.png and VIEW-844x390.png (phone landscape) for every view (rest, roll, sea, moored, tension,
- * panel, about, decay; ONLY=rest,roll picks some), moored and panel at tablet size (800x1280), and
+ * Writes VIEW-1280x800.png, VIEW-390x844.png and VIEW-844x390.png (phone landscape) for every view (first: what a new visitor sees; rest, roll, sea, moored, tension,
+ * panel, about, decay, hydro; ONLY=rest,roll picks some), moored and panel at tablet size (800x1280), and
  * prints main-thread scripting time per frame (median of the performance timeline's sk-frame +
  * sk-message measures), time to the first drawn frame and the gzipped bundle sizes.
  */
@@ -26,13 +26,14 @@ const act = (page: Page, name: string) => click(page, `[data-action="${name}"] b
 
 type Extra = (page: Page) => Promise<void>;
 
-async function shot(context: BrowserContext, size: string, name: string, scenario: unknown, playSeconds: number, speed = 1, extra?: Extra) {
+async function shot(context: BrowserContext, size: string, name: string, scenario: unknown | null, playSeconds: number, speed = 1, extra?: Extra) {
   const page = await context.newPage();
   const errors: string[] = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(`${server.url}?autoplay=0${scenarioHash(scenario)}`);
-  await page.waitForFunction(() => (window as any).__seakeep?.state().state === 'paused');
+  // null: what a new visitor sees (no link, nothing saved): the first view, playing.
+  await page.goto(scenario === null ? server.url : `${server.url}?autoplay=0${scenarioHash(scenario)}`);
+  await page.waitForFunction((first) => (window as any).__seakeep?.state().state === (first ? 'playing' : 'paused'), scenario === null);
   if (speed !== 1) await page.evaluate((v) => { const e = document.querySelector('[data-path="ui.speed"] select') as HTMLSelectElement; e.value = v; e.dispatchEvent(new Event('change', { bubbles: true })); }, String(speed));
   if (playSeconds > 0) {
     await act(page, 'play');
@@ -58,11 +59,21 @@ const decay: Extra = async (page) => {
   await page.evaluate(() => { if (window.innerWidth < 700) document.getElementById('panel-toggle')!.click(); });
 };
 
+/** The Analysis folder's database plot (the built-in barge database beside its fit). */
+const hydroFit: Extra = async (page) => {
+  await openDrawer(page);
+  await click(page, '[data-folder="analysis"] > .lil-title');
+  await act(page, 'plot-hydro');
+  await page.waitForFunction(() => (window as any).__seakeep.analysis().hydroFit !== null, null, { timeout: 60000, polling: 200 });
+  await page.evaluate(() => { if (window.innerWidth < 700 || window.innerHeight < 500) document.getElementById('panel-toggle')!.click(); });
+};
+
 const only = process.env.ONLY;
 for (const vp of SIZES) {
   const size = `${vp.width}x${vp.height}`;
   const { context, close } = await launch(vp);
   const want = (n: string) => (!only || only.split(',').includes(n)) && (vp.width !== 800 || TABLET_VIEWS.includes(n));
+  if (want('first')) await shot(context, size, 'first', null, 0, 1, (p) => p.waitForFunction(() => (window as any).__seakeep.state().t > 6, null, { timeout: 60000, polling: 200 }).then(() => undefined));
   if (want('rest')) await shot(context, size, 'rest', calm, 0);
   if (want('roll')) await shot(context, size, 'roll', { ...calm, initial: { roll_deg: 15 } }, 1.2);
   if (want('sea') && findParam('sea.type')) await shot(context, size, 'sea', { sea: { type: 'regular', regular: { amplitude_m: 2, period_s: 7 }, direction_deg: 135, ramp_s: 0 }, ...(findParam('mooring.enabled') ? { mooring: { enabled: false } } : {}) }, 3);
@@ -71,6 +82,7 @@ for (const vp of SIZES) {
   if (want('panel')) await shot(context, size, 'panel', calm, 0, 1, openDrawer);
   if (want('about')) await shot(context, size, 'about', calm, 0, 1, (p) => click(p, '#about-toggle'));
   if (want('decay')) await shot(context, size, 'decay', { ...calm, initial: { roll_deg: 10 } }, 0, 1, decay);
+  if (want('hydro')) await shot(context, size, 'hydro', calm, 0, 1, hydroFit);
   await close();
 }
 const { context, close } = await launch({ width: 1280, height: 800 });

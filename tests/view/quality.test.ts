@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_QUALITY_OPTIONS, QUALITY_LEVELS, QualityController } from '../../src/view/quality.ts';
+import { AUTO_MIN_PIXELS_PER_CSS_PX, DEFAULT_QUALITY_OPTIONS, QUALITY_LEVELS, QualityController, autoFloorLevel, startLevel } from '../../src/view/quality.ts';
 
 const TOP = QUALITY_LEVELS.length - 1;
 const budget = DEFAULT_QUALITY_OPTIONS.budgetMs;
@@ -86,5 +86,28 @@ describe('adaptive quality controller', () => {
     feed(q, 5 * W, -1);
     feed(q, 5 * W, Infinity);
     expect(q.level).toBe(TOP);
+  });
+});
+
+describe('auto quality floor (issue 25: never below half the CSS resolution)', () => {
+  it('on a 1x screen auto stops at low (0.55), on a 2x screen it may reach lowest (0.8 device px per CSS px)', () => {
+    expect(QUALITY_LEVELS[autoFloorLevel(1)].name).toBe('low');
+    expect(QUALITY_LEVELS[autoFloorLevel(2)].name).toBe('lowest');
+    for (const r of [0.5, 1, 1.25, 1.5, 2, 3]) {
+      const floor = autoFloorLevel(r);
+      expect(QUALITY_LEVELS[floor].pixelScale * Math.min(r, 2)).toBeGreaterThanOrEqual(AUTO_MIN_PIXELS_PER_CSS_PX);
+      if (floor > 0) expect(QUALITY_LEVELS[floor - 1].pixelScale * Math.min(r, 2)).toBeLessThan(AUTO_MIN_PIXELS_PER_CSS_PX);
+    }
+  });
+
+  it('slow frames without end step down to the floor and no further; a fixed mode may go below it', () => {
+    const q = new QualityController(DEFAULT_QUALITY_OPTIONS, startLevel(true), autoFloorLevel(1));
+    feed(q, 20 * W, 10 * budget);
+    expect(QUALITY_LEVELS[q.level].pixelScale).toBeGreaterThanOrEqual(AUTO_MIN_PIXELS_PER_CSS_PX);
+    expect(q.level).toBe(autoFloorLevel(1));
+    q.setMode('lowest');
+    expect(q.level).toBe(0);
+    q.setMode('auto');
+    expect(q.level).toBe(autoFloorLevel(1));
   });
 });
