@@ -344,11 +344,13 @@ describe('sweep emit', () => {
   it('slurm, k8s and aws-batch templates for a plan; help lists every option of the four commands', async () => {
     const plan = join(dir, 'emit.jsonl');
     await cli(['sweep', 'plan', spec('emit.json', SMALL), '--out', plan]);
-    const s = await cli(['sweep', 'emit', 'slurm', plan, '--count', '3', '--jobs', '2']);
+    const s = await cli(['sweep', 'emit', 'slurm', plan, '--count', '3', '--jobs', '2', '--results', join(dir, 'emit-results')]);
     expect(s.code, s.err).toBe(0);
+    // Slurm opens a task's log before its script runs: the folder is made by emit.
+    expect(statSync(join(dir, 'emit-results', 'logs')).isDirectory()).toBe(true);
     expect(s.out).toMatch(/#SBATCH --array=0-2\n/);
     expect(s.out).toMatch(/#SBATCH --cpus-per-task=2\n/);
-    expect(s.out).toMatch(/exec node \S+scripts\/simulate\.mjs sweep run \S+emit\.jsonl --jobs 2 --out \S+results --quiet/);
+    expect(s.out).toMatch(/exec node \S+scripts\/simulate\.mjs sweep run \S+emit\.jsonl --jobs 2 --out \S+emit-results --quiet/);
     const k = await cli(['sweep', 'emit', 'k8s', plan, '--count', '3']);
     expect(k.out).toMatch(/completionMode: Indexed\n {2}completions: 3\n/);
     expect(k.out).toMatch(/name: SEAKEEP_SHARD_COUNT\n {14}value: "3"/);

@@ -5,7 +5,8 @@
  * 5 gather of a partial results folder without --allow-partial is refused as 2; 130/143
  * interrupted (the cases done stay; the same command resumes).
  */
-import { openSink, runWithTurns, type CliIo } from '../io.ts';
+import { mkdirSync } from 'node:fs';
+import { OutputError, fsErrorText, openSink, runWithTurns, type CliIo } from '../io.ts';
 import { exitForError, invalidText, setPhase, type FailureContext } from '../failure.ts';
 import { InputError } from '../io.ts';
 import { OptionError, parseCommand } from '../options.ts';
@@ -74,6 +75,10 @@ function emitCommand(args: readonly string[], io: CliIo): number {
     time: (v.get('time') as string | undefined) ?? '01:00:00', image: (v.get('image') as string | undefined) ?? 'seakeep:latest',
   });
   for (const w of r.warnings) io.stderr(`sweep emit: warning: ${w}\n`);
+  // Folders the engine needs before the job starts (Slurm's log folder).
+  for (const f of r.folders ?? []) {
+    try { mkdirSync(f, { recursive: true }); } catch (e) { throw new OutputError(fsErrorText('create the folder', f, e)); }
+  }
   if (r.note) io.stderr(`sweep emit: ${r.note}\n`);
   const sink = openSink(v.get('out') as string | undefined, io);
   sink.write(r.text);

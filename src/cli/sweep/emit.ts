@@ -46,7 +46,7 @@ function seconds(time: string): number {
 }
 
 /** The script or template text, and warnings about the engine's limits. */
-export function emitText(engine: Engine, plan: Plan, o: EmitOptions): { text: string; warnings: string[]; note?: string } {
+export function emitText(engine: Engine, plan: Plan, o: EmitOptions): { text: string; warnings: string[]; note?: string; folders?: string[] } {
   const warnings: string[] = [];
   const planPath = resolve(o.planFile);
   const results = resolve(o.results ?? join(dirname(planPath), 'results'));
@@ -69,11 +69,11 @@ export function emitText(engine: Engine, plan: Plan, o: EmitOptions): { text: st
 #SBATCH --cpus-per-task=${o.jobs}
 #SBATCH --time=${o.time}
 #SBATCH --output=${shellQuote(join(results, 'logs', 'slurm-%A_%a.out'))}
+# (Slurm opens the log before the script runs: sweep emit made the logs folder.)
 set -euo pipefail
-mkdir -p ${shellQuote(join(results, 'logs'))}
 exec ${run}
 `;
-    return { text, warnings };
+    return { text, warnings, folders: [join(results, 'logs')] };
   }
   if (engine === 'k8s') {
     if (o.count > 100000) warnings.push('a Kubernetes Indexed Job holds at most 100,000 completions');
