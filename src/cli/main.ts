@@ -6,7 +6,7 @@
  * error, 5 stopped by a limit, 130/143 interrupted; rows computed before any of these are kept.
  */
 import { isatty } from 'node:tty';
-import { csvRunSteps, prepareScenario, type CsvRunOptions, type CsvRunResult } from '../physics/system/run.ts';
+import { CLI_LOOKS_PER_YIELD, csvRunSteps, prepareScenario, type CsvRunOptions, type CsvRunResult } from '../physics/system/run.ts';
 import {
   CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, estimateOutput, estimateWork, safeText, sizeText,
 } from '../physics/scenario/limits.ts';
@@ -139,6 +139,7 @@ function startRun(argv: readonly string[], io: CliIo): number | Job {
   const runOptions: CsvRunOptions = {
     duration,
     writeRows: (bytes) => sink.writeBytes(bytes),
+    looksPerYield: CLI_LOOKS_PER_YIELD,
     maxBytes,
     shouldStop: () => {
       if (stopReason === null && maxWall !== undefined && now() - began >= maxWall * 1000) stopReason = `stopped: wall-clock limit --max-wall ${maxWall} s reached`;

@@ -23,7 +23,9 @@ export function* parquetRunSteps(prepared: Prepared, command: string, sink: Sink
   const columns = sim.channels.map(() => new Float64Array(ROWS_PER_GROUP));
   const writer = new SinkWriter((bytes) => sink.writeBytes(bytes));
   const stream = new ParquetStream(writer, sim.channels.map((name) => ({ name, type: 'DOUBLE', nullable: false, data: [] })));
-  let rows = 0, inGroup = 0, lastRowTime = -Infinity, stopped: string | null = null;
+  let rows = 0, inGroup = 0, stopped: string | null = null;
+  // (A double in a variable the row closure shares is a new heap number per row: an array.)
+  const lastRow = Float64Array.of(-Infinity);
   const flush = () => {
     if (inGroup > 0) stream.add(columns.map((c) => c.subarray(0, inGroup)));
     inGroup = 0;
@@ -32,18 +34,21 @@ export function* parquetRunSteps(prepared: Prepared, command: string, sink: Sink
     if (stopped !== null) return;
     if ((rows + 1) * width * 8 > maxBytes) { stopped = `output cap of ${maxBytes} bytes reached`; return; }
     for (let c = 0; c < width; c++) columns[c][inGroup] = row[c];
-    lastRowTime = row[0];
+    lastRow[0] = row[0];
     rows++;
     if (++inGroup === ROWS_PER_GROUP) flush();
   };
-  while (!sim.reached(end) && stopped === null) {
+  const looksPerYield = Math.max(1, options.looksPerYield ?? 1);
+  let looks = 0;
+  while (stopped === null) {
     const ok = sim.advance(end, onRow, STEPS_PER_CLOCK_CHECK);
-    if (!ok) break;
-    stopped ??= options.shouldStop?.() ?? null;
-    options.onProgress?.(Math.min(sim.time, end), end);
-    yield sim.time;
+    if (!ok || sim.endReached) break;
+    if (options.shouldStop) stopped ??= options.shouldStop();
+    if (options.onProgress) options.onProgress(Math.min(sim.time, end), end);
+    if (++looks === looksPerYield || stopped !== null) { looks = 0; yield sim.time; }
   }
   flush();
+  const lastRowTime = lastRow[0];
   const failure = sim.failure ? sim.failure.message : null;
   const meta: Record<string, string> = {
     'seakeep.version': SEAKEEP_VERSION,

@@ -10,6 +10,7 @@
 import { PerformanceObserver } from 'node:perf_hooks';
 import v8 from 'node:v8';
 import { describe, expect, it } from 'vitest';
+import { spawn } from 'node:child_process';
 import { prepareScenario } from '../../src/physics/system/run.ts';
 import { PRESETS, presetScenario } from '../../src/physics/scenario/presets.ts';
 
@@ -100,5 +101,36 @@ describe('zero allocation per step while moving', () => {
       // few kB per window (JIT bookkeeping) and nothing that grows with the steps.
       expect(r.perStep, `${name}: ${r.perStep.toFixed(2)} bytes per step`).toBeLessThan(8);
     });
+  }
+});
+
+/**
+ * The CLI's own CSV path, as `npm run simulate` drives it (main.ts): csvRunSteps with the rows as
+ * ASCII bytes (CsvRowBytes, writeShortest) through a real file sink, the CLI's looks per yield,
+ * each scenario in a fresh process of its own as a user's run is (no other scenario's type
+ * feedback), measured from early in the run while the vessel moves (tests/helpers/cliAllocation.ts).
+ */
+const MOVING: readonly string[] = ['wave-mooring bem', 'wave-mooring closed-form', 'head-sea bem', 'beam-sea closed-form', 'jonswap bem', 'jonswap closed-form'];
+
+function cliBytesPerStep(preset: string, model: string): Promise<{ perStep: number; steps: number; time: number; speed: number; windows: string }> {
+  return new Promise((resolve, reject) => {
+    const child = spawn(process.execPath, ['--no-concurrent-recompilation', '--import', 'tsx', 'tests/helpers/cliAllocation.ts', preset, model], { stdio: ['ignore', 'pipe', 'pipe'] });
+    let out = '', err = '';
+    child.stdout.on('data', (d) => { out += String(d); });
+    child.stderr.on('data', (d) => { err += String(d); });
+    child.on('exit', (code) => (code === 0 ? resolve(JSON.parse(out)) : reject(new Error(`${preset} ${model}: exit ${code}: ${err}`))));
+  });
+}
+
+describe("the CLI's CSV path allocates nothing per step while the vessel moves", () => {
+  for (const c of MOVING) {
+    it(`${c}: csvRunSteps with CSV bytes to a file, in a process of its own, early in the run`, async () => {
+      const [preset, model] = c.split(' ');
+      const r = await cliBytesPerStep(preset, model);
+      expect(r.steps).toBeGreaterThanOrEqual(500);
+      expect(r.time, 'measured early in the run').toBeLessThan(3000);
+      expect(r.speed, 'the vessel moves').toBeGreaterThan(1e-4);
+      expect(r.perStep, `${c}: ${r.perStep.toFixed(2)} bytes per step (windows: ${r.windows})`).toBeLessThan(8);
+    }, 60_000);
   }
 });

@@ -6,7 +6,7 @@
  * csvRow prints it with String(v), CsvRowBytes with writeShortest (the same characters).
  */
 import type { ModelWarning, SimulationEvent } from '../body/forceModel.ts';
-import { writeShortest } from './shortest.ts';
+import { writeShortestAt } from './shortest.ts';
 
 export const SEAKEEP_VERSION = '0.1.0';
 
@@ -58,7 +58,9 @@ export class CsvRowBytes {
   length = 0;
 
   /** Appends one line; returns its length in bytes. */
-  append(row: ArrayLike<number>): number {
+  append(values: ArrayLike<number>): number {
+    // The cells are read by writeShortestAt from the row itself (a double argument is boxed).
+    const row = values instanceof Float64Array ? values : Float64Array.from(values);
     const n = row.length;
     if (this.length + (n + 1) * MAX_CELL_BYTES > this.bytes.length) {
       const grown = new Uint8Array(Math.max(this.bytes.length * 2, this.length + (n + 1) * MAX_CELL_BYTES));
@@ -70,10 +72,9 @@ export class CsvRowBytes {
     let pos = start;
     for (let i = 0; i < n; i++) {
       if (i > 0) out[pos++] = 44;
-      const v = row[i];
       // Zero (a calm channel: often half a row) without the call.
-      if (v === 0) out[pos++] = 48;
-      else pos = writeShortest(out, pos, v);
+      if (row[i] === 0) out[pos++] = 48;
+      else pos = writeShortestAt(out, pos, row, i);
     }
     out[pos++] = 10;
     this.length = pos;

@@ -104,11 +104,23 @@ function putDigits(out: Uint8Array, x: number, at: number, count: number): void 
   if (count === 1) out[--i] = 48 + x;
 }
 
+const one = new Float64Array(1);
+
 /**
  * Writes String(v) as ASCII codes into out at pos (out must have room for 25 bytes); returns the
  * position after the text. -0 prints as "0", as String(-0) does.
  */
 export function writeShortest(out: Uint8Array, pos: number, v: number): number {
+  one[0] = v;
+  return writeShortestAt(out, pos, one, 0);
+}
+
+/**
+ * writeShortest of src[i]: the value is read here, not passed, because a double passed to a
+ * function that is not inlined is boxed (a heap number per call: 16 bytes per CSV cell).
+ */
+export function writeShortestAt(out: Uint8Array, pos: number, src: Float64Array, i: number): number {
+  let v = src[i];
   if (v === 0) { out[pos] = 48; return pos + 1; }
   if (v !== v || v === Infinity || v === -Infinity) return writeString(out, pos, String(v));
   const start = pos;
@@ -230,19 +242,27 @@ export function writeShortest(out: Uint8Array, pos: number, v: number): number {
   }
   // ECMAScript's n: the value is 0.d1d2... * 10^n (S has 8 + hDigits digits before its point).
   const n = k - 8 + hDigits;
+  // A ten-digit high part (>= 1e9) is not a small integer: passed to putDigits it would be boxed,
+  // so its first digit is written here and the call gets the other nine.
+  let lead = -1, highDigits = nd - lowDigits;
+  if (high >= 1e9) { lead = Math.floor(high / 1e9); high -= lead * 1e9; highDigits--; }
   if (-6 < n && n <= 0) {
     // "0.", -n zeros, the digits.
     out[pos++] = 48; out[pos++] = 46;
     for (let i = n; i < 0; i++) out[pos++] = 48;
-    putDigits(out, high, pos, nd - lowDigits);
-    putDigits(out, low, pos + nd - lowDigits, lowDigits);
+    let at = pos;
+    if (lead >= 0) out[at++] = 48 + lead;
+    putDigits(out, high, at, highDigits);
+    putDigits(out, low, at + highDigits, lowDigits);
     return pos + nd;
   }
   // Otherwise the digits go to out[pos + 1 ...] and the first ones move left to make room for a
   // point (after n of them, or after the first in the exponent form).
   const base = pos + 1;
-  putDigits(out, high, base, nd - lowDigits);
-  putDigits(out, low, base + nd - lowDigits, lowDigits);
+  let at = base;
+  if (lead >= 0) out[at++] = 48 + lead;
+  putDigits(out, high, at, highDigits);
+  putDigits(out, low, at + highDigits, lowDigits);
   if (0 < n && n <= 21) {
     if (nd <= n) {
       // An integer: the digits one place left, then zeros.

@@ -56,7 +56,16 @@ export interface CsvRunOptions {
    * page's export: in Chromium String(v) is as fast, `npx tsx bench/csvFormat.ts --chromium`).
    */
   readonly writeRows?: (bytes: Uint8Array) => void;
+  /**
+   * Looks at the clock (shouldStop, onProgress) per yield of the generator (default 1). The CLI
+   * yields every CLI_LOOKS_PER_YIELD looks: a yield (and its driver's look at the event loop)
+   * allocates, a look does not, so its run allocates nothing per step.
+   */
+  readonly looksPerYield?: number;
 }
+
+/** The CLI's looks per yield: 32 looks of STEPS_PER_CLOCK_CHECK (8) steps, about 1 ms of a moored run. */
+export const CLI_LOOKS_PER_YIELD = 32;
 
 export interface CsvRunResult {
   /** The integration failure, if any (rows before it are written). */
@@ -71,7 +80,8 @@ export interface CsvRunResult {
 }
 
 /**
- * A CSV run as a generator: it yields (the simulated time) every STEPS_PER_CLOCK_CHECK steps so
+ * A CSV run as a generator: it looks at shouldStop and onProgress every STEPS_PER_CLOCK_CHECK
+ * steps and yields (the simulated time) every looksPerYield looks (default 1) so
  * that a driver can give an event loop a turn (signals) or look at a clock; its steps and rows
  * are exactly those of one advance call. A run stopped early ends with a trailer saying so:
  * `# interrupted at t = 12.35 s: 248 rows written; the run to 60 s is not complete`.
@@ -81,7 +91,10 @@ export function* csvRunSteps(prepared: Prepared, command: string, write: (chunk:
   const sim = built.simulation;
   const end = options.duration ?? built.duration;
   const maxBytes = options.maxBytes ?? Infinity;
-  let bytes = 0, rows = 0, lastRowTime = -Infinity, stopped: string | null = null;
+  let bytes = 0, rows = 0, stopped: string | null = null;
+  // The last row's time in an array: a double stored in a variable the row closure shares is a
+  // new heap number per row.
+  const lastRow = Float64Array.of(-Infinity);
   const put = (text: string) => { if (text) { bytes += text.length; write(text); } };
   put(csvPreamble({ command, scenario: scenarioJson, derived: built.derived }, sim.channels));
   let buffer = '';
@@ -101,7 +114,7 @@ export function* csvRunSteps(prepared: Prepared, command: string, write: (chunk:
       if (stopped !== null) return;
       const n = rowBytes.append(row);
       if (bytes + rowBytes.length > maxBytes) { rowBytes.drop(n); stopped = `output cap of ${maxBytes} bytes reached`; return; }
-      lastRowTime = row[0];
+      lastRow[0] = row[0];
       if (++pending % flushEvery === 0) flush();
     }
     : (row: Float64Array) => {
@@ -109,17 +122,22 @@ export function* csvRunSteps(prepared: Prepared, command: string, write: (chunk:
       const line = csvRow(row);
       if (bytes + buffer.length + line.length > maxBytes) { stopped = `output cap of ${maxBytes} bytes reached`; return; }
       buffer += line;
-      lastRowTime = row[0];
+      lastRow[0] = row[0];
       if (++pending % flushEvery === 0) flush();
     };
-  while (!sim.reached(end) && stopped === null) {
+  const looksPerYield = Math.max(1, options.looksPerYield ?? 1);
+  const { shouldStop, onProgress } = options;
+  let looks = 0;
+  // (sim.endReached after each slice, not sim.reached(end): a call per slice allocates.)
+  while (stopped === null) {
     const ok = sim.advance(end, onRow, STEPS_PER_CLOCK_CHECK);
-    if (!ok) break;
-    stopped ??= options.shouldStop?.() ?? null;
-    options.onProgress?.(Math.min(sim.time, end), end);
-    yield sim.time;
+    if (!ok || sim.endReached) break;
+    if (shouldStop) stopped ??= shouldStop();
+    if (onProgress) onProgress(Math.min(sim.time, end), end);
+    if (++looks === looksPerYield || stopped !== null) { looks = 0; yield sim.time; }
   }
   flush();
+  const lastRowTime = lastRow[0];
   const failure = sim.failure ? sim.failure.message : null;
   put(csvTrailer(sim.warnings, sim.events, failure));
   if (stopped !== null) {

@@ -176,13 +176,14 @@ export class Simulation {
    * (`reached(tEnd)` says whether it got there).
    */
   advance(tEnd: number, onRow: (row: Float64Array) => void, maxSteps = Infinity): boolean {
+    this.endReached = false;
     if (this.failure) return false;
     if (this.changes !== null) return this.advanceWithChanges(tEnd, onRow, maxSteps);
     const integ = this.integrator;
     const eps = 1e-9 * this.outputInterval;
     for (let steps = 0; ; steps++) {
       this.emitUpTo(onRow, tEnd);
-      if (this.nextSampleTime > tEnd + eps) return true;
+      if (this.nextSampleTime > tEnd + eps) { this.endReached = true; return true; }
       if (steps >= maxSteps) return true;
       // Every row of the last step is out: finish that step, then take the next one.
       if (this.stepPending && !this.finishStep()) return false;
@@ -208,7 +209,7 @@ export class Simulation {
       // Rows before a pending change come from the steps as taken.
       this.bound[0] = tChange;
       this.emitBefore(onRow, tEnd);
-      if (this.nextSampleTime > tEnd + eps) return true;
+      if (this.nextSampleTime > tEnd + eps) { this.endReached = true; return true; }
       if (tChange <= integ.t) {
         // The change lies inside (or at the end of) the last step and every row before it is
         // out: it applies at tChange, and the rest of that step, with its end-of-step work, is
@@ -243,6 +244,12 @@ export class Simulation {
     if (!restart.ok) { this.failure = restart.failure; return false; }
     return true;
   }
+
+  /**
+   * Whether the last advance call emitted every row up to its tEnd (reached(tEnd) without a call
+   * per slice: a slice-by-slice driver, the CLI, looks at this boolean instead).
+   */
+  endReached = false;
 
   /** Whether every row up to tEnd has been emitted. */
   reached(tEnd: number): boolean {
