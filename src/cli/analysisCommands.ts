@@ -304,13 +304,18 @@ function* raoSteps(args: readonly string[], io: CliIo, interrupt: Interrupt): Ge
   // Rows and progress in the order of the frequencies, each as soon as it and those before it are done.
   const ready: (RaoCaseOutcome | undefined)[] = new Array(omegas.length);
   let next = 0, failed = false, invalid: RaoCaseOutcome | null = null;
+  // Every warning of every case (the database's, the model's, the sea's and rao's own), once each
+  // (a heading inside a database's heading gap gives zero sway and roll: never silent).
+  const printed = new Set<string>();
+  const warn = (w: string) => { if (!printed.has(w)) { printed.add(w); io.stderr(`warning ${w}\n`); } };
+  for (const w of first.value.warnings) if (!w.startsWith('rao.')) warn(w);
   yield* raoCasesSteps(scenario, heading, omegas, { amplitude, hydro }, jobs, (_done, total, index, outcome) => {
     ready[index] = outcome;
     for (; next < total && ready[next]; next++) {
       const o = ready[next]!;
       if (!o.ok) { invalid ??= o; continue; }
       if (o.value.failure) { failed = true; io.stderr(`omega ${o.value.omega}: ${o.value.failure}\n`); }
-      for (const w of o.value.warnings) if (w.startsWith('rao.')) io.stderr(`warning ${w}\n`);
+      for (const w of o.value.warnings) warn(w);
       sink.write(`${raoCsvRow(o.value).map(String).join(',')}\n`);
       if (progress) io.stderr(`rao: ${next + 1}/${total} (omega ${omegas[next]} rad/s)\n`);
     }
@@ -364,6 +369,7 @@ function* mooringCurveSteps(args: readonly string[], io: CliIo, interrupt: Inter
   })();
   if (!r.ok) { sink.close(); return invalidScenario(io, r.issues); }
   const c = r.value;
+  for (const w of c.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);
   const header = ['offset_m', 'restoring_force_kN', ...lineChannelStems(c.lineNames).map((stem) => `${stem}_tension_kN`)];
   const text = commandComment('mooring-curve', args)
     + `# ${dof} offset from the mean pose [${Array.from(c.meanPose).map((v) => String(v)).join(', ')}] (m, rad), other DOFs held; restoring force = -tau_${dof === 'surge' ? 'X' : 'Y'}\n`

@@ -44,6 +44,7 @@ const statics: Subcommand = (args, io) => {
   const prepared = prepareScenario(scenario);
   if (!prepared.ok) return invalid(io, prepared.issues);
   const model = prepared.value.built.simulation.model;
+  for (const w of prepared.value.built.simulation.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);
   setPhase('solving the static equilibrium');
   const eq = solveStaticEquilibrium(model);
   const deg = 180 / Math.PI;

@@ -574,7 +574,8 @@ export class AnalysisView {
     const pts = [...this.raoPoints].sort((a, b) => a.omega - b.omega);
     if (full) {
       const fails = full.points.filter((p) => p.failure).map((p) => `omega ${p.omega}: ${p.failure}`);
-      const warns = [...new Set(full.points.flatMap((p) => p.warnings.filter((w) => w.startsWith('rao.'))))];
+      // Every warning of every case (the database's and the model's too), once each.
+      const warns = [...new Set(full.points.flatMap((p) => p.warnings))];
       const worst = Math.max(...full.points.map((p) => p.convergence));
       this.status.textContent = `${full.points.length} cases done; worst convergence (change between window halves) ${(100 * worst).toFixed(3)} %.${[...fails, ...warns].length ? ` ${[...fails, ...warns].join('; ')}` : ''}`;
     }

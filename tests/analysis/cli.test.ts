@@ -105,7 +105,9 @@ describe('the analysis commands as steps (what SIGINT/SIGTERM stop in a real pro
     expect(lines.at(-1)).toBe('# interrupted at offset -5 m: 5 of 21 offsets written; the curve is not complete');
     const rows = dataLines(r.out), wholeRows = dataLines(whole.out);
     expect(rows).toEqual(wholeRows.slice(0, 6)); // the header and the first 5 rows, bit for bit
-    expect(r.err).toBe('mooring-curve: interrupted at offset -5 m: 5 of 21 offsets written to stdout; the curve is not complete\n');
+    // The built scenario's warnings come first (issue 25: every subcommand prints them), then the trailer's line.
+    expect(r.err).toMatch(/^warning hydro\.depth_mismatch: /);
+    expect(r.err.trimEnd().split('\n').at(-1)).toBe('mooring-curve: interrupted at offset -5 m: 5 of 21 offsets written to stdout; the curve is not complete');
   });
 
   it('rao stopped after 2 of 4 frequencies (one thread): the first 2 rows as the whole run writes them, then the trailer; exit 143', () => {

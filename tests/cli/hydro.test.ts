@@ -110,3 +110,43 @@ describe('--hydro on the run and decay commands', () => {
     expect(Math.abs(period(withDb.out) / period(closed.out) - 1)).toBeGreaterThan(0.01);
   });
 });
+
+describe('every database warning reaches every subcommand\'s stderr (issue 25)', () => {
+  const wecsim = (name: string) => fileURLToPath(new URL(`../reference/wecsim/${name}`, import.meta.url));
+  const warningLines = (err: string) => err.split('\n').filter((l) => l.startsWith('warning '));
+
+  it('rao: a heading inside the file\'s heading gap warns (its sway and roll are interpolated between zeros), with the reader\'s own warnings, each once', () => {
+    const r = run(['rao', '--hydro', ref('barge_T3.nc'), '--heading', '90', '--omega', '1', '--jobs', '1', '--amplitude', '0.01']);
+    expect(r.code).toBe(EXIT_OK);
+    const lines = warningLines(r.err);
+    expect(lines.some((l) => /^warning hydro\.heading_gap: barge_T3\.nc: 100\.0 % of the wave energy arrives/.test(l))).toBe(true);
+    expect(lines.some((l) => /^warning hydro\.headings\.partial: barge_T3\.nc/.test(l))).toBe(true);
+    expect(lines.some((l) => /^warning hydro\.radiation_data_left_out: barge_T3\.nc/.test(l))).toBe(true);
+    expect(new Set(lines).size).toBe(lines.length);
+  });
+
+  it('rao, decay and a run with the sphere name its three left-out frequencies', () => {
+    // (decay of the sphere itself stops in mathjs's eigen-solver on its repeated roll/pitch modes;
+    // the barge file's decay carries the reader's warnings the same way.)
+    const dropped = /warning hydro\.nonfinite_frequencies_dropped: sphere_hydrodynamics\.nc: 3 of 420 frequencies .* 0\.02, 0\.04, 0\.06 rad\/s/;
+    const rao = run(['rao', '--hydro', wecsim('sphere_hydrodynamics.nc'), '--heading', '0', '--omega', '1.5', '--jobs', '1']);
+    expect(rao.code).toBe(EXIT_OK);
+    expect(rao.err).toMatch(dropped);
+    const decay = run(['decay', '--preset', 'free-heave', '--hydro', ref('barge_T3.nc'), '--duration', '30']);
+    expect(decay.code).toBe(EXIT_OK);
+    expect(decay.err).toMatch(/warning hydro\.radiation_data_left_out: barge_T3\.nc/);
+    const sim = run(['--preset', 'free-heave', '--hydro', wecsim('sphere_hydrodynamics.nc'), '--duration', '5']);
+    expect(sim.code).toBe(EXIT_OK);
+    expect(sim.err).toMatch(dropped);
+    expect(sim.out).toMatch(/# warning hydro\.nonfinite_frequencies_dropped/);
+  });
+
+  it('static and mooring-curve print the built scenario\'s warnings (a draft outside the built-in database falls back, said so)', () => {
+    const light = ['--set', 'vessel.lightship_mass_kg=3e5', '--set', 'vessel.fullness=0'];
+    const st = run(['static', '--preset', 'mooring-offset', ...light]);
+    expect(st.err).toMatch(/warning hydro\.builtin_draft_range/);
+    const mc = run(['mooring-curve', '--preset', 'wave-mooring', '--offsets', '0:2:1', ...light]);
+    expect(mc.code).toBe(EXIT_OK);
+    expect(mc.err).toMatch(/warning hydro\.builtin_draft_range/);
+  });
+});

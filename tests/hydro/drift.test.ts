@@ -10,6 +10,15 @@ import { prepareScenario } from '../../src/physics/system/run.ts';
 import { findPreset } from '../../src/physics/scenario/presets.ts';
 import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
 import { syntheticDatabase } from './synthetic.ts';
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { readHydroDatabaseWith } from '../../src/physics/hydro/readers/index.ts';
+import { readNetcdf4 } from '../../src/physics/hydro/readers/hdf5.ts';
+import { readNetcdf3 } from '../../src/physics/hydro/readers/netcdf3.ts';
+import { importedBuiltinCopy } from '../helpers/importedCopy.ts';
+import { quietJsfiveWarnings } from '../helpers/quietJsfive.ts';
+
+quietJsfiveWarnings();
 
 function merge(a: Record<string, unknown>, b: Record<string, unknown>): Record<string, unknown> {
   const out: Record<string, unknown> = JSON.parse(JSON.stringify(a));
@@ -55,4 +64,37 @@ describe('no spurious drift of the free barge', () => {
   const db = syntheticDatabase();
   checkDrift('BEM (synthetic database)', () => db, {});
   checkDrift('BEM (built-in barge database)', () => null, { hydrodynamics: { model: 'bem' } });
+});
+
+/**
+ * Imported bodies restore consistently (issue 25 item 1): the file's stiffness as J^T C eta, so
+ * the heave restoring stays vertical as the body rolls. With Fossen's body-frame C eta (main
+ * before issue 25, where restoring.model was ignored for imported files) the Capytaine test file
+ * drifted 0.40 m/s in beam seas and the imported copy of the built-in database 0.21 m/s, like the
+ * built-in database with restoring.model = "linear".
+ */
+describe('no spurious drift of imported bodies (restoring J^T C eta)', () => {
+  const ncFile = () => readHydroDatabaseWith({ readNetcdf4, readNetcdf3 }, [{ name: 'barge_T3.nc', bytes: new Uint8Array(readFileSync(fileURLToPath(new URL('../reference/bem/barge_T3.nc', import.meta.url)))) }]);
+  const beam = findPreset('beam-sea')!.scenario as Record<string, unknown>;
+  it('the Capytaine test file in a beam sea (towards west, a heading it covers): below 0.02 m/s', () => {
+    const v = meanDriftSpeed(merge(beam, { sea: { direction_deg: 270 } }), ncFile());
+    expect(Math.abs(v.vx)).toBeLessThan(0.02);
+    expect(Math.abs(v.vy)).toBeLessThan(0.02);
+  });
+  it('an imported copy of the built-in database (its own stiffness and M_RB) drifts as the built-in does', () => {
+    const v = meanDriftSpeed(beam, importedBuiltinCopy(3));
+    const builtin = meanDriftSpeed(beam, null);
+    expect(Math.abs(v.vy)).toBeLessThan(0.02);
+    expect(Math.abs(v.vy - builtin.vy)).toBeLessThan(1e-3);
+  });
+  it('restoring.model is honoured for an imported stiffness: "linear" is Fossen\'s body-frame C eta (and drifts), the default "wall-sided" is applied as "linear-consistent" and said so', () => {
+    const linear = meanDriftSpeed(merge(beam, { restoring: { model: 'linear' } }), importedBuiltinCopy(3));
+    expect(Math.abs(linear.vy)).toBeGreaterThan(0.1);
+    const p = prepareScenario(beam, { hydro: importedBuiltinCopy(3) });
+    if (!p.ok) throw new Error('scenario');
+    expect(p.value.built.simulation.warnings.map((w) => w.code)).toContain('hydro.restoring_linear');
+    const q = prepareScenario(merge(beam, { restoring: { model: 'linear-consistent' } }), { hydro: importedBuiltinCopy(3) });
+    if (!q.ok) throw new Error('scenario');
+    expect(q.value.built.simulation.warnings.map((w) => w.code)).not.toContain('hydro.restoring_linear');
+  });
 });

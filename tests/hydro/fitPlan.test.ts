@@ -43,10 +43,16 @@ describe('hydro.damping_not_decaying', () => {
     return { ...db, omega: db.omega.slice(0, n), addedMass: db.addedMass.slice(0, n), radiationDamping: db.radiationDamping.slice(0, n) };
   };
 
-  it('does not fire on the built-in data at any computed draft: their sway, surge and yaw tails are the wall-sided hull\'s 1/omega^3 decay', () => {
+  it('does not fire on the built-in data at any draft of a 0.01 m grid: their sway, surge and yaw tails are the wall-sided hull\'s 1/omega^3 decay', () => {
+    // (Before, the peak-ratio rule fired on B44 at 2.14-2.22 m, which peaks at 2.80-2.85 rad/s and decays as omega^-3 by 4 rad/s.)
+    for (let k = 0; k <= 200; k++) {
+      const d = Math.round((BUILTIN_DRAFT_MIN_M + 0.01 * k) * 1000) / 1000;
+      const db = builtinBargeDatabase(d);
+      expect(db.warnings, `draft ${d}`).toEqual([]);
+      expect(dampingTailWarnings(db), `draft ${d}`).toEqual([]);
+    }
     for (const d of [1.5, 2.0, 2.5, 3.0, 3.5]) {
       const db = builtinBargeDatabase(d);
-      expect(dampingTailWarnings(db), `draft ${d}`).toEqual([]);
       // The tail is large (more than 10 % of the peak: the old criterion fired) ...
       const last = db.omega.length - 1;
       let peak = 0;

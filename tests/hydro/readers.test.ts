@@ -261,14 +261,29 @@ describe('bad input is refused with the file, the variable and what is wrong', (
     a.excitationRe.forEach((x, i) => expectRel(b.excitationRe[i], x, 1e-9, 1e-6 * Math.abs(a.excitationRe[14]), `ReX[${i}]`));
   });
 
-  it('non-finite values name the variable and where', () => {
-    const nc = edit(base(), (v) => {
+  it('a frequency slice with a non-finite value is left out with a warning naming it; too few left is refused', () => {
+    const nanAt = (ks: number[]) => edit(base(), (v) => {
       const am = v.get('added_mass')!;
       const data = Float64Array.from(am.data as ArrayLike<number>);
-      data[36 * 5 + 14] = NaN;
+      for (const k of ks) data[36 * k + 14] = NaN;
       v.set('added_mass', { ...am, data });
     });
-    expect(() => capytaineFromNc(nc)).toThrow(/added_mass: non-finite value NaN at omega 0\.6, influenced heave, radiating heave/);
+    const raw = capytaineFromNc(nanAt([5]));
+    expect(raw.omega.length).toBe(39);
+    expect(Array.from(raw.omega)).not.toContain(0.6);
+    const w = raw.warnings.find((x) => x.code === 'hydro.nonfinite_frequencies_dropped');
+    expect(w?.message).toMatch(/barge_T3\.nc: 1 of 40 frequencies hold non-finite values \(added_mass\) and are left out: 0\.6 rad\/s; 39 remain/);
+    expect(raw.excitationOmega.length).toBe(39);
+    // 33 of 40 bad: 7 left, fewer than the 8 a fit needs.
+    expect(() => capytaineFromNc(nanAt(Array.from({ length: 33 }, (_, k) => k)))).toThrow(/omega: 33 of 40 frequencies hold non-finite values \(added_mass\) at 0\.1, 0\.2, .*only 7 finite frequencies remain, at least 8/);
+    // A non-finite matrix that is not a frequency slice is still refused, naming where.
+    const badC = edit(base(), (v) => {
+      const c = v.get('hydrostatic_stiffness')!;
+      const data = Float64Array.from(c.data as ArrayLike<number>);
+      data[14] = Infinity;
+      v.set('hydrostatic_stiffness', { ...c, data });
+    });
+    expect(() => capytaineFromNc(badC)).toThrow(/hydrostatic_stiffness: non-finite value Infinity at the matrix, influenced heave, radiating heave/);
   });
 
   it('inconsistent dimensions, a missing DOF and extra dimensions are refused', () => {

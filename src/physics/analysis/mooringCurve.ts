@@ -7,6 +7,7 @@
 import { prepareScenario } from '../system/run.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { MooringSystem } from '../mooring/system.ts';
+import type { ModelWarning } from '../body/forceModel.ts';
 
 export type OffsetDof = 'surge' | 'sway';
 
@@ -23,6 +24,8 @@ export interface MooringCurve {
   readonly stiffnessAtMean: number;
   /** The mean pose the offsets are taken from (the static equilibrium if the scenario asks for it). */
   readonly meanPose: Float64Array;
+  /** The built scenario's warnings (the model's, the database's), for the caller to print. */
+  readonly warnings: readonly ModelWarning[];
 }
 
 export type MooringCurveResult = { ok: true; value: MooringCurve } | { ok: false; issues: ValidationIssue[] };
@@ -66,7 +69,7 @@ export function* mooringStaticCurveSteps(
     dof, offsets: Float64Array.from(offsets.slice(0, done)),
     force: whole ? force : force.slice(0, done), tensions: whole ? tensions : tensions.map((t) => t.slice(0, done)),
     lineNames: Array.from({ length: n }, (_, k) => system.lineName(k)),
-    stiffnessAtMean: K[j * 7], meanPose: Float64Array.from(Array.from({ length: 6 }, (_, k) => meanPose[k])),
+    stiffnessAtMean: K[j * 7], meanPose: Float64Array.from(Array.from({ length: 6 }, (_, k) => meanPose[k])), warnings: [],
   };
 }
 
@@ -86,5 +89,6 @@ export function* mooringCurveForScenarioSteps(scenario: unknown, dof: OffsetDof,
   const built = prepared.value.built;
   const system = built.simulation.model.forceModels.find((f): f is MooringSystem => f instanceof MooringSystem);
   if (!system) return { ok: false, issues: [{ path: 'mooring.enabled', message: 'the scenario has no mooring: set mooring.enabled = true (or give mooring.lines)' }] };
-  return { ok: true, value: yield* mooringStaticCurveSteps(system, dof, offsets, built.equilibrium ?? new Float64Array(6), stop) };
+  const curve = yield* mooringStaticCurveSteps(system, dof, offsets, built.equilibrium ?? new Float64Array(6), stop);
+  return { ok: true, value: { ...curve, warnings: [...built.simulation.warnings] } };
 }

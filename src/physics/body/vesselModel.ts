@@ -41,7 +41,12 @@ export interface VesselModelConfig {
   readonly radiation?: RadiationMemory | null;
   /** Rigid-body mass matrix about CO (36); default from the particulars (Fossen Eq. 3.44). */
   readonly rigidBodyMass?: Float64Array | null;
-  /** Linear restoring matrix about CO (36) replacing the box restoring (imported bodies): g = C eta. */
+  /**
+   * Linear restoring matrix about CO (36) replacing the box restoring (imported bodies). With
+   * `restoring` 'linear', Fossen's body-frame g = C eta; otherwise the consistent form
+   * g = J(eta)^T C eta (the heave restoring stays vertical as the body rolls: no mean horizontal
+   * force in waves; docs/hydrodynamics.md §4.6).
+   */
   readonly stiffness?: Float64Array | null;
   /**
    * Added mass fixed in the seakeeping frame (the BEM model): the radiation inertia force is
@@ -127,6 +132,7 @@ export class VesselModel {
   private readonly tau = new Float64Array(6);
   private readonly coriolis = new Float64Array(6);
   private readonly restoringLoad = new Float64Array(6);
+  private readonly stiffnessLoad = new Float64Array(6);
   private readonly momentum = new Float64Array(6);
   private readonly R = new Float64Array(9);
   private readonly T = new Float64Array(9);
@@ -332,15 +338,31 @@ export class VesselModel {
     }
   }
 
-  /** g(eta) into out (6): the box restoring, or C eta with an imported stiffness matrix. */
+  /**
+   * g(eta) into out (6): the box restoring, or with an imported stiffness matrix C eta (restoring
+   * 'linear', Fossen's body-frame form) or J(eta)^T C eta (the others: the gradient of
+   * V = 1/2 eta^T C eta taken in NED and Euler angles, mapped to the body frame as restoring.ts does).
+   */
   evaluateRestoring(out: Float64Array, x: ArrayLike<number>, R: Float64Array, T: Float64Array): void {
     const C = this.stiffness;
     if (C) {
+      const c = this.stiffnessLoad;
       for (let i = 0; i < 6; i++) {
         let s = 0;
         for (let j = 0; j < 6; j++) s += C[i * 6 + j] * x[ETA + j];
-        out[i] = s;
+        c[i] = s;
       }
+      if (this.restoring.kind === 'linear') {
+        for (let i = 0; i < 6; i++) out[i] = c[i];
+        return;
+      }
+      // J^T: R^T on the force (NED), T^T on the Euler-angle moments.
+      out[0] = R[0] * c[0] + R[3] * c[1] + R[6] * c[2];
+      out[1] = R[1] * c[0] + R[4] * c[1] + R[7] * c[2];
+      out[2] = R[2] * c[0] + R[5] * c[1] + R[8] * c[2];
+      out[3] = T[0] * c[3] + T[3] * c[4] + T[6] * c[5];
+      out[4] = T[1] * c[3] + T[4] * c[4] + T[7] * c[5];
+      out[5] = T[2] * c[3] + T[5] * c[4] + T[8] * c[5];
       return;
     }
     this.restoring.evaluate(out, x, ETA, R, T);
@@ -358,6 +380,12 @@ export class VesselModel {
     }
     let kinetic = 0;
     for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) kinetic += x[NU + i] * M[i * 6 + j] * x[NU + j];
+    const C = this.stiffness;
+    if (C) {
+      let v = 0;
+      for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) v += x[ETA + i] * 0.5 * (C[i * 6 + j] + C[j * 6 + i]) * x[ETA + j];
+      return 0.5 * kinetic + 0.5 * v;
+    }
     return 0.5 * kinetic + this.restoring.potentialEnergy(x, ETA);
   }
 

@@ -17,6 +17,7 @@
 import type { ModelWarning } from '../body/forceModel.ts';
 import { cos, sin } from '../math/detmath.ts';
 import type { HydroDatabase } from './database.ts';
+import { noiseLevelDofs } from './noise.ts';
 
 /** Sign of each DOF between Capytaine's axes and NED (a 180 deg rotation about x). */
 export const CAPYTAINE_TO_NED_SIGN = [1, -1, -1, 1, -1, -1] as const;
@@ -107,7 +108,9 @@ export function toHydroDatabase(raw: CapytaineConventionData, options: Conversio
     // The estimate suffers where B has not decayed by the last frequency (the kernel is truncated).
     const last = radiationDamping.length - 1;
     const slow: string[] = [];
+    const noise = noiseLevelDofs({ omega: raw.omega, addedMass, radiationDamping }, null);
     for (let d = 0; d < 6; d++) {
+      if (noise[d]) continue;
       let peak = 0;
       for (const m of radiationDamping) peak = Math.max(peak, Math.abs(m[d * 7]));
       if (peak > 0 && Math.abs(radiationDamping[last][d * 7]) > 0.1 * peak) slow.push(DOF_LABELS[d]);

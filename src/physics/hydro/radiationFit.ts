@@ -27,6 +27,7 @@
  * block is stable by construction. Set-up work: allocates freely; RadiationMemory.evaluate (the hot
  * loop) allocates nothing.
  */
+import { noiseLevelDofs } from './noise.ts';
 import type { ModelWarning } from '../body/forceModel.ts';
 import type { HydroDatabase, RadiationFitBand, RadiationFitPlan } from './database.ts';
 import { cos, exp, log, sin } from '../math/detmath.ts';
@@ -301,13 +302,22 @@ export function cosineTransformKernels(omega: ArrayLike<number>, Bs: readonly Ar
  * windows, [0.7, 0.85) and [0.85, 1] of the last frequency; medians so that an isolated spike
  * does not decide), the local decay exponent p of B ~ omega^-p; it warns when B at the end is
  * still over DAMPING_TAIL_NEGLIGIBLE of its peak and either p < 1 (not decaying like an
- * integrable tail) or the last frequency is below DAMPING_TAIL_PEAK_RATIO times the peak's.
+ * integrable tail) or the last frequency is below DAMPING_TAIL_PEAK_RATIO times the peak's while
+ * the decay is not yet established (p < DAMPING_TAIL_ESTABLISHED). A noise-level DOF (noise.ts) is
+ * not judged.
  * A wall-sided hull's sway, surge and yaw damping decay only algebraically (B22 -> 4 rho g^2
  * L / omega^3, the piston-wavemaker limit), so B(omega_max) being 20-50 % of the peak is
  * physics, not truncation; the fit carries such a tail on with its own decay.
  */
 export const DAMPING_TAIL_NEGLIGIBLE = 0.05;
 export const DAMPING_TAIL_PEAK_RATIO = 1.5;
+/**
+ * A decay exponent measured at least this large over the top of the grid shows the tail already
+ * decaying, wherever the peak is: the peak-ratio rule then does not apply. (The built-in B44 at
+ * drafts 2.14-2.22 m peaks at 2.80-2.85 rad/s, so 4 rad/s is only 1.40-1.43 times the peak's, but
+ * it falls as omega^-2.8 to omega^-3.0 there; the rule alone fired on every run at those drafts.)
+ */
+export const DAMPING_TAIL_ESTABLISHED = 2;
 
 function median(v: number[]): number {
   const s = v.slice().sort((a, b) => a - b);
@@ -318,7 +328,9 @@ function median(v: number[]): number {
 export function dampingTailWarnings(db: HydroDatabase): ModelWarning[] {
   const last = db.omega.length - 1, wN = db.omega[last];
   const notDecaying: string[] = [];
+  const noise = noiseLevelDofs(db, db.addedMassInfinite);
   for (let i = 0; i < 6; i++) {
+    if (noise[i]) continue;
     let bmax = 0, wPeak = 0;
     const lo: number[] = [], hi: number[] = [], wl: number[] = [], wh: number[] = [];
     for (let k = 0; k <= last; k++) {
@@ -331,7 +343,7 @@ export function dampingTailWarnings(db: HydroDatabase): ModelWarning[] {
     if (bEnd <= DAMPING_TAIL_NEGLIGIBLE * bmax) continue;
     const w2 = median(wh), w1 = lo.length ? median(wl) : w2;
     const p = lo.length && w2 > w1 ? log(median(lo) / bEnd) / log(w2 / w1) : 0;
-    if (!(p >= 1) || wN < DAMPING_TAIL_PEAK_RATIO * wPeak) {
+    if (!(p >= 1) || (wN < DAMPING_TAIL_PEAK_RATIO * wPeak && !(p >= DAMPING_TAIL_ESTABLISHED))) {
       notDecaying.push(`B${i + 1}${i + 1} ${(100 * bEnd / bmax).toFixed(0)} % of its peak at ${wPeak.toFixed(2)} rad/s, decay exponent ${Number.isFinite(p) ? p.toFixed(1) : 'n/a'}`);
     }
   }
@@ -383,7 +395,9 @@ export function screenRadiationData(db: HydroDatabase): RadiationDataScreen {
     const b = db.radiationDamping[k][i * 7];
     if (b > peak[i]) { peak[i] = b; wPeak[i] = db.omega[k]; }
   }
-  const scale = Float64Array.from(peak, (p) => (p > 0 ? 1 / Math.sqrt(p) : 0));
+  // A noise-level DOF (noise.ts) is not judged: scaled by its own tiny peak, round-off looks non-passive.
+  const noise = noiseLevelDofs(db, db.addedMassInfinite);
+  const scale = Float64Array.from(peak, (p, i) => (p > 0 && !noise[i] ? 1 / Math.sqrt(p) : 0));
   // Per frequency: the lowest eigenvalue of the scaled symmetric part, and what shows it.
   const lowest = new Float64Array(N);
   const detail: string[] = [];
@@ -630,9 +644,10 @@ function significantPairs(db: HydroDatabase, band: RadiationFitBand | null, used
     mag[i * 6 + j] = kMagnitude(d);
   }
   const fitted: { i: number; j: number }[] = [], skipped: { i: number; j: number }[] = [];
+  const noise = noiseLevelDofs(db, db.addedMassInfinite);
   for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) {
     const ref = Math.sqrt(mag[i * 7] * mag[j * 7]);
-    if (!(ref > 0) || !(mag[i * 6 + j] > NEGLIGIBLE_PAIR * ref)) skipped.push({ i, j });
+    if (noise[i] || noise[j] || !(ref > 0) || !(mag[i * 6 + j] > NEGLIGIBLE_PAIR * ref)) skipped.push({ i, j });
     else fitted.push({ i, j });
   }
   return { data, fitted, skipped };

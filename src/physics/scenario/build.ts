@@ -248,6 +248,7 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   for (let i = 0; i < 6; i++) M_A[i * 7] = A[i];
   // Cummins: M_A = A(infinity) and the radiation memory replace the constant added mass and damping.
   let radiation: RadiationMemory | null = null;
+  let restoringKind = str(v, 'restoring.model') as RestoringKind;
   let rigidBodyMass: Float64Array | null = null, stiffness: Float64Array | null = null;
   if (db) {
     M_A = Float64Array.from(db.addedMassInfinite);
@@ -267,6 +268,13 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
       }
       rigidBodyMass = db.inertiaMatrix;
       stiffness = db.hydrostaticStiffness;
+      // The file's stiffness is linear: 'linear-consistent' (J^T C eta) and 'linear' (Fossen's
+      // body-frame C eta) are honoured; the box's large-angle 'wall-sided' form cannot be, so the
+      // consistent form is used and said so.
+      if (stiffness && str(v, 'restoring.model') === 'wall-sided') {
+        restoringKind = 'linear-consistent';
+        warnings.push({ code: 'hydro.restoring_linear', message: `${db.name}: restoring.model = "wall-sided" is the box's large-angle form; the file's own linear stiffness is applied as "linear-consistent" (J^T C eta: the heave restoring stays vertical as the body rolls and pitches). Set restoring.model = "linear-consistent" to say so, or "linear" for Fossen's body-frame C eta.` });
+      }
       if (!rigidBodyMass) warnings.push({ code: 'hydro.mass_from_scenario', message: `${db.name} has no inertia matrix: mass, inertia and centre of gravity come from the scenario's vessel fields (mass ${p.mass.toFixed(0)} kg).` });
       if (!stiffness) warnings.push({ code: 'hydro.stiffness_from_scenario', message: `${db.name} has no hydrostatic stiffness: the restoring is the scenario's box (${str(v, 'restoring.model')}).` });
     }
@@ -298,7 +306,7 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
 
   const model = new VesselModel({
     particulars: p, environment: env, addedMass: M_A, linearDamping: D, quadraticDamping: DQ,
-    restoring: str(v, 'restoring.model') as RestoringKind, forceModels, radiation, rigidBodyMass, stiffness,
+    restoring: restoringKind, forceModels, radiation, rigidBodyMass, stiffness,
     seakeepingAddedMass: false, seakeepingDamping: true, phaseFilter_s: num(v, 'hydrodynamics.phase_filter_s'),
   });
   for (const f of forceModels) {

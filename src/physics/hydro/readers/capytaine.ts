@@ -70,13 +70,34 @@ function scalar(nc: NcDataset, name: string): number | null {
   return x[0];
 }
 
+/**
+ * Capytaine names the DOFs of a multi-body data set 'BODY__Dof' (its `body_name` joins the bodies
+ * with '+'). Seakeep reads one body per file for now: a file holding several is refused with a
+ * message that says so and lists them (one body's prefixed names are read as its own).
+ */
+export function bodiesOf(names: readonly string[]): string[] {
+  const bodies: string[] = [];
+  for (const n of names) {
+    const at = n.lastIndexOf('__');
+    const body = at > 0 ? n.slice(0, at) : '';
+    if (!bodies.includes(body)) bodies.push(body);
+  }
+  return bodies;
+}
+
 /** Index of each rigid-body DOF in a DOF coordinate, by name. */
 function dofIndices(nc: NcDataset, dim: string): number[] {
   const v = need(nc, dim, 'the DOF names');
-  const names = strings(nc, v).map((s) => s.toLowerCase());
-  if (names.length !== nc.dimensions.get(dim)) {
-    throw new HydroReadError(nc.file, dim, `has ${names.length} names but the dimension has size ${nc.dimensions.get(dim)}`);
+  const raw = strings(nc, v);
+  if (raw.length !== nc.dimensions.get(dim)) {
+    throw new HydroReadError(nc.file, dim, `has ${raw.length} names but the dimension has size ${nc.dimensions.get(dim)}`);
   }
+  const bodies = bodiesOf(raw);
+  if (bodies.length > 1) {
+    const named = bodies.map((b) => b || '(unnamed)');
+    throw new HydroReadError(nc.file, dim, `is a multi-body data set: ${bodies.length} bodies (${named.join(', ')}), ${raw.length} DOFs (${raw.slice(0, 8).join(', ')}${raw.length > 8 ? ', ...' : ''}); Seakeep does not read multi-body databases yet: export one body per file (its own 6 DOFs) to use it as a single body`);
+  }
+  const names = raw.map((s) => (s.lastIndexOf('__') > 0 ? s.slice(s.lastIndexOf('__') + 2) : s).toLowerCase());
   return DOF_NAMES.map((d) => {
     const i = names.indexOf(d);
     if (i < 0) throw new HydroReadError(nc.file, dim, `has no rigid-body DOF '${d}' (names: ${names.join(', ')})`);
@@ -128,10 +149,6 @@ export function capytaineFromNc(nc: NcDataset): CapytaineConventionData {
   if (finite.length < MIN_FREQUENCIES) throw new HydroReadError(nc.file, 'omega', `only ${finite.length} finite frequencies; at least ${MIN_FREQUENCIES} are needed to fit the radiation memory`);
   const kInf = omegaAll.findIndex((w) => w === Infinity);
 
-  const addedMass = finite.map(({ w, k }) => matrix(nc, am, 'added_mass', inf, rad, { omega: k }, `omega ${w}`));
-  const radiationDamping = finite.map(({ w, k }) => matrix(nc, bd, 'radiation_damping', inf, rad, { omega: k }, `omega ${w}`));
-  const addedMassInfinite = kInf >= 0 ? matrix(nc, am, 'added_mass', inf, rad, { omega: kInf }, 'omega inf') : null;
-
   // Excitation: excitation_force, else diffraction + Froude-Krylov.
   const complexIndex = (() => {
     const c = nc.variables.get('complex');
@@ -155,10 +172,56 @@ export function capytaineFromNc(nc: NcDataset): CapytaineConventionData {
   // Capytaine's headings are radians; a file in degrees would be wrapped into nonsense silently.
   for (const [k, b] of headings.entries()) if (Math.abs(b) > 2 * Math.PI + 1e-6) throw new HydroReadError(nc.file, 'wave_direction', `heading ${b} (entry ${k}) is beyond one turn: headings are in radians (degrees given?)`);
   const nh = headings.length;
-  const nw = finite.length;
+
+  // A frequency slice holding a non-finite value anywhere (BEM solvers write NaN where they failed,
+  // typically the lowest frequencies) is left out with a warning naming it; the file is refused
+  // only when too few frequencies remain to fit the radiation memory.
+  const badIn = (k: number): string[] => {
+    const bad: string[] = [];
+    const scan = (name: string, arr: NamedArray) => {
+      for (let i = 0; i < 6; i++) for (let j = 0; j < 6; j++) {
+        if (!Number.isFinite(arr.at({ omega: k, influenced_dof: inf[i], radiating_dof: rad[j] }))) { bad.push(name); return; }
+      }
+    };
+    scan('added_mass', am);
+    scan('radiation_damping', bd);
+    if (Number.isFinite(omegaAll[k])) {
+      outer: for (let ih = 0; ih < nh; ih++) for (let d = 0; d < 6; d++) for (const p of parts) {
+        for (const c of [complexIndex.re, complexIndex.im]) {
+          if (!Number.isFinite(p.at({ omega: k, wave_direction: ih, influenced_dof: inf[d], complex: c }))) { bad.push(exName); break outer; }
+        }
+      }
+    }
+    return bad;
+  };
+  const dropped: { w: number; vars: string[] }[] = [];
+  const kept = finite.filter(({ w, k }) => {
+    const bad = badIn(k);
+    if (bad.length > 0) dropped.push({ w, vars: bad });
+    return bad.length === 0;
+  });
+  if (dropped.length > 0) {
+    const vars = [...new Set(dropped.flatMap((d) => d.vars))].join(', ');
+    const list = dropped.map((d) => `${Number(d.w.toPrecision(6))}`).join(', ');
+    if (kept.length < MIN_FREQUENCIES) {
+      throw new HydroReadError(nc.file, 'omega', `${dropped.length} of ${finite.length} frequencies hold non-finite values (${vars}) at ${list} rad/s; only ${kept.length} finite frequencies remain, at least ${MIN_FREQUENCIES} are needed to fit the radiation memory`);
+    }
+    warnings.push({ code: 'hydro.nonfinite_frequencies_dropped', message: `${nc.file}: ${dropped.length} of ${finite.length} frequencies hold non-finite values (${vars}) and are left out: ${list} rad/s; ${kept.length} remain.` });
+  }
+  let kInfUsed = kInf;
+  if (kInf >= 0 && badIn(kInf).length > 0) {
+    kInfUsed = -1;
+    warnings.push({ code: 'hydro.nonfinite_frequencies_dropped', message: `${nc.file}: the omega = infinity slice of added_mass holds non-finite values and is left out: A(infinity) is estimated instead.` });
+  }
+  const used = kept;
+  const addedMass = used.map(({ w, k }) => matrix(nc, am, 'added_mass', inf, rad, { omega: k }, `omega ${w}`));
+  const radiationDamping = used.map(({ w, k }) => matrix(nc, bd, 'radiation_damping', inf, rad, { omega: k }, `omega ${w}`));
+  const addedMassInfinite = kInfUsed >= 0 ? matrix(nc, am, 'added_mass', inf, rad, { omega: kInfUsed }, 'omega inf') : null;
+
+  const nw = used.length;
   const excitationRe = new Float64Array(nw * nh * 6);
   const excitationIm = new Float64Array(nw * nh * 6);
-  finite.forEach(({ w, k }, iw) => {
+  used.forEach(({ w, k }, iw) => {
     for (let ih = 0; ih < nh; ih++) {
       for (let d = 0; d < 6; d++) {
         let re = 0, im = 0;
@@ -197,11 +260,11 @@ export function capytaineFromNc(nc: NcDataset): CapytaineConventionData {
     g: gValue,
     waterDepth_m: depthValue,
     rotationCentre_m: point(nc, 'rotation_center') ?? [0, 0, 0],
-    omega: Float64Array.from(finite, (f) => f.w),
+    omega: Float64Array.from(used, (f) => f.w),
     addedMass,
     radiationDamping,
     addedMassInfinite,
-    excitationOmega: Float64Array.from(finite, (f) => f.w),
+    excitationOmega: Float64Array.from(used, (f) => f.w),
     headings: Float64Array.from(headings),
     excitationRe,
     excitationIm,

@@ -33,7 +33,8 @@ function sniffWamitText(bytes: Uint8Array): HydroFormat {
   const counts = new Set<number>();
   for (const line of lines.slice(0, 20)) {
     const fields = line.split(/\s+/);
-    if (!fields.every((f) => /^[-+]?(\d+\.?\d*|\.\d+)([eEdD][-+]?\d+)?$/.test(f))) return 'unknown';
+    // A failed value may be written NaN or Inf (the reader leaves its period out).
+    if (!fields.every((f) => /^[-+]?(\d+\.?\d*|\.\d+)([eEdD][-+]?\d+)?$/.test(f) || /^[-+]?(nan|inf|infinity)$/i.test(f))) return 'unknown';
     counts.add(fields.length);
   }
   if ([...counts].every((c) => c === 4 || c === 5)) return 'wamit-1';

@@ -50,7 +50,11 @@ function hydrostaticExponent(i: number, j: number): number {
   return (isTranslation(i) ? 0 : 1) + (isTranslation(j) ? 0 : 1) + 2;
 }
 
-function parseRows(file: string, bytes: Uint8Array, columns: readonly number[]): number[][] {
+/** How a failed value is written: NaN, Inf, Infinity (any sign and case). */
+const NON_FINITE = /^[-+]?(nan|inf|infinity)$/i;
+
+/** The rows of a WAMIT file; columns from firstValueColumn on may be NaN or Inf (as written). */
+function parseRows(file: string, bytes: Uint8Array, columns: readonly number[], firstValueColumn = Infinity): number[][] {
   const text = asciiText(bytes);
   const rows: number[][] = [];
   text.split(/\r?\n/).forEach((line, n) => {
@@ -60,9 +64,11 @@ function parseRows(file: string, bytes: Uint8Array, columns: readonly number[]):
     if (!columns.includes(fields.length)) {
       throw new HydroReadError(file, `line ${n + 1}`, `has ${fields.length} columns, expected ${columns.join(' or ')} (truncated, corrupt or another WAMIT file)`);
     }
-    const row = fields.map((f) => Number(f.replace(/[dD]/, 'e')));
+    const row = fields.map((f) => (NON_FINITE.test(f) ? NaN : Number(f.replace(/[dD]/, 'e'))));
     row.forEach((x, c) => {
-      if (!Number.isFinite(x)) throw new HydroReadError(file, `line ${n + 1}`, `column ${c + 1} is not a finite number: '${fields[c]}'`);
+      // NaN and Inf written as such are data (a failed solve at that period: the period is left
+      // out, see dropNonFinite); anything else that is not a number is a corrupt file.
+      if (!Number.isFinite(x) && (c < firstValueColumn || !NON_FINITE.test(fields[c]))) throw new HydroReadError(file, `line ${n + 1}`, `column ${c + 1} is not a finite number: '${fields[c]}'`);
     });
     rows.push(row);
   });
@@ -80,6 +86,21 @@ function omegaOfPeriod(per: number): number {
   return (2 * Math.PI) / per;
 }
 
+/**
+ * Leaves out of `byPeriod` the periods holding a non-finite value (a failed solve), with a
+ * warning naming them; refuses the file when fewer than MIN_FREQUENCIES would remain.
+ */
+function dropNonFinite(file: string, byPeriod: Map<number, unknown>, bad: ReadonlySet<number>, warnings: ModelWarning[]): void {
+  if (bad.size === 0) return;
+  const total = byPeriod.size;
+  const list = [...bad].sort((a, b) => b - a).map((p) => `${Number(omegaOfPeriod(p).toPrecision(6))} rad/s (PER ${p} s)`).join(', ');
+  for (const p of bad) byPeriod.delete(p);
+  if (byPeriod.size < MIN_FREQUENCIES) {
+    throw new HydroReadError(file, 'PER', `${bad.size} of ${total} frequencies hold non-finite values at ${list}; only ${byPeriod.size} finite frequencies remain, at least ${MIN_FREQUENCIES} are needed to fit the radiation memory`);
+  }
+  warnings.push({ code: 'hydro.nonfinite_frequencies_dropped', message: `${file}: ${bad.size} of ${total} frequencies hold non-finite values and are left out: ${list}; ${byPeriod.size} remain.` });
+}
+
 export function readWamit(files: WamitFiles, options: WamitOptions = {}): CapytaineConventionData {
   const L = options.lengthScale_m ?? 1;
   const rho = options.rho ?? 1025;
@@ -94,9 +115,16 @@ export function readWamit(files: WamitFiles, options: WamitOptions = {}): Capyta
   // .1
   const byPeriod = new Map<number, { a: Float64Array; b: Float64Array; seen: Uint8Array }>();
   let aInf: Float64Array | null = null;
+  let aInfBad = false;
   let extraModes = false;
-  parseRows(r, files.radiation.bytes, [4, 5]).forEach((row, n) => {
+  const badPeriods = new Set<number>();
+  parseRows(r, files.radiation.bytes, [4, 5], 3).forEach((row, n) => {
     const [per, I, J] = row;
+    if (row.slice(3).some((v) => !Number.isFinite(v))) {
+      if (per === 0) { aInfBad = true; return; }
+      if (per > 0) badPeriods.add(per);
+      else return; // omega = 0 is not used
+    }
     const i = dofIndex(r, I, `line ${n + 1}`), j = dofIndex(r, J, `line ${n + 1}`);
     if (i === null || j === null) { extraModes = true; return; }
     const scale = rho * intPow(L, radiationExponent(i, j));
@@ -119,6 +147,11 @@ export function readWamit(files: WamitFiles, options: WamitOptions = {}): Capyta
     e.seen[i * 6 + j] = 1;
   });
   if (extraModes) warnings.push({ code: 'hydro.dofs.extra', message: `${r}: modes beyond the six rigid-body ones are ignored.` });
+  if (aInfBad) {
+    aInf = null;
+    warnings.push({ code: 'hydro.nonfinite_frequencies_dropped', message: `${r}: the infinite-frequency rows (PER = 0) hold non-finite values and are left out: A(infinity) is estimated instead.` });
+  }
+  dropNonFinite(r, byPeriod, badPeriods, warnings);
   const periods = [...byPeriod.keys()].sort((a, b) => b - a); // ascending omega
   if (periods.length < MIN_FREQUENCIES) throw new HydroReadError(r, 'PER', `only ${periods.length} finite frequencies; at least ${MIN_FREQUENCIES} are needed to fit the radiation memory`);
   const omega = Float64Array.from(periods, omegaOfPeriod);
@@ -137,7 +170,13 @@ export function readWamit(files: WamitFiles, options: WamitOptions = {}): Capyta
   let excitationRe = new Float64Array(0), excitationIm = new Float64Array(0);
   if (files.excitation) {
     const x = files.excitation.name;
-    const rows = parseRows(x, files.excitation.bytes, [7]);
+    const all = parseRows(x, files.excitation.bytes, [7], 3);
+    const badX = new Set<number>();
+    for (const row of all) if (row[0] > 0 && row.slice(3).some((v) => !Number.isFinite(v))) badX.add(row[0]);
+    const perMap = new Map<number, true>();
+    for (const row of all) if (row[0] > 0) perMap.set(row[0], true);
+    dropNonFinite(x, perMap, badX, warnings);
+    const rows = all.filter((row) => !badX.has(row[0]));
     const pers = new Set<number>(), betas = new Set<number>();
     for (const [n, row] of rows.entries()) {
       if (row[0] <= 0) continue; // zero or infinite frequency: no diffraction
