@@ -10,6 +10,7 @@ import {
   MAX_RECORD_FILE_BYTES, CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, MAX_ARGUMENT_CHARS, safeText,
 } from '../physics/scenario/limits.ts';
 import { SWEEP_COMMAND, SWEEP_SPECS } from './sweep/options.ts';
+import { HYDRO_SOLVE_SPEC } from './hydroSolveSpec.ts';
 
 export class OptionError extends Error {}
 
@@ -192,6 +193,7 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
       'npm run simulate -- calibrate --preset beam-sea --measured examples/twin/wave-response.csv --fit vessel.kg_m --fit damping.roll_damping_ratio --window 100:600 --out fit.json',
     ],
   },
+  'hydro-solve': HYDRO_SOLVE_SPEC,
   'mooring-curve': {
     name: 'mooring-curve',
     summary: 'mooring restoring force and line tensions against an offset; CSV',

@@ -12,6 +12,7 @@ import { exitForError, invalidText, setPhase, type FailureContext } from './fail
 import { ANALYSIS_SUBCOMMANDS, STEPPED_SUBCOMMANDS, type Interrupt } from './analysisCommands.ts';
 import { hydroInfoCommand } from './hydroCommands.ts';
 import { TWIN_STEPPED, TWIN_SUBCOMMANDS } from './twinCommands.ts';
+import { HYDRO_SOLVE_STEPPED, hydroSolveCommand } from './hydroSolve.ts';
 import { COMMANDS, parseCommand } from './options.ts';
 import { scenarioOf } from './scenario.ts';
 
@@ -75,6 +76,7 @@ export const SUBCOMMANDS: Record<string, Subcommand> = {
   ...ANALYSIS_SUBCOMMANDS,
   'hydro-info': hydroInfoCommand,
   ...TWIN_SUBCOMMANDS,
+  'hydro-solve': hydroSolveCommand,
 };
 
 /** Runs a subcommand; whatever it throws is left to the top-level handler (failure.ts). */
@@ -83,7 +85,7 @@ export function runSubcommand(name: string, args: readonly string[], io: CliIo):
 }
 
 export function isSteppedSubcommand(name: string | undefined): boolean {
-  return name !== undefined && (Object.hasOwn(STEPPED_SUBCOMMANDS, name) || Object.hasOwn(TWIN_STEPPED, name));
+  return name !== undefined && (Object.hasOwn(STEPPED_SUBCOMMANDS, name) || Object.hasOwn(TWIN_STEPPED, name) || Object.hasOwn(HYDRO_SOLVE_STEPPED, name));
 }
 
 /**
@@ -97,7 +99,7 @@ export async function runSubcommandAsync(name: string, args: readonly string[], 
   signals.on('SIGINT', onInt);
   signals.on('SIGTERM', onTerm);
   try {
-    return await runWithTurns((STEPPED_SUBCOMMANDS[name] ?? TWIN_STEPPED[name])(args, io, interrupt));
+    return await runWithTurns((STEPPED_SUBCOMMANDS[name] ?? TWIN_STEPPED[name] ?? HYDRO_SOLVE_STEPPED[name])(args, io, interrupt));
   } catch (e) {
     return exitForError(e, ctx, io);
   } finally {

@@ -241,6 +241,11 @@ export function capytaineFromNc(nc: NcDataset): CapytaineConventionData {
     if (!v) return null;
     return matrix(nc, new NamedArray(nc.file, v, ['influenced_dof', 'radiating_dof']), name, inf, rad, {}, 'the matrix');
   };
+  // Seakeep's hydro-solve without a mass writes the buoyancy terms only (Capytaine's convention for
+  // a body without mass, docs/bem.md): such a matrix is not the body's restoring, so it is not used.
+  const terms = nc.attributes?.get('hydrostatic_stiffness_terms');
+  const buoyancyOnly = typeof terms === 'string' && terms.startsWith('buoyancy only');
+  if (buoyancyOnly) warnings.push({ code: 'hydro.stiffness_buoyancy_only', message: `${nc.file}: hydrostatic_stiffness holds the buoyancy terms only (solved without a mass): not used; the restoring comes from the scenario's hull and loading.` });
   const rho = scalar(nc, 'rho');
   const g = scalar(nc, 'g');
   const depth = scalar(nc, 'water_depth');
@@ -268,7 +273,7 @@ export function capytaineFromNc(nc: NcDataset): CapytaineConventionData {
     headings: Float64Array.from(headings),
     excitationRe,
     excitationIm,
-    hydrostaticStiffness: optionalMatrix('hydrostatic_stiffness'),
+    hydrostaticStiffness: buoyancyOnly ? null : optionalMatrix('hydrostatic_stiffness'),
     inertiaMatrix: optionalMatrix('inertia_matrix'),
     centreOfGravity_m: point(nc, 'center_of_mass'),
     displacedVolume_m3: volume !== null && Number.isFinite(volume) ? volume : null,

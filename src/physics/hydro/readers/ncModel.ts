@@ -41,4 +41,6 @@ export interface NcDataset {
   readonly variables: ReadonlyMap<string, NcVariable>;
   /** Size of each named dimension. */
   readonly dimensions: ReadonlyMap<string, number>;
+  /** Global attributes (text or numbers), when the parser gives them. */
+  readonly attributes?: ReadonlyMap<string, unknown>;
 }

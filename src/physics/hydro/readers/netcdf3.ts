@@ -61,5 +61,6 @@ export function readNetcdf3(file: string, bytes: Uint8Array): NcDataset {
       variables.set(v.name, { name: v.name, dims, shape, data, fillValue: fillValueOf(fill?.value, v.type) });
     }
   }
-  return { file, format: reader.version === 'classic format' ? 'NetCDF3 classic' : 'NetCDF3 64-bit offset', variables, dimensions };
+  const attributes = new Map<string, unknown>((reader.globalAttributes ?? []).map((a) => [a.name, a.value]));
+  return { file, format: reader.version === 'classic format' ? 'NetCDF3 classic' : 'NetCDF3 64-bit offset', variables, dimensions, attributes };
 }
