@@ -31,7 +31,7 @@ describe('hydro-solve', () => {
   });
   it('solves the vessels.js barge and writes a Capytaine NetCDF file that --hydro reads, with A(infinity)', () => {
     const out = join(dir, 'barge.nc');
-    const r = run(['hydro-solve', '--hull-spec', spec('barge'), '--draft', '2', '--panel', '2.5', '--omega', '0.3:1.5:0.15', '--headings', '0,90,180', '--lid', '--out', out]);
+    const r = run(['hydro-solve', '--hull-spec', spec('barge'), '--draft', '2', '--panel', '1.5', '--omega', '0.3:1.5:0.15', '--headings', '0,90,180', '--lid', '--out', out]);
     expect(r.code, r.err).toBe(EXIT_OK);
     const summary = JSON.parse(r.out);
     expect(summary.panels.symmetry).toBe('xz and yz planes');
@@ -53,7 +53,7 @@ describe('hydro-solve', () => {
   });
   it('with --mass and --cog, writes the inertia matrix and the full stiffness', () => {
     const out = join(dir, 'barge_mass.nc');
-    const r = run(['hydro-solve', '--hull-spec', spec('barge'), '--draft', '2', '--panel', '3', '--omega', '0.4:1.2:0.1', '--headings', '180', '--mass', String(1025 * 450), '--cog', '0,0,-0.8', '--out', out]);
+    const r = run(['hydro-solve', '--hull-spec', spec('barge'), '--draft', '2', '--panel', '1.5', '--omega', '0.4:1.2:0.1', '--headings', '180', '--mass', String(1025 * 450), '--cog', '0,0,-0.8', '--out', out]);
     expect(r.code, r.err).toBe(EXIT_OK);
     const db = readHydroDatabaseWith({ readNetcdf3, readNetcdf4 }, [{ name: 'b.nc', bytes: new Uint8Array(readFileSync(out)) }]);
     expect(db.inertiaMatrix).not.toBeNull();
