@@ -16,6 +16,7 @@ import { presetScenario } from '../src/physics/scenario/presets.ts';
 import type { Simulation } from '../src/physics/system/simulation.ts';
 import { SimHost } from '../src/worker/host.ts';
 import { fmt } from './harness.ts';
+import { sweepsBench } from './sweeps.ts';
 import { twinBench } from './twin.ts';
 
 const QUICK = process.argv.includes('--quick');
@@ -486,5 +487,8 @@ tableMd([
   ['CLI `--duration 1` wall ms / empty node', `${fmt(stat(cliTimes[0]).median)} / ${fmt(stat(cliTimes[1]).median)}`],
 ]);
 say();
+// 5. Issue 24: whole processes, sweeps, Parquet (its own file).
+md.push(...await sweepsBench(QUICK));
+
 say(`Bench wall time: ${fmt((nowMs() - started) / 1000)} s.`);
 if (!QUICK) writeFileSync(new URL('../docs/performance.md', import.meta.url), md.join('\n') + '\n');

@@ -5,8 +5,7 @@
  * every input (src/, this script, package-lock.json); ensureCliBuilt() rebuilds whenever it
  * differs, so the bundle is never stale. Run directly (npm's prepare) it builds if needed.
  */
-import { createHash } from 'node:crypto';
-import { existsSync, mkdirSync, readdirSync, readFileSync, renameSync, rmSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, readdirSync, readFileSync, renameSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { dirname, join, relative } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -14,6 +13,8 @@ const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const outDir = join(root, 'build', 'cli');
 export const CLI_BUNDLE = join(outDir, 'seakeep.mjs');
 const STAMP = join(outDir, 'stamp');
+/** The inputs' sizes and modification times when the stamp's hash was last confirmed. */
+const STAT_STAMP = join(outDir, 'stamp.stat');
 
 function sourceFiles(dir) {
   const out = [];
@@ -25,10 +26,23 @@ function sourceFiles(dir) {
   return out;
 }
 
+function inputFiles() {
+  return [...sourceFiles(join(root, 'src')), fileURLToPath(import.meta.url), join(root, 'package-lock.json')].sort();
+}
+
+/** Every input's path, size and modification time (ns): a change of any shows here, at the cost of a stat per file. */
+function inputsStat() {
+  return inputFiles().map((f) => {
+    const s = existsSync(f) ? statSync(f, { bigint: true }) : null;
+    return `${relative(root, f)}\0${s ? `${s.size}\0${s.mtimeNs}` : '-'}`;
+  }).join('\n');
+}
+
 /** Hash of every input of the bundles: paths and contents. */
-function inputsHash() {
+async function inputsHash() {
+  const { createHash } = await import('node:crypto');
   const h = createHash('sha256');
-  const files = [...sourceFiles(join(root, 'src')), fileURLToPath(import.meta.url), join(root, 'package-lock.json')].sort();
+  const files = inputFiles();
   for (const f of files) {
     h.update(relative(root, f)); h.update('\0');
     h.update(existsSync(f) ? readFileSync(f) : ''); h.update('\0');
@@ -85,11 +99,19 @@ async function build(hash) {
   }
 }
 
-/** Builds the CLI bundle unless it is current; returns its path. */
+/**
+ * Builds the CLI bundle unless it is current; returns its path. Current: the stamp holds the hash
+ * of the inputs. When no input's size or modification time changed since the hash was last
+ * confirmed (stamp.stat), the files are not read again: a stat each instead of reading and hashing
+ * 2 MB at every `npm run simulate` (some 10-40 ms of a cold process).
+ */
 export async function ensureCliBuilt() {
-  const hash = inputsHash();
-  const current = existsSync(STAMP) && existsSync(CLI_BUNDLE) && readFileSync(STAMP, 'utf8') === hash;
-  if (!current) await build(hash);
+  const stat = inputsStat();
+  const stamp = existsSync(STAMP) && existsSync(CLI_BUNDLE) ? readFileSync(STAMP, 'utf8') : null;
+  if (stamp !== null && existsSync(STAT_STAMP) && readFileSync(STAT_STAMP, 'utf8') === `${stamp}\n${stat}`) return CLI_BUNDLE;
+  const hash = await inputsHash();
+  if (stamp !== hash) await build(hash);
+  try { writeFileSync(STAT_STAMP, `${hash}\n${stat}`); } catch { /* a read-only checkout: hash every time */ }
   return CLI_BUNDLE;
 }
 

@@ -15,6 +15,7 @@
  */
 import { atan, atan2, cos, log, sin } from '../math/detmath.ts';
 import { luSolve } from '../math/linalg.ts';
+import STORED_UNITS from './sectionRollInertia.stored.json';
 
 /** Default panels on the quarter boundary: 0.1 % from the converged box value (see the test). */
 export const QUARTER_PANELS = 64;
@@ -81,14 +82,25 @@ export function rectangleRollAddedInertiaPerRho(breadth: number, draft: number, 
   if (!(breadth > 0) || !(draft > 0)) throw new RangeError(`sectionRollInertia: breadth ${breadth} m and draft ${draft} m must be positive`);
   // J scales as draft^4 at a fixed B/T: solve once per shape (a few ms) and scale.
   const key = `${breadth / draft}/${panels}`;
-  let unit = shapeCache.get(key);
+  let unit = shapeCache.get(key) ?? (STORED_UNITS as Readonly<Record<string, number>>)[key];
   if (unit === undefined) {
     if (shapeCache.size >= 256) shapeCache.clear();
-    unit = rotationAddedInertiaQuarter(rectangleQuarter(breadth / (2 * draft), 1, panels)) / 2;
+    unit = rectangleRollUnit(breadth / draft, panels);
     shapeCache.set(key, unit);
   }
   const t2 = draft * draft;
   return unit * t2 * t2;
+}
+
+/**
+ * a44 / (rho T^4) of a rectangle of breadth over draft `ratio` on `panels` quarter panels: the
+ * boundary-element solve itself (a few ms warm, 25-50 ms in a cold process, where it is the
+ * largest part of a CLI run's set-up). sectionRollInertia.stored.json holds its value for the
+ * built-in barge's B/T at the default loading (every preset's), made by
+ * `npx tsx scripts/gen-roll-inertia.ts` and checked equal bit for bit by tests/sweep/coldStart.test.ts.
+ */
+export function rectangleRollUnit(ratio: number, panels = QUARTER_PANELS): number {
+  return rotationAddedInertiaQuarter(rectangleQuarter(ratio / 2, 1, panels)) / 2;
 }
 
 /** a44 / (rho T^4) per B/T and panel count (pure: the value does not depend on what was cached). */

@@ -1,0 +1,187 @@
+/**
+ * Issue 24's bench (one call from bench/run.ts; also `npx tsx bench/sweeps.ts [--quick]` alone):
+ *   1. the CLI as a user gets it: whole-process wall and CPU time (the children's user + system,
+ *      from bash's `times`) of `npm run simulate` and of the bundle for 600 s and 3 h runs of
+ *      wave-mooring and jonswap, beside the in-process figure of the same run (warm, CPU);
+ *   2. a 200-case sweep (`sweep run`) at --jobs 1 and --jobs 2, interleaved, with the load;
+ *   3. Parquet against CSV for the same 600 s time series: the output work alone, in process
+ *      (interleaved rounds, CPU), and whole processes (`--format parquet` vs CSV); the values
+ *      are checked equal (the Parquet read back against the CSV's text).
+ * Returns the Markdown lines of its section.
+ */
+import { spawnSync } from 'node:child_process';
+import { closeSync, mkdtempSync, openSync, rmSync, writeFileSync, writeSync } from 'node:fs';
+import { loadavg, tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { prepareScenario, runCsv } from '../src/physics/system/run.ts';
+import { presetScenario } from '../src/physics/scenario/presets.ts';
+import { CsvRowBytes } from '../src/physics/output/csv.ts';
+import { parquetBytes, readParquet, type TableColumn } from '../src/cli/parquet.ts';
+import { fmt } from './harness.ts';
+
+const root = fileURLToPath(new URL('..', import.meta.url));
+const nowMs = () => Number(process.hrtime.bigint()) / 1e6;
+const cpuMs = () => { const u = process.cpuUsage(); return (u.user + u.system) / 1000; };
+const median = (xs: number[]) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
+const range = (xs: number[]) => `${fmt(Math.min(...xs))}-${fmt(Math.max(...xs))}`;
+const load = () => loadavg().map((x) => x.toFixed(1)).join(' ');
+
+/** Wall and CPU (s) of a shell command, the CPU being its children's (bash `times`). */
+function processCost(cmd: string): { wall: number; cpu: number } {
+  const t0 = nowMs();
+  const r = spawnSync('bash', ['-c', `${cmd} >/dev/null 2>&1; s=$?; times; exit $s`], { cwd: root, encoding: 'utf8' });
+  const wall = (nowMs() - t0) / 1000;
+  if (r.status !== 0) throw new Error(`${cmd}: exit ${r.status}: ${r.stderr}`);
+  const lines = r.stdout.trim().split('\n');
+  const m = /(\d+)m([\d.]+)s\s+(\d+)m([\d.]+)s/.exec(lines[lines.length - 1]);
+  if (!m) throw new Error(`times: ${r.stdout}`);
+  return { wall, cpu: Number(m[1]) * 60 + Number(m[2]) + Number(m[3]) * 60 + Number(m[4]) };
+}
+
+/** The same run in this process, warm (second of two): CPU s. */
+function inProcessCpu(preset: string, duration: number): number {
+  const once = () => {
+    const p = prepareScenario({ ...presetScenario(preset), simulation: { ...(presetScenario(preset) as { simulation?: object }).simulation, duration_s: duration } });
+    if (!p.ok) throw new Error('invalid');
+    const fd = openSync('/dev/null', 'w');
+    const t0 = cpuMs();
+    runCsv(p.value, 'bench', (s) => { writeSync(fd, s); }, { writeRows: (b) => { writeSync(fd, b); } });
+    closeSync(fd);
+    return (cpuMs() - t0) / 1000;
+  };
+  once();
+  return once();
+}
+
+export async function sweepsBench(quick = false): Promise<string[]> {
+  const md: string[] = [];
+  const say = (s = '') => { md.push(s); console.log(s); };
+  const rounds = quick ? 1 : 3;
+  spawnSync(process.execPath, ['scripts/build-cli.mjs'], { cwd: root });
+  say('## The CLI as a user gets it, sweeps and Parquet (issue 24, bench/sweeps.ts)');
+  say();
+  say(`Load average at the start: ${load()} (${quick ? '--quick: one round' : `${rounds} interleaved rounds, medians with the range`}).`);
+  say();
+  // 1. Whole processes.
+  const durations = quick ? [600] : [600, 10800];
+  const cases = ['wave-mooring', 'jonswap'].flatMap((preset) => durations.map((d) => ({ preset, d })));
+  const ways = [
+    { name: '`npm run simulate`', cmd: (p: string, d: number) => `npm run -s simulate -- --preset ${p} --duration ${d} --out /dev/null` },
+    { name: 'bundle (`node build/cli/seakeep.mjs`)', cmd: (p: string, d: number) => `node build/cli/seakeep.mjs --preset ${p} --duration ${d} --out /dev/null` },
+  ];
+  const results = new Map<string, { wall: number[]; cpu: number[] }>();
+  for (let r = 0; r < rounds; r++) {
+    for (const c of cases) for (const w of ways) {
+      const key = `${c.preset} ${c.d} ${w.name}`;
+      const x = processCost(w.cmd(c.preset, c.d));
+      const e = results.get(key) ?? { wall: [], cpu: [] };
+      e.wall.push(x.wall); e.cpu.push(x.cpu);
+      results.set(key, e);
+    }
+  }
+  const empty = processCost('node -e 0');
+  const npmEmpty = processCost('npm run -s simulate -- --preset free-roll --duration 1 --out /dev/null');
+  say('| run (CSV to /dev/null) | how | wall s | CPU s | sim s per CPU s | sim s per wall s | in-process warm: sim s per CPU s |');
+  say('|---|---|---|---|---|---|---|');
+  for (const c of cases) {
+    const warm = inProcessCpu(c.preset, c.d);
+    for (const w of ways) {
+      const e = results.get(`${c.preset} ${c.d} ${w.name}`)!;
+      say(`| ${c.preset} ${c.d} s | ${w.name} | ${fmt(median(e.wall))} (${range(e.wall)}) | ${fmt(median(e.cpu))} (${range(e.cpu)}) | ${fmt(c.d / median(e.cpu))} | ${fmt(c.d / median(e.wall))} | ${fmt(c.d / warm)} |`);
+    }
+  }
+  say();
+  say(`Start-up: \`node -e 0\` ${fmt(empty.wall)} s wall, ${fmt(empty.cpu)} s CPU; \`npm run simulate -- --preset free-roll --duration 1\` ${fmt(npmEmpty.wall)} s wall, ${fmt(npmEmpty.cpu)} s CPU.`);
+  const goal = results.get(`wave-mooring 10800 ${ways[0].name}`);
+  if (goal) say(`Goal (a 3-hour storm of the moored barge in under 2 s wall through \`npm run simulate\`): ${fmt(median(goal.wall))} s wall, ${fmt(median(goal.cpu))} s CPU (load ${load()}).`);
+  say();
+
+  // 2. A 200-case sweep at --jobs 1 and 2.
+  const dir = mkdtempSync(join(tmpdir(), 'seakeep-bench-sweep-'));
+  try {
+    const spec = join(dir, 'spec.json'), plan = join(dir, 'cases.jsonl');
+    writeFileSync(spec, JSON.stringify({
+      base: { preset: 'wave-mooring', set: { 'simulation.duration_s': 120 } },
+      vary: { 'sea.regular.amplitude_m': { from: 0.2, to: 2.1, step: 0.1 }, 'sea.direction_deg': { from: 0, to: 162, step: 18 } },
+    }));
+    processCost(`node build/cli/seakeep.mjs sweep plan ${spec} --out ${plan}`);
+    const sweep: Record<number, number[]> = { 1: [], 2: [] };
+    const loads: string[] = [];
+    for (let r = 0; r < (quick ? 1 : 2); r++) {
+      for (const j of [1, 2]) {
+        const out = join(dir, `r${r}-j${j}`);
+        loads.push(load());
+        sweep[j].push(processCost(`node build/cli/seakeep.mjs sweep run ${plan} --jobs ${j} --out ${out} --quiet`).wall);
+      }
+    }
+    say('| 200-case sweep (wave-mooring 120 s each, `sweep run`, whole process) | wall s | cases per s |');
+    say('|---|---|---|');
+    for (const j of [1, 2]) say(`| --jobs ${j} | ${fmt(median(sweep[j]))} (${range(sweep[j])}) | ${fmt(200 / median(sweep[j]))} |`);
+    say();
+    say(`--jobs 2 / --jobs 1: ${fmt(median(sweep[1]) / median(sweep[2]))}x (goal >= 1.8x on 2 cores); load average before each run: ${loads.join('; ')}.`);
+    say();
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+
+  // 3. Parquet against CSV, the same 600 s series.
+  const p = prepareScenario({ ...presetScenario('wave-mooring'), simulation: { ...(presetScenario('wave-mooring') as { simulation?: object }).simulation, duration_s: 600 } });
+  if (!p.ok) throw new Error('invalid');
+  const sim = p.value.built.simulation;
+  const rows: Float64Array[] = [];
+  sim.advance(600, (r) => { rows.push(r.slice()); });
+  const width = sim.channels.length;
+  const columns: TableColumn[] = sim.channels.map((name, c) => ({ name, type: 'DOUBLE', nullable: false, data: Float64Array.from(rows, (r) => r[c]) }));
+  const csvOnce = () => {
+    const fd = openSync('/dev/null', 'w');
+    const w = new CsvRowBytes();
+    for (let i = 0; i < rows.length; i++) { w.append(rows[i]); if ((i + 1) % 256 === 0) { writeSync(fd, w.view()); w.clear(); } }
+    writeSync(fd, w.view());
+    closeSync(fd);
+  };
+  const parquetOnce = () => {
+    const fd = openSync('/dev/null', 'w');
+    writeSync(fd, parquetBytes(columns, {}));
+    closeSync(fd);
+  };
+  const tCsv: number[] = [], tPq: number[] = [];
+  for (let r = 0; r < (quick ? 3 : 11); r++) {
+    let t = cpuMs(); csvOnce(); tCsv.push(cpuMs() - t);
+    t = cpuMs(); parquetOnce(); tPq.push(cpuMs() - t);
+  }
+  // Same values: the Parquet read back against the CSV text of every cell.
+  const w = new CsvRowBytes();
+  for (const r of rows) w.append(r);
+  const text = w.text().split('\n');
+  let bad = 0;
+  const back = await readParquet(parquetBytes(columns, {}));
+  back.rows.forEach((row, i) => { const cells = text[i].split(','); sim.channels.forEach((name, c) => { if ((row[name] as number) !== Number(cells[c])) bad++; }); });
+  const csvBytes = w.length, pqBytes = parquetBytes(columns, {}).length;
+  const wholeCsv: number[] = [], wholePq: number[] = [];
+  for (let r = 0; r < rounds; r++) {
+    wholeCsv.push(processCost('node build/cli/seakeep.mjs --preset wave-mooring --duration 600 --out /dev/null').cpu);
+    wholePq.push(processCost(`node build/cli/seakeep.mjs --preset wave-mooring --duration 600 --format parquet --out ${join(tmpdir(), `seakeep-bench-${process.pid}.parquet`)}`).cpu);
+  }
+  rmSync(join(tmpdir(), `seakeep-bench-${process.pid}.parquet`), { force: true });
+  return [...md, ...parquetSection()];
+
+  function parquetSection(): string[] {
+    const out: string[] = [];
+    const s = (x = '') => { out.push(x); console.log(x); };
+    s(`| wave-mooring 600 s: ${rows.length} rows x ${width} channels | CPU ms (median, range) | bytes |`);
+    s('|---|---|---|');
+    s(`| CSV text (CsvRowBytes, the CLI's rows) to /dev/null | ${fmt(median(tCsv))} (${range(tCsv)}) | ${csvBytes} |`);
+    s(`| Parquet (hyparquet-writer, DOUBLE PLAIN, Snappy) to /dev/null | ${fmt(median(tPq))} (${range(tPq)}) | ${pqBytes} |`);
+    s(`| whole process, \`--out\` CSV | ${fmt(1000 * median(wholeCsv))} (${range(wholeCsv.map((x) => 1000 * x))}) | |`);
+    s(`| whole process, \`--format parquet\` | ${fmt(1000 * median(wholePq))} (${range(wholePq.map((x) => 1000 * x))}) | |`);
+    s();
+    s(`Output work, CSV / Parquet: ${fmt(median(tCsv) / median(tPq))}x (goal >= 3x); values read back from the Parquet file that differ from the CSV's: ${bad} of ${rows.length * width}.`);
+    s();
+    return out;
+  }
+}
+
+if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
+  await sweepsBench(process.argv.includes('--quick'));
+}
