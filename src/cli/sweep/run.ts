@@ -201,7 +201,7 @@ function claimFolder(out: string, plan: Plan): void {
 }
 
 /**
- * Runs the shard as steps (yields between cases, or at most 20 ms apart with workers); stops,
+ * Runs the shard as steps (yields between cases, or at most 20 ms apart waiting on workers); stops,
  * terminating the workers, when `stop()` says so: the cases done are kept, no table is written.
  */
 export function* runShardSteps(plan: Plan, shard: Shard, options: ShardOptions, io: CliIo, stop: () => boolean): Generator<void, ShardResult> {
@@ -275,17 +275,16 @@ function* runCases(
     if (next < todo.length) port.postMessage(job(todo[next++])); else port.postMessage(null);
   };
   try {
-    for (let j = 0; j < jobs; j++) {
+    // J threads in all: this one runs cases too, between its looks at the workers (a worker
+    // costs a bundle load and a cold JIT of its own; this thread has paid both already).
+    for (let j = 0; j < jobs - 1; j++) {
       const { port1, port2 } = new MessageChannel();
       const setup: WorkerSetup = { seakeepSweepWorker: true, settings, seriesDir, plan, port: port2, counter: counter.buffer as SharedArrayBuffer };
       pool.push({ worker: new Worker(workerBoot(), { eval: true, workerData: setup, transferList: [port2] }), port: port1 });
       dispatch(port1);
     }
     let seen = 0;
-    while (done < todo.length) {
-      if (stop()) return true;
-      Atomics.wait(counter, 0, seen, 20);
-      seen = Atomics.load(counter, 0);
+    const collect = () => {
       for (const p of pool) {
         for (let m = receiveMessageOnPort(p.port); m; m = receiveMessageOnPort(p.port)) {
           const reply = m.message as WorkerReply;
@@ -296,6 +295,18 @@ function* runCases(
           dispatch(p.port);
         }
       }
+    };
+    while (done < todo.length) {
+      if (stop()) return true;
+      if (next < todo.length) {
+        const c = todo[next++];
+        note(c, runOne(job(c), settings, seriesDir, plan));
+        done++;
+      } else {
+        Atomics.wait(counter, 0, seen, 20);
+        seen = Atomics.load(counter, 0);
+      }
+      collect();
       if (done < todo.length) yield;
     }
   } finally {
