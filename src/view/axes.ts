@@ -67,12 +67,17 @@ const LABEL_FONT = '600 11px system-ui, sans-serif';
  */
 export function pointSeries(label: string, color: string, opts: { scale?: string; size?: number } = {}): uPlot.Series {
   const size = opts.size ?? 7;
-  return { label, scale: opts.scale, stroke: color, width: 0, paths: () => null, points: { show: true, size, width: size > 8 ? 2.5 : 1.5, stroke: color, fill: '#fff' } };
+  return { label, ...scaleOf(opts.scale), stroke: color, width: 0, paths: () => null, points: { show: true, size, width: size > 8 ? 2.5 : 1.5, stroke: color, fill: '#fff' } };
+}
+
+/** A series' scale option: only when given (uPlot takes `scale: undefined` as no scale at all, not its default 'y'). */
+function scaleOf(scale: string | undefined): { scale?: string } {
+  return scale === undefined ? {} : { scale };
 }
 
 /** A series drawn as a line (a fit, a theory, a record). */
 export function lineSeries(label: string, color: string, opts: { scale?: string; width?: number; dash?: number[] } = {}): uPlot.Series {
-  return { label, scale: opts.scale, stroke: color, width: opts.width ?? 2, dash: opts.dash, points: { show: false } };
+  return { label, ...scaleOf(opts.scale), stroke: color, width: opts.width ?? 2, ...(opts.dash ? { dash: opts.dash } : {}), points: { show: false } };
 }
 
 /** Legend markers that say which series are points (a dot) and which lines (a bar): style.css .sk-point-series. */

@@ -196,7 +196,15 @@ function chartGeometry(page: Page, which: { id?: string; analysis?: boolean }) {
     // A series drawn as points has no line width (pointSeries in axes.ts); a line shows no points.
     const series = u.series.slice(1).map((s: any) => ({ label: s.label, line: s.width > 0, points: s.width === 0 }));
     const legendDots = [...u.root.querySelectorAll('.u-legend .sk-point-series .u-label')].map((e: Element) => e.textContent);
-    return { root: r(u.root), canvas: r(u.ctx.canvas), legend: r(u.root.querySelector('.u-legend')), axes, series, legendDots };
+    // Each series on a scale that an axis shows, its data within that scale's range (the axis
+    // labels say the values drawn).
+    const shown = new Set(u.axes.slice(1).map((a: any) => a.scale ?? 'y'));
+    const ranges = u.series.slice(1).map((s: any, j: number) => {
+      const v = [...(u.data[j + 1] as ArrayLike<number | null>)].filter((x): x is number => x !== null && Number.isFinite(x));
+      const sc = u.scales[s.scale];
+      return { label: s.label, scale: s.scale, onAxis: shown.has(s.scale), inRange: !!sc && v.every((x) => x >= sc.min - 1e-9 * Math.abs(sc.min) && x <= sc.max + 1e-9 * Math.abs(sc.max)) };
+    });
+    return { root: r(u.root), canvas: r(u.ctx.canvas), legend: r(u.root.querySelector('.u-legend')), axes, series, legendDots, ranges };
   }, which);
 }
 
@@ -212,6 +220,7 @@ describe('charts', () => {
       const holder = (await box(page, `.sk-chart[data-chart="${id}"]`))!;
       for (const part of [g.canvas, g.legend]) expect(inside({ ...part, x: part.x - holder.x, y: part.y - holder.y }, holder.width, holder.height), `${id} inside its box`).toBe(true);
       for (const a of g.axes) expect(a.size, `${id}: y axis ${a.label} wide enough`).toBeGreaterThanOrEqual(a.widest + a.ticks + a.gap);
+      for (const r of g.ranges) expect(r, `${id}: ${r.label}`).toMatchObject({ onAxis: true, inRange: true });
     }
     // PNG and SVG of the roll chart.
     const [png] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), click(page, '.sk-chart[data-chart="rotations"] [data-save="png"]')]);
@@ -239,7 +248,7 @@ describe('charts', () => {
     // The analysis charts: the decay's x axis and the database plot's axes inside the overlay.
     await openPanel(page);
     await click(page, '[data-folder="analysis"] > .lil-title');
-    await page.evaluate(() => { const i = document.querySelector('[data-path="analysis.duration"] input') as HTMLInputElement; i.value = '30'; i.dispatchEvent(new Event('change', { bubbles: true })); });
+    await page.evaluate(() => { const i = document.querySelector('[data-path="analysis.duration"] input') as HTMLInputElement; i.value = '30'; i.dispatchEvent(new Event('input', { bubbles: true })); i.dispatchEvent(new Event('change', { bubbles: true })); });
     const overlayHolds = async (what: string) => {
       await page.evaluate(() => { document.getElementById('analysis')!.scrollTop = 0; });
       const overlay = (await box(page, '#analysis'))!;
@@ -248,6 +257,7 @@ describe('charts', () => {
         expect(inside({ ...part, x: part.x - overlay.x, y: part.y - overlay.y }, overlay.width, overlay.height), `${what}: ${name} ${JSON.stringify(part)} inside the overlay ${JSON.stringify(overlay)}`).toBe(true);
       }
       for (const a of g.axes) expect(a.size, `${what}: axis ${a.label}`).toBeGreaterThanOrEqual(a.widest + a.ticks + a.gap);
+      for (const r of g.ranges) expect(r, `${what}: ${r.label} on a shown axis, within its range`).toMatchObject({ onAxis: true, inRange: true });
       return g;
     };
     const done = () => page.waitForFunction(() => { const s = (window as any).__seakeep.analysis(); return !s.running && s.kind !== null; }, null, { timeout: 60000, polling: 200 });

@@ -52,7 +52,7 @@ const openDrawer = (page: Page) => page.evaluate(() => { if (document.body.class
 const decay: Extra = async (page) => {
   await openDrawer(page);
   await click(page, '[data-folder="analysis"] > .lil-title');
-  await page.evaluate(() => { const i = document.querySelector('[data-path="analysis.duration"] input') as HTMLInputElement; i.value = '30'; i.dispatchEvent(new Event('change', { bubbles: true })); });
+  await page.evaluate(() => { const i = document.querySelector('[data-path="analysis.duration"] input') as HTMLInputElement; i.value = '30'; i.dispatchEvent(new Event('input', { bubbles: true })); i.dispatchEvent(new Event('change', { bubbles: true })); });
   await act(page, 'analyse-decay');
   await page.waitForFunction(() => { const s = (window as any).__seakeep.analysis(); return !s.running && s.kind !== null; }, null, { timeout: 60000, polling: 200 });
   // On a phone the drawer would hide the result: close it.
