@@ -200,7 +200,7 @@ function chartGeometry(page: Page, which: { id?: string; analysis?: boolean }) {
     // labels say the values drawn).
     const shown = new Set(u.axes.slice(1).map((a: any) => a.scale ?? 'y'));
     const ranges = u.series.slice(1).map((s: any, j: number) => {
-      const v = [...(u.data[j + 1] as ArrayLike<number | null>)].filter((x): x is number => x !== null && Number.isFinite(x));
+      const v = Array.from(u.data[j + 1] as ArrayLike<number | null>).filter((x): x is number => x !== null && Number.isFinite(x));
       const sc = u.scales[s.scale];
       return { label: s.label, scale: s.scale, onAxis: shown.has(s.scale), inRange: !!sc && v.every((x) => x >= sc.min - 1e-9 * Math.abs(sc.min) && x <= sc.max + 1e-9 * Math.abs(sc.max)) };
     });
