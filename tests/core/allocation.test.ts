@@ -123,10 +123,27 @@ function cliBytesPerStep(preset: string, model: string): Promise<{ perStep: numb
 }
 
 describe("the CLI's CSV path allocates nothing per step while the vessel moves", () => {
+  // Two processes at a time (each compiles on its main thread: --no-concurrent-recompilation).
+  const results = new Map<string, ReturnType<typeof cliBytesPerStep>>();
+  const started: (Promise<unknown> | undefined)[] = [];
+  const measure = (c: string) => {
+    if (!results.has(c)) {
+      const i = MOVING.indexOf(c);
+      const [preset, model] = c.split(' ');
+      const after = (i >= 2 ? started[i - 2] : undefined) ?? Promise.resolve();
+      const p = after.then(() => cliBytesPerStep(preset, model), () => cliBytesPerStep(preset, model));
+      results.set(c, p);
+      started[i] = p;
+    }
+    return results.get(c)!;
+  };
   for (const c of MOVING) {
     it(`${c}: csvRunSteps with CSV bytes to a file, in a process of its own, early in the run`, async () => {
-      const [preset, model] = c.split(' ');
-      const r = await cliBytesPerStep(preset, model);
+      // Start this one and the next, so that two run side by side.
+      const next = MOVING[MOVING.indexOf(c) + 1];
+      const mine = measure(c);
+      if (next !== undefined) void measure(next).catch(() => undefined);
+      const r = await mine;
       expect(r.steps).toBeGreaterThanOrEqual(500);
       expect(r.time, 'measured early in the run').toBeLessThan(3000);
       expect(r.speed, 'the vessel moves').toBeGreaterThan(1e-4);
