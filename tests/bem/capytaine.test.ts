@@ -56,7 +56,7 @@ describe('BEM against Capytaine 3.0.0 on the same meshes', () => {
       for (const t of r.excitation) expect(t.error, `|X| ${t.what}`).toBeLessThan(0.02);
       for (const t of r.phaseDeg) expect(t.error, `phase ${t.what}`).toBeLessThan(2);
       if (!Number.isFinite(c.depth)) for (const t of r.addedInfinite) expect(t.error, `A_inf${t.what}`).toBeLessThan(0.02);
-    });
+    }, 240_000); // the finite-depth ship takes 17 s alone here, more beside the rest of the suite
   }
   it('in finite depth where k h >= 5 (e^{-2kh} < 5e-5), the heave excitation phase is the deep-water one (within 1 deg; Capytaine\'s box departs 2.5 deg)', () => {
     for (const [fd, deep, depth] of [['box_h15', 'box_deep', 15], ['gunnerus_h20', 'gunnerus_deep', 20], ['sphere_h12', 'sphere_deep', 12]] as const) {
@@ -66,5 +66,5 @@ describe('BEM against Capytaine 3.0.0 on the same meshes', () => {
       expect(heave.length).toBeGreaterThan(0);
       for (const t of heave) expect(t.error, `${fd} phase ${t.what}`).toBeLessThan(1);
     }
-  });
+  }, 240_000);
 });

@@ -118,3 +118,25 @@ describe('complex LU', () => {
     for (let i = 0; i < x.length; i++) expect(Math.abs(b[i] - x[i])).toBeLessThan(1e-12);
   });
 });
+
+describe('finite-depth Green function', () => {
+  it('the far images read from the per-frequency table equal their direct sums within 5e-6', async () => {
+    const { finiteDepthGreen } = await import('../../src/physics/bem/finiteDepth.ts');
+    const { waveNumber } = await import('../../src/physics/waves/dispersion.ts');
+    const h = 20, rMax = 45, tMax = 4;
+    const tab = finiteDepthGreen(h, rMax, tMax), direct = finiteDepthGreen(h);
+    const a = new Float64Array(6), b = new Float64Array(6);
+    for (const omega of [0.3, 1.0, 2.0, Infinity]) {
+      const K = omega === Infinity ? Infinity : (omega * omega) / 9.81;
+      const k0 = omega === Infinity ? 0 : waveNumber(omega, h, 9.81);
+      tab.prepare(K, k0); direct.prepare(K, k0);
+      let worst = 0, scale = 0;
+      for (let k = 1; k < 400; k++) {
+        const R = (k * 0.1137) % rMax, z = -((k * 0.37) % tMax), zeta = -((k * 0.53) % tMax);
+        tab.wave(R, z, zeta, a); direct.wave(R, z, zeta, b);
+        for (let c = 0; c < 6; c++) { worst = Math.max(worst, Math.abs(a[c] - b[c])); scale = Math.max(scale, Math.abs(b[c])); }
+      }
+      expect(worst / scale, `omega ${omega}`).toBeLessThan(5e-6);
+    }
+  });
+});

@@ -52,7 +52,19 @@ export interface FiniteDepthGreen {
 
 const TMP = new Float64Array(4);
 
-export function finiteDepthGreen(h: number): FiniteDepthGreen {
+/**
+ * The images w_2, w_3, w_4 lie at least 2 (h - T) from the panels (T the deepest panel): their
+ * part of G is smooth there, and wave() reads it from a table made per frequency on a grid of
+ * FAR_STEPS steps per that distance (bicubic, within 2e-6 of the direct sum, tests/bem/green.test.ts),
+ * instead of three more Green-function integrals and 48 exponential terms per panel pair.
+ */
+const FAR_STEPS = 16;
+
+/**
+ * h the water depth; rMax the largest horizontal distance between two panels and tMax the depth of
+ * the deepest panel (both m), which bound the far images' table.
+ */
+export function finiteDepthGreen(h: number, rMax = 0, tMax = 0): FiniteDepthGreen {
   const table = greenTable();
   let c0 = 0, k0 = 0, infinite = false;
   const a = new Float64Array(RATES.length), b = new Float64Array(RATES.length);
@@ -112,6 +124,67 @@ export function finiteDepthGreen(h: number): FiniteDepthGreen {
     return out;
   };
   const wave = new Float64Array(4);
+  // The far images' table: H(R, w) for w in [-2h - T, -2h + T] (w_2, w_3) and [-4h, -4h + 2T] (w_4).
+  const useTable = rMax > 0 && tMax < h;
+  const ell = 2 * (h - tMax);
+  const dR = ell / FAR_STEPS;
+  const nR = useTable ? Math.ceil(rMax / dR) + 4 : 0;
+  const bands = [[-2 * h - tMax, -2 * h + tMax], [-4 * h, -4 * h + 2 * tMax]];
+  const nW = useTable ? Math.ceil((2 * tMax) / dR) + 4 : 0;
+  // [band][iR][iw][6]: G re, G im, dG/dR re, dG/dR im, dG/dw re, dG/dw im.
+  const far = useTable ? new Float64Array(2 * nR * nW * 6) : new Float64Array(0);
+  const w0 = bands.map((b) => b[0] - dR);
+  const direct = new Float64Array(6);
+  /** The part of G of one image at w, direct (the F integral and the exponential terms). */
+  const image = (R: number, wm: number, out: Float64Array) => {
+    let gr = 0, gi = 0, rr = 0, ri = 0, zr = 0, zi = 0;
+    if (!infinite) {
+      waveIntegrals(table, k0 * R, k0 * wm, wave);
+      const rm = Math.sqrt(R * R + wm * wm);
+      const eJ0 = Math.PI * c0 * wave[2];
+      const fr = c0 * wave[0];
+      gr += fr; gi += eJ0;
+      rr += c0 * k0 * wave[1]; ri -= Math.PI * c0 * k0 * wave[3];
+      zr += k0 * fr + c0 / rm; zi += k0 * eJ0;
+    }
+    for (let i = 0; i < a.length; i++) {
+      const dz = wm - b[i];
+      const q2 = R * R + dz * dz;
+      const inv = 1 / Math.sqrt(q2), inv3 = inv / q2;
+      gr += a[i] * inv;
+      rr -= a[i] * R * inv3;
+      zr -= a[i] * dz * inv3;
+    }
+    out[0] = gr; out[1] = gi; out[2] = rr; out[3] = ri; out[4] = zr; out[5] = zi;
+  };
+  const buildFar = () => {
+    for (let band = 0; band < 2; band++) for (let ir = 0; ir < nR; ir++) for (let iw = 0; iw < nW; iw++) {
+      // Node ir at R = (ir - 1) dR: the one at -dR holds the even (G) and odd (dG/dR) extensions.
+      const Rn = (ir - 1) * dR;
+      image(Math.abs(Rn), w0[band] + iw * dR, direct);
+      if (Rn < 0) { direct[2] = -direct[2]; direct[3] = -direct[3]; }
+      far.set(direct, ((band * nR + ir) * nW + iw) * 6);
+    }
+  };
+  /** Adds sign * (the tabulated image at R, w) to acc (6 numbers): G and dG/dR plus sgnZ * dG/dw. */
+  const acc = new Float64Array(6);
+  const farAdd = (band: number, R: number, wm: number, sgnZ: number) => {
+    const sr = R / dR + 1, sw = (wm - w0[band]) / dR;
+    let ir = Math.floor(sr) - 1, iw = Math.floor(sw) - 1;
+    if (ir < 0) ir = 0; else if (ir > nR - 4) ir = nR - 4;
+    if (iw < 0) iw = 0; else if (iw > nW - 4) iw = nW - 4;
+    const ta = sr - ir, tb = sw - iw;
+    const a0 = -(ta - 1) * (ta - 2) * (ta - 3) / 6, a1 = ta * (ta - 2) * (ta - 3) / 2, a2 = -ta * (ta - 1) * (ta - 3) / 2, a3 = ta * (ta - 1) * (ta - 2) / 6;
+    const b0 = -(tb - 1) * (tb - 2) * (tb - 3) / 6, b1 = tb * (tb - 2) * (tb - 3) / 2, b2 = -tb * (tb - 1) * (tb - 3) / 2, b3 = tb * (tb - 1) * (tb - 2) / 6;
+    for (let i = 0; i < 4; i++) {
+      const wa = i === 0 ? a0 : i === 1 ? a1 : i === 2 ? a2 : a3;
+      const base = ((band * nR + ir + i) * nW + iw) * 6;
+      for (let c = 0; c < 6; c++) {
+        const v = b0 * far[base + c] + b1 * far[base + 6 + c] + b2 * far[base + 12 + c] + b3 * far[base + 18 + c];
+        acc[c] += (c >= 4 ? sgnZ : 1) * wa * v;
+      }
+    }
+  };
   const self: FiniteDepthGreen = {
     depth: h,
     fitError: 0,
@@ -135,9 +208,21 @@ export function finiteDepthGreen(h: number): FiniteDepthGreen {
       c0 = infinite ? 0 : fit.c0h / h;
       for (let i = 0; i < RATES.length; i++) { a[i] = fit.a[i]; b[i] = RATES[i] * h; }
       self.fitError = fit.err;
+      if (useTable) buildFar();
     },
     wave(R, z, zeta, out) {
       w[0] = z + zeta; w[1] = z - zeta - 2 * h; w[2] = zeta - z - 2 * h; w[3] = -z - zeta - 4 * h;
+      if (useTable && R <= (nR - 3) * dR) {
+        image(R, w[0], direct);
+        acc.fill(0);
+        farAdd(0, R, w[1], 1);
+        farAdd(0, R, w[2], -1);
+        farAdd(1, R, w[3], -1);
+        out[0] = direct[0] + acc[0]; out[1] = direct[1] + acc[1];
+        out[2] = direct[2] + acc[2]; out[3] = direct[3] + acc[3];
+        out[4] = direct[4] + acc[4]; out[5] = direct[5] + acc[5];
+        return;
+      }
       let gr = 0, gi = 0, rr = 0, ri = 0, zr = 0, zi = 0;
       for (let m = 0; m < 4; m++) {
         const wm = w[m];

@@ -146,7 +146,17 @@ export function* solveBem(problem: BemProblem): Generator<BemProgress, BemSolveR
   const RSi = new Float64Array(nc * nb2), RDi = new Float64Array(nc * nb2);
   const finite = Number.isFinite(depth);
   if (finite && problem.omega.some((w) => w === 0)) throw new RangeError('omega = 0 is not defined in water of finite depth (the zero-frequency potential grows like log R): leave it out, or use deep water');
-  const fd: FiniteDepthGreen | null = finite ? finiteDepthGreen(depth) : null;
+  let rMax = 0, tMax = 0;
+  if (finite) {
+    let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+    for (let q = 0; q < N; q++) {
+      x0 = Math.min(x0, fc[3 * q]); x1 = Math.max(x1, fc[3 * q]); y0 = Math.min(y0, fc[3 * q + 1]); y1 = Math.max(y1, fc[3 * q + 1]);
+      tMax = Math.max(tMax, -fc[3 * q + 2]);
+    }
+    rMax = Math.sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0));
+    if (!(tMax < depth)) throw new RangeError(`the hull reaches ${tMax.toFixed(3)} m below the calm water, at or below the sea bottom (depth ${depth} m)`);
+  }
+  const fd: FiniteDepthGreen | null = finite ? finiteDepthGreen(depth, rMax, tMax) : null;
   const RSb = fd ? new Float64Array(nc * nb2) : null, RDb = fd ? new Float64Array(nc * nb2) : null;
   const tmp = new Float64Array(4), imgs = new Float64Array(4);
   for (let i = 0; i < nb; i++) {

@@ -8,14 +8,21 @@
  *                         V = 1/2 G33 z^2 + W [GM (1 - cos a) + 1/2 BM (1/cos a + cos a - 2)] for a = phi
  *                         (transverse) and a = theta (longitudinal), whose derivative is the classic
  *                         GZ = sin a (GM + 1/2 BM tan^2 a). Valid until the deck edge immerses or
- *                         the bilge emerges (see deckEdgeAngle). Default.
+ *                         the bilge emerges (see deckEdgeAngle). Default. For a hull other than the
+ *                         box, its wall-sided approximation (GM and BM from the hull's mesh).
+ *  - 'pressure':          g = -(buoyancy + weight) by pressure integration over the instantaneous
+ *                         wetted mesh of the hull (hull/pressureRestoring.ts): exact at any heel,
+ *                         trim and heave the mesh covers, for any hull; equal to 'wall-sided' for
+ *                         the box wherever that is exact.
  * z, phi, theta are measured from the calm-water equilibrium, so g(0) = 0 (W = B at rest).
  */
 import type { BargeParticulars, Environment } from './vessel.ts';
 import { atan, cos, sincosAt } from '../math/detmath.ts';
+import { PressureRestoring } from '../hull/pressureRestoring.ts';
+import { rotationZyx } from './kinematics.ts';
 
-export type RestoringKind = 'linear' | 'linear-consistent' | 'wall-sided';
-export const RESTORING_KINDS: readonly RestoringKind[] = ['wall-sided', 'linear-consistent', 'linear'];
+export type RestoringKind = 'linear' | 'linear-consistent' | 'wall-sided' | 'pressure';
+export const RESTORING_KINDS: readonly RestoringKind[] = ['wall-sided', 'linear-consistent', 'linear', 'pressure'];
 
 export class Restoring {
   /** Diagonal of G about CO (x_F = 0 for a box): G33 = rho g Awp, G44 = rho g nabla GM_T, G55 = rho g nabla GM_L. */
@@ -31,7 +38,15 @@ export class Restoring {
   private readonly angles = new Float64Array(2);
   private readonly trig = new Float64Array(4);
 
+  /** The pressure integration of restoring.model = "pressure" (null otherwise). */
+  private readonly pressure: PressureRestoring | null = null;
+  private readonly rotation = new Float64Array(9);
+
   constructor(readonly kind: RestoringKind, p: BargeParticulars, env: Environment) {
+    if (kind === 'pressure') {
+      if (!p.hull) throw new Error('restoring.model = "pressure" needs the hull mesh of the particulars (deriveBargeParticulars)');
+      this.pressure = new PressureRestoring(p.hull.mesh, env.rho, env.g, p.mass, p.rg);
+    }
     this.weight = env.rho * env.g * p.volume;
     this.G33 = env.rho * env.g * p.waterplaneArea;
     this.G44 = this.weight * p.GM_T;
@@ -44,6 +59,7 @@ export class Restoring {
    * matrices, already computed by the caller for eta_dot.
    */
   evaluate(out: Float64Array, x: ArrayLike<number>, e: number, R: Float64Array, T: Float64Array): void {
+    if (this.pressure) { this.pressure.evaluate(out, x, e, R); return; }
     const z = x[e + 2], phi = x[e + 3], theta = x[e + 4];
     let fz: number, kphi: number, ktheta: number;
     if (this.kind === 'wall-sided') {
@@ -77,6 +93,7 @@ export class Restoring {
 
   /** Potential energy V(eta) (J) whose gradient the consistent forms use. */
   potentialEnergy(x: ArrayLike<number>, e: number): number {
+    if (this.pressure) return this.pressure.potentialEnergy(x, e, rotationZyx(this.rotation, x[e + 3], x[e + 4], x[e + 5]));
     const z = x[e + 2], phi = x[e + 3], theta = x[e + 4];
     if (this.kind === 'wall-sided') {
       return 0.5 * this.G33 * z * z

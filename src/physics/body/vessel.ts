@@ -7,6 +7,7 @@
 
 import { pow } from '../math/detmath.ts';
 import { rectangleRollAddedInertiaPerRho } from '../waves/sectionRollInertia.ts';
+import { boxHull, floatHull, type FloatedHull, type HullGeometry } from '../hull/geometry.ts';
 
 export interface Environment {
   /** Water density (kg/m^3). */
@@ -70,6 +71,11 @@ export interface BargeParticulars {
   readonly Ig: Float64Array;
   /** Radii of gyration about the CG (m). */
   readonly radiiOfGyration: readonly [number, number, number];
+  /**
+   * The hull at its floating position (its mesh in the body frame, heel and trim there), when the
+   * particulars come from a hull mesh (deriveBargeParticulars: every hull, the box included).
+   */
+  readonly hull?: FloatedHull;
 }
 
 /** Result of deriving particulars: either the particulars or the reasons the loading is impossible. */
@@ -84,26 +90,38 @@ const LIGHTSHIP_R55_OVER_L = 0.25;
 /** Smallest draft accepted, as a fraction of the depth. */
 export const MIN_DRAFT_FRACTION = 0.01;
 
-export function deriveBargeParticulars(load: BargeLoading, env: Environment): ParticularsResult {
-  const { length: L, breadth: B, depth: D } = load;
+/**
+ * The particulars of a hull (the parametric box L x B x D of the loading by default) under the
+ * loading: mass and centre of gravity from the lightship and the tank, the floating position by
+ * equilibrium on the hull's mesh (hull/geometry.ts), and the hydrostatics there from the mesh
+ * (KB, BM_T, BM_L about the centre of flotation, the waterplane). For the box they equal the
+ * wall-sided formulas (draft = nabla / (L B), KB = T / 2, BM = B^2 / 12 T) to round-off
+ * (tests/hull/hull.test.ts).
+ */
+export function deriveBargeParticulars(load: BargeLoading, env: Environment, hullGiven?: HullGeometry): ParticularsResult {
+  const hull = hullGiven ?? boxHull(load.length, load.breadth, load.depth);
+  const isBox = hull.kind === 'box';
+  const L = hull.length, B = hull.breadth, D = hull.depth;
+  const what = isBox ? 'the barge' : `the hull (${hull.label})`;
   const issues: { path: string; message: string }[] = [];
   if (load.tankLength > L || load.tankBreadth > B || load.tankBottom + load.tankHeight > D) {
     // Name the first field that does not fit (a real field, so the panel can mark it).
     const path = load.tankLength > L ? 'vessel.tank_length_m' : load.tankBreadth > B ? 'vessel.tank_breadth_m' : 'vessel.tank_height_m';
-    issues.push({ path, message: `the cargo tank (${load.tankLength} x ${load.tankBreadth} x ${load.tankHeight} m from ${load.tankBottom} m above keel) does not fit inside the ${L} x ${B} x ${D} m hull: check ${path}` });
+    issues.push({ path, message: `the cargo tank (${load.tankLength} x ${load.tankBreadth} x ${load.tankHeight} m from ${load.tankBottom} m above keel) does not fit inside the ${roundDim(L)} x ${roundDim(B)} x ${roundDim(D)} m hull: check ${path}` });
   }
   const tankVolume = load.tankLength * load.tankBreadth * load.tankHeight;
   const cargoMass = load.cargoDensity * tankVolume * load.fullness;
   const mass = load.lightshipMass + cargoMass;
-  const waterplaneArea = L * B;
   const volume = mass / env.rho;
-  const draft = volume / waterplaneArea;
-  if (!(draft < D)) {
-    issues.push({ path: 'vessel.fullness', message: `this loading sinks the barge: displacement ${(mass / 1000).toFixed(1)} t needs a draft of ${draft.toFixed(3)} m, more than the depth ${D} m (reduce vessel.fullness below ${maxFullness(load, env).toFixed(3)} or the lightship mass)` });
-  }
-  if (draft < MIN_DRAFT_FRACTION * D) {
-    // A barge floating on a film of water: the closed-form coefficients (B/T, BM = B^2/12T) are meaningless there.
-    issues.push({ path: 'vessel.lightship_mass_kg', message: `this loading floats the barge at a draft of ${draft.toExponential(2)} m, less than ${MIN_DRAFT_FRACTION * 100} % of the depth ${D} m (${(MIN_DRAFT_FRACTION * D).toPrecision(3)} m): raise vessel.lightship_mass_kg (${load.lightshipMass} kg) or vessel.fullness (${load.fullness})` });
+  if (isBox) {
+    const draft = volume / (L * B);
+    if (!(draft < D)) {
+      issues.push({ path: 'vessel.fullness', message: `this loading sinks the barge: displacement ${(mass / 1000).toFixed(1)} t needs a draft of ${draft.toFixed(3)} m, more than the depth ${D} m (reduce vessel.fullness below ${maxFullness(load, env).toFixed(3)} or the lightship mass)` });
+    }
+    if (draft < MIN_DRAFT_FRACTION * D) {
+      // A barge floating on a film of water: the closed-form coefficients (B/T, BM = B^2/12T) are meaningless there.
+      issues.push({ path: 'vessel.lightship_mass_kg', message: `this loading floats the barge at a draft of ${draft.toExponential(2)} m, less than ${MIN_DRAFT_FRACTION * 100} % of the depth ${D} m (${(MIN_DRAFT_FRACTION * D).toPrecision(3)} m): raise vessel.lightship_mass_kg (${load.lightshipMass} kg) or vessel.fullness (${load.fullness})` });
+    }
   }
   if (issues.length > 0) return { ok: false, issues };
 
@@ -111,9 +129,23 @@ export function deriveBargeParticulars(load: BargeLoading, env: Environment): Pa
   const cargoKG = load.tankBottom + cargoHeight / 2;
   const computedKG = (load.lightshipMass * load.lightshipKG + cargoMass * cargoKG) / mass;
   const KG = load.kgOverride ?? computedKG;
-  const KB = draft / 2;
-  const BM_T = (B * B * B * L / 12) / volume;
-  const BM_L = (L * L * L * B / 12) / volume;
+  const kgPath = load.kgOverride !== null ? 'vessel.kg_m' : 'vessel.lightship_kg_m';
+  // Lightship and tank sit on the centreline at midships: the CG is above the keel point there.
+  const floated = floatHull(hull, mass, [0, 0, -KG], env.rho, env.g);
+  if (!floated.ok) {
+    const unstable = /unstable|upright/.test(floated.message);
+    return { ok: false, issues: [{ path: unstable ? kgPath : 'vessel.fullness', message: `this loading (displacement ${(mass / 1000).toFixed(1)} t, KG ${KG.toFixed(3)} m) does not float ${what}: ${floated.message}` }] };
+  }
+  const f = floated.value;
+  const w = f.wetted;
+  const draft = f.draft;
+  if (!isBox && draft < MIN_DRAFT_FRACTION * D) {
+    return { ok: false, issues: [{ path: 'vessel.lightship_mass_kg', message: `this loading floats ${what} at a draft of ${draft.toExponential(2)} m, less than ${MIN_DRAFT_FRACTION * 100} % of its depth ${roundDim(D)} m: raise vessel.lightship_mass_kg (${load.lightshipMass} kg) or vessel.fullness (${load.fullness})` }] };
+  }
+  const waterplaneArea = w.waterplaneArea;
+  const KB = draft - w.zB;
+  const BM_T = (w.Ixx0 - waterplaneArea * w.yF * w.yF) / w.volume;
+  const BM_L = (w.Iyy0 - waterplaneArea * w.xF * w.xF) / w.volume;
   // A slack tank's free surface lowers the effective CG by rho_c i / (rho nabla); a full or empty tank has none.
   const slack = load.fullness > 0 && load.fullness < 1;
   const n = load.tankDivisions;
@@ -125,7 +157,7 @@ export function deriveBargeParticulars(load: BargeLoading, env: Environment): Pa
   const GM_T = KB + BM_T - KG - fsT;
   const GM_L = KB + BM_L - KG - fsL;
   if (!(GM_T > 0)) {
-    issues.push({ path: load.kgOverride !== null ? 'vessel.kg_m' : 'vessel.lightship_kg_m', message: `this loading is unstable in roll: GM_T = ${GM_T.toFixed(3)} m <= 0 (KB ${KB.toFixed(3)} + BM_T ${BM_T.toFixed(3)} - KG ${KG.toFixed(3)} - free surface ${fsT.toFixed(3)} m); lower the KG` });
+    issues.push({ path: kgPath, message: `this loading is unstable in roll: GM_T = ${GM_T.toFixed(3)} m <= 0 (KB ${KB.toFixed(3)} + BM_T ${BM_T.toFixed(3)} - KG ${KG.toFixed(3)} - free surface ${fsT.toFixed(3)} m); lower the KG` });
     return { ok: false, issues };
   }
 
@@ -147,11 +179,17 @@ export function deriveBargeParticulars(load: BargeLoading, env: Environment): Pa
     value: {
       length: L, breadth: B, depth: D, draft, mass, volume, waterplaneArea,
       KB, KG, BM_T, BM_L, freeSurfaceCorrection: fsT, GM_T, GM_L,
-      rg: [0, 0, draft - KG],
+      // The box's CG lies on the vertical of CO: exactly the wall-sided formula's [0, 0, T - KG].
+      rg: isBox ? [0, 0, draft - KG] : f.cg,
       Ig: diag3(mass * r44 * r44, mass * r55 * r55, mass * r66 * r66),
       radiiOfGyration: [r44, r55, r66],
+      hull: f,
     },
   };
+}
+
+function roundDim(x: number): string {
+  return String(Math.round(x * 1000) / 1000);
 }
 
 /** Particulars given directly (reference checks, or a user who knows the mass properties). */

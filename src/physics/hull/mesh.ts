@@ -101,3 +101,22 @@ export function posed(m: HullMesh, dz: number, phi: number, theta: number, sinco
   }
   return { name, vertices: v, faces: m.faces };
 }
+
+/**
+ * The same surface with every quadrilateral split into the triangles (0, 1, 2) and (0, 2, 3): the
+ * form in which clipping is exact for non-planar quadrilaterals too (the floating position and the
+ * pressure restoring see the same wetted surface).
+ */
+export function triangulated(m: HullMesh): HullMesh {
+  const f = m.faces;
+  let n = 0;
+  for (let k = 0; k < f.length; k += 4) n += f[k + 3] < 0 ? 1 : 2;
+  if (n === f.length >> 2) return m;
+  const out = new Int32Array(4 * n);
+  let o = 0;
+  for (let k = 0; k < f.length; k += 4) {
+    out[o++] = f[k]; out[o++] = f[k + 1]; out[o++] = f[k + 2]; out[o++] = -1;
+    if (f[k + 3] >= 0) { out[o++] = f[k]; out[o++] = f[k + 2]; out[o++] = f[k + 3]; out[o++] = -1; }
+  }
+  return { name: m.name, vertices: m.vertices, faces: out };
+}

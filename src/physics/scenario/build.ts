@@ -7,7 +7,8 @@ import { type ForceModel, type ModelWarning } from '../body/forceModel.ts';
 import { Simulation } from '../system/simulation.ts';
 import { SteadyLoad } from '../body/steadyLoad.ts';
 import type { RestoringKind } from '../body/restoring.ts';
-import { addedMassDiagonal, deriveBargeParticulars, type BargeParticulars, type Environment } from '../body/vessel.ts';
+import { addedMassDiagonal, deriveBargeParticulars, type BargeParticulars, type Environment, type ParticularsResult } from '../body/vessel.ts';
+import { hullOfChoice } from '../hull/library.ts';
 import { VesselModel } from '../body/vesselModel.ts';
 import { solveStaticEquilibrium } from '../analysis/statics.ts';
 import type { ValidationIssue } from './paramSpec.ts';
@@ -94,7 +95,10 @@ export function environmentOf(v: ScenarioValues): Environment {
   };
 }
 
-export function particularsOf(v: ScenarioValues, env: Environment) {
+export function particularsOf(v: ScenarioValues, env: Environment): ParticularsResult {
+  // The hull (vessel.hull): the box of the loading's L x B x D, a bundled or the uploaded hull.
+  const choice = hullOfChoice((v['vessel.hull'] as string | undefined) ?? 'box');
+  if (!choice.ok) return { ok: false, issues: [{ path: 'vessel.hull', message: choice.message }] };
   return deriveBargeParticulars({
     length: num(v, 'vessel.length_m'), breadth: num(v, 'vessel.breadth_m'), depth: num(v, 'vessel.depth_m'),
     lightshipMass: num(v, 'vessel.lightship_mass_kg'), lightshipKG: num(v, 'vessel.lightship_kg_m'),
@@ -104,7 +108,12 @@ export function particularsOf(v: ScenarioValues, env: Environment) {
     tankDivisions: num(v, 'vessel.tank_divisions'), tankLengthwiseDivisions: num(v, 'vessel.tank_lengthwise_divisions'), freeSurface: bool(v, 'vessel.free_surface'),
     kgOverride: optNum(v, 'vessel.kg_m'), r44Override: optNum(v, 'vessel.r44_m'),
     r55Override: optNum(v, 'vessel.r55_m'), r66Override: optNum(v, 'vessel.r66_m'),
-  }, env);
+  }, env, choice.hull);
+}
+
+/** True when the scenario's hull is the parametric box (the built-in database and the closed form are the box's). */
+export function isBoxHull(v: ScenarioValues): boolean {
+  return ((v['vessel.hull'] as string | undefined) ?? 'box') === 'box';
 }
 
 /** True when the built-in barge database covers this draft (m). */
@@ -136,9 +145,15 @@ export function closedFormOnlyWarning(v: ScenarioValues): ModelWarning | null {
  * the built-in range the closed-form model is used instead (db null, model 'closed-form') and a
  * warning says so.
  */
-function resolveDatabase(model: HydroModelKind, options: BuildOptions, draft: number): { db: HydroDatabase | null; model: HydroModelKind; warning?: ModelWarning } {
+function resolveDatabase(model: HydroModelKind, options: BuildOptions, draft: number, hullLabel: string | null = null): { db: HydroDatabase | null; model: HydroModelKind; warning?: ModelWarning } {
   if (options.hydro) return { db: options.hydro, model: 'bem' };
   if (model !== 'bem') return { db: null, model };
+  if (hullLabel !== null) {
+    return {
+      db: null, model: 'closed-form',
+      warning: { code: 'hull.no_database', message: `hydrodynamics.model = "bem": the built-in database is the box barge's, and the hull ${hullLabel} has none of its own: compute its hydrodynamics (the page's Hull > Compute hydrodynamics, or hydro-solve and --hydro); the closed-form loads of the equivalent L x B x T box are used meanwhile.` },
+    };
+  }
   if (!inBuiltinRange(draft)) {
     return {
       db: null, model: 'closed-form',
@@ -156,6 +171,7 @@ export function effectiveHydroModel(v: ScenarioValues, hydro: HydroDatabase | nu
   if (hydro) return 'bem';
   const model = str(v, 'hydrodynamics.model') as HydroModelKind;
   if (model !== 'bem') return model;
+  if (!isBoxHull(v)) return 'closed-form';
   const derived = particularsOf(v, environmentOf(v));
   return derived.ok && !inBuiltinRange(derived.value.draft) ? 'closed-form' : 'bem';
 }
@@ -213,7 +229,7 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   const warnings: ModelWarning[] = [];
   // An imported database implies the BEM model: the file's body has no closed form.
   const requested: HydroModelKind = options.hydro ? 'bem' : (str(v, 'hydrodynamics.model') as HydroModelKind);
-  const resolved = resolveDatabase(requested, options, p.draft);
+  const resolved = resolveDatabase(requested, options, p.draft, isBoxHull(v) ? null : (p.hull?.hull.label ?? String(v['vessel.hull'])));
   const switched = modelSwitchIssue(options.requireHydroModel, resolved.model, p.draft);
   if (switched) return { ok: false, issues: [switched] };
   if (resolved.warning) warnings.push(resolved.warning);
@@ -223,6 +239,9 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
   }
   const db = resolved.db;
   const hydroModel = resolved.model;
+  if (hydroModel === 'closed-form' && !isBoxHull(v) && !resolved.warning) {
+    warnings.push({ code: 'hull.closed_form_box', message: `hydrodynamics.model = "closed-form": the closed-form loads are a box's; for the hull ${p.hull?.hull.label ?? String(v['vessel.hull'])} they are those of the equivalent ${p.length.toFixed(2)} x ${p.breadth.toFixed(2)} x ${p.draft.toFixed(2)} m box (compute its hydrodynamics for its own).` });
+  }
   const ctx: BuildContext = { hydroModel, database: db };
   const A = addedMassDiagonal(p, env, {
     heaveFactor: num(v, 'vessel.heave_added_mass_factor'),
@@ -268,6 +287,11 @@ export function buildSimulation(scenario: ValidScenario, sectionBuilders: readon
       }
       rigidBodyMass = db.inertiaMatrix;
       stiffness = db.hydrostaticStiffness;
+      if (stiffness && restoringKind === 'pressure') {
+        // The hull's own pressure integration is asked for: the file's linear stiffness is not used.
+        warnings.push({ code: 'hull.stiffness_not_used', message: `${db.name}: restoring.model = "pressure" integrates the pressure over the hull's wetted mesh; the file's linear hydrostatic_stiffness is not used.` });
+        stiffness = null;
+      }
       // The file's stiffness is linear: 'linear-consistent' (J^T C eta) and 'linear' (Fossen's
       // body-frame C eta) are honoured; the box's large-angle 'wall-sided' form cannot be, so the
       // consistent form is used and said so.

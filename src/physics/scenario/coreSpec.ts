@@ -41,7 +41,7 @@ export const CORE_SPEC: readonly ParamSpec[] = [
   num({ path: 'damping.quadratic_cd', group: 'Damping', label: 'quadratic drag C_d (-)', unit: '-', default: 0, min: 0, max: 5, step: 0.05, applies: 'live', description: 'Quadratic drag 1/2 rho C_d A |u| u in surge, sway and heave on the projected areas (B T, L T, L B). 0 turns it off.' }),
 
   // Restoring.
-  { kind: 'enum', path: 'restoring.model', group: 'Restoring', label: 'restoring model', options: ['wall-sided', 'linear-consistent', 'linear'], default: 'wall-sided', applies: 'live', description: 'wall-sided: large-angle GZ = sin(a) (GM + BM tan^2(a)/2); linear-consistent: J^T G eta (energy-conserving); linear: Fossen\'s G eta.' },
+  { kind: 'enum', path: 'restoring.model', group: 'Restoring', label: 'restoring model', options: ['wall-sided', 'linear-consistent', 'linear', 'pressure'], default: 'wall-sided', applies: 'live', description: 'wall-sided: large-angle GZ = sin(a) (GM + BM tan^2(a)/2) (for a hull other than the box, its wall-sided approximation from the mesh\'s GM and BM); linear-consistent: J^T G eta (energy-conserving); linear: Fossen\'s G eta; pressure: the hydrostatic pressure integrated over the instantaneous wetted mesh of the hull, exact at any heel, trim and heave (docs/hulls.md).' },
 
   // Environment.
   num({ path: 'environment.water_depth_m', group: 'Environment', label: 'water depth (m)', unit: 'm', default: 40, min: 1, max: 10000, step: 1, applies: 'live', description: 'Used by the wave dispersion and the mooring. Must exceed the draft.' }),

@@ -15,6 +15,7 @@ import { CalmWaveModel, WaveLoadModel, radiationCoefficientsFor } from '../waves
 import { validateEvents } from './events.ts';
 import { BemExcitationModel, headingGapWarnings } from '../hydro/bemExcitation.ts';
 import { HYDRO_SPEC } from '../hydro/spec.ts';
+import { HULL_SPEC } from '../hull/scenarioSpec.ts';
 import { mooringFromScenario, mooringParamSpecs, validateMooringLines } from '../mooring/spec.ts';
 import { checkMeasured, elevationOf } from '../twin/scenario.ts';
 import { MEASURED_MAX_COMPONENTS } from '../waves/measured.ts';
@@ -131,6 +132,7 @@ const coreSection: ScenarioSection = {
 };
 
 const PARAM_SECTIONS: readonly ScenarioSection[] = [
+  { spec: HULL_SPEC },
   coreSection,
   { spec: HYDRO_SPEC },
   measuredSection,
