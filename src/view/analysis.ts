@@ -370,6 +370,7 @@ export class AnalysisView {
           case 'decay': this.renderDecay(msg.result.decay); return;
           case 'rao': this.raoPoints = [...msg.result.rao.points]; this.renderRao(msg.result.rao); return;
           case 'hydro-fit': this.showHydroData(msg.result.hydroFit); return;
+          case 'twin-record': case 'twin-compare': case 'twin-calibrate': return; // the twin view's worker answers these
           default: assertNever(msg.result);
         }
         return;

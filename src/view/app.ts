@@ -11,6 +11,7 @@ import { ALL_PARAMS, findParam, validateWithoutModels } from '../physics/scenari
 import { scenarioToJson, setPath } from '../physics/scenario/validate.ts';
 import { assertNever, type FromWorker, type HydroFitCurve, type HydroSummary, type HydroUploadFile, type LiveEvent, type RunInfo, type ToWorker } from '../worker/protocol.ts';
 import { AnalysisView } from './analysis.ts';
+import { TwinView } from './twin.ts';
 import { exportCliCsv, exportRecordedCsv, replayScenarioOf, SCENARIO_FILE } from './exports.ts';
 import { FrameLoop } from './frameLoop.ts';
 import { el, Hud, RunLog } from './hud.ts';
@@ -26,7 +27,7 @@ import { download, hashOf, pickScenarioFile, store as storeScenario } from './sh
 import { Intro, startScenario } from './startup.ts';
 import { RowStore, withCapacity } from './store.ts';
 import { capitalise, deepClone, getPath, issueText } from './util.ts';
-import { RECORD_MAX_BYTES, safeText, sizeText } from '../physics/scenario/limits.ts';
+import { MAX_URL_PAYLOAD_CHARS, RECORD_MAX_BYTES, safeText, sizeText } from '../physics/scenario/limits.ts';
 
 export { cliCommand, CSV_FILE, SCENARIO_FILE } from './exports.ts';
 
@@ -71,6 +72,7 @@ export class App {
   private readonly plots: Plots;
   private readonly panel: Panel;
   private readonly analysis: AnalysisView;
+  private readonly twin: TwinView;
   /** The accepted hydrodynamic database's files (each worker reads them itself), and an upload in flight. */
   private hydroFiles: readonly HydroUploadFile[] | null = null;
   private hydroPending: { id: number; files: readonly HydroUploadFile[] } | null = null;
@@ -132,6 +134,12 @@ export class App {
     if (start.firstView) this.intro.show();
     // Analyses run on the panel's scenario (every edit included), in a worker of their own.
     this.analysis = new AnalysisView(this.panel.gui, () => deepClone(this.panelScenario));
+    // The twin (a measured record beside the run, its calibration), in a worker of its own.
+    this.twin = new TwinView(this.panel.gui, {
+      scenario: () => deepClone(this.panelScenario), adopt: (sc, label) => this.adopt(sc, label),
+      setMeasured: (m) => this.plots.setMeasured(m), toast: (t) => this.hud.toast(t), banner: (t) => this.hud.banner(t, 'refusal'),
+      preset: (name) => presetScenario(name) ?? null,
+    });
     this.panel.setValues((p) => getPath(this.panelScenario, p));
     this.panel.setPresetLabel(start.label);
     el('banner-restart').addEventListener('click', () => this.restart());
@@ -203,7 +211,9 @@ export class App {
 
   private persist(): void {
     if (!storeScenario(this.panelScenario)) this.hud.toast('The scenario could not be saved in this browser (storage full, disabled or over its limit); the link still holds it.');
-    history.replaceState(null, '', `${location.pathname}${location.search}${hashOf(this.shareScenario())}`);
+    // A scenario over the link's limit (a long measured record) keeps no link: it would be refused at load.
+    const hash = hashOf(this.shareScenario());
+    history.replaceState(null, '', `${location.pathname}${location.search}${hash.length - 10 <= MAX_URL_PAYLOAD_CHARS ? hash : ''}`);
   }
 
   /** The scenario the current run started from, with every live change as a timed event: the CLI replays it. */
@@ -430,6 +440,7 @@ export class App {
     const depth = Number(getPath(info.scenario, 'environment.water_depth_m') ?? 40);
     this.scene.setRun(info.particulars, depth, info.sea, info.mooring);
     this.plots.setup(info);
+    this.twin.runLoaded(info.scenario, info.mooring?.lines.map((l) => l.name) ?? []);
     this.displayT = info.t0;
     // Pending = panel values that differ from what now runs.
     this.pending.clear();
@@ -609,6 +620,7 @@ export class App {
       analysis: () => this.analysis.debugState(),
       chart: (id: string) => this.plots.chart(id),
       analysisChart: () => this.analysis.chartInstance,
+      twin: () => this.twin.debugState(),
     };
   }
 }

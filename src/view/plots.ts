@@ -72,6 +72,33 @@ interface Chart {
   readonly cols: number[];
   readonly arrays: Float64Array[];
   readonly box: HTMLElement;
+  /** Measured channels drawn over this chart's simulated ones (the twin, src/view/twin.ts) and their plotted values. */
+  readonly measured: readonly MeasuredSeries[];
+  readonly measuredArrays: (number | null)[][];
+}
+
+/** A measured channel on the run's clock (s), drawn over the simulated column it is compared with. */
+export interface MeasuredSeries {
+  /** The simulated column (roll_deg, z_m, ...). */
+  readonly column: string;
+  readonly label: string;
+  /** Run time (s, increasing) and values in the column's unit (NaN: a bad cell). */
+  readonly t: Float64Array;
+  readonly y: Float64Array;
+}
+
+/** The measured series at time x by linear interpolation; null outside it or across a bad cell (a gap in the line). */
+function measuredAt(m: MeasuredSeries, x: number, hint: { i: number }): number | null {
+  const t = m.t;
+  if (t.length < 2 || x < t[0] || x > t[t.length - 1]) return null;
+  let i = Math.min(Math.max(hint.i, 0), t.length - 2);
+  while (i > 0 && t[i] > x) i--;
+  while (i < t.length - 2 && t[i + 1] < x) i++;
+  hint.i = i;
+  const a = m.y[i], b = m.y[i + 1];
+  if (!Number.isFinite(a) || !Number.isFinite(b)) return null;
+  const f = t[i + 1] > t[i] ? (x - t[i]) / (t[i + 1] - t[i]) : 0;
+  return a + f * (b - a);
 }
 
 export class Plots {
@@ -82,6 +109,8 @@ export class Plots {
   private active = 'translations';
   private readonly tabs: HTMLElement;
   private readonly area: HTMLElement;
+  private measured: readonly MeasuredSeries[] = [];
+  private lastInfo: RunInfo | null = null;
 
   constructor(private readonly container: HTMLElement) {
     this.tabs = document.createElement('div');
@@ -97,6 +126,7 @@ export class Plots {
 
   /** Builds the charts of a run (every provider's, for its channels). */
   setup(info: RunInfo): void {
+    this.lastInfo = info;
     for (const c of this.charts) { c.plot.destroy(); c.box.remove(); }
     this.charts = [];
     this.tabs.replaceChildren();
@@ -120,6 +150,7 @@ export class Plots {
       this.area.appendChild(box);
       const n = def.series.length + def.constants.length;
       const arrays = Array.from({ length: n + 1 }, () => new Float64Array(MAX_POINTS));
+      const measured = this.measured.filter((m) => def.series.some((d) => d.channel === m.column));
       const opts: uPlot.Options = {
         title: def.title, width: 300, height: 120,
         scales: { x: { time: false, auto: false, range: () => [this.tMin, this.tMax] }, y: yScale(def.unit) },
@@ -130,11 +161,14 @@ export class Plots {
           { label: 't (s)' },
           ...def.series.map((s) => ({ label: s.label, stroke: s.color, width: 1.5, points: { show: false } })),
           ...def.constants.map((c) => ({ label: c.label, stroke: c.color, width: 1, dash: [6, 4], points: { show: false } })),
+          // Measured channels: their simulated channel's colour, dashed and wider, labelled as such.
+          ...measured.map((m) => ({ label: `measured ${m.label}`, stroke: def.series.find((d) => d.channel === m.column)?.color ?? '#111', width: 2.5, dash: [7, 4], points: { show: false }, spanGaps: false })),
         ],
       };
-      const plot = new uPlot(opts, arrays.map((a) => a.subarray(0, 0)) as uPlot.AlignedData, box);
+      const measuredArrays = measured.map(() => [] as (number | null)[]);
+      const plot = new uPlot(opts, [...arrays.map((a) => a.subarray(0, 0)), ...measuredArrays] as uPlot.AlignedData, box);
       addSaveButtons(plot, `seakeep-${def.id}`);
-      this.charts.push({ def, plot, cols: def.series.map((s) => channels.indexOf(s.channel)), arrays, box });
+      this.charts.push({ def, plot, cols: def.series.map((s) => channels.indexOf(s.channel)), arrays, box, measured, measuredArrays });
     }
     this.show(this.active);
   }
@@ -193,12 +227,31 @@ export class Plots {
         for (let s = 0; s < c.cols.length; s++) c.arrays[s + 1][m] = store.get(i, c.cols[s]);
       }
       for (let k = 0; k < c.def.constants.length; k++) c.arrays[c.cols.length + 1 + k].fill(c.def.constants[k].value, 0, m);
-      c.plot.setData(c.arrays.map((a) => a.subarray(0, m)) as uPlot.AlignedData);
+      c.measured.forEach((ms, k) => {
+        const out = c.measuredArrays[k];
+        out.length = m;
+        const hint = { i: 0 };
+        for (let j = 0; j < m; j++) out[j] = measuredAt(ms, xs[j], hint);
+      });
+      c.plot.setData([...c.arrays.map((a) => a.subarray(0, m)), ...c.measuredArrays] as uPlot.AlignedData);
     }
   }
 
-  /** The plotted (x, y) values of a series by channel name (tests and debugging). */
-  plotted(channel: string): { t: number[]; y: number[] } | null {
+  /** Measured channels to draw over the simulated ones from the next redraw on (empty: none); the charts are rebuilt. */
+  setMeasured(series: readonly MeasuredSeries[]): void {
+    this.measured = series;
+    if (this.lastInfo) this.setup(this.lastInfo);
+  }
+
+  /** The plotted (x, y) values of a series by channel name, `measured:COLUMN` for a measured one (tests and debugging). */
+  plotted(channel: string): { t: number[]; y: (number | null)[] } | null {
+    if (channel.startsWith('measured:')) {
+      for (const c of this.charts) {
+        const k = c.measured.findIndex((m) => m.column === channel.slice(9));
+        if (k >= 0) return { t: Array.from(c.plot.data[0] as ArrayLike<number>), y: [...c.measuredArrays[k]] };
+      }
+      return null;
+    }
     for (const c of this.charts) {
       const s = c.def.series.findIndex((d) => d.channel === channel);
       if (s < 0) continue;

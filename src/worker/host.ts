@@ -21,6 +21,7 @@ import type { Simulation } from '../physics/system/simulation.ts';
 import { isWaveLayerModel, type SeaLayer } from '../physics/waves/blend.ts';
 import type { Sea } from '../physics/waves/sea.ts';
 import { AnalysisRunner } from './analysis.ts';
+import { TwinRunner } from './twin.ts';
 import {
   assertNever, type FromWorker, type HydroUploadFile, type MooringData, type RunInfo, type SeaData, type SeaLayerData, type ToWorker, type ViewData,
 } from './protocol.ts';
@@ -82,6 +83,8 @@ export class SimHost {
   private readonly transfer: Transferable[] = [];
   /** Analyses (the page sends them to a worker instance of their own). */
   private readonly analysis: AnalysisRunner;
+  /** The twin's record, comparison and calibration (the page sends them to a worker instance of their own). */
+  private readonly twin: TwinRunner;
 
   /** The uploaded hydrodynamic database, used by every load, export and analysis; null: none. */
   private hydro: HydroDatabase | null = null;
@@ -89,6 +92,7 @@ export class SimHost {
 
   constructor(private readonly env: HostEnv) {
     this.analysis = new AnalysisRunner(env, () => this.hydro);
+    this.twin = new TwinRunner(env, () => this.hydro);
   }
 
   /**
@@ -183,8 +187,16 @@ export class SimHost {
       case 'analyse-decay':
       case 'analyse-rao':
       case 'analyse-hydro-fit':
+        this.analysis.handle(msg);
+        return;
       case 'cancel-analysis':
         this.analysis.handle(msg);
+        this.twin.handle(msg);
+        return;
+      case 'twin-parse':
+      case 'twin-compare':
+      case 'twin-calibrate':
+        this.twin.handle(msg);
         return;
       default: assertNever(msg);
     }

@@ -18,6 +18,10 @@ import type { HydroFitCurve, HydroSummary } from '../physics/hydro/summary.ts';
 export type { HydroFitCurve, HydroSummary };
 import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 import type { DofName } from '../physics/analysis/linearModes.ts';
+import type { RecordColumn, RecordFormat } from '../physics/twin/record.ts';
+import type { MapEntry } from '../physics/twin/channels.ts';
+import type { RecordDecay } from '../physics/twin/decay.ts';
+import type { FittedParameter, MetricsTable } from '../physics/twin/calibrate.ts';
 
 export const PROTOCOL_VERSION = 1;
 
@@ -188,7 +192,78 @@ export interface HydroFitData {
   readonly leftOut: readonly string[];
 }
 
+// ------------------------------------------------------------------------------------------------
+// The twin (src/worker/twin.ts, src/view/twin.ts): a measured record parsed, compared with a run,
+// and calibrated, in an analysis worker of its own.
+
+/** A record file parsed in the worker, with the map guessed from its header. */
+export interface TwinRecordData {
+  readonly file: string;
+  readonly format: RecordFormat;
+  readonly delimiter: string;
+  readonly columns: readonly RecordColumn[];
+  /** One array per column (NaN: a bad cell), transferred. */
+  readonly data: readonly Float64Array[];
+  readonly rows: number;
+  readonly badCells: number;
+  readonly badCellsByColumn: readonly number[];
+  readonly commentLines: number;
+  readonly guessed: readonly MapEntry[];
+  readonly notes: readonly string[];
+}
+
+/** A compared channel's samples: record time, measured, simulated (before; after a calibration). */
+export interface TwinSeriesData {
+  readonly channel: string;
+  readonly unit: string;
+  readonly t: Float64Array;
+  readonly measured: Float64Array;
+  readonly before: Float64Array;
+  readonly after: Float64Array | null;
+}
+
+/** A comparison (CMP.json's content) and the scenario that ran, with its window and offset resolved. */
+export interface TwinComparisonData {
+  readonly kind: 'decay' | 'waves';
+  readonly window_s: readonly [number, number];
+  readonly run_start_s: number;
+  readonly time_offset_s: number;
+  readonly offset_source: string;
+  readonly align_channel: string | null;
+  readonly metrics: MetricsTable;
+  readonly cost: number;
+  readonly decay: { readonly channel: string; readonly unit: string; readonly measured: RecordDecay; readonly simulated: RecordDecay; readonly b_linear_measured: number | null; readonly b_quadratic_measured: number | null } | null;
+  readonly series: readonly TwinSeriesData[];
+  readonly failure: string | null;
+  readonly warnings: readonly string[];
+  readonly initialFromRecord: Readonly<Record<string, number>>;
+  /** The run scenario with measured.window_s and time_offset_s written in: what the page applies. */
+  readonly scenario: Record<string, unknown>;
+}
+
+/** A calibration (FIT.json's content). */
+export interface TwinCalibrationData {
+  readonly parameters: Readonly<Record<string, FittedParameter>>;
+  readonly metrics: { readonly before: MetricsTable; readonly after: MetricsTable };
+  readonly time_offset_s: number;
+  readonly converged: boolean;
+  readonly message: string;
+  readonly iterations: number;
+  readonly runs: number;
+  readonly cost_before: number;
+  readonly cost_after: number;
+  readonly window_s: readonly [number, number];
+  readonly kind: 'decay' | 'waves';
+  readonly warnings: readonly string[];
+  readonly series: readonly TwinSeriesData[];
+  /** The calibrated scenario (apply, download, share). */
+  readonly scenario: Record<string, unknown>;
+}
+
 export type AnalysisResult =
+  | { readonly kind: 'twin-record'; readonly record: TwinRecordData }
+  | { readonly kind: 'twin-compare'; readonly comparison: TwinComparisonData }
+  | { readonly kind: 'twin-calibrate'; readonly calibration: TwinCalibrationData }
   | { readonly kind: 'decay'; readonly decay: DecayAnalysisData }
   | { readonly kind: 'rao'; readonly rao: RaoAnalysisData }
   | { readonly kind: 'hydro-fit'; readonly hydroFit: HydroFitData };
@@ -246,7 +321,13 @@ export type ToWorker =
    */
   | { readonly type: 'recycle'; readonly data: Float64Array }
   /** Stops the analysis `id` before its next case (a decay is one piece: the page terminates its worker). */
-  | { readonly type: 'cancel-analysis'; readonly id: number };
+  | { readonly type: 'cancel-analysis'; readonly id: number }
+  /** Parse a measured record's text (at most MAX_RECORD_FILE_BYTES characters): 'analysis-result' {kind: 'twin-record'} or 'analysis-error'. */
+  | { readonly type: 'twin-parse'; readonly id: number; readonly name: string; readonly text: string }
+  /** Compare the scenario's measured record with its run: 'analysis-result' {kind: 'twin-compare'}. */
+  | { readonly type: 'twin-compare'; readonly id: number; readonly scenario: unknown }
+  /** Calibrate fields (PATH[=LO:HI]) to the scenario's record, one run per timer callback: progress after each, then {kind: 'twin-calibrate'}. */
+  | { readonly type: 'twin-calibrate'; readonly id: number; readonly scenario: unknown; readonly fits: readonly string[]; readonly maxIterations?: number };
 
 /** Worker -> page. */
 export type FromWorker =
@@ -278,7 +359,7 @@ export type FromWorker =
   /** The build warnings asked for ('run-warnings'); `failure` when the scenario does not build. */
   | { readonly type: 'run-warnings'; readonly id: number; readonly warnings: readonly ModelWarning[]; readonly failure: string | null }
   /** Fraction done (0..1); for an RAO sweep also the case just finished. */
-  | { readonly type: 'analysis-progress'; readonly id: number; readonly fraction: number; readonly done: number; readonly total: number; readonly rao?: RaoPoint }
+  | { readonly type: 'analysis-progress'; readonly id: number; readonly fraction: number; readonly done: number; readonly total: number; readonly rao?: RaoPoint; readonly twin?: { readonly iteration: number; readonly cost: number; readonly runs: number; readonly purpose: string } }
   | { readonly type: 'analysis-result'; readonly id: number; readonly result: AnalysisResult }
   /** The analysis did not finish: invalid scenario (issues), cancelled, or an exception. */
   | { readonly type: 'analysis-error'; readonly id: number; readonly message: string; readonly cancelled: boolean; readonly issues: readonly ValidationIssue[] }

@@ -29,6 +29,9 @@ import { analyseRecordDecay, halfCycleExtremes, type RecordDecay } from './decay
 import { channelMetrics, decayMetrics, sampleWeights, type ChannelMetrics, type DecayMetrics } from './metrics.ts';
 import { mappedRecordOf, measuredOf, type MeasuredSection } from './scenario.ts';
 import { solveSmall } from './lm.ts';
+import { decayChannelOf, twinOutputInterval, windowOf } from './window.ts';
+
+export { twinOutputInterval };
 
 export type RecordKind = 'decay' | 'waves';
 
@@ -143,38 +146,6 @@ function periodIn(t: Float64Array, y: Float64Array, t0: number, t1: number): num
   return e.length >= 2 ? (2 * (e[e.length - 1].t - e[0].t)) / (e.length - 1) : null;
 }
 
-/** The channel a decay record is about: the mapped motion with the largest amplitude (m x 10 against deg). */
-function decayChannelOf(record: MappedRecord): string | null {
-  let best: string | null = null, size = 0;
-  for (const ch of MOTION_CHANNELS) {
-    const y = record.channels.get(ch);
-    if (!y) continue;
-    let a = 0;
-    for (const v of y) if (Number.isFinite(v)) a = Math.max(a, Math.abs(v));
-    const s = outputUnitOf(ch) === 'm' ? 10 * a : a;
-    if (s > size) { size = s; best = ch; }
-  }
-  return best;
-}
-
-/** Round output intervals a twin run may take (s). */
-const ROUND_INTERVALS = [0.5, 0.25, 0.2, 0.1, 0.05, 0.025, 0.02, 0.01, 0.005, 0.002, 0.001];
-
-/**
- * The twin's run output interval: the largest round interval at most half the record's median step
- * (0.25 s for a 2 Hz record, 0.05 s for 10 Hz), where the four-point cubic that reads the run at the
- * measured times errs by less than 1e-4 of a 4 s motion, and rows (whose cost grows with the sea's
- * components) are not spent on a finer grid than the record can see.
- */
-export function twinOutputInterval(dtMedian: number): number {
-  return ROUND_INTERVALS.find((h) => h <= 0.5 * dtMedian) ?? 0.001;
-}
-
-/** Default time after the record's start at which a wave record's window opens (s): the ramp and a minute for the start-up transient. */
-const WAVE_TRANSIENT_S = 60;
-/** Default margin of a wave record's window before the record's end (s): the upwave field there is the bridge's (waves/measured.ts). */
-const WAVE_END_MARGIN_S = 30;
-
 /**
  * Everything a comparison or a calibration needs from a scenario with a measured record: the
  * record mapped, its kind, the window, the run scenario and the channels compared. Refuses (with
@@ -191,7 +162,7 @@ export function prepareTwin(scenario: unknown, opts: { hydro?: HydroDatabase | n
   const record = mapped.value;
   const warnings: string[] = [];
   const t = record.t;
-  const tFirst = t[0], tLast = t[t.length - 1];
+  const tFirst = t[0];
   const kind: RecordKind = record.channels.has('eta') ? 'waves' : 'decay';
   const base = scenarioToJson(valid.scenario);
   const decayChannel = kind === 'decay' ? decayChannelOf(record) : null;
@@ -199,20 +170,10 @@ export function prepareTwin(scenario: unknown, opts: { hydro?: HydroDatabase | n
     return fail('measured.map', `${safeText(section.file)}: a record without eta needs a motion channel (surge ... yaw) to start the run from`);
   }
   // The window.
-  let window: [number, number];
   const ramp = ((base.sea as Record<string, unknown>)?.ramp_s as number) ?? 20;
-  if (section.window_s) window = [section.window_s[0], section.window_s[1]];
-  else if (kind === 'decay' && decayChannel) {
-    const e = halfCycleExtremes(t, record.channels.get(decayChannel)!);
-    if (e.length === 0) return fail('measured.window_s', `${safeText(section.file)}: ${decayChannel} has no complete half cycle to start a decay from: give the window (record time T0:T1)`);
-    window = [e[0].t, tLast];
-  } else {
-    const open = Math.min(tFirst + ramp + WAVE_TRANSIENT_S, tFirst + 0.5 * (tLast - tFirst));
-    // Upwave of the reference point the sea at t is the record's at a later time: near the record's
-    // end it is the decomposition's bridge, not a measurement. The window closes before.
-    const close = tLast - Math.min(WAVE_END_MARGIN_S, 0.05 * (tLast - tFirst));
-    window = [open, close];
-  }
+  const w = windowOf(section, record, kind, decayChannel, ramp);
+  if (!w.ok) return fail('measured.window_s', w.message);
+  const window: [number, number] = [w.value[0], w.value[1]];
   const length = window[1] - window[0];
   // Two periods of the motion compared (the decaying channel, else the most energetic motion).
   const motion = decayChannel ?? decayChannelOf(record);
