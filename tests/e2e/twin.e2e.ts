@@ -101,20 +101,23 @@ describe('the twin', () => {
       input.value = f; input.dispatchEvent(new Event('input', { bubbles: true })); input.dispatchEvent(new Event('change', { bubbles: true }));
     }, FITS.join(', '));
     await act(page, 'twin-calibrate');
-    await page.waitForFunction(() => { const t = (window as any).__seakeep.twin(); return t.running === 'calibrate' && t.fraction > 0.1 && t.fraction < 1; }, null, { timeout: 60000, polling: 50 });
-    const midway = await page.evaluate(() => (document.getElementById('twin-progress') as HTMLProgressElement).value);
-    expect(midway).toBeGreaterThan(0);
-    expect(midway).toBeLessThan(1);
-    expect(await page.evaluate(() => document.getElementById('twin-progress-text')!.textContent)).toMatch(/iteration \d+, \d+ runs, cost/);
-    await page.screenshot({ path: join(SHOTS, 'seakeep-twin-calibrating.png') });
+    // The bar and its text while it runs, read in the same look (the fit may take a second only).
+    const seen = await (await page.waitForFunction(() => {
+      const t = (window as any).__seakeep.twin();
+      const bar = document.getElementById('twin-progress') as HTMLProgressElement;
+      return t.running === 'calibrate' && bar.value > 0.1 && bar.value < 1 ? { value: bar.value, text: document.getElementById('twin-progress-text')!.textContent } : null;
+    }, null, { timeout: 60000, polling: 'raf' })).jsonValue() as { value: number; text: string };
+    expect(seen.value).toBeGreaterThan(0);
+    expect(seen.value).toBeLessThan(1);
+    expect(seen.text).toMatch(/iteration \d+, \d+ runs, cost/);
     await page.waitForFunction(() => (window as any).__seakeep.twin().calibration !== null, null, { timeout: 240000, polling: 200 });
+    await page.screenshot({ path: join(SHOTS, 'seakeep-twin-calibrated.png') });
     const done = await twin(page);
     expect(done.error).toBeNull();
     expect(done.fraction).toBe(1);
     expect(done.progressSeen.filter((f: number) => f > 0 && f < 1).length).toBeGreaterThan(5);
     expect(done.calibration.converged).toBe(true);
     expect(done.calibration.after.roll.rel_l2).toBeLessThan(0.2 * done.calibration.before.roll.rel_l2);
-    await page.screenshot({ path: join(SHOTS, 'seakeep-twin-calibrated.png') });
     mark(`calibrated (${done.calibration.runs} runs)`);
 
     // Download the calibrated scenario.
