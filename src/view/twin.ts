@@ -149,6 +149,7 @@ export class TwinView {
     act('applyCalibrated', 'Apply calibrated', () => this.applyCalibrated(), 'Run the calibrated scenario (the fitted values, the record, its window and offset).');
     act('downloadCalibrated', 'Download calibrated scenario', () => this.downloadCalibrated(), 'seakeep-calibrated.json: the calibrated scenario (npm run simulate -- compare FILE, or calibrate FILE --fit ...).');
     act('shareCalibrated', 'Copy calibrated link', () => { void this.shareCalibrated(); }, 'A link that holds the calibrated scenario (its record included), when it fits a link.');
+    act('show', 'Show twin overlay', () => { this.box.hidden = false; }, 'Bring back the twin\'s overlay (the map, the metrics, the charts) after Close.');
     f.close();
     this.box = el('div', '', document.body);
     this.box.id = 'twin';
