@@ -16,6 +16,7 @@ import { isMainThread, receiveMessageOnPort, MessageChannel, Worker, workerData,
 import type { CliIo } from './io.ts';
 import { openSink } from './io.ts';
 import { setPhase } from './failure.ts';
+import { StopControl, workBudgetRefusal, type Interrupt } from './stop.ts';
 import { NumericalError } from '../physics/math/numericalError.ts';
 import { COMMANDS, parseCommand, OptionError as ArgError, type ParsedCommand } from './options.ts';
 import { scenarioOf } from './scenario.ts';
@@ -33,7 +34,7 @@ import type { DofName } from '../physics/analysis/linearModes.ts';
 import { mooringCurveForScenarioSteps } from '../physics/analysis/mooringCurve.ts';
 import { lineChannelStems } from '../physics/mooring/system.ts';
 import {
-  parseOmegaList, raoCsvHeader, raoCsvRow, runRaoCase, type RaoCaseOutcome, type RaoOptions,
+  parseOmegaList, raoCaseSteps, raoCsvHeader, raoCsvRow, runRaoCase, type RaoCaseOutcome, type RaoOptions,
 } from '../physics/analysis/rao.ts';
 
 const EXIT_OK = 0;
@@ -63,8 +64,7 @@ function commandComment(name: string, args: readonly string[]): string {
   return `# seakeep ${name}: ${escapeControl([name, ...args].join(' '))}\n`;
 }
 
-/** Set by the SIGINT/SIGTERM handlers of an async run (130 or 143); null while the command may go on. */
-export interface Interrupt { code: number | null }
+export type { Interrupt } from './stop.ts';
 
 /** A command as steps: it yields between cases so that an async driver can give signals a turn. */
 export type SteppedCommand = (args: readonly string[], io: CliIo, interrupt: Interrupt) => Generator<void, number>;
@@ -89,6 +89,10 @@ const fmt = (v: number | null | undefined) => (v == null || !Number.isFinite(v) 
 
 function* decaySteps(args: readonly string[], io: CliIo, interrupt: Interrupt): Generator<void, number> {
   const { scenario, options } = parseArgs('decay', args, io);
+  const stop = new StopControl(interrupt, io, options.get('max-wall') as number | undefined);
+  const duration = ((scenario.simulation as { duration_s?: unknown } | undefined)?.duration_s as number | undefined) ?? 60;
+  const budget = workBudgetRefusal(scenario, typeof duration === 'number' ? duration : 60, 'this decay run', options.get('allow-long') === true);
+  if (budget) { io.stderr(`decay: ${budget}\n`); return EXIT_INVALID; }
   const dofText = options.get('dof') as DofName | undefined;
   // --duration is the scenario's simulation.duration_s (scenarioOf), which the analysis runs for.
   const sink = openSink(options.get('out') as string | undefined, io);
@@ -101,12 +105,12 @@ function* decaySteps(args: readonly string[], io: CliIo, interrupt: Interrupt): 
     const step = steps.next();
     if (step.done) { r = step.value; break; }
     yield;
-    if (interrupt.code !== null) {
+    if (stop.check()) {
       // The result needs the whole record: the file says there is none rather than ending silently.
-      sink.write(`${commandComment('decay', args)}# interrupted at t = ${step.value} s of the decay run: no result; the analysis is not complete\n`);
+      sink.write(`${commandComment('decay', args)}# ${stop.reason} at t = ${step.value} s of the decay run: no result; the analysis is not complete\n`);
       sink.close();
-      io.stderr(`decay: interrupted at t = ${step.value} s of the run: no result written to ${sink.target}; the analysis is not complete\n`);
-      return interrupt.code;
+      io.stderr(`decay: ${stop.reason} at t = ${step.value} s of the run: no result written to ${sink.target}; the analysis is not complete\n`);
+      return stop.code!;
     }
   }
   if (!r.ok) { sink.close(); return invalidScenario(io, r.issues); }
@@ -224,7 +228,15 @@ export function* raoCasesSteps(
   const results: RaoCaseOutcome[] = new Array(n);
   if (jobs <= 1 || n <= 1) {
     for (let i = 0; i < n && !stop(); i++) {
-      results[i] = runRaoCase(base, headingDeg, omegas[i], opts);
+      // Each case in steps: a stop (signal, --max-wall) inside a long case drops that case.
+      const steps = raoCaseSteps(base, headingDeg, omegas[i], opts);
+      let r = steps.next();
+      while (!r.done) {
+        yield;
+        if (stop()) return results;
+        r = steps.next();
+      }
+      results[i] = r.value;
       onCase?.(i + 1, n, i, results[i]);
       if (i + 1 < n) yield;
     }
@@ -291,6 +303,12 @@ function* raoSteps(args: readonly string[], io: CliIo, interrupt: Interrupt): Ge
   const capped = cappedJobs(requested ?? defaultJobs(omegas.length));
   if (capped.note && requested !== undefined) io.stderr(`rao: ${capped.note}\n`);
   const jobs = capped.jobs;
+  const stop = new StopControl(interrupt, io, options.get('max-wall') as number | undefined);
+  // The work: each case runs its ramp, a settling wait of at most 1500 s and its window.
+  const ramp = Math.max(30, 3 * 2 * Math.PI / Math.min(...omegas));
+  const simulated = omegas.reduce((sum, w) => sum + ramp + 1500 + 10 * 2 * Math.PI / w, 0);
+  const budget = workBudgetRefusal(scenario, simulated, `this sweep of ${omegas.length} frequencies`, options.get('allow-long') === true, jobs);
+  if (budget) { io.stderr(`rao: ${budget}\n`); return EXIT_INVALID; }
   // Validate the first case before starting workers, so a bad scenario exits 2 at once.
   setPhase('reading the hydrodynamic database');
   const hydro = hydroOption(options);
@@ -319,12 +337,12 @@ function* raoSteps(args: readonly string[], io: CliIo, interrupt: Interrupt): Ge
       sink.write(`${raoCsvRow(o.value).map(String).join(',')}\n`);
       if (progress) io.stderr(`rao: ${next + 1}/${total} (omega ${omegas[next]} rad/s)\n`);
     }
-  }, () => interrupt.code !== null);
-  if (interrupt.code !== null && next < omegas.length) {
-    sink.write(`# interrupted at omega = ${omegas[next]} rad/s: ${next} of ${omegas.length} frequencies written; the sweep is not complete\n`);
+  }, () => stop.check());
+  if (stop.code !== null && next < omegas.length) {
+    sink.write(`# ${stop.reason} at omega = ${omegas[next]} rad/s: ${next} of ${omegas.length} frequencies written; the sweep is not complete\n`);
     sink.close();
-    io.stderr(`rao: interrupted at omega = ${omegas[next]} rad/s: ${next} of ${omegas.length} frequencies written to ${sink.target}; the sweep is not complete\n`);
-    return interrupt.code;
+    io.stderr(`rao: ${stop.reason} at omega = ${omegas[next]} rad/s: ${next} of ${omegas.length} frequencies written to ${sink.target}; the sweep is not complete\n`);
+    return stop.code;
   }
   sink.close();
   if (invalid !== null) return invalidScenario(io, (invalid as { ok: false; issues: { path: string; message: string }[] }).issues);
@@ -356,11 +374,12 @@ function* mooringCurveSteps(args: readonly string[], io: CliIo, interrupt: Inter
   const offsets = parseRange(offsetsText);
   if (!offsets || offsets.some((d) => Math.abs(d) > 150)) throw new ArgError(`--offsets must be A:B:STEP or a comma list of offsets within +-150 m, got '${escapeControl(offsetsText.slice(0, 80))}'`);
   const sink = openSink(options.get('out') as string | undefined, io);
+  const stop = new StopControl(interrupt, io, options.get('max-wall') as number | undefined);
   setPhase('computing the mooring curve');
   // The header needs the stiffness, taken after the curve (as ever, so the rows keep their bits):
   // the rows are written at the end, or with a trailer when a signal stops the curve early.
   const r = yield* (function* () {
-    const steps = mooringCurveForScenarioSteps(scenario, dof, offsets, () => interrupt.code !== null);
+    const steps = mooringCurveForScenarioSteps(scenario, dof, offsets, () => stop.check());
     for (;;) {
       const step = steps.next();
       if (step.done) return step.value;
@@ -379,12 +398,12 @@ function* mooringCurveSteps(args: readonly string[], io: CliIo, interrupt: Inter
   c.offsets.forEach((d, i) => {
     sink.write(`${[d, c.force[i] / 1000, ...c.tensions.map((t) => t[i] / 1000)].map(String).join(',')}\n`);
   });
-  if (interrupt.code !== null && c.offsets.length < offsets.length) {
+  if (stop.code !== null && c.offsets.length < offsets.length) {
     const at = offsets[c.offsets.length];
-    sink.write(`# interrupted at offset ${at} m: ${c.offsets.length} of ${offsets.length} offsets written; the curve is not complete\n`);
+    sink.write(`# ${stop.reason} at offset ${at} m: ${c.offsets.length} of ${offsets.length} offsets written; the curve is not complete\n`);
     sink.close();
-    io.stderr(`mooring-curve: interrupted at offset ${at} m: ${c.offsets.length} of ${offsets.length} offsets written to ${sink.target}; the curve is not complete\n`);
-    return interrupt.code;
+    io.stderr(`mooring-curve: ${stop.reason} at offset ${at} m: ${c.offsets.length} of ${offsets.length} offsets written to ${sink.target}; the curve is not complete\n`);
+    return stop.code;
   }
   sink.close();
   return EXIT_OK;

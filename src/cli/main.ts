@@ -135,7 +135,7 @@ function startRun(argv: readonly string[], io: CliIo): number | Job {
   const maxWall = opt('max-wall') as number | undefined;
   let stopReason: string | null = null, stopCode = EXIT_LIMIT;
   const progress = io.isTTY === true && opt('quiet') !== true;
-  let lastProgress = began, shown = false;
+  let lastProgress = began, shown = false, lastText = '';
   const runOptions: CsvRunOptions = {
     duration,
     writeRows: (bytes) => sink.writeBytes(bytes),
@@ -148,9 +148,12 @@ function startRun(argv: readonly string[], io: CliIo): number | Job {
     onProgress: progress ? (t, end) => {
       const at = now();
       if (at - lastProgress < 500) return;
-      lastProgress = at;
+      // A line only when the shown time moves (the run returns after bounded work, often within a row).
+      const shownT = t.toFixed(1);
+      if (shownT === lastText) return;
+      lastProgress = at; lastText = shownT;
       shown = true;
-      rawStderr(io)(`\rsimulate: t = ${t.toFixed(1)} of ${end} s (${((100 * t) / end).toFixed(0)} %), ${((at - began) / 1000).toFixed(0)} s`);
+      rawStderr(io)(`\rsimulate: t = ${shownT} of ${end} s (${((100 * t) / end).toFixed(0)} %), ${((at - began) / 1000).toFixed(0)} s`);
     } : undefined,
   };
   const command = ['simulate', ...argv].join(' ');

@@ -7,10 +7,11 @@
 import { parseDecimal } from '../physics/scenario/validate.ts';
 import { PRESETS } from '../physics/scenario/presets.ts';
 import {
-  MAX_RECORD_FILE_BYTES, CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, MAX_ARGUMENT_CHARS, safeText,
+  MAX_RECORD_FILE_BYTES, CLI_MAX_BYTES, CLI_MAX_ROWS, MAX_ARGUMENT_CHARS, safeText,
 } from '../physics/scenario/limits.ts';
 import { SWEEP_COMMAND, SWEEP_SPECS } from './sweep/options.ts';
 import { HYDRO_SOLVE_SPEC } from './hydroSolveSpec.ts';
+import { ALLOW_LONG_OPTION, MAX_WALL_OPTION } from './stop.ts';
 
 export class OptionError extends Error {}
 
@@ -98,8 +99,8 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
       OUT,
       { name: 'max-rows', kind: 'integer', value: 'N', unit: 'rows', default: String(CLI_MAX_ROWS), min: 1, max: 1e12, example: '20000000', help: 'refuse a run that would write more rows (duration / output interval + 1), before it starts' },
       { name: 'max-bytes', kind: 'integer', value: 'N', unit: 'bytes', default: String(CLI_MAX_BYTES), min: 1, max: 1e15, example: '5000000000', help: 'refuse a run estimated to write more, and stop (exit 5) if the output reaches it' },
-      { name: 'max-wall', kind: 'number', value: 'S', unit: 's', default: 'none', min: 0, max: 1e7, example: '30', help: 'stop after this much wall-clock time (exit 5), keeping the rows computed, with a trailer saying so' },
-      { name: 'allow-long', kind: 'flag', example: '', help: `run a scenario whose estimated wall time exceeds ${CLI_WORK_BUDGET_S} s (otherwise refused before it starts)` },
+      MAX_WALL_OPTION,
+      ALLOW_LONG_OPTION,
       HYDRO,
       { name: 'format', kind: 'enum', value: 'FORMAT', choices: ['csv', 'parquet'], default: 'csv', example: 'parquet', help: 'the time series as CSV text or as a Parquet file (every number the exact float64; the preamble, warnings and events in its key-value metadata)' },
     ],
@@ -141,6 +142,8 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
       { name: 'duration', kind: 'number', value: 'S', unit: 's', default: 'simulation.duration_s', min: 1e-3, max: 604800, example: '120', help: 'simulated time of the record', field: 'simulation.duration_s' },
       OUT,
       HYDRO,
+      MAX_WALL_OPTION,
+      ALLOW_LONG_OPTION,
     ],
     examples: ['npm run simulate -- decay --preset free-roll'],
   },
@@ -156,6 +159,8 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
       { name: 'jobs', kind: 'integer', value: 'N', unit: 'threads', default: 'cores, at most one per 4 cases', min: 1, max: 256, example: '4', help: 'worker threads; more than the machine\'s cores are cut to the cores, with a note' },
       OUT,
       HYDRO,
+      MAX_WALL_OPTION,
+      ALLOW_LONG_OPTION,
     ],
     examples: ['npm run simulate -- rao --heading 180 --omega 0.3:2.0:0.1 --out rao.csv'],
   },
@@ -203,6 +208,7 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
       { name: 'dof', kind: 'enum', value: 'DOF', choices: ['surge', 'sway'], default: 'surge', example: 'sway', help: 'direction of the offset' },
       { name: 'offsets', kind: 'text', value: 'A:B:STEP', unit: 'm', default: '-20:20:1', example: '-10:10:0.5', help: 'offsets as A:B:STEP or a comma list, within +-150 m' },
       OUT,
+      MAX_WALL_OPTION,
     ],
     examples: ['npm run simulate -- mooring-curve --preset wave-mooring --dof surge'],
   },

@@ -84,14 +84,15 @@ describe('npm run simulate -- decay | rao | mooring-curve', () => {
 
 describe('the analysis commands as steps (what SIGINT/SIGTERM stop in a real process)', () => {
   /** Runs the stepped command, setting the interrupt after `after` steps; the code and output. */
-  function interrupted(args: string[], after: number, code = 130) {
+  /** Runs the steps, signalling after `after` yields, or once `after(out)` holds (a yield may fall inside a case). */
+  function interrupted(args: string[], after: number | ((out: string) => boolean), code = 130) {
     let out = '', err = '';
     const interrupt: Interrupt = { code: null };
     const steps = STEPPED_SUBCOMMANDS[args[0]](args.slice(1), { stdout: (s) => { out += s; }, stderr: (s) => { err += s; } }, interrupt);
     for (let k = 0; ; k++) {
       const r = steps.next();
       if (r.done) return { code: r.value, out, err };
-      if (k + 1 === after) interrupt.code = code;
+      if (interrupt.code === null && (typeof after === 'number' ? k + 1 === after : after(out))) interrupt.code = code;
     }
   }
 
@@ -114,7 +115,9 @@ describe('the analysis commands as steps (what SIGINT/SIGTERM stop in a real pro
     const args = ['rao', '--preset', 'beam-sea', '--heading', '90', '--omega', '0.5,0.7,0.9,1.1', '--jobs', '1'];
     const whole = run(args);
     expect(whole.code).toBe(EXIT_OK);
-    const r = interrupted(args, 2, 143);
+    // A case now yields every few steps (issue 26: --max-wall and signals inside a long case): the
+    // signal comes once two frequencies are written, inside the third, which is dropped.
+    const r = interrupted(args, (out) => dataLines(out).length >= 3, 143);
     expect(r.code).toBe(143);
     expect(r.out.trimEnd().split('\n').at(-1)).toBe('# interrupted at omega = 0.9 rad/s: 2 of 4 frequencies written; the sweep is not complete');
     expect(dataLines(r.out)).toEqual(dataLines(whole.out).slice(0, 3));

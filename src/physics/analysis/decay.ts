@@ -6,6 +6,7 @@
  */
 import type { HydroDatabase } from '../hydro/database.ts';
 import { prepareScenario } from '../system/run.ts';
+import { STEPS_PER_CLOCK_CHECK } from '../scenario/limits.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { dampedModes, linearSystem, modeOf, DOF_NAMES, type DampedMode, type DofName } from './linearModes.ts';
 import { log } from '../math/detmath.ts';
@@ -145,8 +146,9 @@ export function runDecayAnalysis(scenario: unknown, opts: DecayAnalysisOptions =
 }
 
 /**
- * runDecayAnalysis as steps: yields the simulated time reached after each of the run's 50 chunks,
- * so a caller (the CLI) can look at signals between them; returns the same result.
+ * runDecayAnalysis as steps: yields the simulated time reached every few integrator steps or
+ * rows (STEPS_PER_CLOCK_CHECK), so a caller (the CLI) can look at signals and its wall clock
+ * between them; returns the same result (the rows do not depend on the slicing).
  */
 export function* decayAnalysisSteps(scenario: unknown, opts: DecayAnalysisOptions = {}): Generator<number, DecayAnalysisResult> {
   const calm = inCalmWater(scenario);
@@ -167,10 +169,16 @@ export function* decayAnalysisSteps(scenario: unknown, opts: DecayAnalysisOption
   const t = new Float64Array(n), y = new Float64Array(n);
   let k = 0;
   const chunks = 50;
+  const onRow = (row: Float64Array) => { if (k < n) { t[k] = row[0]; y[k] = row[col]; k++; } };
   for (let c = 1; c <= chunks && !sim.failure; c++) {
-    sim.advance(duration * c / chunks, (row) => { if (k < n) { t[k] = row[0]; y[k] = row[col]; k++; } });
+    // A few steps (or rows) at a time, so that a caller looks at signals and its wall clock after
+    // bounded work however long the record or costly a step.
+    const target = duration * c / chunks;
+    while (!sim.failure && !sim.reached(target)) {
+      if (!sim.advance(target, onRow, STEPS_PER_CLOCK_CHECK)) break;
+      if (!sim.reached(target) || c < chunks) yield k > 0 ? t[k - 1] : 0;
+    }
     opts.onProgress?.(c / chunks);
-    if (c < chunks && !sim.failure) yield k > 0 ? t[k - 1] : 0;
   }
   // Use the record only while the motion is well above the integrator's noise: up to the last
   // sample whose offset exceeds 1e-3 of the largest (later crossings are rounding, not dynamics).

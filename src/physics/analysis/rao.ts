@@ -18,6 +18,7 @@
  * sweep is a list of independent cases: run them in parallel where the platform allows.
  */
 import { prepareScenario } from '../system/run.ts';
+import { STEPS_PER_CLOCK_CHECK } from '../scenario/limits.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { WaveLoadModel } from '../waves/waveLoads.ts';
 import { BemExcitationModel } from '../hydro/bemExcitation.ts';
@@ -287,6 +288,19 @@ function slowestDecayRate(model: VesselModel, eq: ArrayLike<number>, omega: numb
 
 /** Runs one RAO case (pure and synchronous; a worker thread or Web Worker can call it directly). */
 export function runRaoCase(base: Readonly<Record<string, unknown>>, headingDeg: number, omega: number, opts: RaoOptions = {}): RaoCaseOutcome {
+  const steps = raoCaseSteps(base, headingDeg, omega, opts);
+  for (;;) {
+    const r = steps.next();
+    if (r.done) return r.value;
+  }
+}
+
+/**
+ * runRaoCase as steps: yields every few integrator steps or rows (STEPS_PER_CLOCK_CHECK) of its
+ * run (a case may simulate 1500 s and more), so that a caller can look at signals and its wall
+ * clock inside a case; the result is the same.
+ */
+export function* raoCaseSteps(base: Readonly<Record<string, unknown>>, headingDeg: number, omega: number, opts: RaoOptions = {}): Generator<void, RaoCaseOutcome> {
   const scenario = raoScenario(base, headingDeg, omega, opts);
   const prepared = prepareScenario(scenario, { hydro: opts.hydro ?? null });
   if (!prepared.ok) return { ok: false, issues: prepared.issues };
@@ -329,12 +343,16 @@ export function runRaoCase(base: Readonly<Record<string, unknown>>, headingDeg: 
   const ys: number[][] = DOF_NAMES.map(() => []);
   const elev: number[] = [];
   const tol = 1e-6 * T;
-  sim.advance(windowEnd + tol, (row) => {
+  const onRow = (row: Float64Array) => {
     if (row[0] < windowStart - tol || row[0] > windowEnd + tol) return;
     t.push(row[0]);
     for (let j = 0; j < 6; j++) ys[j].push(j >= 3 ? row[cols[j]] / DEG : row[cols[j]]);
     elev.push(row[elevCol]);
-  });
+  };
+  while (!sim.failure && !sim.reached(windowEnd + tol)) {
+    if (!sim.advance(windowEnd + tol, onRow, STEPS_PER_CLOCK_CHECK)) break;
+    yield;
+  }
   const failure = sim.failure ? sim.failure.message : null;
   // The window holds cycles periods plus one sample at each end; drop the last so it is whole periods.
   const nWin = t.length > 1 ? t.length - 1 : t.length;

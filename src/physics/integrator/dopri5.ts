@@ -41,7 +41,7 @@ export interface IntegratorOptions {
   readonly maxSteps?: number;
 }
 
-export type IntegrationFailureReason = 'step-size-underflow' | 'non-finite-derivative' | 'too-many-steps' | 'change-failed';
+export type IntegrationFailureReason = 'step-size-underflow' | 'non-finite-derivative' | 'too-many-steps' | 'change-failed' | 'runaway';
 
 export interface IntegrationFailure {
   readonly reason: IntegrationFailureReason;

@@ -12,6 +12,17 @@ const RAD_TO_DEG = 180 / Math.PI;
 export { STABILITY_SAFETY };
 
 /**
+ * Bounds of a floating body's motion beyond which it has run away (an unstable floating position,
+ * a line that explodes, negative damping): nothing that floats moves at 100 m/s or turns at
+ * 20 rad/s (3 turns a second), nor sinks or flies 1 km. The run stops there with an integration
+ * failure ('runaway') naming the state and the likely cause, keeping its rows, instead of
+ * integrating an exponential growth with ever shorter steps until the numbers overflow.
+ */
+export const RUNAWAY_SPEED_M_S = 100;
+export const RUNAWAY_RATE_RAD_S = 20;
+export const RUNAWAY_HEAVE_M = 1000;
+
+/**
  * The largest step that keeps h p inside DOPRI5's stability region for every pole p of the
  * model's linear radiation memory (times STABILITY_SAFETY); Infinity without memory. Beyond it
  * the error controller finds the limit by itself, but only through steps whose unstable growth
@@ -84,6 +95,8 @@ export class Simulation {
   private changes: ScheduledChanges | null = null;
   private readonly changeState: Float64Array;
   private readonly bound = Float64Array.of(Infinity);
+  /** Work units (steps and rows) the current advance call may still do. */
+  private readonly workLeft = Float64Array.of(Infinity);
   /** The scenario's solver.max_step_s (the integrator may be held below it: stableStepLimit). */
   private readonly userMaxStep: number;
 
@@ -171,20 +184,24 @@ export class Simulation {
    * tEnd when a row needs it and keeps that state, so advancing in many slices (the browser)
    * gives bit-identical rows to one call (the CLI). Sampling a row changes no state. Returns false if the integration failed
    * (see `failure`); the rows before the failure have been emitted.
-   * With `maxSteps` it also returns (true) after that many steps, so that a caller can look at
+   * With `maxSteps` it also returns (true) after that much work (steps and rows, one unit each), so that a caller can look at
    * its clock; calling again with the same tEnd continues exactly as one call would
    * (`reached(tEnd)` says whether it got there).
    */
   advance(tEnd: number, onRow: (row: Float64Array) => void, maxSteps = Infinity): boolean {
     this.endReached = false;
     if (this.failure) return false;
-    if (this.changes !== null) return this.advanceWithChanges(tEnd, onRow, maxSteps);
+    // The work of one call: steps and rows, each one unit (a row of many wave components can cost
+    // more than a step), so a caller's look at its clock comes after bounded work either way.
+    this.workLeft[0] = maxSteps;
+    if (this.changes !== null) return this.advanceWithChanges(tEnd, onRow);
     const integ = this.integrator;
     const eps = 1e-9 * this.outputInterval;
-    for (let steps = 0; ; steps++) {
+    for (;;) {
       this.emitUpTo(onRow, tEnd);
       if (this.nextSampleTime > tEnd + eps) { this.endReached = true; return true; }
-      if (steps >= maxSteps) return true;
+      if (this.workLeft[0] <= 0) return true;
+      this.workLeft[0]--;
       // Every row of the last step is out: finish that step, then take the next one.
       if (this.stepPending && !this.finishStep()) return false;
       const outcome = integ.step(Infinity);
@@ -201,10 +218,10 @@ export class Simulation {
    * The step tail (finish, step, failure) is written in both loops on purpose: moved into a shared
    * method it made the closed-form presets allocate per step (tests/core/allocation.test.ts).
    */
-  private advanceWithChanges(tEnd: number, onRow: (row: Float64Array) => void, maxSteps: number): boolean {
+  private advanceWithChanges(tEnd: number, onRow: (row: Float64Array) => void): boolean {
     const integ = this.integrator;
     const eps = 1e-9 * this.outputInterval;
-    for (let steps = 0; ; steps++) {
+    for (;;) {
       const tChange = this.changes ? this.changes.nextTime[0] : Infinity;
       // Rows before a pending change come from the steps as taken.
       this.bound[0] = tChange;
@@ -218,7 +235,8 @@ export class Simulation {
         if (!this.applyChanges(tChange)) return false;
         continue;
       }
-      if (steps >= maxSteps) return true;
+      if (this.workLeft[0] <= 0) return true;
+      this.workLeft[0]--;
       // Every row of the last step is out: finish that step, then take the next one.
       if (this.stepPending && !this.finishStep()) return false;
       const outcome = integ.step(Infinity);
@@ -265,6 +283,7 @@ export class Simulation {
   private finishStep(): boolean {
     this.stepPending = false;
     const integ = this.integrator;
+    if (this.runaway(integ.y)) return false;
     this.checkValidity(integ.y);
     let changed = false;
     const models = this.model.forceModels;
@@ -324,6 +343,7 @@ export class Simulation {
     const eps = 1e-9 * this.outputInterval;
     const clock = this.sampleTime;
     for (;;) {
+      if (this.workLeft[0] <= 0) return;
       const ts = Math.round((this.t0 + this.nextSample * this.outputInterval) * 1e9) / 1e9;
       if (ts > integ.t + eps || ts > tEnd + eps) return;
       clock[0] = Math.max(Math.min(ts, integ.t), integ.tPrev);
@@ -332,6 +352,7 @@ export class Simulation {
       this.writeRow(this.row, clock, this.xs);
       onRow(this.row);
       this.nextSample++;
+      this.workLeft[0]--;
     }
   }
 
@@ -342,6 +363,7 @@ export class Simulation {
     const eps = 1e-9 * this.outputInterval;
     const clock = this.sampleTime;
     for (;;) {
+      if (this.workLeft[0] <= 0) return;
       const ts = Math.round((this.t0 + this.nextSample * this.outputInterval) * 1e9) / 1e9;
       if (ts > integ.t + eps || ts > tEnd + eps || ts >= tBefore - eps) return;
       clock[0] = Math.max(Math.min(ts, integ.t), integ.tPrev);
@@ -350,6 +372,7 @@ export class Simulation {
       this.writeRow(this.row, clock, this.xs);
       onRow(this.row);
       this.nextSample++;
+      this.workLeft[0]--;
     }
   }
 
@@ -362,6 +385,30 @@ export class Simulation {
     const integ = this.integrator, m = this.model;
     integ.interpolateRangeAt(this.xs, clock, 0, STATE_SIZE);
     if (m.phaseFilter > 0) integ.interpolateRangeAt(this.xs, clock, m.phasePositionIndex, m.phasePositionIndex + 2);
+  }
+
+  /** Stops the run (failure 'runaway') when the state is beyond the RUNAWAY_* bounds. */
+  private runaway(x: Float64Array): boolean {
+    let which = -1;
+    for (let i = 0; i < 3; i++) if (!(Math.abs(x[NU + i]) <= RUNAWAY_SPEED_M_S)) which = i;
+    for (let i = 3; i < 6; i++) if (!(Math.abs(x[NU + i]) <= RUNAWAY_RATE_RAD_S)) which = i;
+    if (which < 0 && Math.abs(x[ETA + 2]) <= RUNAWAY_HEAVE_M) return false;
+    const t = this.integrator.t;
+    const names = ['surge velocity u', 'sway velocity v', 'heave velocity w', 'roll rate p', 'pitch rate q', 'yaw rate r'];
+    const what = which < 0
+      ? `heave z = ${x[ETA + 2].toPrecision(4)} m is beyond +-${RUNAWAY_HEAVE_M} m`
+      : which < 3
+        ? `${names[which]} = ${x[NU + which].toPrecision(4)} m/s is beyond +-${RUNAWAY_SPEED_M_S} m/s`
+        : `${names[which]} = ${(x[NU + which] * RAD_TO_DEG).toPrecision(4)} deg/s is beyond +-${(RUNAWAY_RATE_RAD_S * RAD_TO_DEG).toFixed(0)} deg/s (${RUNAWAY_RATE_RAD_S} rad/s)`;
+    const unstable = this.warnings.find((w) => w.code === 'hydro.unstable_floating_position');
+    const cause = unstable
+      ? `the floating position is unstable in ${unstable.message.split(': the floating position is unstable in ')[1]?.split(': the body')[0] ?? 'roll or pitch'} (warning hydro.unstable_floating_position)`
+      : 'check the restoring (an unstable floating position), the mooring lines and the loads';
+    this.failure = {
+      reason: 'runaway', t,
+      message: `integration stopped at t = ${t} s: runaway: ${what}: the motion grows without bound; ${cause}`,
+    };
+    return true;
   }
 
   private checkValidity(x: Float64Array): void {
