@@ -32,18 +32,27 @@ while (sim.stats.accepted < 3000) steps.next();
 const o0 = newSpace(), o1 = newSpace();
 const overhead = Math.max(0, o1 - o0);
 let best: { perStep: number; steps: number; time: number; speed: number } | null = null;
+const measured: { perStep: number; steps: number; time: number; speed: number }[] = [];
 const windows: string[] = [];
 for (let attempt = 0; attempt < 12; attempt++) {
   await settle();
   const g = gcs, s0 = sim.stats.accepted, h0 = newSpace();
-  for (let i = 0; i < perWindow; i++) steps.next();
+  // Whole yields until the window holds 1,024 steps (a look is STEPS_PER_CLOCK_CHECK units of
+  // work, a step or a row each: with rows as dense as steps a yield covers fewer steps).
+  for (let i = 0; i < perWindow || sim.stats.accepted - s0 < 1024; i++) steps.next();
   const h1 = newSpace(), n = sim.stats.accepted - s0;
   await settle();
   if (gcs !== g || h1 < h0) { windows.push('gc'); continue; }
   const y = sim.integrator.y;
   const r = { perStep: Math.max(0, h1 - h0 - overhead) / n, steps: n, time: sim.time, speed: Math.max(...[0, 1, 2, 3, 4, 5].map((i) => Math.abs(y[NU + i]))) };
   windows.push(r.perStep.toFixed(1));
-  if (best === null || r.perStep < best.perStep) best = r;
+  measured.push(r);
+}
+// The earliest window within 0.5 B/step of the least (measured early in the run, not wherever
+// the noise puts the minimum).
+if (measured.length > 0) {
+  const least = Math.min(...measured.map((r) => r.perStep));
+  best = measured.find((r) => r.perStep <= least + 0.5)!;
 }
 sink.close();
 if (best === null) throw new Error('no GC-free window');
