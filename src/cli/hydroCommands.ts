@@ -16,6 +16,7 @@ import { readNetcdf3 } from '../physics/hydro/readers/netcdf3.ts';
 import { fitRadiation, fitSummary } from '../physics/hydro/radiationFit.ts';
 import { summarizeDatabase } from '../physics/hydro/summary.ts';
 import type { CliIo } from './io.ts';
+import { jsonText } from '../physics/output/text.ts';
 import { setPhase } from './failure.ts';
 
 export const HYDRO_INFO_USAGE = 'usage: npm run simulate -- hydro-info FILE[,FILE...]   (Capytaine .nc, or WAMIT .1[,.3][,.hst]; JSON on stdout)';
@@ -61,7 +62,7 @@ export function hydroInfoCommand(args: readonly string[], io: CliIo): number {
   }
   setPhase(`summarising ${db.name}`);
   const summary = summarizeDatabase(db, fitSummary(fit));
-  io.stdout(JSON.stringify(summary, null, 2) + '\n');
+  io.stdout(jsonText(summary, 2) + '\n');
   for (const w of summary.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);
   return 0;
 }

@@ -6,7 +6,10 @@
  * error, 5 stopped by a limit, 130/143 interrupted; rows computed before any of these are kept.
  */
 import { isatty } from 'node:tty';
-import { CLI_LOOKS_PER_YIELD, csvRunSteps, prepareScenario, type CsvRunOptions, type CsvRunResult } from '../physics/system/run.ts';
+import { csvPreamble, SEAKEEP_VERSION } from '../physics/output/csv.ts';
+import { escapeControl } from '../physics/output/text.ts';
+import type { Interrupt } from './stop.ts';
+import { CLI_LOOKS_PER_YIELD, csvRunSteps, prepareScenarioSteps, type CsvRunOptions, type CsvRunResult } from '../physics/system/run.ts';
 import {
   CLI_MAX_BYTES, CLI_MAX_ROWS, CLI_WORK_BUDGET_S, estimateOutput, estimateWork, safeText, sizeText,
 } from '../physics/scenario/limits.ts';
@@ -51,7 +54,7 @@ interface Job {
  * io of output.ts: every write, help texts included, goes through it. Throws; the caller's
  * handler (failure.ts) turns every error into its line and exit code.
  */
-function start(argv: readonly string[], io: CliIo): number | Job {
+function* start(argv: readonly string[], io: CliIo, preparing: Interrupt): Generator<void, number | Job> {
   if (argv[0] === 'help') return help(argv[1], io);
   if (argv[0] === 'sweep') {
     if (wantsHelp(argv.slice(1))) { io.stdout(commandHelp('sweep')); return EXIT_OK; }
@@ -63,7 +66,16 @@ function start(argv: readonly string[], io: CliIo): number | Job {
     return runSubcommand(argv[0], argv.slice(1), io);
   }
   if (wantsHelp(argv)) { io.stdout(generalHelp() + '\n' + commandHelp('simulate')); return EXIT_OK; }
-  return startRun(argv, io);
+  return yield* startRun(argv, io, preparing);
+}
+
+/** A signal while the scenario was prepared: nothing ran; the output file (if any) says so, stderr too. */
+function interruptedWhilePreparing(argv: readonly string[], out: string | undefined, io: CliIo, where: string, code: number): number {
+  const sink = openSink(out, io);
+  sink.write(`# seakeep ${SEAKEEP_VERSION}\n# command: ${escapeControl(['simulate', ...argv].join(' '))}\n# interrupted while preparing the scenario (${where}): nothing was run; no rows\n`);
+  sink.close();
+  io.stderr(`interrupted while preparing the scenario (${where}): nothing was run; no rows written to ${sink.target}\n`);
+  return code;
 }
 
 /** `help` (the general help), `help SUBCOMMAND`; an unknown name is an error naming the subcommands. */
@@ -74,7 +86,7 @@ function help(name: string | undefined, io: CliIo): number {
   return EXIT_INVALID;
 }
 
-function startRun(argv: readonly string[], io: CliIo): number | Job {
+function* startRun(argv: readonly string[], io: CliIo, preparing: Interrupt): Generator<void, number | Job> {
   setPhase('reading the command line');
   const parsed = parseCommand(COMMANDS.simulate, argv);
   const opt = (name: string) => parsed.values.get(name);
@@ -96,14 +108,25 @@ function startRun(argv: readonly string[], io: CliIo): number | Job {
     for (const w of hydro.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);
   }
   setPhase('preparing the scenario');
-  const prepared = prepareScenario(scenario, { hydro });
+  // In steps (each event's changed state is built to check it: 1,000 events took 19 s), so that
+  // a signal meanwhile ends the command with its line and its output file saying so.
+  const preparation = prepareScenarioSteps(scenario, { hydro });
+  let step = preparation.next();
+  const events = Array.isArray(scenario.events) ? scenario.events.length : 0;
+  while (!step.done) {
+    yield;
+    if (preparing.code !== null) return interruptedWhilePreparing(argv, opt('out') as string | undefined, io, `checking event ${step.value + 1} of ${events}`, preparing.code);
+    step = preparation.next();
+  }
+  const prepared = step.value;
   if (!prepared.ok) { io.stderr(invalidText(prepared.issues)); return EXIT_INVALID; }
   const built = prepared.value.built;
   const sim = built.simulation;
   const duration = built.duration; // --duration sets simulation.duration_s (scenarioOf)
 
   // Output and work, before anything runs or any file is opened.
-  const size = estimateOutput(duration, sim.outputInterval, sim.channels.length);
+  const preamble = csvPreamble({ command: ['simulate', ...argv].join(' '), scenario: prepared.value.scenarioJson, derived: built.derived }, sim.channels);
+  const size = estimateOutput(duration, sim.outputInterval, sim.channels.length, preamble.length);
   const maxRows = (opt('max-rows') as number | undefined) ?? CLI_MAX_ROWS;
   const maxBytes = (opt('max-bytes') as number | undefined) ?? CLI_MAX_BYTES;
   if (size.rows > maxRows) {
@@ -118,7 +141,7 @@ function startRun(argv: readonly string[], io: CliIo): number | Job {
   const valid = validate(scenario);
   if (valid.ok) {
     const work = estimateWork(workShapeOf(valid.scenario.values, valid.scenario.freeform));
-    const wall = work.wallPerSimSecond * duration;
+    const wall = work.wallPerSimSecond * duration + work.eventsWall_s;
     if (wall > CLI_WORK_BUDGET_S && !opt('allow-long')) {
       io.stderr(`this run is estimated to take about ${wall.toFixed(0)} s of wall time (${work.wallPerSimSecond.toPrecision(2)} s per simulated second for ${duration} s), beyond the ${CLI_WORK_BUDGET_S} s budget: add --allow-long to run it anyway, or shorten --duration\n`);
       return EXIT_INVALID;
@@ -194,7 +217,10 @@ export function main(argv: readonly string[], rawIo: CliIo): number {
   const { args, io, ctx } = begin(argv, rawIo);
   let job: number | Job | null = null;
   try {
-    job = start(args, io);
+    const starting = start(args, io, { code: null });
+    let s = starting.next();
+    while (!s.done) s = starting.next();
+    job = s.value;
     if (typeof job === 'number') return job;
     for (;;) {
       const r = job.steps.next();
@@ -216,10 +242,19 @@ export async function mainAsync(argv: readonly string[], rawIo: CliIo, signals: 
   if (args[0] === 'sweep' && !wantsHelp(args.slice(1))) return sweepMain(args.slice(1), io, signals, EXIT_SIGINT, EXIT_SIGTERM, { ...ctx, command: 'sweep' });
   if (isSteppedSubcommand(args[0]) && !wantsHelp(args.slice(1))) return runSubcommandAsync(args[0], args.slice(1), io, signals, EXIT_SIGINT, EXIT_SIGTERM, ctx);
   let job: number | Job;
+  // Signals are ours from the start: during the preparation they end it (with its line and file).
+  const preparing: Interrupt = { code: null };
+  const onIntPrep = () => { preparing.code ??= EXIT_SIGINT; };
+  const onTermPrep = () => { preparing.code ??= EXIT_SIGTERM; };
+  signals.on('SIGINT', onIntPrep);
+  signals.on('SIGTERM', onTermPrep);
   try {
-    job = start(args, io);
+    job = await runWithTurns(start(args, io, preparing));
   } catch (e) {
     return exitForError(e, ctx, io);
+  } finally {
+    signals.off('SIGINT', onIntPrep);
+    signals.off('SIGTERM', onTermPrep);
   }
   if (typeof job === 'number') return job;
   const running = job;

@@ -60,7 +60,7 @@ export function workBudgetRefusal(scenario: unknown, simulatedSeconds: number, w
   const valid = validate(scenario);
   if (!valid.ok) return null;
   const work = estimateWork(workShapeOf(valid.scenario.values, valid.scenario.freeform));
-  const wall = (work.wallPerSimSecond * simulatedSeconds) / Math.max(1, parallel);
+  const wall = (work.wallPerSimSecond * simulatedSeconds) / Math.max(1, parallel) + work.eventsWall_s;
   if (!(wall > CLI_WORK_BUDGET_S)) return null;
   return `${what} is estimated to take about ${wall.toFixed(0)} s of wall time (${work.wallPerSimSecond.toPrecision(2)} s per simulated second for ${simulatedSeconds.toFixed(0)} simulated s${parallel > 1 ? ` over ${parallel} threads` : ''}), beyond the ${CLI_WORK_BUDGET_S} s budget: add --allow-long to run it anyway, or shorten it`;
 }

@@ -8,6 +8,7 @@ import { MooringSystem } from '../physics/mooring/system.ts';
 import { solveStaticEquilibrium } from '../physics/analysis/statics.ts';
 import { prepareScenario } from '../physics/system/run.ts';
 import { runWithTurns, type CliIo } from './io.ts';
+import { jsonText } from '../physics/output/text.ts';
 import { exitForError, invalidText, setPhase, type FailureContext } from './failure.ts';
 import { ANALYSIS_SUBCOMMANDS, STEPPED_SUBCOMMANDS, type Interrupt } from './analysisCommands.ts';
 import { hydroInfoCommand } from './hydroCommands.ts';
@@ -34,7 +35,7 @@ const line: Subcommand = (args, io) => {
   if (strain > 0.02) {
     io.stderr(`warning: the line is stretched ${(strain * 100).toFixed(1)} % (tension ${result.fairlead.tension_kN.toFixed(0)} kN): no chain or wire rope survives more than about 2 %; it would part long before reaching this span\n`);
   }
-  io.stdout(JSON.stringify(result, null, 2) + '\n');
+  io.stdout(jsonText(result, 2) + '\n');
   return result.converged ? 0 : 3;
 };
 
@@ -61,12 +62,12 @@ const statics: Subcommand = (args, io) => {
       });
     }
   }
-  io.stdout(JSON.stringify({
+  io.stdout(jsonText({
     converged: eq.ok, message: eq.message, iterations: eq.iterations,
     pose: { x_m: eq.eta[0], y_m: eq.eta[1], z_m: eq.eta[2], roll_deg: eq.eta[3] * deg, pitch_deg: eq.eta[4] * deg, yaw_deg: eq.eta[5] * deg },
     residual: { force_N: eq.residualForce, moment_N_m: eq.residualMoment },
     lines,
-  }, null, 2) + '\n');
+  }, 2) + '\n');
   return eq.ok ? 0 : 3;
 };
 

@@ -621,6 +621,7 @@ export class App {
       chart: (id: string) => this.plots.chart(id),
       analysisChart: () => this.analysis.chartInstance,
       twin: () => this.twin.debugState(),
+      seaDrawn: () => this.scene.seaDrawnState(),
     };
   }
 }

@@ -16,6 +16,16 @@ export const CSV_FILE = 'seakeep.csv';
 export const RECORDED_CSV_FILE = 'seakeep-recorded.csv';
 
 /**
+ * The command to type for a CSV's `# command:` line ('simulate FILE --duration T'): npm passes
+ * the options to the CLI only after `--` (`npm run simulate FILE --duration T` would give
+ * --duration to npm itself).
+ */
+export function runnableCommand(command: string): string {
+  const rest = command.startsWith('simulate') ? command.slice('simulate'.length).trimStart() : command;
+  return `npm run simulate -- ${rest}`;
+}
+
+/**
  * The CLI command line that reproduces a browser export byte for byte; with an uploaded database,
  * `--hydro` names its files (comma-separated, as the CLI takes them) as they were picked.
  */
@@ -60,7 +70,7 @@ export function exportCliCsv(scenario: Record<string, unknown>, rows: RowStore |
     if (!msg.text) { hud.banner(`Export failed: ${msg.failure}`, 'refusal'); return; }
     download(CSV_FILE, msg.text, 'text/csv');
     if (msg.failure) { hud.banner(`Exported ${CSV_FILE}, but the run did not finish: ${msg.failure}`, 'refusal'); return; }
-    hud.success(`Exported ${CSV_FILE}: identical to "npm run ${command}" with ${SCENARIO_FILE} from Download scenario JSON${hydro ? ' and the uploaded database\'s files beside it' : ''}.`);
+    hud.success(`Exported ${CSV_FILE}: identical to "${runnableCommand(command)}" with ${SCENARIO_FILE} from Download scenario JSON${hydro ? ' and the uploaded database\'s files beside it' : ''}.`);
   };
   w.onerror = (e) => { e.preventDefault(); w.terminate(); hud.banner(`Export failed: ${e.message || 'the export worker stopped (out of memory?)'}`, 'refusal'); };
   w.onmessageerror = () => { w.terminate(); hud.banner('Export failed: the CSV could not be passed back to the page', 'refusal'); };
@@ -129,7 +139,7 @@ export function exportRecordedCsv(r: Recording, hud: Hud, hydro: readonly HydroU
     w.terminate();
     download(RECORDED_CSV_FILE, recordedCsvParts(r, warnings ?? r.info.warnings), 'text/csv'); // parts: no single huge string
     if (failure) hud.banner(`Exported ${RECORDED_CSV_FILE} with the run's warnings: the scenario could not be built again for its trailer (${failure})`, 'refusal');
-    else hud.success(`Exported ${RECORDED_CSV_FILE}: the rows as played, as "npm run ${cliCommand(lastRowTime(r))}" writes them with ${SCENARIO_FILE}.`);
+    else hud.success(`Exported ${RECORDED_CSV_FILE}: the rows as played, as "${runnableCommand(cliCommand(lastRowTime(r)))}" writes them with ${SCENARIO_FILE}.`);
   };
   w.onmessage = (e: MessageEvent<FromWorker>) => {
     const msg = e.data;

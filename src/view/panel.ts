@@ -9,7 +9,8 @@
 import GUI, { type Controller } from 'lil-gui';
 import { labelWithUnit, type ParamSpec } from '../physics/scenario/paramSpec.ts';
 import { resetReason } from '../physics/scenario/events.ts';
-import { RECORD_MAX_ROWS } from '../physics/scenario/limits.ts';
+import { RECORD_MAX_ROWS, safeText } from '../physics/scenario/limits.ts';
+import { parseDecimal } from '../physics/scenario/validate.ts';
 import { QUALITY_MODES, type QualityMode } from './quality.ts';
 
 export interface PanelActions {
@@ -188,6 +189,7 @@ export class Panel {
     const note = document.createElement('div');
     note.className = 'sk-pending-here';
     error.after(note);
+    if (p.kind === 'number' && !p.optional) guardNumberText(controller, error, p.path);
     const entry: Entry = { spec: p, controller, error, note, holder };
     this.entries.set(p.path, entry);
     let last = holder[key];
@@ -252,4 +254,25 @@ export class Panel {
   clearErrors(paths?: readonly string[]): void {
     for (const [path, e] of this.entries) if (!paths || paths.includes(path)) e.error.textContent = '';
   }
+}
+
+/**
+ * lil-gui reads a typed number with parseFloat, a prefix ('0x1' is 0, '1,5' is 1, '0.7abc' is
+ * 0.7, applied live as it is typed). The page takes the whole text with the CLI's number grammar
+ * (parseDecimal: a plain decimal with an optional exponent) or nothing: an input that is not one
+ * does not reach lil-gui (the value stays), and the field says why until it is corrected.
+ */
+function guardNumberText(controller: Controller, error: HTMLElement, path: string): void {
+  const input = controller.domElement.querySelector('input');
+  if (!input) return;
+  const PREFIX = `${path}: `;
+  const bad = () => { const t = input.value.trim(); return t !== '' && parseDecimal(t) === null; };
+  controller.domElement.addEventListener('input', (e) => {
+    if (e.target !== input) return;
+    if (bad()) {
+      e.stopPropagation();
+      error.textContent = `${PREFIX}'${safeText(input.value, 40)}' is not a number: type a plain decimal such as 0.7 or 8.56e8 (no hex, no commas, nothing after it)`;
+    } else if (error.textContent?.startsWith(PREFIX)) error.textContent = '';
+  }, true);
+  input.addEventListener('blur', () => { if (bad()) controller.updateDisplay(); });
 }

@@ -157,6 +157,9 @@ export class SeakeepScene {
   private seaData: Float32Array;
   /** The seas drawn, each with its cross-fade weight (one layer outside a live blend). */
   private layers: SeaLayer[] = [];
+  /** Every seaStride-th component of each layer is drawn (1 unless the layers hold more than MAX_DRAWN_SEA_COMPONENTS). */
+  private seaStride = 1;
+  private seaCount = 0;
   private mooring: MooringSystem | null = null;
   private mooringData: MooringData | null = null;
   private readonly state12 = new Float64Array(12);
@@ -220,6 +223,7 @@ export class SeakeepScene {
       this.seaSegments = seaSegments;
       this.seaMesh.geometry.dispose();
       this.seaMesh.geometry = seaGrid(seaSegments, SEA_SIZE, SEA_ALPHA);
+      this.packSea();
     }
     this.resize();
   }
@@ -337,17 +341,30 @@ export class SeakeepScene {
 
   private buildSea(layers: readonly SeaLayerData[]): void {
     this.layers = layers.filter((l) => l.sea.amplitude.length > 0).map((l) => ({ sea: seaOf(l.sea), fades: l.fades }));
+    this.packSea();
+  }
+
+  /**
+   * The drawn components into the texture. The drawn cost per frame is bounded whatever the
+   * scenario (the vertex shader sums every drawn component at every vertex): beyond
+   * MAX_DRAWN_SEA_WORK vertex-components, or MAX_DRAWN_SEA_COMPONENTS components, every
+   * stride-th component of each layer is drawn (amplitude times sqrt(stride): the same energy).
+   */
+  private packSea(): void {
+    const vertices = (this.seaSegments + 1) * (this.seaSegments + 1);
+    this.seaStride = drawnSeaStride(this.layers.map((l) => l.sea.n), vertices);
     let n = 0;
-    for (const l of this.layers) n += l.sea.n;
+    for (const l of this.layers) n += Math.ceil(l.sea.n / this.seaStride);
     this.seaTexture.dispose();
     this.seaTexture = this.makeSeaTexture(Math.max(n, 1));
     let o = 0;
     for (const { sea: s } of this.layers) {
-      for (let i = 0; i < s.n; i++, o++) {
+      for (let i = 0; i < s.n; i += this.seaStride, o++) {
         this.seaData[4 * o] = s.amplitude[i]; this.seaData[4 * o + 1] = s.k[i];
         this.seaData[4 * o + 2] = s.cosDir[i]; this.seaData[4 * o + 3] = s.sinDir[i];
       }
     }
+    this.seaCount = n;
     this.seaMaterial.uniforms.uComp.value = this.seaTexture;
     this.seaMaterial.uniforms.uCount.value = n;
     // sqrt(2 sum a^2): a regular wave's amplitude, twice the standard deviation of an irregular sea.
@@ -403,6 +420,10 @@ export class SeakeepScene {
   /** Elevation of the drawn sea (m, up) at earth (x north, y east) and time t: the physics' sea, blends included. */
   elevation(x: number, y: number, t: number): number { return layeredElevation(this.layers, x, y, t); }
   get hasSea(): boolean { return this.layers.length > 0; }
+  /** The drawn sea's size (tests): layers, components summed per vertex, the thinning stride. */
+  seaDrawnState(): { layers: number; components: number; stride: number; vertices: number } {
+    return { layers: this.layers.length, components: this.seaCount, stride: this.seaStride, vertices: (this.seaSegments + 1) * (this.seaSegments + 1) };
+  }
 
   /** Poses everything for time t and renders. */
   draw(s: DrawState): void {
@@ -432,14 +453,14 @@ export class SeakeepScene {
     const u = this.seaMaterial.uniforms;
     if (this.layers.length === 0) { u.uRamp.value = 0; return; }
     const d = this.seaData, TWO_PI = 2 * Math.PI;
-    let n = 0;
-    for (const l of this.layers) n += l.sea.n;
+    const n = this.seaCount, stride = this.seaStride;
     let o = 0;
     for (const layer of this.layers) {
       const sea = layer.sea;
-      // Start-up ramp and live cross-fade weight, per layer, on the amplitudes.
-      const w = layerWeight(layer, t) * sea.ramp(t);
-      for (let i = 0; i < sea.n; i++, o++) {
+      // Start-up ramp and live cross-fade weight, per layer, on the amplitudes; a thinned sea
+      // keeps its energy (each drawn component stands for `stride` of them).
+      const w = layerWeight(layer, t) * sea.ramp(t) * Math.sqrt(stride);
+      for (let i = 0; i < sea.n; i += stride, o++) {
         d[4 * o] = sea.amplitude[i] * w;
         // The time phase in double precision, reduced before it goes to float32.
         let ph = (sea.omega[i] * t + sea.phase[i]) % TWO_PI;
@@ -565,6 +586,28 @@ function disposeChildren(group: Group): void {
 }
 
 export { DEG };
+
+/**
+ * Bounds of the drawn sea per frame (the physics uses every component): at most
+ * MAX_DRAWN_SEA_COMPONENTS components summed at a vertex (the largest single sea the scenario
+ * allows), and at most MAX_DRAWN_SEA_WORK vertex-components per frame (the default JONSWAP sea of
+ * 200 components on the finest grid: so that sea is drawn whole at every quality). A larger total
+ * (a 2,000-component sea on a fine grid, live cross-fades of large seas) keeps every stride-th
+ * component of each layer, amplitude times sqrt(stride), so the drawn sea keeps its energy (Hs).
+ */
+export const MAX_DRAWN_SEA_COMPONENTS = 2000;
+export const MAX_DRAWN_SEA_WORK = 200 * 201 * 201;
+
+/** The least stride that keeps the drawn components within both bounds, for `vertices` of grid. */
+export function drawnSeaStride(layerSizes: readonly number[], vertices: number): number {
+  const most = Math.max(1, Math.min(MAX_DRAWN_SEA_COMPONENTS, Math.floor(MAX_DRAWN_SEA_WORK / Math.max(1, vertices))));
+  let total = 0;
+  for (const n of layerSizes) total += n;
+  let stride = Math.max(1, Math.ceil(total / most));
+  const drawn = (k: number) => layerSizes.reduce((sum, n) => sum + Math.ceil(n / k), 0);
+  while (drawn(stride) > most) stride++;
+  return stride;
+}
 
 function seaOf(data: SeaData): Sea {
   return new Sea({

@@ -7,6 +7,7 @@
  */
 import type { ModelWarning, SimulationEvent } from '../body/forceModel.ts';
 import { writeShortestAt } from './shortest.ts';
+import { escapeControl, jsonText } from './text.ts';
 
 export const SEAKEEP_VERSION = '0.1.0';
 
@@ -20,7 +21,7 @@ export function csvPreamble(info: CsvHeaderInfo, channels: readonly string[]): s
   const lines = [
     `# seakeep ${SEAKEEP_VERSION}`,
     `# command: ${oneLine(info.command)}`,
-    `# scenario: ${JSON.stringify(info.scenario)}`,
+    `# scenario: ${jsonText(info.scenario)}`,
   ];
   if (info.derived) {
     lines.push(`# derived: ${Object.entries(info.derived).map(([k, v]) => `${k}=${formatNumber(v)}`).join(' ')}`);
@@ -112,8 +113,9 @@ export function formatNumber(v: number): string {
   return Object.is(v, -0) ? '0' : String(v);
 }
 
+/** A comment line's text: every control character escaped (output/text.ts), so none can end the line or reach a terminal raw. */
 function oneLine(s: string): string {
-  return s.replace(/[\r\n]+/g, ' ');
+  return escapeControl(s);
 }
 
 /** Parses a Seakeep CSV back into comments, header and numeric rows (tests, upload, analysis). */

@@ -13,8 +13,12 @@ export interface ScenarioEvent {
   readonly set: Readonly<Record<string, unknown>>;
 }
 
-/** Most events a scenario may hold (a long live session stays far below). */
-export const MAX_EVENTS = 10_000;
+/**
+ * Most events a scenario may hold: the one limit of limits.ts (the same for a file's events, the
+ * CLI's --at, the page's live edits), so every CSV a tool writes can be replayed.
+ */
+export { MAX_EVENTS } from './limits.ts';
+import { MAX_EVENTS } from './limits.ts';
 
 /** Event-only actions: paths that are not scenario fields. */
 export const EVENT_ACTIONS: Readonly<Record<string, string>> = {
@@ -73,6 +77,23 @@ export function validateEvents(
   /** Builds the changed scenario (the checks only a build makes: draft vs depth, spread geometry); null when fine. */
   tryBuild?: (values: ScenarioValues) => ValidationIssue[] | null,
 ): ValidationIssue[] {
+  const steps = validateEventsSteps(raw, values, freeform, sections, lookup, tryBuild);
+  for (;;) {
+    const r = steps.next();
+    if (r.done) return r.value;
+  }
+}
+
+/**
+ * validateEvents as steps: yields the index of each event whose changed state was built (the
+ * costly part: tens of ms with a large sea), so that a driver can look at signals while a
+ * scenario with many events is prepared; returns the same issues.
+ */
+export function* validateEventsSteps(
+  raw: unknown, values: ScenarioValues, freeform: Readonly<Record<string, unknown>>,
+  sections: readonly ScenarioSection[], lookup: (path: string) => ParamSpec | undefined,
+  tryBuild?: (values: ScenarioValues) => ValidationIssue[] | null,
+): Generator<number, ValidationIssue[]> {
   if (raw === undefined) return [];
   if (!Array.isArray(raw)) return [{ path: 'events', message: `events must be an array of { "t_s": number, "set": { "path": value } }, got ${describe(raw)}` }];
   if (raw.length > MAX_EVENTS) return [{ path: 'events', message: `events holds ${raw.length} entries, more than the limit of ${MAX_EVENTS}` }];
@@ -104,7 +125,7 @@ export function validateEvents(
     if (!Object.keys(r.values).some((p) => /^(sea|environment|mooring|vessel)\./.test(p))) continue;
     const found: ValidationIssue[] = [];
     for (const section of sections) found.push(...(section.crossCheck?.(current, freeform) ?? []));
-    if (found.length === 0 && tryBuild) found.push(...(tryBuild(current) ?? []));
+    if (found.length === 0 && tryBuild) { found.push(...(tryBuild(current) ?? [])); yield i; }
     for (const issue of found) {
       issues.push({ path: `events[${i}].set`, message: `events[${i}] at t_s = ${t}: after this change, ${issue.message}` });
     }

@@ -8,6 +8,7 @@
  */
 import type { ValidationIssue } from './paramSpec.ts';
 import { isPlainObject } from './validate.ts';
+import { escapeControl } from '../output/text.ts';
 
 /** Largest scenario text accepted from a file, stdin, localStorage or a text box (characters; bytes for a File or a stream). */
 export const MAX_SCENARIO_TEXT_CHARS = 1_000_000;
@@ -305,6 +306,13 @@ export interface WorkShape {
   readonly outputInterval_s: number;
   /** Columns of a row. */
   readonly channels: number;
+  /**
+   * Seas alive at once (1 without live sea changes; up to MAX_SEA_LAYERS while timed changes
+   * cross-fade): each costs its components at every right-hand side and row.
+   */
+  readonly seaLayers?: number;
+  /** Timed changes (events): each rebuilds the model once when validated and once when applied. */
+  readonly events?: number;
 }
 
 /**
@@ -313,6 +321,8 @@ export interface WorkShape {
  */
 const RHS_US = { base: 2, perLine: 4, perComponent: 0.15 } as const;
 const ROW_US = { base: 5, perLine: 4, perComponent: 0.2, perChannel: 0.3 } as const;
+/** One timed change: validating it builds the changed model, applying it builds it again (microseconds). */
+const EVENT_US = { base: 6000, perLine: 300, perComponent: 20 } as const;
 /** Right-hand sides per Dormand-Prince step (FSAL: 6 new stages). */
 const RHS_PER_STEP = 6;
 /** Steps per simulated second when the step size is not the limit (typical of the presets, rounded up). */
@@ -325,15 +335,20 @@ export interface WorkEstimate {
   readonly wallPerSimSecond: number;
   /** Which of the two dominates: the integrator steps or the output rows. */
   readonly dominant: 'steps' | 'rows';
+  /** One-off wall seconds of the timed changes (validated and applied), not per simulated second. */
+  readonly eventsWall_s: number;
 }
 
 /** Cost of a scenario per simulated second (lines x steps x components, and rows). */
 export function estimateWork(w: WorkShape): WorkEstimate {
   const steps = Math.max(1 / w.maxStep_s, TYPICAL_STEPS_PER_S);
   const rows = 1 / w.outputInterval_s;
-  const stepUs = steps * RHS_PER_STEP * (RHS_US.base + RHS_US.perLine * w.lines + RHS_US.perComponent * w.components);
-  const rowUs = rows * (ROW_US.base + ROW_US.perLine * w.lines + ROW_US.perComponent * w.components + ROW_US.perChannel * w.channels);
-  return { stepsPerSimSecond: steps, rowsPerSimSecond: rows, wallPerSimSecond: (stepUs + rowUs) * 1e-6, dominant: stepUs >= rowUs ? 'steps' : 'rows' };
+  // Components summed at every right-hand side and row, in every sea alive at once.
+  const summed = w.components * Math.max(1, w.seaLayers ?? 1);
+  const stepUs = steps * RHS_PER_STEP * (RHS_US.base + RHS_US.perLine * w.lines + RHS_US.perComponent * summed);
+  const rowUs = rows * (ROW_US.base + ROW_US.perLine * w.lines + ROW_US.perComponent * summed + ROW_US.perChannel * w.channels);
+  const eventsWall_s = 2 * (w.events ?? 0) * (EVENT_US.base + EVENT_US.perLine * w.lines + EVENT_US.perComponent * w.components) * 1e-6;
+  return { stepsPerSimSecond: steps, rowsPerSimSecond: rows, wallPerSimSecond: (stepUs + rowUs) * 1e-6, dominant: stepUs >= rowUs ? 'steps' : 'rows', eventsWall_s };
 }
 
 /** Validation's refusal of a scenario too heavy to run near real time, naming the field that drives it. */
@@ -344,15 +359,19 @@ export function checkWork(w: WorkShape): ValidationIssue | null {
   const value = e.dominant === 'steps' ? w.maxStep_s : w.outputInterval_s;
   return {
     path,
-    message: `${path} = ${value} s with ${w.lines} mooring lines and ${w.components} wave components would cost about ${e.wallPerSimSecond.toFixed(0)} s of wall time per simulated second (${Math.round(e.stepsPerSimSecond)} steps and ${Math.round(e.rowsPerSimSecond)} rows per simulated second), beyond the ${MAX_WALL_PER_SIM_SECOND_S} s limit: raise ${path}, or use fewer lines or components`,
+    message: `${path} = ${value} s with ${w.lines} mooring lines and ${w.components} wave components${(w.seaLayers ?? 1) > 1 ? ` in up to ${w.seaLayers} seas alive at once (timed sea changes cross-fading)` : ''} would cost about ${e.wallPerSimSecond.toFixed(0)} s of wall time per simulated second (${Math.round(e.stepsPerSimSecond)} steps and ${Math.round(e.rowsPerSimSecond)} rows per simulated second), beyond the ${MAX_WALL_PER_SIM_SECOND_S} s limit: raise ${path}, or use fewer lines or components`,
   };
 }
 
-/** Rows and bytes of a CSV run to `duration`, before it starts (an upper estimate of the bytes). */
-export function estimateOutput(duration: number, outputInterval: number, channels: number): { rows: number; bytes: number } {
+/**
+ * Rows and bytes of a CSV run to `duration`, before it starts (an upper estimate of the bytes):
+ * the preamble as it will be written (its `# scenario:` line alone is ~17 kB with 64 lines), the
+ * rows, and 4 kB of trailing comments.
+ */
+export function estimateOutput(duration: number, outputInterval: number, channels: number, preambleBytes = 0): { rows: number; bytes: number } {
   const rows = Math.floor(duration / outputInterval + 1e-9) + 1;
-  // Shortest round-trip numbers: at most 24 characters and a separator; 4 kB of comments.
-  return { rows, bytes: rows * channels * 25 + 4096 };
+  // Shortest round-trip numbers: at most 24 characters and a separator.
+  return { rows, bytes: preambleBytes + rows * channels * 25 + 4096 };
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -367,17 +386,7 @@ export function safeText(s: string, max = MAX_ECHO_CHARS): string {
   return escapeControl(cut);
 }
 
-/** Control characters as visible escapes; everything else unchanged. */
-export function escapeControl(s: string): string {
-  // eslint-disable-next-line no-control-regex -- matching control characters is the point
-  return s.replace(/[\u0000-\u001f\u007f-\u009f\u2028\u2029]/g, (ch) => {
-    const c = ch.charCodeAt(0);
-    if (c === 0x0a) return '\\n';
-    if (c === 0x0d) return '\\r';
-    if (c === 0x09) return '\\t';
-    return c < 0x100 ? `\\x${c.toString(16).padStart(2, '0')}` : `\\u${c.toString(16).padStart(4, '0')}`;
-  });
-}
+export { escapeControl } from '../output/text.ts';
 
 export function sizeText(n: number): string {
   if (!Number.isFinite(n) || n < 0) return `an unknown size (${String(n)})`;

@@ -19,7 +19,8 @@
 import { ETA, NU, type ForceModel } from '../body/forceModel.ts';
 import { MooringSystem } from '../mooring/system.ts';
 import type { ScheduledChanges, Simulation } from '../system/simulation.ts';
-import { isWaveLayerModel, settled, WaveBlend } from '../waves/blend.ts';
+import { changeSea, isWaveLayerModel, MAX_SEA_LAYERS } from '../waves/blend.ts';
+import { MAX_EVENTS } from './limits.ts';
 import { sincos } from '../math/detmath.ts';
 import { buildSimulation, effectiveHydroModel, type SectionBuilder } from './build.ts';
 import type { HydroModelKind } from '../hydro/spec.ts';
@@ -85,7 +86,13 @@ export class LiveSchedule implements ScheduledChanges {
    * live or a value is invalid.
    */
   add(t: number, set: Readonly<Record<string, unknown>>): ValidationIssue[] {
-    const r = checkEventSet(this.applied.length + this.pending.length, t, set, this.lookup);
+    // The scenario a run exports holds its events and these changes: within the one limit, so
+    // that its CSV replays.
+    const held = this.applied.length + this.pending.length;
+    if (held >= MAX_EVENTS) {
+      return [{ path: Object.keys(set)[0] ?? 'events', message: `this run already holds ${held} timed changes, the limit of ${MAX_EVENTS} (MAX_EVENTS) that a replayable scenario may hold: Reset to start a new record of changes` }];
+    }
+    const r = checkEventSet(held, t, set, this.lookup);
     if (r.issues.length > 0) return r.issues;
     if (Object.keys(r.values).some((p) => !Object.hasOwn(INITIAL, p))) {
       // Refuse now (the run untouched) what the rebuild at t would fail on.
@@ -148,6 +155,7 @@ export class LiveSchedule implements ScheduledChanges {
   private rebuild(t: number, x: Float64Array, sim: Simulation, next: ScenarioValues, seaChanged: boolean): string | null {
     const old = sim.model;
     const transition = next['sea.transition_s'] as number;
+    let folded: number | null = null;
     const adapt = (models: ForceModel[]) => {
       for (let i = 0; i < models.length; i++) {
         const fresh = models[i];
@@ -155,7 +163,10 @@ export class LiveSchedule implements ScheduledChanges {
         if (!running) continue;
         if (isWaveLayerModel(fresh) && isWaveLayerModel(running)) {
           // Unchanged sea and vessel: keep the running model (and any blend in progress).
-          models[i] = seaChanged ? new WaveBlend(settled(running, t), fresh, t, transition) : running;
+          if (!seaChanged) { models[i] = running; continue; }
+          const change = changeSea(running, fresh, t, transition);
+          models[i] = change.model;
+          if (change.foldedWeight !== null) folded = Math.max(folded ?? 0, change.foldedWeight);
         } else if (fresh instanceof MooringSystem && running instanceof MooringSystem) {
           fresh.adoptStateFrom(running);
         }
@@ -188,6 +199,9 @@ export class LiveSchedule implements ScheduledChanges {
       sim.replaceModel(model);
     } catch (e) {
       return (e as Error).message;
+    }
+    if (folded !== null) {
+      sim.events.push({ t, code: 'sea.folded', message: `${MAX_SEA_LAYERS} seas were alive (unfinished cross-fades): the new sea replaced the newest, which had faded in to ${(100 * folded).toPrecision(2)} %, on its schedule (the wave load steps by that share of the difference)` });
     }
     for (const w of built.value.simulation.warnings) {
       if (!sim.warnings.some((v) => v.code === w.code && v.message.endsWith(w.message))) {

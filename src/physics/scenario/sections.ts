@@ -2,17 +2,18 @@
  * The registry of scenario sections: each contributes parameters (validation, panel, docs, --set)
  * and, optionally, force models at build time. Adding a physics model means adding a section here.
  */
+import { MAX_SEA_LAYERS } from '../waves/blend.ts';
 import { CORE_SPEC } from './coreSpec.ts';
 import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
 import { buildIssues, buildSimulation, effectiveHydroModel, environmentOf, num, particularsOf, type SectionBuilder } from './build.ts';
 import { checkWork } from './limits.ts';
 import { MOTION_CHANNELS } from '../system/simulation.ts';
 import { WAVE_CHANNELS } from '../waves/waveLoads.ts';
-import { scenarioToJson, validateScenario, type ScenarioSection, type ScenarioValues, type ValidationResult } from './validate.ts';
+import { isPlainObject, scenarioToJson, validateScenario, type ScenarioSection, type ScenarioValues, type ValidationResult } from './validate.ts';
 import { SEA_SPEC, buildSea } from '../waves/spec.ts';
 import { calmSea } from '../waves/sea.ts';
 import { CalmWaveModel, WaveLoadModel, radiationCoefficientsFor } from '../waves/waveLoads.ts';
-import { validateEvents } from './events.ts';
+import { validateEvents, validateEventsSteps } from './events.ts';
 import { BemExcitationModel, headingGapWarnings } from '../hydro/bemExcitation.ts';
 import { HYDRO_SPEC } from '../hydro/spec.ts';
 import { HULL_SPEC } from '../hull/scenarioSpec.ts';
@@ -111,8 +112,14 @@ export function workShapeOf(values: ScenarioValues, freeform: Readonly<Record<st
   const components = sea === 'none' ? 0 : sea === 'regular' ? 1
     : sea === 'measured' ? Math.min(num(values, 'sea.measured.max_components') ?? MEASURED_MAX_COMPONENTS, Math.ceil(rows / 2))
       : num(values, 'sea.irregular.components');
+  // Timed changes, and the seas they keep alive at once: each change of a sea field cross-fades.
+  const events = Array.isArray(freeform.events) ? (freeform.events as unknown[]) : [];
+  const seaChanges = events.filter((e) => e !== null && typeof e === 'object' && Object.keys((e as { set?: object }).set ?? {}).some((p) => /^(sea|environment|vessel)\./.test(p))).length;
+  const transition = values['sea.transition_s'];
   return {
     lines, components,
+    seaLayers: sea === 'none' || !(typeof transition === 'number' && transition > 0) ? 1 : Math.min(MAX_SEA_LAYERS, 1 + seaChanges),
+    events: events.length,
     maxStep_s: num(values, 'solver.max_step_s'),
     outputInterval_s: num(values, 'simulation.output_interval_s'),
     // A calm sea keeps its (zero) wave columns, so that a live change can bring waves in.
@@ -144,11 +151,19 @@ const PARAM_SECTIONS: readonly ScenarioSection[] = [
 const eventsSection: ScenarioSection = {
   spec: [],
   freeform: ['events'],
-  crossCheck: (values, freeform) => validateEvents(freeform.events, values, freeform, PARAM_SECTIONS, findParam, (v) => {
+  crossCheck: (values, freeform) => validateEvents(freeform.events, values, freeform, PARAM_SECTIONS, findParam, buildCheck(values, freeform)),
+};
+
+/** The events' full check (a build of each changed state), for validate() and validateSteps(). */
+function buildCheck(values: ScenarioValues, freeform: Readonly<Record<string, unknown>>) {
+  return (v: ScenarioValues) => {
     const built = buildSimulation({ values: v, freeform }, SECTION_BUILDERS, { equilibrium: false, requireHydroModel: effectiveHydroModel(values) });
     return built.ok ? null : built.issues;
-  }),
-};
+  };
+}
+
+/** `events` taken as they are, checked afterwards in steps (validateSteps). */
+const eventsSectionDeferred: ScenarioSection = { spec: [], freeform: ['events'] };
 
 /** `events` as above, each changed state checked by buildIssues instead of a build (validateWithoutModels). */
 const eventsSectionWithoutModels: ScenarioSection = {
@@ -160,6 +175,7 @@ const eventsSectionWithoutModels: ScenarioSection = {
 
 export const SECTIONS: readonly ScenarioSection[] = [...PARAM_SECTIONS, eventsSection];
 const SECTIONS_WITHOUT_MODELS: readonly ScenarioSection[] = [...PARAM_SECTIONS, eventsSectionWithoutModels];
+const SECTIONS_DEFERRED_EVENTS: readonly ScenarioSection[] = [...PARAM_SECTIONS, eventsSectionDeferred];
 
 export const SECTION_BUILDERS: readonly SectionBuilder[] = [buildSeaSection, buildMooringSection];
 
@@ -173,7 +189,38 @@ export function findParam(path: string): ParamSpec | undefined {
 
 /** Validates any JSON value as a scenario against every section. */
 export function validate(input: unknown): ValidationResult {
-  return validateScenario(input, SECTIONS);
+  return remembered(input, SECTIONS, fullMemo);
+}
+
+/**
+ * validate() in steps: the fields first, then the events' changed states one at a time, yielding
+ * the index of each built (so the CLI honours a signal while a scenario with many events is
+ * prepared); the same result as validate().
+ */
+export function* validateSteps(input: unknown): Generator<number, ValidationResult> {
+  const base = validateScenario(input, SECTIONS_DEFERRED_EVENTS);
+  const events = base.ok ? base.scenario.freeform.events : undefined;
+  if (!base.ok || !Array.isArray(events) || events.length === 0) return validate(input);
+  const { values, freeform } = base.scenario;
+  const issues = yield* validateEventsSteps(events, values, freeform, PARAM_SECTIONS, findParam, buildCheck(values, freeform));
+  return issues.length > 0 ? { ok: false, issues } : base;
+}
+
+/**
+ * Timed changes cost a build of each changed state to check (2,000 sea components: tens of ms
+ * each): the last scenario with events is remembered by its JSON text, so a Stop, a Reset or a
+ * re-export of the same scenario is not checked again (validation is a function of the text).
+ */
+type Memo = { last: { readonly text: string; readonly result: ValidationResult } | null };
+const fullMemo: Memo = { last: null }, pageMemo: Memo = { last: null };
+function remembered(input: unknown, sections: readonly ScenarioSection[], memo: Memo): ValidationResult {
+  if (!isPlainObject(input) || !Array.isArray(input.events) || input.events.length === 0) return validateScenario(input, sections);
+  let text: string;
+  try { text = JSON.stringify(input); } catch { return validateScenario(input, sections); }
+  if (memo.last !== null && memo.last.text === text) return memo.last.result;
+  const result = validateScenario(input, sections);
+  memo.last = { text, result };
+  return result;
 }
 
 /**
@@ -185,5 +232,5 @@ export function validate(input: unknown): ValidationResult {
  * scenario through validate().
  */
 export function validateWithoutModels(input: unknown): ValidationResult {
-  return validateScenario(input, SECTIONS_WITHOUT_MODELS);
+  return remembered(input, SECTIONS_WITHOUT_MODELS, pageMemo);
 }

@@ -4,7 +4,7 @@
  */
 import { buildSimulation, type BuildOptions, type BuiltSimulation } from '../scenario/build.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
-import { SECTION_BUILDERS, findParam, validate } from '../scenario/sections.ts';
+import { SECTION_BUILDERS, findParam, validate, validateSteps } from '../scenario/sections.ts';
 import { eventsOf } from '../scenario/events.ts';
 import { LiveSchedule } from '../scenario/live.ts';
 import { scenarioToJson } from '../scenario/validate.ts';
@@ -27,7 +27,20 @@ export type PrepareResult = { ok: true; value: Prepared } | { ok: false; issues:
  * it, and the vessel is the file's body where the file gives mass, inertia and stiffness.
  */
 export function prepareScenario(input: unknown, options: BuildOptions = {}): PrepareResult {
-  const valid = validate(input);
+  return prepareValidated(validate(input), options);
+}
+
+/**
+ * prepareScenario in steps: yields the index of each event whose changed state is being checked
+ * (validateSteps), so that the CLI honours SIGINT/SIGTERM while a scenario with many events is
+ * prepared (1,000 of them took 19 s); the same result.
+ */
+export function* prepareScenarioSteps(input: unknown, options: BuildOptions = {}): Generator<number, PrepareResult> {
+  const valid = yield* validateSteps(input);
+  return prepareValidated(valid, options);
+}
+
+function prepareValidated(valid: ReturnType<typeof validate>, options: BuildOptions): PrepareResult {
   if (!valid.ok) return { ok: false, issues: valid.issues };
   const built = buildSimulation(valid.scenario, SECTION_BUILDERS, options);
   if (!built.ok) return { ok: false, issues: built.issues };
@@ -96,7 +109,12 @@ export function* csvRunSteps(prepared: Prepared, command: string, write: (chunk:
   // new heap number per row.
   const lastRow = Float64Array.of(-Infinity);
   const put = (text: string) => { if (text) { bytes += text.length; write(text); } };
-  put(csvPreamble({ command, scenario: scenarioJson, derived: built.derived }, sim.channels));
+  // The cap counts the preamble too: a cap below it writes nothing at all.
+  const preamble = csvPreamble({ command, scenario: scenarioJson, derived: built.derived }, sim.channels);
+  if (preamble.length > maxBytes) {
+    return { failure: null, stopped: `output cap of ${maxBytes} bytes reached`, rows: 0, bytes: 0, lastRowTime: -Infinity };
+  }
+  put(preamble);
   let buffer = '';
   const flushEvery = 256;
   let pending = 0;

@@ -227,6 +227,8 @@ export class Simulation {
       this.bound[0] = tChange;
       this.emitBefore(onRow, tEnd);
       if (this.nextSampleTime > tEnd + eps) { this.endReached = true; return true; }
+      // Out of work with rows before the change still to emit: the next call goes on from here.
+      if (this.workLeft[0] <= 0) return true;
       if (tChange <= integ.t) {
         // The change lies inside (or at the end of) the last step and every row before it is
         // out: it applies at tChange, and the rest of that step, with its end-of-step work, is
@@ -235,7 +237,6 @@ export class Simulation {
         if (!this.applyChanges(tChange)) return false;
         continue;
       }
-      if (this.workLeft[0] <= 0) return true;
       this.workLeft[0]--;
       // Every row of the last step is out: finish that step, then take the next one.
       if (this.stepPending && !this.finishStep()) return false;

@@ -7,8 +7,9 @@
  * frequency is blended the same way (the closed form; the BEM excitation has none, its radiation is
  * the vessel's memory, so there only the excitation is blended). It wraps any wave-load ForceModel
  * that implements WaveLayerModel (WaveLoadModel, BemExcitationModel, CalmWaveModel), and nests: a
- * change during a blend fades the blend itself out. The drawn sea uses the same layers and weights
- * (seaLayers).
+ * change during a blend fades the blend itself out, up to MAX_SEA_LAYERS seas alive at once;
+ * beyond, a change folds into the newest unfinished blend (changeSea). The drawn sea uses the same
+ * layers and weights (seaLayers).
  */
 import type { ForceModel, ModelWarning } from '../body/forceModel.ts';
 import { cos, sincosAt } from '../math/detmath.ts';
@@ -190,6 +191,41 @@ export function settled(model: WaveLayerModel, t: number): WaveLayerModel {
   let m = model;
   while (m instanceof WaveBlend && m.doneAt(t)) m = m.next;
   return m;
+}
+
+/**
+ * Most seas alive at once in a live change: the running sea, the one it fades to, and a newer
+ * one. Each layer costs its components at every right-hand side, every row and every drawn frame;
+ * without a bound, 115 changes within a 600 s transition stacked 116 layers of 2,000 components.
+ */
+export const MAX_SEA_LAYERS = 3;
+
+/** Seas (layers) a wave-load model draws on: 1, or one more per unfinished blend in its chain. */
+export function layerCount(model: WaveLayerModel): number {
+  let n = 1;
+  for (let m: WaveLayerModel = model; m instanceof WaveBlend; m = m.previous) n++;
+  return n;
+}
+
+/** What a live sea change did: a new cross-fade, or a fold into the newest unfinished one. */
+export interface SeaChange {
+  readonly model: WaveLayerModel;
+  /** Set when the change folded: the weight the replaced sea had (the step it makes in the wave load, relative). */
+  readonly foldedWeight: number | null;
+}
+
+/**
+ * The wave-load model after a live sea change at t: a cross-fade from the running model (its
+ * finished blends dropped) to the fresh one over `duration`; or, when MAX_SEA_LAYERS seas are
+ * already alive, a FOLD: the fresh sea takes the place of the newest unfinished one, on that one's
+ * fade schedule, so the number of layers stays bounded. The newest sea is the least faded in (the
+ * smallest weight), so the load steps by only that weight times the difference of the two seas
+ * (said in an event); a change after the blends have finished is a plain cross-fade again.
+ */
+export function changeSea(running: WaveLayerModel, fresh: WaveLayerModel, t: number, duration: number): SeaChange {
+  const base = settled(running, t);
+  if (!(base instanceof WaveBlend) || layerCount(base) < MAX_SEA_LAYERS) return { model: new WaveBlend(base, fresh, t, duration), foldedWeight: null };
+  return { model: new WaveBlend(base.previous, fresh, base.start, base.duration), foldedWeight: base.weight(t) };
 }
 
 /** Elevation of blended sea layers at (x, y, t) (m, up): the drawn sea and the physics agree. */
