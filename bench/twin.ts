@@ -20,16 +20,21 @@ const WAVES = ['calibrate', '--preset', 'wave-mooring', '--set', 'sea.direction_
   '--map', 'time=time (s)', '--map', 'eta=wave elevation (cm)', '--map', 'heave=heave (m):flip', '--map', 'roll=roll (deg)',
   '--fit', 'vessel.kg_m', '--fit', 'damping.roll_damping_ratio', '--fit', 'damping.b44_quadratic_N_m_s2'];
 
-interface Round { wall_ms: number; runs: number; iterations: number; values: Record<string, number> }
+interface Round { wall_ms: number; cpu_s: number; runs: number; iterations: number; values: Record<string, number> }
+
+const quote = (a: string) => `'${a.replace(/'/g, "'\\''")}'`;
 
 function round(args: string[], dir: string, k: number): Round {
   const out = join(dir, `fit-${k}.json`);
+  // bash's time gives the child's CPU seconds (user + system, its worker threads included).
+  const cmd = `TIMEFORMAT='%U %S'; time ${quote(process.execPath)} scripts/simulate.mjs ${[...args, '--out', out, '--quiet'].map(quote).join(' ')}`;
   const t0 = performance.now();
-  const r = spawnSync(process.execPath, ['scripts/simulate.mjs', ...args, '--out', out, '--quiet'], { encoding: 'utf8' });
+  const r = spawnSync('bash', ['-c', cmd], { encoding: 'utf8' });
   const wall = performance.now() - t0;
   if (r.status !== 0) throw new Error(`calibrate failed (${r.status}): ${r.stderr}`);
+  const [user, sys] = r.stderr.trim().split('\n').at(-1)!.split(' ').map(Number);
   const fit = JSON.parse(readFileSync(out, 'utf8')) as { runs: number; iterations: number; parameters: Record<string, { value: number }> };
-  return { wall_ms: wall, runs: fit.runs, iterations: fit.iterations, values: Object.fromEntries(Object.entries(fit.parameters).map(([p, v]) => [p, v.value])) };
+  return { wall_ms: wall, cpu_s: user + sys, runs: fit.runs, iterations: fit.iterations, values: Object.fromEntries(Object.entries(fit.parameters).map(([p, v]) => [p, v.value])) };
 }
 
 const median = (v: number[]) => { const s = [...v].sort((a, b) => a - b); const m = s.length >> 1; return s.length % 2 ? s[m] : 0.5 * (s[m - 1] + s[m]); };
@@ -45,14 +50,14 @@ export function twinBench(quick: boolean): string[] {
     waves.push(round(WAVES, dir, 2 * k + 1));
   }
   const load = readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' ');
-  const row = (name: string, goal: string, r: Round[]) => `| ${name} | ${(median(r.map((x) => x.wall_ms)) / 1000).toFixed(2)} (${r.map((x) => (x.wall_ms / 1000).toFixed(2)).join(', ')}) | ${goal} | ${r[0].runs} | ${r[0].iterations} | ${Object.entries(r[0].values).map(([p, v]) => `${p} = ${v.toPrecision(5)}`).join('; ')} |`;
+  const row = (name: string, goal: string, r: Round[]) => `| ${name} | ${(median(r.map((x) => x.wall_ms)) / 1000).toFixed(2)} (${r.map((x) => (x.wall_ms / 1000).toFixed(2)).join(', ')}) | ${median(r.map((x) => x.cpu_s)).toFixed(2)} | ${goal} | ${r[0].runs} | ${r[0].iterations} | ${Object.entries(r[0].values).map(([p, v]) => `${p} = ${v.toPrecision(5)}`).join('; ')} |`;
   return [
     '## The twin: calibration (`bench/twin.ts`, issue 21)',
     '',
-    `\`npm run simulate -- calibrate\` on the shipped examples (docs/twin.md), a fresh process a round, ${n} interleaved round${n > 1 ? 's' : ''} (median first); ${availableParallelism()} cores, load average ${load} at the end. The worker threads: one per fitted field when a run takes 0.15 s or more (the wave fit), none for the decay's 10 ms runs.`,
+    `\`npm run simulate -- calibrate\` on the shipped examples (docs/twin.md), a fresh process a round, ${n} interleaved round${n > 1 ? 's' : ''} (median first); ${availableParallelism()} cores, load average ${load} at the end (a loaded machine stretches the wall time, not the CPU time). The worker threads: one per fitted field when a run takes 0.15 s or more (the wave fit), none for the decay's 10 ms runs.`,
     '',
-    '| calibration | wall s | goal | runs | iterations | fitted |',
-    '|---|---|---|---|---|---|',
+    '| calibration | wall s, median (rounds) | CPU s (process and its threads) | wall goal | runs | iterations | fitted |',
+    '|---|---|---|---|---|---|---|',
     row('decay, 2 parameters (roll-decay.csv: b44, b44 quadratic; r44 given)', '<= 2 s', decay),
     row('waves, 3 parameters (wave-response.csv, 600 s: KG, roll damping ratio, b44 quadratic)', '<= 15 s', waves),
     '',
