@@ -10,6 +10,7 @@ import { download } from './share.ts';
 import type { RowStore } from './store.ts';
 import { spawnSimWorker } from './spawnWorker.ts';
 import { withRunDuration } from '../physics/scenario/events.ts';
+import { csvScenarioOf } from '../physics/scenario/sections.ts';
 
 export const SCENARIO_FILE = 'seakeep-scenario.json';
 export const CSV_FILE = 'seakeep.csv';
@@ -114,7 +115,7 @@ export function recordedCsvParts(r: Recording, buildWarnings: readonly ModelWarn
   const command = rows.dropped
     ? `seakeep browser recording (live changes included; the first ${rows.dropped} rows were dropped)`
     : cliCommand(last);
-  const parts = [csvPreamble({ command, scenario: recordedScenario(r), derived: info.derived }, info.channels)];
+  const parts = [csvPreamble({ command, scenario: csvScenarioOf(recordedScenario(r)), derived: info.derived }, info.channels)];
   const buf = new Float64Array(rows.columns);
   for (let i = 0; i < rows.length; i++) parts.push(csvRow(rows.row(i, buf)));
   // The worker may have integrated a little past the last row played: its later events (and the

@@ -9,7 +9,7 @@ import fc from 'fast-check';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { describe, expect, it } from 'vitest';
 import {
-  PARTING, SLICING_CASES, SLICING_DURATION as DURATION, checkSlicing, rowsOf, simulationOf, slicingArb, slicingCaseArb,
+  HAWSER_PARTING, PARTING, PRESCRIBED, SLICING_CASES, SLICING_DURATION as DURATION, checkSlicing, rowsOf, simulationOf, slicingArb, slicingCaseArb,
 } from './slicings.ts';
 
 /**
@@ -69,6 +69,13 @@ describe('determinism across slicings (every preset)', () => {
     const sim = simulationOf(PARTING.scenario);
     sim.advance(DURATION, () => undefined);
     expect(sim.events.some((e) => e.code === 'mooring.line_parted')).toBe(true);
+  });
+
+  it('a hawser does part in the hawser case, and the prescribed case runs as a system', () => {
+    const sim = simulationOf(HAWSER_PARTING.scenario);
+    sim.advance(DURATION, () => undefined);
+    expect(sim.events.some((e) => e.code === 'connection.parted')).toBe(true);
+    expect(simulationOf(PRESCRIBED.scenario).system).not.toBeNull();
   });
 
   it('sampling never changes the trajectory: rows every 0.01 s and every 0.5 s agree bit for bit at common times', () => {

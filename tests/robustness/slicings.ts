@@ -57,9 +57,25 @@ export const PARTING = {
   scenario: { ...presetScenario('wave-mooring'), sea: { type: 'regular', direction_deg: 0, ramp_s: 2, regular: { amplitude_m: 1, period_s: 11 } }, mooring: { enabled: true, breaking_load_kN: 110 } },
 };
 
-/** Every preset, and the parting case. */
+/** The quay preset with weak breast lines: a hawser parts (a connection's afterStep change and restart). */
+export const HAWSER_PARTING = {
+  name: 'quay-barge, a breast line parts',
+  scenario: (() => {
+    const s = presetScenario('quay-barge') as Record<string, unknown>;
+    const connections = (s.connections as Record<string, unknown>[]).map((c) => (String(c.name).includes('breast') ? { ...c, breaking_load_kN: 45 } : c));
+    return { ...s, connections, sea: { type: 'regular', direction_deg: 270, ramp_s: 1, regular: { amplitude_m: 0.5, period_s: 5 } } };
+  })(),
+};
+
+/** Forced oscillation: the barge on prescribed heave and pitch, the rest held, on dynamic lines. */
+export const PRESCRIBED = {
+  name: 'wave-mooring-dynamic on prescribed heave and pitch',
+  scenario: { ...presetScenario('wave-mooring-dynamic'), motion: { prescribed: { heave: { amplitude: 0.5, period_s: 6 }, pitch: { amplitude: 1, period_s: 6, phase_deg: 90 } }, hold_others: true } },
+};
+
+/** Every preset, and the parting and prescribed-motion cases. */
 export const SLICING_CASES: readonly { name: string; scenario: unknown }[] = [
-  ...PRESETS.map((p) => ({ name: p.name, scenario: presetScenario(p.name) })), PARTING,
+  ...PRESETS.map((p) => ({ name: p.name, scenario: presetScenario(p.name) })), PARTING, HAWSER_PARTING, PRESCRIBED,
 ];
 
 /** The worker's pattern: SimHost ticks of `tickMs` on a fake clock at `speed`, rows as posted. */

@@ -22,6 +22,7 @@ import { Restoring, type RestoringKind } from './restoring.ts';
 import type { BargeParticulars, Environment } from './vessel.ts';
 import { sincos, sincosAt } from '../math/detmath.ts';
 import type { RadiationMemory } from '../hydro/radiationFit.ts';
+import { PRESCRIBED_STABILISATION, type PrescribedMotion } from './prescribedMotion.ts';
 
 /** Absolute tolerance of a radiation state that has no effect (zero gain). */
 const MEMORY_ATOL_CAP = 1e100;
@@ -66,6 +67,8 @@ export interface VesselModelConfig {
    * not the wave-frequency excursion, whose product with the load is a spurious mean force.
    */
   readonly phaseFilter_s?: number;
+  /** Prescribed motion (forced oscillation) of some or all DOFs; absent: free. */
+  readonly prescribed?: PrescribedMotion | null;
 }
 
 /** Offset of the radiation states in x. */
@@ -100,6 +103,30 @@ function choleskySolve6(M: Float64Array, b: Float64Array, out: Float64Array, o: 
   }
 }
 
+/** Solves the k x k system S y = b in place (b becomes y; S is overwritten): Gaussian elimination with partial pivoting, allocation-free. */
+function solveInPlace(S: Float64Array, b: Float64Array, k: number): void {
+  for (let c = 0; c < k; c++) {
+    let piv = c, best = Math.abs(S[c * k + c]);
+    for (let r = c + 1; r < k; r++) { const a = Math.abs(S[r * k + c]); if (a > best) { best = a; piv = r; } }
+    if (piv !== c) {
+      for (let j = 0; j < k; j++) { const t = S[c * k + j]; S[c * k + j] = S[piv * k + j]; S[piv * k + j] = t; }
+      const t = b[c]; b[c] = b[piv]; b[piv] = t;
+    }
+    const d = S[c * k + c];
+    for (let r = c + 1; r < k; r++) {
+      const f = S[r * k + c] / d;
+      if (f === 0) continue;
+      for (let j = c; j < k; j++) S[r * k + j] -= f * S[c * k + j];
+      b[r] -= f * b[c];
+    }
+  }
+  for (let c = k - 1; c >= 0; c--) {
+    let s = b[c];
+    for (let j = c + 1; j < k; j++) s -= S[c * k + j] * b[j];
+    b[c] = s / S[c * k + c];
+  }
+}
+
 export class VesselModel {
   /** M_RB (Fossen Eq. 3.44), M_A, M = M_RB + M_A and its inverse, 6x6 row-major. */
   readonly M_RB: Float64Array;
@@ -123,6 +150,9 @@ export class VesselModel {
   readonly stiffness: Float64Array | null;
   readonly seakeepingAddedMass: boolean;
   readonly seakeepingDamping: boolean;
+  /** Prescribed motion, or null. */
+  readonly prescribed: PrescribedMotion | null;
+  private readonly jdot = new Float64Array(6);
   private readonly Mq = new Float64Array(36);
   private readonly AQ = new Float64Array(36);
   private readonly qdn = new Float64Array(6);
@@ -166,6 +196,8 @@ export class VesselModel {
     this.phaseFilter = cfg.phaseFilter_s && cfg.phaseFilter_s > 0 ? cfg.phaseFilter_s : 0;
     this.phasePositionIndex = this.phaseFilter > 0 ? this.stateSize : ETA;
     if (this.phaseFilter > 0) this.stateSize += 2;
+    this.prescribed = cfg.prescribed ?? null;
+    if (this.prescribed && this.seakeepingAddedMass) throw new Error('prescribed motion needs the constant mass matrix (seakeepingAddedMass off)');
   }
 
   /**
@@ -335,6 +367,59 @@ export class VesselModel {
       const f = this.phasePositionIndex, tf = this.phaseFilter;
       dx[f] = (x[ETA] - x[f]) / tf;
       dx[f + 1] = (x[ETA + 1] - x[f + 1]) / tf;
+    }
+    if (this.prescribed) this.constrain(time, x, dx, sphi, cphi, sth, cth);
+  }
+
+  /**
+   * Replaces nu_dot (dx[NU..NU+5], the free acceleration M^-1 f on entry) by the acceleration
+   * that keeps the prescribed DOFs on their paths (prescribedMotion.ts): nu_dot = a0 + M^-1 G^T
+   * lambda with (G M^-1 G^T) lambda = b - G a0. Uses R and T of this evaluation.
+   */
+  private constrain(time: Float64Array, x: Float64Array, dx: Float64Array, sphi: number, cphi: number, sth: number, cth: number): void {
+    const P = this.prescribed as PrescribedMotion, R = this.R, T = this.T, Minv = this.Minv;
+    const target = P.evaluateTarget(time);
+    const u = x[NU], v = x[NU + 1], w = x[NU + 2], p = x[NU + 3], q = x[NU + 4], r = x[NU + 5];
+    // J_dot nu: R (omega x v) for the position, (dT/dphi phi_dot + dT/dtheta theta_dot) omega for the angles.
+    const jd = this.jdot;
+    const cx = q * w - r * v, cy = r * u - p * w, cz = p * v - q * u;
+    jd[0] = R[0] * cx + R[1] * cy + R[2] * cz;
+    jd[1] = R[3] * cx + R[4] * cy + R[5] * cz;
+    jd[2] = R[6] * cx + R[7] * cy + R[8] * cz;
+    const phiDot = dx[ETA + 3], thDot = dx[ETA + 4];
+    const tth = sth / cth, c2 = 1 / (cth * cth);
+    jd[3] = phiDot * (cphi * tth * q - sphi * tth * r) + thDot * (sphi * c2 * q + cphi * c2 * r);
+    jd[4] = phiDot * (-sphi * q - cphi * r);
+    jd[5] = phiDot * ((cphi / cth) * q - (sphi / cth) * r) + thDot * (sphi * sth * c2 * q + cphi * sth * c2 * r);
+    const cons = P.constrained, k = cons.length, G = P.G, S = P.S, b = P.rhs, MG = P.MinvGt;
+    const alpha = PRESCRIBED_STABILISATION;
+    for (let m = 0; m < k; m++) {
+      const c = cons[m];
+      for (let j = 0; j < 6; j++) G[m * 6 + j] = 0;
+      if (c < 3) { G[m * 6] = R[3 * c]; G[m * 6 + 1] = R[3 * c + 1]; G[m * 6 + 2] = R[3 * c + 2]; }
+      else { G[m * 6 + 3] = T[3 * (c - 3)]; G[m * 6 + 4] = T[3 * (c - 3) + 1]; G[m * 6 + 5] = T[3 * (c - 3) + 2]; }
+      let ga = 0;
+      for (let j = 0; j < 6; j++) ga += G[m * 6 + j] * dx[NU + j];
+      b[m] = target[12 + c] - jd[c] + 2 * alpha * (target[6 + c] - dx[ETA + c]) + alpha * alpha * (target[c] - x[ETA + c]) - ga;
+    }
+    // M^-1 G^T (6 x k) and S = G M^-1 G^T (k x k).
+    for (let i = 0; i < 6; i++) for (let m = 0; m < k; m++) {
+      let s = 0;
+      for (let j = 0; j < 6; j++) s += Minv[i * 6 + j] * G[m * 6 + j];
+      MG[i * k + m] = s;
+    }
+    for (let a = 0; a < k; a++) for (let m = 0; m < k; m++) {
+      let s = 0;
+      for (let j = 0; j < 6; j++) s += G[a * 6 + j] * MG[j * k + m];
+      S[a * k + m] = s;
+    }
+    solveInPlace(S, b, k);
+    const load = P.load;
+    for (let i = 0; i < 6; i++) {
+      let s = 0, l = 0;
+      for (let m = 0; m < k; m++) { s += MG[i * k + m] * b[m]; l += G[m * 6 + i] * b[m]; }
+      dx[NU + i] += s;
+      load[i] = l;
     }
   }
 

@@ -183,9 +183,22 @@ export class DynamicLine {
       const elastic = ls * invL > 1 ? ea * (ls - l) * invL : 0;
       tension[i] = elastic + ba * rate * invL;
       stretched[i] = ls;
-      // Submerged fraction: fully submerged (both nodes below the surface) is the common case.
-      const z1 = r[a + 2], z2 = r[b + 2];
-      sub[i] = z1 >= 0 && z2 > 0 ? 1 : submergedFraction(z1, z2, dx, dy, dz, radius);
+      // Submerged fraction (MoorDyn's calcSubSeg, inline: a call with double arguments boxes
+      // them). Heights above the surface h = -z; both nodes below is the common case.
+      const h1 = -r[a + 2], h2 = -r[b + 2];
+      if (h1 <= 0 && h2 < 0) sub[i] = 1;
+      else if (h1 > 0 && h2 > 0) sub[i] = 0;
+      else if (h1 === -h2) sub[i] = 0.5;
+      else {
+        // The hypotenuse across the segment's cross-section from its lower to its upper corner:
+        // the unit normal in the segment's vertical plane pointing up the most has a vertical
+        // component (horizontal length)/(length), scaled to the radius.
+        const lower = h1 < 0 ? h1 : h2, upper = h1 < 0 ? h2 : h1;
+        const horizontal = Math.sqrt(dx * dx + dy * dy);
+        const nz = horizontal > 0 ? (radius * horizontal) / ls : 0;
+        const lo = lower - nz, hi = upper + nz;
+        sub[i] = Math.abs(lo) / (Math.abs(lo) + hi);
+      }
     }
     const q = this.q, ma = this.massA, mb = this.massB;
     const rho = this.rho, g = this.g, area = this.area, d = this.diameter, w = this.w;
@@ -194,12 +207,14 @@ export class DynamicLine {
     for (let i = 0; i <= n; i++) {
       const k = 3 * i;
       const inside = i > 0 && i < n;
-      const length = inside ? l : 0.5 * l;
+      // (The factor, not a choice between l and l/2: a phi of the field's value and a product
+      // would be boxed, two heap numbers per call.)
+      const length = (inside ? 1 : 0.5) * l;
       const subLength = 0.5 * l * ((i > 0 ? sub[i - 1] : 0) + (i < n ? sub[i] : 0));
       const m = w * length;
       const vol = subLength * area;
       // Tangent: the segment direction at the ends, unit(r_{i+1} - r_{i-1}) inside.
-      let qx: number, qy: number, qz: number;
+      let qx = 0, qy = 0, qz = 0;
       if (inside) {
         qx = r[k + 3] - r[k - 3]; qy = r[k + 4] - r[k - 2]; qz = r[k + 5] - r[k - 1];
         const iq = 1 / Math.sqrt(qx * qx + qy * qy + qz * qz);
@@ -313,25 +328,4 @@ export class DynamicLine {
     roots(cb / mn, (kb + (4 * tmax) / l) / mn);
     return safety * h;
   }
-}
-
-/**
- * Submerged fraction of the segment between two nodes at depths z1, z2 (NED, the surface at 0)
- * with axis (dx, dy, dz) and radius: MoorDyn's calcSubSeg (the hypotenuse across the segment's
- * cross-section from its lower to its upper corner).
- */
-function submergedFraction(z1: number, z2: number, dx: number, dy: number, dz: number, radius: number): number {
-  // Heights above the surface (MoorDyn's z up).
-  const h1 = -z1, h2 = -z2;
-  if (h1 <= 0 && h2 < 0) return 1;
-  if (h1 > 0 && h2 > 0) return 0;
-  if (h1 === -h2) return 0.5;
-  const lower = h1 < 0 ? h1 : h2, upper = h1 < 0 ? h2 : h1;
-  // The unit normal in the vertical plane of the segment, pointing up the most, has a vertical
-  // component h/|a| (h the segment's horizontal length); scaled to the radius.
-  const horizontal = Math.sqrt(dx * dx + dy * dy);
-  const len = Math.sqrt(dx * dx + dy * dy + dz * dz);
-  const nz = horizontal > 0 ? (radius * horizontal) / len : 0;
-  const lo = lower - nz, hi = upper + nz;
-  return Math.abs(lo) / (Math.abs(lo) + hi);
 }

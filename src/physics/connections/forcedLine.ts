@@ -6,12 +6,13 @@
 import { DormandPrince54, STABILITY_SAFETY, dopri5StableStep } from '../integrator/dopri5.ts';
 import { DynamicLine } from './dynamicLine.ts';
 import { staticStart, type LineStaticsResult } from './lineStatics.ts';
+import { LINE_ATOL_POSITION_M, LINE_ATOL_VELOCITY_M_S } from './lineConnection.ts';
 
 /** The end's position and velocity (NED) at time t, into pos[0..2] and vel[0..2]. */
 export type EndPath = (t: number, pos: Float64Array, vel: Float64Array) => void;
 
 export interface ForcedLineOptions {
-  /** Absolute tolerance of node positions (m) and velocities (m/s). */
+  /** Absolute tolerance of node positions (m) and velocities (m/s); default those of a line in a run (lineConnection.ts). */
   readonly atol?: number;
   readonly rtol?: number;
   /** Largest step (s); default the line's stability limit (stableStep x STABILITY_SAFETY). */
@@ -28,9 +29,6 @@ export interface ForcedLineRun {
   readonly maxStep: number;
 }
 
-/** Default tolerances of a line's states: node positions to 1e-7 m (a tension error of EA 1e-7/l), velocities to 1e-6 m/s. */
-export const LINE_ATOL_POSITION_M = 1e-7;
-export const LINE_ATOL_VELOCITY_M_S = 1e-6;
 
 /**
  * Runs `line` from its static equilibrium with end 0 at `anchor` and end 1 at path(0), then

@@ -9,7 +9,7 @@ import type { ParamSpec, ValidationIssue } from '../scenario/paramSpec.ts';
 import { checkValue } from '../scenario/validate.ts';
 import { validateCatenaryInputs, createCatenaryResult, solveCatenary } from './catenary.ts';
 import {
-  DEFAULT_WARNING_FRACTION, MooringSystem, chainEaFromMass, defaultSpreadLines,
+  DEFAULT_WARNING_FRACTION, MooringSystem, STEEL_DENSITY, chainEaFromMass, defaultSpreadLines,
   submergedWeightFromMass, type HullBox, type MooringLineDef,
 } from './system.ts';
 import { hypot } from '../math/detmath.ts';
@@ -69,7 +69,69 @@ export const mooringParamSpecs: readonly ParamSpec[] = [
     kind: 'boolean', path: 'mooring.allow_parting', label: 'Lines can part', group: GROUP, applies: 'live', default: true,
     description: 'When on, a line that reaches its MBL parts and stops pulling (an event is logged); when off it is only flagged.',
   },
+  // Dynamic (lumped-mass) lines: docs/mooring.md, "Dynamic lines".
+  {
+    kind: 'enum', path: 'mooring.line_model', label: 'Line model', group: GROUP, applies: 'reset', options: ['catenary', 'dynamic'], default: 'catenary',
+    description: 'catenary: quasi-static elastic catenaries (no line inertia or drag); dynamic: lumped-mass lines in MoorDyn v2\'s formulation, their nodes integrated with the vessel (inertia, drag, seabed contact: the dynamic tension of a fast-moving fairlead). mooring.lines[i].model sets it per line. Reset only: dynamic lines add states and columns.',
+  },
+  {
+    kind: 'number', path: 'mooring.segments', label: 'Segments per dynamic line', unit: '-', group: GROUP, applies: 'reset', default: 20, min: 2, max: 200, integer: true, step: 1,
+    description: 'Equal segments of each dynamic line (N + 1 nodes, N - 1 of them states). More segments resolve the shape and the axial waves better, and need a smaller step: the highest axial mode 2 (N/L) sqrt(EA/w) bounds it.',
+  },
+  {
+    kind: 'number', path: 'mooring.diameter_m', label: 'Volume-equivalent diameter', unit: 'm', group: GROUP, applies: 'reset', default: 0.18, min: 0, minExclusive: true, max: 5, optional: true,
+    description: 'Dynamic lines: the diameter d whose area pi d^2/4 displaces the line\'s volume, so that the submerged weight is the catenary\'s. Leave empty for steel of the line mass: d = sqrt(4 m/(pi 7850)) (0.180 m for 200 kg/m). Drag and added mass act on it (MoorDyn\'s convention).',
+  },
+  {
+    kind: 'number', path: 'mooring.internal_damping_ratio', label: 'Internal damping ratio', unit: '-', group: GROUP, applies: 'reset', default: 1, min: 0, max: 10, step: 0.05,
+    description: 'Dynamic lines: the axial (internal) damping BA = zeta (L/N) sqrt(EA w), zeta the damping ratio of the highest axial segment mode (MoorDyn\'s negative BA input); it acts also when a segment is slack.',
+  },
+  {
+    kind: 'number', path: 'mooring.internal_damping_N_s', label: 'Internal damping BA', unit: 'N s', group: GROUP, applies: 'reset', default: 0, min: 0, max: 1e12, optional: true,
+    description: 'Dynamic lines: BA (N s) itself, instead of the damping ratio, when given. The segment force is BA (rate of stretch)/l.',
+  },
+  {
+    kind: 'number', path: 'mooring.ca_normal', label: 'Added mass Ca normal', unit: '-', group: GROUP, applies: 'reset', default: 1, min: 0, max: 10, step: 0.05,
+    description: 'Dynamic lines: added-mass coefficient across the line, on rho pi d^2/4 per metre (MoorPy\'s chain value, volume-equivalent diameter).',
+  },
+  {
+    kind: 'number', path: 'mooring.ca_tangential', label: 'Added mass Ca tangential', unit: '-', group: GROUP, applies: 'reset', default: 0.5, min: 0, max: 10, step: 0.05,
+    description: 'Dynamic lines: added-mass coefficient along the line (MoorPy\'s chain value).',
+  },
+  {
+    kind: 'number', path: 'mooring.cd_normal', label: 'Drag Cd normal', unit: '-', group: GROUP, applies: 'reset', default: 1.333, min: 0, max: 10, step: 0.01,
+    description: 'Dynamic lines: drag coefficient across the line, on d l (MoorPy\'s chain value for the volume-equivalent diameter).',
+  },
+  {
+    kind: 'number', path: 'mooring.cd_tangential', label: 'Drag Cd tangential', unit: '-', group: GROUP, applies: 'reset', default: 0.2034, min: 0, max: 10, step: 0.01,
+    description: 'Dynamic lines: drag coefficient along the line, on the wetted circumference pi d l (MoorDyn\'s convention): MoorPy\'s chain 0.639 on d l divided by pi.',
+  },
+  {
+    kind: 'number', path: 'mooring.seabed_stiffness_Pa_m', label: 'Seabed stiffness', unit: 'Pa/m', group: GROUP, applies: 'reset', default: 3e6, min: 0, minExclusive: true, max: 1e10,
+    description: 'Dynamic lines: the seabed\'s penalty stiffness k_b; a node below the seabed is pushed up by k_b (penetration) d l (MoorDyn\'s kBot).',
+  },
+  {
+    kind: 'number', path: 'mooring.seabed_damping_Pa_s_m', label: 'Seabed damping', unit: 'Pa s/m', group: GROUP, applies: 'reset', default: 3e5, min: 0, max: 1e9,
+    description: 'Dynamic lines: the seabed\'s penalty damping c_b on the vertical velocity of a node below it, times d l (MoorDyn\'s cBot).',
+  },
 ];
+
+/** The per-line fields that set a dynamic line apart from the section's (mooring.lines[i].<field>). */
+export const DYNAMIC_LINE_KEYS = ['model', 'segments', 'diameter_m', 'internal_damping_ratio', 'internal_damping_N_s', 'ca_normal', 'ca_tangential', 'cd_normal', 'cd_tangential'] as const;
+
+/** A line's dynamic settings (SI), per line after the section's defaults. */
+export interface DynamicLineSettings {
+  readonly segments: number;
+  /** Volume-equivalent diameter (m), or null: steel of the line mass. */
+  readonly diameter: number | null;
+  readonly dampingRatio: number;
+  /** BA (N s) when given, else null (the ratio). */
+  readonly damping: number | null;
+  readonly caNormal: number;
+  readonly caTangential: number;
+  readonly cdNormal: number;
+  readonly cdTangential: number;
+}
 
 
 function isRecord(v: unknown): v is Record<string, unknown> {
@@ -89,7 +151,7 @@ function describe(v: unknown): string {
 }
 
 /** The fields a 'mooring.lines' entry may have; anything else is refused (a typo never passes silently). */
-const LINE_KEYS = new Set(['name', 'anchor_ned_m', 'fairlead_body_m', 'length_m', 'mass_kg_m', 'submerged_weight_N_m', 'ea_N', 'breaking_load_kN', 'friction_coefficient']);
+const LINE_KEYS = new Set<string>(['name', 'anchor_ned_m', 'fairlead_body_m', 'length_m', 'mass_kg_m', 'submerged_weight_N_m', 'ea_N', 'breaking_load_kN', 'friction_coefficient', ...DYNAMIC_LINE_KEYS]);
 
 function isVec3(v: unknown): v is [number, number, number] {
   return Array.isArray(v) && v.length === 3 && v.every(isFiniteNumber);
@@ -107,6 +169,17 @@ export interface MooringSettings {
   friction_coefficient: number;
   warning_fraction: number;
   allow_parting: boolean;
+  line_model: 'catenary' | 'dynamic';
+  segments: number;
+  diameter_m: number | null;
+  internal_damping_ratio: number;
+  internal_damping_N_s: number | null;
+  ca_normal: number;
+  ca_tangential: number;
+  cd_normal: number;
+  cd_tangential: number;
+  seabed_stiffness_Pa_m: number;
+  seabed_damping_Pa_s_m: number;
 }
 
 /**
@@ -166,8 +239,36 @@ export function validateSpread(settings: MooringSettings, hull: HullBox, waterDe
   return issues;
 }
 
+/** A line's own choices beside the section's (mooring.lines[i].model and the dynamic fields), as given. */
+export interface LineChoices {
+  readonly model: 'catenary' | 'dynamic' | null;
+  readonly dynamic: Partial<Record<(typeof DYNAMIC_LINE_KEYS)[number], number>>;
+  /** Mass per metre in air (kg/m), given or derived from the submerged weight (steel). */
+  readonly massPerLength: number;
+}
+
 /** An explicit line of 'mooring.lines' after validation, SI. */
-export interface ParsedLines { lines: MooringLineDef[]; issues: ValidationIssue[] }
+export interface ParsedLines { lines: MooringLineDef[]; choices: LineChoices[]; issues: ValidationIssue[] }
+
+const SPEC_BY_KEY = new Map(mooringParamSpecs.map((p) => [p.path.slice('mooring.'.length), p]));
+
+/** A line's model and dynamic fields, checked against the section's specs under the line's path. */
+function lineChoices(entry: Record<string, unknown>, at: string, issues: ValidationIssue[]): { model: LineChoices['model']; dynamic: LineChoices['dynamic'] } {
+  let model: LineChoices['model'] = null;
+  if (entry.model !== undefined) {
+    if (entry.model === 'catenary' || entry.model === 'dynamic') model = entry.model;
+    else issues.push({ path: `${at}.model`, message: `must be 'catenary' or 'dynamic' (got ${describe(entry.model)})` });
+  }
+  const dynamic: Record<string, number> = {};
+  for (const key of DYNAMIC_LINE_KEYS) {
+    if (key === 'model' || entry[key] === undefined) continue;
+    const spec = SPEC_BY_KEY.get(key)!;
+    const checked = checkValue({ ...spec, path: `${at}.${key}`, optional: false } as typeof spec, entry[key], true);
+    if ('issue' in checked) issues.push(checked.issue);
+    else dynamic[key] = checked.value as number;
+  }
+  return { model, dynamic };
+}
 
 /**
  * Validates an explicit 'mooring.lines' array (any JSON value; never throws). Each entry:
@@ -179,14 +280,15 @@ export interface ParsedLines { lines: MooringLineDef[]; issues: ValidationIssue[
 export function parseMooringLines(value: unknown, waterDepth?: number, rhoWater = 1025, g = 9.81): ParsedLines {
   const issues: ValidationIssue[] = [];
   const lines: MooringLineDef[] = [];
+  const choices: LineChoices[] = [];
   if (!Array.isArray(value)) {
     issues.push({ path: 'mooring.lines', message: `must be an array of line objects (got ${describe(value)})` });
-    return { lines, issues };
+    return { lines, choices, issues };
   }
   if (value.length === 0) issues.push({ path: 'mooring.lines', message: 'must hold at least one line (or leave it out for the four-corner spread)' });
   if (value.length > MAX_MOORING_LINES) {
     issues.push({ path: 'mooring.lines', message: `holds ${value.length} lines, beyond the limit of ${MAX_MOORING_LINES}` });
-    return { lines, issues };
+    return { lines, choices, issues };
   }
   value.forEach((entry: unknown, i: number) => {
     const at = `mooring.lines[${i}]`;
@@ -222,6 +324,7 @@ export function parseMooringLines(value: unknown, waterDepth?: number, rhoWater 
     const eaGiven = num('ea_N', 'EA (N)', true, !hasMass);
     const mblKn = num('breaking_load_kN', 'breaking load (kN)', true, true);
     const cb = num('friction_coefficient', 'friction coefficient', false, false) ?? 0;
+    const chosen = lineChoices(entry, at, issues);
     if (issues.length > before || !isVec3(anchor) || !isVec3(fair) || length === null || mblKn === null) return;
     const w = mass !== null ? submergedWeightFromMass(mass, rhoWater, g) : wGiven;
     const ea = eaGiven ?? (mass !== null ? chainEaFromMass(mass) : null);
@@ -249,8 +352,9 @@ export function parseMooringLines(value: unknown, waterDepth?: number, rhoWater 
       anchorNed: [anchor[0], anchor[1], anchor[2]], fairleadBody: [fair[0], fair[1], fair[2]],
       length, submergedWeight: w, ea, mbl, friction: cb,
     });
+    choices.push({ ...chosen, massPerLength: mass ?? w / (g * (1 - rhoWater / STEEL_DENSITY)) });
   });
-  return { lines, issues };
+  return { lines, choices, issues };
 }
 
 /** Validator for 'mooring.lines' alone: the issues of parseMooringLines. */
@@ -258,21 +362,51 @@ export function validateMooringLines(value: unknown, waterDepth?: number, rhoWat
   return parseMooringLines(value, waterDepth, rhoWater, g).issues;
 }
 
+/** A mooring line to be built as a dynamic line (connections/), with everything it needs. */
+export interface DynamicMooringLine {
+  readonly def: MooringLineDef;
+  /** Its 0-based number among all the mooring's lines (the CSV stem keeps the catenary's naming). */
+  readonly index: number;
+  readonly massPerLength: number;
+  readonly settings: DynamicLineSettings;
+  readonly seabedStiffness: number;
+  readonly seabedDamping: number;
+  readonly warningFraction: number;
+  readonly allowParting: boolean;
+}
+
+function dynamicSettings(settings: MooringSettings, own: LineChoices['dynamic']): DynamicLineSettings {
+  return {
+    segments: own.segments ?? settings.segments,
+    diameter: own.diameter_m ?? settings.diameter_m,
+    dampingRatio: own.internal_damping_ratio ?? settings.internal_damping_ratio,
+    damping: own.internal_damping_N_s ?? (own.internal_damping_ratio !== undefined ? null : settings.internal_damping_N_s),
+    caNormal: own.ca_normal ?? settings.ca_normal,
+    caTangential: own.ca_tangential ?? settings.ca_tangential,
+    cdNormal: own.cd_normal ?? settings.cd_normal,
+    cdTangential: own.cd_tangential ?? settings.cd_tangential,
+  };
+}
+
 /**
- * Builds the mooring of a scenario: null when disabled, else the spread (or explicit lines).
- * Never throws on junk input: problems come back as issues, and then system is null.
+ * Builds the mooring of a scenario: null when disabled, else the spread (or explicit lines): the
+ * catenary lines as one MooringSystem, the dynamic ones (mooring.line_model, mooring.lines[i].model)
+ * as a list for the system of bodies to build. Never throws on junk input: problems come back as
+ * issues, and then system is null and dynamic empty.
  */
 export function mooringFromScenario(
   mooring: unknown, hull: HullBox, waterDepth: number, rhoWater: number, g: number,
-): { system: MooringSystem | null; issues: ValidationIssue[] } {
+): { system: MooringSystem | null; dynamic: DynamicMooringLine[]; names: string[]; issues: ValidationIssue[] } {
   const { settings, issues } = readMooringSettings(mooring);
-  if (!settings.enabled) return { system: null, issues };
+  if (!settings.enabled) return { system: null, dynamic: [], names: [], issues };
   const explicit = isRecord(mooring) ? mooring.lines : undefined;
   let lines: MooringLineDef[];
+  let choices: LineChoices[];
   if (explicit !== undefined) {
     const parsed = parseMooringLines(explicit, waterDepth, rhoWater, g);
     issues.push(...parsed.issues);
     lines = parsed.lines;
+    choices = parsed.choices;
   } else {
     if (issues.length === 0) issues.push(...validateSpread(settings, hull, waterDepth, rhoWater, g));
     lines = issues.length === 0
@@ -286,10 +420,22 @@ export function mooringFromScenario(
         friction: settings.friction_coefficient,
       }, hull, waterDepth, rhoWater, g)
       : [];
+    choices = lines.map(() => ({ model: null, dynamic: {}, massPerLength: settings.line_mass_kg_m }));
   }
-  if (issues.length > 0) return { system: null, issues };
+  if (issues.length > 0) return { system: null, dynamic: [], names: [], issues };
+  const dynamic: DynamicMooringLine[] = [];
+  const catenary: MooringLineDef[] = [];
+  lines.forEach((def, index) => {
+    const model = choices[index].model ?? settings.line_model;
+    if (model === 'catenary') { catenary.push(def); return; }
+    dynamic.push({
+      def, index, massPerLength: choices[index].massPerLength, settings: dynamicSettings(settings, choices[index].dynamic),
+      seabedStiffness: settings.seabed_stiffness_Pa_m, seabedDamping: settings.seabed_damping_Pa_s_m,
+      warningFraction: settings.warning_fraction, allowParting: settings.allow_parting,
+    });
+  });
   return {
-    system: new MooringSystem({ lines, warningFraction: settings.warning_fraction, allowParting: settings.allow_parting }),
-    issues,
+    system: catenary.length > 0 ? new MooringSystem({ lines: catenary, warningFraction: settings.warning_fraction, allowParting: settings.allow_parting }) : null,
+    dynamic, names: lines.map((l, i) => l.name ?? `line ${i + 1}`), issues,
   };
 }

@@ -4,6 +4,7 @@
  * browser records every live edit as one, on the output grid, and the CLI replays them bit for
  * bit (see simulation.ts, ScheduledChanges, and live.ts). Validated like every other field.
  */
+import { needsSystem } from './systemNeeds.ts';
 import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
 import { checkValue, describe, isPlainObject, type ScenarioSection, type ScenarioValues } from './validate.ts';
 
@@ -120,6 +121,12 @@ export function* validateEventsSteps(
     issues.push(...r.issues);
     if (r.issues.length > 0) continue;
     current = { ...current, ...r.values };
+    // A system of bodies takes only initial.* while it runs (live.ts).
+    const rebuilds = Object.keys(r.values).filter((p) => !p.startsWith('initial.') && p !== 'mooring.reconnect_lines');
+    if (rebuilds.length > 0 && needsSystem({ values: current, freeform })) {
+      issues.push({ path: `events[${i}].set`, message: `events[${i}] at t_s = ${t}: ${rebuilds.join(', ')}: a run with several bodies, connections, dynamic lines or prescribed motion takes only initial.* as timed changes` });
+      continue;
+    }
     // The cross-checks and the build read the sea, the environment, the mooring and the loading
     // (not free): skipped for the initial state and damping.
     if (!Object.keys(r.values).some((p) => /^(sea|environment|mooring|vessel)\./.test(p))) continue;

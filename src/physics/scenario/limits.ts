@@ -18,6 +18,12 @@ export const MAX_URL_PAYLOAD_CHARS = 100_000;
 export const MAX_JSON_DEPTH = 32;
 /** Explicit mooring lines (mooring.lines). */
 export const MAX_MOORING_LINES = 64;
+/** Bodies of a system (bodies). */
+export const MAX_BODIES = 8;
+/** Connections of a system (connections: hawsers, fenders, dynamic lines). */
+export const MAX_CONNECTIONS = 64;
+/** Segments of one dynamic line. */
+export const MAX_LINE_SEGMENTS = 200;
 /** Scenario events (a scheduled list of changes); reserved for the `events` list. */
 export const MAX_EVENTS = 1000;
 /** Elements of any one JSON array in a scenario (the largest legitimate ones are the lists above). */
@@ -71,6 +77,9 @@ export const LIMITS: readonly { readonly name: string; readonly value: number; r
   { name: 'MAX_URL_PAYLOAD_CHARS', value: MAX_URL_PAYLOAD_CHARS, unit: 'base64url characters', what: '`#scenario=` payload, checked before decoding' },
   { name: 'MAX_JSON_DEPTH', value: MAX_JSON_DEPTH, unit: 'levels', what: 'nesting of arrays and objects, checked before parsing (text) or before validation (worker messages)' },
   { name: 'MAX_MOORING_LINES', value: MAX_MOORING_LINES, unit: 'lines', what: '`mooring.lines`' },
+  { name: 'MAX_BODIES', value: MAX_BODIES, unit: 'bodies', what: '`bodies` (docs/bodies.md)' },
+  { name: 'MAX_CONNECTIONS', value: MAX_CONNECTIONS, unit: 'connections', what: '`connections` (hawsers, fenders, dynamic lines)' },
+  { name: 'MAX_LINE_SEGMENTS', value: MAX_LINE_SEGMENTS, unit: 'segments', what: 'one dynamic line (`mooring.segments`, `mooring.lines[i].segments`, `connections[i].segments`); a line whose stable step would fall below 1e-4 s is refused too' },
   { name: 'MAX_EVENTS', value: MAX_EVENTS, unit: 'entries', what: 'a scenario `events` list' },
   { name: 'MAX_ARRAY_ITEMS', value: MAX_ARRAY_ITEMS, unit: 'elements', what: 'any one JSON array of a scenario' },
   { name: 'MAX_STRING_CHARS', value: MAX_STRING_CHARS, unit: 'characters', what: 'any one JSON string or key of a scenario' },
@@ -253,6 +262,8 @@ const MAX_SCENARIO_VALUES = MAX_RECORD_CELLS + 200_000;
 /** The length limit of the array at a path. */
 export function arrayLimitFor(path: string): number {
   if (path === 'mooring.lines') return MAX_MOORING_LINES;
+  if (path === 'bodies') return MAX_BODIES;
+  if (path === 'connections') return MAX_CONNECTIONS;
   if (path === 'events') return MAX_EVENTS;
   if (path === 'measured.columns' || path === 'measured.data' || path === 'measured.map') return MAX_RECORD_COLUMNS;
   if (/^measured\.data\[\d+\]$/.test(path)) return MAX_RECORD_ROWS;
@@ -298,8 +309,17 @@ export function checkScenarioValue(value: unknown): ValidationIssue | null {
 
 /** What the cost of a run depends on. */
 export interface WorkShape {
-  /** Mooring lines solved at every right-hand side. */
+  /** Mooring lines solved at every right-hand side (catenary lines). */
   readonly lines: number;
+  /** Floating bodies (each has its own equations and sea loads; 1 when absent). */
+  readonly bodies?: number;
+  /** Dynamic lines and the internal nodes of all of them (their states, evaluated at every right-hand side). */
+  readonly dynamicLines?: number;
+  readonly dynamicNodes?: number;
+  /** The smallest stable step of the dynamic lines (s; Infinity when none): it holds the integrator's step. */
+  readonly lineStep_s?: number;
+  /** Hawsers and fenders. */
+  readonly connections?: number;
   /** Wave components summed at every right-hand side and row. */
   readonly components: number;
   readonly maxStep_s: number;
@@ -319,7 +339,7 @@ export interface WorkShape {
  * Cost coefficients (microseconds, measured on the shared 2-core development machine, rounded
  * up): one right-hand side, per line and per wave component; one output row likewise.
  */
-const RHS_US = { base: 2, perLine: 4, perComponent: 0.15 } as const;
+const RHS_US = { base: 2, perLine: 4, perComponent: 0.15, perNode: 0.15, perConnection: 0.2 } as const;
 const ROW_US = { base: 5, perLine: 4, perComponent: 0.2, perChannel: 0.3 } as const;
 /** One timed change: validating it builds the changed model, applying it builds it again (microseconds). */
 const EVENT_US = { base: 6000, perLine: 300, perComponent: 20 } as const;
@@ -339,13 +359,24 @@ export interface WorkEstimate {
   readonly eventsWall_s: number;
 }
 
-/** Cost of a scenario per simulated second (lines x steps x components, and rows). */
+/**
+ * The stable step (s) of a dynamic line of n segments, length L, stiffness EA and mass w per
+ * metre: 2.8 / omega, omega = 2 (n/L) sqrt(EA/w) its highest axial mode (a little below DOPRI5's
+ * 3.3 for a critically damped mode, so that an estimate does not promise more than the run takes).
+ */
+export function lineStepEstimate(segments: number, length: number, ea: number, massPerLength: number): number {
+  return 2.8 / (2 * (segments / length) * Math.sqrt(ea / massPerLength));
+}
+
+/** Cost of a scenario per simulated second (lines x steps x components, dynamic nodes, bodies, and rows). */
 export function estimateWork(w: WorkShape): WorkEstimate {
-  const steps = Math.max(1 / w.maxStep_s, TYPICAL_STEPS_PER_S);
+  const steps = Math.max(1 / w.maxStep_s, 1 / (w.lineStep_s ?? Infinity), TYPICAL_STEPS_PER_S);
   const rows = 1 / w.outputInterval_s;
-  // Components summed at every right-hand side and row, in every sea alive at once.
+  // Components summed at every right-hand side and row, in every sea alive at once (at every body).
   const summed = w.components * Math.max(1, w.seaLayers ?? 1);
-  const stepUs = steps * RHS_PER_STEP * (RHS_US.base + RHS_US.perLine * w.lines + RHS_US.perComponent * summed);
+  const bodies = w.bodies ?? 1;
+  const stepUs = steps * RHS_PER_STEP * (RHS_US.base * bodies + RHS_US.perLine * w.lines + RHS_US.perComponent * summed * bodies
+    + RHS_US.perNode * (w.dynamicNodes ?? 0) + RHS_US.perConnection * (w.connections ?? 0));
   const rowUs = rows * (ROW_US.base + ROW_US.perLine * w.lines + ROW_US.perComponent * summed + ROW_US.perChannel * w.channels);
   const eventsWall_s = 2 * (w.events ?? 0) * (EVENT_US.base + EVENT_US.perLine * w.lines + EVENT_US.perComponent * w.components) * 1e-6;
   return { stepsPerSimSecond: steps, rowsPerSimSecond: rows, wallPerSimSecond: (stepUs + rowUs) * 1e-6, dominant: stepUs >= rowUs ? 'steps' : 'rows', eventsWall_s };
@@ -355,11 +386,21 @@ export function estimateWork(w: WorkShape): WorkEstimate {
 export function checkWork(w: WorkShape): ValidationIssue | null {
   const e = estimateWork(w);
   if (e.wallPerSimSecond <= MAX_WALL_PER_SIM_SECOND_S) return null;
-  const path = e.dominant === 'steps' ? 'solver.max_step_s' : 'simulation.output_interval_s';
-  const value = e.dominant === 'steps' ? w.maxStep_s : w.outputInterval_s;
+  const lineBound = (w.lineStep_s ?? Infinity) < w.maxStep_s && e.dominant === 'steps';
+  if (!lineBound && !w.dynamicLines && (w.bodies ?? 1) <= 1 && !w.connections) {
+    const path = e.dominant === 'steps' ? 'solver.max_step_s' : 'simulation.output_interval_s';
+    const value = e.dominant === 'steps' ? w.maxStep_s : w.outputInterval_s;
+    return {
+      path,
+      message: `${path} = ${value} s with ${w.lines} mooring lines and ${w.components} wave components${(w.seaLayers ?? 1) > 1 ? ` in up to ${w.seaLayers} seas alive at once (timed sea changes cross-fading)` : ''} would cost about ${e.wallPerSimSecond.toFixed(0)} s of wall time per simulated second (${Math.round(e.stepsPerSimSecond)} steps and ${Math.round(e.rowsPerSimSecond)} rows per simulated second), beyond the ${MAX_WALL_PER_SIM_SECOND_S} s limit: raise ${path}, or use fewer lines or components`,
+    };
+  }
+  const path = lineBound ? 'mooring.segments' : e.dominant === 'steps' ? 'solver.max_step_s' : 'simulation.output_interval_s';
+  const value = lineBound ? `dynamic lines (${w.dynamicNodes} nodes) hold the step at ${(w.lineStep_s as number).toExponential(2)} s` : `${path} = ${e.dominant === 'steps' ? w.maxStep_s : w.outputInterval_s} s`;
+  const what = [`${w.lines} catenary lines`, `${w.dynamicLines ?? 0} dynamic lines`, `${w.connections ?? 0} hawsers and fenders`, `${w.bodies ?? 1} bodies`, `${w.components} wave components`].join(', ');
   return {
     path,
-    message: `${path} = ${value} s with ${w.lines} mooring lines and ${w.components} wave components${(w.seaLayers ?? 1) > 1 ? ` in up to ${w.seaLayers} seas alive at once (timed sea changes cross-fading)` : ''} would cost about ${e.wallPerSimSecond.toFixed(0)} s of wall time per simulated second (${Math.round(e.stepsPerSimSecond)} steps and ${Math.round(e.rowsPerSimSecond)} rows per simulated second), beyond the ${MAX_WALL_PER_SIM_SECOND_S} s limit: raise ${path}, or use fewer lines or components`,
+    message: `${value} with ${what}${(w.seaLayers ?? 1) > 1 ? ` in up to ${w.seaLayers} seas alive at once (timed sea changes cross-fading)` : ''} would cost about ${e.wallPerSimSecond.toFixed(0)} s of wall time per simulated second (${Math.round(e.stepsPerSimSecond)} steps and ${Math.round(e.rowsPerSimSecond)} rows per simulated second), beyond the ${MAX_WALL_PER_SIM_SECOND_S} s limit: ${lineBound ? 'use fewer segments (a shorter segment needs a smaller step) or fewer dynamic lines' : `raise ${path}`}, or use fewer lines, bodies or components`,
   };
 }
 

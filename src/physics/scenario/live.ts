@@ -22,7 +22,7 @@ import type { ScheduledChanges, Simulation } from '../system/simulation.ts';
 import { changeSea, isWaveLayerModel, MAX_SEA_LAYERS } from '../waves/blend.ts';
 import { MAX_EVENTS } from './limits.ts';
 import { sincos } from '../math/detmath.ts';
-import { buildSimulation, effectiveHydroModel, type SectionBuilder } from './build.ts';
+import { buildSimulation, effectiveHydroModel, needsSystem, type SectionBuilder } from './build.ts';
 import type { HydroModelKind } from '../hydro/spec.ts';
 import { checkEventSet, type ScenarioEvent } from './events.ts';
 import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
@@ -94,7 +94,13 @@ export class LiveSchedule implements ScheduledChanges {
     }
     const r = checkEventSet(held, t, set, this.lookup);
     if (r.issues.length > 0) return r.issues;
-    if (Object.keys(r.values).some((p) => !Object.hasOwn(INITIAL, p))) {
+    const rebuilds = Object.keys(r.values).filter((p) => !Object.hasOwn(INITIAL, p));
+    if (rebuilds.length > 0 && needsSystem(this.scenario)) {
+      // A system of bodies is not rebuilt while it runs (its state layout and connections would
+      // have to be carried over): the change applies on the next reset.
+      return rebuilds.map((path) => ({ path, message: `${path}: a run with several bodies, connections, dynamic lines or prescribed motion takes this change on the next reset (only initial.* apply live)` }));
+    }
+    if (rebuilds.length > 0) {
       // Refuse now (the run untouched) what the rebuild at t would fail on.
       let after: Record<string, number | string | boolean | null> = { ...this.values };
       for (const e of this.pending) after = { ...after, ...(e.set as Record<string, number | string | boolean | null>) };

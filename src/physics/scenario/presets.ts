@@ -76,6 +76,63 @@ export const PRESETS: readonly Preset[] = [
       simulation: { duration_s: 300, start_from_equilibrium: true },
     },
   },
+  {
+    name: 'wave-mooring-dynamic',
+    description: 'The wave-mooring preset with dynamic lines: the same spread as lumped-mass lines (MoorDyn v2 formulation, 20 segments of 11.1 m each, chain drag and added mass, seabed contact), their nodes integrated with the barge: the dynamic tension on top of the catenary\'s.',
+    scenario: {
+      sea: { type: 'regular', direction_deg: 0, ramp_s: 22, regular: { amplitude_m: 0.5, period_s: 11, phase_deg: 0 } },
+      mooring: { enabled: true, line_model: 'dynamic', segments: 20 },
+      damping: { b55_N_m_s: 6e7 },
+      simulation: { duration_s: 300, start_from_equilibrium: true },
+    },
+  },
+  {
+    name: 'quay-barge',
+    description: 'The barge moored alongside a quay (a fixed 120 m wall on its port side, 1.2 m off) with two breast lines to bollards 14 m back on the quay and two spring lines (nylon, EA 5 MN, 30 kN pretension, MBL 800 kN) and two rubber fenders (force-deflection curve, damping, friction 0.3), in a 0.3 m, 5 s sea from starboard and a 30 kN wind off the quay.',
+    scenario: {
+      bodies: [
+        { name: 'barge' },
+        { name: 'quay', kind: 'fixed', size_m: [120, 20, 42], position_ned_m: [0, -15.2, 19], yaw_deg: 0 },
+      ],
+      connections: [
+        ...[['bow breast', 18, 24, -4], ['stern breast', -18, -24, -4], ['forward spring', -8, 16, 9], ['aft spring', 8, -16, 9]].map(([name, xb, xq, yq]) => ({
+          type: 'hawser', name, from: { body: 'barge', point_m: [xb, -4, -1] }, to: { body: 'quay', point_m: [xq, yq, -21] },
+          ea_N: 5e6, pretension_kN: 30, damping_N_s_m: 2e4, breaking_load_kN: 800,
+        })),
+        ...[['fore fender', 12], ['aft fender', -12]].map(([name, x]) => ({
+          type: 'fender', name, body: 'barge', point_m: [x, -4.6, 0], against: 'quay', reach_m: 0.6,
+          curve_m_kN: [[0.1, 100], [0.3, 350], [0.5, 800]], damping_N_s_m: 5e4, friction_coefficient: 0.3,
+        })),
+      ],
+      sea: { type: 'regular', direction_deg: 270, ramp_s: 15, regular: { amplitude_m: 0.3, period_s: 5 } },
+      environment: { steady_force_y_N: 30000 },
+      damping: { roll_damping_ratio: 0.05 },
+      simulation: { duration_s: 300 },
+    },
+  },
+  {
+    name: 'side-by-side',
+    description: 'Two barges side by side, 2.4 m apart, joined by four crossing hawsers (EA 3 MN, 20 kN pretension, MBL 600 kN) and kept apart by two fenders, in a regular beam sea (0.3 m, 6 s, towards east). Each barge has its own built-in database (no hydrodynamic interaction between them).',
+    scenario: {
+      bodies: [
+        { name: 'barge a', initial: { y_m: -5.2 } },
+        { name: 'barge b', initial: { y_m: 5.2 } },
+      ],
+      connections: [
+        ...[['bow spring', 20, 10], ['stern spring', -20, -10], ['forward cross', 10, 20], ['aft cross', -10, -20]].map(([name, xa, xb]) => ({
+          type: 'hawser', name, from: { body: 'barge a', point_m: [xa, 4, -1] }, to: { body: 'barge b', point_m: [xb, -4, -1] },
+          ea_N: 3e6, pretension_kN: 20, damping_N_s_m: 1e4, breaking_load_kN: 600,
+        })),
+        ...[['fore fender', 12], ['aft fender', -12]].map(([name, x]) => ({
+          type: 'fender', name, body: 'barge a', point_m: [x, 5.2, 0], against: 'barge b', reach_m: 1.2,
+          curve_m_kN: [[0.2, 150], [0.6, 600], [1.0, 1500]], damping_N_s_m: 5e4, friction_coefficient: 0.3,
+        })),
+      ],
+      sea: { type: 'regular', direction_deg: 90, ramp_s: 18, regular: { amplitude_m: 0.3, period_s: 6 } },
+      damping: { roll_damping_ratio: 0.05 },
+      simulation: { duration_s: 300 },
+    },
+  },
 ];
 
 export function findPreset(name: string): Preset | undefined {

@@ -6,10 +6,10 @@ import { MAX_SEA_LAYERS } from '../waves/blend.ts';
 import { CORE_SPEC } from './coreSpec.ts';
 import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
 import { buildIssues, buildSimulation, effectiveHydroModel, environmentOf, num, particularsOf, type SectionBuilder } from './build.ts';
-import { checkWork } from './limits.ts';
+import { checkWork, lineStepEstimate, type WorkShape } from './limits.ts';
 import { MOTION_CHANNELS } from '../system/simulation.ts';
 import { WAVE_CHANNELS } from '../waves/waveLoads.ts';
-import { isPlainObject, scenarioToJson, validateScenario, type ScenarioSection, type ScenarioValues, type ValidationResult } from './validate.ts';
+import { isPlainObject, scenarioToJson, validateScenario, type ScenarioSection, type ScenarioValues, type ValidScenario, type ValidationResult } from './validate.ts';
 import { SEA_SPEC, buildSea } from '../waves/spec.ts';
 import { calmSea } from '../waves/sea.ts';
 import { CalmWaveModel, WaveLoadModel, radiationCoefficientsFor } from '../waves/waveLoads.ts';
@@ -20,6 +20,10 @@ import { HULL_SPEC } from '../hull/scenarioSpec.ts';
 import { mooringFromScenario, mooringParamSpecs, validateMooringLines } from '../mooring/spec.ts';
 import { checkMeasured, elevationOf } from '../twin/scenario.ts';
 import { MEASURED_MAX_COMPONENTS } from '../waves/measured.ts';
+import { chainEaFromMass } from '../mooring/system.ts';
+import { MOTION_SPEC, parsePrescribed } from '../body/motionSpec.ts';
+import { parseConnections } from '../connections/spec.ts';
+import { parseBodies } from './bodies.ts';
 
 /** The nested `sea` object of a validated scenario, with the regular-wave period defaulted when neither period nor wavelength is given. */
 function seaObject(values: ScenarioValues, freeform: Readonly<Record<string, unknown>>): Record<string, unknown> {
@@ -98,13 +102,19 @@ const buildMooringSection: SectionBuilder = (scenario, p, env) => {
   const json = scenarioToJson(scenario);
   const r = mooringFromScenario(json.mooring, { length: p.length, breadth: p.breadth, depth: p.depth, draft: p.draft }, env.waterDepth, env.rho, env.g);
   if (r.issues.length > 0) return { ok: false, issues: r.issues };
-  return { ok: true, value: { forceModels: r.system ? [r.system] : [] } };
+  return { ok: true, value: { forceModels: r.system ? [r.system] : [], dynamicLines: r.dynamic, lineNames: r.names } };
 };
 
-/** Lines, wave components and row width of a validated scenario: what its cost depends on. */
-export function workShapeOf(values: ScenarioValues, freeform: Readonly<Record<string, unknown>>) {
+/**
+ * Lines, wave components, bodies, dynamic lines and their nodes, connections and row width of a
+ * validated scenario: what its cost depends on (limits.ts estimateWork). The dynamic lines'
+ * stable step is estimated from their segments, length, EA and mass (lineStepEstimate), without
+ * building them.
+ */
+export function workShapeOf(values: ScenarioValues, freeform: Readonly<Record<string, unknown>>): WorkShape {
   const explicit = freeform['mooring.lines'];
-  const lines = values['mooring.enabled'] === true ? (Array.isArray(explicit) ? explicit.length : 4) : 0;
+  const moored = values['mooring.enabled'] === true;
+  const mooringLines: Record<string, unknown>[] = moored ? (Array.isArray(explicit) ? explicit.filter(isObject) : [{}, {}, {}, {}]) : [];
   const sea = values['sea.type'];
   // A measured sea has at most one component per two samples of its record, and at most its cap.
   const data = (freeform.measured as { data?: unknown } | undefined)?.data;
@@ -112,19 +122,52 @@ export function workShapeOf(values: ScenarioValues, freeform: Readonly<Record<st
   const components = sea === 'none' ? 0 : sea === 'regular' ? 1
     : sea === 'measured' ? Math.min(num(values, 'sea.measured.max_components') ?? MEASURED_MAX_COMPONENTS, Math.ceil(rows / 2))
       : num(values, 'sea.irregular.components');
+  const bodiesList = Array.isArray(freeform.bodies) ? freeform.bodies.filter(isObject) : [{}];
+  const bodies = Math.max(1, bodiesList.filter((b) => b.kind !== 'fixed').length);
+  const connections = Array.isArray(freeform.connections) ? freeform.connections.filter(isObject) : [];
+  let dynamicLines = 0, dynamicNodes = 0, lineStep = Infinity, catenary = 0;
+  const addLine = (segments: number, length: number, ea: number, mass: number) => {
+    if (!(segments >= 2 && length > 0 && ea > 0 && mass > 0)) return;
+    dynamicLines++;
+    dynamicNodes += segments - 1;
+    lineStep = Math.min(lineStep, lineStepEstimate(segments, length, ea, mass));
+  };
+  const sectionModel = values['mooring.line_model'];
+  for (const l of mooringLines) {
+    if ((l.model ?? sectionModel) !== 'dynamic') { catenary++; continue; }
+    const mass = typeof l.mass_kg_m === 'number' ? l.mass_kg_m : typeof l.submerged_weight_N_m === 'number' ? l.submerged_weight_N_m / 8.5 : num(values, 'mooring.line_mass_kg_m');
+    const ea = typeof l.ea_N === 'number' ? l.ea_N : optNumOf(values, 'mooring.ea_N') ?? chainEaFromMass(mass);
+    const length = typeof l.length_m === 'number' ? l.length_m : num(values, 'mooring.line_length_m');
+    addLine(typeof l.segments === 'number' ? l.segments : num(values, 'mooring.segments'), length, ea, mass);
+  }
+  let others = 0;
+  for (const c of connections) {
+    if (c.type !== 'line') { others++; continue; }
+    const mass = typeof c.mass_kg_m === 'number' ? c.mass_kg_m : 0;
+    addLine(typeof c.segments === 'number' ? c.segments : 20, typeof c.length_m === 'number' ? c.length_m : 0, typeof c.ea_N === 'number' ? c.ea_N : chainEaFromMass(mass), mass);
+  }
   // Timed changes, and the seas they keep alive at once: each change of a sea field cross-fades.
   const events = Array.isArray(freeform.events) ? (freeform.events as unknown[]) : [];
   const seaChanges = events.filter((e) => e !== null && typeof e === 'object' && Object.keys((e as { set?: object }).set ?? {}).some((p) => /^(sea|environment|vessel)\./.test(p))).length;
   const transition = values['sea.transition_s'];
   return {
-    lines, components,
+    lines: catenary, components, bodies, dynamicLines, dynamicNodes, lineStep_s: lineStep, connections: others,
     seaLayers: sea === 'none' || !(typeof transition === 'number' && transition > 0) ? 1 : Math.min(MAX_SEA_LAYERS, 1 + seaChanges),
     events: events.length,
     maxStep_s: num(values, 'solver.max_step_s'),
     outputInterval_s: num(values, 'simulation.output_interval_s'),
     // A calm sea keeps its (zero) wave columns, so that a live change can bring waves in.
-    channels: MOTION_CHANNELS.length + WAVE_CHANNELS.length + 4 * lines + 3,
+    channels: bodies * (MOTION_CHANNELS.length - 1 + WAVE_CHANNELS.length) + 1 + 4 * catenary + 5 * dynamicLines + 3 * others + 3,
   };
+}
+
+function isObject(v: unknown): v is Record<string, unknown> {
+  return typeof v === 'object' && v !== null && !Array.isArray(v);
+}
+
+function optNumOf(v: ScenarioValues, path: string): number | null {
+  const x = v[path];
+  return typeof x === 'number' ? x : null;
 }
 
 const coreSection: ScenarioSection = {
@@ -138,6 +181,19 @@ const coreSection: ScenarioSection = {
   },
 };
 
+/** Bodies, connections and prescribed motion (scenario/bodies.ts, connections/spec.ts, body/motionSpec.ts): their structure here, their geometry at the build. */
+const systemSection: ScenarioSection = {
+  spec: MOTION_SPEC,
+  freeform: ['motion.prescribed', 'bodies', 'connections'],
+  crossCheck(_values, freeform) {
+    const issues: ValidationIssue[] = [];
+    issues.push(...parsePrescribed(freeform['motion.prescribed']).issues);
+    issues.push(...parseBodies(freeform.bodies, findParam).issues);
+    issues.push(...parseConnections(freeform.connections).issues);
+    return issues;
+  },
+};
+
 const PARAM_SECTIONS: readonly ScenarioSection[] = [
   { spec: HULL_SPEC },
   coreSection,
@@ -145,6 +201,7 @@ const PARAM_SECTIONS: readonly ScenarioSection[] = [
   measuredSection,
   seaSection,
   mooringSection,
+  systemSection,
 ];
 
 /** `events`: timed live changes, checked against the spec and the other sections' cross-checks, and by building the state after each. */
@@ -178,6 +235,39 @@ const SECTIONS_WITHOUT_MODELS: readonly ScenarioSection[] = [...PARAM_SECTIONS, 
 const SECTIONS_DEFERRED_EVENTS: readonly ScenarioSection[] = [...PARAM_SECTIONS, eventsSectionDeferred];
 
 export const SECTION_BUILDERS: readonly SectionBuilder[] = [buildSeaSection, buildMooringSection];
+
+/**
+ * Fields of features a scenario may not use (dynamic lines, prescribed motion): the scenario a
+ * CSV carries (csvScenarioJson) leaves them out while they are at their defaults, so that a
+ * scenario without those features writes the CSV it wrote before they existed, byte for byte.
+ * (Left out, they take the same defaults when the CSV's scenario is read back.)
+ */
+const QUIET_WHEN_DEFAULT: ReadonlyMap<string, unknown> = new Map(
+  [...mooringParamSpecs.filter((p) => ['mooring.line_model', 'mooring.segments', 'mooring.diameter_m', 'mooring.internal_damping_ratio', 'mooring.internal_damping_N_s', 'mooring.ca_normal', 'mooring.ca_tangential', 'mooring.cd_normal', 'mooring.cd_tangential', 'mooring.seabed_stiffness_Pa_m', 'mooring.seabed_damping_Pa_s_m'].includes(p.path)), ...MOTION_SPEC]
+    .map((p) => [p.path, p.kind === 'number' && p.optional ? null : p.default]),
+);
+
+/**
+ * A complete scenario's JSON as a CSV's `# scenario:` line carries it: the QUIET_WHEN_DEFAULT
+ * fields only when set (an object left empty goes too). The CLI's runs and the page's recorded
+ * CSV both write it, so they stay byte for byte alike.
+ */
+export function csvScenarioOf(json: Readonly<Record<string, unknown>>): Record<string, unknown> {
+  const out = JSON.parse(JSON.stringify(json)) as Record<string, unknown>;
+  for (const [path, dflt] of QUIET_WHEN_DEFAULT) {
+    const parts = path.split('.');
+    const parent = parts.slice(0, -1).reduce<Record<string, unknown> | undefined>((node, key) => (node && typeof node[key] === 'object' && node[key] !== null ? node[key] as Record<string, unknown> : undefined), out);
+    const key = parts[parts.length - 1];
+    if (parent && key in parent && parent[key] === dflt) delete parent[key];
+    if (parent && Object.keys(parent).length === 0 && parts.length === 2) delete out[parts[0]];
+  }
+  return out;
+}
+
+/** csvScenarioOf of a validated scenario. */
+export function csvScenarioJson(scenario: ValidScenario): Record<string, unknown> {
+  return csvScenarioOf(scenarioToJson(scenario));
+}
 
 /** Every parameter, in panel order. */
 export const ALL_PARAMS: readonly ParamSpec[] = PARAM_SECTIONS.flatMap((s) => s.spec);

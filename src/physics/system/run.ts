@@ -4,11 +4,11 @@
  */
 import { buildSimulation, type BuildOptions, type BuiltSimulation } from '../scenario/build.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
-import { SECTION_BUILDERS, findParam, validate, validateSteps } from '../scenario/sections.ts';
+import { SECTION_BUILDERS, csvScenarioJson, findParam, validate, validateSteps } from '../scenario/sections.ts';
 import { eventsOf } from '../scenario/events.ts';
 import { LiveSchedule } from '../scenario/live.ts';
-import { scenarioToJson } from '../scenario/validate.ts';
 import { CsvRowBytes, csvPreamble, csvRow, csvTrailer } from '../output/csv.ts';
+import { scenarioToJson } from '../scenario/validate.ts';
 import { STEPS_PER_CLOCK_CHECK } from '../scenario/limits.ts';
 
 export interface Prepared {
@@ -17,6 +17,8 @@ export interface Prepared {
   readonly schedule: LiveSchedule;
   /** The complete scenario (defaults filled), as JSON. */
   readonly scenarioJson: Record<string, unknown>;
+  /** The scenario as the CSV's `# scenario:` line carries it (sections.ts csvScenarioJson). */
+  readonly csvScenarioJson: Record<string, unknown>;
 }
 
 export type PrepareResult = { ok: true; value: Prepared } | { ok: false; issues: ValidationIssue[] };
@@ -49,7 +51,7 @@ function prepareValidated(valid: ReturnType<typeof validate>, options: BuildOpti
   // Installed when there is a change to make (the plain stepping loop stays as it was otherwise);
   // the worker installs it with the first live edit (addChange).
   if (events.length > 0) built.value.simulation.scheduleChanges(schedule);
-  return { ok: true, value: { built: built.value, schedule, scenarioJson: scenarioToJson(valid.scenario) } };
+  return { ok: true, value: { built: built.value, schedule, scenarioJson: scenarioToJson(valid.scenario), csvScenarioJson: csvScenarioJson(valid.scenario) } };
 }
 
 /** How a CSV run may end early, and its caps. */
@@ -100,7 +102,7 @@ export interface CsvRunResult {
  * `# interrupted at t = 12.35 s: 248 rows written; the run to 60 s is not complete`.
  */
 export function* csvRunSteps(prepared: Prepared, command: string, write: (chunk: string) => void, options: CsvRunOptions = {}): Generator<number, CsvRunResult> {
-  const { built, scenarioJson } = prepared;
+  const { built, csvScenarioJson: scenarioJson } = prepared;
   const sim = built.simulation;
   const end = options.duration ?? built.duration;
   const maxBytes = options.maxBytes ?? Infinity;

@@ -4,9 +4,10 @@
  * independent of the step sizes. The same class runs in the CLI and in the browser's worker.
  */
 import { ETA, NU, STATE_SIZE, type ModelWarning, type SimulationEvent } from '../body/forceModel.ts';
-import { DormandPrince54, STABILITY_SAFETY, dopri5StableStep, type IntegrationFailure, type IntegratorStats } from '../integrator/dopri5.ts';
+import { DormandPrince54, STABILITY_SAFETY, dopri5StableStep, type Derivative, type IntegrationFailure, type IntegratorStats } from '../integrator/dopri5.ts';
 import { deckEdgeAngle } from '../body/restoring.ts';
 import type { VesselModel } from '../body/vesselModel.ts';
+import { BodySystem } from './bodySystem.ts';
 
 const RAD_TO_DEG = 180 / Math.PI;
 export { STABILITY_SAFETY };
@@ -71,8 +72,13 @@ export interface ScheduledChanges {
 }
 
 export class Simulation {
-  /** The current model (a scheduled change may replace it: replaceModel). */
+  /**
+   * The current model (a scheduled change may replace it: replaceModel). In a system of bodies
+   * (`system`), the first floating body's.
+   */
   model: VesselModel;
+  /** The system of bodies and connections when the run is one (bodySystem.ts), else null: a lone vessel. */
+  readonly system: BodySystem | null;
   readonly integrator: DormandPrince54;
   /** Column names: the motion columns, then each force model's channels. */
   readonly channels: readonly string[];
@@ -100,19 +106,27 @@ export class Simulation {
   /** The scenario's solver.max_step_s (the integrator may be held below it: stableStepLimit). */
   private readonly userMaxStep: number;
 
-  constructor(model: VesselModel, options: SimulationOptions) {
+  constructor(modelOrSystem: VesselModel | BodySystem, options: SimulationOptions) {
+    const system = modelOrSystem instanceof BodySystem ? modelOrSystem : null;
+    const model = system ? system.bodies.find((b) => b.model)?.model : modelOrSystem as VesselModel;
+    if (!model) throw new Error('a system needs at least one floating body');
+    this.system = system;
     this.model = model;
     this.t0 = options.t0;
     this.outputInterval = options.outputInterval;
-    this.channels = [...MOTION_CHANNELS, ...model.forceModels.flatMap((m) => m.channels)];
+    this.channels = system ? system.channels : [...MOTION_CHANNELS, ...model.forceModels.flatMap((m) => m.channels)];
     this.row = new Float64Array(this.channels.length);
-    this.xs = new Float64Array(model.stateSize);
-    this.changeState = new Float64Array(model.stateSize);
-    this.integrator = new DormandPrince54(model.stateSize, (time, y, dy) => this.model.derivativeAt(time, y, dy), {
-      rtol: options.rtol, atol: options.atol, maxStep: Math.min(options.maxStep, stableStepLimit(model)), maxSteps: options.maxSteps,
+    const n = system ? system.stateSize : model.stateSize;
+    this.xs = new Float64Array(n);
+    this.changeState = new Float64Array(n);
+    const derivative: Derivative = system
+      ? (time, y, dy) => system.derivativeAt(time, y, dy)
+      : (time, y, dy) => this.model.derivativeAt(time, y, dy);
+    this.integrator = new DormandPrince54(n, derivative, {
+      rtol: options.rtol, atol: options.atol, maxStep: Math.min(options.maxStep, system ? system.stableStep() : stableStepLimit(model)), maxSteps: options.maxSteps,
     });
     this.userMaxStep = options.maxStep;
-    this.warnings = model.forceModels.flatMap((m) => m.warnings);
+    this.warnings = system ? system.allWarnings() : model.forceModels.flatMap((m) => m.warnings);
     this.rollLimit = 0; this.pitchLimit = 0;
     this.setLimits();
     this.tellOutputGrid();
@@ -149,6 +163,7 @@ export class Simulation {
 
   /** Swaps in a rebuilt model (a live change); its output channels must be the same. */
   replaceModel(model: VesselModel): void {
+    if (this.system) throw new Error('a live change of a system of bodies and connections needs a reset (not supported while running)');
     if (model.stateSize !== this.model.stateSize) {
       throw new Error(`a change cannot alter the number of states (${this.model.stateSize} -> ${model.stateSize}, e.g. the radiation memory of a new database): reset instead`);
     }
@@ -163,7 +178,7 @@ export class Simulation {
   }
 
   private tellOutputGrid(): void {
-    for (const m of this.model.forceModels) m.setOutputGrid?.(this.t0, this.outputInterval);
+    for (const m of this.system ? this.system.forceModels : this.model.forceModels) m.setOutputGrid?.(this.t0, this.outputInterval);
   }
 
   /** Simulated time reached. */
@@ -284,6 +299,8 @@ export class Simulation {
   private finishStep(): boolean {
     this.stepPending = false;
     const integ = this.integrator;
+    const system = this.system;
+    if (system !== null) return this.finishSystemStep(system);
     if (this.runaway(integ.y)) return false;
     this.checkValidity(integ.y);
     let changed = false;
@@ -295,6 +312,23 @@ export class Simulation {
         if (m.afterStepAt(this.stepTime, integ.y, this.events)) changed = true;
       } else if (m.afterStep && m.afterStep(integ.t, integ.y, this.events)) changed = true;
     }
+    if (changed) {
+      const restart = integ.restart();
+      if (!restart.ok) { this.failure = restart.failure; return false; }
+    }
+    return true;
+  }
+
+  /** finishStep for a system of bodies: its own checks and end-of-step work, and its new warnings. */
+  private finishSystemStep(system: BodySystem): boolean {
+    const integ = this.integrator;
+    const offsets = system.offsets, bodies = system.bodies;
+    for (let k = 0; k < offsets.length; k++) {
+      if (offsets[k] >= 0 && this.runaway(integ.y, offsets[k], bodies.length > 1 ? bodies[k].name : null)) return false;
+    }
+    system.checkValidity(integ.t, integ.y, this.warnings, this.events);
+    this.stepTime[0] = integ.t;
+    const changed = system.afterStepAt(this.stepTime, integ.y, this.events, this.warnings);
     if (changed) {
       const restart = integ.restart();
       if (!restart.ok) { this.failure = restart.failure; return false; }
@@ -314,6 +348,7 @@ export class Simulation {
   }
 
   private writeRow(out: Float64Array, time: Float64Array, x: Float64Array): Float64Array {
+    if (this.system !== null) { this.system.writeRow(out, time, x); return out; }
     const t = time[0];
     out[0] = t;
     out[1] = x[ETA]; out[2] = x[ETA + 1]; out[3] = x[ETA + 2];
@@ -384,30 +419,38 @@ export class Simulation {
    */
   private interpolateRow(clock: Float64Array): void {
     const integ = this.integrator, m = this.model;
+    if (this.system !== null) {
+      const r = this.system.rowStates;
+      for (let i = 0; i < r.length; i += 2) integ.interpolateRangeAt(this.xs, clock, r[i], r[i + 1]);
+      return;
+    }
     integ.interpolateRangeAt(this.xs, clock, 0, STATE_SIZE);
     if (m.phaseFilter > 0) integ.interpolateRangeAt(this.xs, clock, m.phasePositionIndex, m.phasePositionIndex + 2);
   }
 
-  /** Stops the run (failure 'runaway') when the state is beyond the RUNAWAY_* bounds. */
-  private runaway(x: Float64Array): boolean {
+  /**
+   * Stops the run (failure 'runaway') when the state is beyond the RUNAWAY_* bounds: the block at
+   * offset o (a body of a system: its name in the message).
+   */
+  private runaway(x: Float64Array, o = 0, body: string | null = null): boolean {
     let which = -1;
-    for (let i = 0; i < 3; i++) if (!(Math.abs(x[NU + i]) <= RUNAWAY_SPEED_M_S)) which = i;
-    for (let i = 3; i < 6; i++) if (!(Math.abs(x[NU + i]) <= RUNAWAY_RATE_RAD_S)) which = i;
-    if (which < 0 && Math.abs(x[ETA + 2]) <= RUNAWAY_HEAVE_M) return false;
+    for (let i = 0; i < 3; i++) if (!(Math.abs(x[o + NU + i]) <= RUNAWAY_SPEED_M_S)) which = i;
+    for (let i = 3; i < 6; i++) if (!(Math.abs(x[o + NU + i]) <= RUNAWAY_RATE_RAD_S)) which = i;
+    if (which < 0 && Math.abs(x[o + ETA + 2]) <= RUNAWAY_HEAVE_M) return false;
     const t = this.integrator.t;
     const names = ['surge velocity u', 'sway velocity v', 'heave velocity w', 'roll rate p', 'pitch rate q', 'yaw rate r'];
     const what = which < 0
-      ? `heave z = ${x[ETA + 2].toPrecision(4)} m is beyond +-${RUNAWAY_HEAVE_M} m`
+      ? `heave z = ${x[o + ETA + 2].toPrecision(4)} m is beyond +-${RUNAWAY_HEAVE_M} m`
       : which < 3
-        ? `${names[which]} = ${x[NU + which].toPrecision(4)} m/s is beyond +-${RUNAWAY_SPEED_M_S} m/s`
-        : `${names[which]} = ${(x[NU + which] * RAD_TO_DEG).toPrecision(4)} deg/s is beyond +-${(RUNAWAY_RATE_RAD_S * RAD_TO_DEG).toFixed(0)} deg/s (${RUNAWAY_RATE_RAD_S} rad/s)`;
+        ? `${names[which]} = ${x[o + NU + which].toPrecision(4)} m/s is beyond +-${RUNAWAY_SPEED_M_S} m/s`
+        : `${names[which]} = ${(x[o + NU + which] * RAD_TO_DEG).toPrecision(4)} deg/s is beyond +-${(RUNAWAY_RATE_RAD_S * RAD_TO_DEG).toFixed(0)} deg/s (${RUNAWAY_RATE_RAD_S} rad/s)`;
     const unstable = this.warnings.find((w) => w.code === 'hydro.unstable_floating_position');
     const cause = unstable
       ? `the floating position is unstable in ${unstable.message.split(': the floating position is unstable in ')[1]?.split(': the body')[0] ?? 'roll or pitch'} (warning hydro.unstable_floating_position)`
       : 'check the restoring (an unstable floating position), the mooring lines and the loads';
     this.failure = {
       reason: 'runaway', t,
-      message: `integration stopped at t = ${t} s: runaway: ${what}: the motion grows without bound; ${cause}`,
+      message: `integration stopped at t = ${t} s: runaway: ${body !== null ? `body '${body}': ` : ''}${what}: the motion grows without bound; ${cause}`,
     };
     return true;
   }
