@@ -9,6 +9,7 @@ import fc from 'fast-check';
 import { argvArb, hashArb, scenarioArb, scenarioTextArb, subcommandArgvArb, safeStringify } from '../tests/robustness/arbitraries.ts';
 import { checkCli, checkHash, checkScenario, checkText, cleanTmp, newStats, type FuzzStats } from '../tests/robustness/properties.ts';
 import { checkSlicing, slicingCaseArb, type SlicingCase } from '../tests/robustness/slicings.ts';
+import { checkHull, checkRecord, checkSweep, hullBytesArb, recordTextArb, sweepSpecArb } from '../tests/robustness/entrances.ts';
 
 const total = Number(process.argv[2] ?? 10_000);
 const seed = Number(process.argv[3] ?? 20260501);
@@ -27,6 +28,10 @@ const targets: Target[] = [
   { name: 'URL hashes', share: 0.1, arb: hashArb, check: (v: string, s) => checkHash(v, s) },
   // Bit-identical rows whatever the slices (Simulation.advance) and the worker's ticks and speed.
   { name: 'random slicings', share: 0.02, arb: slicingCaseArb, check: (v: SlicingCase, s) => { s.ran++; return checkSlicing(v); } },
+  // This round's new entrances (issue 26, item 8): measured records, hull files, sweep specifications.
+  { name: 'measured records (text)', share: 0.04, arb: recordTextArb, check: (v: string, s) => { s.ran++; return checkRecord(v); } },
+  { name: 'hull files (bytes)', share: 0.04, arb: hullBytesArb, check: (v: { name: string; bytes: Uint8Array }, s) => { s.ran++; return checkHull(v); } },
+  { name: 'sweep specifications', share: 0.02, arb: sweepSpecArb, check: (v: unknown, s) => { s.ran++; return checkSweep(v); } },
 ];
 
 const t0 = performance.now();

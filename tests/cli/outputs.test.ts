@@ -5,14 +5,17 @@
  * time (they are mostly Node's start-up).
  */
 import { spawn, spawnSync } from 'node:child_process';
-import { closeSync, openSync } from 'node:fs';
-import { availableParallelism } from 'node:os';
+import { closeSync, mkdtempSync, openSync, writeFileSync } from 'node:fs';
+import { availableParallelism, tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { COMMANDS } from '../../src/cli/options.ts';
 
 // The precompiled CLI as `npm run simulate` runs it, (re)built once here rather than hashed at every spawn.
 spawnSync(process.execPath, ['scripts/build-cli.mjs'], { stdio: 'inherit' });
 const BUNDLE = 'build/cli/seakeep.mjs';
+const SWEEP_SPEC = join(mkdtempSync(join(tmpdir(), 'seakeep-outputs-')), 'spec.json');
+writeFileSync(SWEEP_SPEC, JSON.stringify({ base: { preset: 'free-roll' }, vary: { 'initial.roll_deg': [5, 10] } }));
 
 /** One run of every subcommand, cheap, that writes to stdout. */
 const COMMAND_RUNS: Record<string, string[]> = {
@@ -23,6 +26,10 @@ const COMMAND_RUNS: Record<string, string[]> = {
   rao: ['rao', '--heading', '180', '--omega', '1', '--jobs', '1', '--amplitude', '0.01'],
   'hydro-info': ['hydro-info', 'tests/reference/bem/barge_T3.nc'],
   'mooring-curve': ['mooring-curve', '--preset', 'wave-mooring', '--offsets', '-1:1:1'],
+  // This round's new subcommands (issue 26, item 8).
+  compare: ['compare', '--preset', 'free-roll', '--measured', 'examples/twin/roll-decay.csv', '--map', 'time=Time [s]', '--map', 'roll=Roll [rad]'],
+  calibrate: ['calibrate', '--preset', 'free-roll', '--measured', 'examples/twin/roll-decay.csv', '--map', 'time=Time [s]', '--map', 'roll=Roll [rad]', '--fit', 'damping.b44_N_m_s'],
+  sweep: ['sweep', 'plan', SWEEP_SPEC],
 };
 
 function helpRuns(): string[][] {
@@ -80,6 +87,20 @@ describe('every subcommand and every help text on a full disk and a closed pipe 
       expect(r.err, what).not.toMatch(NO_TRACE);
     }
   }, 180_000);
+
+  it('hydro-solve (which writes only a file): --out a folder and /dev/full exit 4 with one line naming it', async () => {
+    const results = await Promise.all(['/tmp', '/dev/full'].map((out) => new Promise<Result>((resolve) => {
+      const child = spawn(process.execPath, [BUNDLE, 'hydro-solve', '--hull-spec', 'src/physics/hull/specs/barge.json', '--draft', '2', '--omega', '1', '--headings', '180', '--out', out], { stdio: ['ignore', 'ignore', 'pipe'] });
+      let err = '';
+      child.stderr!.on('data', (d) => { err += String(d); });
+      child.on('close', (code, signal) => resolve({ args: [out], target: out, code, signal, err }));
+    })));
+    for (const r of results) {
+      const lines = r.err.trimEnd().split('\n').filter((l) => !/^warning /.test(l));
+      expect(r.code, r.err).toBe(4);
+      expect(lines).toEqual([`hydro-solve: cannot write ${r.target}: ${r.target === '/tmp' ? 'EISDIR (it is a folder)' : 'ENOSPC (no space left on the device)'}`]);
+    }
+  }, 120_000);
 
   it('the analyses on the mooring-offset preset (the eigenvalue failure of old) answer, with no trace', async () => {
     const results = await Promise.all([

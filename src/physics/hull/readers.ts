@@ -10,6 +10,7 @@
  * File axes are x forward, y to port, z up, calm water at z = 0 (frame.ts converts to {b}).
  * Limits: MAX_HULL_FILE_BYTES, and check.ts's MAX_MESH_PANELS.
  */
+import { safeText } from '../scenario/limits.ts';
 import { meshFromFileFrame } from './frame.ts';
 import type { HullMesh } from './mesh.ts';
 import { HullMeshError, MAX_MESH_PANELS } from './check.ts';
@@ -86,7 +87,7 @@ function readGdf(name: string, text: string): HullFile {
   if (lines.length < 4) throw new HullMeshError(name, 'not a recognised hull file (STL, WAMIT GDF or a vessels.js specification JSON)');
   const nums = (s: string, what: string, count: number): number[] => {
     const parts = s.trim().split(/\s+/).slice(0, count).map(Number);
-    if (parts.length < count || parts.some((x) => !Number.isFinite(x))) throw new HullMeshError(name, `line ${what}: expected ${count} numbers, got '${s.trim().slice(0, 60)}' (not a recognised hull file: STL, WAMIT GDF or a vessels.js specification JSON)`);
+    if (parts.length < count || parts.some((x) => !Number.isFinite(x))) throw new HullMeshError(name, `line ${what}: expected ${count} numbers, got '${safeText(s.trim(), 60)}' (not a recognised hull file: STL, WAMIT GDF or a vessels.js specification JSON)`);
     return parts;
   };
   const [, grav] = nums(lines[1], '2 (ULEN GRAV)', 2);

@@ -5,6 +5,7 @@
  * explicit table; and seeds for irregular seas crossed with every case. The result is each case's
  * inputs (path -> value), in a fixed order. Pure: the CLI reads files and hashes the cases.
  */
+import { safeText } from '../scenario/limits.ts';
 import { Random } from '../math/random.ts';
 import { EVENT_ACTIONS } from '../scenario/events.ts';
 import { findParam } from '../scenario/sections.ts';
@@ -48,7 +49,7 @@ export function parseVariedKey(key: string, where = 'vary'): VariedKey | Validat
     return { path: `${where}.${key}`, message: `${where}: '${path}' is an event-only action (${EVENT_ACTIONS[path]}), not a field a case can vary` };
   }
   const param = findParam(path);
-  if (!param) return { path: `${where}.${key}`, message: `${where}: unknown field '${path.slice(0, 80)}' (docs/scenario.md lists the fields; a timed change is '@T:path')` };
+  if (!param) return { path: `${where}.${key}`, message: `${where}: unknown field '${safeText(path)}' (docs/scenario.md lists the fields; a timed change is '@T:path')` };
   if (at_s !== null && param.applies !== 'live') {
     return { path: `${where}.${key}`, message: `${where}: '${key}' is a timed change of ${path}, a reset-only field: it cannot change during a run (vary '${path}' itself to start each case with it)` };
   }
