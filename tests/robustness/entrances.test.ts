@@ -18,6 +18,9 @@ describe('new entrances under fuzzing', () => {
   it('sweep specifications (junk keys, 1e20 declared cases, absurd values): refused with clean issues or within the case limit', () => {
     fc.assert(fc.property(sweepSpecArb, (s) => checkSweep(s) === null), { numRuns: 150, seed });
   });
+  it('a record cell of 1e999 is a bad cell, not Infinity (found by npm run fuzz)', () => {
+    expect(checkRecord('|m>e&\\qNW{\n1e999\t\nNaN')).toBeNull();
+  });
   it('the bombs by hand: a binary STL declaring 2^31 - 1 triangles in 134 bytes, a GDF declaring 2e9 panels', () => {
     const stl = new Uint8Array(134);
     new DataView(stl.buffer).setUint32(80, 2 ** 31 - 1, true);

@@ -42,12 +42,15 @@ export type RecordResult<T> = { ok: true; value: T } | { ok: false; message: str
 const DECIMAL = /^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$/;
 const DECIMAL_COMMA = /^[-+]?\d+,\d+([eE][-+]?\d+)?$/;
 
+const finiteOrNaN = (v: number) => (Number.isFinite(v) ? v : NaN);
+
 /** A cell as a number: plain decimal (optional exponent); a decimal comma where allowed; else NaN. */
 export function cellValue(text: string, decimalComma: boolean): number {
   const t = text.trim();
   if (t.length === 0 || t.length > 64) return NaN;
-  if (DECIMAL.test(t)) return Number(t);
-  if (decimalComma && DECIMAL_COMMA.test(t)) return Number(t.replace(',', '.'));
+  // '1e999' is a decimal but not a number: a bad cell like any other (found by npm run fuzz).
+  if (DECIMAL.test(t)) return finiteOrNaN(Number(t));
+  if (decimalComma && DECIMAL_COMMA.test(t)) return finiteOrNaN(Number(t.replace(',', '.')));
   return NaN;
 }
 
