@@ -69,12 +69,12 @@ function* start(argv: readonly string[], io: CliIo, preparing: Interrupt): Gener
   return yield* startRun(argv, io, preparing);
 }
 
-/** A signal while the scenario was prepared: nothing ran; the output file (if any) says so, stderr too. */
-function interruptedWhilePreparing(argv: readonly string[], out: string | undefined, io: CliIo, where: string, code: number): number {
+/** A signal or --max-wall while the scenario was prepared: nothing ran; the output file (if any) says so, stderr too. */
+function interruptedWhilePreparing(argv: readonly string[], out: string | undefined, io: CliIo, reason: string, where: string, code: number): number {
   const sink = openSink(out, io);
-  sink.write(`# seakeep ${SEAKEEP_VERSION}\n# command: ${escapeControl(['simulate', ...argv].join(' '))}\n# interrupted while preparing the scenario (${where}): nothing was run; no rows\n`);
+  sink.write(`# seakeep ${SEAKEEP_VERSION}\n# command: ${escapeControl(['simulate', ...argv].join(' '))}\n# ${reason} while preparing the scenario (${where}): nothing was run; no rows\n`);
   sink.close();
-  io.stderr(`interrupted while preparing the scenario (${where}): nothing was run; no rows written to ${sink.target}\n`);
+  io.stderr(`${reason} while preparing the scenario (${where}): nothing was run; no rows written to ${sink.target}\n`);
   return code;
 }
 
@@ -87,9 +87,13 @@ function help(name: string | undefined, io: CliIo): number {
 }
 
 function* startRun(argv: readonly string[], io: CliIo, preparing: Interrupt): Generator<void, number | Job> {
+  // --max-wall counts from here: the preparation (events checked one by one) is part of the wall time.
+  const now = io.now ?? (() => performance.now());
+  const began = now();
   setPhase('reading the command line');
   const parsed = parseCommand(COMMANDS.simulate, argv);
   const opt = (name: string) => parsed.values.get(name);
+  const maxWall = opt('max-wall') as number | undefined;
   setPhase('reading the scenario');
   const scenario = scenarioOf(parsed, io);
   addAtEvents(scenario, ((parsed.values.get('at') as string[] | undefined) ?? []).map((text) => {
@@ -115,11 +119,14 @@ function* startRun(argv: readonly string[], io: CliIo, preparing: Interrupt): Ge
   const events = Array.isArray(scenario.events) ? scenario.events.length : 0;
   while (!step.done) {
     yield;
-    if (preparing.code !== null) return interruptedWhilePreparing(argv, opt('out') as string | undefined, io, `checking event ${step.value + 1} of ${events}`, preparing.code);
+    const where = `checking event ${step.value + 1} of ${events}`;
+    if (preparing.code !== null) return interruptedWhilePreparing(argv, opt('out') as string | undefined, io, 'interrupted', where, preparing.code);
+    if (maxWall !== undefined && now() - began >= maxWall * 1000) return interruptedWhilePreparing(argv, opt('out') as string | undefined, io, `stopped: wall-clock limit --max-wall ${maxWall} s reached`, where, EXIT_LIMIT);
     step = preparation.next();
   }
   const prepared = step.value;
   if (!prepared.ok) { io.stderr(invalidText(prepared.issues)); return EXIT_INVALID; }
+  if (maxWall !== undefined && now() - began >= maxWall * 1000) return interruptedWhilePreparing(argv, opt('out') as string | undefined, io, `stopped: wall-clock limit --max-wall ${maxWall} s reached`, 'building the model', EXIT_LIMIT);
   const built = prepared.value.built;
   const sim = built.simulation;
   const duration = built.duration; // --duration sets simulation.duration_s (scenarioOf)
@@ -153,9 +160,6 @@ function* startRun(argv: readonly string[], io: CliIo, preparing: Interrupt): Ge
   // The database's own warnings were printed when it was read; the run repeats them in its list.
   const printed = new Set((hydro?.warnings ?? []).map((w) => `${w.code}\n${w.message}`));
   for (const w of sim.warnings) if (!printed.has(`${w.code}\n${w.message}`)) io.stderr(`warning ${w.code}: ${w.message}\n`);
-  const now = io.now ?? (() => performance.now());
-  const began = now();
-  const maxWall = opt('max-wall') as number | undefined;
   let stopReason: string | null = null, stopCode = EXIT_LIMIT;
   const progress = io.isTTY === true && opt('quiet') !== true;
   let lastProgress = began, shown = false, lastText = '';

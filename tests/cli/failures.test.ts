@@ -21,9 +21,10 @@ const TRACE = /\n\s+at /;
 
 describe('the top-level handler', () => {
   it('an unexpected exception is one line naming the subcommand, the input and the phase; exit 1', () => {
-    const boom = () => { throw new TypeError('the clock is broken'); };
-    for (const args of [['--preset', 'free-roll', '--duration', '1'], ['--preset', 'wave-mooring', '--duration', '1', '--hydro', 'tests/reference/bem/barge_T3.nc']]) {
-      const r = cli(args, { now: boom });
+    // The clock breaks once the run has started (its first two looks, before and after the preparation, work).
+    const boomAfter = () => { let calls = 0; return () => { if (++calls > 2) throw new TypeError('the clock is broken'); return 0; }; };
+    for (const args of [['--preset', 'free-roll', '--duration', '1', '--max-wall', '100'], ['--preset', 'wave-mooring', '--duration', '1', '--max-wall', '100', '--hydro', 'tests/reference/bem/barge_T3.nc']]) {
+      const r = cli(args, { now: boomAfter() });
       expect(r.code).toBe(EXIT_INTERNAL);
       const lines = r.err.trimEnd().split('\n').filter((l) => !l.startsWith('warning '));
       expect(lines).toHaveLength(1);
@@ -33,7 +34,8 @@ describe('the top-level handler', () => {
   });
 
   it('--debug (anywhere) adds the trace and is not taken as an option', () => {
-    const r = cli(['--preset', 'free-roll', '--debug', '--duration', '1'], { now: () => { throw new TypeError('the clock is broken'); } });
+    let calls = 0;
+    const r = cli(['--preset', 'free-roll', '--debug', '--duration', '1', '--max-wall', '100'], { now: () => { if (++calls > 2) throw new TypeError('the clock is broken'); return 0; } });
     expect(r.code).toBe(EXIT_INTERNAL);
     expect(r.err).toMatch(/^simulate: internal error while running the simulation \(preset free-roll\): TypeError: the clock is broken; the trace follows\n/);
     expect(r.err).toMatch(TRACE);

@@ -250,6 +250,9 @@ export class Simulation {
         // dropped (see ScheduledChanges).
         this.stepPending = false;
         if (!this.applyChanges(tChange)) return false;
+        // A change rebuilds the model (tens of ms with a large sea): a caller that bounds its work
+        // looks at its clock after each.
+        if (this.workLeft[0] !== Infinity) this.workLeft[0] = 0;
         continue;
       }
       this.workLeft[0]--;
