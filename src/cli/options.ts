@@ -76,10 +76,15 @@ const HYDRO: OptionSpec = { name: 'hydro', kind: 'text', value: 'FILE[,FILE...]'
 
 const OUT: OptionSpec = { name: 'out', kind: 'text', value: 'FILE.csv', default: 'stdout', example: 'roll.csv', help: 'write the CSV to this file' };
 
+// The maps of the shipped records (examples/twin/, their headers and sign conventions; docs/twin.md),
+// quoted as a shell needs them: the help's examples run as printed (tests/cli/helpExamples.test.ts).
+const ROLL_DECAY_MAP = '--map "time=Time [s]" --map "roll=Roll [rad]:flip" --map "sway=Sway [m]:flip" --map "heave=Heave [mm]:flip"';
+const WAVE_RESPONSE_MAP = '--map "time=time (s)" --map "eta=wave elevation (cm)" --map "heave=heave (m):flip" --map "roll=roll (deg)"';
+
 /** The measured record of compare and calibrate (src/cli/twinCommands.ts). */
 const TWIN_OPTIONS: readonly OptionSpec[] = [
   { name: 'measured', kind: 'text', value: 'FILE', default: 'the scenario\'s own measured record', example: 'examples/twin/roll-decay.csv', help: `measured record: a delimited table (comma, semicolon, tab or whitespace; # comments; units in [ ] or ( ) in the names) or OpenFAST .out text, at most ${MAX_RECORD_FILE_BYTES / 1048576} MiB` },
-  { name: 'map', kind: 'text', value: 'CHANNEL=COLUMN[:UNIT][:flip]', repeatable: true, default: 'guessed from the header', example: 'roll=Roll [deg]:deg:flip', help: 'a channel (time, surge, sway, heave, roll, pitch, yaw, eta, tension:LINE) from a column, with its unit (s, ms, m, cm, mm, deg, rad, N, kN; may be left out when the header gives it) and :flip for the other sign convention; repeat for each' },
+  { name: 'map', kind: 'text', value: 'CHANNEL=COLUMN[:UNIT][:flip]', repeatable: true, default: 'guessed from the header', example: '"roll=Roll [rad]:flip"', help: 'a channel (time, surge, sway, heave, roll, pitch, yaw, eta, tension:LINE) from a column, with its unit (s, ms, m, cm, mm, deg, rad, N, kN; may be left out when the header gives it) and :flip for the other sign convention; repeat for each' },
   { name: 'window', kind: 'text', value: 'T0:T1', unit: 's', default: 'decay: from the first complete half cycle; waves: after the ramp and a minute', example: '5:120', help: 'record time compared (and fitted)' },
   { name: 'time-offset', kind: 'number', value: 'S', unit: 's', default: 'decay 0, waves by cross-correlation', min: -604800, max: 604800, example: '1.5', help: 'the measured sample at record time t is compared with the run at t - start - S' },
   { name: 'align', kind: 'text', value: 'CHANNEL', default: 'heave, else the first motion', example: 'roll', help: 'channel of the cross-correlation (wave records)' },
@@ -177,8 +182,8 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
     positional: SCENARIO_FILE,
     options: [...SCENARIO_OPTIONS, ...TWIN_OPTIONS, { ...TWIN_OUT, example: 'cmp.json' }, HYDRO],
     examples: [
-      'npm run simulate -- compare --preset free-roll --measured examples/twin/roll-decay.csv --map time=time:s --map roll=roll:deg:flip --out cmp.json',
-      'npm run simulate -- compare calibrated.json',
+      `npm run simulate -- compare --preset free-roll --measured examples/twin/roll-decay.csv ${ROLL_DECAY_MAP} --out cmp.json`,
+      `npm run simulate -- compare --preset wave-mooring --set sea.direction_deg=90 --measured examples/twin/wave-response.csv ${WAVE_RESPONSE_MAP} --out cmp.json`,
     ],
   },
   calibrate: {
@@ -194,8 +199,8 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
       HYDRO,
     ],
     examples: [
-      'npm run simulate -- calibrate --preset free-roll --measured examples/twin/roll-decay.csv --map time=time:s --map roll=roll:deg:flip --fit damping.b44_N_m_s --fit damping.b44_quadratic_N_m_s2 --out fit.json',
-      'npm run simulate -- calibrate --preset beam-sea --measured examples/twin/wave-response.csv --fit vessel.kg_m --fit damping.roll_damping_ratio --window 100:600 --out fit.json',
+      `npm run simulate -- calibrate --preset free-roll --measured examples/twin/roll-decay.csv ${ROLL_DECAY_MAP} --fit damping.b44_N_m_s --fit damping.b44_quadratic_N_m_s2 --fit vessel.r44_m --out fit.json`,
+      `npm run simulate -- calibrate --preset wave-mooring --set sea.direction_deg=90 --measured examples/twin/wave-response.csv ${WAVE_RESPONSE_MAP} --fit vessel.kg_m --fit damping.roll_damping_ratio --fit damping.b44_quadratic_N_m_s2 --out fit.json`,
     ],
   },
   'hydro-solve': HYDRO_SOLVE_SPEC,
