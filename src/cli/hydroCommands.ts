@@ -10,7 +10,8 @@
 import { readFileSync, statSync } from 'node:fs';
 import { basename } from 'node:path';
 import type { HydroDatabase } from '../physics/hydro/database.ts';
-import { checkHydroFileSize, HydroReadError, readHydroDatabaseWith } from '../physics/hydro/readers/index.ts';
+import { checkHydroFileSize, HydroReadError, readHydroDatabaseWith, readHydroSetWith } from '../physics/hydro/readers/index.ts';
+import type { MultiBodyDatabase } from '../physics/hydro/multiBody.ts';
 import { readNetcdf4 } from '../physics/hydro/readers/hdf5.ts';
 import { readNetcdf3 } from '../physics/hydro/readers/netcdf3.ts';
 import { fitRadiation, fitSummary } from '../physics/hydro/radiationFit.ts';
@@ -23,6 +24,18 @@ export const HYDRO_INFO_USAGE = 'usage: npm run simulate -- hydro-info FILE[,FIL
 
 /** Reads and converts the database named by a --hydro value; throws HydroReadError. */
 export function loadHydroOption(spec: string): HydroDatabase {
+  return quietJsfive(() => readHydroDatabaseWith({ readNetcdf4, readNetcdf3 }, hydroFiles(spec)));
+}
+
+/**
+ * The run command's --hydro: one body's database, or a multi-body Capytaine data set (its bodies
+ * taken by a scenario's bodies[i].hydro_body); throws HydroReadError.
+ */
+export function loadHydroSetOption(spec: string): HydroDatabase | MultiBodyDatabase {
+  return quietJsfive(() => readHydroSetWith({ readNetcdf4, readNetcdf3 }, hydroFiles(spec)));
+}
+
+function hydroFiles(spec: string): { name: string; bytes: Uint8Array }[] {
   const paths = spec.split(',').map((s) => s.trim()).filter((s) => s.length > 0);
   if (paths.length === 0) throw new HydroReadError('--hydro', null, 'needs a file name');
   const files = paths.map((path) => {
@@ -31,7 +44,7 @@ export function loadHydroOption(spec: string): HydroDatabase {
     checkHydroFileSize(path, size);
     return { name: basename(path), bytes: new Uint8Array(readFileSync(path)) };
   });
-  return quietJsfive(() => readHydroDatabaseWith({ readNetcdf4, readNetcdf3 }, files));
+  return files;
 }
 
 /** jsfive reports attributes it does not decode (NetCDF4's REFERENCE_LIST, unused) on console.warn. */

@@ -21,7 +21,8 @@ import { beginCommand, commandOf, exitForError, invalidText, setPhase, takeDebug
 import { scenarioOf } from './scenario.ts';
 import { addAtEvents, parseAt } from './at.ts';
 import { isSteppedSubcommand, runSubcommand, runSubcommandAsync, SUBCOMMANDS } from './subcommands.ts';
-import { loadHydroOption } from './hydroCommands.ts';
+import { loadHydroSetOption } from './hydroCommands.ts';
+import { isMultiBody, type MultiBodyDatabase } from '../physics/hydro/multiBody.ts';
 import { HydroReadError } from '../physics/hydro/readers/errors.ts';
 import { sweepMain } from './sweep/command.ts';
 import { parquetRunSteps } from './parquetRun.ts';
@@ -102,19 +103,23 @@ function* startRun(argv: readonly string[], io: CliIo, preparing: Interrupt): Ge
     return r.event;
   }));
   const hydroSpec = parsed.values.get('hydro') as string | undefined;
-  let hydro: HydroDatabase | null = null;
+  let hydro: HydroDatabase | null = null, hydroSet: MultiBodyDatabase | null = null;
   if (hydroSpec !== undefined) {
     setPhase(`reading the hydrodynamic database ${hydroSpec}`);
-    try { hydro = loadHydroOption(hydroSpec); } catch (e) {
+    try {
+      const read = loadHydroSetOption(hydroSpec);
+      if (isMultiBody(read)) hydroSet = read; else hydro = read;
+    } catch (e) {
       if (e instanceof HydroReadError) { io.stderr(`--hydro: ${e.message}\n`); return EXIT_INVALID; }
       throw e;
     }
-    for (const w of hydro.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);
+    // A multi-body database's warnings come with the run's, each naming its body.
+    if (hydro) for (const w of hydro.warnings) io.stderr(`warning ${w.code}: ${w.message}\n`);
   }
   setPhase('preparing the scenario');
   // In steps (each event's changed state is built to check it: 1,000 events took 19 s), so that
   // a signal meanwhile ends the command with its line and its output file saying so.
-  const preparation = prepareScenarioSteps(scenario, { hydro });
+  const preparation = prepareScenarioSteps(scenario, { hydro, hydroSet });
   let step = preparation.next();
   const events = Array.isArray(scenario.events) ? scenario.events.length : 0;
   while (!step.done) {

@@ -13,6 +13,13 @@ import { describe, expect, it } from 'vitest';
 import { spawn } from 'node:child_process';
 import { prepareScenario } from '../../src/physics/system/run.ts';
 import { PRESETS, presetScenario } from '../../src/physics/scenario/presets.ts';
+import type { BuildOptions } from '../../src/physics/scenario/build.ts';
+import { readFileSync } from 'node:fs';
+import { readHydroSetWith } from '../../src/physics/hydro/readers/index.ts';
+import { readNetcdf4 } from '../../src/physics/hydro/readers/hdf5.ts';
+import { readNetcdf3 } from '../../src/physics/hydro/readers/netcdf3.ts';
+import { isMultiBody } from '../../src/physics/hydro/multiBody.ts';
+import { quietJsfiveWarnings } from '../helpers/quietJsfive.ts';
 
 function newSpaceUsed(): number {
   for (const s of v8.getHeapSpaceStatistics()) if (s.space_name === 'new_space') return s.space_used_size;
@@ -27,8 +34,8 @@ const settle = () => new Promise((resolve) => setImmediate(resolve));
 const ATTEMPTS = 16;
 
 /** Young-generation bytes per accepted step over `steps` steps, from a GC-free window. */
-async function bytesPerStep(scenario: unknown, steps: number): Promise<{ perStep: number; steps: number; time: number }> {
-  const p = prepareScenario(scenario);
+async function bytesPerStep(scenario: unknown, steps: number, options: BuildOptions = {}): Promise<{ perStep: number; steps: number; time: number }> {
+  const p = prepareScenario(scenario, options);
   if (!p.ok) throw new Error(JSON.stringify(p.issues));
   const sim = p.value.built.simulation;
   const copy = new Float64Array(sim.channels.length);
@@ -102,6 +109,21 @@ describe('zero allocation per step while moving', () => {
       expect(r.perStep, `${name}: ${r.perStep.toFixed(2)} bytes per step`).toBeLessThan(8);
     });
   }
+});
+
+// Two bodies of a multi-body database (WEC-Sim's RM3): the coupled radiation memory (a connection
+// through the water) and the coupled added mass (issue 23).
+describe('zero allocation per step with coupled bodies', () => {
+  it('RM3 float and spar in a regular wave: stepper, RHS, coupling and output rows allocate nothing', async () => {
+    quietJsfiveWarnings();
+    const bytes = new Uint8Array(readFileSync(new URL('../reference/wecsim/rm3_hydrodynamics.nc', import.meta.url)));
+    const set = readHydroSetWith({ readNetcdf4, readNetcdf3 }, [{ name: 'rm3_hydrodynamics.nc', bytes }]);
+    if (!isMultiBody(set)) throw new Error('RM3 did not read as two bodies');
+    const scenario = JSON.parse(readFileSync(new URL('../../examples/rm3/scenario.json', import.meta.url), 'utf8')) as Record<string, unknown>;
+    const r = await bytesPerStep({ ...scenario, simulation: { duration_s: 1e5, output_interval_s: 0.2 } }, 300, { hydroSet: set });
+    expect(r.steps).toBeGreaterThanOrEqual(200);
+    expect(r.perStep, `RM3: ${r.perStep.toFixed(2)} bytes per step`).toBeLessThan(8);
+  });
 });
 
 /**

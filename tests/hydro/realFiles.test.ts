@@ -4,8 +4,8 @@
  * (0.02-0.06 rad/s, where the solve failed): they are left out with a warning naming them, the
  * rest reads and runs, and its heave RAO in the time domain is within 1 % of the file's own
  * frequency-domain answer. Its yaw (A66 ~ 1e-5 kg m^2 beside A44 ~ 2.5e5) is noise: not fitted, not
- * warned about. The two-body RM3 file is refused with a message that says multi-body files are
- * not read yet and names its bodies. WAMIT text with NaN rows is read the same way.
+ * warned about. The two-body RM3 file, as one vessel, is refused with a message that names its
+ * bodies and says how it is read (as several bodies: tests/hydro/rm3.test.ts, issue 23). WAMIT text with NaN rows is read the same way.
  */
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
@@ -73,9 +73,9 @@ describe("WEC-Sim's Capytaine sphere (3 NaN frequencies)", () => {
 });
 
 describe('multi-body files', () => {
-  it("WEC-Sim's two-body RM3 file is refused: multi-body databases are not read yet, its bodies named", async () => {
+  it("WEC-Sim's two-body RM3 file is refused as one vessel, its bodies named and how it is read said", async () => {
     await expect(readHydroDatabase([{ name: 'rm3_hydrodynamics.nc', bytes: ref('wecsim/rm3_hydrodynamics.nc') }]))
-      .rejects.toThrow(/rm3_hydrodynamics\.nc: influenced_dof: is a multi-body data set: 2 bodies \(rm3_float, rm3_spar\), 12 DOFs .*does not read multi-body databases yet/);
+      .rejects.toThrow(/rm3_hydrodynamics\.nc: influenced_dof: is a multi-body data set: 2 bodies \(rm3_float, rm3_spar\), 12 DOFs .*read as several bodies by a scenario with `bodies`/);
   });
 });
 

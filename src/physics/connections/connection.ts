@@ -82,7 +82,7 @@ export function applyForce(kin: BodyKinematics, body: number, p: ArrayLike<numbe
   l[o + 5] += p[0] * by - p[1] * bx;
 }
 
-export type ConnectionKind = 'hawser' | 'fender' | 'dynamic-line';
+export type ConnectionKind = 'hawser' | 'fender' | 'dynamic-line' | 'radiation';
 
 export interface Connection {
   /** Display name ('bow breast'). */

@@ -627,6 +627,20 @@ function fitPair(d: PairData): Candidate | null {
 }
 
 /**
+ * One kernel's fit from its own data (a coupling kernel between two bodies of a multi-body
+ * database: hydro/coupling.ts), by the order search a body's own pairs get; i and j are 0 (the
+ * caller sets them). Null: no stable fit at any order.
+ */
+export function fitKernel(omega: Float64Array, A: Float64Array, B: Float64Array, Ainf: number): { fit: PairFit; score: number } | null {
+  return fitPair({ omega, A, B, Ainf, rowWeight: null });
+}
+
+/** max over the frequencies of |K(i omega)| = |B + i omega (A - A_inf)|: what a kernel is judged negligible by. */
+export function kernelMagnitude(omega: Float64Array, A: Float64Array, B: Float64Array, Ainf: number): number {
+  return kMagnitude({ omega, A, B, Ainf, rowWeight: null });
+}
+
+/**
  * A fixed fit structure (issue 11, live draft changes): which pairs are fitted and at which order.
  * fitRadiation with a plan fits exactly these pairs at exactly these orders (no order search, no
  * negligible-pair test), so databases of one family (the built-in barge at every draft) give the

@@ -19,15 +19,18 @@ import { parseConnections, type ConnectionSpec, type EndSpec } from '../connecti
 import { HYDRO_SPEC } from '../hydro/spec.ts';
 import { chainEaFromMass, lineChannelStems } from '../mooring/system.ts';
 import { mooringParamSpecs, type DynamicMooringLine } from '../mooring/spec.ts';
-import { BodySystem, type SystemBody } from '../system/bodySystem.ts';
+import { BodySystem, type MassCoupling, type SystemBody } from '../system/bodySystem.ts';
+import { RadiationCoupling } from '../connections/radiationCoupling.ts';
+import { fitCoupledRadiation, massCoupling } from '../hydro/coupling.ts';
+import type { MultiBodyDatabase } from '../hydro/multiBody.ts';
 import { Simulation } from '../system/simulation.ts';
 import { SEA_SPEC } from '../waves/spec.ts';
-import { parseBodies, bodyValues, type BodySpec, type FixedBodySpec } from './bodies.ts';
+import { parseBodies, bodyValues, type BodySpec, type FixedBodySpec, type FloatingBodySpec } from './bodies.ts';
 import type { BuildResult } from './build.ts';
 import { CORE_SPEC } from './coreSpec.ts';
 import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
 import type { ScenarioValues, ValidScenario } from './validate.ts';
-import { buildVessel, hasDynamicLines, num, type BuildOptions, type BuiltVessel, type SectionBuilder } from './vesselBuild.ts';
+import { buildVessel, hasDynamicLines, num, str, type BuildOptions, type BuiltVessel, type SectionBuilder } from './vesselBuild.ts';
 
 /** The name of the lone vessel when the scenario has no `bodies` (connections refer to it so). */
 export const LONE_VESSEL_NAME = 'vessel';
@@ -102,9 +105,11 @@ export function buildSystemSimulation(scenario: ValidScenario, builders: readonl
     const own: ValidScenario = { values, freeform };
     let hydro = first ? options.hydro ?? null : null;
     if (spec.hydroBody !== null) {
-      const db = options.hydroBodies?.get(spec.hydroBody) ?? null;
+      const set = options.hydroSet ?? null;
+      const at = set ? set.bodyNames.indexOf(spec.hydroBody) : -1;
+      const db = set && at >= 0 ? set.bodies[at] : null;
       if (!db) {
-        const known = options.hydroBodies ? [...options.hydroBodies.keys()].join(', ') : 'none (no multi-body database was imported)';
+        const known = set ? set.bodyNames.join(', ') : 'none (no multi-body database was imported)';
         issues.push({ path: `${spec.path}.hydro_body`, message: `body '${spec.name}': hydro_body '${spec.hydroBody}' is not a body of the imported database (its bodies: ${known})` });
         return;
       }
@@ -136,6 +141,8 @@ export function buildSystemSimulation(scenario: ValidScenario, builders: readonl
     warnings.push(...r.value.warnings.map((w) => (specs.bodies.length > 1 ? { code: w.code, message: `${spec.name}: ${w.message}` } : w)));
   });
   if (issues.length > 0) return fail(issues);
+  const coupled = couplingOf(built, options.hydroSet ?? null, v, issues, warnings);
+  if (issues.length > 0) return fail(issues);
 
   // Kinematics at the start, for the checks and the connections' set-up.
   const kin = new BodyKinematics(built.length);
@@ -148,7 +155,7 @@ export function buildSystemSimulation(scenario: ValidScenario, builders: readonl
   if (issues.length > 0) return fail(issues);
 
   const byName = new Map(specs.bodies.map((b, k) => [b.name, k]));
-  const connections: Connection[] = [];
+  const connections: Connection[] = coupled ? [coupled.radiation] : [];
   const env = built[firstFloating].vessel!.environment;
   const seabedStiffness = num(v, 'mooring.seabed_stiffness_Pa_m'), seabedDamping = num(v, 'mooring.seabed_damping_Pa_s_m');
   const lineEnv = { rho: env.rho, g: env.g, depth: env.waterDepth, seabedStiffness, seabedDamping };
@@ -183,8 +190,9 @@ export function buildSystemSimulation(scenario: ValidScenario, builders: readonl
     applied: b.applied,
     fixedPose: b.fixedPose,
     x0: b.vessel ? b.vessel.x0 : null,
+    box: b.box,
   }));
-  const system = new BodySystem(bodies, connections);
+  const system = new BodySystem(bodies, connections, coupled ? coupled.mass : null);
   const x0 = system.initialState();
   for (const c of connections) warnings.push(...c.warnings.splice(0));
   const tol = system.tolerances(num(v, 'solver.rtol'), num(v, 'solver.atol_m'), num(v, 'solver.atol_rad'));
@@ -203,6 +211,45 @@ export function buildSystemSimulation(scenario: ValidScenario, builders: readonl
         ? Object.fromEntries(floating.flatMap((b) => Object.entries(b.vessel!.derived).map(([key, value]) => [`${b.spec.name}.${key}`, value])))
         : lead.derived,
     },
+  };
+}
+
+/**
+ * The interaction through the water of the bodies taken from one multi-body database (two or
+ * more): the coupled radiation memory (a connection) and the coupled added mass at infinite
+ * frequency (hydro/coupling.ts). Null when fewer than two bodies come from the database. Refused:
+ * prescribed motion on such a body (its constraint would need the coupled mass), and the
+ * convolution radiation (the coupling is fitted in state space).
+ */
+function couplingOf(built: readonly Built[], set: MultiBodyDatabase | null, v: ScenarioValues, issues: ValidationIssue[], warnings: ModelWarning[]): { radiation: RadiationCoupling; mass: MassCoupling } | null {
+  if (!set) return null;
+  const members = built.map((b, k) => ({ b, k, at: b.spec.kind === 'floating' && b.spec.hydroBody !== null ? set.bodyNames.indexOf(b.spec.hydroBody) : -1 })).filter((m) => m.at >= 0 && m.b.vessel);
+  if (members.length < 2) return null;
+  const seen = new Set<number>();
+  for (const m of members) {
+    const spec = m.b.spec as FloatingBodySpec;
+    if (seen.has(m.at)) issues.push({ path: `${spec.path}.hydro_body`, message: `body '${spec.name}': hydro_body '${spec.hydroBody}' is taken by another body already (each body of the database once)` });
+    seen.add(m.at);
+    if (m.b.vessel!.model.prescribed) issues.push({ path: `${spec.path}.motion.prescribed`, message: `body '${spec.name}': prescribed motion is not available for a body of a multi-body database that interacts with others (the coupled added mass); take it from a file of its own` });
+  }
+  if (str(v, 'hydrodynamics.radiation') === 'convolution') issues.push({ path: 'hydrodynamics.radiation', message: `the bodies of ${set.name} interact through a coupled radiation fitted in state space: hydrodynamics.radiation = "convolution" is not available with them (got "convolution")` });
+  if (issues.length > 0) return null;
+  const order = members.map((m) => m.at);
+  const sub: MultiBodyDatabase = {
+    name: set.name, source: set.source,
+    bodyNames: order.map((a) => set.bodyNames[a]), bodies: order.map((a) => set.bodies[a]),
+    coupling: set.coupling.filter((c) => order.includes(c.row) && order.includes(c.col)).map((c) => ({ ...c, row: order.indexOf(c.row), col: order.indexOf(c.col) })),
+  };
+  const fit = fitCoupledRadiation(sub);
+  warnings.push(...fit.warnings);
+  const models = members.map((m) => m.b.vessel!.model);
+  const dofMass = models.flatMap((md) => Array.from({ length: 6 }, (_, i) => md.M[i * 7]));
+  const atolM = num(v, 'solver.atol_m'), atolRad = num(v, 'solver.atol_rad');
+  const dofAtol = models.flatMap(() => [atolM, atolM, atolM, atolRad, atolRad, atolRad]);
+  const system = members.map((m) => m.k);
+  return {
+    radiation: new RadiationCoupling(fit.fit, system, dofMass, dofAtol),
+    mass: { bodies: system, C: massCoupling(models.map((md) => md.M), sub) },
   };
 }
 

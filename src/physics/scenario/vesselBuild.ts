@@ -15,6 +15,7 @@ import { solveStaticEquilibrium } from '../analysis/statics.ts';
 import type { ValidationIssue } from './paramSpec.ts';
 import { WaveBlend } from '../waves/blend.ts';
 import type { ScenarioValues, ValidScenario } from './validate.ts';
+import type { MultiBodyDatabase } from '../hydro/multiBody.ts';
 import type { HydroDatabase } from '../hydro/database.ts';
 import type { HydroModelKind, RadiationKind } from '../hydro/spec.ts';
 import { RadiationMemory, fitRadiation } from '../hydro/radiationFit.ts';
@@ -63,8 +64,12 @@ export interface BuildOptions {
    * the number of states would change.
    */
   readonly requireHydroModel?: HydroModelKind;
-  /** A multi-body database set (the --hydro file of a `bodies` scenario): each body takes its own from it by name. */
-  readonly hydroBodies?: ReadonlyMap<string, HydroDatabase> | null;
+  /**
+   * A multi-body database (the --hydro file of a `bodies` scenario, hydro/multiBody.ts): each body
+   * naming one of its bodies (bodies[i].hydro_body) takes that body's own database, and the bodies
+   * taken from it interact through the water (coupled added mass and radiation memory).
+   */
+  readonly hydroSet?: MultiBodyDatabase | null;
 }
 
 export type SectionBuilder = (

@@ -10,7 +10,9 @@
  * evaluation: the bodies' kinematics from their blocks, every connection's loads on them (and its
  * state derivatives), then each body's equations with the connections' load added as one more
  * force model (AppliedLoad). Each body keeps its own hydrodynamics (its own database, radiation
- * memory and sea loads); the sea is shared.
+ * memory and sea loads); the sea is shared. Bodies of one multi-body database also share their
+ * radiation: the coupled memory is a connection (connections/radiationCoupling.ts) and the coupled
+ * added mass at infinite frequency a MassCoupling applied after the bodies' own equations.
  */
 import { ETA, NU, type ForceModel, type ModelWarning, type SimulationEvent } from '../body/forceModel.ts';
 import type { AppliedLoad } from '../body/appliedLoad.ts';
@@ -41,6 +43,8 @@ export interface SystemBody {
   readonly fixedPose: Float64Array | null;
   /** Its initial block (model.stateSize), for a floating body. */
   readonly x0: Float64Array | null;
+  /** A fixed body's box in its frame (centre, half extents; m), for drawing. */
+  readonly box?: { readonly centre: readonly [number, number, number]; readonly half: readonly [number, number, number] } | null;
 }
 
 /** Subarray views of a few parent buffers, made once per buffer (the integrator's stages and the simulation's scratch). */
@@ -57,6 +61,19 @@ class Views {
     else { p[this.next] = parent; this.views[this.next] = view; this.next = (this.next + 1) % 24; }
     return view;
   }
+}
+
+/**
+ * The coupled added mass of bodies of one multi-body database: their accelerations from their own
+ * equations, a = blockdiag(M_b)^-1 f, become nu_dot = C a, C = M_sys^-1 blockdiag(M_b) (6n x 6n,
+ * hydro/coupling.ts massCoupling), which solves M_sys nu_dot = f with the A_bc(inf) blocks in
+ * M_sys. C is made once at the bodies' rest attitude (the seakeeping frame's Q = I): exact for
+ * the linear problem, an error of second order in the angles otherwise.
+ */
+export interface MassCoupling {
+  /** The coupled bodies (system indices), in C's order. */
+  readonly bodies: readonly number[];
+  readonly C: Float64Array;
 }
 
 export class BodySystem {
@@ -80,9 +97,14 @@ export class BodySystem {
   private readonly warnedAngle: Uint8Array;
   private readonly angleLimits: Float64Array;
 
-  constructor(bodies: readonly SystemBody[], connections: readonly Connection[]) {
+  private readonly massCoupling: MassCoupling | null;
+  private readonly coupledAcc: Float64Array;
+
+  constructor(bodies: readonly SystemBody[], connections: readonly Connection[], massCoupling: MassCoupling | null = null) {
     this.bodies = bodies;
     this.connections = connections;
+    this.massCoupling = massCoupling;
+    this.coupledAcc = new Float64Array(massCoupling ? 6 * massCoupling.bodies.length : 0);
     this.offsets = new Int32Array(bodies.length);
     let o = 0;
     bodies.forEach((b, k) => {
@@ -195,6 +217,25 @@ export class BodySystem {
       }
       const v = this.views[k];
       m.derivativeAt(time, v.of(x), v.of(dx));
+    }
+    if (this.massCoupling !== null) this.coupleAccelerations(dx);
+  }
+
+  /** nu_dot = C a over the coupled bodies' blocks of dx (MassCoupling). */
+  private coupleAccelerations(dx: Float64Array): void {
+    const mc = this.massCoupling!, a = this.coupledAcc, C = mc.C, n = a.length, cb = mc.bodies;
+    for (let m = 0; m < cb.length; m++) {
+      const o = this.offsets[cb[m]] + NU;
+      for (let i = 0; i < 6; i++) a[6 * m + i] = dx[o + i];
+    }
+    for (let m = 0; m < cb.length; m++) {
+      const o = this.offsets[cb[m]] + NU;
+      for (let i = 0; i < 6; i++) {
+        const row = (6 * m + i) * n;
+        let s = 0;
+        for (let j = 0; j < n; j++) s += C[row + j] * a[j];
+        dx[o + i] = s;
+      }
     }
   }
 

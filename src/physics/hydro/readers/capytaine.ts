@@ -95,7 +95,7 @@ function dofIndices(nc: NcDataset, dim: string): number[] {
   const bodies = bodiesOf(raw);
   if (bodies.length > 1) {
     const named = bodies.map((b) => b || '(unnamed)');
-    throw new HydroReadError(nc.file, dim, `is a multi-body data set: ${bodies.length} bodies (${named.join(', ')}), ${raw.length} DOFs (${raw.slice(0, 8).join(', ')}${raw.length > 8 ? ', ...' : ''}); Seakeep does not read multi-body databases yet: export one body per file (its own 6 DOFs) to use it as a single body`);
+    throw new HydroReadError(nc.file, dim, `is a multi-body data set: ${bodies.length} bodies (${named.join(', ')}), ${raw.length} DOFs (${raw.slice(0, 8).join(', ')}${raw.length > 8 ? ', ...' : ''}); it is read as several bodies by a scenario with \`bodies\` naming them (bodies[i].hydro_body, docs/bodies.md), not as one vessel`);
   }
   const names = raw.map((s) => (s.lastIndexOf('__') > 0 ? s.slice(s.lastIndexOf('__') + 2) : s).toLowerCase());
   return DOF_NAMES.map((d) => {
@@ -129,13 +129,43 @@ function point(nc: NcDataset, name: string): [number, number, number] | null {
 }
 
 /** The Capytaine data set of one rigid body, checked, in Capytaine's own conventions. */
-export function capytaineFromNc(nc: NcDataset): CapytaineConventionData {
+/**
+ * The bodies of a Capytaine data set and, per body, the indices of its six rigid-body DOFs along
+ * influenced_dof and radiating_dof, by name (BODY__Surge ... BODY__Yaw; a file of one body may
+ * name them plainly).
+ */
+export function bodyDofs(nc: NcDataset): { names: string[]; influenced: number[][]; radiating: number[][] } {
+  const list = (dim: string) => {
+    const v = need(nc, dim, 'the DOF names');
+    const raw = strings(nc, v);
+    if (raw.length !== nc.dimensions.get(dim)) throw new HydroReadError(nc.file, dim, `has ${raw.length} names but the dimension has size ${nc.dimensions.get(dim)}`);
+    return raw;
+  };
+  const inf = list('influenced_dof'), rad = list('radiating_dof');
+  const names = bodiesOf(inf);
+  const indices = (raw: string[], dim: string) => names.map((body) => DOF_NAMES.map((d) => {
+    const i = raw.findIndex((s) => {
+      const at = s.lastIndexOf('__');
+      return (at > 0 ? s.slice(0, at) : '') === body && (at > 0 ? s.slice(at + 2) : s).toLowerCase() === d;
+    });
+    if (i < 0) throw new HydroReadError(nc.file, dim, `body '${body || '(unnamed)'}' has no rigid-body DOF '${d}' (names: ${raw.join(', ')})`);
+    return i;
+  }));
+  return { names: names.map((b) => b || '(unnamed)'), influenced: indices(inf, 'influenced_dof'), radiating: indices(rad, 'radiating_dof') };
+}
+
+/**
+ * The Capytaine data set of one rigid body, checked, in Capytaine's own conventions. With `dofs`,
+ * the block of the given DOFs of a multi-body set (a body's own: influenced and radiating its
+ * DOFs; a coupling block: influenced by one body's, radiating another's).
+ */
+export function capytaineFromNc(nc: NcDataset, dofs?: { readonly influenced: readonly number[]; readonly radiating: readonly number[]; readonly name?: string }): CapytaineConventionData {
   const warnings: ModelWarning[] = [];
   const omegaAll = numbers(nc, need(nc, 'omega', 'the radiation frequencies'));
-  const inf = dofIndices(nc, 'influenced_dof');
-  const rad = dofIndices(nc, 'radiating_dof');
+  const inf = dofs ? [...dofs.influenced] : dofIndices(nc, 'influenced_dof');
+  const rad = dofs ? [...dofs.radiating] : dofIndices(nc, 'radiating_dof');
   const nInfluenced = nc.dimensions.get('influenced_dof') ?? 0;
-  if (nInfluenced > 6) warnings.push({ code: 'hydro.dofs.extra', message: `${nc.file}: ${nInfluenced - 6} DOFs besides the six rigid-body ones are ignored.` });
+  if (nInfluenced > 6 && !dofs) warnings.push({ code: 'hydro.dofs.extra', message: `${nc.file}: ${nInfluenced - 6} DOFs besides the six rigid-body ones are ignored.` });
 
   const am = new NamedArray(nc.file, need(nc, 'added_mass', 'the added mass'), ['omega', 'influenced_dof', 'radiating_dof']);
   const bd = new NamedArray(nc.file, need(nc, 'radiation_damping', 'the radiation damping'), ['omega', 'influenced_dof', 'radiating_dof']);
@@ -259,7 +289,7 @@ export function capytaineFromNc(nc: NcDataset): CapytaineConventionData {
   const volume = dispMass === null ? null : dispMass / rhoValue;
   const draft = scalar(nc, 'draught');
   return {
-    name: nc.file,
+    name: dofs?.name ?? nc.file,
     source: `Capytaine data set (${nc.format}) ${nc.file}`,
     rho: rhoValue,
     g: gValue,

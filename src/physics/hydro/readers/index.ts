@@ -6,7 +6,9 @@
  */
 import type { HydroDatabase } from '../database.ts';
 import { toHydroDatabase, type ConversionOptions } from '../convention.ts';
-import { capytaineFromNc } from './capytaine.ts';
+import { bodyDofs, capytaineFromNc } from './capytaine.ts';
+import { estimateAddedMassInfinite, matrixToNed } from '../convention.ts';
+import type { CouplingBlock, MultiBodyDatabase } from '../multiBody.ts';
 import { checkHydroFileSize, HydroReadError } from './errors.ts';
 import { sniffFormat, type HydroFormat } from './sniff.ts';
 import { readWamit, type WamitOptions } from './wamit.ts';
@@ -46,6 +48,50 @@ export async function loadNetcdfParsers(): Promise<NetcdfParsers> {
 export async function readHydroDatabase(files: readonly HydroFileInput[], options: ReadOptions = {}): Promise<HydroDatabase> {
   const needsNetcdf = files.some((f) => typeof f.bytes !== 'string' && ['hdf5', 'netcdf3'].includes(sniffFormat(f.bytes)));
   const parsers = needsNetcdf ? await loadNetcdfParsers() : null;
+  return readHydroDatabaseWith(parsers, files, options);
+}
+
+/**
+ * A multi-body Capytaine data set (DOFs named BODY__Dof) as every body's own database and the
+ * coupling blocks between them (hydro/multiBody.ts), each converted as a lone body's (per body:
+ * S = diag(1, -1, -1, 1, -1, -1) on both sides of a block). A(infinity) of a block the file lacks
+ * is estimated as a lone body's (Ogilvie, estimateAddedMassInfinite). Every block must keep the
+ * same frequencies (a frequency left out of one for non-finite values is refused).
+ */
+export function multiBodyFromNc(nc: NcDataset, options: ConversionOptions = {}): MultiBodyDatabase {
+  const dofs = bodyDofs(nc);
+  const n = dofs.names.length;
+  const bodies = dofs.names.map((name, b) => toHydroDatabase(capytaineFromNc(nc, { influenced: dofs.influenced[b], radiating: dofs.radiating[b], name: `${nc.file} (${name})` }), options));
+  const omega = bodies[0].omega;
+  const same = (a: Float64Array) => a.length === omega.length && a.every((w, k) => w === omega[k]);
+  for (let b = 1; b < n; b++) {
+    if (!same(bodies[b].omega)) throw new HydroReadError(nc.file, 'omega', `the bodies keep different frequencies (${dofs.names[0]}: ${omega.length}, ${dofs.names[b]}: ${bodies[b].omega.length}): a frequency left out for non-finite values in one body's block cannot be used for the others'`);
+  }
+  const coupling: CouplingBlock[] = [];
+  for (let row = 0; row < n; row++) {
+    for (let col = 0; col < n; col++) {
+      if (row === col) continue;
+      const raw = capytaineFromNc(nc, { influenced: dofs.influenced[row], radiating: dofs.radiating[col], name: `${nc.file} (${dofs.names[row]} from ${dofs.names[col]})` });
+      if (!same(raw.omega)) throw new HydroReadError(nc.file, 'omega', `the coupling block ${dofs.names[row]} / ${dofs.names[col]} keeps other frequencies than the bodies' (non-finite values in it)`);
+      const addedMass = raw.addedMass.map(matrixToNed), radiationDamping = raw.radiationDamping.map(matrixToNed);
+      const addedMassInfinite = raw.addedMassInfinite ? matrixToNed(raw.addedMassInfinite) : estimateAddedMassInfinite(raw.omega, addedMass, radiationDamping);
+      coupling.push({ row, col, addedMass, radiationDamping, addedMassInfinite });
+    }
+  }
+  return { name: nc.file, source: `Capytaine multi-body data set (${nc.format}) ${nc.file}: ${dofs.names.join(', ')}`, bodyNames: dofs.names, bodies, coupling };
+}
+
+/** One file as a lone body's database, or, for a multi-body Capytaine set, as a MultiBodyDatabase (synchronous; parsers given). */
+export function readHydroSetWith(parsers: NetcdfParsers | null, files: readonly HydroFileInput[], options: ReadOptions = {}): HydroDatabase | MultiBodyDatabase {
+  if (files.length === 1 && parsers) {
+    const bytes = toBytes(files[0].bytes);
+    checkHydroFileSize(files[0].name, bytes.length);
+    const format = sniffFormat(bytes);
+    if (format === 'hdf5' || format === 'netcdf3') {
+      const nc = format === 'hdf5' ? parsers.readNetcdf4(files[0].name, bytes) : parsers.readNetcdf3(files[0].name, bytes);
+      if (bodyDofs(nc).names.length > 1) return multiBodyFromNc(nc, options);
+    }
+  }
   return readHydroDatabaseWith(parsers, files, options);
 }
 
