@@ -18,6 +18,7 @@ import { SimHost } from '../src/worker/host.ts';
 import { fmt } from './harness.ts';
 import { sweepsBench } from './sweeps.ts';
 import { twinBench } from './twin.ts';
+import { bemBench } from './bem.ts';
 
 const QUICK = process.argv.includes('--quick');
 const ROUNDS = QUICK ? 3 : 5;
@@ -489,6 +490,8 @@ tableMd([
 say();
 // 5. Issue 24: whole processes, sweeps, Parquet (its own file).
 md.push(...await sweepsBench(QUICK));
+// 6. Issue 22: the BEM solver against Capytaine, and the page's solve (its own file).
+md.push(...await bemBench(QUICK));
 
 say(`Bench wall time: ${fmt((nowMs() - started) / 1000)} s.`);
 if (!QUICK) writeFileSync(new URL('../docs/performance.md', import.meta.url), md.join('\n') + '\n');

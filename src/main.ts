@@ -4,5 +4,7 @@ import '../node_modules/lil-gui/dist/lil-gui.min.css';
 import 'uplot/dist/uPlot.min.css';
 import './view/style.css';
 import { App } from './view/app.ts';
+import { restoreUploadedHull } from './view/hullPanel.ts';
 
-new App();
+// A hull uploaded in an earlier visit is registered first (only then: it is read from IndexedDB).
+void restoreUploadedHull().finally(() => new App());

@@ -12,7 +12,7 @@ import type { Controller } from 'lil-gui';
 import uPlot from 'uplot';
 import {
   assertNever, RAO_DOF_ORDER, RAO_PLOT_DOFS, type AnalysisResult, type DecayAnalysisData, type DecayDof, type FromWorker,
-  type HydroFitCurve, type HydroFitData, type HydroUploadFile, type RaoAnalysisData, type RaoPoint, type ToWorker,
+  type HydroExcitationCurve, type HydroFitCurve, type HydroFitData, type HydroUploadFile, type RaoAnalysisData, type RaoPoint, type ToWorker,
 } from '../worker/protocol.ts';
 import { lineSeries, markPointLegend, pointSeries, xAxis, yAxis, yScale } from './axes.ts';
 import { addSaveButtons } from './chartExport.ts';
@@ -118,6 +118,7 @@ export class AnalysisView {
   /** The uploaded hydrodynamic database (sent to the analysis worker too) and its fit curves. */
   private hydroFiles: readonly HydroUploadFile[] | null = null;
   private hydroCurves: readonly HydroFitCurve[] = [];
+  private hydroExcitation: readonly HydroExcitationCurve[] = [];
   /** The database plot on show (uploaded or built-in), redrawn when the pair changes. */
   private hydroShown: HydroFitData | null = null;
   private hydroTitle = '';
@@ -178,7 +179,7 @@ export class AnalysisView {
     this.cancelButton.disable();
     this.csvButton.disable();
     this.hydroPairController = tag(f.add(this.hydroUi, 'pair', ['heave-heave']).name('database pair'), 'analysis.hydroPair',
-      'Diagonal DOF pair of the hydrodynamic database to plot (the uploaded one, else the built-in barge database).')
+      'Diagonal DOF pair of the hydrodynamic database to plot (the uploaded or solved one, else the built-in barge database), or its excitation force (amplitude and phase per unit wave amplitude) at head, bow-quartering or beam seas.')
       .onChange(() => this.redrawHydroPair());
     const hydroBtn = f.add({ plot: () => this.showHydroFit() }, 'plot').name('Plot A, B vs fitted model');
     hydroBtn.domElement.dataset.action = 'plot-hydro';
@@ -384,6 +385,8 @@ export class AnalysisView {
         return; // playback messages: not sent to the analysis worker's page side
       case 'hydro-loaded': case 'hydro-error':
         return; // the page reports the upload from the playback worker's answer
+      case 'bem-progress': case 'bem-result': case 'bem-error':
+        return; // the Hull folder's solve worker only
       case 'error':
         if (this.running) this.finish(msg.message, false);
         return;
@@ -395,15 +398,16 @@ export class AnalysisView {
   // Hydrodynamic database
 
   /** The database the page uploaded (null: none): the analyses use it, the plot shows its fit. */
-  setHydro(files: readonly HydroUploadFile[] | null, curves: readonly HydroFitCurve[]): void {
+  setHydro(files: readonly HydroUploadFile[] | null, curves: readonly HydroFitCurve[], excitation: readonly HydroExcitationCurve[] = []): void {
     this.hydroFiles = files;
     this.hydroCurves = curves;
+    this.hydroExcitation = excitation;
     this.worker?.postMessage({ type: 'hydro', id: 0, files } satisfies ToWorker);
-    this.setHydroPairs(curves);
+    this.setHydroPairs(curves, excitation);
   }
 
-  private setHydroPairs(curves: readonly HydroFitCurve[]): void {
-    const pairs = curves.map((c) => c.pair);
+  private setHydroPairs(curves: readonly HydroFitCurve[], excitation: readonly HydroExcitationCurve[] = []): void {
+    const pairs = [...curves.map((c) => c.pair), ...excitation.map((x) => x.label)];
     if (!this.hydroPairController) return;
     this.hydroPairController = this.hydroPairController.options(pairs.length ? pairs : ['heave-heave']);
     if (pairs.length && !pairs.includes(this.hydroUi.pair)) this.hydroPairController.setValue(pairs.includes('heave-heave') ? 'heave-heave' : pairs[0]);
@@ -418,7 +422,7 @@ export class AnalysisView {
     if (this.running) return;
     if (this.hydroCurves.length) {
       const name = this.hydroFiles?.map((f) => f.name).join(', ') ?? 'uploaded database';
-      this.showHydroData({ name, source: 'uploaded', draft_m: null, curves: this.hydroCurves, leftOut: [] });
+      this.showHydroData({ name, source: 'uploaded', draft_m: null, curves: this.hydroCurves, leftOut: [], excitation: this.hydroExcitation });
       return;
     }
     this.title.textContent = 'Hydrodynamic database';
@@ -430,7 +434,7 @@ export class AnalysisView {
 
   private showHydroData(d: HydroFitData): void {
     this.hydroShown = d;
-    if (d.source === 'built-in') this.setHydroPairs(d.curves);
+    if (d.source === 'built-in') this.setHydroPairs(d.curves, d.excitation);
     this.renderHydroPair();
   }
 
@@ -441,7 +445,9 @@ export class AnalysisView {
   private renderHydroPair(): void {
     const d = this.hydroShown;
     if (!d) return;
-    const c = d.curves.find((x) => x.pair === this.hydroUi.pair) ?? d.curves[0];
+    const x = d.excitation.find((e) => e.label === this.hydroUi.pair);
+    if (x) { this.renderExcitation(d, x); return; }
+    const c = d.curves.find((e) => e.pair === this.hydroUi.pair) ?? d.curves[0];
     this.box.hidden = false;
     this.box.dataset.kind = 'hydro';
     this.box.dataset.state = 'done';
@@ -480,6 +486,35 @@ export class AnalysisView {
         lineSeries('B fit', '#e6194b', { scale: 'B' }),
       ],
     }, data as unknown as uPlot.AlignedData, `seakeep-hydro-${c.pair}`);
+  }
+
+  /** The excitation force of one DOF at one heading: amplitude (left axis) and phase (right). */
+  private renderExcitation(d: HydroFitData, x: HydroExcitationCurve): void {
+    this.box.hidden = false;
+    this.box.dataset.kind = 'hydro';
+    this.box.dataset.state = 'done';
+    this.table.replaceChildren();
+    this.destroyChart();
+    const unit = ['roll', 'pitch', 'yaw'].includes(x.dof) ? 'N m/m' : 'N/m';
+    const which = d.source === 'built-in' ? `Built-in barge database at T = ${d.draft_m === null ? 'n/a' : String(Number(d.draft_m.toFixed(3)))} m` : `Database ${d.name}`;
+    this.hydroTitle = `${which}: ${x.dof} excitation at heading ${x.headingDeg} deg`;
+    this.title.textContent = this.hydroTitle;
+    this.status.textContent = `Excitation per unit wave amplitude (Froude-Krylov + diffraction); phase relative to the wave crest at CO, Seakeep's e^{+i omega t}; heading ${x.headingDeg} deg (180: head seas).`;
+    this.drawChart({
+      title: `${x.label}, ${d.source === 'built-in' ? 'built-in barge database' : d.name}`, width: this.chartWidth(), height: this.chartHeight(2),
+      scales: { x: { time: false }, X: {}, P: {} },
+      axes: [
+        xAxis('omega (rad/s)'),
+        { ...yAxis('hydro-X', `|X| (${unit})`), scale: 'X' },
+        { ...yAxis('hydro-phase', 'phase (deg)', 1), scale: 'P', grid: { show: false } },
+      ],
+      legend: { show: true, live: false }, cursor: { show: false },
+      series: [
+        { label: 'omega (rad/s)' },
+        lineSeries('|X|', '#4363d8', { scale: 'X' }),
+        pointSeries('phase', '#e6194b', { scale: 'P' }),
+      ],
+    }, [x.omega, x.amplitude, x.phaseDeg] as unknown as uPlot.AlignedData, `seakeep-excitation-${x.dof}-${x.headingDeg}`);
   }
 
   // ---------------------------------------------------------------------------------------------

@@ -9,13 +9,14 @@ import type { ModelWarning, SimulationEvent } from '../physics/body/forceModel.t
 import { PRESETS, presetScenario } from '../physics/scenario/presets.ts';
 import { ALL_PARAMS, findParam, validateWithoutModels } from '../physics/scenario/sections.ts';
 import { scenarioToJson, setPath } from '../physics/scenario/validate.ts';
-import { assertNever, type FromWorker, type HydroFitCurve, type HydroSummary, type HydroUploadFile, type LiveEvent, type RunInfo, type ToWorker } from '../worker/protocol.ts';
+import { assertNever, type FromWorker, type HydroExcitationCurve, type HydroFitCurve, type HydroSummary, type HydroUploadFile, type LiveEvent, type RunInfo, type ToWorker } from '../worker/protocol.ts';
 import { AnalysisView } from './analysis.ts';
 import { TwinView } from './twin.ts';
 import { exportCliCsv, exportRecordedCsv, replayScenarioOf, SCENARIO_FILE } from './exports.ts';
 import { FrameLoop } from './frameLoop.ts';
 import { el, Hud, RunLog } from './hud.ts';
 import { hydroSummaryText, pickHydroFiles } from './hydroUpload.ts';
+import { HullPanel } from './hullPanel.ts';
 import { Layout } from './layout.ts';
 import { DEFAULT_RECORD_CAP, Panel } from './panel.ts';
 import { PlaybackClock, SimLink } from './playback.ts';
@@ -75,8 +76,12 @@ export class App {
   private readonly twin: TwinView;
   /** The accepted hydrodynamic database's files (each worker reads them itself), and an upload in flight. */
   private hydroFiles: readonly HydroUploadFile[] | null = null;
-  private hydroPending: { id: number; files: readonly HydroUploadFile[] } | null = null;
+  private hydroPending: { id: number; files: readonly HydroUploadFile[] | null; origin: 'upload' | 'hull' } | null = null;
   private hydroId = 0;
+  /** Who gave the database in use: the user's upload, or the Hull folder's solve (null: none). */
+  private hydroOrigin: 'upload' | 'hull' | null = null;
+  /** The Hull folder (hullPanel.ts): hull choice, hydrostatics, Compute hydrodynamics. */
+  private readonly hullPanel: HullPanel;
   private readonly hud: Hud;
   private readonly probe: Probe;
   private sampleRow = new Float64Array(0);
@@ -127,6 +132,13 @@ export class App {
     window.addEventListener('resize', refit);
     this.layout = new Layout(this.panel.gui.domElement, refit);
     this.hud = new Hud(this.layout.mode === 'wide');
+    this.hullPanel = new HullPanel(this.panel.folder('Hull') ?? this.panel.gui.addFolder('Hull'), {
+      scenario: () => deepClone(this.panelScenario),
+      useDatabase: (files) => this.useHydro(files, 'hull'),
+      userDatabase: () => this.hydroOrigin === 'upload' || this.hydroPending?.origin === 'upload',
+      hullChanged: () => this.hullUploaded(),
+      hud: this.hud,
+    });
     this.intro = new Intro({ calm: () => this.adopt({}, 'defaults'), decay: () => this.applyPreset('free-roll') });
     const start = startScenario(this.hud);
     this.panelScenario = start.scenario;
@@ -194,19 +206,33 @@ export class App {
   private async uploadHydro(): Promise<void> {
     const files = await pickHydroFiles(this.hud);
     if (!files) return;
-    this.hydroPending = { id: ++this.hydroId, files };
     this.hud.toast(`Reading ${files.map((f) => f.name).join(', ')}...`);
+    this.useHydro(files, 'upload');
+  }
+
+  /** Hands database files (null: none) to the workers; the run restarts once they are accepted. */
+  private useHydro(files: readonly HydroUploadFile[] | null, origin: 'upload' | 'hull'): void {
+    this.hydroPending = { id: ++this.hydroId, files, origin };
     this.post({ type: 'hydro', id: this.hydroId, files });
   }
 
-  private hydroAccepted(summary: HydroSummary, curves: readonly HydroFitCurve[]): void {
+  private hydroAccepted(summary: HydroSummary | null, curves: readonly HydroFitCurve[], excitation: readonly HydroExcitationCurve[]): void {
     const files = this.hydroPending?.files ?? null;
+    this.hydroOrigin = files ? this.hydroPending?.origin ?? null : null;
     this.hydroPending = null;
     this.hydroFiles = files;
-    this.analysis.setHydro(files, curves);
-    this.panel.showHydroSummary(hydroSummaryText(summary));
-    this.hud.success(`Hydrodynamic database ${summary.name} in use: the run restarts with it.`);
+    this.analysis.setHydro(files, curves, excitation);
+    this.panel.showHydroSummary(summary ? hydroSummaryText(summary) : '');
+    if (summary) this.hud.success(`Hydrodynamic database ${summary.name} in use: the run restarts with it.`);
     this.reset();
+  }
+
+  /** A hull was uploaded (Hull folder): the scenario floats it, with a loading at its design draft. */
+  private hullUploaded(): void {
+    const candidate = deepClone(this.panelScenario);
+    setPath(candidate, 'vessel.hull', 'uploaded');
+    for (const [p, v] of Object.entries(this.hullPanel.loadingFor('uploaded', candidate))) setPath(candidate, p, v);
+    this.adopt(candidate, '(custom)');
   }
 
   private persist(): void {
@@ -242,6 +268,9 @@ export class App {
   private edit(path: string, value: unknown): string | null {
     const candidate = deepClone(this.panelScenario);
     setPath(candidate, path, value);
+    // A new hull comes with a loading that floats it at its design draft (Hull folder).
+    const hullLoading = path === 'vessel.hull' ? this.hullPanel.loadingFor(String(value), candidate) : {};
+    for (const [p, v] of Object.entries(hullLoading)) setPath(candidate, p, v);
     const v = validateWithoutModels(candidate);
     if (!v.ok) {
       const mine = v.issues.filter((i) => i.path === path);
@@ -252,6 +281,12 @@ export class App {
     this.hud.success();
     this.intro.hide();
     this.persist();
+    if (Object.keys(hullLoading).length > 0) {
+      this.panel.setValues((p) => getPath(this.panelScenario, p));
+      // A different hull is a new run (vessel.hull applies on reset): start it now.
+      this.reset();
+      return null;
+    }
     const spec = findParam(path);
     const now = getPath(this.panelScenario, path);
     if (spec?.applies === 'live' && this.state === 'paused' && this.rows !== null && this.rows.length <= 1
@@ -393,8 +428,8 @@ export class App {
         return;
       }
       case 'hydro-loaded':
-        if (!this.hydroPending || msg.id !== this.hydroPending.id || !msg.summary) return;
-        this.hydroAccepted(msg.summary, msg.curves);
+        if (!this.hydroPending || msg.id !== this.hydroPending.id) return;
+        this.hydroAccepted(msg.summary, msg.curves, msg.excitation);
         return;
       case 'hydro-error':
         if (!this.hydroPending || msg.id !== this.hydroPending.id) return;
@@ -402,6 +437,7 @@ export class App {
         this.hud.banner(`Hydrodynamic database refused: ${msg.message}`, 'refusal');
         return;
       case 'csv': case 'run-warnings': return; // answered by export workers only
+      case 'bem-progress': case 'bem-result': case 'bem-error': return; // answered by the Hull folder's solve worker only
       case 'analysis-progress': case 'analysis-result': case 'analysis-error':
         return; // answered by the analysis worker only (AnalysisView)
       case 'error':
@@ -414,6 +450,7 @@ export class App {
   /** The hydrodynamic model of the run, for the HUD (a run cannot switch model live). */
   private hydroLabelOf(info: RunInfo): string {
     if (this.hydroFiles) return `BEM ${this.hydroFiles.map((f) => f.name).join(', ')}`;
+    if (info.warnings.some((w) => w.code === 'hull.no_database')) return 'closed-form (equivalent box: no database of this hull yet)';
     if (info.warnings.some((w) => w.code === 'hydro.builtin_draft_range')) return 'closed-form (draft outside built-in BEM range)';
     return getPath(info.scenario, 'hydrodynamics.model') === 'closed-form' ? 'closed-form' : 'built-in BEM';
   }
@@ -438,7 +475,7 @@ export class App {
     this.hud.clearLog();
     this.probe.clear();
     const depth = Number(getPath(info.scenario, 'environment.water_depth_m') ?? 40);
-    this.scene.setRun(info.particulars, depth, info.sea, info.mooring);
+    this.scene.setRun(info.particulars, depth, info.sea, info.mooring, info.hull);
     this.plots.setup(info);
     this.twin.runLoaded(info.scenario, info.mooring?.lines.map((l) => l.name) ?? []);
     this.displayT = info.t0;
@@ -453,6 +490,7 @@ export class App {
     this.hydroLabel = this.hydroLabelOf(info);
     this.hud.particulars(info.particulars, info.sea, nLines, this.hydroLabel);
     this.hud.log(this.runLog);
+    this.hullPanel.runLoaded(info);
   }
 
   private play(): void {
@@ -622,6 +660,7 @@ export class App {
       analysisChart: () => this.analysis.chartInstance,
       twin: () => this.twin.debugState(),
       seaDrawn: () => this.scene.seaDrawnState(),
+      hull_panel: () => this.hullPanel.debugState(),
     };
   }
 }

@@ -102,7 +102,9 @@ export class Hud {
    * shows the values from before a live change.
    */
   particulars(p: ParticularsInfo, sea: SeaData | null, nLines: number, hydro: string): void {
-    el('particulars').textContent = `L ${p.length} m  B ${p.breadth} m  D ${p.depth} m  draft ${p.draft.toFixed(3)} m  mass ${(p.mass / 1000).toFixed(1)} t  GM_T ${p.GM_T.toFixed(3)} m  GM_L ${p.GM_L.toFixed(1)} m` +
+    // A mesh's extents to the millimetre (the box's are as given).
+    const mm = (x: number) => Number(x.toFixed(3));
+    el('particulars').textContent = `L ${mm(p.length)} m  B ${mm(p.breadth)} m  D ${mm(p.depth)} m  draft ${p.draft.toFixed(3)} m  mass ${(p.mass / 1000).toFixed(1)} t  GM_T ${p.GM_T.toFixed(3)} m  GM_L ${p.GM_L.toFixed(1)} m` +
       (sea ? `  sea: ${sea.kind}${sea.kind !== 'none' ? `, period ${sea.characteristics.period_s.toFixed(2)} s, height ${sea.characteristics.height_m.toFixed(2)} m` : ''}` : '  sea: flat (no wave model)') +
       `  lines: ${nLines}  hydro: ${hydro}`;
   }

@@ -59,6 +59,8 @@ export class Panel {
   private readonly pendingNote: HTMLElement;
   private readonly ui = { speed: 1, follow: true, preset: '(custom)', quality: 'auto' as QualityMode, seaGrid: true, recordCap: DEFAULT_RECORD_CAP, zeroVelocities: false };
   private speedController!: Controller;
+  /** The folders of the spec's groups, by group name. */
+  private readonly folders = new Map<string, GUI>();
   private presetController!: Controller;
 
   constructor(params: readonly ParamSpec[], presets: readonly { name: string; description: string }[], private readonly actions: PanelActions) {
@@ -113,7 +115,7 @@ export class Panel {
     const ids = ['export-csv', 'export-recorded', 'download-scenario', 'upload-scenario', 'upload-hydro', 'copy-link', 'defaults'];
     (Object.keys(fileActions) as (keyof typeof fileActions)[]).forEach((k, i) => { file.add(fileActions, k).domElement.dataset.action = ids[i]; });
 
-    const folders = new Map<string, GUI>();
+    const folders = this.folders;
     for (const p of params) {
       let folder = folders.get(p.group);
       if (!folder) {
@@ -130,6 +132,9 @@ export class Panel {
       c.domElement.title = 'When on, editing a pose coordinate while running also sets every velocity to 0 (the original kept them).';
     }
   }
+
+  /** The folder of a group of the spec ('Hull': the hull view adds its controls there). */
+  folder(group: string): GUI | undefined { return this.folders.get(group); }
 
   /** Whether a live pose edit also zeroes the velocities (the panel option). */
   get zeroVelocities(): boolean { return this.ui.zeroVelocities; }

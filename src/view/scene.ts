@@ -15,7 +15,8 @@ import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { MooringSystem } from '../physics/mooring/system.ts';
 import { Sea } from '../physics/waves/sea.ts';
 import { layerWeight, layeredElevation, type SeaLayer } from '../physics/waves/blend.ts';
-import type { MooringData, ParticularsInfo, SeaData, SeaLayerData, ViewData } from '../worker/protocol.ts';
+import type { HullInfo, MooringData, ParticularsInfo, SeaData, SeaLayerData, ViewData } from '../worker/protocol.ts';
+import { meshHullParts } from './hullMesh.ts';
 import { localToBody, nedToThree, poseToThree } from './frames.ts';
 
 const DEG = Math.PI / 180;
@@ -280,9 +281,9 @@ export class SeakeepScene {
   private pixelRatio = 1;
 
   /** Rebuilds the hull, sea, seabed and lines for a new run. */
-  setRun(p: ParticularsInfo, waterDepth: number, sea: SeaData | null, mooring: MooringData | null): void {
+  setRun(p: ParticularsInfo, waterDepth: number, sea: SeaData | null, mooring: MooringData | null, hull: HullInfo | null = null): void {
     this.waterDepth = waterDepth;
-    this.buildHull(p, mooring);
+    this.buildHull(p, mooring, hull);
     this.buildSea(sea ? [{ sea, fades: [] }] : []);
     this.buildMooring(mooring);
     this.buildSeabed(mooring);
@@ -291,17 +292,25 @@ export class SeakeepScene {
   /** Redraws what a live change rebuilt (draft, sea layers, lines), keeping the camera. */
   updateView(v: ViewData): void {
     this.waterDepth = v.waterDepth;
-    this.buildHull(v.particulars, v.mooring);
+    this.buildHull(v.particulars, v.mooring, v.hull);
     this.buildSea(v.seaLayers);
     this.buildMooring(v.mooring);
     this.buildSeabed(v.mooring);
   }
 
-  private buildHull(p: ParticularsInfo, mooring: MooringData | null): void {
+  private buildHull(p: ParticularsInfo, mooring: MooringData | null, hull: HullInfo | null = null): void {
     disposeChildren(this.hull);
     this.hullPickables.length = 0;
     const L = p.length, B = p.breadth, T = Math.min(p.draft, p.depth), free = Math.max(p.depth - T, 0.02);
     this.hullBox = { L, B, T, free };
+    if (hull && hull.kind !== 'box') {
+      // Any other hull is drawn as its mesh at the floating position (the box's mesh is this box).
+      const parts = meshHullParts(hull.triangles, hull.wetTriangles);
+      this.hull.add(...parts.objects);
+      this.hullPickables.push(...parts.surfaces);
+      this.addFairleads(mooring);
+      return;
+    }
     const bottomMat = new MeshLambertMaterial({ color: 0x9b2a22 });
     const sideMat = new MeshLambertMaterial({ color: 0x33475b });
     const deckMat = new MeshLambertMaterial({ color: 0xc9c2a8 });
@@ -322,6 +331,10 @@ export class SeakeepScene {
     new MeshBasicMaterial({ color: 0xf2c200, side: DoubleSide }));
     this.hull.add(bottom, top, edges, wl, bow);
     this.hullPickables.push(bottom, top);
+    this.addFairleads(mooring);
+  }
+
+  private addFairleads(mooring: MooringData | null): void {
     if (mooring) {
       const g = new BoxGeometry(0.5, 0.5, 0.5), m = new MeshBasicMaterial({ color: 0x222222 });
       for (const line of mooring.lines) {

@@ -12,6 +12,7 @@ import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 import type { HostEnv } from './host.ts';
 import type { HydroDatabase } from '../physics/hydro/database.ts';
 import { hydroFitCurves } from '../physics/hydro/summary.ts';
+import { excitationCurves } from '../physics/hydro/excitationCurves.ts';
 import { prepareScenario } from '../physics/system/run.ts';
 import { assertNever, type DecayAnalysisData, type HydroFitData, type RaoPoint, type ToWorker } from './protocol.ts';
 
@@ -139,6 +140,7 @@ export class AnalysisRunner {
         name: db.name, source: uploaded ? 'uploaded' : 'built-in', draft_m: uploaded ? null : db.draft_m,
         curves: hydroFitCurves(db, model.radiation.fit),
         leftOut: [...model.radiation.fit.notes, ...model.radiation.fit.warnings].filter((w) => w.code === 'hydro.radiation_data_left_out').map((w) => w.message),
+        excitation: excitationCurves(db),
       };
       this.env.post({ type: 'analysis-result', id, result: { kind: 'hydro-fit', hydroFit } });
     } catch (e) {

@@ -22,6 +22,7 @@ import { isWaveLayerModel, type SeaLayer } from '../physics/waves/blend.ts';
 import type { Sea } from '../physics/waves/sea.ts';
 import { AnalysisRunner } from './analysis.ts';
 import { TwinRunner } from './twin.ts';
+import { hullInfoOf, registerUploadedHull } from './hullInfo.ts';
 import {
   assertNever, type FromWorker, type HydroUploadFile, type MooringData, type RunInfo, type SeaData, type SeaLayerData, type ToWorker, type ViewData,
 } from './protocol.ts';
@@ -102,13 +103,14 @@ export class SimHost {
   private loadHydro(id: number, files: readonly HydroUploadFile[] | null): void {
     if (files === null) {
       this.hydro = null;
-      this.env.post({ type: 'hydro-loaded', id, summary: null, curves: [] });
+      this.env.post({ type: 'hydro-loaded', id, summary: null, curves: [], excitation: [] });
       return;
     }
     const work = async () => {
       const { readHydroDatabase } = await import('../physics/hydro/readers/index.ts');
       const { fitRadiation, fitSummary } = await import('../physics/hydro/radiationFit.ts');
       const { summarizeDatabase, hydroFitCurves } = await import('../physics/hydro/summary.ts');
+      const { excitationCurves } = await import('../physics/hydro/excitationCurves.ts');
       // jsfive reports attributes it does not decode (NetCDF4's REFERENCE_LIST, unused) on console.warn.
       const warn = console.warn;
       console.warn = (...a: unknown[]) => { if (!/^Attribute .* type not implemented/.test(String(a[0]))) warn(...a); };
@@ -119,7 +121,7 @@ export class SimHost {
         console.warn = warn;
       }
       const fit = fitRadiation(db);
-      return { db, summary: summarizeDatabase(db, fitSummary(fit)), curves: hydroFitCurves(db, fit) };
+      return { db, summary: summarizeDatabase(db, fitSummary(fit)), curves: hydroFitCurves(db, fit), excitation: excitationCurves(db) };
     };
     this.queue ??= [];
     const release = () => {
@@ -127,9 +129,9 @@ export class SimHost {
       this.queue = null;
       for (const m of waiting) this.handle(m);
     };
-    work().then(({ db, summary, curves }) => {
+    work().then(({ db, summary, curves, excitation }) => {
       this.hydro = db;
-      this.env.post({ type: 'hydro-loaded', id, summary, curves });
+      this.env.post({ type: 'hydro-loaded', id, summary, curves, excitation });
       release();
     }, (e: unknown) => {
       this.env.post({ type: 'hydro-error', id, message: e instanceof Error ? e.message : String(e) });
@@ -153,6 +155,14 @@ export class SimHost {
   private dispatch(msg: ToWorker): void {
     switch (msg.type) {
       case 'hydro': this.loadHydro(msg.id, msg.files); return;
+      case 'hull': registerUploadedHull(msg.file); return;
+      case 'bem-solve': {
+        // The solve runs in a worker of its own (the page terminates it to cancel).
+        void import('./bem.ts').then(({ runBemSolve }) => runBemSolve(this.env, msg)).catch((e: unknown) => {
+          this.env.post({ type: 'bem-error', id: msg.id, message: e instanceof Error ? `${e.name}: ${e.message}` : String(e) });
+        });
+        return;
+      }
       case 'load': this.load(msg.epoch, msg.scenario); return;
       case 'play': {
         const r = this.current(msg.epoch);
@@ -266,6 +276,7 @@ export class SimHost {
       particulars: { length: p.length, breadth: p.breadth, depth: p.depth, draft: p.draft, mass: p.mass, KG: p.KG, GM_T: p.GM_T, GM_L: p.GM_L },
       derived: { ...built.derived }, warnings: [...sim.warnings], scenario: prepared.value.scenarioJson,
       sea: seaDataOf(sim.model.forceModels), mooring: mooringDataOf(sim.model.forceModels),
+      hull: hullInfoOf(p, built.environment),
     };
     run.warningsSent = sim.warnings.length;
     prepared.value.schedule.onApplied = (event, rebuilt) => {
@@ -484,6 +495,7 @@ function viewDataOf(sim: Simulation): ViewData {
   return {
     particulars: { length: p.length, breadth: p.breadth, depth: p.depth, draft: p.draft, mass: p.mass, KG: p.KG, GM_T: p.GM_T, GM_L: p.GM_L },
     waterDepth: sim.model.environment.waterDepth,
+    hull: hullInfoOf(p, sim.model.environment),
     seaLayers: layers,
     mooring: mooringDataOf(sim.model.forceModels),
   };

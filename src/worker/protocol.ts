@@ -14,8 +14,10 @@
  */
 import type { ModelWarning, SimulationEvent } from '../physics/body/forceModel.ts';
 import type { HydroFitCurve, HydroSummary } from '../physics/hydro/summary.ts';
+import type { HydroExcitationCurve } from '../physics/hydro/excitationCurves.ts';
+import type { HullSolveSettings } from '../physics/bem/solveSettings.ts';
 
-export type { HydroFitCurve, HydroSummary };
+export type { HydroExcitationCurve, HydroFitCurve, HydroSummary, HullSolveSettings };
 import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 import type { DofName } from '../physics/analysis/linearModes.ts';
 import type { RecordColumn, RecordFormat } from '../physics/twin/record.ts';
@@ -60,9 +62,33 @@ export interface SeaLayerData {
   readonly fades: readonly { readonly start: number; readonly duration: number; readonly out: boolean }[];
 }
 
+/** The run's hull (vessel.hull) at its floating position: the drawing and the Hull folder's table. */
+export interface HullInfo {
+  /** 'box', a bundled hull's id, or 'uploaded'. */
+  readonly id: string;
+  readonly label: string;
+  readonly kind: 'box' | 'spec' | 'mesh';
+  /**
+   * The closed mesh at the floating position as triangles, 9 numbers each, {b} at eta = 0 (x
+   * forward, y starboard, z down; m), cut at the calm waterline: the first `wetTriangles` below it.
+   */
+  readonly triangles: Float32Array;
+  readonly wetTriangles: number;
+  /** Hydrostatics at the floating position (SI; angles in deg; C about CO). */
+  readonly hydrostatics: {
+    readonly displacement_t: number; readonly volume_m3: number; readonly draft_m: number; readonly heel_deg: number; readonly trim_deg: number;
+    readonly waterplane_m2: number; readonly wetted_m2: number; readonly LCB_m: number; readonly LCF_m: number;
+    readonly KB_m: number; readonly KG_m: number; readonly BM_T_m: number; readonly BM_L_m: number; readonly KM_T_m: number;
+    readonly GM_T_m: number; readonly GM_L_m: number; readonly C33_N_m: number; readonly C44_N_m_rad: number; readonly C55_N_m_rad: number;
+  };
+  /** What the mesh checks repaired. */
+  readonly notes: readonly string[];
+}
+
 /** What a live rebuild changes in the drawing. */
 export interface ViewData {
   readonly particulars: ParticularsInfo;
+  readonly hull: HullInfo | null;
   readonly waterDepth: number;
   /** Every sea drawn, with its cross-fade weights (empty: calm water). */
   readonly seaLayers: readonly SeaLayerData[];
@@ -111,6 +137,8 @@ export interface RunInfo {
   readonly sea: SeaData | null;
   /** null: no mooring model in this build/scenario. */
   readonly mooring: MooringData | null;
+  /** The hull as floated (null: particulars given without a mesh). */
+  readonly hull: HullInfo | null;
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -190,6 +218,8 @@ export interface HydroFitData {
   readonly curves: readonly HydroFitCurve[];
   /** What the fit left out of the data and why (RadiationFit notes and warnings), as sentences. */
   readonly leftOut: readonly string[];
+  /** Excitation amplitude and phase at head, bow-quartering and beam seas (excitationCurves). */
+  readonly excitation: readonly HydroExcitationCurve[];
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -327,12 +357,24 @@ export type ToWorker =
   /** Compare the scenario's measured record with its run: 'analysis-result' {kind: 'twin-compare'}. */
   | { readonly type: 'twin-compare'; readonly id: number; readonly scenario: unknown }
   /** Calibrate fields (PATH[=LO:HI]) to the scenario's record, one run per timer callback: progress after each, then {kind: 'twin-calibrate'}. */
-  | { readonly type: 'twin-calibrate'; readonly id: number; readonly scenario: unknown; readonly fits: readonly string[]; readonly maxIterations?: number };
+  | { readonly type: 'twin-calibrate'; readonly id: number; readonly scenario: unknown; readonly fits: readonly string[]; readonly maxIterations?: number }
+  /**
+   * The uploaded hull (vessel.hull = "uploaded"; STL, GDF or vessels.js JSON, its bytes as they
+   * are), registered in this worker for every later load; null clears it. The page sends it to
+   * every worker before anything else (workerPreamble.ts). No reply: the page checked it first.
+   */
+  | { readonly type: 'hull'; readonly file: HydroUploadFile | null }
+  /**
+   * Solve the scenario's hull at its floating position with Seakeep's BEM solver (worker/bem.ts):
+   * 'bem-progress' after each frequency, then 'bem-result' (a Capytaine-layout NetCDF file) or
+   * 'bem-error'. One synchronous piece: the page cancels by terminating the worker.
+   */
+  | { readonly type: 'bem-solve'; readonly id: number; readonly scenario: unknown; readonly settings: HullSolveSettings };
 
 /** Worker -> page. */
 export type FromWorker =
-  /** The database is in use (summary null: cleared); curves: diagonal A, B beside the fitted model. */
-  | { readonly type: 'hydro-loaded'; readonly id: number; readonly summary: HydroSummary | null; readonly curves: readonly HydroFitCurve[] }
+  /** The database is in use (summary null: cleared); curves: diagonal A, B beside the fitted model; its excitation. */
+  | { readonly type: 'hydro-loaded'; readonly id: number; readonly summary: HydroSummary | null; readonly curves: readonly HydroFitCurve[]; readonly excitation: readonly HydroExcitationCurve[] }
   | { readonly type: 'hydro-error'; readonly id: number; readonly message: string }
   | { readonly type: 'loaded'; readonly epoch: number; readonly info: RunInfo }
   | { readonly type: 'invalid'; readonly epoch: number; readonly issues: readonly ValidationIssue[] }
@@ -363,6 +405,15 @@ export type FromWorker =
   | { readonly type: 'analysis-result'; readonly id: number; readonly result: AnalysisResult }
   /** The analysis did not finish: invalid scenario (issues), cancelled, or an exception. */
   | { readonly type: 'analysis-error'; readonly id: number; readonly message: string; readonly cancelled: boolean; readonly issues: readonly ValidationIssue[] }
+  /** A BEM solve's progress: frequencies done of total, seconds so far, what it is at. */
+  | { readonly type: 'bem-progress'; readonly id: number; readonly done: number; readonly total: number; readonly seconds: number; readonly stage: string }
+  /** The solved database: a NetCDF file (transferred) of `panels` hull panels (+ lid), and what the solver warned about. */
+  | {
+    readonly type: 'bem-result'; readonly id: number; readonly name: string; readonly bytes: ArrayBuffer;
+    readonly panels: number; readonly lidPanels: number; readonly frequencies: number; readonly headings: number;
+    readonly seconds: number; readonly warnings: readonly string[];
+  }
+  | { readonly type: 'bem-error'; readonly id: number; readonly message: string }
   /** An unexpected exception inside the worker (a bug): the page pauses and offers a restart. */
   | { readonly type: 'error'; readonly epoch: number; readonly message: string };
 

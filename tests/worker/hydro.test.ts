@@ -63,7 +63,7 @@ describe('hydro in the worker host', () => {
     expect(h.out.slice(before).map((m) => m.type)).toEqual(['hydro-error']);
     h.send({ type: 'hydro', id: 5, files: null });
     const cleared = h.out[h.out.length - 1];
-    expect(cleared).toEqual({ type: 'hydro-loaded', id: 5, summary: null, curves: [] });
+    expect(cleared).toEqual({ type: 'hydro-loaded', id: 5, summary: null, curves: [], excitation: [] });
   });
 });
 

@@ -18,7 +18,9 @@ import { solveBem, type BemProgress } from './solver.ts';
 import { waveNumber } from '../waves/dispersion.ts';
 import { tanh } from '../math/detmath.ts';
 
-export const SEAKEEP_BEM_VERSION = 'Seakeep BEM 1.0';
+import { SEAKEEP_BEM_VERSION } from './version.ts';
+
+export { SEAKEEP_BEM_VERSION };
 
 export interface BemRequest {
   readonly name: string;
@@ -156,15 +158,24 @@ export function* solveHydrodynamics(req: BemRequest, now: () => number = () => 0
   // Reciprocity (Green's theorem) makes A and B symmetric; the discrete solution is so only to its
   // discretisation error, which is measured here and then taken out: the data set holds the
   // symmetric parts (X + X^T) / 2.
+  // The asymmetry of a pair is measured against its peak over the frequencies (a coupling that
+  // vanishes at some frequency is not "asymmetric" there by round-off), and only for pairs that
+  // matter: a peak above 1e-3 of sqrt(peak_ii peak_jj).
   let worst = 0, worstAt = '';
   const DOF = ['surge', 'sway', 'heave', 'roll', 'pitch', 'yaw'];
-  const symmetrise = (m: Float64Array, what: string, omega: number): Float64Array => {
+  const peaks = (get: (iw: number) => Float64Array) => {
+    const pk = new Float64Array(36);
+    res.frequencies.forEach((_, iw) => { const m = get(iw); for (let k = 0; k < 36; k++) pk[k] = Math.max(pk[k], Math.abs(m[k])); });
+    return pk;
+  };
+  const peakA = peaks((iw) => res.frequencies[iw].addedMass), peakB = peaks((iw) => res.frequencies[iw].damping);
+  const symmetrise = (m: Float64Array, what: string, omega: number, pk: Float64Array): Float64Array => {
     const out = Float64Array.from(m);
     for (let i = 0; i < 6; i++) for (let j = i + 1; j < 6; j++) {
       const a = m[i * 6 + j], b = m[j * 6 + i];
-      const scale = Math.sqrt(Math.abs(m[i * 7] * m[j * 7]));
-      if (Math.max(Math.abs(a), Math.abs(b)) > 1e-3 * scale) {
-        const rel = Math.abs(a - b) / Math.max(Math.abs(a), Math.abs(b));
+      const peak = Math.max(pk[i * 6 + j], pk[j * 6 + i]);
+      if (peak > 1e-3 * Math.sqrt(pk[i * 7] * pk[j * 7])) {
+        const rel = Math.abs(a - b) / peak;
         if (rel > worst) { worst = rel; worstAt = `${what}(${DOF[i]}, ${DOF[j]}) at ${Number.isFinite(omega) ? omega.toFixed(3) + ' rad/s' : 'infinity'}`; }
       }
       out[i * 6 + j] = out[j * 6 + i] = 0.5 * (a + b);
@@ -172,11 +183,11 @@ export function* solveHydrodynamics(req: BemRequest, now: () => number = () => 0
     return out;
   };
   res.frequencies.forEach((f, iw) => {
-    A.set(symmetrise(f.addedMass, 'A', f.omega), iw * 36); B.set(symmetrise(f.damping, 'B', f.omega), iw * 36);
+    A.set(symmetrise(f.addedMass, 'A', f.omega, peakA), iw * 36); B.set(symmetrise(f.damping, 'B', f.omega, peakB), iw * 36);
     if (f.froudeKrylov.length > 0) { fk.set(f.froudeKrylov, iw * nh * 12); df.set(f.diffraction, iw * nh * 12); }
     if (hk && f.haskind) hk.set(f.haskind, iw * nh * 12);
   });
-  if (worst > 0.1) warnings.push({ code: 'bem.reciprocity', message: `${req.name}: the solved A and B differ from their transposes by up to ${(100 * worst).toFixed(1)} % (${worstAt}): the mesh is coarse for the coupling terms; the symmetric parts are kept.` });
+  if (worst > 0.1) warnings.push({ code: 'bem.reciprocity', message: `${req.name}: the solved A and B differ from their transposes by up to ${(100 * worst).toFixed(1)} % of the pair's peak (${worstAt}): the mesh is coarse for the coupling terms; the symmetric parts are kept.` });
   // Hydrostatics about the rotation centre, in {b}, then in Capytaine axes.
   const mass = req.mass ?? null;
   const cg = req.centreOfGravity ?? null;

@@ -30,18 +30,29 @@ export interface HullGeometry {
   readonly mouldedDepth: number;
   /** What the checks repaired, as sentences. */
   readonly notes: readonly string[];
+  /**
+   * The same hull meshed again with panels of about `panel` m and a row of vertices at `draft`
+   * (keel frame, checked), for the BEM solve; absent for a mesh file (solved on its own panels).
+   */
+  readonly remesh?: (panel: number, draft: number) => HullMesh;
 }
 
 /** The parametric box L x B x D (one panel per face: its hydrostatics are exact at any resolution). */
 export function boxHull(length: number, breadth: number, depth: number): HullGeometry {
-  return { id: 'box', kind: 'box', label: `box ${length} x ${breadth} x ${depth} m`, mesh: boxMesh({ length, breadth, depth }), length, breadth, depth, designDraft: null, mouldedDepth: depth, notes: [] };
+  return {
+    id: 'box', kind: 'box', label: `box ${length} x ${breadth} x ${depth} m`, mesh: boxMesh({ length, breadth, depth }), length, breadth, depth, designDraft: null, mouldedDepth: depth, notes: [],
+    remesh: (panel, draft) => boxMesh({ length, breadth, depth }, panel, draft),
+  };
 }
 
 /** A vessels.js specification, meshed (panels of LOA / 40), checked. */
 export function specHull(id: string, label: string, spec: HullSpec): HullGeometry {
   const c = checkMesh(spec.name, specMesh(spec));
   const bb = boundingBox(c.mesh);
-  return { id, kind: 'spec', label, mesh: c.mesh, length: bb[1] - bb[0], breadth: bb[3] - bb[2], depth: bb[5] - bb[4], designDraft: spec.designDraft, mouldedDepth: spec.depth, notes: c.notes };
+  return {
+    id, kind: 'spec', label, mesh: c.mesh, length: bb[1] - bb[0], breadth: bb[3] - bb[2], depth: bb[5] - bb[4], designDraft: spec.designDraft, mouldedDepth: spec.depth, notes: c.notes,
+    remesh: (panel, draft) => checkMesh(spec.name, specMesh(spec, panel, draft)).mesh,
+  };
 }
 
 /**

@@ -6,8 +6,10 @@
  */
 import bundledFile from './specs/bundled.json';
 import { parseHullSpec } from './spec.ts';
-import { specHull, type HullGeometry } from './geometry.ts';
+import { meshHull, specHull, type HullGeometry } from './geometry.ts';
 import { wettedAt } from './floating.ts';
+import { readHullFile } from './readers.ts';
+import { checkMesh, HullMeshError } from './check.ts';
 
 interface BundledEntry { readonly id: string; readonly file: string; readonly label: string; readonly structure: unknown; readonly designState: unknown }
 
@@ -81,6 +83,21 @@ export function suggestedLoading(hull: HullGeometry, rho: number, g: number, car
     'vessel.fullness': 0.5,
     draft_m: T,
   };
+}
+
+/**
+ * A hull from an uploaded file (STL, GDF or a vessels.js specification), checked: a mesh must be a
+ * closed hull (a GDF wetted surface, open along the waterline, can be solved by hydro-solve but
+ * cannot float at another draft). Throws HullMeshError or HullSpecError naming what and where.
+ */
+export function hullFromFile(name: string, bytes: Uint8Array): HullGeometry {
+  const file = readHullFile(name, bytes);
+  if (file.kind === 'spec') return specHull('uploaded', file.spec.name, file.spec);
+  const checked = checkMesh(name, file.mesh);
+  if (checked.openAtWaterline) {
+    throw new HullMeshError(name, 'is a wetted surface open along the waterline, not a closed hull: a scenario needs the whole hull (to float it and integrate the pressure at any draft); solve a wetted surface with hydro-solve --mesh');
+  }
+  return meshHull('uploaded', name, checked.mesh, [...file.notes, ...checked.notes]);
 }
 
 /**

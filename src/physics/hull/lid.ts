@@ -8,20 +8,26 @@
  *
  * Depth: Capytaine's rule for the lowest lid that leaves no irregular frequency of its own below
  * omega_max (0.9 atanh(g kappa / omega_max^2) / kappa, kappa = pi sqrt(1/Lx^2 + 1/Ly^2) from the
- * waterplane's extent), or half the draft when that is deeper or the rule does not bind, then moved
- * up to the nearest row of hull vertices (snapLidDepth).
+ * waterplane's extent), or a quarter of the draft when that is shallower or the rule does not bind,
+ * then moved up to the nearest row of hull vertices (snapLidDepth). The lid stops half a lid panel
+ * short of the hull (LID_INSET).
  */
 import { atanh } from '../math/detmath.ts';
 import { meshFromFaces, type HullMesh } from './mesh.ts';
 
 export class LidError extends Error {}
 
+/** How far the lid stays inside the hull's section, in lid panels. */
+export const LID_INSET = 0.5;
+/** The deepest lid, as a fraction of the draft (a deeper lid biases the solution more: docs/bem.md 4). */
+export const LID_MAX_DEPTH_FRACTION = 0.25;
+
 /** Where the lid goes (m below the calm water) for a waterplane of extent lx x ly and a draft. */
 export function lidDepth(lx: number, ly: number, draft: number, omegaMax: number, g: number): number {
   const kappa = Math.PI * Math.sqrt(1 / (lx * lx) + 1 / (ly * ly));
   const ratio = (g * kappa) / (omegaMax * omegaMax);
   const rule = ratio < 1 ? (0.9 * atanh(ratio)) / kappa : Infinity;
-  return Math.min(rule, 0.5 * draft);
+  return Math.min(rule, LID_MAX_DEPTH_FRACTION * draft);
 }
 
 /**
@@ -65,6 +71,13 @@ export function lidMesh(hull: HullMesh, d: number, panel: number): HullMesh {
   if (seg.length === 0) throw new LidError(`the hull has no section at ${d.toFixed(3)} m below the waterline for the lid`);
   let xmin = Infinity, xmax = -Infinity;
   for (let k = 0; k < seg.length; k += 2) { xmin = Math.min(xmin, seg[k]); xmax = Math.max(xmax, seg[k]); }
+  // The lid stops half a lid panel short of the hull all round (as Capytaine's generate_lid keeps
+  // only the panels of its grid that lie wholly inside the section): a lid that meets the hull
+  // biases the solution itself, by 2-3 % in A22 and B44 of the 42 x 8 x 3 m box with 1 m panels
+  // against the lid-free solve away from irregular frequencies, 0.1-0.4 % inset (docs/bem.md 4).
+  const full = xmax - xmin;
+  const gap = Math.min(LID_INSET * panel, 0.25 * full);
+  xmin += gap; xmax -= gap;
   const len = xmax - xmin;
   let nx = Math.max(2, Math.ceil(len / panel - 1e-9));
   if (nx % 2) nx++;
@@ -84,8 +97,11 @@ export function lidMesh(hull: HullMesh, d: number, panel: number): HullMesh {
     return [distinct[0], distinct[1]];
   };
   const xs: number[] = [];
-  for (let k = 0; k <= nx; k++) xs.push(k === 0 ? xmin + eps : k === nx ? xmax - eps : xmin + (len * k) / nx);
-  const spans = xs.map(interval);
+  for (let k = 0; k <= nx; k++) xs.push(k === 0 ? xmin + (gap > 0 ? 0 : eps) : k === nx ? xmax - (gap > 0 ? 0 : eps) : xmin + (len * k) / nx);
+  const spans = xs.map((x) => {
+    const [lo, hi] = interval(x);
+    return hi - lo > 2 * gap ? [lo + gap, hi - gap] as [number, number] : [0.5 * (lo + hi), 0.5 * (lo + hi)] as [number, number];
+  });
   let width = 0;
   for (const [a, b] of spans) width = Math.max(width, b - a);
   let ny = Math.max(2, Math.ceil(width / panel - 1e-9));

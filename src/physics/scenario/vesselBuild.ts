@@ -317,7 +317,7 @@ export function buildVessel(scenario: ValidScenario, sectionBuilders: readonly S
         warnings.push({ code: 'hydro.restoring_linear', message: `${db.name}: restoring.model = "wall-sided" is the box's large-angle form; the file's own linear stiffness is applied as "linear-consistent" (J^T C eta: the heave restoring stays vertical as the body rolls and pitches). Set restoring.model = "linear-consistent" to say so, or "linear" for Fossen's body-frame C eta.` });
       }
       if (!rigidBodyMass) warnings.push({ code: 'hydro.mass_from_scenario', message: `${db.name} has no inertia matrix: mass, inertia and centre of gravity come from the scenario's vessel fields (mass ${p.mass.toFixed(0)} kg).` });
-      if (!stiffness) warnings.push({ code: 'hydro.stiffness_from_scenario', message: `${db.name} has no hydrostatic stiffness: the restoring is the scenario's box (${str(v, 'restoring.model')}).` });
+      if (!stiffness) warnings.push({ code: 'hydro.stiffness_from_scenario', message: `${db.name} has no hydrostatic stiffness: the restoring is the scenario's ${isBoxHull(v) ? 'box' : `hull (${p.hull?.hull.label ?? String(v['vessel.hull'])}, from its mesh)`} (${str(v, 'restoring.model')}).` });
     }
   }
 
