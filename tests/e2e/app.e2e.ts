@@ -303,6 +303,10 @@ describe.concurrent('Seakeep in the browser', () => {
     const { page } = await open(calm({ damping: { roll_damping_ratio: 0.05 } }), 'autoplay=0');
     await act(page, 'play');
     await waitT(page, 1);
+    // The edit is made at a quarter of real time, so that the bound below (a quarter second of
+    // simulated time) is about the page applying the change on its next frame, not about the frame
+    // rate a loaded machine's software renderer reaches (1 s of wall time between frames still passes).
+    await setSpeed(page, 0.25);
     const typed = await page.evaluate(() => performance.now());
     await type(page, 'initial.roll_deg', '10');
     await waitEvents(page, 1);
