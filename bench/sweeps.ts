@@ -172,7 +172,7 @@ export async function sweepsBench(quick = false): Promise<string[]> {
     s(`| wave-mooring 600 s: ${rows.length} rows x ${width} channels | CPU ms (median, range) | bytes |`);
     s('|---|---|---|');
     s(`| CSV text (CsvRowBytes, the CLI's rows) to /dev/null | ${fmt(median(tCsv))} (${range(tCsv)}) | ${csvBytes} |`);
-    s(`| Parquet (hyparquet-writer, DOUBLE PLAIN, Snappy) to /dev/null | ${fmt(median(tPq))} (${range(tPq)}) | ${pqBytes} |`);
+    s(`| Parquet (hyparquet-writer, DOUBLE PLAIN, uncompressed) to /dev/null | ${fmt(median(tPq))} (${range(tPq)}) | ${pqBytes} |`);
     s(`| whole process, \`--out\` CSV | ${fmt(1000 * median(wholeCsv))} (${range(wholeCsv.map((x) => 1000 * x))}) | |`);
     s(`| whole process, \`--format parquet\` | ${fmt(1000 * median(wholePq))} (${range(wholePq.map((x) => 1000 * x))}) | |`);
     s();

@@ -26,8 +26,10 @@ export type KeyValues = Readonly<Record<string, string>>;
 function sources(columns: readonly TableColumn[]): ColumnSource[] {
   return columns.map((c) => ({
     name: c.name, type: c.type, nullable: c.nullable, data: c.data as ColumnSource['data'],
-    // PLAIN: no dictionary attempt (it costs more than it saves on float channels).
-    ...(c.type === 'DOUBLE' ? { encoding: 'PLAIN' as const } : {}),
+    // Doubles PLAIN and UNCOMPRESSED: no dictionary attempt (it costs more than it saves on float
+    // channels), and no Snappy (a simulated channel's doubles shrink by about 13 %, for most of the
+    // writer's time: docs/sweeps.md).
+    ...(c.type === 'DOUBLE' ? { encoding: 'PLAIN' as const, codec: 'UNCOMPRESSED' as const } : {}),
   }));
 }
 
@@ -73,7 +75,9 @@ export class ParquetStream {
   add(data: readonly ArrayLike<unknown>[]): void {
     if (data.length === 0 || data[0].length === 0) return;
     const columnData = sources(this.schemaColumns.map((c, i) => ({ ...c, data: data[i] })));
-    void this.pq.write({ columnData, rowGroupSize: data[0].length });
+    // One page per column chunk (pageSize 0): a group is at most ROWS_PER_GROUP rows, and the
+    // writer's page splitting sizes every value first.
+    void this.pq.write({ columnData, rowGroupSize: data[0].length, pageSize: 0 });
   }
 
   finish(meta: KeyValues): void {
