@@ -107,19 +107,24 @@ export async function sweepsBench(quick = false): Promise<string[]> {
     }));
     processCost(`node build/cli/seakeep.mjs sweep plan ${spec} --out ${plan}`);
     const sweep: Record<number, number[]> = { 1: [], 2: [] };
+    const sweepCpu: Record<number, number[]> = { 1: [], 2: [] };
     const loads: string[] = [];
     for (let r = 0; r < (quick ? 1 : 2); r++) {
       for (const j of [1, 2]) {
         const out = join(dir, `r${r}-j${j}`);
         loads.push(load());
-        sweep[j].push(processCost(`node build/cli/seakeep.mjs sweep run ${plan} --jobs ${j} --out ${out} --quiet`).wall);
+        const x = processCost(`node build/cli/seakeep.mjs sweep run ${plan} --jobs ${j} --out ${out} --quiet`);
+        sweep[j].push(x.wall); sweepCpu[j].push(x.cpu);
       }
     }
-    say('| 200-case sweep (wave-mooring 120 s each, `sweep run`, whole process) | wall s | cases per s |');
-    say('|---|---|---|');
-    for (const j of [1, 2]) say(`| --jobs ${j} | ${fmt(median(sweep[j]))} (${range(sweep[j])}) | ${fmt(200 / median(sweep[j]))} |`);
+    say('| 200-case sweep (wave-mooring 120 s each, `sweep run`, whole process) | wall s | CPU s (all threads) | cases per wall s | CPU ms per case |');
+    say('|---|---|---|---|---|');
+    for (const j of [1, 2]) say(`| --jobs ${j} | ${fmt(median(sweep[j]))} (${range(sweep[j])}) | ${fmt(median(sweepCpu[j]))} (${range(sweepCpu[j])}) | ${fmt(200 / median(sweep[j]))} | ${fmt(1000 * median(sweepCpu[j]) / 200)} |`);
     say();
-    say(`--jobs 2 / --jobs 1: ${fmt(median(sweep[1]) / median(sweep[2]))}x (goal >= 1.8x on 2 cores); load average before each run: ${loads.join('; ')}.`);
+    // On J free cores a CPU-bound shard whose threads never wait takes its CPU / J of wall: the
+    // speed-up it can reach is J times the CPU of --jobs 1 over that of --jobs J (the workers'
+    // own start-up and JIT are the difference). The wall ratio needs the cores free to mean that.
+    say(`--jobs 2 / --jobs 1, wall: ${fmt(median(sweep[1]) / median(sweep[2]))}x (goal >= 1.8x on 2 cores); from CPU time (2 x CPU of --jobs 1 / CPU of --jobs 2: the wall ratio on two free cores when no thread waits): ${fmt((2 * median(sweepCpu[1])) / median(sweepCpu[2]))}x; load average before each run: ${loads.join('; ')}.`);
     say();
   } finally {
     rmSync(dir, { recursive: true, force: true });

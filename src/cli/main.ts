@@ -26,6 +26,7 @@ import { isMultiBody, type MultiBodyDatabase } from '../physics/hydro/multiBody.
 import { HydroReadError } from '../physics/hydro/readers/errors.ts';
 import { sweepMain } from './sweep/command.ts';
 import { parquetRunSteps } from './parquetRun.ts';
+import { CsvThread, csvThreadFits } from './csvThread.ts';
 import type { HydroDatabase } from '../physics/hydro/database.ts';
 
 export type { CliIo } from './io.ts';
@@ -189,13 +190,16 @@ function* startRun(argv: readonly string[], io: CliIo, preparing: Interrupt): Ge
     } : undefined,
   };
   const command = ['simulate', ...argv].join(' ');
+  // A long run to a file: the rows' text on a thread of its own (cli/csvThread.ts).
+  const csvThread = opt('format') !== 'parquet' && csvThreadFits(size.rows, sim.channels.length, preamble.length, maxBytes, sink.fd)
+    ? new CsvThread(sink.fd!, sink.target, sim.channels.length) : null;
   const steps = opt('format') === 'parquet'
     ? parquetRunSteps(prepared.value, command, sink, runOptions)
-    : csvRunSteps(prepared.value, command, (c) => sink.write(c), runOptions);
+    : csvRunSteps(prepared.value, command, (c) => sink.write(c), csvThread ? { ...runOptions, rowSink: csvThread } : runOptions);
   return {
     steps,
     stop(reason, code) { stopReason ??= reason; stopCode = code; },
-    abort() { try { sink.close(); } catch { /* already failing */ } },
+    abort() { csvThread?.close(); try { sink.close(); } catch { /* already failing */ } },
     finish(result) {
       if (shown) rawStderr(io)('\r\x1b[K'); // the progress line is ours: raw control characters
       sink.close();

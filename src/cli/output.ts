@@ -41,6 +41,8 @@ export interface Sink {
   writeBytes(bytes: Uint8Array): void;
   close(): void;
   readonly target: string;
+  /** The file's descriptor (a file sink only): another thread may write rows to it (cli/csvThread.ts). */
+  readonly fd?: number;
 }
 
 export function openSink(out: string | null | undefined, io: CliIo): Sink {
@@ -53,6 +55,7 @@ export function openSink(out: string | null | undefined, io: CliIo): Sink {
   let open = true;
   return {
     target: out,
+    fd,
     write: (text) => {
       if (!text) return;
       try { writeAll(fd, text); } catch (e) { throw new OutputError(fsErrorText('write', out, e)); }

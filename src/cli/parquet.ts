@@ -101,16 +101,18 @@ export function parquetBytes(columns: readonly TableColumn[], meta: KeyValues): 
 }
 
 /**
- * Writes bytes to `path` atomically: a temporary file in the same folder, flushed to disk, then
- * renamed over the target. An error names the path (OutputError, exit 4) and leaves no temporary.
+ * Writes bytes to `path` atomically: a temporary file in the same folder, flushed to disk (unless
+ * `durable` is false), then renamed over the target. An error names the path (OutputError, exit 4)
+ * and leaves no temporary. Not durable: a reader never sees half a file, and a process killed at
+ * any point leaves the whole file or none; only a machine that loses power may leave it empty.
  */
-export function writeFileAtomic(path: string, bytes: Uint8Array | string): void {
+export function writeFileAtomic(path: string, bytes: Uint8Array | string, durable = true): void {
   const tmp = join(dirname(path), `.${basename(path)}.${process.pid}.${Date.now()}.tmp`);
   let fd: number | null = null;
   try {
     fd = openSync(tmp, 'w');
     writeAllBytes(fd, typeof bytes === 'string' ? Buffer.from(bytes, 'utf8') : bytes);
-    fsyncSync(fd);
+    if (durable) fsyncSync(fd);
     closeSync(fd);
     fd = null;
     renameSync(tmp, path);

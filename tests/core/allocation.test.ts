@@ -132,11 +132,13 @@ describe('zero allocation per step with coupled bodies', () => {
  * each scenario in a fresh process of its own as a user's run is (no other scenario's type
  * feedback), measured from early in the run while the vessel moves (tests/helpers/cliAllocation.ts).
  */
-const MOVING: readonly string[] = ['wave-mooring bem', 'wave-mooring closed-form', 'head-sea bem', 'beam-sea closed-form', 'jonswap bem', 'jonswap closed-form'];
+const MOVING: readonly string[] = ['wave-mooring bem', 'wave-mooring closed-form', 'head-sea bem', 'beam-sea closed-form', 'jonswap bem', 'jonswap closed-form',
+  // A long run's rows go to the CSV thread (cli/csvThread.ts): this thread pushes doubles.
+  'wave-mooring bem thread', 'jonswap closed-form thread'];
 
-function cliBytesPerStep(preset: string, model: string): Promise<{ perStep: number; steps: number; time: number; speed: number; windows: string }> {
+function cliBytesPerStep(preset: string, model: string, how?: string): Promise<{ perStep: number; steps: number; time: number; speed: number; windows: string }> {
   return new Promise((resolve, reject) => {
-    const child = spawn(process.execPath, ['--no-concurrent-recompilation', '--import', 'tsx', 'tests/helpers/cliAllocation.ts', preset, model], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(process.execPath, ['--no-concurrent-recompilation', '--import', 'tsx', 'tests/helpers/cliAllocation.ts', preset, model, ...(how ? [how] : [])], { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '', err = '';
     child.stdout.on('data', (d) => { out += String(d); });
     child.stderr.on('data', (d) => { err += String(d); });
@@ -151,9 +153,9 @@ describe("the CLI's CSV path allocates nothing per step while the vessel moves",
   const measure = (c: string) => {
     if (!results.has(c)) {
       const i = MOVING.indexOf(c);
-      const [preset, model] = c.split(' ');
+      const [preset, model, how] = c.split(' ');
       const after = (i >= 2 ? started[i - 2] : undefined) ?? Promise.resolve();
-      const p = after.then(() => cliBytesPerStep(preset, model), () => cliBytesPerStep(preset, model));
+      const p = after.then(() => cliBytesPerStep(preset, model, how), () => cliBytesPerStep(preset, model, how));
       results.set(c, p);
       started[i] = p;
     }

@@ -1,8 +1,9 @@
 /**
  * One measurement of tests/core/allocation.test.ts, run in a process of its own:
- *   node --no-concurrent-recompilation --import tsx tests/helpers/cliAllocation.ts PRESET MODEL
+ *   node --no-concurrent-recompilation --import tsx tests/helpers/cliAllocation.ts PRESET MODEL [thread]
  * drives the CLI's CSV path (csvRunSteps with CSV bytes to /dev/null through the CLI's file sink,
- * its looks per yield) and prints JSON: the least young-generation bytes per step of the GC-free
+ * its looks per yield; with `thread`, the rows to the CSV thread as a long run's are, and this
+ * thread's heap measured) and prints JSON: the least young-generation bytes per step of the GC-free
  * windows of 1,024 steps after a warm-up of 3,000 steps, the window's end time and the vessel's
  * largest velocity there (it must be moving: m/s or rad/s).
  */
@@ -12,9 +13,10 @@ import { CLI_LOOKS_PER_YIELD, csvRunSteps, prepareScenario } from '../../src/phy
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { CLI_MAX_BYTES, STEPS_PER_CLOCK_CHECK } from '../../src/physics/scenario/limits.ts';
 import { openSink } from '../../src/cli/output.ts';
+import { CsvThread } from '../../src/cli/csvThread.ts';
 import { NU } from '../../src/physics/body/forceModel.ts';
 
-const [preset, model] = process.argv.slice(2);
+const [preset, model, how] = process.argv.slice(2);
 const base = presetScenario(preset) as { simulation?: object };
 const p = prepareScenario({ ...base, hydrodynamics: { model }, simulation: { ...base.simulation, duration_s: 50000 } });
 if (!p.ok) throw new Error(JSON.stringify(p.issues));
@@ -24,8 +26,10 @@ let gcs = 0;
 new PerformanceObserver((list) => { gcs += list.getEntries().length; }).observe({ entryTypes: ['gc'] });
 const settle = () => new Promise((resolve) => setImmediate(resolve));
 const sink = openSink('/dev/null', { stdout: () => undefined, stderr: () => undefined });
+const thread = how === 'thread' ? new CsvThread(sink.fd!, sink.target, sim.channels.length) : null;
 const steps = csvRunSteps(p.value, 'simulate', (c) => sink.write(c), {
   writeRows: (bytes) => sink.writeBytes(bytes), looksPerYield: CLI_LOOKS_PER_YIELD, maxBytes: CLI_MAX_BYTES, shouldStop: () => null,
+  ...(thread ? { rowSink: thread } : {}),
 });
 const perWindow = Math.ceil(1024 / (STEPS_PER_CLOCK_CHECK * CLI_LOOKS_PER_YIELD));
 while (sim.stats.accepted < 3000) steps.next();
@@ -54,6 +58,7 @@ if (measured.length > 0) {
   const least = Math.min(...measured.map((r) => r.perStep));
   best = measured.find((r) => r.perStep <= least + 0.5)!;
 }
+thread?.close();
 sink.close();
 if (best === null) throw new Error('no GC-free window');
 process.stdout.write(JSON.stringify({ ...best, windows: windows.join(' ') }));

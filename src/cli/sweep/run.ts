@@ -75,7 +75,7 @@ export function shardName(shard: Shard): string {
 }
 
 /** A case outcome as the record file holds it. */
-export function caseRecord(plan: string, c: PlanCase, o: CaseOutcome): CaseRecord {
+export function caseRecord(plan: string, c: Pick<PlanCase, 'id' | 'index' | 'inputs'>, o: CaseOutcome): CaseRecord {
   const stats: Record<string, ReturnType<typeof encodeNumber>> = {};
   for (const [k, v] of Object.entries(o.stats)) stats[k] = encodeNumber(v);
   return { plan, id: c.id, index: c.index, inputs: c.inputs, status: o.status, error: o.error, warnings: o.warnings, from_s: encodeNumber(o.from_s), rows: o.rows, stats };
@@ -87,6 +87,29 @@ export function seriesColumns(series: NonNullable<CaseOutcome['series']>, rows: 
 }
 
 interface CaseJob { readonly index: number; readonly id: string; readonly scenario: Record<string, unknown>; readonly inputs: PlanCase['inputs'] }
+
+/** Where a case's files go and what it is part of: the same in every thread of a shard. */
+interface CaseContext {
+  readonly settings: CaseSettings;
+  readonly casesDir: string;
+  readonly seriesDir: string | null;
+  readonly plan: string;
+}
+
+/**
+ * Runs one case and writes its record (and its series when asked), in the thread that ran it:
+ * DIR/cases/CASE_ID.json, atomically but not flushed to disk (a record is small and a case's
+ * result; a flush per case was 13 % of a 200-case shard's time, on the thread that hands out
+ * the cases). A process killed at any point leaves each record whole or absent; a record left
+ * empty or torn by a machine's power loss does not parse and its case is run again. An output
+ * error throws (OutputError); a failing case does not.
+ */
+function runAndRecord(job: CaseJob, ctx: CaseContext): CaseRecord {
+  const o = runOne(job, ctx.settings, ctx.seriesDir, ctx.plan);
+  const record = caseRecord(ctx.plan, job, o);
+  writeFileAtomic(join(ctx.casesDir, `${job.id}.json`), JSON.stringify(record) + '\n', false);
+  return record;
+}
 
 /** Runs one case (never throws: an internal error is a failed case) and writes its series when asked. */
 function runOne(job: CaseJob, settings: CaseSettings, seriesDir: string | null, plan: string): CaseOutcome {
@@ -114,36 +137,43 @@ function runOne(job: CaseJob, settings: CaseSettings, seriesDir: string | null, 
 
 interface WorkerSetup {
   readonly seakeepSweepWorker: true;
-  readonly settings: CaseSettings;
-  readonly seriesDir: string | null;
-  readonly plan: string;
-  readonly port: MessagePort;
+  readonly ctx: CaseContext;
+  /** The shard's cases still to run, in order; each thread claims the next by `claim`. */
+  readonly jobs: readonly CaseJob[];
+  /** [0]: the next job to claim (Atomics.add); [1]: replies posted (Atomics.notify wakes the shard). */
   readonly counter: SharedArrayBuffer;
+  readonly port: MessagePort;
 }
 
-type WorkerReply = { id: string; outcome: CaseOutcome } | { id: string; outputError: string } | { fatal: string };
+type WorkerReply = { id: string; record: CaseRecord } | { id: string; outputError: string } | { fatal: string };
+
+const CLAIM = 0, REPLIES = 1;
 
 if (!isMainThread && (workerData as WorkerSetup | null)?.seakeepSweepWorker) {
+  // Claims cases until none is left: no case waits for the shard's thread to hand it out.
   const setup = workerData as WorkerSetup;
   const counter = new Int32Array(setup.counter);
-  setup.port.on('message', (job: CaseJob | null) => {
-    if (job === null) { setup.port.close(); return; }
-    let reply: WorkerReply;
-    try {
-      reply = { id: job.id, outcome: runOne(job, setup.settings, setup.seriesDir, setup.plan) };
-    } catch (e) {
-      reply = e instanceof OutputError ? { id: job.id, outputError: e.message } : { fatal: String((e as Error).stack ?? e) };
-    }
+  const post = (reply: WorkerReply) => {
     setup.port.postMessage(reply);
-    Atomics.add(counter, 0, 1);
-    Atomics.notify(counter, 0);
-  });
+    Atomics.add(counter, REPLIES, 1);
+    Atomics.notify(counter, REPLIES);
+  };
+  for (let i = Atomics.add(counter, CLAIM, 1); i < setup.jobs.length; i = Atomics.add(counter, CLAIM, 1)) {
+    const job = setup.jobs[i];
+    try {
+      post({ id: job.id, record: runAndRecord(job, setup.ctx) });
+    } catch (e) {
+      post(e instanceof OutputError ? { id: job.id, outputError: e.message } : { fatal: String((e as Error).stack ?? e) });
+      break;
+    }
+  }
+  setup.port.close();
 }
 
 /** The worker's boot: the bundle imports itself; under tsx (tests) the loader is registered first. */
 function workerBoot(): string {
   const self = import.meta.url;
-  const fail = `const fail = (e) => { workerData.port.postMessage({ fatal: String(e && e.stack || e) }); const c = new Int32Array(workerData.counter); Atomics.add(c, 0, 1); Atomics.notify(c, 0); };`;
+  const fail = `const fail = (e) => { workerData.port.postMessage({ fatal: String(e && e.stack || e) }); const c = new Int32Array(workerData.counter); Atomics.add(c, ${REPLIES}, 1); Atomics.notify(c, ${REPLIES}); };`;
   if (!/\.ts$/.test(self)) return `const { workerData } = require('node:worker_threads');\n${fail}\nimport(${JSON.stringify(self)}).catch(fail);`;
   const api = import.meta.resolve('tsx/esm/api');
   return `const { workerData } = require('node:worker_threads');\n${fail}\nimport(${JSON.stringify(api)}).then((m) => { m.register(); return import(${JSON.stringify(self)}); }).catch(fail);`;
@@ -225,15 +255,13 @@ export function* runShardSteps(plan: Plan, shard: Shard, options: ShardOptions, 
   const skipped = records.size;
   const jobs = Math.max(1, Math.min(options.jobs ?? availableParallelism(), MAX_SWEEP_JOBS, todo.length));
   let ran = 0, failed = 0;
-  const note = (c: PlanCase, o: CaseOutcome) => {
-    const record = caseRecord(header.plan, c, o);
-    writeFileAtomic(join(casesDir, `${c.id}.json`), JSON.stringify(record) + '\n');
-    records.set(c.id, record);
+  const note = (record: CaseRecord) => {
+    records.set(record.id, record);
     ran++;
-    if (o.status === 'failed') { failed++; io.stderr(`sweep run: case ${c.index} (${c.id}) failed: ${o.error}\n`); }
+    if (record.status === 'failed') { failed++; io.stderr(`sweep run: case ${record.index} (${record.id}) failed: ${record.error}\n`); }
     if (options.progress) io.stderr(`sweep run: ${shardName(shard)}: ${skipped + ran}/${mine.length} cases (${ran} run, ${skipped} already done)\n`);
   };
-  const interrupted = yield* runCases(todo, jobs, header.statistics, seriesDir, header.plan, note, stop);
+  const interrupted = yield* runCases(todo, jobs, { settings: header.statistics, casesDir, seriesDir, plan: header.plan }, note, stop);
   if (!interrupted) {
     const done = mine.map((c) => records.get(c.id)!);
     const name = shardName(shard);
@@ -253,35 +281,32 @@ export function* runShardSteps(plan: Plan, shard: Shard, options: ShardOptions, 
   return { interrupted, total: mine.length, skipped, ran, failed, jobs };
 }
 
-/** Runs the cases in this thread (jobs 1) or on a pool; true when stopped before the end. */
+/**
+ * Runs the cases in this thread (jobs 1) or with jobs - 1 worker threads beside it; true when
+ * stopped before the end. Every thread claims the next case from one shared counter, so none
+ * waits to be handed one; this thread runs cases too and, between them, takes the workers'
+ * records (a worker costs a bundle load and a cold JIT of its own; this thread has paid both).
+ */
 function* runCases(
-  todo: readonly PlanCase[], jobs: number, settings: CaseSettings, seriesDir: string | null, plan: string,
-  note: (c: PlanCase, o: CaseOutcome) => void, stop: () => boolean,
+  todo: readonly PlanCase[], jobs: number, ctx: CaseContext, note: (record: CaseRecord) => void, stop: () => boolean,
 ): Generator<void, boolean> {
-  const job = (c: PlanCase): CaseJob => ({ index: c.index, id: c.id, scenario: c.scenario, inputs: c.inputs });
+  const list: CaseJob[] = todo.map((c) => ({ index: c.index, id: c.id, scenario: c.scenario, inputs: c.inputs }));
   if (jobs <= 1) {
-    for (const c of todo) {
+    for (const job of list) {
       if (stop()) return true;
-      note(c, runOne(job(c), settings, seriesDir, plan));
+      note(runAndRecord(job, ctx));
       yield;
     }
     return false;
   }
-  const byId = new Map(todo.map((c) => [c.id, c]));
-  const counter = new Int32Array(new SharedArrayBuffer(4));
+  const counter = new Int32Array(new SharedArrayBuffer(8));
   const pool: { worker: Worker; port: MessagePort }[] = [];
-  let next = 0, done = 0;
-  const dispatch = (port: MessagePort) => {
-    if (next < todo.length) port.postMessage(job(todo[next++])); else port.postMessage(null);
-  };
+  let done = 0;
   try {
-    // J threads in all: this one runs cases too, between its looks at the workers (a worker
-    // costs a bundle load and a cold JIT of its own; this thread has paid both already).
     for (let j = 0; j < jobs - 1; j++) {
       const { port1, port2 } = new MessageChannel();
-      const setup: WorkerSetup = { seakeepSweepWorker: true, settings, seriesDir, plan, port: port2, counter: counter.buffer as SharedArrayBuffer };
+      const setup: WorkerSetup = { seakeepSweepWorker: true, ctx, jobs: list, counter: counter.buffer as SharedArrayBuffer, port: port2 };
       pool.push({ worker: new Worker(workerBoot(), { eval: true, workerData: setup, transferList: [port2] }), port: port1 });
-      dispatch(port1);
     }
     let seen = 0;
     const collect = () => {
@@ -291,23 +316,22 @@ function* runCases(
           if ('fatal' in reply) throw new Error(`sweep worker failed: ${reply.fatal}`);
           if ('outputError' in reply) throw new OutputError(reply.outputError);
           done++;
-          note(byId.get(reply.id)!, reply.outcome);
-          dispatch(p.port);
+          note(reply.record);
         }
       }
     };
-    while (done < todo.length) {
+    while (done < list.length) {
       if (stop()) return true;
-      if (next < todo.length) {
-        const c = todo[next++];
-        note(c, runOne(job(c), settings, seriesDir, plan));
+      const i = Atomics.add(counter, CLAIM, 1);
+      if (i < list.length) {
+        note(runAndRecord(list[i], ctx));
         done++;
       } else {
-        Atomics.wait(counter, 0, seen, 20);
-        seen = Atomics.load(counter, 0);
+        Atomics.wait(counter, REPLIES, seen, 20);
+        seen = Atomics.load(counter, REPLIES);
       }
       collect();
-      if (done < todo.length) yield;
+      if (done < list.length) yield;
     }
   } finally {
     for (const p of pool) { p.port.close(); void p.worker.terminate(); }

@@ -82,6 +82,26 @@ export class CsvRowBytes {
     return pos - start;
   }
 
+  /** Appends the line of src[offset .. offset + n) (a row in a larger array); returns its length in bytes. */
+  appendAt(src: Float64Array, offset: number, n: number): number {
+    if (this.length + (n + 1) * MAX_CELL_BYTES > this.bytes.length) {
+      const grown = new Uint8Array(Math.max(this.bytes.length * 2, this.length + (n + 1) * MAX_CELL_BYTES));
+      grown.set(this.bytes.subarray(0, this.length));
+      this.bytes = grown;
+    }
+    const out = this.bytes;
+    const start = this.length;
+    let pos = start;
+    for (let i = offset; i < offset + n; i++) {
+      if (i > offset) out[pos++] = 44;
+      if (src[i] === 0) out[pos++] = 48;
+      else pos = writeShortestAt(out, pos, src, i);
+    }
+    out[pos++] = 10;
+    this.length = pos;
+    return pos - start;
+  }
+
   /** The bytes written so far (a view: valid until the next append or clear). */
   view(): Uint8Array { return this.bytes.subarray(0, this.length); }
 

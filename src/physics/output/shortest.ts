@@ -83,6 +83,15 @@ function writeString(out: Uint8Array, pos: number, s: string): number {
   return pos;
 }
 
+/** "0000" to "9999": four ASCII digits as a little-endian 32-bit word (DataView.setUint32(at, w, true)). */
+const QUADS = new Uint32Array(10000);
+for (let i = 0; i < 10000; i++) {
+  QUADS[i] = (48 + Math.floor(i / 1000)) | ((48 + (Math.floor(i / 100) % 10)) << 8) | ((48 + (Math.floor(i / 10) % 10)) << 16) | ((48 + (i % 10)) << 24);
+}
+/** A view of the last output array, for the four-digit words (made again when the array changes). */
+let dvOut: Uint8Array | null = null;
+let dv: DataView<ArrayBufferLike> = new DataView(new ArrayBuffer(8));
+
 /** ASCII pairs "00" to "99". */
 const PAIRS = new Uint8Array(200);
 for (let i = 0; i < 100; i++) { PAIRS[2 * i] = 48 + Math.floor(i / 10); PAIRS[2 * i + 1] = 48 + (i % 10); }
@@ -107,8 +116,9 @@ function putDigits(out: Uint8Array, x: number, at: number, count: number): void 
 const one = new Float64Array(1);
 
 /**
- * Writes String(v) as ASCII codes into out at pos (out must have room for 25 bytes); returns the
- * position after the text. -0 prints as "0", as String(-0) does.
+ * Writes String(v) as ASCII codes into out at pos; returns the position after the text. out must
+ * have room for 27 bytes from pos (the text is at most 25; the digits are written in words, and
+ * bytes past the text's end may be overwritten). -0 prints as "0", as String(-0) does.
  */
 export function writeShortest(out: Uint8Array, pos: number, v: number): number {
   one[0] = v;
@@ -221,48 +231,52 @@ export function writeShortestAt(out: Uint8Array, pos: number, src: Float64Array,
   }
   if (tie || level < 0) return fallback(out, start, v, pos > start);
 
-  // The digits: nd of them, hDigits from S's part above 1e8, `low` (8 - level digits) below.
-  let nd: number, hDigits: number, high: number, low = 0, lowDigits = 0;
+  // The digits: nd of them. Written as S's part above 1e8 (hDigits of them) and then, when the
+  // level is below 8, the chosen multiple times 10^level as eight digits: the trailing zeros past
+  // nd land in the caller's room (see writeShortest) and are overwritten or left past the end.
+  let nd: number, hDigits: number, high: number, low8 = 0;
   if (level < 8) {
     if (chosen * pow >= 1e8 * 10) return fallback(out, start, v, pos > start);
     hDigits = hPart >= 1e9 ? 10 : 9;
     high = hPart;
-    low = chosen;
-    lowDigits = 8 - level;
-    nd = hDigits + lowDigits;
+    low8 = chosen * (pow / 10);
+    nd = hDigits + 8 - level;
   } else {
     // A multiple of 1e8 lies in the interval (only one can: it is narrower than 23 units);
     // its trailing zeros give the levels above 8.
-    let h = (hPart + chosen) | 0;
-    hDigits = h >= 1e9 ? 10 : 9;
+    high = (hPart + chosen) | 0;
+    hDigits = high >= 1e9 ? 10 : 9;
     let z = 0;
-    for (let q = (h / 10) | 0; q * 10 === h; q = (h / 10) | 0) { h = q; z++; }
-    high = h;
+    for (let h = high, q = (h / 10) | 0; q * 10 === h; h = q, q = (h / 10) | 0) z++;
     nd = hDigits - z;
   }
   // ECMAScript's n: the value is 0.d1d2... * 10^n (S has 8 + hDigits digits before its point).
   const n = k - 8 + hDigits;
-  // A ten-digit high part (>= 1e9) is not a small integer: passed to putDigits it would be boxed,
-  // so its first digit is written here and the call gets the other nine.
-  let lead = -1, highDigits = nd - lowDigits;
-  if (high >= 1e9) { lead = Math.floor(high / 1e9); high -= lead * 1e9; highDigits--; }
-  if (-6 < n && n <= 0) {
-    // "0.", -n zeros, the digits.
+  // Where the digits go: after "0." and -n zeros, or at pos + 1, the first ones then moved left to
+  // make room for a point (after n of them, or after the first in the exponent form).
+  const small = -6 < n && n <= 0;
+  let at: number;
+  if (small) {
     out[pos++] = 48; out[pos++] = 46;
     for (let i = n; i < 0; i++) out[pos++] = 48;
-    let at = pos;
-    if (lead >= 0) out[at++] = 48 + lead;
-    putDigits(out, high, at, highDigits);
-    putDigits(out, low, at + highDigits, lowDigits);
-    return pos + nd;
+    at = pos;
+  } else at = pos + 1;
+  const base = at;
+  // The high part is at most 2e9: its leading digit(s) here, then eight digits a word at a time (a
+  // ten-digit value is not a small integer: passed to a call it would be boxed).
+  if (out !== dvOut) { dvOut = out; dv = new DataView(out.buffer, out.byteOffset, out.byteLength); }
+  if (hDigits === 10) { const d = (high / 1e9) | 0; out[at++] = 48 + d; high -= d * 1e9; }
+  const lead = (high / 1e8) | 0;
+  out[at++] = 48 + lead;
+  const rest = high - lead * 1e8, restHi = (rest / 10000) | 0;
+  dv.setUint32(at, QUADS[restHi], true);
+  dv.setUint32(at + 4, QUADS[rest - restHi * 10000], true);
+  if (level < 8) {
+    const lowHi = (low8 / 10000) | 0;
+    dv.setUint32(at + 8, QUADS[lowHi], true);
+    dv.setUint32(at + 12, QUADS[low8 - lowHi * 10000], true);
   }
-  // Otherwise the digits go to out[pos + 1 ...] and the first ones move left to make room for a
-  // point (after n of them, or after the first in the exponent form).
-  const base = pos + 1;
-  let at = base;
-  if (lead >= 0) out[at++] = 48 + lead;
-  putDigits(out, high, at, highDigits);
-  putDigits(out, low, at + highDigits, lowDigits);
+  if (small) return base + nd;
   if (0 < n && n <= 21) {
     if (nd <= n) {
       // An integer: the digits one place left, then zeros.

@@ -54,6 +54,17 @@ function prepareValidated(valid: ReturnType<typeof validate>, options: BuildOpti
   return { ok: true, value: { built: built.value, schedule, scenarioJson: scenarioToJson(valid.scenario), csvScenarioJson: csvScenarioJson(valid.scenario) } };
 }
 
+/**
+ * Where a run's rows go to be written as CSV text elsewhere (the CLI's CSV thread, cli/csvThread.ts):
+ * the same text as CsvRowBytes makes. push must not allocate; drain waits until every row pushed is
+ * written and returns the bytes written. With one, the run does not look at maxBytes per row: the
+ * caller guarantees the largest possible text is within it.
+ */
+export interface RowSink {
+  push(row: Float64Array): void;
+  drain(): number;
+}
+
 /** How a CSV run may end early, and its caps. */
 export interface CsvRunOptions {
   /** Simulated end time (the scenario's when omitted). */
@@ -77,6 +88,8 @@ export interface CsvRunOptions {
    * allocates, a look does not, so its run allocates nothing per step.
    */
   readonly looksPerYield?: number;
+  /** Rows as doubles to a RowSink that writes their text (instead of writeRows or write). */
+  readonly rowSink?: RowSink;
 }
 
 /** The CLI's looks per yield: 32 looks of STEPS_PER_CLOCK_CHECK (8) steps, about 1 ms of a moored run. */
@@ -121,15 +134,25 @@ export function* csvRunSteps(prepared: Prepared, command: string, write: (chunk:
   const flushEvery = 256;
   let pending = 0;
   const writeRows = options.writeRows;
-  const rowBytes = writeRows ? new CsvRowBytes() : null;
+  const rowSink = options.rowSink ?? null;
+  const rowBytes = writeRows && rowSink === null ? new CsvRowBytes() : null;
   const flush = () => {
-    if (rowBytes !== null && writeRows) {
+    if (rowSink !== null) {
+      bytes += rowSink.drain();
+    } else if (rowBytes !== null && writeRows) {
       if (rowBytes.length > 0) { bytes += rowBytes.length; writeRows(rowBytes.view()); }
       rowBytes.clear();
     } else put(buffer);
     rows += pending; pending = 0; buffer = '';
   };
-  const onRow = rowBytes !== null
+  const onRow = rowSink !== null
+    ? (row: Float64Array) => {
+      if (stopped !== null) return;
+      rowSink.push(row);
+      lastRow[0] = row[0];
+      pending++;
+    }
+    : rowBytes !== null
     ? (row: Float64Array) => {
       if (stopped !== null) return;
       const n = rowBytes.append(row);
