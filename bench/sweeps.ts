@@ -9,15 +9,15 @@
  *      are checked equal (the Parquet read back against the CSV's text).
  * Returns the Markdown lines of its section.
  */
-import { spawnSync } from 'node:child_process';
-import { closeSync, mkdtempSync, openSync, rmSync, writeFileSync, writeSync } from 'node:fs';
+import { spawn, spawnSync } from 'node:child_process';
+import { closeSync, mkdtempSync, openSync, readdirSync, readFileSync, rmSync, writeFileSync, writeSync } from 'node:fs';
 import { loadavg, tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { prepareScenario, runCsv } from '../src/physics/system/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
 import { CsvRowBytes } from '../src/physics/output/csv.ts';
-import { parquetBytes, readParquet, type TableColumn } from '../src/cli/parquet.ts';
+import { ParquetStream, SinkWriter, parquetBytes, readParquet, type TableColumn } from '../src/cli/parquet.ts';
 import { fmt } from './harness.ts';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
@@ -37,6 +37,37 @@ function processCost(cmd: string): { wall: number; cpu: number } {
   const m = /(\d+)m([\d.]+)s\s+(\d+)m([\d.]+)s/.exec(lines[lines.length - 1]);
   if (!m) throw new Error(`times: ${r.stdout}`);
   return { wall, cpu: Number(m[1]) * 60 + Number(m[2]) + Number(m[3]) * 60 + Number(m[4]) };
+}
+
+/**
+ * Wall and per-thread CPU (s) of a process (Linux: each thread's utime + stime from
+ * /proc/PID/task/TID/stat, sampled every 10 ms until it exits): the main thread's CPU is a long
+ * run's critical path on free cores; the others run beside it.
+ */
+function threadCost(args: string[], env: Record<string, string>): Promise<{ wall: number; main: number; others: number[] }> {
+  return new Promise((resolve, reject) => {
+    const t0 = nowMs();
+    const child = spawn(process.execPath, args, { cwd: root, stdio: 'ignore', env: { ...process.env, ...env } });
+    const last = new Map<number, number>();
+    const hz = 100;
+    const sample = () => {
+      try {
+        for (const tid of readdirSync(`/proc/${child.pid}/task`)) {
+          const f = readFileSync(`/proc/${child.pid}/task/${tid}/stat`, 'utf8');
+          const rest = f.slice(f.lastIndexOf(')') + 2).split(' ');
+          last.set(Number(tid), (Number(rest[11]) + Number(rest[12])) / hz);
+        }
+      } catch { /* exiting */ }
+    };
+    const timer = setInterval(sample, 10);
+    child.on('exit', (code) => {
+      clearInterval(timer);
+      if (code !== 0) { reject(new Error(`${args.join(' ')}: exit ${code}`)); return; }
+      const main = last.get(child.pid!) ?? NaN;
+      const others = [...last].filter(([tid]) => tid !== child.pid).map(([, c]) => c).sort((a, b) => b - a);
+      resolve({ wall: (nowMs() - t0) / 1000, main, others });
+    });
+  });
 }
 
 /** The same run in this process, warm (second of two): CPU s. */
@@ -96,6 +127,22 @@ export async function sweepsBench(quick = false): Promise<string[]> {
   const goal = results.get(`wave-mooring 10800 ${ways[0].name}`);
   if (goal) say(`Goal (a 3-hour storm of the moored barge in under 2 s wall through \`npm run simulate\`): ${fmt(median(goal.wall))} s wall, ${fmt(median(goal.cpu))} s CPU (load ${load()}).`);
   say();
+  if (!quick && process.platform === 'linux') {
+    // The 3-hour storm's text in the run's thread or on the CSV thread (cli/csvThread.ts), per thread.
+    const storm = ['build/cli/seakeep.mjs', '--preset', 'wave-mooring', '--duration', '10800', '--out', '/dev/null', '--quiet'];
+    const per: Record<string, { wall: number; main: number; others: number[] }[]> = { '0': [], '1': [] };
+    const loadsT: string[] = [];
+    for (let r = 0; r < rounds; r++) for (const t of ['0', '1']) { loadsT.push(load()); per[t].push(await threadCost(storm, { SEAKEEP_CSV_THREAD: t })); }
+    say('| wave-mooring 10800 s, bundle, CSV to /dev/null | wall s | main thread CPU s (the critical path on free cores) | largest other thread CPU s | all threads CPU s |');
+    say('|---|---|---|---|---|');
+    for (const [t, name] of [['0', 'text in the run\'s thread (`SEAKEEP_CSV_THREAD=0`)'], ['1', 'text on the CSV thread (the default for this run)']] as const) {
+      const xs = per[t];
+      say(`| ${name} | ${fmt(median(xs.map((x) => x.wall)))} (${range(xs.map((x) => x.wall))}) | ${fmt(median(xs.map((x) => x.main)))} (${range(xs.map((x) => x.main))}) | ${fmt(median(xs.map((x) => x.others[0] ?? 0)))} | ${fmt(median(xs.map((x) => x.main + x.others.reduce((a, b) => a + b, 0))))} |`);
+    }
+    say();
+    say(`(Per-thread CPU from /proc, 10 ms ticks; V8's own helper threads are the small others. Load average before each run: ${loadsT.join('; ')}.)`);
+    say();
+  }
 
   // 2. A 200-case sweep at --jobs 1 and 2.
   const dir = mkdtempSync(join(tmpdir(), 'seakeep-bench-sweep-'));
@@ -145,14 +192,22 @@ export async function sweepsBench(quick = false): Promise<string[]> {
     writeSync(fd, w.view());
     closeSync(fd);
   };
+  // As `--format parquet` writes (parquetRun.ts): the writer's chunks straight to the descriptor.
   const parquetOnce = () => {
     const fd = openSync('/dev/null', 'w');
-    writeSync(fd, parquetBytes(columns, {}));
+    const stream = new ParquetStream(new SinkWriter((b) => { writeSync(fd, b); }), columns);
+    stream.add(columns.map((c) => c.data));
+    stream.finish({});
     closeSync(fd);
   };
   const tCsv: number[] = [], tPq: number[] = [];
-  for (let r = 0; r < (quick ? 3 : 11); r++) {
+  // Each from a collected heap (npm run bench runs with --expose-gc): the garbage a writer makes
+  // is its own cost, not the previous round's.
+  const gc = (globalThis as { gc?: () => void }).gc ?? (() => undefined);
+  for (let r = 0; r < (quick ? 3 : 21); r++) {
+    gc();
     let t = cpuMs(); csvOnce(); tCsv.push(cpuMs() - t);
+    gc();
     t = cpuMs(); parquetOnce(); tPq.push(cpuMs() - t);
   }
   // Same values: the Parquet read back against the CSV text of every cell.
@@ -177,11 +232,11 @@ export async function sweepsBench(quick = false): Promise<string[]> {
     s(`| wave-mooring 600 s: ${rows.length} rows x ${width} channels | CPU ms (median, range) | bytes |`);
     s('|---|---|---|');
     s(`| CSV text (CsvRowBytes, the CLI's rows) to /dev/null | ${fmt(median(tCsv))} (${range(tCsv)}) | ${csvBytes} |`);
-    s(`| Parquet (hyparquet-writer, DOUBLE PLAIN, uncompressed) to /dev/null | ${fmt(median(tPq))} (${range(tPq)}) | ${pqBytes} |`);
+    s(`| Parquet (hyparquet-writer, DOUBLE PLAIN, uncompressed, streamed as the CLI writes it) to /dev/null | ${fmt(median(tPq))} (${range(tPq)}) | ${pqBytes} |`);
     s(`| whole process, \`--out\` CSV | ${fmt(1000 * median(wholeCsv))} (${range(wholeCsv.map((x) => 1000 * x))}) | |`);
     s(`| whole process, \`--format parquet\` | ${fmt(1000 * median(wholePq))} (${range(wholePq.map((x) => 1000 * x))}) | |`);
     s();
-    s(`Output work, CSV / Parquet: ${fmt(median(tCsv) / median(tPq))}x (goal >= 3x); values read back from the Parquet file that differ from the CSV's: ${bad} of ${rows.length * width}.`);
+    s(`Output work, CSV / Parquet: ${fmt(median(tCsv) / median(tPq))}x (goal >= 3x; each round from a collected heap${(globalThis as { gc?: unknown }).gc ? '' : ': NOT here, run with node --expose-gc'}); values read back from the Parquet file that differ from the CSV's: ${bad} of ${rows.length * width}.`);
     s();
     return out;
   }

@@ -6,6 +6,7 @@
  * `simulate` for long runs to a file whose largest possible text is far below --max-bytes (so the
  * cap, which counts text, cannot be reached and needs no look at each row).
  */
+import { availableParallelism } from 'node:os';
 import { isMainThread, receiveMessageOnPort, MessageChannel, Worker, workerData, type MessagePort } from 'node:worker_threads';
 import { CsvRowBytes } from '../physics/output/csv.ts';
 import type { RowSink } from '../physics/system/run.ts';
@@ -38,14 +39,16 @@ interface Setup {
 }
 
 /**
- * Whether a run of `rows` rows of `width` channels takes the thread: long enough, to a file, and
- * its largest possible text (with the preamble) within half the byte cap.
+ * Whether a run of `rows` rows of `width` channels takes the thread: long enough, to a file, on a
+ * machine with a second core, and its largest possible text (with the preamble) within half the
+ * byte cap. The thread costs CPU (its own bundle load and JIT: 0.2-0.3 s for a 3-hour run) to take
+ * the text off the run's thread: a gain only where a core is free.
  */
 export function csvThreadFits(rows: number, width: number, preambleBytes: number, maxBytes: number, fd: number | undefined): boolean {
   const env = process.env.SEAKEEP_CSV_THREAD;
   if (fd === undefined || env === '0') return false;
   if (2 * (preambleBytes + rows * width * MAX_CELL_TEXT) > maxBytes) return false;
-  return env === '1' || rows >= CSV_THREAD_MIN_ROWS;
+  return env === '1' || (rows >= CSV_THREAD_MIN_ROWS && availableParallelism() >= 2);
 }
 
 /** The run's side: push rows (no allocation), then drain; an output error of the worker is thrown here. */
