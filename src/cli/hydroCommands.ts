@@ -3,7 +3,7 @@
  *   hydro-info FILE[,FILE...]         JSON summary: DOFs, frequency and heading ranges, A_inf source,
  *                                     radiation-memory fit order and R^2 per pair, warnings
  *   --hydro FILE[,FILE...]            on the run, decay and rao commands (loadHydroOption)
- * One Capytaine NetCDF file, or WAMIT .1[,.3][,.hst] files separated by commas. Each file's size is
+ * One Capytaine NetCDF file, or WAMIT .1[,.3][,.hst][,.8|.9] files separated by commas. Each file's size is
  * checked (fs.stat) before it is read; the parsers are imported statically here (the CLI is
  * synchronous), dynamically in the worker.
  */
@@ -20,7 +20,7 @@ import type { CliIo } from './io.ts';
 import { jsonText } from '../physics/output/text.ts';
 import { setPhase } from './failure.ts';
 
-export const HYDRO_INFO_USAGE = 'usage: npm run simulate -- hydro-info FILE[,FILE...]   (Capytaine .nc, or WAMIT .1[,.3][,.hst]; JSON on stdout)';
+export const HYDRO_INFO_USAGE = 'usage: npm run simulate -- hydro-info FILE[,FILE...]   (Capytaine .nc, or WAMIT .1[,.3][,.hst][,.8|.9]; JSON on stdout)';
 
 /** Reads and converts the database named by a --hydro value; throws HydroReadError. */
 export function loadHydroOption(spec: string): HydroDatabase {

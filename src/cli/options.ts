@@ -72,7 +72,7 @@ const SCENARIO_OPTIONS: readonly OptionSpec[] = [
 
 const SCENARIO_FILE = { name: 'FILE.json', help: 'scenario JSON file, or - for stdin (at most 1 MB; a leading BOM is ignored)' };
 
-const HYDRO: OptionSpec = { name: 'hydro', kind: 'text', value: 'FILE[,FILE...]', default: 'none (the scenario\'s model)', example: 'body.nc', help: 'hydrodynamic database: one Capytaine NetCDF file, or WAMIT .1[,.3][,.hst] (docs/hydrodynamics.md); the vessel is then the file\'s body' };
+const HYDRO: OptionSpec = { name: 'hydro', kind: 'text', value: 'FILE[,FILE...]', default: 'none (the scenario\'s model)', example: 'body.nc', help: 'hydrodynamic database: one Capytaine NetCDF file, or WAMIT .1[,.3][,.hst][,.8|.9] (docs/hydrodynamics.md); the vessel is then the file\'s body' };
 
 const OUT: OptionSpec = { name: 'out', kind: 'text', value: 'FILE.csv', default: 'stdout', example: 'roll.csv', help: 'write the CSV to this file' };
 
@@ -172,7 +172,7 @@ export const COMMANDS: Readonly<Record<string, CommandSpec>> = {
   'hydro-info': {
     name: 'hydro-info',
     summary: 'summary of a hydrodynamic database as JSON: DOFs, frequency and heading ranges, A_inf source, radiation-fit order and R^2 per pair, warnings',
-    positional: { name: 'FILE[,FILE...]', help: 'one Capytaine NetCDF file, or WAMIT .1[,.3][,.hst] separated by commas (at most 64 MiB each)', noPreset: true },
+    positional: { name: 'FILE[,FILE...]', help: 'one Capytaine NetCDF file, or WAMIT .1[,.3][,.hst][,.8|.9] separated by commas (at most 64 MiB each)', noPreset: true },
     options: [],
     examples: ['npm run simulate -- hydro-info body.nc', 'npm run simulate -- hydro-info body.1,body.3,body.hst'],
   },

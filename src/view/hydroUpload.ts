@@ -1,5 +1,5 @@
 /**
- * Upload hydrodynamic database: one Capytaine .nc, or WAMIT .1 (+ .3, .hst) picked together. Sizes
+ * Upload hydrodynamic database: one Capytaine .nc, or WAMIT .1 (+ .3, .hst, .8 or .9 mean drift) picked together. Sizes
  * are checked before reading; the worker reads, converts and fits them (the app reloads the run
  * with the database only once it is accepted: a refusal leaves the run as it is).
  */
@@ -10,7 +10,7 @@ import { pickFiles } from './share.ts';
 
 /** The picked files, read; null when nothing was picked or they were refused (said in the banner). */
 export async function pickHydroFiles(hud: Hud): Promise<HydroUploadFile[] | null> {
-  const picked = await pickFiles('.nc,.h5,.hdf5,.1,.3,.hst,application/x-netcdf');
+  const picked = await pickFiles('.nc,.h5,.hdf5,.1,.3,.hst,.8,.9,application/x-netcdf');
   if (picked.length === 0) return null;
   try {
     for (const f of picked) checkHydroFileSize(f.name, f.size);

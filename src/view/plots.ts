@@ -18,11 +18,14 @@ export const TABS_BELOW_PX = 700;
 /** ...and also where side by side they would be narrower than this (a tablet with four charts). */
 export const MIN_CHART_PX = 240;
 
-export interface SeriesDef { readonly channel: string; readonly label: string; readonly color: string }
+/** A chart's series; axis 'right': on the chart's second y axis (ChartDef.right). */
+export interface SeriesDef { readonly channel: string; readonly label: string; readonly color: string; readonly axis?: 'right' }
 /** One time-series chart: its tab, title, y axis, the channels it draws and constant lines (limits). */
 export interface ChartDef {
   readonly id: string; readonly title: string; readonly tab: string; readonly yLabel: string; readonly unit: string;
   readonly series: readonly SeriesDef[]; readonly constants: readonly { label: string; value: number; color: string }[];
+  /** A second y axis, on the right, for the series with axis 'right' (their own unit). */
+  readonly right?: { readonly yLabel: string; readonly unit: string };
 }
 
 /**
@@ -41,9 +44,23 @@ const motionCharts: ChartProvider = () => [
     { channel: 'yaw_deg', label: 'yaw', color: COLORS[2] }] },
 ];
 
-const waveChart: ChartProvider = (info) => (info.channels.includes('wave_elev_m')
-  ? [{ id: 'wave', title: 'Wave elevation at the origin (up +)', tab: 'Wave', yLabel: 'elevation (m)', unit: 'm', constants: [], series: [{ channel: 'wave_elev_m', label: 'elevation', color: COLORS[3] }] }]
-  : []);
+/**
+ * The wave elevation, and the wave drift load (hydrodynamics.drift, docs/hydrodynamics.md §4.8:
+ * surge and sway force, yaw moment in the seakeeping frame of wave_X_N) on a second axis where the
+ * run has the drift channels: in one chart, so that a moored run's charts still fit side by side.
+ */
+const waveChart: ChartProvider = (info) => {
+  if (!info.channels.includes('wave_elev_m')) return [];
+  const elevation: SeriesDef = { channel: 'wave_elev_m', label: 'elevation', color: COLORS[3] };
+  if (!info.channels.includes('drift_X_N')) {
+    return [{ id: 'wave', title: 'Wave elevation at the origin (up +)', tab: 'Wave', yLabel: 'elevation (m)', unit: 'm', constants: [], series: [elevation] }];
+  }
+  return [{ id: 'wave', title: 'Wave elevation at the origin (up +); wave drift load', tab: 'Wave', yLabel: 'elevation (m)', unit: 'm', constants: [],
+    right: { yLabel: 'drift (N, N m)', unit: 'N' },
+    series: [elevation,
+      { channel: 'drift_X_N', label: 'drift X (N)', color: COLORS[5], axis: 'right' }, { channel: 'drift_Y_N', label: 'drift Y (N)', color: COLORS[6], axis: 'right' },
+      { channel: 'drift_N_Nm', label: 'drift N (N m)', color: COLORS[7], axis: 'right' }] }];
+};
 
 /** Each line's top tension, named as the line, with the smallest MBL (red dashed) and the warning level (orange dashed). */
 const tensionChart: ChartProvider = (info) => {
@@ -153,13 +170,13 @@ export class Plots {
       const measured = this.measured.filter((m) => def.series.some((d) => d.channel === m.column));
       const opts: uPlot.Options = {
         title: def.title, width: 300, height: 120,
-        scales: { x: { time: false, auto: false, range: () => [this.tMin, this.tMax] }, y: yScale(def.unit) },
-        axes: [xAxis('t (s)'), yAxis(def.id, def.yLabel)],
+        scales: { x: { time: false, auto: false, range: () => [this.tMin, this.tMax] }, y: yScale(def.unit), ...(def.right ? { right: yScale(def.right.unit) } : {}) },
+        axes: [xAxis('t (s)'), yAxis(def.id, def.yLabel), ...(def.right ? [{ ...yAxis(`${def.id}-right`, def.right.yLabel, 1), scale: 'right', grid: { show: false } }] : [])],
         legend: { show: true, live: false },
         cursor: { show: false },
         series: [
           { label: 't (s)' },
-          ...def.series.map((s) => ({ label: s.label, stroke: s.color, width: 1.5, points: { show: false } })),
+          ...def.series.map((s) => ({ label: s.label, stroke: s.color, width: 1.5, points: { show: false }, scale: s.axis === 'right' ? 'right' : 'y' })),
           ...def.constants.map((c) => ({ label: c.label, stroke: c.color, width: 1, dash: [6, 4], points: { show: false } })),
           // Measured channels: their simulated channel's colour, dashed and wider, labelled as such.
           ...measured.map((m) => ({ label: `measured ${m.label}`, stroke: def.series.find((d) => d.channel === m.column)?.color ?? '#111', width: 2.5, dash: [7, 4], points: { show: false }, spanGaps: false })),

@@ -107,7 +107,7 @@ export function pickScenarioFile(): Promise<{ name: string; result: ParseTextRes
   });
 }
 
-/** Asks for one or more files (a hydrodynamic database: one .nc, or WAMIT .1/.3/.hst); their File objects, unread. */
+/** Asks for one or more files (a hydrodynamic database: one .nc, or WAMIT .1/.3/.hst/.8/.9); their File objects, unread. */
 export function pickFiles(accept: string): Promise<File[]> {
   return new Promise((resolve) => {
     const input = document.createElement('input');

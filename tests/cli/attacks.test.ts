@@ -80,7 +80,7 @@ describe('work and output caps, before anything runs', () => {
     expect(r.err).toMatch(/would write 604800001 rows .* beyond the limit of 10000000: .*--max-rows/);
     const bytes = cli(['--preset', 'free-roll', '--duration', '10', '--max-bytes', '1000']);
     expect(bytes.code).toBe(EXIT_INVALID);
-    expect(bytes.err).toMatch(/would write about 107 kB \(201 rows of 20 columns\), beyond the limit of 1\.0 kB/);
+    expect(bytes.err).toMatch(/would write about 122 kB \(201 rows of 23 columns\), beyond the limit of 1\.0 kB/);
     expect(cli(['--preset', 'free-roll', '--duration', '10', '--max-rows', '200']).code).toBe(EXIT_INVALID);
     expect(cli(['--preset', 'free-roll', '--duration', '10', '--max-rows', '201']).code).toBe(EXIT_OK);
   });

@@ -73,7 +73,8 @@ describe.each(MODELS)('live sea change (%s): continuity of the cross-fade', (hyd
     }
     const jump = (m: WaveBlend, t: number, d: number) => {
       const a = sample(m, t - d), b = sample(m, t + d);
-      return Array.from(a, (v, j) => Math.abs(b[j] - v) / scale[j]);
+      // (A channel that is zero throughout, the drift load without drift data, has no scale.)
+      return Array.from(a, (v, j) => Math.abs(b[j] - v) / (scale[j] > 0 ? scale[j] : 1));
     };
     const blend = make(tb);
     for (const t of [te, te + tb]) {
@@ -84,7 +85,7 @@ describe.each(MODELS)('live sea change (%s): continuity of the cross-fade', (hyd
     expect(Array.from(sample(blend, te + tb + 1))).toEqual(Array.from(sample(waveModel(newSea), te + tb + 1)));
     // Half-way through, each channel is the 50/50 mix of the two seas (the blend is in use).
     const mid = te + tb / 2, o = sample(waveModel(oldSea), mid), n = sample(waveModel(newSea), mid);
-    sample(blend, mid).forEach((v, j) => expect(Math.abs(v - 0.5 * (o[j] + n[j]))).toBeLessThanOrEqual(1e-12 * scale[j]));
+    sample(blend, mid).forEach((v, j) => expect(Math.abs(v - 0.5 * (o[j] + n[j]))).toBeLessThanOrEqual(1e-12 * Math.max(scale[j], 1e-300)));
     // transition_s = 0: the new sea at once, a step (the one discontinuity allowed).
     const step = jump(make(0), te, 1e-12);
     expect(Math.max(...step)).toBeGreaterThan(1e-2);
@@ -103,7 +104,7 @@ describe.each(MODELS)('live sea change (%s): continuity of the cross-fade', (hyd
     for (const name of WAVE_CHANNELS) {
       const j = channels.indexOf(name);
       const loadScale = Math.max(...a.map((r) => Math.abs(r[j])));
-      expect(Math.abs(b[k][j] - a[k][j])).toBeLessThanOrEqual(1e-9 * loadScale);
+      expect(Math.abs(b[k][j] - a[k][j]), `${name}: ${a[k][j]} vs ${b[k][j]}`).toBeLessThanOrEqual(1e-9 * loadScale);
     }
     // The whole right-hand side (loads, radiation damping, mooring) before and after the swap.
     const p = prepareScenario(changed), p0 = prepareScenario(base);

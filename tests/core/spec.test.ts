@@ -36,14 +36,14 @@ describe('parameter spec', () => {
     expect(r.issues.find((i) => i.path === 'vessel.length_m')!.message).toMatch(/= -3 m is outside the valid range \[5, 400\] m/);
   });
 
-  it('a "0 or [min, max]" field (the wave phase filter): 0 and the range pass, between them is refused with the field, value and set', () => {
-    for (const ok of [0, 1, 60, 3600]) expect(validate({ hydrodynamics: { phase_filter_s: ok } }).ok, String(ok)).toBe(true);
-    // 1e-98 s once passed as "in [0, 3600]" and made the run stiff: 0.2 ns steps, no end in sight.
-    for (const bad of [1e-98, 0.5, -1, 3601]) {
-      const v = validate({ hydrodynamics: { phase_filter_s: bad } });
-      expect(v.ok, String(bad)).toBe(false);
-      if (!v.ok) expect(v.issues[0]).toEqual({ path: 'hydrodynamics.phase_filter_s', message: `hydrodynamics.phase_filter_s = ${bad} s is outside the valid range 0 or [1, 3600] s` });
-    }
+  it('hydrodynamics.drift and hydrodynamics.seakeeping_frame take their options and refuse others, naming the field and the options', () => {
+    for (const drift of ['newman', 'mean', 'off']) expect(validate({ hydrodynamics: { drift } }).ok, drift).toBe(true);
+    for (const frame of ['slow', 'instantaneous']) expect(validate({ hydrodynamics: { seakeeping_frame: frame } }).ok, frame).toBe(true);
+    const bad = validate({ hydrodynamics: { drift: 'full', seakeeping_frame: 'lagged' } });
+    expect(bad.ok).toBe(false);
+    if (!bad.ok) expect(bad.issues.map((i) => i.path).sort()).toEqual(['hydrodynamics.drift', 'hydrodynamics.seakeeping_frame']);
+    // The low-pass filter of issue 11 is gone (the slow frame needs none): its field is unknown now.
+    expect(validate({ hydrodynamics: { phase_filter_s: 60 } }).ok).toBe(false);
   });
 
   it('docs/scenario.md is generated from the spec and up to date (run npm run docs)', () => {

@@ -29,7 +29,8 @@ function merge(a: Record<string, unknown>, b: Record<string, unknown>): Record<s
 }
 
 export function meanDriftSpeed(scenario: Record<string, unknown>, hydro: HydroDatabase | null): { vx: number; vy: number } {
-  const s = merge(scenario, { simulation: { duration_s: 600, output_interval_s: 1 } });
+  // The first-order model alone: the wave drift model (issue 25) is what pushes a barge for real.
+  const s = merge(merge({ hydrodynamics: { drift: 'off' } }, scenario), { simulation: { duration_s: 600, output_interval_s: 1 } });
   const prepared = prepareScenario(s, { hydro });
   if (!prepared.ok) throw new Error(JSON.stringify(prepared.issues));
   const sim = prepared.value.built.simulation;

@@ -120,14 +120,21 @@ describe('the measured sea in a scenario', () => {
   });
 
   // A simulated record of the moored barge (the wave-mooring preset's spread; a free barge drifts
-  // away from its record in a few minutes) replayed as a measured sea.
+  // away from its record in a few minutes) replayed as a measured sea. The first-order model (drift
+  // off): the slowly varying drift of Newman's approximation is made of difference frequencies the
+  // record's window cannot resolve (1/310 Hz), so the replay's slow drift and with it the phases
+  // at the barge would differ by more than the 1 % judged here (heave 1.2-1.6 % with it on). The
+  // slow motion damped (C_D linear 2 m/s): the waves are phased at the barge's slow position
+  // (issue 25's seakeeping frame), and the start-up transient of the mooring's slow mode (84 s,
+  // lightly damped at the preset's 0.2 m/s), which the replay starts differently, would still
+  // differ in the window (heave 1.2-1.6 %; 0.2-0.4 % damped).
   it.each([['closed-form', 90, ['heave', 'roll']], ['bem', 90, ['heave', 'roll']], ['closed-form', 180, ['heave', 'pitch']], ['bem', 180, ['heave', 'pitch']]] as const)(
     '%s, waves towards %s deg: the replay gives the original motions within one percent rms', (model, dir, channels) => {
       const base = presetScenario('wave-mooring')!;
       const sc = {
-        ...base, hydrodynamics: { model },
+        ...base, hydrodynamics: { model, drift: 'off' },
         sea: { type: 'jonswap', direction_deg: dir, ramp_s: 20, irregular: { hs_m: 1.5, tp_s: 7, components: 150, seed: 4 } },
-        damping: { ...(base.damping as object), roll_damping_ratio: 0.05 }, simulation: { output_interval_s: 0.1, start_from_equilibrium: true },
+        damping: { ...(base.damping as object), roll_damping_ratio: 0.05, cd_linear_m_s: 2 }, simulation: { output_interval_s: 0.1, start_from_equilibrium: true },
       };
       const run = runColumns(sc, 400);
       const measured = section({ t_s: run.columns.get('t_s')!, eta: run.columns.get('wave_elev_m')!, z: run.columns.get('z_m')!, roll: run.columns.get('roll_deg')!, pitch: run.columns.get('pitch_deg')!, ten: run.columns.get('bow_port_tension_kN')! },

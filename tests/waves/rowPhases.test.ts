@@ -14,6 +14,7 @@ import { irregularSea, regularSea, type Sea } from '../../src/physics/waves/sea.
 import { prepareScenario } from '../../src/physics/system/run.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import type { ForceModel } from '../../src/physics/body/forceModel.ts';
+import { FramedWaveLayer, WAVE_CHANNELS } from '../../src/physics/waves/framedLayer.ts';
 
 const VESSEL = { L: 42, B: 8, T: 3 };
 const jonswap = (spreading_n = 0) => irregularSea({ spectrum: 'jonswap', hs_m: 2, tp_s: 8, gamma: 3.3, direction_deg: 150, components: 200, seed: 1, depth_m: 40, ramp_s: 30, spreading_n });
@@ -23,16 +24,15 @@ const models = (sea: Sea): [string, ForceModel][] => [
 ];
 
 /** The direct loads (seakeeping frame: roll and pitch zero, so the body rotation is the identity). */
+/** The right-hand side's first-order loads in the seakeeping frame (the rows' frame) at (t, x). */
 function direct(m: ForceModel, t: number, x: Float64Array): Float64Array {
-  const y = x.slice();
-  y[9] = 0; y[10] = 0;
   const tau = new Float64Array(6);
-  m.addLoads(tau, Float64Array.of(t), y);
+  (m as FramedWaveLayer).computeLoads(tau, t, x);
   return tau;
 }
 
 function row(m: ForceModel, t: number, x: Float64Array): Float64Array {
-  const out = new Float64Array(7);
+  const out = new Float64Array(WAVE_CHANNELS.length);
   m.sampleChannelsAt!(out, 0, Float64Array.of(t), x);
   return out;
 }
@@ -124,7 +124,7 @@ describe('the wave channels of output rows (RowPhases)', () => {
 
   it('zero before the ramp and in calm water; the ramp scales the loads', () => {
     for (const [name, m] of models(jonswap())) {
-      expect(Array.from(row(m, 0, state(1, 2, 0))), name).toEqual([0, 0, 0, 0, 0, 0, 0]);
+      expect(Array.from(row(m, 0, state(1, 2, 0))), name).toEqual(new Array(WAVE_CHANNELS.length).fill(0));
       const half = row(m, 15, state(1, 2, 0)), d = direct(m, 15, state(1, 2, 0));
       for (let j = 0; j < 6; j++) expect(Math.abs(half[1 + j] - d[j]), `${name} ${j}`).toBeLessThanOrEqual(1e-12 * Math.max(...Array.from(d, Math.abs)));
     }

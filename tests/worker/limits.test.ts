@@ -70,7 +70,7 @@ describe('SimHost with the heaviest accepted scenarios', () => {
     h.host.handle({ type: 'export', id: 3, scenario: { simulation: { output_interval_s: 0.001 } }, duration: 604800, command: 'simulate --duration 604800' });
     const csv = h.out.find((m) => m.type === 'csv');
     expect(csv && csv.type === 'csv' && csv.text).toBe('');
-    expect(csv && csv.type === 'csv' && csv.failure).toMatch(new RegExp(`would be about [\\d.]+ GB \\(604800001 rows of 20 columns\\), beyond the page's ${EXPORT_MAX_BYTES / 1e6} MB export limit`));
+    expect(csv && csv.type === 'csv' && csv.failure).toMatch(new RegExp(`would be about [\\d.]+ GB \\(604800001 rows of 23 columns\\), beyond the page's ${EXPORT_MAX_BYTES / 1e6} MB export limit`));
     const hostile = new Proxy({}, { ownKeys() { throw new RangeError('Invalid string length'); } });
     h.host.handle({ type: 'export', id: 4, scenario: hostile, duration: 1, command: 'simulate' });
     const reply = h.out.find((m) => m.type === 'csv' && m.id === 4);

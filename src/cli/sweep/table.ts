@@ -6,7 +6,7 @@
 import type { InputValue } from '../../physics/sweep/design.ts';
 import { CHANNEL_STATS, MAX_OVER_MBL } from '../../physics/sweep/statistics.ts';
 import { MOTION_CHANNELS } from '../../physics/system/simulation.ts';
-import { WAVE_CHANNELS } from '../../physics/waves/waveLoads.ts';
+import { DRIFT_CHANNELS, WAVE_CHANNELS } from '../../physics/waves/waveLoads.ts';
 import type { CaseSettings } from '../../physics/sweep/runCase.ts';
 import type { InputType } from './plan.ts';
 import type { TableColumn } from '../parquet.ts';
@@ -64,7 +64,7 @@ export function statisticsMetadata(settings: CaseSettings): Record<string, unkno
 }
 
 const STAT_ORDER: readonly string[] = [...CHANNEL_STATS, MAX_OVER_MBL];
-const DEFAULT_CHANNEL_ORDER: readonly string[] = [...MOTION_CHANNELS, ...WAVE_CHANNELS];
+const DEFAULT_CHANNEL_ORDER: readonly string[] = [...MOTION_CHANNELS, ...WAVE_CHANNELS, ...DRIFT_CHANNELS];
 
 /**
  * The order of the statistics columns: by channel in `channels` (the plan's first case's columns;

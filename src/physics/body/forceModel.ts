@@ -6,8 +6,7 @@
  * radiation-memory states of a BEM model, VesselModel.stateSize in all)
  *   x[0..5]  = nu  = [u, v, w, p, q, r]       body-frame velocities (m/s, rad/s)
  *   x[6..11] = eta = [x, y, z, phi, theta, psi] NED position (m) and zyx Euler angles (rad)
- * Force models read only x[0..11], and the wave models the wave-phase filter's position when there is one
- * (VesselModel.phasePositionIndex): output rows interpolate only those states.
+ * Force models read only x[0..11]: output rows interpolate only those states.
  * Loads tau = [X, Y, Z, K, M, N] are in the body frame, moments about the body origin CO
  * (midships, centreline, calm waterline), z down (Fossen 2011, Sec. 3.3).
  */

@@ -20,9 +20,10 @@ import { invert } from '../math/linalg.ts';
 import { NumericalError } from '../math/numericalError.ts';
 import { Restoring, type RestoringKind } from './restoring.ts';
 import type { BargeParticulars, Environment } from './vessel.ts';
-import { sincos, sincosAt } from '../math/detmath.ts';
+import { sincosAt } from '../math/detmath.ts';
 import type { RadiationMemory } from '../hydro/radiationFit.ts';
 import { PRESCRIBED_STABILISATION, type PrescribedMotion } from './prescribedMotion.ts';
+import { FRAME_DPSI, FRAME_DPSI_DOT, FRAME_SIZE, aboutSlowPointInPlace, addedMassAboutSlowPoint, seakeepingRotation } from './seakeepingFrame.ts';
 
 /** Absolute tolerance of a radiation state that has no effect (zero gain). */
 const MEMORY_ATOL_CAP = 1e100;
@@ -61,12 +62,11 @@ export interface VesselModelConfig {
    */
   readonly seakeepingDamping?: boolean;
   /**
-   * Time constant (s) of the low-pass filtered horizontal position at which the wave loads are
-   * phased (two states after the radiation ones); 0 or absent: no filter (the actual position).
-   * The filter keeps the Doppler shift of a moving vessel (a steady lag is a constant phase) but
-   * not the wave-frequency excursion, whose product with the load is a spurious mean force.
+   * The seakeeping frame's array (body/seakeepingFrame.ts), written by the wave-load model in every
+   * evaluation before the vessel model reads it: the wave-frequency yaw that turns the frame of
+   * damping, memory and added mass. Absent: calm water (no wave-frequency motion).
    */
-  readonly phaseFilter_s?: number;
+  readonly frame?: Float64Array | null;
   /** Prescribed motion (forced oscillation) of some or all DOFs; absent: free. */
   readonly prescribed?: PrescribedMotion | null;
 }
@@ -140,12 +140,10 @@ export class VesselModel {
   readonly particulars: BargeParticulars;
   readonly environment: Environment;
   readonly radiation: RadiationMemory | null;
-  /** Number of states: 12 + the radiation states (+ 2 for the phase filter). */
+  /** Number of states: 12 + the radiation states. */
   readonly stateSize: number;
-  /** Time constant of the position filter for the wave phase (s), 0 = none. */
-  readonly phaseFilter: number;
-  /** Index in x of the (x, y) at which wave loads are phased: ETA, or the filter's states. */
-  readonly phasePositionIndex: number;
+  /** The seakeeping frame's array (VesselModelConfig.frame); zeros in calm water. */
+  frame: Float64Array;
   /** Linear restoring matrix replacing the box restoring, or null. */
   readonly stiffness: Float64Array | null;
   readonly seakeepingAddedMass: boolean;
@@ -172,6 +170,7 @@ export class VesselModel {
   private readonly mu = new Float64Array(6);
   private readonly nuS = new Float64Array(6);
   private readonly hydroS = new Float64Array(6);
+  private readonly deltaTrig = new Float64Array(2);
 
   constructor(cfg: VesselModelConfig) {
     const p = cfg.particulars;
@@ -193,9 +192,7 @@ export class VesselModel {
     this.stiffness = cfg.stiffness ? Float64Array.from(cfg.stiffness) : null;
     this.seakeepingAddedMass = cfg.seakeepingAddedMass ?? false;
     this.seakeepingDamping = (cfg.seakeepingDamping ?? false) || this.seakeepingAddedMass;
-    this.phaseFilter = cfg.phaseFilter_s && cfg.phaseFilter_s > 0 ? cfg.phaseFilter_s : 0;
-    this.phasePositionIndex = this.phaseFilter > 0 ? this.stateSize : ETA;
-    if (this.phaseFilter > 0) this.stateSize += 2;
+    this.frame = cfg.frame ?? new Float64Array(FRAME_SIZE);
     this.prescribed = cfg.prescribed ?? null;
     if (this.prescribed && this.seakeepingAddedMass) throw new Error('prescribed motion needs the constant mass matrix (seakeepingAddedMass off)');
   }
@@ -241,7 +238,6 @@ export class VesselModel {
         atol.push(Number.isFinite(a) ? Math.min(a, MEMORY_ATOL_CAP) : MEMORY_ATOL_CAP);
       }
     }
-    if (this.phaseFilter > 0) atol.push(atolM, atolM);
     return { rtol: new Array<number>(this.stateSize).fill(rtol), atol };
   }
 
@@ -289,64 +285,97 @@ export class VesselModel {
     const c = coriolisTimesNu(this.coriolis, seakeepingA ? this.M_RB : this.M, x, NU, this.momentum);
     const g = this.restoringLoad;
     this.evaluateRestoring(g, x, R, T);
-    // Linear damping and radiation memory act in the seakeeping frame (axes turned by the yaw
-    // only): nu_s = Q nu, Q = Ry(theta) Rx(phi) on both 3-vectors, load Q^T (D nu_s + mu_s). Body
-    // axes would tilt the heave damping with roll: a spurious mean sway force (issue 11 item 6).
+    // Linear and quadratic damping, radiation memory and (seakeepingAddedMass) the radiation
+    // inertia act in the seakeeping frame (body/seakeepingFrame.ts): nu_s = P nu,
+    // P = Rz(psi_wf) Ry(theta) Rx(phi) on both 3-vectors, load P^T h_s, psi_wf the wave-frequency
+    // yaw the wave model predicted in this evaluation (its frame). Body axes would tilt the heave
+    // damping with roll and turn the sway damping with the yaw: spurious mean forces.
     const ns = this.nuS, hs = this.hydroS;
-    // (Q = I when seakeepingDamping is off: Fossen's body-frame D nu.)
+    // (P = I when seakeepingDamping is off: Fossen's body-frame D nu.)
     const sk = this.seakeepingDamping;
     const q00 = sk ? cth : 1, q01 = sk ? sth * sphi : 0, q02 = sk ? sth * cphi : 0, q11 = sk ? cphi : 1;
     const q12 = sk ? -sphi : 0, q20 = sk ? -sth : 0, q21 = sk ? cth * sphi : 0, q22 = sk ? cth * cphi : 1;
+    const fr = this.frame;
+    const dsc = this.deltaTrig;
+    if (sk && fr[FRAME_DPSI] !== 0) sincosAt(fr, FRAME_DPSI, dsc, 0); else { dsc[0] = 0; dsc[1] = 1; }
+    const sd = dsc[0], cd = dsc[1];
+    const p00 = cd * q00, p01 = cd * q01 - sd * q11, p02 = cd * q02 - sd * q12;
+    const p10 = sd * q00, p11 = sd * q01 + cd * q11, p12 = sd * q02 + cd * q12;
+    const p20 = q20, p21 = q21, p22 = q22;
     for (let o = 0; o < 6; o += 3) {
       const a = x[NU + o], b = x[NU + o + 1], cc = x[NU + o + 2];
-      ns[o] = q00 * a + q01 * b + q02 * cc;
-      ns[o + 1] = q11 * b + q12 * cc;
-      ns[o + 2] = q20 * a + q21 * b + q22 * cc;
+      ns[o] = p00 * a + p01 * b + p02 * cc;
+      ns[o + 1] = p10 * a + p11 * b + p12 * cc;
+      ns[o + 2] = p20 * a + p21 * b + p22 * cc;
     }
     const DL = this.D_L, DQ = this.D_Q;
+    // The damping's yaw rate is the Euler one, psi_dot: the frame's own (the inertial vertical
+    // rate, psi_dot - sin(theta) phi_dot) has a second-order mean where roll and pitch move out of
+    // phase (oblique seas), and the yaw damping times it would be a spurious mean yaw moment
+    // (9 % of the physical drift of an oblique 6 s sea, closed form). The memory keeps the frame's
+    // (its zero-frequency damping is nil).
+    const r5 = ns[5];
+    if (sk) ns[5] = T[6] * x[NU + 3] + T[7] * x[NU + 4] + T[8] * x[NU + 5];
     for (let i = 0; i < 6; i++) {
       let d = 0;
       for (let j = 0; j < 6; j++) d += DL[i * 6 + j] * ns[j];
-      hs[i] = d;
+      hs[i] = d + DQ[i] * Math.abs(ns[i]) * ns[i];
     }
-    if (seakeepingA) {
-      // (seakeepingA implies sk, so q.. is Q here.) + A Qdot nu: Qdot v = Ry (theta_dot e_y x Rx v) + Q (phi_dot e_x x v), for v and omega.
-      const phiDot = x[NU + 3] + T[1] * x[NU + 4] + T[2] * x[NU + 5];
-      const thDot = T[4] * x[NU + 4] + T[5] * x[NU + 5];
-      const qd = this.qdn;
-      for (let o = 0; o < 6; o += 3) {
-        const a = x[NU + o], b = x[NU + o + 1], cc = x[NU + o + 2];
-        const w0 = a, w2 = sphi * b + cphi * cc; // Rx v (x and z components)
-        const t0 = thDot * w2, t2 = -thDot * w0; // theta_dot e_y x (Rx v)
-        const s1 = -phiDot * cc, s2 = phiDot * b; // phi_dot e_x x v
-        qd[o] = cth * t0 + sth * t2 + q01 * s1 + q02 * s2;
-        qd[o + 1] = q11 * s1 + q12 * s2;
-        qd[o + 2] = -sth * t0 + cth * t2 + q21 * s1 + q22 * s2;
-      }
-      const MA = this.M_A;
-      for (let i = 0; i < 6; i++) {
-        let d = 0;
-        for (let j = 0; j < 6; j++) d += MA[i * 6 + j] * qd[j];
-        hs[i] += d;
-      }
-    }
+    ns[5] = r5;
     if (this.radiation) {
       // mu_s from the states, the states' derivatives into dx (Cummins memory).
       const mu = this.mu;
       this.radiation.evaluate(ns, 0, x, RADIATION, mu, dx);
       for (let i = 0; i < 6; i++) hs[i] += mu[i];
     }
-    // f = tau - C nu - Q^T h_s - D_Q |nu| nu - g, reusing tau as the accumulator.
+    // The loads above (damping, radiation memory) about CO from about its slow point
+    // (body/seakeepingFrame.ts).
+    if (sk) aboutSlowPointInPlace(fr, hs, 0);
+    if (seakeepingA) {
+      // Radiation inertia in the seakeeping frame: -A d/dt(nu_s), A fixed in its axes
+      // (seakeepingA implies sk). d/dt(nu_s) = P nu_dot + Pdot nu; P nu_dot is in the mass matrix
+      // M_RB + P^T A P (below); Pdot v = psi_wf_dot e_z x (P v) + Rz(psi_wf) Qdot v,
+      // Qdot v = Ry (theta_dot e_y x Rx v) + Q (phi_dot e_x x v). Its power is
+      // -d/dt(1/2 nu_s^T A nu_s): with a constant frame the model conserves energy. (No Kirchhoff
+      // or Munk terms: at zero speed they are products of the wave-frequency velocities, whose mean
+      // is a spurious yaw moment in oblique seas; docs/hydrodynamics.md §4.6.)
+      const phiDot = x[NU + 3] + T[1] * x[NU + 4] + T[2] * x[NU + 5];
+      const thDot = T[4] * x[NU + 4] + T[5] * x[NU + 5];
+      const deltaDot = fr[FRAME_DPSI_DOT];
+      const qd = this.qdn;
+      for (let o = 0; o < 6; o += 3) {
+        const a = x[NU + o], b = x[NU + o + 1], cc = x[NU + o + 2];
+        const w0 = a, w2 = sphi * b + cphi * cc; // Rx v (x and z components)
+        const t0 = thDot * w2, t2 = -thDot * w0; // theta_dot e_y x (Rx v)
+        const s1 = -phiDot * cc, s2 = phiDot * b; // phi_dot e_x x v
+        const d0 = cth * t0 + sth * t2 + q01 * s1 + q02 * s2;
+        const d1 = q11 * s1 + q12 * s2;
+        const d2 = -sth * t0 + cth * t2 + q21 * s1 + q22 * s2;
+        qd[o] = cd * d0 - sd * d1 - deltaDot * ns[o + 1];
+        qd[o + 1] = sd * d0 + cd * d1 + deltaDot * ns[o];
+        qd[o + 2] = d2;
+      }
+      const MA = this.M_A;
+      let gx = 0, gy = 0;
+      for (let i = 0; i < 6; i++) {
+        let d = 0;
+        for (let j = 0; j < 6; j++) d += MA[i * 6 + j] * qd[j];
+        hs[i] += d;
+      }
+      for (let j = 0; j < 6; j++) { gx += MA[j] * ns[j]; gy += MA[6 + j] * ns[j]; }
+      // Its moment about CO from about the slow point, in the form with the same mean.
+      hs[5] += addedMassAboutSlowPoint(fr, gx, gy);
+    }
+    // f = tau - C nu - P^T h_s - g, reusing tau as the accumulator.
     for (let o = 0; o < 6; o += 3) {
       const a = hs[o], b = hs[o + 1], cc = hs[o + 2];
-      tau[o] -= q00 * a + q20 * cc + c[o] + g[o];
-      tau[o + 1] -= q01 * a + q11 * b + q21 * cc + c[o + 1] + g[o + 1];
-      tau[o + 2] -= q02 * a + q12 * b + q22 * cc + c[o + 2] + g[o + 2];
+      tau[o] -= p00 * a + p10 * b + p20 * cc + c[o] + g[o];
+      tau[o + 1] -= p01 * a + p11 * b + p21 * cc + c[o + 1] + g[o + 1];
+      tau[o + 2] -= p02 * a + p12 * b + p22 * cc + c[o + 2] + g[o + 2];
     }
-    for (let i = 0; i < 6; i++) tau[i] -= DQ[i] * Math.abs(x[NU + i]) * x[NU + i];
     if (seakeepingA) {
       const qm = this.R9q;
-      qm[0] = q00; qm[1] = q01; qm[2] = q02; qm[3] = 0; qm[4] = q11; qm[5] = q12; qm[6] = q20; qm[7] = q21; qm[8] = q22;
+      qm[0] = p00; qm[1] = p01; qm[2] = p02; qm[3] = p10; qm[4] = p11; qm[5] = p12; qm[6] = p20; qm[7] = p21; qm[8] = p22;
       choleskySolve6(this.massAt(qm, true), tau, dx, NU);
     } else {
       const Minv = this.Minv;
@@ -363,11 +392,6 @@ export class VesselModel {
     dx[ETA + 3] = T[0] * p + T[1] * q + T[2] * r;
     dx[ETA + 4] = T[4] * q + T[5] * r;
     dx[ETA + 5] = T[7] * q + T[8] * r;
-    if (this.phaseFilter > 0) {
-      const f = this.phasePositionIndex, tf = this.phaseFilter;
-      dx[f] = (x[ETA] - x[f]) / tf;
-      dx[f + 1] = (x[ETA + 1] - x[f + 1]) / tf;
-    }
     if (this.prescribed) this.constrain(time, x, dx, sphi, cphi, sth, cth);
   }
 
@@ -457,10 +481,9 @@ export class VesselModel {
   energy(x: Float64Array): number {
     let M: Float64Array = this.M;
     if (this.seakeepingAddedMass) {
-      const q = this.R9q, phi = x[ETA + 3], th = x[ETA + 4];
-      const sc = new Float64Array(4);
-      sincos(phi, sc, 0); sincos(th, sc, 2);
-      q[0] = sc[3]; q[1] = sc[2] * sc[0]; q[2] = sc[2] * sc[1]; q[3] = 0; q[4] = sc[1]; q[5] = -sc[0]; q[6] = -sc[2]; q[7] = sc[3] * sc[0]; q[8] = sc[3] * sc[1];
+      // M_RB + P^T A P, P of the seakeeping frame (body/seakeepingFrame.ts) in its last state.
+      const q = new Float64Array(9);
+      seakeepingRotation(q, Float64Array.from(x), this.frame, new Float64Array(8));
       M = Float64Array.from(this.massAt(q));
     }
     let kinetic = 0;

@@ -16,17 +16,16 @@
  * Set-up: the frequency interpolation for every component is done once (a table over the
  * headings); a yaw change re-interpolates in beta only (no trig). The hot path allocates nothing.
  */
-import type { ForceModel, ModelWarning } from '../body/forceModel.ts';
+import type { ModelWarning } from '../body/forceModel.ts';
 import type { Sea } from '../waves/sea.ts';
-import type { SeaLayer, WaveLayerModel } from '../waves/blend.ts';
-import { WAVE_CHANNELS, seakeepingToBodyAt } from '../waves/waveLoads.ts';
+import { FramedWaveLayer, type DriftMode } from '../waves/framedLayer.ts';
+import { motionRaoTable, type LinearBodyMatrices } from './motionRao.ts';
+import { meanDriftTable } from './drift.ts';
 import type { HydroDatabase } from './database.ts';
-import { RowPhases, rowChannelsInto } from '../waves/rowPhases.ts';
-import { cos, sin, sincosArray } from '../math/detmath.ts';
+import { cos, sin } from '../math/detmath.ts';
 
 const MIRROR = [1, -1, 1, -1, 1, -1] as const;
 const TWO_PI = 2 * Math.PI;
-const HEADING_TOLERANCE = 1e-9;
 
 function wrap2pi(a: number): number {
   let r = a % TWO_PI;
@@ -219,43 +218,27 @@ export function bemExcitationWarnings(sea: Sea, db: HydroDatabase): ModelWarning
 /**
  * A WaveLayerModel, so a live sea change cross-fades it like the closed form (waves/blend.ts):
  * only the excitation (and the drawn sea) is blended; its constant radiation damping is zero, the
- * radiation memory of the vessel model carries the radiation through the change.
+ * radiation memory of the vessel model carries the radiation through the change. Its frame, drift
+ * and rows are waves/framedLayer.ts's; here the database's tables on its full-circle heading grid.
  */
-export class BemExcitationModel implements ForceModel, WaveLayerModel {
-  readonly id = 'wave';
-  readonly channels: readonly string[] = WAVE_CHANNELS;
+export class BemExcitationModel extends FramedWaveLayer {
   readonly warnings: ModelWarning[];
-  readonly sea: Sea;
   readonly db: HydroDatabase;
   readonly table: ExcitationTable;
   /** Per component, X on the full-circle heading grid: ((i * nHf) + h) * 6 + d. */
   private readonly tabRe: Float64Array;
   private readonly tabIm: Float64Array;
   private readonly nHf: number;
-  /** Heading-dependent coefficients: load_d = sum_i (cc cos theta_i + ss sin theta_i). */
-  private readonly cc: Float64Array;
-  private readonly ss: Float64Array;
-  private cachedHeading = NaN;
-  /** The output rows' own heading coefficients and the heading they are for (see sampleChannelsAt). */
-  private rowCachedHeading = NaN;
-  private readonly rowCc: Float64Array;
-  private readonly rowSs: Float64Array;
-  /** Per component: the phase theta_i of the last evaluation, and its sine and cosine. */
-  private readonly theta: Float64Array;
-  private readonly sinTheta: Float64Array;
-  private readonly cosTheta: Float64Array;
-  private readonly rowPhases: RowPhases;
+  /** Per component, the run's motion RAO on the same grid (prepareFrame), laid out as tabRe. */
+  private raoRe: Float64Array;
+  private raoIm: Float64Array;
+  /** Per component, the mean drift (surge, sway, yaw per m^2) on the grid: ((i * nHf) + h) * 3 + d. */
+  private driftTable: Float64Array;
   private readonly wb = new Float64Array(1);
-  private readonly trig = new Float64Array(4);
-  private readonly scratch = new Float64Array(6);
-  private readonly clock = new Float64Array(1);
-  /** [ramp, elevation] from the sea's allocation-free forms. */
-  private readonly rampValue = new Float64Array(2);
-  /** Index in x of the horizontal position the wave phase is evaluated at (see VesselModel.phasePositionIndex). */
-  positionIndex = 6;
 
-  constructor(sea: Sea, db: HydroDatabase) {
-    this.sea = sea;
+  /** driftChannels: the drift's channels too (hydrodynamics.drift on and the database has drift data). */
+  constructor(sea: Sea, db: HydroDatabase, driftChannels = false) {
+    super(sea, driftChannels);
     this.db = db;
     this.table = new ExcitationTable(db);
     this.warnings = bemExcitationWarnings(sea, db);
@@ -266,21 +249,21 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
     for (let i = 0; i < n; i++) for (let h = 0; h < nHf; h++) {
       this.table.atHeadingIndex(sea.omega[i], sea.k[i], h, this.tabRe, this.tabIm, (i * nHf + h) * 6);
     }
-    this.cc = new Float64Array(6 * n);
-    this.ss = new Float64Array(6 * n);
-    this.rowCc = new Float64Array(6 * n);
-    this.rowSs = new Float64Array(6 * n);
-    this.theta = new Float64Array(n);
-    this.sinTheta = new Float64Array(n);
-    this.cosTheta = new Float64Array(n);
-    this.rowPhases = new RowPhases(sea);
+    this.raoRe = new Float64Array(n * nHf * 6);
+    this.raoIm = new Float64Array(n * nHf * 6);
+    this.driftTable = new Float64Array(n * nHf * 3);
   }
 
-  private updateHeading(psi: number, cc: Float64Array, ss: Float64Array): void {
-    const sea = this.sea, nHf = this.nHf, grid = this.table.beta;
+  /** Component i's bracket on the heading grid at vessel heading psi: lo (and hi), weight in this.wb[0]. */
+  private bracket(i: number, psi: number): number {
+    return periodicBracket(this.table.beta, this.sea.direction[i] - psi, this.wb);
+  }
+
+  protected updateHeading(psi: number, cc: Float64Array, ss: Float64Array): void {
+    const sea = this.sea, nHf = this.nHf;
     const tr = this.tabRe, ti = this.tabIm;
     for (let i = 0; i < sea.n; i++) {
-      const lo = periodicBracket(grid, sea.direction[i] - psi, this.wb);
+      const lo = this.bracket(i, psi);
       const hi = lo + 1 < nHf ? lo + 1 : 0;
       const f = this.wb[0], a = sea.amplitude[i];
       const p = (i * nHf + lo) * 6, q = (i * nHf + hi) * 6, o = 6 * i;
@@ -294,75 +277,63 @@ export class BemExcitationModel implements ForceModel, WaveLayerModel {
     }
   }
 
-  /** The six loads in the seakeeping frame (before the attitude rotation) at (t, x). */
-  private seakeepingLoads(out: Float64Array, time: Float64Array, x: Float64Array): boolean {
-    const t = time[0];
-    out[0] = out[1] = out[2] = out[3] = out[4] = out[5] = 0;
-    const sea = this.sea;
-    sea.rampInto(this.rampValue, 0, time);
-    if (this.rampValue[0] === 0 || sea.n === 0) return false;
-    const px = x[this.positionIndex], py = x[this.positionIndex + 1];
-    const psi = x[11];
-    if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) { this.updateHeading(psi, this.cc, this.ss); this.cachedHeading = psi; }
-    sea.phasesInto(this.theta, t, px, py);
-    const n = sea.n, r = this.rampValue[0];
-    sincosArray(this.theta, n, this.sinTheta, this.cosTheta);
-    const cc = this.cc, ss = this.ss, sth = this.sinTheta, cth = this.cosTheta;
-    let X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
-    for (let i = 0; i < n; i++) {
-      const st = sth[i], ct = cth[i], o = 6 * i;
-      X += cc[o] * ct + ss[o] * st;
-      Y += cc[o + 1] * ct + ss[o + 1] * st;
-      Z += cc[o + 2] * ct + ss[o + 2] * st;
-      K += cc[o + 3] * ct + ss[o + 3] * st;
-      M += cc[o + 4] * ct + ss[o + 4] * st;
-      N += cc[o + 5] * ct + ss[o + 5] * st;
+  protected updatePrediction(psi: number, pc: Float64Array, ps: Float64Array): void {
+    const sea = this.sea, nHf = this.nHf, rr = this.raoRe, ri = this.raoIm;
+    for (let i = 0; i < sea.n; i++) {
+      const lo = this.bracket(i, psi);
+      const hi = lo + 1 < nHf ? lo + 1 : 0;
+      const f = this.wb[0], a = sea.amplitude[i];
+      const p = (i * nHf + lo) * 6, q = (i * nHf + hi) * 6, o = 3 * i;
+      for (let m = 0; m < 3; m++) {
+        const d = m < 2 ? m : 5; // surge, sway, yaw
+        pc[o + m] = a * ((1 - f) * rr[p + d] + f * rr[q + d]);
+        ps[o + m] = -a * ((1 - f) * ri[p + d] + f * ri[q + d]);
+      }
     }
-    out[0] = r * X; out[1] = r * Y; out[2] = r * Z; out[3] = r * K; out[4] = r * M; out[5] = r * N;
-    return true;
   }
 
-  addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
-    const s = this.scratch;
-    if (!this.seakeepingLoads(s, time, x)) return;
-    seakeepingToBodyAt(s, x, this.trig);
-    for (let j = 0; j < 6; j++) tau[j] += s[j];
+  protected updateDrift(psi: number, T: Float64Array): void {
+    const sea = this.sea, nHf = this.nHf, D = this.driftTable;
+    for (let i = 0; i < sea.n; i++) {
+      const lo = this.bracket(i, psi);
+      const hi = lo + 1 < nHf ? lo + 1 : 0;
+      const f = this.wb[0];
+      const p = (i * nHf + lo) * 3, q = (i * nHf + hi) * 3, o = 3 * i;
+      for (let d = 0; d < 3; d++) T[o + d] = (1 - f) * D[p + d] + f * D[q + d];
+    }
+  }
+
+  /** The run's RAOs on the database's heading grid, with its A(omega), B(omega) (hydro/motionRao.ts); the drift with them. */
+  prepareFrame(body: LinearBodyMatrices, drift: DriftMode): void {
+    const sea = this.sea, db = this.db, nHf = this.nHf;
+    // The database's own A(omega), B(omega) for the drift (the physical one of the database's body);
+    // the run's fitted memory, when given, for the frame (what the time domain integrates).
+    const own = motionRaoTable(sea.omega, nHf, this.tabRe, this.tabIm, body, (i, A, B) => radiationAtOmega(db, sea.omega[i], A, B));
+    const at = body.radiationAt;
+    const rao = at ? motionRaoTable(sea.omega, nHf, this.tabRe, this.tabIm, body, (i, A, B) => at(sea.omega[i], A, B)) : own;
+    this.raoRe = rao.re; this.raoIm = rao.im;
+    const table = meanDriftTable(db, sea.omega, this.table, own.re, own.im);
+    this.hasDrift = table !== null;
+    if (table) this.driftTable = table;
+    this.framed = true;
+    this.setDrift(drift);
+    this.resetCaches();
   }
 
   /** Zero: with a database the radiation is in the memory (no frequency-dependent constant damping to blend). */
   radiationDampingAt(_time: Float64Array, out: Float64Array): void { out.fill(0); }
+}
 
-  seaLayers(): SeaLayer[] { return [{ sea: this.sea, fades: [] }]; }
-
-  /** The run's output grid, for the elevation channel's recurrence (Sea.originElevationInto). */
-  setOutputGrid(t0: number, interval: number): void { this.sea.setOutputGrid(t0, interval); }
-
-  /** Channels: elevation at the earth origin and the loads in the seakeeping frame (N, N m). */
-  sampleChannels(out: Float64Array, offset: number, t: number, x: Float64Array): void {
-    this.clock[0] = t;
-    this.sampleChannelsAt(out, offset, this.clock, x);
+/** A(omega), B(omega) of the database (36 each), linear in omega, held at the ends of its grid. */
+export function radiationAtOmega(db: HydroDatabase, omega: number, A: Float64Array, B: Float64Array): void {
+  const w = db.omega, n = w.length;
+  let lo = 0, f = 0;
+  if (omega <= w[0]) { lo = 0; f = 0; } else if (omega >= w[n - 1]) { lo = n - 1; f = 0; } else {
+    let hi = n - 1;
+    while (hi - lo > 1) { const m = (lo + hi) >> 1; if (w[m] <= omega) lo = m; else hi = m; }
+    f = (omega - w[lo]) / (w[lo + 1] - w[lo]);
   }
-
-  /**
-   * sampleChannels with t = time[0], allocation-free (the simulation's output rows use it). The
-   * loads' phases come from the elevation's time phasors (RowPhases): they differ from the
-   * right-hand side's direct form by rounding only, and are a function of (t, x) alone.
-   */
-  sampleChannelsAt(out: Float64Array, offset: number, time: Float64Array, x: Float64Array): void {
-    const e = this.rampValue;
-    // The heading's coefficients first (where the loads are not 0, as the right-hand side does).
-    this.sea.rampInto(e, 0, time);
-    const psi = x[11];
-    // The right-hand side's coefficients where they hold for this heading, else the rows' own at
-    // exactly this heading: a row never refreshes what the next step sees (sampling must not change
-    // the trajectory), and no row depends on the rows before it.
-    const own = e[0] !== 0 && this.sea.n > 0 && !(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE);
-    if (own && psi !== this.rowCachedHeading) { this.updateHeading(psi, this.rowCc, this.rowSs); this.rowCachedHeading = psi; }
-    if (!this.sea.rowForm(e, 0, time) || this.sea.n === 0) {
-      out[offset] = 0;
-      for (let j = 0; j < 6; j++) out[offset + 1 + j] = 0;
-      return;
-    }
-    rowChannelsInto(out, offset, this.sea, this.rowPhases, x, this.positionIndex, own ? this.rowCc : this.cc, own ? this.rowSs : this.ss, e);
-  }
+  const hi = Math.min(lo + 1, n - 1);
+  const a0 = db.addedMass[lo], a1 = db.addedMass[hi], b0 = db.radiationDamping[lo], b1 = db.radiationDamping[hi];
+  for (let p = 0; p < 36; p++) { A[p] = (1 - f) * a0[p] + f * a1[p]; B[p] = (1 - f) * b0[p] + f * b1[p]; }
 }

@@ -18,8 +18,9 @@
 import bargeFile from './builtin/barge.json';
 import fitPlanFile from './builtin/barge_fit_plan.json';
 import defaultFitFile from './builtin/barge_fit_default.json';
-import type { HydroDatabase, RadiationFitBand, RadiationFitPlan } from './database.ts';
-import { toHydroDatabase } from './convention.ts';
+import driftFile from './builtin/barge_drift.json';
+import type { HydroDatabase, MeanDriftForm, RadiationFitBand, RadiationFitPlan } from './database.ts';
+import { driftFormToSeakeep, toHydroDatabase } from './convention.ts';
 import { fitFromJson, fitInputFingerprint, rememberFit } from './radiationFit.ts';
 import { capytaineNames, checkHydroPhysics } from './physicalChecks.ts';
 
@@ -187,7 +188,10 @@ function makeBuiltinBargeDatabase(draft_m: number): HydroDatabase {
     draft_m,
     warnings: [],
   }, { mirrorPortStarboard: true });
-  const out: HydroDatabase = { ...db, radiationFitPlan: builtinFitPlan(), meshOmegaMax_rad_s: Math.min(meshOmegaMax(FILE, base), meshOmegaMax(FILE, other)), artefactsDocumented: true };
+  const out: HydroDatabase = {
+    ...db, radiationFitPlan: builtinFitPlan(), meshOmegaMax_rad_s: Math.min(meshOmegaMax(FILE, base), meshOmegaMax(FILE, other)), artefactsDocumented: true,
+    meanDrift: builtinDriftForm(base.draft_m, other.draft_m, t),
+  };
   // The same physical checks as every file (it passes them with no warning: tests/hydro/physicalChecks.test.ts).
   const warnings = checkHydroPhysics(out, capytaineNames('builtin/barge.json'));
   return warnings.length ? { ...out, warnings: [...out.warnings, ...warnings] } : out;
@@ -204,4 +208,40 @@ function meshOmegaMax(f: BargeFile, d: BargeDraft): number {
   const dx = f.length_m / nx, dy = f.beam_m / ny, dz = d.draft_m / nz;
   const radius = 0.5 * Math.max(Math.sqrt(dx * dx + dy * dy), Math.sqrt(dx * dx + dz * dz), Math.sqrt(dy * dy + dz * dz));
   return Math.sqrt((2 * Math.PI * f.g) / (WAVELENGTH_PER_PANEL_RADIUS * radius));
+}
+
+interface BargeDriftDraft {
+  readonly draft_m: number;
+  readonly rr_re: readonly number[];
+  readonly rr_im: readonly number[];
+  readonly q00: readonly number[];
+  readonly q0n_re: readonly number[];
+  readonly q0n_im: readonly number[];
+}
+interface BargeDriftFile {
+  readonly provenance: { readonly script: string; readonly solver: string; readonly date: string };
+  readonly omega: readonly number[];
+  readonly headings_deg: readonly number[];
+  readonly drafts: readonly BargeDriftDraft[];
+}
+const driftData = (): BargeDriftFile => driftFile as unknown as BargeDriftFile;
+
+/**
+ * The far-field mean drift form (scripts/bem/drift.py builtin: Kochin functions of the same solve)
+ * between two computed drafts, linear in draft entry by entry as the other coefficients, in
+ * Seakeep's conventions and mirrored to the full circle.
+ */
+function builtinDriftForm(lo: number, hi: number, t: number): MeanDriftForm {
+  const F = driftData();
+  const a = F.drafts.find((d) => d.draft_m === lo), b = F.drafts.find((d) => d.draft_m === hi);
+  if (!a || !b) throw new Error(`built-in barge drift data: builtin/barge_drift.json has no draft ${a ? hi : lo} m`);
+  const deg = Math.PI / 180;
+  return driftFormToSeakeep({
+    source: `${F.provenance.solver}; ${F.provenance.script}, ${F.provenance.date}`,
+    omega: Float64Array.from(F.omega),
+    headings: Float64Array.from(F.headings_deg, (h) => h * deg),
+    rrRe: lerp(a.rr_re, b.rr_re, t), rrIm: lerp(a.rr_im, b.rr_im, t),
+    q00: lerp(a.q00, b.q00, t),
+    q0nRe: lerp(a.q0n_re, b.q0n_re, t), q0nIm: lerp(a.q0n_im, b.q0n_im, t),
+  }, { mirrorPortStarboard: true });
 }

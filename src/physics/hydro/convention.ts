@@ -16,7 +16,8 @@
  */
 import type { ModelWarning } from '../body/forceModel.ts';
 import { cos, sin } from '../math/detmath.ts';
-import type { HydroDatabase } from './database.ts';
+import type { HydroDatabase, MeanDriftForm, MeanDriftTable } from './database.ts';
+import type { CapytaineDriftTable } from './readers/wamit.ts';
 import { noiseLevelDofs } from './noise.ts';
 
 /** Sign of each DOF between Capytaine's axes and NED (a 180 deg rotation about x). */
@@ -291,4 +292,97 @@ export function estimateAddedMassInfinite(omega: Float64Array, addedMass: readon
     out[p] = sorted[Math.floor(sorted.length / 2)];
   }
   return out;
+}
+
+/**
+ * A far-field mean drift form in Capytaine's convention (scripts/bem/drift.py): per frequency the
+ * radiation-radiation block rr[iw][d][m][n], per frequency and Capytaine wave_direction
+ * q00[iw][d][h] and q0n[iw][d][h][n] (d = surge force, sway force, yaw moment; the motion RAO in
+ * Capytaine's convention).
+ */
+export interface CapytaineDriftForm {
+  readonly source: string;
+  readonly omega: Float64Array;
+  readonly headings: Float64Array;
+  readonly rrRe: ArrayLike<number>;
+  readonly rrIm: ArrayLike<number>;
+  readonly q00: ArrayLike<number>;
+  readonly q0nRe: ArrayLike<number>;
+  readonly q0nIm: ArrayLike<number>;
+}
+
+/** Sign of the drift's surge force, sway force and yaw moment between Capytaine's axes and NED. */
+const DRIFT_SIGN = [1, -1, -1] as const;
+
+/**
+ * The drift form in Seakeep's conventions: F_s = s_d F_c and v_c = S' conj(v_s) (S' = diag(1, S)),
+ * so Q_s = s_d S' conj(Q_c) S'; headings beta = -beta_c; with mirrorPortStarboard the missing half
+ * from Q(-beta) = s_d P' Q(beta) P' (P' = diag(1, P): the mirror image's motion, forces and moment).
+ */
+export function driftFormToSeakeep(raw: CapytaineDriftForm, options: ConversionOptions = {}): MeanDriftForm {
+  const nw = raw.omega.length, nhc = raw.headings.length;
+  const S = CAPYTAINE_TO_NED_SIGN, P = PORT_STARBOARD_MIRROR_SIGN;
+  type Column = { beta: number; q00: Float64Array; q0nRe: Float64Array; q0nIm: Float64Array };
+  const columns: Column[] = [];
+  for (let h = 0; h < nhc; h++) {
+    const q00 = new Float64Array(nw * 3), q0nRe = new Float64Array(nw * 18), q0nIm = new Float64Array(nw * 18);
+    for (let iw = 0; iw < nw; iw++) for (let d = 0; d < 3; d++) {
+      const sd = DRIFT_SIGN[d];
+      q00[iw * 3 + d] = sd * raw.q00[(iw * 3 + d) * nhc + h];
+      for (let n = 0; n < 6; n++) {
+        const k = ((iw * 3 + d) * nhc + h) * 6 + n;
+        q0nRe[(iw * 3 + d) * 6 + n] = sd * S[n] * raw.q0nRe[k];
+        q0nIm[(iw * 3 + d) * 6 + n] = -sd * S[n] * raw.q0nIm[k];
+      }
+    }
+    columns.push({ beta: headingToSeakeep(raw.headings[h]), q00, q0nRe, q0nIm });
+  }
+  if (options.mirrorPortStarboard) {
+    for (const c of [...columns]) {
+      const mirrored = headingToSeakeep(c.beta);
+      if (columns.some((o) => angleDistance(o.beta, mirrored) < HEADING_TOL)) continue;
+      const q00 = new Float64Array(nw * 3), q0nRe = new Float64Array(nw * 18), q0nIm = new Float64Array(nw * 18);
+      for (let iw = 0; iw < nw; iw++) for (let d = 0; d < 3; d++) {
+        const sd = d === 0 ? 1 : -1; // the mirror image's surge force, sway force, yaw moment
+        q00[iw * 3 + d] = sd * c.q00[iw * 3 + d];
+        for (let n = 0; n < 6; n++) {
+          q0nRe[(iw * 3 + d) * 6 + n] = sd * P[n] * c.q0nRe[(iw * 3 + d) * 6 + n];
+          q0nIm[(iw * 3 + d) * 6 + n] = sd * P[n] * c.q0nIm[(iw * 3 + d) * 6 + n];
+        }
+      }
+      columns.push({ beta: mirrored, q00, q0nRe, q0nIm });
+    }
+  }
+  columns.sort((a, b) => a.beta - b.beta);
+  const nh = columns.length;
+  const q00 = new Float64Array(nw * nh * 3), q0nRe = new Float64Array(nw * nh * 18), q0nIm = new Float64Array(nw * nh * 18);
+  for (let ih = 0; ih < nh; ih++) for (let iw = 0; iw < nw; iw++) for (let d = 0; d < 3; d++) {
+    q00[(iw * nh + ih) * 3 + d] = columns[ih].q00[iw * 3 + d];
+    for (let n = 0; n < 6; n++) {
+      q0nRe[((iw * nh + ih) * 3 + d) * 6 + n] = columns[ih].q0nRe[(iw * 3 + d) * 6 + n];
+      q0nIm[((iw * nh + ih) * 3 + d) * 6 + n] = columns[ih].q0nIm[(iw * 3 + d) * 6 + n];
+    }
+  }
+  const rrRe = new Float64Array(nw * 108), rrIm = new Float64Array(nw * 108);
+  for (let iw = 0; iw < nw; iw++) for (let d = 0; d < 3; d++) for (let m = 0; m < 6; m++) for (let n = 0; n < 6; n++) {
+    const k = (iw * 3 + d) * 36 + m * 6 + n;
+    const f = DRIFT_SIGN[d] * S[m] * S[n];
+    rrRe[k] = f * raw.rrRe[k];
+    rrIm[k] = -f * raw.rrIm[k];
+  }
+  return { kind: 'form', source: raw.source, omega: Float64Array.from(raw.omega), headings: Float64Array.from(columns, (c) => c.beta), rrRe, rrIm, q00, q0nRe, q0nIm };
+}
+
+/**
+ * A mean drift table (WAMIT .8/.9, readers/wamit.ts) in Seakeep's conventions: surge force as it
+ * is, sway force and yaw moment negated (y to starboard, z down), headings beta = -beta_c, sorted.
+ */
+export function driftTableToSeakeep(raw: CapytaineDriftTable): MeanDriftTable {
+  const nw = raw.omega.length, nhc = raw.headings.length;
+  const order = Array.from(raw.headings, (b, h) => ({ beta: headingToSeakeep(b), h })).sort((a, b) => a.beta - b.beta);
+  const values = new Float64Array(nw * nhc * 3);
+  for (let iw = 0; iw < nw; iw++) order.forEach((o, ih) => {
+    for (let d = 0; d < 3; d++) values[(iw * nhc + ih) * 3 + d] = DRIFT_SIGN[d] * raw.values[(iw * nhc + o.h) * 3 + d];
+  });
+  return { kind: 'table', source: raw.source, assumes: raw.assumes, omega: Float64Array.from(raw.omega), headings: Float64Array.from(order, (o) => o.beta), values };
 }

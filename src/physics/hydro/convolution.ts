@@ -11,6 +11,7 @@
 import type { ForceModel, ModelWarning, SimulationEvent } from '../body/forceModel.ts';
 import type { HydroDatabase } from './database.ts';
 import { NEGLIGIBLE_PAIR, cosineTransformKernels } from './radiationFit.ts';
+import { FRAME_SIZE, aboutSlowPointInPlace, bodyToSeakeeping, seakeepingRotation, seakeepingToBodyInPlace } from '../body/seakeepingFrame.ts';
 
 export const DT_K = 0.01;
 
@@ -78,7 +79,22 @@ export class ConvolutionRadiation implements ForceModel {
     return (1 - f) * K[n] + f * K[n + 1];
   }
 
-  private push(t: number, x: Float64Array): void {
+  /** The seakeeping frame's array (body/seakeepingFrame.ts); set by the build. */
+  frame: Float64Array = new Float64Array(FRAME_SIZE);
+  private readonly P = new Float64Array(9);
+  private readonly frameScratch = new Float64Array(8);
+  private readonly nuS = new Float64Array(6);
+  private readonly muS = new Float64Array(6);
+
+  /** nu in the seakeeping frame (nu_s = P nu), as the state-space memory sees it (vesselModel.ts). */
+  private seakeepingVelocity(x: Float64Array): Float64Array {
+    seakeepingRotation(this.P, x, this.frame, this.frameScratch);
+    bodyToSeakeeping(this.P, x, this.nuS);
+    return this.nuS;
+  }
+
+  private push(t: number, xState: Float64Array): void {
+    const x = this.seakeepingVelocity(xState);
     if (this.count > 0 && t <= this.ht[(this.head + this.count - 1) % this.cap]) return;
     // Drop samples older than T_K (keeping one before the window) and beyond the capacity.
     while (this.count > 2 && t - this.ht[(this.head + 1) % this.cap] > this.kernelLength) { this.head = (this.head + 1) % this.cap; this.count--; }
@@ -89,9 +105,12 @@ export class ConvolutionRadiation implements ForceModel {
     this.count++;
   }
 
-  addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
+  addLoads(tau: Float64Array, time: Float64Array, xState: Float64Array): void {
     const t = time[0];
-    if (this.count === 0) { this.push(t, x); return; }
+    if (this.count === 0) { this.push(t, xState); return; }
+    const x = this.seakeepingVelocity(xState);
+    const mu = this.muS;
+    mu.fill(0);
     const cap = this.cap, ht = this.ht, hv = this.hv;
     for (let p = 0; p < this.pairI.length; p++) {
       const j = this.pairJ[p];
@@ -109,8 +128,12 @@ export class ConvolutionRadiation implements ForceModel {
         tb = ta; vb = va; kb = ka;
         k1 = k1 === 0 ? cap - 1 : k1 - 1;
       }
-      tau[this.pairI[p]] -= s;
+      mu[this.pairI[p]] += s;
     }
+    // The memory force of the seakeeping frame (about CO's slow point), in body axes: -P^T mu_s.
+    aboutSlowPointInPlace(this.frame, mu, 0);
+    seakeepingToBodyInPlace(this.P, mu, 0);
+    for (let d = 0; d < 6; d++) tau[d] -= mu[d];
   }
 
   sampleChannels(): void { /* no channels */ }

@@ -88,8 +88,54 @@ export interface HydroDatabase {
    */
   readonly radiationFitPlan?: RadiationFitPlan | null;
 
+  /**
+   * Mean wave drift data (hydro/drift.ts), when the source has it: a quadratic form in the body's
+   * motion (far-field Kochin functions: it follows the run's own loading and damping), or a table
+   * computed by the source for its own mass properties (used as it is). Absent or null: none.
+   */
+  readonly meanDrift?: MeanDriftForm | MeanDriftTable | null;
+
   /** What the reader noticed (extrapolated A_inf, B not decaying at the last frequency, ...). */
   readonly warnings: readonly ModelWarning[];
+}
+
+/**
+ * Far-field mean drift as a Hermitian form in v = [1, xi_1 .. xi_6] (xi: the motion RAO per m of
+ * wave amplitude, this database's conventions), per frequency and heading, for d = surge force,
+ * sway force (N per m^2 of amplitude), yaw moment (N m per m^2):
+ *   F_d = Re(v^H Q_d v) = q00 + 2 Re(sum_n q0n_n xi_n) + Re(xi^H rr xi)
+ * (Q_d[0][0] = q00, Q_d[0][n] = q0n_n, Q_d[n][0] = conj(q0n_n), Q_d[m][n] = rr_mn, Hermitian).
+ * The radiation-radiation block rr is the same at every heading.
+ */
+export interface MeanDriftForm {
+  readonly kind: 'form';
+  readonly source: string;
+  /** Frequencies (rad/s), ascending. */
+  readonly omega: Float64Array;
+  /** Relative headings (rad, Seakeep's convention), ascending in [0, 2 pi): the full circle. */
+  readonly headings: Float64Array;
+  /** [(iw * 3 + d) * 36 + m * 6 + n] */
+  readonly rrRe: Float64Array;
+  readonly rrIm: Float64Array;
+  /** [(iw * nh + ih) * 3 + d] */
+  readonly q00: Float64Array;
+  /** [((iw * nh + ih) * 3 + d) * 6 + n] */
+  readonly q0nRe: Float64Array;
+  readonly q0nIm: Float64Array;
+}
+
+/**
+ * Mean drift per m^2 of amplitude computed by the source for its own body and mass properties
+ * (WAMIT .8/.9): used as it is, whatever the scenario's loading; `assumes` says what it was made for.
+ */
+export interface MeanDriftTable {
+  readonly kind: 'table';
+  readonly source: string;
+  readonly assumes: string;
+  readonly omega: Float64Array;
+  readonly headings: Float64Array;
+  /** [(iw * nh + ih) * 3 + d], d = surge force, sway force, yaw moment. */
+  readonly values: Float64Array;
 }
 
 /** Which DOF pairs the radiation fit fits and at which order (see radiationFit.ts). */

@@ -18,8 +18,13 @@ export const HYDRO_SPEC: readonly ParamSpec[] = [
     description: 'With model bem: state-space (fitted per DOF pair, integrated with the vessel states; fast) or convolution (direct convolution of the cosine-transform kernel over the velocity history; slow, the reference).',
   },
   {
-    path: 'hydrodynamics.phase_filter_s', kind: 'number', default: 60, min: 1, orZero: true, max: 3600, unit: 's',
-    label: 'wave phase position filter (s)', group: 'Hydrodynamics', applies: 'reset',
-    description: 'Time constant of the low-pass filtered horizontal position at which the first-order wave loads are phased (both models). It keeps the Doppler shift of a moving vessel but not the wave-frequency excursion, whose product with the load would be a spurious mean drift force. 0: the actual position. At least 1 s otherwise: a shorter filter follows the wave-frequency motion it is there to remove, and one far below the time step makes the run stiff (1e-98 s crawled at 0.2 ns steps).',
+    path: 'hydrodynamics.drift', kind: 'enum', options: ['newman', 'mean', 'off'], default: 'newman',
+    label: 'wave drift', group: 'Hydrodynamics', applies: 'reset',
+    description: 'Second-order wave drift load (surge, sway, yaw) from the database\'s far-field drift data and the run\'s own RAOs, in the seakeeping frame: newman (the default): the mean drift of regular seas and Newman\'s slowly varying drift of irregular seas; mean: the mean drift only; off: none. The closed-form model and databases without drift data have none (warned). docs/hydrodynamics.md §4.8.',
+  },
+  {
+    path: 'hydrodynamics.seakeeping_frame', kind: 'enum', options: ['slow', 'instantaneous'], default: 'slow',
+    label: 'seakeeping frame', group: 'Hydrodynamics', applies: 'reset',
+    description: 'Where the first-order wave loads, damping and radiation are defined: slow (the default): about the vessel\'s pose less the wave-frequency motion its own RAOs predict, so they leave no spurious mean drift; instantaneous: about the actual pose (products of wave-frequency motions and loads then leave a mean force of the size of the real drift, 0.3 m/s in beam-sea). docs/hydrodynamics.md §4.6.',
   },
 ];

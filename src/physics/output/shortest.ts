@@ -181,7 +181,7 @@ export function writeShortestAt(out: Uint8Array, pos: number, src: Float64Array,
   const below = asymmetric ? above * 0.5 : above;
   // The levels above 8 assume one multiple of 1e8 at most in the interval: true but for the
   // smallest subnormals (few significant bits, a wide interval).
-  if (above > 1e7) return fallback(out, start, v, pos > start);
+  if (above > 1e7) return fallback(out, start, src, i);
 
   // The largest power of ten (10^level) with a multiple in (S - below, S + above); `chosen` is
   // that multiple over 10^level (of S's low eight digits while level < 8).
@@ -198,7 +198,7 @@ export function writeShortestAt(out: Uint8Array, pos: number, src: Float64Array,
   const d1 = rem1 - below, u1 = (10 - rem1) - above;
   const d2 = rem2 - below, u2 = (100 - rem2) - above;
   if (Math.abs(d0) < SAFETY || Math.abs(u0) < SAFETY || Math.abs(d1) < SAFETY || Math.abs(u1) < SAFETY
-    || Math.abs(d2) < SAFETY || Math.abs(u2) < SAFETY) return fallback(out, start, v, pos > start);
+    || Math.abs(d2) < SAFETY || Math.abs(u2) < SAFETY) return fallback(out, start, src, i);
   if (d2 > 0 && u2 > 0) {
     // Of two candidates inside, the nearer (t > 0: the upper one).
     if (d1 < 0 || u1 < 0) {
@@ -221,7 +221,7 @@ export function writeShortestAt(out: Uint8Array, pos: number, src: Float64Array,
       let rem = r - q * pow;
       if (rem < 0) { q -= 1; rem += pow; } else if (rem >= pow) { q += 1; rem -= pow; }
       const dDown = rem - below, dUp = (pow - rem) - above;
-      if (Math.abs(dDown) < SAFETY || Math.abs(dUp) < SAFETY) return fallback(out, start, v, pos > start);
+      if (Math.abs(dDown) < SAFETY || Math.abs(dUp) < SAFETY) return fallback(out, start, src, i);
       if (dDown > 0 && dUp > 0) break;
       level = j;
       const t = rem + rem - pow;
@@ -229,14 +229,14 @@ export function writeShortestAt(out: Uint8Array, pos: number, src: Float64Array,
       chosen = dUp < 0 && (dDown > 0 || t > 0) ? q + 1 : q;
     }
   }
-  if (tie || level < 0) return fallback(out, start, v, pos > start);
+  if (tie || level < 0) return fallback(out, start, src, i);
 
   // The digits: nd of them. Written as S's part above 1e8 (hDigits of them) and then, when the
   // level is below 8, the chosen multiple times 10^level as eight digits: the trailing zeros past
   // nd land in the caller's room (see writeShortest) and are overwritten or left past the end.
   let nd: number, hDigits: number, high: number, low8 = 0;
   if (level < 8) {
-    if (chosen * pow >= 1e8 * 10) return fallback(out, start, v, pos > start);
+    if (chosen * pow >= 1e8 * 10) return fallback(out, start, src, i);
     hDigits = hPart >= 1e9 ? 10 : 9;
     high = hPart;
     low8 = chosen * (pow / 10);
@@ -314,7 +314,11 @@ function writeMillis(out: Uint8Array, pos: number, m: number): number {
   return pos + fd;
 }
 
-/** String(v)'s text (v >= 0 here; the sign is already written when `negative`). */
-function fallback(out: Uint8Array, start: number, v: number, negative: boolean): number {
-  return writeString(out, start, String(negative ? -v : v));
+/**
+ * String(src[i])'s text from `start` (over the sign already written). The cell is read again here
+ * rather than passed: a double argument to a call that is not inlined is boxed, and TurboFan may
+ * box it on every path into the function, not only this rare one (a heap number per cell).
+ */
+function fallback(out: Uint8Array, start: number, src: Float64Array, i: number): number {
+  return writeString(out, start, String(src[i]));
 }

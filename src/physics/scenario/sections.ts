@@ -8,13 +8,14 @@ import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
 import { buildIssues, buildSimulation, effectiveHydroModel, environmentOf, num, particularsOf, type SectionBuilder } from './build.ts';
 import { checkWork, lineStepEstimate, type WorkShape } from './limits.ts';
 import { MOTION_CHANNELS } from '../system/simulation.ts';
-import { WAVE_CHANNELS } from '../waves/waveLoads.ts';
+import { DRIFT_CHANNELS, WAVE_CHANNELS } from '../waves/waveLoads.ts';
 import { isPlainObject, scenarioToJson, validateScenario, type ScenarioSection, type ScenarioValues, type ValidScenario, type ValidationResult } from './validate.ts';
 import { SEA_SPEC, buildSea } from '../waves/spec.ts';
 import { calmSea } from '../waves/sea.ts';
 import { CalmWaveModel, WaveLoadModel, radiationCoefficientsFor } from '../waves/waveLoads.ts';
 import { validateEvents, validateEventsSteps } from './events.ts';
 import { BemExcitationModel, headingGapWarnings } from '../hydro/bemExcitation.ts';
+import type { HydroDatabase } from '../hydro/database.ts';
 import { HYDRO_SPEC } from '../hydro/spec.ts';
 import { HULL_SPEC } from '../hull/scenarioSpec.ts';
 import { mooringFromScenario, mooringParamSpecs, validateMooringLines } from '../mooring/spec.ts';
@@ -54,20 +55,25 @@ const measuredSection: ScenarioSection = {
   crossCheck: (_values, freeform) => checkMeasured(freeform.measured),
 };
 
+/** The drift's channels are written where the drift model is on and the database has drift data (waves/framedLayer.ts). */
+function driftChannels(v: ScenarioValues, db: HydroDatabase | null): boolean {
+  return v['hydrodynamics.drift'] !== 'off' && !!db?.meanDrift;
+}
+
 const buildSeaSection: SectionBuilder = (scenario, p, env, ctx) => {
   const v = scenario.values;
   const vessel = { L: p.length, B: p.breadth, T: p.draft };
   if (v['sea.type'] === 'none') {
     // A calm sea still has its (zero) wave model, so that a live change can bring waves in
     // without changing the output columns; no radiation damping is added in calm water.
-    return { ok: true, value: { forceModels: [new CalmWaveModel(calmSea(env.waterDepth, env.g))] } };
+    return { ok: true, value: { forceModels: [new CalmWaveModel(calmSea(env.waterDepth, env.g), driftChannels(v, ctx.database))] } };
   }
   const r = buildSea(seaObject(v, scenario.freeform), env.waterDepth, num(v, 'simulation.duration_s'), env.g, elevationOf(scenario.freeform));
   if (!r.sea) return { ok: false, issues: r.issues };
   if (ctx.database) {
     // BEM: the database's excitation; radiation is A(infinity) + memory (build.ts), no constant damping.
     const gapWarnings = headingGapWarnings(r.sea, ctx.database, num(v, 'initial.yaw_deg') * Math.PI / 180);
-    return { ok: true, value: { forceModels: [new BemExcitationModel(r.sea, ctx.database)], warnings: [...r.warnings, ...gapWarnings] } };
+    return { ok: true, value: { forceModels: [new BemExcitationModel(r.sea, ctx.database, driftChannels(v, ctx.database))], warnings: [...r.warnings, ...gapWarnings] } };
   }
   // The report's constant-coefficient approach: radiation damping at one frequency (the wave's,
   // the spectral peak's, or the heave natural frequency), added to the user's viscous damping.
@@ -157,7 +163,8 @@ export function workShapeOf(values: ScenarioValues, freeform: Readonly<Record<st
     maxStep_s: num(values, 'solver.max_step_s'),
     outputInterval_s: num(values, 'simulation.output_interval_s'),
     // A calm sea keeps its (zero) wave columns, so that a live change can bring waves in.
-    channels: bodies * (MOTION_CHANNELS.length - 1 + WAVE_CHANNELS.length) + 1 + 4 * catenary + 5 * dynamicLines + 3 * others + 3,
+    // (the drift's three where it is on with model bem: the built-in database has its data)
+    channels: bodies * (MOTION_CHANNELS.length - 1 + WAVE_CHANNELS.length + (values['hydrodynamics.drift'] !== 'off' && values['hydrodynamics.model'] === 'bem' ? DRIFT_CHANNELS.length : 0)) + 1 + 4 * catenary + 5 * dynamicLines + 3 * others + 3,
   };
 }
 

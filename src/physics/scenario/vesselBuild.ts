@@ -13,7 +13,9 @@ import { hullOfChoice } from '../hull/library.ts';
 import { VesselModel } from '../body/vesselModel.ts';
 import { solveStaticEquilibrium } from '../analysis/statics.ts';
 import type { ValidationIssue } from './paramSpec.ts';
-import { WaveBlend } from '../waves/blend.ts';
+import { isWaveLayerModel, type WaveLayerModel } from '../waves/blend.ts';
+import type { DriftMode } from '../waves/framedLayer.ts';
+import { fittedRadiationAt } from '../hydro/motionRao.ts';
 import type { ScenarioValues, ValidScenario } from './validate.ts';
 import type { MultiBodyDatabase } from '../hydro/multiBody.ts';
 import type { HydroDatabase } from '../hydro/database.ts';
@@ -21,8 +23,6 @@ import type { HydroModelKind, RadiationKind } from '../hydro/spec.ts';
 import { RadiationMemory, fitRadiation } from '../hydro/radiationFit.ts';
 import { ConvolutionRadiation } from '../hydro/convolution.ts';
 import { BUILTIN_DRAFT_MAX_M, BUILTIN_DRAFT_MIN_M, builtinBargeDatabase } from '../hydro/builtin.ts';
-import { BemExcitationModel } from '../hydro/bemExcitation.ts';
-import { WaveLoadModel } from '../waves/waveLoads.ts';
 import { CORE_SPEC } from './coreSpec.ts';
 import { SEA_SPEC } from '../waves/spec.ts';
 import type { DynamicMooringLine } from '../mooring/spec.ts';
@@ -76,6 +76,20 @@ export type SectionBuilder = (
   scenario: ValidScenario, p: BargeParticulars, env: Environment, ctx: BuildContext,
 ) => { ok: true; value: SectionBuild } | { ok: false; issues: ValidationIssue[] };
 
+
+/**
+ * The drift load cannot follow hydrodynamics.drift: the closed-form model has no drift data, nor a
+ * database without it; a table computed by its source for its own body is used as it is. Said so
+ * when the sea has waves.
+ */
+function driftWarning(wave: WaveLayerModel, drift: DriftMode, model: HydroModelKind, db: HydroDatabase | null): ModelWarning | null {
+  if (drift === 'off' || wave.seaLayers().every((l) => l.sea.n === 0)) return null;
+  if (model === 'closed-form') return { code: 'hydro.drift_unavailable', message: `hydrodynamics.drift = "${drift}": the closed-form model has no wave drift data, so no drift load is applied (use hydrodynamics.model = "bem": the built-in barge database has it).` };
+  const data = db?.meanDrift ?? null;
+  if (!data) return { code: 'hydro.drift_unavailable', message: `hydrodynamics.drift = "${drift}": ${db?.name ?? 'the database'} has no mean wave drift data (Capytaine Kochin functions or a WAMIT .8/.9 table), so no drift load is applied.` };
+  if (data.kind === 'table') return { code: 'hydro.drift_table', message: `${db!.name}: the mean drift is the source's own table (${data.source}), computed for ${data.assumes}; it does not follow this scenario's loading or damping.` };
+  return null;
+}
 
 /** Typed readers of the flat scenario values (validation guarantees the types). */
 export function num(v: ScenarioValues, path: string): number { return v[path] as number; }
@@ -350,16 +364,27 @@ export function buildVessel(scenario: ValidScenario, sectionBuilders: readonly S
   if (motion.issues.length > 0) return { ok: false, issues: motion.issues };
   const holdOthers = v['motion.hold_others'] === true;
   const prescribed = motion.dofs.length > 0 || holdOthers ? new PrescribedMotion(motion.dofs, holdOthers) : null;
+  // The wave model writes the seakeeping frame in every evaluation; the vessel model reads it.
+  const wave = forceModels.find((f): f is WaveLayerModel => f.id === 'wave' && isWaveLayerModel(f)) ?? null;
   const model = new VesselModel({
     particulars: p, environment: env, addedMass: M_A, linearDamping: D, quadraticDamping: DQ,
     restoring: restoringKind, forceModels, radiation, rigidBodyMass, stiffness,
-    seakeepingAddedMass: false, seakeepingDamping: true, phaseFilter_s: num(v, 'hydrodynamics.phase_filter_s'),
+    // Prescribed motion needs the constant mass matrix (its constraint solve).
+    seakeepingAddedMass: prescribed === null, seakeepingDamping: true, frame: wave ? wave.frame : null,
     prescribed,
   });
-  for (const f of forceModels) {
-    if (f instanceof WaveLoadModel || f instanceof BemExcitationModel) f.positionIndex = model.phasePositionIndex;
-    // A live sea change: the new sea of the blend reads the same position.
-    if (f instanceof WaveBlend && (f.next instanceof WaveLoadModel || f.next instanceof BemExcitationModel)) f.next.positionIndex = model.phasePositionIndex;
+  for (const f of forceModels) if (f instanceof ConvolutionRadiation) f.frame = model.frame;
+  if (wave && str(v, 'hydrodynamics.seakeeping_frame') === 'slow') {
+    // The frame's RAOs (and the drift's) from this run's linear system (waves/framedLayer.ts).
+    const C = new Float64Array(36);
+    if (stiffness) C.set(stiffness); else { C[14] = model.restoring.G33; C[21] = model.restoring.G44; C[28] = model.restoring.G55; }
+    const drift = str(v, 'hydrodynamics.drift') as DriftMode;
+    // The frame predicts the time domain's motion: A(omega), B(omega) of the fitted memory (the
+    // database's own with the convolution); the drift takes the database's own (bemExcitation.ts).
+    const radiationAt = radiation ? fittedRadiationAt(radiation.fit, model.M_A) : null;
+    wave.prepareFrame({ rigidBodyMass: model.M_RB, addedMass: model.M_A, damping: model.D_L, stiffness: C, radiationAt }, drift);
+    const w = driftWarning(wave, drift, hydroModel, db);
+    if (w) warnings.push(w);
   }
 
   const x0 = new Float64Array(model.stateSize);
@@ -369,20 +394,14 @@ export function buildVessel(scenario: ValidScenario, sectionBuilders: readonly S
   x0[9] = num(v, 'initial.roll_deg') * DEG; x0[10] = num(v, 'initial.pitch_deg') * DEG; x0[11] = num(v, 'initial.yaw_deg') * DEG;
 
   let equilibrium: Float64Array | null = null;
-  const setFilterStart = () => {
-    if (model.phaseFilter > 0) { x0[model.phasePositionIndex] = x0[6]; x0[model.phasePositionIndex + 1] = x0[7]; }
-  };
-  setFilterStart();
   if (role.equilibrium) {
     equilibrium = role.equilibrium;
     for (let i = 0; i < 6; i++) x0[6 + i] += equilibrium[i];
-    setFilterStart();
   } else if (bool(v, 'simulation.start_from_equilibrium') && options.equilibrium !== false && !role.noEquilibrium) {
     const eq = solveStaticEquilibrium(model);
     if (!eq.ok) return { ok: false, issues: [{ path: 'simulation.start_from_equilibrium', message: eq.message }] };
     equilibrium = eq.eta;
     for (let i = 0; i < 6; i++) x0[6 + i] += eq.eta[i];
-    setFilterStart();
   }
   if (prescribed) startPrescribed(prescribed, x0);
 

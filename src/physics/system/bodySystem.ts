@@ -126,7 +126,6 @@ export class BodySystem {
       const off = this.offsets[k];
       if (m.prescribed) { ranges.push(off, off + m.stateSize); return; }
       ranges.push(off, off + 12);
-      if (m.phaseFilter > 0) ranges.push(off + m.phasePositionIndex, off + m.phasePositionIndex + 2);
     });
     for (const c of connections) if (c.stateCount > 0) ranges.push(c.stateOffset, c.stateOffset + c.stateCount);
     this.rowStates = Int32Array.from(ranges);

@@ -416,19 +416,17 @@ export class Simulation {
   }
 
   /**
-   * The states a row reads into xs, from the dense output: nu and eta, and the wave-phase filter's
-   * position when there is one (not the radiation memory, which no channel reads: 96 of the 110
-   * states with the built-in database).
+   * The states a row reads into xs, from the dense output: nu and eta (not the radiation memory,
+   * which no channel reads: 96 of the 108 states with the built-in database).
    */
   private interpolateRow(clock: Float64Array): void {
-    const integ = this.integrator, m = this.model;
+    const integ = this.integrator;
     if (this.system !== null) {
       const r = this.system.rowStates;
       for (let i = 0; i < r.length; i += 2) integ.interpolateRangeAt(this.xs, clock, r[i], r[i + 1]);
       return;
     }
     integ.interpolateRangeAt(this.xs, clock, 0, STATE_SIZE);
-    if (m.phaseFilter > 0) integ.interpolateRangeAt(this.xs, clock, m.phasePositionIndex, m.phasePositionIndex + 2);
   }
 
   /**

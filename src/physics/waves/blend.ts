@@ -14,6 +14,9 @@
 import type { ForceModel, ModelWarning } from '../body/forceModel.ts';
 import { cos, sincosAt } from '../math/detmath.ts';
 import type { Sea } from './sea.ts';
+import type { LinearBodyMatrices } from '../hydro/motionRao.ts';
+import type { DriftMode } from './framedLayer.ts';
+import { FRAME_SIZE, aboutSlowPointInPlace, bodyToSeakeeping, seakeepingRotation, seakeepingToBodyInPlace } from '../body/seakeepingFrame.ts';
 
 /** One factor of a layer's weight: a fade in (or out) starting at `start` over `duration` s. */
 export interface Fade {
@@ -36,6 +39,13 @@ export interface WaveLayerModel extends ForceModel {
   sampleChannelsAt(out: Float64Array, offset: number, time: Float64Array, x: Float64Array): void;
   /** The seas drawn for this model, with their weights. */
   seaLayers(): SeaLayer[];
+  /**
+   * The seakeeping frame of the last right-hand-side evaluation (body/seakeepingFrame.ts:
+   * [dx, dy, dpsi, dpsi_dot], the predicted wave-frequency motion); zeros in calm water.
+   */
+  readonly frame: Float64Array;
+  /** Builds the frame's RAO (and drift) tables from the run's linear system (waves/framedLayer.ts). */
+  prepareFrame(body: LinearBodyMatrices, drift: DriftMode): void;
 }
 
 /** Smooth step in [0, 1]: 0 before start, 0.5 (1 - cos(pi s)) on the transition, 1 after. */
@@ -70,7 +80,11 @@ export class WaveBlend implements ForceModel {
   private readonly rPrev = new Float64Array(6);
   private readonly rNext = new Float64Array(6);
   private readonly rBlend = new Float64Array(6);
-  private readonly trig = new Float64Array(4);
+  private readonly trig = new Float64Array(8);
+  private readonly P = new Float64Array(9);
+  private readonly hDiff = new Float64Array(6);
+  /** The blended frame (WaveLayerModel.frame). */
+  readonly frame = new Float64Array(FRAME_SIZE);
   /** The new model's weight at the time last asked (weightAt), and its scratch. */
   private readonly w = new Float64Array(1);
   private readonly wTrig = new Float64Array(3);
@@ -113,26 +127,23 @@ export class WaveBlend implements ForceModel {
 
   addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
     this.weightAt(time);
-    if (this.w[0] >= 1) { this.next.addLoads(tau, time, x); return; }
+    if (this.w[0] >= 1) { this.next.addLoads(tau, time, x); this.frame.set(this.next.frame); return; }
     this.addExcitation(tau, time, x);
     // The vessel's D holds the new model's radiation damping: add the difference to the blend's,
-    // in the seakeeping frame the vessel model applies D in (nu_s = Q nu, load Q^T D nu_s,
-    // Q = Ry(theta) Rx(phi), vesselModel.ts).
+    // in the seakeeping frame the vessel model applies D in (nu_s = P nu, load P^T D nu_s,
+    // body/seakeepingFrame.ts).
     this.radiationDampingAt(time, this.rPrev);
     this.next.radiationDampingAt(time, this.rNext);
-    const sc = this.trig;
-    sincosAt(x, 9, sc, 0); sincosAt(x, 10, sc, 2);
-    const sphi = sc[0], cphi = sc[1], sth = sc[2], cth = sc[3];
-    const q00 = cth, q01 = sth * sphi, q02 = sth * cphi, q11 = cphi, q12 = -sphi, q20 = -sth, q21 = cth * sphi, q22 = cth * cphi;
-    for (let o = 0; o < 6; o += 3) {
-      const a = x[o], b = x[o + 1], c = x[o + 2];
-      const h0 = (this.rPrev[o] - this.rNext[o]) * (q00 * a + q01 * b + q02 * c);
-      const h1 = (this.rPrev[o + 1] - this.rNext[o + 1]) * (q11 * b + q12 * c);
-      const h2 = (this.rPrev[o + 2] - this.rNext[o + 2]) * (q20 * a + q21 * b + q22 * c);
-      tau[o] -= q00 * h0 + q20 * h2;
-      tau[o + 1] -= q01 * h0 + q11 * h1 + q21 * h2;
-      tau[o + 2] -= q02 * h0 + q12 * h1 + q22 * h2;
-    }
+    const P = this.P, h = this.hDiff;
+    seakeepingRotation(P, x, this.frame, this.trig);
+    bodyToSeakeeping(P, x, h);
+    // The yaw rate as the vessel model's damping takes it: the Euler one (vesselModel.ts).
+    const tr = this.trig;
+    h[5] = (tr[0] * x[4] + tr[1] * x[5]) / tr[3];
+    for (let j = 0; j < 6; j++) h[j] *= this.rPrev[j] - this.rNext[j];
+    aboutSlowPointInPlace(this.frame, h, 0);
+    seakeepingToBodyInPlace(P, h, 0);
+    for (let j = 0; j < 6; j++) tau[j] -= h[j];
   }
 
   /** Adds the blended excitation only, weight this.w[0] (nested blends add theirs without a damping term). */
@@ -145,6 +156,9 @@ export class WaveBlend implements ForceModel {
     this.next.addLoads(b, time, x);
     const w = this.w[0], v = 1 - w;
     for (let j = 0; j < 6; j++) tau[j] += v * a[j] + w * b[j];
+    // The frame of the blend: the layers' predicted motions, weighted as their loads.
+    const fp = p.frame, fn = this.next.frame;
+    for (let j = 0; j < FRAME_SIZE; j++) this.frame[j] = v * fp[j] + w * fn[j];
   }
 
   setOutputGrid(t0: number, interval: number): void {
@@ -164,6 +178,14 @@ export class WaveBlend implements ForceModel {
     this.next.sampleChannelsAt(this.cNext, 0, time, x);
     const w = this.w[0], v = 1 - w;
     for (let j = 0; j < this.channels.length; j++) out[offset + j] = v * this.cPrev[j] + w * this.cNext[j];
+  }
+
+  /**
+   * The new sea's model only: the old one keeps the tables it ran with (the closed form's damping,
+   * the old sea's radiation damping, is in them) until it fades out.
+   */
+  prepareFrame(body: LinearBodyMatrices, drift: DriftMode): void {
+    this.next.prepareFrame(body, drift);
   }
 
   radiationDampingAt(time: Float64Array, out: Float64Array): void {

@@ -63,19 +63,19 @@ export class RowPhases {
 }
 
 /**
- * A row's elevation at the earth origin and its six loads (seakeeping frame) into out[offset ..
- * offset + 6], for both wave-load models: loads[d] = ramp * sum_i (cc[6 i + d] cos theta_i +
- * ss[6 i + d] sin theta_i), the same sums as their right-hand side's, the phases as above. Call
- * after sea.rowForm(e, 0, time) returned true (e[0]: the ramp); allocation-free (every argument an
- * object or array: no number is boxed).
+ * A row's elevation at the earth origin (times the ramp e[0]) into out[offset], and the cosines
+ * and sines of every component's phase at the state's position (x[positionIndex],
+ * x[positionIndex + 1]) into ct, st, for both wave-load models (waves/framedLayer.ts). Call after
+ * sea.rowForm(e, 0, time) returned true; allocation-free (every argument an object or array: no
+ * number is boxed).
  */
-export function rowChannelsInto(out: Float64Array, offset: number, sea: Sea, rp: RowPhases, x: Float64Array, positionIndex: number, cc: Float64Array, ss: Float64Array, e: Float64Array): void {
+export function rowPhasorsInto(out: Float64Array, offset: number, sea: Sea, rp: RowPhases, x: Float64Array, positionIndex: number, e: Float64Array, ct: Float64Array, st: Float64Array): void {
   const n = sea.n, k = sea.k, c = sea.cosDir, sd = sea.sinDir, a = sea.amplitude, w = sea.omega;
   const ca = sea.rowAnchorCos, sa = sea.rowAnchorSin, rot = sea.rowRotation;
   const b = 2 * n * sea.rowState[1], d = sea.rowState[0];
   rp.prepare(x, positionIndex);
   const pc = rp.anchorCos, ps = rp.anchorSin, dx = rp.offset[0], dy = rp.offset[1];
-  let z = 0, X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
+  let z = 0;
   for (let i = 0; i < n; i++) {
     // the time phasor e^{i (omega t + phi)} = tr + i ti, as in Sea.originElevationInto
     const rc = rot[b + 2 * i], rs = rot[b + 2 * i + 1], wd = w[i] * d;
@@ -87,16 +87,8 @@ export function rowChannelsInto(out: Float64Array, offset: number, sea: Sea, rp:
     const cu = 1 + v * (-0.5 + v * (0.041666666666666664 + v * (-0.001388888888888889 + v * 2.48015873015873e-5)));
     const su = u * (1 + v * (-0.16666666666666666 + v * (0.008333333333333333 + v * -0.0001984126984126984)));
     const ec = pc[i] * cu - ps[i] * su, es = ps[i] * cu + pc[i] * su;
-    const ct = tr * ec + ti * es, st = ti * ec - tr * es, j = 6 * i;
-    X += cc[j] * ct + ss[j] * st;
-    Y += cc[j + 1] * ct + ss[j + 1] * st;
-    Z += cc[j + 2] * ct + ss[j + 2] * st;
-    K += cc[j + 3] * ct + ss[j + 3] * st;
-    M += cc[j + 4] * ct + ss[j + 4] * st;
-    N += cc[j + 5] * ct + ss[j + 5] * st;
+    ct[i] = tr * ec + ti * es;
+    st[i] = ti * ec - tr * es;
   }
-  const r = e[0];
-  out[offset] = r * z;
-  out[offset + 1] = r * X; out[offset + 2] = r * Y; out[offset + 3] = r * Z;
-  out[offset + 4] = r * K; out[offset + 5] = r * M; out[offset + 6] = r * N;
+  out[offset] = e[0] * z;
 }

@@ -20,9 +20,11 @@
 import type { ForceModel, ModelWarning } from '../body/forceModel';
 import { BoxBargeClosedForm, type RadiationCoefficients } from './boxBargeClosedForm';
 import type { Sea } from './sea';
-import { RowPhases, rowChannelsInto } from './rowPhases';
+import { FramedWaveLayer, waveChannels, type DriftMode } from './framedLayer.ts';
+import { FRAME_SIZE } from '../body/seakeepingFrame.ts';
+import { motionRaoTable, type LinearBodyMatrices } from '../hydro/motionRao.ts';
 import type { SeaLayer, WaveLayerModel } from './blend';
-import { cos, sin, sincos, sincosArray, sincosAt } from '../math/detmath';
+import { cos, sin, sincos, sincosAt } from '../math/detmath';
 
 export interface VesselBox {
   /** Length (m), breadth (m), draft (m) of the box. */
@@ -47,8 +49,11 @@ export interface WaveLoadOptions {
   readonly radiationDamping?: ArrayLike<number>;
 }
 
-/** Output channels, in order. wave_elev_m is the elevation at the EARTH origin x = y = 0 (m, up). */
-export const WAVE_CHANNELS = ['wave_elev_m', 'wave_X_N', 'wave_Y_N', 'wave_Z_N', 'wave_K_Nm', 'wave_M_Nm', 'wave_N_Nm'] as const;
+export { DRIFT_CHANNELS, WAVE_CHANNELS, waveChannels } from './framedLayer.ts';
+
+/** Vessel headings of the closed form's RAO grid (every 10 deg). */
+const RAO_HEADINGS = 36;
+const TWO_PI = 2 * Math.PI;
 
 /**
  * First-order loads are defined in the earth-fixed seakeeping frame (horizontal axes turned by the
@@ -84,8 +89,6 @@ function rotateSeakeepingToBody(v: Float64Array, trig: Float64Array): void {
   }
 }
 
-/** Heading change (rad) below which the heading-dependent coefficients are reused. */
-const HEADING_TOLERANCE = 1e-9;
 
 function kernelSC(x: number, sx: number, cx: number): number {
   if (Math.abs(x) < 2e-2) {
@@ -170,11 +173,8 @@ export function waveValidityWarnings(sea: Sea, vessel: VesselBox, opts: WaveLoad
   return w;
 }
 
-export class WaveLoadModel implements ForceModel, WaveLayerModel {
-  readonly id = 'wave';
-  readonly channels: readonly string[] = WAVE_CHANNELS;
+export class WaveLoadModel extends FramedWaveLayer {
   readonly warnings: ModelWarning[];
-  readonly sea: Sea;
   readonly closedForm: BoxBargeClosedForm;
   readonly includeFkHorizontal: boolean;
   readonly speed: number;
@@ -186,30 +186,16 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
   private readonly hasL: Float64Array;
   private readonly zint: Float64Array;
   private readonly ftmp = new Float64Array(2);
-  /** Heading-dependent coefficients, 6 per component (X, Y, Z, K, M, N) for cos and sin of the phase. */
-  private readonly coefCos: Float64Array;
-  private readonly coefSin: Float64Array;
-  private cachedHeading = NaN;
-  /** The output rows' own heading coefficients and the heading they are for (see sampleChannelsAt). */
-  private rowCachedHeading = NaN;
-  private readonly rowCoefCos: Float64Array;
-  private readonly rowCoefSin: Float64Array;
-  private readonly clock = new Float64Array(1);
-  /** Per component: the phase theta_i of the last evaluation, and its sine and cosine. */
-  private readonly theta: Float64Array;
-  private readonly sinTheta: Float64Array;
-  private readonly cosTheta: Float64Array;
-  private readonly rowPhases: RowPhases;
-  private readonly scratch = new Float64Array(6);
   private readonly radiation = new Float64Array(6);
-  private readonly rot = new Float64Array(4);
-  /** Index in x of the horizontal position the wave phase is evaluated at (the vessel model's phase filter, or eta's x, y). */
-  positionIndex = 6;
-  /** [ramp, elevation] written by the sea's allocation-free forms. */
-  private readonly rampValue = new Float64Array(2);
+  /**
+   * The run's motion RAOs (prepareFrame) on a grid of VESSEL headings (the closed form has no
+   * heading grid of its own): [((i * nG) + g) * 6 + d], heading g 2 pi g / nG.
+   */
+  private raoRe: Float64Array;
+  private raoIm: Float64Array;
 
   constructor(sea: Sea, vessel: VesselBox, opts: WaveLoadOptions = {}) {
-    this.sea = sea;
+    super(sea);
     if (opts.radiationDamping) this.radiation.set(opts.radiationDamping);
     this.L = vessel.L;
     this.B = vessel.B;
@@ -225,14 +211,8 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     this.fi = new Float64Array(n);
     this.hasL = new Float64Array(n);
     this.zint = new Float64Array(n);
-    this.coefCos = new Float64Array(6 * n);
-    this.coefSin = new Float64Array(6 * n);
-    this.rowCoefCos = new Float64Array(6 * n);
-    this.rowCoefSin = new Float64Array(6 * n);
-    this.theta = new Float64Array(n);
-    this.sinTheta = new Float64Array(n);
-    this.cosTheta = new Float64Array(n);
-    this.rowPhases = new RowPhases(sea);
+    this.raoRe = new Float64Array(0);
+    this.raoIm = new Float64Array(0);
     const cf = this.closedForm;
     for (let i = 0; i < n; i++) {
       const zi = 2 * cf.rho * cf.g * cf.depthIntegral(sea.k[i]);
@@ -257,7 +237,7 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
    * load_j = sum_i (c_j,i cos(theta_i) + s_j,i sin(theta_i)). They change only with the heading
    * (and, with forward speed, the encounter frequency, which also depends on the heading only).
    */
-  private updateHeading(psi: number, c: Float64Array, sn: Float64Array): void {
+  protected updateHeading(psi: number, c: Float64Array, sn: Float64Array): void {
     const sea = this.sea;
     const cv = cos(psi);
     const sv = sin(psi);
@@ -301,89 +281,56 @@ export class WaveLoadModel implements ForceModel, WaveLayerModel {
     }
   }
 
-  /** Writes (not adds) the six first-order loads at (t, x), seakeeping frame, into out[0..5]. Allocation-free. */
-  computeLoads(out: Float64Array, t: number, x: Float64Array): void {
-    this.clock[0] = t;
-    this.computeLoadsAt(out, this.clock, x);
-  }
-
-  /** computeLoads with t = time[0] (allocation-free on the hot path). */
-  private computeLoadsAt(out: Float64Array, time: Float64Array, x: Float64Array): void {
-    const t = time[0];
-    out[0] = out[1] = out[2] = out[3] = out[4] = out[5] = 0;
-    const sea = this.sea;
-    sea.rampInto(this.rampValue, 0, time);
-    if (this.rampValue[0] === 0 || sea.n === 0) return;
-    // Heading changes below HEADING_TOLERANCE (rad) reuse the coefficients: their effect on the
-    // loads is of relative order 1e-9, far below the integrator's tolerance. (Written out here
-    // and in sampleChannelsAt: as a method of its own it made the step allocate.)
-    const psi = x[11];
-    if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) { this.updateHeading(psi, this.coefCos, this.coefSin); this.cachedHeading = psi; }
-    sea.phasesInto(this.theta, t, x[this.positionIndex], x[this.positionIndex + 1]);
-    const n = sea.n, r = this.rampValue[0];
-    sincosArray(this.theta, n, this.sinTheta, this.cosTheta);
-    const c = this.coefCos, sn = this.coefSin, sth = this.sinTheta, cth = this.cosTheta;
-    let X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
+  protected updatePrediction(psi: number, pc: Float64Array, ps: Float64Array): void {
+    const n = this.n, nG = RAO_HEADINGS, rr = this.raoRe, ri = this.raoIm;
+    let u = (psi % TWO_PI) / TWO_PI * nG;
+    if (u < 0) u += nG;
+    let lo = Math.floor(u);
+    const f = u - lo;
+    if (lo >= nG) lo -= nG;
+    const hi = lo + 1 < nG ? lo + 1 : 0;
+    const amp = this.sea.amplitude;
     for (let i = 0; i < n; i++) {
-      const st = sth[i], ct = cth[i];
-      const o = 6 * i;
-      X += sn[o] * st;
-      Y += sn[o + 1] * st;
-      Z += c[o + 2] * ct + sn[o + 2] * st;
-      K += sn[o + 3] * st;
-      M += c[o + 4] * ct + sn[o + 4] * st;
-      N += c[o + 5] * ct;
+      const p = (i * nG + lo) * 6, q = (i * nG + hi) * 6, o = 3 * i, a = amp[i];
+      for (let m = 0; m < 3; m++) {
+        const d = m < 2 ? m : 5; // surge, sway, yaw
+        pc[o + m] = a * ((1 - f) * rr[p + d] + f * rr[q + d]);
+        ps[o + m] = -a * ((1 - f) * ri[p + d] + f * ri[q + d]);
+      }
     }
-    out[0] = r * X;
-    out[1] = r * Y;
-    out[2] = r * Z;
-    out[3] = r * K;
-    out[4] = r * M;
-    out[5] = r * N;
   }
 
-  /** Adds the loads rotated from the seakeeping frame into the body frame (seakeepingToBody). */
-  addLoads(tau: Float64Array, time: Float64Array, x: Float64Array): void {
-    const s = this.scratch;
-    this.computeLoadsAt(s, time, x);
-    seakeepingToBodyAt(s, x, this.rot);
-    for (let j = 0; j < 6; j++) tau[j] += s[j];
+  /** The closed form has no drift data. */
+  protected updateDrift(_psi: number, T: Float64Array): void { T.fill(0); }
+
+  /**
+   * The run's RAOs on RAO_HEADINGS vessel headings, from its constant added mass and damping
+   * (M_A, D with the radiation damping at the wave frequency) and the closed-form excitation.
+   */
+  prepareFrame(body: LinearBodyMatrices, drift: DriftMode): void {
+    const n = this.n, nG = RAO_HEADINGS;
+    const exRe = new Float64Array(n * nG * 6), exIm = new Float64Array(n * nG * 6);
+    const c = new Float64Array(6 * n), sn = new Float64Array(6 * n);
+    for (let g = 0; g < nG; g++) {
+      this.updateHeading((TWO_PI * g) / nG, c, sn);
+      for (let i = 0; i < n; i++) {
+        const a = this.sea.amplitude[i];
+        for (let d = 0; d < 6; d++) {
+          // load = a Re{X e^{i theta}} = c cos + sn sin: X = (c - i sn) / a
+          exRe[(i * nG + g) * 6 + d] = a > 0 ? c[6 * i + d] / a : 0;
+          exIm[(i * nG + g) * 6 + d] = a > 0 ? -sn[6 * i + d] / a : 0;
+        }
+      }
+    }
+    const A = body.addedMass;
+    const rao = motionRaoTable(this.sea.omega, nG, exRe, exIm, body, (_i, Ai, Bi) => { Ai.set(A); Bi.fill(0); });
+    this.raoRe = rao.re; this.raoIm = rao.im;
+    this.framed = true;
+    this.setDrift(drift);
+    this.resetCaches();
   }
 
   radiationDampingAt(_time: Float64Array, out: Float64Array): void { out.set(this.radiation); }
-
-  seaLayers(): SeaLayer[] { return [{ sea: this.sea, fades: [] }]; }
-
-  sampleChannels(out: Float64Array, offset: number, t: number, x: Float64Array): void {
-    this.clock[0] = t;
-    this.sampleChannelsAt(out, offset, this.clock, x);
-  }
-
-  /** The run's output grid, for the elevation channel's recurrence (Sea.originElevationInto). */
-  setOutputGrid(t0: number, interval: number): void { this.sea.setOutputGrid(t0, interval); }
-
-  /**
-   * The row's channels: the elevation at the earth origin and the loads (seakeeping frame), their
-   * phases from the elevation's time phasors (RowPhases): they differ from the right-hand side's
-   * direct form by rounding only, and are a function of (t, x) alone.
-   */
-  sampleChannelsAt(out: Float64Array, offset: number, time: Float64Array, x: Float64Array): void {
-    const e = this.rampValue;
-    // The heading's coefficients first (where the loads are not 0, as the right-hand side does).
-    this.sea.rampInto(e, 0, time);
-    const psi = x[11];
-    // The right-hand side's coefficients where they hold for this heading, else the rows' own at
-    // exactly this heading: a row never refreshes what the next step sees (sampling must not change
-    // the trajectory), and no row depends on the rows before it.
-    const own = e[0] !== 0 && this.sea.n > 0 && !(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE);
-    if (own && psi !== this.rowCachedHeading) { this.updateHeading(psi, this.rowCoefCos, this.rowCoefSin); this.rowCachedHeading = psi; }
-    if (!this.sea.rowForm(e, 0, time) || this.sea.n === 0) {
-      out[offset] = 0;
-      for (let j = 0; j < 6; j++) out[offset + 1 + j] = 0;
-      return;
-    }
-    rowChannelsInto(out, offset, this.sea, this.rowPhases, x, this.positionIndex, own ? this.rowCoefCos : this.coefCos, own ? this.rowCoefSin : this.coefSin, e);
-  }
 }
 
 export type RadiationFrequencyMode = 'wave' | 'natural';
@@ -432,12 +379,15 @@ export function radiationCoefficientsFor(
  */
 export class CalmWaveModel implements ForceModel, WaveLayerModel {
   readonly id = 'wave';
-  readonly channels: readonly string[] = WAVE_CHANNELS;
+  readonly channels: readonly string[];
   readonly warnings: ModelWarning[] = [];
-  constructor(readonly sea: Sea) {}
+  readonly frame = new Float64Array(FRAME_SIZE);
+  /** driftChannels: the drift's (zero) channels too, as the wave model a live change brings in will have. */
+  constructor(readonly sea: Sea, driftChannels = false) { this.channels = waveChannels(driftChannels); }
+  prepareFrame(): void {}
   addLoads(): void {}
-  sampleChannels(out: Float64Array, offset: number): void { for (let j = 0; j < WAVE_CHANNELS.length; j++) out[offset + j] = 0; }
-  sampleChannelsAt(out: Float64Array, offset: number): void { for (let j = 0; j < WAVE_CHANNELS.length; j++) out[offset + j] = 0; }
+  sampleChannels(out: Float64Array, offset: number): void { for (let j = 0; j < this.channels.length; j++) out[offset + j] = 0; }
+  sampleChannelsAt(out: Float64Array, offset: number): void { for (let j = 0; j < this.channels.length; j++) out[offset + j] = 0; }
   radiationDampingAt(_time: Float64Array, out: Float64Array): void { out.fill(0); }
   seaLayers(): SeaLayer[] { return [{ sea: this.sea, fades: [] }]; }
 }

@@ -1,17 +1,18 @@
 /**
  * Reading hydrodynamic databases: one Capytaine NetCDF file (NetCDF4/HDF5 or NetCDF3), or a set of
- * WAMIT files (.1 and optionally .3 and .hst). The format is found from the first bytes, never the
+ * WAMIT files (.1 and optionally .3, .hst and a mean drift .8 or .9). The format is found from the first bytes, never the
  * name; the size is checked before anything is parsed; the heavy parsers (jsfive, netcdfjs) are
  * loaded only when a file of theirs is opened. Pure: usable in the worker and in Node.
  */
 import type { HydroDatabase } from '../database.ts';
-import { toHydroDatabase, type ConversionOptions } from '../convention.ts';
+import { driftTableToSeakeep, toHydroDatabase, type ConversionOptions } from '../convention.ts';
 import { bodyDofs, capytaineFromNc } from './capytaine.ts';
 import { estimateAddedMassInfinite, matrixToNed } from '../convention.ts';
 import type { CouplingBlock, MultiBodyDatabase } from '../multiBody.ts';
+import type { ModelWarning } from '../../body/forceModel.ts';
 import { checkHydroFileSize, HydroReadError } from './errors.ts';
 import { sniffFormat, type HydroFormat } from './sniff.ts';
-import { readWamit, type WamitOptions } from './wamit.ts';
+import { readWamit, readWamitDrift, type WamitOptions } from './wamit.ts';
 import type { NcDataset } from './ncModel.ts';
 import { capytaineNames, checkHydroPhysics, wamitNames, type HydroVariableNames } from '../physicalChecks.ts';
 
@@ -105,7 +106,7 @@ export function readHydroDatabaseWith(parsers: NetcdfParsers | null, files: read
   });
   for (const f of typed) {
     if (f.format === 'unknown') {
-      throw new HydroReadError(f.name, null, 'format not recognised from its first bytes: expected a Capytaine NetCDF file (HDF5 \\x89HDF or NetCDF3 CDF\\x01/CDF\\x02) or WAMIT .1/.3/.hst numeric text');
+      throw new HydroReadError(f.name, null, 'format not recognised from its first bytes: expected a Capytaine NetCDF file (HDF5 \\x89HDF or NetCDF3 CDF\\x01/CDF\\x02) or WAMIT .1/.3/.hst/.8/.9 numeric text');
     }
   }
   const netcdf = typed.filter((f) => f.format === 'hdf5' || f.format === 'netcdf3');
@@ -126,7 +127,30 @@ export function readHydroDatabaseWith(parsers: NetcdfParsers | null, files: read
   const radiation = pick('wamit-1', '.1', true)!;
   const excitation = pick('wamit-3', '.3', false), hydrostatics = pick('wamit-hst', '.hst', false);
   const db = toHydroDatabase(readWamit({ radiation, excitation, hydrostatics }, options), options);
-  return checked(db, wamitNames(radiation.name, excitation?.name ?? null, hydrostatics?.name ?? null));
+  const drift = pickDrift(typed.filter((f) => f.format === 'wamit-drift'));
+  const withDrift = drift ? withWamitDrift(db, drift, options) : db;
+  return checked(withDrift, wamitNames(radiation.name, excitation?.name ?? null, hydrostatics?.name ?? null));
+}
+
+/**
+ * The mean drift file of a WAMIT set: .8 (momentum conservation, far field) before .9 (pressure
+ * integration) when both are given, as the far-field one is the more accurate for surge, sway and
+ * yaw; two of one kind are refused.
+ */
+function pickDrift(found: readonly { name: string; bytes: Uint8Array }[]): { name: string; bytes: Uint8Array; other: string | null } | null {
+  if (found.length === 0) return null;
+  const eight = found.filter((f) => /\.8$/.test(f.name)), nine = found.filter((f) => !/\.8$/.test(f.name));
+  if (eight.length > 1 || nine.length > 1) throw new HydroReadError(found.map((f) => f.name).join(', '), null, 'more than one WAMIT mean drift file of a kind (.8 momentum conservation, .9 pressure integration): give one of each at most');
+  const chosen = eight[0] ?? nine[0];
+  return { ...chosen, other: eight.length && nine.length ? nine[0].name : null };
+}
+
+/** The database with the WAMIT mean drift table (Seakeep's conventions), its reader's warnings added. */
+function withWamitDrift(db: HydroDatabase, file: { name: string; bytes: Uint8Array; other: string | null }, options: WamitOptions): HydroDatabase {
+  const warnings: ModelWarning[] = [];
+  const raw = readWamitDrift(file, options, warnings);
+  if (file.other) warnings.push({ code: 'hydro.wamit.drift_choice', message: `${file.name} (momentum conservation) is used for the mean drift; ${file.other} (pressure integration) is not.` });
+  return { ...db, meanDrift: driftTableToSeakeep(raw), warnings: [...db.warnings, ...warnings] };
 }
 
 /** The database after its physical checks (physicalChecks.ts): refused, or with their warnings added. */

@@ -6,14 +6,15 @@ export function asciiText(bytes: Uint8Array): string {
 }
 
 /** What a file is, from its first bytes (never its name). */
-export type HydroFormat = 'hdf5' | 'netcdf3' | 'wamit-1' | 'wamit-3' | 'wamit-hst' | 'unknown';
+export type HydroFormat = 'hdf5' | 'netcdf3' | 'wamit-1' | 'wamit-3' | 'wamit-hst' | 'wamit-drift' | 'unknown';
 
 const HDF5_MAGIC = [0x89, 0x48, 0x44, 0x46, 0x0d, 0x0a, 0x1a, 0x0a];
 
 /**
  * HDF5 (NetCDF4) files start with \x89HDF\r\n\x1a\n, NetCDF3 with CDF\x01 (classic) or CDF\x02
  * (64-bit offset) (CDF\x05, 64-bit data, is not read by netcdfjs and is refused). WAMIT numeric
- * files are plain text whose data lines have 5 (or 4) numbers (.1), 7 (.3) or 3 (.hst).
+ * files are plain text whose data lines have 5 (or 4) numbers (.1), 7 (.3), 3 (.hst) or 8 (the mean
+ * drift, .8 and .9).
  */
 export function sniffFormat(bytes: Uint8Array): HydroFormat {
   if (bytes.length >= 8 && HDF5_MAGIC.every((b, i) => bytes[i] === b)) return 'hdf5';
@@ -40,5 +41,6 @@ function sniffWamitText(bytes: Uint8Array): HydroFormat {
   if ([...counts].every((c) => c === 4 || c === 5)) return 'wamit-1';
   if ([...counts].every((c) => c === 7)) return 'wamit-3';
   if ([...counts].every((c) => c === 3)) return 'wamit-hst';
+  if ([...counts].every((c) => c === 8)) return 'wamit-drift';
   return 'unknown';
 }

@@ -6,6 +6,8 @@
  *        PER = -1: omega = 0 (not used); PER = 0: omega = infinity (Abar only)
  *   .3   PER BETA I |X| phase Re Im   X = (Re + i Im) rho g L^m  (m = 2 forces, 3 moments)
  *   .hst I J Cbar   C = Cbar rho g L^k   (k = 2 for 3-3, 3 for 3-4/3-5, 4 for rotations)
+ *   .8/.9 PER BETA1 BETA2 I Mod Pha Re Im   mean drift F = Fbar rho g A^2 L^k (k = 1 forces, 2
+ *        moments): readWamitDrift (a table used as it is, issue 25)
  * WAMIT's axes are Capytaine's (x forward, y port, z up; BETA from +x towards +y) and its time
  * convention e^{+i omega t}: the excitation is conjugated here into Capytaine's e^{-i omega t}, so
  * that convention.ts stays the one place where data enter Seakeep's conventions.
@@ -245,5 +247,84 @@ export function readWamit(files: WamitFiles, options: WamitOptions = {}): Capyta
     displacedVolume_m3: null,
     draft_m: null,
     warnings,
+  };
+}
+
+/** A WAMIT mean drift file's table in Capytaine's axes (convention.ts takes it to Seakeep's). */
+export interface CapytaineDriftTable {
+  readonly source: string;
+  readonly assumes: string;
+  /** Frequencies (rad/s), ascending. */
+  readonly omega: Float64Array;
+  /** Wave directions (rad, Capytaine's / WAMIT's: from +x towards +y, port), ascending. */
+  readonly headings: Float64Array;
+  /** [(iw * nh + ih) * 3 + d], d = surge force, sway force (N per m^2 of amplitude), yaw moment (N m per m^2). */
+  readonly values: Float64Array;
+}
+
+/** The mean drift modes a table keeps: surge, sway, yaw (WAMIT's I = 1, 2, 6). */
+const DRIFT_MODES: Readonly<Record<number, number>> = { 1: 0, 2: 1, 6: 2 };
+
+/**
+ * A WAMIT mean drift file: .8 (momentum conservation: modes 1, 2, 6) or .9 (pressure
+ * integration: modes 1-6), rows PER BETA1 BETA2 I Mod Pha Re Im, nondimensionalised as
+ * F = Fbar rho g A^2 L (forces) and rho g A^2 L^2 (moments). The unidirectional diagonal
+ * (BETA1 = BETA2, where the value is real) is read, surge, sway and yaw; cross-direction rows are
+ * left out (warned). A period with a non-finite value is left out (warned). The values are those of
+ * the motions WAMIT solved for (its own mass, inertia and damping): the table is used as it is.
+ */
+export function readWamitDrift(file: { readonly name: string; readonly bytes: Uint8Array }, options: WamitOptions, warnings: ModelWarning[]): CapytaineDriftTable {
+  const L = options.lengthScale_m ?? 1;
+  const rho = options.rho ?? 1025;
+  const g = options.g ?? 9.81;
+  const f = file.name;
+  const all = parseRows(f, file.bytes, [8], 4);
+  let cross = 0;
+  const rows = all.filter((row) => {
+    if (!(row[0] > 0)) return false; // zero or infinite frequency: no drift
+    if (row[1] !== row[2]) { cross++; return false; }
+    return true;
+  });
+  if (cross > 0) warnings.push({ code: 'hydro.wamit.drift_cross_directions', message: `${f}: ${cross} rows of wave-direction pairs BETA1 != BETA2 (bidirectional drift) are left out; the unidirectional mean drift is read.` });
+  const bad = new Set<number>();
+  for (const row of rows) if (row.slice(4).some((v) => !Number.isFinite(v))) bad.add(row[0]);
+  const pers = new Set<number>(), betas = new Set<number>();
+  for (const [n, row] of rows.entries()) {
+    if (bad.has(row[0])) continue;
+    pers.add(row[0]);
+    betas.add(row[1]);
+    if (pers.size > MAX_HYDRO_FREQUENCIES) throw new HydroReadError(f, `line ${n + 1}`, `more than ${MAX_HYDRO_FREQUENCIES} periods, beyond the limit of ${MAX_HYDRO_FREQUENCIES} frequencies (MAX_HYDRO_FREQUENCIES)`);
+    if (betas.size > MAX_HYDRO_HEADINGS) throw new HydroReadError(f, `line ${n + 1}`, `more than ${MAX_HYDRO_HEADINGS} headings, beyond the limit of ${MAX_HYDRO_HEADINGS} (MAX_HYDRO_HEADINGS)`);
+  }
+  if (bad.size > 0) {
+    const list = [...bad].sort((a, b) => b - a).map((p) => `${Number(omegaOfPeriod(p).toPrecision(6))} rad/s (PER ${p} s)`).join(', ');
+    warnings.push({ code: 'hydro.nonfinite_frequencies_dropped', message: `${f}: ${bad.size} of ${bad.size + pers.size} frequencies hold non-finite mean drift values and are left out: ${list}; ${pers.size} remain.` });
+  }
+  if (pers.size < 2) throw new HydroReadError(f, 'PER', `${pers.size} finite period(s) of unidirectional mean drift (BETA1 = BETA2); at least 2 are needed`);
+  const perList = [...pers].sort((a, b) => b - a); // ascending omega
+  const betaList = [...betas].sort((a, b) => a - b);
+  const nw = perList.length, nh = betaList.length;
+  const values = new Float64Array(nw * nh * 3);
+  const seen = new Uint8Array(nw * nh * 3);
+  const wIndex = new Map(perList.map((p, k) => [p, k])), hIndex = new Map(betaList.map((b, k) => [b, k]));
+  rows.forEach((row, n) => {
+    if (bad.has(row[0])) return;
+    const i = row[3];
+    if (!Number.isInteger(i) || i < 1) throw new HydroReadError(f, `line ${n + 1}`, `mode index ${i} is not a positive integer`);
+    const d = DRIFT_MODES[i];
+    if (d === undefined) return; // heave, roll, pitch (.9) or generalised modes: not a drift
+    const k = (wIndex.get(row[0])! * nh + hIndex.get(row[1])!) * 3 + d;
+    values[k] = row[6] * rho * g * (d < 2 ? L : L * L);
+    seen[k] = 1;
+  });
+  for (let k = 0; k < seen.length; k++) {
+    if (!seen[k]) throw new HydroReadError(f, 'PER/BETA', `no line for period ${perList[Math.floor(k / 3 / nh)]} s, heading ${betaList[Math.floor(k / 3) % nh]} deg, mode ${[1, 2, 6][k % 3]} (the grid must be complete)`);
+  }
+  return {
+    source: `WAMIT ${/\.9$/i.test(f) ? 'pressure-integration' : 'momentum-conservation'} mean drift ${f}`,
+    assumes: 'the mass, inertia and damping of the WAMIT run that wrote it (its own motions)',
+    omega: Float64Array.from(perList, omegaOfPeriod),
+    headings: Float64Array.from(betaList, (b) => (b * Math.PI) / 180),
+    values,
   };
 }

@@ -1,0 +1,67 @@
+/**
+ * A light linear mooring for the drift tests (issue 25): a spring and damper in NED surge, sway and
+ * yaw about the start pose, soft enough (natural periods of minutes) that it does not change the
+ * wave-frequency motion, stiff enough that a mean horizontal force shows as a mean offset:
+ * F_mean = k (offset). Not part of the product (scenarios moor with catenary lines).
+ */
+import type { ForceModel, ModelWarning } from '../../src/physics/body/forceModel.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
+import type { HydroDatabase } from '../../src/physics/hydro/database.ts';
+
+export class SoftMooring implements ForceModel {
+  readonly id = 'soft-mooring';
+  readonly channels: readonly string[] = [];
+  readonly warnings: ModelWarning[] = [];
+  /** k (N/m, N/m, N m/rad) and c (N s/m, N s/m, N m s/rad) in NED x, y and yaw. */
+  constructor(readonly k: readonly [number, number, number], readonly c: readonly [number, number, number]) {}
+  addLoads(tau: Float64Array, _time: Float64Array, x: Float64Array): void {
+    const psi = x[11], cp = Math.cos(psi), sp = Math.sin(psi);
+    // NED velocity of CO (small roll and pitch: the horizontal rotation is enough for a soft spring)
+    const u = x[0], v = x[1];
+    const xd = cp * u - sp * v, yd = sp * u + cp * v;
+    const fx = -this.k[0] * x[6] - this.c[0] * xd;
+    const fy = -this.k[1] * x[7] - this.c[1] * yd;
+    tau[0] += cp * fx + sp * fy;
+    tau[1] += -sp * fx + cp * fy;
+    tau[5] += -this.k[2] * psi - this.c[2] * x[5];
+  }
+  sampleChannels(): void { /* none */ }
+}
+
+/**
+ * The mean surge and sway force (N, NED) and yaw moment (N m) a run leaves on a softly moored
+ * vessel: the mean of what the mooring applies against it (spring times offset, damper times the
+ * velocity it sees) over the window [tEnd - window, tEnd].
+ */
+export function meanLoadOnSoftMooring(scenario: Record<string, unknown>, hydro: HydroDatabase | null, opts: { periodS?: number; yawPeriodS?: number; zeta?: number; tEnd?: number; window?: number } = {}): { fx: number; fy: number; mz: number } {
+  const periodS = opts.periodS ?? 200, yawPeriodS = opts.yawPeriodS ?? periodS, zeta = opts.zeta ?? 0.05, tEnd = opts.tEnd ?? 2400, window = opts.window ?? 1200;
+  const s = JSON.parse(JSON.stringify(scenario)) as Record<string, unknown>;
+  s.simulation = { ...(s.simulation as object), duration_s: tEnd, output_interval_s: 0.5 };
+  // Stiffness from the vessel's mass and added mass at the natural period; damping ratio zeta (light:
+  // the frame's RAOs leave the mooring out, and at wave frequencies a light one changes nothing).
+  const probe = prepareScenario(s, { hydro });
+  if (!probe.ok) throw new Error(JSON.stringify(probe.issues));
+  const M = probe.value.built.simulation.model.M;
+  const w = 2 * Math.PI / periodS, wy = 2 * Math.PI / yawPeriodS;
+  const k: [number, number, number] = [M[0] * w * w, M[7] * w * w, M[35] * wy * wy];
+  const c: [number, number, number] = [2 * zeta * M[0] * w, 2 * zeta * M[7] * w, 2 * zeta * M[35] * wy];
+  const p = prepareScenario(s, { hydro, adaptForceModels: (models) => { models.push(new SoftMooring(k, c)); } });
+  if (!p.ok) throw new Error(JSON.stringify(p.issues));
+  const sim = p.value.built.simulation;
+  const ch = (name: string) => sim.channels.indexOf(name);
+  const xi = ch('x_m'), yi = ch('y_m'), pi = ch('yaw_deg'), ui = ch('u_m_s'), vi = ch('v_m_s'), ri = ch('r_deg_s');
+  const DEG = Math.PI / 180;
+  let sx = 0, sy = 0, sp = 0, su = 0, sv = 0, sr = 0, n = 0;
+  sim.advance(tEnd, (row) => {
+    if (row[0] < tEnd - window - 1e-9) return;
+    const psi = row[pi] * DEG, cp = Math.cos(psi), sn = Math.sin(psi);
+    sx += row[xi]; sy += row[yi]; sp += psi;
+    // The damper's share of the mean: the velocities it sees (SoftMooring) have a second-order mean
+    // (the body yaw rate r, for one, has a mean of -phi theta_dot where the Euler yaw has none).
+    su += cp * row[ui] - sn * row[vi]; sv += sn * row[ui] + cp * row[vi]; sr += row[ri] * DEG;
+    n++;
+  });
+  if (sim.failure) throw new Error(sim.failure.message);
+  // The mean load the mooring balances: -(its own mean), spring and damper.
+  return { fx: (k[0] * sx + c[0] * su) / n, fy: (k[1] * sy + c[1] * sv) / n, mz: (k[2] * sp + c[2] * sr) / n };
+}
