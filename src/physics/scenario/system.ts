@@ -128,7 +128,7 @@ export function buildSystemSimulation(scenario: ValidScenario, builders: readonl
     const applied = new AppliedLoad();
     const adapt = options.adaptForceModels;
     // Without dynamic lines the body solves its own equilibrium (its force models as in a lone run).
-    const r = buildVessel(own, builders, { ...options, hydro, adaptForceModels: (m) => { adapt?.(m); m.push(applied); } }, { first, noEquilibrium: standIns || prescribed, equilibrium });
+    const r = buildVessel(own, builders, { ...options, hydro, adaptForceModels: (m) => { adapt?.(m); m.push(applied); } }, { first, noEquilibrium: standIns || prescribed, equilibrium, coupled: spec.hydroBody !== null });
     if (r.ok && interBody && first && r.value.equilibrium && !standIns) warnings.push({ code: 'system.equilibrium', message: 'simulation.start_from_equilibrium: each body is put at its own equilibrium (restoring, mooring, steady load); the connections between bodies are left out of that solve.' });
     if (!r.ok) {
       for (const i of r.issues) issues.push(specs.bodies.length > 1 || scenario.freeform.bodies !== undefined ? { path: i.path, message: `body '${spec.name}': ${i.message}` } : i);

@@ -14,7 +14,7 @@ import { VesselModel } from '../body/vesselModel.ts';
 import { solveStaticEquilibrium } from '../analysis/statics.ts';
 import type { ValidationIssue } from './paramSpec.ts';
 import { isWaveLayerModel, type WaveLayerModel } from '../waves/blend.ts';
-import type { DriftMode } from '../waves/framedLayer.ts';
+import { FramedWaveLayer, type DriftMode } from '../waves/framedLayer.ts';
 import { fittedRadiationAt } from '../hydro/motionRao.ts';
 import type { ScenarioValues, ValidScenario } from './validate.ts';
 import type { MultiBodyDatabase } from '../hydro/multiBody.ts';
@@ -237,6 +237,13 @@ export interface VesselRole {
   readonly noEquilibrium?: boolean;
   /** A static equilibrium pose found elsewhere (the system's, with catenary stand-ins for dynamic lines), to start from. */
   readonly equilibrium?: Float64Array | null;
+  /**
+   * A body of a multi-body database (bodies[i].hydro_body), which interacts with the others
+   * through the water: the constant mass matrix (the coupled added mass is made at rest) and its
+   * wave loads phased at its start position, not in the seakeeping frame of its own RAOs (not its
+   * coupled motion; docs/hydrodynamics.md 4.6).
+   */
+  readonly coupled?: boolean;
 }
 
 /**
@@ -370,7 +377,7 @@ export function buildVessel(scenario: ValidScenario, sectionBuilders: readonly S
     particulars: p, environment: env, addedMass: M_A, linearDamping: D, quadraticDamping: DQ,
     restoring: restoringKind, forceModels, radiation, rigidBodyMass, stiffness,
     // Prescribed motion needs the constant mass matrix (its constraint solve).
-    seakeepingAddedMass: prescribed === null, seakeepingDamping: true, frame: wave ? wave.frame : null,
+    seakeepingAddedMass: prescribed === null && !role.coupled, seakeepingDamping: true, frame: wave ? wave.frame : null,
     prescribed,
   });
   for (const f of forceModels) if (f instanceof ConvolutionRadiation) f.frame = model.frame;
@@ -404,6 +411,7 @@ export function buildVessel(scenario: ValidScenario, sectionBuilders: readonly S
     for (let i = 0; i < 6; i++) x0[6 + i] += eq.eta[i];
   }
   if (prescribed) startPrescribed(prescribed, x0);
+  if (role.coupled && wave instanceof FramedWaveLayer) wave.phaseAtFixedPosition(x0[6], x0[7]);
 
   return {
     ok: true,

@@ -122,6 +122,24 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
    */
   abstract prepareFrame(body: LinearBodyMatrices, drift: DriftMode): void;
 
+  /**
+   * The horizontal position at which the loads are phased when fixed (phaseAtFixedPosition), else
+   * null (the slow position of the seakeeping frame).
+   */
+  private fixedPosition: Float64Array | null = null;
+
+  /**
+   * Phases the loads at a fixed horizontal position (m, NED) with no seakeeping frame of motion
+   * (the frame's RAO prediction is the body's own): a body of a multi-body database that interacts
+   * with others, whose own RAOs are not its coupled motion (a wrong prediction would leave a
+   * spurious mean of its own; scenario/system.ts). The heading still follows the body.
+   */
+  phaseAtFixedPosition(x: number, y: number): void {
+    this.fixedPosition = Float64Array.of(x, y);
+    this.framed = false;
+    this.resetCaches();
+  }
+
   /** Forgets the coefficient caches (after prepareFrame changed the tables). */
   protected resetCaches(): void {
     this.cachedHeading = NaN; this.predHeading = NaN; this.rowCachedHeading = NaN; this.rowPredHeading = NaN;
@@ -163,7 +181,8 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
     if (this.rampValue[0] === 0 || this.n === 0) { out.fill(0); this.frame.fill(0); return false; }
     const psi0 = x[11];
     if (!(Math.abs(psi0 - this.predHeading) <= HEADING_TOLERANCE)) { this.updatePrediction(psi0, this.pc, this.ps); this.predHeading = psi0; }
-    sea.phasesInto(this.theta, time[0], x[6], x[7]);
+    const fp = this.fixedPosition;
+    if (fp === null) sea.phasesInto(this.theta, time[0], x[6], x[7]); else sea.phasesInto(this.theta, time[0], fp[0], fp[1]);
     sincosArray(this.theta, this.n, this.sinTheta, this.cosTheta);
     this.frameAndShift(x, this.cosTheta, this.sinTheta, this.pc, this.ps, this.frame);
     const psi = psi0 - this.frame[2];
@@ -242,7 +261,8 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
     const ownPred = !(Math.abs(psi0 - this.predHeading) <= HEADING_TOLERANCE);
     if (ownPred && psi0 !== this.rowPredHeading) { this.updatePrediction(psi0, this.rowPc, this.rowPs); this.rowPredHeading = psi0; }
     const ct = this.cosTheta, st = this.sinTheta;
-    rowPhasorsInto(out, offset, sea, this.rowPhases, x, 6, e, ct, st);
+    if (this.fixedPosition === null) rowPhasorsInto(out, offset, sea, this.rowPhases, x, 6, e, ct, st);
+    else rowPhasorsInto(out, offset, sea, this.rowPhases, this.fixedPosition, 0, e, ct, st);
     this.frameAndShift(x, ct, st, ownPred ? this.rowPc : this.pc, ownPred ? this.rowPs : this.ps, this.rowFrame);
     const psi = psi0 - this.rowFrame[2];
     const own = !(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE);
