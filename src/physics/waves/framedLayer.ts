@@ -181,8 +181,9 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
     if (this.rampValue[0] === 0 || this.n === 0) { out.fill(0); this.frame.fill(0); return false; }
     const psi0 = x[11];
     if (!(Math.abs(psi0 - this.predHeading) <= HEADING_TOLERANCE)) { this.updatePrediction(psi0, this.pc, this.ps); this.predHeading = psi0; }
-    const fp = this.fixedPosition;
-    if (fp === null) sea.phasesInto(this.theta, time[0], x[6], x[7]); else sea.phasesInto(this.theta, time[0], fp[0], fp[1]);
+    // One call site, the position's array and index chosen (a second call would pass its doubles boxed).
+    const fp = this.fixedPosition, px = fp === null ? x : fp, pi = fp === null ? 6 : 0;
+    sea.phasesInto(this.theta, time[0], px[pi], px[pi + 1]);
     sincosArray(this.theta, this.n, this.sinTheta, this.cosTheta);
     this.frameAndShift(x, this.cosTheta, this.sinTheta, this.pc, this.ps, this.frame);
     const psi = psi0 - this.frame[2];
@@ -261,8 +262,8 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
     const ownPred = !(Math.abs(psi0 - this.predHeading) <= HEADING_TOLERANCE);
     if (ownPred && psi0 !== this.rowPredHeading) { this.updatePrediction(psi0, this.rowPc, this.rowPs); this.rowPredHeading = psi0; }
     const ct = this.cosTheta, st = this.sinTheta;
-    if (this.fixedPosition === null) rowPhasorsInto(out, offset, sea, this.rowPhases, x, 6, e, ct, st);
-    else rowPhasorsInto(out, offset, sea, this.rowPhases, this.fixedPosition, 0, e, ct, st);
+    const fp = this.fixedPosition;
+    rowPhasorsInto(out, offset, sea, this.rowPhases, fp === null ? x : fp, fp === null ? 6 : 0, e, ct, st);
     this.frameAndShift(x, ct, st, ownPred ? this.rowPc : this.pc, ownPred ? this.rowPs : this.ps, this.rowFrame);
     const psi = psi0 - this.rowFrame[2];
     const own = !(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE);
