@@ -55,7 +55,7 @@ const waveChart: ChartProvider = (info) => {
   if (!info.channels.includes('drift_X_N')) {
     return [{ id: 'wave', title: 'Wave elevation at the origin (up +)', tab: 'Wave', yLabel: 'elevation (m)', unit: 'm', constants: [], series: [elevation] }];
   }
-  return [{ id: 'wave', title: 'Wave elevation at the origin (up +); wave drift load', tab: 'Wave', yLabel: 'elevation (m)', unit: 'm', constants: [],
+  return [{ id: 'wave', title: 'Wave elevation at the origin (up +), drift', tab: 'Wave', yLabel: 'elevation (m)', unit: 'm', constants: [],
     right: { yLabel: 'drift (N, N m)', unit: 'N' },
     series: [elevation,
       { channel: 'drift_X_N', label: 'drift X (N)', color: COLORS[5], axis: 'right' }, { channel: 'drift_Y_N', label: 'drift Y (N)', color: COLORS[6], axis: 'right' },
