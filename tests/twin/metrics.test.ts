@@ -188,6 +188,26 @@ describe('bounded Levenberg-Marquardt', () => {
     expect(none.result.message).toMatch(/start point could not be run/);
   });
 
+  it('the relative offset (Bates and Watts) ends a noisy fit early, within 1e-3 of a standard deviation of the tight fit', () => {
+    const rng = new Random(21);
+    const noisy = data.map((d) => d + 0.05 * (rng.nextFloat() - 0.5));
+    const residual = (x: Float64Array) => Float64Array.from(ts, (t, i) => model(x, t) - noisy[i]);
+    const box = { x0: [1, 0.5, 1.2], lo: [0, 0, 0.5], hi: [10, 5, 3], typical: [1, 0.1, 1] };
+    const early = drive(box, residual).result;
+    const tight = drive({ ...box, offsetTol: 0 }, residual).result;
+    expect(early.converged).toBe(true);
+    expect(early.message).toMatch(/relative offset .* is below 0\.001/);
+    expect(tight.message).not.toMatch(/relative offset/);
+    expect(early.evaluations).toBeLessThan(tight.evaluations);
+    for (let j = 0; j < 3; j++) {
+      expect(Math.abs(early.x[j] - tight.x[j])).toBeLessThan(1e-3 * tight.std[j]);
+      expect(rel(early.std[j], tight.std[j])).toBeLessThan(1e-2);
+    }
+    // Exact data: the residuals' scatter is ~0, the offset never small: the other tolerances end it.
+    const exact = drive(box, (x) => Float64Array.from(ts, (t, i) => model(x, t) - data[i])).result;
+    expect(exact.message).not.toMatch(/relative offset/);
+  });
+
   it('stops after maxIterations without converging, with its best point', () => {
     const { result } = drive({ x0: [1, 0.5, 1.2], lo: [0, 0, 0.5], hi: [10, 5, 3], typical: [1, 0.1, 1], maxIterations: 1 }, (x) => Float64Array.from(ts, (t, i) => model(x, t) - data[i]));
     expect(result.converged).toBe(false);

@@ -88,6 +88,13 @@ export class Simulation {
   readonly warnings: ModelWarning[];
   /** Set when the integration failed; the run stops there and keeps its rows. */
   failure: IntegrationFailure | null = null;
+  /**
+   * Whether rows carry the force models' channels (false: the motion columns only, the others left
+   * as they were: for a caller that reads motions only, the twin's residuals, a row of a large sea
+   * costing as much as a step). A lone vessel's; rows sample without changing any state, so the
+   * motions are the same bits either way.
+   */
+  rowForceChannels = true;
   private nextSample = 0;
   /** The last accepted step still has rows to emit, so its afterStep work has not run yet. */
   private stepPending = false;
@@ -358,6 +365,7 @@ export class Simulation {
     out[4] = x[ETA + 3] * RAD_TO_DEG; out[5] = x[ETA + 4] * RAD_TO_DEG; out[6] = x[ETA + 5] * RAD_TO_DEG;
     out[7] = x[NU]; out[8] = x[NU + 1]; out[9] = x[NU + 2];
     out[10] = x[NU + 3] * RAD_TO_DEG; out[11] = x[NU + 4] * RAD_TO_DEG; out[12] = x[NU + 5] * RAD_TO_DEG;
+    if (!this.rowForceChannels) return out;
     let offset = MOTION_CHANNELS.length;
     const models = this.model.forceModels;
     for (let i = 0; i < models.length; i++) {

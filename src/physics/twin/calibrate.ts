@@ -15,6 +15,7 @@ import type { HydroDatabase } from '../hydro/database.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { findParam } from '../scenario/sections.ts';
 import { safeText } from '../scenario/limits.ts';
+import { exp } from '../math/detmath.ts';
 import { levenbergMarquardt, type LmRequest, type LmResult } from './lm.ts';
 import { compareRun, fitDuration, prepareTwin, runTwin, twinResidual, withValues, type Comparison, type TwinResult, type TwinRun, type TwinSetup } from './twin.ts';
 
@@ -120,6 +121,11 @@ export interface EvaluationBatch extends LmRequest {
   readonly context: EvaluationContext;
 }
 
+/** The progress bar's fraction after `runs` runs of a p-parameter fit (the count is not known in advance). */
+export function calibrationProgress(runs: number, p: number): number {
+  return Math.min(0.97, 1 - exp(-runs / (6 * (p + 1))));
+}
+
 /** The values of a point, as the scenario fields they set. */
 export function valuesOf(paths: readonly string[], x: ArrayLike<number>): Record<string, number> {
   const out: Record<string, number> = {};
@@ -155,7 +161,7 @@ export interface CalibrationResult {
   readonly converged: boolean;
   readonly message: string;
   readonly iterations: number;
-  /** Runs of the core: the fit's evaluations and the before and after runs. */
+  /** Runs of the core: the fit's evaluations (the first, at the start, also the before comparison's) and the after run. */
   readonly runs: number;
   readonly cost_before: number;
   readonly cost_after: number;
@@ -218,6 +224,9 @@ export function* calibrationSteps(scenario: unknown, fits: readonly FitSpec[], o
   for (;;) {
     const step = lm.next(reply);
     if (step.done) { result = step.value; break; }
+    // The start point is the first run's (a run's steps do not depend on its end, and a derived
+    // field set to its derived value builds the same model: the same residual bits).
+    if (step.value.purpose === 'start') { reply = [twinResidual(setup, first.value, before.time_offset_s)]; continue; }
     reply = yield { ...step.value, context };
   }
   const finalRun = runTwin(setup, valuesOf(rf.paths, result.x));
@@ -251,7 +260,7 @@ export function* calibrationSteps(scenario: unknown, fits: readonly FitSpec[], o
     ok: true,
     value: {
       parameters, metrics: { before: metricsTable(before), after: metricsTable(after) }, time_offset_s: before.time_offset_s,
-      converged: result.converged, message: result.message, iterations: result.iterations, runs: result.evaluations + 2,
+      converged: result.converged, message: result.message, iterations: result.iterations, runs: result.evaluations + 1,
       cost_before: before.cost, cost_after: after.cost, window_s: setup.window, kind: setup.kind, offset_source: before.offset_source,
       correlation, warnings, scenario: calibratedScenario(setup, rf.paths, result.x, before.time_offset_s), before, after,
     },

@@ -13,9 +13,14 @@
  *  - step: (J^T J + lambda diag(J^T J)) d = -J^T r over the free parameters (a parameter at a bound
  *    whose gradient points outwards is held), x + d clipped to the box; lambda from Nielsen's gain
  *    ratio rule (lambda *= max(1/3, 1 - (2 rho - 1)^3) on success, *= nu, nu *= 2 on failure);
- *  - stops when the cost falls by less than ftol of itself, the step is below xtol of the
- *    parameters, the projected gradient vanishes, or no step lowers the cost (lambda > 1e12):
- *    converged; or after maxIterations: not converged (the best point is returned, said so).
+ *  - stops when Bates and Watts' relative offset (the Gauss-Newton step to the linear model's
+ *    minimum, in the residuals' own standard deviations) is below offsetTol, checked with each new
+ *    Jacobian before a step is tried, the cost falls by less than ftol of itself, the step is
+ *    below xtol of the parameters, the projected gradient vanishes, or no step lowers the cost
+ *    (lambda > 1e12): converged; or after maxIterations: not converged (the best point is
+ *    returned, said so). The relative offset is what ends a fit to a measured record: the cost
+ *    there stops falling at the runs' integration noise, where the tolerance tests would spend
+ *    iterations of p + 1 runs on a minimum already known far inside its uncertainty.
  * Uncertainty: cov = s^2 (J^T J)^-1, s^2 = ||r||^2 / (m - p), from the Jacobian at the result;
  * std_j = sqrt(cov_jj), correlation r_jk = cov_jk / (std_j std_k).
  */
@@ -47,6 +52,26 @@ export function solveSmall(Ain: ArrayLike<number>, bin: ArrayLike<number>, n: nu
   return x;
 }
 
+/**
+ * Bates and Watts' relative offset (Technometrics 23, 1981) at a point: sqrt(d^T A d / p) / s with
+ * d the Gauss-Newton step over the free parameters (A d = -g), A = J^T J, s^2 = 2 cost / (m - p);
+ * Infinity when that system is singular.
+ */
+export function relativeOffset(A: Float64Array, g: Float64Array, free: readonly number[], p: number, cost: number, m: number): number {
+  const nf = free.length;
+  const M = new Float64Array(nf * nf), b = new Float64Array(nf);
+  for (let a = 0; a < nf; a++) {
+    b[a] = -g[free[a]];
+    for (let c = 0; c < nf; c++) M[a * nf + c] = A[free[a] * p + free[c]];
+  }
+  const d = solveSmall(M, b, nf);
+  if (!d) return Infinity;
+  let q = 0;
+  for (let a = 0; a < nf; a++) q += b[a] * d[a];
+  const s2 = (2 * cost) / (m - p);
+  return s2 > 0 ? Math.sqrt(Math.max(q, 0) / p / s2) : (q > 0 ? Infinity : 0);
+}
+
 export interface LmOptions {
   readonly x0: readonly number[];
   readonly lo: readonly number[];
@@ -57,6 +82,8 @@ export interface LmOptions {
   readonly ftol?: number;
   readonly xtol?: number;
   readonly gtol?: number;
+  /** Bates and Watts' relative offset below which the fit has converged (1e-3, their own suggestion). */
+  readonly offsetTol?: number;
 }
 
 /** What the generator asks for: residual vectors at these points (same order back). */
@@ -98,6 +125,7 @@ export function* levenbergMarquardt(opts: LmOptions): Generator<LmRequest, LmRes
   const lo = Float64Array.from(opts.lo), hi = Float64Array.from(opts.hi), typ = Float64Array.from(opts.typical);
   const maxIt = opts.maxIterations ?? 30;
   const ftol = opts.ftol ?? 1e-10, xtol = opts.xtol ?? 1e-8, gtol = opts.gtol ?? 1e-12;
+  const offsetTol = opts.offsetTol ?? 1e-3;
   const clip = (v: number, j: number) => Math.min(hi[j], Math.max(lo[j], v));
   let x = Float64Array.from(opts.x0, clip);
   let evaluations = 0;
@@ -178,6 +206,14 @@ export function* levenbergMarquardt(opts: LmOptions): Generator<LmRequest, LmRes
     let gmax = 0;
     for (const j of free) gmax = Math.max(gmax, Math.abs(g[j]) * Math.max(Math.abs(x[j]), typ[j]));
     if (free.length === 0 || gmax <= gtol * Math.max(cost, 1e-300)) { converged = true; message = free.length === 0 ? 'every parameter is held at a bound' : 'the projected gradient vanishes'; break; }
+    // Bates and Watts' relative offset: the Gauss-Newton step to the linear model's minimum over
+    // the free parameters, sqrt(d^T A d / p), against the residuals' scatter s: converged when the
+    // minimum lies within offsetTol of a standard deviation (here, with this Jacobian), before a
+    // step is tried (the Jacobian at the result is then this one).
+    if (m > p) {
+      const offset = relativeOffset(A, g, free, p, cost, m);
+      if (offset <= offsetTol) { converged = true; message = `the relative offset ${offset.toExponential(2)} is below ${offsetTol} (Bates and Watts): the minimum lies well within a standard deviation`; break; }
+    }
     if (lambda < 0) {
       let dmax = 0;
       for (let j = 0; j < p; j++) dmax = Math.max(dmax, A[j * p + j]);

@@ -17,6 +17,7 @@
  */
 import type { HydroDatabase } from '../hydro/database.ts';
 import { prepareScenario } from '../system/run.ts';
+import { MOTION_CHANNELS as SIM_MOTION_CHANNELS } from '../system/simulation.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { findParam, validate } from '../scenario/sections.ts';
 import { isPlainObject, scenarioToJson } from '../scenario/validate.ts';
@@ -270,6 +271,9 @@ export interface TwinRun {
   readonly rollInertiaCO: number;
 }
 
+/** The motion columns every row starts with (system/simulation.ts MOTION_CHANNELS). */
+const MOTION_COLUMNS = SIM_MOTION_CHANNELS.length;
+
 const DOF_INDEX: Readonly<Record<string, number>> = { surge: 0, sway: 1, heave: 2, roll: 3, pitch: 4, yaw: 5 };
 
 /** Runs the twin's scenario with some fields set (a calibration's trial point); null values leave a field to be derived. */
@@ -285,6 +289,9 @@ export function runTwin(setup: TwinSetup, values: Readonly<Record<string, unknow
   const index = wanted.map((c) => sim.channels.indexOf(c));
   const missing = wanted.find((_, i) => index[i] < 0);
   if (missing) return fail('measured.map', `the run has no column ${missing}`);
+  // Motions only (no tension compared): rows without the force models' channels (the sea's loads
+  // and elevation, the lines' tensions cost as much as a step each), the same motion bits.
+  if (index.every((i) => i < MOTION_COLUMNS)) sim.rowForceChannels = false;
   const cols = wanted.map(() => new Float64Array(n).fill(NaN));
   let k = 0;
   sim.advance(duration, (row) => {
