@@ -29,7 +29,7 @@ import { parseRecordText } from '../physics/twin/record.ts';
 import { applyMap, guessMap, parseMapArgument, type MapEntry } from '../physics/twin/channels.ts';
 import { measuredSectionFrom } from '../physics/twin/scenario.ts';
 import { compareScenario, type Comparison, type TwinResult, type TwinSetup } from '../physics/twin/twin.ts';
-import { calibrationSteps, evaluatePoint, metricsTable, parseFitSpec, type CalibrationResult, type FitSpec } from '../physics/twin/calibrate.ts';
+import { calibrationSteps, evaluatePoint, metricsTable, parseFitSpec, POOL_MIN_RUN_MS, type CalibrationResult, type FitSpec } from '../physics/twin/calibrate.ts';
 import { prepareTwin } from '../physics/twin/twin.ts';
 import { TwinPool } from './twinPool.ts';
 
@@ -174,8 +174,6 @@ function* compareSteps(args: readonly string[], io: CliIo): Generator<void, numb
 // ------------------------------------------------------------------------------------------------
 // calibrate
 
-/** Runs below this wall time are evaluated in this thread: a worker's start-up would cost more. */
-const POOL_MIN_RUN_MS = 150;
 
 function* calibrateSteps(args: readonly string[], io: CliIo, interrupt: Interrupt): Generator<void, number> {
   const { scenario, options, hydro } = twinScenario('calibrate', args, io);
@@ -194,28 +192,27 @@ function* calibrateSteps(args: readonly string[], io: CliIo, interrupt: Interrup
   let final: TwinResult<CalibrationResult> | null = null;
   let reply: readonly (Float64Array | null)[] = [];
   let runs = 0;
+  let threads = 0;
   const began = performance.now();
   try {
     for (;;) {
+      // The first call prepares the twin and makes the first run (the start point's residual): its
+      // CPU time (not the wall's, which a loaded machine stretches) says what a run costs.
+      const c0 = process.cpuUsage();
       const step = steps.next(reply);
+      const c1 = process.cpuUsage(c0), stepMs = (c1.user + c1.system) / 1000;
       if (step.done) { final = step.value; break; }
       const batch = step.value;
       if (!setup) {
         const p = prepareTwin(batch.context.scenario, { hydro });
         if (!p.ok) { sink.close(); return invalid(io, 'calibrate', p.issues); }
         setup = p.value;
+        // Worker threads when a run is long enough to pay for their start-up (or as --jobs says).
+        const jobs = jobsOpt ?? (stepMs >= POOL_MIN_RUN_MS ? Math.min(availableParallelism(), batch.context.paths.length) : 1);
+        if (jobs > 1) { pool = new TwinPool(batch.context, jobs, (options.get('hydro') as string | undefined) ?? null); threads = jobs; }
       }
       const su = setup;
-      const inProcess = () => batch.points.map((x) => evaluatePoint(su, batch.context, x));
-      if (batch.purpose === 'start') {
-        const t0 = performance.now();
-        reply = inProcess();
-        const ms = performance.now() - t0;
-        const jobs = jobsOpt ?? (ms >= POOL_MIN_RUN_MS ? Math.min(availableParallelism(), batch.context.paths.length) : 1);
-        if (jobs > 1) pool = new TwinPool(batch.context, jobs, (options.get('hydro') as string | undefined) ?? null);
-      } else {
-        reply = pool && batch.points.length > 1 ? pool.evaluate(batch.points, () => interrupt.code !== null) : inProcess();
-      }
+      reply = pool && batch.points.length > 1 ? pool.evaluate(batch.points, () => interrupt.code !== null) : batch.points.map((x) => evaluatePoint(su, batch.context, x));
       runs += batch.points.length;
       if (progress) io.stderr(`\rcalibrate: iteration ${batch.iteration}, cost ${Number.isFinite(batch.cost) ? batch.cost.toExponential(3) : '-'}, ${runs} runs, ${((performance.now() - began) / 1000).toFixed(1)} s`);
       yield;
@@ -233,6 +230,12 @@ function* calibrateSteps(args: readonly string[], io: CliIo, interrupt: Interrup
   const r = final!;
   if (!r.ok) { sink.close(); return invalid(io, 'calibrate', r.issues); }
   const v: CalibrationResult = r.value;
+  if (!setup) {
+    // No batch was asked for (the start could not be evaluated): the record's summary still needs the setup.
+    const p = prepareTwin(scenario, { hydro });
+    if (!p.ok) { sink.close(); return invalid(io, 'calibrate', p.issues); }
+    setup = p.value;
+  }
   const wall = (performance.now() - began) / 1000;
   sink.write(twinJson({
     parameters: v.parameters, metrics: v.metrics, time_offset_s: v.time_offset_s,
@@ -243,7 +246,7 @@ function* calibrateSteps(args: readonly string[], io: CliIo, interrupt: Interrup
   sink.close();
   warn(io, 'calibrate', v.warnings);
   const list = Object.entries(v.parameters).map(([p, f]) => `${p} ${f.initial.toPrecision(6)} -> ${f.value.toPrecision(6)} (std ${f.std === null ? 'n/a' : f.std.toPrecision(2)})`).join('; ');
-  io.stderr(`calibrate: ${v.converged ? 'converged' : 'did NOT converge'} (${v.message}) in ${v.iterations} iterations, ${v.runs} runs, ${wall.toFixed(2)} s: ${list}; cost ${v.cost_before.toPrecision(3)} -> ${v.cost_after.toPrecision(3)}\n`);
+  io.stderr(`calibrate: ${v.converged ? 'converged' : 'did NOT converge'} (${v.message}) in ${v.iterations} iterations, ${v.runs} runs${threads > 1 ? ` (on ${threads} worker threads)` : ''}, ${wall.toFixed(2)} s: ${list}; cost ${v.cost_before.toPrecision(3)} -> ${v.cost_after.toPrecision(3)}\n`);
   if (v.after.failure) { io.stderr(`calibrate: the run at the fitted values failed: ${v.after.failure}\n`); return EXIT_INTEGRATION; }
   return EXIT_OK;
 }

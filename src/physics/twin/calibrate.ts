@@ -121,6 +121,13 @@ export interface EvaluationBatch extends LmRequest {
   readonly context: EvaluationContext;
 }
 
+/**
+ * A run (the first, with the twin's preparation) of at least this wall time is worth evaluating
+ * in worker threads (the CLI) or the page's pool of twin workers: below it their start-up and
+ * messages cost more than the runs (the decay example's 10 ms runs).
+ */
+export const POOL_MIN_RUN_MS = 150;
+
 /** The progress bar's fraction after `runs` runs of a p-parameter fit (the count is not known in advance). */
 export function calibrationProgress(runs: number, p: number): number {
   return Math.min(0.97, 1 - exp(-runs / (6 * (p + 1))));
