@@ -387,6 +387,8 @@ export class AnalysisView {
         return; // the page reports the upload from the playback worker's answer
       case 'bem-progress': case 'bem-result': case 'bem-error':
         return; // the Hull folder's solve worker only
+      case 'twin-pool':
+        return; // the twin's workers only (TwinView)
       case 'error':
         if (this.running) this.finish(msg.message, false);
         return;

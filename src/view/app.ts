@@ -438,8 +438,8 @@ export class App {
         return;
       case 'csv': case 'run-warnings': return; // answered by export workers only
       case 'bem-progress': case 'bem-result': case 'bem-error': return; // answered by the Hull folder's solve worker only
-      case 'analysis-progress': case 'analysis-result': case 'analysis-error':
-        return; // answered by the analysis worker only (AnalysisView)
+      case 'analysis-progress': case 'analysis-result': case 'analysis-error': case 'twin-pool':
+        return; // answered by the analysis and twin workers only (AnalysisView, TwinView)
       case 'error':
         this.crash(`Physics error: ${msg.message}`);
         return;

@@ -6,13 +6,15 @@
  * over the simulated ones on the plots, compare (window, time offset, metrics, the decay analysis),
  * calibrate in a worker of its own with a progress bar and Cancel, see before and after, and apply,
  * download or share the calibrated scenario. Parsing, comparison and calibration run in the worker
- * (src/worker/twin.ts) with the CLI's code; here only the overlay's timing (twin/window.ts) and the
- * map's checks, which build no simulation. Nothing is inserted as HTML (textContent only).
+ * (src/worker/twin.ts) with the CLI's code; a calibration's runs in a small pool of twin workers
+ * side by side (twinPool.ts) where the machine has the cores and the runs are long; here only the overlay's timing
+ * (twin/window.ts) and the map's checks, which build no simulation. Nothing is inserted as HTML
+ * (textContent only).
  */
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
 import uPlot from 'uplot';
-import type { FromWorker, TwinCalibrationData, TwinComparisonData, TwinRecordData, TwinSeriesData, ToWorker } from '../worker/protocol.ts';
+import type { FromWorker, TwinCalibrationData, TwinComparisonData, TwinPort, TwinRecordData, TwinSeriesData, ToWorker } from '../worker/protocol.ts';
 import { MAX_RECORD_FILE_BYTES, MAX_URL_PAYLOAD_CHARS, safeText } from '../physics/scenario/limits.ts';
 import { applyMap, FIXED_CHANNELS, quantityOf, simColumnOf, UNIT_FACTORS, type MapEntry } from '../physics/twin/channels.ts';
 import { mappedRecordOf, measuredOf, measuredSectionFrom } from '../physics/twin/scenario.ts';
@@ -21,6 +23,7 @@ import type { MeasuredSeries } from './plots.ts';
 import { xAxis, yAxis } from './axes.ts';
 import { download, hashOf, pickFiles, toBase64Url } from './share.ts';
 import { spawnSimWorker } from './spawnWorker.ts';
+import { twinPoolSize, TwinWorkerPool, type PoolWorker } from './twinPool.ts';
 
 /** What the view needs from the page. */
 export interface TwinHost {
@@ -87,10 +90,22 @@ export interface TwinDebugState {
   readonly overlay: string[];
   readonly progressSeen: number[];
   readonly calibratedScenario: Record<string, unknown> | null;
+  /**
+   * The last calibration's pool: the size offered (navigator.hardwareConcurrency, at most 4 and the
+   * fitted fields), whether the calibrating worker used it (its runs long enough) and each pool worker's runs.
+   */
+  readonly pool: { readonly size: number; readonly used: boolean; readonly runsByWorker: number[] };
 }
 
 export class TwinView {
   private worker: Worker | null = null;
+  /** The calibration's pool of twin workers (started when the calibrating worker asks: 'twin-pool'). */
+  private readonly pool = new TwinWorkerPool(() => spawnSimWorker() as unknown as PoolWorker, () => {
+    const c = new MessageChannel();
+    return { port1: c.port1 as unknown as TwinPort, port2: c.port2 as unknown as TwinPort };
+  });
+  /** The pool offered to the current or last calibration. */
+  private poolSize = 1;
   private id = 0;
   private running: { id: number; kind: 'parse' | 'compare' | 'calibrate' } | null = null;
   private record: TwinRecordData | null = null;
@@ -191,7 +206,18 @@ export class TwinView {
     return w;
   }
 
-  private dropWorker(): void { this.worker?.terminate(); this.worker = null; }
+  private dropWorker(): void { this.worker?.terminate(); this.worker = null; this.pool.close(); }
+
+  /** The calibrating worker asks for the pool: start it and hand over its ports. */
+  private openPool(id: number, size: number): void {
+    const ports = this.pool.open(Math.max(1, Math.min(size, this.poolSize)), (message) => {
+      if (this.running?.id !== id) return;
+      this.worker?.postMessage({ type: 'cancel-analysis', id } satisfies ToWorker);
+      this.pool.close();
+      this.finish(message);
+    });
+    this.worker?.postMessage({ type: 'twin-ports', id, ports } satisfies ToWorker, ports as unknown as Transferable[]);
+  }
 
   private start(kind: 'parse' | 'compare' | 'calibrate', msg: (id: number) => ToWorker, transfer: Transferable[] = []): void {
     const id = ++this.id;
@@ -216,6 +242,7 @@ export class TwinView {
     if (!this.running) return;
     const id = this.running.id;
     this.worker?.postMessage({ type: 'cancel-analysis', id } satisfies ToWorker);
+    this.pool.close();
     // A run in progress finishes first; a long one (a 600 s wave run) is cut by a fresh worker.
     setTimeout(() => { if (this.running?.id === id) { this.dropWorker(); this.finish('cancelled'); } }, 3000);
   }
@@ -239,6 +266,7 @@ export class TwinView {
       case 'analysis-result': {
         if (!this.running || msg.id !== this.running.id) return;
         const r = msg.result;
+        this.pool.close();
         this.setProgress(1, '100 %');
         this.finish(null);
         if (r.kind === 'twin-record') this.recordLoaded(r.record);
@@ -248,7 +276,12 @@ export class TwinView {
       }
       case 'analysis-error':
         if (!this.running || msg.id !== this.running.id) return;
+        this.pool.close();
         this.finish(msg.cancelled ? 'cancelled' : msg.message);
+        return;
+      case 'twin-pool':
+        if (!this.running || msg.id !== this.running.id || this.running.kind !== 'calibrate') return;
+        this.openPool(msg.id, msg.size);
         return;
       default:
         return; // playback and export messages are not this worker's
@@ -477,7 +510,9 @@ export class TwinView {
     this.title.textContent = `Twin: calibrating ${fits.join(', ')}`;
     this.status.textContent = 'Calibrating in a worker: each residual is a run of the scenario...';
     this.progressSeen.length = 0;
-    this.start('calibrate', (id) => ({ type: 'twin-calibrate', id, scenario: s, fits, maxIterations: max }));
+    // Side by side in a pool where the machine has the cores (at most one worker per fitted field).
+    this.poolSize = twinPoolSize(navigator.hardwareConcurrency, fits.length);
+    this.start('calibrate', (id) => ({ type: 'twin-calibrate', id, scenario: s, fits, maxIterations: max, pool: this.poolSize }));
   }
 
   private calibrated(c: TwinCalibrationData): void {
@@ -646,6 +681,7 @@ export class TwinView {
       } : null,
       overlay: [...this.overlayColumns], progressSeen: [...this.progressSeen],
       calibratedScenario: k ? JSON.parse(JSON.stringify(k.scenario)) as Record<string, unknown> : null,
+      pool: { size: this.poolSize, used: (k?.poolRuns.length ?? 0) > 0, runsByWorker: [...(k?.poolRuns ?? [])] },
     };
   }
 }

@@ -206,6 +206,8 @@ export class SimHost {
       case 'twin-parse':
       case 'twin-compare':
       case 'twin-calibrate':
+      case 'twin-ports':
+      case 'twin-serve':
         this.twin.handle(msg);
         return;
       default: assertNever(msg);

@@ -23,7 +23,7 @@ import type { DofName } from '../physics/analysis/linearModes.ts';
 import type { RecordColumn, RecordFormat } from '../physics/twin/record.ts';
 import type { MapEntry } from '../physics/twin/channels.ts';
 import type { RecordDecay } from '../physics/twin/decay.ts';
-import type { FittedParameter, MetricsTable } from '../physics/twin/calibrate.ts';
+import type { EvaluationContext, FittedParameter, MetricsTable } from '../physics/twin/calibrate.ts';
 
 export const PROTOCOL_VERSION = 1;
 
@@ -288,6 +288,34 @@ export interface TwinCalibrationData {
   readonly series: readonly TwinSeriesData[];
   /** The calibrated scenario (apply, download, share). */
   readonly scenario: Record<string, unknown>;
+  /** Runs each pool worker did (empty: the calibrating worker ran every point). */
+  readonly poolRuns: readonly number[];
+}
+
+/** One run of a calibration, sent by the calibrating worker to a pool worker on their own port. */
+export interface TwinEvaluateMessage {
+  readonly type: 'twin-evaluate';
+  readonly id: number;
+  readonly index: number;
+  /** With a worker's first point of calibration `id` (null after: the worker keeps its prepared twin). */
+  readonly context: EvaluationContext | null;
+  readonly x: Float64Array;
+}
+
+/** A pool worker's answer on its port: the residual (null: the point did not run); `error`: it could not evaluate at all. */
+export interface TwinResidualMessage {
+  readonly type: 'twin-residual';
+  readonly id: number;
+  readonly index: number;
+  readonly residual: Float64Array | null;
+  readonly error: string | null;
+}
+
+/** The end of a MessageChannel the twin's pool messages travel on (a MessagePort in the page). */
+export interface TwinPort {
+  postMessage(message: TwinEvaluateMessage | TwinResidualMessage, transfer?: Transferable[]): void;
+  onmessage: ((ev: { readonly data: unknown }) => void) | null;
+  close(): void;
 }
 
 export type AnalysisResult =
@@ -356,8 +384,17 @@ export type ToWorker =
   | { readonly type: 'twin-parse'; readonly id: number; readonly name: string; readonly text: string }
   /** Compare the scenario's measured record with its run: 'analysis-result' {kind: 'twin-compare'}. */
   | { readonly type: 'twin-compare'; readonly id: number; readonly scenario: unknown }
-  /** Calibrate fields (PATH[=LO:HI]) to the scenario's record, one run per timer callback: progress after each, then {kind: 'twin-calibrate'}. */
-  | { readonly type: 'twin-calibrate'; readonly id: number; readonly scenario: unknown; readonly fits: readonly string[]; readonly maxIterations?: number }
+  /**
+   * Calibrate fields (PATH[=LO:HI]) to the scenario's record, one run per timer callback: progress after each, then {kind: 'twin-calibrate'}.
+   * `pool`: the page offers a pool of up to that many twin workers (src/view/twinPool.ts): when the first run took
+   * POOL_MIN_RUN_MS or more, the worker asks for it ('twin-pool'), gets their ports ('twin-ports') and sends each batch's
+   * points to them side by side ('twin-evaluate' / 'twin-residual' on the ports); else it runs every point itself.
+   */
+  | { readonly type: 'twin-calibrate'; readonly id: number; readonly scenario: unknown; readonly fits: readonly string[]; readonly maxIterations?: number; readonly pool?: number }
+  /** The ports of the pool a 'twin-pool' asked for (transferred), one per pool worker. */
+  | { readonly type: 'twin-ports'; readonly id: number; readonly ports: readonly TwinPort[] }
+  /** A pool worker: answer the 'twin-evaluate' messages that arrive on this port (transferred) with 'twin-residual' on it. */
+  | { readonly type: 'twin-serve'; readonly port: TwinPort }
   /**
    * The uploaded hull (vessel.hull = "uploaded"; STL, GDF or vessels.js JSON, its bytes as they
    * are), registered in this worker for every later load; null clears it. The page sends it to
@@ -403,6 +440,8 @@ export type FromWorker =
   /** Fraction done (0..1); for an RAO sweep also the case just finished. */
   | { readonly type: 'analysis-progress'; readonly id: number; readonly fraction: number; readonly done: number; readonly total: number; readonly rao?: RaoPoint; readonly twin?: { readonly iteration: number; readonly cost: number; readonly runs: number; readonly purpose: string } }
   | { readonly type: 'analysis-result'; readonly id: number; readonly result: AnalysisResult }
+  /** A calibration asks for the pool the page offered ('twin-calibrate' with pool): `size` workers; answer 'twin-ports'. */
+  | { readonly type: 'twin-pool'; readonly id: number; readonly size: number }
   /** The analysis did not finish: invalid scenario (issues), cancelled, or an exception. */
   | { readonly type: 'analysis-error'; readonly id: number; readonly message: string; readonly cancelled: boolean; readonly issues: readonly ValidationIssue[] }
   /** A BEM solve's progress: frequencies done of total, seconds so far, what it is at. */

@@ -4,20 +4,34 @@
  * A calibration is the core's generator (twin/calibrate.ts) stepped one run per timer callback, so a
  * 'cancel-analysis' (or a newer request) is seen between runs and progress is posted after each;
  * the runs are those of the CLI, in the same order: the same fitted bits.
+ * With `pool` offered, when the first run (with the twin's preparation) took POOL_MIN_RUN_MS or
+ * more, the worker asks the page for its pool of twin workers ('twin-pool'), gets a MessagePort to
+ * each ('twin-ports') and sends them each batch's points side by side (twinPorts.ts), running none
+ * itself; a pool worker answers on its port ('twin-serve', serve()). A run is a function of the
+ * scenario and the point only, so the fit is the same bits either way.
  */
 import { MAX_RECORD_FILE_BYTES, checkScenarioValue } from '../physics/scenario/limits.ts';
 import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 import { parseRecordText } from '../physics/twin/record.ts';
 import { guessMap } from '../physics/twin/channels.ts';
 import { compareScenario, prepareTwin, type Comparison, type TwinSetup } from '../physics/twin/twin.ts';
-import { calibratedScenario, calibrationSteps, evaluatePoint, metricsTable, parseFitSpec, type EvaluationBatch, type FitSpec } from '../physics/twin/calibrate.ts';
+import { calibratedScenario, calibrationProgress, calibrationSteps, evaluatePoint, metricsTable, parseFitSpec, POOL_MIN_RUN_MS, type EvaluationBatch, type EvaluationContext, type FitSpec } from '../physics/twin/calibrate.ts';
 import type { HydroDatabase } from '../physics/hydro/database.ts';
 import type { HostEnv } from './host.ts';
-import type { TwinComparisonData, TwinSeriesData, ToWorker } from './protocol.ts';
+import type { TwinComparisonData, TwinEvaluateMessage, TwinPort, TwinSeriesData, ToWorker } from './protocol.ts';
+import { PortPool } from './twinPorts.ts';
 
-export type TwinRequest = Extract<ToWorker, { type: 'twin-parse' | 'twin-compare' | 'twin-calibrate' | 'cancel-analysis' }>;
+export type TwinRequest = Extract<ToWorker, { type: 'twin-parse' | 'twin-compare' | 'twin-calibrate' | 'cancel-analysis' | 'twin-ports' | 'twin-serve' }>;
 
-interface Job { readonly id: number; cancelled: boolean; timer: unknown }
+interface Job {
+  readonly id: number;
+  cancelled: boolean;
+  timer: unknown;
+  /** A calibration waiting for the page's pool ports (null: not waiting). */
+  awaitingPorts: ((ports: readonly TwinPort[]) => void) | null;
+  /** Its pool, once it has one (closed when the job ends). */
+  pool: PortPool | null;
+}
 
 function issuesText(issues: readonly ValidationIssue[]): string {
   return issues.map((i) => (i.path && i.path !== '(scenario)' && !i.message.startsWith(i.path) ? `${i.path}: ${i.message}` : i.message)).join('; ');
@@ -42,6 +56,8 @@ function comparisonData(setup: TwinSetup, c: Comparison): TwinComparisonData {
 
 export class TwinRunner {
   private job: Job | null = null;
+  /** A pool worker's prepared twin: the calibration it is for and its setup. */
+  private evaluator: { readonly id: number; readonly context: EvaluationContext; readonly setup: TwinSetup } | null = null;
 
   constructor(private readonly env: HostEnv, private readonly hydro: () => HydroDatabase | null = () => null) {}
 
@@ -50,6 +66,8 @@ export class TwinRunner {
       if (this.job && this.job.id === msg.id) this.cancel(true);
       return;
     }
+    if (msg.type === 'twin-ports') { this.ports(msg); return; }
+    if (msg.type === 'twin-serve') { this.serve(msg.port); return; }
     this.cancel(false);
     try {
       if (msg.type === 'twin-parse') { this.parse(msg); return; }
@@ -67,12 +85,51 @@ export class TwinRunner {
     if (!job) return;
     job.cancelled = true;
     if (job.timer !== null) this.env.clearTimer(job.timer);
+    job.pool?.close();
     this.job = null;
     if (report) this.env.post({ type: 'analysis-error', id: job.id, message: 'cancelled', cancelled: true, issues: [] });
   }
 
   private fail(id: number, message: string, issues: readonly ValidationIssue[] = []): void {
     this.env.post({ type: 'analysis-error', id, message, cancelled: false, issues: [...issues] });
+  }
+
+  /** The pool's ports a calibration asked for (a foreign or late answer: its ports are closed). */
+  private ports(msg: Extract<ToWorker, { type: 'twin-ports' }>): void {
+    const job = this.job;
+    const ports = Array.isArray(msg.ports) ? msg.ports : [];
+    if (!job || job.id !== msg.id || !job.awaitingPorts) { for (const p of ports) p?.close?.(); return; }
+    const take = job.awaitingPorts;
+    job.awaitingPorts = null;
+    take(ports);
+  }
+
+  /** A pool worker: answers each 'twin-evaluate' on the port with its 'twin-residual'. */
+  private serve(port: TwinPort): void {
+    if (!port || typeof port.postMessage !== 'function') return;
+    port.onmessage = (ev) => this.evaluate(ev.data as TwinEvaluateMessage, port);
+  }
+
+  /** A pool worker's run: prepares the twin once per calibration (its first point brings the context), then runs the point. */
+  private evaluate(msg: TwinEvaluateMessage, port: TwinPort): void {
+    if (typeof msg !== 'object' || msg === null || msg.type !== 'twin-evaluate') return;
+    const answer = (residual: Float64Array | null, error: string | null) =>
+      port.postMessage({ type: 'twin-residual', id: msg.id, index: msg.index, residual, error }, residual ? [residual.buffer as ArrayBuffer] : []);
+    try {
+      if (msg.context) {
+        const structure = checkScenarioValue(msg.context.scenario);
+        if (structure) { answer(null, issuesText([structure])); return; }
+        const p = prepareTwin(msg.context.scenario, { hydro: this.hydro() });
+        if (!p.ok) { answer(null, issuesText(p.issues)); return; }
+        this.evaluator = { id: msg.id, context: msg.context, setup: p.value };
+      }
+      const ev = this.evaluator;
+      if (!ev || ev.id !== msg.id) { answer(null, `no calibration ${msg.id} prepared in this worker (its first point brings the context)`); return; }
+      if (!(msg.x instanceof Float64Array) || msg.x.length !== ev.context.paths.length) { answer(null, `a point of ${ev.context.paths.length} values is evaluated`); return; }
+      answer(evaluatePoint(ev.setup, ev.context, msg.x), null);
+    } catch (e) {
+      answer(null, e instanceof Error ? `${e.name}: ${e.message}` : String(e));
+    }
   }
 
   private parse(msg: Extract<ToWorker, { type: 'twin-parse' }>): void {
@@ -115,30 +172,74 @@ export class TwinRunner {
     const max = msg.maxIterations;
     if (max !== undefined && !(Number.isInteger(max) && max >= 1 && max <= 1000)) { this.fail(id, `max iterations must be a whole number from 1 to 1000, got ${max}`); return; }
     const steps = calibrationSteps(msg.scenario, fits, { hydro: this.hydro(), ...(max !== undefined ? { maxIterations: max } : {}) });
-    const job: Job = { id, cancelled: false, timer: null };
+    const job: Job = { id, cancelled: false, timer: null, awaitingPorts: null, pool: null };
     this.job = job;
+    const offered = typeof msg.pool === 'number' && Number.isInteger(msg.pool) && msg.pool >= 2 ? Math.min(msg.pool, 16) : 0;
+    // The page's pool when it offers one and a run is long enough to pay for it (the first run says).
+    let wantPool = false, first = true;
     let setup: TwinSetup | null = null;
     let batch: EvaluationBatch | null = null;
     let replies: (Float64Array | null)[] = [];
     let runs = 0;
+    const end = () => { job.pool?.close(); if (this.job === job) this.job = null; };
     this.env.post({ type: 'analysis-progress', id, fraction: 0, done: 0, total: 0 });
     const tick = () => {
       job.timer = null;
       if (job.cancelled || this.job !== job) return;
       try {
+        if (batch && replies.length < batch.points.length && wantPool && !job.pool) {
+          // Ask the page for its pool once; go on when the ports come (a cancel meanwhile ends the job).
+          const b = batch;
+          job.awaitingPorts = (ports) => {
+            const good = ports.filter((p) => p && typeof p.postMessage === 'function');
+            if (good.length === 0) wantPool = false;
+            else job.pool = new PortPool(good, id, b.context);
+            job.timer = this.env.setTimer(tick, 0);
+          };
+          this.env.post({ type: 'twin-pool', id, size: Math.min(offered, b.context.paths.length) });
+          return;
+        }
+        if (batch && replies.length < batch.points.length && job.pool) {
+          // The pool runs the batch side by side: progress after each run, then the next step.
+          const b = batch;
+          job.pool.run(b.points, () => {
+            runs++;
+            this.env.post({
+              type: 'analysis-progress', id, fraction: calibrationProgress(runs, b.context.paths.length), done: runs, total: 0,
+              twin: { iteration: b.iteration, cost: b.cost, runs, purpose: b.purpose },
+            });
+          }, (residuals) => {
+            if (job.cancelled || this.job !== job) return;
+            replies = residuals;
+            job.timer = this.env.setTimer(tick, 0);
+          }, (message) => {
+            if (job.cancelled || this.job !== job) return;
+            end();
+            this.fail(id, message);
+          });
+          return;
+        }
         if (batch && replies.length < batch.points.length) {
           // One run per callback: a cancel can arrive between runs.
-          replies.push(evaluatePoint(setup!, batch.context, batch.points[replies.length]));
+          if (!setup) {
+            // (A pool was wanted but no port came: the worker's own runs after all.)
+            const p = prepareTwin(batch.context.scenario, { hydro: this.hydro() });
+            if (!p.ok) { end(); this.fail(id, issuesText(p.issues), p.issues); return; }
+            setup = p.value;
+          }
+          replies.push(evaluatePoint(setup, batch.context, batch.points[replies.length]));
           runs++;
-          const p = batch.context.paths.length;
           this.env.post({
-            type: 'analysis-progress', id, fraction: Math.min(0.97, 1 - Math.exp(-runs / (6 * (p + 1)))), done: runs, total: 0,
+            type: 'analysis-progress', id, fraction: calibrationProgress(runs, batch.context.paths.length), done: runs, total: 0,
             twin: { iteration: batch.iteration, cost: batch.cost, runs, purpose: batch.purpose },
           });
         } else {
+          const t0 = this.env.now();
           const next = steps.next(replies);
+          if (first) { first = false; wantPool = offered >= 2 && this.env.now() - t0 >= POOL_MIN_RUN_MS; }
           if (next.done) {
-            this.job = null;
+            const poolRuns = job.pool ? job.pool.runsByWorker : [];
+            end();
             const r = next.value;
             if (!r.ok) { this.fail(id, issuesText(r.issues), r.issues); return; }
             const v = r.value;
@@ -149,7 +250,7 @@ export class TwinRunner {
                 calibration: {
                   parameters: v.parameters, metrics: v.metrics, time_offset_s: v.time_offset_s, converged: v.converged, message: v.message,
                   iterations: v.iterations, runs: v.runs, cost_before: v.cost_before, cost_after: v.cost_after, window_s: v.window_s, kind: v.kind,
-                  warnings: [...v.warnings], series: seriesOf(v.before, v.after), scenario: v.scenario,
+                  warnings: [...v.warnings], series: seriesOf(v.before, v.after), scenario: v.scenario, poolRuns,
                 },
               },
             });
@@ -157,14 +258,9 @@ export class TwinRunner {
           }
           batch = next.value;
           replies = [];
-          if (!setup) {
-            const p = prepareTwin(batch.context.scenario, { hydro: this.hydro() });
-            if (!p.ok) { this.job = null; this.fail(id, issuesText(p.issues), p.issues); return; }
-            setup = p.value;
-          }
         }
       } catch (e) {
-        this.job = null;
+        end();
         this.fail(id, e instanceof Error ? `${e.name}: ${e.message}` : String(e));
         return;
       }

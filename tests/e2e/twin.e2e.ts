@@ -4,7 +4,8 @@
  * in one click, map it in the table, apply it (the measured channels drawn over the plots),
  * calibrate with the progress bar, apply the calibrated scenario: the plotted error falls. The
  * scenario the page started from, run through the CLI's `calibrate`, gives the page's fitted values
- * bit for bit; the downloaded calibrated scenario through `compare` gives its after metrics, and
+ * bit for bit (one thread and two), the page having run them in its pool of twin workers side by side;
+ * the downloaded calibrated scenario through `compare` gives its after metrics, and
  * through `calibrate` stays put. Screenshots go to $SEAKEEP_SHOTS (default: the system temp dir).
  */
 import { mkdtempSync, readFileSync, truncateSync, writeFileSync } from 'node:fs';
@@ -100,6 +101,7 @@ describe('the twin', () => {
       const input = document.querySelector('[data-path="twin.fits"] input') as HTMLInputElement;
       input.value = f; input.dispatchEvent(new Event('input', { bubbles: true })); input.dispatchEvent(new Event('change', { bubbles: true }));
     }, FITS.join(', '));
+    const calibrateStart = Date.now();
     await act(page, 'twin-calibrate');
     // The bar and its text while it runs, read in the same look (the fit may take a second only).
     const seen = await (await page.waitForFunction(() => {
@@ -110,7 +112,8 @@ describe('the twin', () => {
     expect(seen.value).toBeGreaterThan(0);
     expect(seen.value).toBeLessThan(1);
     expect(seen.text).toMatch(/iteration \d+, \d+ runs, cost/);
-    await page.waitForFunction(() => (window as any).__seakeep.twin().calibration !== null, null, { timeout: 240000, polling: 200 });
+    await page.waitForFunction(() => (window as any).__seakeep.twin().calibration !== null, null, { timeout: 240000, polling: 50 });
+    const calibrateWall = (Date.now() - calibrateStart) / 1000;
     await page.screenshot({ path: join(SHOTS, 'seakeep-twin-calibrated.png') });
     const done = await twin(page);
     expect(done.error).toBeNull();
@@ -118,7 +121,10 @@ describe('the twin', () => {
     expect(done.progressSeen.filter((f: number) => f > 0 && f < 1).length).toBeGreaterThan(5);
     expect(done.calibration.converged).toBe(true);
     expect(done.calibration.after.roll.rel_l2).toBeLessThan(0.2 * done.calibration.before.roll.rel_l2);
-    mark(`calibrated (${done.calibration.runs} runs)`);
+    // The pool offered (the decay's 10 ms runs are the calibrating worker's own unless a loaded machine stretches the first).
+    const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+    expect(done.pool.size).toBe(Math.min(cores, 4, FITS.length));
+    mark(`calibrated in ${calibrateWall.toFixed(2)} s (${done.calibration.runs} runs, ${done.pool.used ? `pool: ${done.pool.runsByWorker.join(' + ')}` : 'in the calibrating worker'})`);
 
     // Download the calibrated scenario.
     const [file] = await Promise.all([page.waitForEvent('download'), act(page, 'twin-downloadCalibrated')]);
@@ -138,18 +144,20 @@ describe('the twin', () => {
     mark(`applied calibrated (plotted error ${after.error.toFixed(4)})`);
     expect(after.error).toBeLessThan(0.5 * before.error);
 
-    // The CLI from the scenario the page started from: the same fitted values, bit for bit.
+    // The CLI from the scenario the page started from, one thread and two: the same fitted values, bit for bit.
     const start = join(dir, 'start.json');
     writeFileSync(start, JSON.stringify(startScenario));
-    const fit = cli(['calibrate', start, ...FITS.flatMap((f) => ['--fit', f]), '--max-iterations', '30', '--out', join(dir, 'fit.json')]);
-    expect(fit.code, fit.err).toBe(0);
-    const f = JSON.parse(readFileSync(join(dir, 'fit.json'), 'utf8'));
-    for (const p of FITS) {
-      expect(f.parameters[p].value, p).toBe(done.calibration.parameters[p].value);
-      expect(f.parameters[p].std, p).toBe(done.calibration.parameters[p].std);
+    for (const jobs of ['1', '2']) {
+      const fit = cli(['calibrate', start, ...FITS.flatMap((f) => ['--fit', f]), '--max-iterations', '30', '--jobs', jobs, '--out', join(dir, `fit-${jobs}.json`)]);
+      expect(fit.code, fit.err).toBe(0);
+      const f = JSON.parse(readFileSync(join(dir, `fit-${jobs}.json`), 'utf8'));
+      for (const p of FITS) {
+        expect(f.parameters[p].value, `${p}, --jobs ${jobs}`).toBe(done.calibration.parameters[p].value);
+        expect(f.parameters[p].std, `${p}, --jobs ${jobs}`).toBe(done.calibration.parameters[p].std);
+      }
+      expect(f.runs).toBe(done.calibration.runs);
+      expect(f.metrics.after).toEqual(done.calibration.after);
     }
-    expect(f.runs).toBe(done.calibration.runs);
-    expect(f.metrics.after).toEqual(done.calibration.after);
     // The downloaded calibrated scenario: compare gives the page's after metrics; calibrate stays put.
     const cmp = cli(['compare', downloaded]);
     expect(cmp.code, cmp.err).toBe(0);
@@ -162,7 +170,58 @@ describe('the twin', () => {
 
     expect(await cspViolations(page)).toEqual([]);
     expect(errors).toEqual([]);
-    console.log(`twin e2e: plotted roll error ${before.error.toFixed(4)} -> ${after.error.toFixed(4)}; rel_l2 ${done.calibration.before.roll.rel_l2.toFixed(4)} -> ${done.calibration.after.roll.rel_l2.toFixed(4)}; ${done.calibration.runs} runs; ${JSON.stringify(done.calibration.parameters)}`);
+    console.log(`twin e2e: plotted roll error ${before.error.toFixed(4)} -> ${after.error.toFixed(4)}; rel_l2 ${done.calibration.before.roll.rel_l2.toFixed(4)} -> ${done.calibration.after.roll.rel_l2.toFixed(4)}; ${done.calibration.runs} runs, ${done.pool.used ? `pool: ${done.pool.runsByWorker.join(' + ')}` : 'in the calibrating worker'}, ${cores} cores; ${JSON.stringify(done.calibration.parameters)}`);
+    await page.close();
+  }, 400_000);
+
+  it('twin: the wave example calibrated in the page\'s pool of twin workers side by side; the CLI with --jobs 1 and 2 gives the same bits', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'seakeep-e2e-twin-'));
+    const { page, errors } = await watchedPage(fixture.browser.context);
+    await page.goto(`${fixture.server.url}?fps=2`);
+    await page.waitForFunction(() => ['playing', 'paused'].includes((window as any).__seakeep?.state().state), null, { timeout: 30000 });
+    await page.evaluate(() => (document.querySelector('[data-folder="twin"] > .lil-title') as HTMLElement).click());
+    await act(page, 'twin-exampleWaves');
+    await page.waitForFunction(() => (window as any).__seakeep.twin().record !== null, null, { timeout: 30000 });
+    await act(page, 'twin-apply');
+    await page.waitForFunction(() => { const t = (window as any).__seakeep.twin(); return t.comparison !== null && t.running === null; }, null, { timeout: 120000 });
+    const startScenario = await page.evaluate(() => (window as any).__seakeep.scenario());
+    const fits = ['vessel.kg_m', 'damping.roll_damping_ratio'];
+    await page.evaluate((f) => {
+      for (const [path, v] of [['twin.fits', f], ['twin.maxIterations', '1']]) {
+        const input = document.querySelector(`[data-path="${path}"] input`) as HTMLInputElement;
+        input.value = v; input.dispatchEvent(new Event('input', { bubbles: true })); input.dispatchEvent(new Event('change', { bubbles: true }));
+      }
+    }, fits.join(', '));
+    const t0 = Date.now();
+    await act(page, 'twin-calibrate');
+    await page.waitForFunction(() => (window as any).__seakeep.twin().calibration !== null || (window as any).__seakeep.twin().error !== null, null, { timeout: 300000, polling: 100 });
+    const wall = (Date.now() - t0) / 1000;
+    const done = await twin(page);
+    expect(done.error).toBeNull();
+    const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+    expect(done.pool.size).toBe(Math.min(cores, 4, fits.length));
+    if (cores >= 2) {
+      // A 600 s run of the measured sea is long enough: every run of the fit went to the pool, each worker ran some.
+      expect(done.pool.used).toBe(true);
+      expect(done.pool.runsByWorker).toHaveLength(done.pool.size);
+      expect(done.pool.runsByWorker.reduce((a: number, b: number) => a + b, 0)).toBe(done.calibration.runs - 2);
+      for (const n of done.pool.runsByWorker) expect(n).toBeGreaterThan(0);
+    }
+    const start = join(dir, 'start.json');
+    writeFileSync(start, JSON.stringify(startScenario));
+    for (const jobs of ['1', '2']) {
+      const fit = cli(['calibrate', start, ...fits.flatMap((f) => ['--fit', f]), '--max-iterations', '1', '--jobs', jobs, '--out', join(dir, `fit-${jobs}.json`)]);
+      expect(fit.code, fit.err).toBe(0);
+      const f = JSON.parse(readFileSync(join(dir, `fit-${jobs}.json`), 'utf8'));
+      for (const p of fits) {
+        expect(f.parameters[p].value, `${p}, --jobs ${jobs}`).toBe(done.calibration.parameters[p].value);
+        expect(f.parameters[p].std, `${p}, --jobs ${jobs}`).toBe(done.calibration.parameters[p].std);
+      }
+      expect(f.runs).toBe(done.calibration.runs);
+      expect(f.metrics.after).toEqual(done.calibration.after);
+    }
+    expect(errors).toEqual([]);
+    console.log(`twin e2e, waves: ${done.calibration.runs} runs in ${wall.toFixed(1)} s, pool of ${done.pool.size} (${done.pool.runsByWorker.join(' + ')} runs), ${cores} cores; ${JSON.stringify(done.calibration.parameters)}`);
     await page.close();
   }, 400_000);
 

@@ -1,20 +1,32 @@
 /**
  * The twin's worker messages through SimHost (as the page's twin worker gets them): parse a
  * record, compare, calibrate one run per timer callback with progress, Cancel between runs, and
- * the same fitted values as the CLI's calibration in this thread; refusals never throw.
+ * the same fitted values as the CLI's calibration in this thread; refusals never throw. The
+ * page's pool (src/view/twinPool.ts) with SimHost-backed workers behind structured clones, their
+ * messages interleaved in a seeded random order: the same bits as in this thread, as one worker
+ * and as the CLI with --jobs 1 and 2; Cancel, malformed and stale residuals, a worker's refusal.
  */
-import { readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { SimHost } from '../../src/worker/host.ts';
-import type { FromWorker, TwinRecordData } from '../../src/worker/protocol.ts';
+import type { FromWorker, ToWorker, TwinCalibrationData, TwinPort, TwinRecordData } from '../../src/worker/protocol.ts';
 import { measuredSectionFrom } from '../../src/physics/twin/scenario.ts';
 import { calibrate } from '../../src/physics/twin/calibrate.ts';
+import { parseRecordText } from '../../src/physics/twin/record.ts';
+import { parseMapArgument } from '../../src/physics/twin/channels.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
+import { Random } from '../../src/physics/math/random.ts';
+import { main } from '../../src/cli/main.ts';
+import { twinPoolSize, TwinWorkerPool, type PoolWorker } from '../../src/view/twinPool.ts';
 
-function host() {
+/** A SimHost with a timer queue; `slow`: its clock moves 1 s a look (every run looks long enough for the pool). */
+function host(slow = false) {
   const out: FromWorker[] = [];
   const timers: (() => void)[] = [];
-  const h = new SimHost({ post: (m) => out.push(m), now: () => 0, setTimer: (cb) => { timers.push(cb); return cb; }, clearTimer: (t) => { const i = timers.indexOf(t as () => void); if (i >= 0) timers.splice(i, 1); } });
+  let clock = 0;
+  const h = new SimHost({ post: (m) => out.push(m), now: () => (slow ? (clock += 1000) : 0), setTimer: (cb) => { timers.push(cb); return cb; }, clearTimer: (t) => { const i = timers.indexOf(t as () => void); if (i >= 0) timers.splice(i, 1); } });
   const drain = (max = 100_000) => { for (let i = 0; i < max && timers.length > 0; i++) timers.shift()!(); };
   return { h, out, drain, timers };
 }
@@ -105,4 +117,227 @@ describe('the twin worker', () => {
     expect(errs[1].message).toMatch(/HI must be above LO/);
     expect(errs[2].message).toMatch(/--fit damping\.nope: unknown field/);
   });
+});
+
+/**
+ * Fake Workers and MessageChannels: SimHosts behind structured clones, each direction of each
+ * worker and port a FIFO channel, the channels served in a seeded random order (messages of
+ * different workers interleave as they will).
+ */
+class Channels {
+  private readonly queues: (() => void)[][] = [];
+  constructor(private readonly rng: Random) {}
+  channel(): (task: () => void) => void {
+    const q: (() => void)[] = [];
+    this.queues.push(q);
+    return (task) => q.push(task);
+  }
+  drain(max = 1_000_000): number {
+    let n = 0;
+    for (; n < max; n++) {
+      const live = this.queues.filter((q) => q.length > 0);
+      if (live.length === 0) break;
+      live[Math.floor(this.rng.nextFloat() * live.length)].shift()!();
+    }
+    return n;
+  }
+}
+
+type FakePort = TwinPort & { closed: boolean; received: unknown[] };
+
+function fakeChannel(ch: Channels): { port1: FakePort; port2: FakePort } {
+  // As a MessagePort: messages wait until onmessage is set (that starts the port).
+  const make = (): FakePort & { deliver(c: unknown): void } => {
+    let handler: TwinPort['onmessage'] = null;
+    const early: unknown[] = [];
+    const port = {
+      closed: false, received: [] as unknown[], postMessage: (_m: unknown) => {}, close() { port.closed = true; },
+      get onmessage() { return handler; },
+      set onmessage(f: TwinPort['onmessage']) { handler = f; while (f && early.length > 0) f({ data: early.shift() }); },
+      deliver(c: unknown) { port.received.push(c); if (handler) handler({ data: c }); else early.push(c); },
+    };
+    return port;
+  };
+  const a = make(), b = make();
+  const wire = (from: typeof a, to: typeof a) => {
+    const q = ch.channel();
+    from.postMessage = (m) => { const c = structuredClone(m); q(() => { if (!to.closed && !from.closed) to.deliver(c); }); };
+  };
+  wire(a, b); wire(b, a);
+  return { port1: a, port2: b };
+}
+
+type FakeWorker = PoolWorker & { terminated: boolean; onmessage: ((ev: { data: FromWorker }) => void) | null };
+
+/** Ports travel as they are (transferred); everything else as a structured clone. */
+const cloneMessage = (m: ToWorker): ToWorker => (m.type === 'twin-ports' ? { ...m, ports: [...m.ports] } : m.type === 'twin-serve' ? { ...m } : structuredClone(m));
+
+function fakeWorker(ch: Channels, slow = false): FakeWorker {
+  const toWorker = ch.channel(), toPage = ch.channel(), timers = ch.channel();
+  const pending = new Set<() => void>();
+  const w: FakeWorker = {
+    terminated: false, onmessage: null, onerror: null,
+    postMessage: (m) => { const c = cloneMessage(m); toWorker(() => { if (!w.terminated) host.handle(c); }); },
+    terminate: () => { w.terminated = true; },
+  };
+  let clock = 0;
+  const host = new SimHost({
+    post: (m) => { const c = structuredClone(m); toPage(() => { if (!w.terminated) w.onmessage?.({ data: c }); }); },
+    now: () => (slow ? (clock += 1000) : 0),
+    setTimer: (cb) => { const t = () => { if (pending.delete(t) && !w.terminated) cb(); }; pending.add(t); timers(t); return t; },
+    clearTimer: (t) => { pending.delete(t as () => void); },
+  });
+  return w;
+}
+
+/** The page's side of a pool calibration (TwinView's): on 'twin-pool' the pool is started and its ports handed over. */
+function poolCalibration(msg: Extract<ToWorker, { type: 'twin-calibrate' }>, seed: number, slow = true) {
+  const ch = new Channels(new Random(seed));
+  const spawned: FakeWorker[] = [];
+  const ports: FakePort[] = [];
+  const pool = new TwinWorkerPool(() => { const w = fakeWorker(ch); spawned.push(w); return w; }, () => { const c = fakeChannel(ch); ports.push(c.port2); return c; });
+  const coordinator = fakeWorker(ch, slow);
+  const out: FromWorker[] = [];
+  const errors: string[] = [];
+  coordinator.onmessage = (ev) => {
+    const m = ev.data;
+    out.push(m);
+    if (m.type === 'twin-pool') coordinator.postMessage({ type: 'twin-ports', id: m.id, ports: pool.open(m.size, (e) => errors.push(e)) });
+    if (m.type === 'analysis-result' || m.type === 'analysis-error') pool.close();
+  };
+  coordinator.postMessage(msg);
+  const result = () => {
+    const r = out.find((m) => m.type === 'analysis-result');
+    return r && r.type === 'analysis-result' && r.result.kind === 'twin-calibrate' ? r.result.calibration : null;
+  };
+  const runsDone = () => out.filter((m) => m.type === 'analysis-progress').length - 1;
+  return { ch, pool, coordinator, out, errors, spawned, ports, result, runsDone };
+}
+
+function expectSameFit(a: Pick<TwinCalibrationData, 'parameters' | 'runs' | 'metrics'>, b: Pick<TwinCalibrationData, 'parameters' | 'runs' | 'metrics'>): void {
+  for (const [p, v] of Object.entries(b.parameters)) {
+    expect(a.parameters[p].value, p).toBe(v.value);
+    expect(a.parameters[p].std, p).toBe(v.std);
+  }
+  expect(a.runs).toBe(b.runs);
+  expect(a.metrics).toEqual(b.metrics);
+}
+
+const FITS3 = ['damping.b44_N_m_s', 'damping.b44_quadratic_N_m_s2=0:1e9', 'vessel.r44_m'];
+const specs = (fits: readonly string[]) => fits.map((f) => { const [path, b] = f.split('='); if (!b) return { path }; const [lo, hi] = b.split(':').map(Number); return { path, lo, hi }; });
+
+describe('the page\'s pool of twin workers', () => {
+  it('sizes: the cores, at most 4 and at most the fitted fields; under 2 no pool', () => {
+    expect([twinPoolSize(2, 3), twinPoolSize(16, 3), twinPoolSize(16, 9), twinPoolSize(1, 3), twinPoolSize(undefined, 3), twinPoolSize(8, 1)]).toEqual([2, 3, 4, 1, 1, 1]);
+  });
+
+  it('a decay calibration, 3 fields, pools of 2 and 3 workers in three interleavings: the in-thread, one-worker and CLI --jobs 1 and 2 bits; every worker ran points', () => {
+    const sc = { ...scenario(parsed()), vessel: {} };
+    const direct = calibrate(sc, specs(FITS3), { maxIterations: 8 });
+    if (!direct.ok) throw new Error('direct failed');
+    // One worker, its own runs (the serial path).
+    const one = host();
+    one.h.handle({ type: 'twin-calibrate', id: 1, scenario: sc, fits: FITS3, maxIterations: 8 });
+    one.drain();
+    const serial = one.out.find((m) => m.type === 'analysis-result');
+    if (!serial || serial.type !== 'analysis-result' || serial.result.kind !== 'twin-calibrate') throw new Error('serial failed');
+    expectSameFit(serial.result.calibration, direct.value);
+    expect(serial.result.calibration.poolRuns).toEqual([]);
+    // The CLI, one thread and two.
+    const dir = mkdtempSync(join(tmpdir(), 'seakeep-twin-pool-'));
+    writeFileSync(join(dir, 'start.json'), JSON.stringify(sc));
+    for (const jobs of ['1', '2']) {
+      let err = '';
+      const code = main(['calibrate', join(dir, 'start.json'), ...FITS3.flatMap((f) => ['--fit', f]), '--max-iterations', '8', '--jobs', jobs, '--out', join(dir, `fit-${jobs}.json`)], { stdout: () => {}, stderr: (t) => { err += t; } });
+      expect(code, err).toBe(0);
+      if (jobs === '2') expect(err).toMatch(/on 2 worker threads/);
+      expectSameFit(JSON.parse(readFileSync(join(dir, `fit-${jobs}.json`), 'utf8')), direct.value);
+    }
+    for (const [size, seed] of [[2, 1], [3, 2], [3, 7]] as const) {
+      const run = poolCalibration({ type: 'twin-calibrate', id: 9, scenario: sc, fits: FITS3, maxIterations: 8, pool: size }, seed);
+      run.ch.drain();
+      expect(run.errors).toEqual([]);
+      const c = run.result();
+      if (!c) throw new Error(JSON.stringify(run.out.at(-1)).slice(0, 400));
+      expectSameFit(c, direct.value);
+      // Every evaluated run went through the pool (the start is the first run, the after run the calibrating worker's).
+      expect(c.poolRuns).toHaveLength(size);
+      expect(c.poolRuns.reduce((a, b) => a + b, 0)).toBe(c.runs - 2);
+      for (const n of c.poolRuns) expect(n).toBeGreaterThan(0);
+      expect(run.runsDone()).toBe(c.runs - 2);
+      // The context travelled once to each pool worker; the ports are closed and the pool stopped at the end.
+      expect(run.ports).toHaveLength(size);
+      for (const port of run.ports) expect(port.received.filter((m) => (m as { context: unknown }).context !== null)).toHaveLength(1);
+      expect(run.spawned.every((w) => w.terminated)).toBe(true);
+      expect(run.ports.every((port) => port.closed)).toBe(false);
+    }
+  }, 120_000);
+
+  it('a wave calibration (the 600 s measured sea, 2 fields, one iteration) in a pool of 2: the in-thread bits', () => {
+    const rec = parseRecordText(readFileSync('examples/twin/wave-response.csv', 'utf8'), 'wave-response.csv');
+    if (!rec.ok) throw new Error(rec.message);
+    const map = ['time=time (s)', 'eta=wave elevation (cm)', 'heave=heave (m):flip', 'roll=roll (deg)'].map((m) => { const e = parseMapArgument(m, rec.value.columns); if (!e.ok) throw new Error(e.message); return e.value; });
+    const base = presetScenario('wave-mooring')!;
+    const sc = { ...base, sea: { ...(base.sea as object), direction_deg: 90 }, measured: measuredSectionFrom('wave-response.csv', rec.value.format, rec.value.columns.map((c) => c.name), rec.value.data, map) };
+    const fits = ['vessel.kg_m', 'damping.roll_damping_ratio'];
+    const direct = calibrate(sc, specs(fits), { maxIterations: 1 });
+    if (!direct.ok) throw new Error('direct failed');
+    const run = poolCalibration({ type: 'twin-calibrate', id: 3, scenario: sc, fits, maxIterations: 1, pool: 2 }, 5);
+    run.ch.drain();
+    const c = run.result();
+    if (!c) throw new Error(JSON.stringify(run.out.at(-1)).slice(0, 400));
+    expectSameFit(c, direct.value);
+    expect(c.poolRuns.length === 2 && c.poolRuns.every((n) => n > 0)).toBe(true);
+  }, 180_000);
+
+  it('a pool offered but runs shorter than POOL_MIN_RUN_MS, or no usable ports: the calibrating worker runs them itself, the same bits', () => {
+    const sc = scenario(parsed());
+    const direct = calibrate(sc, specs(FITS), { maxIterations: 8 });
+    if (!direct.ok) throw new Error('direct failed');
+    const short = poolCalibration({ type: 'twin-calibrate', id: 10, scenario: sc, fits: FITS, maxIterations: 8, pool: 2 }, 4, false);
+    short.ch.drain();
+    expect(short.out.some((m) => m.type === 'twin-pool')).toBe(false);
+    expect(short.spawned).toHaveLength(0);
+    expectSameFit(short.result()!, direct.value);
+    const { h, out, drain } = host(true);
+    h.handle({ type: 'twin-calibrate', id: 11, scenario: sc, fits: FITS, maxIterations: 8, pool: 2 });
+    drain();
+    expect(out.filter((m) => m.type === 'twin-pool')).toEqual([{ type: 'twin-pool', id: 11, size: 2 }]);
+    h.handle({ type: 'twin-ports', id: 12, ports: [] }); // another calibration's: ignored
+    h.handle({ type: 'twin-ports', id: 11, ports: [] });
+    drain();
+    const r = out.find((m) => m.type === 'analysis-result');
+    if (!r || r.type !== 'analysis-result' || r.result.kind !== 'twin-calibrate') throw new Error(JSON.stringify(out.at(-1)).slice(0, 300));
+    expectSameFit(r.result.calibration, direct.value);
+  }, 60_000);
+
+  it('Cancel while the pool runs a batch: the calibrating worker says cancelled at once, the pool is stopped, no result', () => {
+    const run = poolCalibration({ type: 'twin-calibrate', id: 4, scenario: scenario(parsed()), fits: FITS3, pool: 3 }, 3);
+    for (let i = 0; i < 100_000 && run.runsDone() < 5; i++) run.ch.drain(1);
+    expect(run.runsDone()).toBe(5);
+    run.coordinator.postMessage({ type: 'cancel-analysis', id: 4 });
+    run.ch.drain();
+    expect(run.out.filter((m) => m.type === 'analysis-error')).toEqual([{ type: 'analysis-error', id: 4, message: 'cancelled', cancelled: true, issues: [] }]);
+    expect(run.result()).toBeNull();
+    expect(run.spawned.every((w) => w.terminated)).toBe(true);
+  }, 60_000);
+
+  it('a pool worker without the context, or given a bad point, answers an error on its port; the calibration ends naming it', () => {
+    const ch = new Channels(new Random(1));
+    const { h } = host();
+    const c = fakeChannel(ch);
+    h.handle({ type: 'twin-serve', port: c.port2 });
+    c.port1.postMessage({ type: 'twin-evaluate', id: 8, index: 0, context: null, x: Float64Array.of(1, 2) });
+    ch.drain();
+    expect(c.port1.received).toEqual([expect.objectContaining({ type: 'twin-residual', id: 8, index: 0, residual: null, error: expect.stringMatching(/no calibration 8 prepared/) })]);
+    // A calibration whose pool worker refuses: an analysis-error naming the point.
+    const run = poolCalibration({ type: 'twin-calibrate', id: 6, scenario: scenario(parsed()), fits: FITS, pool: 2 }, 2);
+    for (let i = 0; i < 100_000 && run.ports.length === 0; i++) run.ch.drain(1);
+    for (const port of run.ports) {
+      const send = port.postMessage.bind(port);
+      port.postMessage = (m) => send({ ...m, residual: null, error: 'out of memory' } as typeof m);
+    }
+    run.ch.drain();
+    expect(run.out.filter((m) => m.type === 'analysis-error')).toEqual([expect.objectContaining({ id: 6, cancelled: false, message: expect.stringMatching(/twin pool worker could not run point \d: out of memory/) })]);
+  }, 60_000);
 });

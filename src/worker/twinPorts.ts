@@ -1,0 +1,95 @@
+/**
+ * The calibrating worker's side of the page's pool of twin workers: the points of one batch (a
+ * Jacobian's p points, a step's one) sent over MessagePorts straight to the pool workers (no hop
+ * through the page's main thread), one point to each free worker, the next to the first that
+ * answers, gathered in the order of the points, as the CLI's thread pool does (src/cli/twinPool.ts).
+ * A worker gets the calibration's context with its first point (it prepares the twin once). A run
+ * depends on the scenario and the point only: the residuals are the bits one worker would make.
+ */
+import type { EvaluationContext } from '../physics/twin/calibrate.ts';
+import type { TwinPort, TwinResidualMessage } from './protocol.ts';
+
+interface Member {
+  readonly port: TwinPort;
+  prepared: boolean;
+  /** The point it runs (-1: idle). */
+  busy: number;
+  runs: number;
+}
+
+interface Pending {
+  readonly points: readonly Float64Array[];
+  readonly out: (Float64Array | null)[];
+  next: number;
+  done: number;
+  readonly onRun: () => void;
+  readonly onDone: (residuals: (Float64Array | null)[]) => void;
+  readonly onError: (message: string) => void;
+}
+
+function isResidual(m: unknown): m is TwinResidualMessage {
+  const r = m as Partial<TwinResidualMessage> | null;
+  return typeof r === 'object' && r !== null && r.type === 'twin-residual' && typeof r.index === 'number'
+    && (r.residual === null || r.residual instanceof Float64Array) && (r.error === null || typeof r.error === 'string');
+}
+
+export class PortPool {
+  private readonly members: Member[];
+  private pending: Pending | null = null;
+
+  constructor(ports: readonly TwinPort[], private readonly id: number, private readonly context: EvaluationContext) {
+    this.members = ports.map((port) => ({ port, prepared: false, busy: -1, runs: 0 }));
+    for (const m of this.members) m.port.onmessage = (ev) => this.onReply(m, ev.data);
+  }
+
+  get size(): number { return this.members.length; }
+
+  /** Runs each worker did. */
+  get runsByWorker(): number[] { return this.members.map((m) => m.runs); }
+
+  /** Evaluates the points: onRun after each residual, then onDone with all of them in order, or onError once. */
+  run(points: readonly Float64Array[], onRun: () => void, onDone: (residuals: (Float64Array | null)[]) => void, onError: (message: string) => void): void {
+    this.pending = { points, out: new Array<Float64Array | null>(points.length).fill(null), next: 0, done: 0, onRun, onDone, onError };
+    if (points.length === 0) { this.finish(); return; }
+    this.dispatch();
+  }
+
+  /** Drops the batch in progress (late answers are ignored) and closes the ports. */
+  close(): void {
+    this.pending = null;
+    for (const m of this.members) { m.port.onmessage = null; m.port.close(); }
+  }
+
+  private dispatch(): void {
+    const p = this.pending;
+    if (!p) return;
+    for (const m of this.members) {
+      if (p.next >= p.points.length) return;
+      if (m.busy >= 0) continue;
+      const index = p.next++;
+      m.busy = index;
+      const context = m.prepared ? null : this.context;
+      m.prepared = true;
+      m.port.postMessage({ type: 'twin-evaluate', id: this.id, index, context, x: p.points[index] });
+    }
+  }
+
+  private onReply(m: Member, msg: unknown): void {
+    const p = this.pending;
+    if (!p || !isResidual(msg) || msg.id !== this.id || msg.index !== m.busy) return;
+    m.busy = -1;
+    if (msg.error !== null) { this.pending = null; p.onError(`a twin pool worker could not run point ${msg.index}: ${msg.error}`); return; }
+    p.out[msg.index] = msg.residual;
+    p.done++;
+    m.runs++;
+    p.onRun();
+    if (p.done === p.points.length) this.finish();
+    else this.dispatch();
+  }
+
+  private finish(): void {
+    const p = this.pending!;
+    this.pending = null;
+    p.onDone(p.out);
+  }
+}
