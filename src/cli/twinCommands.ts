@@ -192,27 +192,34 @@ function* calibrateSteps(args: readonly string[], io: CliIo, interrupt: Interrup
   let final: TwinResult<CalibrationResult> | null = null;
   let reply: readonly (Float64Array | null)[] = [];
   let runs = 0;
-  let threads = 0;
+  let threads = 0, decided = false;
   const began = performance.now();
   try {
     for (;;) {
-      // The first call prepares the twin and makes the first run (the start point's residual): its
-      // CPU time (not the wall's, which a loaded machine stretches) says what a run costs.
-      const c0 = process.cpuUsage();
       const step = steps.next(reply);
-      const c1 = process.cpuUsage(c0), stepMs = (c1.user + c1.system) / 1000;
       if (step.done) { final = step.value; break; }
       const batch = step.value;
       if (!setup) {
         const p = prepareTwin(batch.context.scenario, { hydro });
         if (!p.ok) { sink.close(); return invalid(io, 'calibrate', p.issues); }
         setup = p.value;
-        // Worker threads when a run is long enough to pay for their start-up (or as --jobs says).
-        const jobs = jobsOpt ?? (stepMs >= POOL_MIN_RUN_MS ? Math.min(availableParallelism(), batch.context.paths.length) : 1);
-        if (jobs > 1) { pool = new TwinPool(batch.context, jobs, (options.get('hydro') as string | undefined) ?? null); threads = jobs; }
       }
       const su = setup;
-      reply = pool && batch.points.length > 1 ? pool.evaluate(batch.points, () => interrupt.code !== null) : batch.points.map((x) => evaluatePoint(su, batch.context, x));
+      const here = (x: Float64Array) => evaluatePoint(su, batch.context, x);
+      if (!decided) {
+        // The first point here, timed in CPU (a loaded machine stretches the wall, the first call
+        // compiles the code): worker threads for the rest when a run pays for their start-up (or as --jobs says).
+        decided = true;
+        const c0 = process.cpuUsage();
+        const first = here(batch.points[0]);
+        const c1 = process.cpuUsage(c0), ms = (c1.user + c1.system) / 1000;
+        const jobs = jobsOpt ?? (ms >= POOL_MIN_RUN_MS ? Math.min(availableParallelism(), batch.context.paths.length) : 1);
+        if (jobs > 1) { pool = new TwinPool(batch.context, jobs, (options.get('hydro') as string | undefined) ?? null); threads = jobs; }
+        const rest = batch.points.slice(1);
+        reply = [first, ...(pool && rest.length > 1 ? pool.evaluate(rest, () => interrupt.code !== null) : rest.map(here))];
+      } else {
+        reply = pool && batch.points.length > 1 ? pool.evaluate(batch.points, () => interrupt.code !== null) : batch.points.map(here);
+      }
       runs += batch.points.length;
       if (progress) io.stderr(`\rcalibrate: iteration ${batch.iteration}, cost ${Number.isFinite(batch.cost) ? batch.cost.toExponential(3) : '-'}, ${runs} runs, ${((performance.now() - began) / 1000).toFixed(1)} s`);
       yield;

@@ -4,8 +4,7 @@
  * A calibration is the core's generator (twin/calibrate.ts) stepped one run per timer callback, so a
  * 'cancel-analysis' (or a newer request) is seen between runs and progress is posted after each;
  * the runs are those of the CLI, in the same order: the same fitted bits.
- * With `pool` offered, when the first run (with the twin's preparation) took POOL_MIN_RUN_MS or
- * more, the worker asks the page for its pool of twin workers ('twin-pool'), gets a MessagePort to
+ * With `pool` offered, when its first evaluated point took POOL_MIN_RUN_MS or more, the worker asks the page for its pool of twin workers ('twin-pool'), gets a MessagePort to
  * each ('twin-ports') and sends them each batch's points side by side (twinPorts.ts), running none
  * itself; a pool worker answers on its port ('twin-serve', serve()). A run is a function of the
  * scenario and the point only, so the fit is the same bits either way.
@@ -175,8 +174,9 @@ export class TwinRunner {
     const job: Job = { id, cancelled: false, timer: null, awaitingPorts: null, pool: null };
     this.job = job;
     const offered = typeof msg.pool === 'number' && Number.isInteger(msg.pool) && msg.pool >= 2 ? Math.min(msg.pool, 16) : 0;
-    // The page's pool when it offers one and a run is long enough to pay for it (the first run says).
-    let wantPool = false, first = true;
+    // The page's pool when it offers one and a run is long enough to pay for it: the worker times
+    // its first evaluated point (after the first run, which also compiles the code).
+    let wantPool = false, decided = false;
     let setup: TwinSetup | null = null;
     let batch: EvaluationBatch | null = null;
     let replies: (Float64Array | null)[] = [];
@@ -200,9 +200,9 @@ export class TwinRunner {
           return;
         }
         if (batch && replies.length < batch.points.length && job.pool) {
-          // The pool runs the batch side by side: progress after each run, then the next step.
-          const b = batch;
-          job.pool.run(b.points, () => {
+          // The pool runs the batch's points side by side (those not run here): progress after each run, then the next step.
+          const b = batch, done = replies;
+          job.pool.run(b.points.slice(done.length), () => {
             runs++;
             this.env.post({
               type: 'analysis-progress', id, fraction: calibrationProgress(runs, b.context.paths.length), done: runs, total: 0,
@@ -210,7 +210,7 @@ export class TwinRunner {
             });
           }, (residuals) => {
             if (job.cancelled || this.job !== job) return;
-            replies = residuals;
+            replies = [...done, ...residuals];
             job.timer = this.env.setTimer(tick, 0);
           }, (message) => {
             if (job.cancelled || this.job !== job) return;
@@ -227,16 +227,16 @@ export class TwinRunner {
             if (!p.ok) { end(); this.fail(id, issuesText(p.issues), p.issues); return; }
             setup = p.value;
           }
+          const t0 = this.env.now();
           replies.push(evaluatePoint(setup, batch.context, batch.points[replies.length]));
+          if (!decided) { decided = true; wantPool = offered >= 2 && this.env.now() - t0 >= POOL_MIN_RUN_MS; }
           runs++;
           this.env.post({
             type: 'analysis-progress', id, fraction: calibrationProgress(runs, batch.context.paths.length), done: runs, total: 0,
             twin: { iteration: batch.iteration, cost: batch.cost, runs, purpose: batch.purpose },
           });
         } else {
-          const t0 = this.env.now();
           const next = steps.next(replies);
-          if (first) { first = false; wantPool = offered >= 2 && this.env.now() - t0 >= POOL_MIN_RUN_MS; }
           if (next.done) {
             const poolRuns = job.pool ? job.pool.runsByWorker : [];
             end();

@@ -260,9 +260,9 @@ describe('the page\'s pool of twin workers', () => {
       const c = run.result();
       if (!c) throw new Error(JSON.stringify(run.out.at(-1)).slice(0, 400));
       expectSameFit(c, direct.value);
-      // Every evaluated run went through the pool (the start is the first run, the after run the calibrating worker's).
+      // Every evaluated run but the one that timed a run went through the pool (the start is the first run, the after run the calibrating worker's).
       expect(c.poolRuns).toHaveLength(size);
-      expect(c.poolRuns.reduce((a, b) => a + b, 0)).toBe(c.runs - 2);
+      expect(c.poolRuns.reduce((a, b) => a + b, 0)).toBe(c.runs - 3);
       for (const n of c.poolRuns) expect(n).toBeGreaterThan(0);
       expect(run.runsDone()).toBe(c.runs - 2);
       // The context travelled once to each pool worker; the ports are closed and the pool stopped at the end.

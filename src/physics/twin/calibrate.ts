@@ -122,9 +122,10 @@ export interface EvaluationBatch extends LmRequest {
 }
 
 /**
- * A run (the first, with the twin's preparation) of at least this wall time is worth evaluating
- * in worker threads (the CLI) or the page's pool of twin workers: below it their start-up and
- * messages cost more than the runs (the decay example's 10 ms runs).
+ * A run of at least this time (the first one evaluated after the start run, which also compiles
+ * the code: CPU time in the CLI, wall time in the page's worker) is worth evaluating in worker
+ * threads (the CLI) or the page's pool of twin workers: below it their start-up and messages cost
+ * more than the runs (the decay example's 10 ms runs; the wave example's 600 s runs take 0.3 s).
  */
 export const POOL_MIN_RUN_MS = 150;
 
