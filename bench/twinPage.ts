@@ -5,32 +5,15 @@
  * interleaved rounds, each mode in a fresh page: `pool` (navigator.hardwareConcurrency as it is,
  * the pool of twinPoolSize workers) and `one worker` (hardwareConcurrency set to 1 before the
  * page loads: the calibrating worker runs every point). Wall time from the Calibrate click to the
- * result, the CPU time of every Chromium process meanwhile (/proc, Linux only), the runs, and
- * whether the fitted values are the same bits in both modes. Printed (measurements, not tests).
+ * result, the runs, the pool's runs per worker, and whether the fitted values are the same bits in
+ * both modes. Printed (measurements, not tests). On a loaded machine the kernel shares the CPU
+ * between sessions, not threads: a pool cannot gain there, and the wall time says little.
  * `npm run build && npx tsx bench/twinPage.ts [--rounds N] [--decay-only]`.
  */
-import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { cpus, loadavg } from 'node:os';
 import type { Page } from 'playwright-core';
 import { closeBrowser, launch, serveDist } from '../tests/e2e/harness.ts';
-
-const TICKS = 100; // USER_HZ: /proc/PID/stat's unit
-
-/** CPU seconds used so far by every Chromium process. */
-function chromiumCpu(): number {
-  const out = execFileSync('ps', ['-eo', 'pid,comm']).toString().trim().split('\n').slice(1);
-  let s = 0;
-  for (const line of out) {
-    const [pid, comm] = line.trim().split(/\s+/);
-    if (!/chrom/i.test(comm ?? '')) continue;
-    try {
-      const f = readFileSync(`/proc/${pid}/stat`, 'utf8').split(') ')[1].split(' ');
-      s += (Number(f[11]) + Number(f[12])) / TICKS;
-    } catch { /* exited */ }
-  }
-  return s;
-}
 
 const act = (page: Page, name: string) => page.evaluate((n) => (document.querySelector(`[data-action="${n}"] button`) as HTMLButtonElement).click(), name);
 const twin = (page: Page) => page.evaluate(() => (window as any).__seakeep.twin());
@@ -40,7 +23,7 @@ const EXAMPLES = [
   { name: 'waves (wave-response.csv, 600 s: KG, roll damping ratio, b44 quadratic)', action: 'twin-exampleWaves', fits: 'vessel.kg_m, damping.roll_damping_ratio, damping.b44_quadratic_N_m_s2' },
 ];
 
-interface Round { wall: number; cpu: number; runs: number; pool: number; byWorker: number[]; values: Record<string, number> }
+interface Round { wall: number; runs: number; pool: number; used: boolean; byWorker: number[]; values: Record<string, number> }
 
 async function calibrateOnce(url: string, context: Awaited<ReturnType<typeof launch>>['context'], ex: typeof EXAMPLES[number], serial: boolean): Promise<Round> {
   const page = await context.newPage();
@@ -57,15 +40,15 @@ async function calibrateOnce(url: string, context: Awaited<ReturnType<typeof lau
     const input = document.querySelector('[data-path="twin.fits"] input') as HTMLInputElement;
     input.value = f; input.dispatchEvent(new Event('input', { bubbles: true })); input.dispatchEvent(new Event('change', { bubbles: true }));
   }, ex.fits);
-  const c0 = chromiumCpu(), t0 = performance.now();
+  const t0 = performance.now();
   await act(page, 'twin-calibrate');
   await page.waitForFunction(() => (window as any).__seakeep.twin().calibration !== null, null, { timeout: 600000, polling: 50 });
-  const wall = (performance.now() - t0) / 1000, cpu = chromiumCpu() - c0;
+  const wall = (performance.now() - t0) / 1000;
   const d = await twin(page);
   await page.close();
   if (d.error) throw new Error(d.error);
   return {
-    wall, cpu, runs: d.calibration.runs, pool: d.pool.size, byWorker: d.pool.runsByWorker,
+    wall, runs: d.calibration.runs, pool: d.pool.size, used: d.pool.used, byWorker: d.pool.runsByWorker,
     values: Object.fromEntries(Object.entries(d.calibration.parameters as Record<string, { value: number }>).map(([p, v]) => [p, v.value])),
   };
 }
@@ -79,8 +62,8 @@ const site = await serveDist();
 const browser = await launch();
 const up = readFileSync('/proc/uptime', 'utf8').split(' ')[0];
 console.log(`${cpus().length} cores, load average ${loadavg().map((l) => l.toFixed(1)).join(' ')} at the start, up ${(Number(up) / 3600).toFixed(2)} h`);
-console.log('| calibration | mode | wall s, median (rounds) | Chromium CPU s, median (rounds) | runs | pool (runs per worker) | same bits |');
-console.log('|---|---|---|---|---|---|---|');
+console.log('| calibration | mode | wall s, median (rounds) | runs | pool used (runs per worker) | same bits |');
+console.log('|---|---|---|---|---|---|');
 try {
   for (const ex of examples) {
     const pool: Round[] = [], one: Round[] = [];
@@ -90,7 +73,7 @@ try {
     }
     const same = [...pool, ...one].every((r) => Object.entries(r.values).every(([p, v]) => Object.is(v, pool[0].values[p])));
     for (const [mode, r] of [['pool', pool], ['one worker', one]] as const) {
-      console.log(`| ${ex.name} | ${mode} | ${median(r.map((x) => x.wall)).toFixed(2)} (${r.map((x) => x.wall.toFixed(2)).join(', ')}) | ${median(r.map((x) => x.cpu)).toFixed(2)} (${r.map((x) => x.cpu.toFixed(2)).join(', ')}) | ${r[0].runs} | ${r[0].pool}${r[0].byWorker.length ? ` (${r[0].byWorker.join(' + ')})` : ''} | ${same ? 'yes' : 'NO'} |`);
+      console.log(`| ${ex.name} | ${mode} | ${median(r.map((x) => x.wall)).toFixed(2)} (${r.map((x) => x.wall.toFixed(2)).join(', ')}) | ${r[0].runs} | ${r.map((x) => (x.used ? `${x.pool} (${x.byWorker.join(' + ')})` : 'no')).join(', ')} | ${same ? 'yes' : 'NO'} |`);
     }
   }
 } finally {

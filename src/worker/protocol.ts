@@ -386,8 +386,8 @@ export type ToWorker =
   | { readonly type: 'twin-compare'; readonly id: number; readonly scenario: unknown }
   /**
    * Calibrate fields (PATH[=LO:HI]) to the scenario's record, one run per timer callback: progress after each, then {kind: 'twin-calibrate'}.
-   * `pool`: the page offers a pool of up to that many twin workers (src/view/twinPool.ts): when the first run took
-   * POOL_MIN_RUN_MS or more, the worker asks for it ('twin-pool'), gets their ports ('twin-ports') and sends each batch's
+   * `pool`: the page offers a pool of up to that many twin workers (src/view/twinPool.ts): when the first point it
+   * evaluates (after the start run) took POOL_MIN_RUN_MS or more, the worker asks for it ('twin-pool'), gets their ports ('twin-ports') and sends each batch's
    * points to them side by side ('twin-evaluate' / 'twin-residual' on the ports); else it runs every point itself.
    */
   | { readonly type: 'twin-calibrate'; readonly id: number; readonly scenario: unknown; readonly fits: readonly string[]; readonly maxIterations?: number; readonly pool?: number }
