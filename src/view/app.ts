@@ -335,6 +335,7 @@ export class App {
   /** Every change of the run state goes through here: the picture may change with it. */
   private setState(state: RunState): void {
     this.state = state;
+    this.hud.runState(state);
     this.wake();
   }
 

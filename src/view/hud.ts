@@ -82,6 +82,12 @@ export class Hud {
   }
 
   /** Time, state and speed; the compass from the camera bearing and the yaw (rad). */
+  /** The run state alone, at once (a Stop or Reset shows before the next frame is drawn; status() says the rest). */
+  runState(state: string): void {
+    el('sim-state').textContent = state;
+    el('status').dataset.state = state;
+  }
+
   status(t: number, state: string, lagging: boolean, speed: number, bearing: number, yaw: number): void {
     el('sim-time').textContent = t.toFixed(2);
     el('sim-state').textContent = state === 'playing' && lagging ? 'playing (limited by CPU)' : state;

@@ -169,6 +169,20 @@ export class SeakeepScene {
   private readonly tmpQ = new Quaternion();
   private readonly lastTarget = new Vector3();
   private readonly raycaster = new Raycaster();
+  /**
+   * The hull's, anchors' and seabed's materials, made once and kept for every run: a new run or a
+   * live rebuild disposed them and made new ones, and three.js frees a shader program with its last
+   * material, so the next frame compiled the programs again (a synchronous compile of hundreds of ms
+   * on a software rasteriser, after every Stop, Reset, new scenario and live draft change).
+   */
+  private readonly mat = {
+    bottom: new MeshLambertMaterial({ color: 0x9b2a22 }), side: new MeshLambertMaterial({ color: 0x33475b }),
+    deck: new MeshLambertMaterial({ color: 0xc9c2a8 }), edges: new LineBasicMaterial({ color: 0x111820 }),
+    waterline: new LineBasicMaterial({ color: 0xffffff }), bow: new MeshBasicMaterial({ color: 0xf2c200, side: DoubleSide }),
+    fairlead: new MeshBasicMaterial({ color: 0x222222 }), anchor: new MeshLambertMaterial({ color: 0x444444 }),
+    seabed: new MeshLambertMaterial({ color: 0x8a7d5c }), grid: new LineBasicMaterial({ vertexColors: true, toneMapped: false }),
+  };
+  private readonly shared: ReadonlySet<Material> = new Set<Material>(Object.values(this.mat));
   private waterDepth = 40;
   /** The drawn hull's box (m): length, breadth, draft and freeboard. */
   private hullBox = { L: 42, B: 8, T: 3, free: 1 };
@@ -299,7 +313,7 @@ export class SeakeepScene {
   }
 
   private buildHull(p: ParticularsInfo, mooring: MooringData | null, hull: HullInfo | null = null): void {
-    disposeChildren(this.hull);
+    disposeChildren(this.hull, this.shared);
     this.hullPickables.length = 0;
     const L = p.length, B = p.breadth, T = Math.min(p.draft, p.depth), free = Math.max(p.depth - T, 0.02);
     this.hullBox = { L, B, T, free };
@@ -311,24 +325,22 @@ export class SeakeepScene {
       this.addFairleads(mooring);
       return;
     }
-    const bottomMat = new MeshLambertMaterial({ color: 0x9b2a22 });
-    const sideMat = new MeshLambertMaterial({ color: 0x33475b });
-    const deckMat = new MeshLambertMaterial({ color: 0xc9c2a8 });
+    const { bottom: bottomMat, side: sideMat, deck: deckMat } = this.mat;
     // Local axes (frames.ts): x starboard, y up, z aft; the waterline is y = 0.
     const bottom = new Mesh(new BoxGeometry(B, T, L), bottomMat);
     bottom.position.y = -T / 2;
     const top = new Mesh(new BoxGeometry(B, free, L), [sideMat, sideMat, deckMat, bottomMat, sideMat, sideMat]);
     top.position.y = free / 2;
-    const edges = new LineSegments(new EdgesGeometry(new BoxGeometry(B, p.depth, L)), new LineBasicMaterial({ color: 0x111820 }));
+    const edges = new LineSegments(new EdgesGeometry(new BoxGeometry(B, p.depth, L)), this.mat.edges);
     edges.position.y = (free - T) / 2;
     const e = 0.03;
     const wl = new LineLoop(new BufferGeometry().setAttribute('position', new Float32BufferAttribute([
       -B / 2 - e, 0, -L / 2 - e, B / 2 + e, 0, -L / 2 - e, B / 2 + e, 0, L / 2 + e, -B / 2 - e, 0, L / 2 + e], 3)),
-    new LineBasicMaterial({ color: 0xffffff }));
+    this.mat.waterline);
     const y = free + 0.03, a = Math.min(B * 0.35, L * 0.2);
     const bow = new Mesh(new BufferGeometry().setAttribute('position', new Float32BufferAttribute([
       0, y, -L / 2 + a * 0.2, a * 0.6, y, -L / 2 + a * 1.4, -a * 0.6, y, -L / 2 + a * 1.4], 3)),
-    new MeshBasicMaterial({ color: 0xf2c200, side: DoubleSide }));
+    this.mat.bow);
     this.hull.add(bottom, top, edges, wl, bow);
     this.hullPickables.push(bottom, top);
     this.addFairleads(mooring);
@@ -336,7 +348,7 @@ export class SeakeepScene {
 
   private addFairleads(mooring: MooringData | null): void {
     if (mooring) {
-      const g = new BoxGeometry(0.5, 0.5, 0.5), m = new MeshBasicMaterial({ color: 0x222222 });
+      const g = new BoxGeometry(0.5, 0.5, 0.5), m = this.mat.fairlead;
       for (const line of mooring.lines) {
         const f = new Mesh(g, m);
         nedToThree(line.fairleadBody[0], line.fairleadBody[1], line.fairleadBody[2], f.position);
@@ -387,8 +399,8 @@ export class SeakeepScene {
   }
 
   private buildMooring(data: MooringData | null): void {
-    disposeChildren(this.lineGroup);
-    disposeChildren(this.anchors);
+    disposeChildren(this.lineGroup, this.shared);
+    disposeChildren(this.anchors, this.shared);
     this.lines = [];
     this.mooringData = data;
     this.mooring = data && data.lines.length ? new MooringSystem({
@@ -397,7 +409,7 @@ export class SeakeepScene {
     }) : null;
     if (!data) return;
     const coneGeo = new ConeGeometry(1.2, 2.5, 10);
-    const coneMat = new MeshLambertMaterial({ color: 0x444444 });
+    const coneMat = this.mat.anchor;
     for (const l of data.lines) {
       const positions = new Float32Array(3 * LINE_POINTS);
       const geo = new BufferGeometry();
@@ -415,14 +427,17 @@ export class SeakeepScene {
   }
 
   private buildSeabed(mooring: MooringData | null): void {
-    disposeChildren(this.seabed);
+    disposeChildren(this.seabed, this.shared);
     let extent = 2000;
     for (const l of mooring?.lines ?? []) extent = Math.max(extent, 2 * Math.hypot(l.anchorNed[0], l.anchorNed[1]) + 100);
     const d = this.waterDepth;
     if (d > 3000) return;
-    const floor = new Mesh(new BoxGeometry(extent, 0.2, extent), new MeshLambertMaterial({ color: 0x8a7d5c }));
+    const floor = new Mesh(new BoxGeometry(extent, 0.2, extent), this.mat.seabed);
     floor.position.y = -d - 0.1;
     const grid = new GridHelper(extent, Math.round(extent / 20), 0x6d5f40, 0x84744f);
+    // Its own new material never drawn: the scene's (vertex colours, the same look) instead.
+    (grid.material as Material).dispose();
+    grid.material = this.mat.grid;
     grid.position.y = -d + 0.02;
     this.seabed.add(floor, grid);
   }
@@ -588,13 +603,14 @@ function seaGrid(n: number, size: number, alpha: number): BufferGeometry {
   return g;
 }
 
-function disposeChildren(group: Group): void {
+/** Removes and disposes a group's children: their geometries, and their materials but the scene's own (`keep`). */
+function disposeChildren(group: Group, keep: ReadonlySet<Material>): void {
   for (const c of [...group.children]) {
     group.remove(c);
     const o = c as Partial<Mesh>;
     o.geometry?.dispose();
     const m = o.material as Material | Material[] | undefined;
-    if (Array.isArray(m)) m.forEach((x) => x.dispose()); else m?.dispose();
+    for (const x of Array.isArray(m) ? m : m ? [m] : []) if (!keep.has(x)) x.dispose();
   }
 }
 
@@ -602,14 +618,18 @@ export { DEG };
 
 /**
  * Bounds of the drawn sea per frame (the physics uses every component): at most
- * MAX_DRAWN_SEA_COMPONENTS components summed at a vertex (the largest single sea the scenario
- * allows), and at most MAX_DRAWN_SEA_WORK vertex-components per frame (the default JONSWAP sea of
- * 200 components on the finest grid: so that sea is drawn whole at every quality). A larger total
- * (a 2,000-component sea on a fine grid, live cross-fades of large seas) keeps every stride-th
- * component of each layer, amplitude times sqrt(stride), so the drawn sea keeps its energy (Hs).
+ * MAX_DRAWN_SEA_COMPONENTS components summed at a vertex, the default JONSWAP sea's 200, at every
+ * quality level, so a frame costs at most what that sea costs on the same grid and each step down
+ * of the quality controller lowers the sea's cost with the grid (the bound was MAX_DRAWN_SEA_WORK
+ * vertex-components whatever the grid: at the 'low' level of a software rasteriser a 2,000-component
+ * sea summed 1,231 components per vertex, a frame of SwiftShader work kept the page's main thread
+ * waiting 2 s at its commit, and a Stop or Reset waited with it). A larger total (a 2,000-component
+ * sea, live cross-fades) keeps every stride-th component of each layer, amplitude times
+ * sqrt(stride), so the drawn sea keeps its energy (Hs).
  */
-export const MAX_DRAWN_SEA_COMPONENTS = 2000;
-export const MAX_DRAWN_SEA_WORK = 200 * 201 * 201;
+export const MAX_DRAWN_SEA_COMPONENTS = 200;
+/** The bound above on the finest grid (201^2 vertices): vertex-components per frame. */
+export const MAX_DRAWN_SEA_WORK = MAX_DRAWN_SEA_COMPONENTS * 201 * 201;
 
 /** The least stride that keeps the drawn components within both bounds, for `vertices` of grid. */
 export function drawnSeaStride(layerSizes: readonly number[], vertices: number): number {

@@ -6,7 +6,7 @@
  * sea, the main thread gone for over 10 minutes, Pause not taken in 60 s, 1.3 GB. Now at most
  * MAX_SEA_LAYERS seas live (a change folds into the newest unfinished blend), the drawn sea sums
  * at most MAX_DRAWN_SEA_COMPONENTS, and Pause, Stop and Reset are answered; the latencies are
- * printed (SwiftShader frames on a shared machine: asserted loosely, measured in the report).
+ * printed and bounded (see TAKEN_MS).
  */
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
@@ -21,19 +21,58 @@ const fixture = servedPageAndBrowser();
 
 const waitState = (page: Page, s: string, timeout = 60000) => page.waitForFunction((w) => (window as any).__seakeep?.state().state === w, s, { timeout });
 
-/** Click to the page saying so, measured in the page. */
-async function answered(page: Page, action: string, until: string): Promise<number> {
-  return page.evaluate(async ([a, u]) => {
-    const before = (window as any).__seakeep.state().epoch;
+/** What a click cost (ms from the click): the page's state shown, the first frame drawn after it, the new run loaded and its first frame. */
+interface Answer { shown: number; frame: number; run: number; runFrame: number; frameMs: number }
+
+/**
+ * Clicks a control (a data-action button, or a preset chosen in the panel's select) and measures,
+ * in the page from the click: the run state shown in the status bar (#status data-state), the
+ * first frame drawn after the click, the new run loaded (a new epoch, for all but Pause) and its
+ * first frame; with the median frame interval of the frames drawn before the click.
+ */
+async function answered(page: Page, action: string): Promise<Answer> {
+  return page.evaluate(async (a) => {
+    const sk = (window as any).__seakeep;
+    const at = sk.drawn().map((d: { at: number }) => d.at).slice(-8);
+    const gaps = at.slice(1).map((x: number, i: number) => x - at[i]).sort((x: number, y: number) => x - y);
+    const frameMs = gaps.length ? gaps[Math.floor(gaps.length / 2)] : NaN;
+    const status = document.getElementById('status') as HTMLElement;
+    const was = sk.state(), wasShown = status.dataset.state;
+    let shown = NaN;
     const t0 = performance.now();
-    (document.querySelector(`[data-action="${a}"] button`) as HTMLButtonElement).click();
-    for (;;) {
-      const s = (window as any).__seakeep.state();
-      if (s.state === u && (a !== 'stop' && a !== 'reset' ? true : s.epoch !== before)) return performance.now() - t0;
+    const seen = new MutationObserver(() => { if (Number.isNaN(shown) && status.dataset.state !== wasShown) shown = performance.now() - t0; });
+    seen.observe(status, { attributes: true, attributeFilter: ['data-state'] });
+    if (a.startsWith('preset:')) {
+      const select = document.querySelector('[data-path="ui.preset"] select') as HTMLSelectElement;
+      select.value = a.slice(7);
+      select.dispatchEvent(new Event('change', { bubbles: true }));
+    } else {
+      (document.querySelector(`[data-action="${a}"] button`) as HTMLButtonElement).click();
+    }
+    let frame = NaN, run = NaN, runFrame = NaN, runFrames = 0;
+    while (performance.now() - t0 < 60000) {
+      const s = sk.state();
+      if (Number.isNaN(frame) && s.frames > was.frames) frame = performance.now() - t0;
+      if (Number.isNaN(run) && (a === 'pause' ? s.state === 'paused' : s.epoch !== was.epoch && (s.state === 'paused' || s.state === 'playing'))) { run = performance.now() - t0; runFrames = s.frames; }
+      if (!Number.isNaN(run) && s.frames > runFrames) { runFrame = performance.now() - t0; if (!Number.isNaN(frame)) break; }
       await new Promise((r) => setTimeout(r, 1));
     }
-  }, [action, until]);
+    seen.disconnect();
+    return { shown, frame, run, runFrame, frameMs };
+  }, action);
 }
+
+/**
+ * Issue 26, item 6: Pause, Stop, Reset and a new scenario taken within 100 ms. The click's state
+ * is shown at once (in the click's own task), and the first frame after it comes within 100 ms
+ * plus two frame intervals: the frame in flight when the click came (its GPU work cannot be
+ * cancelled: the compositor waits for it) and the frame that draws the new state. Under
+ * SwiftShader on a loaded 2-core machine a frame of any sea takes 0.3-0.6 s (the default JONSWAP
+ * preset's as much as this link's, since the drawn sea sums at most MAX_DRAWN_SEA_COMPONENTS per
+ * vertex); on a GPU two intervals are 33 ms. The new run (the worker's rebuild of the model, off
+ * the main thread) is printed and bounded loosely.
+ */
+const TAKEN_MS = 100;
 
 describe('the frozen link (issue 26)', () => {
   it('plays with at most 3 seas alive and a bounded drawn sea; Pause, Stop and Reset are answered', async () => {
@@ -55,15 +94,28 @@ describe('the frozen link (issue 26)', () => {
     expect(drawn.layers).toBeLessThanOrEqual(MAX_SEA_LAYERS);
     expect(drawn.components).toBeLessThanOrEqual(MAX_DRAWN_SEA_COMPONENTS);
     expect(drawn.components * drawn.vertices).toBeLessThanOrEqual(MAX_DRAWN_SEA_WORK);
-    const pause = await answered(page, 'pause', 'paused');
-    await page.evaluate(() => (document.querySelector('[data-action="play"] button') as HTMLButtonElement).click());
-    await waitState(page, 'playing');
-    await page.waitForTimeout(500);
-    const stop = await answered(page, 'stop', 'paused');
-    const reset = await answered(page, 'reset', 'paused');
-    console.log(`[frozen-link] drawn ${drawn.components} components in ${drawn.layers} layers (stride ${drawn.stride}); Pause answered in ${pause.toFixed(0)} ms, Stop ${stop.toFixed(0)} ms, Reset ${reset.toFixed(0)} ms`);
-    // On 27da52b Pause was not taken within 60 s.
-    for (const t of [pause, stop, reset]) expect(t).toBeLessThan(5000);
+    const results: [string, Answer][] = [];
+    for (const action of ['pause', 'stop', 'reset', 'preset:free-roll']) {
+      if (action !== 'reset') {
+        await page.evaluate(() => (document.querySelector('[data-action="play"] button') as HTMLButtonElement).click());
+        await waitState(page, 'playing');
+        await page.waitForTimeout(1500);
+      }
+      results.push([action, await answered(page, action)]);
+      // The new scenario came from the panel: back to the link's run for the next round.
+      if (action.startsWith('preset:')) break;
+    }
+    for (const [action, r] of results) {
+      console.log(`[frozen-link] ${action}: shown ${r.shown.toFixed(1)} ms, first frame after ${r.frame.toFixed(0)} ms (frame interval before ${r.frameMs.toFixed(0)} ms), new run ${r.run.toFixed(0)} ms, its first frame ${r.runFrame.toFixed(0)} ms`);
+    }
+    console.log(`[frozen-link] drawn ${drawn.components} components in ${drawn.layers} layers (stride ${drawn.stride})`);
+    for (const [, r] of results) {
+      expect(r.shown).toBeLessThan(TAKEN_MS);
+      expect(r.frame).toBeLessThan(TAKEN_MS + 2 * r.frameMs);
+      // On 27da52b Pause was not taken within 60 s.
+      expect(r.run).toBeLessThan(5000);
+      expect(r.runFrame).toBeLessThan(5000 + 2 * r.frameMs);
+    }
     await page.close();
   }, 240_000);
 });
