@@ -8,6 +8,7 @@ import { DormandPrince54, STABILITY_SAFETY, dopri5StableStep, type Derivative, t
 import { deckEdgeAngle } from '../body/restoring.ts';
 import type { VesselModel } from '../body/vesselModel.ts';
 import { BodySystem } from './bodySystem.ts';
+import { connectionRunaway } from './runaway.ts';
 
 const RAD_TO_DEG = 180 / Math.PI;
 export { STABILITY_SAFETY };
@@ -335,6 +336,11 @@ export class Simulation {
     const offsets = system.offsets, bodies = system.bodies;
     for (let k = 0; k < offsets.length; k++) {
       if (offsets[k] >= 0 && this.runaway(integ.y, offsets[k], bodies.length > 1 ? bodies[k].name : null)) return false;
+    }
+    const line = connectionRunaway(system.connections, integ.y);
+    if (line !== null) {
+      this.failure = { reason: 'runaway', t: integ.t, message: `integration stopped at t = ${integ.t} s: runaway: ${line}` };
+      return false;
     }
     system.checkValidity(integ.t, integ.y, this.warnings, this.events);
     this.stepTime[0] = integ.t;
