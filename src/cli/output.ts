@@ -22,8 +22,12 @@ const REASONS: Record<string, string> = {
   EDQUOT: 'disk quota exceeded',
   EFBIG: 'the file is too large for the file system',
   EPIPE: 'the reader closed the pipe',
+  // Opening a pipe by name (/dev/stdout) whose reader is gone.
+  ENXIO: 'no reader at the other end',
   EROFS: 'read-only file system',
   EIO: 'input/output error',
+  // From creating a folder where something else stands (sweep run --out FILE).
+  EEXIST: 'it exists and is not a folder',
 };
 
 /** One line for a file-system error: 'cannot write x.csv: EISDIR (it is a folder)'. */

@@ -5,7 +5,7 @@
  * Snappy-compressed; tables also carry text and whole-number columns. Files are written to a
  * temporary name beside the target and renamed into place, so a reader never sees half a file.
  */
-import { closeSync, fsyncSync, openSync, readFileSync, renameSync, rmSync } from 'node:fs';
+import { closeSync, fsyncSync, openSync, readFileSync, renameSync, rmSync, statSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
 import { ByteWriter, ParquetWriter, schemaFromColumnData, type ColumnSource } from 'hyparquet-writer';
 import { parquetMetadata, parquetReadObjects } from 'hyparquet';
@@ -105,8 +105,15 @@ export function parquetBytes(columns: readonly TableColumn[], meta: KeyValues): 
  * `durable` is false), then renamed over the target. An error names the path (OutputError, exit 4)
  * and leaves no temporary. Not durable: a reader never sees half a file, and a process killed at
  * any point leaves the whole file or none; only a machine that loses power may leave it empty.
+ * Only a regular file (or nothing) at the path is replaced so: a device, a pipe or a socket there
+ * (or a link to one: /dev/stdout) is written where it stands. Renaming over them replaced the
+ * device node itself when run as root: `sweep gather --out /dev/full` exited 0 having turned the
+ * machine's /dev/full into a 3 kB Parquet file (/dev/null would have gone the same way).
  */
 export function writeFileAtomic(path: string, bytes: Uint8Array | string, durable = true): void {
+  let special = false;
+  try { special = !statSync(path).isFile(); } catch { /* nothing there yet: the usual case */ }
+  if (special) { writeInPlace(path, bytes); return; }
   const tmp = join(dirname(path), `.${basename(path)}.${process.pid}.${Date.now()}.tmp`);
   let fd: number | null = null;
   try {
@@ -119,6 +126,20 @@ export function writeFileAtomic(path: string, bytes: Uint8Array | string, durabl
   } catch (e) {
     if (fd !== null) { try { closeSync(fd); } catch { /* already failing */ } }
     try { rmSync(tmp, { force: true }); } catch { /* nothing more to do */ }
+    throw new OutputError(fsErrorText('write', path, e));
+  }
+}
+
+/** Writes bytes into what stands at `path` (a device, a pipe; a folder is refused by the open: EISDIR). */
+function writeInPlace(path: string, bytes: Uint8Array | string): void {
+  let fd: number | null = null;
+  try {
+    fd = openSync(path, 'w');
+    writeAllBytes(fd, typeof bytes === 'string' ? Buffer.from(bytes, 'utf8') : bytes);
+    closeSync(fd);
+    fd = null;
+  } catch (e) {
+    if (fd !== null) { try { closeSync(fd); } catch { /* already failing */ } }
     throw new OutputError(fsErrorText('write', path, e));
   }
 }
