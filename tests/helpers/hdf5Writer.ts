@@ -253,3 +253,57 @@ export function netcdf4File(dimensions: Readonly<Record<string, number>>, variab
   }
   return hdf5File(datasets);
 }
+
+/** The hostile group structures of hostileGroupFile. */
+export type HostileGroup =
+  /** Every node of each of `depth` levels lists one shared child `fanout` times; the leaves, one shared symbol table node. */
+  | { readonly kind: 'shared-nodes'; readonly fanout: number; readonly depth: number }
+  /** A B-tree node that lists itself as its child. */
+  | { readonly kind: 'cyclic-node' }
+  /** `links` links whose names start at offset 0 of a `heapBytes` local heap whose only NUL is its last byte. */
+  | { readonly kind: 'unterminated-names'; readonly links: number; readonly heapBytes: number };
+
+/**
+ * A small HDF5 file (version-0 superblock, a root group with a symbol table) whose group
+ * structure is hostile (HostileGroup); its links point at the root group itself (a link cycle).
+ */
+export function hostileGroupFile(g: HostileGroup): Uint8Array {
+  const out = new Out();
+  out.put(new Uint8Array(96));
+  const heapSize = g.kind === 'unterminated-names' ? g.heapBytes : 8;
+  const heapData = new Uint8Array(heapSize).fill(g.kind === 'unterminated-names' ? 0x61 : 0);
+  if (g.kind !== 'unterminated-names') heapData.set([0x78, 0]); // 'x'
+  else heapData[heapSize - 1] = 0; // one name of heapBytes - 1 characters
+  const heapDataAt = out.put(heapData);
+  const heapAt = out.put(new Buf().text('HEAP').u8(0).u8(0).u8(0).u8(0).u64(heapSize).u64(UNDEF).u64(heapDataAt).done());
+  const symbols = g.kind === 'unterminated-names' ? g.links : 4;
+  const snod = new Buf().text('SNOD').u8(1).u8(0).u16(symbols);
+  const entryAt: number[] = [];
+  for (let k = 0; k < symbols; k++) { entryAt.push(8 + 40 * k); snod.u64(0).u64(0).u32(0).u32(0).u64(0).u64(0); }
+  const snodBytes = snod.done();
+  const snodAt = out.put(snodBytes);
+  const node = (level: number, children: readonly number[]) => {
+    const b = new Buf().text('TREE').u8(0).u8(level).u16(children.length).u64(UNDEF).u64(UNDEF);
+    for (const c of children) b.u64(0).u64(c);
+    return b.u64(0).done();
+  };
+  let top: number;
+  if (g.kind === 'shared-nodes') {
+    top = out.put(node(0, new Array<number>(g.fanout).fill(snodAt)));
+    for (let level = 1; level <= g.depth; level++) top = out.put(node(level, new Array<number>(g.fanout).fill(top)));
+  } else if (g.kind === 'cyclic-node') {
+    const at = out.length;
+    top = out.put(node(1, [at]));
+  } else {
+    top = out.put(node(0, [snodAt]));
+  }
+  const root = out.put(objectHeader([{ type: 0x11, body: new Buf().u64(top).u64(heapAt).done() }]));
+  const bytes = out.bytes();
+  const view = new DataView(bytes.buffer);
+  for (const e of entryAt) view.setBigUint64(snodAt + e + 8, BigInt(root), true);
+  const sb = new Buf().bytes([0x89, 0x48, 0x44, 0x46, 0x0d, 0x0a, 0x1a, 0x0a]).u8(0).u8(0).u8(0).u8(0).u8(0).u8(8).u8(8).u8(0)
+    .u16(4).u16(16).u32(0).u64(0).u64(UNDEF).u64(bytes.length).u64(UNDEF)
+    .u64(0).u64(root).u32(1).u32(0).u64(top).u64(heapAt).done();
+  bytes.set(sb, 0);
+  return bytes;
+}

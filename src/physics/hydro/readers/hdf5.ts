@@ -16,6 +16,7 @@ import { sizeText } from '../../scenario/limits.ts';
 import { HydroReadError } from './errors.ts';
 import { fillValueOf, type NcDataset, type NcVariable } from './ncModel.ts';
 import { checkDeclaredDimension, UnpackBudget } from './unpackLimits.ts';
+import { checkHdf5Groups } from './hdf5Groups.ts';
 
 function text(v: unknown): string {
   return typeof v === 'string' ? v.replace(/\0+$/, '') : '';
@@ -132,6 +133,8 @@ function countChunkEntries(file: string, variable: string, view: DataView, root:
 }
 
 export function readNetcdf4(file: string, bytes: Uint8Array): NcDataset {
+  // The group structure bounded before jsfive walks it (hdf5Groups.ts: shared or cyclic B-tree nodes, link heaps).
+  checkHdf5Groups(file, new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength));
   let root: hdf5.File;
   try {
     const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer;
