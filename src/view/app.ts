@@ -24,6 +24,8 @@ import { Plots } from './plots.ts';
 import { Probe } from './probe.ts';
 import { QualityController, autoFloorLevel, startLevel, QUALITY_LEVELS, type QualityMode } from './quality.ts';
 import { SeakeepScene } from './scene.ts';
+import { SystemView, dynamicLineCount } from './systemView.ts';
+import { Vector3 } from 'three';
 import { download, hashOf, pickScenarioFile, store as storeScenario } from './share.ts';
 import { Intro, startScenario } from './startup.ts';
 import { RowStore, withCapacity } from './store.ts';
@@ -84,6 +86,8 @@ export class App {
   private readonly hullPanel: HullPanel;
   private readonly hud: Hud;
   private readonly probe: Probe;
+  /** A system's bodies and connections in the scene (view/systemView.ts). */
+  private readonly systemView = new SystemView();
   private sampleRow = new Float64Array(0);
   private readonly eta = new Float64Array(6);
   private utilisation = new Float64Array(0);
@@ -111,6 +115,8 @@ export class App {
       qualityChanged: () => this.applyQuality(),
     }, this.perf);
     this.plots = new Plots(el('plots'));
+    this.scene.scene.add(this.systemView.drawing.group);
+    this.scene.extraPickables = () => this.systemView.drawing.pickables();
     this.link = new SimLink((m) => this.onMessage(m), (m) => this.crash(m), this.perf);
     this.probe = new Probe(this.scene, () => ({ rows: this.rows, info: this.info, cols: this.cols, parted: this.parted, displayT: this.displayT }));
     this.panel = new Panel(ALL_PARAMS, PRESETS, {
@@ -363,6 +369,7 @@ export class App {
       case 'rows':
         if (msg.epoch !== this.epoch || !this.rows) { this.link.recycle(msg.data); return; }
         if (msg.count > 0) this.rows.append(msg.data, msg.count);
+        this.systemView.onRows(msg.data, msg.columns, msg.count, msg.shapes);
         // The record holds a copy: the buffer goes back to the worker for a later batch.
         this.link.recycle(msg.data);
         if (this.rows.dropped > 0 && !this.droppingNoticed) {
@@ -406,7 +413,7 @@ export class App {
         const t0 = performance.now();
         this.scene.updateView(msg.view);
         const layers = msg.view.seaLayers;
-        this.hud.particulars(msg.view.particulars, layers.length ? layers[layers.length - 1].sea : null, msg.view.mooring?.lines.length ?? 0, this.hydroLabel);
+        this.hud.particulars(msg.view.particulars, layers.length ? layers[layers.length - 1].sea : null, (msg.view.mooring?.lines.length ?? 0) + dynamicLineCount(this.info?.system ?? null), this.hydroLabel);
         if (this.perf) performance.measure('sk-live-change', { start: t0, end: performance.now() });
         return;
       }
@@ -466,6 +473,7 @@ export class App {
     el('rows-notice').hidden = true;
     this.sampleRow = new Float64Array(info.channels.length);
     this.cols = Object.fromEntries(info.channels.map((c, i) => [c, i]));
+    this.systemView.setRun(info.system, info.channels, this.cols);
     const nLines = info.mooring?.lines.length ?? 0;
     this.utilisation = new Float64Array(nLines).fill(NaN);
     this.parted = new Uint8Array(nLines);
@@ -489,7 +497,7 @@ export class App {
     // The panel's values run now: a live refusal shown under a field is out of date.
     this.panel.clearErrors();
     this.hydroLabel = this.hydroLabelOf(info);
-    this.hud.particulars(info.particulars, info.sea, nLines, this.hydroLabel);
+    this.hud.particulars(info.particulars, info.sea, nLines + dynamicLineCount(info.system), this.hydroLabel);
     this.hud.log(this.runLog);
     this.hullPanel.runLoaded(info);
   }
@@ -577,6 +585,7 @@ export class App {
       this.parted[k] = sc !== undefined && nearest >= 0 && rows.get(nearest, sc) === 2 && rows.get(nearest, tc) === 0 ? 1 : 0;
     }
     const d0 = performance.now();
+    this.systemView.draw(r, t);
     this.scene.draw({ t, eta, utilisation: this.utilisation, parted: this.parted });
     // The last frames drawn (time, roll), for tests of what the user saw.
     this.drawnLog.push({ t, roll_deg: r[c.roll_deg], at: now });
@@ -648,6 +657,11 @@ export class App {
       }),
       log: () => this.hud.logTexts(),
       hull: () => this.scene.hullScreenRect(),
+      systemPoint: (kind: 'body' | 'connection', index: number, fraction?: number) => {
+        const v = new Vector3();
+        return this.systemView.drawing.worldPointOf(kind, index, v, fraction) ? this.scene.screenOf(v) : null;
+      },
+      system: () => this.systemView.drawing.system,
       layout: () => this.layout.mode,
       qualityLevels: () => QUALITY_LEVELS.map((l) => l.name),
       plotted: (channel: string) => this.plots.plotted(channel),

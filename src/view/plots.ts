@@ -35,14 +35,19 @@ export interface ChartDef {
  */
 export type ChartProvider = (info: RunInfo) => readonly ChartDef[];
 
-const motionCharts: ChartProvider = () => [
+const motionCharts: ChartProvider = (info) => (multiBody(info) ? [] : [
   { id: 'translations', title: 'Surge x, sway y, heave z (down +)', tab: 'Translations', yLabel: 'position (m)', unit: 'm', constants: [], series: [
     { channel: 'x_m', label: 'surge x', color: COLORS[0] }, { channel: 'y_m', label: 'sway y', color: COLORS[1] },
     { channel: 'z_m', label: 'heave z', color: COLORS[2] }] },
   { id: 'rotations', title: 'Roll, pitch, yaw', tab: 'Rotations', yLabel: 'angle (deg)', unit: 'deg', constants: [], series: [
     { channel: 'roll_deg', label: 'roll', color: COLORS[0] }, { channel: 'pitch_deg', label: 'pitch', color: COLORS[1] },
     { channel: 'yaw_deg', label: 'yaw', color: COLORS[2] }] },
-];
+]);
+
+/** A run with several floating bodies: their motions are charted per body (view/systemView.ts). */
+function multiBody(info: RunInfo): boolean {
+  return (info.system?.bodies.filter((b) => b.kind === 'floating').length ?? 0) > 1;
+}
 
 /**
  * The wave elevation, and the wave drift load (hydrodynamics.drift, docs/hydrodynamics.md §4.8:

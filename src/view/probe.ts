@@ -6,6 +6,7 @@ import type { RunInfo } from '../worker/protocol.ts';
 import { el } from './hud.ts';
 import type { Pick, SeakeepScene } from './scene.ts';
 import type { RowStore } from './store.ts';
+import { describeSelection } from './systemView.ts';
 
 const DEG = Math.PI / 180;
 
@@ -44,7 +45,11 @@ export class Probe {
     const box = el('probe');
     if (!sel || !rows || !info || rows.length === 0) return;
     const lines: string[] = [];
-    if (sel.kind === 'hull') {
+    if (sel.kind === 'system') {
+      const system = info.system;
+      if (!system) return;
+      lines.push(...describeSelection(sel.pick, system, info.channels, rows.sample(t, new Float64Array(rows.columns)), t));
+    } else if (sel.kind === 'hull') {
       const r = sel.body;
       const dt = info.outputInterval;
       const p = pointState(cols, rows.sample(t, new Float64Array(rows.columns)), r);

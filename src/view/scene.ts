@@ -19,6 +19,9 @@ import type { HullInfo, MooringData, ParticularsInfo, SeaData, SeaLayerData, Vie
 import { meshHullParts } from './hullMesh.ts';
 import { localToBody, nedToThree, poseToThree } from './frames.ts';
 
+/** How far behind the first surface a ray may find a line and still pick it (m): pick(). */
+const LINE_PICK_DEPTH_M = 1.5;
+
 const DEG = Math.PI / 180;
 const LINE_POINTS = 96;
 /** Sea grid span (m) and the share of it drawn at the fine central spacing. */
@@ -120,6 +123,8 @@ void main() {
 
 export type Pick =
   | { readonly kind: 'hull'; readonly body: readonly [number, number, number] }
+  /** A body or connection of a system (view/systemView.ts tags its objects with userData.systemPick). */
+  | { readonly kind: 'system'; readonly pick: { readonly kind: 'body' | 'connection'; readonly index: number } }
   | { readonly kind: 'line'; readonly index: number };
 
 /** The pose and line state the scene draws at one instant. */
@@ -147,6 +152,8 @@ export class SeakeepScene {
 
   private readonly hull = new Group();
   private readonly hullPickables: Object3D[] = [];
+  /** More objects a click may hit (a system's bodies and connections: view/systemView.ts). */
+  extraPickables: () => Object3D[] = () => [];
   private readonly lineGroup = new Group();
   private lines: { line: Line; positions: Float32Array; material: LineBasicMaterial }[] = [];
   private readonly anchors = new Group();
@@ -268,6 +275,15 @@ export class SeakeepScene {
       left = Math.min(left, x); right = Math.max(right, x); top = Math.min(top, y); bottom = Math.max(bottom, y);
     }
     return { left, top, right, bottom };
+  }
+
+  /** Page (client) coordinates of a point of the scene, or null behind the camera (tests). */
+  screenOf(v: Vector3): { x: number; y: number } | null {
+    const r = this.renderer.domElement.getBoundingClientRect();
+    const p = this.tmpV.copy(v).applyMatrix4(this.camera.matrixWorldInverse);
+    if (p.z >= -this.camera.near) return null;
+    p.applyMatrix4(this.camera.projectionMatrix);
+    return { x: r.left + (p.x + 1) / 2 * r.width, y: r.top + (1 - p.y) / 2 * r.height };
   }
 
   /** The drawing buffer's size and the sea grid's cells per side (tests, HUD). */
@@ -535,9 +551,15 @@ export class SeakeepScene {
     const el = this.renderer.domElement, r = el.getBoundingClientRect();
     const ndc = new Vector2(((px - r.left) / r.width) * 2 - 1, -((py - r.top) / r.height) * 2 + 1);
     this.raycaster.setFromCamera(ndc, this.camera);
-    const hits = this.raycaster.intersectObjects([...this.hullPickables, ...this.lines.map((l) => l.line)], false);
-    const hit = hits[0];
+    const hits = this.raycaster.intersectObjects([...this.hullPickables, ...this.lines.map((l) => l.line), ...this.extraPickables()], false);
+    // A line (a mooring line, a hawser, a dynamic line) is a pixel wide: one the ray passes within
+    // the raycaster's line threshold of, no more than LINE_PICK_DEPTH_M behind the first surface
+    // hit (a hawser lying on the quay it is made fast to), is taken before that surface.
+    const nearest = hits[0];
+    const hit = nearest ? hits.find((h) => (h.object as Line).isLine === true && h.distance <= nearest.distance + LINE_PICK_DEPTH_M) ?? nearest : undefined;
     if (!hit) return null;
+    const tagged = hit.object.userData.systemPick as { kind: 'body' | 'connection'; index: number } | undefined;
+    if (tagged) return { kind: 'system', pick: tagged };
     const li = this.lines.findIndex((l) => l.line === hit.object);
     if (li >= 0) return { kind: 'line', index: li };
     const local = this.hull.worldToLocal(hit.point.clone());

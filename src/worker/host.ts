@@ -9,6 +9,7 @@
  * is drawn and plotted does not depend on the frame rate or the tick rate. If the integration
  * cannot keep up, the playhead is re-anchored (the run slows down instead of piling up debt).
  */
+import { recordShapes, systemInfoOf } from './systemInfo.ts';
 import type { ForceModel, ModelWarning } from '../physics/body/forceModel.ts';
 import { MooringSystem } from '../physics/mooring/system.ts';
 import { addChange, prepareScenario, runCsv, type Prepared, type PrepareResult } from '../physics/system/run.ts';
@@ -79,6 +80,10 @@ export class SimHost {
   private timer: unknown = null;
   private batch: Float64Array = new Float64Array(0);
   private batchCount = 0;
+  /** A system's dynamic lines: their nodes at each row of the batch (systemInfo.ts). */
+  private shapeStride = 0;
+  private shapeBatch: Float64Array = new Float64Array(0);
+  private shapeSim: Simulation | null = null;
   /** Posted row buffers the page gave back ('recycle'), filled again by later posts. */
   private readonly spare: Float64Array[] = [];
   private readonly transfer: Transferable[] = [];
@@ -279,7 +284,10 @@ export class SimHost {
       derived: { ...built.derived }, warnings: [...sim.warnings], scenario: prepared.value.scenarioJson,
       sea: seaDataOf(sim.model.forceModels), mooring: mooringDataOf(sim.model.forceModels),
       hull: hullInfoOf(p, built.environment),
+      system: systemInfoOf(sim),
     };
+    this.shapeStride = info.system?.shapeStride ?? 0;
+    this.shapeSim = sim;
     run.warningsSent = sim.warnings.length;
     prepared.value.schedule.onApplied = (event, rebuilt) => {
       // The page redraws what a rebuild changed (hull draft, sea layers, anchors).
@@ -412,6 +420,15 @@ export class SimHost {
     }
     const batch = this.batch;
     for (let i = 0; i < cols; i++) batch[at + i] = row[i];
+    if (this.shapeStride > 0 && this.shapeSim !== null) {
+      const s = this.shapeStride, so = this.batchCount * s;
+      if (so + s > this.shapeBatch.length) {
+        const grown = new Float64Array(Math.max(64 * s, this.shapeBatch.length * 2));
+        grown.set(this.shapeBatch.subarray(0, so));
+        this.shapeBatch = grown;
+      }
+      recordShapes(this.shapeSim, this.shapeBatch, so);
+    }
     this.batchCount++;
   };
 
@@ -428,7 +445,8 @@ export class SimHost {
     // One transfer list, refilled: postMessage reads it during the call.
     const transfer = this.transfer;
     transfer[0] = data.buffer;
-    this.env.post({ type: 'rows', epoch: r.epoch, data, columns: cols, count: this.batchCount, simTime: Math.max(sim.lastRowTime, sim.t0), lagging }, transfer);
+    const shapes = this.shapeStride > 0 ? this.shapeBatch.slice(0, this.batchCount * this.shapeStride) : undefined;
+    this.env.post({ type: 'rows', epoch: r.epoch, data, columns: cols, count: this.batchCount, simTime: Math.max(sim.lastRowTime, sim.t0), lagging, shapes }, transfer);
     this.batchCount = 0;
   }
 

@@ -122,6 +122,45 @@ export interface MooringData {
   readonly allowParting: boolean;
 }
 
+/** A body of a system (docs/bodies.md), as the page draws it. */
+export interface BodyInfo {
+  readonly name: string;
+  /** Its columns' prefix ('' for a lone floating body). */
+  readonly prefix: string;
+  readonly kind: 'floating' | 'fixed';
+  /** Box length, breadth, height (m) and its centre in the body's frame. */
+  readonly size: readonly [number, number, number];
+  readonly centre: readonly [number, number, number];
+  readonly draft: number | null;
+  /** A fixed body's pose (NED position, rad). */
+  readonly fixedPose: readonly number[] | null;
+}
+
+/** A connection of a system, as the page draws and inspects it. */
+export interface ConnectionInfo {
+  readonly name: string;
+  /** Its columns' stem ('bow_breast': bow_breast_tension_kN, ...). */
+  readonly stem: string;
+  readonly kind: 'hawser' | 'fender' | 'dynamic-line' | 'radiation';
+  /** Its two ends: a body index (-1 the world) and a point in that body's frame (NED for the world). */
+  readonly ends: readonly [{ readonly body: number; readonly point: readonly [number, number, number] }, { readonly body: number; readonly point: readonly [number, number, number] }];
+  /** Breaking load (N), or null. */
+  readonly breakingLoad: number | null;
+  /** A dynamic line's nodes in the 'rows' message's shapes (offset in a row's shape, number of points); -1, 0 otherwise. */
+  readonly shapeOffset: number;
+  readonly shapePoints: number;
+  /** A fender's reach (m). */
+  readonly reach: number;
+}
+
+/** A system of bodies and connections: what the page draws, plots and inspects. */
+export interface SystemInfo {
+  readonly bodies: readonly BodyInfo[];
+  readonly connections: readonly ConnectionInfo[];
+  /** Numbers per row in a 'rows' message's shapes: every dynamic line's nodes (x, y, z NED). */
+  readonly shapeStride: number;
+}
+
 /** What the page learns about a freshly loaded run. */
 export interface RunInfo {
   /** Row columns = CSV header. */
@@ -139,6 +178,8 @@ export interface RunInfo {
   readonly mooring: MooringData | null;
   /** The hull as floated (null: particulars given without a mesh). */
   readonly hull: HullInfo | null;
+  /** The system of bodies and connections; null for a lone vessel. */
+  readonly system: SystemInfo | null;
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -424,6 +465,8 @@ export type FromWorker =
     readonly simTime: number;
     /** True when the worker could not keep up with the requested speed in this tick. */
     readonly lagging: boolean;
+    /** With a system's dynamic lines: count x SystemInfo.shapeStride node coordinates, one set per row. */
+    readonly shapes?: Float64Array;
   }
   /** New events and warnings of the run since the last report. */
   | { readonly type: 'events'; readonly epoch: number; readonly events: readonly SimulationEvent[]; readonly warnings: readonly ModelWarning[] }
