@@ -19,6 +19,7 @@ import { fmt } from './harness.ts';
 import { sweepsBench } from './sweeps.ts';
 import { twinBench } from './twin.ts';
 import { bemBench } from './bem.ts';
+import { dynamicLinesBench } from './dynamicLines.ts';
 
 const QUICK = process.argv.includes('--quick');
 const ROUNDS = QUICK ? 3 : 5;
@@ -492,6 +493,8 @@ say();
 md.push(...await sweepsBench(QUICK));
 // 6. Issue 22: the BEM solver against Capytaine, and the page's solve (its own file).
 md.push(...await bemBench(QUICK));
+// 7. Issue 23: dynamic lines, against MoorDyn 2.7.2, and the page with them (its own file).
+md.push(...await dynamicLinesBench(QUICK));
 
 say(`Bench wall time: ${fmt((nowMs() - started) / 1000)} s.`);
 if (!QUICK) writeFileSync(new URL('../docs/performance.md', import.meta.url), md.join('\n') + '\n');

@@ -19,8 +19,11 @@ with RK2 it is the one computed at the last stage of the step, the midpoint of t
 (t - dtM/2). The series are sampled every 0.05 s.
 
 Usage:  nice -n 10 python3 scripts/moordyn/references.py          # writes tests/reference/moordyn/line_cases.json
-        nice -n 10 python3 scripts/moordyn/references.py spread OUT.json [DURATION] [DT] [SCHEME]
-            the bench's four-line spread on a prescribed barge motion (bench/dynamicLines.ts), timed
+        nice -n 10 python3 scripts/moordyn/references.py spread OUT.json [DURATION] [DT] [SCHEME] [COUPLING_DT] [SEGMENTS]
+            the bench's four-line spread on a prescribed barge motion (bench/dynamicLines.ts), timed:
+            MoorDyn's own step DT (dtM), the API called every COUPLING_DT (default DT: a coarser
+            coupling step makes the fairlead velocity jump, see spread()); the Python call is in the
+            timed loop (its share: the "overhead" mode, the same loop on one-segment lines)
 Needs: pip install moordyn==2.7.2 moorpy==1.3.0 numpy
 """
 import datetime
@@ -266,8 +269,10 @@ def references():
 
 HULL_L, HULL_B, HULL_D, DRAFT = 42.0, 8.0, 4.0, 3.0
 RADIAL, SPREAD_DEG = 200.0, 45.0
-# Barge motion: surge, heave and pitch at the preset's 11 s wave period.
-BARGE_MOTION = {"period_s": 11.0, "ramp_s": 11.0, "surge_m": 1.5, "heave_m": 0.4, "pitch_deg": 1.0, "pitch_phase_deg": 90.0}
+# Barge motion: surge, heave and pitch at the preset's 11 s wave period, without a ramp (as
+# Seakeep's motion.prescribed: the body is on its path from t = 0, the lines start at rest in
+# their static shape at the pose of t = 0).
+BARGE_MOTION = {"period_s": 11.0, "ramp_s": 0.0, "surge_m": 1.5, "heave_m": 0.4, "pitch_deg": 1.0, "pitch_phase_deg": 90.0}
 
 
 def spread_geometry():
@@ -299,7 +304,12 @@ def fairlead_ned(body, t):
     return [surge + c * x + s * z, y, heave - s * x + c * z]
 
 
-def spread(out_path, duration=600.0, dt=0.002, scheme="RK2", n_seg=20):
+def spread(out_path, duration=600.0, dt=0.002, scheme="RK2", coupling_dt=None, n_seg=20):
+    # The API called every MoorDyn step by default: a coarser coupling step makes the fairlead
+    # velocity jump at each call, and with the internal damping (the damping-ratio form, ~4.6e6 N s
+    # here) a jump of 0.024 m/s (1.5 m at 11 s over 0.05 s) is a 10 kN step in the end segment's
+    # tension: it raised the bow lines' standard deviation by 18 % when tried.
+    coupling_dt = dt if coupling_dt is None else coupling_dt
     lines = spread_geometry()
     points, defs = [], []
     for k, ln in enumerate(lines):
@@ -318,35 +328,36 @@ def spread(out_path, duration=600.0, dt=0.002, scheme="RK2", n_seg=20):
         init0 = time.process_time()
         moordyn.Init(system, x0, [0.0] * 12)
         init_cpu = time.process_time() - init0
-        steps = int(round(duration / dt))
-        every = max(1, int(round(SAMPLE_S / dt)))
+        steps = int(round(duration / coupling_dt))
+        every = max(1, int(round(SAMPLE_S / coupling_dt)))
         times, tensions = [0.0], [[] for _ in lines]
         f = moordyn.Step(system, x0, [0.0] * 12, 0.0, 0.0)
         for i in range(4):
             tensions[i].append(math.sqrt(f[3 * i] ** 2 + f[3 * i + 1] ** 2 + f[3 * i + 2] ** 2))
-        # The fairlead path is precomputed so that the timed loop is MoorDyn's work alone.
-        path_x = []
+        # The fairlead path is precomputed (positions at the coupling instants; the velocity over
+        # a coupling step is the chord's, so that MoorDyn's linear motion inside a step ends where
+        # the next one starts) so that the timed loop is MoorDyn's work and its Python call alone.
+        path_x = np.empty((steps + 1, 12))
         for k in range(steps + 1):
-            t = k * dt
+            t = k * coupling_dt
             row = []
             for ln in lines:
                 row += to_md(fairlead_ned(ln["fairlead_body_m"], t))
-            path_x.append(row)
+            path_x[k] = row
+        path_v = np.diff(path_x, axis=0) / coupling_dt
         cpu0 = time.process_time()
         wall0 = time.perf_counter()
         for k in range(steps):
-            x, x1 = path_x[k], path_x[k + 1]
-            v = [(x1[i] - x[i]) / dt for i in range(12)]
-            f = moordyn.Step(system, x, v, k * dt, dt)
+            f = moordyn.Step(system, path_x[k].tolist(), path_v[k].tolist(), k * coupling_dt, coupling_dt)
             if (k + 1) % every == 0:
-                times.append(round((k + 1) * dt, 9))
+                times.append(round((k + 1) * coupling_dt, 9))
                 for i in range(4):
                     tensions[i].append(math.sqrt(f[3 * i] ** 2 + f[3 * i + 1] ** 2 + f[3 * i + 2] ** 2))
         cpu = time.process_time() - cpu0
         wall = time.perf_counter() - wall0
         moordyn.Close(system)
     with open(out_path, "w") as f:
-        json.dump({"duration_s": duration, "dt_s": dt, "scheme": scheme, "segments": n_seg, "cpu_s": cpu, "wall_s": wall,
+        json.dump({"duration_s": duration, "dt_s": dt, "coupling_dt_s": coupling_dt, "scheme": scheme, "segments": n_seg, "cpu_s": cpu, "wall_s": wall,
                    "init_cpu_s": init_cpu, "t_s": times, "fairlead_tension_N": tensions, "motion": BARGE_MOTION}, f)
 
 
@@ -354,6 +365,7 @@ if __name__ == "__main__":
     if len(sys.argv) > 1 and sys.argv[1] == "spread":
         args = sys.argv[2:]
         spread(args[0], float(args[1]) if len(args) > 1 else 600.0, float(args[2]) if len(args) > 2 else 0.002,
-               args[3] if len(args) > 3 else "RK2")
+               args[3] if len(args) > 3 else "RK2", float(args[4]) if len(args) > 4 else None,
+               int(args[5]) if len(args) > 5 else 20)
     else:
         references()
