@@ -62,24 +62,7 @@ export class CsvRowBytes {
   append(values: ArrayLike<number>): number {
     // The cells are read by writeShortestAt from the row itself (a double argument is boxed).
     const row = values instanceof Float64Array ? values : Float64Array.from(values);
-    const n = row.length;
-    if (this.length + (n + 1) * MAX_CELL_BYTES > this.bytes.length) {
-      const grown = new Uint8Array(Math.max(this.bytes.length * 2, this.length + (n + 1) * MAX_CELL_BYTES));
-      grown.set(this.bytes.subarray(0, this.length));
-      this.bytes = grown;
-    }
-    const out = this.bytes;
-    const start = this.length;
-    let pos = start;
-    for (let i = 0; i < n; i++) {
-      if (i > 0) out[pos++] = 44;
-      // Zero (a calm channel: often half a row) without the call.
-      if (row[i] === 0) out[pos++] = 48;
-      else pos = writeShortestAt(out, pos, row, i);
-    }
-    out[pos++] = 10;
-    this.length = pos;
-    return pos - start;
+    return this.appendAt(row, 0, row.length);
   }
 
   /** Appends the line of src[offset .. offset + n) (a row in a larger array); returns its length in bytes. */
@@ -94,6 +77,7 @@ export class CsvRowBytes {
     let pos = start;
     for (let i = offset; i < offset + n; i++) {
       if (i > offset) out[pos++] = 44;
+      // Zero (a calm channel: often half a row) without the call.
       if (src[i] === 0) out[pos++] = 48;
       else pos = writeShortestAt(out, pos, src, i);
     }
