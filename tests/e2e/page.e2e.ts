@@ -213,7 +213,9 @@ describe('charts', () => {
     const { page, errors } = await open(DESKTOP, { sea: { type: 'none' }, mooring: { enabled: false }, initial: { roll_deg: 10 } });
     await page.selectOption('[data-path="ui.speed"] select', '5');
     await act(page, 'play');
-    await waitT(page, 4);
+    // 8 s of a 10 deg roll decay: enough drawn curve that the PNG's red-pixel count below has a
+    // margin (4 s gave 99 against the 100 asked once, at a load of 28).
+    await waitT(page, 8);
     await act(page, 'pause');
     for (const id of ['translations', 'rotations', 'wave']) {
       const g = (await chartGeometry(page, { id }))!;
