@@ -23,7 +23,7 @@ import type { DofName } from '../physics/analysis/linearModes.ts';
 import type { RecordColumn, RecordFormat } from '../physics/twin/record.ts';
 import type { MapEntry } from '../physics/twin/channels.ts';
 import type { RecordDecay } from '../physics/twin/decay.ts';
-import type { EvaluationContext, FittedParameter, MetricsTable } from '../physics/twin/calibrate.ts';
+import type { CalibrationResult, EvaluationContext, MetricsTable } from '../physics/twin/calibrate.ts';
 
 export const PROTOCOL_VERSION = 1;
 
@@ -312,26 +312,13 @@ export interface TwinComparisonData {
   readonly scenario: Record<string, unknown>;
 }
 
-/** A calibration (FIT.json's content). */
-export interface TwinCalibrationData {
-  readonly parameters: Readonly<Record<string, FittedParameter>>;
-  readonly metrics: { readonly before: MetricsTable; readonly after: MetricsTable };
-  readonly time_offset_s: number;
-  readonly converged: boolean;
-  readonly message: string;
-  readonly iterations: number;
-  readonly runs: number;
-  readonly cost_before: number;
-  readonly cost_after: number;
-  readonly window_s: readonly [number, number];
-  readonly kind: 'decay' | 'waves';
-  readonly warnings: readonly string[];
+/** A calibration (FIT.json's content): the core's result without its comparisons, with the drawn series. */
+export type TwinCalibrationData = Pick<CalibrationResult, 'parameters' | 'metrics' | 'time_offset_s' | 'converged' | 'message'
+  | 'iterations' | 'runs' | 'cost_before' | 'cost_after' | 'window_s' | 'kind' | 'warnings' | 'scenario'> & {
   readonly series: readonly TwinSeriesData[];
-  /** The calibrated scenario (apply, download, share). */
-  readonly scenario: Record<string, unknown>;
   /** Runs each pool worker did (empty: the calibrating worker ran every point). */
   readonly poolRuns: readonly number[];
-}
+};
 
 /** One run of a calibration, sent by the calibrating worker to a pool worker on their own port. */
 export interface TwinEvaluateMessage {
