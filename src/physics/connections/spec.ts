@@ -15,6 +15,7 @@
  */
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { MAX_CONNECTIONS, MAX_LINE_SEGMENTS } from '../scenario/limits.ts';
+import { describe, isRecord } from '../mooring/spec.ts';
 
 export { MAX_CONNECTIONS, MAX_LINE_SEGMENTS };
 export const MAX_CURVE_POINTS = 50;
@@ -78,17 +79,6 @@ const KEYS: Record<ConnectionSpec['type'], readonly string[]> = {
   fender: ['type', 'name', 'body', 'point_m', 'point_ned_m', 'against', 'reach_m', 'stiffness_N_m', 'stiffness_cubic_N_m3', 'curve_m_kN', 'damping_N_s_m', 'friction_coefficient'],
   line: ['type', 'name', 'from', 'to', 'length_m', 'mass_kg_m', 'ea_N', 'diameter_m', 'segments', 'internal_damping_ratio', 'internal_damping_N_s', 'ca_normal', 'ca_tangential', 'cd_normal', 'cd_tangential', 'breaking_load_kN'],
 };
-
-function isRecord(v: unknown): v is Record<string, unknown> {
-  return typeof v === 'object' && v !== null && !Array.isArray(v);
-}
-
-function describe(v: unknown): string {
-  if (v === undefined) return 'nothing';
-  let s: string;
-  try { s = JSON.stringify(v) ?? typeof v; } catch { s = 'a deeply nested value'; }
-  return s.length > 60 ? `${s.slice(0, 60)}...` : s;
-}
 
 function isVec3(v: unknown): v is [number, number, number] {
   return Array.isArray(v) && v.length === 3 && v.every((x) => typeof x === 'number' && Number.isFinite(x) && Math.abs(x) <= 1e5);

@@ -134,7 +134,7 @@ export interface DynamicLineSettings {
 }
 
 
-function isRecord(v: unknown): v is Record<string, unknown> {
+export function isRecord(v: unknown): v is Record<string, unknown> {
   return typeof v === 'object' && v !== null && !Array.isArray(v);
 }
 
@@ -143,7 +143,7 @@ function isFiniteNumber(v: unknown): v is number {
 }
 
 /** A short description of any value for a message: never the whole of a huge input, never throws (deep nesting). */
-function describe(v: unknown): string {
+export function describe(v: unknown): string {
   if (v === undefined) return 'nothing';
   let s: string;
   try { s = JSON.stringify(v) ?? typeof v; } catch { s = Array.isArray(v) ? 'a deeply nested array' : 'a deeply nested value'; }

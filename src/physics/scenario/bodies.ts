@@ -13,6 +13,7 @@
 import type { ParamSpec, ValidationIssue } from './paramSpec.ts';
 import { checkValue, type ScenarioValues } from './validate.ts';
 import { MAX_BODIES } from './limits.ts';
+import { describe, isRecord } from '../mooring/spec.ts';
 
 export { MAX_BODIES };
 
@@ -43,17 +44,6 @@ export interface FixedBodySpec {
 }
 
 export type BodySpec = FloatingBodySpec | FixedBodySpec;
-
-function isRecord(v: unknown): v is Record<string, unknown> {
-  return typeof v === 'object' && v !== null && !Array.isArray(v);
-}
-
-function describe(v: unknown): string {
-  if (v === undefined) return 'nothing';
-  let s: string;
-  try { s = JSON.stringify(v) ?? typeof v; } catch { s = 'a deeply nested value'; }
-  return s.length > 60 ? `${s.slice(0, 60)}...` : s;
-}
 
 /**
  * Parses `bodies` against the parameter spec (`findParam`). Names are unique; a floating body's
