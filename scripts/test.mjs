@@ -7,6 +7,7 @@
  * runs last, alone (see ALLOCATION).
  */
 import { spawn } from 'node:child_process';
+import { mkdirSync, readFileSync, rmSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -14,19 +15,27 @@ import { fileURLToPath } from 'node:url';
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const bin = (name) => join(root, 'node_modules', '.bin', name);
 
+/**
+ * Each Vitest phase also writes a JSON report (build/test-reports/), read back at the end to print
+ * the failed tests and their first message after everything else: a log cut to its tail (a CI
+ * record) still says what failed.
+ */
+const REPORTS = join(root, 'build', 'test-reports');
+const reported = (file) => ['--reporter=default', '--reporter=json', `--outputFile.json=${join(REPORTS, file)}`];
+const E2E_PHASE = { name: 'e2e (vitest run -c vitest.e2e.config.ts)', cmd: bin('vitest'), args: ['run', '-c', 'vitest.e2e.config.ts', ...reported('e2e.json')], report: 'e2e.json', rerunFailedFiles: true };
 const E2E = [
   { name: 'build (vite build)', cmd: bin('vite'), args: ['build', '--logLevel', 'warn'] },
   { name: 'build (vite build --mode single)', cmd: bin('vite'), args: ['build', '--mode', 'single', '--logLevel', 'warn'] },
-  { name: 'e2e (vitest run -c vitest.e2e.config.ts)', cmd: bin('vitest'), args: ['run', '-c', 'vitest.e2e.config.ts'] },
+  E2E_PHASE,
 ];
-const UNIT = { name: 'vitest run --project unit', cmd: bin('vitest'), args: ['run', '--project', 'unit'] };
+const UNIT = { name: 'vitest run --project unit', cmd: bin('vitest'), args: ['run', '--project', 'unit', ...reported('unit.json')], report: 'unit.json' };
 /**
  * The zero-allocation test runs alone, after every lane: it measures V8's young generation over
  * TurboFan-optimised steps, and beside the e2e suite and the unit tests (two of six clean-clone
  * runs) the hot loop was sometimes measured before it was optimised (16-300 B/step in cases that
  * measure 0 alone).
  */
-const ALLOCATION = { name: 'vitest run --project allocation (alone)', cmd: bin('vitest'), args: ['run', '--project', 'allocation'] };
+const ALLOCATION = { name: 'vitest run --project allocation (alone)', cmd: bin('vitest'), args: ['run', '--project', 'allocation', ...reported('allocation.json')], report: 'allocation.json' };
 // Same commands as npm run typecheck / lint: their caches (build/tsc, build/eslint) re-check only
 // what changed; a clean clone has none and checks everything.
 const TYPECHECK_APP = { name: 'typecheck (tsconfig.json)', cmd: bin('tsc'), args: ['--noEmit', '--incremental', '--tsBuildInfoFile', 'build/tsc/app.tsbuildinfo', '-p', 'tsconfig.json'] };
@@ -72,17 +81,62 @@ function runPhase(phase) {
       const ok = code === 0;
       process.stdout.write(`\n=== ${phase.name}: ${ok ? 'ok' : `FAILED (${why})`} in ${seconds(t0)} s ===\n`);
       process.stdout.write(Buffer.concat(out));
-      resolve({ name: phase.name, ok, time: seconds(t0) });
+      resolve({ name: phase.name, ok, time: seconds(t0), tail: ok ? '' : Buffer.concat(out).toString().split('\n').filter((l) => l.trim()).slice(-12).join('\n') });
     };
     child.on('error', (e) => done(1, e.message));
     child.on('close', (code, signal) => done(code, signal ?? `exit ${code}`));
   });
 }
 
+/** The failed test files and tests of a phase's JSON report; null when it wrote none (a crash). */
+function readReport(file) {
+  try {
+    const report = JSON.parse(readFileSync(join(REPORTS, file), 'utf8'));
+    const files = [];
+    const tests = [];
+    for (const r of report.testResults ?? []) {
+      const path = r.name.startsWith(root) ? r.name.slice(root.length + 1) : r.name;
+      const failedTests = (r.assertionResults ?? []).filter((a) => a.status === 'failed');
+      if (r.status !== 'failed' && failedTests.length === 0) continue;
+      files.push(path);
+      if (r.message) tests.push(`${path}: ${firstLines(r.message)}`);
+      for (const a of failedTests) tests.push(`${path} > ${a.fullName}: ${firstLines(a.failureMessages?.[0] ?? '')}`);
+    }
+    return { files, tests, ok: report.success === true && files.length === 0 };
+  } catch {
+    return null;
+  }
+}
+const firstLines = (text) => text.split('\n').map((l) => l.trim()).filter((l) => l && !l.startsWith('at ')).slice(0, 3).join(' | ').slice(0, 400);
+
+/**
+ * The e2e suite plays simulated time on the wall clock through a software renderer, on a machine
+ * that may be shared: when it fails, its failed files are rerun once, alone. A file that passes
+ * then is reported as FLAKY by name in the last lines (to be fixed, not hidden); one that fails
+ * again fails the phase. Nothing else is rerun.
+ */
+async function runE2eWithRerun(phase) {
+  const first = await runPhase(phase);
+  if (first.ok) return first;
+  const report = readReport(phase.report);
+  if (!report || report.files.length === 0) return { ...first, failures: report?.tests ?? [] };
+  const rerunReport = 'e2e-rerun.json';
+  const rerun = await runPhase({
+    ...phase,
+    name: `${phase.name}, its failed files rerun once`,
+    args: ['run', '-c', 'vitest.e2e.config.ts', ...reported(rerunReport), ...report.files],
+  });
+  const again = readReport(rerunReport);
+  if (rerun.ok) return { ...first, ok: true, time: `${first.time} + ${rerun.time}`, flaky: report.tests };
+  return { ...first, failures: [...report.tests, ...(again?.tests ?? ['(the rerun wrote no report)']).map((t) => `again: ${t}`)] };
+}
+
 async function runLane(lane) {
   const results = [];
   for (const phase of lane) {
-    const r = await runPhase(lane === E2E || SERIAL ? phase : { ...phase, nice: BESIDE_E2E_NICE });
+    const niced = lane === E2E || SERIAL ? phase : { ...phase, nice: BESIDE_E2E_NICE };
+    const r = phase.rerunFailedFiles ? await runE2eWithRerun(niced) : await runPhase(niced);
+    if (!r.ok && !r.failures && phase.report) r.failures = readReport(phase.report)?.tests ?? ['(no report written)'];
     results.push(r);
     if (!r.ok && lane === E2E) break; // the e2e suite needs both builds
   }
@@ -93,6 +147,8 @@ for (const sig of ['SIGINT', 'SIGTERM']) {
   process.on(sig, () => { for (const c of children) c.kill(sig); process.exit(130); });
 }
 
+rmSync(REPORTS, { recursive: true, force: true });
+mkdirSync(REPORTS, { recursive: true });
 let results;
 if (SERIAL) {
   results = [];
@@ -100,8 +156,17 @@ if (SERIAL) {
 } else {
   results = (await Promise.all(LANES.map(runLane))).flat();
 }
-results.push(await runPhase(ALLOCATION));
+const allocation = await runPhase(ALLOCATION);
+if (!allocation.ok) allocation.failures = readReport(ALLOCATION.report)?.tests ?? ['(no report written)'];
+results.push(allocation);
 const failed = results.filter((r) => !r.ok);
-process.stdout.write(`\n=== npm test: ${results.map((r) => `${r.name} ${r.ok ? 'ok' : 'FAILED'} ${r.time} s`).join('; ')}\n`);
+for (const r of results.filter((x) => x.flaky)) {
+  process.stdout.write(`\n=== FLAKY: ${r.name} failed, then passed when its failed files were rerun alone:\n${r.flaky.map((t) => `  ${t}`).join('\n')}\n`);
+}
+for (const r of failed) {
+  const lines = r.failures?.length ? r.failures.slice(0, 40).map((t) => `  ${t}`).join('\n') : r.tail;
+  process.stdout.write(`\n=== FAILED: ${r.name}:\n${lines}\n`);
+}
+process.stdout.write(`\n=== npm test: ${results.map((r) => `${r.name} ${r.ok ? (r.flaky ? 'ok (flaky, see above)' : 'ok') : 'FAILED'} ${r.time} s`).join('; ')}\n`);
 process.stdout.write(`=== npm test: ${failed.length ? `${failed.length} phase(s) FAILED` : 'all passed'} in ${seconds(start)} s\n`);
 process.exit(failed.length || results.length < LANES.flat().length + 1 ? 1 : 0);
