@@ -21,7 +21,7 @@ const fixture = servedPageAndBrowser();
 
 const waitState = (page: Page, s: string, timeout = 60000) => page.waitForFunction((w) => (window as any).__seakeep?.state().state === w, s, { timeout });
 
-/** What a click cost (ms from the click): the page's state shown, the first frame drawn after it, the new run loaded and its first frame. */
+/** What a click cost (ms from the click): the page's state shown, the first frame started after it, the new run loaded and its first frame seen. */
 interface Answer { shown: number; frame: number; run: number; runFrame: number; frameMs: number }
 
 /**
@@ -58,17 +58,23 @@ async function answered(page: Page, action: string): Promise<Answer> {
       await new Promise((r) => setTimeout(r, 1));
     }
     seen.disconnect();
+    // The first frame's start (its animation-frame time), not when this loop saw it: a frame's
+    // SwiftShader work blocks the main thread for most of an interval after its draw call (0.3-0.5
+    // s per frame here), so the loop above sees a frame only when that work ends.
+    const first = sk.drawn().find((d: { at: number }) => d.at >= t0);
+    if (first) frame = first.at - t0;
     return { shown, frame, run, runFrame, frameMs };
   }, action);
 }
 
 /**
  * Issue 26, item 6: Pause, Stop, Reset and a new scenario taken within 100 ms. The click's state
- * is shown at once (in the click's own task), and the first frame after it comes within 100 ms
- * plus two frame intervals: the frame in flight when the click came (its GPU work cannot be
- * cancelled: the compositor waits for it) and the frame that draws the new state, each at most
- * the longest of the last seven frames before the click (their median, 190 ms, once gave a bound
- * of 480 ms against a first frame at 506 ms on a quiet CI-like run: SwiftShader frames vary). Under
+ * is shown at once (in the click's own task), and the first frame after it starts within 100 ms
+ * plus the frame in flight when the click came (its GPU work cannot be cancelled), at most the
+ * longest of the last seven frame intervals before the click. The start is the frame's own
+ * animation-frame time: until 2026-12-24 it was when a polling loop saw the frame, which is after
+ * that frame's SwiftShader work (most of an interval), and the bound was two intervals, a
+ * measure of the renderer that missed once at 506 against 480 ms on a quiet machine. Under
  * SwiftShader on a loaded 2-core machine a frame of any sea takes 0.3-0.6 s (the default JONSWAP
  * preset's as much as this link's, since the drawn sea sums at most MAX_DRAWN_SEA_COMPONENTS per
  * vertex); on a GPU two intervals are 33 ms. The new run (the worker's rebuild of the model, off
@@ -108,12 +114,12 @@ describe('the frozen link (issue 26)', () => {
       if (action.startsWith('preset:')) break;
     }
     for (const [action, r] of results) {
-      console.log(`[frozen-link] ${action}: shown ${r.shown.toFixed(1)} ms, first frame after ${r.frame.toFixed(0)} ms (frame interval before ${r.frameMs.toFixed(0)} ms), new run ${r.run.toFixed(0)} ms, its first frame ${r.runFrame.toFixed(0)} ms`);
+      console.log(`[frozen-link] ${action}: shown ${r.shown.toFixed(1)} ms, first frame started after ${r.frame.toFixed(0)} ms (longest frame interval before ${r.frameMs.toFixed(0)} ms), new run ${r.run.toFixed(0)} ms, its first frame ${r.runFrame.toFixed(0)} ms`);
     }
     console.log(`[frozen-link] drawn ${drawn.components} components in ${drawn.layers} layers (stride ${drawn.stride})`);
     for (const [, r] of results) {
       expect(r.shown).toBeLessThan(TAKEN_MS);
-      expect(r.frame).toBeLessThan(TAKEN_MS + 2 * r.frameMs);
+      expect(r.frame).toBeLessThan(TAKEN_MS + r.frameMs);
       // On 27da52b Pause was not taken within 60 s.
       expect(r.run).toBeLessThan(5000);
       expect(r.runFrame).toBeLessThan(5000 + 2 * r.frameMs);
