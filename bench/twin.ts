@@ -17,7 +17,7 @@ const DECAY = ['calibrate', '--preset', 'free-roll', '--set', 'vessel.r44_m=3.3'
   '--map', 'time=Time [s]', '--map', 'roll=Roll [rad]:flip', '--map', 'sway=Sway [m]:flip', '--map', 'heave=Heave [mm]:flip',
   '--fit', 'damping.b44_N_m_s', '--fit', 'damping.b44_quadratic_N_m_s2'];
 const WAVES = ['calibrate', '--preset', 'wave-mooring', '--set', 'sea.direction_deg=90', '--measured', 'examples/twin/wave-response.csv',
-  '--map', 'time=time (s)', '--map', 'eta=wave elevation (cm)', '--map', 'heave=heave (m):flip', '--map', 'roll=roll (deg)',
+  '--map', 'time=time (s)', '--map', 'eta=wave elevation (cm)', '--map', 'heave=heave (m):flip', '--map', 'roll=roll (deg)', '--map', 'sway=sway (m)',
   '--fit', 'vessel.kg_m', '--fit', 'damping.roll_damping_ratio', '--fit', 'damping.b44_quadratic_N_m_s2'];
 
 interface Round { wall_ms: number; cpu_s: number; runs: number; iterations: number; values: Record<string, number> }

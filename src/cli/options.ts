@@ -79,7 +79,7 @@ const OUT: OptionSpec = { name: 'out', kind: 'text', value: 'FILE.csv', default:
 // The maps of the shipped records (examples/twin/, their headers and sign conventions; docs/twin.md),
 // quoted as a shell needs them: the help's examples run as printed (tests/cli/helpExamples.test.ts).
 const ROLL_DECAY_MAP = '--map "time=Time [s]" --map "roll=Roll [rad]:flip" --map "sway=Sway [m]:flip" --map "heave=Heave [mm]:flip"';
-const WAVE_RESPONSE_MAP = '--map "time=time (s)" --map "eta=wave elevation (cm)" --map "heave=heave (m):flip" --map "roll=roll (deg)"';
+const WAVE_RESPONSE_MAP = '--map "time=time (s)" --map "eta=wave elevation (cm)" --map "heave=heave (m):flip" --map "roll=roll (deg)" --map "sway=sway (m)"';
 
 /** The measured record of compare and calibrate (src/cli/twinCommands.ts). */
 const TWIN_OPTIONS: readonly OptionSpec[] = [

@@ -62,7 +62,7 @@ export const EXAMPLES: Readonly<Record<string, Example>> = {
     name: 'wave-response.csv',
     load: async () => (await import('../../examples/twin/wave-response.csv?raw')).default,
     base: (h) => { const s = h.preset('wave-mooring'); if (s) s.sea = { ...(s.sea as object), direction_deg: 90 }; return s; },
-    map: [e('time', 'time (s)', 's'), e('eta', 'wave elevation (cm)', 'cm'), e('heave', 'heave (m)', 'm', true), e('roll', 'roll (deg)', 'deg')],
+    map: [e('time', 'time (s)', 's'), e('eta', 'wave elevation (cm)', 'cm'), e('heave', 'heave (m)', 'm', true), e('roll', 'roll (deg)', 'deg'), e('sway', 'sway (m)', 'm')],
     fits: 'vessel.kg_m, damping.roll_damping_ratio',
   },
 };

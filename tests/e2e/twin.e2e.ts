@@ -204,7 +204,8 @@ describe('the twin', () => {
       // A 600 s run of the measured sea is long enough: every run of the fit after the one timed went to the pool, each worker ran some.
       expect(done.pool.used).toBe(true);
       expect(done.pool.runsByWorker).toHaveLength(done.pool.size);
-      expect(done.pool.runsByWorker.reduce((a: number, b: number) => a + b, 0)).toBe(done.calibration.runs - 3);
+      // All but the start run, the slow state's three (sway mapped: twin/slowState.ts), the timed point and the final run.
+      expect(done.pool.runsByWorker.reduce((a: number, b: number) => a + b, 0)).toBe(done.calibration.runs - 6);
       for (const n of done.pool.runsByWorker) expect(n).toBeGreaterThan(0);
     }
     const start = join(dir, 'start.json');

@@ -67,9 +67,10 @@ describe.each(['closed-form', 'bem'] as const)('recovery, %s model', (model) => 
         { name: 'eta (cm)', source: 'wave_elev_m', factor: 100, noiseRms: 0.5, decimals: 2 },
         { name: 'heave (m)', source: 'z_m', factor: -1, noiseRms: 0.003, decimals: 4 },
         { name: 'roll (deg)', source: 'roll_deg', factor: 1, noiseRms: 0.02, decimals: 3 },
+        { name: 'sway (m)', source: 'y_m', factor: 1, noiseRms: 0.005, decimals: 4 },
       ],
     };
-    const measured = measuredFrom(sensorCsv(run, sensor), ['time=time (s)', 'eta=eta (cm)', 'heave=heave (m):flip', 'roll=roll (deg)']);
+    const measured = measuredFrom(sensorCsv(run, sensor), ['time=time (s)', 'eta=eta (cm)', 'heave=heave (m):flip', 'roll=roll (deg)', 'sway=sway (m)']);
     const r = calibrate({ ...base, hydrodynamics: { model }, sea: { ...(base.sea as object), direction_deg: 90, ramp_s: 20 }, damping: { ...(base.damping as object), roll_damping_ratio: 0.08 }, measured },
       Object.keys(truth).map((path) => ({ path })));
     if (!r.ok) throw new Error(JSON.stringify(r.issues));

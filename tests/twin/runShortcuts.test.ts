@@ -17,6 +17,7 @@ import { parseMapArgument } from '../../src/physics/twin/channels.ts';
 import { measuredSectionFrom } from '../../src/physics/twin/scenario.ts';
 import { fitDuration, prepareTwin, runTwin, twinResidual, compareRun } from '../../src/physics/twin/twin.ts';
 import { evaluatePoint, resolveFits } from '../../src/physics/twin/calibrate.ts';
+import { withSlowState } from '../../src/physics/twin/slowState.ts';
 
 function motionRows(scenario: Record<string, unknown>, duration: number, forceChannels: boolean): Float64Array {
   const p = prepareScenario(scenario);
@@ -46,7 +47,7 @@ const WAVE = () => {
   const base = presetScenario('wave-mooring')!;
   return {
     ...base, sea: { ...(base.sea as object), direction_deg: 90 },
-    measured: measured('examples/twin/wave-response.csv', ['time=time (s)', 'eta=wave elevation (cm)', 'heave=heave (m):flip', 'roll=roll (deg)']),
+    measured: measured('examples/twin/wave-response.csv', ['time=time (s)', 'eta=wave elevation (cm)', 'heave=heave (m):flip', 'roll=roll (deg)', 'sway=sway (m)']),
   };
 };
 const DECAY = () => ({
@@ -78,7 +79,10 @@ describe('the start point is the first run', () => {
     ['decay example, r44 derived', DECAY, ['damping.b44_N_m_s', 'damping.b44_quadratic_N_m_s2', 'vessel.r44_m']],
     ['wave example, KG derived', WAVE, ['vessel.kg_m', 'damping.roll_damping_ratio', 'damping.b44_quadratic_N_m_s2']],
   ] as const)('%s: the first run\'s residual is a run at the start values for the fit\'s duration, bit for bit', (_name, scenario, paths) => {
-    const sc = scenario();
+    // As the calibration does: a wave record's slow state first (the wave example maps sway).
+    const slow = withSlowState(scenario());
+    if (!slow.ok) throw new Error(JSON.stringify(slow.issues));
+    const sc = slow.value.scenario as Record<string, unknown>;
     const setup = prepareTwin(sc);
     if (!setup.ok) throw new Error(JSON.stringify(setup.issues));
     const su = setup.value;

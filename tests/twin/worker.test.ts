@@ -276,7 +276,7 @@ describe('the page\'s pool of twin workers', () => {
   it('a wave calibration (the 600 s measured sea, 2 fields, one iteration) in a pool of 2: the in-thread bits', () => {
     const rec = parseRecordText(readFileSync('examples/twin/wave-response.csv', 'utf8'), 'wave-response.csv');
     if (!rec.ok) throw new Error(rec.message);
-    const map = ['time=time (s)', 'eta=wave elevation (cm)', 'heave=heave (m):flip', 'roll=roll (deg)'].map((m) => { const e = parseMapArgument(m, rec.value.columns); if (!e.ok) throw new Error(e.message); return e.value; });
+    const map = ['time=time (s)', 'eta=wave elevation (cm)', 'heave=heave (m):flip', 'roll=roll (deg)', 'sway=sway (m)'].map((m) => { const e = parseMapArgument(m, rec.value.columns); if (!e.ok) throw new Error(e.message); return e.value; });
     const base = presetScenario('wave-mooring')!;
     const sc = { ...base, sea: { ...(base.sea as object), direction_deg: 90 }, measured: measuredSectionFrom('wave-response.csv', rec.value.format, rec.value.columns.map((c) => c.name), rec.value.data, map) };
     const fits = ['vessel.kg_m', 'damping.roll_damping_ratio'];

@@ -18,6 +18,7 @@ import { safeText } from '../scenario/limits.ts';
 import { exp } from '../math/detmath.ts';
 import { levenbergMarquardt, type LmRequest, type LmResult } from './lm.ts';
 import { compareRun, fitDuration, prepareTwin, runTwin, twinResidual, withValues, type Comparison, type TwinResult, type TwinRun, type TwinSetup } from './twin.ts';
+import { withSlowState } from './slowState.ts';
 
 /** |r| above which two parameters are flagged as not separately identifiable. */
 export const CORRELATION_FLAG = 0.95;
@@ -83,7 +84,7 @@ export function resolveFits(setup: TwinSetup, run: TwinRun, fits: readonly FitSp
     if (!p) { issues.push({ path: f.path, message: `${at}: unknown field (docs/scenario.md lists them)` }); continue; }
     if (p.kind !== 'number' || p.integer) { issues.push({ path: f.path, message: `${at}: only a continuous number field can be fitted (this one is ${p.kind === 'number' ? 'a whole number' : p.kind})` }); continue; }
     if (p.applies !== 'live') { issues.push({ path: f.path, message: `${at}: a reset-only field cannot be fitted (only live numeric fields: docs/scenario.md)` }); continue; }
-    if (Object.hasOwn(setup.initialFromRecord, f.path)) { issues.push({ path: f.path, message: `${at}: taken from the record at the window start (the decay's measured initial state), not fitted` }); continue; }
+    if (Object.hasOwn(setup.initialFromRecord, f.path)) { issues.push({ path: f.path, message: `${at}: ${setup.kind === 'decay' ? 'taken from the record at the window start (the decay\'s measured initial state)' : 'taken from the record (the slow state its horizontal motions give over the window: docs/twin.md)'}, not fitted` }); continue; }
     if (paths.includes(f.path)) { issues.push({ path: f.path, message: `${at}: given twice` }); continue; }
     const low = f.lo ?? p.min, high = f.hi ?? p.max;
     if (low < p.min || high > p.max || (p.minExclusive && low <= p.min && f.lo !== undefined) || !(high > low)) {
@@ -212,9 +213,14 @@ export function calibratedScenario(setup: TwinSetup, paths: readonly string[], x
  * its points, in order) and returns the result or the issues that stopped it before it began.
  */
 export function* calibrationSteps(scenario: unknown, fits: readonly FitSpec[], opts: CalibrationOptions = {}): Generator<EvaluationBatch, TwinResult<CalibrationResult>, readonly (Float64Array | null)[]> {
-  const prepared = prepareTwin(scenario, { hydro: opts.hydro ?? null });
+  // A wave record's slow initial state first (twin/slowState.ts): every run, here and in the
+  // evaluators (the context's scenario), starts from it.
+  const slow = withSlowState(scenario, { hydro: opts.hydro ?? null });
+  if (!slow.ok) return slow;
+  const runScenario = slow.value.scenario;
+  const prepared = prepareTwin(runScenario, { hydro: opts.hydro ?? null });
   if (!prepared.ok) return prepared;
-  const setup = prepared.value;
+  const setup: TwinSetup = { ...prepared.value, initialFromRecord: { ...prepared.value.initialFromRecord, ...slow.value.initial } };
   const first = runTwin(setup);
   if (!first.ok) return first;
   if (first.value.failure) return { ok: false, issues: [{ path: '(run)', message: `the run at the start values failed: ${first.value.failure}` }] };
@@ -223,7 +229,7 @@ export function* calibrationSteps(scenario: unknown, fits: readonly FitSpec[], o
   if (!resolved.ok) return resolved;
   const rf = resolved.value;
   const context: EvaluationContext = {
-    scenario: scenario as Record<string, unknown>, paths: rf.paths, offset: before.time_offset_s,
+    scenario: runScenario as Record<string, unknown>, paths: rf.paths, offset: before.time_offset_s,
     duration: Math.min(fitDuration(setup, before.time_offset_s, first.value.dt), setup.runScenario.simulation ? ((setup.runScenario.simulation as Record<string, number>).duration_s) : Infinity),
   };
   const lm = levenbergMarquardt({ x0: rf.x0, lo: rf.lo, hi: rf.hi, typical: rf.typical, maxIterations: opts.maxIterations ?? DEFAULT_MAX_ITERATIONS });
@@ -268,7 +274,7 @@ export function* calibrationSteps(scenario: unknown, fits: readonly FitSpec[], o
     ok: true,
     value: {
       parameters, metrics: { before: metricsTable(before), after: metricsTable(after) }, time_offset_s: before.time_offset_s,
-      converged: result.converged, message: result.message, iterations: result.iterations, runs: result.evaluations + 1,
+      converged: result.converged, message: result.message, iterations: result.iterations, runs: result.evaluations + 1 + slow.value.runs,
       cost_before: before.cost, cost_after: after.cost, window_s: setup.window, kind: setup.kind, offset_source: before.offset_source,
       correlation, warnings, scenario: calibratedScenario(setup, rf.paths, result.x, before.time_offset_s), before, after,
     },

@@ -8,7 +8,8 @@
  *   least-squares fit over +-1/12 of its period (at least 7 samples) become initial.*; the
  *   scenario's sea runs as given (calm for a free decay). Its time offset is 0 unless given.
  * - a wave record (eta mapped): the run starts at the record's first time from the scenario's
- *   initial state, in the measured sea (sea.type = "measured": the record's eta, waves/measured.ts);
+ *   initial state (its mapped surge, sway and yaw from the slow state the record's window gives,
+ *   twin/slowState.ts), in the measured sea (sea.type = "measured": the record's eta, waves/measured.ts);
  *   the motions are aligned by cross-correlation of one channel (heave if mapped) unless the
  *   offset is given.
  * A measured sample at record time t is compared with the simulation at t - t_run0 - time_offset_s
@@ -31,6 +32,7 @@ import { channelMetrics, decayMetrics, sampleWeights, type ChannelMetrics, type 
 import { mappedRecordOf, measuredOf, type MeasuredSection } from './scenario.ts';
 import { solveSmall } from './lm.ts';
 import { decayChannelOf, twinOutputInterval, windowOf } from './window.ts';
+import { SLOW_STATE_CHANNELS, withSlowState } from './slowState.ts';
 
 export { twinOutputInterval };
 
@@ -69,7 +71,7 @@ export interface TwinSetup {
   readonly decayChannel: string | null;
   /** The scenario the runs use (defaults filled): the measured initial state or sea, the duration. */
   readonly runScenario: Record<string, unknown>;
-  /** initial.* taken from the record (decay records). */
+  /** initial.* taken from the record: a decay's state at the window start, a wave record's slow state (twin/slowState.ts, set by compareScenario and the calibration). */
   readonly initialFromRecord: Readonly<Record<string, number>>;
   readonly compared: readonly ComparedChannel[];
   /** Largest |time offset| the alignment tries (s). */
@@ -221,6 +223,9 @@ export function prepareTwin(scenario: unknown, opts: { hydro?: HydroDatabase | n
     warnings.push(`twin.measured_sea: the record has eta: the run is in the measured sea (sea.type = "measured" instead of ${JSON.stringify((base.sea as Record<string, unknown>).type)})`);
     set['sea.type'] = 'measured';
   }
+  if (kind === 'waves' && (base.mooring as Record<string, unknown> | undefined)?.enabled === true && !SLOW_STATE_CHANNELS.some((c) => record.channels.has(c))) {
+    warnings.push(`twin.slow_state: ${safeText(section.file)}: the map has no surge, sway or yaw: the moored vessel's slow drift starts at rest at the record's start, and its transient (the lines' periods of a minute or more) stays in the comparison: map the horizontal motions the record has (docs/twin.md, "The initial state of a wave record")`);
+  }
   const duration = window[1] - runStart + maxLag + 2 * dtOut;
   set['simulation.duration_s'] = Math.max(duration, dtOut);
   const runScenario = withValues(base, set);
@@ -334,11 +339,18 @@ export function simulatedAt(setup: TwinSetup, run: TwinRun, c: ComparedChannel, 
 /**
  * The channels a calibration fits: a decay record's decaying channel (the others start from
  * their measured state but are only compared: a coupled drift of a few centimetres would weigh as
- * much as the decay itself), a wave record's every motion and tension channel.
+ * much as the decay itself), a wave record's every motion and tension channel but surge, sway and
+ * yaw: those give the run its slow state over the window (twin/slowState.ts) and are compared; in
+ * the fit their slow drift (metres, from the drift model's approximations) would outweigh the
+ * wave-frequency motions it is about (the wave example with sway fitted too: roll damping ratio
+ * +6.9 %, b44 quadratic -20 %; without: +3.2 %, -11 %). A mooring is fitted from tension channels
+ * (or from the horizontal motions when they are all the record maps besides eta).
  */
 export function fittedChannels(setup: TwinSetup): ComparedChannel[] {
   if (setup.kind === 'decay' && setup.decayChannel) return setup.compared.filter((c) => c.channel === setup.decayChannel);
-  return setup.compared.filter((c) => c.channel !== 'eta');
+  const motions = setup.compared.filter((c) => c.channel !== 'eta');
+  const wave = motions.filter((c) => !(SLOW_STATE_CHANNELS as readonly string[]).includes(c.channel));
+  return wave.length > 0 ? wave : motions;
 }
 
 /**
@@ -452,9 +464,13 @@ export function compareRun(setup: TwinSetup, run: TwinRun, offsetIn: number | nu
 
 /** prepareTwin, one run and compareRun: the CLI's `compare` and the page's overlay. */
 export function compareScenario(scenario: unknown, opts: { hydro?: HydroDatabase | null } = {}): TwinResult<{ setup: TwinSetup; run: TwinRun; comparison: Comparison }> {
-  const setup = prepareTwin(scenario, opts);
-  if (!setup.ok) return setup;
-  const run = runTwin(setup.value);
+  // A wave record's slow initial state first, as a calibration does (twin/slowState.ts).
+  const slow = withSlowState(scenario, opts);
+  if (!slow.ok) return slow;
+  const prepared = prepareTwin(slow.value.scenario, opts);
+  if (!prepared.ok) return prepared;
+  const setup: TwinSetup = { ...prepared.value, initialFromRecord: { ...prepared.value.initialFromRecord, ...slow.value.initial } };
+  const run = runTwin(setup);
   if (!run.ok) return run;
-  return { ok: true, value: { setup: setup.value, run: run.value, comparison: compareRun(setup.value, run.value) } };
+  return { ok: true, value: { setup, run: run.value, comparison: compareRun(setup, run.value) } };
 }

@@ -1,0 +1,77 @@
+/**
+ * A wave record's slow state (twin/slowState.ts): a moored barge's record starts in the middle of
+ * its slow drift; the replay in the measured sea at the true values reproduces it only when the
+ * run starts from that state, found from the mapped sway over the window.
+ */
+import { describe, expect, it } from 'vitest';
+import { presetScenario } from '../../src/physics/scenario/presets.ts';
+import { parseRecordText } from '../../src/physics/twin/record.ts';
+import { parseMapArgument } from '../../src/physics/twin/channels.ts';
+import { measuredSectionFrom } from '../../src/physics/twin/scenario.ts';
+import { compareScenario, prepareTwin } from '../../src/physics/twin/twin.ts';
+import { calibrationSteps, evaluatePoint } from '../../src/physics/twin/calibrate.ts';
+import { jitteredTimes, runColumns, sensorCsv } from '../../scripts/twin/synthetic.ts';
+
+const base = presetScenario('wave-mooring')!;
+const truth = { vessel: { kg_m: 2.65 }, damping: { ...(base.damping as object), roll_damping_ratio: 0.04 } };
+const lead = 100;
+const run = runColumns({
+  ...base, ...truth, hydrodynamics: { model: 'bem' },
+  sea: { type: 'jonswap', direction_deg: 90, ramp_s: 20, irregular: { hs_m: 1.5, tp_s: 7.5, components: 150, seed: 11 } },
+  simulation: { output_interval_s: 0.05, start_from_equilibrium: true },
+}, lead + 301);
+const text = sensorCsv(run, {
+  times: jitteredTimes(lead, lead + 300, 0.5, 0, 1), clockOffset: 500, timeName: 't (s)', seed: 3,
+  columns: [
+    { name: 'eta (m)', source: 'wave_elev_m', factor: 1, decimals: 6 },
+    { name: 'heave (m)', source: 'z_m', factor: 1, decimals: 6 },
+    { name: 'roll (deg)', source: 'roll_deg', factor: 1, decimals: 5 },
+    { name: 'sway (m)', source: 'y_m', factor: 1, decimals: 6 },
+  ],
+});
+
+function scenarioWith(maps: string[]) {
+  const rec = parseRecordText(text, 'sensor.csv');
+  if (!rec.ok) throw new Error(rec.message);
+  const map = maps.map((m) => { const e = parseMapArgument(m, rec.value.columns); if (!e.ok) throw new Error(e.message); return e.value; });
+  const measured = measuredSectionFrom('sensor.csv', rec.value.format, rec.value.columns.map((c) => c.name), rec.value.data, map);
+  return { ...base, ...truth, hydrodynamics: { model: 'bem' }, sea: { ...(base.sea as object), direction_deg: 90, ramp_s: 20 }, measured };
+}
+
+describe('a wave record of a moored barge: the slow state', () => {
+  it('with sway mapped the run starts from the slow state and reproduces roll and heave at the true values; without, the slow-drift transient stays and a warning says so', () => {
+    const maps = ['time=t (s)', 'eta=eta (m)', 'heave=heave (m)', 'roll=roll (deg)'];
+    const withSway = compareScenario(scenarioWith([...maps, 'sway=sway (m)']));
+    const without = compareScenario(scenarioWith(maps));
+    if (!withSway.ok || !without.ok) throw new Error('compare failed');
+    const a = withSway.value.comparison, b = without.value.comparison;
+    console.log(`slow state ${JSON.stringify(a.initial_from_record)}; roll rel_l2 ${a.metrics.roll.rel_l2} (sway mapped) vs ${b.metrics.roll.rel_l2}; heave ${a.metrics.heave.rel_l2} vs ${b.metrics.heave.rel_l2}; sway ${a.metrics.sway.rel_l2}`);
+    expect(Object.keys(a.initial_from_record).sort()).toEqual(['initial.v_m_s', 'initial.y_m']);
+    expect(a.metrics.roll.rel_l2!).toBeLessThan(0.005);
+    expect(a.metrics.heave.rel_l2!).toBeLessThan(0.005);
+    expect(b.metrics.roll.rel_l2!).toBeGreaterThan(10 * a.metrics.roll.rel_l2!);
+    expect(a.warnings.some((w) => w.startsWith('twin.slow_state'))).toBe(false);
+    expect(b.warnings.some((w) => w.startsWith('twin.slow_state'))).toBe(true);
+    expect(Object.keys(b.initial_from_record)).toEqual([]);
+  }, 120_000);
+
+  it('the calibration starts from the same state, in every evaluation (its context scenario holds it), and does not fit sway', () => {
+    const steps = calibrationSteps(scenarioWith(['time=t (s)', 'eta=eta (m)', 'heave=heave (m)', 'roll=roll (deg)', 'sway=sway (m)']), [{ path: 'vessel.kg_m' }]);
+    const first = steps.next([]);
+    expect(first.done).toBe(false);
+    if (first.done) return;
+    const initial = first.value.context.scenario.initial as Record<string, number>;
+    const c = compareScenario(scenarioWith(['time=t (s)', 'eta=eta (m)', 'heave=heave (m)', 'roll=roll (deg)', 'sway=sway (m)']));
+    if (!c.ok) throw new Error('compare failed');
+    expect(initial.y_m).toBe(c.value.comparison.initial_from_record['initial.y_m']);
+    expect(initial.v_m_s).toBe(c.value.comparison.initial_from_record['initial.v_m_s']);
+    // An evaluator prepares the twin from the context alone: the same slow state, and a residual of heave and roll only.
+    const setup = prepareTwin(first.value.context.scenario);
+    if (!setup.ok) throw new Error('prepare failed');
+    expect((setup.value.runScenario.initial as Record<string, number>).y_m).toBe(initial.y_m);
+    const r = evaluatePoint(setup.value, first.value.context, first.value.points[0]);
+    const n = (ch: string) => setup.value.compared.find((x) => x.channel === ch)!.t.length;
+    expect(r!.length).toBe(n('heave') + n('roll'));
+    expect(c.value.comparison.metrics.sway.rel_l2).not.toBeNull();
+  }, 120_000);
+});
