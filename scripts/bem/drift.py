@@ -31,6 +31,8 @@ Usage (2 shared cores: be nice):
   OMP_NUM_THREADS=1 nice -n 10 python3 scripts/bem/drift.py builtin
   OMP_NUM_THREADS=1 nice -n 10 python3 scripts/bem/drift.py reference
   python3 scripts/bem/drift.py compact      # re-compact the data file (no solve)
+then pack it for the bundles (builtin/barge_drift.pack.json; tests/hydro/driftPack.test.ts fails until then):
+  npx tsx scripts/bem/pack-drift.ts
 """
 import datetime
 import json

@@ -18,7 +18,8 @@
 import bargeFile from './builtin/barge.json';
 import fitPlanFile from './builtin/barge_fit_plan.json';
 import defaultFitFile from './builtin/barge_fit_default.json';
-import driftFile from './builtin/barge_drift.json';
+import driftPackFile from './builtin/barge_drift.pack.json';
+import { unpackDecimals, unpackOrder, type DriftPack } from './builtin/driftPack.ts';
 import type { HydroDatabase, MeanDriftForm, RadiationFitBand, RadiationFitPlan } from './database.ts';
 import { driftFormToSeakeep, toHydroDatabase } from './convention.ts';
 import { fitFromJson, fitInputFingerprint, rememberFit } from './radiationFit.ts';
@@ -69,7 +70,7 @@ export function builtinFitPlan(): RadiationFitPlan {
   return { pairs: fitPlanFile.pairs.map((p) => ({ i: p.i, j: p.j, order: p.order })), band };
 }
 
-function lerp(a: readonly number[], b: readonly number[], t: number): Float64Array {
+function lerp(a: ArrayLike<number>, b: ArrayLike<number>, t: number): Float64Array {
   const out = new Float64Array(a.length);
   if (t === 0) {
     for (let i = 0; i < a.length; i++) out[i] = a[i];
@@ -212,11 +213,11 @@ function meshOmegaMax(f: BargeFile, d: BargeDraft): number {
 
 interface BargeDriftDraft {
   readonly draft_m: number;
-  readonly rr_re: readonly number[];
-  readonly rr_im: readonly number[];
-  readonly q00: readonly number[];
-  readonly q0n_re: readonly number[];
-  readonly q0n_im: readonly number[];
+  readonly rr_re: Float64Array;
+  readonly rr_im: Float64Array;
+  readonly q00: Float64Array;
+  readonly q0n_re: Float64Array;
+  readonly q0n_im: Float64Array;
 }
 interface BargeDriftFile {
   readonly provenance: { readonly script: string; readonly solver: string; readonly date: string };
@@ -224,7 +225,25 @@ interface BargeDriftFile {
   readonly headings_deg: readonly number[];
   readonly drafts: readonly BargeDriftDraft[];
 }
-const driftData = (): BargeDriftFile => driftFile as unknown as BargeDriftFile;
+interface BargeDriftPackFile extends DriftPack {
+  readonly provenance: BargeDriftFile['provenance'];
+  readonly omega: readonly number[];
+  readonly headings_deg: readonly number[];
+  readonly drafts: readonly { readonly draft_m: number }[];
+}
+
+/**
+ * The drift data (scripts/bem/drift.py's barge_drift.json, every value bit for bit) from its
+ * compact pack (builtin/driftPack.ts), unpacked once at first use.
+ */
+let driftUnpacked: BargeDriftFile | null = null;
+export function builtinDriftData(): BargeDriftFile {
+  if (driftUnpacked) return driftUnpacked;
+  const P = driftPackFile as unknown as BargeDriftPackFile;
+  const arrays = unpackOrder(unpackDecimals(P), P.drafts.length, P.omega.length, P.headings_deg.length);
+  driftUnpacked = { provenance: P.provenance, omega: P.omega, headings_deg: P.headings_deg, drafts: P.drafts.map((d, k) => ({ draft_m: d.draft_m, ...arrays[k] })) };
+  return driftUnpacked;
+}
 
 /**
  * The far-field mean drift form (scripts/bem/drift.py builtin: Kochin functions of the same solve)
@@ -232,7 +251,7 @@ const driftData = (): BargeDriftFile => driftFile as unknown as BargeDriftFile;
  * Seakeep's conventions and mirrored to the full circle.
  */
 function builtinDriftForm(lo: number, hi: number, t: number): MeanDriftForm {
-  const F = driftData();
+  const F = builtinDriftData();
   const a = F.drafts.find((d) => d.draft_m === lo), b = F.drafts.find((d) => d.draft_m === hi);
   if (!a || !b) throw new Error(`built-in barge drift data: builtin/barge_drift.json has no draft ${a ? hi : lo} m`);
   const deg = Math.PI / 180;
