@@ -170,6 +170,7 @@ function* hydroSolveSteps(args: readonly string[], io: CliIo, interrupt: Interru
     headings_deg: headingsDeg, water_depth_m: Number.isFinite(depth) ? depth : 'inf',
     displaced_volume_m3: ds.volume, draught_m: ds.draught,
     solve_s: Math.round(ds.seconds * 100) / 100,
+    mean_drift: ds.drift ? 'far-field form from the Kochin functions of the sources (read by --hydro)' : 'none',
     warnings: ds.warnings.map((w) => w.code),
   }, null, 2) + '\n');
   return 0;

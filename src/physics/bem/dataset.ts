@@ -15,6 +15,7 @@ import { stiffnessMatrix } from '../hull/hydrostatics.ts';
 import { lidDepth, lidMesh, snapLidDepth } from '../hull/lid.ts';
 import { detectSymmetry, panelSet } from './panels.ts';
 import { solveBem, type BemProgress } from './solver.ts';
+import { driftFormSize } from './kochin.ts';
 import { waveNumber } from '../waves/dispersion.ts';
 import { tanh } from '../math/detmath.ts';
 
@@ -48,6 +49,8 @@ export interface BemRequest {
   readonly gyration?: readonly [number, number, number] | null;
   /** Compute Haskind excitation too (checks). */
   readonly haskind?: boolean;
+  /** Compute the far-field mean drift form from the sources (kochin.ts; default true). */
+  readonly drift?: boolean;
 }
 
 export interface BemDataset {
@@ -68,6 +71,11 @@ export interface BemDataset {
   readonly froudeKrylov: Float64Array;
   readonly diffraction: Float64Array;
   readonly haskind: Float64Array | null;
+  /**
+   * The far-field mean drift form per frequency (kochin.ts layout, driftFormSize(nh) numbers each,
+   * Capytaine axes), NaN at omega = 0 and infinity; null when not computed.
+   */
+  readonly drift: Float64Array | null;
   readonly hydrostaticStiffness: Float64Array;
   readonly inertiaMatrix: Float64Array | null;
   readonly centreOfMass: readonly [number, number, number] | null;
@@ -147,7 +155,8 @@ export function* solveHydrodynamics(req: BemRequest, now: () => number = () => 0
   const rcB = req.rotationCentre ?? [0, 0, 0];
   const rc: [number, number, number] = [rcB[0], -rcB[1] + 0, -rcB[2] + 0];
   const headingsC = req.headings.map(seakeepHeadingToWaveDirection);
-  const gen = solveBem({ panels: ps, symmetry: sym, omega: omegas, headings: headingsC, depth: req.depth, rho: req.rho, g: req.g, rotationCentre: rc, haskind: req.haskind });
+  const wantDrift = req.drift !== false;
+  const gen = solveBem({ panels: ps, symmetry: sym, omega: omegas, headings: headingsC, depth: req.depth, rho: req.rho, g: req.g, rotationCentre: rc, haskind: req.haskind, drift: wantDrift });
   let r = gen.next();
   while (!r.done) { yield r.value; r = gen.next(); }
   const res = r.value;
@@ -155,6 +164,8 @@ export function* solveHydrodynamics(req: BemRequest, now: () => number = () => 0
   const A = new Float64Array(nw * 36), B = new Float64Array(nw * 36);
   const fk = new Float64Array(nw * nh * 12).fill(NaN), df = new Float64Array(nw * nh * 12).fill(NaN);
   const hk = req.haskind ? new Float64Array(nw * nh * 12).fill(NaN) : null;
+  const driftSize = driftFormSize(nh);
+  const drift = res.frequencies.some((f) => f.drift) ? new Float64Array(nw * driftSize).fill(NaN) : null;
   // Reciprocity (Green's theorem) makes A and B symmetric; the discrete solution is so only to its
   // discretisation error, which is measured here and then taken out: the data set holds the
   // symmetric parts (X + X^T) / 2.
@@ -186,6 +197,7 @@ export function* solveHydrodynamics(req: BemRequest, now: () => number = () => 0
     A.set(symmetrise(f.addedMass, 'A', f.omega, peakA), iw * 36); B.set(symmetrise(f.damping, 'B', f.omega, peakB), iw * 36);
     if (f.froudeKrylov.length > 0) { fk.set(f.froudeKrylov, iw * nh * 12); df.set(f.diffraction, iw * nh * 12); }
     if (hk && f.haskind) hk.set(f.haskind, iw * nh * 12);
+    if (drift && f.drift) drift.set(f.drift, iw * driftSize);
   });
   if (worst > 0.1) warnings.push({ code: 'bem.reciprocity', message: `${req.name}: the solved A and B differ from their transposes by up to ${(100 * worst).toFixed(1)} % of the pair's peak (${worstAt}): the mesh is coarse for the coupling terms; the symmetric parts are kept.` });
   // Hydrostatics about the rotation centre, in {b}, then in Capytaine axes.
@@ -203,7 +215,7 @@ export function* solveHydrodynamics(req: BemRequest, now: () => number = () => 0
   return {
     name: req.name, rho: req.rho, g: req.g, waterDepth: req.depth, rotationCentre: rc,
     omega: Float64Array.from(omegas), addedMass: A, damping: B,
-    waveDirection: Float64Array.from(headingsC), froudeKrylov: fk, diffraction: df, haskind: hk,
+    waveDirection: Float64Array.from(headingsC), froudeKrylov: fk, diffraction: df, haskind: hk, drift,
     hydrostaticStiffness: matrixToNed(Cb), inertiaMatrix: inertia ? matrixToNed(inertia) : null,
     centreOfMass: cgC, centreOfBuoyancy: [w.xB, -w.yB + 0, -w.zB + 0], volume: w.volume, draught,
     panelsHull: psHull.count, panelsLid: lid ? faceCount(lid) : 0, lidDepth: dLid,
@@ -322,11 +334,13 @@ export function netcdfExport(ds: BemDataset, attributes: Readonly<Record<string,
     { name: 'draught', dims: [], values: { kind: 'double', data: [ds.draught] } },
     { name: 'disp_mass', dims: [], values: { kind: 'double', data: [ds.rho * ds.volume] }, attributes: { long_name: 'Displaced mass', units: 'kg' } },
   ];
+  if (ds.drift) vars.push(...driftVariables(ds));
   return writeNetcdf3({
     dimensions: [
       { name: 'omega', size: nw }, { name: 'wave_direction', size: nh },
       { name: 'radiating_dof', size: 6 }, { name: 'influenced_dof', size: 6 }, { name: 'complex', size: 2 },
       { name: 'space_coordinate', size: 3 }, { name: 'string5', size: 5 }, { name: 'string2', size: 2 }, { name: 'string1', size: 1 },
+      ...(ds.drift ? [{ name: 'drift_component', size: 3 }] : []),
     ],
     attributes: {
       solver: SEAKEEP_BEM_VERSION,
@@ -340,4 +354,35 @@ export function netcdfExport(ds: BemDataset, attributes: Readonly<Record<string,
     },
     variables: vars,
   });
+}
+
+/** Names of the variables that carry Seakeep's drift form in its NetCDF files (read by hydro/readers/capytaine.ts). */
+export const DRIFT_VARIABLES = { rr: 'seakeep_drift_rr', q00: 'seakeep_drift_q00', q0n: 'seakeep_drift_q0n' } as const;
+
+/**
+ * The drift form as three NetCDF variables (Seakeep's own, beside Capytaine's; Capytaine ignores
+ * them): rr (complex, omega, drift_component, influenced_dof = m, radiating_dof = n), q00 (omega,
+ * drift_component, wave_direction), q0n (complex, omega, drift_component, wave_direction,
+ * radiating_dof = n); NaN at omega = 0 and infinity. F_d = Re(v^H Q_d v), v = [1, xi] (kochin.ts).
+ */
+function driftVariables(ds: BemDataset): NcVariableSpec[] {
+  const drift = ds.drift as Float64Array;
+  const nw = ds.omega.length, nh = ds.waveDirection.length, size = driftFormSize(nh);
+  const rr = new Float64Array(2 * nw * 108), q00 = new Float64Array(nw * 3 * nh), q0n = new Float64Array(2 * nw * 18 * nh);
+  for (let k = 0; k < nw; k++) {
+    const o = k * size;
+    for (let e = 0; e < 108; e++) { rr[k * 108 + e] = drift[o + e]; rr[(nw + k) * 108 + e] = drift[o + 108 + e]; }
+    for (let e = 0; e < 3 * nh; e++) q00[k * 3 * nh + e] = drift[o + 216 + e];
+    for (let e = 0; e < 18 * nh; e++) { q0n[k * 18 * nh + e] = drift[o + 216 + 3 * nh + e]; q0n[(nw + k) * 18 * nh + e] = drift[o + 216 + 21 * nh + e]; }
+  }
+  const attributes = {
+    long_name: 'Far-field mean drift form (Maruo force, Newman yaw moment) from Kochin functions of the sources',
+    convention: 'F_d = Re(v^H Q_d v), v = [1, xi_Surge .. xi_Yaw] (motion RAO per m of wave amplitude, these axes, e^{-i omega t}); d = surge force, sway force (N/m^2), yaw moment (N m/m^2); Q_d[0,0] = q00, Q_d[0,1+n] = q0n, Q_d[1+m,1+n] = rr, Hermitian',
+    solver: SEAKEEP_BEM_VERSION,
+  };
+  return [
+    { name: DRIFT_VARIABLES.rr, dims: ['complex', 'omega', 'drift_component', 'influenced_dof', 'radiating_dof'], values: { kind: 'double', data: rr }, attributes },
+    { name: DRIFT_VARIABLES.q00, dims: ['omega', 'drift_component', 'wave_direction'], values: { kind: 'double', data: q00 }, attributes },
+    { name: DRIFT_VARIABLES.q0n, dims: ['complex', 'omega', 'drift_component', 'wave_direction', 'radiating_dof'], values: { kind: 'double', data: q0n }, attributes },
+  ];
 }

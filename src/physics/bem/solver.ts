@@ -29,6 +29,7 @@ import { basePanels, character, parityClasses, symmetryGroup, type BemPanelSet, 
 import { makeFlatPanel, rankineIntegral, type FlatPanel } from './rankine.ts';
 import { finiteDepthGreen, type FiniteDepthGreen } from './finiteDepth.ts';
 import { waveNumber } from '../waves/dispersion.ts';
+import { kochinDriftForm, kochinFunctions } from './kochin.ts';
 
 export interface BemProblem {
   readonly panels: BemPanelSet;
@@ -45,6 +46,10 @@ export interface BemProblem {
   readonly rotationCentre: readonly [number, number, number];
   /** Also compute the excitation from the radiation potentials (Haskind), for checks. */
   readonly haskind?: boolean;
+  /** Also compute the far-field mean drift form from the sources (kochin.ts), at finite non-zero frequencies. */
+  readonly drift?: boolean;
+  /** Also return the Kochin functions at these angles (rad; checks). */
+  readonly kochinAngles?: readonly number[];
 }
 
 export interface BemFrequencyResult {
@@ -56,6 +61,10 @@ export interface BemFrequencyResult {
   readonly froudeKrylov: Float64Array;
   readonly diffraction: Float64Array;
   readonly haskind: Float64Array | null;
+  /** The mean drift form (kochin.ts kochinDriftForm's layout), Capytaine axes; null where not computed. */
+  readonly drift: Float64Array | null;
+  /** The Kochin functions at problem.kochinAngles (kochin.ts kochinFunctions' H), when asked. */
+  readonly kochin?: Float64Array;
 }
 
 export interface BemProgress {
@@ -320,6 +329,18 @@ export function* solveBem(problem: BemProblem): Generator<BemProgress, BemSolveR
     }
     // Solve per class.
     const phiN = new Float64Array(72); // int phi_d N_d' dS, complex [d'][d]
+    // Every panel's source strength per problem (radiation 0..5, diffraction 6 + h), for the drift.
+    const sig = (problem.drift === true || problem.kochinAngles) && !special ? new Float64Array(2 * (6 + nh) * N) : null;
+    const scatter = (ci: number, pb: number) => {
+      if (!sig) return;
+      for (let gi = 0; gi < ng; gi++) {
+        const c = chi[ci * ng + gi];
+        for (let j = 0; j < nb; j++) {
+          const o = 2 * (pb * N + gi * nb + j);
+          sig[o] += c * rhs[2 * j]; sig[o + 1] += c * rhs[2 * j + 1];
+        }
+      }
+    };
     const diff = new Float64Array(12 * nh), fk = new Float64Array(12 * nh);
     const hask = haskind && !special ? new Float64Array(12 * nh) : null;
     const hp = haskind ? new Float64Array(72) : null; // int phi_d dphi0/dn per heading [h][d]
@@ -349,6 +370,7 @@ export function* solveBem(problem: BemProblem): Generator<BemProgress, BemSolveR
         rhs.fill(0);
         for (let i = 0; i < nbHull; i++) rhs[2 * i] = Nt[(ci * nb + i) * 6 + d] / ng;
         luSolve(lu, rhs);
+        scatter(ci, d);
         // phiN[d'][d]
         const col = new Float64Array(12);
         applyW(col, 0);
@@ -377,6 +399,7 @@ export function* solveBem(problem: BemProblem): Generator<BemProgress, BemSolveR
             rhs[2 * i] = re / ng; rhs[2 * i + 1] = im / ng;
           }
           luSolve(lu, rhs);
+          scatter(ci, 6 + h);
           const col = new Float64Array(12);
           applyW(col, 0);
           // F_D = -i omega rho int phi_D N
@@ -421,7 +444,10 @@ export function* solveBem(problem: BemProblem): Generator<BemProgress, BemSolveR
       A[k] = -rho * phiN[2 * k];
       B[k] = special ? 0 : -rho * omega * phiN[2 * k + 1];
     }
-    results.push({ omega, addedMass: A, damping: B, froudeKrylov: special ? new Float64Array(0) : fk, diffraction: special ? new Float64Array(0) : diff, haskind: hask });
+    const kin = sig ? { omega, k: k0, depth, g, rho, headings: problem.headings, centres: fc, areas: farea, sigma: sig } : null;
+    const drift = kin && problem.drift === true ? kochinDriftForm(kin) : null;
+    const kochin = kin && problem.kochinAngles ? kochinFunctions(kin, problem.kochinAngles).H : undefined;
+    results.push({ kochin, omega, addedMass: A, damping: B, froudeKrylov: special ? new Float64Array(0) : fk, diffraction: special ? new Float64Array(0) : diff, haskind: hask, drift });
     yield { done: w + 1, total: problem.omega.length, omega };
   }
   return { frequencies: results, panelsSolved: N, classSize: nb, classes: nc };

@@ -86,7 +86,15 @@ function driftWarning(wave: WaveLayerModel, drift: DriftMode, model: HydroModelK
   if (drift === 'off' || wave.seaLayers().every((l) => l.sea.n === 0)) return null;
   if (model === 'closed-form') return { code: 'hydro.drift_unavailable', message: `hydrodynamics.drift = "${drift}": the closed-form model has no wave drift data, so no drift load is applied (use hydrodynamics.model = "bem": the built-in barge database has it).` };
   const data = db?.meanDrift ?? null;
-  if (!data) return { code: 'hydro.drift_unavailable', message: `hydrodynamics.drift = "${drift}": ${db?.name ?? 'the database'} has no mean wave drift data (Capytaine Kochin functions or a WAMIT .8/.9 table), so no drift load is applied.` };
+  if (!data) {
+    return {
+      code: 'hydro.drift_unavailable',
+      message: `hydrodynamics.drift = "${drift}": ${db?.name ?? 'the database'} has no mean wave drift data, so no drift load is applied. ` +
+        'A Capytaine NetCDF file carries no Kochin functions to make it from. To get drift: solve the hull with Seakeep\'s BEM in deep water ' +
+        '(the page\'s Hull > Compute hydrodynamics, or hydro-solve), whose file holds the far-field drift; or give WAMIT .8/.9 files with the .1/.3/.hst set; ' +
+        'or set hydrodynamics.drift = "off" to run without (and without this warning).',
+    };
+  }
   if (data.kind === 'table') return { code: 'hydro.drift_table', message: `${db!.name}: the mean drift is the source's own table (${data.source}), computed for ${data.assumes}; it does not follow this scenario's loading or damping.` };
   return null;
 }

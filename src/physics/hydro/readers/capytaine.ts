@@ -5,7 +5,7 @@
  * round); any other dimension must have size 1. DOFs are found by name (Surge ... Yaw) too.
  */
 import type { ModelWarning } from '../../body/forceModel.ts';
-import type { CapytaineConventionData } from '../convention.ts';
+import type { CapytaineConventionData, CapytaineDriftForm } from '../convention.ts';
 import { HydroReadError, MIN_FREQUENCIES } from './errors.ts';
 import { isDefaultFill, type NcDataset, type NcVariable } from './ncModel.ts';
 
@@ -309,5 +309,56 @@ export function capytaineFromNc(nc: NcDataset, dofs?: { readonly influenced: rea
     displacedVolume_m3: volume !== null && Number.isFinite(volume) ? volume : null,
     draft_m: draft !== null && Number.isFinite(draft) ? draft : null,
     warnings,
+  };
+}
+
+/**
+ * The far-field mean drift form that Seakeep's BEM writes beside Capytaine's variables
+ * (bem/dataset.ts driftVariables: seakeep_drift_rr, _q00, _q0n), in Capytaine's conventions, at the
+ * frequencies where it is finite (not omega = 0 or infinity); null when the file has none (every
+ * Capytaine file: Capytaine writes no Kochin functions).
+ */
+export function driftFormFromNc(nc: NcDataset): CapytaineDriftForm | null {
+  const vrr = nc.variables.get('seakeep_drift_rr'), v00 = nc.variables.get('seakeep_drift_q00'), v0n = nc.variables.get('seakeep_drift_q0n');
+  if (!vrr && !v00 && !v0n) return null;
+  if (!vrr || !v00 || !v0n) throw new HydroReadError(nc.file, vrr ? (v00 ? 'seakeep_drift_q0n' : 'seakeep_drift_q00') : 'seakeep_drift_rr', 'missing: the drift form needs seakeep_drift_rr, seakeep_drift_q00 and seakeep_drift_q0n together');
+  const omegaAll = numbers(nc, need(nc, 'omega', 'the frequencies of the drift form'));
+  const headings = numbers(nc, need(nc, 'wave_direction', 'the headings of the drift form'));
+  const nh = headings.length;
+  const inf = dofIndices(nc, 'influenced_dof'), rad = dofIndices(nc, 'radiating_dof');
+  const rr = new NamedArray(nc.file, vrr, ['complex', 'omega', 'drift_component', 'influenced_dof', 'radiating_dof']);
+  const q00 = new NamedArray(nc.file, v00, ['omega', 'drift_component', 'wave_direction']);
+  const q0n = new NamedArray(nc.file, v0n, ['complex', 'omega', 'drift_component', 'wave_direction', 'radiating_dof']);
+  const c = nc.variables.get('complex');
+  const names = c ? strings(nc, c).map((x) => x.toLowerCase()) : ['re', 'im'];
+  const re = names.indexOf('re'), im = names.indexOf('im');
+  if (re < 0 || im < 0) throw new HydroReadError(nc.file, 'complex', `must name 're' and 'im', got [${names.join(', ')}]`);
+  type Slice = { w: number; rrRe: number[]; rrIm: number[]; q00: number[]; q0nRe: number[]; q0nIm: number[] };
+  const slices: Slice[] = [];
+  omegaAll.forEach((w, k) => {
+    if (!(w > 0 && Number.isFinite(w))) return;
+    const sl: Slice = { w, rrRe: [], rrIm: [], q00: [], q0nRe: [], q0nIm: [] };
+    for (let d = 0; d < 3; d++) for (let m = 0; m < 6; m++) for (let n = 0; n < 6; n++) {
+      sl.rrRe.push(rr.at({ complex: re, omega: k, drift_component: d, influenced_dof: inf[m], radiating_dof: rad[n] }));
+      sl.rrIm.push(rr.at({ complex: im, omega: k, drift_component: d, influenced_dof: inf[m], radiating_dof: rad[n] }));
+    }
+    for (let d = 0; d < 3; d++) for (let h = 0; h < nh; h++) {
+      sl.q00.push(q00.at({ omega: k, drift_component: d, wave_direction: h }));
+      for (let n = 0; n < 6; n++) {
+        sl.q0nRe.push(q0n.at({ complex: re, omega: k, drift_component: d, wave_direction: h, radiating_dof: rad[n] }));
+        sl.q0nIm.push(q0n.at({ complex: im, omega: k, drift_component: d, wave_direction: h, radiating_dof: rad[n] }));
+      }
+    }
+    const all = [...sl.rrRe, ...sl.rrIm, ...sl.q00, ...sl.q0nRe, ...sl.q0nIm];
+    if (all.every((x) => Number.isFinite(x))) slices.push(sl);
+  });
+  if (slices.length === 0) return null;
+  slices.sort((a, b) => a.w - b.w);
+  const flat = (key: Exclude<keyof Slice, 'w'>) => Float64Array.from(slices.flatMap((sl) => sl[key]));
+  return {
+    source: `the far-field drift form in ${nc.file} (Seakeep BEM, Kochin functions of its sources)`,
+    omega: Float64Array.from(slices, (sl) => sl.w),
+    headings: Float64Array.from(headings),
+    rrRe: flat('rrRe'), rrIm: flat('rrIm'), q00: flat('q00'), q0nRe: flat('q0nRe'), q0nIm: flat('q0nIm'),
   };
 }

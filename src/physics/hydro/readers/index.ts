@@ -5,8 +5,8 @@
  * loaded only when a file of theirs is opened. Pure: usable in the worker and in Node.
  */
 import type { HydroDatabase } from '../database.ts';
-import { driftTableToSeakeep, toHydroDatabase, type ConversionOptions } from '../convention.ts';
-import { bodyDofs, capytaineFromNc } from './capytaine.ts';
+import { driftFormToSeakeep, driftTableToSeakeep, toHydroDatabase, type ConversionOptions } from '../convention.ts';
+import { bodyDofs, capytaineFromNc, driftFormFromNc } from './capytaine.ts';
 import { estimateAddedMassInfinite, matrixToNed } from '../convention.ts';
 import type { CouplingBlock, MultiBodyDatabase } from '../multiBody.ts';
 import type { ModelWarning } from '../../body/forceModel.ts';
@@ -116,7 +116,8 @@ export function readHydroDatabaseWith(parsers: NetcdfParsers | null, files: read
     if (!parsers) throw new HydroReadError(f.name, null, 'the NetCDF parsers were not loaded');
     const nc = f.format === 'hdf5' ? parsers.readNetcdf4(f.name, f.bytes) : parsers.readNetcdf3(f.name, f.bytes);
     const db = toHydroDatabase(capytaineFromNc(nc), options);
-    return checked(db, capytaineNames(f.name, db.addedMassInfiniteSource));
+    const drift = driftFormFromNc(nc);
+    return checked(drift ? { ...db, meanDrift: driftFormToSeakeep(drift, options) } : db, capytaineNames(f.name, db.addedMassInfiniteSource));
   }
   const pick = (format: HydroFormat, label: string, required: boolean) => {
     const found = typed.filter((f) => f.format === format);
