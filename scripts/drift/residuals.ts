@@ -4,7 +4,9 @@
  * (tests/helpers/softMooring.ts: 200 s in surge and sway, 100 s in yaw, 5 % damping) in regular
  * seas, per hydrodynamic model, the mean mooring load with hydrodynamics.drift = "off" over the one
  * with "mean" (the closed form, which has no drift data, over the built-in database's).
- * `npx tsx scripts/drift/residuals.ts [--periods 4.5,6] [--amplitude 0.5]`; prints a Markdown table.
+ * `npx tsx scripts/drift/residuals.ts [--periods 4.5,6] [--amplitude 0.5] [--mooring-zeta 0.05]`; prints a
+ * Markdown table. The mooring's damper acts on the whole velocity, wave-frequency motion included,
+ * which the frame's RAOs leave out: --mooring-zeta 0 shows the residual without it (§4.6).
  */
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { meanLoadOnSoftMooring } from '../../tests/helpers/softMooring.ts';
@@ -15,7 +17,7 @@ type Scenario = Record<string, unknown>;
 const arg = (name: string, dflt: string) => { const k = process.argv.indexOf(name); return k > 0 ? process.argv[k + 1] : dflt; };
 const periods = arg('--periods', '4.5,6').split(',').map(Number);
 const amplitude = Number(arg('--amplitude', '0.5'));
-const opts = { yawPeriodS: 100 };
+const opts = { yawPeriodS: 100, zeta: Number(arg('--mooring-zeta', '0.05')) };
 
 function regular(direction: number, period: number, drift: string, hydrodynamics: Scenario): Scenario {
   const s = presetScenario('beam-sea') as Scenario;
