@@ -16,6 +16,7 @@ import type { ModelWarning, SimulationEvent } from '../physics/body/forceModel.t
 import type { HydroFitCurve, HydroSummary } from '../physics/hydro/summary.ts';
 import type { HydroExcitationCurve } from '../physics/hydro/excitationCurves.ts';
 import type { HullSolveSettings } from '../physics/bem/solveSettings.ts';
+import type { HydroDatabase } from '../physics/hydro/database.ts';
 
 export type { HydroExcitationCurve, HydroFitCurve, HydroSummary, HullSolveSettings };
 import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
@@ -327,6 +328,8 @@ export interface TwinEvaluateMessage {
   readonly index: number;
   /** With a worker's first point of calibration `id` (null after: the worker keeps its prepared twin). */
   readonly context: EvaluationContext | null;
+  /** With the context: the calibrating worker's database (uploaded or solved in the page; null: the scenario's own). */
+  readonly hydro?: HydroDatabase | null;
   readonly x: Float64Array;
 }
 

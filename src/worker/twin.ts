@@ -118,7 +118,9 @@ export class TwinRunner {
       if (msg.context) {
         const structure = checkScenarioValue(msg.context.scenario);
         if (structure) { answer(null, issuesText([structure])); return; }
-        const p = prepareTwin(msg.context.scenario, { hydro: this.hydro() });
+        // The calibrating worker's database (an uploaded or solved one), not this pool worker's own
+        // (none: it was started for the pool), which ran the pool's points on the built-in barge.
+        const p = prepareTwin(msg.context.scenario, { hydro: msg.hydro ?? null });
         if (!p.ok) { answer(null, issuesText(p.issues)); return; }
         this.evaluator = { id: msg.id, context: msg.context, setup: p.value };
       }
@@ -170,7 +172,10 @@ export class TwinRunner {
     }
     const max = msg.maxIterations;
     if (max !== undefined && !(Number.isInteger(max) && max >= 1 && max <= 1000)) { this.fail(id, `max iterations must be a whole number from 1 to 1000, got ${max}`); return; }
-    const steps = calibrationSteps(msg.scenario, fits, { hydro: this.hydro(), ...(max !== undefined ? { maxIterations: max } : {}) });
+    // The database as the calibration starts: every run of it (here and in the pool) uses this one,
+    // whatever is uploaded meanwhile.
+    const hydro = this.hydro();
+    const steps = calibrationSteps(msg.scenario, fits, { hydro, ...(max !== undefined ? { maxIterations: max } : {}) });
     const job: Job = { id, cancelled: false, timer: null, awaitingPorts: null, pool: null };
     this.job = job;
     const offered = typeof msg.pool === 'number' && Number.isInteger(msg.pool) && msg.pool >= 2 ? Math.min(msg.pool, 16) : 0;
@@ -193,7 +198,7 @@ export class TwinRunner {
           job.awaitingPorts = (ports) => {
             const good = ports.filter((p) => p && typeof p.postMessage === 'function');
             if (good.length === 0) wantPool = false;
-            else job.pool = new PortPool(good, id, b.context);
+            else job.pool = new PortPool(good, id, b.context, hydro);
             job.timer = this.env.setTimer(tick, 0);
           };
           this.env.post({ type: 'twin-pool', id, size: Math.min(offered, b.context.paths.length) });
@@ -223,7 +228,7 @@ export class TwinRunner {
           // One run per callback: a cancel can arrive between runs.
           if (!setup) {
             // (A pool was wanted but no port came: the worker's own runs after all.)
-            const p = prepareTwin(batch.context.scenario, { hydro: this.hydro() });
+            const p = prepareTwin(batch.context.scenario, { hydro });
             if (!p.ok) { end(); this.fail(id, issuesText(p.issues), p.issues); return; }
             setup = p.value;
           }

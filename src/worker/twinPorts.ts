@@ -6,6 +6,7 @@
  * A worker gets the calibration's context with its first point (it prepares the twin once). A run
  * depends on the scenario and the point only: the residuals are the bits one worker would make.
  */
+import type { HydroDatabase } from '../physics/hydro/database.ts';
 import type { EvaluationContext } from '../physics/twin/calibrate.ts';
 import type { TwinPort, TwinResidualMessage } from './protocol.ts';
 
@@ -37,7 +38,8 @@ export class PortPool {
   private readonly members: Member[];
   private pending: Pending | null = null;
 
-  constructor(ports: readonly TwinPort[], private readonly id: number, private readonly context: EvaluationContext) {
+  /** `hydro`: the calibration's database, sent with each worker's first point (null: the scenario's own). */
+  constructor(ports: readonly TwinPort[], private readonly id: number, private readonly context: EvaluationContext, private readonly hydro: HydroDatabase | null = null) {
     this.members = ports.map((port) => ({ port, prepared: false, busy: -1, runs: 0 }));
     for (const m of this.members) m.port.onmessage = (ev) => this.onReply(m, ev.data);
   }
@@ -68,9 +70,9 @@ export class PortPool {
       if (m.busy >= 0) continue;
       const index = p.next++;
       m.busy = index;
-      const context = m.prepared ? null : this.context;
+      const first = !m.prepared;
       m.prepared = true;
-      m.port.postMessage({ type: 'twin-evaluate', id: this.id, index, context, x: p.points[index] });
+      m.port.postMessage({ type: 'twin-evaluate', id: this.id, index, context: first ? this.context : null, hydro: first ? this.hydro : null, x: p.points[index] });
     }
   }
 

@@ -11,7 +11,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { SimHost } from '../../src/worker/host.ts';
-import type { FromWorker, ToWorker, TwinCalibrationData, TwinPort, TwinRecordData } from '../../src/worker/protocol.ts';
+import type { FromWorker, HydroUploadFile, ToWorker, TwinCalibrationData, TwinPort, TwinRecordData } from '../../src/worker/protocol.ts';
 import { measuredSectionFrom } from '../../src/physics/twin/scenario.ts';
 import { calibrate } from '../../src/physics/twin/calibrate.ts';
 import { parseRecordText } from '../../src/physics/twin/record.ts';
@@ -191,7 +191,7 @@ function fakeWorker(ch: Channels, slow = false): FakeWorker {
 }
 
 /** The page's side of a pool calibration (TwinView's): on 'twin-pool' the pool is started and its ports handed over. */
-function poolCalibration(msg: Extract<ToWorker, { type: 'twin-calibrate' }>, seed: number, slow = true) {
+function poolCalibration(msg: Extract<ToWorker, { type: 'twin-calibrate' }>, seed: number, slow = true, hydro: HydroUploadFile[] | null = null) {
   const ch = new Channels(new Random(seed));
   const spawned: FakeWorker[] = [];
   const ports: FakePort[] = [];
@@ -205,6 +205,8 @@ function poolCalibration(msg: Extract<ToWorker, { type: 'twin-calibrate' }>, see
     if (m.type === 'twin-pool') coordinator.postMessage({ type: 'twin-ports', id: m.id, ports: pool.open(m.size, (e) => errors.push(e)) });
     if (m.type === 'analysis-result' || m.type === 'analysis-error') pool.close();
   };
+  // An uploaded database first (the host queues the calibration behind its read).
+  if (hydro) coordinator.postMessage({ type: 'hydro', id: 99, files: hydro });
   coordinator.postMessage(msg);
   const result = () => {
     const r = out.find((m) => m.type === 'analysis-result');
@@ -271,6 +273,38 @@ describe('the page\'s pool of twin workers', () => {
       expect(run.spawned.every((w) => w.terminated)).toBe(true);
       expect(run.ports.every((port) => port.closed)).toBe(false);
     }
+  }, 120_000);
+
+  it('on an uploaded database, the pool runs its points on that database: the bits of the calibrating worker alone on it (not the built-in barge\'s)', async () => {
+    const sc = { ...scenario(parsed()), vessel: {} };
+    const upload = (): HydroUploadFile[] => {
+      const b = readFileSync('tests/reference/bem/barge_T3.nc');
+      return [{ name: 'barge_T3.nc', bytes: b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer }];
+    };
+    const settle = async (drain: () => void, done: () => boolean) => {
+      for (let i = 0; i < 400 && !done(); i++) { drain(); if (!done()) await new Promise((r) => setTimeout(r, 25)); }
+    };
+    const msg = { type: 'twin-calibrate', id: 21, scenario: sc, fits: FITS, maxIterations: 4 } as const;
+    // The calibrating worker alone on the uploaded database.
+    const one = host();
+    one.h.handle({ type: 'hydro', id: 20, files: upload() });
+    one.h.handle(msg);
+    await settle(() => one.drain(), () => one.out.some((m) => m.type === 'analysis-result' || m.type === 'analysis-error'));
+    const serial = one.out.find((m) => m.type === 'analysis-result');
+    if (!serial || serial.type !== 'analysis-result' || serial.result.kind !== 'twin-calibrate') throw new Error(JSON.stringify(one.out.at(-1)).slice(0, 400));
+    expect(one.out.some((m) => m.type === 'hydro-loaded' && m.summary !== null)).toBe(true);
+    // The database matters to the fit (else this test could not tell the two apart).
+    const builtIn = calibrate(sc, specs(FITS), { maxIterations: 4 });
+    if (!builtIn.ok) throw new Error('built-in calibration failed');
+    expect(serial.result.calibration.parameters['damping.b44_N_m_s'].value).not.toBe(builtIn.value.parameters['damping.b44_N_m_s'].value);
+    // A pool of 2 (a fresh worker each, with no database of its own) gives the same bits.
+    const run = poolCalibration({ ...msg, pool: 2 }, 6, true, upload());
+    await settle(() => run.ch.drain(), () => run.result() !== null || run.out.some((m) => m.type === 'analysis-error'));
+    expect(run.errors).toEqual([]);
+    const c = run.result();
+    if (!c) throw new Error(JSON.stringify(run.out.at(-1)).slice(0, 400));
+    expect(c.poolRuns.length === 2 && c.poolRuns.every((n) => n > 0)).toBe(true);
+    expectSameFit(c, serial.result.calibration);
   }, 120_000);
 
   it('a wave calibration (the 600 s measured sea, 2 fields, one iteration) in a pool of 2: the in-thread bits', () => {
