@@ -381,7 +381,7 @@ export class AnalysisView {
         if (msg.cancelled) this.cancelConfirmed++;
         this.finish(msg.message, msg.cancelled);
         return;
-      case 'loaded': case 'invalid': case 'rows': case 'events': case 'failed': case 'live-applied': case 'live-rejected': case 'changed': case 'csv': case 'run-warnings':
+      case 'loaded': case 'invalid': case 'rows': case 'events': case 'failed': case 'live-applied': case 'live-rejected': case 'changed': case 'csv': case 'run-warnings': case 'check-progress': case 'checked':
         return; // playback messages: not sent to the analysis worker's page side
       case 'hydro-loaded': case 'hydro-error':
         return; // the page reports the upload from the playback worker's answer

@@ -27,7 +27,8 @@ import { SeakeepScene } from './scene.ts';
 import { SystemView, dynamicLineCount } from './systemView.ts';
 import { Vector3 } from 'three';
 import { download, hashOf, pickScenarioFile, store as storeScenario } from './share.ts';
-import { Intro, startScenario } from './startup.ts';
+import { Intro, checkStart, type Start } from './startup.ts';
+import { ScenarioChecker } from './scenarioCheck.ts';
 import { RowStore, withCapacity } from './store.ts';
 import { capitalise, deepClone, getPath, issueText } from './util.ts';
 import { MAX_URL_PAYLOAD_CHARS, RECORD_MAX_BYTES, safeText, sizeText } from '../physics/scenario/limits.ts';
@@ -85,6 +86,8 @@ export class App {
   /** The Hull folder (hullPanel.ts): hull choice, hydrostatics, Compute hydrodynamics. */
   private readonly hullPanel: HullPanel;
   private readonly hud: Hud;
+  /** New scenarios are checked in the worker (scenarioCheck.ts), the run playing on meanwhile. */
+  private readonly checker: ScenarioChecker;
   private readonly probe: Probe;
   /** A system's bodies and connections in the scene (view/systemView.ts). */
   private readonly systemView = new SystemView();
@@ -118,6 +121,7 @@ export class App {
     this.scene.scene.add(this.systemView.drawing.group);
     this.scene.extraPickables = () => this.systemView.drawing.pickables();
     this.link = new SimLink((m) => this.onMessage(m), (m) => this.crash(m), this.perf);
+    this.checker = new ScenarioChecker((m) => this.post(m), () => this.hud.runState(this.shownState()));
     this.probe = new Probe(this.scene, () => ({ rows: this.rows, info: this.info, cols: this.cols, parted: this.parted, displayT: this.displayT }));
     this.panel = new Panel(ALL_PARAMS, PRESETS, {
       edit: (path, value) => this.edit(path, value),
@@ -146,20 +150,19 @@ export class App {
       hud: this.hud,
     });
     this.intro = new Intro({ calm: () => this.adopt({}, 'defaults'), decay: () => this.applyPreset('free-roll') });
-    const start = startScenario(this.hud);
-    this.panelScenario = start.scenario;
+    // The defaults until the worker has checked what the page starts with (checkStart).
+    const defaults = validateWithoutModels({});
+    this.panelScenario = defaults.ok ? scenarioToJson(defaults.scenario) : {};
     this.runningScenario = deepClone(this.panelScenario);
-    if (start.firstView) this.intro.show();
     // Analyses run on the panel's scenario (every edit included), in a worker of their own.
     this.analysis = new AnalysisView(this.panel.gui, () => deepClone(this.panelScenario));
     // The twin (a measured record beside the run, its calibration), in a worker of its own.
     this.twin = new TwinView(this.panel.gui, {
-      scenario: () => deepClone(this.panelScenario), adopt: (sc, label) => this.adopt(sc, label),
+      scenario: () => deepClone(this.panelScenario), adopt: (sc, label, accepted) => this.adopt(sc, label, accepted),
       setMeasured: (m) => this.plots.setMeasured(m), toast: (t) => this.hud.toast(t), banner: (t) => this.hud.banner(t, 'refusal'),
       preset: (name) => presetScenario(name) ?? null,
     });
     this.panel.setValues((p) => getPath(this.panelScenario, p));
-    this.panel.setPresetLabel(start.label);
     el('banner-restart').addEventListener('click', () => this.restart());
     el('banner-close').addEventListener('click', () => this.hud.hideBanner());
     const wake = () => { this.wake(); };
@@ -172,28 +175,49 @@ export class App {
     });
     this.exposeDebug();
     this.link.start();
-    this.load(this.panelScenario);
+    checkStart(this.hud, this.checker, (s) => this.started(s));
     this.frames.request();
+  }
+
+  /** What the page starts with, checked by the worker: into the panel, and run. */
+  private started(start: Start): void {
+    this.panelScenario = start.scenario;
+    this.panel.setValues((p) => getPath(this.panelScenario, p));
+    this.panel.setPresetLabel(start.label);
+    if (start.firstView) this.intro.show();
+    this.load(this.panelScenario);
+  }
+
+  /** The run state, or 'checking' while a new scenario is checked (the status bar). */
+  private shownState(): string {
+    return this.checker.checking ? 'checking' : this.state;
   }
 
   // ---------------------------------------------------------------------------------------------
   // Scenario sources
 
-  /** Takes a new complete scenario into the panel and runs it from the start. */
-  private adopt(raw: unknown, label: string): boolean {
-    const v = validateWithoutModels(raw);
-    if (!v.ok) {
-      this.hud.banner(`Scenario refused: ${issueText(v.issues)}`, 'refusal');
-      return false;
-    }
+  /**
+   * Takes a new complete scenario into the panel and runs it from the start, once the worker has
+   * checked it (scenarioCheck.ts); a refusal leaves everything as it was.
+   */
+  private adopt(raw: unknown, label: string, accepted?: () => void): void {
+    // An earlier refusal is out of date once something new is being checked (its own refusal comes back).
+    this.hud.success();
+    this.checker.check(raw, {
+      what: label === 'upload' ? 'the uploaded scenario' : PRESETS.some((p) => p.name === label) || label === 'defaults' ? `the ${label} scenario` : 'the new scenario',
+      accepted: (scenario) => { this.adoptChecked(scenario, label); accepted?.(); },
+      refused: (issues) => this.hud.banner(`Scenario refused: ${issueText(issues)}`, 'refusal'),
+    });
+  }
+
+  private adoptChecked(scenario: Record<string, unknown>, label: string): void {
     this.hud.success();
     this.intro.hide();
-    this.panelScenario = scenarioToJson(v.scenario);
+    this.panelScenario = scenario;
     this.panel.setValues((p) => getPath(this.panelScenario, p));
     this.panel.setPresetLabel(PRESETS.some((p) => p.name === label) ? label : '(custom)');
     this.persist();
     this.reset();
-    return true;
   }
 
   private applyPreset(name: string): void {
@@ -341,7 +365,7 @@ export class App {
   /** Every change of the run state goes through here: the picture may change with it. */
   private setState(state: RunState): void {
     this.state = state;
-    this.hud.runState(state);
+    this.hud.runState(this.shownState());
     this.wake();
   }
 
@@ -351,7 +375,8 @@ export class App {
   }
 
   private onMessage(msg: FromWorker): void {
-    this.wake();
+    // A check's progress changes no picture (a frame under SwiftShader costs the check's CPU).
+    if (msg.type !== 'check-progress') this.wake();
     switch (msg.type) {
       case 'loaded': {
         if (msg.epoch !== this.epoch) return;
@@ -448,6 +473,9 @@ export class App {
       case 'bem-progress': case 'bem-result': case 'bem-error': return; // answered by the Hull folder's solve worker only
       case 'analysis-progress': case 'analysis-result': case 'analysis-error': case 'twin-pool':
         return; // answered by the analysis and twin workers only (AnalysisView, TwinView)
+      case 'check-progress': case 'checked':
+        this.checker.onMessage(msg);
+        return;
       case 'error':
         this.crash(`Physics error: ${msg.message}`);
         return;
@@ -610,7 +638,7 @@ export class App {
     }
     if (now - this.hudClock > 100 || this.state !== 'playing') {
       this.hudClock = now;
-      this.hud.status(t, this.state, this.lagging, this.clock.speed, this.scene.viewBearing(), this.eta[5]);
+      this.hud.status(t, this.shownState(), this.lagging, this.clock.speed, this.scene.viewBearing(), this.eta[5]);
       this.hud.fps(this.frames.fps, this.quality.currentMode, this.quality.levelInfo.name);
       this.hud.rowsNotice(rows.dropped, rows.capacity, rows.firstTime());
       this.probe.render(t);
@@ -676,6 +704,7 @@ export class App {
       twin: () => this.twin.debugState(),
       seaDrawn: () => this.scene.seaDrawnState(),
       hull_panel: () => this.hullPanel.debugState(),
+      check: () => this.checker.debugState(),
     };
   }
 }

@@ -30,7 +30,8 @@ export interface TwinHost {
   /** The panel's scenario (a copy). */
   scenario(): Record<string, unknown>;
   /** Takes a scenario into the panel and runs it from its start (false: refused, with a banner). */
-  adopt(scenario: Record<string, unknown>, label: string): boolean;
+  /** Checks and runs the scenario (in the worker); `accepted` once it runs (a refusal is the page's banner). */
+  adopt(scenario: Record<string, unknown>, label: string, accepted?: () => void): void;
   /** The measured channels drawn over the simulated ones (empty: none). */
   setMeasured(series: MeasuredSeries[]): void;
   toast(text: string): void;
@@ -488,7 +489,7 @@ export class TwinView {
     this.comparison = c;
     if (this.applyAfterCompare) {
       this.applyAfterCompare = false;
-      if (this.host.adopt(c.scenario, 'twin')) this.host.toast(`The record is in the scenario: the run ${c.kind === 'decay' ? `starts at record time ${c.window_s[0].toFixed(2)} s from the measured state` : 'is in the measured sea'}; the measured channels are drawn dashed over the simulated ones.`);
+      this.host.adopt(c.scenario, 'twin', () => this.host.toast(`The record is in the scenario: the run ${c.kind === 'decay' ? `starts at record time ${c.window_s[0].toFixed(2)} s from the measured state` : 'is in the measured sea'}; the measured channels are drawn dashed over the simulated ones.`));
     }
     this.mapBox.replaceChildren();
     this.title.textContent = `Twin: ${c.kind} record, window ${c.window_s[0].toFixed(2)}-${c.window_s[1].toFixed(2)} s`;
@@ -539,7 +540,7 @@ export class TwinView {
   private applyCalibrated(): void {
     const c = this.calibration;
     if (!c) return;
-    if (this.host.adopt(c.scenario, 'calibrated')) this.host.toast('The calibrated scenario runs: the measured channels are drawn over it.');
+    this.host.adopt(c.scenario, 'calibrated', () => this.host.toast('The calibrated scenario runs: the measured channels are drawn over it.'));
   }
 
   private downloadCalibrated(): void {

@@ -24,6 +24,7 @@ import type { Sea } from '../physics/waves/sea.ts';
 import { AnalysisRunner } from './analysis.ts';
 import { TwinRunner } from './twin.ts';
 import { hullInfoOf, registerUploadedHull } from './hullInfo.ts';
+import { ScenarioCheck } from './scenarioCheck.ts';
 import {
   assertNever, type FromWorker, type HydroUploadFile, type MooringData, type RunInfo, type SeaData, type SeaLayerData, type ToWorker, type ViewData,
 } from './protocol.ts';
@@ -91,6 +92,8 @@ export class SimHost {
   private readonly analysis: AnalysisRunner;
   /** The twin's record, comparison and calibration (the page sends them to a worker instance of their own). */
   private readonly twin: TwinRunner;
+  /** A new scenario's check, between the ticks (scenarioCheck.ts). */
+  private readonly check: ScenarioCheck;
 
   /** The uploaded hydrodynamic database, used by every load, export and analysis; null: none. */
   private hydro: HydroDatabase | null = null;
@@ -99,6 +102,7 @@ export class SimHost {
   constructor(private readonly env: HostEnv) {
     this.analysis = new AnalysisRunner(env, () => this.hydro);
     this.twin = new TwinRunner(env, () => this.hydro);
+    this.check = new ScenarioCheck(env);
   }
 
   /**
@@ -159,8 +163,10 @@ export class SimHost {
 
   private dispatch(msg: ToWorker): void {
     switch (msg.type) {
-      case 'hydro': this.loadHydro(msg.id, msg.files); return;
-      case 'hull': registerUploadedHull(msg.file); return;
+      case 'hydro': this.check.forget(); this.loadHydro(msg.id, msg.files); return;
+      case 'hull': this.check.forget(); registerUploadedHull(msg.file); return;
+      case 'check': this.check.start(msg.id, msg.scenario, this.hydro); return;
+      case 'cancel-check': this.check.cancel(msg.id); return;
       case 'bem-solve': {
         // The solve runs in a worker of its own (the page terminates it to cancel).
         void import('./bem.ts').then(({ runBemSolve }) => runBemSolve(this.env, msg)).catch((e: unknown) => {
@@ -264,7 +270,8 @@ export class SimHost {
   private load(epoch: number, scenario: unknown): void {
     this.stopTimer();
     this.run = null;
-    const prepared = checkedPrepare(scenario, this.hydro);
+    const checked = this.check.take(scenario, this.hydro);
+    const prepared: PrepareResult = checked ? { ok: true, value: checked } : checkedPrepare(scenario, this.hydro);
     if (!prepared.ok) {
       this.env.post({ type: 'invalid', epoch, issues: prepared.issues });
       return;

@@ -371,6 +371,13 @@ export type ToWorker =
    * 'hydro-loaded' or 'hydro-error'; the running simulation is not touched either way.
    */
   | { readonly type: 'hydro'; readonly id: number; readonly files: readonly HydroUploadFile[] | null }
+  /**
+   * Check a new scenario (link, upload, saved, preset: worker/scenarioCheck.ts) between the run's
+   * ticks, the run untouched: 'check-progress', then 'checked'. A 'load' of the checked scenario
+   * then takes the model built by the check. A new 'check' cancels the one in progress.
+   */
+  | { readonly type: 'check'; readonly id: number; readonly scenario: unknown }
+  | { readonly type: 'cancel-check'; readonly id: number }
   /** Validate and build the scenario, go to its initial state, paused. Replies 'loaded' or 'invalid'. */
   | { readonly type: 'load'; readonly epoch: number; readonly scenario: unknown }
   /** Start (or continue) playing; `from` is the page's playhead (s), the worker stays a little ahead of it. */
@@ -444,6 +451,10 @@ export type FromWorker =
   /** The database is in use (summary null: cleared); curves: diagonal A, B beside the fitted model; its excitation. */
   | { readonly type: 'hydro-loaded'; readonly id: number; readonly summary: HydroSummary | null; readonly curves: readonly HydroFitCurve[]; readonly excitation: readonly HydroExcitationCurve[] }
   | { readonly type: 'hydro-error'; readonly id: number; readonly message: string }
+  /** A check's timed changes checked so far (of total). */
+  | { readonly type: 'check-progress'; readonly id: number; readonly done: number; readonly total: number }
+  /** A check's end: the complete scenario (defaults filled), or the refusals (scenario null), or cancelled. */
+  | { readonly type: 'checked'; readonly id: number; readonly scenario: Record<string, unknown> | null; readonly issues: readonly ValidationIssue[]; readonly cancelled: boolean }
   | { readonly type: 'loaded'; readonly epoch: number; readonly info: RunInfo }
   | { readonly type: 'invalid'; readonly epoch: number; readonly issues: readonly ValidationIssue[] }
   | {

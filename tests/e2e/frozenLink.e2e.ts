@@ -15,6 +15,7 @@ import { MAX_DRAWN_SEA_COMPONENTS, MAX_DRAWN_SEA_WORK } from '../../src/view/sce
 import { isolatedPage, scenarioHash } from './harness.ts';
 import { servedPageAndBrowser } from './fixture.ts';
 import { FROZEN_SCENARIO } from './frozenScenario.ts';
+import { checkWatchScript, checkWindow, LONGEST_TASK_MS } from './checkWatch.ts';
 
 const fixture = servedPageAndBrowser();
 
@@ -89,9 +90,16 @@ describe('the frozen link (issue 26)', () => {
     const hash = scenarioHash(FROZEN_SCENARIO);
     expect(hash.length).toBeGreaterThan(5000);
     const page = await isolatedPage(fixture.browser.browser);
+    await page.addInitScript(checkWatchScript(true));
     await page.goto(`${fixture.server.url}?autoplay=0${hash}`);
     await waitState(page, 'paused');
     lap('loaded');
+    // The link's scenario was checked in the worker (1.4-9 s on the page's main thread before):
+    // the page said so, heard its progress, and no task of its own held the main thread meanwhile.
+    const checked = await checkWindow(page);
+    console.log(`[frozen-link] checked in the worker for ${checked.window.toFixed(0)} ms; longest main-thread task meanwhile ${checked.longest.toFixed(0)} ms; progress seen ${checked.done.length} times`);
+    expect(Math.max(...checked.done)).toBe(115);
+    expect(checked.longest).toBeLessThan(LONGEST_TASK_MS);
     await page.evaluate(() => (document.querySelector('[data-action="play"] button') as HTMLButtonElement).click());
     await waitState(page, 'playing');
     lap('playing');

@@ -321,6 +321,18 @@ function remembered(input: unknown, sections: readonly ScenarioSection[], memo: 
 }
 
 /**
+ * Remembers a validation made in steps (validateSteps) as validate()'s of `input`: the page's
+ * worker checks a new scenario in steps and then loads its complete JSON, and Stop and Reset load
+ * it again; validate() of that JSON gives the same result (validation is a function of the text,
+ * and the complete JSON holds the values it found).
+ */
+export function rememberValidation(input: unknown, result: ValidationResult): void {
+  let text: string;
+  try { text = JSON.stringify(input); } catch { return; }
+  fullMemo.last = { text, result };
+}
+
+/**
  * validate() with a scenario's events checked by buildIssues (the same refusals: the loading and
  * the draft after each change, the draft against the depth, the built-in database's draft range,
  * the sea and the lines) instead of building each changed state: the page's check. The page then

@@ -42,7 +42,8 @@ export function* prepareScenarioSteps(input: unknown, options: BuildOptions = {}
   return prepareValidated(valid, options);
 }
 
-function prepareValidated(valid: ReturnType<typeof validate>, options: BuildOptions): PrepareResult {
+/** The build of a scenario validated already (the page's worker validates in steps between its ticks: worker/scenarioCheck.ts). */
+export function prepareValidated(valid: ReturnType<typeof validate>, options: BuildOptions): PrepareResult {
   if (!valid.ok) return { ok: false, issues: valid.issues };
   const built = buildSimulation(valid.scenario, SECTION_BUILDERS, options);
   if (!built.ok) return { ok: false, issues: built.issues };
