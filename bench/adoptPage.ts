@@ -6,7 +6,8 @@
  * (a navigation), the saved scenario (a navigation with it in localStorage) and Upload scenario
  * JSON (a click, the file chosen). Printed per round, from the navigation's start (or the file's
  * choice): the longest main-thread task and the sum of tasks over 50 ms (PerformanceObserver
- * 'longtask', buffered), the first frame drawn, the run loaded (state paused). Measurements, not a
+ * 'longtask', buffered), 'checking' shown in the status bar, the first frame drawn (before the run:
+ * the sky and a calm sea), the run loaded (state paused) and its first frame. Measurements, not a
  * test: tests/e2e/adoptCheck.e2e.ts asserts the bound.
  */
 import type { Page } from 'playwright-core';
@@ -18,7 +19,7 @@ import { presetScenario } from '../src/physics/scenario/presets.ts';
 const dist = process.argv[2] ?? DIST;
 const rounds = Number(process.argv[3] ?? 2);
 
-interface Round { entrance: string; longestTask: number; blocked: number; tasks: number; firstFrame: number; run: number; checking: number }
+interface Round { entrance: string; longestTask: number; blocked: number; tasks: number; firstView: number; firstFrame: number; run: number; checking: number }
 
 // Scripts as text: tsx wraps named functions in a __name() helper the page does not have.
 const OBSERVE = `window.__long = [];
@@ -38,7 +39,7 @@ async function measure(page: Page, from: () => Promise<number>, entrance: string
       entrance: name, tasks: long.length,
       longestTask: Math.max(0, ...long.map((e) => e.duration)),
       blocked: long.reduce((a, e) => a + e.duration - 50, 0),
-      firstFrame: (s.firstFrameMs ?? NaN) - start, run: run - start,
+      firstView: (s.firstViewMs ?? s.firstFrameMs ?? NaN) - start, firstFrame: (s.firstFrameMs ?? NaN) - start, run: run - start,
       checking: (w.__checkingAt ?? NaN) - start,
     };
   }, [t0, entrance] as const);
@@ -97,7 +98,7 @@ try {
       await page.evaluate(`window.__epoch0 = window.__seakeep.state().epoch; window.__adoptRun = undefined; window.__checkingAt = undefined; window.__t0 = performance.now(); window.__armed = true;`);
       await chooser.setFiles({ name: 'frozen.json', mimeType: 'application/json', buffer: Buffer.from(text) });
       const t0 = await page.evaluate(() => (window as any).__t0 as number);
-      out.push({ ...await measure(page, async () => t0, 'upload'), firstFrame: NaN });
+      out.push({ ...await measure(page, async () => t0, 'upload'), firstFrame: NaN, firstView: NaN });
       await page.close();
     }
   }
@@ -107,5 +108,5 @@ try {
   await server.close();
 }
 const f = (x: number) => (Number.isFinite(x) ? x.toFixed(0).padStart(6) : '     -');
-console.log(`entrance  longest-task-ms  blocked-ms(>50)  tasks  checking-shown-ms  first-frame-ms  run-loaded-ms   (${dist})`);
-for (const r of out) console.log(`${r.entrance.padEnd(9)} ${f(r.longestTask)}           ${f(r.blocked)}           ${String(r.tasks).padStart(4)}   ${f(r.checking)}             ${f(r.firstFrame)}          ${f(r.run)}`);
+console.log(`entrance  longest-task-ms  blocked-ms(>50)  tasks  checking-shown-ms  first-frame-ms  run-loaded-ms  run-first-frame-ms   (${dist})`);
+for (const r of out) console.log(`${r.entrance.padEnd(9)} ${f(r.longestTask)}           ${f(r.blocked)}           ${String(r.tasks).padStart(4)}   ${f(r.checking)}             ${f(r.firstView)}          ${f(r.run)}         ${f(r.firstFrame)}`);

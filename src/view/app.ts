@@ -67,6 +67,8 @@ export class App {
   private runLog = new RunLog();
   private frameCount = 0;
   private firstFrameMs: number | null = null;
+  /** The first frame drawn at all (before the first run: the sky and a calm sea, drawWaiting). */
+  private firstViewMs: number | null = null;
   private readonly perf: boolean;
   private readonly frames: FrameLoop;
   private readonly quality: QualityController;
@@ -596,7 +598,7 @@ export class App {
 
   private drawFrame(now: number): void {
     const rows = this.rows;
-    if (!rows || rows.length === 0 || !this.info) return;
+    if (!rows || rows.length === 0 || !this.info) { if (!this.info) this.drawWaiting(); return; }
     const t = this.currentTime(now);
     if (this.state === 'playing') this.displayT = t;
     const r = rows.sample(t, this.sampleRow);
@@ -624,6 +626,7 @@ export class App {
       performance.measure('sk-draw', { start: d0, end: d1 });
     }
     this.frameCount++;
+    this.firstViewMs ??= performance.now();
     if (this.firstFrameMs === null) {
       this.firstFrameMs = performance.now();
       performance.mark('sk-first-frame');
@@ -643,6 +646,15 @@ export class App {
       this.hud.rowsNotice(rows.dropped, rows.capacity, rows.firstTime());
       this.probe.render(t);
       this.hud.fitLog(this.scene.hullScreenRect());
+    }
+  }
+
+  /** Before the first run (its scenario being checked in the worker): the sky and a calm sea, so that the page shows at once. */
+  private drawWaiting(): void {
+    this.scene.renderer.render(this.scene.scene, this.scene.camera);
+    if (this.firstViewMs === null) {
+      this.firstViewMs = performance.now();
+      performance.mark('sk-first-view');
     }
   }
 
@@ -676,7 +688,7 @@ export class App {
   private exposeDebug(): void {
     (window as unknown as { __seakeep: unknown }).__seakeep = {
       state: () => ({
-        state: this.state, t: this.displayT, epoch: this.epoch, frames: this.frameCount, firstFrameMs: this.firstFrameMs,
+        state: this.state, t: this.displayT, epoch: this.epoch, frames: this.frameCount, firstFrameMs: this.firstFrameMs, firstViewMs: this.firstViewMs,
         rows: this.rows?.length ?? 0, lastRowTime: this.rows?.lastTime() ?? NaN, failure: this.failure,
         pending: [...this.pending], liveEvents: deepClone(this.liveEvents), channels: this.info?.channels ?? [], sea: this.info?.sea?.kind ?? null,
         lines: this.info?.mooring?.lines.length ?? 0,

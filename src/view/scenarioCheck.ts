@@ -20,6 +20,8 @@ export interface CheckRequest {
   refused(issues: readonly ValidationIssue[]): void;
   /** Cancel was clicked (or a newer check replaced this one: then nothing is called). */
   cancelled?(): void;
+  /** What Cancel does, for the box (default: nothing changes). */
+  readonly cancelText?: string;
 }
 
 type CheckMessage = Extract<FromWorker, { type: 'check-progress' | 'checked' }>;
@@ -87,7 +89,7 @@ export class ScenarioChecker {
     const p = this.pending;
     if (!p) return;
     const changes = p.total > 0 ? `: timed change ${p.done} of ${p.total} checked` : '';
-    el('check-text').textContent = `Checking ${p.request.what}${changes}. The page stays live: Cancel keeps what runs now.`;
+    el('check-text').textContent = `Checking ${p.request.what}${changes}. The page stays live: ${p.request.cancelText ?? 'Cancel keeps what runs now'}.`;
     const bar = el<HTMLProgressElement>('check-progress');
     bar.hidden = p.total === 0;
     bar.value = p.total > 0 ? p.done / p.total : 0;

@@ -54,6 +54,7 @@ export function checkStart(hud: Hud, checker: ScenarioChecker, start: (s: Start)
     const [what, value] = candidates[k];
     checker.check(value, {
       what: `the scenario in ${what}`,
+      cancelText: `Cancel runs ${k + 1 < candidates.length ? candidates[k + 1][0] : `the ${FIRST_VIEW_PRESET} demo`} instead`,
       accepted: (scenario) => {
         if (refused.length) { refused.push(`Running ${what} instead.`); say(); }
         start({ scenario, label: '(custom)', firstView: false });
