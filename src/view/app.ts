@@ -160,7 +160,7 @@ export class App {
     this.analysis = new AnalysisView(this.panel.gui, () => deepClone(this.panelScenario));
     // The twin (a measured record beside the run, its calibration), in a worker of its own.
     this.twin = new TwinView(this.panel.gui, {
-      scenario: () => deepClone(this.panelScenario), adopt: (sc, label, accepted) => this.adopt(sc, label, accepted),
+      scenario: () => deepClone(this.panelScenario), adopt: (sc, label, done) => this.adopt(sc, label, done),
       setMeasured: (m) => this.plots.setMeasured(m), toast: (t) => this.hud.toast(t), banner: (t) => this.hud.banner(t, 'refusal'),
       preset: (name) => presetScenario(name) ?? null,
     });
@@ -202,13 +202,14 @@ export class App {
    * Takes a new complete scenario into the panel and runs it from the start, once the worker has
    * checked it (scenarioCheck.ts); a refusal leaves everything as it was.
    */
-  private adopt(raw: unknown, label: string, accepted?: () => void): void {
+  private adopt(raw: unknown, label: string, done?: (accepted: boolean) => void): void {
     // An earlier refusal is out of date once something new is being checked (its own refusal comes back).
     this.hud.success();
     this.checker.check(raw, {
       what: label === 'upload' ? 'the uploaded scenario' : PRESETS.some((p) => p.name === label) || label === 'defaults' ? `the ${label} scenario` : 'the new scenario',
-      accepted: (scenario) => { this.adoptChecked(scenario, label); accepted?.(); },
-      refused: (issues) => this.hud.banner(`Scenario refused: ${issueText(issues)}`, 'refusal'),
+      accepted: (scenario) => { this.adoptChecked(scenario, label); done?.(true); },
+      refused: (issues) => { this.hud.banner(`Scenario refused: ${issueText(issues)}`, 'refusal'); done?.(false); },
+      cancelled: () => done?.(false),
     });
   }
 

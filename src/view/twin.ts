@@ -29,9 +29,8 @@ import { twinPoolSize, TwinWorkerPool, type PoolWorker } from './twinPool.ts';
 export interface TwinHost {
   /** The panel's scenario (a copy). */
   scenario(): Record<string, unknown>;
-  /** Takes a scenario into the panel and runs it from its start (false: refused, with a banner). */
-  /** Checks and runs the scenario (in the worker); `accepted` once it runs (a refusal is the page's banner). */
-  adopt(scenario: Record<string, unknown>, label: string, accepted?: () => void): void;
+  /** Checks the scenario (in the worker), then takes it into the panel and runs it from its start; `done(false)`: refused (the page's banner) or cancelled. */
+  adopt(scenario: Record<string, unknown>, label: string, done?: (accepted: boolean) => void): void;
   /** The measured channels drawn over the simulated ones (empty: none). */
   setMeasured(series: MeasuredSeries[]): void;
   toast(text: string): void;
@@ -121,6 +120,8 @@ export class TwinView {
   private overlayColumns: string[] = [];
   private readonly progressSeen: number[] = [];
   private applyAfterCompare = false;
+  /** An applied scenario being checked and loaded: the toast to show once its run has loaded (null: none). */
+  private applying: string | null = null;
   private readonly ui = { window: '', offset: '', fits: EXAMPLES['roll-decay'].fits, maxIterations: '30' };
   private readonly buttons: Record<string, Controller> = {};
   private readonly box: HTMLElement;
@@ -489,7 +490,7 @@ export class TwinView {
     this.comparison = c;
     if (this.applyAfterCompare) {
       this.applyAfterCompare = false;
-      this.host.adopt(c.scenario, 'twin', () => this.host.toast(`The record is in the scenario: the run ${c.kind === 'decay' ? `starts at record time ${c.window_s[0].toFixed(2)} s from the measured state` : 'is in the measured sea'}; the measured channels are drawn dashed over the simulated ones.`));
+      this.adoptThen(c.scenario, 'twin', `The record is in the scenario: the run ${c.kind === 'decay' ? `starts at record time ${c.window_s[0].toFixed(2)} s from the measured state` : 'is in the measured sea'}; the measured channels are drawn dashed over the simulated ones.`);
     }
     this.mapBox.replaceChildren();
     this.title.textContent = `Twin: ${c.kind} record, window ${c.window_s[0].toFixed(2)}-${c.window_s[1].toFixed(2)} s`;
@@ -540,7 +541,13 @@ export class TwinView {
   private applyCalibrated(): void {
     const c = this.calibration;
     if (!c) return;
-    this.host.adopt(c.scenario, 'calibrated', () => this.host.toast('The calibrated scenario runs: the measured channels are drawn over it.'));
+    this.adoptThen(c.scenario, 'calibrated', 'The calibrated scenario runs: the measured channels are drawn over it.');
+  }
+
+  /** Adopts a scenario; the toast once its run has loaded (runLoaded); until then the view reports it as running 'apply'. */
+  private adoptThen(scenario: Record<string, unknown>, label: string, toast: string): void {
+    this.applying = toast;
+    this.host.adopt(scenario, label, (accepted) => { if (!accepted) this.applying = null; });
   }
 
   private downloadCalibrated(): void {
@@ -666,6 +673,7 @@ export class TwinView {
     }
     this.overlayColumns = series.map((s) => s.column);
     this.host.setMeasured(series);
+    if (this.applying !== null) { this.host.toast(this.applying); this.applying = null; }
   }
 
   /** For tests and debugging. */
@@ -673,7 +681,7 @@ export class TwinView {
     const r = this.record, c = this.comparison, k = this.calibration;
     return {
       record: r ? { file: r.file, rows: r.rows, columns: r.columns.map((x) => x.name), badCells: r.badCells } : null,
-      map: this.map.map((x) => ({ ...x })), running: this.running?.kind ?? null, fraction: this.fraction,
+      map: this.map.map((x) => ({ ...x })), running: this.running?.kind ?? (this.applying !== null ? 'apply' : null), fraction: this.fraction,
       progressText: this.progressText.textContent ?? '', error: this.error,
       comparison: c ? { kind: c.kind, window: c.window_s, offset: c.time_offset_s, metrics: c.metrics as Record<string, Record<string, number | null>> } : null,
       calibration: k ? {
