@@ -31,6 +31,20 @@ export function scenarioOf(parsed: ParsedCommand, io: CliIo): Record<string, unk
       io.stderr(`warning cli.events_after_duration: ${run.droppedTimes.length} of the scenario's events (t_s = ${run.droppedTimes.slice(0, 5).join(', ')}${run.droppedTimes.length > 5 ? ', ...' : ''} s) come after --${o.name} ${String(value)} s: they are not run, and the scenario written with the results leaves them out\n`);
     }
   }
+  return withHydroModel(scenario, parsed, io);
+}
+
+/**
+ * With --hydro the file's database is the model (effectiveHydroModel: an imported database is
+ * always "bem"), so the scenario says "bem": it said "closed-form" in the CSV's `# scenario:` line
+ * while the file's loads ran.
+ */
+function withHydroModel(scenario: Record<string, unknown>, parsed: ParsedCommand, io: CliIo): Record<string, unknown> {
+  const section = scenario.hydrodynamics;
+  const model = typeof section === 'object' && section !== null ? (section as Record<string, unknown>).model : undefined;
+  if (parsed.values.get('hydro') === undefined || model !== 'closed-form') return scenario;
+  io.stderr('warning cli.hydro_model: --hydro gives the hydrodynamic database, so hydrodynamics.model = "closed-form" is not run: the file\'s loads are ("bem"), and the scenario written with the results says so\n');
+  setPath(scenario, 'hydrodynamics.model', 'bem');
   return scenario;
 }
 

@@ -21,6 +21,28 @@ function run(args: string[]) {
 const scenarioLine = (csv: string) => JSON.parse(parseCsv(csv).comments.find((c) => c.startsWith('# scenario: '))!.slice('# scenario: '.length));
 const warningCodes = (text: string, prefix: RegExp) => text.split('\n').filter((l) => prefix.test(l)).map((l) => /warning (\S+):/.exec(l)![1]);
 
+describe('--hydro and the scenario\'s model', () => {
+  it('a closed-form scenario run with --hydro FILE says "bem" in the CSV\'s scenario line (the file\'s loads run), with a warning; the line replays the same rows', () => {
+    const r = run(['--preset', 'beam-sea', '--set', 'hydrodynamics.model=closed-form', '--hydro', 'tests/reference/bem/barge_T3.nc', '--duration', '2']);
+    expect(r.code, r.err).toBe(EXIT_OK);
+    expect(r.err).toMatch(/warning cli\.hydro_model: --hydro gives the hydrodynamic database/);
+    const written = scenarioLine(r.out);
+    // Before: "closed-form" here, while the file's database ran.
+    expect(written.hydrodynamics.model).toBe('bem');
+    const dir = mkdtempSync(join(tmpdir(), 'seakeep-hydro-model-'));
+    const file = join(dir, 's.json');
+    writeFileSync(file, JSON.stringify(written));
+    const again = run([file, '--hydro', 'tests/reference/bem/barge_T3.nc']);
+    expect(again.code, again.err).toBe(EXIT_OK);
+    expect(again.err).not.toMatch(/cli\.hydro_model/);
+    expect(parseCsv(again.out).rows).toEqual(parseCsv(r.out).rows);
+    // Without --hydro nothing changes.
+    const closed = run(['--preset', 'beam-sea', '--set', 'hydrodynamics.model=closed-form', '--duration', '2']);
+    expect(scenarioLine(closed.out).hydrodynamics.model).toBe('closed-form');
+    expect(closed.err).not.toMatch(/cli\.hydro_model/);
+  });
+});
+
 describe('--duration updates the scenario', () => {
   it('jonswap for 100 s: no warning about a 600 s record, and the scenario line says 100 s', () => {
     const r = run(['--preset', 'jonswap', '--duration', '100']);

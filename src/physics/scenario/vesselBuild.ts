@@ -90,7 +90,7 @@ function driftWarning(wave: WaveLayerModel, drift: DriftMode, model: HydroModelK
     return {
       code: 'hydro.drift_unavailable',
       message: `hydrodynamics.drift = "${drift}": ${db?.name ?? 'the database'} has no mean wave drift data, so no drift load is applied. ` +
-        'A Capytaine NetCDF file carries no Kochin functions to make it from. To get drift: solve the hull with Seakeep\'s BEM in deep water ' +
+        'A Capytaine NetCDF file carries no Kochin functions to make it from. To get drift: solve the hull with Seakeep\'s BEM ' +
         '(the page\'s Hull > Compute hydrodynamics, or hydro-solve), whose file holds the far-field drift; or give WAMIT .8/.9 files with the .1/.3/.hst set; ' +
         'or set hydrodynamics.drift = "off" to run without (and without this warning).',
     };
