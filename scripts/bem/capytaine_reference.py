@@ -26,18 +26,12 @@ import numpy as np
 import xarray as xr
 import capytaine as cpt
 
+sys.path.insert(0, os.path.dirname(__file__))
+from capytaine_common import mesh_of  # noqa: E402
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 DIR = os.path.join(ROOT, "tests", "reference", "bem", "capytaine")
 logging.getLogger("capytaine").setLevel(logging.ERROR)
-
-
-def mesh_of(panels, name):
-    verts, faces = [], []
-    for p in panels:
-        b = len(verts)
-        verts.extend(p)
-        faces.append([b, b + 1, b + 2, b + 3] if len(p) == 4 else [b, b + 1, b + 2, b + 2])
-    return cpt.Mesh(vertices=np.array(verts, dtype=float), faces=np.array(faces), name=name)
 
 
 def solve(case, spec):

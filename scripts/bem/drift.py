@@ -48,6 +48,7 @@ from capytaine.bem.problems_and_results import DiffractionResult, RadiationResul
 
 sys.path.insert(0, os.path.dirname(__file__))
 import barge  # noqa: E402  (the mesh, constants and compact JSON writer of the built-in database)
+from capytaine_common import rigid_body_inertia  # noqa: E402
 
 ROOT = barge.ROOT
 THETA_N = 720  # 0.5 deg; the Kochin functions of the 42 m box have about k L / pi lobes
@@ -227,14 +228,7 @@ def cmd_reference():
     m = body.disp_mass(rho=barge.RHO)
     zg = -REF_DRAFT + REF_KG
     # Rigid-body inertia about the rotation centre (0, 0, 0) from the radii about the CG.
-    Ig = np.diag([m * r * r for r in REF_RADII])
-    rg = np.array([0.0, 0.0, zg])
-    S = np.array([[0, -rg[2], rg[1]], [rg[2], 0, -rg[0]], [-rg[1], rg[0], 0]])
-    M = np.zeros((6, 6))
-    M[:3, :3] = m * np.eye(3)
-    M[:3, 3:] = -m * S
-    M[3:, :3] = m * S
-    M[3:, 3:] = Ig - m * S @ S
+    M = rigid_body_inertia(m, REF_RADII, (0.0, 0.0, zg))
     body.inertia_matrix = body.add_dofs_labels_to_matrix(M)
     headings = np.radians(REF_HEADINGS_DEG)
     # A quarter-degree grid (0 and 2 pi on it, one point beyond each end, as Capytaine asks): its

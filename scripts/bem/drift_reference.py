@@ -27,6 +27,9 @@ import numpy as np
 import xarray as xr
 import capytaine as cpt
 
+sys.path.insert(0, os.path.dirname(__file__))
+from capytaine_common import mesh_of, rigid_body_inertia  # noqa: E402
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 MESHES = os.path.join(ROOT, "tests", "reference", "bem", "capytaine", "meshes.json")
 OUT = os.environ.get("DRIFT_REFERENCE_DIR", os.path.join(ROOT, "tests", "reference", "bem", "drift"))
@@ -41,15 +44,6 @@ LOADINGS = {
     "box_h15": {"cog_z": -1.0, "radii": (3.2, 10.5, 10.5)},
 }
 KOCHIN_ANGLES_DEG = [0.0, 30.0, 90.0, 135.0, 200.0, 300.0]
-
-
-def mesh_of(panels, name):
-    verts, faces = [], []
-    for p in panels:
-        b = len(verts)
-        verts.extend(p)
-        faces.append([b, b + 1, b + 2, b + 3] if len(p) == 4 else [b, b + 1, b + 2, b + 2])
-    return cpt.Mesh(vertices=np.array(verts, dtype=float), faces=np.array(faces), name=name)
 
 
 def cplx(a):
@@ -67,14 +61,7 @@ def solve(case, spec):
     rho, g = spec["rho"], spec["g"]
     depth = np.inf if case["depth"] == "inf" else float(case["depth"])
     m = body.disp_mass(rho=rho)
-    Ig = np.diag([m * r * r for r in load["radii"]])
-    rg = np.array(cog)
-    S = np.array([[0, -rg[2], rg[1]], [rg[2], 0, -rg[0]], [-rg[1], rg[0], 0]])
-    M = np.zeros((6, 6))
-    M[:3, :3] = m * np.eye(3)
-    M[:3, 3:] = -m * S
-    M[3:, :3] = m * S
-    M[3:, 3:] = Ig - m * S @ S
+    M = rigid_body_inertia(m, load["radii"], cog)
     body.inertia_matrix = body.add_dofs_labels_to_matrix(M)
     body.hydrostatic_stiffness = body.compute_hydrostatic_stiffness(rho=rho, g=g)
     step = np.pi / 720
