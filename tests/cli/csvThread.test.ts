@@ -52,14 +52,18 @@ describe('the CSV thread writes the bytes the run would write itself', () => {
     expect(b.code).toBe(3);
     expect(b.text).toContain('# failure: ');
     expect(body(b.text) === body(a.text), 'byte for byte').toBe(true);
-    // --max-wall 0.5: the trailer names the last row written, whichever thread wrote the rows.
-    const w = run(['--preset', 'wave-mooring', '--duration', '10800', '--max-wall', '0.5'], '1', join(dir, 'w.csv'));
-    expect(w.code).toBe(5);
+    // --max-wall: the trailer names the last row written, whichever thread wrote the rows. 5 s, not
+    // 0.5: a landing at a load of 13 spent the 0.5 s in the bundle's start-up and the model's
+    // build, so the stop came while preparing and no row was written; a 200,000 s run with a row
+    // every 5 s (40,000 rows: the text thread's) cannot end within 5 s.
+    const w = run(['--preset', 'wave-mooring', '--duration', '200000', '--set', 'simulation.output_interval_s=5', '--max-wall', '5'], '1', join(dir, 'w.csv'));
+    expect(w.code, w.err).toBe(5);
     const lines = w.text.trimEnd().split('\n');
     const trailer = lines[lines.length - 1];
     const last = lines.filter((l) => !l.startsWith('#')).pop()!;
     const rows = lines.filter((l) => !l.startsWith('#')).length - 1;
-    expect(trailer).toBe(`# stopped: wall-clock limit --max-wall 0.5 s reached at t = ${last.split(',')[0]} s: ${rows} rows written; the run to 10800 s is not complete`);
+    expect(rows).toBeGreaterThan(0);
+    expect(trailer).toBe(`# stopped: wall-clock limit --max-wall 5 s reached at t = ${last.split(',')[0]} s: ${rows} rows written; the run to 200000 s is not complete`);
   }, 120_000);
 
   it('a full disk: exit 4, the file named, with the thread', () => {
