@@ -4,7 +4,7 @@
  */
 import { presetScenario } from '../physics/scenario/presets.ts';
 import { findParam } from '../physics/scenario/sections.ts';
-import { checkValue, parseTextValue, setPath } from '../physics/scenario/validate.ts';
+import { checkValue, getPath, parseTextValue, setPath } from '../physics/scenario/validate.ts';
 import { withRunDuration } from '../physics/scenario/events.ts';
 import { safeText } from '../physics/scenario/limits.ts';
 import { readScenarioObject, type CliIo } from './io.ts';
@@ -40,9 +40,7 @@ export function scenarioOf(parsed: ParsedCommand, io: CliIo): Record<string, unk
  * while the file's loads ran.
  */
 function withHydroModel(scenario: Record<string, unknown>, parsed: ParsedCommand, io: CliIo): Record<string, unknown> {
-  const section = scenario.hydrodynamics;
-  const model = typeof section === 'object' && section !== null ? (section as Record<string, unknown>).model : undefined;
-  if (parsed.values.get('hydro') === undefined || model !== 'closed-form') return scenario;
+  if (parsed.values.get('hydro') === undefined || getPath(scenario, 'hydrodynamics.model') !== 'closed-form') return scenario;
   io.stderr('warning cli.hydro_model: --hydro gives the hydrodynamic database, so hydrodynamics.model = "closed-form" is not run: the file\'s loads are ("bem"), and the scenario written with the results says so\n');
   setPath(scenario, 'hydrodynamics.model', 'bem');
   return scenario;

@@ -177,6 +177,16 @@ export function scenarioToJson(s: ValidScenario): Record<string, unknown> {
   return out;
 }
 
+/** The value at a dotted path of a nested scenario object (undefined when absent). */
+export function getPath(obj: Record<string, unknown>, path: string): unknown {
+  let node: unknown = obj;
+  for (const k of path.split('.')) {
+    if (typeof node !== 'object' || node === null) return undefined;
+    node = (node as Record<string, unknown>)[k];
+  }
+  return node;
+}
+
 /** Sets a dotted path in a nested plain object (creating levels), for --set and panel edits. */
 export function setPath(obj: Record<string, unknown>, path: string, value: unknown): void {
   const parts = path.split('.');

@@ -14,6 +14,7 @@
 import type { HydroDatabase } from '../hydro/database.ts';
 import type { ValidationIssue } from '../scenario/paramSpec.ts';
 import { findParam } from '../scenario/sections.ts';
+import { getPath } from '../scenario/validate.ts';
 import { safeText } from '../scenario/limits.ts';
 import { exp } from '../math/detmath.ts';
 import { levenbergMarquardt, type LmRequest, type LmResult } from './lm.ts';
@@ -54,15 +55,6 @@ function derivedStart(path: string, run: TwinRun): number | null {
     case 'vessel.roll_added_inertia_fraction': return d.A44_kg_m2 !== undefined && run.rollInertiaCO > 0 ? d.A44_kg_m2 / run.rollInertiaCO : null;
     default: return null;
   }
-}
-
-function getPath(obj: Record<string, unknown>, path: string): unknown {
-  let node: unknown = obj;
-  for (const k of path.split('.')) {
-    if (typeof node !== 'object' || node === null) return undefined;
-    node = (node as Record<string, unknown>)[k];
-  }
-  return node;
 }
 
 export interface ResolvedFit {
