@@ -15,7 +15,7 @@ import { MOTION_CHANNELS } from '../../src/physics/system/simulation.ts';
 import { parseRecordText } from '../../src/physics/twin/record.ts';
 import { parseMapArgument } from '../../src/physics/twin/channels.ts';
 import { measuredSectionFrom } from '../../src/physics/twin/scenario.ts';
-import { fitDuration, prepareTwin, runTwin, twinResidual, compareRun } from '../../src/physics/twin/twin.ts';
+import { fitDuration, prepareTwin, runTwin, evaluationResidual, compareRun } from '../../src/physics/twin/twin.ts';
 import { evaluatePoint, resolveFits } from '../../src/physics/twin/calibrate.ts';
 import { withSlowState } from '../../src/physics/twin/slowState.ts';
 
@@ -92,7 +92,7 @@ describe('the start point is the first run', () => {
     const rf = resolveFits(su, first.value, paths.map((path) => ({ path })));
     if (!rf.ok) throw new Error(JSON.stringify(rf.issues));
     const duration = fitDuration(su, before.time_offset_s, first.value.dt);
-    const reused = twinResidual(su, first.value, before.time_offset_s)!;
+    const reused = evaluationResidual(su, first.value, before.time_offset_s)!;
     const own = evaluatePoint(su, { scenario: sc, paths: rf.value.paths, offset: before.time_offset_s, duration }, rf.value.x0)!;
     expect(reused.length).toBeGreaterThan(100);
     expect(sameBits(reused, own)).toBe(true);

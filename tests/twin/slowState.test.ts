@@ -9,7 +9,7 @@ import { parseRecordText } from '../../src/physics/twin/record.ts';
 import { parseMapArgument } from '../../src/physics/twin/channels.ts';
 import { measuredSectionFrom } from '../../src/physics/twin/scenario.ts';
 import { compareScenario, prepareTwin } from '../../src/physics/twin/twin.ts';
-import { calibrationSteps, evaluatePoint } from '../../src/physics/twin/calibrate.ts';
+import { calibrate, calibrationSteps, evaluatePoint } from '../../src/physics/twin/calibrate.ts';
 import { jitteredTimes, runColumns, sensorCsv } from '../../scripts/twin/synthetic.ts';
 
 const base = presetScenario('wave-mooring')!;
@@ -65,13 +65,31 @@ describe('a wave record of a moored barge: the slow state', () => {
     if (!c.ok) throw new Error('compare failed');
     expect(initial.y_m).toBe(c.value.comparison.initial_from_record['initial.y_m']);
     expect(initial.v_m_s).toBe(c.value.comparison.initial_from_record['initial.v_m_s']);
-    // An evaluator prepares the twin from the context alone: the same slow state, and a residual of heave and roll only.
+    // An evaluator prepares the twin from the context alone: the same slow state, and a residual of heave and roll
+    // (fitted), then sway (the slow channel the calibration finds the slow state at each point from).
     const setup = prepareTwin(first.value.context.scenario);
     if (!setup.ok) throw new Error('prepare failed');
     expect((setup.value.runScenario.initial as Record<string, number>).y_m).toBe(initial.y_m);
     const r = evaluatePoint(setup.value, first.value.context, first.value.points[0]);
     const n = (ch: string) => setup.value.compared.find((x) => x.channel === ch)!.t.length;
-    expect(r!.length).toBe(n('heave') + n('roll'));
+    expect(r!.length).toBe(n('heave') + n('roll') + n('sway'));
     expect(c.value.comparison.metrics.sway.rel_l2).not.toBeNull();
   }, 120_000);
+
+  it('a calibration finds the slow state again at each point: from start values far from the truth, the result runs from the slow state of the fitted values', () => {
+    const maps = ['time=t (s)', 'eta=eta (m)', 'heave=heave (m)', 'roll=roll (deg)', 'sway=sway (m)'];
+    const atTruth = compareScenario(scenarioWith(maps));
+    if (!atTruth.ok) throw new Error('compare failed');
+    const yTruth = atTruth.value.comparison.initial_from_record['initial.y_m'];
+    // KG derived (2.49 m) and no extra roll damping: the slow state found there is another one.
+    const start = { ...scenarioWith(maps), vessel: {}, damping: { ...(base.damping as object), roll_damping_ratio: 0 } };
+    const r = calibrate(start, [{ path: 'vessel.kg_m' }, { path: 'damping.roll_damping_ratio' }]);
+    if (!r.ok) throw new Error(JSON.stringify(r.issues));
+    const yStart = r.value.before.initial_from_record['initial.y_m'];
+    const yAfter = r.value.after.initial_from_record['initial.y_m'];
+    console.log(`slow sway y0: start values ${yStart}, fitted ${yAfter}, truth's ${yTruth}; KG ${r.value.parameters['vessel.kg_m'].value}, ratio ${r.value.parameters['damping.roll_damping_ratio'].value}`);
+    expect(Math.abs(yAfter - yTruth)).toBeLessThan(0.25 * Math.abs(yStart - yTruth));
+    expect((r.value.scenario.initial as Record<string, number>).y_m).toBe(yAfter);
+    expect(Math.abs(r.value.parameters['damping.roll_damping_ratio'].value / 0.04 - 1)).toBeLessThan(0.02);
+  }, 240_000);
 });

@@ -18,8 +18,9 @@ import { getPath } from '../scenario/validate.ts';
 import { safeText } from '../scenario/limits.ts';
 import { exp } from '../math/detmath.ts';
 import { levenbergMarquardt, type LmRequest, type LmResult } from './lm.ts';
-import { compareRun, fitDuration, prepareTwin, runTwin, twinResidual, withValues, type Comparison, type TwinResult, type TwinRun, type TwinSetup } from './twin.ts';
-import { withSlowState } from './slowState.ts';
+import { compareRun, evaluationResidual, fitDuration, prepareTwin, runTwin, slowChannels, withValues, type Comparison, type TwinResult, type TwinRun, type TwinSetup } from './twin.ts';
+import { withSlowState, type SlowState } from './slowState.ts';
+import { solveSmall } from './lm.ts';
 
 /** |r| above which two parameters are flagged as not separately identifiable. */
 export const CORRELATION_FLAG = 0.95;
@@ -134,10 +135,86 @@ export function valuesOf(paths: readonly string[], x: ArrayLike<number>): Record
   return out;
 }
 
-/** One evaluation: a run at the point and its residual (null if it does not run). */
+/**
+ * One evaluation: a run at the point and its residual (null if it does not run): the fitted
+ * channels', then a wave record's slow channels' (twin.ts evaluationResidual), from which the
+ * calibration finds the slow state at this point (slowProjector).
+ */
 export function evaluatePoint(setup: TwinSetup, ctx: EvaluationContext, x: ArrayLike<number>): Float64Array | null {
   const run = runTwin(setup, valuesOf(ctx.paths, x), ctx.duration);
-  return run.ok ? twinResidual(setup, run.value, ctx.offset) : null;
+  return run.ok ? evaluationResidual(setup, run.value, ctx.offset) : null;
+}
+
+/**
+ * The slow state found again at every point of a calibration, to first order and without runs
+ * of its own (docs/twin.md, "The slow state in a calibration"). The slow state (twin/slowState.ts)
+ * is found once, at the start values; but it depends on them (the wave example: sway 1.03 m at
+ * the start values, 1.21 m at the hidden ones, the lines' heel of that difference ringing at
+ * the sway period through the window), so a fit that held it would fit the start values' slow
+ * transient as roll damping. The runs that found it give the change of every evaluated channel
+ * per unit of each slow field, H = [H_f; H_s] (fitted channels, slow channels); at a point with
+ * residual [r_f; r_s], the slow state's change is da = argmin ||r_s + H_s da|| and the fitted
+ * residual the one of that state, r_f + H_f da (variable projection, linearised). All in the
+ * calibration's own thread: evaluators only return [r_f; r_s].
+ */
+interface SlowProjector {
+  readonly fields: readonly string[];
+  readonly start: readonly number[];
+  /** Length of the fitted part. */
+  readonly mf: number;
+  readonly H: readonly Float64Array[];
+  /** H_s^T H_s (n x n). */
+  readonly A: Float64Array;
+}
+
+function slowProjector(setup: TwinSetup, slow: SlowState, offset: number): SlowProjector | null {
+  const resp = slow.response;
+  if (!resp) return null;
+  let ms = 0;
+  for (const c of slowChannels(setup)) ms += c.t.length;
+  if (ms === 0) return null;
+  const base = evaluationResidual(setup, resp.runs[0], offset);
+  if (!base) return null;
+  const n = resp.fields.length, m = base.length, mf = m - ms;
+  const H: Float64Array[] = [];
+  for (let k = 0; k < n; k++) {
+    const r = evaluationResidual(setup, resp.runs[1 + k], offset);
+    if (!r || r.length !== m) return null;
+    const h = new Float64Array(m);
+    for (let i = 0; i < m; i++) h[i] = (r[i] - base[i]) / resp.steps[k];
+    H.push(h);
+  }
+  const A = new Float64Array(n * n);
+  for (let j = 0; j < n; j++) {
+    for (let k = 0; k < n; k++) {
+      let v = 0;
+      for (let i = mf; i < m; i++) v += H[j][i] * H[k][i];
+      A[j * n + k] = v;
+    }
+  }
+  return { fields: resp.fields, start: resp.fields.map((f) => slow.initial[f]), mf, H, A };
+}
+
+/** The fitted residual at the slow state of this point, and that state's change (null without a projector: the residual as it is). */
+function projected(P: SlowProjector | null, e: Float64Array | null): { r: Float64Array | null; da: Float64Array | null } {
+  if (!P || !e) return { r: e, da: null };
+  const n = P.fields.length, m = e.length, mf = P.mf;
+  if (m !== P.H[0].length) return { r: null, da: null };
+  const b = new Float64Array(n);
+  for (let k = 0; k < n; k++) {
+    let v = 0;
+    for (let i = mf; i < m; i++) v -= P.H[k][i] * e[i];
+    b[k] = v;
+  }
+  const da = solveSmall(P.A, b, n);
+  if (!da) return { r: e.subarray(0, mf), da: null };
+  const r = new Float64Array(mf);
+  for (let i = 0; i < mf; i++) {
+    let v = e[i];
+    for (let k = 0; k < n; k++) v += P.H[k][i] * da[k];
+    r[i] = v;
+  }
+  return { r, da };
 }
 
 export interface FittedParameter {
@@ -225,6 +302,15 @@ export function* calibrationSteps(scenario: unknown, fits: readonly FitSpec[], o
     duration: Math.min(fitDuration(setup, before.time_offset_s, first.value.dt), setup.runScenario.simulation ? ((setup.runScenario.simulation as Record<string, number>).duration_s) : Infinity),
   };
   const lm = levenbergMarquardt({ x0: rf.x0, lo: rf.lo, hi: rf.hi, typical: rf.typical, maxIterations: opts.maxIterations ?? DEFAULT_MAX_ITERATIONS });
+  // The slow state at each point (slowProjector): its change kept per point, for the result's run.
+  const projector = slowProjector(setup, slow.value, before.time_offset_s);
+  const slowAt = new Map<string, Float64Array | null>();
+  const keyOf = (x: ArrayLike<number>) => Array.from(x).join(',');
+  const fitted = (x: ArrayLike<number>, e: Float64Array | null): Float64Array | null => {
+    const p = projected(projector, e);
+    if (projector) slowAt.set(keyOf(x), p.da);
+    return p.r;
+  };
   let reply: readonly (Float64Array | null)[] = [];
   let result: LmResult;
   for (;;) {
@@ -232,12 +318,22 @@ export function* calibrationSteps(scenario: unknown, fits: readonly FitSpec[], o
     if (step.done) { result = step.value; break; }
     // The start point is the first run's (a run's steps do not depend on its end, and a derived
     // field set to its derived value builds the same model: the same residual bits).
-    if (step.value.purpose === 'start') { reply = [twinResidual(setup, first.value, before.time_offset_s)]; continue; }
-    reply = yield { ...step.value, context };
+    if (step.value.purpose === 'start') { reply = [fitted(rf.x0, evaluationResidual(setup, first.value, before.time_offset_s))]; continue; }
+    const points = step.value.points;
+    const raw = yield { ...step.value, context };
+    reply = raw.map((e, i) => fitted(points[i], e));
   }
-  const finalRun = runTwin(setup, valuesOf(rf.paths, result.x));
+  // The result's run from its own slow state.
+  let final = setup;
+  const da = slowAt.get(keyOf(result.x));
+  if (projector && da) {
+    const moved: Record<string, number> = {};
+    projector.fields.forEach((f, k) => { moved[f] = projector.start[k] + da[k]; });
+    final = { ...setup, runScenario: withValues(setup.runScenario, moved), initialFromRecord: { ...setup.initialFromRecord, ...moved } };
+  }
+  const finalRun = runTwin(final, valuesOf(rf.paths, result.x));
   if (!finalRun.ok) return finalRun;
-  const after = compareRun(setup, finalRun.value, before.time_offset_s);
+  const after = compareRun(final, finalRun.value, before.time_offset_s);
   const p = rf.paths.length;
   const parameters: Record<string, FittedParameter> = {};
   const correlation: (number | null)[][] = [];
@@ -268,7 +364,7 @@ export function* calibrationSteps(scenario: unknown, fits: readonly FitSpec[], o
       parameters, metrics: { before: metricsTable(before), after: metricsTable(after) }, time_offset_s: before.time_offset_s,
       converged: result.converged, message: result.message, iterations: result.iterations, runs: result.evaluations + 1 + slow.value.runs,
       cost_before: before.cost, cost_after: after.cost, window_s: setup.window, kind: setup.kind, offset_source: before.offset_source,
-      correlation, warnings, scenario: calibratedScenario(setup, rf.paths, result.x, before.time_offset_s), before, after,
+      correlation, warnings, scenario: calibratedScenario(final, rf.paths, result.x, before.time_offset_s), before, after,
     },
   };
 }

@@ -24,7 +24,7 @@
  */
 import { solveSmall } from './lm.ts';
 import { sampleUniform } from './align.ts';
-import { prepareTwin, runTwin, withValues, type TwinResult, type TwinSetup } from './twin.ts';
+import { prepareTwin, runTwin, withValues, type TwinResult, type TwinRun, type TwinSetup } from './twin.ts';
 import type { HydroDatabase } from '../hydro/database.ts';
 
 /** The horizontal motions (record channels) a wave record's slow state is found from. */
@@ -44,6 +44,12 @@ export interface SlowState {
   readonly initial: Readonly<Record<string, number>>;
   /** Runs spent. */
   readonly runs: number;
+  /**
+   * The runs the state was found from (the one at the given state first, then one per field with
+   * that field stepped), the fields and their steps: a calibration finds the state again from
+   * them at every point (calibrate.ts). Null where no state was found.
+   */
+  readonly response: { readonly runs: readonly TwinRun[]; readonly fields: readonly string[]; readonly steps: readonly number[] } | null;
 }
 
 /**
@@ -55,7 +61,7 @@ export function withSlowState(scenario: unknown, opts: { hydro?: HydroDatabase |
   const prepared = prepareTwin(scenario, opts);
   if (!prepared.ok) return prepared;
   const setup = prepared.value;
-  const none: SlowState = { scenario, initial: {}, runs: 0 };
+  const none: SlowState = { scenario, initial: {}, runs: 0, response: null };
   if (setup.kind !== 'waves') return { ok: true, value: none };
   // A channel zero throughout (a beam sea's surge and yaw) has no residual to fit: its state stays as given.
   const channels = setup.compared.filter((c) => Object.hasOwn(SLOW_FIELDS, c.channel) && c.scale.some((w) => w > 0));
@@ -70,14 +76,18 @@ export function withSlowState(scenario: unknown, opts: { hydro?: HydroDatabase |
   const given = (setup.runScenario.initial ?? {}) as Record<string, unknown>;
   const zero: Record<string, number> = {};
   for (const f of fields) { const v = given[f.slice('initial.'.length)]; zero[f] = typeof v === 'number' && Number.isFinite(v) ? v : 0; }
-  const base = residualOf(setup, channels, zero);
-  if (!base) return { ok: true, value: { ...none, runs: 1 } };
+  const baseRun = runOf(setup, zero);
+  const base = baseRun && residualOf(setup, channels, baseRun);
+  if (!baseRun || !base) return { ok: true, value: { ...none, runs: 1 } };
+  const runs: TwinRun[] = [baseRun];
   // Columns of the linear model: the change of every channel's residual per unit of each field.
   const n = fields.length, m = base.length;
   const H: Float64Array[] = [];
   for (let k = 0; k < n; k++) {
-    const r = residualOf(setup, channels, { ...zero, [fields[k]]: zero[fields[k]] + steps[k] });
-    if (!r) return { ok: true, value: { ...none, runs: 2 + k } };
+    const run = runOf(setup, { ...zero, [fields[k]]: zero[fields[k]] + steps[k] });
+    const r = run && residualOf(setup, channels, run);
+    if (!run || !r) return { ok: true, value: { ...none, runs: 2 + k } };
+    runs.push(run);
     const h = new Float64Array(m);
     for (let i = 0; i < m; i++) h[i] = (r[i] - base[i]) / steps[k];
     H.push(h);
@@ -96,20 +106,24 @@ export function withSlowState(scenario: unknown, opts: { hydro?: HydroDatabase |
   if (!a) return { ok: true, value: { ...none, runs: 1 + n } };
   const initial: Record<string, number> = {};
   for (let k = 0; k < n; k++) initial[fields[k]] = zero[fields[k]] + a[k];
-  return { ok: true, value: { scenario: withValues(scenario as Record<string, unknown>, initial), initial, runs: 1 + n } };
+  return { ok: true, value: { scenario: withValues(scenario as Record<string, unknown>, initial), initial, runs: 1 + n, response: { runs, fields, steps } } };
 }
 
-/** The horizontal channels' weighted residual over the window (no time offset), or null if the run fails. */
-function residualOf(setup: TwinSetup, channels: TwinSetup['compared'], values: Readonly<Record<string, number>>): Float64Array | null {
+/** A run at the scenario's values with these initial fields set, or null if it fails. */
+function runOf(setup: TwinSetup, values: Readonly<Record<string, number>>): TwinRun | null {
   const run = runTwin(setup, values);
-  if (!run.ok || run.value.failure) return null;
+  return run.ok && !run.value.failure ? run.value : null;
+}
+
+/** The horizontal channels' weighted residual over the window (no time offset). */
+function residualOf(setup: TwinSetup, channels: TwinSetup['compared'], run: TwinRun): Float64Array {
   let m = 0;
   for (const c of channels) m += c.t.length;
   const out = new Float64Array(m);
   let i = 0;
   for (const c of channels) {
-    const col = run.value.columns.get(c.column)!;
-    for (let j = 0; j < c.t.length; j++) out[i++] = (sampleUniform(col, 0, run.value.dt, c.t[j] - setup.runStart) - c.y[j]) * c.scale[j];
+    const col = run.columns.get(c.column)!;
+    for (let j = 0; j < c.t.length; j++) out[i++] = (sampleUniform(col, 0, run.dt, c.t[j] - setup.runStart) - c.y[j]) * c.scale[j];
   }
   return out;
 }

@@ -359,8 +359,27 @@ export function fittedChannels(setup: TwinSetup): ComparedChannel[] {
  * rel_l2^2. Null when the run failed or left a sample unreached.
  */
 export function twinResidual(setup: TwinSetup, run: TwinRun, offset: number): Float64Array | null {
+  return residualOver(setup, run, offset, fittedChannels(setup));
+}
+
+/**
+ * The horizontal channels a wave record's slow state comes from (twin/slowState.ts) when they are
+ * compared but not fitted (fittedChannels): a calibration finds their slow state again at every
+ * point from their residual (calibrate.ts, slowProjector). None for a decay.
+ */
+export function slowChannels(setup: TwinSetup): ComparedChannel[] {
+  if (setup.kind !== 'waves') return [];
+  const fitted = fittedChannels(setup);
+  return setup.compared.filter((c) => (SLOW_STATE_CHANNELS as readonly string[]).includes(c.channel) && c.scale.some((w) => w > 0) && !fitted.includes(c));
+}
+
+/** An evaluation's residual: the fitted channels' (twinResidual), then the slow channels' (slowChannels), as twinResidual scales them. */
+export function evaluationResidual(setup: TwinSetup, run: TwinRun, offset: number): Float64Array | null {
+  return residualOver(setup, run, offset, [...fittedChannels(setup), ...slowChannels(setup)]);
+}
+
+function residualOver(setup: TwinSetup, run: TwinRun, offset: number, parts: readonly ComparedChannel[]): Float64Array | null {
   if (run.failure) return null;
-  const parts = fittedChannels(setup);
   let m = 0;
   for (const c of parts) m += c.t.length;
   const r = new Float64Array(m);
