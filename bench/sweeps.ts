@@ -4,7 +4,7 @@
  *      from bash's `times`) of `npm run simulate` and of the bundle for 600 s and 3 h runs of
  *      wave-mooring and jonswap, beside the in-process figure of the same run (warm, CPU);
  *   2. a 200-case sweep (`sweep run`) at --jobs 1 and --jobs 2, interleaved, with the load;
- *   3. Parquet against CSV for the same 600 s time series: the output work alone, in process
+ *   3. Parquet against CSV for the same 600 s time series (`--only=cli|sweep|parquet` runs one section): the output work alone, in process
  *      (interleaved rounds, CPU), and whole processes (`--format parquet` vs CSV); the values
  *      are checked equal (the Parquet read back against the CSV's text).
  * Returns the Markdown lines of its section.
@@ -17,7 +17,8 @@ import { fileURLToPath } from 'node:url';
 import { prepareScenario, runCsv } from '../src/physics/system/run.ts';
 import { presetScenario } from '../src/physics/scenario/presets.ts';
 import { CsvRowBytes } from '../src/physics/output/csv.ts';
-import { ParquetStream, SinkWriter, parquetBytes, readParquet, type TableColumn } from '../src/cli/parquet.ts';
+import { SinkWriter, parquetBytes, readParquet, type TableColumn } from '../src/cli/parquet.ts';
+import { ParquetRows } from '../src/cli/parquetRun.ts';
 import { fmt } from './harness.ts';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
@@ -85,7 +86,8 @@ function inProcessCpu(preset: string, duration: number): number {
   return once();
 }
 
-export async function sweepsBench(quick = false): Promise<string[]> {
+export async function sweepsBench(quick = false, only?: 'cli' | 'sweep' | 'parquet'): Promise<string[]> {
+  const want = (section: string) => only === undefined || only === section;
   const md: string[] = [];
   const say = (s = '') => { md.push(s); console.log(s); };
   const rounds = quick ? 1 : 3;
@@ -94,89 +96,94 @@ export async function sweepsBench(quick = false): Promise<string[]> {
   say();
   say(`Load average at the start: ${load()} (${quick ? '--quick: one round' : `${rounds} interleaved rounds, medians with the range`}).`);
   say();
-  // 1. Whole processes.
-  const durations = quick ? [600] : [600, 10800];
-  const cases = ['wave-mooring', 'jonswap'].flatMap((preset) => durations.map((d) => ({ preset, d })));
-  const ways = [
-    { name: '`npm run simulate`', cmd: (p: string, d: number) => `npm run -s simulate -- --preset ${p} --duration ${d} --out /dev/null` },
-    { name: 'bundle (`node build/cli/seakeep.mjs`)', cmd: (p: string, d: number) => `node build/cli/seakeep.mjs --preset ${p} --duration ${d} --out /dev/null` },
-  ];
-  const results = new Map<string, { wall: number[]; cpu: number[] }>();
-  for (let r = 0; r < rounds; r++) {
-    for (const c of cases) for (const w of ways) {
-      const key = `${c.preset} ${c.d} ${w.name}`;
-      const x = processCost(w.cmd(c.preset, c.d));
-      const e = results.get(key) ?? { wall: [], cpu: [] };
-      e.wall.push(x.wall); e.cpu.push(x.cpu);
-      results.set(key, e);
-    }
-  }
-  const empty = processCost('node -e 0');
-  const npmEmpty = processCost('npm run -s simulate -- --preset free-roll --duration 1 --out /dev/null');
-  say('| run (CSV to /dev/null) | how | wall s | CPU s | sim s per CPU s | sim s per wall s | in-process warm: sim s per CPU s |');
-  say('|---|---|---|---|---|---|---|');
-  for (const c of cases) {
-    const warm = inProcessCpu(c.preset, c.d);
-    for (const w of ways) {
-      const e = results.get(`${c.preset} ${c.d} ${w.name}`)!;
-      say(`| ${c.preset} ${c.d} s | ${w.name} | ${fmt(median(e.wall))} (${range(e.wall)}) | ${fmt(median(e.cpu))} (${range(e.cpu)}) | ${fmt(c.d / median(e.cpu))} | ${fmt(c.d / median(e.wall))} | ${fmt(c.d / warm)} |`);
-    }
-  }
-  say();
-  say(`Start-up: \`node -e 0\` ${fmt(empty.wall)} s wall, ${fmt(empty.cpu)} s CPU; \`npm run simulate -- --preset free-roll --duration 1\` ${fmt(npmEmpty.wall)} s wall, ${fmt(npmEmpty.cpu)} s CPU.`);
-  const goal = results.get(`wave-mooring 10800 ${ways[0].name}`);
-  if (goal) say(`Goal (a 3-hour storm of the moored barge in under 2 s wall through \`npm run simulate\`): ${fmt(median(goal.wall))} s wall, ${fmt(median(goal.cpu))} s CPU (load ${load()}).`);
-  say();
-  if (!quick && process.platform === 'linux') {
-    // The 3-hour storm's text in the run's thread or on the CSV thread (cli/csvThread.ts), per thread.
-    const storm = ['build/cli/seakeep.mjs', '--preset', 'wave-mooring', '--duration', '10800', '--out', '/dev/null', '--quiet'];
-    const per: Record<string, { wall: number; main: number; others: number[] }[]> = { '0': [], '1': [] };
-    const loadsT: string[] = [];
-    for (let r = 0; r < rounds; r++) for (const t of ['0', '1']) { loadsT.push(load()); per[t].push(await threadCost(storm, { SEAKEEP_CSV_THREAD: t })); }
-    say('| wave-mooring 10800 s, bundle, CSV to /dev/null | wall s | main thread CPU s (the critical path on free cores) | largest other thread CPU s | all threads CPU s |');
-    say('|---|---|---|---|---|');
-    for (const [t, name] of [['0', 'text in the run\'s thread (`SEAKEEP_CSV_THREAD=0`)'], ['1', 'text on the CSV thread (the default for this run)']] as const) {
-      const xs = per[t];
-      say(`| ${name} | ${fmt(median(xs.map((x) => x.wall)))} (${range(xs.map((x) => x.wall))}) | ${fmt(median(xs.map((x) => x.main)))} (${range(xs.map((x) => x.main))}) | ${fmt(median(xs.map((x) => x.others[0] ?? 0)))} | ${fmt(median(xs.map((x) => x.main + x.others.reduce((a, b) => a + b, 0))))} |`);
-    }
-    say();
-    say(`(Per-thread CPU from /proc, 10 ms ticks; V8's own helper threads are the small others. Load average before each run: ${loadsT.join('; ')}.)`);
-    say();
-  }
-
-  // 2. A 200-case sweep at --jobs 1 and 2.
-  const dir = mkdtempSync(join(tmpdir(), 'seakeep-bench-sweep-'));
-  try {
-    const spec = join(dir, 'spec.json'), plan = join(dir, 'cases.jsonl');
-    writeFileSync(spec, JSON.stringify({
-      base: { preset: 'wave-mooring', set: { 'simulation.duration_s': 120 } },
-      vary: { 'sea.regular.amplitude_m': { from: 0.2, to: 2.1, step: 0.1 }, 'sea.direction_deg': { from: 0, to: 162, step: 18 } },
-    }));
-    processCost(`node build/cli/seakeep.mjs sweep plan ${spec} --out ${plan}`);
-    const sweep: Record<number, number[]> = { 1: [], 2: [] };
-    const sweepCpu: Record<number, number[]> = { 1: [], 2: [] };
-    const loads: string[] = [];
-    for (let r = 0; r < (quick ? 1 : 2); r++) {
-      for (const j of [1, 2]) {
-        const out = join(dir, `r${r}-j${j}`);
-        loads.push(load());
-        const x = processCost(`node build/cli/seakeep.mjs sweep run ${plan} --jobs ${j} --out ${out} --quiet`);
-        sweep[j].push(x.wall); sweepCpu[j].push(x.cpu);
+  if (want('cli')) {
+    // 1. Whole processes.
+    const durations = quick ? [600] : [600, 10800];
+    const cases = ['wave-mooring', 'jonswap'].flatMap((preset) => durations.map((d) => ({ preset, d })));
+    const ways = [
+      { name: '`npm run simulate`', cmd: (p: string, d: number) => `npm run -s simulate -- --preset ${p} --duration ${d} --out /dev/null` },
+      { name: 'bundle (`node build/cli/seakeep.mjs`)', cmd: (p: string, d: number) => `node build/cli/seakeep.mjs --preset ${p} --duration ${d} --out /dev/null` },
+    ];
+    const results = new Map<string, { wall: number[]; cpu: number[] }>();
+    for (let r = 0; r < rounds; r++) {
+      for (const c of cases) for (const w of ways) {
+        const key = `${c.preset} ${c.d} ${w.name}`;
+        const x = processCost(w.cmd(c.preset, c.d));
+        const e = results.get(key) ?? { wall: [], cpu: [] };
+        e.wall.push(x.wall); e.cpu.push(x.cpu);
+        results.set(key, e);
       }
     }
-    say('| 200-case sweep (wave-mooring 120 s each, `sweep run`, whole process) | wall s | CPU s (all threads) | cases per wall s | CPU ms per case |');
-    say('|---|---|---|---|---|');
-    for (const j of [1, 2]) say(`| --jobs ${j} | ${fmt(median(sweep[j]))} (${range(sweep[j])}) | ${fmt(median(sweepCpu[j]))} (${range(sweepCpu[j])}) | ${fmt(200 / median(sweep[j]))} | ${fmt(1000 * median(sweepCpu[j]) / 200)} |`);
+    const empty = processCost('node -e 0');
+    const npmEmpty = processCost('npm run -s simulate -- --preset free-roll --duration 1 --out /dev/null');
+    say('| run (CSV to /dev/null) | how | wall s | CPU s | sim s per CPU s | sim s per wall s | in-process warm: sim s per CPU s |');
+    say('|---|---|---|---|---|---|---|');
+    for (const c of cases) {
+      const warm = inProcessCpu(c.preset, c.d);
+      for (const w of ways) {
+        const e = results.get(`${c.preset} ${c.d} ${w.name}`)!;
+        say(`| ${c.preset} ${c.d} s | ${w.name} | ${fmt(median(e.wall))} (${range(e.wall)}) | ${fmt(median(e.cpu))} (${range(e.cpu)}) | ${fmt(c.d / median(e.cpu))} | ${fmt(c.d / median(e.wall))} | ${fmt(c.d / warm)} |`);
+      }
+    }
     say();
-    // On J free cores a CPU-bound shard whose threads never wait takes its CPU / J of wall: the
-    // speed-up it can reach is J times the CPU of --jobs 1 over that of --jobs J (the workers'
-    // own start-up and JIT are the difference). The wall ratio needs the cores free to mean that.
-    say(`--jobs 2 / --jobs 1, wall: ${fmt(median(sweep[1]) / median(sweep[2]))}x (goal >= 1.8x on 2 cores); from CPU time (2 x CPU of --jobs 1 / CPU of --jobs 2: the wall ratio on two free cores when no thread waits): ${fmt((2 * median(sweepCpu[1])) / median(sweepCpu[2]))}x; load average before each run: ${loads.join('; ')}.`);
+    say(`Start-up: \`node -e 0\` ${fmt(empty.wall)} s wall, ${fmt(empty.cpu)} s CPU; \`npm run simulate -- --preset free-roll --duration 1\` ${fmt(npmEmpty.wall)} s wall, ${fmt(npmEmpty.cpu)} s CPU.`);
+    const goal = results.get(`wave-mooring 10800 ${ways[0].name}`);
+    if (goal) say(`Goal (a 3-hour storm of the moored barge in under 2 s wall through \`npm run simulate\`): ${fmt(median(goal.wall))} s wall, ${fmt(median(goal.cpu))} s CPU (load ${load()}).`);
     say();
-  } finally {
-    rmSync(dir, { recursive: true, force: true });
-  }
+    if (!quick && process.platform === 'linux') {
+      // The 3-hour storm's text in the run's thread or on the CSV thread (cli/csvThread.ts), per thread.
+      const storm = ['build/cli/seakeep.mjs', '--preset', 'wave-mooring', '--duration', '10800', '--out', '/dev/null', '--quiet'];
+      const per: Record<string, { wall: number; main: number; others: number[] }[]> = { '0': [], '1': [] };
+      const loadsT: string[] = [];
+      for (let r = 0; r < rounds; r++) for (const t of ['0', '1']) { loadsT.push(load()); per[t].push(await threadCost(storm, { SEAKEEP_CSV_THREAD: t })); }
+      say('| wave-mooring 10800 s, bundle, CSV to /dev/null | wall s | main thread CPU s (the critical path on free cores) | largest other thread CPU s | all threads CPU s |');
+      say('|---|---|---|---|---|');
+      for (const [t, name] of [['0', 'text in the run\'s thread (`SEAKEEP_CSV_THREAD=0`)'], ['1', 'text on the CSV thread (the default for this run)']] as const) {
+        const xs = per[t];
+        say(`| ${name} | ${fmt(median(xs.map((x) => x.wall)))} (${range(xs.map((x) => x.wall))}) | ${fmt(median(xs.map((x) => x.main)))} (${range(xs.map((x) => x.main))}) | ${fmt(median(xs.map((x) => x.others[0] ?? 0)))} | ${fmt(median(xs.map((x) => x.main + x.others.reduce((a, b) => a + b, 0))))} |`);
+      }
+      say();
+      say(`(Per-thread CPU from /proc, 10 ms ticks; V8's own helper threads are the small others. Load average before each run: ${loadsT.join('; ')}.)`);
+      say();
+    }
 
+  }
+  if (want('sweep')) {
+    // 2. A 200-case sweep at --jobs 1 and 2.
+    const dir = mkdtempSync(join(tmpdir(), 'seakeep-bench-sweep-'));
+    try {
+      const spec = join(dir, 'spec.json'), plan = join(dir, 'cases.jsonl');
+      writeFileSync(spec, JSON.stringify({
+        base: { preset: 'wave-mooring', set: { 'simulation.duration_s': 120 } },
+        vary: { 'sea.regular.amplitude_m': { from: 0.2, to: 2.1, step: 0.1 }, 'sea.direction_deg': { from: 0, to: 162, step: 18 } },
+      }));
+      processCost(`node build/cli/seakeep.mjs sweep plan ${spec} --out ${plan}`);
+      const sweep: Record<number, number[]> = { 1: [], 2: [] };
+      const sweepCpu: Record<number, number[]> = { 1: [], 2: [] };
+      const loads: string[] = [];
+      for (let r = 0; r < (quick ? 1 : 2); r++) {
+        for (const j of [1, 2]) {
+          const out = join(dir, `r${r}-j${j}`);
+          loads.push(load());
+          const x = processCost(`node build/cli/seakeep.mjs sweep run ${plan} --jobs ${j} --out ${out} --quiet`);
+          sweep[j].push(x.wall); sweepCpu[j].push(x.cpu);
+        }
+      }
+      say('| 200-case sweep (wave-mooring 120 s each, `sweep run`, whole process) | wall s | CPU s (all threads) | cases per wall s | CPU ms per case |');
+      say('|---|---|---|---|---|');
+      for (const j of [1, 2]) say(`| --jobs ${j} | ${fmt(median(sweep[j]))} (${range(sweep[j])}) | ${fmt(median(sweepCpu[j]))} (${range(sweepCpu[j])}) | ${fmt(200 / median(sweep[j]))} | ${fmt(1000 * median(sweepCpu[j]) / 200)} |`);
+      say();
+      // On J free cores a CPU-bound shard whose threads never wait takes its CPU / J of wall: the
+      // speed-up it can reach is J times the CPU of --jobs 1 over that of --jobs J (the workers'
+      // own start-up and JIT are the difference). The wall ratio needs the cores free to mean that.
+      say(`--jobs 2 / --jobs 1, wall: ${fmt(median(sweep[1]) / median(sweep[2]))}x (goal >= 1.8x on 2 cores); from CPU time (2 x CPU of --jobs 1 / CPU of --jobs 2: the wall ratio on two free cores when no thread waits): ${fmt((2 * median(sweepCpu[1])) / median(sweepCpu[2]))}x; load average before each run: ${loads.join('; ')}.`);
+      say();
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+
+  }
+  if (!want('parquet')) return md;
   // 3. Parquet against CSV, the same 600 s series.
   const p = prepareScenario({ ...presetScenario('wave-mooring'), simulation: { ...(presetScenario('wave-mooring') as { simulation?: object }).simulation, duration_s: 600 } });
   if (!p.ok) throw new Error('invalid');
@@ -192,12 +199,13 @@ export async function sweepsBench(quick = false): Promise<string[]> {
     writeSync(fd, w.view());
     closeSync(fd);
   };
-  // As `--format parquet` writes (parquetRun.ts): the writer's chunks straight to the descriptor.
+  // As `--format parquet` writes (parquetRun.ts): each row copied into the row group's columns,
+  // the writer's chunks straight to the descriptor. The same rows and output work as the CSV side.
   const parquetOnce = () => {
     const fd = openSync('/dev/null', 'w');
-    const stream = new ParquetStream(new SinkWriter((b) => { writeSync(fd, b); }), columns);
-    stream.add(columns.map((c) => c.data));
-    stream.finish({});
+    const out = new ParquetRows(new SinkWriter((b) => { writeSync(fd, b); }), sim.channels, rows.length + 2);
+    for (let i = 0; i < rows.length; i++) out.push(rows[i]);
+    out.finish({});
     closeSync(fd);
   };
   const tCsv: number[] = [], tPq: number[] = [];
@@ -232,7 +240,7 @@ export async function sweepsBench(quick = false): Promise<string[]> {
     s(`| wave-mooring 600 s: ${rows.length} rows x ${width} channels | CPU ms (median, range) | bytes |`);
     s('|---|---|---|');
     s(`| CSV text (CsvRowBytes, the CLI's rows) to /dev/null | ${fmt(median(tCsv))} (${range(tCsv)}) | ${csvBytes} |`);
-    s(`| Parquet (hyparquet-writer, DOUBLE PLAIN, uncompressed, streamed as the CLI writes it) to /dev/null | ${fmt(median(tPq))} (${range(tPq)}) | ${pqBytes} |`);
+    s(`| Parquet (hyparquet-writer's file, DOUBLE PLAIN, uncompressed; rows into columns and written as the CLI does, parquetRun.ts) to /dev/null | ${fmt(median(tPq))} (${range(tPq)}) | ${pqBytes} |`);
     s(`| whole process, \`--out\` CSV | ${fmt(1000 * median(wholeCsv))} (${range(wholeCsv.map((x) => 1000 * x))}) | |`);
     s(`| whole process, \`--format parquet\` | ${fmt(1000 * median(wholePq))} (${range(wholePq.map((x) => 1000 * x))}) | |`);
     s();
@@ -243,5 +251,6 @@ export async function sweepsBench(quick = false): Promise<string[]> {
 }
 
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
-  await sweepsBench(process.argv.includes('--quick'));
+  const only = process.argv.find((a) => a.startsWith('--only='))?.slice(7) as 'cli' | 'sweep' | 'parquet' | undefined;
+  await sweepsBench(process.argv.includes('--quick'), only);
 }

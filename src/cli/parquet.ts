@@ -2,12 +2,14 @@
  * Parquet files through hyparquet-writer (write) and hyparquet (read): pure JavaScript, MIT, no
  * WebAssembly (docs/sweeps.md says why these and not apache-arrow + parquet-wasm). Every number is
  * a DOUBLE, written PLAIN (8 bytes, the exact float64: -0, NaN and subnormals included) and
- * Snappy-compressed; tables also carry text and whole-number columns. Files are written to a
+ * uncompressed; text is Snappy-compressed; tables also carry whole-number columns. Files are written to a
  * temporary name beside the target and renamed into place, so a reader never sees half a file.
  */
 import { closeSync, fsyncSync, openSync, readFileSync, renameSync, rmSync, statSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
 import { ByteWriter, ParquetWriter, schemaFromColumnData, type ColumnSource } from 'hyparquet-writer';
+import { writePageHeader } from 'hyparquet-writer/src/datapage.js';
+import type { ColumnChunk } from 'hyparquet';
 import { parquetMetadata, parquetReadObjects } from 'hyparquet';
 import { OutputError, fsErrorText, writeAllBytes } from './io.ts';
 
@@ -37,6 +39,12 @@ function kv(meta: KeyValues): { key: string; value: string }[] {
   return Object.entries(meta).map(([key, value]) => ({ key, value }));
 }
 
+/** Blocks at least this large skip SinkWriter's buffer. */
+const DIRECT_BYTES = 1 << 15;
+
+/** PLAIN DOUBLE is little-endian: a Float64Array's own bytes are the page where the platform is too. */
+const LITTLE_ENDIAN = new Uint8Array(Float64Array.of(1).buffer)[7] === 0x3f;
+
 /**
  * A hyparquet writer that hands its bytes to `sink` in chunks of about 1 MB (a file descriptor,
  * stdout), instead of holding the whole file.
@@ -55,6 +63,14 @@ export class SinkWriter extends ByteWriter {
     this.index = 0;
   }
 
+  /** Appends bytes; a large block goes to the sink as it is (after what is buffered), not through the buffer. */
+  appendLarge(bytes: Uint8Array): void {
+    if (bytes.length < DIRECT_BYTES) { this.appendBytes(bytes); return; }
+    this.flush();
+    this.sink(bytes);
+    this.offset += bytes.length;
+  }
+
   override finish(): void { this.flush(); }
 }
 
@@ -65,8 +81,10 @@ export class SinkWriter extends ByteWriter {
 export class ParquetStream {
   private readonly pq: ParquetWriter;
   private readonly schemaColumns: readonly TableColumn[];
+  private readonly writer: SinkWriter;
 
   constructor(writer: SinkWriter, columns: readonly TableColumn[]) {
+    this.writer = writer;
     this.schemaColumns = columns;
     this.pq = new ParquetWriter({ writer, schema: schemaFromColumnData({ columnData: sources(columns) }), codec: 'SNAPPY', statistics: false });
   }
@@ -74,10 +92,59 @@ export class ParquetStream {
   /** One row group: the columns' data, in the constructor's order. */
   add(data: readonly ArrayLike<unknown>[]): void {
     if (data.length === 0 || data[0].length === 0) return;
+    if (LITTLE_ENDIAN && this.schemaColumns.every((c, i) => c.type === 'DOUBLE' && !c.nullable && data[i] instanceof Float64Array)) {
+      this.addDoubles(data as readonly Float64Array[]);
+      return;
+    }
     const columnData = sources(this.schemaColumns.map((c, i) => ({ ...c, data: data[i] })));
     // One page per column chunk (pageSize 0): a group is at most ROWS_PER_GROUP rows, and the
     // writer's page splitting sizes every value first.
     void this.pq.write({ columnData, rowGroupSize: data[0].length, pageSize: 0 });
+  }
+
+  /**
+   * A row group of REQUIRED DOUBLE columns (a run's time series) written as hyparquet-writer's
+   * write() writes it (the same page header, by its writePageHeader; the same column chunk and row
+   * group metadata, which its finish() then writes: the file is byte for byte the library's,
+   * tests/sweep/parquet.test.ts), but each column's PLAIN values are the Float64Array's own
+   * bytes, handed to the sink in one block, instead of one appendFloat64 per value through
+   * copies of the group, of the page and growing page buffers (most of the writer's time).
+   */
+  private addDoubles(data: readonly Float64Array[]): void {
+    const w = this.writer;
+    const n = data[0].length;
+    for (const d of data) if (d.length !== n) throw new Error('parquet columns must have the same length');
+    const groupStart = w.offset;
+    const columns: ColumnChunk[] = [];
+    let totalBytes = 0n;
+    for (let j = 0; j < data.length; j++) {
+      const start = w.offset;
+      const valueBytes = n * 8;
+      writePageHeader(w, {
+        type: 'DATA_PAGE_V2', uncompressed_page_size: valueBytes, compressed_page_size: valueBytes,
+        data_page_header_v2: {
+          num_values: n, num_nulls: 0, num_rows: n, encoding: 'PLAIN', definition_levels_byte_length: 0, repetition_levels_byte_length: 0,
+          // As the library labels an UNCOMPRESSED codec's pages (the codec says what they are).
+          is_compressed: true,
+        },
+      });
+      const headerBytes = w.offset - start;
+      w.appendLarge(new Uint8Array(data[j].buffer, data[j].byteOffset, valueBytes));
+      const chunk: ColumnChunk = {
+        meta_data: {
+          type: 'DOUBLE', encodings: ['PLAIN'], path_in_schema: [this.schemaColumns[j].name], codec: 'UNCOMPRESSED',
+          num_values: BigInt(n), total_compressed_size: BigInt(w.offset - start), total_uncompressed_size: BigInt(headerBytes + valueBytes),
+          data_page_offset: BigInt(start),
+        },
+        file_offset: BigInt(start),
+      };
+      totalBytes += BigInt(headerBytes + valueBytes);
+      columns.push(chunk);
+      this.pq.pendingIndexes.push({ chunk });
+    }
+    this.pq.num_rows += BigInt(n);
+    this.pq.row_groups.push({ columns, total_byte_size: totalBytes, num_rows: BigInt(n), total_compressed_size: BigInt(w.offset - groupStart) });
+    w.flush();
   }
 
   finish(meta: KeyValues): void {

@@ -8,7 +8,7 @@ import { mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { readParquet, readParquetFile, parquetBytes, writeParquetFile, type TableColumn } from '../../src/cli/parquet.ts';
+import { ParquetStream, SinkWriter, readParquet, readParquetFile, parquetBytes, writeParquetFile, type TableColumn } from '../../src/cli/parquet.ts';
 import { main } from '../../src/cli/main.ts';
 import { Random } from '../../src/physics/math/random.ts';
 
@@ -54,6 +54,26 @@ describe('Parquet read back', () => {
     expect(t.meta['seakeep.test']).toBe('ü ✓');
     const withNulls = await readParquet(parquetBytes([{ name: 'y', type: 'DOUBLE', nullable: true, data: nullable }], {}));
     withNulls.rows.forEach((r, i) => (nullable[i] === null ? expect(r.y).toBe(null) : expect(sameBits(r.y, nullable[i]!)).toBe(true)));
+  });
+
+  it('a time series\' row groups (REQUIRED doubles from Float64Arrays: their bytes in one block) are byte for byte what hyparquet-writer writes value by value', async () => {
+    const awkward = awkwardDoubles(18000);
+    const cols = [0, 1, 2].map((c) => awkward.subarray(c * 6000, c * 6000 + 6000));
+    const file = (asArrays: boolean) => {
+      const parts: Uint8Array[] = [];
+      const stream = new ParquetStream(new SinkWriter((b) => parts.push(b.slice())), cols.map((_, c) => ({ name: `c${c}`, type: 'DOUBLE', nullable: false, data: [] })));
+      // Three row groups of different sizes, as parquetRun writes a long run (the last one short).
+      for (const [a, b] of [[0, 2500], [2500, 5000], [5000, 6000]]) stream.add(cols.map((d) => (asArrays ? Array.from(d.subarray(a, b)) : d.subarray(a, b))));
+      stream.finish({ 'seakeep.test': 'x' });
+      return Buffer.concat(parts);
+    };
+    const fast = file(false);
+    expect(fast.equals(file(true))).toBe(true);
+    const t = await readParquet(fast);
+    expect(t.rows.length).toBe(6000);
+    let differ = 0;
+    t.rows.forEach((r, i) => cols.forEach((d, c) => { if (!sameBits(r[`c${c}`], d[i])) differ++; }));
+    expect(differ).toBe(0);
   });
 
   it('--format parquet: the values of the CSV run of the same scenario, the preamble and trailer in the metadata', async () => {
