@@ -1,7 +1,10 @@
 /**
  * Builds the precompiled CLI: src/cli/bin.ts bundled by esbuild into build/cli/seakeep.mjs, with
  * mathjs in its own bundle (build/cli/mathjs.cjs) that is required only when an analysis calls
- * it (eigenmodes, complex solves), so a plain run never loads it. A stamp file holds a hash of
+ * it (eigenmodes, complex solves), so a plain run never loads it. Two worker threads have entry
+ * bundles of their own beside it, so a worker does not load and compile the whole 2.8 MB CLI:
+ * build/cli/csv-thread.mjs (the CSV rows' text thread, src/cli/csvThread.ts: 18 kB) and
+ * build/cli/sweep-worker.mjs (a sweep's worker, src/cli/sweep/run.ts: the physics and Parquet). A stamp file holds a hash of
  * every input (src/, this script, package-lock.json); ensureCliBuilt() rebuilds whenever it
  * differs, so the bundle is never stale. Run directly (npm's prepare) it builds if needed.
  */
@@ -13,6 +16,8 @@ const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const outDir = join(root, 'build', 'cli');
 export const CLI_BUNDLE = join(outDir, 'seakeep.mjs');
 const STAMP = join(outDir, 'stamp');
+/** Worker entries bundled beside the CLI: [source under src/, bundle name]. */
+const WORKER_BUNDLES = [[['cli', 'csvThread.ts'], 'csv-thread.mjs'], [['cli', 'sweep', 'run.ts'], 'sweep-worker.mjs']];
 /** The inputs' sizes and modification times when the stamp's hash was last confirmed. */
 const STAT_STAMP = join(outDir, 'stamp.stat');
 
@@ -69,31 +74,31 @@ async function build(hash) {
   mkdirSync(tmp, { recursive: true });
   try {
     const common = { bundle: true, platform: 'node', target: 'node20', logLevel: 'warning', legalComments: 'none' };
-    await esbuild({
-      ...common, entryPoints: [join(root, 'src', 'cli', 'bin.ts')], format: 'esm', outfile: join(tmp, 'seakeep.mjs'),
-      plugins: [{
-        name: 'lazy-mathjs',
-        setup(b) {
-          b.onResolve({ filter: /^mathjs$/ }, () => ({ path: 'mathjs', namespace: 'lazy-mathjs' }));
-          b.onLoad({ filter: /.*/, namespace: 'lazy-mathjs' }, () => ({ contents: MATHJS_SHIM, loader: 'js', resolveDir: tmp }));
-        },
-      }, {
-        // The project's JSON (the built-in database: 0.6 MB) as JSON.parse of a string rather than
-        // an object literal: V8 reads it faster (33 -> 23 ms for barge.json, measured in Node).
-        name: 'json-as-string',
-        setup(b) {
-          b.onLoad({ filter: /\.json$/ }, (args) => (relative(join(root, 'src'), args.path).startsWith('..') ? undefined : {
-            contents: `export default JSON.parse(${JSON.stringify(JSON.stringify(JSON.parse(readFileSync(args.path, 'utf8'))))});`, loader: 'js',
-          }));
-        },
-      }],
-      external: ['./mathjs.cjs'],
-    });
+    const plugins = [{
+      name: 'lazy-mathjs',
+      setup(b) {
+        b.onResolve({ filter: /^mathjs$/ }, () => ({ path: 'mathjs', namespace: 'lazy-mathjs' }));
+        b.onLoad({ filter: /.*/, namespace: 'lazy-mathjs' }, () => ({ contents: MATHJS_SHIM, loader: 'js', resolveDir: tmp }));
+      },
+    }, {
+      // The project's JSON (the built-in database: 0.6 MB) as JSON.parse of a string rather than
+      // an object literal: V8 reads it faster (33 -> 23 ms for barge.json, measured in Node).
+      name: 'json-as-string',
+      setup(b) {
+        b.onLoad({ filter: /\.json$/ }, (args) => (relative(join(root, 'src'), args.path).startsWith('..') ? undefined : {
+          contents: `export default JSON.parse(${JSON.stringify(JSON.stringify(JSON.parse(readFileSync(args.path, 'utf8'))))});`, loader: 'js',
+        }));
+      },
+    }];
+    // The CLI, and the workers' own entries (the same plugins: the lazy mathjs shim, the JSON as strings).
+    for (const [entry, out] of [[['cli', 'bin.ts'], 'seakeep.mjs'], ...WORKER_BUNDLES]) {
+      await esbuild({ ...common, entryPoints: [join(root, 'src', ...entry)], format: 'esm', outfile: join(tmp, out), plugins, external: ['./mathjs.cjs'] });
+    }
     await esbuild({ ...common, stdin: { contents: "module.exports = require('mathjs');", resolveDir: root, loader: 'js' }, format: 'cjs', minify: true, outfile: join(tmp, 'mathjs.cjs') });
     writeFileSync(join(tmp, 'stamp'), hash);
     mkdirSync(outDir, { recursive: true });
     // The stamp goes last: a reader that sees the new stamp sees the new bundles.
-    for (const f of ['mathjs.cjs', 'seakeep.mjs', 'stamp']) renameSync(join(tmp, f), join(outDir, f));
+    for (const f of ['mathjs.cjs', ...WORKER_BUNDLES.map(([, out]) => out), 'seakeep.mjs', 'stamp']) renameSync(join(tmp, f), join(outDir, f));
   } finally {
     rmSync(tmp, { recursive: true, force: true });
   }
@@ -107,7 +112,7 @@ async function build(hash) {
  */
 export async function ensureCliBuilt() {
   const stat = inputsStat();
-  const stamp = existsSync(STAMP) && existsSync(CLI_BUNDLE) ? readFileSync(STAMP, 'utf8') : null;
+  const stamp = existsSync(STAMP) && existsSync(CLI_BUNDLE) && WORKER_BUNDLES.every(([, out]) => existsSync(join(outDir, out))) ? readFileSync(STAMP, 'utf8') : null;
   if (stamp !== null && existsSync(STAT_STAMP) && readFileSync(STAT_STAMP, 'utf8') === `${stamp}\n${stat}`) return CLI_BUNDLE;
   const hash = await inputsHash();
   if (stamp !== hash) await build(hash);

@@ -11,9 +11,14 @@ import { isMainThread, receiveMessageOnPort, MessageChannel, Worker, workerData,
 import { CsvRowBytes } from '../physics/output/csv.ts';
 import type { RowSink } from '../physics/system/run.ts';
 import { OutputError, fsErrorText, writeAllBytes } from './output.ts';
+import { workerEntry } from './workerEntry.ts';
 
-/** Rows in the ring (36 channels: 1.2 MB). */
-const RING_ROWS = 4096;
+/**
+ * Rows in the ring (36 channels: 9.4 MB, its pages touched as used): enough for the run's first
+ * 1,600 simulated seconds of a moored run, while the worker starts and its JIT warms (with 4,096
+ * rows the run's thread waited 0.1-0.14 s for it, filled, in a 3-hour run).
+ */
+const RING_ROWS = 32768;
 /** Rows published to the worker at a time. */
 const PUBLISH_EVERY = 128;
 /** Bytes of text the worker gathers per write. */
@@ -182,11 +187,15 @@ if (!isMainThread && (workerData as Setup | null)?.seakeepCsvThread) {
   setup.port.close();
 }
 
-/** The worker's boot: the bundle imports itself; under tsx (tests) the loader is registered first. */
+/**
+ * The worker's boot: from the CLI bundle, its own small entry bundle beside it (csv-thread.mjs,
+ * scripts/build-cli.mjs: 18 kB instead of the CLI's 2.8 MB, so the thread is writing within some
+ * 30 ms); from the sources (tests, under tsx) this module, the loader registered first.
+ */
 function workerBoot(): string {
   const self = import.meta.url;
   const failed = `const fail = (e) => { workerData.port.postMessage({ fatal: String(e && e.stack || e) }); const c = new Int32Array(workerData.control); Atomics.store(c, ${FAILED}, 1); Atomics.store(c, ${FINISHED}, 1); Atomics.notify(c, ${FINISHED}); Atomics.notify(c, ${TAIL}); };`;
-  if (!/\.ts$/.test(self)) return `const { workerData } = require('node:worker_threads');\n${failed}\nimport(${JSON.stringify(self)}).catch(fail);`;
+  if (!/\.ts$/.test(self)) return `const { workerData } = require('node:worker_threads');\n${failed}\nimport(${JSON.stringify(workerEntry(self, 'csv-thread.mjs'))}).catch(fail);`;
   const api = import.meta.resolve('tsx/esm/api');
   return `const { workerData } = require('node:worker_threads');\n${failed}\nimport(${JSON.stringify(api)}).then((m) => { m.register(); return import(${JSON.stringify(self)}); }).catch(fail);`;
 }

@@ -16,6 +16,7 @@ import { SEAKEEP_VERSION } from '../../physics/output/csv.ts';
 import { InputError, OutputError, fsErrorText, type CliIo } from '../io.ts';
 import { OptionError } from '../options.ts';
 import { writeFileAtomic, writeParquetFile, type TableColumn } from '../parquet.ts';
+import { workerEntry } from '../workerEntry.ts';
 import type { Plan, PlanCase } from './plan.ts';
 import { encodeNumber, statisticsMetadata, tableColumns, type CaseRecord } from './table.ts';
 
@@ -170,11 +171,16 @@ if (!isMainThread && (workerData as WorkerSetup | null)?.seakeepSweepWorker) {
   setup.port.close();
 }
 
-/** The worker's boot: the bundle imports itself; under tsx (tests) the loader is registered first. */
+/**
+ * The worker's boot: from the CLI bundle, the sweep worker's own entry bundle beside it
+ * (sweep-worker.mjs, scripts/build-cli.mjs: this module, the physics and Parquet, 2.0 MB of which
+ * 1.3 MB is the built-in database's JSON, instead of the whole CLI); under tsx (tests) this
+ * module, the loader registered first.
+ */
 function workerBoot(): string {
   const self = import.meta.url;
   const fail = `const fail = (e) => { workerData.port.postMessage({ fatal: String(e && e.stack || e) }); const c = new Int32Array(workerData.counter); Atomics.add(c, ${REPLIES}, 1); Atomics.notify(c, ${REPLIES}); };`;
-  if (!/\.ts$/.test(self)) return `const { workerData } = require('node:worker_threads');\n${fail}\nimport(${JSON.stringify(self)}).catch(fail);`;
+  if (!/\.ts$/.test(self)) return `const { workerData } = require('node:worker_threads');\n${fail}\nimport(${JSON.stringify(workerEntry(self, 'sweep-worker.mjs'))}).catch(fail);`;
   const api = import.meta.resolve('tsx/esm/api');
   return `const { workerData } = require('node:worker_threads');\n${fail}\nimport(${JSON.stringify(api)}).then((m) => { m.register(); return import(${JSON.stringify(self)}); }).catch(fail);`;
 }
