@@ -238,8 +238,11 @@ export class BodySystem {
     }
   }
 
-  /** A row at time[0] from x (only the rowStates ranges need be valid). */
-  writeRow(out: Float64Array, time: Float64Array, x: Float64Array): void {
+  /**
+   * A row at time[0] from x (only the rowStates ranges need be valid); without `forces`, the
+   * bodies' motions only (Simulation.rowForceChannels: the rest of the row left as it was).
+   */
+  writeRow(out: Float64Array, time: Float64Array, x: Float64Array, forces = true): void {
     out[0] = time[0];
     let c = 1;
     const bodies = this.bodies;
@@ -252,6 +255,7 @@ export class BodySystem {
       out[c + 9] = x[o + NU + 3] * RAD_TO_DEG; out[c + 10] = x[o + NU + 4] * RAD_TO_DEG; out[c + 11] = x[o + NU + 5] * RAD_TO_DEG;
       c += 12;
     }
+    if (!forces) return;
     for (let k = 0; k < bodies.length; k++) {
       const m = bodies[k].model;
       if (m === null) continue;

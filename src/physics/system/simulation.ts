@@ -364,7 +364,7 @@ export class Simulation {
   }
 
   private writeRow(out: Float64Array, time: Float64Array, x: Float64Array): Float64Array {
-    if (this.system !== null) { this.system.writeRow(out, time, x); return out; }
+    if (this.system !== null) { this.system.writeRow(out, time, x, this.rowForceChannels); return out; }
     const t = time[0];
     out[0] = t;
     out[1] = x[ETA]; out[2] = x[ETA + 1]; out[3] = x[ETA + 2];

@@ -18,7 +18,7 @@ import { getPath } from '../scenario/validate.ts';
 import { safeText } from '../scenario/limits.ts';
 import { exp } from '../math/detmath.ts';
 import { levenbergMarquardt, type LmRequest, type LmResult } from './lm.ts';
-import { compareRun, evaluationResidual, fitDuration, prepareTwin, runTwin, slowChannels, withValues, type Comparison, type TwinResult, type TwinRun, type TwinSetup } from './twin.ts';
+import { compareRun, evaluatedChannels, evaluationResidual, fitDuration, prepareTwin, runTwin, slowChannels, withValues, type Comparison, type TwinResult, type TwinRun, type TwinSetup } from './twin.ts';
 import { withSlowState, type SlowState } from './slowState.ts';
 import { solveSmall } from './lm.ts';
 
@@ -141,7 +141,7 @@ export function valuesOf(paths: readonly string[], x: ArrayLike<number>): Record
  * calibration finds the slow state at this point (slowProjector).
  */
 export function evaluatePoint(setup: TwinSetup, ctx: EvaluationContext, x: ArrayLike<number>): Float64Array | null {
-  const run = runTwin(setup, valuesOf(ctx.paths, x), ctx.duration);
+  const run = runTwin(setup, valuesOf(ctx.paths, x), ctx.duration, evaluatedChannels(setup));
   return run.ok ? evaluationResidual(setup, run.value, ctx.offset) : null;
 }
 

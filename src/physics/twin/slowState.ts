@@ -24,7 +24,7 @@
  */
 import { solveSmall } from './lm.ts';
 import { sampleUniform } from './align.ts';
-import { prepareTwin, runTwin, withValues, type TwinResult, type TwinRun, type TwinSetup } from './twin.ts';
+import { evaluatedChannels, prepareTwin, runTwin, withValues, type TwinResult, type TwinRun, type TwinSetup } from './twin.ts';
 import type { HydroDatabase } from '../hydro/database.ts';
 
 /** The horizontal motions (record channels) a wave record's slow state is found from. */
@@ -111,7 +111,7 @@ export function withSlowState(scenario: unknown, opts: { hydro?: HydroDatabase |
 
 /** A run at the scenario's values with these initial fields set, or null if it fails. */
 function runOf(setup: TwinSetup, values: Readonly<Record<string, number>>): TwinRun | null {
-  const run = runTwin(setup, values);
+  const run = runTwin(setup, values, null, evaluatedChannels(setup));
   return run.ok && !run.value.failure ? run.value : null;
 }
 

@@ -282,7 +282,7 @@ const MOTION_COLUMNS = SIM_MOTION_CHANNELS.length;
 const DOF_INDEX: Readonly<Record<string, number>> = { surge: 0, sway: 1, heave: 2, roll: 3, pitch: 4, yaw: 5 };
 
 /** Runs the twin's scenario with some fields set (a calibration's trial point); null values leave a field to be derived. */
-export function runTwin(setup: TwinSetup, values: Readonly<Record<string, unknown>> = {}, duration_s: number | null = null): TwinResult<TwinRun> {
+export function runTwin(setup: TwinSetup, values: Readonly<Record<string, unknown>> = {}, duration_s: number | null = null, channels: readonly ComparedChannel[] = setup.compared): TwinResult<TwinRun> {
   const scenario = withValues(setup.runScenario, { ...values, 'simulation.output_interval_s': setup.outputInterval, ...(duration_s === null ? {} : { 'simulation.duration_s': duration_s }) });
   const prepared = prepareScenario(scenario, { hydro: setup.hydro });
   if (!prepared.ok) return { ok: false, issues: prepared.issues };
@@ -290,7 +290,8 @@ export function runTwin(setup: TwinSetup, values: Readonly<Record<string, unknow
   const duration = prepared.value.built.duration;
   const dt = sim.outputInterval;
   const n = Math.floor(duration / dt + 1e-9) + 1;
-  const wanted = [...new Set(setup.compared.map((c) => c.column))];
+  // The columns asked for (an evaluation's: its residual's, evaluatedChannels; else every compared channel's).
+  const wanted = [...new Set(channels.map((c) => c.column))];
   const index = wanted.map((c) => sim.channels.indexOf(c));
   const missing = wanted.find((_, i) => index[i] < 0);
   if (missing) return fail('measured.map', `the run has no column ${missing}`);
@@ -373,9 +374,20 @@ export function slowChannels(setup: TwinSetup): ComparedChannel[] {
   return setup.compared.filter((c) => (SLOW_STATE_CHANNELS as readonly string[]).includes(c.channel) && c.scale.some((w) => w > 0) && !fitted.includes(c));
 }
 
+/**
+ * The channels an evaluation's residual is made of: the fitted channels, then the slow channels.
+ * A run for them alone (runTwin's channels) writes motion rows only unless a tension is fitted:
+ * a wave record's eta is compared but not fitted, and its column (the sea's elevation) would have
+ * every row carry the force models' channels (the 401-component sea's loads and drift, the lines'
+ * catenaries): 11 % of a wave-example run's wave-load evaluations, besides the lines'.
+ */
+export function evaluatedChannels(setup: TwinSetup): ComparedChannel[] {
+  return [...fittedChannels(setup), ...slowChannels(setup)];
+}
+
 /** An evaluation's residual: the fitted channels' (twinResidual), then the slow channels' (slowChannels), as twinResidual scales them. */
 export function evaluationResidual(setup: TwinSetup, run: TwinRun, offset: number): Float64Array | null {
-  return residualOver(setup, run, offset, [...fittedChannels(setup), ...slowChannels(setup)]);
+  return residualOver(setup, run, offset, evaluatedChannels(setup));
 }
 
 function residualOver(setup: TwinSetup, run: TwinRun, offset: number, parts: readonly ComparedChannel[]): Float64Array | null {
