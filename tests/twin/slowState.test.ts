@@ -39,20 +39,24 @@ function scenarioWith(maps: string[]) {
 }
 
 describe('a wave record of a moored barge: the slow state', () => {
-  it('with sway mapped the run starts from the slow state and reproduces roll and heave at the true values; without, the slow-drift transient stays and a warning says so', () => {
+  it('with sway mapped the run starts from the slow state and reproduces roll and heave at the true values; without, the state comes from roll and heave, and a warning says to map sway', () => {
     const maps = ['time=t (s)', 'eta=eta (m)', 'heave=heave (m)', 'roll=roll (deg)'];
     const withSway = compareScenario(scenarioWith([...maps, 'sway=sway (m)']));
     const without = compareScenario(scenarioWith(maps));
     if (!withSway.ok || !without.ok) throw new Error('compare failed');
     const a = withSway.value.comparison, b = without.value.comparison;
-    console.log(`slow state ${JSON.stringify(a.initial_from_record)}; roll rel_l2 ${a.metrics.roll.rel_l2} (sway mapped) vs ${b.metrics.roll.rel_l2}; heave ${a.metrics.heave.rel_l2} vs ${b.metrics.heave.rel_l2}; sway ${a.metrics.sway.rel_l2}`);
+    console.log(`slow state ${JSON.stringify(a.initial_from_record)} (without sway ${JSON.stringify(b.initial_from_record)}); roll rel_l2 ${a.metrics.roll.rel_l2} (sway mapped) vs ${b.metrics.roll.rel_l2}; heave ${a.metrics.heave.rel_l2} vs ${b.metrics.heave.rel_l2}; sway ${a.metrics.sway.rel_l2}`);
     expect(Object.keys(a.initial_from_record).sort()).toEqual(['initial.v_m_s', 'initial.y_m']);
     expect(a.metrics.roll.rel_l2!).toBeLessThan(0.005);
     expect(a.metrics.heave.rel_l2!).toBeLessThan(0.005);
-    expect(b.metrics.roll.rel_l2!).toBeGreaterThan(10 * a.metrics.roll.rel_l2!);
     expect(a.warnings.some((w) => w.startsWith('twin.slow_state'))).toBe(false);
     expect(b.warnings.some((w) => w.startsWith('twin.slow_state'))).toBe(true);
-    expect(Object.keys(b.initial_from_record)).toEqual([]);
+    // Without sway the slow state comes from roll and heave (the lines' heel of the drift): the
+    // same state within 5 cm and 5 mm/s, roll within 1 % (5.4 % when it started at rest).
+    expect(Object.keys(b.initial_from_record).sort()).toEqual(['initial.v_m_s', 'initial.y_m']);
+    expect(Math.abs(b.initial_from_record['initial.y_m'] - a.initial_from_record['initial.y_m'])).toBeLessThan(0.05);
+    expect(Math.abs(b.initial_from_record['initial.v_m_s'] - a.initial_from_record['initial.v_m_s'])).toBeLessThan(0.005);
+    expect(b.metrics.roll.rel_l2!).toBeLessThan(0.01);
   }, 120_000);
 
   it('the calibration starts from the same state, in every evaluation (its context scenario holds it), and does not fit sway', () => {

@@ -24,8 +24,9 @@
  */
 import { solveSmall } from './lm.ts';
 import { sampleUniform } from './align.ts';
-import { evaluatedChannels, prepareTwin, runTwin, withValues, type TwinResult, type TwinRun, type TwinSetup } from './twin.ts';
+import { evaluatedChannels, fittedChannels, prepareTwin, runTwin, slowFromFitted, withValues, type TwinResult, type TwinRun, type TwinSetup } from './twin.ts';
 import type { HydroDatabase } from '../hydro/database.ts';
+import { cos, sin } from '../math/detmath.ts';
 
 /** The horizontal motions (record channels) a wave record's slow state is found from. */
 export const SLOW_STATE_CHANNELS = ['surge', 'sway', 'yaw'] as const;
@@ -64,11 +65,21 @@ export function withSlowState(scenario: unknown, opts: { hydro?: HydroDatabase |
   const none: SlowState = { scenario, initial: {}, runs: 0, response: null };
   if (setup.kind !== 'waves') return { ok: true, value: none };
   // A channel zero throughout (a beam sea's surge and yaw) has no residual to fit: its state stays as given.
-  const channels = setup.compared.filter((c) => Object.hasOwn(SLOW_FIELDS, c.channel) && c.scale.some((w) => w > 0));
-  if (channels.length === 0) return { ok: true, value: none };
+  let channels = setup.compared.filter((c) => Object.hasOwn(SLOW_FIELDS, c.channel) && c.scale.some((w) => w > 0));
+  let dofs = channels.map((c) => c.channel);
+  if (slowFromFitted(setup)) {
+    // No horizontal motion mapped: from the fitted motions, the slow state of the horizontal
+    // motions the sea drives (sway in a beam component of it, surge in a head or following one).
+    channels = fittedChannels(setup);
+    const sea = setup.runScenario.sea as Record<string, unknown>, initial = (setup.runScenario.initial ?? {}) as Record<string, unknown>;
+    const beta = ((Number(sea.direction_deg) || 0) - (Number(initial.yaw_deg) || 0)) * Math.PI / 180;
+    const across = Math.abs(sin(beta)) > 0.1, along = Math.abs(cos(beta)) > 0.1;
+    dofs = [...(along ? ['surge'] : []), ...(across ? ['sway'] : []), ...(along && across ? ['yaw'] : [])];
+  }
+  if (channels.length === 0 || dofs.length === 0) return { ok: true, value: none };
   const fields: string[] = [], steps: number[] = [];
-  for (const c of channels) {
-    const [pose, dp, rate, dr] = SLOW_FIELDS[c.channel];
+  for (const d of dofs) {
+    const [pose, dp, rate, dr] = SLOW_FIELDS[d];
     fields.push(pose, rate);
     steps.push(dp, dr);
   }

@@ -224,7 +224,7 @@ export function prepareTwin(scenario: unknown, opts: { hydro?: HydroDatabase | n
     set['sea.type'] = 'measured';
   }
   if (kind === 'waves' && (base.mooring as Record<string, unknown> | undefined)?.enabled === true && !SLOW_STATE_CHANNELS.some((c) => record.channels.has(c))) {
-    warnings.push(`twin.slow_state: ${safeText(section.file)}: the map has no surge, sway or yaw: the moored vessel's slow drift starts at rest at the record's start, and its transient (the lines' periods of a minute or more) stays in the comparison: map the horizontal motions the record has (docs/twin.md, "The initial state of a wave record")`);
+    warnings.push(`twin.slow_state: ${safeText(section.file)}: the map has no surge, sway or yaw: the moored vessel's slow drift (the lines' periods of a minute or more) is found from the other motions (the lines' heel and trim of it), less well than from the horizontal motions: map those the record has (docs/twin.md, "The initial state of a wave record")`);
   }
   const duration = window[1] - runStart + maxLag + 2 * dtOut;
   set['simulation.duration_s'] = Math.max(duration, dtOut);
@@ -371,7 +371,19 @@ export function twinResidual(setup: TwinSetup, run: TwinRun, offset: number): Fl
 export function slowChannels(setup: TwinSetup): ComparedChannel[] {
   if (setup.kind !== 'waves') return [];
   const fitted = fittedChannels(setup);
+  if (slowFromFitted(setup)) return fitted;
   return setup.compared.filter((c) => (SLOW_STATE_CHANNELS as readonly string[]).includes(c.channel) && c.scale.some((w) => w > 0) && !fitted.includes(c));
+}
+
+/**
+ * Whether a wave record's slow state comes from its fitted motions themselves: a moored scenario
+ * whose map has no surge, sway or yaw (twin.slow_state warns). The slow drift still shows in them
+ * (the lines heel and trim the vessel as it drifts), so it is found there, and the fit sees the
+ * part of their residual that no slow state explains (twin/slowState.ts).
+ */
+export function slowFromFitted(setup: TwinSetup): boolean {
+  return setup.kind === 'waves' && (setup.runScenario.mooring as Record<string, unknown> | undefined)?.enabled === true
+    && !setup.compared.some((c) => (SLOW_STATE_CHANNELS as readonly string[]).includes(c.channel));
 }
 
 /**
