@@ -26,6 +26,17 @@ export class SoftMooring implements ForceModel {
     tau[5] += -this.k[2] * psi - this.c[2] * x[5];
   }
   sampleChannels(): void { /* none */ }
+  /** Its spring and damper for the seakeeping frame's RAOs (ForceModel.addLinearisation): Rz^T k Rz, Rz^T c Rz. */
+  addLinearisation(eta: ArrayLike<number>, K: Float64Array, B: Float64Array): void {
+    const cp = Math.cos(eta[5]), sp = Math.sin(eta[5]);
+    const R = [[cp, -sp], [sp, cp]];
+    for (let i = 0; i < 2; i++) for (let j = 0; j < 2; j++) {
+      let k = 0, c = 0;
+      for (let m = 0; m < 2; m++) { k += R[m][i] * this.k[m] * R[m][j]; c += R[m][i] * this.c[m] * R[m][j]; }
+      K[i * 6 + j] += k; B[i * 6 + j] += c;
+    }
+    K[35] += this.k[2]; B[35] += this.c[2];
+  }
 }
 
 /**

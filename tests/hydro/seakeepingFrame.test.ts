@@ -63,6 +63,43 @@ describe('with the drift model off, the mean load of a steady regular sea is bel
   }
 });
 
+describe('at 6 s too, where the barge is nearly transparent and the physical drift small (1-16 kN)', () => {
+  // 6 s (1.05 rad/s) is near the roll resonance and the drift is 1/5-1/50 of the 4.5 s one, so
+  // the frame's prediction must match the time domain's wave-frequency motion to about 0.1 %:
+  // the RAOs take the mooring's stiffness and damping (ForceModel.addLinearisation), the A_inf the
+  // time domain integrates (its full matrix), the convolution's own kernel, and the slow heading.
+  // Before: 0.7 % beam, 1.8 % sway and 2.4 % yaw at 135 deg, the convolution 2.7 % and 5.2 %. The
+  // soft mooring keeps its 5 % damper (a lightly damped one: the RAOs know it). One reference per
+  // sea: the built-in database's drift, the physical one the others are measured against.
+  const cases: { name: string; dir: number; dofs: ('fx' | 'fy' | 'mz')[] }[] = [
+    { name: 'beam', dir: 90, dofs: ['fy'] }, { name: 'head', dir: 180, dofs: ['fx'] }, { name: 'oblique 135 deg', dir: 135, dofs: ['fx', 'fy', 'mz'] },
+  ];
+  const opts = { yawPeriodS: 100 };
+  // The convolution's trapezoid over the integrator's steps is second order in omega h (h ~ 0.45 s
+  // at 6 s): its oblique yaw residual is -2.7 % at the default step and -0.73 % with steps of at
+  // most 0.1 s (docs/hydrodynamics.md 4.6).
+  const models: { label: string; hydro: () => HydroDatabase | null; extra: Scenario; obliqueSolver?: Scenario }[] = [
+    { label: 'built-in database', hydro: () => null, extra: {} },
+    { label: 'imported copy of it', hydro: () => importedBuiltinCopy(3), extra: {} },
+    { label: 'built-in database, convolution', hydro: () => null, extra: { radiation: 'convolution' }, obliqueSolver: { max_step_s: 0.1 } },
+    { label: 'closed form', hydro: () => null, extra: { model: 'closed-form' } },
+  ];
+  for (const c of cases) {
+    it(`${c.name} sea, amplitude 0.5 m, softly moored: every model below 1 %`, () => {
+      const on = meanLoadOnSoftMooring(regular(c.dir, 6, 0.5, 'mean'), null, opts);
+      for (const d of c.dofs) expect(Math.abs(on[d]), `${d}: the drift is there`).toBeGreaterThan(900);
+      for (const m of models) {
+        const s = regular(c.dir, 6, 0.5, 'off', m.extra);
+        if (c.dir === 135 && m.obliqueSolver) s.solver = m.obliqueSolver;
+        const off = meanLoadOnSoftMooring(s, m.hydro(), opts);
+        for (const d of c.dofs) {
+          expect(Math.abs(off[d] / on[d]), `${m.label}, ${d}: ${off[d]} with the drift off against ${on[d]} on`).toBeLessThan(0.01);
+        }
+      }
+    }, 120_000);
+  }
+});
+
 /** Mean NED speed over [t - 100, t] and yaw change over [t/2, t] of a free run. */
 function freeDrift(scenario: Scenario, hydro: HydroDatabase | null, t = 600): { vx: number; vy: number; yaw: number; yawRate: number } {
   const p = prepareScenario({ ...scenario, simulation: { duration_s: t, output_interval_s: 1 } }, { hydro });

@@ -69,4 +69,13 @@ export interface ForceModel {
   afterStepAt?(time: Float64Array, x: Float64Array, events: SimulationEvent[]): boolean;
   /** Validity warnings known at set-up (more may be appended during a run). */
   readonly warnings: ModelWarning[];
+  /**
+   * Adds (+=) the model's load linearised about the pose eta (NED, zyx Euler angles) at rest: its
+   * stiffness K = -d tau / d eta and damping B = -d tau / d nu (6x6 row-major; tau in body axes
+   * about CO, N/m, N, N m/rad, N s/m ...). The seakeeping frame's RAOs take them into the run's
+   * linear system (a mooring's stiffness and damping at wave frequency: hydro/motionRao.ts,
+   * docs/hydrodynamics.md §4.6). Set-up work (may allocate, may change warm starts). Absent: the
+   * model adds nothing the RAOs should know of.
+   */
+  addLinearisation?(eta: ArrayLike<number>, K: Float64Array, B: Float64Array): void;
 }

@@ -148,10 +148,19 @@ export class VesselModel {
   readonly stiffness: Float64Array | null;
   readonly seakeepingAddedMass: boolean;
   readonly seakeepingDamping: boolean;
+  /**
+   * Whether M_A is symmetric (then the seakeeping mass is solved by Cholesky on its lower
+   * triangle). A database's A_inf need not be (the built-in barge's sway-roll terms differ by
+   * 10 %): then the full matrix is solved, so that the time domain integrates the very A_inf the
+   * frequency domain and the seakeeping frame's RAOs use (the lower triangle alone moved the
+   * sway and roll response 0.1-0.2 % off the RAO, and the frame left 0.7 % of the beam 6 s drift).
+   */
+  private readonly symmetricAddedMass: boolean;
   /** Prescribed motion, or null. */
   readonly prescribed: PrescribedMotion | null;
   private readonly jdot = new Float64Array(6);
   private readonly Mq = new Float64Array(36);
+  private readonly solveRhs = new Float64Array(6);
   private readonly AQ = new Float64Array(36);
   private readonly qdn = new Float64Array(6);
   private readonly R9q = new Float64Array(9);
@@ -192,6 +201,9 @@ export class VesselModel {
     this.stiffness = cfg.stiffness ? Float64Array.from(cfg.stiffness) : null;
     this.seakeepingAddedMass = cfg.seakeepingAddedMass ?? false;
     this.seakeepingDamping = (cfg.seakeepingDamping ?? false) || this.seakeepingAddedMass;
+    let symmetric = true;
+    for (let i = 0; i < 6; i++) for (let j = 0; j < i; j++) if (this.M_A[i * 6 + j] !== this.M_A[j * 6 + i]) symmetric = false;
+    this.symmetricAddedMass = symmetric;
     this.frame = cfg.frame ?? new Float64Array(FRAME_SIZE);
     this.prescribed = cfg.prescribed ?? null;
     if (this.prescribed && this.seakeepingAddedMass) throw new Error('prescribed motion needs the constant mass matrix (seakeepingAddedMass off)');
@@ -376,7 +388,13 @@ export class VesselModel {
     if (seakeepingA) {
       const qm = this.R9q;
       qm[0] = p00; qm[1] = p01; qm[2] = p02; qm[3] = p10; qm[4] = p11; qm[5] = p12; qm[6] = p20; qm[7] = p21; qm[8] = p22;
-      choleskySolve6(this.massAt(qm, true), tau, dx, NU);
+      if (this.symmetricAddedMass) choleskySolve6(this.massAt(qm, true), tau, dx, NU);
+      else {
+        const b = this.solveRhs;
+        for (let i = 0; i < 6; i++) b[i] = tau[i];
+        solveInPlace(this.massAt(qm), b, 6);
+        for (let i = 0; i < 6; i++) dx[NU + i] = b[i];
+      }
     } else {
       const Minv = this.Minv;
       for (let i = 0; i < 6; i++) {

@@ -11,6 +11,7 @@
 import type { ForceModel, ModelWarning, SimulationEvent } from '../body/forceModel.ts';
 import type { HydroDatabase } from './database.ts';
 import { NEGLIGIBLE_PAIR, cosineTransformKernels } from './radiationFit.ts';
+import { cos, sin } from '../math/detmath.ts';
 import { FRAME_SIZE, aboutSlowPointInPlace, bodyToSeakeeping, seakeepingRotation, seakeepingToBodyInPlace } from '../body/seakeepingFrame.ts';
 
 export const DT_K = 0.01;
@@ -137,6 +138,50 @@ export class ConvolutionRadiation implements ForceModel {
   }
 
   sampleChannels(): void { /* no channels */ }
+
+  /**
+   * A(omega), B(omega) as this memory integrates them (36 each; set-up work): A_inf plus the
+   * transfer function of its tabulated, linearly interpolated kernel cut at T_K,
+   * int_0^T_K K(s) e^{-i omega s} ds = B + i omega (A - A_inf), exact for the piecewise-linear
+   * kernel; the pairs it leaves out are A_inf's and zero. Not the database's own A and B: the
+   * kernel is the cosine transform of B alone, on its frequencies, and cut at T_K (the sway
+   * kernel of the built-in barge at 6 s: B within 1 %, A - A_inf a few %), and the seakeeping
+   * frame must predict the motion the time domain integrates (docs/hydrodynamics.md §4.6).
+   */
+  radiationAt(omega: number, addedMassInfinite: Float64Array, A: Float64Array, B: Float64Array): void {
+    A.set(addedMassInfinite);
+    B.fill(0);
+    if (!(omega > 0)) return;
+    const h = DT_K, th = omega * h;
+    // Per segment [s_n, s_n + h]: e^{-i omega s_n} (K_n w0 + K_{n+1} w1), w1 = int_0^h (u/h) e^{-i omega u} du,
+    // w0 = int_0^h e^{-i omega u} du - w1 (small theta: series, to avoid the cancellation).
+    let w0r: number, w0i: number, w1r: number, w1i: number;
+    if (th < 1e-3) {
+      w1r = h * (0.5 - th * th / 8); w1i = -h * th / 3;
+      w0r = h * (1 - th * th / 6) - w1r; w0i = -h * th / 2 - w1i;
+    } else {
+      const c = cos(th), sn = sin(th);
+      // int_0^h e^{-i w u} du = (sin th + i (cos th - 1)) / w
+      const er = sn / omega, ei = (c - 1) / omega;
+      // int_0^h u e^{-i w u} du = (e^{-i th} (1 + i th) - 1) / w^2
+      const ur = (c + th * sn - 1) / (omega * omega), ui = (th * c - sn) / (omega * omega);
+      w1r = ur / h; w1i = ui / h;
+      w0r = er - w1r; w0i = ei - w1i;
+    }
+    const rc = cos(th), rs = -sin(th);
+    for (let p = 0; p < this.pairI.length; p++) {
+      const K = this.kernel[p];
+      let pr = 1, pi = 0, sr = 0, si = 0;
+      for (let n = 0; n + 1 < this.nK; n++) {
+        const ar = K[n] * w0r + K[n + 1] * w1r, ai = K[n] * w0i + K[n + 1] * w1i;
+        sr += pr * ar - pi * ai; si += pr * ai + pi * ar;
+        const t = pr * rc - pi * rs; pi = pr * rs + pi * rc; pr = t;
+      }
+      const q = this.pairI[p] * 6 + this.pairJ[p];
+      B[q] = sr;
+      A[q] += si / omega;
+    }
+  }
 
   afterStep(t: number, x: Float64Array, _events: SimulationEvent[]): boolean {
     this.push(t, x);

@@ -3,8 +3,9 @@
  * no mathjs: the CLI's runs do not load it):
  *   [C - omega^2 (M_RB + A(omega)) + i omega (B(omega) + D)] xi = X(omega, beta)
  * with the database's A, B (linear in omega, held at the ends) or the closed form's constant
- * ones, the run's linear damping D and restoring C (the hydrostatics; mooring and other slow
- * stiffness are left out: at wave frequencies they are small against the inertia).
+ * ones, the run's linear damping D and restoring C (the hydrostatics), and the other force models'
+ * stiffness and damping (a mooring's) at the components well above their slow modes
+ * (LinearBodyMatrices.slowStiffness).
  * Seakeeping convention e^{+i omega t}, NED body axes, phase relative to the wave elevation at CO:
  * a component of amplitude a moves the body by Re{a xi e^{i theta}}.
  *
@@ -28,7 +29,20 @@ export interface LinearBodyMatrices {
    * (the database's values, or the closed form's constants). The drift always takes the database's.
    */
   readonly radiationAt?: ((omega: number, A: Float64Array, B: Float64Array) => void) | null;
+  /**
+   * The other force models' stiffness and damping about the start pose (a mooring's, from
+   * ForceModel.addLinearisation), 36 each: taken in at the wave frequencies only, where they are a
+   * correction, omega^2 (M + A)_jj >= SLOW_MODE_RATIO^2 K_jj for surge, sway and yaw (at 6 s the
+   * soft test mooring's yaw spring moves the yaw RAO 0.4 %). A component near or below a slow
+   * mode's own frequency (a mooring's 84 s surge) would be predicted resonant: its motion is the
+   * slow one the frame follows, and it keeps the free body's RAO.
+   */
+  readonly slowStiffness?: Float64Array | null;
+  readonly slowDamping?: Float64Array | null;
 }
+
+/** A slow mode is left out of the RAO of components below this many times its natural frequency. */
+export const SLOW_MODE_RATIO = 3;
 
 /** A(omega), B(omega) of a fitted radiation memory: A_inf + Im K(i omega) / omega, Re K(i omega) per fitted pair. */
 export function fittedRadiationAt(fit: RadiationFit, addedMassInfinite: Float64Array): (omega: number, A: Float64Array, B: Float64Array) => void {
@@ -114,12 +128,16 @@ export function motionRaoTable(
   const re = Float64Array.from(exRe), im = Float64Array.from(exIm);
   const A = new Float64Array(36), B = new Float64Array(36), zr = new Float64Array(36), zi = new Float64Array(36);
   const M = body.rigidBodyMass, D = body.damping, C = body.stiffness;
+  const Ks = body.slowStiffness ?? null, Bs = body.slowDamping ?? null;
+  const r2 = SLOW_MODE_RATIO * SLOW_MODE_RATIO;
   for (let i = 0; i < n; i++) {
     const w = omega[i];
     radiationAt(i, A, B);
+    let slow = Ks !== null || Bs !== null;
+    if (Ks !== null) for (const j of [0, 7, 35]) if (w * w * (M[j] + A[j]) < r2 * Ks[j]) slow = false;
     for (let p = 0; p < 36; p++) {
-      zr[p] = C[p] - w * w * (M[p] + A[p]);
-      zi[p] = w * (B[p] + D[p]);
+      zr[p] = C[p] - w * w * (M[p] + A[p]) + (slow && Ks !== null ? Ks[p] : 0);
+      zi[p] = w * (B[p] + D[p] + (slow && Bs !== null ? Bs[p] : 0));
     }
     const br = re.subarray(i * nH * 6, (i + 1) * nH * 6), bi = im.subarray(i * nH * 6, (i + 1) * nH * 6);
     solveComplex6(zr, zi, br, bi, nH);

@@ -294,6 +294,12 @@ export class MooringSystem implements ForceModel {
     return out;
   }
 
+  /** Its tangent stiffness at eta (restoringStiffness) for the seakeeping frame's RAOs; quasi-static lines have no damping. */
+  addLinearisation(eta: ArrayLike<number>, K: Float64Array): void {
+    const k = this.restoringStiffness(eta, new Float64Array(36));
+    for (let i = 0; i < 36; i++) K[i] += k[i];
+  }
+
   /** Status of line k from its latest solve. */
   lineStatus(k: number): LineStatus {
     const line = this.lines[k];

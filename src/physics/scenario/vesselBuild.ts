@@ -6,6 +6,7 @@
  * system of bodies (system.ts) both build their bodies with it.
  */
 import { type ForceModel, type ModelWarning } from '../body/forceModel.ts';
+import { cos, sin } from '../math/detmath.ts';
 import { SteadyLoad } from '../body/steadyLoad.ts';
 import type { RestoringKind } from '../body/restoring.ts';
 import { addedMassDiagonal, deriveBargeParticulars, type BargeParticulars, type Environment, type ParticularsResult } from '../body/vessel.ts';
@@ -389,19 +390,6 @@ export function buildVessel(scenario: ValidScenario, sectionBuilders: readonly S
     prescribed,
   });
   for (const f of forceModels) if (f instanceof ConvolutionRadiation) f.frame = model.frame;
-  if (wave && str(v, 'hydrodynamics.seakeeping_frame') === 'slow') {
-    // The frame's RAOs (and the drift's) from this run's linear system (waves/framedLayer.ts).
-    const C = new Float64Array(36);
-    if (stiffness) C.set(stiffness); else { C[14] = model.restoring.G33; C[21] = model.restoring.G44; C[28] = model.restoring.G55; }
-    const drift = str(v, 'hydrodynamics.drift') as DriftMode;
-    // The frame predicts the time domain's motion: A(omega), B(omega) of the fitted memory (the
-    // database's own with the convolution); the drift takes the database's own (bemExcitation.ts).
-    const radiationAt = radiation ? fittedRadiationAt(radiation.fit, model.M_A) : null;
-    wave.prepareFrame({ rigidBodyMass: model.M_RB, addedMass: model.M_A, damping: model.D_L, stiffness: C, radiationAt }, drift);
-    const w = driftWarning(wave, drift, hydroModel, db);
-    if (w) warnings.push(w);
-  }
-
   const x0 = new Float64Array(model.stateSize);
   x0[0] = num(v, 'initial.u_m_s'); x0[1] = num(v, 'initial.v_m_s'); x0[2] = num(v, 'initial.w_m_s');
   x0[3] = num(v, 'initial.p_deg_s') * DEG; x0[4] = num(v, 'initial.q_deg_s') * DEG; x0[5] = num(v, 'initial.r_deg_s') * DEG;
@@ -419,6 +407,25 @@ export function buildVessel(scenario: ValidScenario, sectionBuilders: readonly S
     for (let i = 0; i < 6; i++) x0[6 + i] += eq.eta[i];
   }
   if (prescribed) startPrescribed(prescribed, x0);
+  if (wave && str(v, 'hydrodynamics.seakeeping_frame') === 'slow') {
+    // The frame's RAOs (and the drift's) from this run's linear system (waves/framedLayer.ts),
+    // with the other models' stiffness and damping about the start pose (a mooring's): without
+    // them the predicted wave-frequency motion is not the time domain's, and the difference times
+    // the first-order loads leaves a mean (docs/hydrodynamics.md §4.6).
+    const C = new Float64Array(36);
+    if (stiffness) C.set(stiffness); else { C[14] = model.restoring.G33; C[21] = model.restoring.G44; C[28] = model.restoring.G55; }
+    const K = new Float64Array(36), B = new Float64Array(36);
+    addLinearisations(forceModels, x0, K, B);
+    const drift = str(v, 'hydrodynamics.drift') as DriftMode;
+    // The frame predicts the time domain's motion: A(omega), B(omega) of the fitted memory, or of
+    // the convolution's cut kernel; the drift takes the database's own (bemExcitation.ts).
+    const convolution = forceModels.find((f): f is ConvolutionRadiation => f instanceof ConvolutionRadiation) ?? null;
+    const radiationAt = radiation ? fittedRadiationAt(radiation.fit, model.M_A)
+      : convolution ? (omega: number, Ai: Float64Array, Bi: Float64Array) => convolution.radiationAt(omega, model.M_A, Ai, Bi) : null;
+    wave.prepareFrame({ rigidBodyMass: model.M_RB, addedMass: model.M_A, damping: model.D_L, stiffness: C, radiationAt, slowStiffness: K, slowDamping: B }, drift);
+    const w = driftWarning(wave, drift, hydroModel, db);
+    if (w) warnings.push(w);
+  }
   if (role.coupled && wave instanceof FramedWaveLayer) wave.phaseAtFixedPosition(x0[6], x0[7]);
 
   return {
@@ -434,6 +441,26 @@ export function buildVessel(scenario: ValidScenario, sectionBuilders: readonly S
       },
     },
   };
+}
+
+/**
+ * Adds the force models' stiffness and damping about the pose of x0 (ForceModel.addLinearisation)
+ * to C and D, in the axes of the RAOs (body axes at the start heading: the NED position columns
+ * turned by it). The frame's RAOs are made once: a mooring's stiffness is taken where the run starts.
+ */
+function addLinearisations(models: readonly ForceModel[], x0: Float64Array, C: Float64Array, D: Float64Array): void {
+  const eta = x0.subarray(6, 12);
+  const K = new Float64Array(36), B = new Float64Array(36);
+  for (const m of models) m.addLinearisation?.(eta, K, B);
+  // d tau / d xi = d tau / d eta Rz(psi0) on the horizontal position's columns.
+  const c = cos(eta[5]), s = sin(eta[5]);
+  for (let i = 0; i < 6; i++) {
+    const kx = K[i * 6], ky = K[i * 6 + 1];
+    C[i * 6] += c * kx + s * ky;
+    C[i * 6 + 1] += -s * kx + c * ky;
+    for (let j = 2; j < 6; j++) C[i * 6 + j] += K[i * 6 + j];
+  }
+  for (let i = 0; i < 36; i++) D[i] += B[i];
 }
 
 /**

@@ -70,6 +70,14 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
   private readonly dT: Float64Array;
   private cachedHeading = NaN;
   private predHeading = NaN;
+  /** The prediction's coefficients at the slow heading (frameAndShift), and the heading they are for. */
+  private readonly pcSlow: Float64Array;
+  private readonly psSlow: Float64Array;
+  private readonly slowHeading = Float64Array.of(NaN);
+  private readonly rowPcSlow: Float64Array;
+  private readonly rowPsSlow: Float64Array;
+  private readonly rowSlowHeading = Float64Array.of(NaN);
+  private readonly headScratch = new Float64Array(1);
   private readonly rowCc: Float64Array;
   private readonly rowSs: Float64Array;
   private readonly rowPc: Float64Array;
@@ -100,6 +108,8 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
     this.n = n;
     this.cc = new Float64Array(6 * n); this.ss = new Float64Array(6 * n);
     this.pc = new Float64Array(3 * n); this.ps = new Float64Array(3 * n);
+    this.pcSlow = new Float64Array(3 * n); this.psSlow = new Float64Array(3 * n);
+    this.rowPcSlow = new Float64Array(3 * n); this.rowPsSlow = new Float64Array(3 * n);
     this.dT = new Float64Array(3 * n);
     this.rowCc = new Float64Array(6 * n); this.rowSs = new Float64Array(6 * n);
     this.rowPc = new Float64Array(3 * n); this.rowPs = new Float64Array(3 * n);
@@ -143,6 +153,7 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
   /** Forgets the coefficient caches (after prepareFrame changed the tables). */
   protected resetCaches(): void {
     this.cachedHeading = NaN; this.predHeading = NaN; this.rowCachedHeading = NaN; this.rowPredHeading = NaN;
+    this.slowHeading[0] = NaN; this.rowSlowHeading[0] = NaN;
     this.driftCode = this.hasDrift ? this.driftCode : 0;
   }
 
@@ -150,14 +161,13 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
   protected setDrift(mode: DriftMode): void { this.driftCode = this.hasDrift ? DRIFT_CODE[mode] : 0; }
 
   /**
-   * The frame from the phases at the actual position (ct, st), for ramp r (rampValue[0]) and
-   * heading x[11]; then turns the phases to the slow position.
+   * The frame from the phases at the actual position (ct, st), for ramp r (rampValue[0]), the
+   * prediction's coefficients pc, ps and the heading h[hi] that turns its surge and sway to NED.
    */
-  private frameAndShift(x: Float64Array, ct: Float64Array, st: Float64Array, pc: Float64Array, ps: Float64Array, frame: Float64Array): void {
+  private predictFrame(h: Float64Array, hi: number, ct: Float64Array, st: Float64Array, pc: Float64Array, ps: Float64Array, frame: Float64Array): void {
     const r = this.rampValue[0], p = this.pred;
-    if (!this.framed) { frame.fill(0); return; }
     predictMotion(this.n, this.sea.omega, ct, st, pc, ps, p);
-    sincosAt(x, 11, this.trig, 0);
+    sincosAt(h, hi, this.trig, 0);
     const s = this.trig[0], c = this.trig[1];
     const dxs = r * p[0], dys = r * p[1];
     frame[0] = c * dxs - s * dys;
@@ -168,6 +178,30 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
     frame[5] = dys;
     frame[6] = r * p[4];
     frame[7] = r * p[5];
+  }
+
+  /**
+   * The frame at (x, phases ct, st at the actual position), then the phases turned to the slow
+   * position. The RAOs depend on the heading: they are taken at the SLOW heading psi - psi_wf, the
+   * one the loads are taken at (a first pass at the actual heading gives psi_wf). At the actual
+   * heading, the linear interpolation between the database's headings has a kink at every grid
+   * heading that the wave-frequency yaw crosses: |psi_wf| times the motion left a first-harmonic
+   * error of 0.8 % of the yaw at 0.5 m (6 s, 135 deg) and 1.3 % of the sway drift with it.
+   * Head and beam seas (no yaw) take one pass. pc0/ps0: the coefficients at the actual heading;
+   * pc1/ps1 (and slowHeading[0], the heading they were made for): at the slow one, refreshed here
+   * when the heading moved by more than HEADING_TOLERANCE (exact: at all, for the rows: a row is a
+   * function of (t, x) alone). No number argument: V8 boxes a double passed to a call it does not inline.
+   */
+  private frameAndShift(x: Float64Array, ct: Float64Array, st: Float64Array, pc0: Float64Array, ps0: Float64Array, pc1: Float64Array, ps1: Float64Array, slowHeading: Float64Array, exact: boolean, frame: Float64Array): void {
+    if (!this.framed) { frame.fill(0); return; }
+    this.predictFrame(x, 11, ct, st, pc0, ps0, frame);
+    // (A yaw within the heading caches' tolerance, the closed form's 1e-19 rad in head seas, takes one pass.)
+    if (Math.abs(frame[2]) > HEADING_TOLERANCE) {
+      const h = this.headScratch;
+      h[0] = x[11] - frame[2];
+      if (exact ? h[0] !== slowHeading[0] : !(Math.abs(h[0] - slowHeading[0]) <= HEADING_TOLERANCE)) { this.updatePrediction(h[0], pc1, ps1); slowHeading[0] = h[0]; }
+      this.predictFrame(h, 0, ct, st, pc1, ps1, frame);
+    }
     shiftPhases(this.n, this.sea.k, this.sea.cosDir, this.sea.sinDir, frame, ct, st, this.shiftScratch);
   }
 
@@ -185,7 +219,7 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
     const fp = this.fixedPosition, px = fp === null ? x : fp, pi = fp === null ? 6 : 0;
     sea.phasesInto(this.theta, time[0], px[pi], px[pi + 1]);
     sincosArray(this.theta, this.n, this.sinTheta, this.cosTheta);
-    this.frameAndShift(x, this.cosTheta, this.sinTheta, this.pc, this.ps, this.frame);
+    this.frameAndShift(x, this.cosTheta, this.sinTheta, this.pc, this.ps, this.pcSlow, this.psSlow, this.slowHeading, false, this.frame);
     const psi = psi0 - this.frame[2];
     if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) {
       this.updateHeading(psi, this.cc, this.ss);
@@ -264,7 +298,7 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
     const ct = this.cosTheta, st = this.sinTheta;
     const fp = this.fixedPosition;
     rowPhasorsInto(out, offset, sea, this.rowPhases, fp === null ? x : fp, fp === null ? 6 : 0, e, ct, st);
-    this.frameAndShift(x, ct, st, ownPred ? this.rowPc : this.pc, ownPred ? this.rowPs : this.ps, this.rowFrame);
+    this.frameAndShift(x, ct, st, ownPred ? this.rowPc : this.pc, ownPred ? this.rowPs : this.ps, this.rowPcSlow, this.rowPsSlow, this.rowSlowHeading, true, this.rowFrame);
     const psi = psi0 - this.rowFrame[2];
     const own = !(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE);
     if (own && psi !== this.rowCachedHeading) {
