@@ -80,7 +80,8 @@ describe('analysis view', () => {
     expect(Math.abs(d.decay!.theoryPeriod! / cli.value.theory!.dampedPeriod - 1)).toBeLessThan(0.01);
     const table = await page.locator('#analysis-table').textContent();
     expect(table).toContain('damped period');
-    expect(table).toContain(`${cli.value.measured.period!.toFixed(2)}`);
+    // The page's format, 3 decimals (the period's 2-decimal rounding is a substring of it only when it rounds down: 8.415 s).
+    expect(table).toContain(`${cli.value.measured.period!.toFixed(3)} s`);
     const decayImg = decodePng(await page.locator('#analysis-chart canvas').screenshot());
     expect(pixelStats(decayImg).variance).toBeGreaterThan(5);
     expect(countColour(decayImg, '#4363d8')).toBeGreaterThan(200);
