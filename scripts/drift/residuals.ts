@@ -4,8 +4,9 @@
  * (tests/helpers/softMooring.ts: 200 s in surge and sway, 100 s in yaw, 5 % damping) in regular
  * seas, per hydrodynamic model, the mean mooring load with hydrodynamics.drift = "off" over the one
  * with "mean" (the closed form, which has no drift data, over the built-in database's).
- * `npx tsx scripts/drift/residuals.ts [--periods 4.5,6] [--amplitude 0.5] [--mooring-zeta 0.05]`; prints a
- * Markdown table. The mooring's damper acts on the whole velocity, wave-frequency motion included,
+ * `npx tsx scripts/drift/residuals.ts [--periods 4.5,6] [--amplitude 0.5] [--mooring-zeta 0.05] [--models convolution]
+ * [--max-step 0.1]`; prints a Markdown table (--models: the models whose label contains one of these words; --max-step: the
+ * solver's largest step). The mooring's damper acts on the whole velocity, wave-frequency motion included,
  * which the frame's RAOs leave out: --mooring-zeta 0 shows the residual without it (§4.6).
  */
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
@@ -18,10 +19,13 @@ const arg = (name: string, dflt: string) => { const k = process.argv.indexOf(nam
 const periods = arg('--periods', '4.5,6').split(',').map(Number);
 const amplitude = Number(arg('--amplitude', '0.5'));
 const opts = { yawPeriodS: 100, zeta: Number(arg('--mooring-zeta', '0.05')) };
+const only = arg('--models', '').split(',').filter((w) => w !== '');
+const maxStep = arg('--max-step', '');
 
 function regular(direction: number, period: number, drift: string, hydrodynamics: Scenario): Scenario {
   const s = presetScenario('beam-sea') as Scenario;
-  return { ...s, sea: { type: 'regular', direction_deg: direction, ramp_s: 30, regular: { amplitude_m: amplitude, period_s: period } }, hydrodynamics: { ...hydrodynamics, drift } };
+  const solver = maxStep === '' ? {} : { solver: { max_step_s: Number(maxStep) } };
+  return { ...s, ...solver, sea: { type: 'regular', direction_deg: direction, ramp_s: 30, regular: { amplitude_m: amplitude, period_s: period } }, hydrodynamics: { ...hydrodynamics, drift } };
 }
 
 const models: { label: string; extra: Scenario; hydro: () => HydroDatabase | null; ownDrift: boolean }[] = [
@@ -36,7 +40,7 @@ console.log('|---|---|---|---|---|');
 for (const T of periods) {
   for (const [name, dir, dofs] of dirs) {
     const ref = meanLoadOnSoftMooring(regular(dir, T, 'mean', {}), null, opts);
-    for (const m of models) {
+    for (const m of models.filter((x) => only.length === 0 || only.some((w) => x.label.includes(w)))) {
       const on = m.ownDrift && m.label !== 'built-in, state-space' ? meanLoadOnSoftMooring(regular(dir, T, 'mean', m.extra), m.hydro(), opts) : ref;
       const off = meanLoadOnSoftMooring(regular(dir, T, 'off', m.extra), m.hydro(), opts);
       const fmt = (d: 'fx' | 'fy' | 'mz') => `${d} ${(100 * off[d] / on[d]).toFixed(2)} %`;

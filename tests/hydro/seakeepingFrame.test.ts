@@ -75,13 +75,14 @@ describe('at 6 s too, where the barge is nearly transparent and the physical dri
     { name: 'beam', dir: 90, dofs: ['fy'] }, { name: 'head', dir: 180, dofs: ['fx'] }, { name: 'oblique 135 deg', dir: 135, dofs: ['fx', 'fy', 'mz'] },
   ];
   const opts = { yawPeriodS: 100 };
-  // The convolution's trapezoid over the integrator's steps is second order in omega h (h ~ 0.45 s
-  // at 6 s): its oblique yaw residual is -2.7 % at the default step and -0.73 % with steps of at
-  // most 0.1 s (docs/hydrodynamics.md 4.6).
-  const models: { label: string; hydro: () => HydroDatabase | null; extra: Scenario; obliqueSolver?: Scenario }[] = [
+  // The convolution at the default step (h ~ 0.45 s at 6 s): its memory integral is fourth order
+  // in omega h (a cubic through the samples, 3 Gauss points per step); the trapezoid it replaced,
+  // second order, left -2.7 % of the oblique yaw drift here and needed steps of at most 0.1 s to
+  // pass (docs/hydrodynamics.md 4.6).
+  const models: { label: string; hydro: () => HydroDatabase | null; extra: Scenario }[] = [
     { label: 'built-in database', hydro: () => null, extra: {} },
     { label: 'imported copy of it', hydro: () => importedBuiltinCopy(3), extra: {} },
-    { label: 'built-in database, convolution', hydro: () => null, extra: { radiation: 'convolution' }, obliqueSolver: { max_step_s: 0.1 } },
+    { label: 'built-in database, convolution', hydro: () => null, extra: { radiation: 'convolution' } },
     { label: 'closed form', hydro: () => null, extra: { model: 'closed-form' } },
   ];
   for (const c of cases) {
@@ -89,9 +90,7 @@ describe('at 6 s too, where the barge is nearly transparent and the physical dri
       const on = meanLoadOnSoftMooring(regular(c.dir, 6, 0.5, 'mean'), null, opts);
       for (const d of c.dofs) expect(Math.abs(on[d]), `${d}: the drift is there`).toBeGreaterThan(900);
       for (const m of models) {
-        const s = regular(c.dir, 6, 0.5, 'off', m.extra);
-        if (c.dir === 135 && m.obliqueSolver) s.solver = m.obliqueSolver;
-        const off = meanLoadOnSoftMooring(s, m.hydro(), opts);
+        const off = meanLoadOnSoftMooring(regular(c.dir, 6, 0.5, 'off', m.extra), m.hydro(), opts);
         for (const d of c.dofs) {
           expect(Math.abs(off[d] / on[d]), `${m.label}, ${d}: ${off[d]} with the drift off against ${on[d]} on`).toBeLessThan(0.01);
         }

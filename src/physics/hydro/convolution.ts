@@ -1,11 +1,16 @@
 /**
- * The radiation memory by direct convolution (docs/hydrodynamics.md §3.4): the reference for the
+ * The radiation memory by direct convolution (docs/hydrodynamics.md §4.4): the reference for the
  * state-space fit in tests and a selectable option (`hydrodynamics.radiation = "convolution"`).
  *   mu_i(t) = sum_j int_{t - T_K}^{t} K_ij(t - tau) nu_j(tau) d tau,
  * K_ij(t) = (2/pi) int B_ij cos(omega t) d omega (cosineTransformKernels), tabulated every DT_K up
- * to T_K and interpolated linearly. nu is stored at the end of every accepted step (afterStep)
- * and the integral is the trapezoid rule over those samples plus the open segment up to the
- * evaluation time with the current nu. Cost grows with the history length (pairs x samples per
+ * to T_K and interpolated linearly. nu is stored at the end of every accepted step (afterStepAt).
+ * Between those samples nu is the cubic through the four nearest (a quadratic at the first steps),
+ * and the integral over each step is a 3-point Gauss-Legendre rule: fourth order in omega h, where
+ * the trapezoid over the samples was second order and left the time domain's motion 1 % off its
+ * own kernel's RAO at the default step of a 6 s sea (docs/hydrodynamics.md §4.6). A closed step's
+ * nodes (time and weighted nu) are made once, when the sample after it arrives (the cubic centred
+ * on it); the last closed step and the open one up to the evaluation time, with the current nu as
+ * the cubic's last point, per evaluation. Cost grows with the history length (nodes x pairs per
  * evaluation): this is the slow, simple reference, not the default.
  */
 import type { ForceModel, ModelWarning, SimulationEvent } from '../body/forceModel.ts';
@@ -15,11 +20,19 @@ import { cos, sin } from '../math/detmath.ts';
 import { FRAME_SIZE, aboutSlowPointInPlace, bodyToSeakeeping, seakeepingRotation, seakeepingToBodyInPlace } from '../body/seakeepingFrame.ts';
 
 export const DT_K = 0.01;
+const INV_DT_K = 1 / DT_K;
+
+/** Gauss-Legendre nodes on [0, 1] and weights (summing to 1): 3 points, exact to degree 5. */
+const GAUSS_S = [0.5 - Math.sqrt(15) / 10, 0.5, 0.5 + Math.sqrt(15) / 10] as const;
+const GAUSS_W = [5 / 18, 8 / 18, 5 / 18] as const;
+const NG = GAUSS_S.length;
+/** Samples kept for the interpolating cubic. */
+const WINDOW = 4;
 
 export interface ConvolutionOptions {
   /** Kernel length T_K (s), default 40. */
   readonly kernelLength_s?: number;
-  /** History capacity (samples); the oldest beyond T_K are dropped. Default 200000. */
+  /** History capacity (steps); the oldest beyond T_K are dropped. Default 100000. */
   readonly capacity?: number;
 }
 
@@ -31,13 +44,28 @@ export class ConvolutionRadiation implements ForceModel {
   /** Significant pairs and their kernels on the grid k DT_K. */
   readonly pairI: Int32Array;
   readonly pairJ: Int32Array;
-  private readonly kernel: Float64Array[];
+  /** The pairs' kernels interleaved: K_p(n DT_K) at n * pairs + p (one node's lookups are adjacent). */
+  private readonly kernel: Float64Array;
   private readonly nK: number;
-  private readonly cap: number;
-  private readonly ht: Float64Array;
-  private readonly hv: Float64Array;
-  private head = 0;
-  private count = 0;
+  private readonly nP: number;
+  /** Ring of the closed steps' Gauss nodes: time, and weight x step x nu (6 per node). */
+  private readonly capNodes: number;
+  private readonly nodeT: Float64Array;
+  private readonly nodeWV: Float64Array;
+  private nodeHead = 0;
+  private nodeCount = 0;
+  /** The last WINDOW samples of nu (oldest first) and how many there are. */
+  private readonly winT = new Float64Array(WINDOW);
+  private readonly winV = new Float64Array(WINDOW * 6);
+  private winCount = 0;
+  /** Scratch: the tail's stencil, its nodes, the Lagrange weights, the pairs' sums. */
+  private readonly stT = new Float64Array(WINDOW);
+  private readonly stV = new Float64Array(WINDOW * 6);
+  private readonly tailT = new Float64Array(2 * NG);
+  private readonly tailWV = new Float64Array(2 * NG * 6);
+  private readonly lw = new Float64Array(WINDOW);
+  private readonly span = new Float64Array(2);
+  private readonly sums: Float64Array;
 
   constructor(db: HydroDatabase, opts: ConvolutionOptions = {}) {
     this.kernelLength = opts.kernelLength_s ?? 40;
@@ -59,25 +87,19 @@ export class ConvolutionRadiation implements ForceModel {
       I.push(i); J.push(j); Bs.push(B);
     }
     // Every pair's kernel at once per time: the trigonometry is shared (cosineTransformKernels).
-    this.kernel = Bs.map(() => new Float64Array(this.nK));
+    this.nP = Bs.length;
+    this.kernel = new Float64Array(this.nK * this.nP);
     const at = new Float64Array(Bs.length);
     for (let n = 0; n < this.nK; n++) {
       cosineTransformKernels(db.omega, Bs, n * DT_K, at);
-      for (let q = 0; q < Bs.length; q++) this.kernel[q][n] = at[q];
+      this.kernel.set(at, n * this.nP);
     }
     this.pairI = Int32Array.from(I);
     this.pairJ = Int32Array.from(J);
-    this.cap = opts.capacity ?? 200000;
-    this.ht = new Float64Array(this.cap);
-    this.hv = new Float64Array(this.cap * 6);
-  }
-
-  private kernelAt(p: number, s: number): number {
-    const u = s / DT_K;
-    const n = Math.floor(u);
-    if (n >= this.nK - 1) return 0;
-    const f = u - n, K = this.kernel[p];
-    return (1 - f) * K[n] + f * K[n + 1];
+    this.sums = new Float64Array(this.nP);
+    this.capNodes = (opts.capacity ?? 100000) * NG;
+    this.nodeT = new Float64Array(this.capNodes);
+    this.nodeWV = new Float64Array(this.capNodes * 6);
   }
 
   /** The seakeeping frame's array (body/seakeepingFrame.ts); set by the build. */
@@ -94,43 +116,110 @@ export class ConvolutionRadiation implements ForceModel {
     return this.nuS;
   }
 
-  private push(t: number, xState: Float64Array): void {
+  /**
+   * The Gauss nodes of [span[0], span[1]] from the interpolant through the m points (ts, vs): their
+   * times into outT[o..] and weight x step x nu into outWV[6 o..]. (The times travel in arrays:
+   * a double argument of a call V8 does not inline is boxed, see integrator/dopri5.ts.)
+   */
+  private gaussNodes(ts: Float64Array, vs: Float64Array, m: number, outT: Float64Array, outWV: Float64Array, o: number): void {
+    const ta = this.span[0], h = this.span[1] - ta, lw = this.lw;
+    for (let g = 0; g < NG; g++) {
+      const tq = ta + GAUSS_S[g] * h;
+      // Lagrange weights of the m points at tq
+      for (let i = 0; i < m; i++) {
+        let w = 1;
+        for (let k = 0; k < m; k++) if (k !== i) w *= (tq - ts[k]) / (ts[i] - ts[k]);
+        lw[i] = w;
+      }
+      const w = GAUSS_W[g] * h, q = (o + g) * 6;
+      outT[o + g] = tq;
+      for (let d = 0; d < 6; d++) {
+        let v = 0;
+        for (let i = 0; i < m; i++) v += lw[i] * vs[i * 6 + d];
+        outWV[q + d] = w * v;
+      }
+    }
+  }
+
+  private push(time: Float64Array, xState: Float64Array): void {
+    const t = time[0];
+    const wt = this.winT, wv = this.winV;
+    if (this.winCount > 0 && t <= wt[this.winCount - 1]) return;
     const x = this.seakeepingVelocity(xState);
-    if (this.count > 0 && t <= this.ht[(this.head + this.count - 1) % this.cap]) return;
-    // Drop samples older than T_K (keeping one before the window) and beyond the capacity.
-    while (this.count > 2 && t - this.ht[(this.head + 1) % this.cap] > this.kernelLength) { this.head = (this.head + 1) % this.cap; this.count--; }
-    if (this.count === this.cap) { this.head = (this.head + 1) % this.cap; this.count--; }
-    const k = (this.head + this.count) % this.cap;
-    this.ht[k] = t;
-    for (let d = 0; d < 6; d++) this.hv[k * 6 + d] = x[d];
-    this.count++;
+    if (this.winCount === WINDOW) {
+      for (let i = 1; i < WINDOW; i++) { wt[i - 1] = wt[i]; for (let d = 0; d < 6; d++) wv[(i - 1) * 6 + d] = wv[i * 6 + d]; }
+      this.winCount--;
+    }
+    const L = this.winCount;
+    wt[L] = t;
+    for (let d = 0; d < 6; d++) wv[L * 6 + d] = x[d];
+    this.winCount = L + 1;
+    // Drop the steps that no later evaluation reaches (the kernel is zero beyond T_K), and the
+    // oldest beyond the capacity (whole steps: the ring holds NG nodes per step, never split).
+    const cap = this.capNodes;
+    while (this.nodeCount > 0 && t - this.nodeT[this.nodeHead + NG - 1] > this.kernelLength) { this.nodeHead = (this.nodeHead + NG) % cap; this.nodeCount -= NG; }
+    if (this.nodeCount + NG > cap) { this.nodeHead = (this.nodeHead + NG) % cap; this.nodeCount -= NG; }
+    // The step before the last is closed: its nodes from the cubic through the window (centred on
+    // it once four samples are there, a quadratic through the first three).
+    if (this.winCount >= 3) {
+      const m = this.winCount;
+      const k = (this.nodeHead + this.nodeCount) % cap;
+      this.span[0] = wt[m - 3]; this.span[1] = wt[m - 2];
+      this.gaussNodes(wt, wv, m, this.nodeT, this.nodeWV, k);
+      this.nodeCount += NG;
+    }
   }
 
   addLoads(tau: Float64Array, time: Float64Array, xState: Float64Array): void {
     const t = time[0];
-    if (this.count === 0) { this.push(t, xState); return; }
+    if (this.winCount === 0) { this.push(time, xState); return; }
     const x = this.seakeepingVelocity(xState);
+    // The tail: the last closed step (not yet in the ring) and the open one [t_last, t], from the
+    // interpolant through the last three samples and the current nu. An open step too short
+    // against the last one to be a point of the stencil (a restart at t_last) is a trapezoid.
+    const L = this.winCount, wt = this.winT, wv = this.winV, st = this.stT, sv = this.stV;
+    const tLast = wt[L - 1];
+    const open = t - tLast;
+    const withCurrent = L === 1 ? open > 0 : open > 1e-6 * (tLast - wt[L - 2]);
+    const first = Math.max(0, L - (withCurrent ? 3 : 4));
+    let m = 0;
+    for (let i = first; i < L; i++, m++) { st[m] = wt[i]; for (let d = 0; d < 6; d++) sv[m * 6 + d] = wv[i * 6 + d]; }
+    if (withCurrent) { st[m] = t; for (let d = 0; d < 6; d++) sv[m * 6 + d] = x[d]; m++; }
+    const tT = this.tailT, tW = this.tailWV;
+    let nTail = 0;
+    if (L >= 2) { this.span[0] = wt[L - 2]; this.span[1] = tLast; this.gaussNodes(st, sv, m, tT, tW, 0); nTail = NG; }
+    if (withCurrent) { this.span[0] = tLast; this.span[1] = t; this.gaussNodes(st, sv, m, tT, tW, nTail); nTail += NG; }
+    else if (open > 0) {
+      tT[nTail] = tLast + 0.5 * open;
+      for (let d = 0; d < 6; d++) tW[nTail * 6 + d] = 0.5 * open * (wv[(L - 1) * 6 + d] + x[d]);
+      nTail++;
+    }
+    // sum over the nodes, newest first, of K_p(t - tau) (w h nu_j): one kernel lookup per node
+    // shared by the pairs.
+    const sums = this.sums, nP = this.nP, K = this.kernel, pj = this.pairJ, nK1 = this.nK - 1;
+    sums.fill(0);
+    for (let g = 0; g < nTail; g++) {
+      const u = (t - tT[g]) / DT_K;
+      const n = Math.floor(u);
+      if (n >= nK1) continue;
+      const f = u - n, b0 = n * nP, b1 = b0 + nP, q = g * 6;
+      for (let p = 0; p < nP; p++) sums[p] += ((1 - f) * K[b0 + p] + f * K[b1 + p]) * tW[q + pj[p]];
+    }
+    const cap = this.capNodes, nt = this.nodeT, nw = this.nodeWV, lagMax = this.kernelLength, count = this.nodeCount;
+    let k = (this.nodeHead + count) % cap;
+    for (let c = 0; c < count; c++) {
+      k = k === 0 ? cap - 1 : k - 1;
+      const lag = t - nt[k];
+      if (lag > lagMax) break;
+      const u = lag * INV_DT_K;
+      const n = Math.floor(u);
+      if (n >= nK1) continue;
+      const f = u - n, f0 = 1 - f, b0 = n * nP, b1 = b0 + nP, q = k * 6;
+      for (let p = 0; p < nP; p++) sums[p] += (f0 * K[b0 + p] + f * K[b1 + p]) * nw[q + pj[p]];
+    }
     const mu = this.muS;
     mu.fill(0);
-    const cap = this.cap, ht = this.ht, hv = this.hv;
-    for (let p = 0; p < this.pairI.length; p++) {
-      const j = this.pairJ[p];
-      let s = 0;
-      // open segment [t_last, t] with the current nu
-      let k1 = (this.head + this.count - 1) % cap;
-      let tb = t, vb = x[j], kb = this.kernelAt(p, 0);
-      for (let n = this.count - 1; n >= 0; n--) {
-        const ta = ht[k1];
-        const lag = t - ta;
-        const ka = this.kernelAt(p, lag);
-        const va = hv[k1 * 6 + j];
-        s += 0.5 * (tb - ta) * (ka * va + kb * vb);
-        if (lag > this.kernelLength) break;
-        tb = ta; vb = va; kb = ka;
-        k1 = k1 === 0 ? cap - 1 : k1 - 1;
-      }
-      mu[this.pairI[p]] += s;
-    }
+    for (let p = 0; p < nP; p++) mu[this.pairI[p]] += sums[p];
     // The memory force of the seakeeping frame (about CO's slow point), in body axes: -P^T mu_s.
     aboutSlowPointInPlace(this.frame, mu, 0);
     seakeepingToBodyInPlace(this.P, mu, 0);
@@ -169,11 +258,12 @@ export class ConvolutionRadiation implements ForceModel {
       w0r = er - w1r; w0i = ei - w1i;
     }
     const rc = cos(th), rs = -sin(th);
-    for (let p = 0; p < this.pairI.length; p++) {
-      const K = this.kernel[p];
+    const K = this.kernel, nP = this.nP;
+    for (let p = 0; p < nP; p++) {
       let pr = 1, pi = 0, sr = 0, si = 0;
       for (let n = 0; n + 1 < this.nK; n++) {
-        const ar = K[n] * w0r + K[n + 1] * w1r, ai = K[n] * w0i + K[n + 1] * w1i;
+        const k0 = K[n * nP + p], k1 = K[(n + 1) * nP + p];
+        const ar = k0 * w0r + k1 * w1r, ai = k0 * w0i + k1 * w1i;
         sr += pr * ar - pi * ai; si += pr * ai + pi * ar;
         const t = pr * rc - pi * rs; pi = pr * rs + pi * rc; pr = t;
       }
@@ -183,8 +273,9 @@ export class ConvolutionRadiation implements ForceModel {
     }
   }
 
-  afterStep(t: number, x: Float64Array, _events: SimulationEvent[]): boolean {
-    this.push(t, x);
+  /** Stores nu at the end of the step (time[0]): an array, not a number, so that nothing is boxed. */
+  afterStepAt(time: Float64Array, x: Float64Array, _events: SimulationEvent[]): boolean {
+    this.push(time, x);
     return false;
   }
 }
