@@ -216,9 +216,9 @@ function* calibrateSteps(args: readonly string[], io: CliIo, interrupt: Interrup
         const jobs = jobsOpt ?? (ms >= POOL_MIN_RUN_MS ? Math.min(availableParallelism(), batch.context.paths.length) : 1);
         if (jobs > 1) { pool = new TwinPool(batch.context, jobs, (options.get('hydro') as string | undefined) ?? null); threads = jobs; }
         const rest = batch.points.slice(1);
-        reply = [first, ...(pool && rest.length > 1 ? pool.evaluate(rest, () => interrupt.code !== null) : rest.map(here))];
+        reply = [first, ...(pool && rest.length > 1 ? pool.evaluate(rest, () => interrupt.code !== null, here) : rest.map(here))];
       } else {
-        reply = pool && batch.points.length > 1 ? pool.evaluate(batch.points, () => interrupt.code !== null) : batch.points.map(here);
+        reply = pool && batch.points.length > 1 ? pool.evaluate(batch.points, () => interrupt.code !== null, here) : batch.points.map(here);
       }
       runs += batch.points.length;
       if (progress) io.stderr(`\rcalibrate: iteration ${batch.iteration}, cost ${Number.isFinite(batch.cost) ? batch.cost.toExponential(3) : '-'}, ${runs} runs, ${((performance.now() - began) / 1000).toFixed(1)} s`);
@@ -253,7 +253,7 @@ function* calibrateSteps(args: readonly string[], io: CliIo, interrupt: Interrup
   sink.close();
   warn(io, 'calibrate', v.warnings);
   const list = Object.entries(v.parameters).map(([p, f]) => `${p} ${f.initial.toPrecision(6)} -> ${f.value.toPrecision(6)} (std ${f.std === null ? 'n/a' : f.std.toPrecision(2)})`).join('; ');
-  io.stderr(`calibrate: ${v.converged ? 'converged' : 'did NOT converge'} (${v.message}) in ${v.iterations} iterations, ${v.runs} runs${threads > 1 ? ` (on ${threads} worker threads)` : ''}, ${wall.toFixed(2)} s: ${list}; cost ${v.cost_before.toPrecision(3)} -> ${v.cost_after.toPrecision(3)}\n`);
+  io.stderr(`calibrate: ${v.converged ? 'converged' : 'did NOT converge'} (${v.message}) in ${v.iterations} iterations, ${v.runs} runs${threads > 1 ? ` (on ${threads} worker threads and this one)` : ''}, ${wall.toFixed(2)} s: ${list}; cost ${v.cost_before.toPrecision(3)} -> ${v.cost_after.toPrecision(3)}\n`);
   if (v.after.failure) { io.stderr(`calibrate: the run at the fitted values failed: ${v.after.failure}\n`); return EXIT_INTEGRATION; }
   return EXIT_OK;
 }

@@ -75,9 +75,12 @@ export class TwinPool {
 
   /**
    * Residuals at the points, in order (blocking; `stop` is looked at every 20 ms and, when true,
-   * ends the wait early with null for the points not done).
+   * ends the wait early with null for the points not done). With `here`, the calling thread runs a
+   * point itself whenever every worker is busy and points are left, instead of waiting idle: a
+   * 3-field Jacobian on 2 workers is then 3 runs at once, not 2 and then 1 while a core idles. A
+   * point is a deterministic run, so who runs it changes no bit.
    */
-  evaluate(points: readonly Float64Array[], stop: () => boolean = () => false): (Float64Array | null)[] {
+  evaluate(points: readonly Float64Array[], stop: () => boolean = () => false, here?: (x: Float64Array) => Float64Array | null): (Float64Array | null)[] {
     const out: (Float64Array | null)[] = new Array(points.length).fill(null);
     let next = 0, done = 0;
     const idle: MessagePort[] = this.workers.map((w) => w.port);
@@ -89,6 +92,11 @@ export class TwinPool {
     };
     dispatch();
     while (done < points.length && !stop()) {
+      if (here && next < points.length) {
+        const k = next++;
+        out[k] = here(points[k]);
+        done++;
+      }
       Atomics.wait(this.counter, 0, this.seen, 20);
       this.seen = Atomics.load(this.counter, 0);
       for (const w of this.workers) {

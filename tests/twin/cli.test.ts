@@ -81,7 +81,7 @@ describe('calibrate', () => {
     const b = cli(['calibrate', '--preset', 'free-roll', '--measured', DECAY, ...DECAY_MAP, ...fit, '--jobs', '2', '--max-iterations', '10', '--out', two]);
     expect(b.code, b.err).toBe(EXIT_OK);
     // --jobs 2 runs them on two worker threads (its summary says so); --jobs 1 and the decay's short runs in this thread.
-    expect(b.err).toMatch(/runs \(on 2 worker threads\)/);
+    expect(b.err).toMatch(/runs \(on 2 worker threads and this one\)/);
     expect(a.err).not.toMatch(/worker threads/);
     const f1 = JSON.parse(readFileSync(one, 'utf8')), f2 = JSON.parse(readFileSync(two, 'utf8'));
     expect(Object.keys(f1.parameters)).toEqual(['damping.b44_N_m_s', 'damping.b44_quadratic_N_m_s2', 'vessel.r44_m']);
