@@ -149,14 +149,42 @@ describe('bounded Levenberg-Marquardt', () => {
   const truth = [2, 0.15, 1.3];
   const data = ts.map((t) => model(truth, t));
 
-  it('fits a damped cosine from a poor start; every Jacobian is one batch of p points; std ~ 0 on exact data', () => {
+  it('fits a damped cosine from a poor start; the first Jacobian is one batch of p points, each step one of p + 1 (its trial point and the columns at it); std ~ 0 on exact data', () => {
     const { result, batches } = drive({ x0: [1, 0.5, 1.2], lo: [0, 0, 0.5], hi: [10, 5, 3], typical: [1, 0.1, 1] }, (x) => Float64Array.from(ts, (t, i) => model(x, t) - data[i]));
     expect(result.converged).toBe(true);
     result.x.forEach((v, j) => expect(rel(v, truth[j])).toBeLessThan(1e-6));
     expect(batches[0]).toBe(1);
-    expect(batches.filter((b) => b === 3).length).toBeGreaterThan(1);
+    expect(batches[1]).toBe(3);
+    // No column fails here: after the first Jacobian every batch is a step's.
+    expect(batches.slice(2).every((b) => b === 4)).toBe(true);
+    expect(batches.length).toBeGreaterThan(4);
     expect(result.cost).toBeLessThan(1e-12);
     expect(result.atBound).toEqual([null, null, null]);
+  });
+
+  it('the speculative Jacobian changes the schedule, not the fit: the same bits as asking for the Jacobian after each accepted step; p runs more per rejected step', () => {
+    const rng = new Random(5);
+    const noisy = data.map((d) => d + 0.05 * (rng.nextFloat() - 0.5));
+    const residual = (x: Float64Array) => Float64Array.from(ts, (t, i) => model(x, t) - noisy[i]);
+    // Bounds that clip steps and a start far off: rejected steps and a column taken inwards at a bound.
+    let rejected = 0;
+    for (const box of [{ x0: [1, 0.5, 1.2], lo: [0, 0, 0.5], hi: [10, 5, 3], typical: [1, 0.1, 1] }, { x0: [9.99, 4, 2.9], lo: [0, 0, 0.5], hi: [10, 5, 3], typical: [1, 0.1, 1] }]) {
+      const plain = drive({ ...box, speculative: false }, residual), ahead = drive(box, residual);
+      expect(Array.from(ahead.result.x)).toEqual(Array.from(plain.result.x));
+      expect(Array.from(ahead.result.std)).toEqual(Array.from(plain.result.std));
+      expect(ahead.result.cost).toBe(plain.result.cost);
+      expect(ahead.result.history).toEqual(plain.result.history);
+      expect(ahead.result.iterations).toBe(plain.result.iterations);
+      expect(ahead.result.message).toBe(plain.result.message);
+      const steps = ahead.batches.filter((b) => b === 4).length, accepted = ahead.result.history.length - 1;
+      // Each accepted step's columns stand for the Jacobian the plain fit asks for next; a rejected one's are wasted.
+      expect(steps).toBe(plain.batches.filter((b) => b === 1).length - 1);
+      expect(ahead.result.evaluations).toBe(plain.result.evaluations + 3 * (steps - accepted));
+      rejected += steps - accepted;
+      // Fewer batches: an accepted step brings its Jacobian.
+      expect(ahead.batches.length).toBeLessThan(plain.batches.length);
+    }
+    expect(rejected).toBeGreaterThan(0);
   });
 
   it('a minimum outside the box ends at the bound, flagged; the others still fit', () => {

@@ -1,8 +1,9 @@
 /**
  * Bounded Levenberg-Marquardt least squares with a forward-difference Jacobian, written as a
- * generator: it yields the points it needs evaluated (all the columns of a Jacobian at once, so a
- * driver may evaluate them in parallel) and takes back their residual vectors (null: the point
- * could not be evaluated, e.g. an integration failure). The arithmetic and its order depend only
+ * generator: it yields the points it needs evaluated (all the columns of a Jacobian at once, and
+ * a step's trial point together with the columns at it, so a driver may evaluate them in parallel)
+ * and takes back their residual vectors (null: the point could not be evaluated, e.g. an
+ * integration failure). The arithmetic and its order depend only
  * on the residuals, never on how or where they were evaluated: the page (a worker, serially) and
  * the CLI (worker threads) give the same bits.
  *
@@ -10,6 +11,10 @@
  *  - Jacobian column j: (r(x + h_j e_j) - r(x)) / h_j, h_j = 1e-3 max(|x_j|, typ_j), taken
  *    inwards at an upper bound (a residual is a whole simulation: its noise is near the
  *    integrator's tolerance, so a step of 1e-3 of the parameter keeps the difference well above it);
+ *  - the trial point of each step is asked for with the Jacobian's columns at it (p + 1 points): an
+ *    accepted step has its next Jacobian without a batch of its own (on two cores a 3-parameter
+ *    iteration is 2 rounds of runs, not 3); a rejected one wastes its p columns. The points and the
+ *    arithmetic are those of asking for the Jacobian after the step, so the result is the same;
  *  - step: (J^T J + lambda diag(J^T J)) d = -J^T r over the free parameters (a parameter at a bound
  *    whose gradient points outwards is held), x + d clipped to the box; lambda from Nielsen's gain
  *    ratio rule (lambda *= max(1/3, 1 - (2 rho - 1)^3) on success, *= nu, nu *= 2 on failure);
@@ -84,10 +89,17 @@ export interface LmOptions {
   readonly gtol?: number;
   /** Bates and Watts' relative offset below which the fit has converged (1e-3, their own suggestion). */
   readonly offsetTol?: number;
+  /**
+   * Ask for each step's trial point with the Jacobian's columns at it (true, the default: fewer
+   * rounds of runs where points are evaluated side by side), or alone (false: fewer runs where
+   * they are evaluated one after another). The same result either way.
+   */
+  readonly speculative?: boolean;
 }
 
 /** What the generator asks for: residual vectors at these points (same order back). */
 export interface LmRequest {
+  /** 'step': the trial point first, then the Jacobian's columns at it (speculative, p points). */
   readonly purpose: 'start' | 'jacobian' | 'step';
   readonly iteration: number;
   readonly points: readonly Float64Array[];
@@ -126,6 +138,7 @@ export function* levenbergMarquardt(opts: LmOptions): Generator<LmRequest, LmRes
   const maxIt = opts.maxIterations ?? 30;
   const ftol = opts.ftol ?? 1e-10, xtol = opts.xtol ?? 1e-8, gtol = opts.gtol ?? 1e-12;
   const offsetTol = opts.offsetTol ?? 1e-3;
+  const speculative = opts.speculative ?? true;
   const clip = (v: number, j: number) => Math.min(hi[j], Math.max(lo[j], v));
   let x = Float64Array.from(opts.x0, clip);
   let evaluations = 0;
@@ -151,7 +164,7 @@ export function* levenbergMarquardt(opts: LmOptions): Generator<LmRequest, LmRes
   let it = 0;
 
   /** Forward-difference Jacobian at x (m x p, column-major: J[j * m + i]); null if a column cannot be had. */
-  const jacobian = function* (xc: Float64Array, rc: Float64Array, iteration: number): Generator<LmRequest, Float64Array | null, readonly (Float64Array | null)[]> {
+  const columnPoints = (xc: Float64Array): { h: Float64Array; pts: Float64Array[] } => {
     const h = new Float64Array(p);
     const pts: Float64Array[] = [];
     for (let j = 0; j < p; j++) {
@@ -162,7 +175,15 @@ export function* levenbergMarquardt(opts: LmOptions): Generator<LmRequest, LmRes
       q[j] = xc[j] + step;
       pts.push(q);
     }
-    let res = yield* ask('jacobian', iteration, pts);
+    return { h, pts };
+  };
+  /** The columns' residuals evaluated speculatively with the accepted step's trial point (at `at`), if any. */
+  let ahead: { at: Float64Array; res: readonly (Float64Array | null)[] } | null = null;
+  const jacobian = function* (xc: Float64Array, rc: Float64Array, iteration: number): Generator<LmRequest, Float64Array | null, readonly (Float64Array | null)[]> {
+    const { h, pts } = columnPoints(xc);
+    const known = ahead && ahead.at.every((v, j) => v === xc[j]) ? ahead.res : null;
+    ahead = null;
+    let res = known ?? (yield* ask('jacobian', iteration, pts));
     const retry: number[] = [];
     for (let j = 0; j < p; j++) if (!res[j]) retry.push(j);
     if (retry.length > 0) {
@@ -242,9 +263,15 @@ export function* levenbergMarquardt(opts: LmOptions): Generator<LmRequest, LmRes
         for (let c = 0; c < p; c++) As += A[a * p + c] * step[c];
         pred -= g[a] * step[a] + 0.5 * step[a] * As;
       }
-      const [rn] = yield* ask('step', it, [xn]);
+      // The trial point and the Jacobian's columns at it, in one batch (speculatively: if the step
+      // is accepted, the next Jacobian is already there; if not, the columns are discarded). The
+      // columns are the very points jacobian() would ask for at xn, so the fit's arithmetic and
+      // its result are those of asking after the step: only the runs' schedule changes (p + 1
+      // side by side, not 1 and then p), never with how they are evaluated.
+      const [rn, ...colRes] = yield* ask('step', it, speculative ? [xn, ...columnPoints(xn).pts] : [xn]);
       const cn = rn && rn.length === m ? halfNorm2(rn) : Infinity;
       if (cn < cost) {
+        if (speculative) ahead = { at: xn, res: colRes };
         const rho = pred > 0 ? (cost - cn) / pred : 0;
         const fall = cost - cn;
         let small = true;
