@@ -159,6 +159,9 @@ export async function sweepsBench(quick = false, only?: 'cli' | 'sweep' | 'parqu
       }));
       processCost(`node build/cli/seakeep.mjs sweep plan ${spec} --out ${plan}`);
       const sweep: Record<number, number[]> = { 1: [], 2: [] };
+      // The cases' own span (the manifest's cases_wall_s: the first case's start to the last one's end).
+      const span: Record<number, number[]> = { 1: [], 2: [] };
+      const caseSpan = (out: string) => (JSON.parse(readFileSync(join(out, 'shard-0-of-1.json'), 'utf8')) as { cases_wall_s: number }).cases_wall_s;
       const sweepCpu: Record<number, number[]> = { 1: [], 2: [] };
       // Per thread (Linux): the shard's thread, the largest other (the worker at --jobs 2), V8's helpers.
       const perThread: Record<number, { main: number; worker: number; helpers: number }[]> = { 1: [], 2: [] };
@@ -171,23 +174,23 @@ export async function sweepsBench(quick = false, only?: 'cli' | 'sweep' | 'parqu
             const x = await threadCost(['build/cli/seakeep.mjs', 'sweep', 'run', plan, '--jobs', String(j), '--out', out, '--quiet'], {});
             const all = x.main + x.others.reduce((a, b) => a + b, 0);
             const worker = j > 1 ? (x.others[0] ?? 0) : 0;
-            sweep[j].push(x.wall); sweepCpu[j].push(all);
+            sweep[j].push(x.wall); sweepCpu[j].push(all); span[j].push(caseSpan(out));
             perThread[j].push({ main: x.main, worker, helpers: all - x.main - worker });
           } else {
             const x = processCost(`node build/cli/seakeep.mjs sweep run ${plan} --jobs ${j} --out ${out} --quiet`);
-            sweep[j].push(x.wall); sweepCpu[j].push(x.cpu);
+            sweep[j].push(x.wall); sweepCpu[j].push(x.cpu); span[j].push(caseSpan(out));
           }
         }
       }
       const med = (j: number, k: 'main' | 'worker' | 'helpers') => median(perThread[j].map((x) => x[k]));
-      say('| 200-case sweep (wave-mooring 120 s each, `sweep run`, whole process) | wall s | CPU s (all threads) | the shard\'s thread CPU s | the worker\'s CPU s | V8 helper threads CPU s | cases per wall s | CPU ms per case |');
-      say('|---|---|---|---|---|---|---|---|');
-      for (const j of [1, 2]) say(`| --jobs ${j} | ${fmt(median(sweep[j]))} (${range(sweep[j])}) | ${fmt(median(sweepCpu[j]))} (${range(sweepCpu[j])}) | ${perThread[j].length ? fmt(med(j, 'main')) : '-'} | ${perThread[j].length && j > 1 ? fmt(med(j, 'worker')) : '-'} | ${perThread[j].length ? fmt(med(j, 'helpers')) : '-'} | ${fmt(200 / median(sweep[j]))} | ${fmt(1000 * median(sweepCpu[j]) / 200)} |`);
+      say('| 200-case sweep (wave-mooring 120 s each, `sweep run`, whole process) | wall s | CPU s (all threads) | the shard\'s thread CPU s | the worker\'s CPU s | V8 helper threads CPU s | cases per wall s (whole process) | the cases\' span s (first start to last end) | cases per s in that span | CPU ms per case |');
+      say('|---|---|---|---|---|---|---|---|---|---|');
+      for (const j of [1, 2]) say(`| --jobs ${j} | ${fmt(median(sweep[j]))} (${range(sweep[j])}) | ${fmt(median(sweepCpu[j]))} (${range(sweepCpu[j])}) | ${perThread[j].length ? fmt(med(j, 'main')) : '-'} | ${perThread[j].length && j > 1 ? fmt(med(j, 'worker')) : '-'} | ${perThread[j].length ? fmt(med(j, 'helpers')) : '-'} | ${fmt(200 / median(sweep[j]))} | ${fmt(median(span[j]))} (${range(span[j])}) | ${fmt(200 / median(span[j]))} | ${fmt(1000 * median(sweepCpu[j]) / 200)} |`);
       say();
       // On J free cores a CPU-bound shard whose threads never wait takes its CPU / J of wall: the
       // speed-up it can reach is J times the CPU of --jobs 1 over that of --jobs J (the workers'
       // own start-up and JIT are the difference). The wall ratio needs the cores free to mean that.
-      say(`--jobs 2 / --jobs 1, wall: ${fmt(median(sweep[1]) / median(sweep[2]))}x (goal >= 1.8x on 2 cores); from CPU time (2 x CPU of --jobs 1 / CPU of --jobs 2: the wall ratio on two free cores when no thread waits): ${fmt((2 * median(sweepCpu[1])) / median(sweepCpu[2]))}x; load average before each run: ${loads.join('; ')}.`);
+      say(`--jobs 2 / --jobs 1, wall of the whole \`sweep run\` (the goal's figure): ${fmt(median(sweep[1]) / median(sweep[2]))}x (goal >= 1.8x on 2 cores); the cases' span alone (steady-state throughput): ${fmt(median(span[1]) / median(span[2]))}x; from CPU time (2 x CPU of --jobs 1 / CPU of --jobs 2: the wall ratio on two free cores when no thread waits): ${fmt((2 * median(sweepCpu[1])) / median(sweepCpu[2]))}x; load average before each run: ${loads.join('; ')}.`);
       if (perThread[1].length) {
         // On two free cores --jobs 1's wall is its own thread's CPU (V8's helpers run on the other
         // core), --jobs 2's at least half of all its threads' CPU and at least its busier thread's.

@@ -8,6 +8,7 @@
  * manifest, written last). This module is also the entry of the worker threads.
  */
 import { availableParallelism, hostname } from 'node:os';
+import { setFlagsFromString } from 'node:v8';
 import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { isMainThread, receiveMessageOnPort, MessageChannel, Worker, workerData, type MessagePort } from 'node:worker_threads';
@@ -105,11 +106,24 @@ interface CaseContext {
  * empty or torn by a machine's power loss does not parse and its case is run again. An output
  * error throws (OutputError); a failing case does not.
  */
-function runAndRecord(job: CaseJob, ctx: CaseContext): CaseRecord {
+function runAndRecord(job: CaseJob, ctx: CaseContext, span: CaseSpan): CaseRecord {
+  const began = clockMs();
   const o = runOne(job, ctx.settings, ctx.seriesDir, ctx.plan);
   const record = caseRecord(ctx.plan, job, o);
   writeFileAtomic(join(ctx.casesDir, `${job.id}.json`), JSON.stringify(record) + '\n', false);
+  noteSpan(span, began, clockMs());
   return record;
+}
+
+/** Milliseconds on a clock every thread of the process shares (the manifest's case span). */
+const clockMs = () => performance.timeOrigin + performance.now();
+
+/** The first case's start and the last case's end (ms, clockMs) of the cases a thread ran. */
+interface CaseSpan { first: number; last: number }
+const emptySpan = (): CaseSpan => ({ first: Infinity, last: -Infinity });
+function noteSpan(span: CaseSpan, began: number, ended: number): void {
+  span.first = Math.min(span.first, began);
+  span.last = Math.max(span.last, ended);
 }
 
 /** Runs one case (never throws: an internal error is a failed case) and writes its series when asked. */
@@ -146,7 +160,7 @@ interface WorkerSetup {
   readonly port: MessagePort;
 }
 
-type WorkerReply = { id: string; record: CaseRecord } | { id: string; outputError: string } | { fatal: string };
+type WorkerReply = { id: string; record: CaseRecord; span: CaseSpan } | { id: string; outputError: string } | { fatal: string };
 
 const CLAIM = 0, REPLIES = 1;
 
@@ -162,7 +176,9 @@ if (!isMainThread && (workerData as WorkerSetup | null)?.seakeepSweepWorker) {
   for (let i = Atomics.add(counter, CLAIM, 1); i < setup.jobs.length; i = Atomics.add(counter, CLAIM, 1)) {
     const job = setup.jobs[i];
     try {
-      post({ id: job.id, record: runAndRecord(job, setup.ctx) });
+      const span = emptySpan();
+      const record = runAndRecord(job, setup.ctx, span);
+      post({ id: job.id, record, span });
     } catch (e) {
       post(e instanceof OutputError ? { id: job.id, outputError: e.message } : { fatal: String((e as Error).stack ?? e) });
       break;
@@ -203,6 +219,8 @@ export interface ShardResult {
   readonly ran: number;
   readonly failed: number;
   readonly jobs: number;
+  /** Seconds from the first case's start to the last case's end (0 when none ran): the cases' own throughput. */
+  readonly casesWall_s: number;
 }
 
 function mkdir(path: string): void {
@@ -267,7 +285,9 @@ export function* runShardSteps(plan: Plan, shard: Shard, options: ShardOptions, 
     if (record.status === 'failed') { failed++; io.stderr(`sweep run: case ${record.index} (${record.id}) failed: ${record.error}\n`); }
     if (options.progress) io.stderr(`sweep run: ${shardName(shard)}: ${skipped + ran}/${mine.length} cases (${ran} run, ${skipped} already done)\n`);
   };
-  const interrupted = yield* runCases(todo, jobs, { settings: header.statistics, casesDir, seriesDir, plan: header.plan }, note, stop);
+  const span = emptySpan();
+  const interrupted = yield* runCases(todo, jobs, { settings: header.statistics, casesDir, seriesDir, plan: header.plan }, note, stop, span);
+  const casesWall_s = ran > 0 ? (span.last - span.first) / 1000 : 0;
   if (!interrupted) {
     const done = mine.map((c) => records.get(c.id)!);
     const name = shardName(shard);
@@ -281,10 +301,11 @@ export function* runShardSteps(plan: Plan, shard: Shard, options: ShardOptions, 
       cases: mine.map((c) => c.id), ok: done.filter((r) => r.status === 'ok').length, failed: done.filter((r) => r.status === 'failed').length,
       ran, skipped, jobs, index_from: shard.source, host: hostname(), node: process.version,
       started: new Date(began).toISOString(), finished: new Date().toISOString(), wall_s: (Date.now() - began) / 1000,
+      cases_wall_s: casesWall_s, cases_per_s: casesWall_s > 0 ? ran / casesWall_s : null,
     };
     writeFileAtomic(join(out, `${name}.json`), JSON.stringify(manifest, null, 1) + '\n');
   }
-  return { interrupted, total: mine.length, skipped, ran, failed, jobs };
+  return { interrupted, total: mine.length, skipped, ran, failed, jobs, casesWall_s };
 }
 
 /**
@@ -294,13 +315,13 @@ export function* runShardSteps(plan: Plan, shard: Shard, options: ShardOptions, 
  * records (a worker costs a bundle load and a cold JIT of its own; this thread has paid both).
  */
 function* runCases(
-  todo: readonly PlanCase[], jobs: number, ctx: CaseContext, note: (record: CaseRecord) => void, stop: () => boolean,
+  todo: readonly PlanCase[], jobs: number, ctx: CaseContext, note: (record: CaseRecord) => void, stop: () => boolean, span: CaseSpan,
 ): Generator<void, boolean> {
   const list: CaseJob[] = todo.map((c) => ({ index: c.index, id: c.id, scenario: c.scenario, inputs: c.inputs }));
   if (jobs <= 1) {
     for (const job of list) {
       if (stop()) return true;
-      note(runAndRecord(job, ctx));
+      note(runAndRecord(job, ctx, span));
       yield;
     }
     return false;
@@ -308,6 +329,13 @@ function* runCases(
   const counter = new Int32Array(new SharedArrayBuffer(8));
   const pool: { worker: Worker; port: MessagePort }[] = [];
   let done = 0;
+  // With a case thread on every core, V8's background compiler has no core of its own and takes
+  // its time from the cases: the workers compile on their own threads instead (this thread's
+  // isolate, made at the start, keeps its background compiler: V8 reads the flag when it makes an
+  // isolate). Measured: V8's helper threads 1.07 -> 0.60 CPU-s, all threads 4.74 -> 4.50 (200-case
+  // sweep, docs/sweeps.md). The flag is restored when the workers are done.
+  const syncCompile = jobs >= availableParallelism();
+  if (syncCompile) setFlagsFromString('--no-concurrent-recompilation');
   try {
     for (let j = 0; j < jobs - 1; j++) {
       const { port1, port2 } = new MessageChannel();
@@ -322,6 +350,7 @@ function* runCases(
           if ('fatal' in reply) throw new Error(`sweep worker failed: ${reply.fatal}`);
           if ('outputError' in reply) throw new OutputError(reply.outputError);
           done++;
+          noteSpan(span, reply.span.first, reply.span.last);
           note(reply.record);
         }
       }
@@ -330,7 +359,7 @@ function* runCases(
       if (stop()) return true;
       const i = Atomics.add(counter, CLAIM, 1);
       if (i < list.length) {
-        note(runAndRecord(list[i], ctx));
+        note(runAndRecord(list[i], ctx, span));
         done++;
       } else {
         Atomics.wait(counter, REPLIES, seen, 20);
@@ -341,6 +370,7 @@ function* runCases(
     }
   } finally {
     for (const p of pool) { p.port.close(); void p.worker.terminate(); }
+    if (syncCompile) setFlagsFromString('--concurrent-recompilation');
   }
   return false;
 }
