@@ -5,6 +5,8 @@
  * worker's own entry.
  */
 import { isMainThread } from 'node:worker_threads';
+// First: a sweep's workers start before the rest of the CLI loads (sweep/pool.ts).
+import './sweep/earlyStart.ts';
 import { runAsProcess } from './main.ts';
 
 if (isMainThread) runAsProcess();

@@ -12,6 +12,7 @@ import { InputError } from '../io.ts';
 import { OptionError, parseCommand } from '../options.ts';
 import { makePlan, planText, readJsonFile, readPlan, MAX_SPEC_BYTES } from './plan.ts';
 import { resolveShard, runShardSteps, shardName } from './run.ts';
+import { takeEarly } from './pool.ts';
 import { gatherShards } from './gather.ts';
 import { ENGINES, emitText, type Engine } from './emit.ts';
 import { SWEEP_EMIT, SWEEP_GATHER, SWEEP_PLAN, SWEEP_RUN } from './options.ts';
@@ -120,5 +121,8 @@ export async function sweepMain(args: readonly string[], io: CliIo, signals: Nod
     }
   } catch (e) {
     return failure(sub, e, io, ctx);
+  } finally {
+    // Workers started before the CLI loaded (pool.ts) that the run never took: an invalid input.
+    takeEarly()?.close();
   }
 }

@@ -8,21 +8,19 @@
  * manifest, written last). This module is also the entry of the worker threads.
  */
 import { availableParallelism, hostname } from 'node:os';
-import { setFlagsFromString } from 'node:v8';
 import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { isMainThread, receiveMessageOnPort, MessageChannel, Worker, workerData, type MessagePort } from 'node:worker_threads';
+import { isMainThread, receiveMessageOnPort, workerData } from 'node:worker_threads';
 import { runCase, type CaseOutcome, type CaseSettings } from '../../physics/sweep/runCase.ts';
 import { SEAKEEP_VERSION } from '../../physics/output/csv.ts';
 import { InputError, OutputError, fsErrorText, type CliIo } from '../io.ts';
 import { OptionError } from '../options.ts';
 import { writeFileAtomic, writeParquetFile, type TableColumn } from '../parquet.ts';
-import { workerEntry } from '../workerEntry.ts';
+import { CLAIM, MAX_SWEEP_JOBS, REPLIES, SweepPool, fillsCores, takeEarly, workersFor, type WorkerStart } from './pool.ts';
 import type { Plan, PlanCase } from './plan.ts';
 import { encodeNumber, statisticsMetadata, tableColumns, type CaseRecord } from './table.ts';
 
-/** Most worker threads a shard starts. */
-export const MAX_SWEEP_JOBS = 64;
+export { MAX_SWEEP_JOBS };
 
 export interface Shard {
   readonly index: number;
@@ -150,55 +148,38 @@ function runOne(job: CaseJob, settings: CaseSettings, seriesDir: string | null, 
 // ------------------------------------------------------------------------------------------------
 // worker threads
 
-interface WorkerSetup {
-  readonly seakeepSweepWorker: true;
+/** The cases a worker runs, sent to it once it is started (pool.ts). */
+interface WorkerCases {
   readonly ctx: CaseContext;
-  /** The shard's cases still to run, in order; each thread claims the next by `claim`. */
+  /** The shard's cases still to run, in order; each thread claims the next by the counter's CLAIM. */
   readonly jobs: readonly CaseJob[];
-  /** [0]: the next job to claim (Atomics.add); [1]: replies posted (Atomics.notify wakes the shard). */
-  readonly counter: SharedArrayBuffer;
-  readonly port: MessagePort;
 }
 
 type WorkerReply = { id: string; record: CaseRecord; span: CaseSpan } | { id: string; outputError: string } | { fatal: string };
 
-const CLAIM = 0, REPLIES = 1;
-
-if (!isMainThread && (workerData as WorkerSetup | null)?.seakeepSweepWorker) {
+if (!isMainThread && (workerData as WorkerStart | null)?.seakeepSweepWorker) {
   // Claims cases until none is left: no case waits for the shard's thread to hand it out.
-  const setup = workerData as WorkerSetup;
-  const counter = new Int32Array(setup.counter);
+  const start = workerData as WorkerStart;
+  const counter = new Int32Array(start.counter);
   const post = (reply: WorkerReply) => {
-    setup.port.postMessage(reply);
+    start.port.postMessage(reply);
     Atomics.add(counter, REPLIES, 1);
     Atomics.notify(counter, REPLIES);
   };
-  for (let i = Atomics.add(counter, CLAIM, 1); i < setup.jobs.length; i = Atomics.add(counter, CLAIM, 1)) {
-    const job = setup.jobs[i];
-    try {
-      const span = emptySpan();
-      const record = runAndRecord(job, setup.ctx, span);
-      post({ id: job.id, record, span });
-    } catch (e) {
-      post(e instanceof OutputError ? { id: job.id, outputError: e.message } : { fatal: String((e as Error).stack ?? e) });
-      break;
+  start.port.once('message', (setup: WorkerCases) => {
+    for (let i = Atomics.add(counter, CLAIM, 1); i < setup.jobs.length; i = Atomics.add(counter, CLAIM, 1)) {
+      const job = setup.jobs[i];
+      try {
+        const span = emptySpan();
+        const record = runAndRecord(job, setup.ctx, span);
+        post({ id: job.id, record, span });
+      } catch (e) {
+        post(e instanceof OutputError ? { id: job.id, outputError: e.message } : { fatal: String((e as Error).stack ?? e) });
+        break;
+      }
     }
-  }
-  setup.port.close();
-}
-
-/**
- * The worker's boot: from the CLI bundle, the sweep worker's own entry bundle beside it
- * (sweep-worker.mjs, scripts/build-cli.mjs: this module, the physics and Parquet, 2.0 MB of which
- * 1.3 MB is the built-in database's JSON, instead of the whole CLI); under tsx (tests) this
- * module, the loader registered first.
- */
-function workerBoot(): string {
-  const self = import.meta.url;
-  const fail = `const fail = (e) => { workerData.port.postMessage({ fatal: String(e && e.stack || e) }); const c = new Int32Array(workerData.counter); Atomics.add(c, ${REPLIES}, 1); Atomics.notify(c, ${REPLIES}); };`;
-  if (!/\.ts$/.test(self)) return `const { workerData } = require('node:worker_threads');\n${fail}\nimport(${JSON.stringify(workerEntry(self, 'sweep-worker.mjs'))}).catch(fail);`;
-  const api = import.meta.resolve('tsx/esm/api');
-  return `const { workerData } = require('node:worker_threads');\n${fail}\nimport(${JSON.stringify(api)}).then((m) => { m.register(); return import(${JSON.stringify(self)}); }).catch(fail);`;
+    start.port.close();
+  });
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -278,6 +259,8 @@ export function* runShardSteps(plan: Plan, shard: Shard, options: ShardOptions, 
   }
   const skipped = records.size;
   const jobs = Math.max(1, Math.min(options.jobs ?? availableParallelism(), MAX_SWEEP_JOBS, todo.length));
+  // Workers started before the CLI loaded (pool.ts) that this shard does not need.
+  if (jobs <= 1) takeEarly()?.close();
   let ran = 0, failed = 0;
   const note = (record: CaseRecord) => {
     records.set(record.id, record);
@@ -309,10 +292,12 @@ export function* runShardSteps(plan: Plan, shard: Shard, options: ShardOptions, 
 }
 
 /**
- * Runs the cases in this thread (jobs 1) or with jobs - 1 worker threads beside it; true when
- * stopped before the end. Every thread claims the next case from one shared counter, so none
- * waits to be handed one; this thread runs cases too and, between them, takes the workers'
- * records (a worker costs a bundle load and a cold JIT of its own; this thread has paid both).
+ * Runs the cases in this thread (jobs 1) or on worker threads; true when stopped before the end.
+ * Every thread claims the next case from one shared counter, so none waits to be handed one.
+ * Where the case threads fill the cores (pool.ts) they are all workers and this thread only takes
+ * their records; else this thread runs cases too beside jobs - 1 workers and takes the workers'
+ * records between its cases. The workers are those started before the CLI loaded where there are
+ * (pool.ts, startEarly), as many more as needed.
  */
 function* runCases(
   todo: readonly PlanCase[], jobs: number, ctx: CaseContext, note: (record: CaseRecord) => void, stop: () => boolean, span: CaseSpan,
@@ -326,25 +311,18 @@ function* runCases(
     }
     return false;
   }
-  const counter = new Int32Array(new SharedArrayBuffer(8));
-  const pool: { worker: Worker; port: MessagePort }[] = [];
+  const gatherOnly = fillsCores(jobs);
+  const want = workersFor(jobs);
+  const pool = takeEarly() ?? new SweepPool();
   let done = 0;
-  // With a case thread on every core, V8's background compiler has no core of its own and takes
-  // its time from the cases: the workers compile on their own threads instead (this thread's
-  // isolate, made at the start, keeps its background compiler: V8 reads the flag when it makes an
-  // isolate). Measured: V8's helper threads 1.07 -> 0.60 CPU-s, all threads 4.74 -> 4.50 (200-case
-  // sweep, docs/sweeps.md). The flag is restored when the workers are done.
-  const syncCompile = jobs >= availableParallelism();
-  if (syncCompile) setFlagsFromString('--no-concurrent-recompilation');
   try {
-    for (let j = 0; j < jobs - 1; j++) {
-      const { port1, port2 } = new MessageChannel();
-      const setup: WorkerSetup = { seakeepSweepWorker: true, ctx, jobs: list, counter: counter.buffer as SharedArrayBuffer, port: port2 };
-      pool.push({ worker: new Worker(workerBoot(), { eval: true, workerData: setup, transferList: [port2] }), port: port1 });
-    }
+    pool.trim(want).grow(want - pool.members.length, import.meta.url, gatherOnly).ref();
+    const cases: WorkerCases = { ctx, jobs: list };
+    for (const m of pool.members) m.port.postMessage(cases);
+    const counter = pool.counter;
     let seen = 0;
     const collect = () => {
-      for (const p of pool) {
+      for (const p of pool.members) {
         for (let m = receiveMessageOnPort(p.port); m; m = receiveMessageOnPort(p.port)) {
           const reply = m.message as WorkerReply;
           if ('fatal' in reply) throw new Error(`sweep worker failed: ${reply.fatal}`);
@@ -357,7 +335,7 @@ function* runCases(
     };
     while (done < list.length) {
       if (stop()) return true;
-      const i = Atomics.add(counter, CLAIM, 1);
+      const i = gatherOnly ? list.length : Atomics.add(counter, CLAIM, 1);
       if (i < list.length) {
         note(runAndRecord(list[i], ctx, span));
         done++;
@@ -369,8 +347,7 @@ function* runCases(
       if (done < list.length) yield;
     }
   } finally {
-    for (const p of pool) { p.port.close(); void p.worker.terminate(); }
-    if (syncCompile) setFlagsFromString('--concurrent-recompilation');
+    pool.close();
   }
   return false;
 }
