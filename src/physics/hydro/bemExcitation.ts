@@ -308,9 +308,12 @@ export class BemExcitationModel extends FramedWaveLayer {
     const sea = this.sea, db = this.db, nHf = this.nHf;
     // The database's own A(omega), B(omega) for the drift (the physical one of the database's body);
     // the run's fitted memory, when given, for the frame (what the time domain integrates).
-    const own = motionRaoTable(sea.omega, nHf, this.tabRe, this.tabIm, body, (i, A, B) => radiationAtOmega(db, sea.omega[i], A, B));
+    const ownAt = (i: number, A: Float64Array, B: Float64Array): void => radiationAtOmega(db, sea.omega[i], A, B);
+    const own = motionRaoTable(sea.omega, nHf, this.tabRe, this.tabIm, body, ownAt);
     const at = body.radiationAt;
-    const rao = at ? motionRaoTable(sea.omega, nHf, this.tabRe, this.tabIm, body, (i, A, B) => at(sea.omega[i], A, B)) : own;
+    const frameAt = at ? (i: number, A: Float64Array, B: Float64Array): void => at(sea.omega[i], A, B) : ownAt;
+    const rao = at ? motionRaoTable(sea.omega, nHf, this.tabRe, this.tabIm, body, frameAt) : own;
+    this.frameSystem = { body, radiationAt: frameAt };
     this.raoRe = rao.re; this.raoIm = rao.im;
     const table = meanDriftTable(db, sea.omega, this.table, own.re, own.im);
     this.hasDrift = table !== null;
@@ -319,6 +322,11 @@ export class BemExcitationModel extends FramedWaveLayer {
     this.setDrift(drift);
     this.resetCaches();
   }
+
+  frameHeadingCount(): number { return this.nHf; }
+  /** Grid heading g is the wave direction relative to the vessel beta_g: vessel heading direction_i - beta_g. */
+  frameHeadingAt(i: number, g: number): number { return this.sea.direction[i] - this.table.beta[g]; }
+  useFrameRaos(re: Float64Array, im: Float64Array): void { this.raoRe = re; this.raoIm = im; this.resetCaches(); }
 
   /** Zero: with a database the radiation is in the memory (no frequency-dependent constant damping to blend). */
   radiationDampingAt(_time: Float64Array, out: Float64Array): void { out.fill(0); }

@@ -21,6 +21,7 @@ import { chainEaFromMass, lineChannelStems } from '../mooring/system.ts';
 import { mooringParamSpecs, type DynamicMooringLine } from '../mooring/spec.ts';
 import { BodySystem, type MassCoupling, type SystemBody } from '../system/bodySystem.ts';
 import { RadiationCoupling } from '../connections/radiationCoupling.ts';
+import { prepareCoupledFrames } from '../system/coupledFrame.ts';
 import { fitCoupledRadiation, massCoupling } from '../hydro/coupling.ts';
 import type { MultiBodyDatabase } from '../hydro/multiBody.ts';
 import { Simulation } from '../system/simulation.ts';
@@ -193,7 +194,12 @@ export function buildSystemSimulation(scenario: ValidScenario, builders: readonl
     box: b.box,
   }));
   const system = new BodySystem(bodies, connections, coupled ? coupled.mass : null);
-  const x0 = system.initialState();
+  const start = system.initialState();
+  // The bodies' seakeeping frames predict their coupled motion, connections included (issue 25
+  // item 1): set-up work at the system's calm equilibrium; the start state is made afresh after it.
+  const coupledFrames = str(v, 'hydrodynamics.seakeeping_frame') === 'slow' ? prepareCoupledFrames(system, start) : null;
+  const x0 = coupledFrames ? system.initialState() : start;
+  system.coupledFrame = coupledFrames;
   for (const c of connections) warnings.push(...c.warnings.splice(0));
   const tol = system.tolerances(num(v, 'solver.rtol'), num(v, 'solver.atol_m'), num(v, 'solver.atol_rad'));
   const simulation = new Simulation(system, {

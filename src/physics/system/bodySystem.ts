@@ -22,6 +22,7 @@ import { deckEdgeAngle } from '../body/restoring.ts';
 import { sincosAt } from '../math/detmath.ts';
 import { STABILITY_SAFETY, dopri5StableStep } from '../integrator/dopri5.ts';
 import { BodyKinematics, type Connection } from '../connections/connection.ts';
+import type { CoupledFrameReport } from './coupledFrame.ts';
 
 const RAD_TO_DEG = 180 / Math.PI;
 
@@ -96,6 +97,9 @@ export class BodySystem {
   private readonly stepTime = new Float64Array(1);
   private readonly warnedAngle: Uint8Array;
   private readonly angleLimits: Float64Array;
+
+  /** The coupled first-order prediction its bodies' seakeeping frames were given (system/coupledFrame.ts), or null. */
+  coupledFrame: CoupledFrameReport | null = null;
 
   private readonly massCoupling: MassCoupling | null;
   private readonly coupledAcc: Float64Array;

@@ -43,6 +43,13 @@ const DRIFT_CODE: Readonly<Record<DriftMode, number>> = { off: 0, mean: 1, newma
 /** Heading change (rad) below which the heading-dependent coefficients are reused. */
 export const HEADING_TOLERANCE = 1e-9;
 
+/** A body's linear system as its frame's RAOs take it (FramedWaveLayer.frameSystem). */
+export interface FrameSystem {
+  readonly body: LinearBodyMatrices;
+  /** A and B (36 each) at component i's frequency, as the frame takes them. */
+  readonly radiationAt: (i: number, A: Float64Array, B: Float64Array) => void;
+}
+
 export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
   readonly id = 'wave';
   readonly channels: readonly string[];
@@ -131,6 +138,40 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
    * calls it once the vessel model exists, and again at a live rebuild that keeps this model).
    */
   abstract prepareFrame(body: LinearBodyMatrices, drift: DriftMode): void;
+
+  /**
+   * The linear system prepareFrame last made the RAOs from (the body's matrices and A(omega),
+   * B(omega) per sea component as the frame takes them), for a system of bodies' coupled
+   * prediction (system/coupledFrame.ts); null before prepareFrame.
+   */
+  frameSystem: FrameSystem | null = null;
+  /** Whether the drift model adds a drift load (a mode other than 'off' and drift data). */
+  get driftOn(): boolean { return this.driftCode !== 0; }
+  /** Whether the frame predicts the motion (prepareFrame ran and the loads are not phased at a fixed position). */
+  get isFramed(): boolean { return this.framed; }
+  /** Number of headings of the RAO table's grid. */
+  abstract frameHeadingCount(): number;
+  /** The vessel heading (rad) of heading g of the RAO table's grid for component i. */
+  abstract frameHeadingAt(i: number, g: number): number;
+  /**
+   * Replaces the RAO table prepareFrame made (same layout, [((i * nG) + g) * 6 + d], re and im)
+   * by a coupled one (set-up work; system/coupledFrame.ts). The drift keeps its own.
+   */
+  abstract useFrameRaos(re: Float64Array, im: Float64Array): void;
+
+  /** X per unit amplitude of every component at vessel heading psi, into re/im [6 i + d] (set-up work: allocates). */
+  excitationAt(psi: number, re: Float64Array, im: Float64Array): void {
+    const n = this.n, c = new Float64Array(6 * n), s = new Float64Array(6 * n), amp = this.sea.amplitude;
+    this.updateHeading(psi, c, s);
+    for (let i = 0; i < n; i++) {
+      const a = amp[i];
+      for (let d = 0; d < 6; d++) {
+        // load = c cos + s sin = a Re{X e^{i theta}}: X = (c - i s) / a
+        re[6 * i + d] = a > 0 ? c[6 * i + d] / a : 0;
+        im[6 * i + d] = a > 0 ? -s[6 * i + d] / a : 0;
+      }
+    }
+  }
 
   /**
    * The horizontal position at which the loads are phased when fixed (phaseAtFixedPosition), else

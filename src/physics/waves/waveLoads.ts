@@ -323,12 +323,18 @@ export class WaveLoadModel extends FramedWaveLayer {
       }
     }
     const A = body.addedMass;
-    const rao = motionRaoTable(this.sea.omega, nG, exRe, exIm, body, (_i, Ai, Bi) => { Ai.set(A); Bi.fill(0); });
+    const radiationAt = (_i: number, Ai: Float64Array, Bi: Float64Array): void => { Ai.set(A); Bi.fill(0); };
+    const rao = motionRaoTable(this.sea.omega, nG, exRe, exIm, body, radiationAt);
     this.raoRe = rao.re; this.raoIm = rao.im;
+    this.frameSystem = { body, radiationAt };
     this.framed = true;
     this.setDrift(drift);
     this.resetCaches();
   }
+
+  frameHeadingCount(): number { return RAO_HEADINGS; }
+  frameHeadingAt(_i: number, g: number): number { return (TWO_PI * g) / RAO_HEADINGS; }
+  useFrameRaos(re: Float64Array, im: Float64Array): void { this.raoRe = re; this.raoIm = im; this.resetCaches(); }
 
   radiationDampingAt(_time: Float64Array, out: Float64Array): void { out.set(this.radiation); }
 }

@@ -1,0 +1,168 @@
+/**
+ * The mean horizontal load the first-order model leaves on a SYSTEM of bodies (issue 25 item 1,
+ * docs/hydrodynamics.md §4.6): every floating body held by a light spring and damper about its
+ * start pose (tests/helpers/softMooring.ts's, 200 s in surge and sway, 100 s in yaw, 5 %), the
+ * system started at the calm equilibrium its coupled frame was linearised at (so that only the
+ * sea's ramp starts it), and the mean over a window of the load the world exerts on the system
+ * (the soft springs, and the connections to the world or to a fixed body such as a quay), its
+ * calm value at t = 0 taken off: F_x, F_y (NED) and the yaw moment about the NED origin. Loads
+ * between two floating bodies are internal and cancel. With the drift model off that is the
+ * spurious mean the model leaves; with it on, the physical drift (plus that).
+ */
+import type { ForceModel, ModelWarning } from '../../src/physics/body/forceModel.ts';
+import { prepareScenario } from '../../src/physics/system/run.ts';
+import type { BodySystem } from '../../src/physics/system/bodySystem.ts';
+
+type Scenario = Record<string, unknown>;
+const DEG = Math.PI / 180;
+
+/** A spring and damper in NED surge, sway and yaw about (x0, y0, psi0). */
+class AnchoredSoftMooring implements ForceModel {
+  readonly id = 'soft-mooring';
+  readonly channels: readonly string[] = [];
+  readonly warnings: ModelWarning[] = [];
+  constructor(readonly k: readonly number[], readonly c: readonly number[], readonly at: readonly number[]) {}
+  /** Its load (NED fx, fy; yaw moment) at pose (x, y, psi) and body velocities (u, v, r). */
+  loadAt(x: number, y: number, psi: number, u: number, v: number, r: number, out: Float64Array): void {
+    const cp = Math.cos(psi), sp = Math.sin(psi);
+    out[0] = -this.k[0] * (x - this.at[0]) - this.c[0] * (cp * u - sp * v);
+    out[1] = -this.k[1] * (y - this.at[1]) - this.c[1] * (sp * u + cp * v);
+    out[2] = -this.k[2] * (psi - this.at[2]) - this.c[2] * r;
+  }
+  private readonly f = new Float64Array(3);
+  addLoads(tau: Float64Array, _time: Float64Array, x: Float64Array): void {
+    const f = this.f;
+    this.loadAt(x[6], x[7], x[11], x[0], x[1], x[5], f);
+    const cp = Math.cos(x[11]), sp = Math.sin(x[11]);
+    tau[0] += cp * f[0] + sp * f[1];
+    tau[1] += -sp * f[0] + cp * f[1];
+    tau[5] += f[2];
+  }
+  sampleChannels(): void { /* none */ }
+  addLinearisation(eta: ArrayLike<number>, K: Float64Array, B: Float64Array): void {
+    const cp = Math.cos(eta[5]), sp = Math.sin(eta[5]);
+    const R = [[cp, -sp], [sp, cp]];
+    for (let i = 0; i < 2; i++) for (let j = 0; j < 2; j++) {
+      let k = 0, c = 0;
+      for (let m = 0; m < 2; m++) { k += R[m][i] * this.k[m] * R[m][j]; c += R[m][i] * this.c[m] * R[m][j]; }
+      K[i * 6 + j] += k; B[i * 6 + j] += c;
+    }
+    K[35] += this.k[2]; B[35] += this.c[2];
+  }
+}
+
+function deepCopy<T>(v: T): T { return JSON.parse(JSON.stringify(v)) as T; }
+
+/** The scenario with every floating body's initial pose moved to the coupled frame's slow state. */
+export function atCoupledEquilibrium(scenario: Scenario): Scenario {
+  const s = deepCopy(scenario);
+  const probe = prepareScenario(s, { hydro: null });
+  if (!probe.ok) throw new Error(JSON.stringify(probe.issues));
+  const system = probe.value.built.simulation.system as BodySystem;
+  const rep = system.coupledFrame;
+  if (!rep) return s;
+  const x0 = system.initialState();
+  rep.bodies.forEach((k, a) => {
+    const o = system.offsets[k] + 6;
+    const target = s.bodies === undefined ? s : (s.bodies as Scenario[])[k];
+    const init = { ...((target.initial as Scenario | undefined) ?? {}) } as Record<string, number>;
+    const names = ['x_m', 'y_m', 'z_m', 'roll_deg', 'pitch_deg', 'yaw_deg'];
+    names.forEach((nm, i) => {
+      const d = rep.poses[6 * a + i] - x0[o + i];
+      init[nm] = (init[nm] ?? 0) + (i < 3 ? d : d / DEG);
+    });
+    target.initial = init;
+  });
+  return s;
+}
+
+export interface SystemMeanLoad { fx: number; fy: number; mz: number }
+
+/** The mean external load on the system over [tEnd - window, tEnd] less its value at t = 0 (above). */
+export function systemMeanLoad(scenario: Scenario, opts: { tEnd?: number; window?: number; periodS?: number; yawPeriodS?: number; zeta?: number } = {}): SystemMeanLoad {
+  const tEnd = opts.tEnd ?? 1200, window = opts.window ?? 600, periodS = opts.periodS ?? 200, yawPeriodS = opts.yawPeriodS ?? 100, zeta = opts.zeta ?? 0.05;
+  const s = deepCopy(scenario);
+  s.simulation = { ...(s.simulation as object), duration_s: tEnd, output_interval_s: 0.5 };
+  const probe = prepareScenario(s, { hydro: null });
+  if (!probe.ok) throw new Error(JSON.stringify(probe.issues));
+  const probeSystem = probe.value.built.simulation.system as BodySystem;
+  const x0 = probeSystem.initialState();
+  const floating = probeSystem.bodies.map((b, k) => ({ b, k })).filter((e) => e.b.model !== null);
+  const moorings: AnchoredSoftMooring[] = [];
+  let next = 0;
+  const p = prepareScenario(s, {
+    hydro: null,
+    adaptForceModels: (models) => {
+      // (A body with dynamic lines is built twice, its catenary stand-in first: the last one made is the run's.)
+      const j = floating.length === 1 ? 0 : next++;
+      const { b, k } = floating[j];
+      const M = b.model!.M, o = probeSystem.offsets[k];
+      const w = 2 * Math.PI / periodS, wy = 2 * Math.PI / yawPeriodS;
+      const m = new AnchoredSoftMooring([M[0] * w * w, M[7] * w * w, M[35] * wy * wy], [2 * zeta * M[0] * w, 2 * zeta * M[7] * w, 2 * zeta * M[35] * wy], [x0[o + 6], x0[o + 7], x0[o + 11]]);
+      moorings[j] = m;
+      models.push(m);
+    },
+  });
+  if (!p.ok) throw new Error(JSON.stringify(p.issues));
+  const sim = p.value.built.simulation;
+  const system = sim.system as BodySystem;
+  const kin = system.kinematics;
+  const ch = sim.channels;
+  const cols = floating.map(({ b }) => {
+    const pre = system.bodies.length > 1 && floating.length > 1 ? b.name.replace(/[^A-Za-z0-9]+/g, '_') + '_' : '';
+    return ['x_m', 'y_m', 'yaw_deg', 'u_m_s', 'v_m_s', 'r_deg_s'].map((c) => ch.indexOf(pre + c));
+  });
+  if (cols.some((c) => c.some((i) => i < 0))) throw new Error(`channels not found: ${JSON.stringify(cols)}`);
+  const f = new Float64Array(3);
+  const external = (row: Float64Array, out: number[]): void => {
+    out[0] = out[1] = out[2] = 0;
+    floating.forEach(({ k }, j) => {
+      const c = cols[j];
+      const x = row[c[0]], y = row[c[1]], psi = row[c[2]] * DEG;
+      moorings[j].loadAt(x, y, psi, row[c[3]], row[c[4]], row[c[5]] * DEG, f);
+      // The connections' load on body k (body frame, about its origin) to NED, its moment about the origin.
+      const R = kin.R, r = 9 * k, l = kin.load, o = 6 * k;
+      const Fx = R[r] * l[o] + R[r + 1] * l[o + 1] + R[r + 2] * l[o + 2];
+      const Fy = R[r + 3] * l[o] + R[r + 4] * l[o + 1] + R[r + 5] * l[o + 2];
+      const Mz = R[r + 6] * l[o + 3] + R[r + 7] * l[o + 4] + R[r + 8] * l[o + 5];
+      const ex = kin.eta[o], ey = kin.eta[o + 1];
+      out[0] += f[0] + Fx; out[1] += f[1] + Fy;
+      out[2] += f[2] + ex * f[1] - ey * f[0] + Mz + ex * Fy - ey * Fx;
+    });
+  };
+  const now = [0, 0, 0], start = [0, 0, 0], sum = [0, 0, 0];
+  let n = 0, first = true;
+  sim.advance(tEnd, (row) => {
+    if (first) { external(row, start); first = false; }
+    if (row[0] < tEnd - window - 1e-9) return;
+    external(row, now);
+    for (let i = 0; i < 3; i++) sum[i] += now[i];
+    n++;
+  });
+  if (sim.failure) throw new Error(sim.failure.message);
+  return { fx: sum[0] / n - start[0], fy: sum[1] / n - start[1], mz: sum[2] / n - start[2] };
+}
+
+/**
+ * The drift-off residual and the physical drift of a system's sea (the scenario's own, drift
+ * field ignored): both runs and a calm one started at the calm coupled equilibrium, each less the
+ * calm run's mean over the same window (any slow transient of the start and the connections'
+ * static load cancel). `scenarios` (optional) receives the three scenarios run.
+ */
+export function systemDriftResidual(scenario: Scenario, opts: { tEnd?: number; window?: number } = {}, scenarios?: Record<string, Scenario>): { on: SystemMeanLoad; off: SystemMeanLoad } {
+  const calm = atCoupledEquilibrium({ ...scenario, hydrodynamics: { ...(scenario.hydrodynamics as object | undefined), drift: 'off' } });
+  const runs: Record<string, Scenario> = {
+    calm: { ...calm, sea: { type: 'none' } },
+    mean: { ...calm, hydrodynamics: { ...(calm.hydrodynamics as object), drift: 'mean' } },
+    off: calm,
+  };
+  if (scenarios) Object.assign(scenarios, runs);
+  return systemDriftResidualOf(runs, opts);
+}
+
+/** systemDriftResidual from the three scenarios as given (calm, mean, off). */
+export function systemDriftResidualOf(runs: Record<string, Scenario>, opts: { tEnd?: number; window?: number } = {}): { on: SystemMeanLoad; off: SystemMeanLoad } {
+  const still = systemMeanLoad(runs.calm, opts);
+  const minus = (a: SystemMeanLoad): SystemMeanLoad => ({ fx: a.fx - still.fx, fy: a.fy - still.fy, mz: a.mz - still.mz });
+  return { on: minus(systemMeanLoad(runs.mean, opts)), off: minus(systemMeanLoad(runs.off, opts)) };
+}
