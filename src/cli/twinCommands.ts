@@ -29,7 +29,7 @@ import { parseRecordText } from '../physics/twin/record.ts';
 import { applyMap, guessMap, parseMapArgument, type MapEntry } from '../physics/twin/channels.ts';
 import { measuredSectionFrom } from '../physics/twin/scenario.ts';
 import { compareScenario, type Comparison, type TwinResult, type TwinSetup } from '../physics/twin/twin.ts';
-import { calibrationSteps, evaluatePoint, metricsTable, parseFitSpec, POOL_MIN_RUN_MS, type CalibrationResult, type FitSpec } from '../physics/twin/calibrate.ts';
+import { calibrationSteps, evaluatePoint, evaluationWorkers, metricsTable, parseFitSpec, POOL_MIN_RUN_MS, type CalibrationResult, type EvaluationContext, type FitSpec } from '../physics/twin/calibrate.ts';
 import { prepareTwin } from '../physics/twin/twin.ts';
 import { TwinPool } from './twinPool.ts';
 
@@ -187,7 +187,7 @@ function* calibrateSteps(args: readonly string[], io: CliIo, interrupt: Interrup
   const progress = io.isTTY === true && options.get('quiet') !== true;
   const sink = openSink(options.get('out') as string | undefined, io);
   const steps = calibrationSteps(scenario, fits, { hydro, maxIterations });
-  let setup: TwinSetup | null = null;
+  let setup: TwinSetup | null = null, setupFor: EvaluationContext | null = null;
   let pool: TwinPool | null = null;
   let final: TwinResult<CalibrationResult> | null = null;
   let reply: readonly (Float64Array | null)[] = [];
@@ -199,26 +199,41 @@ function* calibrateSteps(args: readonly string[], io: CliIo, interrupt: Interrup
       const step = steps.next(reply);
       if (step.done) { final = step.value; break; }
       const batch = step.value;
-      if (!setup) {
+      if (!setup || setupFor !== batch.context) {
+        // A twin per context (a wave record's slow-state runs have theirs, the fit's points theirs).
         const p = prepareTwin(batch.context.scenario, { hydro });
         if (!p.ok) { sink.close(); return invalid(io, 'calibrate', p.issues); }
         setup = p.value;
+        setupFor = batch.context;
       }
       const su = setup;
       const here = (x: Float64Array) => evaluatePoint(su, batch.context, x);
-      if (!decided) {
+      const stop = () => interrupt.code !== null;
+      const wanted = jobsOpt ?? evaluationWorkers(batch.context, availableParallelism());
+      if (!decided && batch.purpose === 'slow-state' && wanted > 1 && batch.points.length > 1) {
+        // A wave record's slow-state runs (each the record's length in its sea): the workers start
+        // at once and run the batch beside this thread, which times its own share in wall time (its
+        // CPU time would count the workers starting beside it); they stay for the fit when that run
+        // pays for them (or as --jobs says). The same bits whoever runs what.
+        decided = true;
+        pool = new TwinPool(batch.context, wanted, (options.get('hydro') as string | undefined) ?? null);
+        let ms = Infinity;
+        const timed = (x: Float64Array) => { const t0 = performance.now(); const r = here(x); ms = Math.min(ms, performance.now() - t0); return r; };
+        reply = pool.evaluate(batch.points, stop, timed, batch.context);
+        if (jobsOpt === undefined && !(ms >= POOL_MIN_RUN_MS)) { pool.close(); pool = null; } else threads = wanted;
+      } else if (!decided) {
         // The first point here, timed in CPU (a loaded machine stretches the wall, the first call
         // compiles the code): worker threads for the rest when a run pays for their start-up (or as --jobs says).
         decided = true;
         const c0 = process.cpuUsage();
         const first = here(batch.points[0]);
         const c1 = process.cpuUsage(c0), ms = (c1.user + c1.system) / 1000;
-        const jobs = jobsOpt ?? (ms >= POOL_MIN_RUN_MS ? Math.min(availableParallelism(), batch.context.paths.length) : 1);
+        const jobs = ms >= POOL_MIN_RUN_MS || jobsOpt !== undefined ? wanted : 1;
         if (jobs > 1) { pool = new TwinPool(batch.context, jobs, (options.get('hydro') as string | undefined) ?? null); threads = jobs; }
         const rest = batch.points.slice(1);
-        reply = [first, ...(pool && rest.length > 1 ? pool.evaluate(rest, () => interrupt.code !== null, here) : rest.map(here))];
+        reply = [first, ...(pool && rest.length > 1 ? pool.evaluate(rest, stop, here, batch.context) : rest.map(here))];
       } else {
-        reply = pool && batch.points.length > 1 ? pool.evaluate(batch.points, () => interrupt.code !== null, here) : batch.points.map(here);
+        reply = pool && batch.points.length > 1 ? pool.evaluate(batch.points, stop, here, batch.context) : batch.points.map(here);
       }
       runs += batch.points.length;
       if (progress) io.stderr(`\rcalibrate: iteration ${batch.iteration}, cost ${Number.isFinite(batch.cost) ? batch.cost.toExponential(3) : '-'}, ${runs} runs, ${((performance.now() - began) / 1000).toFixed(1)} s`);

@@ -45,10 +45,18 @@ if (!isMainThread && (workerData as TwinWorkerSetup | null)?.seakeepTwinWorker) 
   } catch (e) {
     post({ fatal: String((e as Error).stack ?? e) });
   }
-  setup.port.on('message', (job: { index: number; x: Float64Array } | null) => {
+  let context = setup.context;
+  setup.port.on('message', (job: { index: number; x: Float64Array; context?: EvaluationContext } | null) => {
     if (job === null || !twin) { setup.port.close(); return; }
     try {
-      const residual = evaluatePoint(twin, setup.context, job.x);
+      if (job.context) {
+        // Another context of the calibration (after the slow state's runs, the fit's points): its twin.
+        const prepared = prepareTwin(job.context.scenario, { hydro: setup.hydro ? loadHydroOption(setup.hydro) : null });
+        if (!prepared.ok) throw new Error(prepared.issues.map((i) => i.message).join('; '));
+        twin = prepared.value;
+        context = job.context;
+      }
+      const residual = evaluatePoint(twin, context, job.x);
       post({ index: job.index, residual }, residual ? [residual.buffer as ArrayBuffer] : []);
     } catch (e) {
       post({ fatal: String((e as Error).stack ?? e) });
@@ -56,10 +64,10 @@ if (!isMainThread && (workerData as TwinWorkerSetup | null)?.seakeepTwinWorker) 
   });
 }
 
-/** A pool of `jobs` worker threads for one calibration (one context). */
+/** A pool of `jobs` worker threads for one calibration (its contexts: a wave record's slow-state runs, then the fit's points). */
 export class TwinPool {
   private readonly counter = new Int32Array(new SharedArrayBuffer(4));
-  private readonly workers: { worker: Worker; port: MessagePort }[] = [];
+  private readonly workers: { worker: Worker; port: MessagePort; context: EvaluationContext }[] = [];
   private seen = 0;
 
   constructor(context: EvaluationContext, jobs: number, hydro: string | null) {
@@ -67,7 +75,7 @@ export class TwinPool {
       const { port1, port2 } = new MessageChannel();
       const setup: TwinWorkerSetup = { seakeepTwinWorker: true, context, hydro, port: port2, counter: this.counter.buffer as SharedArrayBuffer };
       const worker = new Worker(workerBoot(), { eval: true, workerData: setup, transferList: [port2] });
-      this.workers.push({ worker, port: port1 });
+      this.workers.push({ worker, port: port1, context });
     }
   }
 
@@ -75,24 +83,33 @@ export class TwinPool {
 
   /**
    * Residuals at the points, in order (blocking; `stop` is looked at every 20 ms and, when true,
-   * ends the wait early with null for the points not done). With `here`, the calling thread runs a
-   * point itself whenever every worker is busy and points are left, instead of waiting idle: a
-   * 3-field Jacobian on 2 workers is then 3 runs at once, not 2 and then 1 while a core idles. A
-   * point is a deterministic run, so who runs it changes no bit.
+   * ends the wait early with null for the points not done). With `here`, the calling thread runs
+   * a point itself while every worker is busy, but only the batch's odd ones out: k mod W of k
+   * points on W workers (on W cores, the pool's size). A 3-point Jacobian on 2 workers is then 3
+   * runs at once (1.5 run times, not 2 and then 1 while a core idles); a 4-point step (its trial
+   * point and the 3 columns at it) 2 rounds on the workers alone (2 run times: with the calling
+   * thread as well, 3 runs would share the 2 cores for 1.5 and the fourth then run alone for 1).
+   * A point is a deterministic run, so who runs it changes no bit. `context`: the batch's, when it
+   * is not the one the pool was made with (sent to each worker once, with its first point of it).
    */
-  evaluate(points: readonly Float64Array[], stop: () => boolean = () => false, here?: (x: Float64Array) => Float64Array | null): (Float64Array | null)[] {
+  evaluate(points: readonly Float64Array[], stop: () => boolean = () => false, here?: (x: Float64Array) => Float64Array | null, context?: EvaluationContext): (Float64Array | null)[] {
     const out: (Float64Array | null)[] = new Array(points.length).fill(null);
     let next = 0, done = 0;
-    const idle: MessagePort[] = this.workers.map((w) => w.port);
+    let mine = here ? points.length % Math.max(1, this.workers.length) : 0;
+    const idle = [...this.workers];
     const dispatch = () => {
       while (idle.length > 0 && next < points.length) {
-        idle.shift()!.postMessage({ index: next, x: points[next] });
+        const w = idle.shift()!;
+        const change = context !== undefined && context !== w.context;
+        if (change) w.context = context;
+        w.port.postMessage(change ? { index: next, x: points[next], context } : { index: next, x: points[next] });
         next++;
       }
     };
     dispatch();
     while (done < points.length && !stop()) {
-      if (here && next < points.length) {
+      if (here && mine > 0 && next < points.length) {
+        mine--;
         const k = next++;
         out[k] = here(points[k]);
         done++;
@@ -105,7 +122,7 @@ export class TwinPool {
           if ('fatal' in reply) throw new Error(`calibration worker failed: ${reply.fatal}`);
           out[reply.index] = reply.residual;
           done++;
-          idle.push(w.port);
+          idle.push(w);
         }
       }
       dispatch();

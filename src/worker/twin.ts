@@ -14,7 +14,7 @@ import type { ValidationIssue } from '../physics/scenario/paramSpec.ts';
 import { parseRecordText } from '../physics/twin/record.ts';
 import { guessMap } from '../physics/twin/channels.ts';
 import { compareScenario, prepareTwin, type Comparison, type TwinSetup } from '../physics/twin/twin.ts';
-import { calibratedScenario, calibrationProgress, calibrationSteps, evaluatePoint, metricsTable, parseFitSpec, POOL_MIN_RUN_MS, type EvaluationBatch, type EvaluationContext, type FitSpec } from '../physics/twin/calibrate.ts';
+import { calibratedScenario, calibrationProgress, calibrationSteps, evaluatePoint, evaluationWorkers, metricsTable, parseFitSpec, POOL_MIN_RUN_MS, type EvaluationBatch, type EvaluationContext, type FitSpec } from '../physics/twin/calibrate.ts';
 import type { HydroDatabase } from '../physics/hydro/database.ts';
 import type { HostEnv } from './host.ts';
 import type { TwinComparisonData, TwinEvaluateMessage, TwinPort, TwinSeriesData, ToWorker } from './protocol.ts';
@@ -182,7 +182,7 @@ export class TwinRunner {
     // The page's pool when it offers one and a run is long enough to pay for it: the worker times
     // its first evaluated point (after the first run, which also compiles the code).
     let wantPool = false, decided = false;
-    let setup: TwinSetup | null = null;
+    let setup: TwinSetup | null = null, setupFor: EvaluationContext | null = null;
     let batch: EvaluationBatch | null = null;
     let replies: (Float64Array | null)[] = [];
     let runs = 0;
@@ -198,16 +198,16 @@ export class TwinRunner {
           job.awaitingPorts = (ports) => {
             const good = ports.filter((p) => p && typeof p.postMessage === 'function');
             if (good.length === 0) wantPool = false;
-            else job.pool = new PortPool(good, id, b.context, hydro);
+            else job.pool = new PortPool(good, id, hydro);
             job.timer = this.env.setTimer(tick, 0);
           };
-          this.env.post({ type: 'twin-pool', id, size: Math.min(offered, b.context.paths.length) });
+          this.env.post({ type: 'twin-pool', id, size: evaluationWorkers(b.context, offered) });
           return;
         }
         if (batch && replies.length < batch.points.length && job.pool) {
           // The pool runs the batch's points side by side (those not run here): progress after each run, then the next step.
           const b = batch, done = replies;
-          job.pool.run(b.points.slice(done.length), () => {
+          job.pool.run(b.context, b.points.slice(done.length), () => {
             runs++;
             this.env.post({
               type: 'analysis-progress', id, fraction: calibrationProgress(runs, b.context.paths.length), done: runs, total: 0,
@@ -226,11 +226,13 @@ export class TwinRunner {
         }
         if (batch && replies.length < batch.points.length) {
           // One run per callback: a cancel can arrive between runs.
-          if (!setup) {
-            // (A pool was wanted but no port came: the worker's own runs after all.)
+          if (!setup || setupFor !== batch.context) {
+            // A twin per context (a wave record's slow-state runs have theirs, the fit's points
+            // theirs); or a pool was wanted but no port came: the worker's own runs after all.
             const p = prepareTwin(batch.context.scenario, { hydro });
             if (!p.ok) { end(); this.fail(id, issuesText(p.issues), p.issues); return; }
             setup = p.value;
+            setupFor = batch.context;
           }
           const t0 = this.env.now();
           replies.push(evaluatePoint(setup, batch.context, batch.points[replies.length]));

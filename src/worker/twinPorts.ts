@@ -1,9 +1,11 @@
 /**
  * The calibrating worker's side of the page's pool of twin workers: the points of one batch (a
- * Jacobian's p points, a step's one) sent over MessagePorts straight to the pool workers (no hop
+ * Jacobian's p points, a step's trial point and the p columns at it, a wave record's slow-state
+ * runs) sent over MessagePorts straight to the pool workers (no hop
  * through the page's main thread), one point to each free worker, the next to the first that
  * answers, gathered in the order of the points, as the CLI's thread pool does (src/cli/twinPool.ts).
- * A worker gets the calibration's context with its first point (it prepares the twin once). A run
+ * A worker gets the calibration's context with its first point of it (it prepares the twin once
+ * per context: a wave record's slow-state runs have one, the fit's points another). A run
  * depends on the scenario and the point only: the residuals are the bits one worker would make.
  */
 import type { HydroDatabase } from '../physics/hydro/database.ts';
@@ -12,13 +14,15 @@ import type { TwinPort, TwinResidualMessage } from './protocol.ts';
 
 interface Member {
   readonly port: TwinPort;
-  prepared: boolean;
+  /** The context it has prepared its twin for (null: none yet). */
+  prepared: EvaluationContext | null;
   /** The point it runs (-1: idle). */
   busy: number;
   runs: number;
 }
 
 interface Pending {
+  readonly context: EvaluationContext;
   readonly points: readonly Float64Array[];
   readonly out: (Float64Array | null)[];
   next: number;
@@ -38,9 +42,9 @@ export class PortPool {
   private readonly members: Member[];
   private pending: Pending | null = null;
 
-  /** `hydro`: the calibration's database, sent with each worker's first point (null: the scenario's own). */
-  constructor(ports: readonly TwinPort[], private readonly id: number, private readonly context: EvaluationContext, private readonly hydro: HydroDatabase | null = null) {
-    this.members = ports.map((port) => ({ port, prepared: false, busy: -1, runs: 0 }));
+  /** `hydro`: the calibration's database, sent with each worker's first point of a context (null: the scenario's own). */
+  constructor(ports: readonly TwinPort[], private readonly id: number, private readonly hydro: HydroDatabase | null = null) {
+    this.members = ports.map((port) => ({ port, prepared: null, busy: -1, runs: 0 }));
     for (const m of this.members) m.port.onmessage = (ev) => this.onReply(m, ev.data);
   }
 
@@ -49,9 +53,9 @@ export class PortPool {
   /** Runs each worker did. */
   get runsByWorker(): number[] { return this.members.map((m) => m.runs); }
 
-  /** Evaluates the points: onRun after each residual, then onDone with all of them in order, or onError once. */
-  run(points: readonly Float64Array[], onRun: () => void, onDone: (residuals: (Float64Array | null)[]) => void, onError: (message: string) => void): void {
-    this.pending = { points, out: new Array<Float64Array | null>(points.length).fill(null), next: 0, done: 0, onRun, onDone, onError };
+  /** Evaluates the points of a batch of this context: onRun after each residual, then onDone with all of them in order, or onError once. */
+  run(context: EvaluationContext, points: readonly Float64Array[], onRun: () => void, onDone: (residuals: (Float64Array | null)[]) => void, onError: (message: string) => void): void {
+    this.pending = { context, points, out: new Array<Float64Array | null>(points.length).fill(null), next: 0, done: 0, onRun, onDone, onError };
     if (points.length === 0) { this.finish(); return; }
     this.dispatch();
   }
@@ -70,9 +74,9 @@ export class PortPool {
       if (m.busy >= 0) continue;
       const index = p.next++;
       m.busy = index;
-      const first = !m.prepared;
-      m.prepared = true;
-      m.port.postMessage({ type: 'twin-evaluate', id: this.id, index, context: first ? this.context : null, hydro: first ? this.hydro : null, x: p.points[index] });
+      const first = m.prepared !== p.context;
+      m.prepared = p.context;
+      m.port.postMessage({ type: 'twin-evaluate', id: this.id, index, context: first ? p.context : null, hydro: first ? this.hydro : null, x: p.points[index] });
     }
   }
 

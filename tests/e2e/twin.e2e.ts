@@ -201,11 +201,12 @@ describe('the twin', () => {
     const cores = await page.evaluate(() => navigator.hardwareConcurrency);
     expect(done.pool.size).toBe(Math.min(cores, 4, fits.length));
     if (cores >= 2) {
-      // A 600 s run of the measured sea is long enough: every run of the fit after the one timed went to the pool, each worker ran some.
+      // A 600 s run of the measured sea is long enough: every batched run after the one timed went to the pool, each worker ran some.
       expect(done.pool.used).toBe(true);
       expect(done.pool.runsByWorker).toHaveLength(done.pool.size);
-      // All but the start run, the slow state's three (sway mapped: twin/slowState.ts), the timed point and the final run.
-      expect(done.pool.runsByWorker.reduce((a: number, b: number) => a + b, 0)).toBe(done.calibration.runs - 6);
+      // All but the timed point (the first of the slow state's three runs, sway mapped: twin/slowState.ts;
+      // the other two side by side in the pool), the start run and the final run.
+      expect(done.pool.runsByWorker.reduce((a: number, b: number) => a + b, 0)).toBe(done.calibration.runs - 3);
       for (const n of done.pool.runsByWorker) expect(n).toBeGreaterThan(0);
     }
     const start = join(dir, 'start.json');

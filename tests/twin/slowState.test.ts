@@ -61,9 +61,19 @@ describe('a wave record of a moored barge: the slow state', () => {
 
   it('the calibration starts from the same state, in every evaluation (its context scenario holds it), and does not fit sway', () => {
     const steps = calibrationSteps(scenarioWith(['time=t (s)', 'eta=eta (m)', 'heave=heave (m)', 'roll=roll (deg)', 'sway=sway (m)']), [{ path: 'vessel.kg_m' }]);
-    const first = steps.next([]);
+    // First the slow state's runs, one batch (the scenario as given, its initial sway and sway rate: 3 runs, answered as runs).
+    const slowBatch = steps.next([]);
+    if (slowBatch.done) throw new Error('no slow-state batch');
+    expect(slowBatch.value.purpose).toBe('slow-state');
+    expect(slowBatch.value.context.answer).toBe('run');
+    expect(slowBatch.value.context.paths).toEqual(['initial.y_m', 'initial.v_m_s']);
+    expect(slowBatch.value.points).toHaveLength(3);
+    const given = prepareTwin(slowBatch.value.context.scenario);
+    if (!given.ok) throw new Error('prepare failed');
+    const first = steps.next(slowBatch.value.points.map((x) => evaluatePoint(given.value, slowBatch.value.context, x)));
     expect(first.done).toBe(false);
     if (first.done) return;
+    expect(first.value.purpose).toBe('jacobian');
     const initial = first.value.context.scenario.initial as Record<string, number>;
     const c = compareScenario(scenarioWith(['time=t (s)', 'eta=eta (m)', 'heave=heave (m)', 'roll=roll (deg)', 'sway=sway (m)']));
     if (!c.ok) throw new Error('compare failed');

@@ -307,7 +307,7 @@ describe('the page\'s pool of twin workers', () => {
     expectSameFit(c, serial.result.calibration);
   }, 120_000);
 
-  it('a wave calibration (the 600 s measured sea, 2 fields, one iteration) in a pool of 2: the in-thread bits', () => {
+  it('a wave calibration (the 600 s measured sea, 2 fields, one iteration) in a pool of 2: the in-thread bits; the slow state\'s runs side by side in the pool too', () => {
     const rec = parseRecordText(readFileSync('examples/twin/wave-response.csv', 'utf8'), 'wave-response.csv');
     if (!rec.ok) throw new Error(rec.message);
     const map = ['time=time (s)', 'eta=wave elevation (cm)', 'heave=heave (m):flip', 'roll=roll (deg)', 'sway=sway (m)'].map((m) => { const e = parseMapArgument(m, rec.value.columns); if (!e.ok) throw new Error(e.message); return e.value; });
@@ -322,6 +322,11 @@ describe('the page\'s pool of twin workers', () => {
     if (!c) throw new Error(JSON.stringify(run.out.at(-1)).slice(0, 400));
     expectSameFit(c, direct.value);
     expect(c.poolRuns.length === 2 && c.poolRuns.every((n) => n > 0)).toBe(true);
+    // The calibrating worker ran the slow state's first run (timed), the start run and the after
+    // run; the pool every other, the slow state's two more among them: each pool worker got the
+    // slow state's context and then the fit's.
+    expect(c.poolRuns.reduce((a, b) => a + b, 0)).toBe(c.runs - 3);
+    for (const port of run.ports) expect(port.received.filter((m) => (m as { context: unknown }).context !== null).map((m) => (m as { context: { answer?: string } }).context.answer ?? 'residual')).toEqual(['run', 'residual']);
   }, 180_000);
 
   it('a pool offered but runs shorter than POOL_MIN_RUN_MS, or no usable ports: the calibrating worker runs them itself, the same bits', () => {

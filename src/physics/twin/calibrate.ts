@@ -19,7 +19,7 @@ import { safeText } from '../scenario/limits.ts';
 import { exp } from '../math/detmath.ts';
 import { levenbergMarquardt, type LmRequest, type LmResult } from './lm.ts';
 import { compareRun, evaluatedChannels, evaluationResidual, fitDuration, prepareTwin, runTwin, slowChannels, withValues, type Comparison, type TwinResult, type TwinRun, type TwinSetup } from './twin.ts';
-import { withSlowState, type SlowState } from './slowState.ts';
+import { slowStateRun, slowStateSteps, type SlowState } from './slowState.ts';
 import { solveSmall } from './lm.ts';
 
 /** |r| above which two parameters are flagged as not separately identifiable. */
@@ -106,13 +106,31 @@ export interface EvaluationContext {
   readonly scenario: Record<string, unknown>;
   readonly paths: readonly string[];
   readonly offset: number;
-  /** Run length of every evaluation (s): the fitted channels' last sample after the offset (fitDuration). */
-  readonly duration: number;
+  /** Run length of every evaluation (s): the fitted channels' last sample after the offset (fitDuration); null: the scenario's. */
+  readonly duration: number | null;
+  /**
+   * What an evaluation answers: absent, the point's residual (a fit's point); 'run', the run's
+   * evaluated channels, packed (twin.ts packRun: a wave record's slow-state runs, whose residuals
+   * the calibration makes itself once the time offset is known; slowState.ts).
+   */
+  readonly answer?: 'run';
+  /** How many workers are worth having for this calibration (the fitted fields' count; the paths' count if absent). */
+  readonly width?: number;
 }
 
-/** One batch to evaluate: residual vectors at these points (null for a point that does not run). */
-export interface EvaluationBatch extends LmRequest {
+/**
+ * One batch to evaluate: residual vectors at these points (null for a point that does not run);
+ * first, for a wave record with horizontal motions, 'slow-state': the runs its slow state is
+ * found from (the context's scenario as given, the points its initial fields, answered 'run').
+ */
+export interface EvaluationBatch extends Omit<LmRequest, 'purpose'> {
+  readonly purpose: LmRequest['purpose'] | 'slow-state';
   readonly context: EvaluationContext;
+}
+
+/** The worker threads or pool workers worth having for a calibration's batches: its width, at most `cores`. */
+export function evaluationWorkers(ctx: EvaluationContext, cores: number): number {
+  return Math.min(cores, ctx.width ?? ctx.paths.length);
 }
 
 /**
@@ -141,6 +159,7 @@ export function valuesOf(paths: readonly string[], x: ArrayLike<number>): Record
  * calibration finds the slow state at this point (slowProjector).
  */
 export function evaluatePoint(setup: TwinSetup, ctx: EvaluationContext, x: ArrayLike<number>): Float64Array | null {
+  if (ctx.answer === 'run') return slowStateRun(setup, ctx.paths, x);
   const run = runTwin(setup, valuesOf(ctx.paths, x), ctx.duration, evaluatedChannels(setup));
   return run.ok ? evaluationResidual(setup, run.value, ctx.offset) : null;
 }
@@ -282,9 +301,20 @@ export function calibratedScenario(setup: TwinSetup, paths: readonly string[], x
  * its points, in order) and returns the result or the issues that stopped it before it began.
  */
 export function* calibrationSteps(scenario: unknown, fits: readonly FitSpec[], opts: CalibrationOptions = {}): Generator<EvaluationBatch, TwinResult<CalibrationResult>, readonly (Float64Array | null)[]> {
-  // A wave record's slow initial state first (twin/slowState.ts): every run, here and in the
-  // evaluators (the context's scenario), starts from it.
-  const slow = withSlowState(scenario, { hydro: opts.hydro ?? null });
+  // A wave record's slow initial state first (twin/slowState.ts): its runs in one batch (side by
+  // side where the driver has threads); every run after, here and in the evaluators (the
+  // context's scenario), starts from it.
+  const given = prepareTwin(scenario, { hydro: opts.hydro ?? null });
+  if (!given.ok) return given;
+  const slowSteps = slowStateSteps(scenario, given.value);
+  let slowReply: readonly (Float64Array | null)[] = [];
+  let slow: TwinResult<SlowState>;
+  for (;;) {
+    const s = slowSteps.next(slowReply);
+    if (s.done) { slow = s.value; break; }
+    const context: EvaluationContext = { scenario: scenario as Record<string, unknown>, paths: s.value.fields, offset: 0, duration: null, answer: 'run', width: Math.max(1, fits.length) };
+    slowReply = yield { purpose: 'slow-state', iteration: 0, points: s.value.points, cost: NaN, context };
+  }
   if (!slow.ok) return slow;
   const runScenario = slow.value.scenario;
   const prepared = prepareTwin(runScenario, { hydro: opts.hydro ?? null });
@@ -298,7 +328,7 @@ export function* calibrationSteps(scenario: unknown, fits: readonly FitSpec[], o
   if (!resolved.ok) return resolved;
   const rf = resolved.value;
   const context: EvaluationContext = {
-    scenario: runScenario as Record<string, unknown>, paths: rf.paths, offset: before.time_offset_s,
+    scenario: runScenario as Record<string, unknown>, paths: rf.paths, offset: before.time_offset_s, width: rf.paths.length,
     duration: Math.min(fitDuration(setup, before.time_offset_s, first.value.dt), setup.runScenario.simulation ? ((setup.runScenario.simulation as Record<string, number>).duration_s) : Infinity),
   };
   const lm = levenbergMarquardt({ x0: rf.x0, lo: rf.lo, hi: rf.hi, typical: rf.typical, maxIterations: opts.maxIterations ?? DEFAULT_MAX_ITERATIONS });
@@ -372,17 +402,19 @@ export function* calibrationSteps(scenario: unknown, fits: readonly FitSpec[], o
 /** A calibration evaluated in this thread, one point after another (tests, scripts, the page's worker logic). */
 export function calibrate(scenario: unknown, fits: readonly FitSpec[], opts: CalibrationOptions & { onBatch?: (b: EvaluationBatch) => void } = {}): TwinResult<CalibrationResult> {
   const steps = calibrationSteps(scenario, fits, opts);
-  let setup: TwinSetup | null = null;
+  let setup: TwinSetup | null = null, setupFor: EvaluationContext | null = null;
   let reply: readonly (Float64Array | null)[] = [];
   for (;;) {
     const s = steps.next(reply);
     if (s.done) return s.value;
     const batch = s.value;
     opts.onBatch?.(batch);
-    if (!setup) {
+    if (!setup || setupFor !== batch.context) {
+      // A twin per context (the slow state's runs have theirs, the fit's points theirs).
       const p = prepareTwin(batch.context.scenario, { hydro: opts.hydro ?? null });
       if (!p.ok) return p;
       setup = p.value;
+      setupFor = batch.context;
     }
     const su = setup;
     reply = batch.points.map((x) => evaluatePoint(su, batch.context, x));

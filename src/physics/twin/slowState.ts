@@ -17,14 +17,15 @@
  * rest) and h_k the change
  * per unit of the k-th initial field (a forward difference of one run each). a minimises the
  * mapped horizontal channels' residual over the window (each weighted as in the fit), by linear
- * least squares; 1 + 2n runs (3 for sway alone), at the scenario's own values (a Gauss-Newton
+ * least squares; 1 + 2n runs (3 for sway alone), independent of each other (one batch: side by side
+ * where the driver has threads), at the scenario's own values (a Gauss-Newton
  * step from the estimate moved the example's y0 by 1.4 %, its roll error by 0.05 % of the record:
  * not taken). The result is written as initial.* into the scenario every run of the comparison
  * or the calibration uses.
  */
 import { solveSmall } from './lm.ts';
 import { sampleUniform } from './align.ts';
-import { evaluatedChannels, fittedChannels, prepareTwin, runTwin, slowFromFitted, withValues, type TwinResult, type TwinRun, type TwinSetup } from './twin.ts';
+import { columnsOf, evaluatedChannels, fittedChannels, packRun, prepareTwin, runTwin, slowFromFitted, unpackRun, withValues, type RunColumns, type TwinResult, type TwinSetup } from './twin.ts';
 import type { HydroDatabase } from '../hydro/database.ts';
 import { cos, sin } from '../math/detmath.ts';
 
@@ -50,18 +51,35 @@ export interface SlowState {
    * that field stepped), the fields and their steps: a calibration finds the state again from
    * them at every point (calibrate.ts). Null where no state was found.
    */
-  readonly response: { readonly runs: readonly TwinRun[]; readonly fields: readonly string[]; readonly steps: readonly number[] } | null;
+  readonly response: { readonly runs: readonly RunColumns[]; readonly fields: readonly string[]; readonly steps: readonly number[] } | null;
 }
 
 /**
- * The scenario with its wave record's slow initial state found (above); a decay record, a record
+ * The runs the slow state needs, asked for at once: the scenario (its prepared `setup`) with the
+ * initial fields set to each point's values (`fields` order), each answered with its evaluated
+ * channels' columns (slowStateRun: packRun) or null where it failed. They are independent: a driver
+ * may run them side by side (the CLI's worker threads, the page's pool), in any order.
+ */
+export interface SlowStateBatch {
+  readonly fields: readonly string[];
+  readonly points: readonly Float64Array[];
+}
+
+/** One run of a slow-state batch (the setup prepared from the scenario as given): its evaluated channels' columns, packed, or null if it fails. */
+export function slowStateRun(setup: TwinSetup, fields: readonly string[], x: ArrayLike<number>): Float64Array | null {
+  const values: Record<string, number> = {};
+  fields.forEach((f, k) => { values[f] = x[k]; });
+  const run = runTwin(setup, values, null, evaluatedChannels(setup));
+  return run.ok && !run.value.failure ? packRun(run.value, columnsOf(evaluatedChannels(setup))) : null;
+}
+
+/**
+ * The scenario with its wave record's slow initial state found (above), as a generator of one
+ * batch of runs (SlowStateBatch) over the scenario prepared as `setup`; a decay record, a record
  * without surge, sway or yaw, or a failed run leaves the scenario as it is (the failure is the
  * comparison's or the fit's to report).
  */
-export function withSlowState(scenario: unknown, opts: { hydro?: HydroDatabase | null } = {}): TwinResult<SlowState> {
-  const prepared = prepareTwin(scenario, opts);
-  if (!prepared.ok) return prepared;
-  const setup = prepared.value;
+export function* slowStateSteps(scenario: unknown, setup: TwinSetup): Generator<SlowStateBatch, TwinResult<SlowState>, readonly (Float64Array | null)[]> {
   const none: SlowState = { scenario, initial: {}, runs: 0, response: null };
   if (setup.kind !== 'waves') return { ok: true, value: none };
   // A channel zero throughout (a beam sea's surge and yaw) has no residual to fit: its state stays as given.
@@ -85,20 +103,24 @@ export function withSlowState(scenario: unknown, opts: { hydro?: HydroDatabase |
   }
   // From the scenario's own values (a heading, an offset given), the least squares gives the change.
   const given = (setup.runScenario.initial ?? {}) as Record<string, unknown>;
-  const zero: Record<string, number> = {};
-  for (const f of fields) { const v = given[f.slice('initial.'.length)]; zero[f] = typeof v === 'number' && Number.isFinite(v) ? v : 0; }
-  const baseRun = runOf(setup, zero);
-  const base = baseRun && residualOf(setup, channels, baseRun);
-  if (!baseRun || !base) return { ok: true, value: { ...none, runs: 1 } };
-  const runs: TwinRun[] = [baseRun];
+  const zero = fields.map((f) => { const v = given[f.slice('initial.'.length)]; return typeof v === 'number' && Number.isFinite(v) ? v : 0; });
+  // The run at the given state, then one per field with that field stepped: 1 + n runs, side by side.
+  const n = fields.length;
+  const points = [Float64Array.from(zero), ...fields.map((_, k) => { const q = Float64Array.from(zero); q[k] = zero[k] + steps[k]; return q; })];
+  const packed = yield { fields, points };
+  const columns = columnsOf(evaluatedChannels(setup));
+  const runs: RunColumns[] = [];
+  for (let k = 0; k <= n; k++) {
+    const run = packed[k] ? unpackRun(packed[k]!, columns) : null;
+    if (!run) return { ok: true, value: { ...none, runs: 1 + n } };
+    runs.push(run);
+  }
+  const base = residualOf(setup, channels, runs[0]);
   // Columns of the linear model: the change of every channel's residual per unit of each field.
-  const n = fields.length, m = base.length;
+  const m = base.length;
   const H: Float64Array[] = [];
   for (let k = 0; k < n; k++) {
-    const run = runOf(setup, { ...zero, [fields[k]]: zero[fields[k]] + steps[k] });
-    const r = run && residualOf(setup, channels, run);
-    if (!run || !r) return { ok: true, value: { ...none, runs: 2 + k } };
-    runs.push(run);
+    const r = residualOf(setup, channels, runs[1 + k]);
     const h = new Float64Array(m);
     for (let i = 0; i < m; i++) h[i] = (r[i] - base[i]) / steps[k];
     H.push(h);
@@ -116,18 +138,26 @@ export function withSlowState(scenario: unknown, opts: { hydro?: HydroDatabase |
   const a = solveSmall(A, b, n);
   if (!a) return { ok: true, value: { ...none, runs: 1 + n } };
   const initial: Record<string, number> = {};
-  for (let k = 0; k < n; k++) initial[fields[k]] = zero[fields[k]] + a[k];
+  for (let k = 0; k < n; k++) initial[fields[k]] = zero[k] + a[k];
   return { ok: true, value: { scenario: withValues(scenario as Record<string, unknown>, initial), initial, runs: 1 + n, response: { runs, fields, steps } } };
 }
 
-/** A run at the scenario's values with these initial fields set, or null if it fails. */
-function runOf(setup: TwinSetup, values: Readonly<Record<string, number>>): TwinRun | null {
-  const run = runTwin(setup, values, null, evaluatedChannels(setup));
-  return run.ok && !run.value.failure ? run.value : null;
+/** slowStateSteps with its runs in this thread, one after another (the CLI's and the page's `compare`, tests). */
+export function withSlowState(scenario: unknown, opts: { hydro?: HydroDatabase | null } = {}): TwinResult<SlowState> {
+  const prepared = prepareTwin(scenario, opts);
+  if (!prepared.ok) return prepared;
+  const setup = prepared.value;
+  const steps = slowStateSteps(scenario, setup);
+  let reply: readonly (Float64Array | null)[] = [];
+  for (;;) {
+    const s = steps.next(reply);
+    if (s.done) return s.value;
+    reply = s.value.points.map((x) => slowStateRun(setup, s.value.fields, x));
+  }
 }
 
 /** The horizontal channels' weighted residual over the window (no time offset). */
-function residualOf(setup: TwinSetup, channels: TwinSetup['compared'], run: TwinRun): Float64Array {
+function residualOf(setup: TwinSetup, channels: TwinSetup['compared'], run: RunColumns): Float64Array {
   let m = 0;
   for (const c of channels) m += c.t.length;
   const out = new Float64Array(m);

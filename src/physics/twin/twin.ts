@@ -276,6 +276,34 @@ export interface TwinRun {
   readonly rollInertiaCO: number;
 }
 
+/** What a residual needs of a run: its columns on the output grid and whether it failed (a TwinRun, or one unpacked: unpackRun). */
+export type RunColumns = Pick<TwinRun, 'dt' | 'columns' | 'failure'>;
+
+/** The distinct columns of these channels, in order (runTwin's and packRun's). */
+export function columnsOf(channels: readonly ComparedChannel[]): string[] {
+  return [...new Set(channels.map((c) => c.column))];
+}
+
+/**
+ * A run's columns as one Float64Array, for an evaluator to send back (a worker thread, a pool
+ * worker): [dt, rows per column, then each column of `columns` in turn]; unpackRun reads it back.
+ */
+export function packRun(run: RunColumns, columns: readonly string[]): Float64Array {
+  const n = columns.length > 0 ? run.columns.get(columns[0])!.length : 0;
+  const out = new Float64Array(2 + n * columns.length);
+  out[0] = run.dt;
+  out[1] = n;
+  columns.forEach((c, j) => out.set(run.columns.get(c)!, 2 + j * n));
+  return out;
+}
+
+/** packRun's array back as the run's columns (a run that failed is sent as null, not packed); null if its shape is not that of these columns. */
+export function unpackRun(packed: Float64Array, columns: readonly string[]): RunColumns | null {
+  const n = packed[1];
+  if (!(packed.length >= 2 && Number.isInteger(n) && n >= 0 && packed.length === 2 + n * columns.length)) return null;
+  return { dt: packed[0], failure: null, columns: new Map(columns.map((c, j) => [c, packed.subarray(2 + j * n, 2 + (j + 1) * n)])) };
+}
+
 /** The motion columns every row starts with (system/simulation.ts MOTION_CHANNELS). */
 const MOTION_COLUMNS = SIM_MOTION_CHANNELS.length;
 
@@ -291,7 +319,7 @@ export function runTwin(setup: TwinSetup, values: Readonly<Record<string, unknow
   const dt = sim.outputInterval;
   const n = Math.floor(duration / dt + 1e-9) + 1;
   // The columns asked for (an evaluation's: its residual's, evaluatedChannels; else every compared channel's).
-  const wanted = [...new Set(channels.map((c) => c.column))];
+  const wanted = columnsOf(channels);
   const index = wanted.map((c) => sim.channels.indexOf(c));
   const missing = wanted.find((_, i) => index[i] < 0);
   if (missing) return fail('measured.map', `the run has no column ${missing}`);
@@ -329,7 +357,7 @@ export function fitDuration(setup: TwinSetup, offset: number, dt: number): numbe
 }
 
 /** The simulated values of a compared channel at its measured times (offset applied to motions). */
-export function simulatedAt(setup: TwinSetup, run: TwinRun, c: ComparedChannel, offset: number): Float64Array {
+export function simulatedAt(setup: TwinSetup, run: RunColumns, c: ComparedChannel, offset: number): Float64Array {
   const col = run.columns.get(c.column)!;
   const out = new Float64Array(c.t.length);
   const shift = setup.runStart + (c.shifted ? offset : 0);
@@ -398,11 +426,11 @@ export function evaluatedChannels(setup: TwinSetup): ComparedChannel[] {
 }
 
 /** An evaluation's residual: the fitted channels' (twinResidual), then the slow channels' (slowChannels), as twinResidual scales them. */
-export function evaluationResidual(setup: TwinSetup, run: TwinRun, offset: number): Float64Array | null {
+export function evaluationResidual(setup: TwinSetup, run: RunColumns, offset: number): Float64Array | null {
   return residualOver(setup, run, offset, evaluatedChannels(setup));
 }
 
-function residualOver(setup: TwinSetup, run: TwinRun, offset: number, parts: readonly ComparedChannel[]): Float64Array | null {
+function residualOver(setup: TwinSetup, run: RunColumns, offset: number, parts: readonly ComparedChannel[]): Float64Array | null {
   if (run.failure) return null;
   let m = 0;
   for (const c of parts) m += c.t.length;
