@@ -11,7 +11,7 @@
  */
 import { spawn, spawnSync } from 'node:child_process';
 import { closeSync, mkdtempSync, openSync, readdirSync, readFileSync, rmSync, writeFileSync, writeSync } from 'node:fs';
-import { loadavg, tmpdir } from 'node:os';
+import { availableParallelism, loadavg, tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { prepareScenario, runCsv } from '../src/physics/system/run.ts';
@@ -163,8 +163,11 @@ export async function sweepsBench(quick = false, only?: 'cli' | 'sweep' | 'parqu
       const span: Record<number, number[]> = { 1: [], 2: [] };
       const caseSpan = (out: string) => (JSON.parse(readFileSync(join(out, 'shard-0-of-1.json'), 'utf8')) as { cases_wall_s: number }).cases_wall_s;
       const sweepCpu: Record<number, number[]> = { 1: [], 2: [] };
-      // Per thread (Linux): the shard's thread, the largest other (the worker at --jobs 2), V8's helpers.
-      const perThread: Record<number, { main: number; worker: number; helpers: number }[]> = { 1: [], 2: [] };
+      // Per thread (Linux): the shard's thread, the case workers (the largest others: J of them
+      // where J threads fill the cores and the shard's thread only gathers, else J - 1;
+      // src/cli/sweep/pool.ts), V8's helpers (the rest).
+      const perThread: Record<number, { main: number; workers: number; busiest: number; helpers: number }[]> = { 1: [], 2: [] };
+      const caseWorkers = (j: number) => (j <= 1 ? 0 : j >= availableParallelism() ? j : j - 1);
       const loads: string[] = [];
       for (let r = 0; r < (quick ? 1 : 3); r++) {
         for (const j of [1, 2]) {
@@ -173,19 +176,20 @@ export async function sweepsBench(quick = false, only?: 'cli' | 'sweep' | 'parqu
           if (process.platform === 'linux') {
             const x = await threadCost(['build/cli/seakeep.mjs', 'sweep', 'run', plan, '--jobs', String(j), '--out', out, '--quiet'], {});
             const all = x.main + x.others.reduce((a, b) => a + b, 0);
-            const worker = j > 1 ? (x.others[0] ?? 0) : 0;
+            const mine = x.others.slice(0, caseWorkers(j));
+            const workers = mine.reduce((a, b) => a + b, 0);
             sweep[j].push(x.wall); sweepCpu[j].push(all); span[j].push(caseSpan(out));
-            perThread[j].push({ main: x.main, worker, helpers: all - x.main - worker });
+            perThread[j].push({ main: x.main, workers, busiest: Math.max(x.main, ...mine), helpers: all - x.main - workers });
           } else {
             const x = processCost(`node build/cli/seakeep.mjs sweep run ${plan} --jobs ${j} --out ${out} --quiet`);
             sweep[j].push(x.wall); sweepCpu[j].push(x.cpu); span[j].push(caseSpan(out));
           }
         }
       }
-      const med = (j: number, k: 'main' | 'worker' | 'helpers') => median(perThread[j].map((x) => x[k]));
-      say('| 200-case sweep (wave-mooring 120 s each, `sweep run`, whole process) | wall s | CPU s (all threads) | the shard\'s thread CPU s | the worker\'s CPU s | V8 helper threads CPU s | cases per wall s (whole process) | the cases\' span s (first start to last end) | cases per s in that span | CPU ms per case |');
+      const med = (j: number, k: 'main' | 'workers' | 'busiest' | 'helpers') => median(perThread[j].map((x) => x[k]));
+      say('| 200-case sweep (wave-mooring 120 s each, `sweep run`, whole process) | wall s | CPU s (all threads) | the shard\'s thread CPU s | the case workers\' CPU s (all of them) | V8 helper threads CPU s | cases per wall s (whole process) | the cases\' span s (first start to last end) | cases per s in that span | CPU ms per case |');
       say('|---|---|---|---|---|---|---|---|---|---|');
-      for (const j of [1, 2]) say(`| --jobs ${j} | ${fmt(median(sweep[j]))} (${range(sweep[j])}) | ${fmt(median(sweepCpu[j]))} (${range(sweepCpu[j])}) | ${perThread[j].length ? fmt(med(j, 'main')) : '-'} | ${perThread[j].length && j > 1 ? fmt(med(j, 'worker')) : '-'} | ${perThread[j].length ? fmt(med(j, 'helpers')) : '-'} | ${fmt(200 / median(sweep[j]))} | ${fmt(median(span[j]))} (${range(span[j])}) | ${fmt(200 / median(span[j]))} | ${fmt(1000 * median(sweepCpu[j]) / 200)} |`);
+      for (const j of [1, 2]) say(`| --jobs ${j} | ${fmt(median(sweep[j]))} (${range(sweep[j])}) | ${fmt(median(sweepCpu[j]))} (${range(sweepCpu[j])}) | ${perThread[j].length ? fmt(med(j, 'main')) : '-'} | ${perThread[j].length && j > 1 ? `${fmt(med(j, 'workers'))} (${caseWorkers(j)})` : '-'} | ${perThread[j].length ? fmt(med(j, 'helpers')) : '-'} | ${fmt(200 / median(sweep[j]))} | ${fmt(median(span[j]))} (${range(span[j])}) | ${fmt(200 / median(span[j]))} | ${fmt(1000 * median(sweepCpu[j]) / 200)} |`);
       say();
       // On J free cores a CPU-bound shard whose threads never wait takes its CPU / J of wall: the
       // speed-up it can reach is J times the CPU of --jobs 1 over that of --jobs J (the workers'
@@ -193,10 +197,10 @@ export async function sweepsBench(quick = false, only?: 'cli' | 'sweep' | 'parqu
       say(`--jobs 2 / --jobs 1, wall of the whole \`sweep run\` (the goal's figure): ${fmt(median(sweep[1]) / median(sweep[2]))}x (goal >= 1.8x on 2 cores); the cases' span alone (steady-state throughput): ${fmt(median(span[1]) / median(span[2]))}x; from CPU time (2 x CPU of --jobs 1 / CPU of --jobs 2: the wall ratio on two free cores when no thread waits): ${fmt((2 * median(sweepCpu[1])) / median(sweepCpu[2]))}x; load average before each run: ${loads.join('; ')}.`);
       if (perThread[1].length) {
         // On two free cores --jobs 1's wall is its own thread's CPU (V8's helpers run on the other
-        // core), --jobs 2's at least half of all its threads' CPU and at least its busier thread's.
-        const free1 = med(1, 'main'), free2 = Math.max(med(2, 'main'), med(2, 'worker'), median(sweepCpu[2]) / 2);
+        // core), --jobs 2's at least half of all its threads' CPU and at least its busiest thread's.
+        const free1 = med(1, 'main'), free2 = Math.max(med(2, 'busiest'), median(sweepCpu[2]) / 2);
         say();
-        say(`From the per-thread CPU (/proc, 10 ms ticks), on two free cores: --jobs 1 about ${fmt(free1)} s (its thread), --jobs 2 at least ${fmt(free2)} s (half of all its threads, or its busier one): at most ${fmt(free1 / free2)}x.`);
+        say(`From the per-thread CPU (/proc, 10 ms ticks), on two free cores: --jobs 1 about ${fmt(free1)} s (its thread), --jobs 2 at least ${fmt(free2)} s (half of all its threads, or its busiest one): at most ${fmt(free1 / free2)}x (the critical-path estimate).`);
       }
       say();
     } finally {
