@@ -103,3 +103,57 @@ export function framedLoads(n: number, ct: Float64Array, st: Float64Array, cc: F
   }
   out[6] = dx; out[7] = dy; out[8] = dn;
 }
+
+/**
+ * shiftPhases and then framedLoads in one pass over the components (the same operations in the
+ * same order, so the same bits; the shifted phases are not written back): the loads and drift of
+ * the phases (ct, st) at the actual position turned by the frame's offset d to the slow one.
+ */
+export function shiftedLoads(n: number, k: Float64Array, cosDir: Float64Array, sinDir: Float64Array, d: Float64Array, ct: Float64Array, st: Float64Array, cc: Float64Array, ss: Float64Array, amp: Float64Array, T: Float64Array, driftMode: number, scratch: Float64Array, out: Float64Array): void {
+  const dx = d[0], dy = d[1];
+  if (dx === 0 && dy === 0) { framedLoads(n, ct, st, cc, ss, amp, T, driftMode, out); return; }
+  let X = 0, Y = 0, Z = 0, K = 0, M = 0, N = 0;
+  let s1r = 0, s1i = 0, xr = 0, xi = 0, yr = 0, yi = 0, nr = 0, ni = 0;
+  const newman = driftMode === 2;
+  for (let i = 0; i < n; i++) {
+    const e = k[i] * (dx * cosDir[i] + dy * sinDir[i]);
+    let ce: number, se: number;
+    if (Math.abs(e) <= SERIES_MAX) {
+      const v = e * e;
+      ce = 1 + v * (-0.5 + v * (0.041666666666666664 + v * (-0.001388888888888889 + v * (2.48015873015873e-5 + v * -2.755731922398589e-7))));
+      se = e * (1 + v * (-0.16666666666666666 + v * (0.008333333333333333 + v * (-0.0001984126984126984 + v * 2.7557319223985893e-6))));
+    } else {
+      scratch[2] = e;
+      sincosAt(scratch, 2, scratch, 0);
+      se = scratch[0]; ce = scratch[1];
+    }
+    const c0 = ct[i], s0 = st[i];
+    const c = c0 * ce - s0 * se;
+    const s = s0 * ce + c0 * se;
+    const o = 6 * i;
+    X += cc[o] * c + ss[o] * s;
+    Y += cc[o + 1] * c + ss[o + 1] * s;
+    Z += cc[o + 2] * c + ss[o + 2] * s;
+    K += cc[o + 3] * c + ss[o + 3] * s;
+    M += cc[o + 4] * c + ss[o + 4] * s;
+    N += cc[o + 5] * c + ss[o + 5] * s;
+    if (newman) {
+      const ac = amp[i] * c, as = amp[i] * s, q = 3 * i;
+      s1r += ac; s1i += as;
+      xr += T[q] * ac; xi += T[q] * as;
+      yr += T[q + 1] * ac; yi += T[q + 1] * as;
+      nr += T[q + 2] * ac; ni += T[q + 2] * as;
+    }
+  }
+  out[0] = X; out[1] = Y; out[2] = Z; out[3] = K; out[4] = M; out[5] = N;
+  let ddx = 0, ddy = 0, ddn = 0;
+  if (driftMode === 1) {
+    for (let i = 0; i < n; i++) {
+      const a2 = amp[i] * amp[i], o = 3 * i;
+      ddx += a2 * T[o]; ddy += a2 * T[o + 1]; ddn += a2 * T[o + 2];
+    }
+  } else if (newman) {
+    ddx = xr * s1r + xi * s1i; ddy = yr * s1r + yi * s1i; ddn = nr * s1r + ni * s1i;
+  }
+  out[6] = ddx; out[7] = ddy; out[8] = ddn;
+}

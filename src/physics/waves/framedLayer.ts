@@ -19,7 +19,7 @@ import type { SeaLayer, WaveLayerModel } from './blend.ts';
 import { RowPhases, rowPhasorsInto } from './rowPhases.ts';
 import { sincosArray, sincosAt } from '../math/detmath.ts';
 import { FRAME_SIZE, aboutSlowPointInPlace, seakeepingRotation, seakeepingToBodyInPlace } from '../body/seakeepingFrame.ts';
-import { framedLoads, predictMotion, shiftPhases } from './frameLoads.ts';
+import { predictMotion, shiftedLoads } from './frameLoads.ts';
 import type { LinearBodyMatrices } from '../hydro/motionRao.ts';
 
 /** Output channels, in order. wave_elev_m is the elevation at the EARTH origin x = y = 0 (m, up). */
@@ -77,7 +77,7 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
   private readonly dT: Float64Array;
   private cachedHeading = NaN;
   private predHeading = NaN;
-  /** The prediction's coefficients at the slow heading (frameAndShift), and the heading they are for. */
+  /** The prediction's coefficients at the slow heading (frameAt), and the heading they are for. */
   private readonly pcSlow: Float64Array;
   private readonly psSlow: Float64Array;
   private readonly slowHeading = Float64Array.of(NaN);
@@ -222,8 +222,9 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
   }
 
   /**
-   * The frame at (x, phases ct, st at the actual position), then the phases turned to the slow
-   * position. The RAOs depend on the heading: they are taken at the SLOW heading psi - psi_wf, the
+   * The frame at (x, phases ct, st at the actual position); the loads turn the phases to the slow
+   * position as they sum them (frameLoads.ts shiftedLoads: one pass, the bits of turning them
+   * first, 2026-12-25: the turn and the sums were a fifth of a wave-example run). The RAOs depend on the heading: they are taken at the SLOW heading psi - psi_wf, the
    * one the loads are taken at (a first pass at the actual heading gives psi_wf). At the actual
    * heading, the linear interpolation between the database's headings has a kink at every grid
    * heading that the wave-frequency yaw crosses: |psi_wf| times the motion left a first-harmonic
@@ -233,7 +234,7 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
    * when the heading moved by more than HEADING_TOLERANCE (exact: at all, for the rows: a row is a
    * function of (t, x) alone). No number argument: V8 boxes a double passed to a call it does not inline.
    */
-  private frameAndShift(x: Float64Array, ct: Float64Array, st: Float64Array, pc0: Float64Array, ps0: Float64Array, pc1: Float64Array, ps1: Float64Array, slowHeading: Float64Array, exact: boolean, frame: Float64Array): void {
+  private frameAt(x: Float64Array, ct: Float64Array, st: Float64Array, pc0: Float64Array, ps0: Float64Array, pc1: Float64Array, ps1: Float64Array, slowHeading: Float64Array, exact: boolean, frame: Float64Array): void {
     if (!this.framed) { frame.fill(0); return; }
     this.predictFrame(x, 11, ct, st, pc0, ps0, frame);
     // (A yaw within the heading caches' tolerance, the closed form's 1e-19 rad in head seas, takes one pass.)
@@ -243,7 +244,6 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
       if (exact ? h[0] !== slowHeading[0] : !(Math.abs(h[0] - slowHeading[0]) <= HEADING_TOLERANCE)) { this.updatePrediction(h[0], pc1, ps1); slowHeading[0] = h[0]; }
       this.predictFrame(h, 0, ct, st, pc1, ps1, frame);
     }
-    shiftPhases(this.n, this.sea.k, this.sea.cosDir, this.sea.sinDir, frame, ct, st, this.shiftScratch);
   }
 
   /**
@@ -260,14 +260,14 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
     const fp = this.fixedPosition, px = fp === null ? x : fp, pi = fp === null ? 6 : 0;
     sea.phasesInto(this.theta, time[0], px[pi], px[pi + 1]);
     sincosArray(this.theta, this.n, this.sinTheta, this.cosTheta);
-    this.frameAndShift(x, this.cosTheta, this.sinTheta, this.pc, this.ps, this.pcSlow, this.psSlow, this.slowHeading, false, this.frame);
+    this.frameAt(x, this.cosTheta, this.sinTheta, this.pc, this.ps, this.pcSlow, this.psSlow, this.slowHeading, false, this.frame);
     const psi = psi0 - this.frame[2];
     if (!(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE)) {
       this.updateHeading(psi, this.cc, this.ss);
       if (this.driftCode !== 0) this.updateDrift(psi, this.dT);
       this.cachedHeading = psi;
     }
-    framedLoads(this.n, this.cosTheta, this.sinTheta, this.cc, this.ss, sea.amplitude, this.dT, this.driftCode, out);
+    shiftedLoads(this.n, sea.k, sea.cosDir, sea.sinDir, this.frame, this.cosTheta, this.sinTheta, this.cc, this.ss, sea.amplitude, this.dT, this.driftCode, this.shiftScratch, out);
     const r = this.rampValue[0];
     for (let j = 0; j < 6; j++) out[j] *= r;
     const r2 = r * r;
@@ -339,7 +339,7 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
     const ct = this.cosTheta, st = this.sinTheta;
     const fp = this.fixedPosition;
     rowPhasorsInto(out, offset, sea, this.rowPhases, fp === null ? x : fp, fp === null ? 6 : 0, e, ct, st);
-    this.frameAndShift(x, ct, st, ownPred ? this.rowPc : this.pc, ownPred ? this.rowPs : this.ps, this.rowPcSlow, this.rowPsSlow, this.rowSlowHeading, true, this.rowFrame);
+    this.frameAt(x, ct, st, ownPred ? this.rowPc : this.pc, ownPred ? this.rowPs : this.ps, this.rowPcSlow, this.rowPsSlow, this.rowSlowHeading, true, this.rowFrame);
     const psi = psi0 - this.rowFrame[2];
     const own = !(Math.abs(psi - this.cachedHeading) <= HEADING_TOLERANCE);
     if (own && psi !== this.rowCachedHeading) {
@@ -348,7 +348,7 @@ export abstract class FramedWaveLayer implements ForceModel, WaveLayerModel {
       this.rowCachedHeading = psi;
     }
     const s = this.loads;
-    framedLoads(this.n, ct, st, own ? this.rowCc : this.cc, own ? this.rowSs : this.ss, sea.amplitude, own ? this.rowDT : this.dT, this.driftCode, s);
+    shiftedLoads(this.n, sea.k, sea.cosDir, sea.sinDir, this.rowFrame, ct, st, own ? this.rowCc : this.cc, own ? this.rowSs : this.ss, sea.amplitude, own ? this.rowDT : this.dT, this.driftCode, this.shiftScratch, s);
     const r = e[0], r2 = r * r;
     for (let j = 0; j < 6; j++) out[offset + 1 + j] = r * s[j];
     if (this.driftChannels) for (let j = 0; j < 3; j++) out[offset + 7 + j] = r2 * s[6 + j];
