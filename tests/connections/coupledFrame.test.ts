@@ -4,7 +4,7 @@
  * system (the connections linearised at the slow state, the hawsers and fenders by harmonic
  * balance in a regular sea, dynamic lines by their quasi-static fairlead stiffness), so that with
  * the drift model off the mean load the sea leaves on the system is below 1 % of its physical
- * mean drift where the connections act linearly. Each floating body lightly held about its start
+ * mean drift where that prediction follows the motion. Each floating body lightly held about its start
  * (tests/helpers/systemDrift.ts), the mean external load with the drift off against the one with
  * the drift on, each less the calm run's. On main before it (each body's own RAOs) the
  * side-by-side barges' beam-sea residual was 7.5 % and oblique surge 7.1 %, wave-mooring-dynamic's
@@ -54,7 +54,8 @@ describe('coupled seakeeping frames of a system of bodies', () => {
     expect(Math.abs(kxb + kxx) / kxx).toBeLessThan(0.05);
   });
 
-  // 4.5 s: a sea with a clear drift (35 kN on the pair in beam seas at 0.3 m) in which the fenders stay in contact.
+  // 4.5 s: a sea with a clear drift (35 kN on the pair in beam seas at 0.3 m). The fenders still open
+  // and the hawsers go slack every cycle there: the balance's first harmonic is what makes it.
   const opts = { tEnd: 1200, window: 600 };
   it('side-by-side barges, beam and head seas 0.3 m 4.5 s: below 1 % (beam 7.5 % before)', () => {
     for (const [dir, d] of [[90, 'fy'], [180, 'fx']] as const) {
