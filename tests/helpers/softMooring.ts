@@ -12,18 +12,27 @@ export class SoftMooring implements ForceModel {
   readonly id = 'soft-mooring';
   readonly channels: readonly string[] = [];
   readonly warnings: ModelWarning[] = [];
-  /** k (N/m, N/m, N m/rad) and c (N s/m, N s/m, N m s/rad) in NED x, y and yaw. */
-  constructor(readonly k: readonly [number, number, number], readonly c: readonly [number, number, number]) {}
-  addLoads(tau: Float64Array, _time: Float64Array, x: Float64Array): void {
-    const psi = x[11], cp = Math.cos(psi), sp = Math.sin(psi);
+  private readonly f = new Float64Array(3);
+  /**
+   * k (N/m, N/m, N m/rad) and c (N s/m, N s/m, N m s/rad) in NED x, y and yaw, about the anchor
+   * pose `at` (NED x, y in m, yaw in rad; the origin unless given).
+   */
+  constructor(readonly k: readonly [number, number, number], readonly c: readonly [number, number, number], readonly at: readonly [number, number, number] = [0, 0, 0]) {}
+  /** Its load (NED fx, fy in N; yaw moment in N m) at pose (x, y, psi) and body velocities (u, v, r). */
+  loadAt(x: number, y: number, psi: number, u: number, v: number, r: number, out: Float64Array): void {
     // NED velocity of CO (small roll and pitch: the horizontal rotation is enough for a soft spring)
-    const u = x[0], v = x[1];
-    const xd = cp * u - sp * v, yd = sp * u + cp * v;
-    const fx = -this.k[0] * x[6] - this.c[0] * xd;
-    const fy = -this.k[1] * x[7] - this.c[1] * yd;
-    tau[0] += cp * fx + sp * fy;
-    tau[1] += -sp * fx + cp * fy;
-    tau[5] += -this.k[2] * psi - this.c[2] * x[5];
+    const cp = Math.cos(psi), sp = Math.sin(psi);
+    out[0] = -this.k[0] * (x - this.at[0]) - this.c[0] * (cp * u - sp * v);
+    out[1] = -this.k[1] * (y - this.at[1]) - this.c[1] * (sp * u + cp * v);
+    out[2] = -this.k[2] * (psi - this.at[2]) - this.c[2] * r;
+  }
+  addLoads(tau: Float64Array, _time: Float64Array, x: Float64Array): void {
+    const f = this.f;
+    this.loadAt(x[6], x[7], x[11], x[0], x[1], x[5], f);
+    const cp = Math.cos(x[11]), sp = Math.sin(x[11]);
+    tau[0] += cp * f[0] + sp * f[1];
+    tau[1] += -sp * f[0] + cp * f[1];
+    tau[5] += f[2];
   }
   sampleChannels(): void { /* none */ }
   /** Its spring and damper for the seakeeping frame's RAOs (ForceModel.addLinearisation): Rz^T k Rz, Rz^T c Rz. */

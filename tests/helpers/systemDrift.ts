@@ -9,47 +9,12 @@
  * between two floating bodies are internal and cancel. With the drift model off that is the
  * spurious mean the model leaves; with it on, the physical drift (plus that).
  */
-import type { ForceModel, ModelWarning } from '../../src/physics/body/forceModel.ts';
 import { prepareScenario } from '../../src/physics/system/run.ts';
 import type { BodySystem } from '../../src/physics/system/bodySystem.ts';
+import { SoftMooring } from './softMooring.ts';
 
 type Scenario = Record<string, unknown>;
 const DEG = Math.PI / 180;
-
-/** A spring and damper in NED surge, sway and yaw about (x0, y0, psi0). */
-class AnchoredSoftMooring implements ForceModel {
-  readonly id = 'soft-mooring';
-  readonly channels: readonly string[] = [];
-  readonly warnings: ModelWarning[] = [];
-  constructor(readonly k: readonly number[], readonly c: readonly number[], readonly at: readonly number[]) {}
-  /** Its load (NED fx, fy; yaw moment) at pose (x, y, psi) and body velocities (u, v, r). */
-  loadAt(x: number, y: number, psi: number, u: number, v: number, r: number, out: Float64Array): void {
-    const cp = Math.cos(psi), sp = Math.sin(psi);
-    out[0] = -this.k[0] * (x - this.at[0]) - this.c[0] * (cp * u - sp * v);
-    out[1] = -this.k[1] * (y - this.at[1]) - this.c[1] * (sp * u + cp * v);
-    out[2] = -this.k[2] * (psi - this.at[2]) - this.c[2] * r;
-  }
-  private readonly f = new Float64Array(3);
-  addLoads(tau: Float64Array, _time: Float64Array, x: Float64Array): void {
-    const f = this.f;
-    this.loadAt(x[6], x[7], x[11], x[0], x[1], x[5], f);
-    const cp = Math.cos(x[11]), sp = Math.sin(x[11]);
-    tau[0] += cp * f[0] + sp * f[1];
-    tau[1] += -sp * f[0] + cp * f[1];
-    tau[5] += f[2];
-  }
-  sampleChannels(): void { /* none */ }
-  addLinearisation(eta: ArrayLike<number>, K: Float64Array, B: Float64Array): void {
-    const cp = Math.cos(eta[5]), sp = Math.sin(eta[5]);
-    const R = [[cp, -sp], [sp, cp]];
-    for (let i = 0; i < 2; i++) for (let j = 0; j < 2; j++) {
-      let k = 0, c = 0;
-      for (let m = 0; m < 2; m++) { k += R[m][i] * this.k[m] * R[m][j]; c += R[m][i] * this.c[m] * R[m][j]; }
-      K[i * 6 + j] += k; B[i * 6 + j] += c;
-    }
-    K[35] += this.k[2]; B[35] += this.c[2];
-  }
-}
 
 function deepCopy<T>(v: T): T { return JSON.parse(JSON.stringify(v)) as T; }
 
@@ -88,7 +53,7 @@ export function systemMeanLoad(scenario: Scenario, opts: { tEnd?: number; window
   const probeSystem = probe.value.built.simulation.system as BodySystem;
   const x0 = probeSystem.initialState();
   const floating = probeSystem.bodies.map((b, k) => ({ b, k })).filter((e) => e.b.model !== null);
-  const moorings: AnchoredSoftMooring[] = [];
+  const moorings: SoftMooring[] = [];
   let next = 0;
   const p = prepareScenario(s, {
     hydro: null,
@@ -98,7 +63,7 @@ export function systemMeanLoad(scenario: Scenario, opts: { tEnd?: number; window
       const { b, k } = floating[j];
       const M = b.model!.M, o = probeSystem.offsets[k];
       const w = 2 * Math.PI / periodS, wy = 2 * Math.PI / yawPeriodS;
-      const m = new AnchoredSoftMooring([M[0] * w * w, M[7] * w * w, M[35] * wy * wy], [2 * zeta * M[0] * w, 2 * zeta * M[7] * w, 2 * zeta * M[35] * wy], [x0[o + 6], x0[o + 7], x0[o + 11]]);
+      const m = new SoftMooring([M[0] * w * w, M[7] * w * w, M[35] * wy * wy], [2 * zeta * M[0] * w, 2 * zeta * M[7] * w, 2 * zeta * M[35] * wy], [x0[o + 6], x0[o + 7], x0[o + 11]]);
       moorings[j] = m;
       models.push(m);
     },

@@ -371,8 +371,9 @@ export function simulatedAt(setup: TwinSetup, run: RunColumns, c: ComparedChanne
  * much as the decay itself), a wave record's every motion and tension channel but surge, sway and
  * yaw: those give the run its slow state over the window (twin/slowState.ts) and are compared; in
  * the fit their slow drift (metres, from the drift model's approximations) would outweigh the
- * wave-frequency motions it is about (the wave example with sway fitted too: roll damping ratio
- * +6.9 %, b44 quadratic -20 %; without: +3.2 %, -11 %). A mooring is fitted from tension channels
+ * wave-frequency motions it is about (the wave example at bed9e6d, before the slow state was
+ * followed through the fit: with sway fitted, roll damping ratio +6.9 % and b44 quadratic -20 %;
+ * without, +3.2 % and -11 %). A mooring is fitted from tension channels
  * (or from the horizontal motions when they are all the record maps besides eta).
  */
 export function fittedChannels(setup: TwinSetup): ComparedChannel[] {
