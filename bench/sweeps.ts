@@ -3,7 +3,9 @@
  *   1. the CLI as a user gets it: whole-process wall and CPU time (the children's user + system,
  *      from bash's `times`) of `npm run simulate` and of the bundle for 600 s and 3 h runs of
  *      wave-mooring and jonswap, beside the in-process figure of the same run (warm, CPU);
- *   2. a 200-case sweep (`sweep run`) at --jobs 1 and --jobs 2, interleaved, with the load;
+ *   2. a 200-case sweep (`sweep run`, wave-mooring 120 s: the goal's) and a 100-case one (600 s
+ *      each) at --jobs 1, at --jobs 2, and as the job array's ideal (two independent
+ *      `--index i --count 2 --jobs 1` processes started together), interleaved, with the load;
  *   3. Parquet against CSV for the same 600 s time series (`--only=cli|sweep|parquet` runs one section): the output work alone, in process
  *      (interleaved rounds, CPU), and whole processes (`--format parquet` vs CSV); the values
  *      are checked equal (the Parquet read back against the CSV's text).
@@ -149,64 +151,21 @@ export async function sweepsBench(quick = false, only?: 'cli' | 'sweep' | 'parqu
 
   }
   if (want('sweep')) {
-    // 2. A 200-case sweep at --jobs 1 and 2.
-    const dir = mkdtempSync(join(tmpdir(), 'seakeep-bench-sweep-'));
-    try {
-      const spec = join(dir, 'spec.json'), plan = join(dir, 'cases.jsonl');
-      writeFileSync(spec, JSON.stringify({
-        base: { preset: 'wave-mooring', set: { 'simulation.duration_s': 120 } },
-        vary: { 'sea.regular.amplitude_m': { from: 0.2, to: 2.1, step: 0.1 }, 'sea.direction_deg': { from: 0, to: 162, step: 18 } },
-      }));
-      processCost(`node build/cli/seakeep.mjs sweep plan ${spec} --out ${plan}`);
-      const sweep: Record<number, number[]> = { 1: [], 2: [] };
-      // The cases' own span (the manifest's cases_wall_s: the first case's start to the last one's end).
-      const span: Record<number, number[]> = { 1: [], 2: [] };
-      const caseSpan = (out: string) => (JSON.parse(readFileSync(join(out, 'shard-0-of-1.json'), 'utf8')) as { cases_wall_s: number }).cases_wall_s;
-      const sweepCpu: Record<number, number[]> = { 1: [], 2: [] };
-      // Per thread (Linux): the shard's thread, the case workers (the largest others: J of them
-      // where J threads fill the cores and the shard's thread only gathers, else J - 1;
-      // src/cli/sweep/pool.ts), V8's helpers (the rest).
-      const perThread: Record<number, { main: number; workers: number; busiest: number; helpers: number }[]> = { 1: [], 2: [] };
-      const caseWorkers = (j: number) => (j <= 1 ? 0 : j >= availableParallelism() ? j : j - 1);
-      const loads: string[] = [];
-      for (let r = 0; r < (quick ? 1 : 3); r++) {
-        for (const j of [1, 2]) {
-          const out = join(dir, `r${r}-j${j}`);
-          loads.push(load());
-          if (process.platform === 'linux') {
-            const x = await threadCost(['build/cli/seakeep.mjs', 'sweep', 'run', plan, '--jobs', String(j), '--out', out, '--quiet'], {});
-            const all = x.main + x.others.reduce((a, b) => a + b, 0);
-            const mine = x.others.slice(0, caseWorkers(j));
-            const workers = mine.reduce((a, b) => a + b, 0);
-            sweep[j].push(x.wall); sweepCpu[j].push(all); span[j].push(caseSpan(out));
-            perThread[j].push({ main: x.main, workers, busiest: Math.max(x.main, ...mine), helpers: all - x.main - workers });
-          } else {
-            const x = processCost(`node build/cli/seakeep.mjs sweep run ${plan} --jobs ${j} --out ${out} --quiet`);
-            sweep[j].push(x.wall); sweepCpu[j].push(x.cpu); span[j].push(caseSpan(out));
-          }
-        }
+    // 2. Sweeps at --jobs 1 and 2, and the job array's ideal: the same plan as two independent
+    // shard processes at --jobs 1 started together. First the goal's 200 cases of 120 s, then
+    // 100 cases of 600 s (more work per case against the same fixed cost per process).
+    const sets = [
+      { cases: 200, duration: 120, step: 18, goal: true },
+      { cases: 100, duration: 600, step: 36, goal: false },
+    ];
+    for (const set of sets) {
+      const dir = mkdtempSync(join(tmpdir(), 'seakeep-bench-sweep-'));
+      try {
+        await sweepSet(dir, set.cases, set.duration, set.step, set.goal);
+      } finally {
+        rmSync(dir, { recursive: true, force: true });
       }
-      const med = (j: number, k: 'main' | 'workers' | 'busiest' | 'helpers') => median(perThread[j].map((x) => x[k]));
-      say('| 200-case sweep (wave-mooring 120 s each, `sweep run`, whole process) | wall s | CPU s (all threads) | the shard\'s thread CPU s | the case workers\' CPU s (all of them) | V8 helper threads CPU s | cases per wall s (whole process) | the cases\' span s (first start to last end) | cases per s in that span | CPU ms per case |');
-      say('|---|---|---|---|---|---|---|---|---|---|');
-      for (const j of [1, 2]) say(`| --jobs ${j} | ${fmt(median(sweep[j]))} (${range(sweep[j])}) | ${fmt(median(sweepCpu[j]))} (${range(sweepCpu[j])}) | ${perThread[j].length ? fmt(med(j, 'main')) : '-'} | ${perThread[j].length && j > 1 ? `${fmt(med(j, 'workers'))} (${caseWorkers(j)})` : '-'} | ${perThread[j].length ? fmt(med(j, 'helpers')) : '-'} | ${fmt(200 / median(sweep[j]))} | ${fmt(median(span[j]))} (${range(span[j])}) | ${fmt(200 / median(span[j]))} | ${fmt(1000 * median(sweepCpu[j]) / 200)} |`);
-      say();
-      // On J free cores a CPU-bound shard whose threads never wait takes its CPU / J of wall: the
-      // speed-up it can reach is J times the CPU of --jobs 1 over that of --jobs J (the workers'
-      // own start-up and JIT are the difference). The wall ratio needs the cores free to mean that.
-      say(`--jobs 2 / --jobs 1, wall of the whole \`sweep run\` (the goal's figure): ${fmt(median(sweep[1]) / median(sweep[2]))}x (goal >= 1.8x on 2 cores); the cases' span alone (steady-state throughput): ${fmt(median(span[1]) / median(span[2]))}x; from CPU time (2 x CPU of --jobs 1 / CPU of --jobs 2: the wall ratio on two free cores when no thread waits): ${fmt((2 * median(sweepCpu[1])) / median(sweepCpu[2]))}x; load average before each run: ${loads.join('; ')}.`);
-      if (perThread[1].length) {
-        // On two free cores --jobs 1's wall is its own thread's CPU (V8's helpers run on the other
-        // core), --jobs 2's at least half of all its threads' CPU and at least its busiest thread's.
-        const free1 = med(1, 'main'), free2 = Math.max(med(2, 'busiest'), median(sweepCpu[2]) / 2);
-        say();
-        say(`From the per-thread CPU (/proc, 10 ms ticks), on two free cores: --jobs 1 about ${fmt(free1)} s (its thread), --jobs 2 at least ${fmt(free2)} s (half of all its threads, or its busiest one): at most ${fmt(free1 / free2)}x (the critical-path estimate).`);
-      }
-      say();
-    } finally {
-      rmSync(dir, { recursive: true, force: true });
     }
-
   }
   if (!want('parquet')) return md;
   // 3. Parquet against CSV, the same 600 s series.
@@ -258,6 +217,93 @@ export async function sweepsBench(quick = false, only?: 'cli' | 'sweep' | 'parqu
   }
   rmSync(join(tmpdir(), `seakeep-bench-${process.pid}.parquet`), { force: true });
   return [...md, ...parquetSection()];
+
+  /**
+   * One plan (`cases` cases of wave-mooring `duration` s: amplitude 0.2-2.1 m by 0.1, headings from
+   * 0 by `step` deg) run in interleaved rounds three ways: `--jobs 1`, `--jobs 2`, and the job
+   * array's ideal, two independent `--index i --count 2 --jobs 1` processes started together (wall
+   * to the later one's end, CPU summed): what two cores give two processes that share nothing but
+   * the machine (caches, memory bandwidth), the ceiling for `--jobs 2` without shared compiled code.
+   */
+  async function sweepSet(dir: string, cases: number, duration: number, step: number, goal: boolean): Promise<void> {
+    const spec = join(dir, 'spec.json'), plan = join(dir, 'cases.jsonl');
+    writeFileSync(spec, JSON.stringify({
+      base: { preset: 'wave-mooring', set: { 'simulation.duration_s': duration } },
+      vary: { 'sea.regular.amplitude_m': { from: 0.2, to: 2.1, step: 0.1 }, 'sea.direction_deg': { from: 0, to: 162, step } },
+    }));
+    processCost(`node build/cli/seakeep.mjs sweep plan ${spec} --out ${plan}`);
+    const planned = readFileSync(plan, 'utf8').trim().split('\n').length - 1;
+    if (planned !== cases) throw new Error(`the bench's plan has ${planned} cases, not ${cases}`);
+    type Way = 'j1' | 'j2' | 'array';
+    const ways: Way[] = ['j1', 'j2', 'array'];
+    const wall: Record<Way, number[]> = { j1: [], j2: [], array: [] };
+    const cpu: Record<Way, number[]> = { j1: [], j2: [], array: [] };
+    // The cases' own span (the manifest's cases_wall_s: the first case's start to the last one's end).
+    const span: Record<Way, number[]> = { j1: [], j2: [], array: [] };
+    const manifest = (out: string, shard: string) => JSON.parse(readFileSync(join(out, `${shard}.json`), 'utf8')) as { cases_wall_s: number };
+    // Per thread (Linux): the shard's thread, the case workers (the largest others: J of them
+    // where J threads fill the cores and the shard's thread only gathers, else J - 1;
+    // src/cli/sweep/pool.ts), V8's helpers (the rest).
+    const perThread: Record<1 | 2, { main: number; workers: number; busiest: number; helpers: number }[]> = { 1: [], 2: [] };
+    const caseWorkers = (j: number) => (j <= 1 ? 0 : j >= availableParallelism() ? j : j - 1);
+    const loads: string[] = [];
+    const linux = process.platform === 'linux';
+    const runArgs = (out: string, j: number, extra: string[] = []) => ['build/cli/seakeep.mjs', 'sweep', 'run', plan, ...extra, '--jobs', String(j), '--out', out, '--quiet'];
+    for (let r = 0; r < rounds; r++) {
+      for (const way of ways) {
+        const out = join(dir, `r${r}-${way}`);
+        loads.push(load());
+        if (way === 'array') {
+          // Both shards into one folder, as a job array's tasks write.
+          const t0 = nowMs();
+          // (Per-thread CPU from /proc: NaN where there is none.)
+          const xs = await Promise.all([0, 1].map((i) => threadCost(runArgs(out, 1, ['--index', String(i), '--count', '2']), {})));
+          wall.array.push((nowMs() - t0) / 1000);
+          cpu.array.push(xs.reduce((a, x) => a + x.main + x.others.reduce((b, c) => b + c, 0), 0));
+          span.array.push(Math.max(...[0, 1].map((i) => manifest(out, `shard-${i}-of-2`).cases_wall_s)));
+          continue;
+        }
+        const j = way === 'j1' ? 1 : 2;
+        if (linux) {
+          const x = await threadCost(runArgs(out, j), {});
+          const all = x.main + x.others.reduce((a, b) => a + b, 0);
+          const mine = x.others.slice(0, caseWorkers(j));
+          const workers = mine.reduce((a, b) => a + b, 0);
+          wall[way].push(x.wall); cpu[way].push(all);
+          perThread[j].push({ main: x.main, workers, busiest: Math.max(x.main, ...mine), helpers: all - x.main - workers });
+        } else {
+          const x = processCost(`node ${runArgs(out, j).join(' ')}`);
+          wall[way].push(x.wall); cpu[way].push(x.cpu);
+        }
+        span[way].push(manifest(out, 'shard-0-of-1').cases_wall_s);
+      }
+    }
+    const med = (j: 1 | 2, k: 'main' | 'workers' | 'busiest' | 'helpers') => median(perThread[j].map((x) => x[k]));
+    const name: Record<Way, string> = {
+      j1: '--jobs 1', j2: '--jobs 2',
+      array: 'job array\'s ideal: 2 independent processes `--index 0|1 --count 2 --jobs 1` started together',
+    };
+    say(`| ${cases}-case sweep (wave-mooring ${duration} s each, \`sweep run\`, whole process) | wall s | CPU s (all threads) | the shard's thread CPU s | the case workers' CPU s (all of them) | V8 helper threads CPU s | cases per wall s (whole process) | the cases' span s (first start to last end; the array: the longer shard's) | CPU ms per case |`);
+    say('|---|---|---|---|---|---|---|---|---|');
+    for (const way of ways) {
+      const j = way === 'j2' ? 2 : 1;
+      const threads = way !== 'array' && perThread[j].length > 0;
+      say(`| ${name[way]} | ${fmt(median(wall[way]))} (${range(wall[way])}) | ${fmt(median(cpu[way]))} (${range(cpu[way])}) | ${threads ? fmt(med(j, 'main')) : '-'} | ${threads && j > 1 ? `${fmt(med(j, 'workers'))} (${caseWorkers(j)})` : '-'} | ${threads ? fmt(med(j, 'helpers')) : '-'} | ${fmt(cases / median(wall[way]))} | ${fmt(median(span[way]))} (${range(span[way])}) | ${fmt(1000 * median(cpu[way]) / cases)} |`);
+    }
+    say();
+    const w1 = median(wall.j1), w2 = median(wall.j2), wa = median(wall.array);
+    // Per round too: the ratios of one round's runs, taken minutes apart from the next round's.
+    const perRound = (a: Way, b: Way) => wall[a].map((x, i) => fmt(x / wall[b][i])).join(', ');
+    say(`Ratios of the medians of the whole processes' wall${goal ? ' (the goal\'s figure: --jobs 2 >= 1.8x --jobs 1 on 2 cores)' : ''}: **--jobs 2 / --jobs 1 ${fmt(w1 / w2)}x** (rounds: ${perRound('j1', 'j2')}); the job array's ideal / --jobs 1 ${fmt(w1 / wa)}x (rounds: ${perRound('j1', 'array')}); --jobs 2 against the ideal ${fmt(wa / w2)}x (above 1: --jobs 2 is faster than two independent processes). The cases' span alone (steady-state throughput): --jobs 2 ${fmt(median(span.j1) / median(span.j2))}x, the array ${fmt(median(span.j1) / median(span.array))}x. From CPU time (2 x CPU of --jobs 1 / CPU of the other: the wall ratio on two free cores when no thread waits): --jobs 2 ${fmt((2 * median(cpu.j1)) / median(cpu.j2))}x, the array ${fmt((2 * median(cpu.j1)) / median(cpu.array))}x. Load average before each run (--jobs 1, --jobs 2, array; by round): ${loads.join('; ')}.`);
+    if (perThread[1].length) {
+      // On two free cores --jobs 1's wall is its own thread's CPU (V8's helpers run on the other
+      // core), --jobs 2's at least half of all its threads' CPU and at least its busiest thread's.
+      const free1 = med(1, 'main'), free2 = Math.max(med(2, 'busiest'), median(cpu.j2) / 2);
+      say();
+      say(`From the per-thread CPU (/proc, 10 ms ticks), on two free cores: --jobs 1 about ${fmt(free1)} s (its thread), --jobs 2 at least ${fmt(free2)} s (half of all its threads, or its busiest one): at most ${fmt(free1 / free2)}x (the critical-path estimate).`);
+    }
+    say();
+  }
 
   function parquetSection(): string[] {
     const out: string[] = [];
