@@ -73,6 +73,33 @@ function threadCost(args: string[], env: Record<string, string>): Promise<{ wall
   });
 }
 
+/** The CPU ms of every thread of this process but the calling one (Linux; NaN elsewhere). */
+function otherThreadsCpuMs(): number {
+  try {
+    // (A thread's schedstat is its run time in ns, updated at the scheduler's ticks while it runs.)
+    const self = readFileSync('/proc/thread-self/stat', 'utf8').split(' ')[0];
+    let sum = 0;
+    for (const tid of readdirSync('/proc/self/task')) {
+      if (tid === self) continue;
+      try { sum += Number(readFileSync(`/proc/self/task/${tid}/schedstat`, 'utf8').split(' ')[0]) / 1e6; } catch { /* gone */ }
+    }
+    return sum;
+  } catch { return NaN; }
+}
+
+/** Waits until V8's helper threads have stopped (less than 0.05 ms of CPU in 10 ms), at most 1 s; 100 ms where /proc has no threads. */
+async function helpersQuiet(): Promise<void> {
+  const pause = (ms: number) => new Promise((r) => setTimeout(r, ms));
+  let before = otherThreadsCpuMs();
+  if (!Number.isFinite(before)) { await pause(100); return; }
+  for (let waited = 0; waited < 1000; waited += 10) {
+    await pause(10);
+    const now = otherThreadsCpuMs();
+    if (now - before < 0.05) return;
+    before = now;
+  }
+}
+
 /** The same run in this process, warm (second of two): CPU s. */
 function inProcessCpu(preset: string, duration: number): number {
   const once = () => {
@@ -182,6 +209,7 @@ export async function sweepsBench(quick = false, only?: 'cli' | 'sweep' | 'parqu
     for (let i = 0; i < rows.length; i++) { w.append(rows[i]); if ((i + 1) % 256 === 0) { writeSync(fd, w.view()); w.clear(); } }
     writeSync(fd, w.view());
     closeSync(fd);
+    return w;
   };
   // As `--format parquet` writes (parquetRun.ts): each row copied into the row group's columns,
   // the writer's chunks straight to the descriptor. The same rows and output work as the CSV side.
@@ -191,16 +219,37 @@ export async function sweepsBench(quick = false, only?: 'cli' | 'sweep' | 'parqu
     for (let i = 0; i < rows.length; i++) out.push(rows[i]);
     out.finish({});
     closeSync(fd);
+    return out;
   };
-  const tCsv: number[] = [], tPq: number[] = [];
+  // Two ways. Warm (the figure of record): each side's objects of its previous round
+  // are held until its next one ends, so the classes' maps live on and V8 keeps the code it
+  // optimised for them, as in a process that writes one long file. Re-optimised: each round's
+  // objects die at the collection before the next, V8 throws away the code that embeds their
+  // maps ('weak objects' in --trace-deopt) and every round compiles its writer again (on V8's
+  // helper threads, the round running slower code meanwhile), as the first file of a process.
+  type Side = 'csv' | 'pq';
+  type Way = 'warm' | 'cold';
+  const t: Record<Way, Record<Side, number[]>> = { warm: { csv: [], pq: [] }, cold: { csv: [], pq: [] } };
   // Each from a collected heap (npm run bench runs with --expose-gc): the garbage a writer makes
-  // is its own cost, not the previous round's.
+  // is its own cost, not the previous round's; and from a settled one: gc() leaves its sweeping
+  // to V8's helper threads, which ran on into the next timed round and were billed to whichever
+  // writer came next.
   const gc = (globalThis as { gc?: () => void }).gc ?? (() => undefined);
-  for (let r = 0; r < (quick ? 3 : 21); r++) {
-    gc();
-    let t = cpuMs(); csvOnce(); tCsv.push(cpuMs() - t);
-    gc();
-    t = cpuMs(); parquetOnce(); tPq.push(cpuMs() - t);
+  const held: Record<Side, unknown> = { csv: null, pq: null };
+  // One way after the other: a warm round after a re-optimised one would find its maps dead.
+  for (const way of ['cold', 'warm'] as const) {
+    for (let r = 0; r < (quick ? 3 : 21); r++) {
+      // A B, then B A: neither side always follows the other.
+      for (const side of (r % 2 === 0 ? ['csv', 'pq'] : ['pq', 'csv']) as Side[]) {
+        if (way === 'cold') held[side] = null;
+        gc();
+        await helpersQuiet();
+        const c0 = cpuMs();
+        const made = side === 'csv' ? csvOnce() : parquetOnce();
+        t[way][side].push(cpuMs() - c0);
+        held[side] = way === 'warm' ? made : null;
+      }
+    }
   }
   // Same values: the Parquet read back against the CSV text of every cell.
   const w = new CsvRowBytes();
@@ -308,14 +357,20 @@ export async function sweepsBench(quick = false, only?: 'cli' | 'sweep' | 'parqu
   function parquetSection(): string[] {
     const out: string[] = [];
     const s = (x = '') => { out.push(x); console.log(x); };
-    s(`| wave-mooring 600 s: ${rows.length} rows x ${width} channels | CPU ms (median, range) | bytes |`);
+    s(`| wave-mooring 600 s: ${rows.length} rows x ${width} channels | CPU ms, all threads (median, range) | bytes |`);
     s('|---|---|---|');
-    s(`| CSV text (CsvRowBytes, the CLI's rows) to /dev/null | ${fmt(median(tCsv))} (${range(tCsv)}) | ${csvBytes} |`);
-    s(`| Parquet (hyparquet-writer's file, DOUBLE PLAIN, uncompressed; rows into columns and written as the CLI does, parquetRun.ts) to /dev/null | ${fmt(median(tPq))} (${range(tPq)}) | ${pqBytes} |`);
+    for (const way of ['warm', 'cold'] as const) {
+      const how = way === 'warm' ? 'warm' : 're-optimised each round';
+      s(`| CSV text (CsvRowBytes, the CLI's rows) to /dev/null, ${how} | ${fmt(median(t[way].csv))} (${range(t[way].csv)}) | ${csvBytes} |`);
+      s(`| Parquet (hyparquet-writer's file, DOUBLE PLAIN, uncompressed; rows into columns and written as the CLI does, parquetRun.ts) to /dev/null, ${how} | ${fmt(median(t[way].pq))} (${range(t[way].pq)}) | ${pqBytes} |`);
+    }
     s(`| whole process, \`--out\` CSV | ${fmt(1000 * median(wholeCsv))} (${range(wholeCsv.map((x) => 1000 * x))}) | |`);
     s(`| whole process, \`--format parquet\` | ${fmt(1000 * median(wholePq))} (${range(wholePq.map((x) => 1000 * x))}) | |`);
     s();
-    s(`Output work, CSV / Parquet: ${fmt(median(tCsv) / median(tPq))}x (goal >= 3x; each round from a collected heap${(globalThis as { gc?: unknown }).gc ? '' : ': NOT here, run with node --expose-gc'}); values read back from the Parquet file that differ from the CSV's: ${bad} of ${rows.length * width}.`);
+    const ratio = (way: Way) => fmt(median(t[way].csv) / median(t[way].pq));
+    const collected = (globalThis as { gc?: unknown }).gc ? '' : 'NOT from a collected heap here, run with node --expose-gc; ';
+    s(`Output work, CSV / Parquet, the process's CPU: **warm ${ratio('warm')}x**, re-optimised each round ${ratio('cold')}x (goal >= 3x; ${collected}each round from a collected heap whose helper threads are idle, in A B / B A order; load average ${load()}); `
+      + `values read back from the Parquet file that differ from the CSV's: ${bad} of ${rows.length * width}.`);
     s();
     return out;
   }
