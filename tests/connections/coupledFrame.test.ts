@@ -2,7 +2,7 @@
  * The seakeeping frames of a system of bodies (issue 25 item 1 for systems, docs/hydrodynamics.md
  * §4.6, system/coupledFrame.ts): each body's frame removes the COUPLED first-order motion of the
  * system (the connections linearised at the slow state, the hawsers and fenders by harmonic
- * balance in a regular sea, dynamic lines by their quasi-static fairlead stiffness), so that with
+ * balance in a regular sea, dynamic lines by their fairlead impedance: tests/connections/lineDynamics.test.ts), so that with
  * the drift model off the mean load the sea leaves on the system is below 1 % of its physical
  * mean drift where that prediction follows the motion. Each floating body lightly held about its start
  * (tests/helpers/systemDrift.ts), the mean external load with the drift off against the one with
@@ -73,11 +73,13 @@ describe('coupled seakeeping frames of a system of bodies', () => {
     expect(Math.abs(off.mz / on.mz), `mz ${off.mz} against ${on.mz}`).toBeLessThan(0.2);
   }, 120_000);
 
-  // (Beam and head seas, -0.04 and -0.31 %, were below 1 % before too: 0.13 and -0.13 %. The
-  // lines make these runs slow, so the oblique sea alone is run here, over a shorter window.)
-  it('wave-mooring-dynamic (lumped-mass lines), oblique sea 0.5 m 4.5 s: below 1 % (yaw moment -1.9 % before)', () => {
+  // (At 4.5 s every direction is below 1 %: 0.12, -0.02, -0.02 % at 135 deg, -1.88 % yaw before issue
+  // 25f. The lines make these runs slow, so the 6 s oblique sea alone is run here, over a shorter
+  // window: 2.19, 1.44, -48.4 % with 25f's quasi-static lines in body axes, -0.30, -0.55, -0.58 %
+  // over 600-1200 s with their dynamics in the slow axes, issue 25g.)
+  it('wave-mooring-dynamic (lumped-mass lines), oblique sea 0.5 m 6 s: below 1 % (yaw moment -48 % before)', () => {
     for (const [dir, dofs] of [[135, ['fx', 'fy', 'mz']]] as const) {
-      const { on, off } = systemDriftResidual(inSea('wave-mooring-dynamic', dir, 4.5), { tEnd: 900, window: 450 });
+      const { on, off } = systemDriftResidual(inSea('wave-mooring-dynamic', dir, 6), { tEnd: 900, window: 450 });
       for (const d of dofs) {
         expect(Math.abs(on[d]), `${dir} deg ${d}: the drift is there`).toBeGreaterThan(1e3);
         expect(Math.abs(off[d] / on[d]), `${dir} deg ${d}: ${off[d]} with the drift off against ${on[d]} on`).toBeLessThan(0.01);

@@ -200,6 +200,7 @@ export function buildSystemSimulation(scenario: ValidScenario, builders: readonl
   const coupledFrames = str(v, 'hydrodynamics.seakeeping_frame') === 'slow' ? prepareCoupledFrames(system, start) : null;
   const x0 = coupledFrames ? system.initialState() : start;
   system.coupledFrame = coupledFrames;
+  if (coupledFrames) warnings.push(...coupledFrames.warnings);
   for (const c of connections) warnings.push(...c.warnings.splice(0));
   const tol = system.tolerances(num(v, 'solver.rtol'), num(v, 'solver.atol_m'), num(v, 'solver.atol_rad'));
   const simulation = new Simulation(system, {

@@ -8,13 +8,14 @@
  *    restoring, mooring and steady load, and every connection: hawsers, fenders, dynamic lines),
  *    found by damped Newton on the bodies' poses from the system's own right-hand side at rest;
  * 2. the connections linearised there: K = -d(load)/d(xi) and B = -d(load)/d(nu) by central
- *    finite differences of every connection's load on every floating body (6N x 6N, body axes at
- *    the slow heading, as the RAOs). A fender in compression acts with its tangent stiffness
- *    (and damping, and its friction's regularised viscous slope); one out of contact at the slow
- *    state contributes nothing (its unilateral contact is not linearised further: docs §4.6). A
- *    dynamic (lumped-mass) line acts by its quasi-static stiffness at the fairlead: its nodes are
- *    relaxed to their static shape at every displaced pose (lineStatics.ts), and the difference of
- *    its static end force is taken; its drag and internal damping are left out;
+ *    finite differences of every connection's load on every floating body (6N x 6N, the loads in
+ *    the axes of each body's slow heading, as the RAOs: loadOf). A fender in compression acts with
+ *    its tangent stiffness (and damping, and its friction's regularised viscous slope); one out of
+ *    contact at the slow state contributes nothing (in a regular sea the harmonic balance, 3 below,
+ *    takes its unilateral contact). A dynamic (lumped-mass) line acts by its quasi-static stiffness
+ *    at the fairlead in K (its nodes relaxed to their static shape at every displaced pose,
+ *    lineStatics.ts) and by its dynamics (inertia, added mass, internal damping, drag linearised by
+ *    harmonic balance: LineDynamics, connections/lineImpedance.ts) per frequency on top;
  * 3. the coupled RAOs: for each body k and each heading g of its RAO grid, with the other bodies
  *    turned with it (their relative headings and positions kept), the 6N x 6N system
  *      [C - omega^2 (M_RB + A(omega)) + i omega (B(omega) + D)]_blockdiag + K_c + i omega B_c
@@ -22,6 +23,10 @@
  *    its own force models included by the same rule) solved for every body's excitation, each
  *    phased at its own position relative to body k's; body k's block replaces its frame's RAO
  *    table (FramedWaveLayer.useFrameRaos). The drift keeps each body's own RAOs.
+ *
+ * 4. the validity: where a fender or hawser opens and closes within the predicted cycle of a
+ *    regular sea, the motion is vibro-impact and no first-order prediction follows it: the
+ *    warning frame.contact_cycling names them (docs §4.6).
  *
  * Not included: the hydrodynamic coupling of bodies of a multi-body database (their frames are
  * phased at a fixed position, unframed: scenario/system.ts); prescribed bodies (held still).
@@ -31,7 +36,12 @@ import { atan2, cos, sin } from '../math/detmath.ts';
 import { SLOW_MODE_RATIO } from '../hydro/motionRao.ts';
 import { FramedWaveLayer } from '../waves/framedLayer.ts';
 import type { BodySystem } from './bodySystem.ts';
+import type { ModelWarning } from '../body/forceModel.ts';
+import { Fender } from '../connections/fender.ts';
+import { Hawser } from '../connections/hawser.ts';
 import type { Connection } from '../connections/connection.ts';
+import { LineConnection } from '../connections/lineConnection.ts';
+import { LineImpedance } from '../connections/lineImpedance.ts';
 
 /** Finite-difference steps: position (m), angle (rad), velocity (m/s), angular velocity (rad/s). */
 const FD_POSITION_M = 1e-3;
@@ -59,7 +69,23 @@ export interface CoupledFrameReport {
   /** Whether the hawsers and fenders were linearised by harmonic balance (a regular sea), and whether every balance converged. */
   readonly harmonicBalance: boolean;
   readonly balanced: boolean;
+  /** The fenders and hawsers that open and close within the predicted cycle of a regular sea (and the share of it they are open or slack). */
+  readonly cycling: readonly ContactCycling[];
+  /** frame.contact_cycling when any does (scenario warnings). */
+  readonly warnings: readonly ModelWarning[];
+  /** The dynamic lines linearised with their inertia and drag (their count, the drag's harmonic-balance iterations), or null. */
+  readonly lineDynamics: { readonly lines: number; readonly dragIterations: number } | null;
 }
+
+export interface ContactCycling {
+  readonly name: string;
+  readonly kind: string;
+  /** Share of the cycle it is open (a fender) or slack (a hawser). */
+  readonly openFraction: number;
+}
+
+/** Phases per period at which the contact check samples the predicted cycle. */
+const CYCLE_CHECK_SAMPLES = 64;
 
 interface Member {
   readonly k: number;
@@ -107,12 +133,25 @@ export function prepareCoupledFrames(system: BodySystem, x0: Float64Array): Coup
     system.fillKinematics(xs);
     for (const c of system.connections) if (c.stateCount > 0 && mechanical(c.kind) && c.initialise) c.initialise(system.kinematics, xs);
   };
-  /** The loads of `list` on the members at xs into out (6N; lines relaxed first when withStates). */
-  const loadOf = (list: readonly Connection[], xs: Float64Array, out: Float64Array, withStates: boolean): void => {
+  /**
+   * The loads of `list` on the members at xs into out (6N, body axes, about each body's origin;
+   * lines relaxed first when withStates), and into slow (when given) the same loads in the axes of
+   * each member's SLOW heading (slowPsi): R(eta) tau_b turned by Rz(psi_s)^T, the frame in which
+   * the first-order equations are written. Their derivative is the connection's stiffness: the
+   * body-axes derivative also holds the static load turned with the body's roll, pitch and yaw
+   * (-S(Theta) F_0), which in the time domain the restoring's and the other loads' own turned
+   * static parts cancel (their sum is nil at the slow state), and which the bodies' blocks leave
+   * out (their restoring is linear-consistent): a dynamic line's static vertical pull times the
+   * pitch was a spurious surge stiffness of 8 % of the barge's inertia at 6 s.
+   */
+  const slowPsi = new Float64Array(N);
+  const setSlowHeadings = (): void => { ms.forEach((m, a) => { slowPsi[a] = x[m.offset + ETA + 5]; }); };
+  const loadOf = (list: readonly Connection[], xs: Float64Array, out: Float64Array, withStates: boolean, slow: Float64Array | null = null): void => {
     if (withStates) relaxLines(xs); else system.fillKinematics(xs);
     const kin = system.kinematics;
     for (const c of list) if (withStates || c.stateCount === 0) c.evaluate(kin, xs, null);
     ms.forEach((m, a) => { for (let i = 0; i < 6; i++) out[6 * a + i] = kin.load[6 * m.k + i]; });
+    if (slow) ms.forEach((m, a) => turnToSlow(kin.R, 9 * m.k, kin.load, 6 * m.k, slowPsi[a], slow, 6 * a));
   };
 
   // --- The predicted first-order motion of the members about the poses in x: Re{a X e^{i theta}}.
@@ -131,15 +170,20 @@ export function prepareCoupledFrames(system: BodySystem, x0: Float64Array): Coup
       for (let j = 0; j < 6; j++) xq[o + NU + j] = v(j);
     });
   };
-  const Fq = new Float64Array(n6), Fmean = new Float64Array(n6), F1r = new Float64Array(n6), F1i = new Float64Array(n6);
-  /** The stateless connections' mean load and first harmonic (per unit amplitude) over a period of the predicted motion. */
+  const Fq = new Float64Array(n6), Fqs = new Float64Array(n6), Fmean = new Float64Array(n6), F1r = new Float64Array(n6), F1i = new Float64Array(n6);
+  /**
+   * The stateless connections' mean load (body axes, for the slow state) and first harmonic (per
+   * unit amplitude; in the slow axes, as the first-order equations: loadOf) over a period of the
+   * predicted motion.
+   */
   const cycle = (): void => {
     Fmean.fill(0); F1r.fill(0); F1i.fill(0);
+    setSlowHeadings();
     for (let q = 0; q < HB_SAMPLES; q++) {
       const th = (2 * Math.PI * q) / HB_SAMPLES, c = cos(th), s = sin(th);
       setPhase(th);
-      loadOf(stateless, xq, Fq, false);
-      for (let j = 0; j < n6; j++) { Fmean[j] += Fq[j] / HB_SAMPLES; F1r[j] += (2 * Fq[j] * c) / (HB_SAMPLES * amp); F1i[j] -= (2 * Fq[j] * s) / (HB_SAMPLES * amp); }
+      loadOf(stateless, xq, Fq, false, Fqs);
+      for (let j = 0; j < n6; j++) { Fmean[j] += Fq[j] / HB_SAMPLES; F1r[j] += (2 * Fqs[j] * c) / (HB_SAMPLES * amp); F1i[j] -= (2 * Fqs[j] * s) / (HB_SAMPLES * amp); }
     }
   };
   let predicted = false;
@@ -216,8 +260,10 @@ export function prepareCoupledFrames(system: BodySystem, x0: Float64Array): Coup
   };
 
   // --- The connections' tangent stiffness and damping at the poses in x (body axes at the slow heading).
+  const Fp = new Float64Array(n6), Fm = new Float64Array(n6);
   const tangent = (list: readonly Connection[], K: Float64Array, B: Float64Array): void => {
     const lines = list.some((c) => c.stateCount > 0);
+    setSlowHeadings();
     ms.forEach((m, b) => {
       const psi = x[m.offset + ETA + 5], cp = cos(psi), sp = sin(psi), o = m.offset;
       for (let d = 0; d < 6; d++) {
@@ -230,14 +276,14 @@ export function prepareCoupledFrames(system: BodySystem, x0: Float64Array): Coup
         };
         const h = d < 3 ? FD_POSITION_M : FD_ANGLE_RAD;
         const keep = Float64Array.from(x.subarray(o + ETA, o + ETA + 6));
-        move(1, h); loadOf(list, x, rp, lines); x.set(keep, o + ETA);
-        move(-1, h); loadOf(list, x, rm, lines); x.set(keep, o + ETA);
-        for (let rI = 0; rI < n6; rI++) K[rI * n6 + col] = -(rp[rI] - rm[rI]) / (2 * h);
+        move(1, h); loadOf(list, x, rp, lines, Fp); x.set(keep, o + ETA);
+        move(-1, h); loadOf(list, x, rm, lines, Fm); x.set(keep, o + ETA);
+        for (let rI = 0; rI < n6; rI++) K[rI * n6 + col] = -(Fp[rI] - Fm[rI]) / (2 * h);
         const hv = d < 3 ? FD_VELOCITY_M_S : FD_RATE_RAD_S, v = o + NU + d;
-        x[v] = hv; loadOf(list, x, rp, false);
-        x[v] = -hv; loadOf(list, x, rm, false);
+        x[v] = hv; loadOf(list, x, rp, false, Fp);
+        x[v] = -hv; loadOf(list, x, rm, false, Fm);
         x[v] = 0;
-        for (let rI = 0; rI < n6; rI++) B[rI * n6 + col] = -(rp[rI] - rm[rI]) / (2 * hv);
+        for (let rI = 0; rI < n6; rI++) B[rI * n6 + col] = -(Fp[rI] - Fm[rI]) / (2 * hv);
       }
     });
   };
@@ -334,6 +380,16 @@ export function prepareCoupledFrames(system: BodySystem, x0: Float64Array): Coup
   const poses = new Float64Array(n6);
   ms.forEach((m, a) => { for (let i = 0; i < 6; i++) poses[6 * a + i] = x[m.offset + ETA + i]; });
 
+  // --- The dynamic lines' inertia, added mass and drag (the tangent K has their quasi-static
+  // stiffness): Z += -G^T (H(omega) - H(0)) G per line, the drag linearised by harmonic balance
+  // on the response it gives (LineDynamics).
+  const dynamics = LineDynamics.make(system, ms, x, conns, relaxLines);
+  let dragIterations = 0;
+  if (dynamics) {
+    solver.correction = linear.correction = (w) => dynamics.correction(w);
+    dragIterations = dynamics.linearise((i, psi, br, bi) => solver.solve(0, i, psi, x, null, null, br, bi), ms[0].layer.sea, x[ms[0].offset + ETA + 5], n6);
+  }
+
   // --- The coupled RAOs of every body on its own grid.
   for (let t = 0; t < N; t++) {
     const target = ms[t].layer, n = target.sea.n, nG = target.frameHeadingCount();
@@ -350,10 +406,169 @@ export function prepareCoupledFrames(system: BodySystem, x0: Float64Array): Coup
     }
     target.useFrameRaos(re, im);
   }
+  // --- The validity of the first-order prediction: a fender or hawser that opens and closes (goes
+  // slack and taut) within the predicted cycle (a regular sea: the balance's motion at the first
+  // body's slow heading) makes the motion vibro-impact, which no first-order prediction follows.
+  const cycling: ContactCycling[] = [];
+  if (regular && sea0.amplitude[0] > 0 && stateless.length > 0) {
+    const psi0 = x[ms[0].offset + ETA + 5];
+    if (!hb || !balance(0, psi0)) solver.solve(0, 0, psi0, x, null, null, Xr, Xi);
+    const open = new Int32Array(stateless.length);
+    for (let q = 0; q < CYCLE_CHECK_SAMPLES; q++) {
+      setPhase((2 * Math.PI * q) / CYCLE_CHECK_SAMPLES);
+      system.fillKinematics(xq);
+      stateless.forEach((c, j) => {
+        c.evaluate(system.kinematics, xq, null);
+        if (c instanceof Fender ? !(c.compression > 0) : c instanceof Hawser ? !(c.tension > 0) : false) open[j]++;
+      });
+    }
+    stateless.forEach((c, j) => {
+      if (open[j] > 0 && open[j] < CYCLE_CHECK_SAMPLES && (c instanceof Fender || (c instanceof Hawser && !c.parted))) cycling.push({ name: c.name, kind: c.kind, openFraction: open[j] / CYCLE_CHECK_SAMPLES });
+    });
+  }
+  const warnings: ModelWarning[] = [];
+  if (cycling.length > 0) {
+    const T = (2 * Math.PI) / sea0.omega[0], towards = ((sea0.direction[0] * 180) / Math.PI + 360) % 360;
+    const list = cycling.map((c) => `${c.kind} '${c.name}' ${c.kind === 'fender' ? 'open' : 'slack'} ${(100 * c.openFraction).toFixed(0)} % of the cycle`).join(', ');
+    warnings.push({
+      code: 'frame.contact_cycling',
+      message: `seakeeping frame: in the regular sea (${Number(sea0.amplitude[0].toPrecision(3))} m, ${Number(T.toPrecision(3))} s, towards ${towards.toFixed(0)} deg) the predicted motion opens and closes ${list}. ` +
+        'The motion is then vibro-impact, outside the validity of the first-order (harmonic-balance) prediction the frame removes: with the drift model off such systems were measured to keep a spurious mean load of 9-370 % of the physical drift where fenders slam (below 1 % where the balance still follows the motion; docs/hydrodynamics.md §4.6).',
+    });
+  }
+
   relaxLines(x0);
   system.kinematics.load.fill(0);
   for (const c of system.connections) c.warnings.splice(0);
-  return { bodies: ms.map((m) => m.k), poses, equilibrium, K, B, harmonicBalance: hb, balanced };
+  return { bodies: ms.map((m) => m.k), poses, equilibrium, K, B, harmonicBalance: hb, balanced, lineDynamics: dynamics ? { lines: dynamics.lines.length, dragIterations } : null, cycling, warnings };
+}
+
+/** Drag linearisation's iterations at most, and its convergence (largest relative change of a node's c_eq). */
+const DRAG_ITERATIONS = 30;
+const DRAG_TOLERANCE = 1e-3;
+/** Components used for an irregular sea's drag linearisation at most (every k-th; all for the correction itself). */
+const DRAG_COMPONENTS = 24;
+
+/**
+ * The dynamic lines of a system in the coupled frame (docs/hydrodynamics.md §4.6): each line's
+ * end impedance H(omega) (connections/lineImpedance.ts) about its static shape at the slow state,
+ * mapped to the members' slow axes by G (end displacement from the body motion, u = xi_t +
+ * theta x arm, turned to NED), its frequency-dependent part -G^T (H(omega) - H(0)) G added to the
+ * system's Z (the quasi-static part H(0) is in the tangent K already).
+ */
+class LineDynamics {
+  private readonly cache = new Map<number, { re: Float64Array; im: Float64Array }>();
+  private readonly H0r: Float64Array[];
+  private readonly H0i: Float64Array[];
+  private constructor(readonly lines: readonly LineImpedance[], private readonly G: readonly Float64Array[], private readonly n6: number) {
+    this.H0r = lines.map(() => new Float64Array(36)); this.H0i = lines.map(() => new Float64Array(36));
+    lines.forEach((l, j) => l.endImpedance(0, this.H0r[j], this.H0i[j]));
+  }
+
+  static make(system: BodySystem, ms: readonly Member[], x: Float64Array, conns: readonly Connection[], relax: (xs: Float64Array) => void): LineDynamics | null {
+    const own = conns.filter((c): c is LineConnection => c instanceof LineConnection && !c.parted && c.ends.some((e) => ms.some((m) => m.k === e.body)));
+    if (own.length === 0) return null;
+    const n6 = 6 * ms.length;
+    relax(x);
+    const kin = system.kinematics;
+    for (const c of own) c.evaluate(kin, x, null);
+    const lines = own.map((c) => new LineImpedance(c.line));
+    const G = own.map((c) => {
+      const g = new Float64Array(6 * n6);
+      c.ends.forEach((e, end) => {
+        const a = ms.findIndex((m) => m.k === e.body);
+        if (a < 0) return;
+        const k = e.body, R = kin.R, r = 9 * k, p = e.point;
+        const arm = [0, 1, 2].map((i) => R[r + 3 * i] * p[0] + R[r + 3 * i + 1] * p[1] + R[r + 3 * i + 2] * p[2]);
+        const psi = x[ms[a].offset + ETA + 5], cp = cos(psi), sp = sin(psi);
+        const Rz = [cp, -sp, 0, sp, cp, 0, 0, 0, 1];
+        // -S(arm) Rz: the rotation's displacement theta x arm = -arm x theta.
+        const S = [0, -arm[2], arm[1], arm[2], 0, -arm[0], -arm[1], arm[0], 0];
+        for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) {
+          let sr = 0;
+          for (let q = 0; q < 3; q++) sr -= S[3 * i + q] * Rz[3 * q + j];
+          g[(3 * end + i) * n6 + 6 * a + j] = Rz[3 * i + j];
+          g[(3 * end + i) * n6 + 6 * a + 3 + j] = sr;
+        }
+      });
+      return g;
+    });
+    relax(x);
+    return new LineDynamics(lines, G, n6);
+  }
+
+  /** -sum G^T (H(omega) - H(0)) G (n6 x n6, re/im), cached per omega until the drag changes. */
+  correction(omega: number): { re: Float64Array; im: Float64Array } {
+    let c = this.cache.get(omega);
+    if (c) return c;
+    const n6 = this.n6, re = new Float64Array(n6 * n6), im = new Float64Array(n6 * n6);
+    const Hr = new Float64Array(36), Hi = new Float64Array(36), Tr = new Float64Array(6 * n6), Ti = new Float64Array(6 * n6);
+    this.lines.forEach((l, j) => {
+      l.endImpedance(omega, Hr, Hi);
+      const G = this.G[j], H0r = this.H0r[j], H0i = this.H0i[j];
+      // T = (H - H0) G (6 x n6), then re/im -= G^T T.
+      for (let r = 0; r < 6; r++) for (let q = 0; q < n6; q++) {
+        let sr = 0, si = 0;
+        for (let k = 0; k < 6; k++) { const gk = G[k * n6 + q]; sr += (Hr[r * 6 + k] - H0r[r * 6 + k]) * gk; si += (Hi[r * 6 + k] - H0i[r * 6 + k]) * gk; }
+        Tr[r * n6 + q] = sr; Ti[r * n6 + q] = si;
+      }
+      for (let p = 0; p < n6; p++) for (let q = 0; q < n6; q++) {
+        let sr = 0, si = 0;
+        for (let k = 0; k < 6; k++) { const gk = G[k * n6 + p]; sr += gk * Tr[k * n6 + q]; si += gk * Ti[k * n6 + q]; }
+        re[p * n6 + q] -= sr; im[p * n6 + q] -= si;
+      }
+    });
+    c = { re, im };
+    this.cache.set(omega, c);
+    return c;
+  }
+
+  /**
+   * The drag's harmonic balance: solve the coupled response to the sea (body 0 at its slow heading
+   * psi) with the lines' current equivalent drag, take each node's velocity amplitude from it,
+   * set the drag from those, until it settles. Returns the iterations taken.
+   */
+  linearise(solve: (i: number, psi: number, br: Float64Array, bi: Float64Array) => void, sea: { n: number; omega: Float64Array; amplitude: Float64Array }, psi: number, n6: number): number {
+    const regular = sea.n === 1;
+    const stride = Math.max(1, Math.ceil(sea.n / DRAG_COMPONENTS));
+    const Xr = new Float64Array(n6), Xi = new Float64Array(n6), uEr = new Float64Array(6), uEi = new Float64Array(6);
+    const vn = this.lines.map((l) => new Float64Array(l.nodes)), vt = this.lines.map((l) => new Float64Array(l.nodes));
+    for (let it = 1; it <= DRAG_ITERATIONS; it++) {
+      vn.forEach((v) => v.fill(0)); vt.forEach((v) => v.fill(0));
+      for (let i = 0; i < sea.n; i += stride) {
+        if (!(sea.amplitude[i] > 0)) continue;
+        solve(i, psi, Xr, Xi);
+        this.lines.forEach((l, j) => {
+          const G = this.G[j];
+          for (let r = 0; r < 6; r++) {
+            let sr = 0, si = 0;
+            for (let q = 0; q < n6; q++) { sr += G[r * n6 + q] * Xr[q]; si += G[r * n6 + q] * Xi[q]; }
+            uEr[r] = sr; uEi[r] = si;
+          }
+          l.addVelocity(sea.omega[i], sea.amplitude[i] * Math.sqrt(stride), uEr, uEi, vn[j], vt[j]);
+        });
+      }
+      let change = 0;
+      this.lines.forEach((l, j) => { change = Math.max(change, l.setDrag(vn[j], vt[j], regular)); });
+      this.cache.clear();
+      if (change < DRAG_TOLERANCE) return it;
+    }
+    return DRAG_ITERATIONS;
+  }
+}
+
+/** Turns a load (force, moment; body axes at R[r..r+8]) to NED and then into the axes of heading psi, out[o..o+5]. */
+function turnToSlow(R: Float64Array, r: number, load: Float64Array, l: number, psi: number, out: Float64Array, o: number): void {
+  const c = cos(psi), s = sin(psi);
+  for (let part = 0; part < 2; part++) {
+    const b = l + 3 * part;
+    const nx = R[r] * load[b] + R[r + 1] * load[b + 1] + R[r + 2] * load[b + 2];
+    const ny = R[r + 3] * load[b] + R[r + 4] * load[b + 1] + R[r + 5] * load[b + 2];
+    const nz = R[r + 6] * load[b] + R[r + 7] * load[b + 1] + R[r + 8] * load[b + 2];
+    out[o + 3 * part] = c * nx + s * ny;
+    out[o + 3 * part + 1] = -s * nx + c * ny;
+    out[o + 3 * part + 2] = nz;
+  }
 }
 
 /** Solves (J^T J + mu diag(J^T J)) s = J^T r (Levenberg-Marquardt, tiny mu: the free rigid modes of a system have no stiffness). */
@@ -430,6 +645,8 @@ class CoupledSolver {
   private readonly A = new Float64Array(36);
   private readonly Bw = new Float64Array(36);
   private readonly cache: Map<number, { re: Float64Array; im: Float64Array }>[];
+  /** A frequency-dependent addition to Z (the dynamic lines' inertia and drag: LineDynamics), or null. */
+  correction: ((omega: number) => { re: Float64Array; im: Float64Array } | null) | null = null;
   constructor(private readonly ms: readonly Member[], readonly K: Float64Array, readonly B: Float64Array) {
     this.n6 = 6 * ms.length;
     this.zr = new Float64Array(this.n6 * this.n6); this.zi = new Float64Array(this.n6 * this.n6);
@@ -491,5 +708,7 @@ class CoupledSolver {
     }
     const K = this.K, Bc = this.B;
     for (let p = 0; p < n6 * n6; p++) { zr[p] += K[p]; zi[p] += w * Bc[p]; }
+    const dz = this.correction ? this.correction(w) : null;
+    if (dz) for (let p = 0; p < n6 * n6; p++) { zr[p] += dz.re[p]; zi[p] += dz.im[p]; }
   }
 }

@@ -1,0 +1,103 @@
+/**
+ * The coupled frame's predicted wave-frequency motion against the time domain's (issue 25 item 1
+ * for systems, docs/hydrodynamics.md §4.6): a scenario in a regular sea, every floating body lightly
+ * held as in systemDrift.ts, started at the coupled slow state (a system), drift off; the first
+ * harmonic of each body's motion (surge and sway in body axes at the slow heading) over whole wave
+ * periods of [tEnd - window, tEnd] under a Hann window (the slow motion leaks less), per unit of the
+ * sea's first harmonic at the earth origin (wave_elev_m), against the frame's RAO at the slow heading
+ * (the prediction the seakeeping frame removes: surge, sway, yaw).
+ */
+import { prepareScenario } from '../../src/physics/system/run.ts';
+import type { BodySystem } from '../../src/physics/system/bodySystem.ts';
+import { FramedWaveLayer } from '../../src/physics/waves/framedLayer.ts';
+import { atCoupledEquilibrium } from './systemDrift.ts';
+import { SoftMooring } from './softMooring.ts';
+
+type Scenario = Record<string, unknown>;
+const DEG = Math.PI / 180;
+export const MOTION_NAMES = ['x', 'y', 'z', 'roll', 'pitch', 'yaw'] as const;
+
+export interface BodyMotion {
+  readonly name: string;
+  /** Time domain's first harmonic per unit wave amplitude (re, im), surge .. yaw (m/m, rad/m). */
+  readonly td: readonly (readonly [number, number])[];
+  /** The frame's prediction (surge, sway, yaw; null for heave, roll, pitch). */
+  readonly frame: readonly ((readonly [number, number]) | null)[];
+  /** Mean of each motion over the window. */
+  readonly mean: readonly number[];
+}
+
+/** (td - frame) / frame, re and im (the error of the prediction as a share of it). */
+export function predictionError(m: BodyMotion, d: number): [number, number] {
+  const p = m.frame[d]!, x = m.td[d], pm = p[0] * p[0] + p[1] * p[1];
+  const er = x[0] - p[0], ei = x[1] - p[1];
+  return [(er * p[0] + ei * p[1]) / pm, (ei * p[0] - er * p[1]) / pm];
+}
+
+export function systemMotion(scenario: Scenario, opts: { tEnd?: number; window?: number } = {}): { bodies: BodyMotion[]; elevation: number } {
+  const s0 = JSON.parse(JSON.stringify(scenario)) as Scenario & { sea: { regular: { period_s: number } } };
+  s0.hydrodynamics = { ...(s0.hydrodynamics as object | undefined), drift: 'off' };
+  const tEnd = opts.tEnd ?? 600, T = s0.sea.regular.period_s, w = 2 * Math.PI / T;
+  const window = Math.floor((opts.window ?? 300) / T) * T;
+  const lone = (() => { const q = prepareScenario(s0, { hydro: null }); return q.ok && q.value.built.simulation.system === null; })();
+  const s = lone ? s0 : atCoupledEquilibrium(s0);
+  s.simulation = { ...(s.simulation as object), duration_s: tEnd, output_interval_s: T / 40 };
+  const probe = prepareScenario(s, { hydro: null });
+  if (!probe.ok) throw new Error(JSON.stringify(probe.issues));
+  const psim = probe.value.built.simulation;
+  // A lone body (no system): itself, at offset 0.
+  const ps = (psim.system ?? { bodies: [{ name: 'vessel', model: psim.model }], offsets: [0], initialState: () => Float64Array.from(psim.integrator.y) }) as unknown as BodySystem;
+  const x0 = ps.initialState();
+  const floating = ps.bodies.map((b, k) => ({ b, k })).filter((e) => e.b.model !== null);
+  let next = 0;
+  const p = prepareScenario(s, {
+    hydro: null,
+    adaptForceModels: (models) => {
+      const j = floating.length === 1 ? 0 : next++;
+      const { b, k } = floating[j];
+      const M = b.model!.M, o = ps.offsets[k], wm = 2 * Math.PI / 200, wy = 2 * Math.PI / 100, z = 0.05;
+      models.push(new SoftMooring([M[0] * wm * wm, M[7] * wm * wm, M[35] * wy * wy], [2 * z * M[0] * wm, 2 * z * M[7] * wm, 2 * z * M[35] * wy], [x0[o + 6], x0[o + 7], x0[o + 11]]));
+    },
+  });
+  if (!p.ok) throw new Error(JSON.stringify(p.issues));
+  const sim = p.value.built.simulation, ch = sim.channels;
+  const system = (sim.system ?? { bodies: [{ name: 'vessel', model: sim.model }], coupledFrame: null }) as unknown as BodySystem;
+  const eIdx = ch.indexOf(ch.find((c) => c.endsWith('wave_elev_m'))!);
+  const names = ['x_m', 'y_m', 'z_m', 'roll_deg', 'pitch_deg', 'yaw_deg'];
+  const prefix = (name: string) => (system.bodies.length > 1 && floating.length > 1 ? name.replace(/[^A-Za-z0-9]+/g, '_') + '_' : '');
+  const cols = floating.map(({ b }) => names.map((c) => ch.indexOf(prefix(b.name) + c)));
+  const slowPsi = floating.map((_, j) => (system.coupledFrame ? system.coupledFrame.poses[6 * j + 5] : 0));
+  const acc = floating.map(() => names.map(() => [0, 0]));
+  const mean = floating.map(() => names.map(() => 0));
+  const e = [0, 0];
+  let n = 0;
+  sim.advance(tEnd, (row) => {
+    if (row[0] < tEnd - window - 1e-9 || row[0] >= tEnd - 1e-9) return;
+    const hann = 1 - Math.cos(2 * Math.PI * (row[0] - (tEnd - window)) / window);
+    const c = hann * Math.cos(w * row[0]), sn = hann * Math.sin(w * row[0]);
+    e[0] += row[eIdx] * c; e[1] -= row[eIdx] * sn;
+    floating.forEach((_, j) => {
+      const cp = Math.cos(slowPsi[j]), sp = Math.sin(slowPsi[j]);
+      const v = cols[j].map((i) => row[i]);
+      const q = [cp * v[0] + sp * v[1], -sp * v[0] + cp * v[1], v[2], v[3] * DEG, v[4] * DEG, v[5] * DEG];
+      q.forEach((val, d) => { acc[j][d][0] += val * c; acc[j][d][1] -= val * sn; mean[j][d] += val; });
+    });
+    n++;
+  });
+  if (sim.failure) throw new Error(sim.failure.message);
+  const den = e[0] * e[0] + e[1] * e[1];
+  const bodies = floating.map(({ b }, j) => {
+    const layer = b.model!.forceModels.find((f): f is FramedWaveLayer => f instanceof FramedWaveLayer)!;
+    const pc = new Float64Array(3), pss = new Float64Array(3);
+    (layer as unknown as { updatePrediction(p: number, a: Float64Array, b: Float64Array): void }).updatePrediction(slowPsi[j], pc, pss);
+    const a0 = layer.sea.amplitude[0];
+    const pr = (m: number): [number, number] => [pc[m] / a0, -pss[m] / a0];
+    return {
+      name: b.name,
+      td: acc[j].map(([ar, ai]) => [(ar * e[0] + ai * e[1]) / den, (ai * e[0] - ar * e[1]) / den] as const),
+      frame: [pr(0), pr(1), null, null, null, pr(2)],
+      mean: mean[j].map((v) => v / n),
+    };
+  });
+  return { bodies, elevation: (Math.hypot(e[0], e[1]) * 2) / n };
+}
