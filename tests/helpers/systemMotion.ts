@@ -4,7 +4,7 @@
  * held as in systemDrift.ts, started at the coupled slow state (a system), drift off; the first
  * harmonic of each body's motion (surge and sway in body axes at the slow heading) over whole wave
  * periods of [tEnd - window, tEnd] under a Hann window (the slow motion leaks less), per unit of the
- * sea's first harmonic at the earth origin (wave_elev_m), against the frame's RAO at the slow heading
+ * sea's first harmonic at the earth origin (wave_elev_m) turned to the body's mean position, against the frame's RAO at the slow heading
  * (the prediction the seakeeping frame removes: surge, sway, yaw).
  */
 import { prepareScenario } from '../../src/physics/system/run.ts';
@@ -86,7 +86,13 @@ export function systemMotion(scenario: Scenario, opts: { tEnd?: number; window?:
   });
   if (sim.failure) throw new Error(sim.failure.message);
   const den = e[0] * e[0] + e[1] * e[1];
+  const sea = (floating[0].b.model!.forceModels.find((f): f is FramedWaveLayer => f instanceof FramedWaveLayer)!).sea;
   const bodies = floating.map(({ b }, j) => {
+    // The frame's RAO is phased at the body's own (slow) position: the elevation there is the
+    // origin's times e^{-i k (x cos psi + y sin psi)} (waves/sea.ts), so X = (H_x / H_eta(0)) e^{+i k ...}.
+    const mx = mean[j][0] / n, my = mean[j][1] / n, cp = Math.cos(slowPsi[j]), sp = Math.sin(slowPsi[j]);
+    const px = cp * mx - sp * my, py = sp * mx + cp * my;
+    const ph = sea.k[0] * (px * sea.cosDir[0] + py * sea.sinDir[0]), cph = Math.cos(ph), sph = Math.sin(ph);
     const layer = b.model!.forceModels.find((f): f is FramedWaveLayer => f instanceof FramedWaveLayer)!;
     const pc = new Float64Array(3), pss = new Float64Array(3);
     (layer as unknown as { updatePrediction(p: number, a: Float64Array, b: Float64Array): void }).updatePrediction(slowPsi[j], pc, pss);
@@ -94,7 +100,10 @@ export function systemMotion(scenario: Scenario, opts: { tEnd?: number; window?:
     const pr = (m: number): [number, number] => [pc[m] / a0, -pss[m] / a0];
     return {
       name: b.name,
-      td: acc[j].map(([ar, ai]) => [(ar * e[0] + ai * e[1]) / den, (ai * e[0] - ar * e[1]) / den] as const),
+      td: acc[j].map(([ar, ai]) => {
+        const xr = (ar * e[0] + ai * e[1]) / den, xi = (ai * e[0] - ar * e[1]) / den;
+        return [xr * cph - xi * sph, xr * sph + xi * cph] as const;
+      }),
       frame: [pr(0), pr(1), null, null, null, pr(2)],
       mean: mean[j].map((v) => v / n),
     };
