@@ -1,12 +1,17 @@
 import { availableParallelism } from 'node:os';
 import { defineConfig } from 'vitest/config';
+import SLOW from './tests/slow-tests.json' with { type: 'json' };
+
+/** The longest browser flows (tests/slow-tests.json): project e2e-slow, run by `npm run test:slow`, not by npm test. */
+const SLOW_E2E = Object.keys(SLOW.e2e);
 
 // End-to-end suite (tests/e2e): needs `npm run build` first (npm run test:e2e does it) and
-// Chromium at /usr/bin/chromium (or CHROMIUM_PATH).
+// Chromium at /usr/bin/chromium (or CHROMIUM_PATH). Two projects: e2e (npm test) and e2e-slow
+// (npm run test:slow); `vitest run -c vitest.e2e.config.ts` runs both.
 export default defineConfig({
   test: {
-    include: ['tests/e2e/**/*.e2e.ts'],
-    setupFiles: ['tests/e2e/setup.ts'],
+    // fileCpu.ts first: its afterAll then runs last, after setup.ts has closed (and reaped) Chromium.
+    setupFiles: [...(process.env.SEAKEEP_TEST_CPU === '1' ? ['tests/helpers/fileCpu.ts'] : []), 'tests/e2e/setup.ts'],
     testTimeout: 90000,
     hookTimeout: 60000,
     pool: 'forks',
@@ -23,5 +28,9 @@ export default defineConfig({
     // run a few tests at a time on a large machine, one at a time on a small one.
     // SEAKEEP_E2E_CONCURRENCY overrides it.
     maxConcurrency: Number(process.env.SEAKEEP_E2E_CONCURRENCY) || (availableParallelism() >= 8 ? 3 : 1),
+    projects: [
+      { extends: true, test: { name: 'e2e', include: ['tests/e2e/**/*.e2e.ts'], exclude: SLOW_E2E } },
+      { extends: true, test: { name: 'e2e-slow', include: SLOW_E2E } },
+    ],
   },
 });

@@ -3,8 +3,13 @@
  * the Vitest suites, the two builds, the browser e2e suite), in parallel lanes. The e2e suite is
  * mostly waiting on playback in wall-clock time, so it overlaps the CPU-bound checks. Each phase's
  * output is printed whole when it ends; the exit code is non-zero if any phase failed.
- * SEAKEEP_TEST_SERIAL=1 runs the phases one at a time (to time each). The allocation test always
- * runs last, alone (see ALLOCATION).
+ * SEAKEEP_TEST_SERIAL=1 runs the phases one at a time (to time each).
+ *
+ * `--slow` (npm run test:slow, its own CI step in .ci/run) runs instead the checks npm test leaves
+ * out to stay near 3 minutes on 2 cores (tests/slow-tests.json), one phase at a time (see SERIAL):
+ * the allocation test alone (see ALLOCATION), the two builds and the longest browser flows
+ * (project e2e-slow of vitest.e2e.config.ts), then the long physics runs, calibrations, BEM solves
+ * and many CLI processes (Vitest project slow).
  */
 import { spawn } from 'node:child_process';
 import { mkdirSync, readFileSync, rmSync } from 'node:fs';
@@ -13,6 +18,9 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+const SLOW_RUN = process.argv.includes('--slow');
+/** What npm test leaves to npm run test:slow, with why (tests/slow-tests.json). */
+const SLOW = JSON.parse(readFileSync(join(root, 'tests', 'slow-tests.json'), 'utf8'));
 const bin = (name) => join(root, 'node_modules', '.bin', name);
 
 /**
@@ -22,18 +30,21 @@ const bin = (name) => join(root, 'node_modules', '.bin', name);
  */
 const REPORTS = join(root, 'build', 'test-reports');
 const reported = (file) => ['--reporter=default', '--reporter=json', `--outputFile.json=${join(REPORTS, file)}`];
-const E2E_PHASE = { name: 'e2e (vitest run -c vitest.e2e.config.ts)', cmd: bin('vitest'), args: ['run', '-c', 'vitest.e2e.config.ts', ...reported('e2e.json')], report: 'e2e.json', rerunFailedFiles: true };
+/** The e2e phase of a Vitest project of vitest.e2e.config.ts (e2e, or e2e-slow); its failed files are rerun once (runE2eWithRerun). */
+const e2ePhase = (project) => ({ name: `e2e (vitest run -c vitest.e2e.config.ts --project ${project})`, cmd: bin('vitest'), args: ['run', '-c', 'vitest.e2e.config.ts', '--project', project], reportArgs: reported(`${project}.json`), report: `${project}.json`, rerunFailedFiles: true });
+const E2E_PHASE = e2ePhase(SLOW_RUN ? 'e2e-slow' : 'e2e');
 const E2E = [
   { name: 'build (vite build)', cmd: bin('vite'), args: ['build', '--logLevel', 'warn'] },
   { name: 'build (vite build --mode single)', cmd: bin('vite'), args: ['build', '--mode', 'single', '--logLevel', 'warn'] },
-  E2E_PHASE,
+  { ...E2E_PHASE, args: [...E2E_PHASE.args, ...E2E_PHASE.reportArgs] },
 ];
-const UNIT = { name: 'vitest run --project unit', cmd: bin('vitest'), args: ['run', '--project', 'unit', ...reported('unit.json')], report: 'unit.json' };
+const unitPhase = (project) => ({ name: `vitest run --project ${project}`, cmd: bin('vitest'), args: ['run', '--project', project, ...reported(`${project}.json`)], report: `${project}.json` });
+const UNIT = unitPhase('unit');
 /**
- * The zero-allocation test runs alone, after every lane: it measures V8's young generation over
- * TurboFan-optimised steps, and beside the e2e suite and the unit tests (two of six clean-clone
- * runs) the hot loop was sometimes measured before it was optimised (16-300 B/step in cases that
- * measure 0 alone).
+ * The zero-allocation test runs alone (in npm run test:slow, before its lanes: 20-37 s with a core
+ * idle was a tenth of npm test): it measures V8's young generation over TurboFan-optimised steps,
+ * and beside the e2e suite and the unit tests (two of six clean-clone runs) the hot loop was
+ * sometimes measured before it was optimised (16-300 B/step in cases that measure 0 alone).
  */
 const ALLOCATION = { name: 'vitest run --project allocation (alone)', cmd: bin('vitest'), args: ['run', '--project', 'allocation', ...reported('allocation.json')], report: 'allocation.json' };
 // Same commands as npm run typecheck / lint: their caches (build/tsc, build/eslint) re-check only
@@ -49,9 +60,11 @@ const LINT = { name: 'lint (eslint .)', cmd: bin('eslint'), args: ['--cache', '-
  * their timeouts.
  */
 const cores = availableParallelism();
-const LANES = cores >= 4
-  ? [E2E, [UNIT], [TYPECHECK_APP, LINT], [TYPECHECK_PHYSICS]]
-  : [E2E, [TYPECHECK_APP, TYPECHECK_PHYSICS, LINT, UNIT]];
+const LANES = SLOW_RUN
+  ? [E2E, [unitPhase('slow')]]
+  : cores >= 4
+    ? [E2E, [UNIT], [TYPECHECK_APP, LINT], [TYPECHECK_PHYSICS]]
+    : [E2E, [TYPECHECK_APP, TYPECHECK_PHYSICS, LINT, UNIT]];
 /**
  * The lanes beside the e2e suite run at a lower CPU priority (nice 10, inherited by their worker
  * processes): the e2e tests play simulated time on the wall clock, so every second the browser
@@ -60,7 +73,13 @@ const LANES = cores >= 4
  */
 const BESIDE_E2E_NICE = Number(process.env.SEAKEEP_TEST_NICE ?? 10);
 
-const SERIAL = process.env.SEAKEEP_TEST_SERIAL === '1';
+/**
+ * npm run test:slow runs its phases one after another, each alone at normal priority: its files
+ * are the ones whose per-test timeouts a loaded machine stretches (a dynamic-line run took 193 s
+ * against its 180 s beside the e2e lane at load 17-20) and whose browser flows time answers on
+ * the wall clock; CI has the minutes.
+ */
+const SERIAL = process.env.SEAKEEP_TEST_SERIAL === '1' || SLOW_RUN;
 const children = new Set();
 const start = performance.now();
 const seconds = (t0) => ((performance.now() - t0) / 1000).toFixed(1);
@@ -120,11 +139,11 @@ async function runE2eWithRerun(phase) {
   if (first.ok) return first;
   const report = readReport(phase.report);
   if (!report || report.files.length === 0) return { ...first, failures: report?.tests ?? [] };
-  const rerunReport = 'e2e-rerun.json';
+  const rerunReport = phase.report.replace(/\.json$/, '-rerun.json');
   const rerun = await runPhase({
     ...phase,
     name: `${phase.name}, its failed files rerun once`,
-    args: ['run', '-c', 'vitest.e2e.config.ts', ...reported(rerunReport), ...report.files],
+    args: [...phase.args.slice(0, -phase.reportArgs.length), ...reported(rerunReport), ...report.files],
   });
   const again = readReport(rerunReport);
   if (rerun.ok) return { ...first, ok: true, time: `${first.time} + ${rerun.time}`, flaky: report.tests };
@@ -147,18 +166,26 @@ for (const sig of ['SIGINT', 'SIGTERM']) {
   process.on(sig, () => { for (const c of children) c.kill(sig); process.exit(130); });
 }
 
+/** The one line naming what npm test leaves to npm run test:slow (the brief: a slow check is its own CI step, skipped locally with a message). */
+const slowLine = () => {
+  const files = [...Object.keys(SLOW.alone), ...Object.keys(SLOW.unit), ...Object.keys(SLOW.e2e)].map((f) => f.replace(/^tests\//, ''));
+  return `=== npm test leaves ${files.length} slow files to \`npm run test:slow\` (its own CI step in .ci/run; tests/slow-tests.json says why): ${files.join(', ')}\n`;
+};
+if (!SLOW_RUN) process.stdout.write(slowLine());
+
 rmSync(REPORTS, { recursive: true, force: true });
 mkdirSync(REPORTS, { recursive: true });
-let results;
+let results = [];
+if (SLOW_RUN) {
+  const allocation = await runPhase(ALLOCATION);
+  if (!allocation.ok) allocation.failures = readReport(ALLOCATION.report)?.tests ?? ['(no report written)'];
+  results.push(allocation);
+}
 if (SERIAL) {
-  results = [];
   for (const lane of LANES) results.push(...(await runLane(lane)));
 } else {
-  results = (await Promise.all(LANES.map(runLane))).flat();
+  results.push(...(await Promise.all(LANES.map(runLane))).flat());
 }
-const allocation = await runPhase(ALLOCATION);
-if (!allocation.ok) allocation.failures = readReport(ALLOCATION.report)?.tests ?? ['(no report written)'];
-results.push(allocation);
 const failed = results.filter((r) => !r.ok);
 for (const r of results.filter((x) => x.flaky)) {
   process.stdout.write(`\n=== FLAKY: ${r.name} failed, then passed when its failed files were rerun alone:\n${r.flaky.map((t) => `  ${t}`).join('\n')}\n`);
@@ -167,6 +194,8 @@ for (const r of failed) {
   const lines = r.failures?.length ? r.failures.slice(0, 40).map((t) => `  ${t}`).join('\n') : r.tail;
   process.stdout.write(`\n=== FAILED: ${r.name}:\n${lines}\n`);
 }
-process.stdout.write(`\n=== npm test: ${results.map((r) => `${r.name} ${r.ok ? (r.flaky ? 'ok (flaky, see above)' : 'ok') : 'FAILED'} ${r.time} s`).join('; ')}\n`);
-process.stdout.write(`=== npm test: ${failed.length ? `${failed.length} phase(s) FAILED` : 'all passed'} in ${seconds(start)} s\n`);
-process.exit(failed.length || results.length < LANES.flat().length + 1 ? 1 : 0);
+const command = SLOW_RUN ? 'npm run test:slow' : 'npm test';
+process.stdout.write(`\n=== ${command}: ${results.map((r) => `${r.name} ${r.ok ? (r.flaky ? 'ok (flaky, see above)' : 'ok') : 'FAILED'} ${r.time} s`).join('; ')}\n`);
+if (!SLOW_RUN) process.stdout.write(slowLine());
+process.stdout.write(`=== ${command}: ${failed.length ? `${failed.length} phase(s) FAILED` : 'all passed'} in ${seconds(start)} s\n`);
+process.exit(failed.length || results.length < LANES.flat().length + (SLOW_RUN ? 1 : 0) ? 1 : 0);

@@ -54,6 +54,8 @@ describe('coupled seakeeping frames of a system of bodies', () => {
     expect(Math.abs(kxb + kxx) / kxx).toBeLessThan(0.05);
   });
 
+  // The limits (600 s) stop a hang; they do not time the runs: the dynamic-line case took 193 s
+  // against its former 180 s at load 17-20 on 2 cores, beside the e2e suite (2026-12-25).
   // 4.5 s: a sea with a clear drift (35 kN on the pair in beam seas at 0.3 m). The fenders still open
   // and the hawsers go slack every cycle there: the balance's first harmonic is what makes it.
   const opts = { tEnd: 1200, window: 600 };
@@ -63,7 +65,7 @@ describe('coupled seakeeping frames of a system of bodies', () => {
       expect(Math.abs(on[d]), `${dir} deg ${d}: the drift is there`).toBeGreaterThan(1e3);
       expect(Math.abs(off[d] / on[d]), `${dir} deg ${d}: ${off[d]} with the drift off against ${on[d]} on`).toBeLessThan(0.01);
     }
-  }, 120_000);
+  }, 600_000);
 
   it('side-by-side barges, oblique sea 135 deg: surge below 1 % (7.1 % before); sway and yaw moment not yet (2.2 and 14 %: docs §4.6)', () => {
     const { on, off } = systemDriftResidual(inSea('side-by-side', 135, 4.5), opts);
@@ -71,7 +73,7 @@ describe('coupled seakeeping frames of a system of bodies', () => {
     // What is left, bounded as measured so that it cannot grow unnoticed (before: 4.8 and 49 %).
     expect(Math.abs(off.fy / on.fy), `fy ${off.fy} against ${on.fy}`).toBeLessThan(0.03);
     expect(Math.abs(off.mz / on.mz), `mz ${off.mz} against ${on.mz}`).toBeLessThan(0.2);
-  }, 120_000);
+  }, 600_000);
 
   // (At 4.5 s every direction is below 1 %: 0.12, -0.02, -0.02 % at 135 deg, -1.88 % yaw before issue
   // 25f. The lines make these runs slow, so the 6 s oblique sea alone is run here, over a shorter
@@ -85,5 +87,5 @@ describe('coupled seakeeping frames of a system of bodies', () => {
         expect(Math.abs(off[d] / on[d]), `${dir} deg ${d}: ${off[d]} with the drift off against ${on[d]} on`).toBeLessThan(0.01);
       }
     }
-  }, 180_000);
+  }, 600_000);
 });

@@ -327,7 +327,9 @@ describe('the page\'s pool of twin workers', () => {
     // slow state's context and then the fit's.
     expect(c.poolRuns.reduce((a, b) => a + b, 0)).toBe(c.runs - 3);
     for (const port of run.ports) expect(port.received.filter((m) => (m as { context: unknown }).context !== null).map((m) => (m as { context: { answer?: string } }).context.answer ?? 'residual')).toEqual(['run', 'residual']);
-  }, 180_000);
+    // Two wave fits in this thread, CPU-bound: 57 s at load 15-20 beside the e2e lane, 256 s once at
+    // load 15-19 (over the 180 s it had); the limit is there to stop a hang, not to time it.
+  }, 600_000);
 
   it('a pool offered but runs shorter than POOL_MIN_RUN_MS, or no usable ports: the calibrating worker runs them itself, the same bits', () => {
     const sc = scenario(parsed());
