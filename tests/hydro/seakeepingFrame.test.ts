@@ -40,6 +40,14 @@ describe('with the drift model off, the mean load of a steady regular sea is bel
     { name: 'beam', dir: 90, dofs: ['fy'] }, { name: 'head', dir: 180, dofs: ['fx'] }, { name: 'oblique 135 deg', dir: 135, dofs: ['fx', 'fy', 'mz'] },
   ];
   const opts = { yawPeriodS: 100 };
+  // The built-in database's runs by scenario: the closed form's reference runs (drift on, 0.5 m)
+  // are the built-in database's own 0.5 m ones: run once, not twice (three 2400 s runs fewer).
+  const builtinRuns = new Map<string, { fx: number; fy: number; mz: number }>();
+  const builtinMeanLoad = (scenario: Scenario) => {
+    const key = JSON.stringify(scenario);
+    if (!builtinRuns.has(key)) builtinRuns.set(key, meanLoadOnSoftMooring(scenario, null, opts));
+    return builtinRuns.get(key)!;
+  };
   // The closed form has no drift data: its residual is measured against the built-in database's drift.
   const models: { label: string; hydro: () => HydroDatabase | null; extra: Scenario; reference?: Scenario; amplitudes: number[] }[] = [
     { label: 'built-in database', hydro: () => null, extra: {}, amplitudes: [0.25, 0.5] },
@@ -51,7 +59,8 @@ describe('with the drift model off, the mean load of a steady regular sea is bel
     for (const c of cases) {
       for (const a of m.amplitudes) {
         it(`${m.label}, ${c.name} sea, amplitude ${a} m, softly moored`, () => {
-          const on = meanLoadOnSoftMooring(regular(c.dir, 4.5, a, 'mean', m.reference ?? m.extra), m.reference ? null : m.hydro(), opts);
+          const onScenario = regular(c.dir, 4.5, a, 'mean', m.reference ?? m.extra), onHydro = m.reference ? null : m.hydro();
+          const on = onHydro === null ? builtinMeanLoad(onScenario) : meanLoadOnSoftMooring(onScenario, onHydro, opts);
           const off = meanLoadOnSoftMooring(regular(c.dir, 4.5, a, 'off', m.extra), m.hydro(), opts);
           for (const d of c.dofs) {
             expect(Math.abs(on[d]), `${d}: the drift is there`).toBeGreaterThan(1e3 * a * a);

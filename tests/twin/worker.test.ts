@@ -50,6 +50,11 @@ function scenario(rec: TwinRecordData) {
   return { ...presetScenario('free-roll')!, vessel: { r44_m: 3.3 }, measured: measuredSectionFrom(rec.file, rec.format, rec.columns.map((c) => c.name), rec.data, map) };
 }
 
+const specs = (fits: readonly string[]) => fits.map((f) => { const [path, b] = f.split('='); if (!b) return { path }; const [lo, hi] = b.split(':').map(Number); return { path, lo, hi }; });
+/** The in-thread calibration of the decay record (FITS, 8 iterations) that two tests compare with: run once. */
+let decayFit: ReturnType<typeof calibrate> | undefined;
+const directDecayFit = () => (decayFit ??= calibrate(scenario(parsed()), specs(FITS), { maxIterations: 8 }));
+
 describe('the twin worker', () => {
   it('parses a record: columns, units, data, the guessed map; a bad file is an analysis-error naming the line', () => {
     const rec = parsed();
@@ -85,7 +90,7 @@ describe('the twin worker', () => {
     if (!r || r.type !== 'analysis-result' || r.result.kind !== 'twin-calibrate') throw new Error(JSON.stringify(out.at(-1)).slice(0, 500));
     const c = r.result.calibration;
     expect(progress.length).toBeGreaterThanOrEqual(c.runs - 2);
-    const direct = calibrate(sc, FITS.map((f) => (f.includes('=') ? { path: f.split('=')[0], lo: 0, hi: 1e9 } : { path: f })), { maxIterations: 8 });
+    const direct = directDecayFit();
     if (!direct.ok) throw new Error('direct failed');
     for (const [p, v] of Object.entries(direct.value.parameters)) {
       expect(c.parameters[p].value).toBe(v.value);
@@ -226,7 +231,6 @@ function expectSameFit(a: Pick<TwinCalibrationData, 'parameters' | 'runs' | 'met
 }
 
 const FITS3 = ['damping.b44_N_m_s', 'damping.b44_quadratic_N_m_s2=0:1e9', 'vessel.r44_m'];
-const specs = (fits: readonly string[]) => fits.map((f) => { const [path, b] = f.split('='); if (!b) return { path }; const [lo, hi] = b.split(':').map(Number); return { path, lo, hi }; });
 
 describe('the page\'s pool of twin workers', () => {
   it('sizes: the cores, at most 4 and at most the fitted fields; under 2 no pool', () => {
@@ -333,7 +337,7 @@ describe('the page\'s pool of twin workers', () => {
 
   it('a pool offered but runs shorter than POOL_MIN_RUN_MS, or no usable ports: the calibrating worker runs them itself, the same bits', () => {
     const sc = scenario(parsed());
-    const direct = calibrate(sc, specs(FITS), { maxIterations: 8 });
+    const direct = directDecayFit();
     if (!direct.ok) throw new Error('direct failed');
     const short = poolCalibration({ type: 'twin-calibrate', id: 10, scenario: sc, fits: FITS, maxIterations: 8, pool: 2 }, 4, false);
     short.ch.drain();
