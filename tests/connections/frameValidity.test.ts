@@ -61,6 +61,20 @@ describe('the coupled frame warns where fenders and hawsers open and close every
     expect(head.warnings).toHaveLength(0);
   }, 60_000);
 
+  it('irregular seas (the tangent): the share of the time a contact is open, from the Gaussian first-order motion', () => {
+    const jonswap = (preset: string, hs: number, tp: number, dir: number): Scenario => ({
+      ...presetScenario(preset)!, sea: { type: 'jonswap', direction_deg: dir, ramp_s: 30, irregular: { hs_m: hs, tp_s: tp, gamma: 3.3, components: 100, seed: 1 } },
+    });
+    const quay = cycling(jonswap('quay-barge', 0.6, 5, 270));
+    expect(quay.warnings).toHaveLength(1);
+    expect(quay.warnings[0].message).toMatch(/irregular sea .*fender 'fore fender' open \d+ % of the time/);
+    // Measured 0.47: the fender's calm compression is small against the motion's spread.
+    const share = quay.report!.cycling.find((c) => c.name === 'fore fender')!.openFraction;
+    expect(share).toBeGreaterThan(0.3);
+    expect(share).toBeLessThan(0.7);
+    expect(cycling(jonswap('side-by-side', 0.6, 6, 180)).warnings).toHaveLength(0);
+  });
+
   it('no warning without fenders or hawsers: wave-mooring (one body) and wave-mooring-dynamic (lumped-mass lines)', () => {
     expect(cycling(presetScenario('wave-mooring')!).warnings).toHaveLength(0);
     expect(cycling(presetScenario('wave-mooring-dynamic')!).warnings).toHaveLength(0);

@@ -32,7 +32,7 @@
  * phased at a fixed position, unframed: scenario/system.ts); prescribed bodies (held still).
  */
 import { ETA, NU } from '../body/forceModel.ts';
-import { atan2, cos, sin } from '../math/detmath.ts';
+import { atan2, cos, exp, sin } from '../math/detmath.ts';
 import { SLOW_MODE_RATIO } from '../hydro/motionRao.ts';
 import { FramedWaveLayer } from '../waves/framedLayer.ts';
 import type { BodySystem } from './bodySystem.ts';
@@ -86,6 +86,15 @@ export interface ContactCycling {
 
 /** Phases per period at which the contact check samples the predicted cycle. */
 const CYCLE_CHECK_SAMPLES = 64;
+/** An irregular sea's contact is said to cycle when open (or slack) between this share of the time and 1 less it. */
+const IRREGULAR_OPEN_MIN = 0.01;
+
+/** The standard normal distribution function (Abramowitz and Stegun 7.1.26 for erf: within 1.5e-7). */
+function normalCdf(z: number): number {
+  const x = Math.abs(z) / Math.SQRT2, t = 1 / (1 + 0.3275911 * x);
+  const erf = 1 - ((((1.061405429 * t - 1.453152027) * t + 1.421413741) * t - 0.284496736) * t + 0.254829592) * t * exp(-x * x);
+  return z >= 0 ? 0.5 * (1 + erf) : 0.5 * (1 - erf);
+}
 
 interface Member {
   readonly k: number;
@@ -425,15 +434,58 @@ export function prepareCoupledFrames(system: BodySystem, x0: Float64Array): Coup
     stateless.forEach((c, j) => {
       if (open[j] > 0 && open[j] < CYCLE_CHECK_SAMPLES && (c instanceof Fender || (c instanceof Hawser && !c.parted))) cycling.push({ name: c.name, kind: c.kind, openFraction: open[j] / CYCLE_CHECK_SAMPLES });
     });
+  } else if (!regular && stateless.length > 0) {
+    // An irregular sea (the tangent): each contact's gap or stretch c (fender compression, hawser
+    // stretch d - L0) linearised at the slow state, its first-order motion Gaussian with
+    // sigma^2 = sum_i a_i^2 |g . X_i|^2 / 2, open (c < 0) a share Phi(-c0 / sigma) of the time.
+    const gap = (c: Connection): number => (c instanceof Fender ? c.compression : c instanceof Hawser ? c.distance - c.def.length : NaN);
+    const c0 = new Float64Array(stateless.length), g = stateless.map(() => new Float64Array(n6));
+    system.fillKinematics(x);
+    stateless.forEach((c, j) => { c.evaluate(system.kinematics, x, null); c0[j] = gap(c); });
+    ms.forEach((m, b) => {
+      const psi = x[m.offset + ETA + 5], cp = cos(psi), sp = sin(psi), o = m.offset;
+      for (let d = 0; d < 6; d++) {
+        const h = d < 3 ? FD_POSITION_M : FD_ANGLE_RAD, keep = Float64Array.from(x.subarray(o + ETA, o + ETA + 6));
+        const at = (sign: number): number[] => {
+          if (d === 0) { x[o + ETA] += sign * cp * h; x[o + ETA + 1] += sign * sp * h; } else if (d === 1) { x[o + ETA] -= sign * sp * h; x[o + ETA + 1] += sign * cp * h; } else x[o + ETA + d] += sign * h;
+          system.fillKinematics(x);
+          const out = stateless.map((c) => { c.evaluate(system.kinematics, x, null); return gap(c); });
+          x.set(keep, o + ETA);
+          return out;
+        };
+        const up = at(1), down = at(-1);
+        stateless.forEach((_, j) => { g[j][6 * b + d] = (up[j] - down[j]) / (2 * h); });
+      }
+    });
+    const var2 = new Float64Array(stateless.length), psi0 = x[ms[0].offset + ETA + 5];
+    for (let i = 0; i < sea0.n; i++) {
+      const a = sea0.amplitude[i];
+      if (!(a > 0)) continue;
+      solver.solve(0, i, psi0, x, null, null, Xr, Xi);
+      stateless.forEach((_, j) => {
+        let sr = 0, si = 0;
+        for (let q = 0; q < n6; q++) { sr += g[j][q] * Xr[q]; si += g[j][q] * Xi[q]; }
+        var2[j] += (a * a * (sr * sr + si * si)) / 2;
+      });
+    }
+    stateless.forEach((c, j) => {
+      const sigma = Math.sqrt(var2[j]);
+      if (!(sigma > 0) || !Number.isFinite(c0[j]) || (c instanceof Hawser && c.parted)) return;
+      const share = normalCdf(-c0[j] / sigma);
+      if (share >= IRREGULAR_OPEN_MIN && share <= 1 - IRREGULAR_OPEN_MIN) cycling.push({ name: c.name, kind: c.kind, openFraction: share });
+    });
   }
   const warnings: ModelWarning[] = [];
   if (cycling.length > 0) {
     const T = (2 * Math.PI) / sea0.omega[0], towards = ((sea0.direction[0] * 180) / Math.PI + 360) % 360;
-    const list = cycling.map((c) => `${c.kind} '${c.name}' ${c.kind === 'fender' ? 'open' : 'slack'} ${(100 * c.openFraction).toFixed(0)} % of the cycle`).join(', ');
+    const list = cycling.map((c) => `${c.kind} '${c.name}' ${c.kind === 'fender' ? 'open' : 'slack'} ${(100 * c.openFraction).toFixed(0)} % of the ${regular ? 'cycle' : 'time'}`).join(', ');
+    const what = regular
+      ? `in the regular sea (${Number(sea0.amplitude[0].toPrecision(3))} m, ${Number(T.toPrecision(3))} s, towards ${towards.toFixed(0)} deg) the predicted motion opens and closes ${list}`
+      : `in the irregular sea (${sea0.n} components) the predicted first-order motion (Gaussian, about the calm slow state) opens and closes ${list}`;
     warnings.push({
       code: 'frame.contact_cycling',
-      message: `seakeeping frame: in the regular sea (${Number(sea0.amplitude[0].toPrecision(3))} m, ${Number(T.toPrecision(3))} s, towards ${towards.toFixed(0)} deg) the predicted motion opens and closes ${list}. ` +
-        'The motion is then vibro-impact, outside the validity of the first-order (harmonic-balance) prediction the frame removes: with the drift model off such systems were measured to keep a spurious mean load of 9-370 % of the physical drift where fenders slam (below 1 % where the balance still follows the motion; docs/hydrodynamics.md §4.6).',
+      message: `seakeeping frame: ${what}. ` +
+        'The motion is then vibro-impact, outside the validity of the first-order prediction the frame removes (harmonic balance or tangent): with the drift model off such systems were measured to keep a spurious mean load of up to 48 % of the physical drift (quay-barge in every sea, side-by-side in its own 6 s sea and at 4.5 s oblique; below 1 % in side-by-side\'s 4.5 s beam sea, where the balance still follows the motion; docs/hydrodynamics.md §4.6).',
     });
   }
 
