@@ -7,11 +7,16 @@
  * (the soft springs, and the connections to the world or to a fixed body such as a quay), its
  * calm value at t = 0 taken off: F_x, F_y (NED) and the yaw moment about the NED origin. Loads
  * between two floating bodies are internal and cancel. With the drift model off that is the
- * spurious mean the model leaves; with it on, the physical drift (plus that).
+ * spurious mean the model leaves; with it on, the physical drift (plus that). A lone body (no
+ * system: wave-mooring) is held by its soft spring and its catenary lines (a force model, whose
+ * load is taken from a copy of its MooringSystem at each row's pose, so the run's warm starts are
+ * never touched); it starts where the scenario starts it (its static equilibrium).
  */
 import { prepareScenario } from '../../src/physics/system/run.ts';
 import type { BodySystem } from '../../src/physics/system/bodySystem.ts';
 import { SoftMooring } from './softMooring.ts';
+import { MooringSystem } from '../../src/physics/mooring/system.ts';
+import { rotationZyx } from '../../src/physics/body/kinematics.ts';
 
 type Scenario = Record<string, unknown>;
 const DEG = Math.PI / 180;
@@ -23,9 +28,9 @@ export function atCoupledEquilibrium(scenario: Scenario): Scenario {
   const s = deepCopy(scenario);
   const probe = prepareScenario(s, { hydro: null });
   if (!probe.ok) throw new Error(JSON.stringify(probe.issues));
-  const system = probe.value.built.simulation.system as BodySystem;
-  const rep = system.coupledFrame;
-  if (!rep) return s;
+  const system = probe.value.built.simulation.system as BodySystem | null;
+  const rep = system?.coupledFrame;
+  if (!system || !rep) return s;
   const x0 = system.initialState();
   rep.bodies.forEach((k, a) => {
     const o = system.offsets[k] + 6;
@@ -50,7 +55,9 @@ export function systemMeanLoad(scenario: Scenario, opts: { tEnd?: number; window
   s.simulation = { ...(s.simulation as object), duration_s: tEnd, output_interval_s: 0.5 };
   const probe = prepareScenario(s, { hydro: null });
   if (!probe.ok) throw new Error(JSON.stringify(probe.issues));
-  const probeSystem = probe.value.built.simulation.system as BodySystem;
+  const psim = probe.value.built.simulation;
+  // A lone body (no system): itself, at offset 0.
+  const probeSystem = (psim.system ?? { bodies: [{ name: 'vessel', model: psim.model }], offsets: [0], initialState: () => Float64Array.from(psim.integrator.y) }) as unknown as BodySystem;
   const x0 = probeSystem.initialState();
   const floating = probeSystem.bodies.map((b, k) => ({ b, k })).filter((e) => e.b.model !== null);
   const moorings: SoftMooring[] = [];
@@ -70,12 +77,15 @@ export function systemMeanLoad(scenario: Scenario, opts: { tEnd?: number; window
   });
   if (!p.ok) throw new Error(JSON.stringify(p.issues));
   const sim = p.value.built.simulation;
-  const system = sim.system as BodySystem;
-  const kin = system.kinematics;
+  const system = sim.system as BodySystem | null;
+  const kin = system?.kinematics;
+  const catenary = system ? null : sim.model.forceModels.find((f): f is MooringSystem => f instanceof MooringSystem) ?? null;
+  const lines = catenary ? new MooringSystem({ lines: Array.from({ length: catenary.lineCount }, (_, k) => catenary.lineDef(k)), allowParting: false }) : null;
+  const pose = new Float64Array(6), tb = new Float64Array(6), Rl = new Float64Array(9);
   const ch = sim.channels;
   const cols = floating.map(({ b }) => {
-    const pre = system.bodies.length > 1 && floating.length > 1 ? b.name.replace(/[^A-Za-z0-9]+/g, '_') + '_' : '';
-    return ['x_m', 'y_m', 'yaw_deg', 'u_m_s', 'v_m_s', 'r_deg_s'].map((c) => ch.indexOf(pre + c));
+    const pre = system && system.bodies.length > 1 && floating.length > 1 ? b.name.replace(/[^A-Za-z0-9]+/g, '_') + '_' : '';
+    return ['x_m', 'y_m', 'yaw_deg', 'u_m_s', 'v_m_s', 'r_deg_s', 'z_m', 'roll_deg', 'pitch_deg'].map((c) => ch.indexOf(pre + c));
   });
   if (cols.some((c) => c.some((i) => i < 0))) throw new Error(`channels not found: ${JSON.stringify(cols)}`);
   const f = new Float64Array(3);
@@ -85,6 +95,19 @@ export function systemMeanLoad(scenario: Scenario, opts: { tEnd?: number; window
       const c = cols[j];
       const x = row[c[0]], y = row[c[1]], psi = row[c[2]] * DEG;
       moorings[j].loadAt(x, y, psi, row[c[3]], row[c[4]], row[c[5]] * DEG, f);
+      if (!kin) {
+        out[0] += f[0]; out[1] += f[1]; out[2] += f[2] + x * f[1] - y * f[0];
+        if (!lines) return;
+        // The lone body's catenary lines: body-frame load about CO to NED, the moment about the origin.
+        pose[0] = x; pose[1] = y; pose[2] = row[c[6]]; pose[3] = row[c[7]] * DEG; pose[4] = row[c[8]] * DEG; pose[5] = psi;
+        lines.loadsAtPose(pose, tb);
+        rotationZyx(Rl, pose[3], pose[4], pose[5]);
+        const Fx = Rl[0] * tb[0] + Rl[1] * tb[1] + Rl[2] * tb[2];
+        const Fy = Rl[3] * tb[0] + Rl[4] * tb[1] + Rl[5] * tb[2];
+        const Mz = Rl[6] * tb[3] + Rl[7] * tb[4] + Rl[8] * tb[5];
+        out[0] += Fx; out[1] += Fy; out[2] += Mz + x * Fy - y * Fx;
+        return;
+      }
       // The connections' load on body k (body frame, about its origin) to NED, its moment about the origin.
       const R = kin.R, r = 9 * k, l = kin.load, o = 6 * k;
       const Fx = R[r] * l[o] + R[r + 1] * l[o + 1] + R[r + 2] * l[o + 2];

@@ -84,6 +84,44 @@ describe('mooring system: default spread', () => {
     expect(Math.abs(K[1])).toBeLessThan(1e-6 * K[0]); // no surge-sway coupling at rest
   });
 
+  it("the seakeeping frame's stiffness is the load's derivative in the slow-heading axes: the body-axes one less the turned static load (e_j x F_0)", () => {
+    // K_body = -d(R^T F)/d eta holds -S(dTheta) F_0; the slow axes' Rz(psi_s)^T R tau_b (psi_s
+    // held) do not: at zero roll and pitch (any heading) Rz^T dR/dTheta_j = S(e_j), so
+    // K_slow[i][3+j] = K_body[i][3+j] - (e_j x F_0)_i, F_0 the force (rows 0-2) or moment (3-5);
+    // the position columns are the same. Off the centre and turned, so every part of F_0 counts.
+    const sys = defaultSystem();
+    const eta = [4, -3, 0.2, 0, 0, 0.3];
+    const tau0 = loads(sys, eta);
+    const Kb = sys.restoringStiffness(eta, new Float64Array(36));
+    const Ks = sys.slowAxesStiffness(eta, new Float64Array(36));
+    const cross = (j: number, f: readonly number[]): number[] => {
+      const e = [0, 0, 0]; e[j] = 1;
+      return [e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0]];
+    };
+    const F0 = [tau0[0], tau0[1], tau0[2]], M0 = [tau0[3], tau0[4], tau0[5]];
+    expect(Math.abs(F0[0])).toBeGreaterThan(1e3); // an offset pose: a horizontal pull as well as the vertical one
+    const scale = Math.max(...Array.from(Kb, Math.abs));
+    for (let i = 0; i < 6; i++) {
+      for (let j = 0; j < 3; j++) expectRel(Ks[6 * i + j], Kb[6 * i + j], 1e-9, 1e-9 * scale, `K[${i}][${j}]`);
+      for (let j = 0; j < 3; j++) {
+        const turned = cross(j, i < 3 ? F0 : M0)[i % 3];
+        expectRel(Ks[6 * i + 3 + j], Kb[6 * i + 3 + j] - turned, 1e-6, 1e-7 * Math.abs(tau0[2]) * 42, `K[${i}][${3 + j}]`);
+      }
+    }
+    // At the centre the static pull is the lines' vertical 4 VF: the body-axes surge-pitch term
+    // holds 4 VF more (the spurious surge stiffness), the sway-roll one 4 VF less.
+    const Kb0 = sys.restoringStiffness(new Float64Array(6), new Float64Array(36));
+    const Ks0 = sys.slowAxesStiffness(new Float64Array(6), new Float64Array(36));
+    const vf = 4 * sys.lineResult(0).vf;
+    expectRel(Ks0[4] - Kb0[4], -vf, 1e-6, 0, 'surge-pitch');
+    expectRel(Ks0[9] - Kb0[9], vf, 1e-6, 0, 'sway-roll');
+    // addLinearisation (the frame's) adds the slow axes' one.
+    const K = new Float64Array(36);
+    sys.addLinearisation(new Float64Array(6), K);
+    const top = Math.max(...Array.from(Ks0, Math.abs));
+    for (let i = 0; i < 36; i++) expectRel(K[i], Ks0[i], 1e-8, 1e-9 * top, `addLinearisation K[${i}]`);
+  });
+
   it('yaw turns the fairleads with the hull and gives a restoring yaw moment', () => {
     const sys = defaultSystem();
     const n = loads(sys, [0, 0, 0, 0, 0, 0.05])[5];

@@ -277,6 +277,8 @@ export class MooringSystem implements ForceModel {
    * Tangent restoring stiffness K_ij = -d tau_i / d eta_j (6x6 row-major into out, N/m, N, N m/rad),
    * tau in body axes about CO, eta the NED pose with zyx Euler angles; central differences with
    * steps 1e-3 m / 1e-5 rad. Exact to FD error because each line solve converges to ~1e-11.
+   * The static curve's slope (analysis/mooringCurve.ts: its force is the body-axes load against a
+   * surge or sway offset, angles held). Not the seakeeping frame's: that is slowAxesStiffness.
    */
   restoringStiffness(eta: ArrayLike<number>, out: Float64Array): Float64Array {
     const e = this.etaScratch;
@@ -294,9 +296,56 @@ export class MooringSystem implements ForceModel {
     return out;
   }
 
-  /** Its tangent stiffness at eta (restoringStiffness) for the seakeeping frame's RAOs; quasi-static lines have no damping. */
+  /**
+   * Tangent stiffness of the load in the SLOW-HEADING axes, K_ij = -d tau_s,i / d eta_j (6x6
+   * row-major into out): tau_s = Rz(psi_s)^T R(phi, theta, psi) tau_b, forces and moments about CO
+   * alike, with psi_s = eta[5] held while differentiating (the axes the seakeeping frame's
+   * first-order equations are written in; system/coupledFrame.ts's loadOf takes the same turn for
+   * connections). restoringStiffness's body-axes derivative also holds the static load turned with
+   * the body's roll, pitch and yaw, -S(Theta) F_0 (K_body[i][3+j] = K_slow[i][3+j] + (e_j x F_0)_i
+   * at zero roll and pitch, F_0 the force for rows 0-2 and the moment for rows 3-5): in the time
+   * domain the restoring's and the other loads' own turned static parts cancel it, and the frame's
+   * hydrostatics (linear-consistent) leave it out. Same differences as restoringStiffness. Set-up
+   * work (it allocates nothing, but moves the warm starts; they are left at eta).
+   */
+  slowAxesStiffness(eta: ArrayLike<number>, out: Float64Array): Float64Array {
+    const e = this.etaScratch, psiS = eta[5];
+    for (let j = 0; j < 6; j++) {
+      const h = j < 3 ? 1e-3 : 1e-5;
+      for (let i = 0; i < 6; i++) e[i] = eta[i];
+      e[j] = eta[j] + h;
+      this.loadsAtPose(e, this.tauPlus);
+      this.turnToSlow(this.tauPlus, psiS);
+      e[j] = eta[j] - h;
+      this.loadsAtPose(e, this.tauMinus);
+      this.turnToSlow(this.tauMinus, psiS);
+      for (let i = 0; i < 6; i++) out[6 * i + j] = -(this.tauPlus[i] - this.tauMinus[i]) / (2 * h);
+    }
+    this.loadsAtPose(eta, this.tau6);
+    return out;
+  }
+
+  /** tau (body axes, just evaluated: this.rot is its pose's R) turned in place to the axes of heading psi: Rz(psi)^T R tau, forces and moments. */
+  private turnToSlow(tau: Float64Array, psi: number): void {
+    const R = this.rot, c = cos(psi), s = sin(psi);
+    for (let b = 0; b < 6; b += 3) {
+      const nx = R[0] * tau[b] + R[1] * tau[b + 1] + R[2] * tau[b + 2];
+      const ny = R[3] * tau[b] + R[4] * tau[b + 1] + R[5] * tau[b + 2];
+      const nz = R[6] * tau[b] + R[7] * tau[b + 1] + R[8] * tau[b + 2];
+      tau[b] = c * nx + s * ny;
+      tau[b + 1] = -s * nx + c * ny;
+      tau[b + 2] = nz;
+    }
+  }
+
+  /**
+   * Its tangent stiffness at eta for the seakeeping frame's RAOs: slowAxesStiffness, the load's
+   * derivative in the slow-heading axes (docs/hydrodynamics.md §4.6: the body-axes
+   * restoringStiffness put the static pull times the pitch into surge, 6.8 % of wave-mooring's
+   * surge at 6 s 135 deg); quasi-static lines have no damping.
+   */
   addLinearisation(eta: ArrayLike<number>, K: Float64Array): void {
-    const k = this.restoringStiffness(eta, new Float64Array(36));
+    const k = this.slowAxesStiffness(eta, new Float64Array(36));
     for (let i = 0; i < 36; i++) K[i] += k[i];
   }
 
