@@ -1,7 +1,8 @@
 /**
  * The mean load the first-order model leaves on a SYSTEM of bodies with the drift model off,
  * against the physical mean drift of the same sea (issue 25 item 1 for systems, docs/hydrodynamics.md
- * §4.6): the multi-body presets and wave-mooring-dynamic, each floating body lightly held
+ * §4.6): the multi-body presets and wave-mooring-dynamic (or a lone moored body, --presets
+ * wave-mooring: its catenary lines' load counted as the world's), each floating body lightly held
  * (tests/helpers/systemDrift.ts), started at the coupled frame's calm equilibrium, in regular beam,
  * head and oblique seas; the mean external load on the system with hydrodynamics.drift = "off"
  * over the one with "mean", each less the same system's in calm water over the same window.

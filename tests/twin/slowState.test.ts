@@ -95,8 +95,12 @@ describe('a wave record of a moored barge: the slow state', () => {
     const atTruth = compareScenario(scenarioWith(maps));
     if (!atTruth.ok) throw new Error('compare failed');
     const yTruth = atTruth.value.comparison.initial_from_record['initial.y_m'];
-    // KG derived (2.49 m) and no extra roll damping: the slow state found there is another one.
-    const start = { ...scenarioWith(maps), vessel: {}, damping: { ...(base.damping as object), roll_damping_ratio: 0 } };
+    // KG 2.3 m and no extra roll damping: the slow state found there is another one (5.8 cm off the
+    // truth's; the fitted point's, found to first order about it, 1.1 cm off). (The derived KG,
+    // 2.49 m, was 3.5 cm off while the frame took the lines' body-axes stiffness, whose static pull
+    // times the roll was a spurious sway load; in the slow axes, issue 25h, its state is 1.3 mm off,
+    // within the 3 mm the fitted point's is found to from there: no test of finding it again.)
+    const start = { ...scenarioWith(maps), vessel: { kg_m: 2.3 }, damping: { ...(base.damping as object), roll_damping_ratio: 0 } };
     const r = calibrate(start, [{ path: 'vessel.kg_m' }, { path: 'damping.roll_damping_ratio' }]);
     if (!r.ok) throw new Error(JSON.stringify(r.issues));
     const yStart = r.value.before.initial_from_record['initial.y_m'];
