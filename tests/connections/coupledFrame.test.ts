@@ -14,17 +14,10 @@
 import { describe, expect, it } from 'vitest';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { prepareScenario } from '../../src/physics/system/run.ts';
+import { inSea } from '../helpers/presetSea.ts';
 import type { BodySystem } from '../../src/physics/system/bodySystem.ts';
 import { systemDriftResidual } from '../helpers/systemDrift.ts';
 
-type Scenario = Record<string, unknown>;
-
-function inSea(preset: string, dir: number, period: number): Scenario {
-  const s = presetScenario(preset) as Scenario & { sea: { direction_deg: number; regular: { period_s: number } } };
-  s.sea.direction_deg = dir;
-  s.sea.regular.period_s = period;
-  return s;
-}
 
 describe('coupled seakeeping frames of a system of bodies', () => {
   it('a lone body keeps its own frame (no coupled prediction: its results are as before)', () => {

@@ -11,18 +11,11 @@ import { describe, expect, it } from 'vitest';
 import { main } from '../../src/cli/main.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { prepareScenario } from '../../src/physics/system/run.ts';
+import { inSea, type Scenario } from '../helpers/presetSea.ts';
 import type { BodySystem } from '../../src/physics/system/bodySystem.ts';
 import { SimHost } from '../../src/worker/host.ts';
 import type { FromWorker } from '../../src/worker/protocol.ts';
 
-type Scenario = Record<string, unknown>;
-
-function inSea(preset: string, dir?: number, period?: number): Scenario {
-  const s = presetScenario(preset) as Scenario & { sea: { direction_deg: number; regular: { period_s: number } } };
-  if (dir !== undefined) s.sea.direction_deg = dir;
-  if (period !== undefined) s.sea.regular.period_s = period;
-  return s;
-}
 
 function cycling(s: Scenario) {
   const p = prepareScenario(s, { hydro: null });

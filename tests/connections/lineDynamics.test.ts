@@ -17,17 +17,10 @@ import { LineImpedance } from '../../src/physics/connections/lineImpedance.ts';
 import { staticStart } from '../../src/physics/connections/lineStatics.ts';
 import { presetScenario } from '../../src/physics/scenario/presets.ts';
 import { prepareScenario } from '../../src/physics/system/run.ts';
+import { inSea } from '../helpers/presetSea.ts';
 import type { BodySystem } from '../../src/physics/system/bodySystem.ts';
 import { predictionError, systemMotion } from '../helpers/systemMotion.ts';
 
-type Scenario = Record<string, unknown>;
-
-function inSea(preset: string, dir: number, period: number): Scenario {
-  const s = presetScenario(preset) as Scenario & { sea: { direction_deg: number; regular: { period_s: number } } };
-  s.sea.direction_deg = dir;
-  s.sea.regular.period_s = period;
-  return s;
-}
 
 /** One of wave-mooring-dynamic's lines at its static shape (relaxed as the system starts it). */
 function aLine(): LineConnection {

@@ -49,6 +49,15 @@ export class SoftMooring implements ForceModel {
 }
 
 /**
+ * A SoftMooring for a body of mass matrix M (6 x 6 row-major, its added mass included): natural
+ * period periodS in surge and sway and yawPeriodS in yaw, damping ratio zeta, about the pose `at`.
+ */
+export function softMooringFor(M: ArrayLike<number>, periodS: number, yawPeriodS: number, zeta: number, at?: readonly [number, number, number]): SoftMooring {
+  const w = 2 * Math.PI / periodS, wy = 2 * Math.PI / yawPeriodS;
+  return new SoftMooring([M[0] * w * w, M[7] * w * w, M[35] * wy * wy], [2 * zeta * M[0] * w, 2 * zeta * M[7] * w, 2 * zeta * M[35] * wy], at);
+}
+
+/**
  * The mean surge and sway force (N, NED) and yaw moment (N m) a run leaves on a softly moored
  * vessel: the mean of what the mooring applies against it (spring times offset, damper times the
  * velocity it sees) over the window [tEnd - window, tEnd].
@@ -61,11 +70,8 @@ export function meanLoadOnSoftMooring(scenario: Record<string, unknown>, hydro: 
   // the frame's RAOs leave the mooring out, and at wave frequencies a light one changes nothing).
   const probe = prepareScenario(s, { hydro });
   if (!probe.ok) throw new Error(JSON.stringify(probe.issues));
-  const M = probe.value.built.simulation.model.M;
-  const w = 2 * Math.PI / periodS, wy = 2 * Math.PI / yawPeriodS;
-  const k: [number, number, number] = [M[0] * w * w, M[7] * w * w, M[35] * wy * wy];
-  const c: [number, number, number] = [2 * zeta * M[0] * w, 2 * zeta * M[7] * w, 2 * zeta * M[35] * wy];
-  const p = prepareScenario(s, { hydro, adaptForceModels: (models) => { models.push(new SoftMooring(k, c)); } });
+  const mooring = softMooringFor(probe.value.built.simulation.model.M, periodS, yawPeriodS, zeta), { k, c } = mooring;
+  const p = prepareScenario(s, { hydro, adaptForceModels: (models) => { models.push(mooring); } });
   if (!p.ok) throw new Error(JSON.stringify(p.issues));
   const sim = p.value.built.simulation;
   const ch = (name: string) => sim.channels.indexOf(name);

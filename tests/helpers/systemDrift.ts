@@ -14,7 +14,7 @@
  */
 import { prepareScenario } from '../../src/physics/system/run.ts';
 import type { BodySystem } from '../../src/physics/system/bodySystem.ts';
-import { SoftMooring } from './softMooring.ts';
+import { SoftMooring, softMooringFor } from './softMooring.ts';
 import { MooringSystem } from '../../src/physics/mooring/system.ts';
 import { rotationZyx } from '../../src/physics/body/kinematics.ts';
 
@@ -68,9 +68,8 @@ export function systemMeanLoad(scenario: Scenario, opts: { tEnd?: number; window
       // (A body with dynamic lines is built twice, its catenary stand-in first: the last one made is the run's.)
       const j = floating.length === 1 ? 0 : next++;
       const { b, k } = floating[j];
-      const M = b.model!.M, o = probeSystem.offsets[k];
-      const w = 2 * Math.PI / periodS, wy = 2 * Math.PI / yawPeriodS;
-      const m = new SoftMooring([M[0] * w * w, M[7] * w * w, M[35] * wy * wy], [2 * zeta * M[0] * w, 2 * zeta * M[7] * w, 2 * zeta * M[35] * wy], [x0[o + 6], x0[o + 7], x0[o + 11]]);
+      const o = probeSystem.offsets[k];
+      const m = softMooringFor(b.model!.M, periodS, yawPeriodS, zeta, [x0[o + 6], x0[o + 7], x0[o + 11]]);
       moorings[j] = m;
       models.push(m);
     },

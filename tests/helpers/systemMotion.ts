@@ -11,7 +11,7 @@ import { prepareScenario } from '../../src/physics/system/run.ts';
 import type { BodySystem } from '../../src/physics/system/bodySystem.ts';
 import { FramedWaveLayer } from '../../src/physics/waves/framedLayer.ts';
 import { atCoupledEquilibrium } from './systemDrift.ts';
-import { SoftMooring } from './softMooring.ts';
+import { softMooringFor } from './softMooring.ts';
 
 type Scenario = Record<string, unknown>;
 const DEG = Math.PI / 180;
@@ -55,8 +55,8 @@ export function systemMotion(scenario: Scenario, opts: { tEnd?: number; window?:
     adaptForceModels: (models) => {
       const j = floating.length === 1 ? 0 : next++;
       const { b, k } = floating[j];
-      const M = b.model!.M, o = ps.offsets[k], wm = 2 * Math.PI / 200, wy = 2 * Math.PI / 100, z = 0.05;
-      models.push(new SoftMooring([M[0] * wm * wm, M[7] * wm * wm, M[35] * wy * wy], [2 * z * M[0] * wm, 2 * z * M[7] * wm, 2 * z * M[35] * wy], [x0[o + 6], x0[o + 7], x0[o + 11]]));
+      const o = ps.offsets[k];
+      models.push(softMooringFor(b.model!.M, 200, 100, 0.05, [x0[o + 6], x0[o + 7], x0[o + 11]]));
     },
   });
   if (!p.ok) throw new Error(JSON.stringify(p.issues));
