@@ -48,15 +48,14 @@ export function atCoupledEquilibrium(scenario: Scenario): Scenario {
 
 export interface SystemMeanLoad { fx: number; fy: number; mz: number }
 
-/** The mean external load on the system over [tEnd - window, tEnd] less its value at t = 0 (above). */
-export function systemMeanLoad(scenario: Scenario, opts: { tEnd?: number; window?: number; periodS?: number; yawPeriodS?: number; zeta?: number } = {}): SystemMeanLoad {
-  const tEnd = opts.tEnd ?? 1200, window = opts.window ?? 600, periodS = opts.periodS ?? 200, yawPeriodS = opts.yawPeriodS ?? 100, zeta = opts.zeta ?? 0.05;
-  const s = deepCopy(scenario);
-  s.simulation = { ...(s.simulation as object), duration_s: tEnd, output_interval_s: 0.5 };
+/**
+ * The scenario prepared with a soft hold (softMooringFor) on every floating body about its start
+ * pose; a lone body (no system) is itself, at offset 0. The holds in the order of `floating`.
+ */
+export function softlyHeld(s: Scenario, periodS: number, yawPeriodS: number, zeta: number) {
   const probe = prepareScenario(s, { hydro: null });
   if (!probe.ok) throw new Error(JSON.stringify(probe.issues));
   const psim = probe.value.built.simulation;
-  // A lone body (no system): itself, at offset 0.
   const probeSystem = (psim.system ?? { bodies: [{ name: 'vessel', model: psim.model }], offsets: [0], initialState: () => Float64Array.from(psim.integrator.y) }) as unknown as BodySystem;
   const x0 = probeSystem.initialState();
   const floating = probeSystem.bodies.map((b, k) => ({ b, k })).filter((e) => e.b.model !== null);
@@ -75,6 +74,15 @@ export function systemMeanLoad(scenario: Scenario, opts: { tEnd?: number; window
     },
   });
   if (!p.ok) throw new Error(JSON.stringify(p.issues));
+  return { p, floating, moorings };
+}
+
+/** The mean external load on the system over [tEnd - window, tEnd] less its value at t = 0 (above). */
+export function systemMeanLoad(scenario: Scenario, opts: { tEnd?: number; window?: number; periodS?: number; yawPeriodS?: number; zeta?: number } = {}): SystemMeanLoad {
+  const tEnd = opts.tEnd ?? 1200, window = opts.window ?? 600, periodS = opts.periodS ?? 200, yawPeriodS = opts.yawPeriodS ?? 100, zeta = opts.zeta ?? 0.05;
+  const s = deepCopy(scenario);
+  s.simulation = { ...(s.simulation as object), duration_s: tEnd, output_interval_s: 0.5 };
+  const { p, floating, moorings } = softlyHeld(s, periodS, yawPeriodS, zeta);
   const sim = p.value.built.simulation;
   const system = sim.system as BodySystem | null;
   const kin = system?.kinematics;

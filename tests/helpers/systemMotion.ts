@@ -10,8 +10,7 @@
 import { prepareScenario } from '../../src/physics/system/run.ts';
 import type { BodySystem } from '../../src/physics/system/bodySystem.ts';
 import { FramedWaveLayer } from '../../src/physics/waves/framedLayer.ts';
-import { atCoupledEquilibrium } from './systemDrift.ts';
-import { softMooringFor } from './softMooring.ts';
+import { atCoupledEquilibrium, softlyHeld } from './systemDrift.ts';
 
 type Scenario = Record<string, unknown>;
 const DEG = Math.PI / 180;
@@ -42,24 +41,7 @@ export function systemMotion(scenario: Scenario, opts: { tEnd?: number; window?:
   const lone = (() => { const q = prepareScenario(s0, { hydro: null }); return q.ok && q.value.built.simulation.system === null; })();
   const s = lone ? s0 : atCoupledEquilibrium(s0);
   s.simulation = { ...(s.simulation as object), duration_s: tEnd, output_interval_s: T / 40 };
-  const probe = prepareScenario(s, { hydro: null });
-  if (!probe.ok) throw new Error(JSON.stringify(probe.issues));
-  const psim = probe.value.built.simulation;
-  // A lone body (no system): itself, at offset 0.
-  const ps = (psim.system ?? { bodies: [{ name: 'vessel', model: psim.model }], offsets: [0], initialState: () => Float64Array.from(psim.integrator.y) }) as unknown as BodySystem;
-  const x0 = ps.initialState();
-  const floating = ps.bodies.map((b, k) => ({ b, k })).filter((e) => e.b.model !== null);
-  let next = 0;
-  const p = prepareScenario(s, {
-    hydro: null,
-    adaptForceModels: (models) => {
-      const j = floating.length === 1 ? 0 : next++;
-      const { b, k } = floating[j];
-      const o = ps.offsets[k];
-      models.push(softMooringFor(b.model!.M, 200, 100, 0.05, [x0[o + 6], x0[o + 7], x0[o + 11]]));
-    },
-  });
-  if (!p.ok) throw new Error(JSON.stringify(p.issues));
+  const { p, floating } = softlyHeld(s, 200, 100, 0.05);
   const sim = p.value.built.simulation, ch = sim.channels;
   const system = (sim.system ?? { bodies: [{ name: 'vessel', model: sim.model }], coupledFrame: null }) as unknown as BodySystem;
   const eIdx = ch.indexOf(ch.find((c) => c.endsWith('wave_elev_m'))!);
