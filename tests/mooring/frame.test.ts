@@ -7,16 +7,11 @@
  * stiffness: surge 16.3 % (6 s following sea) and 6.8 % (6 s, 135 deg) off the time domain's.
  */
 import { describe, expect, it } from 'vitest';
-import { presetScenario } from '../../src/physics/scenario/presets.ts';
+import { inSea } from '../helpers/presetSea.ts';
 import { predictionError, systemMotion } from '../helpers/systemMotion.ts';
 
-type Scenario = Record<string, unknown> & { sea: Record<string, unknown> & { regular: Record<string, unknown> } };
-
 function motionAt(period: number, dir: number) {
-  const s = presetScenario('wave-mooring') as Scenario;
-  s.sea.direction_deg = dir;
-  s.sea.regular.period_s = period;
-  const r = systemMotion(s, { tEnd: 600, window: 300 });
+  const r = systemMotion(inSea('wave-mooring', dir, period), { tEnd: 600, window: 300 });
   expect(r.bodies.length).toBe(1);
   return r.bodies[0];
 }

@@ -69,3 +69,22 @@ export function kinematicMatrix(out: Float64Array, eta: ArrayLike<number>, etaOf
 
 const scratchR = new Float64Array(9);
 const scratchT = new Float64Array(9);
+
+/**
+ * A load (force then moment, 6 numbers at load[l..l+5], body axes whose rotation R(Theta) is
+ * R[r..r+8]) turned to NED and then into the axes of heading psi: Rz(psi)^T R tau, into
+ * out[o..o+5] (out may be load itself). The axes of a body's slow heading, in which the
+ * seakeeping frame's first-order equations are written (system/coupledFrame.ts, mooring/system.ts).
+ */
+export function turnToHeadingAxes(R: ArrayLike<number>, r: number, load: ArrayLike<number>, l: number, psi: number, out: Float64Array, o: number): void {
+  const c = cos(psi), s = sin(psi);
+  for (let part = 0; part < 2; part++) {
+    const b = l + 3 * part;
+    const nx = R[r] * load[b] + R[r + 1] * load[b + 1] + R[r + 2] * load[b + 2];
+    const ny = R[r + 3] * load[b] + R[r + 4] * load[b + 1] + R[r + 5] * load[b + 2];
+    const nz = R[r + 6] * load[b] + R[r + 7] * load[b + 1] + R[r + 8] * load[b + 2];
+    out[o + 3 * part] = c * nx + s * ny;
+    out[o + 3 * part + 1] = -s * nx + c * ny;
+    out[o + 3 * part + 2] = nz;
+  }
+}

@@ -19,7 +19,7 @@ import {
   copyCatenaryResult, createCatenaryResult, fillCatenaryProfile, solveCatenaryAt, type CatenaryResult,
 } from './catenary.ts';
 import { cos, sin, sincosAt } from '../math/detmath.ts';
-import { rotationFromTrig } from '../body/kinematics.ts';
+import { rotationFromTrig, turnToHeadingAxes } from '../body/kinematics.ts';
 
 /** Density of steel used to convert a chain's mass in air to submerged weight (kg/m^3). */
 export const STEEL_DENSITY = 7850;
@@ -315,27 +315,14 @@ export class MooringSystem implements ForceModel {
       for (let i = 0; i < 6; i++) e[i] = eta[i];
       e[j] = eta[j] + h;
       this.loadsAtPose(e, this.tauPlus);
-      this.turnToSlow(this.tauPlus, psiS);
+      turnToHeadingAxes(this.rot, 0, this.tauPlus, 0, psiS, this.tauPlus, 0); // this.rot: the pose just evaluated
       e[j] = eta[j] - h;
       this.loadsAtPose(e, this.tauMinus);
-      this.turnToSlow(this.tauMinus, psiS);
+      turnToHeadingAxes(this.rot, 0, this.tauMinus, 0, psiS, this.tauMinus, 0);
       for (let i = 0; i < 6; i++) out[6 * i + j] = -(this.tauPlus[i] - this.tauMinus[i]) / (2 * h);
     }
     this.loadsAtPose(eta, this.tau6);
     return out;
-  }
-
-  /** tau (body axes, just evaluated: this.rot is its pose's R) turned in place to the axes of heading psi: Rz(psi)^T R tau, forces and moments. */
-  private turnToSlow(tau: Float64Array, psi: number): void {
-    const R = this.rot, c = cos(psi), s = sin(psi);
-    for (let b = 0; b < 6; b += 3) {
-      const nx = R[0] * tau[b] + R[1] * tau[b + 1] + R[2] * tau[b + 2];
-      const ny = R[3] * tau[b] + R[4] * tau[b + 1] + R[5] * tau[b + 2];
-      const nz = R[6] * tau[b] + R[7] * tau[b + 1] + R[8] * tau[b + 2];
-      tau[b] = c * nx + s * ny;
-      tau[b + 1] = -s * nx + c * ny;
-      tau[b + 2] = nz;
-    }
   }
 
   /**

@@ -32,6 +32,7 @@
  * phased at a fixed position, unframed: scenario/system.ts); prescribed bodies (held still).
  */
 import { ETA, NU } from '../body/forceModel.ts';
+import { turnToHeadingAxes } from '../body/kinematics.ts';
 import { atan2, cos, exp, sin } from '../math/detmath.ts';
 import { SLOW_MODE_RATIO } from '../hydro/motionRao.ts';
 import { FramedWaveLayer } from '../waves/framedLayer.ts';
@@ -160,7 +161,7 @@ export function prepareCoupledFrames(system: BodySystem, x0: Float64Array): Coup
     const kin = system.kinematics;
     for (const c of list) if (withStates || c.stateCount === 0) c.evaluate(kin, xs, null);
     ms.forEach((m, a) => { for (let i = 0; i < 6; i++) out[6 * a + i] = kin.load[6 * m.k + i]; });
-    if (slow) ms.forEach((m, a) => turnToSlow(kin.R, 9 * m.k, kin.load, 6 * m.k, slowPsi[a], slow, 6 * a));
+    if (slow) ms.forEach((m, a) => turnToHeadingAxes(kin.R, 9 * m.k, kin.load, 6 * m.k, slowPsi[a], slow, 6 * a));
   };
 
   // --- The predicted first-order motion of the members about the poses in x: Re{a X e^{i theta}}.
@@ -606,20 +607,6 @@ class LineDynamics {
       if (change < DRAG_TOLERANCE) return it;
     }
     return DRAG_ITERATIONS;
-  }
-}
-
-/** Turns a load (force, moment; body axes at R[r..r+8]) to NED and then into the axes of heading psi, out[o..o+5]. */
-function turnToSlow(R: Float64Array, r: number, load: Float64Array, l: number, psi: number, out: Float64Array, o: number): void {
-  const c = cos(psi), s = sin(psi);
-  for (let part = 0; part < 2; part++) {
-    const b = l + 3 * part;
-    const nx = R[r] * load[b] + R[r + 1] * load[b + 1] + R[r + 2] * load[b + 2];
-    const ny = R[r + 3] * load[b] + R[r + 4] * load[b + 1] + R[r + 5] * load[b + 2];
-    const nz = R[r + 6] * load[b] + R[r + 7] * load[b + 1] + R[r + 8] * load[b + 2];
-    out[o + 3 * part] = c * nx + s * ny;
-    out[o + 3 * part + 1] = -s * nx + c * ny;
-    out[o + 3 * part + 2] = nz;
   }
 }
 
