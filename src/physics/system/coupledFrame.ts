@@ -279,11 +279,7 @@ export function prepareCoupledFrames(system: BodySystem, x0: Float64Array): Coup
       for (let d = 0; d < 6; d++) {
         const col = 6 * b + d;
         // Displacement xi_d in the body's axes at its slow heading: surge and sway turned to NED.
-        const move = (sign: number, h: number): void => {
-          if (d === 0) { x[o + ETA] += sign * cp * h; x[o + ETA + 1] += sign * sp * h; }
-          else if (d === 1) { x[o + ETA] -= sign * sp * h; x[o + ETA + 1] += sign * cp * h; }
-          else x[o + ETA + d] += sign * h;
-        };
+        const move = (sign: number, h: number): void => displaceInSlowAxes(x, o + ETA, d, sign * h, cp, sp);
         const h = d < 3 ? FD_POSITION_M : FD_ANGLE_RAD;
         const keep = Float64Array.from(x.subarray(o + ETA, o + ETA + 6));
         move(1, h); loadOf(list, x, rp, lines, Fp); x.set(keep, o + ETA);
@@ -448,7 +444,7 @@ export function prepareCoupledFrames(system: BodySystem, x0: Float64Array): Coup
       for (let d = 0; d < 6; d++) {
         const h = d < 3 ? FD_POSITION_M : FD_ANGLE_RAD, keep = Float64Array.from(x.subarray(o + ETA, o + ETA + 6));
         const at = (sign: number): number[] => {
-          if (d === 0) { x[o + ETA] += sign * cp * h; x[o + ETA + 1] += sign * sp * h; } else if (d === 1) { x[o + ETA] -= sign * sp * h; x[o + ETA + 1] += sign * cp * h; } else x[o + ETA + d] += sign * h;
+          displaceInSlowAxes(x, o + ETA, d, sign * h, cp, sp);
           system.fillKinematics(x);
           const out = stateless.map((c) => { c.evaluate(system.kinematics, x, null); return gap(c); });
           x.set(keep, o + ETA);
@@ -608,6 +604,16 @@ class LineDynamics {
     }
     return DRAG_ITERATIONS;
   }
+}
+
+/**
+ * Moves the pose at x[e..e+5] by h along DOF d of the slow axes (cp, sp: the slow heading's cosine
+ * and sine): surge and sway turned to NED, the others as they are (the finite differences' step).
+ */
+function displaceInSlowAxes(x: Float64Array, e: number, d: number, h: number, cp: number, sp: number): void {
+  if (d === 0) { x[e] += cp * h; x[e + 1] += sp * h; }
+  else if (d === 1) { x[e] -= sp * h; x[e + 1] += cp * h; }
+  else x[e + d] += h;
 }
 
 /** Solves (J^T J + mu diag(J^T J)) s = J^T r (Levenberg-Marquardt, tiny mu: the free rigid modes of a system have no stiffness). */
